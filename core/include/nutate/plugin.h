@@ -1,0 +1,309 @@
+/* nutate/plugin.h - the plugin ABI: the only header a plugin needs
+ * (together with the header-only helpers in nutate/rotation.h).
+ *
+ * A plugin file (.so) exports exactly one function, nt_plugin_query(),
+ * returning read-only descriptors by index and NULL past the end.  The host
+ * checks each descriptor's ABI version, struct size and kind before it calls
+ * any other plugin code, validates the INI section against the declared
+ * parameters, and only then calls create().
+ *
+ * Rules (see docs/plugin-guide.md):
+ *  - Units: every number crossing this ABI is SI (m, kg, s, rad, K, Pa, N).
+ *  - Status: 0 ok, positive recoverable (the core retries with a smaller
+ *    step), negative fatal.  On failure fill err->msg; never print, abort or
+ *    exit.
+ *  - Ownership: an instance is the plugin's own struct whose first member is
+ *    nt_instance; only the plugin's destroy() frees it.  No global mutable
+ *    state: several instances may run in several threads at once.
+ *  - Evaluation functions (eval, to_canonical, derivative) take a const
+ *    instance and have no side effects.
+ *  - Tables are append-only within a major version: a minor bump may add
+ *    members at the end of a struct (hosts check struct_size); removing or
+ *    changing a member bumps NT_ABI_MAJOR.
+ */
+#ifndef NUTATE_PLUGIN_H
+#define NUTATE_PLUGIN_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#define NT_ABI_MAJOR 1
+#define NT_ABI_MINOR 0
+#define NT_PLUGIN_ENTRY "nt_plugin_query"
+#define NT_EXPORT __attribute__((visibility("default")))
+
+typedef enum nt_kind {
+	NT_KIND_FORMULATION = 1,
+	NT_KIND_ATMOSPHERE = 2,
+	NT_KIND_AERO = 3,
+	NT_KIND_POLICY = 4,
+} nt_kind;
+
+/* Status codes.  Positive: recoverable, negative: fatal. */
+enum {
+	NT_OK = 0,
+	NT_RETRY = 1,      /* e.g. a table queried out of range in a trial step */
+	NT_REENTER = 2,    /* formulation check(): re-enter me from canonical */
+	NT_EINVAL = -1,    /* bad parameter or argument */
+	NT_ENOMEM = -2,
+	NT_ERANGE = -3,    /* a value outside the model's domain */
+	NT_EFAIL = -4,     /* anything else */
+	NT_ESINGULAR = -5, /* a formulation cannot represent this state */
+};
+
+/* Caller-owned message buffer, filled by the callee on failure. */
+typedef struct nt_err {
+	char msg[512];
+} nt_err;
+
+/* ---- declared parameters -------------------------------------------- */
+
+typedef enum nt_ptype {
+	NT_P_REAL = 1,   /* one number with a unit of the dimension of `unit` */
+	NT_P_VECTOR = 2, /* `count` numbers followed by one unit */
+	NT_P_INT = 3,
+	NT_P_BOOL = 4,   /* true|false|yes|no|on|off|1|0 */
+	NT_P_ENUM = 5,   /* one of `choices` */
+	NT_P_STRING = 6, /* free text, parsed by the plugin (host->parse_quantity helps) */
+} nt_ptype;
+
+enum {
+	NT_P_REQUIRED = 1u << 0,
+	NT_P_REPEATABLE = 1u << 1,   /* the key may appear several times */
+	NT_P_MIN_EXCLUSIVE = 1u << 2,
+	NT_P_MAX_EXCLUSIVE = 1u << 3,
+	NT_P_RANGE = 1u << 4,        /* min and max below apply */
+};
+
+/* One declared key; a table ends with an entry whose key is NULL.
+ * REAL and VECTOR values reach the plugin in SI; `unit` names the unit used
+ * to show them (its dimension is the one a value must have; "" or NULL is
+ * dimensionless), and min/max are in SI. */
+typedef struct nt_param {
+	const char *key;
+	nt_ptype type;
+	const char *unit;
+	const char *default_value; /* as written in an INI file; NULL: none */
+	uint32_t flags;
+	uint32_t count;            /* NT_P_VECTOR: number of components */
+	double min, max;           /* with NT_P_RANGE */
+	const char *const *choices; /* NT_P_ENUM: NULL-terminated */
+	const char *doc;
+} nt_param;
+
+/* ---- data the host shares ---------------------------------------------- */
+
+typedef struct nt_vehicle {
+	double mass;            /* kg */
+	double length, diameter; /* m */
+	double inertia[3][3];   /* kg m^2, body axes */
+	double inertia_inv[3][3];
+} nt_vehicle;
+
+typedef struct nt_planet {
+	double radius; /* m */
+	double gm;     /* m^3/s^2 */
+} nt_planet;
+
+/* The canonical state every formulation maps to and from.  Geocentric
+ * inertial frame, SI.  q = (q1, q2, q3, q4) with q4 the scalar part, not
+ * necessarily of unit norm; the body attitude is that of q/|q|.  omega are
+ * the body rates relative to the inertial frame, in body axes. */
+typedef struct nt_canonical {
+	double P[3], V[3], q[4], omega[3];
+} nt_canonical;
+
+/* Time derivatives of the canonical state, computed by the core from the
+ * forces and moments it assembled: P' = V, V' = g + T^T F/m,
+ * H' = M - omega x H (body axes, H = I omega), omega' = I^-1 H',
+ * q' = Q(q) omega / 2. */
+typedef struct nt_canonical_rates {
+	double P[3], V[3], q[4], omega[3], H[3];
+} nt_canonical_rates;
+
+/* ---- guards: discontinuities and switching conditions ------------------ */
+
+/* Quantities the core can locate crossings of.  Append-only. */
+typedef enum nt_quantity {
+	NT_Q_TIME = 1,             /* s */
+	NT_Q_ALTITUDE = 2,         /* m above the planet's surface */
+	NT_Q_SPEED = 3,            /* m/s, inertial */
+	NT_Q_DYNAMIC_PRESSURE = 4, /* Pa, air-relative */
+	NT_Q_MACH = 5,             /* needs an atmosphere giving a speed of sound */
+} nt_quantity;
+
+/* A guard g = quantity - threshold.  The core locates every sign change of
+ * every guard to the event tolerance, never lets a step straddle one, and
+ * keeps for each guard a side (+1: quantity >= threshold, -1: below) that it
+ * flips exactly at the located crossing.  Plugins decide their regime from
+ * that side, never from the raw quantity, so that all stages of a step see
+ * the same regime. */
+typedef struct nt_guard {
+	nt_quantity quantity;
+	double threshold; /* SI */
+	const char *name; /* event name in the summary, e.g. "turbulence" */
+} nt_guard;
+
+/* ---- host services -------------------------------------------------------- */
+
+typedef struct nt_config nt_config; /* opaque: one validated INI section */
+typedef struct nt_host nt_host;
+
+enum { NT_LOG_ERROR = 0, NT_LOG_WARN = 1, NT_LOG_INFO = 2, NT_LOG_DEBUG = 3 };
+
+struct nt_host {
+	uint32_t struct_size;
+	uint32_t abi_minor;
+	void *ctx; /* the host's own; plugins never touch it */
+	const nt_vehicle *vehicle;
+	const nt_planet *planet;
+	/* Validated values of a section; defaults already applied.  Return 0,
+	 * or NT_EINVAL when the key is not declared or has the wrong type. */
+	int (*get_real)(const nt_config *c, const char *key, double *out);
+	int (*get_vector)(const nt_config *c, const char *key, double *out,
+			  size_t n);
+	int (*get_int)(const nt_config *c, const char *key, long *out);
+	int (*get_bool)(const nt_config *c, const char *key, int *out);
+	/* ENUM and STRING values; NULL when absent.  Valid while cfg is. */
+	const char *(*get_string)(const nt_config *c, const char *key);
+	/* Repeatable keys: how many times the key appears, and the i-th. */
+	size_t (*count)(const nt_config *c, const char *key);
+	const char *(*get_string_at)(const nt_config *c, const char *key,
+				     size_t i);
+	/* Section name, e.g. "formulation.fast", and where it was read. */
+	const char *(*section)(const nt_config *c);
+	/* Parse "12 ft/s" or "1/16 s" at text: the number(s) then a unit whose
+	 * dimension must match `unit`; writes the SI value and sets *rest past
+	 * what was read (may be NULL).  0 or NT_EINVAL with err filled. */
+	int (*parse_quantity)(const nt_host *h, const char *text,
+			      const char *unit, double *si, const char **rest,
+			      nt_err *err);
+	void (*log)(const nt_host *h, int level, const char *plugin,
+		    const char *fmt, ...) __attribute__((format(printf, 4, 5)));
+};
+
+/* ---- instances and descriptors ------------------------------------------ */
+
+struct nt_plugin_desc;
+
+/* Embed first in the plugin's own instance struct.  The host fills it
+ * after create() succeeds. */
+typedef struct nt_instance {
+	const struct nt_plugin_desc *desc;
+	const nt_host *host;
+} nt_instance;
+
+/* Formulation: the equations of motion in some choice of state variables. */
+typedef struct nt_formulation_ops {
+	uint32_t struct_size;
+	size_t (*dimension)(const nt_instance *self);
+	/* Map the canonical state into this formulation's state y.  Called when
+	 * the run starts in this formulation, when a policy switches to it, and
+	 * after check() asked for it.  The one place a formulation may change
+	 * its instance (e.g. choose an auxiliary reference frame). */
+	int (*enter)(nt_instance *self, double t, const nt_canonical *c,
+		     double *y, nt_err *err);
+	int (*to_canonical)(const nt_instance *self, const double *y,
+			    nt_canonical *c, nt_err *err);
+	/* dy/dt from y, its canonical image c and the canonical rates r. */
+	int (*derivative)(const nt_instance *self, double t, const double *y,
+			  const nt_canonical *c, const nt_canonical_rates *r,
+			  double *dydt, nt_err *err);
+	/* Optional, after each accepted step: NT_OK, NT_REENTER (the core passes
+	 * the state through canonical and calls enter() again, e.g. to
+	 * re-reference the attitude), or negative when the state cannot be
+	 * represented (message says why). */
+	int (*check)(const nt_instance *self, double t, const double *y,
+		     nt_err *err);
+	/* Optional: name of state component i, for logs ("A1", "P2", ...). */
+	const char *(*state_name)(const nt_instance *self, size_t i);
+} nt_formulation_ops;
+
+typedef struct nt_atmo_query {
+	double t;
+	double altitude;          /* m */
+	double latitude, longitude; /* rad */
+	double position[3];       /* m, geocentric inertial */
+	const int *side;          /* one per guard this plugin declared */
+} nt_atmo_query;
+
+typedef struct nt_atmosphere {
+	double temperature;    /* K; 0 when the model has none */
+	double pressure;       /* Pa; 0 when the model has none */
+	double density;        /* kg/m^3 */
+	double speed_of_sound; /* m/s; 0 when the model has none */
+	double wind[3];        /* m/s, geocentric inertial; zero when still */
+} nt_atmosphere;
+
+typedef struct nt_atmosphere_ops {
+	uint32_t struct_size;
+	int (*eval)(const nt_instance *self, const nt_atmo_query *q,
+		    nt_atmosphere *out, nt_err *err);
+} nt_atmosphere_ops;
+
+typedef struct nt_aero_query {
+	double t;
+	double altitude;         /* m */
+	double velocity_body[3]; /* air-relative velocity in body axes, m/s */
+	double speed;            /* |velocity_body| */
+	double alpha;            /* total angle of attack, rad, in [0, pi] */
+	double theta_v;          /* atan2(vb2, vb3), rad */
+	double omega[3];         /* body rates, rad/s */
+	double density;          /* kg/m^3 */
+	double dynamic_pressure; /* Pa */
+	double mach;             /* 0 when the atmosphere gives no speed of sound */
+	const int *side;         /* one per guard this plugin declared */
+} nt_aero_query;
+
+typedef struct nt_aero_loads {
+	double force[3];  /* N, body axes */
+	double moment[3]; /* N m about the centre of mass, body axes */
+} nt_aero_loads;
+
+typedef struct nt_aero_ops {
+	uint32_t struct_size;
+	int (*eval)(const nt_instance *self, const nt_aero_query *q,
+		    nt_aero_loads *out, nt_err *err);
+} nt_aero_ops;
+
+/* A policy's decision: which formulation instance, which step. */
+typedef struct nt_choice {
+	const char *formulation; /* NAME of a [formulation.NAME] section */
+	double step;             /* s; fixed step, or first trial step when the
+				    integrator controls the error */
+	double min_step, max_step; /* s; 0 = no bound (error control only) */
+} nt_choice;
+
+typedef struct nt_policy_ops {
+	uint32_t struct_size;
+	/* Every formulation instance the policy may choose, NULL past the end:
+	 * the core checks each exists before the run. */
+	const char *(*formulation_name)(const nt_instance *self, size_t i);
+	/* The choice for the current sides of this policy's guards. */
+	int (*choose)(const nt_instance *self, double t, const int *side,
+		      nt_choice *out, nt_err *err);
+} nt_policy_ops;
+
+typedef struct nt_plugin_desc {
+	uint32_t abi_major, abi_minor; /* NT_ABI_* when the plugin was built */
+	uint32_t struct_size;          /* sizeof(nt_plugin_desc) at build */
+	nt_kind kind;
+	const char *name;    /* matches `plugin = NAME` */
+	const char *version;
+	const char *doc;     /* one line */
+	const nt_param *params; /* NULL or ended by { NULL } */
+	int (*create)(const nt_host *host, const nt_config *cfg,
+		      nt_instance **out, nt_err *err);
+	void (*destroy)(nt_instance *self); /* accepts NULL */
+	/* Optional: the guards (discontinuities, switching conditions) of this
+	 * instance.  Writes up to max into out and returns how many there are. */
+	size_t (*guards)(const nt_instance *self, nt_guard *out, size_t max);
+	const void *ops; /* the nt_<kind>_ops of `kind` */
+} nt_plugin_desc;
+
+typedef const nt_plugin_desc *(*nt_plugin_query_fn)(uint32_t index);
+
+/* The one symbol a plugin file exports. */
+NT_EXPORT const nt_plugin_desc *nt_plugin_query(uint32_t index);
+
+#endif

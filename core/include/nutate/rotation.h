@@ -1,0 +1,170 @@
+/* nutate/rotation.h - small header-only vector, matrix and quaternion
+ * helpers shared by the core and plugins (plugins may not link core
+ * symbols, so these are static inline).
+ *
+ * Quaternion convention (the thesis'): q = (q1, q2, q3, q4), q4 scalar.
+ * nt_quat_to_matrix gives the frame-to-body matrix T (body = T * frame),
+ * exactly the spec's T_gc2m(q) for a unit quaternion.
+ */
+#ifndef NUTATE_ROTATION_H
+#define NUTATE_ROTATION_H
+
+#include <math.h>
+
+/* C17 does not convert double (*)[3] to const double (*)[3] implicitly;
+ * pass a non-const matrix to a const parameter through this. */
+#define NT_CMAT(m) ((const double(*)[3])(m))
+
+static inline double nt_dot3(const double a[3], const double b[3])
+{
+	return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+static inline double nt_norm3(const double a[3])
+{
+	return sqrt(nt_dot3(a, a));
+}
+
+static inline void nt_cross3(const double a[3], const double b[3],
+			     double out[3])
+{
+	double c0 = a[1] * b[2] - a[2] * b[1];
+	double c1 = a[2] * b[0] - a[0] * b[2];
+	double c2 = a[0] * b[1] - a[1] * b[0];
+	out[0] = c0;
+	out[1] = c1;
+	out[2] = c2;
+}
+
+/* out = M a */
+static inline void nt_mat_vec(const double m[3][3], const double a[3],
+			      double out[3])
+{
+	double r[3];
+	for (int i = 0; i < 3; i++)
+		r[i] = m[i][0] * a[0] + m[i][1] * a[1] + m[i][2] * a[2];
+	out[0] = r[0];
+	out[1] = r[1];
+	out[2] = r[2];
+}
+
+/* out = M^T a */
+static inline void nt_mat_t_vec(const double m[3][3], const double a[3],
+				double out[3])
+{
+	double r[3];
+	for (int i = 0; i < 3; i++)
+		r[i] = m[0][i] * a[0] + m[1][i] * a[1] + m[2][i] * a[2];
+	out[0] = r[0];
+	out[1] = r[1];
+	out[2] = r[2];
+}
+
+/* out = A B (out may alias neither) */
+static inline void nt_mat_mul(const double a[3][3], const double b[3][3],
+			      double out[3][3])
+{
+	for (int i = 0; i < 3; i++)
+		for (int j = 0; j < 3; j++)
+			out[i][j] = a[i][0] * b[0][j] + a[i][1] * b[1][j] +
+				    a[i][2] * b[2][j];
+}
+
+/* out = A B^T (out may alias neither) */
+static inline void nt_mat_mul_t(const double a[3][3], const double b[3][3],
+				double out[3][3])
+{
+	for (int i = 0; i < 3; i++)
+		for (int j = 0; j < 3; j++)
+			out[i][j] = a[i][0] * b[j][0] + a[i][1] * b[j][1] +
+				    a[i][2] * b[j][2];
+}
+
+static inline double nt_quat_norm(const double q[4])
+{
+	return sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+}
+
+/* T(q/|q|): frame-to-body rotation matrix. */
+static inline void nt_quat_to_matrix(const double qin[4], double t[3][3])
+{
+	double n = nt_quat_norm(qin);
+	double q1 = qin[0] / n, q2 = qin[1] / n, q3 = qin[2] / n,
+	       q4 = qin[3] / n;
+	t[0][0] = q1 * q1 - q2 * q2 - q3 * q3 + q4 * q4;
+	t[0][1] = 2 * (q1 * q2 + q3 * q4);
+	t[0][2] = 2 * (q1 * q3 - q2 * q4);
+	t[1][0] = 2 * (q1 * q2 - q3 * q4);
+	t[1][1] = -q1 * q1 + q2 * q2 - q3 * q3 + q4 * q4;
+	t[1][2] = 2 * (q2 * q3 + q1 * q4);
+	t[2][0] = 2 * (q1 * q3 + q2 * q4);
+	t[2][1] = 2 * (q2 * q3 - q1 * q4);
+	t[2][2] = -q1 * q1 - q2 * q2 + q3 * q3 + q4 * q4;
+}
+
+/* Inverse of nt_quat_to_matrix for a rotation matrix: the unit quaternion
+ * with q4 >= 0 (Shepperd's method: divide by the largest component so the
+ * result is accurate for every rotation). */
+static inline void nt_matrix_to_quat(const double t[3][3], double q[4])
+{
+	double tr = t[0][0] + t[1][1] + t[2][2];
+	double c[4] = { 1 + 2 * t[0][0] - tr, 1 + 2 * t[1][1] - tr,
+			1 + 2 * t[2][2] - tr, 1 + tr }; /* 4 q_i^2 */
+	int k = 0;
+	for (int i = 1; i < 4; i++)
+		if (c[i] > c[k])
+			k = i;
+	double s = 2 * sqrt(c[k]); /* 4 |q_k| */
+	switch (k) {
+	case 0:
+		q[0] = s / 4;
+		q[1] = (t[0][1] + t[1][0]) / s;
+		q[2] = (t[0][2] + t[2][0]) / s;
+		q[3] = (t[1][2] - t[2][1]) / s;
+		break;
+	case 1:
+		q[0] = (t[0][1] + t[1][0]) / s;
+		q[1] = s / 4;
+		q[2] = (t[1][2] + t[2][1]) / s;
+		q[3] = (t[2][0] - t[0][2]) / s;
+		break;
+	case 2:
+		q[0] = (t[0][2] + t[2][0]) / s;
+		q[1] = (t[1][2] + t[2][1]) / s;
+		q[2] = s / 4;
+		q[3] = (t[0][1] - t[1][0]) / s;
+		break;
+	default:
+		q[0] = (t[1][2] - t[2][1]) / s;
+		q[1] = (t[2][0] - t[0][2]) / s;
+		q[2] = (t[0][1] - t[1][0]) / s;
+		q[3] = s / 4;
+		break;
+	}
+	if (q[3] < 0)
+		for (int i = 0; i < 4; i++)
+			q[i] = -q[i];
+}
+
+/* out = Q(q) w, the 4x3 matrix of the spec: q' = Q(q) omega / 2. */
+static inline void nt_quat_Q_mul(const double q[4], const double w[3],
+				 double out[4])
+{
+	double q1 = q[0], q2 = q[1], q3 = q[2], q4 = q[3];
+	out[0] = q4 * w[0] - q3 * w[1] + q2 * w[2];
+	out[1] = q3 * w[0] + q4 * w[1] - q1 * w[2];
+	out[2] = -q2 * w[0] + q1 * w[1] + q4 * w[2];
+	out[3] = -q1 * w[0] - q2 * w[1] - q3 * w[2];
+}
+
+/* out = Q(q)^T v, for v a 4-vector: omega = 2 Q^T q' / |q|^2. */
+static inline void nt_quat_Qt_mul(const double q[4], const double v[4],
+				  double out[3])
+{
+	double q1 = q[0], q2 = q[1], q3 = q[2], q4 = q[3];
+	out[0] = q4 * v[0] + q3 * v[1] - q2 * v[2] - q1 * v[3];
+	out[1] = -q3 * v[0] + q4 * v[1] + q1 * v[2] - q2 * v[3];
+	out[2] = q2 * v[0] - q1 * v[1] + q4 * v[2] - q3 * v[3];
+}
+
+#endif

@@ -1,0 +1,42 @@
+# The core: a static library with all logic (tests link it directly) and
+# the thin `nutate` program.
+embed = executable('nutate-embed', 'tools/embed.c', native: true,
+  install: false)
+default_config_c = custom_target('default_config',
+  input: meson.project_source_root() / 'configs/thesis/steep-low.ini',
+  output: 'default_config.c',
+  command: [embed, '@INPUT@', '@OUTPUT@', 'nt_default_config'])
+
+core_sources = files(
+  'src/config.c',
+  'src/error.c',
+  'src/ini_file.c',
+  'src/integrator.c',
+  'src/loader.c',
+  'src/model.c',
+  'src/output.c',
+  'src/physics.c',
+  'src/rk4.c',
+  'src/settings.c',
+  'src/simulation.c',
+  'src/units.c',
+)
+core_inc = include_directories('src', 'include')
+core_args = ['-DNT_PLUGIN_INSTALL_DIR="@0@"'.format(
+  get_option('prefix') / plugin_install_dir)]
+
+nutate_core = static_library('nutate-core', core_sources,
+  include_directories: core_inc,
+  c_args: core_args,
+  dependencies: [inih_dep, dl_dep, m_dep])
+nutate_core_dep = declare_dependency(link_with: nutate_core,
+  include_directories: core_inc,
+  dependencies: [inih_dep, dl_dep, m_dep])
+
+nutate_exe = executable('nutate',
+  'src/main.c', 'src/cmd_run.c', 'src/cmd_describe.c', default_config_c,
+  dependencies: nutate_core_dep,
+  install: true)
+
+install_headers('include/nutate/plugin.h', 'include/nutate/rotation.h',
+  subdir: 'nutate')

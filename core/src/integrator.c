@@ -1,0 +1,22 @@
+/* integrator.c - the table of one-step methods. */
+#include <string.h>
+
+#include "integrator.h"
+
+const nt_stepper_type *const nt_steppers[] = {
+	&nt_stepper_rk4,
+	NULL,
+};
+
+const char *const nt_stepper_names[] = {
+	"rk4",
+	NULL,
+};
+
+const nt_stepper_type *nt_stepper_find(const char *name)
+{
+	for (size_t i = 0; name && nt_steppers[i]; i++)
+		if (strcmp(nt_steppers[i]->name, name) == 0)
+			return nt_steppers[i];
+	return NULL;
+}

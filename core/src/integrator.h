@@ -1,0 +1,46 @@
+/* integrator.h - one-step methods as read-only method tables (GSL's
+ * step type): a method knows how to take one step of a given size and,
+ * optionally, estimate its error and interpolate inside it.  Step-size
+ * control lives in control.c, the loop in simulation.c. */
+#ifndef NUTATE_INTEGRATOR_H
+#define NUTATE_INTEGRATOR_H
+
+#include <stddef.h>
+
+/* The problem as an integrator sees it: dy/dt = f(t, y).  f returns 0,
+ * positive (recoverable: retry with a smaller step) or negative (fatal). */
+typedef struct nt_system {
+	int (*f)(void *ctx, double t, const double *y, double *dydt);
+	void *ctx;
+	size_t dim;
+} nt_system;
+
+typedef struct nt_stepper_type {
+	const char *name;
+	const char *doc;
+	unsigned order;   /* order of the solution carried forward */
+	int has_error;    /* step() fills y_err */
+	int has_dense;    /* dense() works after a successful step() */
+	/* Scratch doubles needed for a system of dimension dim. */
+	size_t (*work_size)(size_t dim);
+	/* One step from (t, y) of size h into y_out (y_out != y).  y_err may be
+	 * NULL when the caller does not want it. */
+	int (*step)(double *work, const nt_system *sys, double t, double h,
+		    const double *y, double *y_out, double *y_err);
+	/* Interpolate at t + theta h, theta in [0, 1], after step(). */
+	int (*dense)(const double *work, const nt_system *sys, double theta,
+		     double *y_out);
+} nt_stepper_type;
+
+extern const nt_stepper_type nt_stepper_rk4;
+
+/* NULL-terminated list of every method, for lookup by name. */
+extern const nt_stepper_type *const nt_steppers[];
+
+const nt_stepper_type *nt_stepper_find(const char *name);
+
+/* Their names, NULL-terminated, in the same order (for the enum of
+ * [simulation] integrator). */
+extern const char *const nt_stepper_names[];
+
+#endif

@@ -1,0 +1,246 @@
+/* output.c - trajectory.csv and summary.ini. */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "error.h"
+#include "output.h"
+
+#define FT 0.3048
+#define SLUG_FT2_PSF 47.88025898033584 /* Pa per lbf/ft^2 */
+#define DEG (180 / M_PI)
+
+typedef struct units {
+	const char *length, *speed, *pressure;
+	double length_f, speed_f, pressure_f; /* SI per unit */
+} units;
+
+static units units_of(int imperial)
+{
+	return imperial ? (units){ "ft", "ft/s", "lbf/ft^2", FT, FT,
+				   SLUG_FT2_PSF }
+			: (units){ "m", "m/s", "Pa", 1, 1, 1 };
+}
+
+static int make_dirs(const char *dir, nt_err *err)
+{
+	char path[512];
+	snprintf(path, sizeof path, "%s", dir);
+	for (char *p = path + 1; *p; p++) {
+		if (*p != '/')
+			continue;
+		*p = '\0';
+		mkdir(path, 0777);
+		*p = '/';
+	}
+	if (mkdir(path, 0777) && errno != EEXIST)
+		return nt_err_set(err, "[output] directory '%s': cannot create: "
+				  "%s", dir, strerror(errno));
+	return 0;
+}
+
+static void file_path(const nt_output *out, const char *name, char *buf,
+		      size_t len)
+{
+	snprintf(buf, len, "%s/%s", out->dir, name);
+}
+
+static const char *const stale[] = { "trajectory.csv",
+				     "trajectory.partial.csv", "summary.ini" };
+
+int nt_output_open(nt_output *out, const nt_settings *s, nt_err *err)
+{
+	*out = (nt_output){ .imperial = s->imperial, .settings = s };
+	snprintf(out->dir, sizeof out->dir, "%s", s->output_dir);
+	if (make_dirs(out->dir, err))
+		return NT_EINVAL;
+	char path[600];
+	for (size_t i = 0; i < sizeof stale / sizeof *stale; i++) {
+		file_path(out, stale[i], path, sizeof path);
+		if (unlink(path) && errno != ENOENT)
+			return nt_err_set(err, "[output] cannot remove the old "
+					  "%s: %s", path, strerror(errno));
+	}
+	file_path(out, "trajectory.partial.csv", path, sizeof path);
+	if (!(out->trajectory = fopen(path, "w")))
+		return nt_err_set(err, "[output] directory '%s' is not "
+				  "writable: %s", out->dir, strerror(errno));
+	units u = units_of(out->imperial);
+	const char *l = u.length, *v = u.speed;
+	fprintf(out->trajectory,
+		"time [s],altitude [%s],latitude [deg],longitude [deg],"
+		"downrange [%s],speed [%s],flight_path_angle [deg],"
+		"angle_of_attack [deg],dynamic_pressure [%s],mach [1],"
+		"Px [%s],Py [%s],Pz [%s],Vx [%s],Vy [%s],Vz [%s],"
+		"q1 [1],q2 [1],q3 [1],q4 [1],omega1 [rad/s],omega2 [rad/s],"
+		"omega3 [rad/s],formulation,step [s],event\n",
+		l, l, v, u.pressure, l, l, l, v, v, v);
+	return 0;
+}
+
+static int write_row(void *ctx, const nt_event_record *r, nt_err *err)
+{
+	nt_output *out = ctx;
+	units u = units_of(out->imperial);
+	const nt_environment *e = &r->env;
+	const nt_canonical *c = &r->c;
+	FILE *f = out->trajectory;
+	fprintf(f, "%.9f,%.6f,%.9f,%.9f,%.6f,%.6f,%.9f,%.9f,%.9g,%.9g", r->t,
+		e->altitude / u.length_f, e->latitude * DEG,
+		e->longitude * DEG, r->downrange / u.length_f,
+		e->speed / u.speed_f, e->flight_path_angle * DEG,
+		e->alpha * DEG, e->dynamic_pressure / u.pressure_f, e->mach);
+	for (int i = 0; i < 3; i++)
+		fprintf(f, ",%.6f", c->P[i] / u.length_f);
+	for (int i = 0; i < 3; i++)
+		fprintf(f, ",%.9f", c->V[i] / u.speed_f);
+	for (int i = 0; i < 4; i++)
+		fprintf(f, ",%.12f", c->q[i]);
+	for (int i = 0; i < 3; i++)
+		fprintf(f, ",%.12g", c->omega[i]);
+	fprintf(f, ",%s,%.9g,%s\n", r->formulation, r->step, r->name);
+	if (ferror(f))
+		return nt_err_set(err, "cannot write %s/trajectory.partial.csv: "
+				  "%s", out->dir, strerror(errno));
+	return 0;
+}
+
+nt_observer nt_output_observer(nt_output *out)
+{
+	return (nt_observer){ write_row, out };
+}
+
+static void vector_line(FILE *f, const char *key, const double *v, size_t n,
+			double scale, const char *unit)
+{
+	fprintf(f, "%s =", key);
+	for (size_t i = 0; i < n; i++)
+		fprintf(f, " %.15g", v[i] / scale);
+	fprintf(f, "%s%s\n", *unit ? " " : "", unit);
+}
+
+static void state_section(FILE *f, const char *section,
+			  const nt_event_record *r, units u)
+{
+	const nt_environment *e = &r->env;
+	fprintf(f, "\n[%s]\n", section);
+	fprintf(f, "time = %.12g s\n", r->t);
+	fprintf(f, "altitude = %.12g %s\n", e->altitude / u.length_f, u.length);
+	fprintf(f, "latitude = %.12g deg\n", e->latitude * DEG);
+	fprintf(f, "longitude = %.12g deg\n", e->longitude * DEG);
+	fprintf(f, "downrange = %.12g %s\n", r->downrange / u.length_f,
+		u.length);
+	fprintf(f, "speed = %.12g %s\n", e->speed / u.speed_f, u.speed);
+	fprintf(f, "flight_path_angle = %.12g deg\n",
+		e->flight_path_angle * DEG);
+	fprintf(f, "angle_of_attack = %.12g deg\n", e->alpha * DEG);
+	fprintf(f, "dynamic_pressure = %.12g %s\n",
+		e->dynamic_pressure / u.pressure_f, u.pressure);
+	vector_line(f, "position", r->c.P, 3, u.length_f, u.length);
+	vector_line(f, "velocity", r->c.V, 3, u.speed_f, u.speed);
+	vector_line(f, "quaternion", r->c.q, 4, 1, "");
+	vector_line(f, "body_rates", r->c.omega, 3, 1, "rad/s");
+	fprintf(f, "formulation = %s\n", r->formulation);
+	fprintf(f, "step = %.12g s\n", r->step);
+}
+
+/* Event sections are [event.NAME], [event.NAME.2], ... */
+static void event_sections(FILE *f, const nt_result *res, units u)
+{
+	for (size_t i = 0; i < res->n_events; i++) {
+		int seen = 1;
+		for (size_t k = 0; k < i; k++)
+			seen += strcmp(res->events[k].name, res->events[i].name) == 0;
+		char name[128];
+		if (seen == 1)
+			snprintf(name, sizeof name, "event.%s", res->events[i].name);
+		else
+			snprintf(name, sizeof name, "event.%s.%d",
+				 res->events[i].name, seen);
+		state_section(f, name, &res->events[i], u);
+	}
+}
+
+static void write_summary(FILE *f, const nt_result *res, const char *config,
+			  units u)
+{
+	fprintf(f, "; nutate run summary\n[run]\n");
+	fprintf(f, "status = %s\n", nt_run_status_name(res->status));
+	if (res->message[0])
+		fprintf(f, "message = %s\n", res->message);
+	fprintf(f, "config = %s\n", config);
+	fprintf(f, "rereferences = %lu\n", res->rereferences);
+	fprintf(f, "formulation_switches = %lu\n", res->switches);
+	if (res->impacted)
+		state_section(f, "impact", &res->impact, u);
+	event_sections(f, res, u);
+	state_section(f, "final", &res->final, u);
+	fprintf(f, "\n[cost]\n");
+	fprintf(f, "rhs_evaluations = %lu\n", res->rhs_evaluations);
+	fprintf(f, "steps = %lu\n", res->steps);
+	fprintf(f, "rejected_steps = %lu\n", res->rejected_steps);
+	fprintf(f, "wall_time = %.6f s\n", res->wall_time);
+	fprintf(f, "cpu_time = %.6f s\n", res->cpu_time);
+}
+
+static int close_trajectory(nt_output *out, const nt_result *res, nt_err *err)
+{
+	char partial[600], final[600];
+	file_path(out, "trajectory.partial.csv", partial, sizeof partial);
+	file_path(out, "trajectory.csv", final, sizeof final);
+	int bad = ferror(out->trajectory);
+	bad |= fclose(out->trajectory) != 0;
+	out->trajectory = NULL;
+	if (bad)
+		return nt_err_set(err, "cannot write %s: %s", partial,
+				  strerror(errno));
+	if (res->status == NT_RUN_COMPLETED && rename(partial, final))
+		return nt_err_set(err, "cannot rename %s: %s", partial,
+				  strerror(errno));
+	return 0;
+}
+
+static int summary_file(nt_output *out, const nt_result *res,
+			const char *config, nt_err *err)
+{
+	char tmp[600], final[600];
+	file_path(out, "summary.ini.tmp", tmp, sizeof tmp);
+	file_path(out, "summary.ini", final, sizeof final);
+	FILE *f = fopen(tmp, "w");
+	if (!f)
+		return nt_err_set(err, "cannot write %s: %s", tmp,
+				  strerror(errno));
+	write_summary(f, res, config, units_of(out->imperial));
+	int bad = ferror(f);
+	bad |= fclose(f) != 0;
+	if (bad) {
+		int e = errno;
+		unlink(tmp);
+		return nt_err_set(err, "cannot write %s: %s", final,
+				  strerror(e));
+	}
+	if (rename(tmp, final))
+		return nt_err_set(err, "cannot rename %s: %s", tmp,
+				  strerror(errno));
+	return 0;
+}
+
+int nt_output_finish(nt_output *out, nt_result *res, const char *config,
+		     nt_err *err)
+{
+	int rc = out->trajectory ? close_trajectory(out, res, err) : 0;
+	if (rc && res->status == NT_RUN_COMPLETED) {
+		res->status = NT_RUN_FAILED;
+		snprintf(res->message, sizeof res->message, "output: %s",
+			 err->msg);
+	}
+	nt_err err2 = { 0 };
+	int rc2 = summary_file(out, res, config, &err2);
+	if (rc2 && !rc)
+		*err = err2;
+	return rc || rc2 ? NT_EFAIL : 0;
+}

@@ -1,0 +1,33 @@
+/* output.h - the files a run leaves: DIR/trajectory.csv and
+ * DIR/summary.ini.  The trajectory is written as trajectory.partial.csv
+ * while the run goes and renamed to trajectory.csv only when the run
+ * completed; the summary is written to a temporary name and renamed, so
+ * a file that looks complete always is. */
+#ifndef NUTATE_OUTPUT_H
+#define NUTATE_OUTPUT_H
+
+#include <stdio.h>
+
+#include "simulation.h"
+
+typedef struct nt_output {
+	char dir[512];
+	FILE *trajectory;
+	int imperial;
+	const nt_settings *settings;
+} nt_output;
+
+/* Create DIR (and parents), remove results of an earlier run, open the
+ * partial trajectory and write its header. */
+int nt_output_open(nt_output *out, const nt_settings *s, nt_err *err);
+
+/* The observer that writes trajectory rows. */
+nt_observer nt_output_observer(nt_output *out);
+
+/* Close the trajectory (renamed when the run completed) and write the
+ * summary.  A write failure (disk full) is reported in err and turns a
+ * completed result into a failed one. */
+int nt_output_finish(nt_output *out, nt_result *res, const char *config,
+		     nt_err *err);
+
+#endif

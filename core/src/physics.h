@@ -1,0 +1,57 @@
+/* physics.h - everything the core computes from the canonical state: the
+ * initial state (spec "Frames and initial state"), the environment seen by
+ * the body (altitude, air, angles, dynamic pressure), the forces and
+ * moments assembled once per evaluation from gravity and the atmosphere
+ * and aero plugins, and the canonical rates handed to the formulation. */
+#ifndef NUTATE_PHYSICS_H
+#define NUTATE_PHYSICS_H
+
+#include "nutate/plugin.h"
+#include "settings.h"
+
+/* Plugins the physics needs, with their guard sides. */
+typedef struct nt_physics {
+	const nt_settings *settings;
+	const nt_instance *atmosphere;
+	const nt_atmosphere_ops *atmosphere_ops;
+	const int *atmosphere_side;
+	const nt_instance *aero;
+	const nt_aero_ops *aero_ops;
+	const int *aero_side;
+} nt_physics;
+
+/* What the body sees at one instant. */
+typedef struct nt_environment {
+	double altitude, latitude, longitude; /* m, rad (geocentric) */
+	double speed;                         /* inertial, m/s */
+	double flight_path_angle;             /* rad */
+	double T[3][3];                       /* geocentric to body */
+	nt_atmosphere air;
+	double velocity_body[3];  /* air-relative, body axes */
+	double air_speed, alpha, theta_v;
+	double dynamic_pressure, mach;
+} nt_environment;
+
+/* The spec's initial canonical state. */
+void nt_initial_state(const nt_settings *s, nt_canonical *c);
+
+/* The environment at (t, c): queries the atmosphere plugin. */
+int nt_environment_eval(const nt_physics *ph, double t, const nt_canonical *c,
+			nt_environment *env, nt_err *err);
+
+/* Forces, moments and canonical rates at (t, c): queries atmosphere and
+ * aero once each.  Non-finite plugin outputs are fatal errors naming the
+ * plugin. */
+int nt_rates_eval(const nt_physics *ph, double t, const nt_canonical *c,
+		  nt_canonical_rates *r, nt_environment *env, nt_err *err);
+
+/* Great-circle distance on the surface between two positions, m. */
+double nt_downrange(const nt_settings *s, const double p0[3],
+		    const double p[3]);
+
+/* Value of a guard quantity in env (time from t); -1 with err when the
+ * quantity is not available (Mach without a speed of sound). */
+int nt_quantity_value(nt_quantity q, double t, const nt_environment *env,
+		      double *out, nt_err *err);
+
+#endif

@@ -1,0 +1,218 @@
+/* settings.c - declared parameters of the core's sections, and reading
+ * them.  The same tables drive validation, 'nutate describe' and the
+ * generated configuration reference. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "error.h"
+#include "nutate/rotation.h"
+#include "settings.h"
+
+#define RANGE NT_P_RANGE
+#define POSITIVE (NT_P_RANGE | NT_P_MIN_EXCLUSIVE)
+#define REQ NT_P_REQUIRED
+
+static const nt_param simulation[] = {
+	{ "integrator", NT_P_ENUM, NULL, "rk4", 0, 0, 0, 0, nt_stepper_names,
+	  "one-step method (see 'nutate describe simulation')" },
+	{ "stop_altitude", NT_P_REAL, "ft", "0 ft", 0, 0, 0, 0, NULL,
+	  "altitude of the ground event that ends the flight" },
+	{ "max_time", NT_P_REAL, "s", "1000 s", POSITIVE, 0, 0, INFINITY, NULL,
+	  "the run fails if it has not reached the ground by then" },
+	{ "event_tolerance", NT_P_REAL, "ft", "1e-6 ft", POSITIVE, 0, 0,
+	  INFINITY, NULL, "events are located to this altitude tolerance" },
+	{ "rtol", NT_P_REAL, "", "1e-8", POSITIVE, 0, 0, 1, NULL,
+	  "relative tolerance of error-controlled integrators" },
+	{ "atol", NT_P_REAL, "", "1e-8", POSITIVE, 0, 0, INFINITY, NULL,
+	  "absolute tolerance (in state units, SI) of error-controlled "
+	  "integrators" },
+	{ 0 },
+};
+
+static const nt_param planet[] = {
+	{ "radius", NT_P_REAL, "ft", NULL, REQ | POSITIVE, 0, 0, INFINITY,
+	  NULL, "radius of the spherical planet" },
+	{ "gm", NT_P_REAL, "ft^3/s^2", NULL, REQ | POSITIVE, 0, 0, INFINITY,
+	  NULL, "gravitational parameter G*M" },
+	{ 0 },
+};
+
+static const nt_param vehicle[] = {
+	{ "mass", NT_P_REAL, "slug", NULL, REQ | POSITIVE, 0, 0, INFINITY,
+	  NULL, "mass (constant)" },
+	{ "length", NT_P_REAL, "ft", NULL, REQ | POSITIVE, 0, 0, INFINITY,
+	  NULL, "body length" },
+	{ "diameter", NT_P_REAL, "ft", NULL, REQ | POSITIVE, 0, 0, INFINITY,
+	  NULL, "base diameter" },
+	{ "inertia", NT_P_VECTOR, "slug*ft^2", NULL, REQ, 3, 0, 0, NULL,
+	  "I11 I22 I33, the diagonal of the inertia matrix in body axes" },
+	{ "inertia_products", NT_P_VECTOR, "slug*ft^2", "0 0 0", 0, 3, 0, 0,
+	  NULL, "I12 I13 I23, the off-diagonal entries of the inertia matrix" },
+	{ 0 },
+};
+
+static const nt_param initial[] = {
+	{ "altitude", NT_P_REAL, "ft", NULL, REQ | RANGE, 0, 0, INFINITY, NULL,
+	  "altitude above the sphere" },
+	{ "latitude", NT_P_REAL, "deg", "0 deg", RANGE, 0, -M_PI / 2, M_PI / 2,
+	  NULL, "geocentric latitude" },
+	{ "longitude", NT_P_REAL, "deg", "0 deg", RANGE, 0, -2 * M_PI,
+	  2 * M_PI, NULL, "longitude" },
+	{ "azimuth", NT_P_REAL, "deg", "0 deg", RANGE, 0, -2 * M_PI, 2 * M_PI,
+	  NULL, "heading of the velocity, from north towards east" },
+	{ "flight_path_angle", NT_P_REAL, "deg", NULL, REQ | RANGE, 0,
+	  -M_PI / 2, M_PI / 2, NULL,
+	  "angle of the velocity above the local horizontal (negative: diving)" },
+	{ "speed", NT_P_REAL, "ft/s", NULL, REQ | POSITIVE, 0, 0, INFINITY,
+	  NULL, "inertial speed" },
+	{ "angle_of_attack", NT_P_REAL, "deg", "0 deg", RANGE, 0, -M_PI, M_PI,
+	  NULL, "rotation of the body about its y axis from the velocity "
+		"frame (positive: nose above the velocity)" },
+	{ "body_rates", NT_P_VECTOR, "rad/s", NULL, REQ, 3, 0, 0, NULL,
+	  "inertial body rates omega1 omega2 omega3 in body axes" },
+	{ 0 },
+};
+
+static const char *const output_units[] = { "si", "imperial", NULL };
+
+static const nt_param output[] = {
+	{ "directory", NT_P_STRING, NULL, "nutate-out", 0, 0, 0, 0, NULL,
+	  "where trajectory.csv and summary.ini are written (-o overrides)" },
+	{ "interval", NT_P_REAL, "s", "1 s", RANGE, 0, 0, INFINITY, NULL,
+	  "time between trajectory rows (0: every step); rows are written at "
+	  "the first step end at or after each multiple, and at every event" },
+	{ "units", NT_P_ENUM, NULL, "si", 0, 0, 0, 0, output_units,
+	  "units of the trajectory and summary: si (m, m/s, kg) or imperial "
+	  "(ft, ft/s, slug); angles are always in degrees" },
+	{ 0 },
+};
+
+const nt_core_section nt_core_sections[] = {
+	{ "simulation", simulation, "time, integrator and stopping" },
+	{ "planet", planet, "the spherical, non-rotating planet" },
+	{ "vehicle", vehicle, "the rigid body" },
+	{ "initial", initial, "the state at t = 0" },
+	{ "output", output, "what is written where" },
+	{ NULL, NULL, NULL },
+};
+
+static int read_simulation(nt_settings *s, const nt_config *c)
+{
+	s->integrator = nt_stepper_find(nt_config_get_string(c, "integrator"));
+	return !s->integrator ||
+	       nt_config_get_real(c, "stop_altitude", &s->stop_altitude) ||
+	       nt_config_get_real(c, "max_time", &s->max_time) ||
+	       nt_config_get_real(c, "event_tolerance", &s->event_tolerance) ||
+	       nt_config_get_real(c, "rtol", &s->rtol) ||
+	       nt_config_get_real(c, "atol", &s->atol);
+}
+
+static int read_planet(nt_settings *s, const nt_config *c)
+{
+	return nt_config_get_real(c, "radius", &s->planet.radius) ||
+	       nt_config_get_real(c, "gm", &s->planet.gm);
+}
+
+static int read_initial(nt_settings *s, const nt_config *c)
+{
+	nt_initial *i = &s->initial;
+	return nt_config_get_real(c, "altitude", &i->altitude) ||
+	       nt_config_get_real(c, "latitude", &i->latitude) ||
+	       nt_config_get_real(c, "longitude", &i->longitude) ||
+	       nt_config_get_real(c, "azimuth", &i->azimuth) ||
+	       nt_config_get_real(c, "flight_path_angle",
+				  &i->flight_path_angle) ||
+	       nt_config_get_real(c, "speed", &i->speed) ||
+	       nt_config_get_real(c, "angle_of_attack", &i->angle_of_attack) ||
+	       nt_config_get_vector(c, "body_rates", i->body_rates, 3);
+}
+
+static int read_output(nt_settings *s, const nt_config *c)
+{
+	const char *dir = nt_config_get_string(c, "directory");
+	const char *units = nt_config_get_string(c, "units");
+	if (!dir || !units || strlen(dir) >= sizeof s->output_dir)
+		return 1;
+	strcpy(s->output_dir, dir);
+	s->imperial = strcmp(units, "imperial") == 0;
+	return nt_config_get_real(c, "interval", &s->output_interval);
+}
+
+/* Inverse of a symmetric positive definite 3x3 matrix by cofactors;
+ * returns -1 when it is not positive definite (Sylvester's criterion). */
+static int invert_spd(const double m[3][3], double inv[3][3])
+{
+	double m1 = m[0][0];
+	double m2 = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+	double c[3][3];
+	for (int i = 0; i < 3; i++)
+		for (int j = 0; j < 3; j++) {
+			int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+			int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+			c[i][j] = m[i1][j1] * m[i2][j2] - m[i1][j2] * m[i2][j1];
+		}
+	double det = m[0][0] * c[0][0] + m[0][1] * c[0][1] + m[0][2] * c[0][2];
+	if (!(m1 > 0 && m2 > 0 && det > 0))
+		return -1;
+	for (int i = 0; i < 3; i++)
+		for (int j = 0; j < 3; j++)
+			inv[i][j] = c[j][i] / det;
+	return 0;
+}
+
+static int read_vehicle(nt_settings *s, const nt_config *c, nt_err *err)
+{
+	nt_vehicle *v = &s->vehicle;
+	double d[3], p[3];
+	if (nt_config_get_real(c, "mass", &v->mass) ||
+	    nt_config_get_real(c, "length", &v->length) ||
+	    nt_config_get_real(c, "diameter", &v->diameter) ||
+	    nt_config_get_vector(c, "inertia", d, 3) ||
+	    nt_config_get_vector(c, "inertia_products", p, 3))
+		return 1;
+	double m[3][3] = { { d[0], p[0], p[1] },
+			   { p[0], d[1], p[2] },
+			   { p[1], p[2], d[2] } };
+	memcpy(v->inertia, m, sizeof m);
+	if (invert_spd(NT_CMAT(m), v->inertia_inv)) {
+		char where[256];
+		return nt_err_set(err, "%s: [vehicle] inertia: the inertia "
+				  "matrix is not positive definite",
+				  nt_config_key_where(c, "inertia", where,
+						      sizeof where));
+	}
+	return 0;
+}
+
+static int read_section(nt_settings *s, const char *name, nt_config *c,
+			nt_err *err)
+{
+	int rc = strcmp(name, "simulation") == 0 ? read_simulation(s, c)
+	       : strcmp(name, "planet") == 0	 ? read_planet(s, c)
+	       : strcmp(name, "vehicle") == 0	 ? read_vehicle(s, c, err)
+	       : strcmp(name, "initial") == 0	 ? read_initial(s, c)
+						 : read_output(s, c);
+	if (rc && !err->msg[0])
+		nt_err_set(err, "[%s]: internal error reading the section", name);
+	return rc ? NT_EINVAL : 0;
+}
+
+int nt_settings_read(nt_settings *s, nt_ini *ini, nt_err *err)
+{
+	*s = (nt_settings){ 0 };
+	for (const nt_core_section *cs = nt_core_sections; cs->name; cs++) {
+		nt_config *c;
+		char owner[64];
+		snprintf(owner, sizeof owner, "section [%s]", cs->name);
+		if (nt_config_build(&c, ini, cs->name, cs->params, owner, NULL,
+				    err))
+			return NT_EINVAL;
+		err->msg[0] = '\0';
+		int rc = read_section(s, cs->name, c, err);
+		nt_config_free(c);
+		if (rc)
+			return rc;
+	}
+	return 0;
+}

@@ -1,0 +1,41 @@
+/* settings.h - the core's own sections ([simulation], [planet],
+ * [vehicle], [initial], [output]): their declared parameters and the
+ * values read from them, in SI. */
+#ifndef NUTATE_SETTINGS_H
+#define NUTATE_SETTINGS_H
+
+#include "config.h"
+#include "integrator.h"
+#include "nutate/plugin.h"
+
+typedef struct nt_initial {
+	double altitude, latitude, longitude, azimuth; /* m, rad */
+	double flight_path_angle, speed, angle_of_attack;
+	double body_rates[3]; /* rad/s, body axes, inertial */
+} nt_initial;
+
+typedef struct nt_settings {
+	const nt_stepper_type *integrator;
+	double stop_altitude, max_time, event_tolerance; /* m, s, m */
+	double rtol, atol;
+	nt_planet planet;
+	nt_vehicle vehicle;
+	nt_initial initial;
+	char output_dir[512];
+	double output_interval; /* s; 0: every step */
+	int imperial;           /* output units */
+} nt_settings;
+
+/* The core's sections and their tables, for validation and 'describe'. */
+typedef struct nt_core_section {
+	const char *name;
+	const nt_param *params;
+	const char *doc;
+} nt_core_section;
+
+extern const nt_core_section nt_core_sections[];
+
+/* Read and check every core section of ini into s. */
+int nt_settings_read(nt_settings *s, nt_ini *ini, nt_err *err);
+
+#endif

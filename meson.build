@@ -1,0 +1,27 @@
+project('nutate', 'c',
+  version: '0.1.0',
+  license: 'MIT',
+  meson_version: '>=1.0.0',
+  default_options: ['c_std=c17', 'warning_level=3', 'buildtype=debugoptimized',
+                    'b_ndebug=if-release'])
+
+cc = meson.get_compiler('c')
+m_dep = cc.find_library('m', required: true)
+dl_dep = cc.find_library('dl', required: true)
+inih_dep = dependency('inih')
+cmocka_dep = dependency('cmocka', required: get_option('tests'))
+
+add_project_arguments('-D_GNU_SOURCE', language: 'c')
+
+abi_major = 1
+plugin_install_dir = get_option('libdir') / 'nutate-@0@'.format(abi_major)
+nutate_inc = include_directories('core/include')
+
+subdir('core')
+subdir('plugins')
+if get_option('tests')
+  subdir('tests')
+endif
+
+summary({'plugin directory': get_option('prefix') / plugin_install_dir,
+         'tests': get_option('tests')})

@@ -1,0 +1,23 @@
+# One shared module per plugin, named exactly as the plugin ("<name>.so"),
+# exporting only nt_plugin_query.
+plugin_sources = {
+  'quaternion': 'formulation/quaternion.c',
+  'exponential': 'atmosphere/exponential.c',
+  'thesis-cone': 'aero/thesis_cone.c',
+  'fixed': 'policy/fixed.c',
+}
+plugin_targets = []
+plugin_files = {}
+foreach name, src : plugin_sources
+  t = shared_module(name, src,
+    name_prefix: '',
+    gnu_symbol_visibility: 'hidden',
+    include_directories: nutate_inc,
+    dependencies: [m_dep],
+    install: true,
+    install_dir: plugin_install_dir)
+  plugin_targets += t
+  plugin_files += {name: t}
+endforeach
+plugin_build_dir = meson.current_build_dir()
+alias_target('plugins', plugin_targets)
