@@ -2,6 +2,8 @@
 # exporting only nt_plugin_query.
 plugin_sources = {
   'quaternion': 'formulation/quaternion.c',
+  'angular-momentum': 'formulation/angular_momentum.c',
+  'quaternion-rate': 'formulation/quaternion_rate.c',
   'exponential': 'atmosphere/exponential.c',
   'thesis-cone': 'aero/thesis_cone.c',
   'fixed': 'policy/fixed.c',
