@@ -1,1 +1,3 @@
-# tests
+# Test suite: see tests/README.md.  (Wired by the test owner.)
+subdir('integration')
+subdir('bench')

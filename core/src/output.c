@@ -178,7 +178,8 @@ static void write_summary(FILE *f, const nt_result *res, const char *config,
 	if (res->impacted)
 		state_section(f, "impact", &res->impact, u);
 	event_sections(f, res, u);
-	state_section(f, "final", &res->final, u);
+	if (res->has_final)
+		state_section(f, "final", &res->final, u);
 	fprintf(f, "\n[cost]\n");
 	fprintf(f, "rhs_evaluations = %lu\n", res->rhs_evaluations);
 	fprintf(f, "steps = %lu\n", res->steps);

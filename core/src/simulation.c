@@ -470,7 +470,13 @@ static void fail(sim *s, int rc)
 	nt_environment env;
 	double alt = NAN;
 	nt_err keep = s->err;
-	if (environment(s, s->t, s->y, &c, &env) == 0)
+	/* Before a formulation holds a state, report the initial one. */
+	if (!s->started)
+		nt_initial_state(&s->m->settings, &c);
+	int rc_env = s->started ? environment(s, s->t, s->y, &c, &env)
+				: nt_environment_eval(&s->ph, s->t, &c, &env,
+						      &s->err);
+	if (rc_env == 0)
 		alt = env.altitude;
 	s->err = keep;
 	res->status = rc == NT_UNSTABLE ? NT_RUN_UNSTABLE : NT_RUN_FAILED;
@@ -565,7 +571,7 @@ int nt_simulate(nt_model *m, const nt_observer *obs,
 	if (rc && res->status != NT_RUN_INTERRUPTED)
 		fail(s, rc);
 	if (s->started)
-		record(s, s->y, &res->final, "final");
+		res->has_final = record(s, s->y, &res->final, "final") == 0;
 	res->wall_time = now(CLOCK_MONOTONIC) - wall0;
 	res->cpu_time = now(CLOCK_PROCESS_CPUTIME_ID) - cpu0;
 	free(s->work);

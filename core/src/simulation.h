@@ -37,6 +37,7 @@ typedef struct nt_result {
 	int impacted;
 	nt_event_record impact;
 	nt_event_record final; /* the last accepted state */
+	int has_final;         /* 0 when the run failed before it started */
 	nt_event_record *events;
 	size_t n_events, cap_events;
 	unsigned long rhs_evaluations, steps, rejected_steps;

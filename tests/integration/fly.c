@@ -1,0 +1,93 @@
+/* fly.c - see fly.h. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fly.h"
+#include "model.h"
+
+static int keep_row(void *ctx, const nt_event_record *row, nt_err *err)
+{
+	flight *f = ctx;
+	(void)err;
+	if (f->n_rows == f->cap_rows) {
+		size_t cap = f->cap_rows ? 2 * f->cap_rows : 256;
+		nt_event_record *r = realloc(f->rows, cap * sizeof *r);
+		if (!r)
+			return -1;
+		f->rows = r;
+		f->cap_rows = cap;
+	}
+	f->rows[f->n_rows++] = *row;
+	return 0;
+}
+
+int fly(flight *f, const char *config, const char *const *overrides,
+	int keep_rows)
+{
+	const char *root = getenv("NUTATE_SOURCE_ROOT");
+	char path[1024];
+	size_t n = 0;
+	memset(f, 0, sizeof *f);
+	snprintf(path, sizeof path, "%s/configs/%s", root ? root : ".", config);
+	while (overrides && overrides[n])
+		n++;
+	nt_model_options opt = { .config_path = path, .overrides = overrides,
+				 .n_overrides = n };
+	nt_model m;
+	nt_err err = { 0 };
+	if ((f->load_status = nt_model_load(&m, &opt, &err))) {
+		snprintf(f->load_error, sizeof f->load_error, "%s", err.msg);
+		fprintf(stderr, "load failed: %s\n", err.msg);
+		return -1;
+	}
+	nt_observer obs = { keep_row, f };
+	int rc = nt_simulate(&m, keep_rows ? &obs : NULL, NULL, &f->res);
+	if (rc)
+		fprintf(stderr, "%s: %s\n", config, f->res.message);
+	nt_model_free(&m);
+	return rc;
+}
+
+void flight_free(flight *f)
+{
+	nt_result_free(&f->res);
+	free(f->rows);
+	memset(f, 0, sizeof *f);
+}
+
+const nt_event_record *flight_event(const flight *f, const char *name)
+{
+	for (size_t i = 0; i < f->res.n_events; i++)
+		if (strcmp(f->res.events[i].name, name) == 0)
+			return &f->res.events[i];
+	return NULL;
+}
+
+double attitude_angle_deg(const double a[4], const double b[4])
+{
+	double na = 0, nb = 0, dot = 0, diff = 0, sum = 0;
+	for (int i = 0; i < 4; i++) {
+		na += a[i] * a[i];
+		nb += b[i] * b[i];
+		dot += a[i] * b[i];
+	}
+	na = sqrt(na), nb = sqrt(nb);
+	double sign = dot < 0 ? -1 : 1; /* q and -q are the same attitude */
+	for (int i = 0; i < 4; i++) {
+		double u = a[i] / na, v = sign * b[i] / nb;
+		diff += (u - v) * (u - v);
+		sum += (u + v) * (u + v);
+	}
+	/* The rotation angle between them, accurate for small angles. */
+	return 4 * atan2(sqrt(diff), sqrt(sum)) * 180 / M_PI;
+}
+
+double distance_ft(const double a[3], const double b[3])
+{
+	double d = 0;
+	for (int i = 0; i < 3; i++)
+		d += (a[i] - b[i]) * (a[i] - b[i]);
+	return sqrt(d) / FT;
+}
