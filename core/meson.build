@@ -9,6 +9,10 @@ default_config_c = custom_target('default_config',
 
 core_sources = files(
   'src/config.c',
+  'src/earth.c',
+  'src/control.c',
+  'src/dop853.c',
+  'src/dopri5.c',
   'src/error.c',
   'src/ini_file.c',
   'src/integrator.c',
@@ -34,9 +38,20 @@ nutate_core_dep = declare_dependency(link_with: nutate_core,
   dependencies: [inih_dep, dl_dep, m_dep])
 
 nutate_exe = executable('nutate',
-  'src/main.c', 'src/cmd_run.c', 'src/cmd_describe.c', default_config_c,
+  'src/main.c', 'src/cmd_run.c', 'src/cmd_describe.c',
+  default_config_c,
   dependencies: nutate_core_dep,
   install: true)
 
 install_headers('include/nutate/plugin.h', 'include/nutate/rotation.h',
   subdir: 'nutate')
+
+# The plugin SDK (docs/plugin-guide.md): headers and nutate-plugin.pc, no
+# library -- plugins never link against the core.  plugindir must be where
+# the plugins above are installed and NT_PLUGIN_INSTALL_DIR points.
+import('pkgconfig').generate(
+  name: 'nutate-plugin',
+  description: 'Headers for building nutate plugins (plugin ABI @0@)'.format(
+    abi_major),
+  variables: ['plugindir=${libdir}/nutate-@0@'.format(abi_major),
+              'abi_major=@0@'.format(abi_major)])

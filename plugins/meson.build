@@ -5,8 +5,12 @@ plugin_sources = {
   'angular-momentum': 'formulation/angular_momentum.c',
   'quaternion-rate': 'formulation/quaternion_rate.c',
   'exponential': 'atmosphere/exponential.c',
+  'us1976': 'atmosphere/us1976.c',
   'thesis-cone': 'aero/thesis_cone.c',
+  'constant': 'aero/constant.c',
   'fixed': 'policy/fixed.c',
+  'altitude-bands': 'policy/altitude_bands.c',
+  'adaptive': 'policy/adaptive.c',
 }
 plugin_targets = []
 plugin_files = {}

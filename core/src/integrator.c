@@ -5,11 +5,17 @@
 
 const nt_stepper_type *const nt_steppers[] = {
 	&nt_stepper_rk4,
+	&nt_stepper_dopri5,
+	&nt_stepper_dop853,
 	NULL,
 };
 
+/* Kept in the order of nt_steppers (a static table cannot be built from
+ * the other at compile time); tests/schedules checks they agree. */
 const char *const nt_stepper_names[] = {
 	"rk4",
+	"dopri5",
+	"dop853",
 	NULL,
 };
 

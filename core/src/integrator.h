@@ -19,7 +19,7 @@ typedef struct nt_stepper_type {
 	const char *name;
 	const char *doc;
 	unsigned order;   /* order of the solution carried forward */
-	int has_error;    /* step() fills y_err */
+	int has_error;    /* step() fills y_err: the step size is controlled */
 	int has_dense;    /* dense() works after a successful step() */
 	/* Scratch doubles needed for a system of dimension dim. */
 	size_t (*work_size)(size_t dim);
@@ -27,12 +27,30 @@ typedef struct nt_stepper_type {
 	 * NULL when the caller does not want it. */
 	int (*step)(double *work, const nt_system *sys, double t, double h,
 		    const double *y, double *y_out, double *y_err);
-	/* Interpolate at t + theta h, theta in [0, 1], after step(). */
+	/* Interpolate at t + theta h, theta in [0, 1], after step() (and
+	 * prepare_dense(), when the method has one).  No evaluations. */
 	int (*dense)(const double *work, const nt_system *sys, double theta,
 		     double *y_out);
+	/* ---- optional members (NULL or 0 when absent) ---- */
+	/* Order of the embedded solution the error estimate compares with;
+	 * the controller's exponent is 1 / (error_order + 1). */
+	unsigned error_order;
+	/* step() with f(t, y) already known (dydt): saves the first
+	 * evaluation after a rejected step and, with end_derivative, on every
+	 * step of a first-same-as-last method. */
+	int (*step_fsal)(double *work, const nt_system *sys, double t,
+			 double h, const double *y, const double *dydt,
+			 double *y_out, double *y_err);
+	/* f(t + h, y_out) of the last step(), when the method computed it. */
+	const double *(*end_derivative)(const double *work, size_t dim);
+	/* Evaluations dense() needs beyond those of step() (t: the step's
+	 * start); called once after a step, only when it is interpolated. */
+	int (*prepare_dense)(double *work, const nt_system *sys, double t);
 } nt_stepper_type;
 
 extern const nt_stepper_type nt_stepper_rk4;
+extern const nt_stepper_type nt_stepper_dopri5;
+extern const nt_stepper_type nt_stepper_dop853;
 
 /* NULL-terminated list of every method, for lookup by name. */
 extern const nt_stepper_type *const nt_steppers[];

@@ -11,7 +11,7 @@ static int usage(FILE *f)
 		"usage: nutate run [CONFIG] [-s section.key=value]... [-o DIR] [-v]\n"
 		"       nutate check CONFIG [-s section.key=value]...\n"
 		"       nutate plugins\n"
-		"       nutate describe PLUGIN|SECTION\n"
+		"       nutate describe PLUGIN|SECTION|--markdown\n"
 		"With no CONFIG, 'run' flies the thesis' steep, low-velocity case.\n"
 		"Exit status: 0 success, 1 the simulation failed, 2 usage or "
 		"configuration error.\n");

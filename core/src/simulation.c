@@ -5,6 +5,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "control.h"
 #include "error.h"
 #include "nutate/rotation.h"
 #include "simulation.h"
@@ -15,15 +16,16 @@
 #define MAX_LOCATE 100     /* iterations of the event root finder */
 #define NT_UNSTABLE (-1000) /* internal: the state went non-finite */
 
-/* The core's own guard: the ground. */
+/* The core's own guards: the ground, and end_time when one is given. */
 enum { OWNER_CORE = NT_OWNERS, ALL_OWNERS = NT_OWNERS + 1 };
+enum { CORE_GROUND = 0, CORE_END = 1 };
 
 typedef struct sim {
 	nt_model *m;
 	nt_physics ph;
 	nt_result *res;
 	const nt_observer *obs;
-	nt_guard ground;
+	nt_guard core[2];
 	const nt_guard *guards[ALL_OWNERS];
 	size_t n_guards[ALL_OWNERS];
 	int side[ALL_OWNERS][MAX_GUARDS];
@@ -31,8 +33,21 @@ typedef struct sim {
 	nt_choice choice;
 	double t, h;
 	double y[MAX_DIM], y_new[MAX_DIM];
+	const nt_stepper_type *st;
 	double *work;
 	nt_system sys;
+	/* The next step: the policy's fixed step, or the error control's
+	 * trial (st->has_error).  Then the absolute tolerance of each
+	 * component (fixed when a formulation is entered, see control.h) and
+	 * the last step's error estimate. */
+	nt_control ctl;
+	double h_next, err_prev; /* err_prev: of the last accepted step */
+	double atol_i[MAX_DIM], y_err[MAX_DIM];
+	/* f(t, y) at the current state, when known (FSAL methods reuse it);
+	 * forgotten whenever the state or a regime changes other than by a
+	 * whole accepted step. */
+	double dydt[MAX_DIM];
+	int have_dydt;
 	nt_err err;      /* why the last evaluation failed */
 	double q0_norm, w_limit, v_limit; /* divergence limits */
 	double next_output;
@@ -108,14 +123,30 @@ static int rhs(void *ctx, double t, const double *y, double *dydt)
 	return rc;
 }
 
-/* One step of size h from (t, y) into y_out, halving h after
- * recoverable errors.  *h is the step actually taken. */
-static int attempt(sim *s, double *h, double *y_out)
+/* One step of size h from (t, y), starting from the known f(t, y) when
+ * the method can use it. */
+static int one_step(sim *s, double h, double *y_out, double *y_err)
 {
-	const nt_stepper_type *st = s->m->settings.integrator;
+	const nt_stepper_type *st = s->st;
+	if (!st->step_fsal)
+		return st->step(s->work, &s->sys, s->t, h, s->y, y_out, y_err);
+	if (!s->have_dydt) {
+		int rc = s->sys.f(s->sys.ctx, s->t, s->y, s->dydt);
+		if (rc)
+			return rc;
+		s->have_dydt = 1;
+	}
+	return st->step_fsal(s->work, &s->sys, s->t, h, s->y, s->dydt, y_out,
+			     y_err);
+}
+
+/* One step of size h from (t, y) into y_out (and its error estimate into
+ * y_err, when not NULL), halving h after recoverable errors.  *h is the
+ * step actually taken. */
+static int attempt(sim *s, double *h, double *y_out, double *y_err)
+{
 	for (int tries = 0;; tries++) {
-		int rc = st->step(s->work, &s->sys, s->t, *h, s->y, y_out,
-				  NULL);
+		int rc = one_step(s, *h, y_out, y_err);
 		if (rc <= 0)
 			return rc;
 		if (tries == MAX_RETRIES)
@@ -125,16 +156,74 @@ static int attempt(sim *s, double *h, double *y_out)
 	}
 }
 
+/* Below this the error control has failed, not just been cautious. */
+static double step_floor(const sim *s)
+{
+	return 1e-12 * fmax(1.0, fabs(s->t));
+}
+
+/* The error norm of the step just taken into y_new (see control.h). */
+static double step_error(const sim *s)
+{
+	return nt_control_error(&s->ctl, active(s)->dim, s->atol_i, s->y,
+				s->y_new, s->y_err);
+}
+
+/* An error-controlled step from the trial *h into y_new: shrink and retry
+ * until the error norm is within tolerance, or *h is at the policy's
+ * min_step (then the step is taken whatever its error: min_step is a bound
+ * on the cost the policy accepts).  A non-finite trial state counts as an
+ * infinite error, so that too large a trial step is only a rejection.
+ * Sets s->h_next, the trial for the step after. */
+static int controlled_step(sim *s, double *h)
+{
+	double floor = s->choice.min_step;
+	for (int rejected = 0;; rejected = 1) {
+		int rc = attempt(s, h, s->y_new, s->y_err);
+		if (rc < 0 && rc != NT_UNSTABLE)
+			return rc;
+		double err = rc ? INFINITY : step_error(s);
+		if (err <= 1 || (floor > 0 && *h <= floor)) {
+			if (rc == 0) {
+				s->h_next = *h * nt_control_factor(&s->ctl, err,
+								   s->err_prev,
+								   rejected);
+				s->err_prev = err;
+			}
+			return rc;
+		}
+		s->res->rejected_steps++;
+		*h = nt_control_clamp(*h * nt_control_factor(&s->ctl, err, 0, 1),
+				      floor, 0);
+		if (*h < step_floor(s))
+			return rc ? rc
+				  : nt_err_set(&s->err, "error control: the "
+					       "step fell to %g s", *h);
+	}
+}
+
+/* The step to try next (s->h_next), within the policy's bounds when the
+ * error is controlled; never past max_time. */
+static double trial_step(const sim *s)
+{
+	double h = s->h_next;
+	if (s->st->has_error)
+		h = nt_control_clamp(h, s->choice.min_step, s->choice.max_step);
+	return fmin(h, s->m->settings.max_time - s->t);
+}
+
 static void guard_tables(sim *s)
 {
 	for (int o = 0; o < NT_OWNERS; o++) {
 		s->guards[o] = s->m->guards[o].guards;
 		s->n_guards[o] = s->m->guards[o].n;
 	}
-	s->ground = (nt_guard){ NT_Q_ALTITUDE, s->m->settings.stop_altitude,
+	const nt_settings *st = &s->m->settings;
+	s->core[CORE_GROUND] = (nt_guard){ NT_Q_ALTITUDE, st->stop_altitude,
 				"impact" };
-	s->guards[OWNER_CORE] = &s->ground;
-	s->n_guards[OWNER_CORE] = 1;
+	s->core[CORE_END] = (nt_guard){ NT_Q_TIME, st->end_time, "end" };
+	s->guards[OWNER_CORE] = s->core;
+	s->n_guards[OWNER_CORE] = st->end_time > 0 ? 2 : 1;
 }
 
 static double tolerance(const sim *s, const nt_guard *g)
@@ -164,48 +253,114 @@ static int guard_value(sim *s, const nt_guard *g, double t,
 	return 0;
 }
 
-/* Value of guard g after a step of h from the current state. */
-static int guard_after(sim *s, const nt_guard *g, double h, double *y_out,
-		       double *out)
+/* The state at s->t + *x inside the step of h just taken: interpolated
+ * when the method has dense output (no evaluations), else by stepping
+ * again from the start (which may halve *x after recoverable errors). */
+static int state_inside(sim *s, double *x, double h, double *y_out)
+{
+	if (s->st->has_dense)
+		return s->st->dense(s->work, &s->sys, *x / h, y_out);
+	return attempt(s, x, y_out, NULL);
+}
+
+/* One end of a bracket of a guard's root: the step x from s->t, the
+ * guard's value there and its rate (NAN when unknown). */
+typedef struct bracket_end {
+	double x, g, rate;
+} bracket_end;
+
+/* The rate of an altitude guard is the radial speed (exact on a sphere,
+ * a good approximation on any planet: it only steers the root finder);
+ * other quantities have none here. */
+static double guard_rate(const nt_guard *g, const nt_canonical *c)
+{
+	if (g->quantity != NT_Q_ALTITUDE)
+		return NAN;
+	double r = nt_norm3(c->P);
+	return (c->P[0] * c->V[0] + c->P[1] * c->V[1] + c->P[2] * c->V[2]) / r;
+}
+
+/* Guard g at s->t + *x inside the step of h just taken, the state there
+ * into y_out (*x may shrink, see state_inside). */
+static int guard_inside(sim *s, const nt_guard *g, double *x, double h,
+			double *y_out, bracket_end *out)
 {
 	nt_canonical c;
 	nt_environment env;
-	int rc = attempt(s, &h, y_out);
+	int rc = state_inside(s, x, h, y_out);
 	if (rc == 0)
-		rc = environment(s, s->t + h, y_out, &c, &env);
-	return rc ? rc : guard_value(s, g, s->t + h, &env, out);
+		rc = environment(s, s->t + *x, y_out, &c, &env);
+	if (rc == 0)
+		rc = guard_value(s, g, s->t + *x, &env, &out->g);
+	out->x = *x;
+	out->rate = rc ? NAN : guard_rate(g, &c);
+	return rc;
 }
 
-/* The step h* in (0, h] at which guard g reaches zero, by the Illinois
- * variant of regula falsi on re-stepped states.  g0 and g1 are the guard
- * at both ends; side is the side the guard is on at the start. */
-static int locate(sim *s, const nt_guard *g, int side, double g0, double h,
-		  double g1, double *h_star)
+/* A root of the cubic Hermite interpolant of the guard between the ends
+ * of a bracket (by bisection on the cubic: no evaluations), or NAN when
+ * a rate is unknown.  For an altitude it is accurate to O(h^4). */
+static double hermite_root(const bracket_end *a, const bracket_end *b)
 {
-	double tol = tolerance(s, g);
+	double d = b->x - a->x, lo = 0, hi = 1;
+	if (!isfinite(a->rate) || !isfinite(b->rate) || (a->g > 0) == (b->g > 0))
+		return NAN;
+	for (int it = 0; it < 60; it++) {
+		double u = (lo + hi) / 2, v = 1 - u;
+		double p = a->g * v * v * (1 + 2 * u) + b->g * u * u * (3 - 2 * u) +
+			   d * (a->rate * u * v * v - b->rate * u * u * v);
+		if ((p > 0) == (a->g > 0))
+			lo = u;
+		else
+			hi = u;
+	}
+	return a->x + d * (lo + hi) / 2;
+}
+
+static int strictly_inside(double x, double a, double b)
+{
+	return x > fmin(a, b) && x < fmax(a, b);
+}
+
+/* The step h* in (0, b.x] at which guard g reaches zero, and the state
+ * there into y_star.  Each trial state is one inside the step of h_full
+ * just taken (see state_inside), so with re-stepping methods every trial
+ * costs a step: when the guard's rate is known, the first trial is the
+ * Hermite root and the next ones Newton steps (usually one or two trials
+ * in all); otherwise, and whenever those leave the bracket, the Illinois
+ * variant of regula falsi keeps the bracket shrinking.  side is the side
+ * the guard is on at the start. */
+static int locate(sim *s, const nt_guard *g, int side, bracket_end a,
+		  bracket_end b, double h_full, double *h_star, double *y_star)
+{
+	double tol = tolerance(s, g), a_weight = 1;
 	if (g->quantity == NT_Q_TIME) {
 		*h_star = g->threshold - s->t;
-		return 0;
+		return state_inside(s, h_star, h_full, y_star);
 	}
-	double a = 0, ga = side * g0 > 0 ? g0 : side * tol / 2, b = h, gb = g1;
-	double y_tmp[MAX_DIM];
+	if (!(side * a.g > 0))
+		a.g = side * tol / 2; /* it just left the threshold */
+	double x = hermite_root(&a, &b), y_tmp[MAX_DIM];
 	for (int it = 0; it < MAX_LOCATE; it++) {
-		double x = b - gb * (b - a) / (gb - ga);
-		if (!(x > fmin(a, b) && x < fmax(a, b)))
-			x = (a + b) / 2;
-		double gx;
-		int rc = guard_after(s, g, x, y_tmp, &gx);
+		if (!strictly_inside(x, a.x, b.x))
+			x = b.x - b.g * (b.x - a.x) / (b.g - a_weight * a.g);
+		if (!strictly_inside(x, a.x, b.x))
+			x = (a.x + b.x) / 2;
+		bracket_end t;
+		int rc = guard_inside(s, g, &x, h_full, y_tmp, &t);
 		if (rc)
 			return rc;
-		if (fabs(gx) <= tol) {
+		if (fabs(t.g) <= tol) {
 			*h_star = x;
+			memcpy(y_star, y_tmp, active(s)->dim * sizeof *y_star);
 			return 0;
 		}
-		if ((gx > 0) == (gb > 0))
-			ga /= 2;
+		if ((t.g > 0) == (b.g > 0))
+			a_weight /= 2; /* Illinois: b moves, a stays */
 		else
-			a = b, ga = gb;
-		b = x, gb = gx;
+			a = b, a_weight = 1;
+		b = t;
+		x = t.x - t.g / t.rate; /* NAN without a rate */
 	}
 	return nt_err_set(&s->err, "could not locate event '%s' to %g in %d "
 			  "iterations", g->name, tol, MAX_LOCATE);
@@ -216,46 +371,75 @@ static int side_of(double g)
 	return g >= 0 ? 1 : -1;
 }
 
+/* Which guards the step of h into y_new crosses (or reaches). */
+static int crossings(sim *s, double h, int crossed[ALL_OWNERS][MAX_GUARDS],
+		     int *any)
+{
+	nt_canonical c;
+	nt_environment env;
+	int rc = environment(s, s->t + h, s->y_new, &c, &env);
+	*any = 0;
+	for (int o = 0; rc == 0 && o < ALL_OWNERS; o++)
+		for (size_t i = 0; rc == 0 && i < s->n_guards[o]; i++) {
+			const nt_guard *g = &s->guards[o][i];
+			double v = 0;
+			rc = guard_value(s, g, s->t + h, &env, &v);
+			crossed[o][i] = rc == 0 && (side_of(v) != s->side[o][i] ||
+						    fabs(v) <= tolerance(s, g));
+			*any |= crossed[o][i];
+		}
+	return rc;
+}
+
+/* Shorten the step of *h (state y_new) to the earliest crossing.  The
+ * crossed guards are located one after the other, each inside what is
+ * left of the step: a guard that the earliest crossing so far has not
+ * reached yet crosses in a later step, one within its tolerance there is
+ * reached at the same instant (e.g. a band edge on the turbulence
+ * boundary), and neither needs locating. */
+static int earliest(sim *s, double *h, int crossed[ALL_OWNERS][MAX_GUARDS])
+{
+	double h_full = *h;
+	nt_canonical c0, c1;
+	nt_environment e0, e1;
+	int rc = environment(s, s->t, s->y, &c0, &e0);
+	if (rc == 0)
+		rc = environment(s, s->t + *h, s->y_new, &c1, &e1);
+	for (int o = 0; rc == 0 && o < ALL_OWNERS; o++)
+		for (size_t i = 0; rc == 0 && i < s->n_guards[o]; i++) {
+			const nt_guard *g = &s->guards[o][i];
+			double g0, g1, hs;
+			if (!crossed[o][i] ||
+			    (rc = guard_value(s, g, s->t + *h, &e1, &g1)) ||
+			    fabs(g1) <= tolerance(s, g) ||
+			    side_of(g1) == s->side[o][i])
+				continue;
+			if ((rc = guard_value(s, g, s->t, &e0, &g0)))
+				continue;
+			bracket_end a = { 0, g0, guard_rate(g, &c0) };
+			bracket_end b = { *h, g1, guard_rate(g, &c1) };
+			rc = locate(s, g, s->side[o][i], a, b, h_full, &hs,
+				    s->y_new);
+			if (rc == 0) {
+				*h = hs;
+				rc = environment(s, s->t + hs, s->y_new, &c1, &e1);
+			}
+		}
+	return rc;
+}
+
 /* Which guards the step of h into y_new crosses; the earliest crossing
  * time becomes *h (and y_new the state there). */
 static int find_events(sim *s, double *h, int crossed[ALL_OWNERS][MAX_GUARDS],
 		       int *any)
 {
-	nt_canonical c;
-	nt_environment env;
-	double h_min = *h;
-	double g_start[ALL_OWNERS][MAX_GUARDS], g_end[ALL_OWNERS][MAX_GUARDS];
-	int rc = environment(s, s->t + *h, s->y_new, &c, &env);
-	*any = 0;
-	for (int o = 0; rc == 0 && o < ALL_OWNERS; o++)
-		for (size_t i = 0; rc == 0 && i < s->n_guards[o]; i++) {
-			const nt_guard *g = &s->guards[o][i];
-			rc = guard_value(s, g, s->t + *h, &env, &g_end[o][i]);
-			crossed[o][i] = rc == 0 &&
-					(side_of(g_end[o][i]) != s->side[o][i] ||
-					 fabs(g_end[o][i]) <= tolerance(s, g));
-			*any |= crossed[o][i];
-		}
+	int rc = crossings(s, *h, crossed, any);
 	if (rc || !*any)
 		return rc;
-	rc = environment(s, s->t, s->y, &c, &env);
-	for (int o = 0; rc == 0 && o < ALL_OWNERS; o++)
-		for (size_t i = 0; rc == 0 && i < s->n_guards[o]; i++) {
-			const nt_guard *g = &s->guards[o][i];
-			double hs = *h;
-			if (!crossed[o][i] || fabs(g_end[o][i]) <= tolerance(s, g))
-				continue;
-			rc = guard_value(s, g, s->t, &env, &g_start[o][i]);
-			if (rc == 0)
-				rc = locate(s, g, s->side[o][i], g_start[o][i],
-					    *h, g_end[o][i], &hs);
-			if (rc == 0 && hs < h_min)
-				h_min = hs;
-		}
-	if (rc || h_min == *h)
+	if (s->st->prepare_dense &&
+	    (rc = s->st->prepare_dense(s->work, &s->sys, s->t)))
 		return rc;
-	*h = h_min;
-	return attempt(s, h, s->y_new);
+	return earliest(s, h, crossed);
 }
 
 static int add_event(nt_result *res, const nt_event_record *ev)
@@ -279,7 +463,7 @@ static int record(sim *s, const double *y, nt_event_record *ev,
 	snprintf(ev->name, sizeof ev->name, "%s", name ? name : "");
 	snprintf(ev->formulation, sizeof ev->formulation, "%s", active(s)->name);
 	int rc = environment(s, s->t, y, &ev->c, &ev->env);
-	ev->downrange = nt_downrange(&s->m->settings, s->p0, ev->c.P);
+	ev->downrange = nt_downrange(&s->m->settings, s->p0, s->t, ev->c.P);
 	return rc;
 }
 
@@ -291,9 +475,9 @@ static int emit_row(sim *s, const nt_event_record *ev)
 }
 
 /* Flip the sides of the guards reached at the current state and record
- * them; *ground is set when the ground was reached. */
+ * them; *done is set when the ground or end_time was reached. */
 static int take_events(sim *s, int crossed[ALL_OWNERS][MAX_GUARDS],
-		       int *ground, int *policy_changed)
+		       int *done, int *policy_changed)
 {
 	nt_canonical c;
 	nt_environment env;
@@ -309,11 +493,13 @@ static int take_events(sim *s, int crossed[ALL_OWNERS][MAX_GUARDS],
 			    fabs(v) > tolerance(s, g))
 				continue; /* crosses later, in another step */
 			s->side[o][i] = -s->side[o][i];
-			*ground |= o == OWNER_CORE;
+			s->have_dydt = 0; /* the regime changed */
+			int ground = o == OWNER_CORE && i == CORE_GROUND;
+			*done |= o == OWNER_CORE;
 			*policy_changed |= o == NT_OWNER_POLICY;
 			nt_event_record ev;
 			rc = record(s, s->y, &ev, g->name);
-			if (rc == 0 && o == OWNER_CORE) {
+			if (rc == 0 && ground) {
 				s->res->impact = ev;
 				s->res->impacted = 1;
 			} else if (rc == 0 && add_event(s->res, &ev))
@@ -346,11 +532,23 @@ static int enter(sim *s, int index, const nt_canonical *c)
 	s->active = index;
 	nt_formulation_slot *f = active(s);
 	int rc = f->ops->enter(f->slot.inst, s->t, c, s->y, &s->err);
+	s->have_dydt = 0;
 	if (rc)
 		nt_err_wrap(&s->err, "formulation '%s' (plugin '%s') cannot "
 			    "represent the state", f->name,
 			    f->slot.plugin->desc->name);
+	else
+		nt_control_atol(s->m->settings.atol, f->dim, s->y, s->atol_i);
 	return rc;
+}
+
+/* A positive finite step, bounds of 0 (none) or positive and ordered. */
+static int choice_valid(const nt_choice *c)
+{
+	return c->step > 0 && isfinite(c->step) && c->min_step >= 0 &&
+	       c->max_step >= 0 && isfinite(c->min_step) &&
+	       isfinite(c->max_step) &&
+	       (c->max_step == 0 || c->min_step <= c->max_step);
 }
 
 /* Ask the policy; switch formulation (through canonical) if it says so. */
@@ -367,12 +565,16 @@ static int consult_policy(sim *s, int first)
 	int next = s->choice.formulation
 			   ? nt_model_find_formulation(s->m, s->choice.formulation)
 			   : -1;
-	if (next < 0 || !(s->choice.step > 0) || !isfinite(s->choice.step))
+	if (next < 0 || !choice_valid(&s->choice))
 		return nt_err_set(&s->err, "policy '%s' chose formulation '%s' "
-				  "with step %g s", s->m->policy.plugin->desc->name,
+				  "with step %g s (min %g s, max %g s)",
+				  s->m->policy.plugin->desc->name,
 				  s->choice.formulation ? s->choice.formulation
 							: "(none)",
-				  s->choice.step);
+				  s->choice.step, s->choice.min_step,
+				  s->choice.max_step);
+	s->h_next = s->choice.step; /* a new band's (first trial) step */
+	s->err_prev = 0;
 	if (!first && next == s->active)
 		return 0;
 	nt_canonical c;
@@ -432,28 +634,42 @@ static int output_due(sim *s, nt_event_record *ev)
 	return rc ? rc : emit_row(s, ev);
 }
 
-/* One accepted step, with events; *done at the ground. */
+/* Make y_new after a step of h the current state.  When the step was
+ * taken whole, a first-same-as-last method's end derivative is f at the
+ * new state (events taken afterwards forget it again). */
+static void accept(sim *s, double h, int whole)
+{
+	size_t n = active(s)->dim;
+	memcpy(s->y, s->y_new, n * sizeof *s->y);
+	s->t += h;
+	s->h = h;
+	s->res->steps++;
+	s->have_dydt = whole && s->st->end_derivative;
+	if (s->have_dydt)
+		memcpy(s->dydt, s->st->end_derivative(s->work, n),
+		       n * sizeof *s->dydt);
+}
+
+/* One accepted step, with events; *done at the ground or end_time. */
 static int advance(sim *s, int *done)
 {
-	const nt_settings *st = &s->m->settings;
 	int crossed[ALL_OWNERS][MAX_GUARDS];
-	int any, ground = 0, policy_changed = 0;
-	double h = fmin(s->choice.step, st->max_time - s->t);
-	int rc = attempt(s, &h, s->y_new);
+	int any, end = 0, policy_changed = 0;
+	double h = trial_step(s);
+	int rc = s->st->has_error ? controlled_step(s, &h)
+				  : attempt(s, &h, s->y_new, NULL);
 	if (rc == 0 && diverged(s, s->y_new))
 		rc = NT_UNSTABLE;
+	double h_taken = h;
 	if (rc == 0)
 		rc = find_events(s, &h, crossed, &any);
 	if (rc)
 		return rc;
-	memcpy(s->y, s->y_new, active(s)->dim * sizeof *s->y);
-	s->t += h;
-	s->h = h;
-	s->res->steps++;
-	if (any && (rc = take_events(s, crossed, &ground, &policy_changed)))
+	accept(s, h, h == h_taken);
+	if (any && (rc = take_events(s, crossed, &end, &policy_changed)))
 		return rc;
-	*done = ground;
-	if (ground)
+	*done = end;
+	if (end)
 		return 0;
 	if ((rc = check_formulation(s)))
 		return rc;
@@ -502,7 +718,9 @@ static int setup(sim *s)
 		.aero_side = s->side[NT_OWNER_AERO],
 	};
 	guard_tables(s);
-	s->work = calloc(st->integrator->work_size(MAX_DIM) + 1,
+	s->st = st->integrator;
+	s->ctl = nt_control_standard(s->st, st->rtol);
+	s->work = calloc(s->st->work_size(MAX_DIM) + 1,
 			 sizeof *s->work);
 	if (!s->work)
 		return nt_err_set(&s->err, "out of memory");
