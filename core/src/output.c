@@ -77,8 +77,10 @@ int nt_output_open(nt_output *out, const nt_settings *s, nt_err *err)
 		"angle_of_attack [deg],dynamic_pressure [%s],mach [1],"
 		"Px [%s],Py [%s],Pz [%s],Vx [%s],Vy [%s],Vz [%s],"
 		"q1 [1],q2 [1],q3 [1],q4 [1],omega1 [rad/s],omega2 [rad/s],"
-		"omega3 [rad/s],formulation,step [s],event\n",
-		l, l, v, u.pressure, l, l, l, v, v, v);
+		"omega3 [rad/s],inertial_speed [%s],v_north [%s],v_east [%s],"
+		"v_down [%s],yaw [deg],pitch [deg],roll [deg],gravity [%s/s^2],"
+		"formulation,step [s],event\n",
+		l, l, v, u.pressure, l, l, l, v, v, v, v, v, v, v, l);
 	return 0;
 }
 
@@ -102,6 +104,12 @@ static int write_row(void *ctx, const nt_event_record *r, nt_err *err)
 		fprintf(f, ",%.12f", c->q[i]);
 	for (int i = 0; i < 3; i++)
 		fprintf(f, ",%.12g", c->omega[i]);
+	fprintf(f, ",%.9f", e->inertial_speed / u.speed_f);
+	for (int i = 0; i < 3; i++)
+		fprintf(f, ",%.9f", e->velocity_ned[i] / u.speed_f);
+	for (int i = 0; i < 3; i++)
+		fprintf(f, ",%.9f", e->euler[i] * DEG);
+	fprintf(f, ",%.9f", e->gravity / u.length_f);
 	fprintf(f, ",%s,%.9g,%s\n", r->formulation, r->step, r->name);
 	if (ferror(f))
 		return nt_err_set(err, "cannot write %s/trajectory.partial.csv: "
@@ -140,6 +148,12 @@ static void state_section(FILE *f, const char *section,
 	fprintf(f, "angle_of_attack = %.12g deg\n", e->alpha * DEG);
 	fprintf(f, "dynamic_pressure = %.12g %s\n",
 		e->dynamic_pressure / u.pressure_f, u.pressure);
+	fprintf(f, "inertial_speed = %.12g %s\n", e->inertial_speed / u.speed_f,
+		u.speed);
+	vector_line(f, "velocity_ned", e->velocity_ned, 3, u.speed_f, u.speed);
+	double euler_deg[3] = { e->euler[0] * DEG, e->euler[1] * DEG,
+				e->euler[2] * DEG };
+	vector_line(f, "euler_angles", euler_deg, 3, 1, "deg");
 	vector_line(f, "position", r->c.P, 3, u.length_f, u.length);
 	vector_line(f, "velocity", r->c.V, 3, u.speed_f, u.speed);
 	vector_line(f, "quaternion", r->c.q, 4, 1, "");
@@ -243,5 +257,7 @@ int nt_output_finish(nt_output *out, nt_result *res, const char *config,
 	int rc2 = summary_file(out, res, config, &err2);
 	if (rc2 && !rc)
 		*err = err2;
+	else if (rc2) /* both failed (disk full): say both */
+		nt_err_wrap(err, "%s; also", err2.msg);
 	return rc || rc2 ? NT_EFAIL : 0;
 }

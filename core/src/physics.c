@@ -2,6 +2,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "earth.h"
 #include "error.h"
 #include "nutate/rotation.h"
 #include "physics.h"
@@ -27,44 +28,113 @@ static void velocity_frame(const double u1[3], const double up[3],
 	nt_cross3(rows[0], rows[1], rows[2]);
 }
 
-void nt_initial_state(const nt_settings *s, nt_canonical *c)
+/* 3-2-1 Euler angles (yaw, pitch, roll) to the NED-to-body matrix. */
+static void euler_to_matrix(const double e[3], double m[3][3])
 {
-	const nt_initial *in = &s->initial;
-	double phi = in->latitude, lam = in->longitude, az = in->azimuth;
-	double g = in->flight_path_angle, a0 = in->angle_of_attack;
-	double up[3] = { cos(phi) * cos(lam), cos(phi) * sin(lam), sin(phi) };
-	double east[3] = { -sin(lam), cos(lam), 0 };
-	double north[3] = { -sin(phi) * cos(lam), -sin(phi) * sin(lam),
-			    cos(phi) };
-	double u1[3];
-	for (int i = 0; i < 3; i++) {
-		c->P[i] = (s->planet.radius + in->altitude) * up[i];
-		u1[i] = sin(g) * up[i] +
-			cos(g) * (cos(az) * north[i] + sin(az) * east[i]);
-		c->V[i] = in->speed * u1[i];
+	double cy = cos(e[0]), sy = sin(e[0]), cp = cos(e[1]), sp = sin(e[1]);
+	double cr = cos(e[2]), sr = sin(e[2]);
+	double t[3][3] = {
+		{ cp * cy, cp * sy, -sp },
+		{ sr * sp * cy - cr * sy, sr * sp * sy + cr * cy, sr * cp },
+		{ cr * sp * cy + sr * sy, cr * sp * sy - sr * cy, cr * cp },
+	};
+	memcpy(m, t, sizeof t);
+}
+
+/* The velocity as the config gives it, and whether it is earth-relative. */
+static int given_velocity(const nt_initial *in, const double ned[3][3],
+			  double v[3])
+{
+	const double *north = ned[0], *east = ned[1], *down = ned[2];
+	double g = in->flight_path_angle, az = in->azimuth;
+	for (int i = 0; i < 3; i++)
+		v[i] = in->has_velocity_ned
+			       ? in->velocity_ned[0] * north[i] +
+					 in->velocity_ned[1] * east[i] +
+					 in->velocity_ned[2] * down[i]
+			       : in->speed * (-sin(g) * down[i] +
+					      cos(g) * (cos(az) * north[i] +
+							sin(az) * east[i]));
+	return in->has_velocity_ned || in->velocity_earth;
+}
+
+/* Inertial-to-body matrix at t = 0 (inertial and planet axes coincide). */
+static void initial_attitude(const nt_initial *in, const double ned[3][3],
+			     const double v[3], double gc2m[3][3])
+{
+	if (in->has_euler) {
+		double n2m[3][3];
+		euler_to_matrix(in->euler_angles, n2m);
+		nt_mat_mul(NT_CMAT(n2m), ned, gc2m);
+		return;
 	}
-	double gc2v[3][3], gc2m[3][3];
-	velocity_frame(u1, up, east, north, az, gc2v);
+	double a0 = in->angle_of_attack, up[3], u1[3], gc2v[3][3];
+	double speed = nt_norm3(v);
+	for (int i = 0; i < 3; i++) {
+		up[i] = -ned[2][i];
+		u1[i] = v[i] / speed;
+	}
+	velocity_frame(u1, up, ned[1], ned[0], in->azimuth, gc2v);
 	const double v2m[3][3] = { { cos(a0), 0, -sin(a0) },
 				   { 0, 1, 0 },
 				   { sin(a0), 0, cos(a0) } };
 	nt_mat_mul(v2m, NT_CMAT(gc2v), gc2m);
-	nt_matrix_to_quat(NT_CMAT(gc2m), c->q);
-	memcpy(c->omega, in->body_rates, sizeof c->omega);
 }
 
-static void geometry(const nt_settings *s, const nt_canonical *c,
+void nt_initial_state(const nt_settings *s, nt_canonical *c)
+{
+	const nt_initial *in = &s->initial;
+	const nt_planet *pl = &s->planet;
+	double ned[3][3], v[3], wr[3], gc2m[3][3];
+	nt_ned_axes(in->latitude, in->longitude, ned[0], ned[1], ned[2]);
+	nt_fixed_from_geodetic(pl, in->latitude, in->longitude, in->altitude,
+			       c->P);
+	int earth = given_velocity(in, NT_CMAT(ned), v);
+	nt_planet_velocity(pl, c->P, wr);
+	for (int i = 0; i < 3; i++)
+		c->V[i] = v[i] + (earth ? wr[i] : 0);
+	initial_attitude(in, NT_CMAT(ned), v, gc2m);
+	nt_matrix_to_quat(NT_CMAT(gc2m), c->q);
+	/* The earth's rate seen in body axes, for rates given relative to it. */
+	const double spin[3] = { 0, 0, in->rates_earth ? pl->rotation_rate : 0 };
+	nt_mat_vec(NT_CMAT(gc2m), spin, c->omega);
+	for (int i = 0; i < 3; i++)
+		c->omega[i] += in->body_rates[i];
+}
+
+/* Euler angles of the NED-to-body matrix. */
+static void matrix_to_euler(const double m[3][3], double e[3])
+{
+	e[0] = atan2(m[0][1], m[0][0]);
+	e[1] = -asin(fmax(-1, fmin(1, m[0][2])));
+	e[2] = atan2(m[1][2], m[2][2]);
+}
+
+static void geometry(const nt_settings *s, double t, const nt_canonical *c,
 		     nt_environment *env)
 {
-	double r = nt_norm3(c->P);
-	env->altitude = r - s->planet.radius;
-	env->latitude = asin(c->P[2] / r);
-	env->longitude = atan2(c->P[1], c->P[0]);
-	env->speed = nt_norm3(c->V);
-	double radial = nt_dot3(c->V, c->P) / r;
-	env->flight_path_angle = env->speed > 0 ? asin(radial / env->speed)
-						: 0;
+	const nt_planet *pl = &s->planet;
+	double fixed[3], ned_fixed[3][3], wr[3], v_rel[3], g[3], n2m[3][3];
+	nt_earth_to_fixed(pl, t, c->P, fixed);
+	nt_geodetic_from_fixed(pl, fixed, &env->latitude, &env->longitude,
+			       &env->altitude);
+	nt_ned_axes(env->latitude, env->longitude, ned_fixed[0], ned_fixed[1],
+		    ned_fixed[2]);
+	for (int k = 0; k < 3; k++)
+		nt_earth_to_inertial(pl, t, ned_fixed[k], env->ned[k]);
+	nt_planet_velocity(pl, c->P, wr);
+	for (int i = 0; i < 3; i++)
+		v_rel[i] = c->V[i] - wr[i];
+	nt_mat_vec(NT_CMAT(env->ned), v_rel, env->velocity_ned);
+	env->speed = nt_norm3(v_rel);
+	env->inertial_speed = nt_norm3(c->V);
+	env->flight_path_angle =
+		env->speed > 0 ? asin(-env->velocity_ned[2] / env->speed) : 0;
+	nt_gravity(pl, c->P, g);
+	env->gravity = nt_norm3(g);
 	nt_quat_to_matrix(c->q, env->T);
+	nt_mat_mul_t(NT_CMAT(env->T), NT_CMAT(env->ned), n2m);
+	matrix_to_euler(NT_CMAT(n2m), env->euler);
 }
 
 static int finite_n(const double *v, size_t n)
@@ -81,21 +151,26 @@ static int air(const nt_physics *ph, double t, const nt_canonical *c,
 	nt_atmo_query q = { t, env->altitude, env->latitude, env->longitude,
 			    { c->P[0], c->P[1], c->P[2] }, ph->atmosphere_side };
 	int rc = ph->atmosphere_ops->eval(ph->atmosphere, &q, &env->air, err);
-	if (rc)
+	if (rc) {
+		nt_err_wrap(err, "atmosphere plugin '%s'",
+			    ph->atmosphere->desc->name);
 		return rc;
+	}
 	const nt_atmosphere *a = &env->air;
 	if (!isfinite(a->density) || a->density < 0 ||
 	    !isfinite(a->temperature) || !isfinite(a->pressure) ||
-	    !isfinite(a->speed_of_sound) || !finite_n(a->wind, 3)) {
+	    !isfinite(a->speed_of_sound) || !finite_n(a->wind_ned, 3)) {
 		nt_err_set(err, "atmosphere plugin '%s' returned a non-finite "
 			   "or negative value (density %g kg/m^3) at altitude "
 			   "%.3f m", ph->atmosphere->desc->name, a->density,
 			   env->altitude);
 		return NT_ERANGE;
 	}
-	double v_air[3];
+	double v_air[3], wind[3], wr[3];
+	nt_mat_t_vec(NT_CMAT(env->ned), a->wind_ned, wind);
+	nt_planet_velocity(&ph->settings->planet, c->P, wr);
 	for (int i = 0; i < 3; i++)
-		v_air[i] = c->V[i] - a->wind[i];
+		v_air[i] = c->V[i] - wr[i] - wind[i];
 	nt_mat_vec(NT_CMAT(env->T), v_air, env->velocity_body);
 	const double *vb = env->velocity_body;
 	env->air_speed = nt_norm3(vb);
@@ -110,7 +185,7 @@ static int air(const nt_physics *ph, double t, const nt_canonical *c,
 int nt_environment_eval(const nt_physics *ph, double t, const nt_canonical *c,
 			nt_environment *env, nt_err *err)
 {
-	geometry(ph->settings, c, env);
+	geometry(ph->settings, t, c, env);
 	return air(ph, t, c, env, err);
 }
 
@@ -129,9 +204,16 @@ static int aero_loads(const nt_physics *ph, double t, const nt_canonical *c,
 		.dynamic_pressure = env->dynamic_pressure, .mach = env->mach,
 		.side = ph->aero_side,
 	};
+	/* The air turns with the planet: rates relative to it. */
+	double spin[3] = { 0, 0, ph->settings->planet.rotation_rate }, ws[3];
+	nt_mat_vec(NT_CMAT(env->T), spin, ws);
+	for (int i = 0; i < 3; i++)
+		q.omega_air[i] = c->omega[i] - ws[i];
 	int rc = ph->aero_ops->eval(ph->aero, &q, loads, err);
-	if (rc)
+	if (rc) {
+		nt_err_wrap(err, "aero plugin '%s'", ph->aero->desc->name);
 		return rc;
+	}
 	if (!finite_n(loads->force, 3) || !finite_n(loads->moment, 3)) {
 		nt_err_set(err, "aero plugin '%s' returned a non-finite force "
 			   "or moment at altitude %.3f m, alpha %.6g rad",
@@ -151,15 +233,14 @@ int nt_rates_eval(const nt_physics *ph, double t, const nt_canonical *c,
 		rc = aero_loads(ph, t, c, env, &loads, err);
 	if (rc)
 		return rc;
-	double rad = nt_norm3(c->P);
-	double g = -s->planet.gm / (rad * rad * rad);
-	double f_inertial[3], h[3], wxh[3];
+	double g[3], f_inertial[3], h[3], wxh[3];
+	nt_gravity(&s->planet, c->P, g);
 	nt_mat_t_vec(NT_CMAT(env->T), loads.force, f_inertial);
 	nt_mat_vec(s->vehicle.inertia, c->omega, h);
 	nt_cross3(c->omega, h, wxh);
 	for (int i = 0; i < 3; i++) {
 		r->P[i] = c->V[i];
-		r->V[i] = g * c->P[i] + f_inertial[i] / s->vehicle.mass;
+		r->V[i] = g[i] + f_inertial[i] / s->vehicle.mass;
 		r->H[i] = loads.moment[i] - wxh[i];
 	}
 	nt_mat_vec(s->vehicle.inertia_inv, r->H, r->omega);
@@ -169,12 +250,13 @@ int nt_rates_eval(const nt_physics *ph, double t, const nt_canonical *c,
 	return 0;
 }
 
-double nt_downrange(const nt_settings *s, const double p0[3],
+double nt_downrange(const nt_settings *s, const double p0[3], double t,
 		    const double p[3])
 {
-	double x[3];
-	nt_cross3(p0, p, x);
-	return s->planet.radius * atan2(nt_norm3(x), nt_dot3(p0, p));
+	double fixed[3], x[3];
+	nt_earth_to_fixed(&s->planet, t, p, fixed);
+	nt_cross3(p0, fixed, x);
+	return s->planet.radius * atan2(nt_norm3(x), nt_dot3(p0, fixed));
 }
 
 int nt_quantity_value(nt_quantity q, double t, const nt_environment *env,

@@ -22,10 +22,15 @@ typedef struct nt_physics {
 
 /* What the body sees at one instant. */
 typedef struct nt_environment {
-	double altitude, latitude, longitude; /* m, rad (geocentric) */
-	double speed;                         /* inertial, m/s */
-	double flight_path_angle;             /* rad */
-	double T[3][3];                       /* geocentric to body */
+	double altitude, latitude, longitude; /* m; rad, geodetic, earth-fixed */
+	double speed;             /* relative to the earth, m/s */
+	double flight_path_angle; /* of the earth-relative velocity, rad */
+	double inertial_speed;    /* m/s */
+	double velocity_ned[3];   /* earth-relative, north east down, m/s */
+	double euler[3];          /* yaw pitch roll, 3-2-1 from NED, rad */
+	double gravity;           /* |g|, m/s^2, without centrifugal term */
+	double T[3][3];           /* inertial to body */
+	double ned[3][3];         /* rows: north, east, down in inertial axes */
 	nt_atmosphere air;
 	double velocity_body[3];  /* air-relative, body axes */
 	double air_speed, alpha, theta_v;
@@ -45,8 +50,9 @@ int nt_environment_eval(const nt_physics *ph, double t, const nt_canonical *c,
 int nt_rates_eval(const nt_physics *ph, double t, const nt_canonical *c,
 		  nt_canonical_rates *r, nt_environment *env, nt_err *err);
 
-/* Great-circle distance on the surface between two positions, m. */
-double nt_downrange(const nt_settings *s, const double p0[3],
+/* Great-circle distance over the surface (radius: the planet's) between
+ * the points below the initial position p0 (t = 0) and p at time t. */
+double nt_downrange(const nt_settings *s, const double p0[3], double t,
 		    const double p[3]);
 
 /* Value of a guard quantity in env (time from t); -1 with err when the

@@ -19,22 +19,43 @@ static const nt_param simulation[] = {
 	{ "stop_altitude", NT_P_REAL, "ft", "0 ft", 0, 0, 0, 0, NULL,
 	  "altitude of the ground event that ends the flight" },
 	{ "max_time", NT_P_REAL, "s", "1000 s", POSITIVE, 0, 0, INFINITY, NULL,
-	  "the run fails if it has not reached the ground by then" },
+	  "the run fails if it has not reached the ground (or end_time) by "
+	  "then" },
+	{ "end_time", NT_P_REAL, "s", NULL, POSITIVE, 0, 0, INFINITY, NULL,
+	  "when given, the run completes at this time (an event named 'end'), "
+	  "as in the NESC check cases; without it, only the ground ends a run" },
 	{ "event_tolerance", NT_P_REAL, "ft", "1e-6 ft", POSITIVE, 0, 0,
 	  INFINITY, NULL, "events are located to this altitude tolerance" },
 	{ "rtol", NT_P_REAL, "", "1e-8", POSITIVE, 0, 0, 1, NULL,
 	  "relative tolerance of error-controlled integrators" },
 	{ "atol", NT_P_REAL, "", "1e-8", POSITIVE, 0, 0, INFINITY, NULL,
-	  "absolute tolerance (in state units, SI) of error-controlled "
-	  "integrators" },
+	  "absolute tolerance of error-controlled integrators, scaled per "
+	  "state component by its size when its formulation was entered: "
+	  "component i is within tolerance when its error is at most "
+	  "atol*max(1, |y_i at entry|) + rtol*|y_i| (see docs/policies.md)" },
 	{ 0 },
 };
 
+static const char *const planet_models[] = { "sphere", "wgs84", NULL };
+
+/* With model = wgs84 every other key defaults to WGS-84; with sphere,
+ * radius and gm are required and the rest default to zero. */
 static const nt_param planet[] = {
-	{ "radius", NT_P_REAL, "ft", NULL, REQ | POSITIVE, 0, 0, INFINITY,
-	  NULL, "radius of the spherical planet" },
-	{ "gm", NT_P_REAL, "ft^3/s^2", NULL, REQ | POSITIVE, 0, 0, INFINITY,
-	  NULL, "gravitational parameter G*M" },
+	{ "model", NT_P_ENUM, NULL, "sphere", 0, 0, 0, 0, planet_models,
+	  "sphere: radius, gm, optional rotation_rate; wgs84: the rotating "
+	  "WGS-84 ellipsoid with J2 gravity (each value may be overridden)" },
+	{ "radius", NT_P_REAL, "ft", NULL, POSITIVE, 0, 0, INFINITY, NULL,
+	  "sphere radius, or the ellipsoid's semi-major axis (wgs84: "
+	  "6378137 m)" },
+	{ "gm", NT_P_REAL, "ft^3/s^2", NULL, POSITIVE, 0, 0, INFINITY, NULL,
+	  "gravitational parameter G*M (wgs84: 3.986004418e14 m^3/s^2)" },
+	{ "flattening", NT_P_REAL, "", NULL, RANGE | NT_P_MAX_EXCLUSIVE, 0, 0,
+	  1, NULL, "ellipsoid flattening f (sphere: 0; wgs84: 1/298.257223563)" },
+	{ "j2", NT_P_REAL, "", NULL, RANGE, 0, -1, 1, NULL,
+	  "second zonal harmonic about the spin axis (sphere: 0; wgs84: "
+	  "1.08262998905e-3)" },
+	{ "rotation_rate", NT_P_REAL, "rad/s", NULL, RANGE, 0, -1, 1, NULL,
+	  "spin rate about the z axis (sphere: 0; wgs84: 7.292115e-5 rad/s)" },
 	{ 0 },
 };
 
@@ -52,25 +73,39 @@ static const nt_param vehicle[] = {
 	{ 0 },
 };
 
+static const char *const frames[] = { "inertial", "earth", NULL };
+
 static const nt_param initial[] = {
 	{ "altitude", NT_P_REAL, "ft", NULL, REQ | RANGE, 0, 0, INFINITY, NULL,
-	  "altitude above the sphere" },
+	  "height above the sphere or ellipsoid" },
 	{ "latitude", NT_P_REAL, "deg", "0 deg", RANGE, 0, -M_PI / 2, M_PI / 2,
-	  NULL, "geocentric latitude" },
+	  NULL, "geodetic latitude (geocentric on a sphere)" },
 	{ "longitude", NT_P_REAL, "deg", "0 deg", RANGE, 0, -2 * M_PI,
 	  2 * M_PI, NULL, "longitude" },
 	{ "azimuth", NT_P_REAL, "deg", "0 deg", RANGE, 0, -2 * M_PI, 2 * M_PI,
 	  NULL, "heading of the velocity, from north towards east" },
-	{ "flight_path_angle", NT_P_REAL, "deg", NULL, REQ | RANGE, 0,
-	  -M_PI / 2, M_PI / 2, NULL,
-	  "angle of the velocity above the local horizontal (negative: diving)" },
-	{ "speed", NT_P_REAL, "ft/s", NULL, REQ | POSITIVE, 0, 0, INFINITY,
-	  NULL, "inertial speed" },
+	{ "flight_path_angle", NT_P_REAL, "deg", NULL, RANGE, 0, -M_PI / 2,
+	  M_PI / 2, NULL, "angle of the velocity above the local horizontal "
+	  "(negative: diving); required unless velocity_ned is given" },
+	{ "speed", NT_P_REAL, "ft/s", NULL, POSITIVE, 0, 0, INFINITY, NULL,
+	  "speed; required unless velocity_ned is given" },
+	{ "velocity_frame", NT_P_ENUM, NULL, "inertial", 0, 0, 0, 0, frames,
+	  "whether speed, flight_path_angle and azimuth are relative to the "
+	  "inertial frame or to the rotating earth" },
+	{ "velocity_ned", NT_P_VECTOR, "ft/s", NULL, 0, 3, 0, 0, NULL,
+	  "velocity relative to the earth in local north, east, down "
+	  "(instead of speed, flight_path_angle and azimuth)" },
 	{ "angle_of_attack", NT_P_REAL, "deg", "0 deg", RANGE, 0, -M_PI, M_PI,
 	  NULL, "rotation of the body about its y axis from the velocity "
 		"frame (positive: nose above the velocity)" },
+	{ "euler_angles", NT_P_VECTOR, "deg", NULL, 0, 3, 0, 0, NULL,
+	  "yaw pitch roll, 3-2-1 from local north-east-down to body axes "
+	  "(instead of the velocity frame and angle_of_attack)" },
 	{ "body_rates", NT_P_VECTOR, "rad/s", NULL, REQ, 3, 0, 0, NULL,
-	  "inertial body rates omega1 omega2 omega3 in body axes" },
+	  "body rates omega1 omega2 omega3 in body axes" },
+	{ "body_rates_frame", NT_P_ENUM, NULL, "inertial", 0, 0, 0, 0, frames,
+	  "whether body_rates are relative to the inertial frame or to the "
+	  "rotating earth" },
 	{ 0 },
 };
 
@@ -90,12 +125,19 @@ static const nt_param output[] = {
 
 const nt_core_section nt_core_sections[] = {
 	{ "simulation", simulation, "time, integrator and stopping" },
-	{ "planet", planet, "the spherical, non-rotating planet" },
+	{ "planet", planet, "the planet: sphere or WGS-84 ellipsoid, gravity, "
+	  "rotation" },
 	{ "vehicle", vehicle, "the rigid body" },
 	{ "initial", initial, "the state at t = 0" },
 	{ "output", output, "what is written where" },
 	{ NULL, NULL, NULL },
 };
+
+/* An absent optional key keeps *out. */
+static int optional_real(const nt_config *c, const char *key, double *out)
+{
+	return nt_config_count(c, key) ? nt_config_get_real(c, key, out) : 0;
+}
 
 static int read_simulation(nt_settings *s, const nt_config *c)
 {
@@ -103,28 +145,88 @@ static int read_simulation(nt_settings *s, const nt_config *c)
 	return !s->integrator ||
 	       nt_config_get_real(c, "stop_altitude", &s->stop_altitude) ||
 	       nt_config_get_real(c, "max_time", &s->max_time) ||
+	       optional_real(c, "end_time", &s->end_time) ||
 	       nt_config_get_real(c, "event_tolerance", &s->event_tolerance) ||
 	       nt_config_get_real(c, "rtol", &s->rtol) ||
 	       nt_config_get_real(c, "atol", &s->atol);
 }
 
-static int read_planet(nt_settings *s, const nt_config *c)
+static int read_planet(nt_settings *s, const nt_config *c, nt_err *err)
 {
-	return nt_config_get_real(c, "radius", &s->planet.radius) ||
-	       nt_config_get_real(c, "gm", &s->planet.gm);
+	nt_planet *p = &s->planet;
+	const char *model = nt_config_get_string(c, "model");
+	int wgs84 = model && strcmp(model, "wgs84") == 0;
+	*p = wgs84 ? (nt_planet){ 6378137.0, 3.986004418e14,
+				  1 / 298.257223563, 1.08262998905e-3,
+				  7.292115e-5 }
+		   : (nt_planet){ 0 };
+	const char *missing = !nt_config_count(c, "radius") ? "radius"
+			      : !nt_config_count(c, "gm")   ? "gm"
+							    : NULL;
+	char where[256];
+	if (!wgs84 && missing)
+		return nt_err_set(err, "%s: [planet] missing required key '%s' "
+				  "(model = sphere needs radius and gm)",
+				  nt_config_key_where(c, "model", where,
+						      sizeof where), missing);
+	return optional_real(c, "radius", &p->radius) ||
+	       optional_real(c, "gm", &p->gm) ||
+	       optional_real(c, "flattening", &p->flattening) ||
+	       optional_real(c, "j2", &p->j2) ||
+	       optional_real(c, "rotation_rate", &p->rotation_rate);
 }
 
-static int read_initial(nt_settings *s, const nt_config *c)
+static int is_earth(const nt_config *c, const char *key)
+{
+	const char *v = nt_config_get_string(c, key);
+	return v && strcmp(v, "earth") == 0;
+}
+
+/* The velocity: speed and flight_path_angle, or velocity_ned. */
+static int read_velocity(nt_initial *i, const nt_config *c, nt_err *err)
+{
+	i->has_velocity_ned = nt_config_count(c, "velocity_ned") > 0;
+	int polar = nt_config_count(c, "speed") + nt_config_count(c,
+				"flight_path_angle");
+	char where[256];
+	nt_config_key_where(c, "velocity_ned", where, sizeof where);
+	if (i->has_velocity_ned && polar)
+		return nt_err_set(err, "%s: [initial] give either velocity_ned "
+				  "or speed and flight_path_angle, not both",
+				  where);
+	if (i->has_velocity_ned)
+		return nt_config_get_vector(c, "velocity_ned", i->velocity_ned,
+					    3);
+	if (polar != 2)
+		return nt_err_set(err, "%s: [initial] missing required key "
+				  "'%s' (or give velocity_ned)", where,
+				  nt_config_count(c, "speed") ? "flight_path_angle"
+							      : "speed");
+	i->velocity_earth = is_earth(c, "velocity_frame");
+	return nt_config_get_real(c, "speed", &i->speed) ||
+	       nt_config_get_real(c, "flight_path_angle",
+				  &i->flight_path_angle);
+}
+
+static int read_initial(nt_settings *s, const nt_config *c, nt_err *err)
 {
 	nt_initial *i = &s->initial;
-	return nt_config_get_real(c, "altitude", &i->altitude) ||
+	i->has_euler = nt_config_count(c, "euler_angles") > 0;
+	char where[256];
+	if (i->has_euler && nt_config_count(c, "angle_of_attack"))
+		return nt_err_set(err, "%s: [initial] give either euler_angles "
+				  "or angle_of_attack, not both",
+				  nt_config_key_where(c, "euler_angles", where,
+						      sizeof where));
+	i->rates_earth = is_earth(c, "body_rates_frame");
+	return read_velocity(i, c, err) ||
+	       nt_config_get_real(c, "altitude", &i->altitude) ||
 	       nt_config_get_real(c, "latitude", &i->latitude) ||
 	       nt_config_get_real(c, "longitude", &i->longitude) ||
 	       nt_config_get_real(c, "azimuth", &i->azimuth) ||
-	       nt_config_get_real(c, "flight_path_angle",
-				  &i->flight_path_angle) ||
-	       nt_config_get_real(c, "speed", &i->speed) ||
 	       nt_config_get_real(c, "angle_of_attack", &i->angle_of_attack) ||
+	       (i->has_euler &&
+		nt_config_get_vector(c, "euler_angles", i->euler_angles, 3)) ||
 	       nt_config_get_vector(c, "body_rates", i->body_rates, 3);
 }
 
@@ -177,10 +279,15 @@ static int read_vehicle(nt_settings *s, const nt_config *c, nt_err *err)
 	memcpy(v->inertia, m, sizeof m);
 	if (invert_spd(NT_CMAT(m), v->inertia_inv)) {
 		char where[256];
-		return nt_err_set(err, "%s: [vehicle] inertia: the inertia "
-				  "matrix is not positive definite",
-				  nt_config_key_where(c, "inertia", where,
-						      sizeof where));
+		/* Blame the products when they were given: the diagonal alone
+		 * was checked positive by its range. */
+		const char *key = nt_config_count(c, "inertia_products")
+					  ? "inertia_products"
+					  : "inertia";
+		return nt_err_set(err, "%s: [vehicle] %s: the inertia matrix "
+				  "(inertia and inertia_products) is not "
+				  "positive definite", nt_config_key_where(c, key,
+				  where, sizeof where), key);
 	}
 	return 0;
 }
@@ -189,9 +296,9 @@ static int read_section(nt_settings *s, const char *name, nt_config *c,
 			nt_err *err)
 {
 	int rc = strcmp(name, "simulation") == 0 ? read_simulation(s, c)
-	       : strcmp(name, "planet") == 0	 ? read_planet(s, c)
+	       : strcmp(name, "planet") == 0	 ? read_planet(s, c, err)
 	       : strcmp(name, "vehicle") == 0	 ? read_vehicle(s, c, err)
-	       : strcmp(name, "initial") == 0	 ? read_initial(s, c)
+	       : strcmp(name, "initial") == 0	 ? read_initial(s, c, err)
 						 : read_output(s, c);
 	if (rc && !err->msg[0])
 		nt_err_set(err, "[%s]: internal error reading the section", name);

@@ -11,12 +11,19 @@
 typedef struct nt_initial {
 	double altitude, latitude, longitude, azimuth; /* m, rad */
 	double flight_path_angle, speed, angle_of_attack;
-	double body_rates[3]; /* rad/s, body axes, inertial */
+	int velocity_earth;      /* speed etc. relative to the rotating earth */
+	int has_velocity_ned;
+	double velocity_ned[3];  /* m/s, earth-relative, north east down */
+	int has_euler;
+	double euler_angles[3];  /* yaw pitch roll, rad, NED to body */
+	double body_rates[3];    /* rad/s, body axes */
+	int rates_earth;         /* body_rates relative to the earth */
 } nt_initial;
 
 typedef struct nt_settings {
 	const nt_stepper_type *integrator;
 	double stop_altitude, max_time, event_tolerance; /* m, s, m */
+	double end_time;  /* s; 0: none, the ground ends the run */
 	double rtol, atol;
 	nt_planet planet;
 	nt_vehicle vehicle;

@@ -100,9 +100,14 @@ typedef struct nt_vehicle {
 	double inertia_inv[3][3];
 } nt_vehicle;
 
+/* The planet ([planet] in the config).  Inertial axes coincide with the
+ * planet-fixed axes at t = 0 and z is the spin axis. */
 typedef struct nt_planet {
-	double radius; /* m */
-	double gm;     /* m^3/s^2 */
+	double radius;        /* m: sphere radius, or the ellipsoid's semi-major axis */
+	double gm;            /* m^3/s^2 */
+	double flattening;    /* 0 for a sphere */
+	double j2;            /* 0: 1/r^2 gravity */
+	double rotation_rate; /* rad/s about z; 0: not rotating */
 } nt_planet;
 
 /* The canonical state every formulation maps to and from.  Geocentric
@@ -232,7 +237,10 @@ typedef struct nt_atmosphere {
 	double pressure;       /* Pa; 0 when the model has none */
 	double density;        /* kg/m^3 */
 	double speed_of_sound; /* m/s; 0 when the model has none */
-	double wind[3];        /* m/s, geocentric inertial; zero when still */
+	/* Wind relative to the planet's surface, in local north, east, down
+	 * components (m/s); zero when still.  The core turns it into the
+	 * inertial frame and adds the planet's rotation. */
+	double wind_ned[3];
 } nt_atmosphere;
 
 typedef struct nt_atmosphere_ops {
@@ -253,6 +261,8 @@ typedef struct nt_aero_query {
 	double dynamic_pressure; /* Pa */
 	double mach;             /* 0 when the atmosphere gives no speed of sound */
 	const int *side;         /* one per guard this plugin declared */
+	double omega_air[3];     /* body rates relative to the air mass (the
+				    rotating planet), rad/s */
 } nt_aero_query;
 
 typedef struct nt_aero_loads {

@@ -1,0 +1,205 @@
+/* us1976.c - the U.S. Standard Atmosphere 1976, -5 km to 1000 km geometric
+ * altitude (docs/atmospheres.md).
+ *
+ * Below 86 km: the seven geopotential layers, evaluated in closed form.
+ * Above: the standard's kinetic temperature in closed form, and the total
+ * number density N and mass density rho from the species N2, O, O2, Ar, He
+ * and H, integrated from the standard's diffusion equations at create()
+ * onto a grid held by the instance (us1976_tables.h) and interpolated in
+ * log space.  p = N k T above 86 km; the speed of sound is the standard's
+ * sqrt(gamma R* TM / M0) below 86 km and sqrt(gamma R* T / M) with the
+ * mixture's M above.  Optional: a constant north/east wind, a temperature
+ * offset (hot or cold day), and what to do above 1000 km. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "nutate/plugin.h"
+#include "us1976_tables.h"
+
+enum { ABOVE_ERROR, ABOVE_VACUUM, ABOVE_CLAMP };
+static const char *const above_choices[] = { "error", "vacuum", "clamp",
+					     NULL };
+
+typedef struct us1976 {
+	nt_instance base;
+	double wind_north, wind_east; /* m/s */
+	double temperature_offset;    /* K */
+	int above;                    /* ABOVE_* */
+	us76_lower lower;
+	/* Number and mass densities above 86 km are the standard's times
+	 * this: the ratio of the offset lower atmosphere's pressure at 86 km
+	 * to the standard's (1 without an offset). */
+	double upper_scale;
+	size_t n_knots;
+	us76_knot knots[]; /* on us76_grid */
+} us1976;
+
+static const nt_param params[] = {
+	{ .key = "wind_north", .type = NT_P_REAL, .unit = "m/s",
+	  .default_value = "0 m/s",
+	  .doc = "constant wind towards the local north at every altitude, "
+		 "relative to the surface (on a non-rotating planet: to the "
+		 "inertial frame)" },
+	{ .key = "wind_east", .type = NT_P_REAL, .unit = "m/s",
+	  .default_value = "0 m/s",
+	  .doc = "constant wind towards the local east at every altitude, "
+		 "relative to the surface" },
+	{ .key = "temperature_offset", .type = NT_P_REAL, .unit = "K",
+	  .default_value = "0 K", .flags = NT_P_RANGE, .min = -100, .max = 100,
+	  .doc = "hot/cold day: added to the temperature up to 71 km "
+		 "geopotential, tapered to 0 at 86 km; pressure stays "
+		 "hydrostatic from 101325 Pa at sea level" },
+	{ .key = "above_1000km", .type = NT_P_ENUM,
+	  .default_value = "error", .choices = above_choices,
+	  .doc = "above the standard's 1000 km top: error (fatal, the "
+		 "default), vacuum (no density or pressure; temperature and "
+		 "speed of sound of 1000 km) or clamp (the 1000 km values)" },
+	{ 0 },
+};
+
+static int create(const nt_host *host, const nt_config *cfg,
+		  nt_instance **out, nt_err *err)
+{
+	size_t n = us76_knot_count(us76_grid, US76_GRID_SEGMENTS);
+	us1976 *self = calloc(1, sizeof *self + n * sizeof self->knots[0]);
+	us76_node *nodes = malloc(n * sizeof *nodes);
+	if (!self || !nodes) {
+		free(self);
+		free(nodes);
+		snprintf(err->msg, sizeof err->msg, "out of memory");
+		return NT_ENOMEM;
+	}
+	const char *above = host->get_string(cfg, "above_1000km");
+	if (host->get_real(cfg, "wind_north", &self->wind_north) ||
+	    host->get_real(cfg, "wind_east", &self->wind_east) ||
+	    host->get_real(cfg, "temperature_offset",
+			   &self->temperature_offset) || !above) {
+		snprintf(err->msg, sizeof err->msg, "cannot read parameters");
+		free(self);
+		free(nodes);
+		return NT_EINVAL;
+	}
+	self->above = -1;
+	for (int i = 0; above_choices[i]; i++)
+		if (strcmp(above, above_choices[i]) == 0)
+			self->above = i;
+	if (self->above < 0 || !(fabs(self->temperature_offset) <= 100)) {
+		snprintf(err->msg, sizeof err->msg,
+			 "above_1000km '%s' or temperature_offset %g K out of "
+			 "range", above, self->temperature_offset);
+		free(self);
+		free(nodes);
+		return NT_EINVAL;
+	}
+
+	us76_lower standard;
+	double t, tm, p_std, p;
+	us76_lower_init(&standard, 0.0);
+	us76_lower_init(&self->lower, self->temperature_offset);
+	us76_lower_eval(&standard, US76_Z7, &t, &tm, &p_std);
+	us76_lower_eval(&self->lower, US76_Z7, &t, &tm, &p);
+	self->upper_scale = p / p_std;
+
+	us76_upper_build(us76_grid, US76_GRID_SEGMENTS, US76_SUBSTEPS, nodes);
+	for (size_t k = 0; k < n; k++)
+		us76_knot_from_node(&nodes[k], &self->knots[k]);
+	free(nodes);
+	self->n_knots = n;
+	*out = &self->base;
+	return NT_OK;
+}
+
+static void destroy(nt_instance *self)
+{
+	free(self);
+}
+
+/* Temperature, pressure, density and speed of sound at z in [-5, 1000] km. */
+static void standard_air(const us1976 *self, double z, nt_atmosphere *out)
+{
+	if (z < US76_Z7) {
+		double T, TM, P;
+		us76_lower_eval(&self->lower, z, &T, &TM, &P);
+		out->temperature = T;
+		out->pressure = P;
+		out->density = P * US76_M0 / (US76_RSTAR * TM);
+		out->speed_of_sound =
+			sqrt(US76_GAMMA * US76_RSTAR * TM / US76_M0);
+		return;
+	}
+	double T, dT, lnN, lnrho;
+	us76_upper_temperature(z, &T, &dT);
+	us76_upper_interp(us76_grid, US76_GRID_SEGMENTS, self->knots, z, &lnN,
+			  &lnrho);
+	double N = exp(lnN), rho = exp(lnrho);
+	double M = rho * US76_NA / N; /* kg/kmol */
+	out->temperature = T;
+	out->pressure = self->upper_scale * N * US76_KB * T;
+	out->density = self->upper_scale * rho;
+	out->speed_of_sound = sqrt(US76_GAMMA * US76_RSTAR * T / M);
+}
+
+static int eval(const nt_instance *base, const nt_atmo_query *q,
+		nt_atmosphere *out, nt_err *err)
+{
+	const us1976 *self = (const us1976 *)base;
+	double z = q->altitude;
+	*out = (nt_atmosphere){ 0 };
+	if (isnan(z)) {
+		snprintf(err->msg, sizeof err->msg, "altitude is not a number");
+		return NT_ERANGE;
+	}
+	if (z < US76_Z_MIN) {
+		snprintf(err->msg, sizeof err->msg,
+			 "altitude %.3f m is below -5 km, the bottom of the "
+			 "U.S. Standard Atmosphere 1976", z);
+		return NT_ERANGE;
+	}
+	if (z > US76_Z_MAX) {
+		if (self->above == ABOVE_ERROR || !isfinite(z)) {
+			snprintf(err->msg, sizeof err->msg,
+				 "altitude %.3f km is above 1000 km, the top "
+				 "of the U.S. Standard Atmosphere 1976 (set "
+				 "above_1000km = vacuum or clamp in "
+				 "[atmosphere] to fly there)", z / 1000.0);
+			return NT_ERANGE;
+		}
+		standard_air(self, US76_Z_MAX, out);
+		if (self->above == ABOVE_VACUUM)
+			out->density = out->pressure = 0.0;
+	} else {
+		standard_air(self, z, out);
+	}
+	/* Local north-east-down, relative to the surface: the core turns it
+	 * into the inertial frame (and adds the planet's rotation, if any). */
+	out->wind_ned[0] = self->wind_north;
+	out->wind_ned[1] = self->wind_east;
+	return NT_OK;
+}
+
+static const nt_atmosphere_ops ops = {
+	.struct_size = sizeof ops,
+	.eval = eval,
+};
+
+static const nt_plugin_desc desc = {
+	.abi_major = NT_ABI_MAJOR,
+	.abi_minor = NT_ABI_MINOR,
+	.struct_size = sizeof desc,
+	.kind = NT_KIND_ATMOSPHERE,
+	.name = "us1976",
+	.version = "1.0",
+	.doc = "U.S. Standard Atmosphere 1976, -5 to 1000 km: T, p, rho, "
+	       "speed of sound; optional constant wind",
+	.params = params,
+	.create = create,
+	.destroy = destroy,
+	.ops = &ops,
+};
+
+NT_EXPORT const nt_plugin_desc *nt_plugin_query(uint32_t index)
+{
+	return index == 0 ? &desc : NULL;
+}

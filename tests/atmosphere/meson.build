@@ -1,0 +1,27 @@
+# The atmosphere plugins.  test_us1976 drives build/plugins/us1976.so
+# through the ABI with a fake host, then flies steep-low-us1976.ini through
+# the nutate program; test_us1976_species checks the species number
+# densities of plugins/atmosphere/us1976_tables.h against the standard's
+# Table VIII and the accuracy of the integration and of the interpolation.
+if plugin_files.has_key('us1976')
+  test('us1976', executable('test_us1976', 'test_us1976.c',
+      include_directories: nutate_inc,
+      dependencies: [cmocka_dep, dl_dep, m_dep],
+      install: false),
+    args: [plugin_files['us1976']],
+    env: {
+      'NUTATE_PLUGIN_PATH': plugin_build_dir,
+      'NUTATE_SOURCE_ROOT': meson.project_source_root(),
+      'NUTATE_PROGRAM': nutate_exe.full_path(),
+    },
+    depends: [plugin_targets, nutate_exe],
+    suite: 'atmosphere',
+    timeout: 120)
+  test('us1976-species', executable('test_us1976_species',
+      'test_us1976_species.c',
+      include_directories: [nutate_inc,
+                            include_directories('../../plugins/atmosphere')],
+      dependencies: [cmocka_dep, m_dep],
+      install: false),
+    suite: 'atmosphere')
+endif

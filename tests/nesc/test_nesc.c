@@ -1,0 +1,274 @@
+/* test_nesc.c - NASA's 6-DOF verification check cases (NASA/TM-2015-
+ * 218675) as a test suite: each case with reference data in
+ * ../shared/nesc/data is flown from configs/nesc/ and compared, at every
+ * whole second, with the median of the NASA tools (the case's named
+ * outlier left out), to the kit's rule: tol = max(floor, 2 x the tools'
+ * largest spread over the run).  Prints the worst deviation per quantity
+ * as a fraction of its tolerance.  Skips (77) without the kit. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fly.h"
+
+#define MAX_COLS 64
+#define MAX_ROWS 32 /* t = 0 .. 30 s */
+#define TOOLS 6
+#define DEG (180 / M_PI)
+
+typedef struct table {
+	int present;
+	char names[MAX_COLS][64];
+	int n_cols;
+	double v[MAX_ROWS][MAX_COLS]; /* by whole second */
+	int have[MAX_ROWS];
+} table;
+
+typedef struct quantity {
+	const char *column;
+	double floor; /* the kit's suggested tolerance floor */
+	int angle;    /* compare modulo 360 deg */
+} quantity;
+
+static const quantity quantities[] = {
+	{ "altitudeMsl_ft", 0.01, 0 },
+	{ "latitude_deg", 1e-7, 1 },
+	{ "longitude_deg", 1e-7, 1 },
+	{ "feVelocity_ft_s_X", 1e-3, 0 },
+	{ "feVelocity_ft_s_Y", 1e-3, 0 },
+	{ "feVelocity_ft_s_Z", 1e-3, 0 },
+	{ "eulerAngle_deg_Yaw", 1e-4, 1 },
+	{ "eulerAngle_deg_Pitch", 1e-4, 1 },
+	{ "eulerAngle_deg_Roll", 1e-4, 1 },
+	{ "bodyAngularRateWrtEi_deg_s_Roll", 1e-4, 0 },
+	{ "bodyAngularRateWrtEi_deg_s_Pitch", 1e-4, 0 },
+	{ "bodyAngularRateWrtEi_deg_s_Yaw", 1e-4, 0 },
+};
+#define N_QUANTITIES (sizeof quantities / sizeof *quantities)
+
+typedef struct nesc_case {
+	int number;
+	int outlier; /* tool left out, 0: none */
+} nesc_case;
+
+static const nesc_case cases[] = { { 1, 2 }, { 2, 2 }, { 3, 2 },
+				   { 4, 2 }, { 6, 3 }, { 9, 0 } };
+
+static int read_table(const char *path, table *t)
+{
+	FILE *f = fopen(path, "r");
+	static char line[16384];
+	memset(t, 0, sizeof *t);
+	if (!f)
+		return -1;
+	if (!fgets(line, sizeof line, f)) {
+		fclose(f);
+		return -1;
+	}
+	for (char *save, *tok = strtok_r(line, ",\r\n", &save);
+	     tok && t->n_cols < MAX_COLS; tok = strtok_r(NULL, ",\r\n", &save))
+		snprintf(t->names[t->n_cols++], 64, "%s", tok);
+	while (fgets(line, sizeof line, f)) {
+		double row[MAX_COLS];
+		int n = 0;
+		for (char *save, *tok = strtok_r(line, ",\r\n", &save);
+		     tok && n < MAX_COLS; tok = strtok_r(NULL, ",\r\n", &save))
+			row[n++] = strtod(tok, NULL);
+		long sec = lround(row[0]);
+		if (n < t->n_cols || sec < 0 || sec >= MAX_ROWS)
+			continue;
+		memcpy(t->v[sec], row, sizeof row);
+		t->have[sec] = 1;
+	}
+	fclose(f);
+	t->present = 1;
+	return 0;
+}
+
+/* First column of that name (sim_05 repeats one). */
+static int column(const table *t, const char *name)
+{
+	for (int i = 0; i < t->n_cols; i++)
+		if (strcmp(t->names[i], name) == 0)
+			return i;
+	return -1;
+}
+
+static double wrap180(double d)
+{
+	return d - 360 * floor((d + 180) / 360);
+}
+
+static double median(double *v, int n)
+{
+	for (int i = 1; i < n; i++)
+		for (int j = i; j > 0 && v[j - 1] > v[j]; j--) {
+			double x = v[j];
+			v[j] = v[j - 1];
+			v[j - 1] = x;
+		}
+	return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
+}
+
+/* Our value of quantity q in a trajectory row, in the data's units. */
+static double ours(const nt_event_record *r, size_t q)
+{
+	const nt_environment *e = &r->env;
+	switch (q) {
+	case 0: return e->altitude / FT;
+	case 1: return e->latitude * DEG;
+	case 2: return e->longitude * DEG;
+	case 3: case 4: case 5: return e->velocity_ned[q - 3] / FT;
+	case 6: case 7: case 8: return e->euler[q - 6] * DEG;
+	default: return r->c.omega[q - 9] * DEG;
+	}
+}
+
+/* Reference (median) and spread of quantity q at second s over tools. */
+static int reference(const table *tools, int outlier, const quantity *q,
+		     int s, double first, double *ref, double *spread)
+{
+	double v[TOOLS];
+	int n = 0;
+	for (int k = 0; k < TOOLS; k++) {
+		int c = column(&tools[k], q->column);
+		if (k + 1 == outlier || !tools[k].present || c < 0 ||
+		    !tools[k].have[s])
+			continue;
+		double x = tools[k].v[s][c];
+		v[n++] = q->angle ? first + wrap180(x - first) : x;
+	}
+	if (n == 0)
+		return -1;
+	double lo = v[0], hi = v[0];
+	for (int i = 1; i < n; i++)
+		lo = fmin(lo, v[i]), hi = fmax(hi, v[i]);
+	*spread = hi - lo;
+	*ref = median(v, n);
+	return 0;
+}
+
+static const nt_event_record *row_at(const flight *f, int s)
+{
+	for (size_t i = 0; i < f->n_rows; i++)
+		if (fabs(f->rows[i].t - s) < 1e-9)
+			return &f->rows[i];
+	return NULL;
+}
+
+/* Worst |ours - ref| / tol for quantity q; -1 when no tool has it. */
+static double check_quantity(const flight *f, const table *tools, int outlier,
+			     size_t q, double *worst_dev, double *tol_out)
+{
+	const quantity *qu = &quantities[q];
+	double ref[MAX_ROWS], s_max = 0, spread;
+	int have[MAX_ROWS] = { 0 }, any = 0;
+	for (int s = 0; s < MAX_ROWS; s++) {
+		const nt_event_record *r = row_at(f, s);
+		if (!r || reference(tools, outlier, qu, s, ours(r, q), &ref[s],
+				    &spread))
+			continue;
+		have[s] = any = 1;
+		s_max = fmax(s_max, spread);
+	}
+	if (!any)
+		return -1;
+	double tol = fmax(qu->floor, 2 * s_max), worst = 0;
+	*worst_dev = 0;
+	for (int s = 0; s < MAX_ROWS; s++) {
+		if (!have[s])
+			continue;
+		double d = ours(row_at(f, s), q) - ref[s];
+		if (qu->angle)
+			d = wrap180(d);
+		*worst_dev = fmax(*worst_dev, fabs(d));
+		worst = fmax(worst, fabs(d) / tol);
+	}
+	*tol_out = tol;
+	return worst;
+}
+
+static int run_case(const char *kit, const nesc_case *c)
+{
+	static table tools[TOOLS];
+	char cfg[64], path[1200];
+	for (int k = 0; k < TOOLS; k++) {
+		snprintf(path, sizeof path, "%s/data/Atmos_%02d_sim_%02d.csv", kit,
+			 c->number, k + 1);
+		read_table(path, &tools[k]);
+	}
+	snprintf(cfg, sizeof cfg, "nesc/case%02d.ini", c->number);
+	flight f;
+	if (fly(&f, cfg, NULL, 1)) {
+		printf("case %02d: did not fly: %s%s\n", c->number,
+		       f.res.message, f.load_error);
+		flight_free(&f);
+		return 1;
+	}
+	int failures = 0;
+	for (size_t q = 0; q < N_QUANTITIES; q++) {
+		double dev, tol, worst = check_quantity(&f, tools, c->outlier, q,
+							&dev, &tol);
+		if (worst < 0)
+			continue;
+		int ok = worst <= 1;
+		failures += !ok;
+		printf("case %02d %-34s worst %.3g (tolerance %.3g): %.2f of "
+		       "tolerance %s\n", c->number, quantities[q].column, dev, tol,
+		       worst, ok ? "ok" : "FAIL");
+	}
+	flight_free(&f);
+	return failures;
+}
+
+/* Cases 05, 07 and 10 have no reference data in the kit: they must fly
+ * the whole 30 s, and show the physics each one is about. */
+static int fly_without_data(void)
+{
+	int failures = 0;
+	static const int numbers[] = { 5, 7, 10 };
+	for (size_t i = 0; i < 3; i++) {
+		char cfg[64];
+		flight f;
+		snprintf(cfg, sizeof cfg, "nesc/case%02d.ini", numbers[i]);
+		int rc = fly(&f, cfg, NULL, 1);
+		const nt_event_record *end = &f.res.final;
+		double ve = end->env.velocity_ned[1] / FT;
+		double lat = end->env.latitude * DEG;
+		double lon = end->env.longitude * DEG;
+		int ok = rc == 0 && fabs(end->t - 30) < 1e-9;
+		if (numbers[i] == 7) /* the wind drags the sphere east */
+			ok = ok && ve > 0 && ve < 20;
+		if (numbers[i] == 10) /* north, and a little west (Coriolis) */
+			ok = ok && lat > 0 && lon < 0;
+		printf("case %02d (no reference data): t = %.3f s, altitude "
+		       "%.3f ft, V_E %.6f ft/s, latitude %.9f deg, longitude "
+		       "%.9f deg: %s\n", numbers[i], end->t,
+		       end->env.altitude / FT, ve, lat, lon, ok ? "ok" : "FAIL");
+		failures += !ok;
+		flight_free(&f);
+	}
+	return failures;
+}
+
+int main(void)
+{
+	const char *root = getenv("NUTATE_SOURCE_ROOT");
+	char kit[1024];
+	snprintf(kit, sizeof kit, "%s/../shared/nesc", root ? root : ".");
+	FILE *probe;
+	char probe_path[1100];
+	snprintf(probe_path, sizeof probe_path, "%s/CASES.md", kit);
+	if (!(probe = fopen(probe_path, "r"))) {
+		printf("NESC kit not found at %s: skipped\n", kit);
+		return 77;
+	}
+	fclose(probe);
+	int failures = 0;
+	for (size_t i = 0; i < sizeof cases / sizeof *cases; i++)
+		failures += run_case(kit, &cases[i]);
+	failures += fly_without_data();
+	printf("%d quantities outside their tolerance\n", failures);
+	return failures ? 1 : 0;
+}
