@@ -1,4 +1,5 @@
 /* config.c - validation of INI sections against declared parameters. */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -170,7 +171,12 @@ static int parse_value(const nt_param *p, const char *text, nt_value *val,
 		return check_range(p, val->v, n, msg, len);
 	}
 	case NT_P_INT:
+		errno = 0;
 		val->i = strtol(text, &end, 10);
+		if (errno == ERANGE) {
+			snprintf(msg, len, "'%s' is out of the integer range", text);
+			return -1;
+		}
 		if (end == text || *end) {
 			snprintf(msg, len, "'%s' is not an integer", text);
 			return -1;

@@ -47,6 +47,17 @@ typedef struct parse_ctx {
 	int failed;
 } parse_ctx;
 
+/* Nothing left after the line just read.  fgets() stops at a full buffer
+ * without reading on, so feof() cannot tell a last line that just fits
+ * from a longer one: look at the next character. */
+static int at_end(reader *rd)
+{
+	if (!rd->fp)
+		return !*rd->text;
+	int c = getc(rd->fp);
+	return c == EOF || ungetc(c, rd->fp) == EOF;
+}
+
 static char *read_line(char *buf, int size, void *stream)
 {
 	reader *rd = stream;
@@ -66,8 +77,7 @@ static char *read_line(char *buf, int size, void *stream)
 		rd->text += take;
 	}
 	size_t n = strlen(buf);
-	int at_end = rd->fp ? feof(rd->fp) : !*rd->text;
-	if (n == (size_t)size - 1 && buf[n - 1] != '\n' && !at_end &&
+	if (n == (size_t)size - 1 && buf[n - 1] != '\n' && !at_end(rd) &&
 	    !rd->too_long)
 		rd->too_long = rd->line;
 	note_section(rd, buf);
@@ -137,8 +147,13 @@ int nt_ini_read(nt_ini *ini, const char *path, const char *text, nt_err *err)
 	parse_ctx ctx = { ini, &rd, 0 };
 	int size_limit = ini_max_line - 3;
 	int rc = ini_parse_stream(read_line, &rd, handler, &ctx);
+	/* fopen() succeeds on a directory; reading it fails (EISDIR). */
+	int read_errno = rd.fp && ferror(rd.fp) ? errno : 0;
 	if (rd.fp)
 		fclose(rd.fp);
+	if (read_errno)
+		return nt_err_set(err, "%s: cannot read config: %s", path,
+				  strerror(read_errno));
 	if (ctx.failed)
 		return nt_err_set(err, "%s: out of memory", path);
 	if (rd.too_long)
@@ -167,6 +182,11 @@ int nt_ini_override(nt_ini *ini, const char *assignment, nt_err *err)
 				  assignment);
 	char section[128], key[128];
 	size_t ls = (size_t)(dot - assignment), lk = (size_t)(eq - dot - 1);
+	/* Blanks around the key and value mean nothing, as in the file. */
+	while (lk && (dot[lk] == ' ' || dot[lk] == '\t'))
+		lk--;
+	while (ls && (assignment[ls - 1] == ' ' || assignment[ls - 1] == '\t'))
+		ls--;
 	if (ls >= sizeof section || lk >= sizeof key)
 		return nt_err_set(err, "-s '%s': name too long", assignment);
 	memcpy(section, assignment, ls);
@@ -174,8 +194,17 @@ int nt_ini_override(nt_ini *ini, const char *assignment, nt_err *err)
 	memcpy(key, dot + 1, lk);
 	key[lk] = '\0';
 	const char *value = eq + 1;
-	while (*value == ' ')
+	while (*value == ' ' || *value == '\t')
 		value++;
+	char trimmed[512];
+	size_t lv = strlen(value);
+	while (lv && (value[lv - 1] == ' ' || value[lv - 1] == '\t'))
+		lv--;
+	if (lv >= sizeof trimmed)
+		return nt_err_set(err, "-s '%s': value too long", assignment);
+	memcpy(trimmed, value, lv);
+	trimmed[lv] = '\0';
+	value = trimmed;
 	nt_ini_entry *e = nt_ini_get(ini, section, key, 0);
 	if (e && nt_ini_count(ini, section, key) == 1) {
 		char *v = strdup(value);

@@ -95,8 +95,13 @@ static int check_sections(const nt_ini *ini, nt_err *err)
 		if (ini->section_lines[i])
 			snprintf(where, sizeof where, "%s:%d", ini->file,
 				 ini->section_lines[i]);
-		else
-			snprintf(where, sizeof where, "-s");
+		else /* named only by an override: show it */
+			for (size_t k = 0; k < ini->n; k++)
+				if (strcmp(ini->entries[k].section, s) == 0) {
+					nt_config_where(ini, &ini->entries[k],
+							where, sizeof where);
+					break;
+				}
 		return nt_err_set(err, "%s: unknown section [%s]%s%s%s", where,
 				  s, near ? "; did you mean [" : "",
 				  near ? near : "", near ? "]?" : "");

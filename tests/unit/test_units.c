@@ -24,7 +24,10 @@ static void check_rel(double got, double want, double rel, const char *what)
 			 rel);
 }
 
-static void check_has(const char *msg, const char *needle)
+/* noinline: GCC's -Wformat-overflow sees a NULL through inlining under
+ * the sanitizers (a false positive). */
+__attribute__((noinline)) static void check_has(const char *msg,
+					       const char *needle)
 {
 	if (!strstr(msg, needle))
 		fail_msg("message \"%s\" lacks \"%s\"", msg, needle);

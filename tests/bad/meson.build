@@ -1,0 +1,60 @@
+# The catalogue of bad configurations (issue 9): one case per file, each a
+# copy of configs/thesis/steep-low.ini with one thing broken and a header
+# saying what nutate must do (see tests/tools/run_catalogue.c).  Add a
+# case: write NAME.ini and list NAME here ('catalogue-complete' fails on
+# an unlisted file).
+catalogue_cases = [
+  'missing-config',
+  'unreadable-config',
+  'syntax-error',
+  'unknown-section',
+  'unknown-key',
+  'missing-required-key',
+  'duplicate-key',
+  'not-a-number',
+  'nan',
+  'inf',
+  'vector-count',
+  'wrong-dimension',
+  'unknown-unit',
+  'negative-mass',
+  'zero-length',
+  'zero-step',
+  'inertia-not-positive-definite',
+  'flight-path-angle-out-of-range',
+  'latitude-out-of-range',
+  'integrator-not-a-choice',
+  'policy-unknown-formulation',
+  'no-formulation',
+  'missing-plugin-key',
+  'unknown-plugin',
+  'wrong-kind',
+  'create-fails',
+  'broken-plugin-file',
+  'override-unknown-key',
+  'override-unknown-section',
+  'override-malformed',
+  'override-bad-value',
+  'unexpected-argument',
+  'output-not-writable',
+  'nan-aero',
+  'fatal-atmo',
+  'unstable',
+  'no-impact',
+]
+catalogue_files = []
+foreach name : catalogue_cases
+  catalogue_files += files(name + '.ini')
+endforeach
+catalogue_env = {'NUTATE_TEST_PLUGINS': test_plugin_dir}
+foreach name : catalogue_cases
+  test(name, run_catalogue,
+    args: [nutate_exe, files(name + '.ini')],
+    env: catalogue_env,
+    depends: [test_plugin_targets, plugin_targets],
+    suite: 'catalogue',
+    timeout: 90)
+endforeach
+test('catalogue-complete', run_catalogue,
+  args: ['--check-listed', meson.current_source_dir()] + catalogue_files,
+  suite: 'catalogue')

@@ -1,0 +1,388 @@
+/* test_loader.c - finding, opening and checking plugin files (loader.c).
+ *
+ * Usage: test_loader TESTPLUGINS_DIR GOOD_PLUGIN.so...
+ * TESTPLUGINS_DIR holds the deliberately broken plugins of tests/plugins;
+ * the good ones are the build's own plugins. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include <cmocka.h>
+
+#include <limits.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "loader.h"
+
+static const char *test_dir;
+static char **good;
+static int n_good;
+
+/* Not inlined: GCC 12 with -fsanitize=undefined warns of a null %s
+ * (format-overflow) in the inlined copies. */
+__attribute__((noinline)) static void check_has(const char *msg,
+						 const char *needle)
+{
+	if (!strstr(msg, needle))
+		fail_msg("message \"%s\" lacks \"%s\"", msg, needle);
+}
+
+static void test_path(char *buf, size_t len, const char *file)
+{
+	snprintf(buf, len, "%s/%s", test_dir, file);
+}
+
+/* A registry that searches only `dir` (not $NUTATE_PLUGIN_PATH, the
+ * build tree or the install directory). */
+static void registry_in(nt_registry *reg, const char *dir)
+{
+	nt_err err = { 0 };
+	if (nt_registry_init(reg, &err))
+		fail_msg("init: %s", err.msg);
+	for (size_t i = 0; i < reg->n_dirs; i++)
+		free(reg->dirs[i]);
+	reg->dirs[0] = strdup(dir);
+	assert_non_null(reg->dirs[0]);
+	reg->n_dirs = 1;
+}
+
+typedef struct broken_case {
+	const char *file;
+	const char *words[4]; /* all must appear in the message */
+} broken_case;
+
+static const broken_case broken[] = {
+	{ "bad_abi_major.so", { "ABI 99.", "supports 1.0", "rebuild" } },
+	{ "bad_abi_minor.so", { "ABI 1.99", "newer than this nutate",
+				"upgrade" } },
+	{ "bad_kind.so", { "bad-kind", "unknown kind 42" } },
+	{ "no_entry.so", { "no entry point", "nt_plugin_query" } },
+	{ "bad_params.so", { "bad-params", "parameter table", "'density0'",
+			     "declared twice" } },
+	{ "null_create.so", { "create" } },
+	{ "small_struct.so", { "8 bytes", "expected at least" } },
+};
+#define N_BROKEN (sizeof broken / sizeof *broken)
+
+static const char *const loadable[] = { "create_fails.so", "nan_aero.so",
+					"fatal_atmo.so" };
+#define N_LOADABLE (sizeof loadable / sizeof *loadable)
+
+static void test_broken_files(void **state)
+{
+	(void)state;
+	for (size_t i = 0; i < N_BROKEN; i++) {
+		nt_registry reg = { 0 };
+		nt_err err = { 0 };
+		char path[PATH_MAX];
+		test_path(path, sizeof path, broken[i].file);
+		if (nt_registry_open_file(&reg, path, &err) == 0)
+			fail_msg("%s was accepted", path);
+		print_message("%s\n", err.msg);
+		check_has(err.msg, path);
+		for (int w = 0; w < 4 && broken[i].words[w]; w++)
+			check_has(err.msg, broken[i].words[w]);
+		assert_int_equal(reg.n, 0); /* nothing of it registered */
+		nt_registry_close(&reg);
+	}
+}
+
+static void test_not_a_shared_object(void **state)
+{
+	(void)state;
+	nt_registry reg = { 0 };
+	nt_err err = { 0 };
+	char path[PATH_MAX];
+	test_path(path, sizeof path, "no-such-file.so");
+	assert_int_not_equal(nt_registry_open_file(&reg, path, &err), 0);
+	check_has(err.msg, path);
+	check_has(err.msg, "dlopen");
+	nt_registry_close(&reg);
+}
+
+/* Test plugins that are valid as descriptors (they fail later, at
+ * create() or during a run). */
+static void test_loadable_test_plugins(void **state)
+{
+	(void)state;
+	for (size_t i = 0; i < N_LOADABLE; i++) {
+		nt_registry reg = { 0 };
+		nt_err err = { 0 };
+		char path[PATH_MAX];
+		test_path(path, sizeof path, loadable[i]);
+		if (nt_registry_open_file(&reg, path, &err))
+			fail_msg("%s", err.msg);
+		assert_int_equal(reg.n, 1);
+		assert_int_equal(nt_desc_check(reg.plugins[0].desc, &err), 0);
+		assert_string_equal(reg.plugins[0].file, path);
+		nt_registry_close(&reg);
+	}
+	/* create_fails' create() fails as documented, touching nothing */
+	nt_registry reg = { 0 };
+	nt_err err = { 0 };
+	char path[PATH_MAX];
+	test_path(path, sizeof path, "create_fails.so");
+	assert_int_equal(nt_registry_open_file(&reg, path, &err), 0);
+	nt_instance dummy, *inst = &dummy; /* must be overwritten */
+	const nt_plugin_desc *d = reg.plugins[0].desc;
+	assert_int_equal(d->create(NULL, NULL, &inst, &err), NT_EINVAL);
+	assert_null(inst);
+	assert_string_equal(err.msg, "deliberate failure");
+	nt_registry_close(&reg);
+}
+
+static const char *base_name(const char *path)
+{
+	const char *s = strrchr(path, '/');
+	return s ? s + 1 : path;
+}
+
+static void test_good_plugins(void **state)
+{
+	(void)state;
+	int kinds[5] = { 0 };
+	assert_true(n_good >= 4);
+	for (int i = 0; i < n_good; i++) {
+		nt_registry reg = { 0 };
+		nt_err err = { 0 };
+		if (nt_registry_open_file(&reg, good[i], &err))
+			fail_msg("%s", err.msg);
+		assert_true(reg.n >= 1);
+		for (size_t k = 0; k < reg.n; k++) {
+			const nt_plugin_desc *d = reg.plugins[k].desc;
+			if (nt_desc_check(d, &err))
+				fail_msg("%s: %s", good[i], err.msg);
+			assert_non_null(d->version);
+			assert_non_null(d->doc);
+			assert_true(d->kind >= NT_KIND_FORMULATION &&
+				    d->kind <= NT_KIND_POLICY);
+			kinds[d->kind]++;
+		}
+		/* one plugin per file, named exactly as the plugin */
+		char want[256];
+		snprintf(want, sizeof want, "%s.so", reg.plugins[0].desc->name);
+		assert_string_equal(base_name(good[i]), want);
+		nt_registry_close(&reg);
+	}
+	for (int k = NT_KIND_FORMULATION; k <= NT_KIND_POLICY; k++)
+		if (!kinds[k])
+			fail_msg("no good %s plugin among the %d files",
+				 nt_kind_name((nt_kind)k), n_good);
+}
+
+/* A registry holding every good plugin, already "scanned". */
+static void good_registry(nt_registry *reg)
+{
+	*reg = (nt_registry){ 0 };
+	for (int i = 0; i < n_good; i++) {
+		nt_err err = { 0 };
+		if (nt_registry_open_file(reg, good[i], &err))
+			fail_msg("%s", err.msg);
+	}
+	reg->scanned = 1;
+}
+
+static void test_find_by_name(void **state)
+{
+	(void)state;
+	nt_registry reg;
+	nt_err err = { 0 };
+	const nt_plugin_entry *p = NULL;
+	good_registry(&reg);
+	assert_int_equal(nt_registry_find(&reg, "exponential",
+					  NT_KIND_ATMOSPHERE, "t.ini:1", &p,
+					  &err), 0);
+	assert_string_equal(p->desc->name, "exponential");
+
+	/* wrong kind: both kinds named, with the file */
+	const char *where = "test.ini:32: [atmosphere]";
+	assert_int_not_equal(nt_registry_find(&reg, "thesis-cone",
+					      NT_KIND_ATMOSPHERE, where, &p,
+					      &err), 0);
+	check_has(err.msg, where);
+	check_has(err.msg, "'thesis-cone'");
+	check_has(err.msg, "thesis-cone.so");
+	check_has(err.msg, "is an aero plugin, not an atmosphere plugin");
+	assert_int_not_equal(nt_registry_find(&reg, "quaternion",
+					      NT_KIND_POLICY, where, &p, &err),
+			     0);
+	check_has(err.msg, "is a formulation plugin, not a policy plugin");
+	assert_int_not_equal(nt_registry_find(&reg, "fixed", NT_KIND_AERO,
+					      where, &p, &err), 0);
+	check_has(err.msg, "is a policy plugin, not an aero plugin");
+
+	/* unknown: the nearest of the right kind suggested */
+	assert_int_not_equal(nt_registry_find(&reg, "exponentail",
+					      NT_KIND_ATMOSPHERE, where, &p,
+					      &err), 0);
+	check_has(err.msg, where);
+	check_has(err.msg, "unknown plugin 'exponentail'");
+	check_has(err.msg, "did you mean 'exponential'?");
+	nt_registry_close(&reg);
+}
+
+static void test_find_by_path(void **state)
+{
+	(void)state;
+	nt_registry reg = { 0 };
+	nt_err err = { 0 };
+	const nt_plugin_entry *p = NULL;
+	char path[PATH_MAX];
+	reg.scanned = 1;
+	test_path(path, sizeof path, "create_fails.so");
+	assert_int_equal(nt_registry_find(&reg, path, NT_KIND_ATMOSPHERE,
+					  "w", &p, &err), 0);
+	assert_string_equal(p->desc->name, "create-fails");
+	test_path(path, sizeof path, "nan_aero.so");
+	assert_int_not_equal(nt_registry_find(&reg, path, NT_KIND_ATMOSPHERE,
+					      "w.ini:3: [atmosphere]", &p,
+					      &err), 0);
+	check_has(err.msg, "w.ini:3: [atmosphere]");
+	check_has(err.msg, path);
+	check_has(err.msg, "no atmosphere plugin");
+	test_path(path, sizeof path, "bad_abi_major.so");
+	assert_int_not_equal(nt_registry_find(&reg, path, NT_KIND_ATMOSPHERE,
+					      "w.ini:3: [atmosphere]", &p,
+					      &err), 0);
+	check_has(err.msg, "w.ini:3: [atmosphere]");
+	check_has(err.msg, path);
+	check_has(err.msg, "ABI 99.");
+	nt_registry_close(&reg);
+}
+
+/* A scan of the test plugin directory: the valid ones are registered,
+ * each broken one is remembered with its file and reason, and "unknown
+ * plugin" says how many were skipped. */
+static void test_scan_remembers_broken(void **state)
+{
+	(void)state;
+	nt_registry reg;
+	nt_err err = { 0 };
+	registry_in(&reg, test_dir);
+	assert_int_equal(nt_registry_scan(&reg, &err), 0);
+	assert_int_equal(reg.n, N_LOADABLE);
+	assert_int_equal(reg.n_broken, N_BROKEN);
+	for (size_t i = 0; i < N_BROKEN; i++) {
+		int seen = 0;
+		for (size_t k = 0; k < reg.n_broken; k++)
+			seen += strstr(reg.broken[k], broken[i].file) &&
+				strstr(reg.broken[k], broken[i].words[0]);
+		if (seen != 1)
+			fail_msg("%s remembered %d times with its reason",
+				 broken[i].file, seen);
+	}
+	const nt_plugin_entry *p = NULL;
+	assert_int_not_equal(nt_registry_find(&reg, "no-such-plugin",
+					      NT_KIND_AERO, "x.ini:1", &p,
+					      &err), 0);
+	char want[64];
+	snprintf(want, sizeof want, "%zu broken plugin files skipped",
+		 (size_t)N_BROKEN);
+	check_has(err.msg, want);
+	assert_int_equal(nt_registry_find(&reg, "fatal-atmo",
+					  NT_KIND_ATMOSPHERE, "x.ini:1", &p,
+					  &err), 0);
+	/* scanning is done once */
+	assert_int_equal(nt_registry_scan(&reg, &err), 0);
+	assert_int_equal(reg.n_broken, N_BROKEN);
+	nt_registry_close(&reg);
+}
+
+/* The search path starts with $NUTATE_PLUGIN_PATH, in order. */
+static void test_search_path(void **state)
+{
+	(void)state;
+	nt_registry reg;
+	nt_err err = { 0 };
+	setenv("NUTATE_PLUGIN_PATH", "/first:/second", 1);
+	assert_int_equal(nt_registry_init(&reg, &err), 0);
+	unsetenv("NUTATE_PLUGIN_PATH");
+	assert_true(reg.n_dirs >= 3);
+	assert_string_equal(reg.dirs[0], "/first");
+	assert_string_equal(reg.dirs[1], "/second");
+	nt_registry_close(&reg);
+}
+
+/* nt_desc_check on descriptors built here. */
+static int dummy_create(const nt_host *h, const nt_config *c,
+			nt_instance **out, nt_err *err)
+{
+	(void)h, (void)c, (void)out, (void)err;
+	return NT_EFAIL;
+}
+
+static void dummy_destroy(nt_instance *self)
+{
+	(void)self;
+}
+
+static int dummy_eval(const nt_instance *self, const nt_atmo_query *q,
+		      nt_atmosphere *out, nt_err *err)
+{
+	(void)self, (void)q, (void)out, (void)err;
+	return NT_OK;
+}
+
+static void test_desc_check(void **state)
+{
+	(void)state;
+	nt_err err = { 0 };
+	const nt_atmosphere_ops ops = { sizeof ops, dummy_eval };
+	const nt_atmosphere_ops small_ops = { 4, dummy_eval };
+	const nt_atmosphere_ops no_eval = { sizeof no_eval, NULL };
+	nt_plugin_desc d = {
+		.abi_major = NT_ABI_MAJOR, .abi_minor = NT_ABI_MINOR,
+		.struct_size = sizeof d, .kind = NT_KIND_ATMOSPHERE,
+		.name = "t", .create = dummy_create, .destroy = dummy_destroy,
+		.ops = &ops,
+	};
+	assert_int_equal(nt_desc_check(&d, &err), 0);
+	nt_plugin_desc e = d;
+	e.ops = &small_ops;
+	assert_int_not_equal(nt_desc_check(&e, &err), 0);
+	check_has(err.msg, "ops table is 4 bytes");
+	e.ops = &no_eval;
+	assert_int_not_equal(nt_desc_check(&e, &err), 0);
+	check_has(err.msg, "'eval' is NULL");
+	e = d;
+	e.destroy = NULL;
+	assert_int_not_equal(nt_desc_check(&e, &err), 0);
+	check_has(err.msg, "destroy");
+	e = d;
+	e.name = "";
+	assert_int_not_equal(nt_desc_check(&e, &err), 0);
+	check_has(err.msg, "name");
+	e = d;
+	e.kind = NT_KIND_POLICY; /* an atmosphere table as a policy's */
+	assert_int_not_equal(nt_desc_check(&e, &err), 0);
+	check_has(err.msg, "policy");
+	assert_string_equal(nt_kind_name(NT_KIND_AERO), "aero");
+	assert_string_equal(nt_kind_name((nt_kind)42), "unknown-kind");
+}
+
+int main(int argc, char **argv)
+{
+	if (argc < 2) {
+		fprintf(stderr, "usage: %s TESTPLUGINS_DIR GOOD.so...\n",
+			argv[0]);
+		return 2;
+	}
+	test_dir = argv[1];
+	good = argv + 2;
+	n_good = argc - 2;
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_broken_files),
+		cmocka_unit_test(test_not_a_shared_object),
+		cmocka_unit_test(test_loadable_test_plugins),
+		cmocka_unit_test(test_good_plugins),
+		cmocka_unit_test(test_find_by_name),
+		cmocka_unit_test(test_find_by_path),
+		cmocka_unit_test(test_scan_remembers_broken),
+		cmocka_unit_test(test_search_path),
+		cmocka_unit_test(test_desc_check),
+	};
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}
