@@ -14,6 +14,9 @@ cmocka_dep = dependency('cmocka', required: get_option('tests'))
 add_project_arguments('-D_GNU_SOURCE', language: 'c')
 
 abi_major = 1
+assert(cc.get_define('NT_ABI_MAJOR', prefix: '#include "nutate/plugin.h"',
+    include_directories: include_directories('core/include')) ==
+  abi_major.to_string(), 'abi_major must equal NT_ABI_MAJOR in plugin.h')
 plugin_install_dir = get_option('libdir') / 'nutate-@0@'.format(abi_major)
 nutate_inc = include_directories('core/include')
 

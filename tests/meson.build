@@ -1,3 +1,22 @@
-# Test suite: see tests/README.md.  (Wired by the test owner.)
+# Test suite: see tests/README.md.  Suites:
+#   unit       core modules linked directly (units, rotation, rk4, config)
+#   plugins    plugin files through the ABI (loader, formulations)
+#   catalogue  tests/bad: one `nutate run` of a broken config per case
+# `meson test -C build --suite unit` runs one of them.
+
+# Deliberately broken plugins, in <build>/tests/plugins.
+subdir('plugins')   # test_plugin_targets, test_plugin_dir
+
+unit_deps = [nutate_core_dep, cmocka_dep]
+subdir('unit')
+
+run_catalogue = executable('run_catalogue', 'tools/run_catalogue.c',
+  install: false)
+subdir('bad')
+subdir('atmosphere')
+
 subdir('integration')
+subdir('nesc')
+subdir('docs')
 subdir('bench')
+subdir('schedules')

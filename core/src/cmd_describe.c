@@ -1,8 +1,10 @@
 /* cmd_describe.c - `nutate plugins` and `nutate describe`: both read
  * the descriptors and parameter tables, so they cannot drift from the
  * code. */
+#include <ctype.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
@@ -42,39 +44,68 @@ int nt_cmd_plugins(int argc, char **argv)
 	return NT_EXIT_OK;
 }
 
-static void format_range(const nt_param *p, char *buf, size_t len)
+/* The cells of one parameter row, shared by the text and Markdown tables.
+ * Ranges are shown in the parameter's display unit. */
+typedef struct param_cells {
+	char type[128], unit[64], def[160], range[96];
+} param_cells;
+
+static void param_describe(const nt_param *p, int markdown, param_cells *c)
 {
 	const char *unit = p->unit ? p->unit : "";
-	double lo = p->min, hi = p->max;
+	int has_unit = (p->type == NT_P_REAL || p->type == NT_P_VECTOR) &&
+		       *unit;
+	size_t n = 0;
+	if (p->type == NT_P_REAL)
+		n = snprintf(c->type, sizeof c->type, "%s",
+			     has_unit ? "number with a unit" : "number");
+	else if (p->type == NT_P_VECTOR)
+		n = snprintf(c->type, sizeof c->type, "%u numbers%s", p->count,
+			     has_unit ? " and a unit" : "");
+	else if (p->type == NT_P_ENUM && markdown) {
+		n = snprintf(c->type, sizeof c->type, "one of");
+		for (size_t k = 0; p->choices && p->choices[k]; k++)
+			if (n < sizeof c->type)
+				n += snprintf(c->type + n, sizeof c->type - n,
+					      "%s `%s`", k ? "," : "",
+					      p->choices[k]);
+	} else
+		n = snprintf(c->type, sizeof c->type, "%s",
+			     nt_ptype_name(p->type));
+	if ((p->flags & NT_P_REPEATABLE) && n < sizeof c->type)
+		snprintf(c->type + n, sizeof c->type - n, ", repeatable");
+	snprintf(c->unit, sizeof c->unit, "%s", has_unit ? unit : "-");
+	snprintf(c->def, sizeof c->def, "%s",
+		 p->default_value ? p->default_value
+		 : (p->flags & NT_P_REQUIRED) ? "(required)" : "(optional)");
 	if (!(p->flags & NT_P_RANGE)) {
-		snprintf(buf, len, "-");
+		snprintf(c->range, sizeof c->range, "-");
 		return;
 	}
-	nt_unit_from_si(unit, p->min, &lo);
-	nt_unit_from_si(unit, p->max, &hi);
-	snprintf(buf, len, "%c%.6g, %.6g%c",
-		 (p->flags & NT_P_MIN_EXCLUSIVE) ? '(' : '[', lo, hi,
-		 (p->flags & NT_P_MAX_EXCLUSIVE) || isinf(hi) ? ')' : ']');
+	double lo = p->min, hi = p->max;
+	if (has_unit) {
+		nt_unit_from_si(unit, p->min, &lo);
+		nt_unit_from_si(unit, p->max, &hi);
+	}
+	snprintf(c->range, sizeof c->range, "%c%.6g, %.6g%c",
+		 (p->flags & NT_P_MIN_EXCLUSIVE) || isinf(lo) ? '(' : '[', lo,
+		 hi, (p->flags & NT_P_MAX_EXCLUSIVE) || isinf(hi) ? ')' : ']');
 }
 
 static void print_params(const nt_param *params)
 {
+	if (!params || !params[0].key) {
+		printf("  (no parameters)\n");
+		return;
+	}
 	printf("  %-22s %-20s %-10s %-24s %-18s %s\n", "key", "type", "unit",
 	       "default", "range", "doc");
-	for (size_t i = 0; params && params[i].key; i++) {
+	for (size_t i = 0; params[i].key; i++) {
 		const nt_param *p = &params[i];
-		char type[64], range[64], def[64];
-		snprintf(type, sizeof type, "%s%s", nt_ptype_name(p->type),
-			 p->type == NT_P_VECTOR ? "" : "");
-		if (p->type == NT_P_VECTOR)
-			snprintf(type, sizeof type, "%u numbers", p->count);
-		format_range(p, range, sizeof range);
-		snprintf(def, sizeof def, "%s",
-			 p->default_value ? p->default_value
-			 : (p->flags & NT_P_REQUIRED) ? "(required)" : "(none)");
-		printf("  %-22s %-20s %-10s %-24s %-18s %s", p->key, type,
-		       p->unit && *p->unit ? p->unit : "-", def, range,
-		       p->doc ? p->doc : "");
+		param_cells c;
+		param_describe(p, 0, &c);
+		printf("  %-22s %-20s %-10s %-24s %-18s %s", p->key, c.type,
+		       c.unit, c.def, c.range, p->doc ? p->doc : "");
 		if (p->type == NT_P_ENUM) {
 			printf(" [");
 			for (size_t k = 0; p->choices[k]; k++)
@@ -85,12 +116,162 @@ static void print_params(const nt_param *params)
 	}
 }
 
+/* ---- nutate describe --markdown: docs/config-reference.md ------------ */
+
+/* Text for a Markdown table cell: '|' would end the cell, '*' and '<'
+ * would start emphasis or HTML. */
+static void md_text(const char *s)
+{
+	for (; s && *s; s++) {
+		if (*s == '|' || *s == '*' || *s == '<')
+			putchar('\\');
+		putchar(*s);
+	}
+}
+
+/* A doc line as a sentence: capitalised, with a full stop. */
+static void md_sentence(const char *s)
+{
+	if (!s || !*s)
+		return;
+	putchar(toupper((unsigned char)*s));
+	md_text(s + 1);
+	if (s[strlen(s) - 1] != '.')
+		putchar('.');
+}
+
+static void md_code(const char *s)
+{
+	printf("`%s`", s);
+}
+
+static void md_params(const nt_param *params)
+{
+	if (!params || !params[0].key) {
+		printf("No parameters.\n\n");
+		return;
+	}
+	printf("| key | type | unit | default | range | doc |\n"
+	       "|---|---|---|---|---|---|\n");
+	for (size_t i = 0; params[i].key; i++) {
+		const nt_param *p = &params[i];
+		param_cells c;
+		param_describe(p, 1, &c);
+		printf("| ");
+		md_code(p->key);
+		printf(" | ");
+		md_text(c.type);
+		printf(" | ");
+		if (strcmp(c.unit, "-") == 0)
+			printf("-");
+		else
+			md_code(c.unit);
+		printf(" | ");
+		if (p->default_value)
+			md_code(c.def);
+		else
+			md_text(c.def);
+		printf(" | %s | ", c.range);
+		md_text(p->doc);
+		printf(" |\n");
+	}
+	printf("\n");
+}
+
+static const nt_kind md_kinds[] = { NT_KIND_ATMOSPHERE, NT_KIND_AERO,
+				    NT_KIND_FORMULATION, NT_KIND_POLICY };
+static const char *const md_kind_sections[] = {
+	"[atmosphere]", "[aero]", "[formulation.NAME]", "[policy]"
+};
+
+static int by_name(const void *a, const void *b)
+{
+	const nt_plugin_entry *const *x = a, *const *y = b;
+	return strcmp((*x)->desc->name, (*y)->desc->name);
+}
+
+static int describe_markdown(void)
+{
+	nt_registry reg;
+	nt_err err = { 0 };
+	if (nt_registry_init(&reg, &err) || nt_registry_scan(&reg, &err)) {
+		fprintf(stderr, "nutate: %s\n", err.msg);
+		return NT_EXIT_FAILED;
+	}
+	const nt_plugin_entry **sorted = calloc(reg.n + 1, sizeof *sorted);
+	if (!sorted) {
+		fprintf(stderr, "nutate: out of memory\n");
+		nt_registry_close(&reg);
+		return NT_EXIT_FAILED;
+	}
+	for (size_t i = 0; i < reg.n; i++)
+		sorted[i] = &reg.plugins[i];
+	qsort(sorted, reg.n, sizeof *sorted, by_name);
+
+	printf("# Configuration reference\n\n"
+	       "<!-- Generated by `nutate describe --markdown`: do not edit. "
+	       "tests/docs checks\n     it; regenerate with "
+	       "`ninja -C build update-config-reference`. -->\n\n"
+	       "Every key of every section nutate reads, generated from the "
+	       "same parameter\ntables that validate a config, so it cannot "
+	       "drift from the code.\n`nutate describe SECTION|PLUGIN` prints "
+	       "one of these tables.\n\n"
+	       "- **Units.** A number with a unit takes any unit of the same "
+	       "dimension as\n  the one listed (`152.4 km` or `500000 ft`); a "
+	       "bare number is SI. Ranges\n  are shown in the listed unit: "
+	       "`[` and `]` include the bound, `(` and `)`\n  exclude it.\n"
+	       "- **Vectors** are the numbers, then one unit: "
+	       "`inertia = 8.0 63.9 64.1 slug*ft^2`.\n"
+	       "- **Booleans** are `true`, `false`, `yes`, `no`, `on`, `off`, "
+	       "`1` or `0`.\n"
+	       "- **Overrides.** Any key can be set on the command line: "
+	       "`-s 'policy.step=1/64 s'`.\n"
+	       "- **Plugin sections.** `[atmosphere]`, `[aero]`, `[policy]` "
+	       "and every\n  `[formulation.NAME]` name their plugin with "
+	       "`plugin = NAME` (or a path to\n  a `.so` file, with a `/`); "
+	       "the other keys of the section are the\n  plugin's parameters, "
+	       "listed below.\n\n"
+	       "## Core sections\n\n");
+	for (const nt_core_section *cs = nt_core_sections; cs->name; cs++) {
+		printf("### [%s]\n\n", cs->name);
+		md_sentence(cs->doc);
+		printf("\n\n");
+		md_params(cs->params);
+	}
+	printf("## Plugins\n\n"
+	       "The plugins that ship with nutate. Third-party plugins are "
+	       "described the same\nway by `nutate describe NAME` "
+	       "(see [the plugin guide](plugin-guide.md)).\n\n");
+	for (size_t k = 0; k < sizeof md_kinds / sizeof *md_kinds; k++) {
+		printf("### %c%s plugins, for %s\n\n",
+		       nt_kind_name(md_kinds[k])[0] - 'a' + 'A',
+		       nt_kind_name(md_kinds[k]) + 1, md_kind_sections[k]);
+		for (size_t i = 0; i < reg.n; i++) {
+			const nt_plugin_desc *d = sorted[i]->desc;
+			if (d->kind != md_kinds[k])
+				continue;
+			printf("#### %s\n\n", d->name);
+			md_sentence(d->doc);
+			printf(" Version %s, plugin ABI %u.%u.\n\n",
+			       d->version ? d->version : "-", d->abi_major,
+			       d->abi_minor);
+			md_params(d->params);
+		}
+	}
+	free(sorted);
+	nt_registry_close(&reg);
+	return NT_EXIT_OK;
+}
+
 int nt_cmd_describe(int argc, char **argv)
 {
 	if (argc != 1) {
-		fprintf(stderr, "usage: nutate describe PLUGIN|SECTION\n");
+		fprintf(stderr, "usage: nutate describe PLUGIN|SECTION|"
+			"--markdown\n");
 		return NT_EXIT_USAGE;
 	}
+	if (strcmp(argv[0], "--markdown") == 0)
+		return describe_markdown();
 	for (const nt_core_section *cs = nt_core_sections; cs->name; cs++)
 		if (strcmp(cs->name, argv[0]) == 0) {
 			printf("[%s]: %s\n", cs->name, cs->doc);
@@ -113,6 +294,23 @@ int nt_cmd_describe(int argc, char **argv)
 		       d->abi_major, d->abi_minor, reg.plugins[i].file,
 		       d->doc ? d->doc : "");
 		print_params(d->params);
+		rc = NT_EXIT_OK;
+	}
+	/* A plugin section: what it takes, and the plugins found for it. */
+	for (size_t k = 0; rc != NT_EXIT_OK && k < 4; k++) {
+		const char *kind = nt_kind_name(md_kinds[k]);
+		if (strncmp(argv[0], kind, strlen(kind)) != 0 ||
+		    (argv[0][strlen(kind)] && argv[0][strlen(kind)] != '.'))
+			continue;
+		printf("%s: 'plugin = NAME' (or a path to a .so file) and "
+		       "that plugin's parameters\n(see 'nutate describe "
+		       "NAME').  The %s plugins found:\n",
+		       md_kind_sections[k], kind);
+		for (size_t i = 0; i < reg.n; i++)
+			if (reg.plugins[i].desc->kind == md_kinds[k])
+				printf("  %-20s %s\n", reg.plugins[i].desc->name,
+				       reg.plugins[i].desc->doc
+					       ? reg.plugins[i].desc->doc : "");
 		rc = NT_EXIT_OK;
 	}
 	if (rc != NT_EXIT_OK)

@@ -52,7 +52,11 @@ static int add_build_dir(nt_registry *reg)
 	if (!slash)
 		return 0;
 	*slash = '\0';
-	snprintf(dir, sizeof dir, "%s/../plugins", exe);
+	char *slash2 = strrchr(exe, '/'); /* <build>/core -> <build> */
+	if (!slash2)
+		return 0;
+	*slash2 = '\0';
+	snprintf(dir, sizeof dir, "%s/plugins", exe);
 	if (access(dir, F_OK) != 0)
 		return 0;
 	return add_dir(reg, dir);
@@ -85,6 +89,32 @@ static const nt_plugin_entry *lookup(const nt_registry *reg, const char *name)
 	return NULL;
 }
 
+/* A copy of e that later registrations (realloc of reg->plugins) do not
+ * move, for *out of nt_registry_find. */
+static int hand_out(nt_registry *reg, const nt_plugin_entry *e,
+		    const nt_plugin_entry **out, nt_err *err)
+{
+	nt_plugin_entry **f = realloc(reg->found,
+				      (reg->n_found + 1) * sizeof *f);
+	if (!f)
+		return nt_err_set(err, "out of memory");
+	reg->found = f;
+	nt_plugin_entry *copy = malloc(sizeof *copy);
+	char *file = strdup(e->file);
+	if (!copy || !file) {
+		free(copy);
+		free(file);
+		return nt_err_set(err, "out of memory");
+	}
+	*copy = (nt_plugin_entry){ e->desc, file };
+	f[reg->n_found++] = copy;
+	*out = copy;
+	/* file is owned by *copy, freed by nt_registry_close; cppcheck 2.10
+	 * loses ownership through the compound literal: */
+	/* cppcheck-suppress memleak */
+	return 0;
+}
+
 static int remember_broken(nt_registry *reg, const char *reason)
 {
 	char **b = realloc(reg->broken, (reg->n_broken + 1) * sizeof *b);
@@ -114,6 +144,8 @@ static int add_plugin(nt_registry *reg, const nt_plugin_desc *d,
 	if (!file)
 		return -1;
 	reg->plugins[reg->n++] = (nt_plugin_entry){ d, file };
+	/* file is owned by the entry (as in hand_out): */
+	/* cppcheck-suppress memleak */
 	return 0;
 }
 
@@ -154,29 +186,43 @@ static const char *missing_op(const nt_plugin_desc *d)
 int nt_desc_check(const nt_plugin_desc *d, nt_err *err)
 {
 	if (d->abi_major != NT_ABI_MAJOR)
-		return nt_err_set(err, "built for plugin ABI %u.%u, this nutate "
-				  "supports %d.0 to %d.%d (rebuild the plugin "
-				  "against this SDK)", d->abi_major,
+		return nt_err_set(err, "built for plugin ABI %u.%u, but this "
+				  "nutate supports %d.0 to %d.%d: rebuild the "
+				  "plugin against this nutate's SDK (pkg-config "
+				  "nutate-plugin)", d->abi_major,
 				  d->abi_minor, NT_ABI_MAJOR, NT_ABI_MAJOR,
 				  NT_ABI_MINOR);
 	if (d->abi_minor > NT_ABI_MINOR)
 		return nt_err_set(err, "built for plugin ABI %u.%u, newer than "
-				  "this nutate (%d.%d): upgrade nutate",
+				  "this nutate (%d.%d): upgrade nutate, or "
+				  "rebuild the plugin against this nutate's SDK",
 				  d->abi_major, d->abi_minor, NT_ABI_MAJOR,
 				  NT_ABI_MINOR);
+	/* Right while every 1.x descriptor is 1.0's.  Once a minor version
+	 * appends members, compare with the size at d->abi_minor instead, or
+	 * plugins built for an older minor are refused. */
 	if (d->struct_size < sizeof(nt_plugin_desc))
 		return nt_err_set(err, "descriptor is %u bytes, expected at "
-				  "least %zu", d->struct_size,
-				  sizeof(nt_plugin_desc));
-	if (!d->name || !*d->name || !d->create || !d->destroy || !d->ops)
-		return nt_err_set(err, "descriptor lacks a name, create, "
-				  "destroy or ops");
+				  "least %zu (set .struct_size = sizeof desc)",
+				  d->struct_size, sizeof(nt_plugin_desc));
+	const char *missing = !d->name || !*d->name ? "name"
+			      : !d->create	    ? "create"
+			      : !d->destroy	    ? "destroy"
+			      : !d->ops		    ? "ops"
+						    : NULL;
+	if (missing)
+		return nt_err_set(err, "descriptor%s%s%s has no %s",
+				  d->name ? " '" : "", d->name ? d->name : "",
+				  d->name ? "'" : "", missing);
 	if (ops_size(d->kind) == 0)
-		return nt_err_set(err, "plugin '%s' has unknown kind %d",
+		return nt_err_set(err, "plugin '%s' has unknown kind %d "
+				  "(expected an NT_KIND_* of nutate/plugin.h)",
 				  d->name, (int)d->kind);
 	if (*(const uint32_t *)d->ops < ops_size(d->kind))
 		return nt_err_set(err, "plugin '%s': %s ops table is %u bytes, "
-				  "expected at least %zu", d->name,
+				  "expected at least %zu (is .kind right? set "
+				  "the table's .struct_size = sizeof ops)",
+				  d->name,
 				  nt_kind_name(d->kind),
 				  *(const uint32_t *)d->ops, ops_size(d->kind));
 	const char *op = missing_op(d);
@@ -204,13 +250,13 @@ static int open_descriptors(nt_registry *reg, void *h, const char *path,
 	nt_plugin_query_fn query;
 	*(void **)&query = dlsym(h, NT_PLUGIN_ENTRY);
 	if (!query)
-		return nt_err_set(err, "%s: no entry point '%s' (is it a nutate "
-				  "plugin built with NT_EXPORT?)", path,
-				  NT_PLUGIN_ENTRY);
+		return nt_err_set(err, "%s: no entry point '%s': not a nutate "
+				  "plugin, or it was not defined with NT_EXPORT "
+				  "(nutate/plugin.h)", path, NT_PLUGIN_ENTRY);
 	const nt_plugin_desc *d = query(0);
 	if (!d)
-		return nt_err_set(err, "%s: '%s' returned no descriptor", path,
-				  NT_PLUGIN_ENTRY);
+		return nt_err_set(err, "%s: %s(0) returned NULL: the file holds "
+				  "no plugin", path, NT_PLUGIN_ENTRY);
 	for (uint32_t i = 0; d && i < 256; d = query(++i)) {
 		if (nt_desc_check(d, err)) {
 			nt_err_wrap(err, "%s", path);
@@ -279,18 +325,32 @@ static int find_by_path(nt_registry *reg, const char *path, nt_kind kind,
 			const char *where, const nt_plugin_entry **out,
 			nt_err *err)
 {
-	size_t before = reg->n;
+	/* Scan first, so that a file named by path never shadows a plugin
+	 * of the same name on the search path. */
+	if (nt_registry_scan(reg, err))
+		return NT_EINVAL;
 	if (nt_registry_open_file(reg, path, err)) {
 		nt_err_wrap(err, "%s", where);
 		return NT_EINVAL;
 	}
-	for (size_t i = before; i < reg->n; i++)
-		if (reg->plugins[i].desc->kind == kind) {
-			*out = &reg->plugins[i];
-			return 0;
-		}
-	return nt_err_set(err, "%s: %s holds no %s plugin", where, path,
-			  nt_kind_name(kind));
+	/* Its descriptors passed the checks; pick the first of `kind`. */
+	nt_plugin_query_fn query;
+	*(void **)&query = dlsym(reg->handles[reg->n_handles - 1],
+				 NT_PLUGIN_ENTRY);
+	const nt_plugin_desc *d = query(0), *first = d;
+	for (uint32_t i = 1; d && d->kind != kind && i < 256; i++)
+		d = query(i);
+	if (!d || d->kind != kind)
+		return nt_err_set(err, "%s: %s holds no %s plugin (it holds "
+				  "the %s plugin '%s')", where, path,
+				  nt_kind_name(kind), nt_kind_name(first->kind),
+				  first->name);
+	for (size_t i = 0; i < reg->n; i++)
+		if (reg->plugins[i].desc == d)
+			return hand_out(reg, &reg->plugins[i], out, err);
+	/* Its name is taken by another file on the search path. */
+	nt_plugin_entry e = { d, (char *)path };
+	return hand_out(reg, &e, out, err);
 }
 
 int nt_registry_find(nt_registry *reg, const char *name, nt_kind kind,
@@ -328,8 +388,7 @@ int nt_registry_find(nt_registry *reg, const char *name, nt_kind kind,
 						  kind == NT_KIND_ATMOSPHERE
 					  ? "n" : "",
 				  nt_kind_name(kind));
-	*out = p;
-	return 0;
+	return hand_out(reg, p, out, err);
 }
 
 void nt_registry_close(nt_registry *reg)
@@ -342,6 +401,11 @@ void nt_registry_close(nt_registry *reg)
 		free(reg->dirs[i]);
 	for (size_t i = 0; !KEEP_MAPPED && i < reg->n_handles; i++)
 		dlclose(reg->handles[i]);
+	for (size_t i = 0; i < reg->n_found; i++) {
+		free(reg->found[i]->file);
+		free(reg->found[i]);
+	}
+	free(reg->found);
 	free(reg->plugins);
 	free(reg->broken);
 	free(reg->handles);

@@ -25,6 +25,10 @@ typedef struct nt_registry {
 	char **dirs; /* search path, in order */
 	size_t n_dirs;
 	int scanned;
+	/* Copies handed out by nt_registry_find: they stay put while
+	 * `plugins` grows (realloc), until nt_registry_close. */
+	nt_plugin_entry **found;
+	size_t n_found;
 } nt_registry;
 
 /* The search path: $NUTATE_PLUGIN_PATH (colon-separated), the build tree
@@ -36,7 +40,10 @@ int nt_registry_scan(nt_registry *reg, nt_err *err);
 
 /* Find a plugin by name (or a path to a .so when `name` contains '/')
  * and check that it is of `kind`.  `where` names the config place in
- * messages, e.g. "configs/x.ini:12: [atmosphere]". */
+ * messages, e.g. "configs/x.ini:12: [atmosphere]".  A name is looked up
+ * on the search path (the first of a name wins); a path loads that file,
+ * even when its plugin's name is taken on the search path.  *out stays
+ * valid until nt_registry_close. */
 int nt_registry_find(nt_registry *reg, const char *name, nt_kind kind,
 		     const char *where, const nt_plugin_entry **out,
 		     nt_err *err);

@@ -1,0 +1,22 @@
+# Documentation that is generated from, or copied from, the code, checked
+# so that it cannot drift (suite 'docs'):
+#  - docs/config-reference.md is exactly `nutate describe --markdown`;
+#    regenerate it with `ninja -C build update-config-reference`;
+#  - every marked code block of docs/plugin-guide.md is a verbatim excerpt
+#    of the docs/examples/ file it names.
+docs_sh = find_program('sh')
+config_reference = meson.project_source_root() / 'docs' / 'config-reference.md'
+check_reference = files('check-reference.sh')
+test('config-reference', docs_sh,
+  args: [check_reference, nutate_exe, config_reference],
+  env: {'NUTATE_PLUGIN_PATH': plugin_build_dir},
+  depends: plugin_targets, suite: 'docs')
+run_target('update-config-reference',
+  command: [docs_sh, check_reference, nutate_exe, config_reference,
+            '--update'],
+  depends: plugin_targets)
+test('plugin-guide-code', find_program('python3'),
+  args: [files('check-guide.py'),
+         meson.project_source_root() / 'docs' / 'plugin-guide.md',
+         meson.project_source_root() / 'docs' / 'examples'],
+  suite: 'docs')
