@@ -8,6 +8,8 @@ default_config_c = custom_target('default_config',
   command: [embed, '@INPUT@', '@OUTPUT@', 'nt_default_config'])
 
 core_sources = files(
+  'src/batch.c',
+  'src/study.c',
   'src/config.c',
   'src/earth.c',
   'src/control.c',
@@ -38,7 +40,7 @@ nutate_core_dep = declare_dependency(link_with: nutate_core,
   dependencies: [inih_dep, dl_dep, m_dep])
 
 nutate_exe = executable('nutate',
-  'src/main.c', 'src/cmd_run.c', 'src/cmd_describe.c',
+  'src/main.c', 'src/cmd_run.c', 'src/cmd_describe.c', 'src/cmd_study.c',
   default_config_c,
   dependencies: nutate_core_dep,
   install: true)

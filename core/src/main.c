@@ -4,12 +4,14 @@
 #include <string.h>
 
 #include "cli.h"
+#include "study.h"
 
 static int usage(FILE *f)
 {
 	fprintf(f,
 		"usage: nutate run [CONFIG] [-s section.key=value]... [-o DIR] [-v]\n"
 		"       nutate check CONFIG [-s section.key=value]...\n"
+		"       nutate study STUDY.ini [-j J] [-o DIR] [-c CASE]... [--no-plot] [-v]\n"
 		"       nutate plugins\n"
 		"       nutate describe PLUGIN|SECTION|--markdown\n"
 		"With no CONFIG, 'run' flies the thesis' steep, low-velocity case.\n"
@@ -27,6 +29,8 @@ int main(int argc, char **argv)
 		return nt_cmd_run(argc - 2, argv + 2, 0);
 	if (strcmp(cmd, "check") == 0)
 		return nt_cmd_run(argc - 2, argv + 2, 1);
+	if (strcmp(cmd, "study") == 0)
+		return nt_cmd_study(argc - 2, argv + 2);
 	if (strcmp(cmd, "plugins") == 0)
 		return nt_cmd_plugins(argc - 2, argv + 2);
 	if (strcmp(cmd, "describe") == 0)

@@ -1,0 +1,65 @@
+/* cmd_study.c - `nutate study STUDY.ini [-j J] [-o DIR] [-c CASE]...
+ * [-s section.key=value]... [--no-plot] [-v]` (see study.h,
+ * docs/study.md). */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "study.h"
+
+#define MAX_ARGS 256
+
+static int usage_error(const char *fmt, const char *arg)
+{
+	fprintf(stderr, "nutate: study: ");
+	fprintf(stderr, fmt, arg);
+	fprintf(stderr, "\nusage: nutate study STUDY.ini [-j J] [-o DIR] "
+		"[-c CASE]... [-s section.key=value]... [--no-plot] [-v]\n");
+	return NT_EXIT_USAGE;
+}
+
+int nt_cmd_study(int argc, char **argv)
+{
+	const char *file = NULL, *cases[MAX_ARGS], *sets[MAX_ARGS];
+	nt_study_options o = { .plot = 1 };
+	for (int i = 0; i < argc; i++) {
+		const char *a = argv[i];
+		int more = i + 1 < argc;
+		if (strcmp(a, "-j") == 0 && more) {
+			char *end;
+			long j = strtol(argv[++i], &end, 10);
+			if (*end || j < 1 || j > 4096)
+				return usage_error("-j '%s': expected a number "
+						   "of workers >= 1", argv[i]);
+			o.workers = (unsigned)j;
+		} else if (strcmp(a, "-o") == 0 && more) {
+			o.output_dir = argv[++i];
+		} else if (strcmp(a, "-c") == 0 && more &&
+			   o.n_cases < MAX_ARGS) {
+			cases[o.n_cases++] = argv[++i];
+		} else if (strcmp(a, "-s") == 0 && more &&
+			   o.n_overrides < MAX_ARGS) {
+			sets[o.n_overrides++] = argv[++i];
+		} else if (strcmp(a, "--no-plot") == 0) {
+			o.plot = 0;
+		} else if (strcmp(a, "-v") == 0) {
+			o.verbose = 1;
+		} else if (a[0] != '-' && !file) {
+			file = a;
+		} else {
+			return usage_error("unexpected argument '%s'", a);
+		}
+	}
+	if (!file)
+		return usage_error("%s", "needs a STUDY.ini file");
+	o.cases = cases;
+	o.overrides = sets;
+	nt_err err = { 0 };
+	int rc = nt_study_run(file, &o, &err);
+	if (rc == 2) {
+		fprintf(stderr, "nutate: %s\n", err.msg);
+		return NT_EXIT_USAGE;
+	}
+	return rc ? NT_EXIT_FAILED : NT_EXIT_OK;
+}

@@ -1,0 +1,59 @@
+/* study.h - `nutate study`: a grid of runs (cases x methods x step sizes
+ * or tolerances) flown in parallel (batch.h), compared at the stop
+ * altitude with a reference that nutate computes and refines until it is
+ * converged, and written as CSV, Markdown and (with gnuplot) plots.
+ * The study file format is in docs/study.md. */
+#ifndef NUTATE_STUDY_H
+#define NUTATE_STUDY_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include "simulation.h"
+
+/* How far one state is from another (both taken at the same altitude). */
+typedef struct nt_state_error {
+	double position, velocity;         /* |dP| m, |dV| m/s */
+	double position_rel, velocity_rel; /* over |P_ref|, |V_ref| */
+	double nose;     /* rad: angle between the body x axes */
+	double attitude; /* rad: rotation angle between the attitudes
+			    (the nose and the roll about it) */
+	double rates;    /* rad/s: |omega - omega_ref| */
+	double time;     /* s: t - t_ref */
+} nt_state_error;
+
+/* The canonical state of r carried, to first order, from r's altitude to
+ * exactly `altitude` (events are located to a tolerance, 1e-6 ft by
+ * default; this removes that residual from the comparisons).  *t is the
+ * corrected time. */
+void nt_state_at_altitude(const nt_event_record *r, double altitude,
+			  nt_canonical *c, double *t);
+
+/* e = state a against the reference state ref, both moved to `altitude`
+ * (pass NAN to compare them where they are). */
+void nt_state_compare(const nt_event_record *a, const nt_event_record *ref,
+		      double altitude, nt_state_error *e);
+
+typedef struct nt_study_options {
+	unsigned workers;       /* -j; 0: the online CPUs */
+	const char *output_dir; /* -o; NULL: "study-out" */
+	const char *const *cases; /* -c: only these cases (NULL: all) */
+	size_t n_cases;
+	const char *const *overrides; /* -s, applied to every run */
+	size_t n_overrides;
+	int plot;    /* run gnuplot on the scripts, when it is found */
+	int verbose; /* a line per run */
+	FILE *log;   /* progress and notes; NULL: stderr */
+} nt_study_options;
+
+/* Run the study (or collection of studies) in `path`.  Returns 0 when
+ * every run completed or was found unstable and every reference
+ * converged, 1 when some run failed otherwise or a reference did not
+ * converge (the files are written all the same), 2 with err for an
+ * error in the study file or in writing the results. */
+int nt_study_run(const char *path, const nt_study_options *opt, nt_err *err);
+
+/* The `nutate study` command (cmd_study.c): argv after "study". */
+int nt_cmd_study(int argc, char **argv);
+
+#endif

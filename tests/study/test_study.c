@@ -1,0 +1,314 @@
+/* test_study.c - `nutate study` on tests/study/small.ini (quaternion and
+ * angular-momentum at 1/8 s and 1 s, steep-low, to 100,000 ft): the CSV
+ * and Markdown have the expected rows and columns, the quaternion
+ * equations at 1 s are "unstable", the angular-momentum errors shrink
+ * with the step, the reference is converged, the output does not depend
+ * on -j, and errors in a study file name the file and line. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+#include <ftw.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "study.h"
+
+#define MAX_ROWS 64
+#define MAX_COLS 40
+
+static char small[1024], dir1[64], dir2[64];
+
+typedef struct table {
+	char head[MAX_COLS][64];
+	size_t n_cols;
+	char cell[MAX_ROWS][MAX_COLS][640];
+	size_t n_rows;
+} table;
+
+/* A CSV reader for what study.c writes: quoted fields may hold commas. */
+static size_t split_csv(char *line, char out[][640], size_t max)
+{
+	size_t n = 0;
+	char *p = line;
+	while (n < max) {
+		char *o = out[n];
+		size_t k = 0;
+		if (*p == '"') {
+			for (p++; *p && !(*p == '"' && p[1] != '"'); p++) {
+				if (*p == '"')
+					p++;
+				if (k < 639)
+					o[k++] = *p;
+			}
+			if (*p == '"')
+				p++;
+		} else {
+			while (*p && *p != ',' && *p != '\n')
+				if (k < 639)
+					o[k++] = *p++;
+		}
+		o[k] = '\0';
+		n++;
+		if (*p != ',')
+			break;
+		p++;
+	}
+	return n;
+}
+
+static table *read_csv(const char *path)
+{
+	FILE *f = fopen(path, "r");
+	assert_non_null(f);
+	table *t = calloc(1, sizeof *t);
+	char line[8192];
+	static char head[MAX_COLS][640];
+	assert_non_null(fgets(line, sizeof line, f));
+	t->n_cols = split_csv(line, head, MAX_COLS);
+	for (size_t i = 0; i < t->n_cols; i++)
+		snprintf(t->head[i], sizeof t->head[i], "%s", head[i]);
+	while (t->n_rows < MAX_ROWS && fgets(line, sizeof line, f)) {
+		size_t n = split_csv(line, t->cell[t->n_rows], MAX_COLS);
+		assert_int_equal(n, t->n_cols);
+		t->n_rows++;
+	}
+	fclose(f);
+	return t;
+}
+
+static int col(const table *t, const char *name)
+{
+	for (size_t i = 0; i < t->n_cols; i++)
+		if (strcmp(t->head[i], name) == 0)
+			return (int)i;
+	fail_msg("no column '%s'", name);
+	return -1;
+}
+
+static const char *cell(const table *t, size_t row, const char *name)
+{
+	return t->cell[row][col(t, name)];
+}
+
+static double num(const table *t, size_t row, const char *name)
+{
+	const char *s = cell(t, row, name);
+	assert_true(*s);
+	return strtod(s, NULL);
+}
+
+static char *slurp(const char *path)
+{
+	FILE *f = fopen(path, "r");
+	assert_non_null(f);
+	static char buf[1 << 20];
+	size_t n = fread(buf, 1, sizeof buf - 1, f);
+	buf[n] = '\0';
+	fclose(f);
+	return buf;
+}
+
+static int rm_one(const char *p, const struct stat *s, int flag,
+		  struct FTW *ftw)
+{
+	(void)s, (void)flag, (void)ftw;
+	return remove(p);
+}
+
+static int run_study(const char *path, const char *out, unsigned workers,
+		     nt_err *err)
+{
+	FILE *log = fopen("/dev/null", "w");
+	nt_study_options o = { .workers = workers, .output_dir = out,
+			       .plot = 0, .log = log };
+	int rc = nt_study_run(path, &o, err);
+	fclose(log);
+	return rc;
+}
+
+static int setup(void **state)
+{
+	(void)state;
+	snprintf(dir1, sizeof dir1, "/tmp/nutate-test-study-XXXXXX");
+	snprintf(dir2, sizeof dir2, "/tmp/nutate-test-study-XXXXXX");
+	if (!mkdtemp(dir1) || !mkdtemp(dir2))
+		return -1;
+	nt_err err = { 0 };
+	int rc = run_study(small, dir1, 2, &err);
+	if (rc)
+		fprintf(stderr, "study: %d %s\n", rc, err.msg);
+	return rc;
+}
+
+static int teardown(void **state)
+{
+	(void)state;
+	nftw(dir1, rm_one, 8, FTW_DEPTH | FTW_PHYS);
+	nftw(dir2, rm_one, 8, FTW_DEPTH | FTW_PHYS);
+	return 0;
+}
+
+static void test_csv_rows_and_columns(void **state)
+{
+	(void)state;
+	char path[256];
+	snprintf(path, sizeof path, "%s/small.csv", dir1);
+	table *t = read_csv(path);
+	static const char *const want[] = {
+		"study", "case", "method", "value", "status", "t_stop_s",
+		"position_error_ft", "position_error_rel",
+		"velocity_error_ftps", "velocity_error_rel", "nose_error_deg",
+		"attitude_error_deg", "body_rate_error_radps", "cpu_s",
+		"rhs_evaluations", "steps", "message" };
+	for (size_t i = 0; i < sizeof want / sizeof *want; i++)
+		col(t, want[i]);
+	assert_int_equal(t->n_rows, 4);
+	/* Job order: methods in file order, then the values. */
+	static const char *const m[4] = { "quaternion", "quaternion",
+					  "angular-momentum",
+					  "angular-momentum" };
+	static const char *const v[4] = { "1/8 s", "1 s", "1/8 s", "1 s" };
+	for (size_t r = 0; r < 4; r++) {
+		assert_string_equal(cell(t, r, "study"), "small");
+		assert_string_equal(cell(t, r, "case"), "steep-low");
+		assert_string_equal(cell(t, r, "method"), m[r]);
+		assert_string_equal(cell(t, r, "value"), v[r]);
+	}
+	/* The quaternion equations at 1 s: unstable, no errors. */
+	assert_string_equal(cell(t, 1, "status"), "unstable");
+	assert_string_equal(cell(t, 1, "position_error_ft"), "");
+	assert_non_null(strstr(cell(t, 1, "message"), "unstable"));
+	for (size_t r = 0; r < 4; r++) {
+		if (r == 1)
+			continue;
+		assert_string_equal(cell(t, r, "status"), "ok");
+		assert_true(fabs(num(t, r, "t_stop_s") - 33.059707) < 1e-5);
+		assert_true(num(t, r, "rhs_evaluations") > 0);
+		assert_true(num(t, r, "cpu_s") > 0);
+	}
+	/* Angular momentum: every error shrinks from 1 s to 1/8 s. */
+	static const char *const err[] = {
+		"position_error_ft", "velocity_error_ftps", "nose_error_deg",
+		"attitude_error_deg", "body_rate_error_radps" };
+	for (size_t k = 0; k < 5; k++) {
+		double fine = num(t, 2, err[k]), coarse = num(t, 3, err[k]);
+		assert_true(fine > 0 && fine < coarse / 10);
+	}
+	/* The quaternion equations at 1/8 s roll tens of degrees off. */
+	assert_true(num(t, 0, "attitude_error_deg") > 1);
+	assert_true(num(t, 0, "attitude_error_deg") >
+		    100 * num(t, 2, "attitude_error_deg"));
+	free(t);
+}
+
+static void test_reference_converged(void **state)
+{
+	(void)state;
+	char path[256];
+	snprintf(path, sizeof path, "%s/small-reference.csv", dir1);
+	table *t = read_csv(path);
+	int used = 0;
+	for (size_t r = 0; r < t->n_rows; r++) {
+		if (strcmp(cell(t, r, "used"), "yes") != 0)
+			continue;
+		used++;
+		/* The last two refinements agree to the asked tolerances. */
+		assert_true(num(t, r, "position_diff_ft") <= 1e-6);
+		assert_true(num(t, r, "attitude_diff_deg") <= 1e-9 * 57.3);
+		/* And land on the spec's converged 100,000 ft state. */
+		assert_true(fabs(num(t, r, "x_ft") - 20999719.1161) < 1e-3);
+		assert_true(fabs(num(t, r, "z_ft") - 102650.1194) < 1e-3);
+		assert_true(fabs(num(t, r, "t_s") - 33.059707) < 1e-6);
+	}
+	assert_true(used >= 1);
+	free(t);
+}
+
+static void test_markdown(void **state)
+{
+	(void)state;
+	char path[256];
+	snprintf(path, sizeof path, "%s/small.md", dir1);
+	const char *md = slurp(path);
+	assert_non_null(strstr(md, "# Test: quaternion and angular-momentum"));
+	assert_non_null(strstr(md, "### Velocity error (ft/s) at 100000 ft"));
+	assert_non_null(strstr(md, "### Position error (ft) at 100000 ft"));
+	assert_non_null(strstr(md, "### Execution time"));
+	assert_non_null(strstr(md, "### Attitude and body-rate errors"));
+	assert_non_null(strstr(md, "| step (s) | Quaternion abs | Quaternion "
+				   "rel | Angular momentum abs |"));
+	assert_non_null(strstr(md, "\n| 1 | unstable | unstable | "));
+	assert_non_null(strstr(md, "\n| 1/8 | "));
+	assert_non_null(strstr(md, "converged at"));
+	assert_non_null(strstr(md, "The last two refinements differ by"));
+	/* The plot script is written even without gnuplot. */
+	snprintf(path, sizeof path, "%s/small.gp", dir1);
+	assert_non_null(strstr(slurp(path), "index 0 using 1:2"));
+}
+
+/* Drop the columns that measure time; the rest must be identical. */
+static void strip_times(table *t)
+{
+	int c[] = { col(t, "cpu_s"), col(t, "wall_s"), col(t, "flights") };
+	for (size_t r = 0; r < t->n_rows; r++)
+		for (size_t k = 0; k < 3; k++)
+			t->cell[r][c[k]][0] = '\0';
+}
+
+static void test_same_output_for_any_j(void **state)
+{
+	(void)state;
+	nt_err err = { 0 };
+	assert_int_equal(run_study(small, dir2, 1, &err), 0);
+	char a[256], b[256];
+	snprintf(a, sizeof a, "%s/small.csv", dir1);
+	snprintf(b, sizeof b, "%s/small.csv", dir2);
+	table *ta = read_csv(a), *tb = read_csv(b);
+	strip_times(ta);
+	strip_times(tb);
+	assert_int_equal(ta->n_rows, tb->n_rows);
+	for (size_t r = 0; r < ta->n_rows; r++)
+		for (size_t c = 0; c < ta->n_cols; c++)
+			assert_string_equal(ta->cell[r][c], tb->cell[r][c]);
+	free(ta);
+	free(tb);
+}
+
+static void test_bad_study_file(void **state)
+{
+	(void)state;
+	char path[] = "/tmp/nutate-test-bad-study-XXXXXX";
+	int fd = mkstemp(path);
+	assert_true(fd >= 0);
+	static const char text[] =
+		"[study]\nstop_altitude = 100000 ft\nreference = r\n"
+		"[case.a]\nconfig = x.ini\n[method.m]\nsweep = policy.step\n"
+		"values = 1 s\nstep = 2\n";
+	assert_int_equal(write(fd, text, sizeof text - 1),
+			 (ssize_t)(sizeof text - 1));
+	close(fd);
+	nt_err err = { 0 };
+	assert_int_equal(run_study(path, dir2, 1, &err), 2);
+	assert_non_null(strstr(err.msg, ":9: [method.m] unknown key 'step'"));
+	remove(path);
+}
+
+int main(void)
+{
+	const char *root = getenv("NUTATE_SOURCE_ROOT");
+	snprintf(small, sizeof small, "%s/tests/study/small.ini",
+		 root ? root : ".");
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_csv_rows_and_columns),
+		cmocka_unit_test(test_reference_converged),
+		cmocka_unit_test(test_markdown),
+		cmocka_unit_test(test_same_output_for_any_j),
+		cmocka_unit_test(test_bad_study_file),
+	};
+	return cmocka_run_group_tests(tests, setup, teardown);
+}
