@@ -7,6 +7,10 @@
 void nt_earth_to_fixed(const nt_planet *p, double t, const double v[3],
 		       double out[3])
 {
+	if (p->rotation_rate == 0) { /* the common case: no trigonometry */
+		out[0] = v[0], out[1] = v[1], out[2] = v[2];
+		return;
+	}
 	double th = p->rotation_rate * t, c = cos(th), s = sin(th);
 	double x = c * v[0] + s * v[1], y = -s * v[0] + c * v[1];
 	out[0] = x;
@@ -17,6 +21,10 @@ void nt_earth_to_fixed(const nt_planet *p, double t, const double v[3],
 void nt_earth_to_inertial(const nt_planet *p, double t, const double v[3],
 			  double out[3])
 {
+	if (p->rotation_rate == 0) {
+		out[0] = v[0], out[1] = v[1], out[2] = v[2];
+		return;
+	}
 	double th = p->rotation_rate * t, c = cos(th), s = sin(th);
 	double x = c * v[0] - s * v[1], y = s * v[0] + c * v[1];
 	out[0] = x;

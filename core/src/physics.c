@@ -110,19 +110,40 @@ static void matrix_to_euler(const double m[3][3], double e[3])
 	e[2] = atan2(m[1][2], m[2][2]);
 }
 
-static void geometry(const nt_settings *s, double t, const nt_canonical *c,
-		     nt_environment *env)
+/* What the forces need: where the body is and how it is turned.  Kept
+ * apart from motion() because it runs at every evaluation. */
+static void position_and_attitude(const nt_settings *s, double t,
+				  const nt_canonical *c, nt_environment *env)
 {
-	const nt_planet *pl = &s->planet;
-	double fixed[3], ned_fixed[3][3], wr[3], v_rel[3], g[3], n2m[3][3];
-	nt_earth_to_fixed(pl, t, c->P, fixed);
-	nt_geodetic_from_fixed(pl, fixed, &env->latitude, &env->longitude,
-			       &env->altitude);
+	double fixed[3];
+	nt_earth_to_fixed(&s->planet, t, c->P, fixed);
+	nt_geodetic_from_fixed(&s->planet, fixed, &env->latitude,
+			       &env->longitude, &env->altitude);
+	nt_quat_to_matrix(c->q, env->T);
+	env->have_ned = 0;
+}
+
+/* The local north, east, down axes in inertial components, on demand. */
+static void local_axes(const nt_settings *s, double t, nt_environment *env)
+{
+	double ned_fixed[3][3];
+	if (env->have_ned)
+		return;
 	nt_ned_axes(env->latitude, env->longitude, ned_fixed[0], ned_fixed[1],
 		    ned_fixed[2]);
 	for (int k = 0; k < 3; k++)
-		nt_earth_to_inertial(pl, t, ned_fixed[k], env->ned[k]);
-	nt_planet_velocity(pl, c->P, wr);
+		nt_earth_to_inertial(&s->planet, t, ned_fixed[k], env->ned[k]);
+	env->have_ned = 1;
+}
+
+/* What guards and outputs add: the motion relative to the earth, the
+ * Euler angles, gravity. */
+static void motion(const nt_settings *s, double t, const nt_canonical *c,
+		   nt_environment *env)
+{
+	double wr[3], v_rel[3], g[3], n2m[3][3];
+	local_axes(s, t, env);
+	nt_planet_velocity(&s->planet, c->P, wr);
 	for (int i = 0; i < 3; i++)
 		v_rel[i] = c->V[i] - wr[i];
 	nt_mat_vec(NT_CMAT(env->ned), v_rel, env->velocity_ned);
@@ -130,19 +151,10 @@ static void geometry(const nt_settings *s, double t, const nt_canonical *c,
 	env->inertial_speed = nt_norm3(c->V);
 	env->flight_path_angle =
 		env->speed > 0 ? asin(-env->velocity_ned[2] / env->speed) : 0;
-	nt_gravity(pl, c->P, g);
+	nt_gravity(&s->planet, c->P, g);
 	env->gravity = nt_norm3(g);
-	nt_quat_to_matrix(c->q, env->T);
 	nt_mat_mul_t(NT_CMAT(env->T), NT_CMAT(env->ned), n2m);
 	matrix_to_euler(NT_CMAT(n2m), env->euler);
-}
-
-static int finite_n(const double *v, size_t n)
-{
-	for (size_t i = 0; i < n; i++)
-		if (!isfinite(v[i]))
-			return 0;
-	return 1;
 }
 
 static int air(const nt_physics *ph, double t, const nt_canonical *c,
@@ -159,15 +171,18 @@ static int air(const nt_physics *ph, double t, const nt_canonical *c,
 	const nt_atmosphere *a = &env->air;
 	if (!isfinite(a->density) || a->density < 0 ||
 	    !isfinite(a->temperature) || !isfinite(a->pressure) ||
-	    !isfinite(a->speed_of_sound) || !finite_n(a->wind_ned, 3)) {
+	    !isfinite(a->speed_of_sound) || !nt_all_finite(a->wind_ned, 3)) {
 		nt_err_set(err, "atmosphere plugin '%s' returned a non-finite "
 			   "or negative value (density %g kg/m^3) at altitude "
 			   "%.3f m", ph->atmosphere->desc->name, a->density,
 			   env->altitude);
 		return NT_ERANGE;
 	}
-	double v_air[3], wind[3], wr[3];
-	nt_mat_t_vec(NT_CMAT(env->ned), a->wind_ned, wind);
+	double v_air[3], wind[3] = { 0, 0, 0 }, wr[3];
+	if (a->wind_ned[0] != 0 || a->wind_ned[1] != 0 || a->wind_ned[2] != 0) {
+		local_axes(ph->settings, t, env);
+		nt_mat_t_vec(NT_CMAT(env->ned), a->wind_ned, wind);
+	}
 	nt_planet_velocity(&ph->settings->planet, c->P, wr);
 	for (int i = 0; i < 3; i++)
 		v_air[i] = c->V[i] - wr[i] - wind[i];
@@ -185,7 +200,8 @@ static int air(const nt_physics *ph, double t, const nt_canonical *c,
 int nt_environment_eval(const nt_physics *ph, double t, const nt_canonical *c,
 			nt_environment *env, nt_err *err)
 {
-	geometry(ph->settings, t, c, env);
+	position_and_attitude(ph->settings, t, c, env);
+	motion(ph->settings, t, c, env);
 	return air(ph, t, c, env, err);
 }
 
@@ -214,7 +230,8 @@ static int aero_loads(const nt_physics *ph, double t, const nt_canonical *c,
 		nt_err_wrap(err, "aero plugin '%s'", ph->aero->desc->name);
 		return rc;
 	}
-	if (!finite_n(loads->force, 3) || !finite_n(loads->moment, 3)) {
+	if (!nt_all_finite(loads->force, 3) ||
+	    !nt_all_finite(loads->moment, 3)) {
 		nt_err_set(err, "aero plugin '%s' returned a non-finite force "
 			   "or moment at altitude %.3f m, alpha %.6g rad",
 			   ph->aero->desc->name, env->altitude, env->alpha);
@@ -223,16 +240,33 @@ static int aero_loads(const nt_physics *ph, double t, const nt_canonical *c,
 	return 0;
 }
 
+int nt_environment_aero(const nt_physics *ph, double t, const nt_canonical *c,
+			nt_environment *env, nt_err *err)
+{
+	nt_aero_loads loads;
+	int rc = aero_loads(ph, t, c, env, &loads, err);
+	for (int i = 0; i < 3; i++) {
+		env->aero.force[i] = rc ? NAN : loads.force[i];
+		env->aero.moment[i] = rc ? NAN : loads.moment[i];
+	}
+	env->has_aero = rc == 0;
+	return rc;
+}
+
 int nt_rates_eval(const nt_physics *ph, double t, const nt_canonical *c,
 		  nt_canonical_rates *r, nt_environment *env, nt_err *err)
 {
 	const nt_settings *s = ph->settings;
 	nt_aero_loads loads;
-	int rc = nt_environment_eval(ph, t, c, env, err);
+	/* Only what the forces need: env's motion fields stay unset here. */
+	position_and_attitude(s, t, c, env);
+	int rc = air(ph, t, c, env, err);
 	if (rc == 0)
 		rc = aero_loads(ph, t, c, env, &loads, err);
 	if (rc)
 		return rc;
+	env->aero = loads;
+	env->has_aero = 1;
 	double g[3], f_inertial[3], h[3], wxh[3];
 	nt_gravity(&s->planet, c->P, g);
 	nt_mat_t_vec(NT_CMAT(env->T), loads.force, f_inertial);

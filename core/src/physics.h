@@ -31,10 +31,16 @@ typedef struct nt_environment {
 	double gravity;           /* |g|, m/s^2, without centrifugal term */
 	double T[3][3];           /* inertial to body */
 	double ned[3][3];         /* rows: north, east, down in inertial axes */
+	int have_ned;             /* ned is computed (only when needed) */
 	nt_atmosphere air;
 	double velocity_body[3];  /* air-relative, body axes */
 	double air_speed, alpha, theta_v;
 	double dynamic_pressure, mach;
+	double position_fixed[3]; /* earth-fixed (ECEF) position, m */
+	/* The aero loads (body axes, N and N m): filled by nt_rates_eval and
+	 * nt_environment_aero; has_aero is 0 when they were not evaluated. */
+	int has_aero;
+	nt_aero_loads aero;
 } nt_environment;
 
 /* The spec's initial canonical state. */
@@ -44,8 +50,16 @@ void nt_initial_state(const nt_settings *s, nt_canonical *c);
 int nt_environment_eval(const nt_physics *ph, double t, const nt_canonical *c,
 			nt_environment *env, nt_err *err);
 
+/* The aero loads at (t, c) into env, which nt_environment_eval filled for
+ * the same state: one more aero query, for output only (trajectory rows,
+ * events), never made inside the integration.  On failure env->has_aero
+ * stays 0, the loads are NaN and err says why. */
+int nt_environment_aero(const nt_physics *ph, double t, const nt_canonical *c,
+			nt_environment *env, nt_err *err);
+
 /* Forces, moments and canonical rates at (t, c): queries atmosphere and
- * aero once each.  Non-finite plugin outputs are fatal errors naming the
+ * aero once each.  Fills only the fields of env the forces need (position,
+ * attitude, air); nt_environment_eval fills them all.  Non-finite plugin outputs are fatal errors naming the
  * plugin. */
 int nt_rates_eval(const nt_physics *ph, double t, const nt_canonical *c,
 		  nt_canonical_rates *r, nt_environment *env, nt_err *err);

@@ -67,18 +67,10 @@ static nt_formulation_slot *active(const sim *s)
 	return &s->m->forms[s->active];
 }
 
-static int finite_n(const double *v, size_t n)
-{
-	for (size_t i = 0; i < n; i++)
-		if (!isfinite(v[i]))
-			return 0;
-	return 1;
-}
-
 static int canonical_finite(const nt_canonical *c)
 {
-	return finite_n(c->P, 3) && finite_n(c->V, 3) && finite_n(c->q, 4) &&
-	       finite_n(c->omega, 3);
+	return nt_all_finite(c->P, 3) && nt_all_finite(c->V, 3) &&
+	       nt_all_finite(c->q, 4) && nt_all_finite(c->omega, 3);
 }
 
 static int unstable(sim *s, const char *why)
@@ -90,7 +82,7 @@ static int unstable(sim *s, const char *why)
 static int to_canonical(sim *s, const double *y, nt_canonical *c)
 {
 	nt_formulation_slot *f = active(s);
-	if (!finite_n(y, f->dim))
+	if (!nt_all_finite(y, f->dim))
 		return unstable(s, "non-finite state");
 	int rc = f->ops->to_canonical(f->slot.inst, y, c, &s->err);
 	if (rc) {
@@ -118,7 +110,7 @@ static int rhs(void *ctx, double t, const double *y, double *dydt)
 	if (rc == 0)
 		rc = f->ops->derivative(f->slot.inst, t, y, &c, &r, dydt,
 					&s->err);
-	if (rc == 0 && !finite_n(dydt, f->dim))
+	if (rc == 0 && !nt_all_finite(dydt, f->dim))
 		return unstable(s, "non-finite derivative");
 	return rc;
 }
@@ -463,6 +455,9 @@ static int record(sim *s, const double *y, nt_event_record *ev,
 	snprintf(ev->name, sizeof ev->name, "%s", name ? name : "");
 	snprintf(ev->formulation, sizeof ev->formulation, "%s", active(s)->name);
 	int rc = environment(s, s->t, y, &ev->c, &ev->env);
+	nt_err aero_err; /* output only: a failure leaves NaN loads */
+	if (rc == 0)
+		nt_environment_aero(&s->ph, s->t, &ev->c, &ev->env, &aero_err);
 	ev->downrange = nt_downrange(&s->m->settings, s->p0, s->t, ev->c.P);
 	return rc;
 }

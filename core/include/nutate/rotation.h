@@ -10,10 +10,22 @@
 #define NUTATE_ROTATION_H
 
 #include <math.h>
+#include <stddef.h>
 
 /* C17 does not convert double (*)[3] to const double (*)[3] implicitly;
  * pass a non-const matrix to a const parameter through this. */
 #define NT_CMAT(m) ((const double(*)[3])(m))
+
+/* 1 when every v[i] is finite.  x * 0 is 0 for finite x and NaN for an
+ * infinity or a NaN, so one branch-free pass decides (this runs at every
+ * evaluation). */
+static inline int nt_all_finite(const double *v, size_t n)
+{
+	double acc = 0;
+	for (size_t i = 0; i < n; i++)
+		acc += v[i] * 0.0;
+	return acc == 0;
+}
 
 static inline double nt_dot3(const double a[3], const double b[3])
 {
