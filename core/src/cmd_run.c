@@ -52,12 +52,17 @@ static int parse_args(int argc, char **argv, run_args *a)
 
 static void print_impact(const nt_result *res, int imperial)
 {
-	const nt_event_record *r = &res->impact;
+	/* A run that ends at end_time has no impact: show where it ended. */
+	const nt_event_record *r = res->impacted ? &res->impact : &res->final;
 	double f = imperial ? 0.3048 : 1;
 	const char *l = imperial ? "ft" : "m";
-	printf("impact: t = %.6f s, latitude %.6f deg, longitude %.6f deg, "
+	if (!res->impacted)
+		printf("end: t = %.6f s, altitude %.4f %s\n", r->t,
+		       r->env.altitude / f, l);
+	printf("%s: t = %.6f s, latitude %.6f deg, longitude %.6f deg, "
 	       "downrange %.3f %s, speed %.4f %s/s, angle of attack %.4f deg\n",
-	       r->t, r->env.latitude * 57.29577951308232,
+	       res->impacted ? "impact" : "final", r->t,
+	       r->env.latitude * 57.29577951308232,
 	       r->env.longitude * 57.29577951308232, r->downrange / f, l,
 	       r->env.speed / f, l, r->env.alpha * 57.29577951308232);
 	for (size_t i = 0; i < res->n_events; i++)

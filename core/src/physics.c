@@ -119,8 +119,10 @@ static void position_and_attitude(const nt_settings *s, double t,
 	nt_earth_to_fixed(&s->planet, t, c->P, fixed);
 	nt_geodetic_from_fixed(&s->planet, fixed, &env->latitude,
 			       &env->longitude, &env->altitude);
+	memcpy(env->position_fixed, fixed, sizeof fixed);
 	nt_quat_to_matrix(c->q, env->T);
 	env->have_ned = 0;
+	env->has_aero = 0;
 }
 
 /* The local north, east, down axes in inertial components, on demand. */

@@ -8,8 +8,9 @@
  * onto a grid held by the instance (us1976_tables.h) and interpolated in
  * log space.  p = N k T above 86 km; the speed of sound is the standard's
  * sqrt(gamma R* TM / M0) below 86 km and sqrt(gamma R* T / M) with the
- * mixture's M above.  Optional: a constant north/east wind, a temperature
- * offset (hot or cold day), and what to do above 1000 km. */
+ * mixture's M above.  Optional: a constant north/east wind or a wind
+ * profile varying with altitude (wind_point), a temperature offset (hot or
+ * cold day), and what to do above 1000 km. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -22,9 +23,18 @@ enum { ABOVE_ERROR, ABOVE_VACUUM, ABOVE_CLAMP };
 static const char *const above_choices[] = { "error", "vacuum", "clamp",
 					     NULL };
 
+/* A wind profile: n points, altitudes strictly increasing (m), north and
+ * east components (m/s); linear in altitude between points, constant
+ * beyond the ends. */
+typedef struct wind_profile {
+	size_t n;
+	double *altitude, *north, *east;
+} wind_profile;
+
 typedef struct us1976 {
 	nt_instance base;
-	double wind_north, wind_east; /* m/s */
+	double wind_north, wind_east; /* m/s, without a profile */
+	wind_profile profile;         /* n = 0: the steady wind above */
 	double temperature_offset;    /* K */
 	int above;                    /* ABOVE_* */
 	us76_lower lower;
@@ -46,6 +56,14 @@ static const nt_param params[] = {
 	  .default_value = "0 m/s",
 	  .doc = "constant wind towards the local east at every altitude, "
 		 "relative to the surface" },
+	{ .key = "wind_point", .type = NT_P_STRING,
+	  .flags = NT_P_REPEATABLE,
+	  .doc = "one point of a wind profile, 'ALTITUDE NORTH EAST', e.g. "
+		 "'30000 ft  0 70 ft/s' (the altitude with its unit, then the "
+		 "north and east components with one speed unit); repeat the "
+		 "key with altitudes strictly increasing; the wind is linear in "
+		 "altitude between points and constant beyond the ends; not "
+		 "with wind_north or wind_east" },
 	{ .key = "temperature_offset", .type = NT_P_REAL, .unit = "K",
 	  .default_value = "0 K", .flags = NT_P_RANGE, .min = -100, .max = 100,
 	  .doc = "hot/cold day: added to the temperature up to 71 km "
@@ -58,6 +76,151 @@ static const nt_param params[] = {
 		 "speed of sound of 1000 km) or clamp (the 1000 km values)" },
 	{ 0 },
 };
+
+static void profile_free(wind_profile *p)
+{
+	free(p->altitude);
+	free(p->north);
+	free(p->east);
+	*p = (wind_profile){ 0 };
+}
+
+/* Where the i-th of n wind points is, for messages. */
+static int point_fail(nt_err *err, size_t i, size_t n, const char *text,
+		      const char *why)
+{
+	char msg[sizeof err->msg];
+	snprintf(msg, sizeof msg, "wind_point %zu of %zu ('%.100s'): %.360s",
+		 i + 1, n, text, why);
+	memcpy(err->msg, msg, sizeof msg);
+	return NT_EINVAL;
+}
+
+/* The next blank- or comma-separated token of *p, copied to tok. */
+static size_t next_token(const char **p, char *tok, size_t len)
+{
+	const char *s = *p;
+	while (*s == ' ' || *s == '\t' || *s == ',')
+		s++;
+	size_t n = 0;
+	while (s[n] && s[n] != ' ' && s[n] != '\t' && s[n] != ',')
+		n++;
+	if (n >= len)
+		n = len - 1;
+	memcpy(tok, s, n);
+	tok[n] = '\0';
+	*p = s + n;
+	return n;
+}
+
+/* 'ALTITUDE [UNIT] NORTH EAST [UNIT]': the altitude with its own unit,
+ * then two speeds sharing the last unit; bare numbers are SI. */
+static int parse_point(const nt_host *h, const char *text, double *alt,
+		       double *north, double *east, nt_err *err)
+{
+	const char *rest;
+	if (h->parse_quantity(h, text, "m", alt, &rest, err))
+		return NT_EINVAL;
+	char tok[4][64];
+	size_t k = 0;
+	while (k < 4 && next_token(&rest, tok[k], sizeof tok[k]))
+		k++;
+	/* The last token is the speed unit unless it looks like a number. */
+	int has_unit = k > 0 && !strchr("+-.0123456789", tok[k - 1][0]);
+	if (k - (size_t)has_unit != 2) {
+		snprintf(err->msg, sizeof err->msg, "expected 'ALTITUDE NORTH "
+			 "EAST' with units, e.g. '30000 ft 0 70 ft/s'");
+		return NT_EINVAL;
+	}
+	const char *unit = has_unit ? tok[2] : "";
+	double *v[2] = { north, east };
+	for (int c = 0; c < 2; c++) {
+		char q[160];
+		snprintf(q, sizeof q, "%.63s %.63s", tok[c], unit);
+		if (h->parse_quantity(h, q, "m/s", v[c], NULL, err)) {
+			char why[sizeof err->msg];
+			snprintf(why, sizeof why, "%s component: %.400s",
+				 c ? "east" : "north", err->msg);
+			memcpy(err->msg, why, sizeof why);
+			return NT_EINVAL;
+		}
+	}
+	return 0;
+}
+
+/* Read every wind_point of cfg into p (none: p->n = 0). */
+static int read_profile(const nt_host *h, const nt_config *cfg,
+			wind_profile *p, nt_err *err)
+{
+	size_t n = h->count(cfg, "wind_point");
+	*p = (wind_profile){ 0 };
+	if (n == 0)
+		return 0;
+	if (h->count(cfg, "wind_north") || h->count(cfg, "wind_east")) {
+		snprintf(err->msg, sizeof err->msg, "give either a steady wind "
+			 "(wind_north, wind_east) or a profile (wind_point), "
+			 "not both");
+		return NT_EINVAL;
+	}
+	p->altitude = malloc(n * sizeof *p->altitude);
+	p->north = malloc(n * sizeof *p->north);
+	p->east = malloc(n * sizeof *p->east);
+	if (!p->altitude || !p->north || !p->east) {
+		profile_free(p);
+		snprintf(err->msg, sizeof err->msg, "out of memory");
+		return NT_ENOMEM;
+	}
+	p->n = n;
+	for (size_t i = 0; i < n; i++) {
+		const char *text = h->get_string_at(cfg, "wind_point", i);
+		if (!text)
+			text = "";
+		nt_err why = { { 0 } };
+		if (parse_point(h, text, &p->altitude[i], &p->north[i],
+				&p->east[i], &why)) {
+			profile_free(p);
+			return point_fail(err, i, n, text, why.msg);
+		}
+		if (i > 0 && !(p->altitude[i] > p->altitude[i - 1])) {
+			snprintf(why.msg, sizeof why.msg, "altitude %.6g m is not "
+				 "above the %.6g m of wind_point %zu ('%.100s'): "
+				 "the altitudes must increase strictly",
+				 p->altitude[i], p->altitude[i - 1], i,
+				 h->get_string_at(cfg, "wind_point", i - 1));
+			profile_free(p);
+			return point_fail(err, i, n, text, why.msg);
+		}
+	}
+	return 0;
+}
+
+/* The profile's north and east wind at altitude z. */
+static void profile_eval(const wind_profile *p, double z, double *north,
+			 double *east)
+{
+	size_t n = p->n;
+	if (!(z > p->altitude[0]) || n == 1) {
+		*north = p->north[0];
+		*east = p->east[0];
+		return;
+	}
+	if (z >= p->altitude[n - 1]) {
+		*north = p->north[n - 1];
+		*east = p->east[n - 1];
+		return;
+	}
+	size_t lo = 0, hi = n - 1; /* altitude[lo] < z < altitude[hi] */
+	while (hi - lo > 1) {
+		size_t mid = lo + (hi - lo) / 2;
+		if (p->altitude[mid] <= z)
+			lo = mid;
+		else
+			hi = mid;
+	}
+	double u = (z - p->altitude[lo]) / (p->altitude[hi] - p->altitude[lo]);
+	*north = p->north[lo] + u * (p->north[hi] - p->north[lo]);
+	*east = p->east[lo] + u * (p->east[hi] - p->east[lo]);
+}
 
 static int create(const nt_host *host, const nt_config *cfg,
 		  nt_instance **out, nt_err *err)
@@ -93,6 +256,12 @@ static int create(const nt_host *host, const nt_config *cfg,
 		free(nodes);
 		return NT_EINVAL;
 	}
+	int rc = read_profile(host, cfg, &self->profile, err);
+	if (rc) {
+		free(self);
+		free(nodes);
+		return rc;
+	}
 
 	us76_lower standard;
 	double t, tm, p_std, p;
@@ -111,8 +280,11 @@ static int create(const nt_host *host, const nt_config *cfg,
 	return NT_OK;
 }
 
-static void destroy(nt_instance *self)
+static void destroy(nt_instance *base)
 {
+	us1976 *self = (us1976 *)base;
+	if (self)
+		profile_free(&self->profile);
 	free(self);
 }
 
@@ -174,8 +346,13 @@ static int eval(const nt_instance *base, const nt_atmo_query *q,
 	}
 	/* Local north-east-down, relative to the surface: the core turns it
 	 * into the inertial frame (and adds the planet's rotation, if any). */
-	out->wind_ned[0] = self->wind_north;
-	out->wind_ned[1] = self->wind_east;
+	if (self->profile.n) {
+		profile_eval(&self->profile, z, &out->wind_ned[0],
+			     &out->wind_ned[1]);
+	} else {
+		out->wind_ned[0] = self->wind_north;
+		out->wind_ned[1] = self->wind_east;
+	}
 	return NT_OK;
 }
 
@@ -190,9 +367,9 @@ static const nt_plugin_desc desc = {
 	.struct_size = sizeof desc,
 	.kind = NT_KIND_ATMOSPHERE,
 	.name = "us1976",
-	.version = "1.0",
+	.version = "1.1",
 	.doc = "U.S. Standard Atmosphere 1976, -5 to 1000 km: T, p, rho, "
-	       "speed of sound; optional constant wind",
+	       "speed of sound; optional steady wind or wind profile",
 	.params = params,
 	.create = create,
 	.destroy = destroy,

@@ -25,3 +25,14 @@ if plugin_files.has_key('us1976')
       install: false),
     suite: 'atmosphere')
 endif
+
+# The us1976 wind (steady and profile), through the core's config reading
+# and the plugin's ABI (tests/atmosphere/test_wind.c).
+if plugin_files.has_key('us1976')
+  test('us1976-wind', executable('test_wind', 'test_wind.c',
+      dependencies: [nutate_core_dep, cmocka_dep],
+      install: false),
+    env: {'NUTATE_PLUGIN_PATH': plugin_build_dir},
+    depends: plugin_targets,
+    suite: 'atmosphere')
+endif
