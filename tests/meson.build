@@ -17,7 +17,13 @@ subdir('atmosphere')
 
 subdir('integration')
 subdir('nesc')
+subdir('aero')
 subdir('docs')
 subdir('bench')
 subdir('schedules')
+subdir('splitting')
 subdir('study')
+subdir('mc')
+subdir('regress')
+subdir('fuzz')      # suite fuzz-regress: replays tests/fuzz/<target>/
+subdir('runtime')   # suite runtime: disk full, file size limit, SIGINT/SIGTERM
