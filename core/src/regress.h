@@ -1,0 +1,69 @@
+/* regress.h - `nutate regress`: the cross product of a manifest's axes
+ * (cases, formulation instances, atmosphere, aero and policy plugins with
+ * their parameters), flown in parallel (batch.h) and compared quantity by
+ * quantity with baselines stored as small INI files, one per combination.
+ * The manifest and baseline formats are in docs/regression.md. */
+#ifndef NUTATE_REGRESS_H
+#define NUTATE_REGRESS_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include "nutate/plugin.h"
+
+/* How a combination compares with its baseline. */
+typedef enum nt_regress_status {
+	NT_REGRESS_PASS = 0, /* every quantity within its tolerance */
+	NT_REGRESS_DRIFT,    /* some quantity (or the set of events, or the
+				run's status) differs from the baseline */
+	NT_REGRESS_NEW,      /* no baseline */
+	NT_REGRESS_UNSTABLE, /* the run was stopped as numerically unstable */
+	NT_REGRESS_ERROR,    /* the combination did not load or fly, or its
+				baseline cannot be read */
+} nt_regress_status;
+
+const char *nt_regress_status_name(nt_regress_status s);
+
+typedef struct nt_regress_options {
+	unsigned workers;          /* -j; 0: the online CPUs */
+	int update;                /* 1: --update (write the baselines of
+				      every combination that is not pass);
+				      2: --update-all (rewrite every one that
+				      flew) */
+	const char *baselines;     /* --baselines DIR instead of the
+				      manifest's (NULL: the manifest's) */
+	const char *const *only;   /* -c GLOB: only combinations whose name
+				      matches one of these */
+	size_t n_only;
+	const char *const *overrides; /* -s, applied to every run, last */
+	size_t n_overrides;
+	int list;                  /* --list: print the names, fly nothing */
+	const char *show;          /* --config NAME: print its config */
+	int verbose;               /* -v: every quantity of every run */
+	FILE *out;                 /* the table; NULL: stdout */
+	FILE *log;                 /* notes and progress; NULL: stderr */
+} nt_regress_options;
+
+/* What one invocation found. */
+typedef struct nt_regress_counts {
+	size_t combinations; /* flown (after exclusions and -c) */
+	size_t excluded;     /* by the manifest's exclusions */
+	size_t pass, drift, fresh, unstable, error;
+	size_t unstable_expected; /* of `unstable`: as their baselines say */
+	size_t written;           /* baselines written by --update */
+	double wall;              /* s, of the batch */
+} nt_regress_counts;
+
+/* Run the manifest at `path`.  Returns 0 when every combination passed
+ * or is unstable as its baseline records (with --update: when every
+ * combination flew), 1 when any drifted, is new, is unexpectedly unstable
+ * or failed, 2 with err for an error in the manifest, a baseline
+ * directory that cannot be written, or an unknown --config name.
+ * counts may be NULL. */
+int nt_regress_run(const char *path, const nt_regress_options *opt,
+		   nt_regress_counts *counts, nt_err *err);
+
+/* The `nutate regress` command (cmd_regress.c): argv after "regress". */
+int nt_cmd_regress(int argc, char **argv);
+
+#endif

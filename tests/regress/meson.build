@@ -1,0 +1,18 @@
+# `nutate regress` (core/src/regress.c, docs/regression.md): included from
+# tests/meson.build with subdir('regress').  Suite `regress`:
+#   regress      tests/regress/small.ini against tests/regress/baselines/small
+#   regress-all  CI: configs/regress/all.ini (every shipped plugin of every
+#                kind on the thesis corners) against configs/regress/baselines/all
+regress_env = {
+  'NUTATE_PLUGIN_PATH': plugin_build_dir,
+  'NUTATE_SOURCE_ROOT': meson.project_source_root(),
+}
+test('regress',
+  executable('test_regress', 'test_regress.c',
+    dependencies: [nutate_core_dep, cmocka_dep]),
+  env: regress_env, depends: plugin_targets, suite: 'regress',
+  timeout: 300)
+test('regress-all', nutate_exe,
+  args: ['regress', meson.project_source_root() / 'configs/regress/all.ini'],
+  env: regress_env, depends: plugin_targets, suite: 'regress',
+  timeout: 600)

@@ -1,0 +1,628 @@
+/* test_regress.c - `nutate regress` (core/src/regress.c) on
+ * tests/regress/small.ini (steep-low; quaternion and angular-momentum at
+ * 1/16 s and 1 s, quaternion also at 2 s) against the committed baselines
+ * in tests/regress/baselines/small/:
+ *
+ *  - every combination passes, and the quaternion equations at 1 s and
+ *    2 s are `unstable` as their baselines record;
+ *  - a small change of a plugin parameter (aero.turbulence_factor 10 ->
+ *    10.001, atmosphere.density0 by 4e-7) is `drift`, naming the quantity;
+ *  - a removed baseline is `new` and fails the run, never passes;
+ *  - --update writes baselines (byte for byte the committed ones) that
+ *    then pass, and rewrites only what is not `pass`;
+ *  - a count is compared exactly; an unexpected instability, or a
+ *    completed run against an unstable baseline, fails;
+ *  - tolerances from the manifest, exclusions, globs on the plugin list,
+ *    --config, -j independence, and manifest errors with file and line. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+#include <dirent.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "ini_file.h"
+#include "regress.h"
+
+#define QUAT_FAST "steep-low+quaternion+exponential+thesis-cone+fixed-62.5ms"
+#define QUAT_1S "steep-low+quaternion+exponential+thesis-cone+fixed-1s"
+#define QUAT_2S "steep-low+quaternion+exponential+thesis-cone+fixed-2s"
+#define AM_FAST "steep-low+angular-momentum+exponential+thesis-cone+fixed-62.5ms"
+#define AM_1S "steep-low+angular-momentum+exponential+thesis-cone+fixed-1s"
+#define AM_2S "steep-low+angular-momentum+exponential+thesis-cone+fixed-2s"
+
+static char root[1024], manifest[1200], committed[1200];
+
+static const char *source_root(void)
+{
+	const char *r = getenv("NUTATE_SOURCE_ROOT");
+	return r ? r : "../..";
+}
+
+typedef struct result {
+	int rc;
+	char *out, *log;
+	nt_regress_counts n;
+	nt_err err;
+} result;
+
+typedef struct args {
+	const char *baselines;
+	int update, workers, list;
+	const char *show;
+	const char *only[4];
+	const char *sets[4];
+} args;
+
+static result run_with(const char *path, args a)
+{
+	result r = { 0 };
+	size_t lo = 0, ll = 0;
+	FILE *out = open_memstream(&r.out, &lo);
+	FILE *log = open_memstream(&r.log, &ll);
+	assert_non_null(out);
+	assert_non_null(log);
+	nt_regress_options o = { .workers = (unsigned)a.workers,
+				 .update = a.update,
+				 .baselines = a.baselines,
+				 .list = a.list,
+				 .show = a.show,
+				 .only = a.only,
+				 .overrides = a.sets,
+				 .out = out,
+				 .log = log };
+	while (o.n_only < 4 && a.only[o.n_only])
+		o.n_only++;
+	while (o.n_overrides < 4 && a.sets[o.n_overrides])
+		o.n_overrides++;
+	r.rc = nt_regress_run(path, &o, &r.n, &r.err);
+	fclose(out);
+	fclose(log);
+	return r;
+}
+
+static void result_free(result *r)
+{
+	free(r->out);
+	free(r->log);
+}
+
+/* The table row of combination `name`: its status and worst quantity. */
+static int row(const char *out, const char *name, char *status,
+	       char *worst, char *rest)
+{
+	size_t n = strlen(name);
+	for (const char *p = out; p && *p; p = strchr(p, '\n'), p = p ? p + 1 : p) {
+		if (strncmp(p, name, n) != 0 || p[n] != ' ')
+			continue;
+		char line[1024];
+		size_t len = strcspn(p, "\n");
+		snprintf(line, sizeof line, "%.*s", (int)len, p);
+		char st[32] = "", wq[128] = "";
+		int off = 0;
+		if (sscanf(line + n, " %31s %127s %n", st, wq, &off) < 2)
+			return -1;
+		if (status)
+			strcpy(status, st);
+		if (worst)
+			strcpy(worst, wq);
+		if (rest)
+			snprintf(rest, 512, "%s", line + n + off);
+		return 0;
+	}
+	return -1;
+}
+
+static void assert_row(const result *r, const char *name, const char *status)
+{
+	char st[32];
+	if (row(r->out, name, st, NULL, NULL)) {
+		print_error("no row for %s in:\n%s\n", name, r->out);
+		fail();
+	}
+	if (strcmp(st, status) != 0) {
+		print_error("%s: status %s, expected %s, in:\n%s\n", name, st,
+			    status, r->out);
+		fail();
+	}
+}
+
+static char *slurp(const char *path)
+{
+	FILE *f = fopen(path, "rb");
+	if (!f)
+		return NULL;
+	fseek(f, 0, SEEK_END);
+	long n = ftell(f);
+	fseek(f, 0, SEEK_SET);
+	char *s = malloc((size_t)n + 1);
+	assert_non_null(s);
+	assert_int_equal(fread(s, 1, (size_t)n, f), (size_t)n);
+	s[n] = '\0';
+	fclose(f);
+	return s;
+}
+
+static void spill(const char *path, const char *text)
+{
+	FILE *f = fopen(path, "w");
+	assert_non_null(f);
+	fputs(text, f);
+	fclose(f);
+}
+
+/* A fresh directory; with `from`, a copy of its *.ini files. */
+static void temp_dir(char *dir, size_t len, const char *from)
+{
+	snprintf(dir, len, "/tmp/nutate-regress-XXXXXX");
+	assert_non_null(mkdtemp(dir));
+	if (!from)
+		return;
+	DIR *d = opendir(from);
+	assert_non_null(d);
+	struct dirent *e;
+	while ((e = readdir(d))) {
+		if (!strstr(e->d_name, ".ini"))
+			continue;
+		char a[2048], b[2048];
+		snprintf(a, sizeof a, "%s/%s", from, e->d_name);
+		snprintf(b, sizeof b, "%s/%s", dir, e->d_name);
+		char *s = slurp(a);
+		assert_non_null(s);
+		spill(b, s);
+		free(s);
+	}
+	closedir(d);
+}
+
+static void remove_dir(const char *dir)
+{
+	DIR *d = opendir(dir);
+	if (!d)
+		return;
+	struct dirent *e;
+	while ((e = readdir(d))) {
+		if (e->d_name[0] == '.')
+			continue;
+		char p[2048];
+		snprintf(p, sizeof p, "%s/%s", dir, e->d_name);
+		unlink(p);
+	}
+	closedir(d);
+	rmdir(dir);
+}
+
+static char *baseline_path(const char *dir, const char *name)
+{
+	static char p[2048];
+	snprintf(p, sizeof p, "%s/%s.ini", dir, name);
+	return p;
+}
+
+/* ---- the committed baselines ---- */
+
+static void committed_baselines_pass(void **state)
+{
+	(void)state;
+	result r = run_with(manifest, (args){ 0 });
+	if (r.rc)
+		print_error("%s%s\n", r.out, r.log);
+	assert_int_equal(r.rc, 0);
+	assert_int_equal(r.n.combinations, 5);
+	assert_int_equal(r.n.excluded, 1);
+	assert_int_equal(r.n.pass, 3);
+	assert_int_equal(r.n.unstable, 2);
+	assert_int_equal(r.n.unstable_expected, 2);
+	assert_row(&r, QUAT_FAST, "pass");
+	assert_row(&r, AM_FAST, "pass");
+	assert_row(&r, AM_1S, "pass");
+	assert_null(strstr(r.out, AM_2S)); /* excluded */
+	/* Runs are deterministic: the same binary reproduces its baselines
+	 * to the last bit. */
+	char rest[512];
+	assert_int_equal(row(r.out, AM_FAST, NULL, NULL, rest), 0);
+	assert_non_null(strstr(rest, "identical"));
+	result_free(&r);
+}
+
+static void unstable_is_reported(void **state)
+{
+	(void)state;
+	result r = run_with(manifest, (args){ .only = { "*fixed-[12]s" } });
+	assert_int_equal(r.rc, 0);
+	assert_row(&r, QUAT_1S, "unstable");
+	assert_row(&r, QUAT_2S, "unstable");
+	char rest[512];
+	assert_int_equal(row(r.out, QUAT_1S, NULL, NULL, rest), 0);
+	assert_non_null(strstr(rest, "as the baseline"));
+	assert_row(&r, AM_1S, "pass");
+	assert_int_equal(r.n.combinations, 3);
+	result_free(&r);
+	/* The baseline file says so, in words. */
+	char *b = slurp(baseline_path(committed, QUAT_1S));
+	assert_non_null(b);
+	assert_non_null(strstr(b, "status = unstable"));
+	assert_non_null(strstr(b, "quaternion norm"));
+	free(b);
+}
+
+/* ---- drift ---- */
+
+static void parameter_change_drifts(void **state)
+{
+	(void)state;
+	result r = run_with(manifest,
+			    (args){ .sets = { "aero.turbulence_factor=10.001" } });
+	assert_int_equal(r.rc, 1);
+	assert_int_equal(r.n.drift, 3);
+	assert_int_equal(r.n.unstable_expected, 2);
+	const char *names[] = { QUAT_FAST, AM_FAST, AM_1S };
+	for (int i = 0; i < 3; i++) {
+		char st[32], worst[128];
+		assert_int_equal(row(r.out, names[i], st, worst, NULL), 0);
+		assert_string_equal(st, "drift");
+		/* The quantity is named: one of the impact state's. */
+		assert_true(strncmp(worst, "impact.", 7) == 0);
+	}
+	/* The details list every quantity beyond its tolerance. */
+	const char *d = strstr(r.out, "drift " QUAT_FAST ":");
+	assert_non_null(d);
+	const char *pos = strstr(d, "impact.position");
+	assert_non_null(pos);
+	char line[300];
+	snprintf(line, sizeof line, "%.*s", (int)strcspn(pos, "\n"), pos);
+	assert_non_null(strstr(line, "BEYOND"));
+	result_free(&r);
+}
+
+static void density_change_drifts(void **state)
+{
+	(void)state;
+	result r = run_with(manifest, (args){
+		.only = { QUAT_FAST },
+		.sets = { "atmosphere.density0=2.5033173e-6 slug/ft^3" } });
+	assert_int_equal(r.rc, 1);
+	assert_int_equal(r.n.combinations, 1);
+	char st[32], worst[128];
+	assert_int_equal(row(r.out, QUAT_FAST, st, worst, NULL), 0);
+	assert_string_equal(st, "drift");
+	assert_string_equal(worst, "impact.velocity");
+	result_free(&r);
+}
+
+static void counts_are_exact(void **state)
+{
+	(void)state;
+	char dir[64];
+	temp_dir(dir, sizeof dir, committed);
+	char *p = baseline_path(dir, AM_FAST);
+	char *b = slurp(p);
+	assert_non_null(b);
+	char *k = strstr(b, "rhs_evaluations = ");
+	assert_non_null(k);
+	unsigned long n = strtoul(k + 18, NULL, 10);
+	char *tail = strchr(k, '\n');
+	char *edited = NULL;
+	assert_true(asprintf(&edited, "%.*srhs_evaluations = %lu%s",
+			     (int)(k - b), b, n + 1, tail) > 0);
+	spill(p, edited);
+	result r = run_with(manifest, (args){ .baselines = dir });
+	assert_int_equal(r.rc, 1);
+	char st[32], worst[128], rest[512];
+	assert_int_equal(row(r.out, AM_FAST, st, worst, rest), 0);
+	assert_string_equal(st, "drift");
+	assert_string_equal(worst, "cost.rhs_evaluations");
+	assert_non_null(strstr(rest, "-1"));
+	assert_non_null(strstr(rest, "exact"));
+	assert_int_equal(r.n.drift, 1);
+	result_free(&r);
+	/* --update rewrites that one only, and then it passes. */
+	r = run_with(manifest, (args){ .baselines = dir, .update = 1 });
+	assert_int_equal(r.rc, 0);
+	assert_int_equal(r.n.written, 1);
+	result_free(&r);
+	char *now = slurp(p);
+	assert_string_equal(now, b);
+	r = run_with(manifest, (args){ .baselines = dir });
+	assert_int_equal(r.rc, 0);
+	result_free(&r);
+	free(now), free(edited), free(b);
+	remove_dir(dir);
+}
+
+/* ---- new ---- */
+
+static void missing_baseline_is_new(void **state)
+{
+	(void)state;
+	char dir[64];
+	temp_dir(dir, sizeof dir, committed);
+	assert_int_equal(unlink(baseline_path(dir, AM_1S)), 0);
+	result r = run_with(manifest, (args){ .baselines = dir });
+	assert_int_equal(r.rc, 1); /* never silently passed */
+	assert_row(&r, AM_1S, "new");
+	assert_row(&r, AM_FAST, "pass");
+	assert_int_equal(r.n.fresh, 1);
+	assert_non_null(strstr(r.out, "--update"));
+	result_free(&r);
+	/* An unstable run without a baseline is new too. */
+	assert_int_equal(unlink(baseline_path(dir, QUAT_1S)), 0);
+	r = run_with(manifest, (args){ .baselines = dir });
+	assert_int_equal(r.rc, 1);
+	char rest[512];
+	assert_row(&r, QUAT_1S, "new");
+	assert_int_equal(row(r.out, QUAT_1S, NULL, NULL, rest), 0);
+	assert_non_null(strstr(rest, "unstable"));
+	result_free(&r);
+	remove_dir(dir);
+}
+
+/* ---- --update ---- */
+
+static void update_writes_baselines_that_pass(void **state)
+{
+	(void)state;
+	char dir[64], sub[128];
+	temp_dir(dir, sizeof dir, NULL);
+	snprintf(sub, sizeof sub, "%s/new/dir", dir); /* created */
+	result r = run_with(manifest, (args){ .baselines = sub, .update = 1,
+					      .workers = 2 });
+	assert_int_equal(r.rc, 0);
+	assert_int_equal(r.n.fresh, 5);
+	assert_int_equal(r.n.written, 5);
+	result_free(&r);
+	r = run_with(manifest, (args){ .baselines = sub });
+	assert_int_equal(r.rc, 0);
+	assert_int_equal(r.n.pass, 3);
+	assert_int_equal(r.n.unstable_expected, 2);
+	result_free(&r);
+	/* Byte for byte the committed baselines: the files are stable. */
+	const char *names[] = { QUAT_FAST, QUAT_1S, QUAT_2S, AM_FAST, AM_1S };
+	for (int i = 0; i < 5; i++) {
+		char *a = slurp(baseline_path(sub, names[i]));
+		char *b = slurp(baseline_path(committed, names[i]));
+		assert_non_null(a);
+		assert_non_null(b);
+		assert_string_equal(a, b);
+		free(a), free(b);
+	}
+	/* A baseline is small, readable INI: quantity = value unit. */
+	nt_ini ini;
+	nt_err err = { 0 };
+	assert_int_equal(nt_ini_read(&ini, baseline_path(sub, AM_FAST), NULL,
+				     &err), 0);
+	assert_string_equal(nt_ini_get(&ini, "run", "status", 0)->value,
+			    "completed");
+	assert_non_null(strstr(nt_ini_get(&ini, "impact", "position", 0)->value,
+			       " ft"));
+	assert_string_equal(nt_ini_get(&ini, "event.1", "name", 0)->value,
+			    "turbulence");
+	assert_non_null(nt_ini_get(&ini, "cost", "rhs_evaluations", 0));
+	nt_ini_free(&ini);
+	/* --update-all rewrites every one that flew. */
+	r = run_with(manifest, (args){ .baselines = sub, .update = 2 });
+	assert_int_equal(r.rc, 0);
+	assert_int_equal(r.n.written, 5);
+	result_free(&r);
+	remove_dir(sub);
+	snprintf(sub, sizeof sub, "%s/new", dir);
+	rmdir(sub);
+	rmdir(dir);
+}
+
+static void status_changes_fail(void **state)
+{
+	(void)state;
+	char dir[64];
+	temp_dir(dir, sizeof dir, committed);
+	/* Swap: a completed baseline for an unstable run, and the reverse. */
+	char *completed = slurp(baseline_path(committed, QUAT_FAST));
+	char *unstable = slurp(baseline_path(committed, QUAT_1S));
+	spill(baseline_path(dir, QUAT_1S), completed);
+	spill(baseline_path(dir, AM_1S), unstable);
+	result r = run_with(manifest, (args){ .baselines = dir });
+	assert_int_equal(r.rc, 1);
+	char st[32], worst[128], rest[512];
+	assert_int_equal(row(r.out, QUAT_1S, st, worst, rest), 0);
+	assert_string_equal(st, "unstable");
+	assert_non_null(strstr(rest, "the baseline completed"));
+	assert_int_equal(row(r.out, AM_1S, st, worst, NULL), 0);
+	assert_string_equal(st, "drift");
+	assert_string_equal(worst, "run.status");
+	assert_int_equal(r.n.unstable, 2);
+	assert_int_equal(r.n.unstable_expected, 1);
+	result_free(&r);
+	free(completed), free(unstable);
+	remove_dir(dir);
+}
+
+/* ---- the manifest ---- */
+
+/* A manifest in a temporary directory; the case is configs/thesis. */
+static void write_manifest(const char *path, const char *body)
+{
+	char *text = NULL;
+	assert_true(asprintf(&text,
+			     "[regress]\naxes = case formulation policy\n%s"
+			     "\n[case.steep-low]\nconfig = %s/configs/thesis/"
+			     "steep-low.ini\n",
+			     body, root) > 0);
+	spill(path, text);
+	free(text);
+}
+
+static void tolerances_come_from_the_manifest(void **state)
+{
+	(void)state;
+	char dir[64], path[128];
+	temp_dir(dir, sizeof dir, NULL);
+	snprintf(path, sizeof path, "%s/m.ini", dir);
+	write_manifest(path,
+		       "baselines = b\n"
+		       "[axis.formulation]\nsection = formulation.main\n"
+		       "replaces = formulation.*\nvalues = quaternion\n"
+		       "[policy.fast]\nplugin = fixed\nformulation = main\n"
+		       "step = 1/16 s\n"
+		       "[tolerance]\nposition = 1 ft\nvelocity = 0 ft/s rel 1e-5\n"
+		       "time = 1e-5 s\nattitude = 0.01 deg\nbody_rates = 1e-6 rad/s\n"
+		       "[tolerance.loose-counts]\nmatch = policy=fast\n"
+		       "rhs_evaluations = 8\nsteps = 2\n");
+	result r = run_with(path, (args){ .update = 1 });
+	assert_int_equal(r.rc, 0);
+	result_free(&r);
+	r = run_with(path, (args){ .sets = { "aero.turbulence_factor=10.001" } });
+	if (r.rc)
+		print_error("%s%s\n", r.out, r.log);
+	assert_int_equal(r.rc, 0); /* within the loosened tolerances */
+	assert_row(&r, "steep-low+quaternion+fast", "pass");
+	result_free(&r);
+	r = run_with(path, (args){ .sets = { "aero.turbulence_factor=11" } });
+	assert_int_equal(r.rc, 1); /* beyond them */
+	assert_row(&r, "steep-low+quaternion+fast", "drift");
+	result_free(&r);
+	char b[160];
+	snprintf(b, sizeof b, "%s/b", dir);
+	remove_dir(b);
+	unlink(path);
+	rmdir(dir);
+}
+
+static void globs_and_exclusions(void **state)
+{
+	(void)state;
+	char dir[64], path[128];
+	temp_dir(dir, sizeof dir, NULL);
+	snprintf(path, sizeof path, "%s/m.ini", dir);
+	write_manifest(path,
+		       "exclude = formulation=quaternion-* policy=slow\n"
+		       "exclude = *+angular-momentum+slow\n"
+		       "[axis.formulation]\nsection = formulation.main\n"
+		       "replaces = formulation.*\nvalues = *\n"
+		       "[policy.fast]\nplugin = fixed\nformulation = main\n"
+		       "step = 1/16 s\n"
+		       "[policy.slow]\nplugin = fixed\nformulation = main\n"
+		       "step = 1 s\n");
+	result r = run_with(path, (args){ .list = 1 });
+	assert_int_equal(r.rc, 0);
+	/* Every formulation plugin found, in name order, each with both
+	 * policies, less the exclusions. */
+	assert_non_null(strstr(r.out, "steep-low+angular-momentum+fast\n"));
+	assert_non_null(strstr(r.out, "steep-low+quaternion+fast\n"));
+	assert_non_null(strstr(r.out, "steep-low+quaternion+slow\n"));
+	assert_non_null(strstr(r.out, "steep-low+quaternion-rate+fast\n"));
+	assert_null(strstr(r.out, "steep-low+quaternion-rate+slow"));
+	assert_null(strstr(r.out, "steep-low+angular-momentum+slow"));
+	assert_true(strstr(r.out, "angular-momentum+fast") <
+		    strstr(r.out, "quaternion+fast"));
+	assert_int_equal(r.n.excluded, 2);
+	result_free(&r);
+	/* --config: the assembled config, which `nutate run` can fly. */
+	r = run_with(path, (args){ .show = "steep-low+quaternion-rate+fast" });
+	assert_int_equal(r.rc, 0);
+	nt_ini ini;
+	nt_err err = { 0 };
+	assert_int_equal(nt_ini_read(&ini, "shown", r.out, &err), 0);
+	assert_string_equal(nt_ini_get(&ini, "formulation.main", "plugin", 0)
+				    ->value, "quaternion-rate");
+	assert_false(nt_ini_has_section(&ini, "formulation.unmodified"));
+	assert_string_equal(nt_ini_get(&ini, "policy", "step", 0)->value,
+			    "1/16 s");
+	assert_string_equal(nt_ini_get(&ini, "aero", "plugin", 0)->value,
+			    "thesis-cone");
+	nt_ini_free(&ini);
+	result_free(&r);
+	r = run_with(path, (args){ .show = "steep-low+angular-momentum+slow" });
+	assert_int_equal(r.rc, 2);
+	assert_non_null(strstr(r.err.msg, "excluded"));
+	result_free(&r);
+	unlink(path);
+	rmdir(dir);
+}
+
+static void jobs_do_not_change_the_table(void **state)
+{
+	(void)state;
+	result a = run_with(manifest, (args){ .workers = 1 });
+	result b = run_with(manifest, (args){ .workers = 3 });
+	assert_int_equal(a.rc, 0);
+	assert_int_equal(b.rc, 0);
+	/* Equal up to the last line's wall time. */
+	char *la = strrchr(a.out, ';'), *lb = strrchr(b.out, ';');
+	assert_non_null(la);
+	assert_non_null(lb);
+	assert_int_equal(la - a.out, lb - b.out);
+	assert_memory_equal(a.out, b.out, (size_t)(la - a.out));
+	result_free(&a);
+	result_free(&b);
+}
+
+static void expect_manifest_error(const char *body, const char *words)
+{
+	char dir[64], path[128];
+	temp_dir(dir, sizeof dir, NULL);
+	snprintf(path, sizeof path, "%s/m.ini", dir);
+	write_manifest(path, body);
+	result r = run_with(path, (args){ .list = 1 });
+	if (r.rc != 2 || !strstr(r.err.msg, words) ||
+	    !strstr(r.err.msg, path))
+		print_error("expected '%s' in: %s\n", words, r.err.msg);
+	assert_int_equal(r.rc, 2);
+	assert_non_null(strstr(r.err.msg, words));
+	assert_non_null(strstr(r.err.msg, path));
+	result_free(&r);
+	unlink(path);
+	rmdir(dir);
+}
+
+#define POLICY "[policy.fast]\nplugin = fixed\nformulation = main\nstep = 1/16 s\n"
+#define FORMS "[axis.formulation]\nsection = formulation.main\nvalues = quaternion\n"
+
+static void manifest_errors_name_file_and_line(void **state)
+{
+	(void)state;
+	expect_manifest_error(FORMS POLICY "[polcy.x]\nplugin = fixed\n",
+			      ":10: unknown section [polcy.x]");
+	expect_manifest_error("exclude = speed=fast\n" FORMS POLICY,
+			      ":3: [regress] exclude 'speed=fast': no such axis");
+	expect_manifest_error(FORMS POLICY "[tolerance]\nposition = 1 s\n",
+			      "[tolerance] position = '1 s'");
+	expect_manifest_error(FORMS POLICY "[tolerance]\nheight = 1 ft\n",
+			      "unknown key 'height'");
+	expect_manifest_error("[axis.formulation]\nsection = formulation.main\n"
+			      "values = quaternion no-such-plugin\n" POLICY,
+			      "no section [formulation.no-such-plugin] and no "
+			      "formulation plugin 'no-such-plugin'");
+	expect_manifest_error("[axis.formulation]\nsection = formulation.main\n"
+			      "values = zz*\n" POLICY,
+			      "'zz*' matches no [formulation.NAME] section");
+	expect_manifest_error(FORMS "[policy.a+b]\nplugin = fixed\n",
+			      "value name 'a+b'");
+}
+
+int main(void)
+{
+	snprintf(root, sizeof root, "%s", source_root());
+	snprintf(manifest, sizeof manifest, "%s/tests/regress/small.ini", root);
+	snprintf(committed, sizeof committed,
+		 "%s/tests/regress/baselines/small", root);
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(committed_baselines_pass),
+		cmocka_unit_test(unstable_is_reported),
+		cmocka_unit_test(parameter_change_drifts),
+		cmocka_unit_test(density_change_drifts),
+		cmocka_unit_test(counts_are_exact),
+		cmocka_unit_test(missing_baseline_is_new),
+		cmocka_unit_test(update_writes_baselines_that_pass),
+		cmocka_unit_test(status_changes_fail),
+		cmocka_unit_test(tolerances_come_from_the_manifest),
+		cmocka_unit_test(globs_and_exclusions),
+		cmocka_unit_test(jobs_do_not_change_the_table),
+		cmocka_unit_test(manifest_errors_name_file_and_line),
+	};
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}
