@@ -13,17 +13,74 @@
 #define FT 0.3048
 #define SLUG_FT2_PSF 47.88025898033584 /* Pa per lbf/ft^2 */
 #define DEG (180 / M_PI)
+#define SLUG_FT2 1.3558179483314004 /* kg m^2 per slug ft^2 */
 
 typedef struct units {
-	const char *length, *speed, *pressure;
-	double length_f, speed_f, pressure_f; /* SI per unit */
+	const char *length, *speed, *pressure, *momentum;
+	double length_f, speed_f, pressure_f, momentum_f; /* SI per unit */
 } units;
 
 static units units_of(int imperial)
 {
-	return imperial ? (units){ "ft", "ft/s", "lbf/ft^2", FT, FT,
-				   SLUG_FT2_PSF }
-			: (units){ "m", "m/s", "Pa", 1, 1, 1 };
+	return imperial ? (units){ "ft", "ft/s", "lbf/ft^2", "slug*ft^2/s",
+				   FT, FT, SLUG_FT2_PSF, SLUG_FT2 }
+			: (units){ "m", "m/s", "Pa", "kg*m^2/s", 1, 1, 1, 1 };
+}
+
+/* [output] columns = nesc: the columns of the NASA NESC check-case files
+ * (../shared/nesc/README.md), in their order, names and units, so that a
+ * trajectory diffs directly against them. */
+#define NESC_LBF (0.45359237 * 9.80665)   /* N */
+#define NESC_SLUG_FT3 (NESC_LBF / FT / (FT * FT * FT)) /* kg/m^3 */
+#define NESC_PSF (NESC_LBF / (FT * FT))   /* Pa */
+#define NESC_KNOT (1852.0 / 3600.0)       /* m/s */
+
+static const char *const nesc_header =
+	"time,eiPosition_ft_X,eiPosition_ft_Y,eiPosition_ft_Z,"
+	"gePosition_ft_X,gePosition_ft_Y,gePosition_ft_Z,"
+	"eiVelocity_ft_s_X,eiVelocity_ft_s_Y,eiVelocity_ft_s_Z,"
+	"feVelocity_ft_s_X,feVelocity_ft_s_Y,feVelocity_ft_s_Z,"
+	"altitudeMsl_ft,longitude_deg,latitude_deg,localGravity_ft_s2,"
+	"eulerAngle_deg_Yaw,eulerAngle_deg_Pitch,eulerAngle_deg_Roll,"
+	"bodyAngularRateWrtEi_deg_s_Roll,bodyAngularRateWrtEi_deg_s_Pitch,"
+	"bodyAngularRateWrtEi_deg_s_Yaw,altitudeRateWrtMsl_ft_min,"
+	"speedOfSound_ft_s,airDensity_slug_ft3,ambientPressure_lbf_ft2,"
+	"ambientTemperature_dgR,aero_bodyForce_lbf_X,aero_bodyForce_lbf_Y,"
+	"aero_bodyForce_lbf_Z,aero_bodyMoment_ftlbf_L,aero_bodyMoment_ftlbf_M,"
+	"aero_bodyMoment_ftlbf_N,mach,dynamicPressure_lbf_ft2,"
+	"trueAirspeed_nmi_h\n";
+
+static void nesc_values(FILE *f, const double *v, size_t n, double scale)
+{
+	for (size_t i = 0; i < n; i++)
+		fprintf(f, ",%.15g", v[i] / scale + 0.0); /* no -0 */
+}
+
+/* One row; aero loads that could not be evaluated are written as nan. */
+static void write_nesc_row(FILE *f, const nt_event_record *r)
+{
+	const nt_environment *e = &r->env;
+	const nt_atmosphere *a = &e->air;
+	fprintf(f, "%.15g", r->t);
+	nesc_values(f, r->c.P, 3, FT);
+	nesc_values(f, e->position_fixed, 3, FT);
+	nesc_values(f, r->c.V, 3, FT);
+	nesc_values(f, e->velocity_ned, 3, FT);
+	double geo[4] = { e->altitude / FT, e->longitude * DEG,
+			  e->latitude * DEG, e->gravity / FT };
+	nesc_values(f, geo, 4, 1);
+	nesc_values(f, e->euler, 3, 1 / DEG);
+	nesc_values(f, r->c.omega, 3, 1 / DEG);
+	double air[5] = { -60 * e->velocity_ned[2] / FT, a->speed_of_sound / FT,
+			  a->density / NESC_SLUG_FT3, a->pressure / NESC_PSF,
+			  a->temperature * 1.8 };
+	nesc_values(f, air, 5, 1);
+	nesc_values(f, e->aero.force, 3, NESC_LBF);
+	nesc_values(f, e->aero.moment, 3, NESC_LBF * FT);
+	double flow[3] = { e->mach, e->dynamic_pressure / NESC_PSF,
+			   e->air_speed / NESC_KNOT };
+	nesc_values(f, flow, 3, 1);
+	fputc('\n', f);
 }
 
 static int make_dirs(const char *dir, nt_err *err)
@@ -69,6 +126,10 @@ int nt_output_open(nt_output *out, const nt_settings *s, nt_err *err)
 	if (!(out->trajectory = fopen(path, "w")))
 		return nt_err_set(err, "[output] directory '%s' is not "
 				  "writable: %s", out->dir, strerror(errno));
+	if (s->nesc_columns) {
+		fputs(nesc_header, out->trajectory);
+		return 0;
+	}
 	units u = units_of(out->imperial);
 	const char *l = u.length, *v = u.speed;
 	fprintf(out->trajectory,
@@ -79,9 +140,30 @@ int nt_output_open(nt_output *out, const nt_settings *s, nt_err *err)
 		"q1 [1],q2 [1],q3 [1],q4 [1],omega1 [rad/s],omega2 [rad/s],"
 		"omega3 [rad/s],inertial_speed [%s],v_north [%s],v_east [%s],"
 		"v_down [%s],yaw [deg],pitch [deg],roll [deg],gravity [%s/s^2],"
-		"formulation,step [s],event\n",
+		"formulation,step [s],event",
 		l, l, v, u.pressure, l, l, l, v, v, v, v, v, v, v, l);
+	if (s->amplitude_columns)
+		fprintf(out->trajectory, ",A1 [1],P1 [rad],A2 [1],P2 [rad],"
+			"H1 [%s],Ah [%s],Ph [rad]", u.momentum, u.momentum);
+	fputc('\n', out->trajectory);
 	return 0;
+}
+
+/* The thesis' amplitudes and phases (spec, "Angular momentum
+ * transformation") of the canonical state: the quaternion pairs (q1, q4)
+ * and (q2, q3), and H = I omega in body axes. */
+static void amplitude_columns(FILE *f, const nt_event_record *r,
+			      const nt_vehicle *veh, units u)
+{
+	const double *q = r->c.q, *w = r->c.omega;
+	double h[3];
+	for (int i = 0; i < 3; i++)
+		h[i] = veh->inertia[i][0] * w[0] + veh->inertia[i][1] * w[1] +
+		       veh->inertia[i][2] * w[2];
+	fprintf(f, ",%.12f,%.12f,%.12f,%.12f,%.12g,%.12g,%.12f",
+		hypot(q[0], q[3]), atan2(q[0], q[3]), hypot(q[1], q[2]),
+		atan2(q[2], q[1]), h[0] / u.momentum_f,
+		hypot(h[1], h[2]) / u.momentum_f, atan2(h[1], h[2]));
 }
 
 static int write_row(void *ctx, const nt_event_record *r, nt_err *err)
@@ -91,6 +173,13 @@ static int write_row(void *ctx, const nt_event_record *r, nt_err *err)
 	const nt_environment *e = &r->env;
 	const nt_canonical *c = &r->c;
 	FILE *f = out->trajectory;
+	if (out->settings->nesc_columns) {
+		write_nesc_row(f, r);
+		return ferror(f) ? nt_err_set(err, "cannot write %s/trajectory."
+					      "partial.csv: %s", out->dir,
+					      strerror(errno))
+				 : 0;
+	}
 	fprintf(f, "%.9f,%.6f,%.9f,%.9f,%.6f,%.6f,%.9f,%.9f,%.9g,%.9g", r->t,
 		e->altitude / u.length_f, e->latitude * DEG,
 		e->longitude * DEG, r->downrange / u.length_f,
@@ -110,7 +199,10 @@ static int write_row(void *ctx, const nt_event_record *r, nt_err *err)
 	for (int i = 0; i < 3; i++)
 		fprintf(f, ",%.9f", e->euler[i] * DEG);
 	fprintf(f, ",%.9f", e->gravity / u.length_f);
-	fprintf(f, ",%s,%.9g,%s\n", r->formulation, r->step, r->name);
+	fprintf(f, ",%s,%.9g,%s", r->formulation, r->step, r->name);
+	if (out->settings->amplitude_columns)
+		amplitude_columns(f, r, &out->settings->vehicle, u);
+	fputc('\n', f);
 	if (ferror(f))
 		return nt_err_set(err, "cannot write %s/trajectory.partial.csv: "
 				  "%s", out->dir, strerror(errno));

@@ -110,6 +110,7 @@ static const nt_param initial[] = {
 };
 
 static const char *const output_units[] = { "si", "imperial", NULL };
+static const char *const output_columns[] = { "default", "nesc", NULL };
 
 static const nt_param output[] = {
 	{ "directory", NT_P_STRING, NULL, "nutate-out", 0, 0, 0, 0, NULL,
@@ -120,6 +121,15 @@ static const nt_param output[] = {
 	{ "units", NT_P_ENUM, NULL, "si", 0, 0, 0, 0, output_units,
 	  "units of the trajectory and summary: si (m, m/s, kg) or imperial "
 	  "(ft, ft/s, slug); angles are always in degrees" },
+	{ "columns", NT_P_ENUM, NULL, "default", 0, 0, 0, 0, output_columns,
+	  "columns of trajectory.csv: default (nutate's, in `units`) or nesc "
+	  "(the 37 columns of the NASA NESC check cases, with their names and "
+	  "units, whatever `units` says; see docs/verification.md)" },
+	{ "amplitudes", NT_P_BOOL, NULL, "false", 0, 0, 0, 0, NULL,
+	  "also write the attitude as the thesis' amplitudes and phases: A1, "
+	  "P1, A2, P2 of the geocentric-to-body quaternion and H1, Ah, Ph of "
+	  "the body angular momentum H = I omega (seven columns after "
+	  "`event`; see docs/study.md, \"Histories\")" },
 	{ 0 },
 };
 
@@ -234,11 +244,14 @@ static int read_output(nt_settings *s, const nt_config *c)
 {
 	const char *dir = nt_config_get_string(c, "directory");
 	const char *units = nt_config_get_string(c, "units");
-	if (!dir || !units || strlen(dir) >= sizeof s->output_dir)
+	const char *columns = nt_config_get_string(c, "columns");
+	if (!dir || !units || !columns || strlen(dir) >= sizeof s->output_dir)
 		return 1;
 	strcpy(s->output_dir, dir);
 	s->imperial = strcmp(units, "imperial") == 0;
-	return nt_config_get_real(c, "interval", &s->output_interval);
+	s->nesc_columns = strcmp(columns, "nesc") == 0;
+	return nt_config_get_bool(c, "amplitudes", &s->amplitude_columns) ||
+	       nt_config_get_real(c, "interval", &s->output_interval);
 }
 
 /* Inverse of a symmetric positive definite 3x3 matrix by cofactors;

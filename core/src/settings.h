@@ -31,6 +31,8 @@ typedef struct nt_settings {
 	char output_dir[512];
 	double output_interval; /* s; 0: every step */
 	int imperial;           /* output units */
+	int nesc_columns;       /* [output] columns = nesc */
+	int amplitude_columns;  /* [output] amplitudes = true */
 } nt_settings;
 
 /* The core's sections and their tables, for validation and 'describe'. */

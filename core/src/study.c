@@ -277,7 +277,24 @@ typedef struct run {
 	size_t c, m, v, spec;
 	int have_err;
 	nt_state_error e;
+	int have_terr;      /* against the thesis' own reference */
+	nt_state_error te;
 } run;
+
+/* A [history.NAME]: one flight per case with its trajectory written, for
+ * the plots of altitude, angle of attack, amplitudes and phases. */
+typedef struct history {
+	char *name, *label, *config, *overlay;
+	strlist set;
+	size_t *spec;  /* per case */
+	int *block;    /* per case: its index in NAME-histories.dat, or -1 */
+} history;
+
+/* [study] ratio = METHOD BASELINE: METHOD's evaluations against those the
+ * swept BASELINE needs for the same position error. */
+typedef struct ratio_spec {
+	size_t m, base;
+} ratio_spec;
 
 typedef struct study {
 	char *path, *dir, *name, *title, *doc, *sweep_label, *stop_text;
@@ -295,11 +312,17 @@ typedef struct study {
 	size_t *main_task, *check_task; /* per case; SIZE_MAX: none */
 	run *runs;
 	size_t n_runs;
+	history *hists;
+	size_t n_hists;
+	ratio_spec *ratios;
+	size_t n_ratios;
+	int tref_m, tref_v; /* thesis_reference: method and value; -1: none */
 	nt_ini ini; /* kept for the [thesis.*] lookups */
 } study;
 
 typedef struct spec {
 	char *config_path, *config_text;
+	char *output_dir; /* histories: where the trajectory goes */
 	char *error; /* a run that cannot even be attempted: why */
 	char *what;  /* for progress lines */
 	strlist ov;
@@ -332,11 +355,13 @@ typedef struct ctx {
 	const size_t *map; /* during a batch: job index -> spec */
 	int failed;
 	const char *outdir;
+	char *tmpdir; /* the histories' trajectories, removed at the end */
 } ctx;
 
 static const char *const study_keys[] = { "name", "title", "doc",
 	"stop_altitude", "cases", "methods", "reference", "cross_check",
-	"repeat", "set", "sweep_label", "include", NULL };
+	"repeat", "set", "sweep_label", "include", "ratio", "thesis_reference",
+	NULL };
 static const char *const case_keys[] = { "config", "label", "thesis", NULL };
 static const char *const method_keys[] = { "label", "config", "overlay",
 	"set", "sweep", "values", NULL };
@@ -345,8 +370,10 @@ static const char *const ref_keys[] = { "label", "config", "overlay", "set",
 	"velocity_tolerance", "attitude_tolerance", "max_refinements", NULL };
 static const char *const thesis_keys[] = { "velocity", "position", "time",
 					   NULL };
+static const char *const history_keys[] = { "label", "config", "overlay",
+					    "set", NULL };
 /* Keys that may be given several times. */
-static const char *const multi_keys[] = { "set", "include", NULL };
+static const char *const multi_keys[] = { "set", "include", "ratio", NULL };
 
 static int in_list(const char *const *l, const char *s)
 {
@@ -399,10 +426,13 @@ static int check_file(const nt_ini *ini, nt_err *err)
 			keys = ref_keys;
 		else if (starts(e->section, "thesis.") && e->section[7])
 			keys = thesis_keys;
+		else if (starts(e->section, "history.") && e->section[8])
+			keys = history_keys;
 		if (!keys)
 			return nt_err_set(err, "%s:%d: unknown section [%s] "
 					  "(expected [study], [case.NAME], "
-					  "[method.NAME], [reference.NAME] or "
+					  "[method.NAME], [reference.NAME], "
+					  "[history.NAME] or "
 					  "[thesis.CASE.METHOD])", ini->file,
 					  e->line, e->section);
 		if (!in_list(keys, e->key)) {
@@ -622,6 +652,13 @@ static void study_free(study *st)
 		sl_free(&r->set);
 	}
 	free(st->refs);
+	for (size_t i = 0; i < st->n_hists; i++) {
+		history *h = &st->hists[i];
+		free(h->name), free(h->label), free(h->config), free(h->overlay);
+		sl_free(&h->set);
+		free(h->spec), free(h->block);
+	}
+	free(st->hists), free(st->ratios);
 	free(st->main_task), free(st->check_task), free(st->runs);
 	nt_ini_free(&st->ini);
 	free(st);
@@ -728,10 +765,93 @@ static int load_methods(study *st, nt_err *err)
 			m->n_values = 1;
 		}
 	}
-	if (rc == 0 && st->n_methods == 0)
-		rc = nt_err_set(err, "%s: no [method.NAME] section", ini->file);
+	if (rc == 0 && st->n_methods == 0 && st->n_hists == 0)
+		rc = nt_err_set(err, "%s: no [method.NAME] or [history.NAME] "
+				"section", ini->file);
 	sl_free(&order), sl_free(&names);
 	return rc;
+}
+
+static int load_histories(study *st, nt_err *err)
+{
+	nt_ini *ini = &st->ini;
+	strlist order = { 0 }, names = { 0 };
+	sections_with(ini, "history.", NULL, &order, &names);
+	int rc = 0;
+	st->hists = xrealloc(NULL, (order.n + 1) * sizeof *st->hists);
+	for (size_t i = 0; rc == 0 && i < order.n; i++) {
+		char sec[200];
+		snprintf(sec, sizeof sec, "history.%s", order.v[i]);
+		history *h = &st->hists[st->n_hists++];
+		*h = (history){ 0 };
+		h->name = xstrdup(order.v[i]);
+		h->label = dup_or(get(ini, sec, "label"), order.v[i]);
+		h->config = dup_or(get(ini, sec, "config"), NULL);
+		h->overlay = dup_or(get(ini, sec, "overlay"), NULL);
+		get_all(ini, sec, "set", &h->set);
+		rc = check_sets(ini, sec, &h->set, err);
+	}
+	sl_free(&order), sl_free(&names);
+	return rc;
+}
+
+static int method_index(const study *st, const char *name)
+{
+	for (size_t i = 0; i < st->n_methods; i++)
+		if (strcmp(st->methods[i].name, name) == 0)
+			return (int)i;
+	return -1;
+}
+
+/* [study] ratio = METHOD BASELINE (repeatable) and thesis_reference =
+ * METHOD [VALUE]. */
+static int load_comparisons(study *st, nt_err *err)
+{
+	nt_ini *ini = &st->ini;
+	size_t n = nt_ini_count(ini, "study", "ratio");
+	st->ratios = xrealloc(NULL, (n + 1) * sizeof *st->ratios);
+	for (size_t i = 0; i < n; i++) {
+		nt_ini_entry *e = nt_ini_get(ini, "study", "ratio", i);
+		strlist w = { 0 };
+		sl_split(&w, e->value);
+		int m = w.n == 2 ? method_index(st, w.v[0]) : -1;
+		int b = w.n == 2 ? method_index(st, w.v[1]) : -1;
+		sl_free(&w);
+		if (m < 0 || b < 0 || !st->methods[b].sweep)
+			return nt_err_set(err, "%s:%d: [study] ratio = '%s': "
+					  "expected METHOD BASELINE, two of "
+					  "the study's methods, the baseline "
+					  "one with a sweep", ini->file,
+					  e->line, e->value);
+		st->ratios[st->n_ratios++] = (ratio_spec){ (size_t)m,
+							   (size_t)b };
+	}
+	st->tref_m = st->tref_v = -1;
+	const char *tr = get(ini, "study", "thesis_reference");
+	if (!tr)
+		return 0;
+	strlist w = { 0 };
+	sl_split(&w, tr);
+	int m = w.n >= 1 && w.n <= 2 ? method_index(st, w.v[0]) : -1;
+	int v = -1;
+	if (m >= 0) {
+		const method *me = &st->methods[m];
+		const char *text = w.n == 2 ? w.v[1] : "";
+		for (size_t k = 0; k < me->n_values; k++)
+			if (strcmp(me->values[k].text, text) == 0)
+				v = (int)k;
+	}
+	sl_free(&w);
+	if (v < 0)
+		return nt_err_set(err, "%s:%d: [study] thesis_reference = '%s': "
+				  "expected METHOD, or METHOD VALUE for a "
+				  "swept method (one of its values as "
+				  "written)", ini->file,
+				  line_of(ini, "study", "thesis_reference"),
+				  tr);
+	st->tref_m = m;
+	st->tref_v = v;
+	return 0;
 }
 
 static int load_refs(study *st, nt_err *err)
@@ -875,9 +995,12 @@ static int study_load(const char *path, study **out, nt_err *err)
 		return -1;
 	get_all(ini, "study", "set", &st->set);
 	if (check_sets(ini, "study", &st->set, err) || load_cases(st, err) ||
-	    load_methods(st, err) || load_refs(st, err))
+	    load_histories(st, err) || load_methods(st, err) ||
+	    load_refs(st, err) || load_comparisons(st, err))
 		return -1;
 	sl_split(&st->ref_order, get(ini, "study", "reference"));
+	if (st->ref_order.n == 0 && st->n_methods == 0)
+		return 0; /* histories only: nothing to compare */
 	if (st->ref_order.n == 0)
 		return nt_err_set(err, "%s: [study] needs reference = NAME "
 				  "(a [reference.NAME] section; several "
@@ -998,6 +1121,34 @@ static size_t add_run_spec(ctx *x, study *st, size_t ci, size_t mi,
 	s->what = xprintf("%s: %s, %s%s%s", st->name, c->name, m->name,
 			  *m->values[vi].text ? " at " : "",
 			  m->values[vi].setting);
+	return k;
+}
+
+/* A history's flight: the settings of a run, every step written
+ * (output.interval=0 comes before the history's own settings and -s, so
+ * that they may change it), with the amplitude columns, in feet. */
+static size_t add_history_spec(ctx *x, study *st, size_t ci, size_t hi)
+{
+	size_t k = add_spec(x);
+	spec *s = &x->specs[k];
+	const scase *c = &st->cases[ci];
+	const history *h = &st->hists[hi];
+	spec_config(s, st, c, h->config, h->overlay);
+	char *stop = xprintf("simulation.stop_altitude=%s", st->stop_text);
+	sl_add(&s->ov, stop);
+	free(stop);
+	for (size_t i = 0; i < st->set.n; i++)
+		sl_add(&s->ov, st->set.v[i]);
+	sl_add(&s->ov, "output.interval=0 s");
+	for (size_t i = 0; i < h->set.n; i++)
+		sl_add(&s->ov, h->set.v[i]);
+	add_cli_sets(x, s);
+	sl_add(&s->ov, "output.amplitudes=true"); /* what read_history reads */
+	sl_add(&s->ov, "output.units=imperial");
+	s->repeat = 1;
+	s->output_dir = xprintf("%s/%s-%s-%s", x->tmpdir, st->name, h->name,
+				c->name);
+	s->what = xprintf("%s: %s, history %s", st->name, c->name, h->name);
 	return k;
 }
 
@@ -1163,6 +1314,7 @@ static int fly_pending(ctx *x, nt_err *err)
 		jobs[k] = (nt_batch_job){
 			.config_path = s->config_path,
 			.config_text = s->config_text,
+			.output_dir = s->output_dir,
 			.overrides = (const char *const *)s->ov.v,
 			.n_overrides = s->ov.n,
 			.repeat = s->repeat,
@@ -1267,7 +1419,8 @@ static int write_csv(const ctx *x, const study *st, const char *path,
 	      "attitude_error_deg,body_rate_error_radps,cpu_s,wall_s,"
 	      "rhs_evaluations,steps,rejected_steps,rereferences,switches,"
 	      "flights,thesis_velocity_error_ftps,thesis_position_error_ft,"
-	      "thesis_time_s,message\n", f);
+	      "thesis_time_s,velocity_error_vs_thesis_reference_ftps,"
+	      "position_error_vs_thesis_reference_ft,message\n", f);
 	for (size_t i = 0; i < st->n_runs; i++) {
 		const run *r = &st->runs[i];
 		const nt_batch_record *b = rec_of(x, r->spec);
@@ -1317,6 +1470,8 @@ static int write_csv(const ctx *x, const study *st, const char *path,
 		csv_str(f, tp ? tp : "");
 		fputc(',', f);
 		csv_str(f, tt ? tt : "");
+		csv_num(f, r->have_terr, r->te.velocity / FT);
+		csv_num(f, r->have_terr, r->te.position / FT);
 		fputc(',', f);
 		csv_str(f, b->message);
 		fputc('\n', f);
@@ -1413,7 +1568,7 @@ static const run *find_run(const study *st, size_t ci, size_t mi,
 }
 
 enum { COL_VEL, COL_VEL_REL, COL_POS, COL_POS_REL, COL_NOSE, COL_ATT,
-       COL_RATE, COL_CPU, COL_RHS, COL_STEPS };
+       COL_RATE, COL_CPU, COL_RHS, COL_STEPS, COL_TVEL, COL_TPOS };
 
 /* One cell: the number, the status of a run that did not complete, or
  * "-" for no such run. */
@@ -1434,9 +1589,15 @@ static void md_cell(FILE *f, const ctx *x, const run *r, int col)
 							    : b->steps);
 		return;
 	}
-	if (!r->have_err) {
+	int thesis_ref = col == COL_TVEL || col == COL_TPOS;
+	if (thesis_ref ? !r->have_terr : !r->have_err) {
 		fprintf(f, " %s |", rec_ok(b) ? "no reference"
 					       : status_text(b));
+		return;
+	}
+	if (thesis_ref) {
+		md_num(f, col == COL_TVEL ? r->te.velocity / FT
+					  : r->te.position / FT);
 		return;
 	}
 	const nt_state_error *e = &r->e;
@@ -1506,7 +1667,9 @@ static void sweep_rows(const study *st, strlist *rows)
 	size_t k = 0;
 	for (size_t mi = 0; mi < st->n_methods; mi++) {
 		const method *m = &st->methods[mi];
-		const char *key = m->sweep ? m->sweep : "";
+		if (!m->sweep)
+			continue; /* single runs have their own table */
+		const char *key = m->sweep;
 		size_t g = 0;
 		while (g < n_groups && strcmp(groups[g], key) != 0)
 			g++;
@@ -1539,55 +1702,90 @@ typedef struct colspec {
 	const char *head;
 } colspec;
 
-/* A table: one row per sweep value, per method the columns `cols` and,
- * with `thesis_key`, the thesis' value. */
+/* The comment lines around a table, which configs/studies/regenerate.sh
+ * copies into docs/thesis-reproduction.md (blank lines keep the comments
+ * apart from the table in Markdown). */
+static void md_mark(FILE *f, const study *st, const char *case_name,
+		    const char *kind)
+{
+	fprintf(f, "<!-- table %s/%s%s%s -->\n\n", st->name,
+		case_name ? case_name : "", case_name ? "/" : "", kind);
+}
+
+static void md_end(FILE *f)
+{
+	fputs("\n<!-- /table -->\n\n", f);
+}
+
+/* A table: one row per sweep value, per swept method the columns `cols`
+ * (at most 8); with thesis_keys (which may be NULL), column k is followed
+ * by the thesis' values of thesis_keys[k] when that is not NULL. */
 static void md_sweep_table(FILE *f, const ctx *x, const study *st,
-			   size_t ci, const char *title, const colspec *cols,
-			   size_t n_cols, const char *thesis_key)
+			   size_t ci, const char *title, const char *kind,
+			   const colspec *cols, size_t n_cols,
+			   const char *const *thesis_keys)
 {
 	strlist rows = { 0 };
 	sweep_rows(st, &rows);
-	int th = thesis_key && has_thesis(st, ci, thesis_key);
-	fprintf(f, "%s\n\n| %s |", title, st->sweep_label);
+	int th[8] = { 0 };
+	if (n_cols > 8)
+		n_cols = 8;
+	for (size_t k = 0; k < n_cols && thesis_keys; k++)
+		th[k] = thesis_keys[k] && has_thesis(st, ci, thesis_keys[k]);
+	fprintf(f, "%s\n\n", title);
+	md_mark(f, st, st->cases[ci].name, kind);
+	fprintf(f, "| %s |", st->sweep_label);
+	size_t n_heads = 0;
 	for (size_t mi = 0; mi < st->n_methods; mi++) {
-		for (size_t k = 0; k < n_cols; k++)
+		if (!st->methods[mi].sweep)
+			continue;
+		for (size_t k = 0; k < n_cols; k++) {
 			fprintf(f, " %s %s |", st->methods[mi].label,
 				cols[k].head);
-		if (th)
-			fprintf(f, " %s thesis |", st->methods[mi].label);
+			n_heads++;
+			if (th[k]) {
+				fprintf(f, " %s thesis |", st->methods[mi].label);
+				n_heads++;
+			}
+		}
 	}
 	fputs("\n|---|", f);
-	for (size_t mi = 0; mi < st->n_methods; mi++)
-		for (size_t k = 0; k < n_cols + (size_t)th; k++)
-			fputs("---:|", f);
+	for (size_t k = 0; k < n_heads; k++)
+		fputs("---:|", f);
 	fputc('\n', f);
 	for (size_t i = 0; i < rows.n; i++) {
 		fprintf(f, "| %s |", rows.v[i]);
 		for (size_t mi = 0; mi < st->n_methods; mi++) {
+			if (!st->methods[mi].sweep)
+				continue;
 			const run *r = find_run(st, ci, mi, rows.v[i]);
-			for (size_t k = 0; k < n_cols; k++)
+			for (size_t k = 0; k < n_cols; k++) {
 				md_cell(f, x, r, cols[k].col);
-			if (th)
-				md_thesis_cell(f, st, ci, mi, rows.v[i],
-					       thesis_key);
+				if (th[k])
+					md_thesis_cell(f, st, ci, mi, rows.v[i],
+						       thesis_keys[k]);
+			}
 		}
 		fputc('\n', f);
 	}
-	fputc('\n', f);
+	md_end(f);
 	sl_free(&rows);
 }
 
-/* The methods layout (one run per method): a row per quantity. */
+/* The methods layout (one run per method, or, in a sweep study, the
+ * single-run methods): a row per quantity. */
 static void md_methods_table(FILE *f, const ctx *x, const study *st,
-			     size_t ci)
+			     size_t ci, const char *kind)
 {
 	static const struct {
 		int col;
 		const char *label, *thesis;
 	} rows[] = {
 		{ COL_VEL, "velocity error (ft/s)", "velocity" },
+		{ COL_TVEL, NULL, NULL },
 		{ COL_VEL_REL, "velocity error, relative", NULL },
 		{ COL_POS, "position error (ft)", "position" },
+		{ COL_TPOS, NULL, NULL },
 		{ COL_POS_REL, "position error, relative", NULL },
 		{ COL_NOSE, "nose-pointing error (deg)", NULL },
 		{ COL_ATT, "attitude error (deg)", NULL },
@@ -1596,27 +1794,51 @@ static void md_methods_table(FILE *f, const ctx *x, const study *st,
 		{ COL_RHS, "right-hand-side evaluations", NULL },
 		{ COL_STEPS, "steps", NULL },
 	};
+	md_mark(f, st, st->cases[ci].name, kind);
 	fprintf(f, "| |");
+	size_t n = 0;
 	for (size_t mi = 0; mi < st->n_methods; mi++)
-		fprintf(f, " %s |", st->methods[mi].label);
+		if (!st->methods[mi].sweep) {
+			fprintf(f, " %s |", st->methods[mi].label);
+			n++;
+		}
 	fputs("\n|---|", f);
-	for (size_t mi = 0; mi < st->n_methods; mi++)
+	for (size_t k = 0; k < n; k++)
 		fputs("---:|", f);
 	fputc('\n', f);
+	char *tref = NULL;
+	if (st->tref_m >= 0) {
+		const method *m = &st->methods[st->tref_m];
+		tref = xprintf("%s%s%s", m->label, m->sweep ? " at " : "",
+			       m->values[st->tref_v].setting);
+	}
 	for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
-		fprintf(f, "| %s |", rows[i].label);
+		int tr = rows[i].col == COL_TVEL || rows[i].col == COL_TPOS;
+		if (tr && !tref)
+			continue;
+		if (tr)
+			fprintf(f, "| %s error against %s, the thesis' "
+				"reference (%s) |", rows[i].col == COL_TVEL
+				? "velocity" : "position", tref,
+				rows[i].col == COL_TVEL ? "ft/s" : "ft");
+		else
+			fprintf(f, "| %s |", rows[i].label);
 		for (size_t mi = 0; mi < st->n_methods; mi++)
-			md_cell(f, x, find_run(st, ci, mi, ""), rows[i].col);
+			if (!st->methods[mi].sweep)
+				md_cell(f, x, find_run(st, ci, mi, ""),
+					rows[i].col);
 		fputc('\n', f);
 		if (rows[i].thesis && has_thesis(st, ci, rows[i].thesis)) {
 			fprintf(f, "| thesis: %s |", rows[i].label);
 			for (size_t mi = 0; mi < st->n_methods; mi++)
-				md_thesis_cell(f, st, ci, mi, "",
-					       rows[i].thesis);
+				if (!st->methods[mi].sweep)
+					md_thesis_cell(f, st, ci, mi, "",
+						       rows[i].thesis);
 			fputc('\n', f);
 		}
 	}
-	fputc('\n', f);
+	free(tref);
+	md_end(f);
 }
 
 static int sweep_layout(const study *st)
@@ -1662,6 +1884,144 @@ static void md_task(FILE *f, const ctx *x, const task *t, const char *role)
 	fputs(").\n", f);
 }
 
+static int step_swept(const method *m)
+{
+	return m->sweep && strcmp(m->sweep, "policy.step") == 0;
+}
+
+/* Links to the case's plots (those that write_plot draws). */
+static void md_figures(FILE *f, const study *st, size_t ci)
+{
+	const char *c = st->cases[ci].name;
+	int wp = 0, step = 0, hist = 0;
+	for (size_t i = 0; i < st->n_runs; i++) {
+		const run *r = &st->runs[i];
+		if (r->c == ci && r->have_err) {
+			wp = 1;
+			step |= step_swept(&st->methods[r->m]);
+		}
+	}
+	for (size_t hi = 0; hi < st->n_hists; hi++)
+		hist |= st->hists[hi].block[ci] >= 0;
+	if (wp)
+		fprintf(f, "![error against right-hand-side evaluations, %s]"
+			"(%s-%s.png)\n([SVG](%s-%s.svg))\n\n", c, st->name,
+			c, st->name, c);
+	if (step)
+		fprintf(f, "![error against the step, %s](%s-step-%s.png)\n"
+			"([SVG](%s-step-%s.svg))\n\n", c, st->name, c,
+			st->name, c);
+	if (hist)
+		fprintf(f, "![histories, %s](%s-histories-%s.png)\n([SVG]"
+			"(%s-histories-%s.svg))\n\n", c, st->name, c,
+			st->name, c);
+}
+
+typedef struct ratio_result {
+	int ok;
+	const run *m;    /* the method's run */
+	double n_base;   /* the baseline's evaluations at m's position error */
+	const char *how;
+} ratio_result;
+
+typedef struct wp_point {
+	double n, e;
+} wp_point;
+
+static int cmp_wp(const void *pa, const void *pb)
+{
+	const wp_point *a = pa, *b = pb;
+	return a->n < b->n ? -1 : a->n > b->n;
+}
+
+/* What the swept baseline needs for the position error of the method's
+ * run: its evaluations, log-log interpolated between the first pair of
+ * runs (in order of cost) that brackets that error; extrapolated from the
+ * two most expensive runs below their range; the cheapest completed run
+ * when even that one is more accurate (a larger step is unstable). */
+static void compute_ratio(const ctx *x, const study *st, size_t ci,
+			  const ratio_spec *rs, ratio_result *out)
+{
+	*out = (ratio_result){ 0 };
+	wp_point *p = xrealloc(NULL, (st->n_runs + 1) * sizeof *p);
+	size_t n = 0;
+	for (size_t i = 0; i < st->n_runs; i++) {
+		const run *r = &st->runs[i];
+		if (r->c != ci || !r->have_err)
+			continue;
+		if (r->m == rs->m && !out->m)
+			out->m = r;
+		if (r->m == rs->base && r->e.position > 0)
+			p[n++] = (wp_point){ (double)rec_of(x, r->spec)
+						     ->rhs_evaluations,
+					     r->e.position };
+	}
+	if (!out->m || !n) {
+		free(p);
+		return;
+	}
+	qsort(p, n, sizeof *p, cmp_wp);
+	double e = out->m->e.position;
+	out->ok = 1;
+	if (e >= p[0].e || n == 1) {
+		out->n_base = p[0].n;
+		out->how = e > p[0].e ? "its cheapest completed run, which is "
+					"more accurate (so the ratio is an "
+					"upper bound)"
+				      : "its cheapest completed run";
+		free(p);
+		return;
+	}
+	size_t i = 0;
+	while (i + 1 < n && !(p[i].e >= e && e >= p[i + 1].e))
+		i++;
+	out->how = "interpolated";
+	if (i + 1 >= n) {
+		i = n - 2;
+		out->how = "extrapolated from its two most expensive runs";
+	}
+	double de = log(p[i + 1].e) - log(p[i].e);
+	double t = de != 0 ? (log(e) - log(p[i].e)) / de : 0;
+	out->n_base = exp(log(p[i].n) + t * (log(p[i + 1].n) - log(p[i].n)));
+	free(p);
+}
+
+static void md_ratios(FILE *f, const ctx *x, const study *st)
+{
+	fprintf(f, "## Evaluations at the same accuracy at %s\n\n"
+		"Each row: a run's right-hand-side evaluations against those "
+		"that the swept baseline needs to land as close (the same "
+		"position error at %s), log-log interpolated between its "
+		"runs.\n\n", st->stop_text, st->stop_text);
+	md_mark(f, st, NULL, "ratio");
+	fputs("| case | method | position error (ft) | nose-pointing error "
+	      "(deg) | evaluations | baseline | baseline's evaluations | "
+	      "ratio | baseline's evaluations found by |\n"
+	      "|---|---|---:|---:|---:|---|---:|---:|---|\n", f);
+	for (size_t ci = 0; ci < st->n_cases; ci++)
+		for (size_t k = 0; k < st->n_ratios; k++) {
+			const ratio_spec *rs = &st->ratios[k];
+			ratio_result rr;
+			compute_ratio(x, st, ci, rs, &rr);
+			fprintf(f, "| %s | %s |", st->cases[ci].name,
+				st->methods[rs->m].label);
+			if (!rr.ok) {
+				fprintf(f, " - | - | - | %s | - | - | no "
+					"completed runs |\n",
+					st->methods[rs->base].label);
+				continue;
+			}
+			double nm = (double)rec_of(x, rr.m->spec)
+					    ->rhs_evaluations;
+			md_num(f, rr.m->e.position / FT);
+			md_num(f, rr.m->e.nose * DEG);
+			fprintf(f, " %.0f | %s | %.0f | %.1f | %s |\n", nm,
+				st->methods[rs->base].label, rr.n_base,
+				rr.n_base / nm, rr.how);
+		}
+	md_end(f);
+}
+
 static int write_md(const ctx *x, const study *st, const char *path,
 		    int plotted, nt_err *err)
 {
@@ -1672,17 +2032,25 @@ static int write_md(const ctx *x, const study *st, const char *path,
 	fprintf(f, "# %s\n\n", st->title);
 	if (st->doc)
 		fprintf(f, "%s\n\n", st->doc);
-	fprintf(f, "Generated by `nutate study %s`. Every run stops at %s "
-		"(a located event); both it and the reference are carried to "
-		"exactly that altitude before they are compared. Errors are "
-		"two-norms of the differences from the reference; the nose-"
-		"pointing error is the angle between the body x axes, the "
-		"attitude error the rotation angle between the attitudes "
-		"(roll included). CPU time is the least of up to %u flights "
-		"(fewer for runs slower than %g ms). "
-		"`unstable`: nutate stopped the run as numerically unstable.\n\n",
-		st->path, st->stop_text, st->repeat,
-		1e3 * REPEAT_BUDGET / st->repeat);
+	if (st->n_methods)
+		fprintf(f, "Generated by `nutate study %s`. Every run stops at "
+			"%s (a located event); both it and the reference are "
+			"carried to exactly that altitude before they are "
+			"compared. Errors are two-norms of the differences from "
+			"the reference; the nose-pointing error is the angle "
+			"between the body x axes, the attitude error the "
+			"rotation angle between the attitudes (roll included). "
+			"CPU time is the least of up to %u flights (fewer for "
+			"runs slower than %g ms). `unstable`: nutate stopped the "
+			"run as numerically unstable.\n\n", st->path,
+			st->stop_text, st->repeat,
+			1e3 * REPEAT_BUDGET / st->repeat);
+	else
+		fprintf(f, "Generated by `nutate study %s`. Each history is "
+			"flown once per case to %s, with a trajectory row at "
+			"every step; the plots are drawn from "
+			"`%s-histories.dat`.\n\n", st->path, st->stop_text,
+			st->name);
 	for (size_t ci = 0; ci < st->n_cases; ci++) {
 		const scase *c = &st->cases[ci];
 		fprintf(f, "## %s (`%s`)%s%s\n\n", c->label, c->name,
@@ -1717,25 +2085,52 @@ static int write_md(const ctx *x, const study *st, const char *path,
 						      { COL_RATE, "rates (rad/s)" } };
 			static const colspec co[] = { { COL_CPU, "CPU (s)" },
 						      { COL_RHS, "RHS evals" } };
+			static const colspec tr[] = { { COL_TVEL, "velocity" },
+						      { COL_TPOS, "position" } };
+			static const char *const tv[] = { "velocity", NULL };
+			static const char *const tp[] = { "position", NULL };
+			static const char *const tt[] = { "time", NULL };
+			static const char *const tb[] = { "velocity",
+							  "position" };
 			snprintf(title, sizeof title, "### Velocity error (ft/s) "
 				 "at %s", st->stop_text);
-			md_sweep_table(f, x, st, ci, title, ve, 2, "velocity");
+			md_sweep_table(f, x, st, ci, title, "velocity", ve, 2,
+				       tv);
 			snprintf(title, sizeof title, "### Position error (ft) "
 				 "at %s", st->stop_text);
-			md_sweep_table(f, x, st, ci, title, po, 2, "position");
+			md_sweep_table(f, x, st, ci, title, "position", po, 2,
+				       tp);
 			snprintf(title, sizeof title, "### Execution time "
 				 "ending the simulation at %s", st->stop_text);
-			md_sweep_table(f, x, st, ci, title, co, 2, "time");
+			md_sweep_table(f, x, st, ci, title, "time", co, 2, tt);
 			snprintf(title, sizeof title, "### Attitude and body-"
 				 "rate errors at %s (not in the thesis)",
 				 st->stop_text);
-			md_sweep_table(f, x, st, ci, title, at, 3, NULL);
-		} else {
-			md_methods_table(f, x, st, ci);
+			md_sweep_table(f, x, st, ci, title, "attitude", at, 3,
+				       NULL);
+			if (st->tref_m >= 0) {
+				const method *m = &st->methods[st->tref_m];
+				snprintf(title, sizeof title, "### Errors "
+					 "against the thesis' own reference, "
+					 "%s%s%s (velocity in ft/s, position "
+					 "in ft)", m->label, m->sweep ? " at "
+					 : "", m->values[st->tref_v].setting);
+				md_sweep_table(f, x, st, ci, title,
+					       "thesis-reference", tr, 2, tb);
+			}
+			int singles = 0;
+			for (size_t mi = 0; mi < st->n_methods; mi++)
+				singles += !st->methods[mi].sweep;
+			if (singles) {
+				fprintf(f, "### Schedules (one run each) at "
+					"%s\n\n", st->stop_text);
+				md_methods_table(f, x, st, ci, "schedules");
+			}
+		} else if (st->n_methods) {
+			md_methods_table(f, x, st, ci, "methods");
 		}
 		if (plotted)
-			fprintf(f, "![work-precision, %s](%s-%s.svg)\n\n",
-				c->name, st->name, c->name);
+			md_figures(f, st, ci);
 		int any = 0;
 		for (size_t i = 0; i < st->n_runs; i++) {
 			const run *r = &st->runs[i];
@@ -1754,9 +2149,227 @@ static int write_md(const ctx *x, const study *st, const char *path,
 		if (any)
 			fputc('\n', f);
 	}
+	if (st->n_ratios)
+		md_ratios(f, x, st);
 	if (fclose(f))
 		return nt_err_set(err, "cannot write '%s'", path);
 	return 0;
+}
+
+/* ---- histories ---- */
+
+enum { H_T, H_ALT, H_ALPHA, H_Q1, H_Q2, H_Q3, H_Q4, H_W1, H_W2, H_W3, H_A1,
+       H_P1, H_A2, H_P2, H_H1, H_AH, H_PH, H_EVENT, H_N };
+
+static const char *const history_columns[H_N] = {
+	"time [s]", "altitude [ft]", "angle_of_attack [deg]", "q1 [1]",
+	"q2 [1]", "q3 [1]", "q4 [1]", "omega1 [rad/s]", "omega2 [rad/s]",
+	"omega3 [rad/s]", "A1 [1]", "P1 [rad]", "A2 [1]", "P2 [rad]",
+	"H1 [slug*ft^2/s]", "Ah [slug*ft^2/s]", "Ph [rad]", "event"
+};
+
+#define HISTORY_ROWS 250 /* at most about this many rows per history */
+
+/* The phase rates of a row: P1' and P2' from q' = Q omega / 2 (exact);
+ * Ph' from H' = -omega x H (the aerodynamic moment is left out). */
+static void phase_rates(const double *v, double r[3])
+{
+	double q1 = v[H_Q1], q2 = v[H_Q2], q3 = v[H_Q3], q4 = v[H_Q4];
+	double w1 = v[H_W1], w2 = v[H_W2], w3 = v[H_W3];
+	double d1 = (q4 * w1 - q3 * w2 + q2 * w3) / 2;
+	double d2 = (q3 * w1 + q4 * w2 - q1 * w3) / 2;
+	double d3 = (-q2 * w1 + q1 * w2 + q4 * w3) / 2;
+	double d4 = (-q1 * w1 - q2 * w2 - q3 * w3) / 2;
+	double a1 = q1 * q1 + q4 * q4, a2 = q2 * q2 + q3 * q3;
+	double ah = v[H_AH], h2 = ah * sin(v[H_PH]), h3 = ah * cos(v[H_PH]);
+	r[0] = a1 > 0 ? (q4 * d1 - q1 * d4) / a1 : 0;
+	r[1] = a2 > 0 ? (q2 * d3 - q3 * d2) / a2 : 0;
+	r[2] = ah > 0 ? w1 - v[H_H1] * (w2 * h2 + w3 * h3) / (ah * ah) : 0;
+}
+
+/* The wrapped phase p taken to the branch nearest the prediction. */
+static double unwrap(double p, double predicted)
+{
+	return p + 2 * M_PI * round((predicted - p) / (2 * M_PI));
+}
+
+/* DIR/trajectory.csv of a history flight, as a block of out: time,
+ * altitude, angle of attack, A1, A2, Ah and the phases P1, P2, Ph made
+ * continuous.  A phase is carried from row to row by the trapezoidal rule
+ * on its rate and then put on the branch of the written phase nearest to
+ * that, so that steps longer than half a turn (8 s of hybrid method 1)
+ * keep count of the turns.  Rows are thinned to about HISTORY_ROWS (every
+ * event row is kept).  The trajectory and summary are removed. */
+static int read_history(const char *dir, FILE *out, double align[3],
+			int *aligned, char *msg, size_t len)
+{
+	char *path = xprintf("%s/trajectory.csv", dir);
+	FILE *f = fopen(path, "r");
+	int rc = -1, idx[H_N];
+	size_t n = 0, cap = 0;
+	double *rows = NULL;
+	char **events = NULL;
+	char *line = NULL;
+	size_t llen = 0;
+	if (!f) {
+		snprintf(msg, len, "no trajectory: %s", strerror(errno));
+		goto out;
+	}
+	if (getline(&line, &llen, f) < 0) {
+		snprintf(msg, len, "empty trajectory");
+		goto out;
+	}
+	line[strcspn(line, "\r\n")] = '\0';
+	for (int k = 0; k < H_N; k++)
+		idx[k] = -1;
+	int ncol = 0;
+	for (char *save = NULL, *tok = strtok_r(line, ",", &save); tok;
+	     tok = strtok_r(NULL, ",", &save), ncol++)
+		for (int k = 0; k < H_N; k++)
+			if (strcmp(tok, history_columns[k]) == 0)
+				idx[k] = ncol;
+	for (int k = 0; k < H_N; k++)
+		if (idx[k] < 0) {
+			snprintf(msg, len, "trajectory.csv has no column '%s'",
+				 history_columns[k]);
+			goto out;
+		}
+	while (getline(&line, &llen, f) > 0) {
+		line[strcspn(line, "\r\n")] = '\0';
+		if (n == cap) {
+			cap = cap ? 2 * cap : 1024;
+			rows = xrealloc(rows, cap * H_N * sizeof *rows);
+			events = xrealloc(events, cap * sizeof *events);
+		}
+		double *v = &rows[n * H_N];
+		int col = 0, got = 0;
+		events[n] = NULL;
+		for (char *p = line;; col++) {
+			size_t k = strcspn(p, ",");
+			for (int c = 0; c < H_N; c++)
+				if (idx[c] == col) {
+					if (c == H_EVENT) {
+						events[n] = xrealloc(NULL, k + 1);
+						memcpy(events[n], p, k);
+						events[n][k] = '\0';
+					} else {
+						v[c] = strtod(p, NULL);
+					}
+					got++;
+				}
+			if (!p[k])
+				break;
+			p += k + 1;
+		}
+		if (got != H_N) {
+			free(events[n]);
+			snprintf(msg, len, "a short row in trajectory.csv");
+			goto out;
+		}
+		n++;
+	}
+	if (n < 2) {
+		snprintf(msg, len, "fewer than two rows in trajectory.csv");
+		goto out;
+	}
+	fprintf(out, "# t_s altitude_ft alpha_deg A1 A2 Ah_slugft2ps P1_rad "
+		"P2_rad Ph_rad (phases continuous)\n");
+	double span = rows[(n - 1) * H_N + H_T] - rows[H_T];
+	double cont[3] = { rows[H_P1], rows[H_P2], rows[H_PH] }, rate[3];
+	/* Start on the branch nearest the case's first history (a phase
+	 * starting at +-pi, such as P2 with q3 = +-0, would be 2 pi off). */
+	for (int k = 0; k < 3; k++) {
+		if (*aligned)
+			cont[k] = unwrap(cont[k], align[k]);
+		align[k] = cont[k];
+	}
+	*aligned = 1;
+	double kept = -INFINITY;
+	phase_rates(rows, rate);
+	for (size_t i = 0; i < n; i++) {
+		const double *v = &rows[i * H_N];
+		if (i) {
+			double r[3], dt = v[H_T] - rows[(i - 1) * H_N + H_T];
+			phase_rates(v, r);
+			static const int ph[3] = { H_P1, H_P2, H_PH };
+			for (int k = 0; k < 3; k++) {
+				cont[k] = unwrap(v[ph[k]], cont[k] +
+						 dt * (rate[k] + r[k]) / 2);
+				rate[k] = r[k];
+			}
+		}
+		if (v[H_T] - kept < span / HISTORY_ROWS && i + 1 < n &&
+		    !(events[i] && events[i][0]))
+			continue;
+		kept = v[H_T];
+		fprintf(out, "%.6f %.3f %.6g %.8g %.8g %.8g %.8g %.8g %.8g\n",
+			v[H_T], v[H_ALT], v[H_ALPHA], v[H_A1], v[H_A2], v[H_AH],
+			cont[0], cont[1], cont[2]);
+	}
+	fputs("\n\n", out);
+	rc = 0;
+out:
+	for (size_t i = 0; i < n; i++)
+		free(events[i]);
+	free(events), free(rows), free(line);
+	if (f)
+		fclose(f);
+	remove(path);
+	free(path);
+	char *other = xprintf("%s/trajectory.partial.csv", dir);
+	remove(other);
+	free(other);
+	other = xprintf("%s/summary.ini", dir);
+	remove(other);
+	free(other);
+	rmdir(dir);
+	return rc;
+}
+
+/* DIR/NAME-histories.dat: a block per case and history that flew. */
+static int write_histories(ctx *x, study *st, nt_err *err)
+{
+	if (!st->n_hists)
+		return 0;
+	char *dat = xprintf("%s/%s-histories.dat", x->outdir, st->name);
+	FILE *f = fopen(dat, "w");
+	if (!f) {
+		int rc = nt_err_set(err, "cannot write '%s': %s", dat,
+				    strerror(errno));
+		free(dat);
+		return rc;
+	}
+	fprintf(f, "# %s: histories (nutate study %s)\n", st->title, st->path);
+	int block = 0;
+	for (size_t ci = 0; ci < st->n_cases; ci++) {
+		double align[3] = { 0 };
+		int aligned = 0;
+		for (size_t hi = 0; hi < st->n_hists; hi++) {
+			history *h = &st->hists[hi];
+			if (h->spec[ci] == SIZE_MAX)
+				continue;
+			const spec *s = &x->specs[h->spec[ci]];
+			const nt_batch_record *b = rec_of(x, h->spec[ci]);
+			char msg[900] = "";
+			fprintf(f, "# %s %s\n", st->cases[ci].name, h->name);
+			if (!rec_ok(b)) {
+				snprintf(msg, sizeof msg, "%s: %s",
+					 status_text(b), b->message);
+				read_history(s->output_dir, f, align, &aligned,
+					     msg + strlen(msg), 0);
+			} else if (read_history(s->output_dir, f, align,
+						&aligned, msg,
+						sizeof msg) == 0) {
+				h->block[ci] = block++;
+				continue;
+			}
+			fprintf(x->log, "nutate: %s: %s\n", s->what, msg);
+			x->failed = 1;
+		}
+	}
+	int rc = fclose(f) ? nt_err_set(err, "cannot write '%s'", dat) : 0;
+	free(dat);
+	return rc;
 }
 
 static void gp_str(FILE *f, const char *s)
@@ -1770,77 +2383,290 @@ static void gp_str(FILE *f, const char *s)
 	fputc('\'', f);
 }
 
-/* DIR/NAME.dat and DIR/NAME.gp: per case, error against right-hand-side
- * evaluations, log-log, one line per method. */
+/* Colours of the methods and histories, in order. */
+static const char *const colours[] = {
+	"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b",
+	"#e377c2", "#17becf", "#7f7f7f", "#bcbd22", "#000000", "#aec7e8"
+};
+#define N_COLOURS (sizeof colours / sizeof *colours)
+
+/* The decades that hold every value of quantity q (a column of the plot
+ * data) of the step-swept methods' runs of case ci; *top is a decade
+ * above them, where the unstable runs are drawn. */
+static int step_range(const study *st, size_t ci, int q, double *bottom,
+		      double *top)
+{
+	double lo = INFINITY, hi = 0;
+	for (size_t i = 0; i < st->n_runs; i++) {
+		const run *r = &st->runs[i];
+		if (r->c != ci || !r->have_err || !step_swept(&st->methods[r->m]))
+			continue;
+		const nt_state_error *e = &r->e;
+		double v = q == 2   ? e->position / FT
+			   : q == 3 ? e->attitude * DEG
+			   : q == 4 ? e->velocity / FT
+				    : e->nose * DEG;
+		if (v > 0 && v < lo)
+			lo = v;
+		if (v > hi)
+			hi = v;
+	}
+	if (!(hi > 0))
+		return -1;
+	*bottom = pow(10, floor(log10(lo)));
+	*top = pow(10, ceil(log10(hi)) + 1);
+	return 0;
+}
+
+/* The style of method k of a plot: a line for a swept method, a large
+ * point for a single run. */
+static void gp_style(FILE *g, const study *st, const int *idx, size_t k)
+{
+	const method *m = &st->methods[idx[k]];
+	const char *c = colours[(size_t)idx[k] % N_COLOURS];
+	if (m->sweep)
+		fprintf(g, "with linespoints pt %zu ps 0.8 lc '%s' ",
+			4 + k % 10, c);
+	else
+		fprintf(g, "with points pt %zu ps 1.8 lc '%s' ",
+			5 + 2 * (k % 5), c);
+}
+
+/* One panel's plot command: a line or point per method of `idx`, x
+ * column xc, y column yc; top > 0 adds the unstable runs in a band under
+ * y = top, a row of symbols per method, each a factor 3 lower. */
+static void gp_panel(FILE *g, const study *st, const int *idx,
+		     const int *blocks, size_t n_idx, int xc, int yc,
+		     double top)
+{
+	fputs("plot ", g);
+	for (size_t k = 0; k < n_idx; k++) {
+		fprintf(g, "%s'%s.dat' index %d using %d:%d ", k ? ", \\\n     "
+			: "", st->name, blocks[k], xc, yc);
+		gp_style(g, st, idx, k);
+		fputs("notitle", g);
+		if (top > 0)
+			fprintf(g, ", \\\n     '%s.dat' index %d using %d:($8 "
+				"> 0 ? %g : NaN) with points pt 3 ps 1.6 lc "
+				"'%s' notitle", st->name, blocks[k], xc,
+				top / pow(3, (double)k),
+				colours[(size_t)idx[k] % N_COLOURS]);
+	}
+	fputc('\n', g);
+}
+
+/* A multiplot panel: column col, row row of an nc x nr grid that fills
+ * the canvas between a key strip of height kh at the bottom and a title
+ * strip of height th at the top (screen fractions). */
+static void gp_place(FILE *g, int col, int row, int nc, int nr, double kh,
+		     double th)
+{
+	double w = 1.0 / nc, h = (1 - kh - th) / nr;
+	fprintf(g, "set origin %.4f,%.4f\nset size %.4f,%.4f\n", col * w,
+		kh + (nr - 1 - row) * h, w, h);
+}
+
+/* The key strip under the panels: an empty plot whose key lists the
+ * methods (and the unstable symbol), three to a row. */
+static void gp_key(FILE *g, const study *st, const int *idx, size_t n,
+		   int unstable, double kh)
+{
+	fprintf(g, "set origin 0,0\nset size 1,%.4f\nunset border\nunset "
+		"tics\nunset grid\nunset xlabel\nunset ylabel\nunset "
+		"logscale\nset xrange [0:1]\nset yrange [0:1]\nset key center "
+		"center horizontal maxcols 3 samplen 2 font ',9'\nplot ", kh);
+	for (size_t k = 0; k < n; k++) {
+		fputs(k ? ", \\\n     NaN " : "NaN ", g);
+		gp_style(g, st, idx, k);
+		fputs("title ", g);
+		gp_str(g, st->methods[idx[k]].label);
+	}
+	if (unstable)
+		fputs(", \\\n     NaN with points pt 3 ps 1.6 lc 'black' "
+		      "title 'unstable (drawn under the top edge)'", g);
+	fputc('\n', g);
+}
+
+/* DIR/NAME.dat and DIR/NAME.gp: per case, the errors against right-hand-
+ * side evaluations (work-precision, log-log: a line per swept method, a
+ * point per single run), the errors against the step of the methods that
+ * sweep policy.step (log-log, the unstable runs marked at the top edge),
+ * and the histories (NAME-histories.dat).  `gnuplot -e "fmt='png'"
+ * NAME.gp` draws PNG, plain `gnuplot NAME.gp` SVG. */
 static int write_plot(const ctx *x, const study *st, const char *dir,
 		      nt_err *err)
 {
 	char *dat = xprintf("%s/%s.dat", dir, st->name);
 	char *gp = xprintf("%s/%s.gp", dir, st->name);
-	FILE *d = fopen(dat, "w"), *g = fopen(gp, "w");
+	/* A study of histories only has no NAME.dat. */
+	FILE *d = st->n_runs ? fopen(dat, "w") : NULL, *g = fopen(gp, "w");
 	int rc = 0;
-	if (!d || !g) {
-		rc = nt_err_set(err, "cannot write '%s': %s", d ? gp : dat,
+	if ((st->n_runs && !d) || !g) {
+		rc = nt_err_set(err, "cannot write '%s': %s", g ? dat : gp,
 				strerror(errno));
 		goto out;
 	}
-	fprintf(g, "# %s: work-precision plots (gnuplot %s.gp, in this "
-		"directory)\nset terminal svg size 1000,430 dynamic "
-		"font 'sans,11'\nset logscale xy\nset grid\n"
-		"set key top right font ',9'\nset format y '%%.0e'\n"
-		"set xlabel 'right-hand-side evaluations'\n", st->title,
-		st->name);
+	fprintf(g, "# %s: plots, drawn by 'nutate study %s'.\n# In this "
+		"directory: gnuplot %s.gp (SVG), gnuplot -e \"fmt='png'\" "
+		"%s.gp (PNG).\nif (!exists(\"fmt\")) fmt = 'svg'\n"
+		"# PNG: libgd's png terminal (small files), else pngcairo.\n"
+		"pngterm = strstrt(' '.GPVAL_TERMINALS.' ', ' png ') ? 'png' : "
+		"'pngcairo'\nterm(w, h) = fmt eq 'png' ? sprintf(\"set terminal "
+		"%%s size %%d,%%d font 'sans,9'\", pngterm, w * 4 / 5, h * 4 / 5) "
+		": sprintf(\"set terminal svg size %%d,%%d dynamic font "
+		"'sans,11'\", w, h)\ncommon = \"set grid; set key font ',9'\"\n",
+		st->title, st->path, st->name, st->name);
 	int block = 0;
 	for (size_t ci = 0; ci < st->n_cases; ci++) {
-		int first_block = block, idx[64];
-		size_t n_idx = 0;
+		int idx[64], blocks[64], sidx[64], sblocks[64];
+		size_t n_idx = 0, n_s = 0;
 		for (size_t mi = 0; mi < st->n_methods && n_idx < 64; mi++) {
-			int n = 0;
+			int n = 0, plotted = 0;
 			for (size_t i = 0; i < st->n_runs; i++) {
 				const run *r = &st->runs[i];
-				if (r->c != ci || r->m != mi || !r->have_err)
+				if (r->c != ci || r->m != mi)
 					continue;
 				const nt_batch_record *b = rec_of(x, r->spec);
+				int unstable = b->loaded &&
+					       b->status == NT_RUN_UNSTABLE;
+				if (!r->have_err && !unstable)
+					continue;
 				if (!n)
 					fprintf(d, "# %s %s: rhs position_ft "
 						"attitude_deg velocity_ftps "
-						"nose_deg cpu_s value\n",
+						"nose_deg cpu_s value "
+						"unstable\n",
 						st->cases[ci].name,
 						st->methods[mi].name);
-				fprintf(d, "%lu %.6e %.6e %.6e %.6e %.6e %g\n",
-					b->rhs_evaluations,
-					r->e.position / FT,
-					r->e.attitude * DEG,
-					r->e.velocity / FT, r->e.nose * DEG,
-					b->cpu_time,
-					st->methods[mi].values[r->v].number);
+				if (r->have_err)
+					fprintf(d, "%lu %.6e %.6e %.6e %.6e "
+						"%.6e %g 0\n",
+						b->rhs_evaluations,
+						r->e.position / FT,
+						r->e.attitude * DEG,
+						r->e.velocity / FT,
+						r->e.nose * DEG, b->cpu_time,
+						st->methods[mi]
+							.values[r->v]
+							.number);
+				else
+					fprintf(d, "%lu NaN NaN NaN NaN NaN "
+						"%g 1\n", b->rhs_evaluations,
+						st->methods[mi]
+							.values[r->v]
+							.number);
+				plotted += r->have_err;
 				n++;
 			}
-			if (n) {
-				fputs("\n\n", d);
-				idx[n_idx++] = (int)mi;
-				block++;
+			if (!n)
+				continue;
+			fputs("\n\n", d);
+			if (plotted) {
+				idx[n_idx] = (int)mi;
+				blocks[n_idx++] = block;
 			}
+			if (step_swept(&st->methods[mi])) {
+				sidx[n_s] = (int)mi;
+				sblocks[n_s++] = block;
+			}
+			block++;
 		}
-		if (!n_idx)
+		const scase *c = &st->cases[ci];
+		static const char *const ylab[4] = {
+			"position error (ft)", "velocity error (ft/s)",
+			"nose-pointing error (deg)",
+			"attitude error, roll included (deg)" };
+		static const int ycol[4] = { 2, 4, 5, 3 };
+		if (n_idx) {
+			int h = 420 + 20 * (((int)n_idx + 2) / 3);
+			double kh = (20.0 * (((int)n_idx + 2) / 3) + 16) / h;
+			fprintf(g, "\n# %s: error against right-hand-side "
+				"evaluations\neval term(1000, %d)\nset output "
+				"'%s-%s.'.fmt\nreset\neval common\nset logscale "
+				"xy\nset mxtics 1\nset mytics 1\nset format x "
+				"'10^{%%L}'\nset format y '10^{%%L}'\nset xlabel "
+				"'right-hand-side evaluations'\nunset key\nset "
+				"multiplot title ", c->name, h, st->name, c->name);
+			gp_str(g, c->label);
+			fputc('\n', g);
+			for (int p = 0; p < 2; p++) {
+				gp_place(g, p, 0, 2, 1, kh, 36.0 / h);
+				fprintf(g, "set ylabel '%s'\n", ylab[p ? 3 : 0]);
+				gp_panel(g, st, idx, blocks, n_idx, 1,
+					 ycol[p ? 3 : 0], 0);
+			}
+			gp_key(g, st, idx, n_idx, 0, kh);
+			fputs("unset multiplot\n", g);
+		}
+		double bot[4], top[4];
+		int any = n_s > 0;
+		for (int p = 0; p < 4 && any; p++)
+			any = step_range(st, ci, ycol[p], &bot[p], &top[p]) == 0;
+		if (any) {
+			int h = 760 + 20 * (((int)n_s + 3) / 3);
+			double kh = (20.0 * (((int)n_s + 3) / 3) + 16) / h;
+			fprintf(g, "\n# %s: error against the step\neval "
+				"term(1000, %d)\nset output '%s-step-%s.'.fmt\n"
+				"reset\neval common\nset logscale xy\nset mxtics "
+				"1\nset mytics 1\nset format x '%%g'\nset format "
+				"y '10^{%%L}'\nset xlabel 'step (s)'\nunset key\n"
+				"set multiplot title ", c->name, h, st->name,
+				c->name);
+			gp_str(g, c->label);
+			fputc('\n', g);
+			for (int p = 0; p < 4; p++) {
+				gp_place(g, p % 2, p / 2, 2, 2, kh, 30.0 / h);
+				fprintf(g, "set ylabel '%s'\nset yrange "
+					"[%g:%g]\n", ylab[p], bot[p], top[p]);
+				gp_panel(g, st, sidx, sblocks, n_s, 7, ycol[p],
+					 top[p]);
+			}
+			gp_key(g, st, sidx, n_s, 1, kh);
+			fputs("unset multiplot\n", g);
+		}
+		int hb[64];
+		size_t n_h = 0;
+		for (size_t hi = 0; hi < st->n_hists && n_h < 64; hi++)
+			if (st->hists[hi].block[ci] >= 0)
+				hb[n_h++] = (int)hi;
+		if (!n_h)
 			continue;
-		fprintf(g, "\nset output '%s-%s.svg'\nset multiplot layout "
-			"1,2 title ", st->name, st->cases[ci].name);
-		gp_str(g, st->cases[ci].label);
-		static const char *const ylab[2] = { "position error (ft)",
-						     "attitude error (deg)" };
-		for (int p = 0; p < 2; p++) {
-			fprintf(g, "\nset ylabel '%s'\nplot ", ylab[p]);
-			for (size_t k = 0; k < n_idx; k++) {
-				fprintf(g, "%s'%s.dat' index %d using 1:%d "
-					"with linespoints pt %zu title ",
+		static const struct {
+			int col;
+			const char *label;
+		} hp[8] = { { 2, "altitude (ft)" },
+			    { 3, "angle of attack (deg)" },
+			    { 4, "A1 = |(q1, q4)|" },
+			    { 7, "P1 = atan2(q1, q4) (rad)" },
+			    { 5, "A2 = |(q2, q3)|" },
+			    { 8, "P2 = atan2(q3, q2) (rad)" },
+			    { 6, "Ah = |(H2, H3)| (slug ft^2/s)" },
+			    { 9, "Ph = atan2(H2, H3) (rad)" } };
+		fprintf(g, "\n# %s: histories\neval term(1000, 1100)\nset output "
+			"'%s-histories-%s.'.fmt\nreset\neval common\nset "
+			"xlabel 'time (s)'\nset key bottom left Left reverse "
+			"samplen 2\nset multiplot layout 4,2 title ", c->name,
+			st->name, c->name);
+		gp_str(g, c->label);
+		for (int p = 0; p < 8; p++) {
+			fprintf(g, "\nset ylabel '%s'\nplot ", hp[p].label);
+			for (size_t k = 0; k < n_h; k++) {
+				const history *h = &st->hists[hb[k]];
+				fprintf(g, "%s'%s-histories.dat' index %d using "
+					"1:%d with lines lw 1.2 lc '%s' ",
 					k ? ", \\\n     " : "", st->name,
-					first_block + (int)k, p ? 3 : 2,
-					k + 4);
-				gp_str(g, st->methods[idx[k]].label);
+					h->block[ci], hp[p].col,
+					colours[(size_t)hb[k] % N_COLOURS]);
+				if (p == 0) {
+					fputs("title ", g);
+					gp_str(g, h->label);
+				} else {
+					fputs("notitle", g);
+				}
 			}
+			fputc('\n', g);
 		}
-		fputs("\nunset multiplot\n", g);
+		fputs("unset multiplot\n", g);
 	}
 out:
 	if (d && fclose(d) && !rc)
@@ -1868,8 +2694,9 @@ static int have_program(const char *name)
 	return found;
 }
 
-/* gnuplot NAME.gp in dir; its messages go to NAME-gnuplot.log. */
-static int run_gnuplot(const char *dir, const char *name)
+/* gnuplot -e "fmt='FMT'" NAME.gp in dir; its messages go to
+ * NAME-gnuplot.log (appended to). */
+static int run_gnuplot(const char *dir, const char *name, const char *fmt)
 {
 	fflush(NULL);
 	pid_t pid = fork();
@@ -1878,9 +2705,10 @@ static int run_gnuplot(const char *dir, const char *name)
 	if (pid == 0) {
 		char *gp = xprintf("%s.gp", name);
 		char *log = xprintf("%s-gnuplot.log", name);
-		if (chdir(dir) == 0 && freopen(log, "w", stderr) &&
+		char *e = xprintf("fmt='%s'", fmt);
+		if (chdir(dir) == 0 && freopen(log, "a", stderr) &&
 		    freopen("/dev/null", "w", stdout))
-			execlp("gnuplot", "gnuplot", gp, (char *)NULL);
+			execlp("gnuplot", "gnuplot", "-e", e, gp, (char *)NULL);
 		_exit(127);
 	}
 	int st = 0;
@@ -1928,10 +2756,34 @@ static void plan_study(ctx *x, study *st)
 				*r = (run){ .c = ci, .m = mi, .v = v };
 				r->spec = add_run_spec(x, st, ci, mi, v);
 			}
-		st->main_task[ci] = find_task(x, st, ci, st->ref_used);
+		st->main_task[ci] = st->ref_used ? find_task(x, st, ci,
+							     st->ref_used)
+						 : SIZE_MAX;
 		st->check_task[ci] = st->check_used
 					     ? find_task(x, st, ci, st->check_used)
 					     : SIZE_MAX;
+	}
+	if (st->n_hists && !x->tmpdir) {
+		const char *t = getenv("TMPDIR");
+		x->tmpdir = xprintf("%s/nutate-study-XXXXXX", t && *t ? t
+								   : "/tmp");
+		if (!mkdtemp(x->tmpdir)) {
+			fprintf(x->log, "nutate: cannot create %s: %s; the "
+				"histories are not flown\n", x->tmpdir,
+				strerror(errno));
+			free(x->tmpdir);
+			x->tmpdir = NULL;
+		}
+	}
+	for (size_t hi = 0; hi < st->n_hists; hi++) {
+		history *h = &st->hists[hi];
+		h->spec = xrealloc(NULL, (st->n_cases + 1) * sizeof *h->spec);
+		h->block = xrealloc(NULL, (st->n_cases + 1) * sizeof *h->block);
+		for (size_t ci = 0; ci < st->n_cases; ci++) {
+			h->block[ci] = -1;
+			h->spec[ci] = x->tmpdir ? add_history_spec(x, st, ci, hi)
+						: SIZE_MAX;
+		}
 	}
 }
 
@@ -1991,9 +2843,14 @@ static int write_index(const ctx *x, const char *path, const char *title,
 		if (!st->n_cases)
 			continue;
 		count_runs(x, st, &u, &fl);
-		fprintf(f, "| [%s](%s.md) | %zu | %zu | %zu | %s.csv, "
-			"%s-reference.csv |\n", st->title, st->name,
-			st->n_runs, u, fl, st->name, st->name);
+		if (st->n_methods)
+			fprintf(f, "| [%s](%s.md) | %zu | %zu | %zu | %s.csv, "
+				"%s-reference.csv |\n", st->title, st->name,
+				st->n_runs, u, fl, st->name, st->name);
+		else
+			fprintf(f, "| [%s](%s.md) | %zu histories | - | - | "
+				"%s-histories.dat |\n", st->title, st->name,
+				st->n_hists * st->n_cases, st->name);
 	}
 	if (fclose(f))
 		return nt_err_set(err, "cannot write '%s'", path);
@@ -2010,6 +2867,16 @@ static void compute_errors(ctx *x, study *st)
 		if (r->have_err)
 			nt_state_compare(&b->impact, &ref->impact, st->stop,
 					 &r->e);
+		if (st->tref_m < 0)
+			continue;
+		const method *tm = &st->methods[st->tref_m];
+		const run *t = find_run(st, r->c, (size_t)st->tref_m,
+					tm->values[st->tref_v].text);
+		const nt_batch_record *tb = t ? rec_of(x, t->spec) : NULL;
+		r->have_terr = rec_ok(b) && tb && rec_ok(tb);
+		if (r->have_terr)
+			nt_state_compare(&b->impact, &tb->impact, st->stop,
+					 &r->te);
 	}
 }
 
@@ -2024,11 +2891,14 @@ static void free_ctx(ctx *x)
 	for (size_t i = 0; i < x->n_specs; i++) {
 		spec *s = &x->specs[i];
 		free(s->config_path), free(s->config_text), free(s->error);
-		free(s->what);
+		free(s->what), free(s->output_dir);
 		sl_free(&s->ov);
 	}
 	free(x->specs);
 	free(x->recs);
+	if (x->tmpdir)
+		rmdir(x->tmpdir); /* emptied by read_history */
+	free(x->tmpdir);
 }
 
 int nt_study_run(const char *path, const nt_study_options *opt, nt_err *err)
@@ -2114,8 +2984,11 @@ int nt_study_run(const char *path, const nt_study_options *opt, nt_err *err)
 	int plot = opt->plot && have_program("gnuplot");
 	if (opt->plot && !plot)
 		fprintf(x.log, "nutate: gnuplot not found: the plots are "
-			"skipped (the .gp scripts are written; run 'gnuplot "
-			"NAME.gp' in %s later)\n", x.outdir);
+			"skipped; their data (NAME.dat, NAME-histories.dat) and "
+			"scripts (NAME.gp) are written. Install gnuplot "
+			"(apt-get install gnuplot-nox), then run in %s: gnuplot "
+			"NAME.gp (SVG) and gnuplot -e \"fmt='png'\" NAME.gp "
+			"(PNG)\n", x.outdir);
 	for (size_t i = 0; i < x.n_st; i++) {
 		study *st = x.st[i];
 		if (!st->n_cases)
@@ -2136,16 +3009,20 @@ int nt_study_run(const char *path, const nt_study_options *opt, nt_err *err)
 		char *csv = xprintf("%s/%s.csv", x.outdir, st->name);
 		char *rcsv = xprintf("%s/%s-reference.csv", x.outdir, st->name);
 		char *md = xprintf("%s/%s.md", x.outdir, st->name);
-		int wrc = write_csv(&x, st, csv, err);
-		if (!wrc)
+		int wrc = st->n_methods ? write_csv(&x, st, csv, err) : 0;
+		if (!wrc && st->n_methods)
 			wrc = write_ref_csv(&x, st, rcsv, err);
+		if (!wrc)
+			wrc = write_histories(&x, st, err);
 		if (!wrc)
 			wrc = write_plot(&x, st, x.outdir, err);
 		int plotted = 0;
 		if (!wrc && plot) {
 			char *log = xprintf("%s/%s-gnuplot.log", x.outdir,
 					    st->name);
-			plotted = run_gnuplot(x.outdir, st->name) == 0;
+			remove(log);
+			plotted = run_gnuplot(x.outdir, st->name, "svg") == 0 &&
+				  run_gnuplot(x.outdir, st->name, "png") == 0;
 			if (!plotted)
 				fprintf(x.log, "nutate: %s: gnuplot failed, see "
 					"%s\n", st->name, log);
@@ -2160,11 +3037,19 @@ int nt_study_run(const char *path, const nt_study_options *opt, nt_err *err)
 			free_ctx(&x);
 			return 2;
 		}
-		fprintf(x.log, "nutate: %s: %zu runs (%zu unstable, %zu "
-			"failed); wrote %s, %s%s\n", st->name, st->n_runs, u,
-			fl, md, csv, plotted ? " and plots" : "");
+		if (st->n_methods)
+			fprintf(x.log, "nutate: %s: %zu runs (%zu unstable, "
+				"%zu failed); wrote %s, %s%s\n", st->name,
+				st->n_runs, u, fl, md, csv,
+				plotted ? " and plots" : "");
+		else
+			fprintf(x.log, "nutate: %s: %zu histories; wrote %s%s\n",
+				st->name, st->n_hists * st->n_cases, md,
+				plotted ? " and plots" : "");
 		free(csv), free(rcsv), free(md);
 	}
+	if (x.failed)
+		status = 1;
 	if (x.n_st > 1) {
 		char *idx = xprintf("%s/%s.md", x.outdir, "index");
 		int wrc = write_index(&x, idx, "nutate study results", err);

@@ -1,9 +1,11 @@
 /* test_study.c - `nutate study` on tests/study/small.ini (quaternion and
- * angular-momentum at 1/8 s and 1 s, steep-low, to 100,000 ft): the CSV
- * and Markdown have the expected rows and columns, the quaternion
- * equations at 1 s are "unstable", the angular-momentum errors shrink
- * with the step, the reference is converged, the output does not depend
- * on -j, and errors in a study file name the file and line. */
+ * angular-momentum at 1/8 s and 1 s, steep-low, to 100,000 ft, and two
+ * histories): the CSV and Markdown have the expected rows and columns, the
+ * quaternion equations at 1 s are "unstable", the angular-momentum errors
+ * shrink with the step, the reference is converged, the output does not
+ * depend on -j, errors in a study file name the file and line, the plot
+ * data and scripts are written when gnuplot is not on the PATH, and (when
+ * it is) the PNG and SVG plots are drawn. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -21,7 +23,7 @@
 #define MAX_ROWS 64
 #define MAX_COLS 40
 
-static char small[1024], dir1[64], dir2[64];
+static char small[1024], dir1[64], dir2[64], dir3[64], dir4[64];
 
 typedef struct table {
 	char head[MAX_COLS][64];
@@ -120,15 +122,29 @@ static int rm_one(const char *p, const struct stat *s, int flag,
 	return remove(p);
 }
 
-static int run_study(const char *path, const char *out, unsigned workers,
-		     nt_err *err)
+static int run_study_log(const char *path, const char *out,
+			 unsigned workers, int plot, const char *log_path,
+			 nt_err *err)
 {
-	FILE *log = fopen("/dev/null", "w");
+	FILE *log = fopen(log_path ? log_path : "/dev/null", "w");
 	nt_study_options o = { .workers = workers, .output_dir = out,
-			       .plot = 0, .log = log };
+			       .plot = plot, .log = log };
 	int rc = nt_study_run(path, &o, err);
 	fclose(log);
 	return rc;
+}
+
+static int run_study(const char *path, const char *out, unsigned workers,
+		     nt_err *err)
+{
+	return run_study_log(path, out, workers, 0, NULL, err);
+}
+
+static int exists(const char *dir, const char *name)
+{
+	char path[256];
+	snprintf(path, sizeof path, "%s/%s", dir, name);
+	return access(path, F_OK) == 0;
 }
 
 static int setup(void **state)
@@ -136,7 +152,10 @@ static int setup(void **state)
 	(void)state;
 	snprintf(dir1, sizeof dir1, "/tmp/nutate-test-study-XXXXXX");
 	snprintf(dir2, sizeof dir2, "/tmp/nutate-test-study-XXXXXX");
-	if (!mkdtemp(dir1) || !mkdtemp(dir2))
+	snprintf(dir3, sizeof dir3, "/tmp/nutate-test-study-XXXXXX");
+	snprintf(dir4, sizeof dir4, "/tmp/nutate-test-study-XXXXXX");
+	if (!mkdtemp(dir1) || !mkdtemp(dir2) || !mkdtemp(dir3) ||
+	    !mkdtemp(dir4))
 		return -1;
 	nt_err err = { 0 };
 	int rc = run_study(small, dir1, 2, &err);
@@ -150,6 +169,8 @@ static int teardown(void **state)
 	(void)state;
 	nftw(dir1, rm_one, 8, FTW_DEPTH | FTW_PHYS);
 	nftw(dir2, rm_one, 8, FTW_DEPTH | FTW_PHYS);
+	nftw(dir3, rm_one, 8, FTW_DEPTH | FTW_PHYS);
+	nftw(dir4, rm_one, 8, FTW_DEPTH | FTW_PHYS);
 	return 0;
 }
 
@@ -298,6 +319,141 @@ static void test_bad_study_file(void **state)
 	remove(path);
 }
 
+/* One whitespace-separated table of a gnuplot data file: the rows of
+ * block `index` (blocks are separated by two blank lines). */
+static size_t read_block(const char *path, int index, double rows[][12],
+			 size_t max, size_t *n_cols)
+{
+	FILE *f = fopen(path, "r");
+	assert_non_null(f);
+	char line[1024];
+	int block = 0, blank = 0, data = 0;
+	size_t n = 0;
+	while (fgets(line, sizeof line, f)) {
+		if (line[0] == '\n') {
+			if (++blank == 2 && data) {
+				block++;
+				data = 0;
+			}
+			if (block > index)
+				break;
+			continue;
+		}
+		blank = 0;
+		if (line[0] == '#')
+			continue;
+		data = 1;
+		if (block != index || n == max)
+			continue;
+		size_t k = 0;
+		char *p = line, *end;
+		while (k < 12) {
+			double v = strtod(p, &end);
+			if (end == p)
+				break;
+			rows[n][k++] = v;
+			p = end;
+		}
+		*n_cols = k;
+		n++;
+	}
+	fclose(f);
+	return n;
+}
+
+/* Without gnuplot on the PATH: a note, no plots, but every data file and
+ * script; the step data mark the unstable run; the histories' phases are
+ * continuous, and the coarse history keeps count of the turns. */
+static void test_plot_data_without_gnuplot(void **state)
+{
+	(void)state;
+	char log[128], path[256];
+	const char *saved = getenv("PATH");
+	char *keep = saved ? strdup(saved) : NULL;
+	setenv("PATH", dir4, 1); /* an empty directory */
+	snprintf(log, sizeof log, "%s/log", dir4);
+	nt_err err = { 0 };
+	int rc = run_study_log(small, dir3, 2, 1, log, &err);
+	if (keep)
+		setenv("PATH", keep, 1);
+	free(keep);
+	assert_int_equal(rc, 0);
+	assert_non_null(strstr(slurp(log), "gnuplot not found"));
+	assert_true(exists(dir3, "small.dat"));
+	assert_true(exists(dir3, "small.gp"));
+	assert_true(exists(dir3, "small-histories.dat"));
+	assert_false(exists(dir3, "small-steep-low.png"));
+	assert_false(exists(dir3, "small-steep-low.svg"));
+	snprintf(path, sizeof path, "%s/small.gp", dir3);
+	const char *gp = slurp(path);
+	assert_non_null(strstr(gp, "set output 'small-steep-low.'.fmt"));
+	assert_non_null(strstr(gp, "set output 'small-step-steep-low.'.fmt"));
+	assert_non_null(strstr(gp, "set output "
+				   "'small-histories-steep-low.'.fmt"));
+	assert_non_null(strstr(gp, "title 'unstable (drawn under the top "
+				   "edge)'"));
+	/* The quaternion block: 1/8 s completed, 1 s unstable. */
+	static double rows[400][12];
+	size_t nc = 0;
+	snprintf(path, sizeof path, "%s/small.dat", dir3);
+	assert_int_equal(read_block(path, 0, rows, 400, &nc), 2);
+	assert_int_equal(nc, 8);
+	assert_true(rows[0][7] == 0 && rows[0][1] > 0);
+	assert_true(rows[1][7] == 1 && isnan(rows[1][1]));
+	assert_true(fabs(rows[1][6] - 1) < 1e-12);
+	/* Histories: t alt alpha A1 A2 Ah P1 P2 Ph. */
+	snprintf(path, sizeof path, "%s/small-histories.dat", dir3);
+	static double coarse[400][12], fine[400][12];
+	size_t nk = read_block(path, 0, coarse, 400, &nc);
+	assert_int_equal(nc, 9);
+	size_t nf = read_block(path, 1, fine, 400, &nc);
+	assert_true(nk > 30 && nk < 60); /* 1 s steps, and the events */
+	assert_true(nf > 100 && nf < 400); /* thinned */
+	double *lc = coarse[nk - 1], *lf = fine[nf - 1];
+	assert_true(fabs(lc[0] - 33.059707) < 1e-5);
+	assert_true(fabs(lf[0] - 33.059707) < 1e-5);
+	assert_true(fabs(lc[1] - 100000) < 1e-3);
+	/* P1 turns at about omega1 / 2 = 10 rad/s, P2 at -10 rad/s. */
+	assert_true(fabs(lf[6] - lf[0] * 10) < 0.05 * lf[0] * 10);
+	assert_true(fabs(lf[7] + lf[0] * 10) < 0.05 * lf[0] * 10);
+	for (size_t i = 1; i < nf; i++)
+		assert_true(fabs(fine[i][6] - fine[i - 1][6]) < M_PI);
+	/* The coarse history counts the same turns (its phase errors are
+	 * well under a turn), and its amplitudes agree. */
+	for (int k = 6; k < 9; k++)
+		assert_true(fabs(lc[k] - lf[k]) < 0.5);
+	for (int k = 3; k < 6; k++)
+		assert_true(fabs(lc[k] - lf[k]) < 0.01 * fabs(lf[k]) + 1e-6);
+}
+
+/* With gnuplot (when this machine has it): PNG and SVG, linked from the
+ * Markdown. */
+static void test_plots_with_gnuplot(void **state)
+{
+	(void)state;
+	if (system("command -v gnuplot >/dev/null 2>&1") != 0) {
+		skip();
+		return;
+	}
+	char dir[64] = "/tmp/nutate-test-study-XXXXXX", path[256];
+	assert_non_null(mkdtemp(dir));
+	nt_err err = { 0 };
+	assert_int_equal(run_study_log(small, dir, 2, 1, NULL, &err), 0);
+	static const char *const files[] = {
+		"small-steep-low.png", "small-steep-low.svg",
+		"small-step-steep-low.png", "small-step-steep-low.svg",
+		"small-histories-steep-low.png",
+		"small-histories-steep-low.svg" };
+	for (size_t i = 0; i < sizeof files / sizeof *files; i++)
+		assert_true(exists(dir, files[i]));
+	assert_false(exists(dir, "small-gnuplot.log"));
+	snprintf(path, sizeof path, "%s/small.md", dir);
+	const char *md = slurp(path);
+	assert_non_null(strstr(md, "(small-step-steep-low.png)"));
+	assert_non_null(strstr(md, "(small-histories-steep-low.svg)"));
+	nftw(dir, rm_one, 8, FTW_DEPTH | FTW_PHYS);
+}
+
 int main(void)
 {
 	const char *root = getenv("NUTATE_SOURCE_ROOT");
@@ -309,6 +465,8 @@ int main(void)
 		cmocka_unit_test(test_markdown),
 		cmocka_unit_test(test_same_output_for_any_j),
 		cmocka_unit_test(test_bad_study_file),
+		cmocka_unit_test(test_plot_data_without_gnuplot),
+		cmocka_unit_test(test_plots_with_gnuplot),
 	};
 	return cmocka_run_group_tests(tests, setup, teardown);
 }
