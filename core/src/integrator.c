@@ -7,6 +7,8 @@ const nt_stepper_type *const nt_steppers[] = {
 	&nt_stepper_rk4,
 	&nt_stepper_dopri5,
 	&nt_stepper_dop853,
+	&nt_stepper_strang,
+	&nt_stepper_yoshida,
 	NULL,
 };
 
@@ -16,6 +18,8 @@ const char *const nt_stepper_names[] = {
 	"rk4",
 	"dopri5",
 	"dop853",
+	"strang",
+	"yoshida",
 	NULL,
 };
 

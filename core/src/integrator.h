@@ -7,12 +7,30 @@
 
 #include <stddef.h>
 
+/* A problem split as y' = A(y) + B(y) for the splitting methods
+ * (splitting.c): A, the free motion, has a flow the problem computes; B,
+ * the perturbation, is applied as kicks with its rates b frozen (rate_dim
+ * doubles, evaluated at one state: one force assembly).  Statuses as f's. */
+typedef struct nt_split {
+	size_t rate_dim;
+	int (*rates)(void *ctx, double t, const double *y, double *b);
+	/* y_out = y kicked for tau with b frozen (y_out may be y). */
+	int (*kick)(void *ctx, double t, const double *y, const double *b,
+		    double tau, double *y_out);
+	/* y_out = the flow of A over h from (t, y) (y_out != y). */
+	int (*flow)(void *ctx, double t, double h, const double *y,
+		    double *y_out);
+} nt_split;
+
 /* The problem as an integrator sees it: dy/dt = f(t, y).  f returns 0,
- * positive (recoverable: retry with a smaller step) or negative (fatal). */
+ * positive (recoverable: retry with a smaller step) or negative (fatal).
+ * split, when not NULL, is the same problem split for the splitting
+ * methods; without it they take A = 0 and B = f. */
 typedef struct nt_system {
 	int (*f)(void *ctx, double t, const double *y, double *dydt);
 	void *ctx;
 	size_t dim;
+	const nt_split *split;
 } nt_system;
 
 typedef struct nt_stepper_type {
@@ -46,11 +64,25 @@ typedef struct nt_stepper_type {
 	/* Evaluations dense() needs beyond those of step() (t: the step's
 	 * start); called once after a step, only when it is interpolated. */
 	int (*prepare_dense)(double *work, const nt_system *sys, double t);
+	/* What step_fsal() takes at (t, y) when it is not f(t, y) (the
+	 * splitting methods: the frozen perturbation rates b), into d (dim
+	 * doubles at most); NULL: f. */
+	int (*start)(double *work, const nt_system *sys, double t,
+		     const double *y, double *d);
+	/* What the caller passes to step_fsal() for the step from y_out, when
+	 * the last step() left it (its own approximation of start(y_out));
+	 * NULL: end_derivative, when there is one. */
+	const double *(*carry)(const double *work, size_t dim);
+	/* Nonzero: a splitting method, which needs the formulation's free flow
+	 * and kick (nt_system.split) to be of any use in a simulation. */
+	int splitting;
 } nt_stepper_type;
 
 extern const nt_stepper_type nt_stepper_rk4;
 extern const nt_stepper_type nt_stepper_dopri5;
 extern const nt_stepper_type nt_stepper_dop853;
+extern const nt_stepper_type nt_stepper_strang;
+extern const nt_stepper_type nt_stepper_yoshida;
 
 /* NULL-terminated list of every method, for lookup by name. */
 extern const nt_stepper_type *const nt_steppers[];

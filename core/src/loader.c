@@ -149,10 +149,14 @@ static int add_plugin(nt_registry *reg, const nt_plugin_desc *d,
 	return 0;
 }
 
+/* The size an ops table must at least have: what the core needs from
+ * every plugin of the kind, i.e. the table of ABI 1.0.  Members added by a
+ * later minor (the formulation's free_flow and kick of 1.1) are optional:
+ * the core checks struct_size before it reads them. */
 static size_t ops_size(nt_kind kind)
 {
 	switch (kind) {
-	case NT_KIND_FORMULATION: return sizeof(nt_formulation_ops);
+	case NT_KIND_FORMULATION: return NT_FORMULATION_OPS_SIZE_1_0;
 	case NT_KIND_ATMOSPHERE: return sizeof(nt_atmosphere_ops);
 	case NT_KIND_AERO: return sizeof(nt_aero_ops);
 	case NT_KIND_POLICY: return sizeof(nt_policy_ops);

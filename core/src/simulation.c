@@ -6,9 +6,11 @@
 #include <time.h>
 
 #include "control.h"
+#include "earth.h"
 #include "error.h"
 #include "nutate/rotation.h"
 #include "simulation.h"
+#include "splitting.h"
 
 #define MAX_DIM 64
 #define MAX_GUARDS 64
@@ -48,6 +50,9 @@ typedef struct sim {
 	 * whole accepted step. */
 	double dydt[MAX_DIM];
 	int have_dydt;
+	/* The splitting methods' view of the problem (st->splitting). */
+	nt_split split;
+	nt_free_env free_env;
 	nt_err err;      /* why the last evaluation failed */
 	double q0_norm, w_limit, v_limit; /* divergence limits */
 	double next_output;
@@ -115,6 +120,71 @@ static int rhs(void *ctx, double t, const double *y, double *dydt)
 	return rc;
 }
 
+/* ---- the problem split for the splitting methods (splitting.c) ----
+ * The free flow and the kick are the formulation's (ABI 1.1); the core
+ * supplies the perturbation: the aerodynamic loads of one force assembly
+ * (counted as one evaluation), as an acceleration and a moment, both in
+ * inertial axes, so that a frozen moment stays fixed in space when the
+ * body turns under it (the predictor of splitting.c applies the rates of
+ * a step's start after its free flow). */
+static int split_rates(void *ctx, double t, const double *y, double *b)
+{
+	sim *s = ctx;
+	nt_canonical c;
+	nt_canonical_rates r;
+	nt_environment env;
+	double mass = s->m->settings.vehicle.mass;
+	s->res->rhs_evaluations++;
+	int rc = to_canonical(s, y, &c);
+	if (rc == 0)
+		rc = nt_rates_eval(&s->ph, t, &c, &r, &env, &s->err);
+	if (rc)
+		return rc;
+	nt_mat_t_vec(NT_CMAT(env.T), env.aero.force, b);
+	nt_mat_t_vec(NT_CMAT(env.T), env.aero.moment, b + 3);
+	for (int i = 0; i < 3; i++)
+		b[i] /= mass;
+	return nt_all_finite(b, NT_SPLIT_RATES) ? 0
+		: unstable(s, "non-finite aerodynamic loads");
+}
+
+static int split_kick(void *ctx, double t, const double *y, const double *b,
+		      double tau, double *y_out)
+{
+	sim *s = ctx;
+	nt_formulation_slot *f = active(s);
+	nt_perturbation p;
+	memcpy(p.accel, b, sizeof p.accel);
+	memcpy(p.moment, b + 3, sizeof p.moment);
+	int rc = f->ops->kick(f->slot.inst, t, y, &p, tau, y_out, &s->err);
+	if (rc)
+		nt_err_wrap(&s->err, "formulation '%s': kick", f->name);
+	else if (!nt_all_finite(y_out, f->dim))
+		return unstable(s, "non-finite state after a kick");
+	return rc;
+}
+
+static int split_flow(void *ctx, double t, double h, const double *y,
+		      double *y_out)
+{
+	sim *s = ctx;
+	nt_formulation_slot *f = active(s);
+	int rc = f->ops->free_flow(f->slot.inst, t, h, y, y_out, &s->free_env,
+				   &s->err);
+	if (rc)
+		nt_err_wrap(&s->err, "formulation '%s': free flow", f->name);
+	else if (!nt_all_finite(y_out, f->dim))
+		return unstable(s, "non-finite state after the free flow");
+	return rc;
+}
+
+static void free_gravity(const nt_free_env *env, const double P[3],
+			 double g[3])
+{
+	const sim *s = env->ctx;
+	nt_gravity(&s->m->settings.planet, P, g);
+}
+
 /* One step of size h from (t, y), starting from the known f(t, y) when
  * the method can use it. */
 static int one_step(sim *s, double h, double *y_out, double *y_err)
@@ -123,7 +193,9 @@ static int one_step(sim *s, double h, double *y_out, double *y_err)
 	if (!st->step_fsal)
 		return st->step(s->work, &s->sys, s->t, h, s->y, y_out, y_err);
 	if (!s->have_dydt) {
-		int rc = s->sys.f(s->sys.ctx, s->t, s->y, s->dydt);
+		int rc = st->start ? st->start(s->work, &s->sys, s->t, s->y,
+					       s->dydt)
+				   : s->sys.f(s->sys.ctx, s->t, s->y, s->dydt);
 		if (rc)
 			return rc;
 		s->have_dydt = 1;
@@ -526,6 +598,9 @@ static int enter(sim *s, int index, const nt_canonical *c)
 {
 	s->active = index;
 	nt_formulation_slot *f = active(s);
+	if (nt_split_check(s->st, f->name, f->slot.plugin->desc->name, f->ops,
+			   &s->err))
+		return NT_EINVAL;
 	int rc = f->ops->enter(f->slot.inst, s->t, c, s->y, &s->err);
 	s->have_dydt = 0;
 	if (rc)
@@ -639,10 +714,11 @@ static void accept(sim *s, double h, int whole)
 	s->t += h;
 	s->h = h;
 	s->res->steps++;
-	s->have_dydt = whole && s->st->end_derivative;
+	const double *(*end)(const double *, size_t) =
+		s->st->carry ? s->st->carry : s->st->end_derivative;
+	s->have_dydt = whole && end;
 	if (s->have_dydt)
-		memcpy(s->dydt, s->st->end_derivative(s->work, n),
-		       n * sizeof *s->dydt);
+		memcpy(s->dydt, end(s->work, n), n * sizeof *s->dydt);
 }
 
 /* One accepted step, with events; *done at the ground or end_time. */
@@ -719,7 +795,14 @@ static int setup(sim *s)
 			 sizeof *s->work);
 	if (!s->work)
 		return nt_err_set(&s->err, "out of memory");
-	s->sys = (nt_system){ rhs, s, 0 };
+	s->sys = (nt_system){ rhs, s, 0, NULL };
+	if (s->st->splitting) {
+		s->split = (nt_split){ NT_SPLIT_RATES, split_rates, split_kick,
+				       split_flow };
+		s->free_env = (nt_free_env){ sizeof s->free_env, s,
+					     free_gravity };
+		s->sys.split = &s->split;
+	}
 	nt_initial_state(st, &c0);
 	memcpy(s->p0, c0.P, sizeof s->p0);
 	s->q0_norm = nt_quat_norm(c0.q);

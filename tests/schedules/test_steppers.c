@@ -47,7 +47,7 @@ static double max_diff(const double *a, const double *b)
 static double global_error(const nt_stepper_type *st, int n)
 {
 	double work[WORK], y[DIM], y_new[DIM], e[DIM], ex[DIM], h = 8.0 / n;
-	nt_system sys = { f, NULL, DIM };
+	nt_system sys = { f, NULL, DIM, NULL };
 	exact(0, y);
 	for (int i = 0; i < n; i++) {
 		assert_int_equal(st->step(work, &sys, i * h, h, y, y_new, e), 0);
@@ -62,7 +62,7 @@ static double global_error(const nt_stepper_type *st, int n)
 static double dense_error(const nt_stepper_type *st, double h)
 {
 	double work[WORK], y[DIM], y_new[DIM], ym[DIM], ex[DIM], worst = 0;
-	nt_system sys = { f, NULL, DIM };
+	nt_system sys = { f, NULL, DIM, NULL };
 	exact(0.3, y);
 	assert_int_equal(st->step(work, &sys, 0.3, h, y, y_new, NULL), 0);
 	if (st->prepare_dense)
@@ -122,7 +122,7 @@ static void test_dense_output_orders(void **state)
 	assert_true(observed_order(c, d) > 7.7);
 	/* the interpolant meets the step's ends */
 	double work[WORK], y[DIM], y_new[DIM], ym[DIM];
-	nt_system sys = { f, NULL, DIM };
+	nt_system sys = { f, NULL, DIM, NULL };
 	exact(0, y);
 	nt_stepper_dopri5.step(work, &sys, 0, 0.5, y, y_new, NULL);
 	nt_stepper_dopri5.dense(work, &sys, 1, ym);
@@ -141,7 +141,7 @@ static void test_fsal(void **state)
 	for (int k = 0; k < 2; k++) {
 		double w1[WORK], w2[WORK], y[DIM], d[DIM], a[DIM], b[DIM];
 		double ea[DIM], eb[DIM];
-		nt_system sys = { f, NULL, DIM };
+		nt_system sys = { f, NULL, DIM, NULL };
 		exact(0.7, y);
 		f(NULL, 0.7, y, d);
 		st[k]->step(w1, &sys, 0.7, 0.3, y, a, ea);
@@ -150,7 +150,7 @@ static void test_fsal(void **state)
 		assert_memory_equal(ea, eb, sizeof ea);
 	}
 	double w[WORK], y[DIM], y1[DIM], d1[DIM];
-	nt_system sys = { f, NULL, DIM };
+	nt_system sys = { f, NULL, DIM, NULL };
 	exact(0.7, y);
 	nt_stepper_dopri5.step(w, &sys, 0.7, 0.3, y, y1, NULL);
 	f(NULL, 1.0, y1, d1);

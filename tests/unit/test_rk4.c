@@ -90,7 +90,7 @@ static void work_check(const nt_stepper_type *st, const double *w, size_t n)
 static double error_at_end(const nt_stepper_type *st, const problem *p,
 			   int n)
 {
-	nt_system sys = { p->f, NULL, p->dim };
+	nt_system sys = { p->f, NULL, p->dim, NULL };
 	size_t nw;
 	double *work = work_alloc(st, p->dim, &nw);
 	double y[MAX_DIM], y_out[MAX_DIM], y_err[MAX_DIM], exact[MAX_DIM];
@@ -188,7 +188,7 @@ static void test_status_and_inputs(void **state)
 		double *work = work_alloc(st, 2, &nw);
 		double y[2] = { 1, 0 }, y_out[2], y_err[2];
 		/* y is const: unchanged after the step */
-		nt_system good = { oscillator, NULL, 2 };
+		nt_system good = { oscillator, NULL, 2, NULL };
 		assert_int_equal(st->step(work, &good, 0, 0.1, y, y_out,
 					  st->has_error ? y_err : NULL), 0);
 		assert_true(y[0] == 1 && y[1] == 0);
@@ -203,7 +203,7 @@ static void test_status_and_inputs(void **state)
 				size_t nf;
 				double *fresh = work_alloc(st, 2, &nf);
 				failing ctx = { 0, at, status };
-				nt_system bad = { failing_f, &ctx, 2 };
+				nt_system bad = { failing_f, &ctx, 2, NULL };
 				int rc = st->step(fresh, &bad, 0, 0.1, y, y_out,
 						  NULL);
 				free(fresh);
@@ -228,7 +228,7 @@ static void test_dense(void **state)
 		size_t nw;
 		double *work = work_alloc(st, 2, &nw);
 		double y[2] = { 1, 0 }, y_out[2], y0[2], y1[2], ym[2], ex[2];
-		nt_system sys = { oscillator, NULL, 2 };
+		nt_system sys = { oscillator, NULL, 2, NULL };
 		double h = 0.1;
 		assert_int_equal(st->step(work, &sys, 0, h, y, y_out, NULL), 0);
 		if (st->prepare_dense)
@@ -262,7 +262,7 @@ static void test_fsal(void **state)
 			continue;
 		size_t nw;
 		double *work = work_alloc(st, 2, &nw);
-		nt_system sys = { oscillator, NULL, 2 };
+		nt_system sys = { oscillator, NULL, 2, NULL };
 		double t = 0.3, h = 0.1, y[2] = { 0.6, -0.8 }, dydt[2];
 		double y1[2], e1[2], y2[2], e2[2], f1[2];
 		assert_int_equal(st->step(work, &sys, t, h, y, y1,
@@ -309,7 +309,7 @@ static void test_error_estimate(void **state)
 			continue;
 		size_t nw;
 		double *work = work_alloc(st, 2, &nw);
-		nt_system sys = { oscillator, NULL, 2 };
+		nt_system sys = { oscillator, NULL, 2, NULL };
 		double y[2] = { 1, 0 }, y_out[2], y_err[2], ex[2];
 		double h = st->order >= 8 ? 0.5 : 0.2;
 		assert_int_equal(st->step(work, &sys, 0, h, y, y_out, y_err), 0);

@@ -28,7 +28,7 @@
 #include <stdint.h>
 
 #define NT_ABI_MAJOR 1
-#define NT_ABI_MINOR 0
+#define NT_ABI_MINOR 1 /* 1.1: the splitting operations of nt_formulation_ops */
 #define NT_PLUGIN_ENTRY "nt_plugin_query"
 #define NT_EXPORT __attribute__((visibility("default")))
 
@@ -198,6 +198,32 @@ typedef struct nt_instance {
 	const nt_host *host;
 } nt_instance;
 
+/* ---- ABI 1.1: what the splitting integrators hand a formulation ---------- */
+
+/* The core's services to a formulation's free_flow(): the gravity of the
+ * planet ([planet]: 1/r^2 or J2), so that the free flow can carry the
+ * translational motion under gravity. */
+typedef struct nt_free_env {
+	uint32_t struct_size;
+	const void *ctx; /* the core's own */
+	/* Gravitational acceleration (m/s^2) at inertial position P (m). */
+	void (*gravity)(const struct nt_free_env *env, const double P[3],
+			double g[3]);
+} nt_free_env;
+
+/* The perturbation a kick applies: the aerodynamic loads, which are what
+ * the canonical rates hold beyond the free motion (gravity, P' = V,
+ * -omega x H and q' = Q(q) omega / 2 belong to the free flow).  Filled by
+ * the core from one force assembly and frozen for the kick, both in
+ * inertial axes (during a kick the attitude does not change, so a
+ * formulation that keeps body-axis quantities turns them with its own
+ * attitude; between kicks a moment held fixed in inertial axes is the
+ * better guess for a spinning body). */
+typedef struct nt_perturbation {
+	double accel[3];  /* F / m, inertial axes, m/s^2 */
+	double moment[3]; /* M about the centre of mass, inertial axes, N m */
+} nt_perturbation;
+
 /* Formulation: the equations of motion in some choice of state variables. */
 typedef struct nt_formulation_ops {
 	uint32_t struct_size;
@@ -222,7 +248,33 @@ typedef struct nt_formulation_ops {
 		     nt_err *err);
 	/* Optional: name of state component i, for logs ("A1", "P2", ...). */
 	const char *(*state_name)(const nt_instance *self, size_t i);
+	/* ---- ABI 1.1, optional (both or neither): the splitting integrators
+	 * (strang, yoshida) need them; the other integrators never call them.
+	 * The core reads them only when struct_size covers them. ---- */
+	/* The flow over h (h may be negative) of the unperturbed motion from
+	 * (t, y) into y_out (y_out != y): the torque-free rotation, exactly or
+	 * to rounding, and the translation under env's gravity. */
+	int (*free_flow)(const nt_instance *self, double t, double h,
+			 const double *y, double *y_out, const nt_free_env *env,
+			 nt_err *err);
+	/* The kick of duration tau (may be negative) from y into y_out (y_out
+	 * may be y): the perturbation p held fixed, with P and the attitude
+	 * unchanged (V += tau p->accel, angular momentum += tau p->moment),
+	 * plus whatever part of its own equations the formulation leaves out
+	 * of free_flow. */
+	int (*kick)(const nt_instance *self, double t, const double *y,
+		    const nt_perturbation *p, double tau, double *y_out,
+		    nt_err *err);
 } nt_formulation_ops;
+
+/* The size of a 1.0 formulation ops table: what every formulation has. */
+#define NT_FORMULATION_OPS_SIZE_1_0 offsetof(nt_formulation_ops, free_flow)
+
+/* Whether ops (a formulation's table) has the 1.1 splitting operations. */
+#define NT_FORMULATION_HAS_SPLIT(ops)                                          \
+	((ops)->struct_size >=                                                 \
+		 offsetof(nt_formulation_ops, kick) + sizeof((ops)->kick) &&   \
+	 (ops)->free_flow && (ops)->kick)
 
 typedef struct nt_atmo_query {
 	double t;

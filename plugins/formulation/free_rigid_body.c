@@ -1,0 +1,268 @@
+/* free_rigid_body.c - a 13-state formulation for the splitting integrators:
+ * state (V, P, H, q) with H the angular momentum in INERTIAL axes (constant
+ * in torque-free motion) and q the attitude quaternion (q4 scalar).
+ *
+ * It offers the ABI 1.1 operations of nt_formulation_ops:
+ *  - free_flow: the exact torque-free rotation of the rigid body (closed
+ *    form, torque_free.h: trigonometric for an axially symmetric body,
+ *    Jacobi elliptic functions and Carlson's R_J for any other, so that
+ *    I_yy != I_zz is carried exactly, not kicked), and the translation
+ *    under the planet's gravity (the core's, through env) by RK4 at
+ *    sub-steps of at most gravity_substep;
+ *  - kick: V += tau F/m, H += tau T^T M (the aerodynamic loads frozen,
+ *    in inertial axes).
+ * With every other integrator it is an ordinary formulation:
+ * V' = g + T^T F/m, P' = V, H' = T^T M, q' = Q(q) omega / 2, with
+ * omega = I^-1 T(q/|q|) H.  See docs/formulations.md. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "nutate/plugin.h"
+#include "nutate/rotation.h"
+#include "torque_free.h"
+
+enum { V = 0, P = 3, H = 6, Q = 9, DIM = 13 };
+
+typedef struct free_rigid_body {
+	nt_instance base;
+	double inertia[3][3], inertia_inv[3][3];
+	tf_body body;
+	double substep; /* s: the longest RK4 step of the gravity drift */
+} free_rigid_body;
+
+static const nt_param params[] = {
+	{ .key = "gravity_substep", .type = NT_P_REAL, .unit = "s",
+	  .default_value = "2 s",
+	  .flags = NT_P_RANGE | NT_P_MIN_EXCLUSIVE, .min = 0, .max = 1e6,
+	  .doc = "longest RK4 step of the translational motion under gravity "
+		 "inside one free flow (splitting integrators only): a free "
+		 "flow of h takes ceil(|h| / gravity_substep) steps, each four "
+		 "gravity evaluations and no force assembly" },
+	{ 0 },
+};
+
+static int create(const nt_host *host, const nt_config *cfg,
+		  nt_instance **out, nt_err *err)
+{
+	free_rigid_body *self = calloc(1, sizeof *self);
+	if (!self) {
+		snprintf(err->msg, sizeof err->msg, "out of memory");
+		return NT_ENOMEM;
+	}
+	if (host->get_real(cfg, "gravity_substep", &self->substep) != 0) {
+		snprintf(err->msg, sizeof err->msg,
+			 "cannot read 'gravity_substep'");
+		free(self);
+		return NT_EINVAL;
+	}
+	memcpy(self->inertia, host->vehicle->inertia, sizeof self->inertia);
+	memcpy(self->inertia_inv, host->vehicle->inertia_inv,
+	       sizeof self->inertia_inv);
+	tf_body_init(NT_CMAT(self->inertia), &self->body);
+	if (!(self->body.I[0] > 0 && self->body.I[1] > 0 &&
+	      self->body.I[2] > 0)) {
+		snprintf(err->msg, sizeof err->msg,
+			 "free-rigid-body: the principal moments of inertia "
+			 "%g %g %g kg m^2 are not all positive",
+			 self->body.I[0], self->body.I[1], self->body.I[2]);
+		free(self);
+		return NT_EINVAL;
+	}
+	*out = &self->base;
+	return NT_OK;
+}
+
+static void destroy(nt_instance *self)
+{
+	free(self);
+}
+
+static size_t dimension(const nt_instance *self)
+{
+	(void)self;
+	return DIM;
+}
+
+/* omega = I^-1 T(q/|q|) H: body rates from the inertial momentum. */
+static void rates_of(const free_rigid_body *self, const double *y,
+		     double T[3][3], double w[3])
+{
+	double hb[3];
+	nt_quat_to_matrix(y + Q, T);
+	nt_mat_vec(NT_CMAT(T), y + H, hb);
+	nt_mat_vec(NT_CMAT(self->inertia_inv), hb, w);
+}
+
+static int enter(nt_instance *base, double t, const nt_canonical *c,
+		 double *y, nt_err *err)
+{
+	const free_rigid_body *self = (const free_rigid_body *)base;
+	double T[3][3], hb[3];
+	(void)t, (void)err;
+	memcpy(y + V, c->V, sizeof c->V);
+	memcpy(y + P, c->P, sizeof c->P);
+	memcpy(y + Q, c->q, sizeof c->q);
+	nt_quat_to_matrix(c->q, T);
+	nt_mat_vec(NT_CMAT(self->inertia), c->omega, hb);
+	nt_mat_t_vec(NT_CMAT(T), hb, y + H);
+	return NT_OK;
+}
+
+static int to_canonical(const nt_instance *base, const double *y,
+			nt_canonical *c, nt_err *err)
+{
+	const free_rigid_body *self = (const free_rigid_body *)base;
+	double T[3][3];
+	(void)err;
+	memcpy(c->V, y + V, sizeof c->V);
+	memcpy(c->P, y + P, sizeof c->P);
+	memcpy(c->q, y + Q, sizeof c->q);
+	rates_of(self, y, T, c->omega);
+	return NT_OK;
+}
+
+static int derivative(const nt_instance *base, double t, const double *y,
+		      const nt_canonical *c, const nt_canonical_rates *r,
+		      double *dydt, nt_err *err)
+{
+	const free_rigid_body *self = (const free_rigid_body *)base;
+	double T[3][3], hb[3], wxh[3], m[3];
+	(void)t, (void)err;
+	memcpy(dydt + V, r->V, sizeof r->V);
+	memcpy(dydt + P, r->P, sizeof r->P);
+	/* the moment M = H' + omega x I omega (body), then H_inertial' =
+	 * T^T M: the gyroscopic term is not a torque */
+	nt_mat_vec(NT_CMAT(self->inertia), c->omega, hb);
+	nt_cross3(c->omega, hb, wxh);
+	for (int i = 0; i < 3; i++)
+		m[i] = r->H[i] + wxh[i];
+	nt_quat_to_matrix(y + Q, T);
+	nt_mat_t_vec(NT_CMAT(T), m, dydt + H);
+	double dq[4];
+	nt_quat_Q_mul(y + Q, c->omega, dq);
+	for (int i = 0; i < 4; i++)
+		dydt[Q + i] = dq[i] / 2;
+	return NT_OK;
+}
+
+/* out = a (x) b with T(out) = T(a) T(b) (as in amplitude_phase.h). */
+static void quat_mul(const double a[4], const double b[4], double out[4])
+{
+	out[0] = a[3] * b[0] + b[3] * a[0] - (a[1] * b[2] - a[2] * b[1]);
+	out[1] = a[3] * b[1] + b[3] * a[1] - (a[2] * b[0] - a[0] * b[2]);
+	out[2] = a[3] * b[2] + b[3] * a[2] - (a[0] * b[1] - a[1] * b[0]);
+	out[3] = a[3] * b[3] - (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
+}
+
+/* (P, V) under gravity alone for h, by n RK4 steps. */
+static void drift(const nt_free_env *env, double h, long n, double p[3],
+		  double v[3])
+{
+	double dt = h / (double)n;
+	for (long s = 0; s < n; s++) {
+		double g1[3], g2[3], g3[3], g4[3], pt[3];
+		env->gravity(env, p, g1);
+		for (int i = 0; i < 3; i++)
+			pt[i] = p[i] + dt / 2 * v[i];
+		env->gravity(env, pt, g2);
+		for (int i = 0; i < 3; i++)
+			pt[i] = p[i] + dt / 2 * v[i] + dt * dt / 4 * g1[i];
+		env->gravity(env, pt, g3);
+		for (int i = 0; i < 3; i++)
+			pt[i] = p[i] + dt * v[i] + dt * dt / 2 * g2[i];
+		env->gravity(env, pt, g4);
+		for (int i = 0; i < 3; i++) {
+			p[i] += dt * v[i] +
+				dt * dt / 6 * (g1[i] + g2[i] + g3[i]);
+			v[i] += dt / 6 * (g1[i] + 2 * (g2[i] + g3[i]) + g4[i]);
+		}
+	}
+}
+
+static int free_flow(const nt_instance *base, double t, double h,
+		     const double *y, double *y_out, const nt_free_env *env,
+		     nt_err *err)
+{
+	const free_rigid_body *self = (const free_rigid_body *)base;
+	(void)t;
+	if (!env || env->struct_size < sizeof *env || !env->gravity) {
+		snprintf(err->msg, sizeof err->msg,
+			 "free-rigid-body: the core gave no gravity to the "
+			 "free flow");
+		return NT_EINVAL;
+	}
+	memcpy(y_out, y, DIM * sizeof *y);
+	if (h == 0)
+		return NT_OK;
+	long n = (long)ceil(fabs(h) / self->substep);
+	drift(env, h, n < 1 ? 1 : n, y_out + P, y_out + V);
+	/* the rotation: H (inertial) is constant, the attitude turns */
+	double T[3][3], mb[3], qi[4], q1[4];
+	tf_step st;
+	nt_quat_to_matrix(y + Q, T);
+	nt_mat_vec(NT_CMAT(T), y + H, mb);
+	tf_flow(&self->body, mb, h, &st);
+	nt_matrix_to_quat(NT_CMAT(st.inc), qi);
+	quat_mul(qi, y + Q, q1);
+	/* the sign that keeps q continuous across small steps */
+	double dot = 0;
+	for (int i = 0; i < 4; i++)
+		dot += q1[i] * y[Q + i];
+	for (int i = 0; i < 4; i++)
+		y_out[Q + i] = dot < 0 ? -q1[i] : q1[i];
+	return NT_OK;
+}
+
+static int kick(const nt_instance *base, double t, const double *y,
+		const nt_perturbation *p, double tau, double *y_out, nt_err *err)
+{
+	(void)base, (void)t, (void)err;
+	if (y_out != y)
+		memcpy(y_out, y, DIM * sizeof *y);
+	for (int i = 0; i < 3; i++) { /* H is inertial, as p->moment */
+		y_out[V + i] += tau * p->accel[i];
+		y_out[H + i] += tau * p->moment[i];
+	}
+	return NT_OK;
+}
+
+static const char *state_name(const nt_instance *self, size_t i)
+{
+	static const char *const names[DIM] = { "Vx", "Vy", "Vz", "Px", "Py",
+		"Pz", "Hx", "Hy", "Hz", "q1", "q2", "q3", "q4" };
+	(void)self;
+	return i < DIM ? names[i] : NULL;
+}
+
+static const nt_formulation_ops ops = {
+	.struct_size = sizeof ops,
+	.dimension = dimension,
+	.enter = enter,
+	.to_canonical = to_canonical,
+	.derivative = derivative,
+	.state_name = state_name,
+	.free_flow = free_flow,
+	.kick = kick,
+};
+
+static const nt_plugin_desc desc = {
+	.abi_major = NT_ABI_MAJOR,
+	.abi_minor = NT_ABI_MINOR,
+	.struct_size = sizeof desc,
+	.kind = NT_KIND_FORMULATION,
+	.name = "free-rigid-body",
+	.version = "1.0",
+	.doc = "13 states V, P, inertial angular momentum, quaternion; exact "
+	       "torque-free flow and kicks for the splitting integrators",
+	.params = params,
+	.create = create,
+	.destroy = destroy,
+	.ops = &ops,
+};
+
+NT_EXPORT const nt_plugin_desc *nt_plugin_query(uint32_t index)
+{
+	return index == 0 ? &desc : NULL;
+}
