@@ -9,7 +9,10 @@ default_config_c = custom_target('default_config',
 
 core_sources = files(
   'src/batch.c',
+  'src/dispersion.c',
+  'src/mc.c',
   'src/study.c',
+  'src/regress.c',
   'src/config.c',
   'src/earth.c',
   'src/control.c',
@@ -25,6 +28,7 @@ core_sources = files(
   'src/rk4.c',
   'src/settings.c',
   'src/simulation.c',
+  'src/splitting.c',
   'src/units.c',
 )
 core_inc = include_directories('src', 'include')
@@ -39,10 +43,23 @@ nutate_core_dep = declare_dependency(link_with: nutate_core,
   include_directories: core_inc,
   dependencies: [inih_dep, dl_dep, m_dep])
 
+# `nutate mc`; with -Dmpi=true its ranks split a campaign (mc_mpi.c).
+mc_exe_sources = ['src/cmd_mc.c']
+mc_exe_deps = []
+mc_exe_args = []
+if get_option('mpi')
+  mc_exe_sources += 'src/mc_mpi.c'
+  mc_exe_deps += dependency('mpi', language: 'c')
+  mc_exe_args += '-DNT_HAVE_MPI=1'
+endif
+
 nutate_exe = executable('nutate',
+  mc_exe_sources,
   'src/main.c', 'src/cmd_run.c', 'src/cmd_describe.c', 'src/cmd_study.c',
+  'src/cmd_regress.c',
   default_config_c,
-  dependencies: nutate_core_dep,
+  c_args: mc_exe_args,
+  dependencies: [nutate_core_dep, mc_exe_deps],
   install: true)
 
 install_headers('include/nutate/plugin.h', 'include/nutate/rotation.h',

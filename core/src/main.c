@@ -4,6 +4,8 @@
 #include <string.h>
 
 #include "cli.h"
+#include "mc.h"
+#include "regress.h"
 #include "study.h"
 
 static int usage(FILE *f)
@@ -12,6 +14,8 @@ static int usage(FILE *f)
 		"usage: nutate run [CONFIG] [-s section.key=value]... [-o DIR] [-v]\n"
 		"       nutate check CONFIG [-s section.key=value]...\n"
 		"       nutate study STUDY.ini [-j J] [-o DIR] [-c CASE]... [--no-plot] [-v]\n"
+		"       nutate regress MANIFEST.ini [-j J] [--update] [-c GLOB]... [-s section.key=value]...\n"
+		"       nutate mc CONFIG [-n N] [-j J] [-o DIR] [-s section.key=value]... [--resume] [--no-plot]\n"
 		"       nutate plugins\n"
 		"       nutate describe PLUGIN|SECTION|--markdown\n"
 		"With no CONFIG, 'run' flies the thesis' steep, low-velocity case.\n"
@@ -31,6 +35,10 @@ int main(int argc, char **argv)
 		return nt_cmd_run(argc - 2, argv + 2, 1);
 	if (strcmp(cmd, "study") == 0)
 		return nt_cmd_study(argc - 2, argv + 2);
+	if (strcmp(cmd, "regress") == 0)
+		return nt_cmd_regress(argc - 2, argv + 2);
+	if (strcmp(cmd, "mc") == 0)
+		return nt_cmd_mc(argc - 2, argv + 2);
 	if (strcmp(cmd, "plugins") == 0)
 		return nt_cmd_plugins(argc - 2, argv + 2);
 	if (strcmp(cmd, "describe") == 0)

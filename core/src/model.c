@@ -7,6 +7,7 @@
 
 #include "error.h"
 #include "model.h"
+#include "splitting.h"
 #include "units.h"
 
 #define FORMULATION_PREFIX "formulation."
@@ -72,6 +73,10 @@ static int known_section(const char *name)
 	for (size_t i = 0; i < 3; i++)
 		if (strcmp(plugin_sections[i], name) == 0)
 			return 1;
+	/* [dispersion], [dispersion.NAME]: read by `nutate mc` (dispersion.c) */
+	if (strncmp(name, "dispersion", 10) == 0 &&
+	    (name[10] == '\0' || (name[10] == '.' && name[11])))
+		return 1;
 	return strncmp(name, FORMULATION_PREFIX, strlen(FORMULATION_PREFIX)) ==
 		       0 &&
 	       name[strlen(FORMULATION_PREFIX)];
@@ -86,6 +91,7 @@ static int check_sections(const nt_ini *ini, nt_err *err)
 	for (size_t i = 0; i < 3; i++)
 		names[n++] = plugin_sections[i];
 	names[n++] = "formulation.NAME";
+	names[n++] = "dispersion";
 	for (size_t i = 0; i < ini->n_sections; i++) {
 		const char *s = ini->sections[i];
 		if (known_section(s))
@@ -216,6 +222,27 @@ static int check_policy_names(nt_model *m, nt_err *err)
 	return nt_err_set(err, "[policy]: too many formulation names");
 }
 
+/* A splitting integrator flies only formulations with the ABI 1.1 free
+ * flow and kick: refuse the others here, before any run. */
+static int check_splitting(nt_model *m, nt_err *err)
+{
+	const nt_policy_ops *ops = m->policy.plugin->desc->ops;
+	for (size_t i = 0; i < 256; i++) {
+		const char *name = ops->formulation_name(m->policy.inst, i);
+		int k = name ? nt_model_find_formulation(m, name) : -1;
+		if (k < 0)
+			return 0;
+		const nt_formulation_slot *f = &m->forms[k];
+		if (nt_split_check(m->settings.integrator, f->name,
+				   f->slot.plugin->desc->name, f->ops, err)) {
+			nt_err_wrap(err, "%s: [simulation] integrator = %s",
+				    m->ini.file, m->settings.integrator->name);
+			return NT_EINVAL;
+		}
+	}
+	return 0;
+}
+
 static int collect_guards(nt_model *m, int owner, const nt_slot *slot,
 			  nt_err *err)
 {
@@ -279,6 +306,8 @@ int nt_model_load(nt_model *m, const nt_model_options *opt, nt_err *err)
 		rc = create_slot(m, "policy", NT_KIND_POLICY, &m->policy, err);
 	if (rc == 0)
 		rc = check_policy_names(m, err);
+	if (rc == 0)
+		rc = check_splitting(m, err);
 	if (rc == 0)
 		rc = collect_guards(m, NT_OWNER_ATMOSPHERE, &m->atmosphere, err);
 	if (rc == 0)

@@ -1,0 +1,25 @@
+# `nutate mc` (core/src/dispersion.c, mc.c, mc_mpi.c): included from
+# tests/meson.build with subdir('mc').  Suite 'mc'.
+mc_test_env = {
+  'NUTATE_PLUGIN_PATH': plugin_build_dir,
+  'NUTATE_SOURCE_ROOT': meson.project_source_root(),
+}
+# The generator and the statistics: no flights.
+foreach t : ['rng', 'stats']
+  test('mc-' + t,
+    executable('test_mc_' + t, 'test_mc_' + t + '.c',
+      dependencies: [nutate_core_dep, cmocka_dep]),
+    suite: 'mc')
+endforeach
+test('mc-campaign',
+  executable('test_mc', 'test_mc.c',
+    dependencies: [nutate_core_dep, cmocka_dep]),
+  env: mc_test_env, depends: plugin_targets, suite: 'mc', timeout: 300)
+# mpirun -n 2 against a serial run; skipped (77) without -Dmpi=true.
+test('mc-mpi',
+  executable('test_mc_mpi', 'test_mc_mpi.c',
+    c_args: get_option('mpi') ? ['-DNT_HAVE_MPI=1'] : [],
+    dependencies: [cmocka_dep]),
+  args: [nutate_exe.full_path()],
+  env: mc_test_env, depends: [nutate_exe, plugin_targets], suite: 'mc',
+  timeout: 300)

@@ -1,0 +1,364 @@
+/* test_mc.c - `nutate mc` campaigns (core/src/mc.c) on
+ * configs/mc/steep-low.ini: a 20-run campaign writes its files; mc.csv
+ * and mc-summary.ini are identical for -j 1, -j 2 and small rounds; a
+ * resumed campaign (cut-off file) gives the same files; runs that fail
+ * are counted and do not stop the campaign; a dispersion of the entry
+ * speed alone gives the impact mean and spread that one run's sensitivity
+ * predicts; errors in [dispersion] name the file and line. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+#include <ftw.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "batch.h"
+#include "mc.h"
+
+static char campaign[1024], tmp[64] = "/tmp/nutate-mc-XXXXXX";
+
+static int rm_entry(const char *p, const struct stat *sb, int flag,
+		    struct FTW *ftw)
+{
+	(void)sb, (void)flag, (void)ftw;
+	return remove(p);
+}
+
+static int setup(void **state)
+{
+	(void)state;
+	const char *root = getenv("NUTATE_SOURCE_ROOT");
+	snprintf(campaign, sizeof campaign, "%s/configs/mc/steep-low.ini",
+		 root ? root : ".");
+	return mkdtemp(tmp) ? 0 : -1;
+}
+
+static int teardown(void **state)
+{
+	(void)state;
+	return nftw(tmp, rm_entry, 16, FTW_DEPTH | FTW_PHYS);
+}
+
+static char *slurp(const char *path)
+{
+	FILE *f = fopen(path, "r");
+	if (!f)
+		fail_msg("cannot read %s", path);
+	fseek(f, 0, SEEK_END);
+	long n = ftell(f);
+	rewind(f);
+	char *s = malloc((size_t)n + 1);
+	assert_non_null(s);
+	assert_int_equal(fread(s, 1, (size_t)n, f), (size_t)n);
+	s[n] = '\0';
+	fclose(f);
+	return s;
+}
+
+static void assert_same_file(const char *dir_a, const char *dir_b,
+			     const char *name)
+{
+	char a[256], b[256];
+	snprintf(a, sizeof a, "%s/%s", dir_a, name);
+	snprintf(b, sizeof b, "%s/%s", dir_b, name);
+	char *x = slurp(a), *y = slurp(b);
+	if (strcmp(x, y) != 0)
+		fail_msg("%s and %s differ", a, b);
+	free(x), free(y);
+}
+
+static size_t count_lines(const char *s)
+{
+	size_t n = 0;
+	for (; *s; s++)
+		n += *s == '\n';
+	return n;
+}
+
+/* Run a campaign into tmp/NAME; returns nt_mc_run's status. */
+static int mc(const char *config, const char *name, size_t runs,
+	      unsigned workers, size_t chunk, int resume,
+	      const char *const *sets, size_t n_sets, nt_err *err)
+{
+	char dir[256];
+	snprintf(dir, sizeof dir, "%s/%s", tmp, name);
+	FILE *null = fopen("/dev/null", "w");
+	nt_mc_options o = { .runs = runs, .workers = workers,
+			    .output_dir = dir, .resume = resume,
+			    .chunk = chunk, .overrides = sets,
+			    .n_overrides = n_sets, .progress = 0,
+			    .log = null, .out = null };
+	*err = (nt_err){ 0 };
+	int rc = nt_mc_run(config, &o, err);
+	fclose(null);
+	return rc;
+}
+
+static const char *ini_value(const char *ini, const char *key, char *buf,
+			     size_t len)
+{
+	char pat[80];
+	snprintf(pat, sizeof pat, "\n%s = ", key);
+	const char *p = strstr(ini, pat);
+	if (!p)
+		fail_msg("no '%s' in the summary", key);
+	p += strlen(pat);
+	size_t n = strcspn(p, "\n");
+	snprintf(buf, len, "%.*s", (int)n, p);
+	return buf;
+}
+
+static void test_small_campaign(void **state)
+{
+	(void)state;
+	nt_err err;
+	assert_int_equal(mc(campaign, "j1", 20, 1, 0, 0, NULL, 0, &err), 0);
+	char d1[256], path[300];
+	snprintf(d1, sizeof d1, "%s/j1", tmp);
+	snprintf(path, sizeof path, "%s/mc.csv", d1);
+	char *csv = slurp(path);
+	assert_int_equal(count_lines(csv), 21);
+	assert_true(strncmp(csv, "run,initial.flight_path_angle (deg),"
+			    "initial.speed (ft/s),initial.azimuth (deg),"
+			    "vehicle.mass (slug),initial.body_rates[0] (rad/s),",
+			    120) == 0);
+	assert_non_null(strstr(csv, ",status,time (s),latitude (deg),"
+			       "longitude (deg),downrange (ft),crossrange (ft),"
+			       "speed (ft/s),rhs_evaluations,message\n0,"));
+	assert_non_null(strstr(csv, "\n19,"));
+	free(csv);
+	snprintf(path, sizeof path, "%s/mc-summary.ini", d1);
+	char *sum = slurp(path), v[200];
+	assert_string_equal(ini_value(sum, "runs", v, sizeof v), "20");
+	assert_string_equal(ini_value(sum, "ok", v, sizeof v), "20");
+	assert_string_equal(ini_value(sum, "unstable", v, sizeof v), "0");
+	assert_string_equal(ini_value(sum, "status", v, sizeof v), "ok");
+	/* The nominal run is the config's own: it lands where `nutate run`
+	 * does (efficient schedule, within 0.1 ft of the spec's 127115.41). */
+	double nom = atof(ini_value(sum, "downrange", v, sizeof v));
+	assert_true(fabs(nom - 127116.18) < 0.01);
+	double sd = atof(ini_value(sum, "sigma_downrange", v, sizeof v));
+	double c50 = atof(ini_value(sum, "cep50_mean", v, sizeof v));
+	double c90 = atof(ini_value(sum, "cep90_mean", v, sizeof v));
+	double a = atof(ini_value(sum, "semi_major", v, sizeof v));
+	assert_true(sd > 100 && sd < 5000);
+	assert_true(c50 > 0 && c50 < c90 && c90 < a);
+	ini_value(sum, "covariance", v, sizeof v);
+	assert_non_null(strstr(v, "ft^2"));
+	free(sum);
+	snprintf(path, sizeof path, "%s/footprint.gp", d1);
+	char *gp = slurp(path);
+	assert_non_null(strstr(gp, "'footprint.dat' index 0"));
+	assert_non_null(strstr(gp, "3-sigma ellipse"));
+	assert_non_null(strstr(gp, "CEP90 about the nominal"));
+	free(gp);
+
+	/* -j 2, and rounds of 3 runs: the same files. */
+	assert_int_equal(mc(campaign, "j2", 20, 2, 3, 0, NULL, 0, &err), 0);
+	char d2[256];
+	snprintf(d2, sizeof d2, "%s/j2", tmp);
+	assert_same_file(d1, d2, "mc.csv");
+	assert_same_file(d1, d2, "mc-summary.ini");
+	assert_same_file(d1, d2, "footprint.dat");
+	assert_same_file(d1, d2, "footprint.gp");
+}
+
+static void test_resume(void **state)
+{
+	(void)state;
+	nt_err err;
+	assert_int_equal(mc(campaign, "full", 20, 2, 0, 0, NULL, 0, &err), 0);
+	char full[256], part[256], path[300];
+	snprintf(full, sizeof full, "%s/full", tmp);
+	snprintf(part, sizeof part, "%s/part", tmp);
+	/* Header, rows 0-6, and half of row 7: a campaign killed while
+	 * writing. */
+	snprintf(path, sizeof path, "%s/mc.csv", full);
+	char *csv = slurp(path);
+	char *p = csv;
+	for (int k = 0; k < 8; k++)
+		p = strchr(p, '\n') + 1;
+	p += strlen(p) / 40;
+	*p = '\0';
+	assert_int_equal(mkdir(part, 0777), 0);
+	snprintf(path, sizeof path, "%s/mc.csv", part);
+	FILE *f = fopen(path, "w");
+	fputs(csv, f);
+	fclose(f);
+	free(csv);
+	assert_int_equal(mc(campaign, "part", 20, 2, 0, 1, NULL, 0, &err), 0);
+	assert_same_file(full, part, "mc.csv");
+	assert_same_file(full, part, "mc-summary.ini");
+	/* Resuming a complete campaign flies nothing and changes nothing;
+	 * growing it to 25 runs adds the last 5. */
+	assert_int_equal(mc(campaign, "part", 20, 1, 0, 1, NULL, 0, &err), 0);
+	assert_same_file(full, part, "mc.csv");
+	assert_int_equal(mc(campaign, "part", 25, 1, 0, 1, NULL, 0, &err), 0);
+	snprintf(path, sizeof path, "%s/mc.csv", part);
+	csv = slurp(path);
+	assert_int_equal(count_lines(csv), 26);
+	free(csv);
+	/* Another seed cannot resume these rows. */
+	const char *const seed[] = { "dispersion.seed=7" };
+	assert_int_equal(mc(campaign, "part", 25, 1, 0, 1, seed, 1, &err), 2);
+	assert_non_null(strstr(err.msg, "mc.csv:2: run 0's inputs are not the "
+				       "draws of seed 7"));
+	/* Nor can a campaign of fewer runs. */
+	assert_int_equal(mc(campaign, "part", 10, 1, 0, 1, NULL, 0, &err), 2);
+	assert_non_null(strstr(err.msg, "but the campaign has 10 runs"));
+}
+
+/* Steps from 1/16 s to 1/4 s on the unmodified equations (unstable from
+ * about 0.14 s), and masses of which a quarter are negative (an error when
+ * the drawn config is validated): every run has its row and its status. */
+static void test_failures_counted(void **state)
+{
+	(void)state;
+	const char *root = getenv("NUTATE_SOURCE_ROOT");
+	char cfg[1024];
+	snprintf(cfg, sizeof cfg, "%s/tests/mc/failures.ini", root ? root : ".");
+	nt_err err;
+	assert_int_equal(mc(cfg, "fail", 40, 2, 0, 0, NULL, 0, &err), 0);
+	char path[300];
+	snprintf(path, sizeof path, "%s/fail/mc-summary.ini", tmp);
+	char *sum = slurp(path), v[64];
+	long ok = atol(ini_value(sum, "ok", v, sizeof v));
+	long un = atol(ini_value(sum, "unstable", v, sizeof v));
+	long er = atol(ini_value(sum, "error", v, sizeof v));
+	long rows = atol(ini_value(sum, "rows", v, sizeof v));
+	assert_int_equal(rows, 40);
+	assert_true(ok > 0 && un > 0 && er > 0);
+	assert_int_equal(ok + un + er, 40);
+	free(sum);
+	snprintf(path, sizeof path, "%s/fail/mc.csv", tmp);
+	char *csv = slurp(path);
+	assert_non_null(strstr(csv, ",unstable,,,,,,,"));
+	assert_non_null(strstr(csv, ",error,,,,,,,0,-s vehicle.mass=-"));
+	free(csv);
+}
+
+/* Impact downrange and time of one flight at entry speed v (ft/s). */
+static void fly_at(double v, double *down, double *t)
+{
+	char set[64];
+	snprintf(set, sizeof set, "initial.speed=%.6f ft/s", v);
+	const char *const ov[] = { set };
+	nt_batch_job job = { .config_path = campaign, .overrides = ov,
+			     .n_overrides = 1 };
+	nt_batch_record *r = malloc(sizeof *r);
+	assert_non_null(r);
+	nt_batch_fly(&job, 0, 0, NULL, r);
+	assert_true(r->loaded && r->impacted);
+	*down = r->impact.downrange / 0.3048;
+	*t = r->impact.t;
+	free(r);
+}
+
+/* Only the entry speed dispersed, N(12000, 10 ft/s): the mean and sigma
+ * of the impact downrange and time are those of the linearisation of one
+ * run, within the sampling error of N = 400. */
+static void test_linear_speed(void **state)
+{
+	(void)state;
+	const double sv = 10;
+	double d0, t0, dp, tp, dm, tm;
+	fly_at(12000, &d0, &t0);
+	fly_at(12000 + sv, &dp, &tp);
+	fly_at(12000 - sv, &dm, &tm);
+	double sd = fabs(dp - dm) / 2, st = fabs(tp - tm) / 2;
+	/* The campaign file with only the speed dispersed. */
+	char *text = slurp(campaign);
+	char *disp = strstr(text, "\n[dispersion]");
+	assert_non_null(disp);
+	disp[1] = '\0';
+	char cfg[300];
+	snprintf(cfg, sizeof cfg, "%s/speed.ini", tmp);
+	FILE *f = fopen(cfg, "w");
+	fprintf(f, "%s[dispersion]\nseed = 99\ninitial.speed = normal 12000 "
+		"ft/s %g ft/s\n", text, sv);
+	fclose(f);
+	free(text);
+	enum { n = 400 };
+	nt_err err;
+	assert_int_equal(mc(cfg, "speed", n, 2, 0, 0, NULL, 0, &err), 0);
+	char path[300];
+	snprintf(path, sizeof path, "%s/speed/mc-summary.ini", tmp);
+	char *sum = slurp(path), v[64];
+	double md = atof(ini_value(sum, "mean_downrange", v, sizeof v));
+	double sdd = atof(ini_value(sum, "sigma_downrange", v, sizeof v));
+	double mt = atof(ini_value(sum, "mean_time", v, sizeof v));
+	double stt = atof(ini_value(sum, "sigma_time", v, sizeof v));
+	free(sum);
+	print_message("downrange %.3f +- %.3f ft (predicted %.3f +- %.3f), "
+		      "time %.5f +- %.5f s (predicted %.5f +- %.5f)\n", md,
+		      sdd, d0, sd, mt, stt, t0, st);
+	assert_true(sd > 1 && st > 1e-4); /* a real sensitivity */
+	assert_true(fabs(md - d0) < 4 * sd / sqrt(n));
+	assert_true(fabs(sdd - sd) < 4 * sd / sqrt(2.0 * n));
+	assert_true(fabs(mt - t0) < 4 * st / sqrt(n));
+	assert_true(fabs(stt - st) < 4 * st / sqrt(2.0 * n));
+}
+
+static void assert_config_error(const char *dispersion, const char *words)
+{
+	char *text = slurp(campaign);
+	char *disp = strstr(text, "\n[dispersion]");
+	disp[1] = '\0';
+	char cfg[300];
+	snprintf(cfg, sizeof cfg, "%s/bad.ini", tmp);
+	FILE *f = fopen(cfg, "w");
+	fprintf(f, "%s[dispersion]\n%s\n", text, dispersion);
+	fclose(f);
+	size_t line = count_lines(text) + 2;
+	free(text);
+	nt_err err;
+	assert_int_equal(mc(cfg, "bad", 5, 1, 0, 0, NULL, 0, &err), 2);
+	char where[320];
+	snprintf(where, sizeof where, "bad.ini:%zu: ", line);
+	if (!strstr(err.msg, where) || !strstr(err.msg, words))
+		fail_msg("'%s' does not say '%s' ... '%s'", err.msg, where,
+			 words);
+}
+
+static void test_config_errors(void **state)
+{
+	(void)state;
+	assert_config_error("initial.speed = normal 12000 ft 1 ft",
+			    "'ft' is a length, expected a speed");
+	assert_config_error("initial.sped = normal 12000 ft/s 1 ft/s",
+			    "[initial] has no key 'sped'");
+	assert_config_error("initial.body_rates = normal 20 rad/s 1 rad/s",
+			    "disperse its components, e.g. "
+			    "initial.body_rates[0]");
+	assert_config_error("initial.body_rates[3] = normal 20 rad/s 1 rad/s",
+			    "index 3");
+	assert_config_error("vehicle.mass = gaussian 50 slug 1 slug",
+			    "'gaussian' is not a distribution");
+	assert_config_error("vehicle.mass = uniform 51 slug 49 slug",
+			    "lower bound");
+	assert_config_error("vehicle.mass = normal 50 slug",
+			    "2 values expected, 1 given");
+	assert_config_error("aero.yaw_moment_sign = normal 1 1",
+			    "cannot be dispersed");
+	assert_config_error("correlation = vehicle.mass initial.speed 0.5",
+			    "'vehicle.mass' is not dispersed");
+	assert_config_error("seeds = 4", "unknown key 'seeds'");
+}
+
+int main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_small_campaign),
+		cmocka_unit_test(test_resume),
+		cmocka_unit_test(test_failures_counted),
+		cmocka_unit_test(test_linear_speed),
+		cmocka_unit_test(test_config_errors),
+	};
+	return cmocka_run_group_tests(tests, setup, teardown);
+}

@@ -1,0 +1,144 @@
+/* test_mc_stats.c - the footprint statistics of mc-summary.ini
+ * (nt_mc_statistics in core/src/mc.c) on synthetic impact points with a
+ * known answer: mean, covariance, CEP about the mean and about a nominal
+ * point, the 3-sigma ellipse's axes and orientation. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+#include <math.h>
+#include <stdlib.h>
+
+#include "dispersion.h"
+#include "mc.h"
+
+#define close_to(a, b, tol) assert_true(fabs((a) - (b)) <= (tol))
+
+static void test_quantile(void **state)
+{
+	(void)state;
+	const double s[4] = { 1, 2, 3, 4 };
+	close_to(nt_mc_quantile(s, 4, 0.5), 2.5, 1e-15);
+	close_to(nt_mc_quantile(s, 4, 0.9), 3.7, 1e-15); /* R: type 7 */
+	close_to(nt_mc_quantile(s, 4, 0), 1, 0);
+	close_to(nt_mc_quantile(s, 4, 1), 4, 0);
+	close_to(nt_mc_quantile(s, 1, 0.9), 1, 0);
+	assert_true(isnan(nt_mc_quantile(s, 0, 0.5)));
+}
+
+/* Four points on the axes of an ellipse turned by th about (cx, cy). */
+static void test_four_points(void **state)
+{
+	(void)state;
+	const double a = 300, b = 100, th = 30 * M_PI / 180;
+	const double cx = 127000, cy = 12;
+	const double u[4][2] = { { a, 0 }, { -a, 0 }, { 0, b }, { 0, -b } };
+	double x[4], y[4];
+	for (int i = 0; i < 4; i++) {
+		x[i] = cx + u[i][0] * cos(th) - u[i][1] * sin(th);
+		y[i] = cy + u[i][0] * sin(th) + u[i][1] * cos(th);
+	}
+	const double nominal[2] = { cx - 50, cy };
+	nt_mc_stats s;
+	assert_int_equal(nt_mc_statistics(x, y, 4, nominal, 3, &s), 0);
+	assert_int_equal(s.n, 4);
+	close_to(s.mean[0], cx, 1e-9);
+	close_to(s.mean[1], cy, 1e-9);
+	/* Principal variances 2a^2/3 and 2b^2/3 (n - 1 = 3), turned. */
+	double l1 = 2 * a * a / 3, l2 = 2 * b * b / 3;
+	double c = cos(th), sn = sin(th);
+	close_to(s.cov[0], l1 * c * c + l2 * sn * sn, 1e-6);
+	close_to(s.cov[1], (l1 - l2) * c * sn, 1e-6);
+	close_to(s.cov[2], l1 * sn * sn + l2 * c * c, 1e-6);
+	close_to(s.sigma[0], sqrt(s.cov[0]), 1e-12);
+	close_to(s.correlation, s.cov[1] / sqrt(s.cov[0] * s.cov[2]), 1e-12);
+	close_to(s.semi_major, 3 * sqrt(l1), 1e-6);
+	close_to(s.semi_minor, 3 * sqrt(l2), 1e-6);
+	close_to(s.orientation, th, 1e-12);
+	/* Distances from the mean: b, b, a, a. */
+	close_to(s.cep50_mean, (a + b) / 2, 1e-9);
+	close_to(s.cep90_mean, a, 1e-9);
+	/* From the nominal point: sorted distances, then type 7. */
+	double r[4];
+	for (int i = 0; i < 4; i++)
+		r[i] = hypot(x[i] - nominal[0], y[i] - nominal[1]);
+	for (int i = 0; i < 4; i++)
+		for (int j = i + 1; j < 4; j++)
+			if (r[j] < r[i]) {
+				double t = r[i];
+				r[i] = r[j];
+				r[j] = t;
+			}
+	assert_true(s.has_nominal);
+	close_to(s.cep50_nominal, 0.5 * (r[1] + r[2]), 1e-9);
+	close_to(s.cep90_nominal, r[2] + 0.7 * (r[3] - r[2]), 1e-9);
+	/* All four are at Mahalanobis distance sqrt(3/2) < 3: inside. */
+	close_to(s.inside, 1, 0);
+}
+
+/* A large circular normal sample (drawn by the campaign generator): CEP50
+ * = sigma sqrt(2 ln 2), CEP90 = sigma sqrt(2 ln 10), and 1 - exp(-9/2) of
+ * the points inside the 3-sigma ellipse. */
+static void test_circular_normal(void **state)
+{
+	(void)state;
+	enum { n = 20000 };
+	static double x[n], y[n];
+	const double sig = 250;
+	for (int i = 0; i < n; i++) {
+		x[i] = 1e5 + sig * nt_normal_quantile(
+					   nt_rng_uniform(11, (uint64_t)i, 1, 0));
+		y[i] = -20 + sig * nt_normal_quantile(
+					   nt_rng_uniform(11, (uint64_t)i, 2, 0));
+	}
+	nt_mc_stats s;
+	assert_int_equal(nt_mc_statistics(x, y, n, NULL, 3, &s), 0);
+	assert_false(s.has_nominal);
+	assert_true(isnan(s.cep50_nominal));
+	close_to(s.mean[0], 1e5, 4 * sig / sqrt(n));
+	close_to(s.mean[1], -20, 4 * sig / sqrt(n));
+	close_to(s.sigma[0], sig, 4 * sig / sqrt(2.0 * n));
+	close_to(s.sigma[1], sig, 4 * sig / sqrt(2.0 * n));
+	close_to(s.correlation, 0, 4 / sqrt(n));
+	/* A median's standard error: sqrt(p (1-p) / n) / density. */
+	double c50 = sig * sqrt(2 * log(2.0)), c90 = sig * sqrt(2 * log(10.0));
+	double f50 = c50 / (sig * sig) * 0.5, f90 = c90 / (sig * sig) * 0.1;
+	close_to(s.cep50_mean, c50, 4 * sqrt(0.25 / n) / f50);
+	close_to(s.cep90_mean, c90, 4 * sqrt(0.09 / n) / f90);
+	close_to(s.inside, 1 - exp(-4.5), 4 * sqrt(0.011 / n));
+	close_to(s.semi_major, 3 * sig, 3 * 4 * sig / sqrt(2.0 * n) * 2);
+}
+
+static void test_degenerate(void **state)
+{
+	(void)state;
+	const double x[3] = { 1, 2, 3 }, y[3] = { 5, 5, 5 };
+	nt_mc_stats s;
+	assert_int_equal(nt_mc_statistics(x, y, 3, NULL, 3, &s), 0);
+	close_to(s.cov[0], 1, 1e-15);
+	close_to(s.cov[2], 0, 0);
+	close_to(s.semi_minor, 0, 0);
+	close_to(s.semi_major, 3, 1e-15);
+	close_to(s.orientation, 0, 0);
+	assert_true(isnan(s.correlation));
+	assert_true(isnan(s.inside)); /* no area: not defined */
+	/* One point: a mean and CEPs of zero, no covariance. */
+	assert_int_equal(nt_mc_statistics(x, y, 1, NULL, 3, &s), 0);
+	close_to(s.mean[0], 1, 0);
+	close_to(s.cep50_mean, 0, 0);
+	assert_true(isnan(s.cov[0]) && isnan(s.semi_major));
+	assert_int_equal(nt_mc_statistics(x, y, 0, NULL, 3, &s), 0);
+	assert_true(isnan(s.mean[0]));
+}
+
+int main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_quantile),
+		cmocka_unit_test(test_four_points),
+		cmocka_unit_test(test_circular_normal),
+		cmocka_unit_test(test_degenerate),
+	};
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}
