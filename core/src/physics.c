@@ -207,6 +207,21 @@ int nt_environment_eval(const nt_physics *ph, double t, const nt_canonical *c,
 	return air(ph, t, c, env, err);
 }
 
+int nt_environment_guards(const nt_physics *ph, double t,
+			  const nt_canonical *c, unsigned needs,
+			  nt_environment *env, nt_err *err)
+{
+	position_and_attitude(ph->settings, t, c, env);
+	if (needs & NT_NEED_SPEED) {
+		double wr[3], v_rel[3];
+		nt_planet_velocity(&ph->settings->planet, c->P, wr);
+		for (int i = 0; i < 3; i++)
+			v_rel[i] = c->V[i] - wr[i];
+		env->speed = nt_norm3(v_rel);
+	}
+	return (needs & NT_NEED_AIR) ? air(ph, t, c, env, err) : 0;
+}
+
 static int aero_loads(const nt_physics *ph, double t, const nt_canonical *c,
 		      const nt_environment *env, nt_aero_loads *loads,
 		      nt_err *err)

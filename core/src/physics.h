@@ -57,6 +57,17 @@ int nt_environment_eval(const nt_physics *ph, double t, const nt_canonical *c,
 int nt_environment_aero(const nt_physics *ph, double t, const nt_canonical *c,
 			nt_environment *env, nt_err *err);
 
+/* What a guard check needs beyond position and attitude. */
+enum { NT_NEED_SPEED = 1u << 0, NT_NEED_AIR = 1u << 1 };
+
+/* The part of the environment guards read, at (t, c): altitude and
+ * position always; the earth-relative speed and the air (dynamic pressure,
+ * Mach) only when `needs` asks.  Guards are checked at every step, so
+ * this skips what only output rows read. */
+int nt_environment_guards(const nt_physics *ph, double t,
+			  const nt_canonical *c, unsigned needs,
+			  nt_environment *env, nt_err *err);
+
 /* Forces, moments and canonical rates at (t, c): queries atmosphere and
  * aero once each.  Fills only the fields of env the forces need (position,
  * attitude, air); nt_environment_eval fills them all.  Non-finite plugin outputs are fatal errors naming the

@@ -58,6 +58,7 @@ typedef struct sim {
 	double next_output;
 	double p0[3];
 	int started; /* a formulation holds a state */
+	unsigned guard_needs; /* NT_NEED_*: what the guards read */
 } sim;
 
 const char *nt_run_status_name(nt_run_status s)
@@ -288,6 +289,16 @@ static void guard_tables(sim *s)
 	s->core[CORE_END] = (nt_guard){ NT_Q_TIME, st->end_time, "end" };
 	s->guards[OWNER_CORE] = s->core;
 	s->n_guards[OWNER_CORE] = st->end_time > 0 ? 2 : 1;
+	s->guard_needs = 0;
+	for (int o = 0; o < ALL_OWNERS; o++)
+		for (size_t i = 0; i < s->n_guards[o]; i++) {
+			nt_quantity q = s->guards[o][i].quantity;
+			s->guard_needs |= q == NT_Q_SPEED ? NT_NEED_SPEED
+					: q == NT_Q_DYNAMIC_PRESSURE ||
+							  q == NT_Q_MACH
+						  ? NT_NEED_AIR
+						  : 0u;
+		}
 }
 
 static double tolerance(const sim *s, const nt_guard *g)
@@ -299,9 +310,20 @@ static double tolerance(const sim *s, const nt_guard *g)
 	return 1e-10 * fmax(fabs(g->threshold), 1);
 }
 
-/* Environment of state y at time t (atmosphere queried, no aero). */
+/* What the guards read of state y at time t: only the quantities the
+ * declared guards need (see guard_needs). */
 static int environment(sim *s, double t, const double *y, nt_canonical *c,
 		       nt_environment *env)
+{
+	int rc = to_canonical(s, y, c);
+	return rc ? rc
+		  : nt_environment_guards(&s->ph, t, c, s->guard_needs, env,
+					  &s->err);
+}
+
+/* The whole environment of state y, for trajectory rows and messages. */
+static int full_environment(sim *s, double t, const double *y,
+			    nt_canonical *c, nt_environment *env)
 {
 	int rc = to_canonical(s, y, c);
 	return rc ? rc : nt_environment_eval(&s->ph, t, c, env, &s->err);
@@ -526,7 +548,7 @@ static int record(sim *s, const double *y, nt_event_record *ev,
 	*ev = (nt_event_record){ .t = s->t, .step = s->h };
 	snprintf(ev->name, sizeof ev->name, "%s", name ? name : "");
 	snprintf(ev->formulation, sizeof ev->formulation, "%s", active(s)->name);
-	int rc = environment(s, s->t, y, &ev->c, &ev->env);
+	int rc = full_environment(s, s->t, y, &ev->c, &ev->env);
 	nt_err aero_err; /* output only: a failure leaves NaN loads */
 	if (rc == 0)
 		nt_environment_aero(&s->ph, s->t, &ev->c, &ev->env, &aero_err);
@@ -760,7 +782,7 @@ static void fail(sim *s, int rc)
 	/* Before a formulation holds a state, report the initial one. */
 	if (!s->started)
 		nt_initial_state(&s->m->settings, &c);
-	int rc_env = s->started ? environment(s, s->t, s->y, &c, &env)
+	int rc_env = s->started ? full_environment(s, s->t, s->y, &c, &env)
 				: nt_environment_eval(&s->ph, s->t, &c, &env,
 						      &s->err);
 	if (rc_env == 0)
