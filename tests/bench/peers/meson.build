@@ -1,0 +1,16 @@
+# The peers benchmark (docs/performance.md, "Peers"; tests/bench/peers/run.sh
+# runs it all).  Built only with -Dpeers=true: GSL is GPL, and the product
+# never depends on it or on SUNDIALS.
+#   peers       the thesis model (model.h) through GSL, CVODE and ARKODE
+#   monolithic  the same model and RK4 as one plain C loop, no plugins
+peers_gsl_dep = dependency('gsl')
+peers_sundials_deps = []
+foreach lib : ['sundials_cvode', 'sundials_arkode', 'sundials_nvecserial',
+               'sundials_sunnonlinsolfixedpoint', 'sundials_generic']
+  peers_sundials_deps += cc.find_library(lib, required: true)
+endforeach
+peers_exe = executable('peers', 'peers.c',
+  dependencies: [peers_gsl_dep, peers_sundials_deps, m_dep])
+monolithic_exe = executable('monolithic', 'monolithic.c', dependencies: m_dep)
+benchmark('peers-monolithic', monolithic_exe,
+  args: ['steep-low', 'quaternion', '0.0625'], suite: 'peers')

@@ -1,0 +1,232 @@
+#!/usr/bin/env bash
+# tests/bench/peers/run.sh - the peers benchmark in one command (issue 12;
+# docs/performance.md, "Peers").  From any directory:
+#
+#     tests/bench/peers/run.sh
+#
+# 1. installs what it needs from Debian's packages when missing (as root),
+# 2. builds nutate with -Dpeers=true in its own build directory
+#    (build-peers; PEERS_BUILD overrides), so the product build never sees
+#    GSL (GPL) or SUNDIALS,
+# 3. flies every corner with every peer method (tests/bench/peers/peers:
+#    GSL, CVODE, ARKODE, tolerances swept), the monolithic RK4 loop (steps
+#    swept) and nutate itself (configs/thesis with steps swept, rk4 and the
+#    error-controlled dopri5/dop853 with tolerances swept, every schedule in
+#    configs/schedules and configs/splitting), reading [cost] and [impact]
+#    from each summary.ini,
+# 4. counts instructions with callgrind: nutate against the monolithic loop
+#    on steep-low, quaternion, RK4 at 1/16 s,
+# 5. regenerates the tables, the work-precision plots
+#    (docs/performance/peers-*.png) and the "## Peers" section of
+#    docs/performance.md (report.py; nothing else in the file is touched).
+#
+# Results (CSV, callgrind output, annotations) stay in
+# $PEERS_BUILD/peers-results.  PEERS_QUICK=1 flies steep-low only and does
+# not touch docs/ (a smoke test of the pipeline).
+set -euo pipefail
+cd "$(dirname "$0")/../../.."
+root=$PWD
+build=${PEERS_BUILD:-build-peers}
+out=$build/peers-results
+quick=${PEERS_QUICK:-0}
+
+packages="meson ninja-build gcc libc6-dev pkg-config libinih-dev libcmocka-dev
+	libgsl-dev libsundials-dev valgrind gnuplot-nox python3"
+# shellcheck disable=SC2086
+if ! dpkg -s $packages >/dev/null 2>&1; then
+	if [ "$(id -u)" -ne 0 ]; then
+		echo "run.sh: missing packages; run: sudo apt-get install" $packages >&2
+		exit 2
+	fi
+	export DEBIAN_FRONTEND=noninteractive
+	apt-get update -qq
+	# shellcheck disable=SC2086
+	apt-get install -y -qq $packages >/dev/null
+fi
+
+if [ ! -f "$build/build.ninja" ]; then
+	meson setup "$build" -Dpeers=true -Dbuildtype=debugoptimized >/dev/null
+else
+	meson configure "$build" -Dpeers=true >/dev/null
+fi
+ninja -C "$build" >/dev/null
+nutate=$build/core/nutate
+peers=$build/tests/bench/peers/peers
+mono=$build/tests/bench/peers/monolithic
+
+rm -rf "$out"
+mkdir -p "$out/runs"
+corners="steep-low steep-high shallow-low shallow-high"
+[ "$quick" = 1 ] && corners=steep-low
+
+echo "run.sh: peers (GSL, CVODE, ARKODE) ..." >&2
+: >"$out/peers.csv"
+for c in $corners; do
+	if [ -s "$out/peers.csv" ]; then
+		"$peers" "$c" | tail -n +2 >>"$out/peers.csv"
+	else
+		"$peers" "$c" >>"$out/peers.csv"
+	fi
+done
+echo "run.sh: monolithic loop ..." >&2
+"$mono" >"$out/monolithic.csv"
+
+# ---- nutate ------------------------------------------------------------------
+
+# The fields of one summary.ini as a CSV row tail (status ... amp_min,note).
+summary_row() {
+	awk -v wall="$2" -v cpu="$3" '
+	/^\[/ { sec = $0; next }
+	sec == "[run]" && $1 == "status" { status = $3 }
+	sec == "[impact]" && $1 == "time" { ti = $3 }
+	sec == "[impact]" && $1 == "speed" { sp = $3 }
+	sec == "[impact]" && $1 == "position" { x = $3; y = $4; z = $5 }
+	sec == "[event.turbulence]" && $1 == "time" { t1 = $3 }
+	sec == "[cost]" && $1 == "rhs_evaluations" { rhs = $3 }
+	sec == "[cost]" && $1 == "steps" { steps = $3 }
+	END {
+		ok = status == "completed" && x != ""
+		printf "%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,", ok ? "ok" : "failed",
+		       rhs, steps, wall, cpu, t1, ti, sp, x, y, z
+	}' "$1"
+}
+
+# Reference impact positions (the spec's table), for the error column.
+ref_xyz() {
+	case $1 in
+	steep-low) echo "20899583.4330 6.4942 127115.4145" ;;
+	steep-high) echo "20899569.0420 6.7152 129459.8761" ;;
+	shallow-low) echo "20894914.1771 -0.2673 459681.9925" ;;
+	shallow-high) echo "20894583.7619 1.9758 474463.2963" ;;
+	esac
+}
+
+n_run=0
+# nutate_point CORNER METHOD FORMULATION KIND PARAM CONFIG [-s KEY=VALUE]...
+# Flies CONFIG (up to 3 times when a flight takes under 50 ms, keeping the
+# fastest wall and CPU time of the summaries) and appends one CSV row.
+nutate_point() {
+	local corner=$1 method=$2 form=$3 kind=$4 param=$5 config=$6
+	shift 6
+	local dir=$out/runs/run$((n_run += 1)) wall="" cpu="" w c
+	for _ in 1 2 3; do
+		if ! "$nutate" run "$config" -o "$dir" "$@" >/dev/null 2>&1; then
+			break
+		fi
+		w=$(awk '/^wall_time/ {print $3}' "$dir/summary.ini")
+		c=$(awk '/^cpu_time/ {print $3}' "$dir/summary.ini")
+		wall=$(awk -v a="$wall" -v b="$w" 'BEGIN {print (a == "" || b + 0 < a + 0) ? b : a}')
+		cpu=$(awk -v a="$cpu" -v b="$c" 'BEGIN {print (a == "" || b + 0 < a + 0) ? b : a}')
+		awk -v w="$w" 'BEGIN {exit !(w + 0 < 0.05)}' || break
+	done
+	local row
+	if [ -f "$dir/summary.ini" ]; then
+		row=$(summary_row "$dir/summary.ini" "$wall" "$cpu")
+	else
+		row="failed,,,,,,,,,,,"
+	fi
+	# shellcheck disable=SC2046
+	set -- $(ref_xyz "$corner")
+	echo "$corner,nutate,$method,$form,$kind,$param,$row" | awk -F, -v OFS=, \
+		-v rx="$1" -v ry="$2" -v rz="$3" '{
+		err = ""
+		if ($7 == "ok")
+			err = sprintf("%.6g", sqrt(($15 - rx)^2 + ($16 - ry)^2 + ($17 - rz)^2))
+		print $1, $2, $3, $4, $5, $6, $7, $8, $9, $10, $11, $12, $13, $14,
+		      $15, $16, $17, err, 0, "", ""
+	}' >>"$out/nutate.csv"
+	rm -rf "$dir"
+}
+
+echo "run.sh: nutate sweeps and schedules ..." >&2
+head -n 1 "$out/monolithic.csv" >"$out/nutate.csv"
+# the sweeps of common.h: steps 4 s .. 1/1024 s, tolerances 1e-1 .. 1e-13
+steps=$(awk 'BEGIN {for (i = 0; i <= 48; i++) printf "%.17g ", 2^(2 - i / 4)}')
+tols=$(awk 'BEGIN {for (i = 0; i <= 48; i++) printf "%.6g ", 10^(-1 - i / 4)}')
+for c in $corners; do
+	thesis=configs/thesis/$c.ini
+	angmom=configs/formulations/angular-momentum-$c.ini
+	for h in $steps; do
+		nutate_point "$c" rk4 quaternion step "$h" "$thesis" -s "policy.step=$h s"
+		nutate_point "$c" rk4 angular-momentum step "$h" "$angmom" -s "policy.step=$h s"
+	done
+	for integ in dopri5 dop853; do
+		for tol in $tols; do
+			for pair in "quaternion $thesis" "angular-momentum $angmom"; do
+				# shellcheck disable=SC2086
+				set -- $pair
+				nutate_point "$c" "$integ" "$1" tol "$tol" "$2" \
+					-s "simulation.integrator=$integ" \
+					-s "simulation.rtol=$tol" -s "simulation.atol=$tol"
+			done
+		done
+	done
+	for f in configs/schedules/*-"$c".ini configs/splitting/*-"$c".ini; do
+		[ -f "$f" ] || continue
+		name=$(basename "$f" "-$c.ini")
+		kind=schedule
+		case $f in configs/splitting/*) kind=splitting ;; esac
+		nutate_point "$c" "$name" "$kind" point 0 "$f"
+	done
+done
+
+# ---- instruction counts -------------------------------------------------------
+
+echo "run.sh: callgrind ..." >&2
+cg_total() { awk '/^(summary|totals):/ {print $2; exit}' "$1"; }
+valgrind --tool=callgrind --toggle-collect=nt_simulate \
+	--callgrind-out-file="$out/callgrind.nutate" \
+	"$nutate" run configs/thesis/steep-low.ini -o "$out/cg-nutate" \
+	>/dev/null 2>"$out/callgrind-nutate.log"
+valgrind --tool=callgrind --toggle-collect=nt_simulate \
+	--callgrind-out-file="$out/callgrind.nutate-quiet" \
+	"$nutate" run configs/thesis/steep-low.ini -o "$out/cg-nutate-quiet" \
+	-s "output.interval=1000 s" >/dev/null 2>"$out/callgrind-nutate-quiet.log"
+valgrind --tool=callgrind --toggle-collect=mono_fly \
+	--callgrind-out-file="$out/callgrind.mono" \
+	"$mono" steep-low quaternion 0.0625 >"$out/cg-mono.csv" \
+	2>"$out/callgrind-mono.log"
+for k in nutate nutate-quiet mono; do
+	callgrind_annotate --auto=no --inclusive=yes "$out/callgrind.$k" \
+		>"$out/annotate-$k-inclusive.txt" 2>/dev/null
+	callgrind_annotate --auto=no "$out/callgrind.$k" \
+		>"$out/annotate-$k-self.txt" 2>/dev/null
+done
+{
+	echo "run,instructions,steps,rhs_evaluations"
+	echo "nutate,$(cg_total "$out/callgrind.nutate"),$(awk '/^steps/ {print $3}' \
+		"$out/cg-nutate/summary.ini"),$(awk '/^rhs_evaluations/ {print $3}' \
+		"$out/cg-nutate/summary.ini")"
+	echo "nutate-quiet,$(cg_total "$out/callgrind.nutate-quiet"),$(awk \
+		'/^steps/ {print $3}' "$out/cg-nutate-quiet/summary.ini"),$(awk \
+		'/^rhs_evaluations/ {print $3}' "$out/cg-nutate-quiet/summary.ini")"
+	echo "mono,$(cg_total "$out/callgrind.mono"),$(awk -F, 'NR == 2 {print $9}' \
+		"$out/cg-mono.csv"),$(awk -F, 'NR == 2 {print $8}' "$out/cg-mono.csv")"
+} >"$out/callgrind.csv"
+
+# ---- the machine --------------------------------------------------------------
+
+{
+	echo "cpu=$(lscpu | sed -n 's/^Model name: *//p' | head -n 1)"
+	echo "cores=$(nproc)"
+	echo "gcc=$(gcc --version | head -n 1)"
+	echo "gsl=$(dpkg-query -W -f '${Version}' libgsl-dev)"
+	echo "sundials=$(dpkg-query -W -f '${Version}' libsundials-dev)"
+	echo "sundials_api=$(sed -n 's/^#define SUNDIALS_VERSION "\(.*\)"/\1/p' \
+		/usr/include/sundials/sundials_config.h)"
+	echo "cvode_so=$(basename "$(readlink -f /usr/lib/x86_64-linux-gnu/libsundials_cvode.so)")"
+	echo "arkode_so=$(basename "$(readlink -f /usr/lib/x86_64-linux-gnu/libsundials_arkode.so)")"
+	echo "valgrind=$(valgrind --version)"
+	echo "buildtype=$(meson introspect --buildoptions "$build" |
+		python3 -c 'import json,sys; print(next(o["value"] for o in json.load(sys.stdin) if o["name"] == "buildtype"))')"
+	echo "load=$(cut -d' ' -f1-3 /proc/loadavg)"
+	echo "date=$(date -u +%Y-%m-%d)"
+} >"$out/machine.txt"
+
+echo "run.sh: report ..." >&2
+if [ "$quick" = 1 ]; then
+	python3 tests/bench/peers/report.py "$out" --no-docs
+else
+	python3 tests/bench/peers/report.py "$out"
+fi
+echo "run.sh: done; results in $root/$out" >&2
