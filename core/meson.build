@@ -12,6 +12,7 @@ core_sources = files(
   'src/dispersion.c',
   'src/mc.c',
   'src/study.c',
+  'src/strlist.c',
   'src/regress.c',
   'src/config.c',
   'src/earth.c',

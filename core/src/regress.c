@@ -27,6 +27,7 @@
 #include "loader.h"
 #include "nutate/rotation.h"
 #include "regress.h"
+#include "strlist.h"
 #include "units.h"
 
 #define FT 0.3048
@@ -47,106 +48,6 @@ const char *nt_regress_status_name(nt_regress_status s)
 }
 
 /* ---- small helpers ---- */
-
-typedef struct strlist {
-	char **v;
-	size_t n, cap;
-} strlist;
-
-static void *xrealloc(void *p, size_t n)
-{
-	void *q = realloc(p, n ? n : 1);
-	if (!q) {
-		fputs("nutate: out of memory\n", stderr);
-		exit(1);
-	}
-	return q;
-}
-
-static char *xstrdup(const char *s)
-{
-	size_t n = strlen(s) + 1;
-	return memcpy(xrealloc(NULL, n), s, n);
-}
-
-static char *xprintf(const char *fmt, ...)
-	__attribute__((format(printf, 1, 2)));
-static char *xprintf(const char *fmt, ...)
-{
-	va_list ap;
-	va_start(ap, fmt);
-	char *s = NULL;
-	if (vasprintf(&s, fmt, ap) < 0)
-		s = NULL;
-	va_end(ap);
-	if (!s) {
-		fputs("nutate: out of memory\n", stderr);
-		exit(1);
-	}
-	return s;
-}
-
-static void sl_add(strlist *l, const char *s)
-{
-	if (l->n == l->cap) {
-		l->cap = l->cap ? 2 * l->cap : 8;
-		l->v = xrealloc(l->v, l->cap * sizeof *l->v);
-	}
-	l->v[l->n++] = xstrdup(s);
-}
-
-static void sl_free(strlist *l)
-{
-	for (size_t i = 0; i < l->n; i++)
-		free(l->v[i]);
-	free(l->v);
-	*l = (strlist){ 0 };
-}
-
-/* Split on blanks and commas. */
-static void sl_split(strlist *l, const char *s)
-{
-	while (s && *s) {
-		s += strspn(s, " \t,");
-		size_t k = strcspn(s, " \t,");
-		if (k) {
-			char *w = xprintf("%.*s", (int)k, s);
-			sl_add(l, w);
-			free(w);
-		}
-		s += k;
-	}
-}
-
-static int sl_find(const strlist *l, const char *s)
-{
-	for (size_t i = 0; i < l->n; i++)
-		if (strcmp(l->v[i], s) == 0)
-			return (int)i;
-	return -1;
-}
-
-static int cmp_str(const void *a, const void *b)
-{
-	return strcmp(*(char *const *)a, *(char *const *)b);
-}
-
-static void sl_sort(strlist *l)
-{
-	if (l->n > 1)
-		qsort(l->v, l->n, sizeof *l->v, cmp_str);
-}
-
-/* In a sorted list. */
-static int sl_has(const strlist *l, const char *s)
-{
-	return l->n && bsearch(&s, l->v, l->n, sizeof *l->v, cmp_str);
-}
-
-static int starts(const char *s, const char *prefix)
-{
-	return strncmp(s, prefix, strlen(prefix)) == 0;
-}
 
 static int is_glob(const char *s)
 {
@@ -183,28 +84,6 @@ static char *join_path(const char *dir, const char *path)
 	if (path[0] == '/' || strcmp(dir, ".") == 0)
 		return xstrdup(path);
 	return xprintf("%s/%s", dir, path);
-}
-
-static int mkdir_p(const char *dir, nt_err *err)
-{
-	char *p = xstrdup(dir);
-	for (char *s = p + 1;; s++) {
-		char c = *s;
-		if (c == '/' || c == '\0') {
-			*s = '\0';
-			if (mkdir(p, 0777) && errno != EEXIST) {
-				nt_err_set(err, "cannot create directory '%s': "
-					   "%s", p, strerror(errno));
-				free(p);
-				return -1;
-			}
-			*s = c;
-		}
-		if (c == '\0')
-			break;
-	}
-	free(p);
-	return 0;
 }
 
 static double now(void)
@@ -326,14 +205,6 @@ static const char *const regress_keys[] = { "title", "doc", "axes",
 static const char *const axis_keys[] = { "section", "replaces", "values",
 	"doc", NULL };
 static const char *const multi_keys[] = { "set", "exclude", NULL };
-
-static int in_list(const char *const *l, const char *s)
-{
-	for (; *l; l++)
-		if (strcmp(*l, s) == 0)
-			return 1;
-	return 0;
-}
 
 static const char *get(const nt_ini *ini, const char *section,
 		       const char *key)

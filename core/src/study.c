@@ -26,6 +26,7 @@
 #include "integrator.h"
 #include "nutate/rotation.h"
 #include "study.h"
+#include "strlist.h"
 #include "units.h"
 
 #define FT 0.3048
@@ -110,87 +111,6 @@ void nt_state_compare(const nt_event_record *a, const nt_event_record *ref,
 
 /* ---- small helpers ---- */
 
-typedef struct strlist {
-	char **v;
-	size_t n, cap;
-} strlist;
-
-static void *xrealloc(void *p, size_t n)
-{
-	void *q = realloc(p, n ? n : 1);
-	if (!q) {
-		fputs("nutate: out of memory\n", stderr);
-		exit(1);
-	}
-	return q;
-}
-
-static char *xstrdup(const char *s)
-{
-	size_t n = strlen(s) + 1;
-	return memcpy(xrealloc(NULL, n), s, n);
-}
-
-static char *xprintf(const char *fmt, ...)
-	__attribute__((format(printf, 1, 2)));
-static char *xprintf(const char *fmt, ...)
-{
-	va_list ap;
-	va_start(ap, fmt);
-	char *s = NULL;
-	if (vasprintf(&s, fmt, ap) < 0)
-		s = NULL;
-	va_end(ap);
-	if (!s) {
-		fputs("nutate: out of memory\n", stderr);
-		exit(1);
-	}
-	return s;
-}
-
-static void sl_add(strlist *l, const char *s)
-{
-	if (l->n == l->cap) {
-		l->cap = l->cap ? 2 * l->cap : 8;
-		l->v = xrealloc(l->v, l->cap * sizeof *l->v);
-	}
-	l->v[l->n++] = xstrdup(s);
-}
-
-static void sl_free(strlist *l)
-{
-	for (size_t i = 0; i < l->n; i++)
-		free(l->v[i]);
-	free(l->v);
-	*l = (strlist){ 0 };
-}
-
-/* Split on blanks and commas. */
-static void sl_split(strlist *l, const char *s)
-{
-	while (s && *s) {
-		s += strspn(s, " \t,");
-		size_t k = strcspn(s, " \t,");
-		if (k) {
-			char *w = xrealloc(NULL, k + 1);
-			memcpy(w, s, k);
-			w[k] = '\0';
-			sl_add(l, w);
-			free(w);
-		}
-		s += k;
-	}
-}
-
-static int sl_find(const strlist *l, const char *s)
-{
-	for (size_t i = 0; i < l->n; i++)
-		if (strcmp(l->v[i], s) == 0)
-			return (int)i;
-	return -1;
-}
-
-/* A number as the configs write them: "0.125", "1e-6" or "1/16". */
 static int parse_number(const char *s, double *out)
 {
 	char *end;
@@ -222,28 +142,6 @@ static char *number_text(double v)
 			return xprintf("1/%.0f", round(inv));
 	}
 	return xprintf("%g", v);
-}
-
-static int mkdir_p(const char *dir, nt_err *err)
-{
-	char *p = xstrdup(dir);
-	for (char *s = p + 1;; s++) {
-		char c = *s;
-		if (c == '/' || c == '\0') {
-			*s = '\0';
-			if (mkdir(p, 0777) && errno != EEXIST) {
-				nt_err_set(err, "cannot create directory '%s': %s",
-					   p, strerror(errno));
-				free(p);
-				return -1;
-			}
-			*s = c;
-		}
-		if (c == '\0')
-			break;
-	}
-	free(p);
-	return 0;
 }
 
 /* ---- the study file ---- */
@@ -374,19 +272,6 @@ static const char *const history_keys[] = { "label", "config", "overlay",
 					    "set", NULL };
 /* Keys that may be given several times. */
 static const char *const multi_keys[] = { "set", "include", "ratio", NULL };
-
-static int in_list(const char *const *l, const char *s)
-{
-	for (; *l; l++)
-		if (strcmp(*l, s) == 0)
-			return 1;
-	return 0;
-}
-
-static int starts(const char *s, const char *prefix)
-{
-	return strncmp(s, prefix, strlen(prefix)) == 0;
-}
 
 /* A value continued on indented lines reaches us as one entry per line
  * (inih): join each run of adjacent entries of the same key into the

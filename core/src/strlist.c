@@ -1,0 +1,134 @@
+/* strlist.c - see strlist.h. */
+#include <errno.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "error.h"
+#include "strlist.h"
+
+void *xrealloc(void *p, size_t n)
+{
+	void *q = realloc(p, n ? n : 1);
+	if (!q) {
+		fputs("nutate: out of memory\n", stderr);
+		exit(1);
+	}
+	return q;
+}
+
+char *xstrdup(const char *s)
+{
+	size_t n = strlen(s) + 1;
+	return memcpy(xrealloc(NULL, n), s, n);
+}
+
+char *xprintf(const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	char *s = NULL;
+	if (vasprintf(&s, fmt, ap) < 0)
+		s = NULL;
+	va_end(ap);
+	if (!s) {
+		fputs("nutate: out of memory\n", stderr);
+		exit(1);
+	}
+	return s;
+}
+
+void sl_add(strlist *l, const char *s)
+{
+	if (l->n == l->cap) {
+		l->cap = l->cap ? 2 * l->cap : 8;
+		l->v = xrealloc(l->v, l->cap * sizeof *l->v);
+	}
+	l->v[l->n++] = xstrdup(s);
+}
+
+void sl_free(strlist *l)
+{
+	for (size_t i = 0; i < l->n; i++)
+		free(l->v[i]);
+	free(l->v);
+	*l = (strlist){ 0 };
+}
+
+/* Split on blanks and commas. */
+void sl_split(strlist *l, const char *s)
+{
+	while (s && *s) {
+		s += strspn(s, " \t,");
+		size_t k = strcspn(s, " \t,");
+		if (k) {
+			char *w = xprintf("%.*s", (int)k, s);
+			sl_add(l, w);
+			free(w);
+		}
+		s += k;
+	}
+}
+
+int sl_find(const strlist *l, const char *s)
+{
+	for (size_t i = 0; i < l->n; i++)
+		if (strcmp(l->v[i], s) == 0)
+			return (int)i;
+	return -1;
+}
+
+static int cmp_str(const void *a, const void *b)
+{
+	return strcmp(*(char *const *)a, *(char *const *)b);
+}
+
+void sl_sort(strlist *l)
+{
+	if (l->n > 1)
+		qsort(l->v, l->n, sizeof *l->v, cmp_str);
+}
+
+/* In a sorted list. */
+int sl_has(const strlist *l, const char *s)
+{
+	return l->n && bsearch(&s, l->v, l->n, sizeof *l->v, cmp_str);
+}
+
+int starts(const char *s, const char *prefix)
+{
+	return strncmp(s, prefix, strlen(prefix)) == 0;
+}
+
+int mkdir_p(const char *dir, nt_err *err)
+{
+	char *p = xstrdup(dir);
+	for (char *s = p + 1;; s++) {
+		char c = *s;
+		if (c == '/' || c == '\0') {
+			*s = '\0';
+			if (mkdir(p, 0777) && errno != EEXIST) {
+				nt_err_set(err, "cannot create directory '%s': "
+					   "%s", p, strerror(errno));
+				free(p);
+				return -1;
+			}
+			*s = c;
+		}
+		if (c == '\0')
+			break;
+	}
+	free(p);
+	return 0;
+}
+
+int in_list(const char *const *l, const char *s)
+{
+	for (; *l; l++)
+		if (strcmp(*l, s) == 0)
+			return 1;
+	return 0;
+}
+

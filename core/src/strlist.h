@@ -1,0 +1,43 @@
+/* strlist.h - small string helpers shared by the commands that read
+ * their own files (study, regress): a growable list of strings, allocation
+ * that cannot fail quietly, and directory creation.
+ *
+ * The x* allocators end the process with a message on out-of-memory: they
+ * serve command-level code (a study or a regression manifest) where no
+ * partial result is worth keeping.  The simulation library proper (model,
+ * simulation, physics, output) never uses them and never exits. */
+#ifndef NUTATE_STRLIST_H
+#define NUTATE_STRLIST_H
+
+#include <stddef.h>
+
+#include "nutate/plugin.h"
+
+typedef struct strlist {
+	char **v;
+	size_t n, cap;
+} strlist;
+
+void *xrealloc(void *p, size_t n);
+char *xstrdup(const char *s);
+char *xprintf(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+
+void sl_add(strlist *l, const char *s);
+void sl_free(strlist *l);
+/* Append the words of s, split on blanks and commas. */
+void sl_split(strlist *l, const char *s);
+/* Index of s in l, or -1. */
+int sl_find(const strlist *l, const char *s);
+void sl_sort(strlist *l);
+/* Whether s is in l, which sl_sort sorted. */
+int sl_has(const strlist *l, const char *s);
+
+/* s begins with prefix. */
+int starts(const char *s, const char *prefix);
+/* s is one of the NULL-terminated l. */
+int in_list(const char *const *l, const char *s);
+
+/* Create dir and its parents; 0, or -1 with err naming the directory. */
+int mkdir_p(const char *dir, nt_err *err);
+
+#endif
