@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "dispersion.h"
 #include "model.h"
 #include "output.h"
 #include "simulation.h"
@@ -100,6 +101,25 @@ static int fly(nt_model *m, const char *config_name)
 	return ok ? NT_EXIT_OK : NT_EXIT_FAILED;
 }
 
+/* `nutate check`: the model loaded; a [dispersion] section, which only
+ * `nutate mc` flies, is checked here too. */
+static int check(const nt_model *m, const char *config)
+{
+	nt_dispersion d = { 0 };
+	nt_err err = { 0 };
+	if (nt_dispersion_read(&d, m, &err)) {
+		fprintf(stderr, "nutate: %s\n", err.msg);
+		nt_dispersion_free(&d);
+		return NT_EXIT_USAGE;
+	}
+	printf("%s: configuration is valid (%zu formulation instance%s, policy "
+	       "'%s', %zu dispersed value%s)\n", config, m->n_forms,
+	       m->n_forms == 1 ? "" : "s", m->policy.plugin->desc->name, d.n,
+	       d.n == 1 ? "" : "s");
+	nt_dispersion_free(&d);
+	return NT_EXIT_OK;
+}
+
 int nt_cmd_run(int argc, char **argv, int check_only)
 {
 	run_args a;
@@ -125,9 +145,7 @@ int nt_cmd_run(int argc, char **argv, int check_only)
 	}
 	int rc = NT_EXIT_OK;
 	if (check_only)
-		printf("%s: configuration is valid (%zu formulation instance%s, "
-		       "policy '%s')\n", opt.config_path, m.n_forms,
-		       m.n_forms == 1 ? "" : "s", m.policy.plugin->desc->name);
+		rc = check(&m, opt.config_path);
 	else
 		rc = fly(&m, opt.config_path);
 	nt_model_free(&m);

@@ -5,6 +5,7 @@
 # an unlisted file).
 catalogue_cases = [
   'missing-config',
+  'dispersion-unknown-key',
   'unreadable-config',
   'syntax-error',
   'unknown-section',
