@@ -1,5 +1,6 @@
-# One shared module per plugin, named exactly as the plugin ("<name>.so"),
-# exporting only nt_plugin_query.
+# One shared module per plugin file, exporting only nt_plugin_query.  A
+# file is named as its plugin ("<name>.so"), or, when it holds several
+# (band-policies.so: altitude-bands and adaptive), for what they share.
 plugin_sources = {
   'quaternion': 'formulation/quaternion.c',
   'angular-momentum': 'formulation/angular_momentum.c',
@@ -11,8 +12,7 @@ plugin_sources = {
   'constant': 'aero/constant.c',
   'table': 'aero/table.c',
   'fixed': 'policy/fixed.c',
-  'altitude-bands': 'policy/altitude_bands.c',
-  'adaptive': 'policy/adaptive.c',
+  'band-policies': 'policy/band_policies.c', # altitude-bands, adaptive
 }
 plugin_targets = []
 plugin_files = {}

@@ -161,10 +161,16 @@ static void test_good_plugins(void **state)
 				    d->kind <= NT_KIND_POLICY);
 			kinds[d->kind]++;
 		}
-		/* one plugin per file, named exactly as the plugin */
+		/* A file with one plugin is named exactly as the plugin; one
+		 * with several (band-policies.so) holds distinct names. */
 		char want[256];
 		snprintf(want, sizeof want, "%s.so", reg.plugins[0].desc->name);
-		assert_string_equal(base_name(good[i]), want);
+		if (reg.n == 1)
+			assert_string_equal(base_name(good[i]), want);
+		for (size_t a = 0; a < reg.n; a++)
+			for (size_t b = a + 1; b < reg.n; b++)
+				assert_string_not_equal(reg.plugins[a].desc->name,
+							reg.plugins[b].desc->name);
 		nt_registry_close(&reg);
 	}
 	for (int k = NT_KIND_FORMULATION; k <= NT_KIND_POLICY; k++)
