@@ -1390,28 +1390,6 @@ static void tolerance_of(const manifest *m, const combo *c, double *abs,
 	}
 }
 
-static double distance3(const double a[3], const double b[3])
-{
-	double d[3] = { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
-	return nt_norm3(d);
-}
-
-/* Rotation angle between the attitudes of two quaternions (any norm,
- * either sign), accurate for small angles. */
-static double attitude_angle(const double a[4], const double b[4])
-{
-	double na = nt_quat_norm(a), nb = nt_quat_norm(b), dot = 0;
-	for (int i = 0; i < 4; i++)
-		dot += a[i] * b[i];
-	double sign = dot < 0 ? -1 : 1, diff = 0, sum = 0;
-	for (int i = 0; i < 4; i++) {
-		double u = a[i] / na, v = sign * b[i] / nb;
-		diff += (u - v) * (u - v);
-		sum += (u + v) * (u + v);
-	}
-	return 4 * atan2(sqrt(diff), sqrt(sum));
-}
-
 static void add_dev(outcome *o, const char *name, int q, int vector,
 		    double d, double ref, const double *abs, const double *rel)
 {
@@ -1490,16 +1468,16 @@ static void compare(const manifest *m, const combo *c,
 		P[i] = s->c.P[i] / FT; /* as the baseline was written */
 		V[i] = s->c.V[i] / FT;
 	}
-	add_dev(o, name, Q_POSITION, 1, FT * distance3(P, b->P),
+	add_dev(o, name, Q_POSITION, 1, FT * nt_distance3(P, b->P),
 		FT * nt_norm3(b->P), abs, rel);
 	snprintf(name, sizeof name, "%s.velocity", sec);
-	add_dev(o, name, Q_VELOCITY, 1, FT * distance3(V, b->V),
+	add_dev(o, name, Q_VELOCITY, 1, FT * nt_distance3(V, b->V),
 		FT * nt_norm3(b->V), abs, rel);
 	snprintf(name, sizeof name, "%s.attitude", sec);
-	add_dev(o, name, Q_ATTITUDE, 1, attitude_angle(s->c.q, b->q), 0, abs,
+	add_dev(o, name, Q_ATTITUDE, 1, nt_attitude_angle(s->c.q, b->q), 0, abs,
 		rel);
 	snprintf(name, sizeof name, "%s.body_rates", sec);
-	add_dev(o, name, Q_BODY_RATES, 1, distance3(s->c.omega, b->w),
+	add_dev(o, name, Q_BODY_RATES, 1, nt_distance3(s->c.omega, b->w),
 		nt_norm3(b->w), abs, rel);
 	int same = r->n_events == b->n_ev && !r->events_dropped;
 	char label[80];

@@ -60,28 +60,6 @@ void nt_state_at_altitude(const nt_event_record *r, double altitude,
 	*t -= dt;
 }
 
-static double distance3(const double a[3], const double b[3])
-{
-	double d[3] = { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
-	return nt_norm3(d);
-}
-
-/* Rotation angle between the attitudes of two quaternions (any norm,
- * either sign), accurate for small angles. */
-static double attitude_angle(const double a[4], const double b[4])
-{
-	double na = nt_quat_norm(a), nb = nt_quat_norm(b), dot = 0;
-	for (int i = 0; i < 4; i++)
-		dot += a[i] * b[i];
-	double sign = dot < 0 ? -1 : 1, diff = 0, sum = 0;
-	for (int i = 0; i < 4; i++) {
-		double u = a[i] / na, v = sign * b[i] / nb;
-		diff += (u - v) * (u - v);
-		sum += (u + v) * (u + v);
-	}
-	return 4 * atan2(sqrt(diff), sqrt(sum));
-}
-
 /* Angle between the body x axes (the nose directions). */
 static double nose_angle(const double a[4], const double b[4])
 {
@@ -99,13 +77,13 @@ void nt_state_compare(const nt_event_record *a, const nt_event_record *ref,
 	double ta, tr;
 	nt_state_at_altitude(a, altitude, &ca, &ta);
 	nt_state_at_altitude(ref, altitude, &cr, &tr);
-	e->position = distance3(ca.P, cr.P);
-	e->velocity = distance3(ca.V, cr.V);
+	e->position = nt_distance3(ca.P, cr.P);
+	e->velocity = nt_distance3(ca.V, cr.V);
 	e->position_rel = e->position / nt_norm3(cr.P);
 	e->velocity_rel = e->velocity / nt_norm3(cr.V);
 	e->nose = nose_angle(ca.q, cr.q);
-	e->attitude = attitude_angle(ca.q, cr.q);
-	e->rates = distance3(ca.omega, cr.omega);
+	e->attitude = nt_attitude_angle(ca.q, cr.q);
+	e->rates = nt_distance3(ca.omega, cr.omega);
 	e->time = ta - tr;
 }
 

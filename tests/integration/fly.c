@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "fly.h"
+#include "nutate/rotation.h"
 #include "model.h"
 
 static int keep_row(void *ctx, const nt_event_record *row, nt_err *err)
@@ -67,27 +68,10 @@ const nt_event_record *flight_event(const flight *f, const char *name)
 
 double attitude_angle_deg(const double a[4], const double b[4])
 {
-	double na = 0, nb = 0, dot = 0, diff = 0, sum = 0;
-	for (int i = 0; i < 4; i++) {
-		na += a[i] * a[i];
-		nb += b[i] * b[i];
-		dot += a[i] * b[i];
-	}
-	na = sqrt(na), nb = sqrt(nb);
-	double sign = dot < 0 ? -1 : 1; /* q and -q are the same attitude */
-	for (int i = 0; i < 4; i++) {
-		double u = a[i] / na, v = sign * b[i] / nb;
-		diff += (u - v) * (u - v);
-		sum += (u + v) * (u + v);
-	}
-	/* The rotation angle between them, accurate for small angles. */
-	return 4 * atan2(sqrt(diff), sqrt(sum)) * 180 / M_PI;
+	return nt_attitude_angle(a, b) * 180 / M_PI;
 }
 
 double distance_ft(const double a[3], const double b[3])
 {
-	double d = 0;
-	for (int i = 0; i < 3; i++)
-		d += (a[i] - b[i]) * (a[i] - b[i]);
-	return sqrt(d) / FT;
+	return nt_distance3(a, b) / FT;
 }

@@ -179,4 +179,27 @@ static inline void nt_quat_Qt_mul(const double q[4], const double v[4],
 	out[2] = q2 * v[0] - q1 * v[1] + q4 * v[2] - q3 * v[3];
 }
 
+/* |a - b| */
+static inline double nt_distance3(const double a[3], const double b[3])
+{
+	double d[3] = { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
+	return nt_norm3(d);
+}
+
+/* Rotation angle (rad) between the attitudes of two quaternions of any
+ * norm and either sign, accurate for small angles (unlike 2 acos). */
+static inline double nt_attitude_angle(const double a[4], const double b[4])
+{
+	double na = nt_quat_norm(a), nb = nt_quat_norm(b), dot = 0;
+	for (int i = 0; i < 4; i++)
+		dot += a[i] * b[i];
+	double sign = dot < 0 ? -1 : 1, diff = 0, sum = 0;
+	for (int i = 0; i < 4; i++) {
+		double u = a[i] / na, v = sign * b[i] / nb;
+		diff += (u - v) * (u - v);
+		sum += (u + v) * (u + v);
+	}
+	return 4 * atan2(sqrt(diff), sqrt(sum));
+}
+
 #endif
