@@ -157,7 +157,7 @@ static size_t ops_size(nt_kind kind)
 {
 	switch (kind) {
 	case NT_KIND_FORMULATION: return NT_FORMULATION_OPS_SIZE_1_0;
-	case NT_KIND_ATMOSPHERE: return sizeof(nt_atmosphere_ops);
+	case NT_KIND_ATMOSPHERE: return NT_ATMOSPHERE_OPS_SIZE_1_0;
 	case NT_KIND_AERO: return sizeof(nt_aero_ops);
 	case NT_KIND_POLICY: return sizeof(nt_policy_ops);
 	}

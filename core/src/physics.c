@@ -112,14 +112,30 @@ static void matrix_to_euler(const double m[3][3], double e[3])
 
 /* What the forces need: where the body is and how it is turned.  Kept
  * apart from motion() because it runs at every evaluation. */
-static void position_and_attitude(const nt_settings *s, double t,
-				  const nt_canonical *c, nt_environment *env)
+static void geodetic(const nt_settings *s, double t, const nt_canonical *c,
+		     nt_environment *env)
 {
 	double fixed[3];
 	nt_earth_to_fixed(&s->planet, t, c->P, fixed);
 	nt_geodetic_from_fixed(&s->planet, fixed, &env->latitude,
 			       &env->longitude, &env->altitude);
 	memcpy(env->position_fixed, fixed, sizeof fixed);
+	env->have_latlon = 1;
+}
+
+/* lean: latitude and longitude are not wanted (an altitude-only
+ * atmosphere); on a sphere the altitude alone is then |P| - radius. */
+static void position_and_attitude(const nt_settings *s, double t,
+				  const nt_canonical *c, int lean,
+				  nt_environment *env)
+{
+	if (lean && s->planet.flattening == 0) {
+		env->altitude = nt_norm3(c->P) - s->planet.radius;
+		env->latitude = env->longitude = 0;
+		env->have_latlon = 0;
+	} else {
+		geodetic(s, t, c, env);
+	}
 	nt_quat_to_matrix(c->q, env->T);
 	env->have_ned = 0;
 	env->has_aero = 0;
@@ -182,6 +198,8 @@ static int air(const nt_physics *ph, double t, const nt_canonical *c,
 	}
 	double v_air[3], wind[3] = { 0, 0, 0 }, wr[3];
 	if (a->wind_ned[0] != 0 || a->wind_ned[1] != 0 || a->wind_ned[2] != 0) {
+		if (!env->have_latlon) /* the wind's axes need them */
+			geodetic(ph->settings, t, c, env);
 		local_axes(ph->settings, t, env);
 		nt_mat_t_vec(NT_CMAT(env->ned), a->wind_ned, wind);
 	}
@@ -202,7 +220,7 @@ static int air(const nt_physics *ph, double t, const nt_canonical *c,
 int nt_environment_eval(const nt_physics *ph, double t, const nt_canonical *c,
 			nt_environment *env, nt_err *err)
 {
-	position_and_attitude(ph->settings, t, c, env);
+	position_and_attitude(ph->settings, t, c, 0, env);
 	motion(ph->settings, t, c, env);
 	return air(ph, t, c, env, err);
 }
@@ -211,7 +229,8 @@ int nt_environment_guards(const nt_physics *ph, double t,
 			  const nt_canonical *c, unsigned needs,
 			  nt_environment *env, nt_err *err)
 {
-	position_and_attitude(ph->settings, t, c, env);
+	position_and_attitude(ph->settings, t, c, ph->atmosphere_altitude_only,
+			      env);
 	if (needs & NT_NEED_SPEED) {
 		double wr[3], v_rel[3];
 		nt_planet_velocity(&ph->settings->planet, c->P, wr);
@@ -276,7 +295,7 @@ int nt_rates_eval(const nt_physics *ph, double t, const nt_canonical *c,
 	const nt_settings *s = ph->settings;
 	nt_aero_loads loads;
 	/* Only what the forces need: env's motion fields stay unset here. */
-	position_and_attitude(s, t, c, env);
+	position_and_attitude(s, t, c, ph->atmosphere_altitude_only, env);
 	int rc = air(ph, t, c, env, err);
 	if (rc == 0)
 		rc = aero_loads(ph, t, c, env, &loads, err);

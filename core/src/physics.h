@@ -15,6 +15,7 @@ typedef struct nt_physics {
 	const nt_instance *atmosphere;
 	const nt_atmosphere_ops *atmosphere_ops;
 	const int *atmosphere_side;
+	int atmosphere_altitude_only; /* NT_ATMO_ALTITUDE_ONLY was promised */
 	const nt_instance *aero;
 	const nt_aero_ops *aero_ops;
 	const int *aero_side;
@@ -32,6 +33,7 @@ typedef struct nt_environment {
 	double T[3][3];           /* inertial to body */
 	double ned[3][3];         /* rows: north, east, down in inertial axes */
 	int have_ned;             /* ned is computed (only when needed) */
+	int have_latlon;          /* latitude, longitude, position_fixed are */
 	nt_atmosphere air;
 	double velocity_body[3];  /* air-relative, body axes */
 	double air_speed, alpha, theta_v;

@@ -805,6 +805,8 @@ static int setup(sim *s)
 		.settings = st,
 		.atmosphere = m->atmosphere.inst,
 		.atmosphere_ops = m->atmosphere.plugin->desc->ops,
+		.atmosphere_altitude_only = NT_ATMO_IS_ALTITUDE_ONLY(
+			(const nt_atmosphere_ops *)m->atmosphere.plugin->desc->ops),
 		.atmosphere_side = s->side[NT_OWNER_ATMOSPHERE],
 		.aero = m->aero.inst,
 		.aero_ops = m->aero.plugin->desc->ops,

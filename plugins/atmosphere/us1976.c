@@ -359,6 +359,8 @@ static int eval(const nt_instance *base, const nt_atmo_query *q,
 static const nt_atmosphere_ops ops = {
 	.struct_size = sizeof ops,
 	.eval = eval,
+	/* the query's latitude, longitude and position are never read */
+	.flags = NT_ATMO_ALTITUDE_ONLY,
 };
 
 static const nt_plugin_desc desc = {

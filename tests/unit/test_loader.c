@@ -336,9 +336,11 @@ static void test_desc_check(void **state)
 {
 	(void)state;
 	nt_err err = { 0 };
-	const nt_atmosphere_ops ops = { sizeof ops, dummy_eval };
-	const nt_atmosphere_ops small_ops = { 4, dummy_eval };
-	const nt_atmosphere_ops no_eval = { sizeof no_eval, NULL };
+	const nt_atmosphere_ops ops = { .struct_size = sizeof ops,
+					.eval = dummy_eval };
+	const nt_atmosphere_ops small_ops = { .struct_size = 4,
+					      .eval = dummy_eval };
+	const nt_atmosphere_ops no_eval = { .struct_size = sizeof no_eval };
 	nt_plugin_desc d = {
 		.abi_major = NT_ABI_MAJOR, .abi_minor = NT_ABI_MINOR,
 		.struct_size = sizeof d, .kind = NT_KIND_ATMOSPHERE,

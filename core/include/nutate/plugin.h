@@ -28,7 +28,8 @@
 #include <stdint.h>
 
 #define NT_ABI_MAJOR 1
-#define NT_ABI_MINOR 1 /* 1.1: the splitting operations of nt_formulation_ops */
+#define NT_ABI_MINOR 1 /* 1.1: the splitting operations of nt_formulation_ops,
+			* nt_atmosphere_ops.flags */
 #define NT_PLUGIN_ENTRY "nt_plugin_query"
 #define NT_EXPORT __attribute__((visibility("default")))
 
@@ -299,7 +300,25 @@ typedef struct nt_atmosphere_ops {
 	uint32_t struct_size;
 	int (*eval)(const nt_instance *self, const nt_atmo_query *q,
 		    nt_atmosphere *out, nt_err *err);
+	/* ABI 1.1, optional: NT_ATMO_* promises about what eval() reads.  A
+	 * 1.0 table, or 0, promises nothing. */
+	uint32_t flags;
 } nt_atmosphere_ops;
+
+/* eval() reads only t, altitude and side of its query, never latitude,
+ * longitude or position: on a sphere the core then skips the geodetic
+ * coordinates at every evaluation (they are 0 in the query). */
+#define NT_ATMO_ALTITUDE_ONLY (1u << 0)
+
+/* The size of a 1.0 atmosphere ops table: what every atmosphere has. */
+#define NT_ATMOSPHERE_OPS_SIZE_1_0                                             \
+	(offsetof(nt_atmosphere_ops, eval) + sizeof(void (*)(void)))
+
+/* Whether an atmosphere's ops table makes that promise. */
+#define NT_ATMO_IS_ALTITUDE_ONLY(ops)                                          \
+	((ops)->struct_size >=                                                 \
+		 offsetof(nt_atmosphere_ops, flags) + sizeof((ops)->flags) &&  \
+	 ((ops)->flags & NT_ATMO_ALTITUDE_ONLY))
 
 typedef struct nt_aero_query {
 	double t;
