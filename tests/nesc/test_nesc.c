@@ -15,41 +15,9 @@
 #include <string.h>
 
 #include "fly.h"
+#include "nesc_kit.h"
 
-#define MAX_COLS 64
-#define MAX_ROWS 32 /* t = 0 .. 30 s */
-#define TOOLS 6
 #define DEG (180 / M_PI)
-
-typedef struct table {
-	int present;
-	char names[MAX_COLS][64];
-	int n_cols;
-	double v[MAX_ROWS][MAX_COLS]; /* by whole second */
-	int have[MAX_ROWS];
-} table;
-
-typedef struct quantity {
-	const char *column;
-	double floor; /* the kit's suggested tolerance floor */
-	int angle;    /* compare modulo 360 deg */
-} quantity;
-
-static const quantity quantities[] = {
-	{ "altitudeMsl_ft", 0.01, 0 },
-	{ "latitude_deg", 1e-7, 1 },
-	{ "longitude_deg", 1e-7, 1 },
-	{ "feVelocity_ft_s_X", 1e-3, 0 },
-	{ "feVelocity_ft_s_Y", 1e-3, 0 },
-	{ "feVelocity_ft_s_Z", 1e-3, 0 },
-	{ "eulerAngle_deg_Yaw", 1e-4, 1 },
-	{ "eulerAngle_deg_Pitch", 1e-4, 1 },
-	{ "eulerAngle_deg_Roll", 1e-4, 1 },
-	{ "bodyAngularRateWrtEi_deg_s_Roll", 1e-4, 0 },
-	{ "bodyAngularRateWrtEi_deg_s_Pitch", 1e-4, 0 },
-	{ "bodyAngularRateWrtEi_deg_s_Yaw", 1e-4, 0 },
-};
-#define N_QUANTITIES (sizeof quantities / sizeof *quantities)
 
 typedef struct nesc_case {
 	int number;
@@ -58,100 +26,6 @@ typedef struct nesc_case {
 
 static const nesc_case cases[] = { { 1, 2 }, { 2, 2 }, { 3, 2 },
 				   { 4, 2 }, { 6, 3 }, { 9, 0 } };
-
-static int read_table(const char *path, table *t)
-{
-	FILE *f = fopen(path, "r");
-	static char line[16384];
-	memset(t, 0, sizeof *t);
-	if (!f)
-		return -1;
-	if (!fgets(line, sizeof line, f)) {
-		fclose(f);
-		return -1;
-	}
-	for (char *save, *tok = strtok_r(line, ",\r\n", &save);
-	     tok && t->n_cols < MAX_COLS; tok = strtok_r(NULL, ",\r\n", &save))
-		snprintf(t->names[t->n_cols++], 64, "%s", tok);
-	while (fgets(line, sizeof line, f)) {
-		double row[MAX_COLS];
-		int n = 0;
-		for (char *save, *tok = strtok_r(line, ",\r\n", &save);
-		     tok && n < MAX_COLS; tok = strtok_r(NULL, ",\r\n", &save))
-			row[n++] = strtod(tok, NULL);
-		long sec = lround(row[0]);
-		if (n < t->n_cols || sec < 0 || sec >= MAX_ROWS)
-			continue;
-		memcpy(t->v[sec], row, sizeof row);
-		t->have[sec] = 1;
-	}
-	fclose(f);
-	t->present = 1;
-	return 0;
-}
-
-/* First column of that name (sim_05 repeats one). */
-static int column(const table *t, const char *name)
-{
-	for (int i = 0; i < t->n_cols; i++)
-		if (strcmp(t->names[i], name) == 0)
-			return i;
-	return -1;
-}
-
-static double wrap180(double d)
-{
-	return d - 360 * floor((d + 180) / 360);
-}
-
-static double median(double *v, int n)
-{
-	for (int i = 1; i < n; i++)
-		for (int j = i; j > 0 && v[j - 1] > v[j]; j--) {
-			double x = v[j];
-			v[j] = v[j - 1];
-			v[j - 1] = x;
-		}
-	return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
-}
-
-/* Our value of quantity q in a trajectory row, in the data's units. */
-static double ours(const nt_event_record *r, size_t q)
-{
-	const nt_environment *e = &r->env;
-	switch (q) {
-	case 0: return e->altitude / FT;
-	case 1: return e->latitude * DEG;
-	case 2: return e->longitude * DEG;
-	case 3: case 4: case 5: return e->velocity_ned[q - 3] / FT;
-	case 6: case 7: case 8: return e->euler[q - 6] * DEG;
-	default: return r->c.omega[q - 9] * DEG;
-	}
-}
-
-/* Reference (median) and spread of quantity q at second s over tools. */
-static int reference(const table *tools, int outlier, const quantity *q,
-		     int s, double first, double *ref, double *spread)
-{
-	double v[TOOLS];
-	int n = 0;
-	for (int k = 0; k < TOOLS; k++) {
-		int c = column(&tools[k], q->column);
-		if (k + 1 == outlier || !tools[k].present || c < 0 ||
-		    !tools[k].have[s])
-			continue;
-		double x = tools[k].v[s][c];
-		v[n++] = q->angle ? first + wrap180(x - first) : x;
-	}
-	if (n == 0)
-		return -1;
-	double lo = v[0], hi = v[0];
-	for (int i = 1; i < n; i++)
-		lo = fmin(lo, v[i]), hi = fmax(hi, v[i]);
-	*spread = hi - lo;
-	*ref = median(v, n);
-	return 0;
-}
 
 static const nt_event_record *row_at(const flight *f, int s)
 {
@@ -178,8 +52,8 @@ static double check_quantity(const flight *f, const table *tools, int outlier,
 	memset(dv, 0, sizeof *dv);
 	for (int s = 0; s < MAX_ROWS; s++) {
 		const nt_event_record *r = row_at(f, s);
-		if (!r || reference(tools, outlier, qu, s, ours(r, q), &ref[s],
-				    &spread))
+		if (!r || tools_reference(tools, outlier, qu, s, ours(r, q),
+					  &ref[s], &spread))
 			continue;
 		have[s] = any = 1;
 		dv->spread[s] = spread;

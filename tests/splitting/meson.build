@@ -27,8 +27,8 @@ test('splitting', executable('test_splitting', 'test_splitting.c',
   depends: [plugin_targets, legacy_formulation],
   suite: 'integration', timeout: 600)
 test('nesc-split', executable('test_nesc_split', 'test_nesc_split.c',
-    '../schedules/sched.c', include_directories: split_inc,
-    dependencies: nutate_core_dep),
+    '../schedules/sched.c', include_directories: [split_inc, nesc_kit_inc],
+    link_with: nesc_kit, dependencies: nutate_core_dep),
   env: split_env, depends: plugin_targets, suite: 'nesc', timeout: 600)
 benchmark('splitting', executable('bench_splitting', 'bench_splitting.c',
     '../schedules/sched.c', include_directories: split_inc,
