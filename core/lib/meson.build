@@ -2,7 +2,7 @@
 # source.  Only nutate/nutate.h (NUTATE_API) is exported from the shared
 # library; the static one serves the unit tests, which reach inside.
 lib_sources = files(
-  'base/error.c', 'base/files.c', 'base/units.c',
+  'base/error.c', 'base/files.c', 'base/numtext.c', 'base/units.c',
   'config/ini_file.c', 'config/config.c', 'config/settings.c',
   'plugins/loader.c',
   'model/model.c',

@@ -105,6 +105,37 @@ NUTATE_API int nutate_quote_csv(char *buf, size_t cap, const char *s,
 NUTATE_API int nutate_quote_gnuplot(char *buf, size_t cap, const char *s,
 				    size_t len);
 
+/* ---- writing numbers ---------------------------------------------------- */
+
+/* Numbers as the library's result files write them, in a tenth of
+ * printf's time or less.  Each writes into buf (cap bytes, NUL-terminated
+ * whenever cap > 0) and returns the length of the whole text, as
+ * snprintf does.
+ *
+ *   nutate_format_g         exactly what snprintf(buf, cap, "%.*g",
+ *                           precision, x) writes in the C locale.
+ *   nutate_format_f         exactly what "%.*f" with decimals writes.
+ *   nutate_format_shortest  the fewest significant digits that strtod
+ *                           reads back as x exactly (of those, the
+ *                           nearest to x): fixed notation for decimal
+ *                           exponents -4 to 15 ("0.1", "40.917841066",
+ *                           "1234567"), else %g's ("1e+16", "2.5e-07");
+ *                           "-0" for minus zero, "inf", "-inf", "nan".
+ *
+ * Between about 1e-13 and 1e18 the digits come from exact 128-bit integer
+ * arithmetic; other numbers (and precisions over 17) go to snprintf.  So
+ * the text is the same either way, in every rounding case.
+ *
+ * nutate_round_g and nutate_round_f return the number such a text reads
+ * back as (strtod of it), without the text: what a file that holds x in
+ * that format says. */
+NUTATE_API int nutate_format_g(char *buf, size_t cap, double x,
+			       int precision);
+NUTATE_API int nutate_format_f(char *buf, size_t cap, double x, int decimals);
+NUTATE_API int nutate_format_shortest(char *buf, size_t cap, double x);
+NUTATE_API double nutate_round_g(double x, int precision);
+NUTATE_API double nutate_round_f(double x, int decimals);
+
 /* The nearest of candidates[0..n) to word (for "did you mean"), or NULL
  * when none is close. */
 NUTATE_API const char *nutate_suggest(const char *word,

@@ -1,0 +1,473 @@
+/* numtext.c - numbers as text, exactly and cheaply (nutate.h, "writing
+ * numbers").  glibc's printf rounds with multi-precision arithmetic: a
+ * few thousand instructions a number, most of a trajectory row's or a
+ * Monte Carlo row's cost.  Every number these files hold is a double x =
+ * m 2^k (m < 2^53) times a power of ten 10^p, rounded to an integer; as
+ * m 5^p 2^(k+p) that product fits 128 bits for p up to about 30, so it
+ * rounds exactly with one multiplication and one shift.  Numbers outside
+ * that range go to snprintf (or strtod), which writes the same text. */
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "nutate/nutate.h"
+
+__extension__ typedef unsigned __int128 u128; /* gcc and clang */
+
+/* How a scaled number compares with the integer below it. */
+enum { EXACT, BELOW_HALF, HALF, ABOVE_HALF };
+
+typedef struct scaled {
+	uint64_t q; /* floor of the value */
+	int frac;   /* its fraction: EXACT .. ABOVE_HALF */
+} scaled;
+
+/* 5^0 .. 5^40 (5^27 is the last below 2^64). */
+static const u128 pow5[41] = {
+	(u128)1u,
+	(u128)5u,
+	(u128)25u,
+	(u128)125u,
+	(u128)625u,
+	(u128)3125u,
+	(u128)15625u,
+	(u128)78125u,
+	(u128)390625u,
+	(u128)1953125u,
+	(u128)9765625ull,
+	(u128)48828125ull,
+	(u128)244140625ull,
+	(u128)1220703125ull,
+	(u128)6103515625ull,
+	(u128)30517578125ull,
+	(u128)152587890625ull,
+	(u128)762939453125ull,
+	(u128)3814697265625ull,
+	(u128)19073486328125ull,
+	(u128)95367431640625ull,
+	(u128)476837158203125ull,
+	(u128)2384185791015625ull,
+	(u128)11920928955078125ull,
+	(u128)59604644775390625ull,
+	(u128)298023223876953125ull,
+	(u128)1490116119384765625ull,
+	(u128)7450580596923828125ull,
+	(u128)7450580596923828125ull * 5ull,
+	(u128)7450580596923828125ull * 25ull,
+	(u128)7450580596923828125ull * 125ull,
+	(u128)7450580596923828125ull * 625ull,
+	(u128)7450580596923828125ull * 3125ull,
+	(u128)7450580596923828125ull * 15625ull,
+	(u128)7450580596923828125ull * 78125ull,
+	(u128)7450580596923828125ull * 390625ull,
+	(u128)7450580596923828125ull * 1953125ull,
+	(u128)7450580596923828125ull * 9765625ull,
+	(u128)7450580596923828125ull * 48828125ull,
+	(u128)7450580596923828125ull * 244140625ull,
+	(u128)7450580596923828125ull * 1220703125ull,
+};
+
+static int bits(u128 v)
+{
+	uint64_t hi = (uint64_t)(v >> 64), lo = (uint64_t)v;
+	return hi ? 128 - __builtin_clzll(hi) : lo ? 64 - __builtin_clzll(lo)
+						   : 0;
+}
+
+/* num 2^k 10^p (p >= 0) as floor and fraction; -1 when the product does
+ * not fit 128 bits or the floor does not fit 64. */
+static int scale(u128 num, int k, int p, scaled *out)
+{
+	if (p < 0 || p > 40)
+		return -1;
+	u128 f = pow5[p];
+	if (bits(num) + bits(f) > 128)
+		return -1;
+	u128 v = num * f;
+	int t = k + p; /* v 2^t */
+	if (t >= 0) {
+		if (t >= 64 || bits(v) + t > 64)
+			return -1;
+		*out = (scaled){ (uint64_t)(v << t), EXACT };
+		return 0;
+	}
+	int s = -t;
+	if (s >= 128) {
+		*out = (scaled){ 0, v ? BELOW_HALF : EXACT };
+		return 0;
+	}
+	u128 q = v >> s, r = v - (q << s), half = (u128)1 << (s - 1);
+	if (q >> 64)
+		return -1;
+	int frac = r == 0 ? EXACT : r < half ? BELOW_HALF
+				  : r == half ? HALF : ABOVE_HALF;
+	*out = (scaled){ (uint64_t)q, frac };
+	return 0;
+}
+
+/* The nearest integer, ties to even (printf's rounding). */
+static uint64_t nearest(scaled v)
+{
+	return v.q + (v.frac == ABOVE_HALF || (v.frac == HALF && (v.q & 1)));
+}
+
+/* x > 0 finite as m 2^k, m < 2^53. */
+static void split(double x, uint64_t *m, int *k)
+{
+	uint64_t b;
+	memcpy(&b, &x, sizeof b);
+	int e = (int)(b >> 52 & 0x7ff);
+	*m = b & ((UINT64_C(1) << 52) - 1);
+	if (e) {
+		*m |= UINT64_C(1) << 52;
+		*k = e - 1075;
+	} else {
+		*k = -1074;
+	}
+}
+
+static const uint64_t pow10_u64[20] = {
+	1ull, 10ull, 100ull, 1000ull, 10000ull, 100000ull, 1000000ull,
+	10000000ull, 100000000ull, 1000000000ull, 10000000000ull,
+	100000000000ull, 1000000000000ull, 10000000000000ull,
+	100000000000000ull, 1000000000000000ull, 10000000000000000ull,
+	100000000000000000ull, 1000000000000000000ull,
+	10000000000000000000ull,
+};
+
+static int digit_count(uint64_t v)
+{
+	/* t is log10(v) or one less: 1233 / 4096 is just below log10(2) */
+	int t = ((64 - __builtin_clzll(v | 1)) * 1233) >> 12;
+	return t + (v >= pow10_u64[t]) + (v == 0);
+}
+
+static const char digit_pairs[] =
+	"00010203040506070809101112131415161718192021222324"
+	"25262728293031323334353637383940414243444546474849"
+	"50515253545556575859606162636465666768697071727374"
+	"75767778798081828384858687888990919293949596979899";
+
+/* v's decimal digits, at least width of them (leading zeros), two at a
+ * time: the count written. */
+static int put_digits(char *s, uint64_t v, int width)
+{
+	int n = digit_count(v);
+	if (n < width)
+		n = width;
+	int i = n;
+	while (i >= 2) {
+		const char *d = digit_pairs + 2 * (v % 100);
+		s[--i] = d[1];
+		s[--i] = d[0];
+		v /= 100;
+	}
+	if (i)
+		s[0] = (char)('0' + v);
+	return n;
+}
+
+/* floor(log10(2^e)) for |e| < 1650. */
+static int log10_pow2(int e)
+{
+	return (int)(((int64_t)e * 78913) >> 18);
+}
+
+/* The decimal exponent of x = m 2^k, or one less. */
+static int decimal_exponent_estimate(uint64_t m, int k)
+{
+	return log10_pow2(k + 63 - __builtin_clzll(m));
+}
+
+/* tmp (n bytes) into buf as snprintf would: the length. */
+static int deliver(char *buf, size_t cap, const char *tmp, int n)
+{
+	if (cap) {
+		size_t c = (size_t)n < cap ? (size_t)n : cap - 1;
+		memcpy(buf, tmp, c);
+		buf[c] = '\0';
+	}
+	return n;
+}
+
+int nutate_format_f(char *buf, size_t cap, double x, int decimals)
+{
+	char tmp[48];
+	int n = 0;
+	uint64_t m;
+	int k;
+	scaled v;
+	if (!isfinite(x) || decimals < 0 || decimals > 17)
+		return snprintf(buf, cap, "%.*f", decimals, x);
+	if (signbit(x))
+		tmp[n++] = '-';
+	double a = fabs(x);
+	if (a == 0) {
+		v = (scaled){ 0, EXACT };
+	} else {
+		split(a, &m, &k);
+		if (scale(m, k, decimals, &v))
+			return snprintf(buf, cap, "%.*f", decimals, x);
+	}
+	char digits[24];
+	int d = put_digits(digits, nearest(v), decimals + 1);
+	memcpy(tmp + n, digits, (size_t)(d - decimals));
+	n += d - decimals;
+	if (decimals) {
+		tmp[n++] = '.';
+		memcpy(tmp + n, digits + d - decimals, (size_t)decimals);
+		n += decimals;
+	}
+	return deliver(buf, cap, tmp, n);
+}
+
+/* x > 0 rounded to P significant digits: the digits (an integer of P
+ * digits) and the decimal exponent X of the first; -1 outside the exact
+ * range. */
+static int significant(double x, int P, uint64_t *digits, int *X)
+{
+	static const double tens[] = { 1e-13, 1e-12, 1e-11, 1e-10, 1e-9,
+				       1e-8,  1e-7,  1e-6,  1e-5,  1e-4,
+				       1e-3,  1e-2,  1e-1,  1e0,   1e1,
+				       1e2,   1e3,   1e4,   1e5,   1e6,
+				       1e7,   1e8,   1e9,   1e10,  1e11,
+				       1e12,  1e13,  1e14,  1e15,  1e16,
+				       1e17,  1e18,  1e19 };
+	uint64_t m;
+	int k;
+	split(x, &m, &k);
+	int E = decimal_exponent_estimate(m, k);
+	/* one pass, mostly: the estimate corrected (the check below makes
+	 * it exact) */
+	if (E >= -14 && E < 19 && x >= tens[E + 14])
+		E++;
+	for (int pass = 0; pass < 3; pass++) {
+		scaled v;
+		if (scale(m, k, P - 1 - E, &v))
+			return -1;
+		uint64_t d = nearest(v);
+		if (d >= pow10_u64[P])
+			E++;
+		else if (d < pow10_u64[P - 1])
+			E--;
+		else {
+			*digits = d;
+			*X = E;
+			return 0;
+		}
+	}
+	return -1;
+}
+
+/* Writes digits (count of them, the first of decimal exponent X) in
+ * %g's style: fixed when -4 <= X < limit, else d.ddde+XX; trailing zeros
+ * of the fraction dropped.  The length. */
+static int g_style(char *s, uint64_t digits, int count, int X, int limit)
+{
+	char d[24];
+	put_digits(d, digits, count);
+	while (count > 1 && d[count - 1] == '0')
+		count--;
+	int n = 0;
+	if (X < -4 || X >= limit) {
+		s[n++] = d[0];
+		if (count > 1) {
+			s[n++] = '.';
+			memcpy(s + n, d + 1, (size_t)count - 1);
+			n += count - 1;
+		}
+		s[n++] = 'e';
+		s[n++] = X < 0 ? '-' : '+';
+		return n + put_digits(s + n, (uint64_t)abs(X), 2);
+	}
+	if (X < 0) {
+		s[n++] = '0';
+		s[n++] = '.';
+		for (int i = 0; i < -X - 1; i++)
+			s[n++] = '0';
+		memcpy(s + n, d, (size_t)count);
+		return n + count;
+	}
+	int whole = X + 1 < count ? X + 1 : count;
+	memcpy(s + n, d, (size_t)whole);
+	n += whole;
+	for (int i = whole; i < X + 1; i++)
+		s[n++] = '0';
+	if (count > X + 1) {
+		s[n++] = '.';
+		memcpy(s + n, d + X + 1, (size_t)(count - X - 1));
+		n += count - X - 1;
+	}
+	return n;
+}
+
+int nutate_format_g(char *buf, size_t cap, double x, int precision)
+{
+	int P = precision == 0 ? 1 : precision;
+	if (!isfinite(x) || P < 1 || P > 17)
+		return snprintf(buf, cap, "%.*g", precision, x);
+	char tmp[48];
+	int n = 0;
+	if (signbit(x))
+		tmp[n++] = '-';
+	if (x == 0) {
+		tmp[n++] = '0';
+		return deliver(buf, cap, tmp, n);
+	}
+	uint64_t digits;
+	int X;
+	if (significant(fabs(x), P, &digits, &X))
+		return snprintf(buf, cap, "%.*g", precision, x);
+	n += g_style(tmp + n, digits, P, X, P);
+	return deliver(buf, cap, tmp, n);
+}
+
+/* digits 10^e as the nearest double, when one IEEE operation gives it
+ * exactly (both operands exact: Clinger's fast path); -1 otherwise. */
+static int exact_decimal(uint64_t digits, int e, double *out)
+{
+	static const double p10[] = { 1e0,  1e1,  1e2,  1e3,  1e4,  1e5,
+				      1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+				      1e12, 1e13, 1e14, 1e15, 1e16, 1e17,
+				      1e18, 1e19, 1e20, 1e21, 1e22 };
+	if (digits >> 53 || e < -22 || e > 22)
+		return -1;
+	*out = e < 0 ? (double)digits / p10[-e] : (double)digits * p10[e];
+	return 0;
+}
+
+double nutate_round_g(double x, int precision)
+{
+	int P = precision == 0 ? 1 : precision;
+	uint64_t digits;
+	int X;
+	double v;
+	if (x == 0)
+		return x;
+	if (isfinite(x) && P >= 1 && P <= 17 &&
+	    !significant(fabs(x), P, &digits, &X) &&
+	    !exact_decimal(digits, X - (P - 1), &v))
+		return signbit(x) ? -v : v;
+	char text[64];
+	snprintf(text, sizeof text, "%.*g", precision, x);
+	return strtod(text, NULL);
+}
+
+double nutate_round_f(double x, int decimals)
+{
+	uint64_t m;
+	int k;
+	scaled s;
+	double v;
+	if (x == 0)
+		return x;
+	if (isfinite(x) && decimals >= 0 && decimals <= 17) {
+		split(fabs(x), &m, &k);
+		if (!scale(m, k, decimals, &s) &&
+		    !exact_decimal(nearest(s), -decimals, &v))
+			return signbit(x) ? -v : v;
+	}
+	char text[400];
+	snprintf(text, sizeof text, "%.*f", decimals, x);
+	return strtod(text, NULL);
+}
+
+/* ---- the shortest text that reads back ---- */
+
+/* The integers lo..hi (scaled by 10^p) that read back as x = m 2^k,
+ * and x itself scaled: the halfway points to the neighbours bound them,
+ * included when m is even (strtod rounds ties to even). */
+typedef struct interval {
+	uint64_t lo, hi;
+	scaled v;
+} interval;
+
+static int read_back_interval(uint64_t m, int k, int p, interval *iv)
+{
+	int lower_closer = m == (UINT64_C(1) << 52) && k > -1074;
+	u128 up = 4 * (u128)m + 2;
+	u128 down = lower_closer ? 4 * (u128)m - 1 : 4 * (u128)m - 2;
+	scaled hi, lo;
+	if (scale(m, k, p, &iv->v) || scale(up, k - 2, p, &hi) ||
+	    scale(down, k - 2, p, &lo))
+		return -1;
+	int inclusive = !(m & 1);
+	iv->lo = lo.q + !(lo.frac == EXACT && inclusive);
+	iv->hi = hi.q - (hi.frac == EXACT && !inclusive);
+	return iv->lo <= iv->hi ? 0 : -1;
+}
+
+/* The shortest digits in the interval nearest x: the digits, and the
+ * power of ten j dropped from the scaled integers. */
+static uint64_t shortest_digits(const interval *iv, int *dropped)
+{
+	uint64_t lo = iv->lo, hi = iv->hi;
+	int j = 0;
+	while ((lo + 9) / 10 <= hi / 10) {
+		lo = (lo + 9) / 10;
+		hi /= 10;
+		j++;
+	}
+	uint64_t d = pow10_u64[j], c = iv->v.q / d, rem = iv->v.q % d;
+	int up;
+	if (j == 0)
+		up = iv->v.frac == ABOVE_HALF ||
+		     (iv->v.frac == HALF && (c & 1));
+	else
+		up = rem > d / 2 ||
+		     (rem == d / 2 && (iv->v.frac != EXACT || (c & 1)));
+	c += up;
+	*dropped = j;
+	return c < lo ? lo : c > hi ? hi : c;
+}
+
+/* The shortest digits by printf, for numbers outside the exact range
+ * (subnormals, beyond 10^-13 .. 10^18): the fewest %e digits that read
+ * back.  The text's length. */
+static int shortest_by_printf(char *s, double a)
+{
+	char e[40];
+	int P = 1;
+	for (; P < 17; P++) {
+		snprintf(e, sizeof e, "%.*e", P - 1, a);
+		if (strtod(e, NULL) == a)
+			break;
+	}
+	snprintf(e, sizeof e, "%.*e", P - 1, a);
+	uint64_t digits = 0;
+	const char *c = e;
+	for (; *c != 'e'; c++)
+		if (*c != '.')
+			digits = digits * 10 + (uint64_t)(*c - '0');
+	return g_style(s, digits, P, atoi(c + 1), 16);
+}
+
+int nutate_format_shortest(char *buf, size_t cap, double x)
+{
+	if (!isfinite(x))
+		return snprintf(buf, cap, isnan(x) ? "nan" : x < 0 ? "-inf"
+								   : "inf");
+	char tmp[48];
+	int n = 0;
+	if (signbit(x))
+		tmp[n++] = '-';
+	if (x == 0) {
+		tmp[n++] = '0';
+		return deliver(buf, cap, tmp, n);
+	}
+	uint64_t m;
+	int k, j;
+	split(fabs(x), &m, &k);
+	int E = decimal_exponent_estimate(m, k), p = 17 - E;
+	interval iv;
+	if (read_back_interval(m, k, p, &iv)) {
+		n += shortest_by_printf(tmp + n, fabs(x));
+		return deliver(buf, cap, tmp, n);
+	}
+	uint64_t c = shortest_digits(&iv, &j);
+	int count = digit_count(c);
+	n += g_style(tmp + n, c, count, count - 1 + j - p, 16);
+	return deliver(buf, cap, tmp, n);
+}
