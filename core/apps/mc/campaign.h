@@ -78,14 +78,14 @@ int mc_stop_asked(const campaign *cp);
 
 /* ---- mc_csv.c ---- */
 
-/* A number as mc.csv writes it: the printf format of each column. */
-extern const char *const mc_out_format[N_OUT];
+/* A number as mc.csv writes it: the decimals of each column ("%.*f"). */
+extern const int mc_out_decimals[N_OUT];
 /* "ft" or "m", following [output] units. */
 const char *mc_len_unit(const campaign *cp);
 /* The row's numbers in the units mc.csv writes them in. */
 void mc_out_values(const campaign *cp, const nt_mc_row *r, double v[N_OUT]);
-/* v written with fmt and read back. */
-double mc_as_written(double v, const char *fmt);
+/* v written with column k's decimals and read back. */
+double mc_as_written(double v, int k);
 /* msg as one CSV field (malloc'ed): its CR and LF made blanks (a row
  * is one line), then nutate_quote_csv (quoted when it holds a comma, a
  * quote or a blank at an end). */

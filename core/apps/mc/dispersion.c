@@ -257,7 +257,7 @@ void nt_dispersion_draw(const nt_dispersion *d, uint64_t run, double *values)
 
 void nt_dispersion_value_text(double v, char *buf, size_t len)
 {
-	snprintf(buf, len, "%.12g", v);
+	nutate_format_g(buf, len, v, NT_DISPERSION_DIGITS);
 }
 
 void nt_dispersion_reals(const nt_dispersion *d, const double *values,
@@ -265,14 +265,13 @@ void nt_dispersion_reals(const nt_dispersion *d, const double *values,
 {
 	for (size_t j = 0; j < d->n; j++) {
 		const nt_dispersed *p = &d->p[j];
-		char text[64];
-		nt_dispersion_value_text(values[j], text, sizeof text);
 		out[j] = (nutate_real){
 			.section = p->section,
 			.key = p->key,
 			.component = p->component < 0 ? 0
 						      : (size_t)p->component,
-			.si = strtod(text, NULL) * p->factor,
+			.si = nutate_round_g(values[j],
+					     NT_DISPERSION_DIGITS) * p->factor,
 		};
 	}
 }

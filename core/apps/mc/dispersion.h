@@ -133,14 +133,18 @@ void nt_dispersion_free(nt_dispersion *d);
 /* Run `run`'s values, one per parameter, in each parameter's unit. */
 void nt_dispersion_draw(const nt_dispersion *d, uint64_t run, double *values);
 
-/* The text of a drawn value as it is applied and written to mc.csv
- * ("%.12g": the CSV value reproduces the run exactly). */
+/* The significant digits of a drawn value as it is applied and written
+ * to mc.csv ("%.12g": the CSV value reproduces the run exactly). */
+#define NT_DISPERSION_DIGITS 12
+
+/* The text of a drawn value as it is applied and written to mc.csv. */
 void nt_dispersion_value_text(double v, char *buf, size_t len);
 
 /* The run's values as the numbers that their overrides give, one per
  * dispersed value, for nutate_model_set_reals: VALUE as mc.csv writes it
- * (nt_dispersion_value_text), read back, times the unit's factor, as the
- * config's reader computes "VALUE UNIT".  The names point into d. */
+ * (nt_dispersion_value_text) read back (nutate_round_g, no text), times
+ * the unit's factor, as the config's reader computes "VALUE UNIT".  The
+ * names point into d. */
 void nt_dispersion_reals(const nt_dispersion *d, const double *values,
 			 nutate_real *out);
 

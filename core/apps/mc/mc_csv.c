@@ -24,8 +24,7 @@ static double len_out(const campaign *cp, double si)
 	return cp->imperial ? si / 0.3048 : si;
 }
 
-const char *const mc_out_format[N_OUT] = { "%.6f", "%.9f", "%.9f",
-					  "%.4f", "%.4f", "%.4f" };
+const int mc_out_decimals[N_OUT] = { 6, 9, 9, 4, 4, 4 };
 
 void mc_out_values(const campaign *cp, const nt_mc_row *r, double v[N_OUT])
 {
@@ -37,25 +36,65 @@ void mc_out_values(const campaign *cp, const nt_mc_row *r, double v[N_OUT])
 	v[5] = len_out(cp, r->speed);
 }
 
-double mc_as_written(double v, const char *fmt)
+double mc_as_written(double v, int k)
 {
-	char b[64];
-	snprintf(b, sizeof b, fmt, v);
-	return strtod(b, NULL);
+	return nutate_round_f(v, mc_out_decimals[k]);
 }
 
-/* "run,input,...," */
-static char *row_prefix(const campaign *cp, uint64_t run, const double *vals)
+/* A row being written: text appended, growing as needed. */
+typedef struct row_text {
+	char *s;
+	size_t n, cap;
+} row_text;
+
+static void text_room(row_text *l, size_t more)
 {
-	size_t cap = 32 + 32 * cp->disp.n, n = 0;
-	char *s = xrealloc(NULL, cap);
-	n += (size_t)snprintf(s, cap, "%llu,", (unsigned long long)run);
-	for (size_t j = 0; j < cp->disp.n; j++) {
-		char v[64];
-		nt_dispersion_value_text(vals[j], v, sizeof v);
-		n += (size_t)snprintf(s + n, cap - n, "%s,", v);
+	if (l->n + more + 1 <= l->cap)
+		return;
+	l->cap = 2 * (l->n + more + 1);
+	l->s = xrealloc(l->s, l->cap);
+}
+
+static void text_add(row_text *l, const char *t, size_t len)
+{
+	text_room(l, len);
+	memcpy(l->s + l->n, t, len);
+	l->n += len;
+	l->s[l->n] = '\0';
+}
+
+static void text_str(row_text *l, const char *t)
+{
+	text_add(l, t, strlen(t));
+}
+
+/* The number as nutate_format_f writes it with `decimals`, or, for
+ * decimals < 0, as nutate_format_g with -decimals digits. */
+static void text_number(row_text *l, double v, int decimals)
+{
+	text_room(l, 64);
+	size_t room = l->cap - l->n;
+	int n = decimals >= 0 ? nutate_format_f(l->s + l->n, room, v, decimals)
+			      : nutate_format_g(l->s + l->n, room, v, -decimals);
+	if ((size_t)n >= room) { /* a huge %f: printf's own length */
+		text_room(l, (size_t)n);
+		room = l->cap - l->n;
+		n = decimals >= 0 ? nutate_format_f(l->s + l->n, room, v,
+						    decimals)
+				  : nutate_format_g(l->s + l->n, room, v,
+						    -decimals);
 	}
-	return s;
+	l->n += (size_t)n;
+}
+
+static void text_unsigned(row_text *l, unsigned long long v)
+{
+	char b[24];
+	size_t i = sizeof b;
+	do
+		b[--i] = (char)('0' + v % 10);
+	while (v /= 10);
+	text_add(l, b + i, sizeof b - i);
 }
 
 char *mc_csv_cell(const char *msg)
@@ -75,27 +114,40 @@ char *mc_csv_cell(const char *msg)
 	return q;
 }
 
-char *mc_csv_row(const campaign *cp, const nt_mc_row *r)
+/* "run,input,...," of run's drawn inputs, into a new line. */
+static row_text row_prefix(const campaign *cp, uint64_t run)
 {
 	double vals[64];
-	nt_dispersion_draw(&cp->disp, r->run, vals);
-	char *prefix = row_prefix(cp, r->run, vals);
-	char body[512];
-	int n = snprintf(body, sizeof body, "%s,", nt_outcome_name(r->status));
+	nt_dispersion_draw(&cp->disp, run, vals);
+	row_text l = { xrealloc(NULL, 256), 0, 256 };
+	text_unsigned(&l, (unsigned long long)run);
+	text_add(&l, ",", 1);
+	for (size_t j = 0; j < cp->disp.n; j++) {
+		text_number(&l, vals[j], -NT_DISPERSION_DIGITS);
+		text_add(&l, ",", 1);
+	}
+	return l;
+}
+
+char *mc_csv_row(const campaign *cp, const nt_mc_row *r)
+{
 	double v[N_OUT];
+	row_text l = row_prefix(cp, r->run);
+	text_str(&l, nt_outcome_name(r->status));
+	text_add(&l, ",", 1);
 	mc_out_values(cp, r, v);
 	for (int k = 0; k < N_OUT; k++) {
 		if (r->status == NT_OUTCOME_OK)
-			n += snprintf(body + n, sizeof body - (size_t)n,
-				      mc_out_format[k], v[k]);
-		n += snprintf(body + n, sizeof body - (size_t)n, ",");
+			text_number(&l, v[k], mc_out_decimals[k]);
+		text_add(&l, ",", 1);
 	}
+	text_unsigned(&l, (unsigned long long)r->rhs_evaluations);
+	text_add(&l, ",", 1);
 	char *msg = mc_csv_cell(r->message);
-	char *line = xprintf("%s%s%llu,%s\n", prefix, body,
-			     (unsigned long long)r->rhs_evaluations, msg);
+	text_str(&l, msg);
 	free(msg);
-	free(prefix);
-	return line;
+	text_add(&l, "\n", 1);
+	return l.s;
 }
 
 void mc_csv_header(campaign *cp)
@@ -140,6 +192,50 @@ static const char *message_cell(const char *p)
 	return NULL;
 }
 
+/* The number of the n characters at p when they are exactly what
+ * "%.*f" with `decimals` writes: -1 if not.  A text of at most 15 digits
+ * is read exactly by one division (both operands exact), and is what
+ * "%.*f" writes of the number read; longer ones go to strtod and are
+ * written again to compare. */
+static int fixed_number(const char *p, size_t n, int decimals, double *v)
+{
+	static const double tens[] = { 1, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6,
+				       1e7, 1e8, 1e9, 1e10, 1e11, 1e12,
+				       1e13, 1e14, 1e15, 1e16, 1e17 };
+	const char *s = p, *end = p + n;
+	int neg = s < end && *s == '-';
+	s += neg;
+	size_t whole = 0;
+	while (s + whole < end && s[whole] >= '0' && s[whole] <= '9')
+		whole++;
+	if (whole == 0 || (whole > 1 && *s == '0'))
+		return -1;
+	const char *frac = s + whole + (decimals > 0);
+	if ((decimals > 0 && s[whole] != '.') ||
+	    frac + decimals != end || decimals > 17)
+		return -1;
+	for (const char *c = frac; c < end; c++)
+		if (*c < '0' || *c > '9')
+			return -1;
+	if (whole + (size_t)decimals > 15) {
+		char b[64], *e;
+		*v = strtod(p, &e);
+		return e == end && isfinite(*v) &&
+			       nutate_format_f(b, sizeof b, *v, decimals) ==
+				       (int)n &&
+			       strncmp(b, p, n) == 0
+			       ? 0
+			       : -1;
+	}
+	uint64_t digits = 0;
+	for (const char *c = s; c < end; c++)
+		if (*c != '.')
+			digits = digits * 10 + (uint64_t)(*c - '0');
+	*v = (double)digits / tens[decimals];
+	*v = neg ? -*v : *v;
+	return 0;
+}
+
 int mc_csv_parse(const campaign *cp, const char *line, int *status,
 		 double v[N_OUT])
 {
@@ -176,11 +272,7 @@ int mc_csv_parse(const campaign *cp, const char *line, int *status,
 			p += 1;
 			continue;
 		}
-		char *end, b[64];
-		v[k] = strtod(p, &end);
-		if (end != p + n || !isfinite(v[k]) ||
-		    snprintf(b, sizeof b, mc_out_format[k], v[k]) != (int)n ||
-		    strncmp(b, p, n) != 0)
+		if (fixed_number(p, n, mc_out_decimals[k], &v[k]))
 			return -1;
 		p += n + 1;
 	}
@@ -237,11 +329,9 @@ static int check_line(const campaign *cp, const char *line, size_t lineno,
 	if (cp->lines[*run])
 		return nutate_error_set(err, "%s:%zu: run %llu appears twice",
 					path, lineno, *run);
-	double vals[64];
-	nt_dispersion_draw(&cp->disp, *run, vals);
-	char *prefix = row_prefix(cp, *run, vals);
-	int same = strncmp(line, prefix, strlen(prefix)) == 0;
-	free(prefix);
+	row_text prefix = row_prefix(cp, *run);
+	int same = strncmp(line, prefix.s, prefix.n) == 0;
+	free(prefix.s);
 	if (!same)
 		return nutate_error_set(err, "%s:%zu: run %llu's inputs are "
 					"not the draws of seed %llu (another "

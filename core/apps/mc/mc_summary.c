@@ -74,8 +74,8 @@ int mc_results_gather(const campaign *cp, mc_results *r)
 	if (cp->nominal.status == NT_OUTCOME_OK) {
 		double v[N_OUT];
 		mc_out_values(cp, &cp->nominal, v);
-		r->nominal[0] = mc_as_written(v[3], mc_out_format[3]);
-		r->nominal[1] = mc_as_written(v[4], mc_out_format[4]);
+		r->nominal[0] = mc_as_written(v[3], 3);
+		r->nominal[1] = mc_as_written(v[4], 4);
 		r->has_nominal = 1;
 	}
 	mean_sigma(r->t, r->n_ok, &r->mt, &r->st_t);
@@ -140,7 +140,7 @@ static void write_runs(FILE *f, const campaign *cp, const mc_results *r)
 		const char *units[N_OUT] = { "s", "deg", "deg", l, l, lv };
 		for (int k = 0; k < N_OUT; k++) {
 			char b[64];
-			snprintf(b, sizeof b, mc_out_format[k], v[k]);
+			nutate_format_f(b, sizeof b, v[k], mc_out_decimals[k]);
 			fprintf(f, "%s = %s %s\n", keys[k], b, units[k]);
 		}
 	} else {
