@@ -159,6 +159,7 @@ static const nt_plugin_desc desc = {
 	.destroy = destroy,
 	.guards = guards,
 	.ops = &ops,
+	.flags = NT_PLUGIN_NO_HOST_MASS, /* keeps the length and diameter, not the mass */
 };
 
 NT_EXPORT const nt_plugin_desc *nt_plugin_query(uint32_t index)

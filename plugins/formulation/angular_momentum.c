@@ -196,6 +196,7 @@ static const nt_plugin_desc desc = {
 	.create = create,
 	.destroy = destroy,
 	.ops = &ops,
+	.flags = NT_PLUGIN_NO_HOST_MASS, /* keeps the inertia, not the mass */
 };
 
 NT_EXPORT const nt_plugin_desc *nt_plugin_query(uint32_t index)

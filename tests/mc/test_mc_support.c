@@ -110,6 +110,49 @@ static void test_set_reals_as_text(void **state)
 	nutate_model_free(m);
 }
 
+/* A new mass alone re-creates no plugin that promises to keep nothing of
+ * it (NT_PLUGIN_NO_HOST_MASS: thesis-cone, the formulations); the
+ * flights must still be those of models built with the same values as
+ * text, also when a spared plugin's own section changes with the mass,
+ * and when the geometry those plugins keep changes next. */
+static void test_set_reals_mass_only(void **state)
+{
+	(void)state;
+	nutate_error err = { 0 };
+	double f_slug, f_ft;
+	assert_int_equal(nutate_unit_factor("slug", &f_slug, &err), 0);
+	assert_int_equal(nutate_unit_factor("ft", &f_ft, &err), 0);
+	nutate_model *m = model_with(NULL, 0);
+	struct {
+		nutate_real v[2];
+		size_t n;
+		const char *text[3];
+		size_t n_text;
+	} steps[] = {
+		{ { { "vehicle", "mass", 0, 49.5 * f_slug } }, 1,
+		  { "vehicle.mass=49.5 slug" }, 1 },
+		{ { { "vehicle", "mass", 0, 50.5 * f_slug },
+		    { "aero", "turbulence_factor", 0, 4 } }, 2,
+		  { "vehicle.mass=50.5 slug", "aero.turbulence_factor=4" }, 2 },
+		{ { { "vehicle", "length", 0, 7 * f_ft } }, 1,
+		  { "vehicle.mass=50.5 slug", "aero.turbulence_factor=4",
+		    "vehicle.length=7 ft" }, 3 },
+	};
+	nutate_event last = impact_of(m);
+	for (size_t k = 0; k < sizeof steps / sizeof steps[0]; k++) {
+		assert_int_equal(nutate_model_set_reals(m, steps[k].v,
+							steps[k].n, &err), 0);
+		nutate_model *by_text = model_with(steps[k].text,
+						   steps[k].n_text);
+		nutate_event a = impact_of(m), b = impact_of(by_text);
+		assert_same_impact(&a, &b);
+		assert_true(a.t != last.t); /* each step changed the flight */
+		last = a;
+		nutate_model_free(by_text);
+	}
+	nutate_model_free(m);
+}
+
 static void test_set_reals_refused(void **state)
 {
 	(void)state;
@@ -173,6 +216,7 @@ int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_set_reals_as_text),
+		cmocka_unit_test(test_set_reals_mass_only),
 		cmocka_unit_test(test_set_reals_refused),
 		cmocka_unit_test(test_context_and_initial_state),
 	};

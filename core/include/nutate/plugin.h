@@ -433,6 +433,12 @@ typedef struct nt_plugin_desc {
  * change between flights (nutate_model_set). */
 #define NT_PLUGIN_NO_HOST_DATA (1u << 0)
 
+/* An instance keeps nothing derived from host->vehicle->mass (create()
+ * may read the geometry and the inertia): the host need not create it
+ * again when only the mass changes between flights, as a dispersion of
+ * the mass does. */
+#define NT_PLUGIN_NO_HOST_MASS (1u << 1)
+
 /* The size of the descriptor at each minor version.  A minor that
  * appends members adds its own NT_PLUGIN_DESC_SIZE_1_N, and hosts hold a
  * plugin to the size of the minor it was built for, never to their own

@@ -22,96 +22,67 @@ NUTATE_API void nutate_model_initial_state(const nutate_model *m,
 }
 
 /* ---- several numbers at once ----
- * Every value is first stored in its section's validated view (range
- * checked there), and then each section changed is applied once, by
- * nt_model_set_real of its last value: a core section is read again
- * ([vehicle] and [planet] re-create every plugin that may keep what it
- * read of them, from views that already hold the new values, so their
+ * Each value's section is found once (its target).  Every value is then
+ * stored in its section's validated view (range checked there), and each
+ * section changed is applied once: a core section is read again
+ * ([vehicle] and [planet] re-create the plugins that may keep what
+ * changed of them, from views that already hold the new values, so their
  * sections need nothing more), and a plugin's section re-creates that
  * plugin. */
 
-/* The view of section's numbers, or NULL. */
-static nt_config *section_view(nt_model *m, const char *section)
+/* Where a value goes: a core section (core >= 0) or a plugin's slot. */
+typedef struct target {
+	int core;
+	nt_slot *slot;
+	nt_config *cfg;	     /* the section's view */
+	unsigned generation; /* the slot's, before: whether [vehicle]
+			      * re-created it meanwhile */
+} target;
+
+static int same_section(const target *a, const target *b)
 {
-	int core = nt_core_section_index(section);
-	if (core >= 0)
-		return m->core_cfg[core];
-	if (strcmp(section, "atmosphere") == 0)
-		return m->atmosphere.cfg;
-	if (strcmp(section, "aero") == 0)
-		return m->aero.cfg;
-	if (strcmp(section, "policy") == 0)
-		return m->policy.cfg;
-	if (strncmp(section, "formulation.", 12) != 0)
-		return NULL;
-	int k = nt_model_find_formulation(m, section + 12);
-	return k < 0 ? NULL : m->forms[k].slot.cfg;
+	return a->cfg == b->cfg;
 }
 
-/* Whether re-creating every plugin for a changed [vehicle] or [planet]
- * re-creates the plugin of `section` too (it may keep what it read of
- * them: see NT_PLUGIN_NO_HOST_DATA). */
-static int recreated_with_core(nt_model *m, const char *section)
+static int find_targets(nt_model *m, const nutate_real *values, size_t n,
+			target *t, nt_err *err)
 {
-	const nt_slot *slot =
-		strcmp(section, "atmosphere") == 0 ? &m->atmosphere
-		: strcmp(section, "aero") == 0	   ? &m->aero
-		: strcmp(section, "policy") == 0   ? &m->policy
-						   : NULL;
-	if (!slot && strncmp(section, "formulation.", 12) == 0) {
-		int k = nt_model_find_formulation(m, section + 12);
-		slot = k < 0 ? NULL : &m->forms[k].slot;
+	for (size_t i = 0; i < n; i++) {
+		int owner;
+		t[i] = (target){ nt_core_section_index(values[i].section),
+				 NULL, NULL, 0 };
+		if (t[i].core >= 0) {
+			t[i].cfg = m->core_cfg[t[i].core];
+			continue;
+		}
+		t[i].slot = nt_model_find_slot(m, values[i].section, &owner);
+		if (!t[i].slot)
+			return nt_err_set(err, "%s: the model has no section "
+					  "[%s] with numbers to set",
+					  m->ini.file, values[i].section);
+		t[i].cfg = t[i].slot->cfg;
+		t[i].generation = t[i].slot->generation;
 	}
-	return slot && !(NT_PLUGIN_FLAGS(slot->plugin->desc) &
-			 NT_PLUGIN_NO_HOST_DATA);
-}
-
-static int is_vehicle_or_planet(const char *section)
-{
-	return strcmp(section, "vehicle") == 0 ||
-	       strcmp(section, "planet") == 0;
+	return 0;
 }
 
 /* Whether values[i] is the last of its section: the one that applies
  * it. */
-static int applies(const nutate_real *v, size_t n, size_t i)
+static int applies(const target *t, size_t n, size_t i)
 {
 	for (size_t j = i + 1; j < n; j++)
-		if (strcmp(v[j].section, v[i].section) == 0)
+		if (same_section(&t[j], &t[i]))
 			return 0;
 	return 1;
 }
 
-/* Apply values[i]'s section with its current numbers. */
-static int apply(nt_model *m, const nutate_real *v, double si, nt_err *err)
-{
-	return nt_model_set_real(m, v->section, v->key, v->component, si, err);
-}
-
-/* The number values[i] replaced: the old value of its first occurrence
- * (a key given twice replaced its own new value the second time). */
-static double original(const nutate_real *v, const double *old, size_t i)
-{
-	for (size_t j = 0; j < i; j++)
-		if (strcmp(v[j].section, v[i].section) == 0 &&
-		    strcmp(v[j].key, v[i].key) == 0 &&
-		    v[j].component == v[i].component)
-			return old[j];
-	return old[i];
-}
-
 /* Every value into its section's view; *set gets how many went in. */
-static int store(nt_model *m, const nutate_real *values, size_t n,
+static int store(const nutate_real *values, const target *t, size_t n,
 		 double *old, size_t *set, nt_err *err)
 {
 	for (*set = 0; *set < n; (*set)++) {
 		const nutate_real *v = &values[*set];
-		nt_config *cfg = section_view(m, v->section);
-		if (!cfg)
-			return nt_err_set(err, "%s: the model has no section "
-					  "[%s] with numbers to set",
-					  m->ini.file, v->section);
-		if (nt_config_set_real(cfg, v->key, v->component, v->si,
+		if (nt_config_set_real(t[*set].cfg, v->key, v->component, v->si,
 				       &old[*set], err))
 			return NT_EINVAL;
 	}
@@ -119,22 +90,18 @@ static int store(nt_model *m, const nutate_real *values, size_t n,
 }
 
 /* Each section changed applied once: the core's first, so that [vehicle]
- * or [planet] re-creates the plugins once and for all. */
-static int apply_all(nt_model *m, const nutate_real *values, size_t n,
+ * or [planet] re-creates the plugins once and for all; then each plugin
+ * section they did not re-create. */
+static int apply_all(nt_model *m, const target *t, size_t n,
 		     unsigned char *applied, nt_err *err)
 {
-	int all_plugins = 0;
-	for (size_t i = 0; i < n; i++)
-		all_plugins |= is_vehicle_or_planet(values[i].section);
 	for (int pass = 0; pass < 2; pass++)
 		for (size_t i = 0; i < n; i++) {
-			const nutate_real *v = &values[i];
-			int core = nt_core_section_index(v->section) >= 0;
-			if (core != (pass == 0) || !applies(values, n, i) ||
-			    (!core && all_plugins &&
-			     recreated_with_core(m, v->section)))
+			int core = t[i].core >= 0;
+			if (core != (pass == 0) || !applies(t, n, i) ||
+			    (!core && t[i].slot->generation != t[i].generation))
 				continue;
-			if (apply(m, v, v->si, err))
+			if (nt_model_apply(m, t[i].core, t[i].slot, err))
 				return NT_EINVAL;
 			applied[i] = 1;
 		}
@@ -143,19 +110,17 @@ static int apply_all(nt_model *m, const nutate_real *values, size_t n,
 
 /* Back to the old numbers, in every view and in every section that was
  * applied with the new ones. */
-static void roll_back(nt_model *m, const nutate_real *values, size_t n,
-		      size_t set, const double *old,
+static void roll_back(nt_model *m, const nutate_real *values,
+		      const target *t, size_t n, size_t set, const double *old,
 		      const unsigned char *applied)
 {
 	nt_err ignore;
 	for (size_t i = set; i-- > 0;)
-		nt_config_set_real(section_view(m, values[i].section),
-				   values[i].key, values[i].component, old[i],
-				   NULL, &ignore);
+		nt_config_set_real(t[i].cfg, values[i].key, values[i].component,
+				   old[i], NULL, &ignore);
 	for (size_t i = 0; i < n; i++)
 		if (applied[i])
-			apply(m, &values[i], original(values, old, i),
-			      &ignore);
+			nt_model_apply(m, t[i].core, t[i].slot, &ignore);
 }
 
 NUTATE_API int nutate_model_set_reals(nutate_model *model,
@@ -164,25 +129,30 @@ NUTATE_API int nutate_model_set_reals(nutate_model *model,
 {
 	NT_ERR_OR_SCRATCH(err);
 	nt_model *m = &model->m;
-	double *old = malloc((n ? n : 1) * sizeof *old);
-	unsigned char *applied = calloc(n ? n : 1, 1);
-	size_t set = 0;
-	if (!old || !applied) {
+	size_t cap = n ? n : 1, set = 0;
+	double *old = malloc(cap * sizeof *old);
+	target *t = malloc(cap * sizeof *t);
+	unsigned char *applied = calloc(cap, 1);
+	if (!old || !t || !applied) {
 		free(old);
+		free(t);
 		free(applied);
 		return nt_err_set(err, "out of memory");
 	}
 	/* The checks before a flight, once for all the values. */
 	m->checks_deferred = 1;
-	int rc = store(m, values, n, old, &set, err);
+	int rc = find_targets(m, values, n, t, err);
 	if (rc == 0)
-		rc = apply_all(m, values, n, applied, err);
+		rc = store(values, t, n, old, &set, err);
+	if (rc == 0)
+		rc = apply_all(m, t, n, applied, err);
 	m->checks_deferred = 0;
 	if (rc == 0)
 		rc = nt_simulate_check(m, err);
 	if (rc)
-		roll_back(m, values, n, set, old, applied);
+		roll_back(m, values, t, n, set, old, applied);
 	free(old);
+	free(t);
 	free(applied);
 	return rc ? NT_EINVAL : 0;
 }

@@ -317,6 +317,19 @@ static int check_splitting(nt_model *m, nt_err *err)
 
 /* What is wrong with a guard, or NULL.  Its name becomes an event's
  * name: an [event.NAME] section of the summary and a trajectory cell. */
+/* Whether printable c may stand in a guard's name (not one of
+ * [],;#="\ that would break its section name or CSV cell). */
+static int name_char(unsigned char c)
+{
+	switch (c) {
+	case '[': case ']': case ',': case ';': case '#': case '=': case '"':
+	case '\\':
+		return 0;
+	default:
+		return 1;
+	}
+}
+
 static const char *guard_problem(const nt_guard *g, char *buf, size_t len)
 {
 	if (g->quantity < NT_Q_TIME || g->quantity > NT_Q_MACH)
@@ -341,7 +354,7 @@ static const char *guard_problem(const nt_guard *g, char *buf, size_t len)
 		       buf;
 	for (const char *p = g->name; *p; p++) {
 		unsigned char c = (unsigned char)*p;
-		if (c <= ' ' || c == 0x7F || strchr("[],;#=\"\\", c))
+		if (c <= ' ' || c == 0x7F || !name_char(c))
 			return snprintf(buf, len, "has a name with %s%c%s "
 					"(0x%02X): '%s' would not stay one "
 					"section name or CSV cell",
@@ -488,12 +501,12 @@ void nt_model_free(nt_model *m)
 /* ---- changing a built model ---------------------------------------------
  * A plugin keeps what create() read, so a changed section re-creates its
  * plugin; [vehicle] and [planet] reach every plugin through the host
- * table, so they re-create all.  New instances are made before the old
- * ones go, so that a failure leaves the model as it was. */
+ * table, so they re-create every plugin that may keep what changed of
+ * them (NT_PLUGIN_NO_HOST_DATA, and NT_PLUGIN_NO_HOST_MASS for a new mass
+ * alone, spare the others).  New instances are made before the old ones
+ * go, so that a failure leaves the model as it was. */
 
-/* The slot of plugin section `section`, or NULL; *owner its guard owner
- * (-1: a formulation, which declares none). */
-static nt_slot *find_slot(nt_model *m, const char *section, int *owner)
+nt_slot *nt_model_find_slot(nt_model *m, const char *section, int *owner)
 {
 	*owner = -1;
 	if (strcmp(section, "atmosphere") == 0)
@@ -561,6 +574,7 @@ static int swap_instances(nt_model *m, nt_instance **fresh, size_t n,
 			nt_slot *slot = slot_at(m, i, &owner);
 			nt_instance *t = slot->inst;
 			slot->inst = fresh[i];
+			slot->generation++;
 			fresh[i] = t;
 		}
 	int rc = check_instances(m, err);
@@ -569,6 +583,7 @@ static int swap_instances(nt_model *m, nt_instance **fresh, size_t n,
 			nt_slot *slot = slot_at(m, i, &owner);
 			nt_instance *t = slot->inst;
 			slot->inst = fresh[i];
+			slot->generation--;
 			fresh[i] = t;
 		}
 	if (rc) {
@@ -585,13 +600,13 @@ static int swap_instances(nt_model *m, nt_instance **fresh, size_t n,
 	return rc;
 }
 
-/* Re-create the plugin of `only` (with cfg), or every plugin that may
- * keep what it read of the vehicle or the planet (only NULL, each with
- * its own view). */
+/* Re-create the plugin of `only` (with cfg), or (only NULL, each with
+ * its own view) every plugin that may keep what changed of the vehicle or
+ * the planet: all but those promising one of the flags `spared`. */
 static int recreate(nt_model *m, const nt_slot *only, const nt_config *cfg,
-		    nt_err *err)
+		    uint32_t spared, nt_err *err)
 {
-	size_t n = m->n_forms + 3;
+	size_t n = m->n_forms + 3, made = 0;
 	nt_instance **fresh = calloc(n, sizeof *fresh);
 	if (!fresh)
 		return nt_err_set(err, "out of memory");
@@ -599,20 +614,35 @@ static int recreate(nt_model *m, const nt_slot *only, const nt_config *cfg,
 	for (size_t i = 0; rc == 0 && i < n; i++) {
 		nt_slot *slot = slot_at(m, i, &owner);
 		if ((only && slot != only) ||
-		    (!only && (NT_PLUGIN_FLAGS(slot->plugin->desc) &
-			       NT_PLUGIN_NO_HOST_DATA)))
+		    (!only && (NT_PLUGIN_FLAGS(slot->plugin->desc) & spared)))
 			continue;
 		const nt_config *c = only ? cfg : slot->cfg;
 		rc = instantiate(m, nt_config_section(c), slot, c, &fresh[i],
 				 err);
+		made++;
 	}
-	if (rc == 0)
+	if (rc == 0 && made == 0) /* nothing to swap in: the flight's check */
+		rc = m->checks_deferred ? 0 : nt_simulate_check(m, err);
+	else if (rc == 0)
 		rc = swap_instances(m, fresh, n, err);
 	for (size_t i = 0; rc && i < n; i++)
 		if (fresh[i])
 			slot_at(m, i, &owner)->plugin->desc->destroy(fresh[i]);
 	free(fresh);
 	return rc;
+}
+
+/* The promises that spare a plugin re-creation after the core's values
+ * went from `old` to `now`: keeping nothing of the vehicle and the planet
+ * always; keeping nothing of the mass when nothing else changed. */
+static uint32_t spared_by(const nt_settings *old, const nt_settings *now)
+{
+	nt_vehicle v = old->vehicle;
+	v.mass = now->vehicle.mass;
+	int mass_only = memcmp(&v, &now->vehicle, sizeof v) == 0 &&
+			memcmp(&old->planet, &now->planet, sizeof old->planet) ==
+				0;
+	return NT_PLUGIN_NO_HOST_DATA | (mass_only ? NT_PLUGIN_NO_HOST_MASS : 0);
 }
 
 /* Core section `index` read again from cfg. */
@@ -630,7 +660,8 @@ static int apply_core(nt_model *m, int index, const nt_config *cfg,
 		rc = nt_settings_check(&m->settings, views, err);
 	if (rc == 0 && (strcmp(name, "vehicle") == 0 ||
 			strcmp(name, "planet") == 0))
-		rc = recreate(m, NULL, NULL, err);
+		rc = recreate(m, NULL, NULL, spared_by(&old, &m->settings),
+			      err);
 	else if (rc == 0 && strcmp(name, "simulation") == 0)
 		rc = check_splitting(m, err);
 	if (rc == 0 && strcmp(name, "vehicle") && strcmp(name, "planet") &&
@@ -659,7 +690,7 @@ static int rebuild_section(nt_model *m, const char *section, int core,
 			 : slot_config(m, section, slot, &cfg, err);
 	if (rc == 0)
 		rc = core >= 0 ? apply_core(m, core, cfg, err)
-			       : recreate(m, slot, cfg, err);
+			       : recreate(m, slot, cfg, 0, err);
 	if (rc) {
 		nt_config_free(cfg);
 		return NT_EINVAL;
@@ -732,7 +763,7 @@ int nt_model_set(nt_model *m, const char *section, const char *key,
 		 const char *value, nt_err *err)
 {
 	int owner, core = nt_core_section_index(section);
-	nt_slot *slot = core < 0 ? find_slot(m, section, &owner) : NULL;
+	nt_slot *slot = core < 0 ? nt_model_find_slot(m, section, &owner) : NULL;
 	if (core < 0 && !slot && is_app_section(m, section))
 		return nt_ini_set(&m->ini, section, key, value, err);
 	if (core < 0 && !slot)
@@ -825,11 +856,17 @@ int nt_model_sync_doc(nt_model *m, nt_err *err)
 	return rc;
 }
 
+int nt_model_apply(nt_model *m, int core, nt_slot *slot, nt_err *err)
+{
+	return core >= 0 ? apply_core(m, core, m->core_cfg[core], err)
+			 : recreate(m, slot, slot->cfg, 0, err);
+}
+
 int nt_model_set_real(nt_model *m, const char *section, const char *key,
 		      size_t component, double si, nt_err *err)
 {
 	int owner, core = nt_core_section_index(section);
-	nt_slot *slot = core < 0 ? find_slot(m, section, &owner) : NULL;
+	nt_slot *slot = core < 0 ? nt_model_find_slot(m, section, &owner) : NULL;
 	if (core < 0 && !slot)
 		return nt_err_set(err, "%s: the model has no section [%s] with "
 				  "numbers to set", m->ini.file, section);
@@ -839,8 +876,7 @@ int nt_model_set_real(nt_model *m, const char *section, const char *key,
 		return NT_EINVAL;
 	/* The document learns the number when it is next read or rebuilt
 	 * from (nt_model_sync_doc): no text made between two flights. */
-	int rc = core >= 0 ? apply_core(m, core, cfg, err)
-			   : recreate(m, slot, cfg, err);
+	int rc = nt_model_apply(m, core, slot, err);
 	if (rc) {
 		nt_err ignore = { 0 };
 		nt_config_set_real(cfg, key, component, old, NULL, &ignore);

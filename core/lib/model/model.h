@@ -14,6 +14,8 @@ typedef struct nt_slot {
 	const nt_plugin_entry *plugin;
 	nt_config *cfg;
 	nt_instance *inst;
+	unsigned generation; /* counts the instances swapped in: whether a
+			      * change of [vehicle] re-created this one */
 } nt_slot;
 
 typedef struct nt_formulation_slot {
@@ -85,6 +87,16 @@ void nt_model_free(nt_model *m);
 
 /* Index of formulation instance NAME, or -1. */
 int nt_model_find_formulation(const nt_model *m, const char *name);
+
+/* The slot of plugin section `section` ("atmosphere", "formulation.NAME"
+ * ...), or NULL; *owner its guard owner (-1: a formulation, which
+ * declares none). */
+nt_slot *nt_model_find_slot(nt_model *m, const char *section, int *owner);
+
+/* Core section `core` (an index of nt_core_sections), or for core < 0
+ * the plugin of `slot`, applied again from its view: what a changed
+ * value of it reaches is rebuilt (see nt_model_set_real). */
+int nt_model_apply(nt_model *m, int core, nt_slot *slot, nt_err *err);
 
 /* Between flights: section.key = value (text), or component `component`
  * of a number already in SI.  Only what the value reaches is rebuilt: a
