@@ -209,18 +209,20 @@ static int read_velocity(nt_initial *i, const nt_config *c, nt_err *err)
 	i->has_velocity_ned = nt_config_count(c, "velocity_ned") > 0;
 	int polar = nt_config_count(c, "speed") + nt_config_count(c,
 				"flight_path_angle");
-	char where[256];
-	nt_config_key_where(c, "velocity_ned", where, sizeof where);
+	char where[256]; /* made only for an error: a flight's cost */
 	if (i->has_velocity_ned && polar)
 		return nt_err_set(err, "%s: [initial] give either velocity_ned "
 				  "or speed and flight_path_angle, not both",
-				  where);
+				  nt_config_key_where(c, "velocity_ned", where,
+						      sizeof where));
 	if (i->has_velocity_ned)
 		return nt_config_get_vector(c, "velocity_ned", i->velocity_ned,
 					    3);
 	if (polar != 2)
 		return nt_err_set(err, "%s: [initial] missing required key "
-				  "'%s' (or give velocity_ned)", where,
+				  "'%s' (or give velocity_ned)",
+				  nt_config_key_where(c, "velocity_ned", where,
+						      sizeof where),
 				  nt_config_count(c, "speed") ? "flight_path_angle"
 							      : "speed");
 	i->velocity_earth = is_earth(c, "velocity_frame");

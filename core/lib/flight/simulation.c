@@ -11,6 +11,7 @@
 #include "nutate/rotation.h"
 #include "sim.h"
 #include "splitting.h"
+#include "text.h"
 
 
 int sim_stopped(const sim *s)
@@ -310,8 +311,9 @@ int sim_record(sim *s, const double *y, nt_event_record *ev,
 {
 	nt_environment env;
 	*ev = (nt_event_record){ .t = s->t, .step = s->h };
-	snprintf(ev->name, sizeof ev->name, "%s", name ? name : "");
-	snprintf(ev->formulation, sizeof ev->formulation, "%s", sim_active(s)->name);
+	nt_text_copy(ev->name, sizeof ev->name, name ? name : "");
+	nt_text_copy(ev->formulation, sizeof ev->formulation,
+		     sim_active(s)->name);
 	int rc = sim_full_environment(s, s->t, y, &ev->state, &env);
 	nt_err aero_err; /* output only: a failure leaves NaN loads */
 	if (rc == 0)
@@ -731,7 +733,7 @@ static int check_step_count(const sim *s, nt_err *err)
 int nt_simulate_check(nt_model *m, nt_err *err)
 {
 	nt_result res = { 0 };
-	sim *s = calloc(1, sizeof *s);
+	sim *s = malloc(sizeof *s); /* zeroed by the assignment */
 	if (!s)
 		return nt_err_set(err, "out of memory");
 	*s = (sim){ .m = m, .res = &res };
