@@ -150,22 +150,46 @@ static const char digit_pairs[] =
 	"50515253545556575859606162636465666768697071727374"
 	"75767778798081828384858687888990919293949596979899";
 
-/* v's decimal digits, at least width of them (leading zeros), two at a
- * time: the count written. */
+/* Two digits of v < 100 at s. */
+static inline void put2(char *s, uint32_t v)
+{
+	memcpy(s, digit_pairs + 2 * v, 2);
+}
+
+/* The 8 digits of v < 10^8 at s, in 32-bit arithmetic. */
+static inline void put8(char *s, uint32_t v)
+{
+	uint32_t hi = v / 10000, lo = v % 10000;
+	put2(s, hi / 100);
+	put2(s + 2, hi % 100);
+	put2(s + 4, lo / 100);
+	put2(s + 6, lo % 100);
+}
+
+/* n bytes from src to dst: the short copies of this file, without a
+ * call. */
+static inline void copy_bytes(char *dst, const char *src, int n)
+{
+	for (int i = 0; i < n; i++)
+		dst[i] = src[i];
+}
+
+/* v's decimal digits, at least width of them (leading zeros): the
+ * count written.  Eight at a time. */
 static int put_digits(char *s, uint64_t v, int width)
 {
 	int n = digit_count(v);
 	if (n < width)
 		n = width;
-	int i = n;
-	while (i >= 2) {
-		const char *d = digit_pairs + 2 * (v % 100);
-		s[--i] = d[1];
-		s[--i] = d[0];
-		v /= 100;
+	char b[24];
+	put8(b + 16, (uint32_t)(v % 100000000));
+	if (n > 8) {
+		v /= 100000000;
+		put8(b + 8, (uint32_t)(v % 100000000));
+		if (n > 16)
+			put8(b, (uint32_t)(v / 100000000));
 	}
-	if (i)
-		s[0] = (char)('0' + v);
+	copy_bytes(s, b + 24 - n, n);
 	return n;
 }
 
@@ -181,12 +205,16 @@ static int decimal_exponent_estimate(uint64_t m, int k)
 	return log10_pow2(k + 63 - __builtin_clzll(m));
 }
 
-/* tmp (n bytes) into buf as snprintf would: the length. */
+/* tmp (n bytes) into buf as snprintf would: the length.  The writers
+ * write into buf itself when it has room for any of their texts (48
+ * bytes), else into a local tmp. */
 static int deliver(char *buf, size_t cap, const char *tmp, int n)
 {
-	if (cap) {
-		size_t c = (size_t)n < cap ? (size_t)n : cap - 1;
-		memcpy(buf, tmp, c);
+	if (tmp == buf) {
+		buf[n] = '\0';
+	} else if (cap) {
+		int c = (size_t)n < cap ? n : (int)cap - 1;
+		copy_bytes(buf, tmp, c);
 		buf[c] = '\0';
 	}
 	return n;
@@ -194,7 +222,7 @@ static int deliver(char *buf, size_t cap, const char *tmp, int n)
 
 int nutate_format_f(char *buf, size_t cap, double x, int decimals)
 {
-	char tmp[48];
+	char local[48], *tmp = cap >= sizeof local ? buf : local;
 	int n = 0;
 	uint64_t m;
 	int k;
@@ -213,11 +241,11 @@ int nutate_format_f(char *buf, size_t cap, double x, int decimals)
 	}
 	char digits[24];
 	int d = put_digits(digits, nearest(v), decimals + 1);
-	memcpy(tmp + n, digits, (size_t)(d - decimals));
+	copy_bytes(tmp + n, digits, d - decimals);
 	n += d - decimals;
 	if (decimals) {
 		tmp[n++] = '.';
-		memcpy(tmp + n, digits + d - decimals, (size_t)decimals);
+		copy_bytes(tmp + n, digits + d - decimals, decimals);
 		n += decimals;
 	}
 	return deliver(buf, cap, tmp, n);
@@ -275,7 +303,7 @@ static int g_style(char *s, uint64_t digits, int count, int X, int limit)
 		s[n++] = d[0];
 		if (count > 1) {
 			s[n++] = '.';
-			memcpy(s + n, d + 1, (size_t)count - 1);
+			copy_bytes(s + n, d + 1, count - 1);
 			n += count - 1;
 		}
 		s[n++] = 'e';
@@ -287,17 +315,17 @@ static int g_style(char *s, uint64_t digits, int count, int X, int limit)
 		s[n++] = '.';
 		for (int i = 0; i < -X - 1; i++)
 			s[n++] = '0';
-		memcpy(s + n, d, (size_t)count);
+		copy_bytes(s + n, d, count);
 		return n + count;
 	}
 	int whole = X + 1 < count ? X + 1 : count;
-	memcpy(s + n, d, (size_t)whole);
+	copy_bytes(s + n, d, whole);
 	n += whole;
 	for (int i = whole; i < X + 1; i++)
 		s[n++] = '0';
 	if (count > X + 1) {
 		s[n++] = '.';
-		memcpy(s + n, d + X + 1, (size_t)(count - X - 1));
+		copy_bytes(s + n, d + X + 1, count - X - 1);
 		n += count - X - 1;
 	}
 	return n;
@@ -308,7 +336,7 @@ int nutate_format_g(char *buf, size_t cap, double x, int precision)
 	int P = precision == 0 ? 1 : precision;
 	if (!isfinite(x) || P < 1 || P > 17)
 		return snprintf(buf, cap, "%.*g", precision, x);
-	char tmp[48];
+	char local[48], *tmp = cap >= sizeof local ? buf : local;
 	int n = 0;
 	if (signbit(x))
 		tmp[n++] = '-';
@@ -449,7 +477,7 @@ int nutate_format_shortest(char *buf, size_t cap, double x)
 	if (!isfinite(x))
 		return snprintf(buf, cap, isnan(x) ? "nan" : x < 0 ? "-inf"
 								   : "inf");
-	char tmp[48];
+	char local[48], *tmp = cap >= sizeof local ? buf : local;
 	int n = 0;
 	if (signbit(x))
 		tmp[n++] = '-';
