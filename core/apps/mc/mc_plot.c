@@ -13,14 +13,34 @@
 #include "campaign.h"
 #include "strlist.h"
 
+/* "X Y\n", each with `decimals` ("%.*f"): one point of a data block,
+ * without printf's cost (a line for every run). */
+static void point(FILE *f, double x, double y, int decimals)
+{
+	char b[128];
+	int n = nutate_format_f(b, sizeof b, x, decimals);
+	if (n < 0 || (size_t)n >= sizeof b - 64) { /* a huge number */
+		fprintf(f, "%.*f %.*f\n", decimals, x, decimals, y);
+		return;
+	}
+	b[n++] = ' ';
+	int m = nutate_format_f(b + n, sizeof b - (size_t)n, y, decimals);
+	if (m < 0 || (size_t)(n + m) >= sizeof b - 1) {
+		fprintf(f, "%.*f %.*f\n", decimals, x, decimals, y);
+		return;
+	}
+	b[n + m] = '\n';
+	fwrite(b, 1, (size_t)(n + m + 1), f);
+}
+
 static void circle(FILE *f, double cx, double cy, double a, double b,
 		   double th)
 {
 	for (int i = 0; i <= 180; i++) {
 		double u = 2 * M_PI * i / 180;
 		double x = a * cos(u), y = b * sin(u);
-		fprintf(f, "%.6f %.6f\n", cx + x * cos(th) - y * sin(th),
-			cy + x * sin(th) + y * cos(th));
+		point(f, cx + x * cos(th) - y * sin(th),
+		      cy + x * sin(th) + y * cos(th), 6);
 	}
 	fprintf(f, "\n\n");
 }
@@ -67,7 +87,7 @@ static void write_dat(FILE *f, const campaign *cp, const mc_results *r,
 		"# index 0: the impacts of the ok runs\n", mc_len_unit(cp));
 	double half = 0;
 	for (size_t i = 0; i < r->n_ok; i++) {
-		fprintf(f, "%.4f %.4f\n", r->x[i], r->y[i]);
+		point(f, r->x[i], r->y[i], 4);
 		half = fmax(half, fmax(fabs(r->x[i] - mx), fabs(r->y[i] - my)));
 	}
 	fprintf(f, "\n\n# index 1: the 3-sigma ellipse about the mean\n");

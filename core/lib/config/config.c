@@ -362,12 +362,19 @@ void nt_config_free(nt_config *c)
 /* The value of a single key of that type.  A repeatable key has no one
  * value: its getters are the *_at ones (a STRING's first occurrence
  * stays readable, as it always was). */
+/* Whether two keys are the same: the first letters decide most (a
+ * section's keys are looked up at every change between flights). */
+static int same_key(const char *a, const char *b)
+{
+	return a[0] == b[0] && strcmp(a, b) == 0;
+}
+
 static const nt_value *lookup(const nt_config *c, const char *key,
 			      nt_ptype type)
 {
 	for (size_t k = 0; k < c->n_params; k++) {
 		const nt_param *p = &c->params[k];
-		if (strcmp(p->key, key) != 0)
+		if (!same_key(p->key, key))
 			continue;
 		if (p->type != type || !c->values[k].text)
 			return NULL;
@@ -385,7 +392,7 @@ static const nt_value *lookup_at(const nt_config *c, const char *key,
 {
 	for (size_t k = 0; k < c->n_params; k++) {
 		const nt_param *p = &c->params[k];
-		if (strcmp(p->key, key) != 0)
+		if (!same_key(p->key, key))
 			continue;
 		if (p->type != type || !(p->flags & NT_P_REPEATABLE) ||
 		    i >= c->values[k].n_occ)
@@ -488,7 +495,7 @@ size_t nt_config_count(const nt_config *c, const char *key)
 	 * the whole INI, which re-reading a section between flights does
 	 * for every optional key). */
 	for (size_t k = 0; k < c->n_params; k++)
-		if (strcmp(c->params[k].key, key) == 0 &&
+		if (same_key(c->params[k].key, key) &&
 		    !(c->params[k].flags & NT_P_REPEATABLE))
 			return c->values[k].entry != NULL;
 	return nt_ini_count(c->ini, c->section, key);
@@ -535,7 +542,7 @@ int nt_config_set_real(nt_config *c, const char *key, size_t component,
 {
 	for (size_t k = 0; k < c->n_params; k++) {
 		const nt_param *p = &c->params[k];
-		if (strcmp(p->key, key) != 0)
+		if (!same_key(p->key, key))
 			continue;
 		size_t n = p->type == NT_P_VECTOR ? p->count : 1;
 		if ((p->type != NT_P_REAL && p->type != NT_P_VECTOR) ||
