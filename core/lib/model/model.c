@@ -315,8 +315,6 @@ static int check_splitting(nt_model *m, nt_err *err)
 	return 0;
 }
 
-/* What is wrong with a guard, or NULL.  Its name becomes an event's
- * name: an [event.NAME] section of the summary and a trajectory cell. */
 /* Whether printable c may stand in a guard's name (not one of
  * [],;#="\ that would break its section name or CSV cell). */
 static int name_char(unsigned char c)
@@ -330,6 +328,8 @@ static int name_char(unsigned char c)
 	}
 }
 
+/* What is wrong with a guard, or NULL.  Its name becomes an event's
+ * name: an [event.NAME] section of the summary and a trajectory cell. */
 static const char *guard_problem(const nt_guard *g, char *buf, size_t len)
 {
 	if (g->quantity < NT_Q_TIME || g->quantity > NT_Q_MACH)
@@ -537,11 +537,23 @@ static nt_slot *slot_at(nt_model *m, size_t i, int *owner)
 	return NULL;
 }
 
-/* What depends on the instances: dimensions, policy names, guards. */
-static int check_instances(nt_model *m, nt_err *err)
+/* What depends on the instances swapped in (fresh[i] non-NULL for
+ * slot_at(i), of n): the formulations' dimensions, the policy's names of
+ * them, the guards of the plugins that declare them. */
+static int check_instances(nt_model *m, nt_instance *const *fresh, size_t n,
+			   nt_err *err)
 {
+	int names = 0, rc = 0, owner;
+	for (size_t i = 0; i < n; i++) {
+		if (!fresh[i])
+			continue;
+		slot_at(m, i, &owner);
+		names |= owner < 0 || owner == NT_OWNER_POLICY;
+	}
 	for (size_t i = 0; i < m->n_forms; i++) {
 		nt_formulation_slot *f = &m->forms[i];
+		if (!fresh[2 + i])
+			continue;
 		f->dim = f->ops->dimension(f->slot.inst);
 		if (f->dim < 13 || f->dim > 64)
 			return nt_err_set(err, "[formulation.%s]: formulation "
@@ -549,24 +561,23 @@ static int check_instances(nt_model *m, nt_err *err)
 					  "supported)", f->name,
 					  f->slot.plugin->desc->name, f->dim);
 	}
-	int rc = check_policy_names(m, err);
-	if (rc == 0)
+	if (names)
+		rc = check_policy_names(m, err);
+	if (rc == 0 && names)
 		rc = check_splitting(m, err);
-	for (int o = 0; rc == 0 && o < NT_OWNERS; o++) {
-		const nt_slot *slot = o == NT_OWNER_ATMOSPHERE ? &m->atmosphere
-				    : o == NT_OWNER_AERO       ? &m->aero
-							       : &m->policy;
-		rc = collect_guards(m, o, slot, err);
+	for (size_t i = 0; rc == 0 && i < n; i++) {
+		nt_slot *slot = slot_at(m, i, &owner);
+		if (fresh[i] && owner >= 0)
+			rc = collect_guards(m, owner, slot, err);
 	}
 	if (rc == 0 && !m->checks_deferred)
 		rc = nt_simulate_check(m, err);
 	return rc;
 }
 
-/* Swap in the instances fresh[i] for slot_at(i) (NULL: keep); check; on
- * failure swap back.  The instances that lost are destroyed. */
-static int swap_instances(nt_model *m, nt_instance **fresh, size_t n,
-			  nt_err *err)
+/* The instances of fresh[i] and slot_at(i) (of n) exchanged, for the
+ * non-NULL ones. */
+static void exchange(nt_model *m, nt_instance **fresh, size_t n, int sign)
 {
 	int owner;
 	for (size_t i = 0; i < n; i++)
@@ -574,23 +585,25 @@ static int swap_instances(nt_model *m, nt_instance **fresh, size_t n,
 			nt_slot *slot = slot_at(m, i, &owner);
 			nt_instance *t = slot->inst;
 			slot->inst = fresh[i];
-			slot->generation++;
+			slot->generation += (unsigned)sign;
 			fresh[i] = t;
 		}
-	int rc = check_instances(m, err);
-	for (size_t i = 0; rc && i < n; i++)
-		if (fresh[i]) {
-			nt_slot *slot = slot_at(m, i, &owner);
-			nt_instance *t = slot->inst;
-			slot->inst = fresh[i];
-			slot->generation--;
-			fresh[i] = t;
-		}
+}
+
+/* Swap in the instances fresh[i] for slot_at(i) (NULL: keep); check; on
+ * failure swap back.  The instances that lost are destroyed. */
+static int swap_instances(nt_model *m, nt_instance **fresh, size_t n,
+			  nt_err *err)
+{
+	exchange(m, fresh, n, 1);
+	int rc = check_instances(m, fresh, n, err);
 	if (rc) {
+		exchange(m, fresh, n, -1);
 		nt_err keep = *err;
-		check_instances(m, err); /* as it was: cannot fail */
+		check_instances(m, fresh, n, err); /* as it was: cannot fail */
 		*err = keep;
 	}
+	int owner;
 	for (size_t i = 0; i < n; i++) {
 		nt_slot *slot = slot_at(m, i, &owner);
 		if (fresh[i])
