@@ -233,7 +233,7 @@ static int dist_check(const nt_dist *d, char *msg, size_t len)
 
 void nt_dispersion_draw(const nt_dispersion *d, uint64_t run, double *values)
 {
-	double z[64], u;
+	double z[NT_DISPERSION_MAX], u;
 	for (size_t j = 0; j < d->n; j++) {
 		u = nt_rng_uniform(d->seed, run, d->p[j].stream, 0);
 		if (!d->chol || !d->p[j].correlated) {
@@ -332,9 +332,9 @@ int nt_dispersion_overrides(const nt_dispersion *d, const double *values,
 
 static int add_param(nt_dispersion *d, nt_dispersed **out, nutate_error *err)
 {
-	if (d->n >= 64)
-		return nutate_error_set(err, "[dispersion]: at most 64 "
-					"dispersed values");
+	if (d->n >= NT_DISPERSION_MAX)
+		return nutate_error_set(err, "[dispersion]: at most %d "
+					"dispersed values", NT_DISPERSION_MAX);
 	nt_dispersed *p = realloc(d->p, (d->n + 1) * sizeof *p);
 	if (!p)
 		return nutate_error_set(err, "out of memory");

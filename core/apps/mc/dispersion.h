@@ -32,6 +32,10 @@
 
 #include "nutate/nutate.h"
 
+/* At most this many dispersed values (components of a vector count one
+ * each). */
+#define NT_DISPERSION_MAX 64
+
 /* ---- the generator (no state: a pure function of its arguments) ---- */
 
 /* The splitmix64 finaliser (Steele, Lea and Flood 2014). */

@@ -33,6 +33,7 @@
 #include <stdio.h>
 
 #include "nutate/nutate.h"
+#include "dispersion.h"
 #include "outcome.h"
 
 /* One run's result: fixed-size and pointer-free, so it can cross a pipe or
@@ -52,6 +53,8 @@ typedef struct nt_mc_row {
 	double cpu_time;                  /* s, of the flight alone (printed,
 					     never written: it varies) */
 	char message[240];
+	double inputs[NT_DISPERSION_MAX]; /* the drawn values, in their
+					     units, as mc.csv writes them */
 } nt_mc_row;
 
 /* How the ranks of a distributed campaign talk (mc_mpi.c fills it).  Every

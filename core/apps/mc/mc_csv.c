@@ -99,6 +99,8 @@ static void text_unsigned(row_text *l, unsigned long long v)
 
 char *mc_csv_cell(const char *msg)
 {
+	if (!msg[0]) /* most rows */
+		return xstrdup("");
 	/* One line a row: --resume reads mc.csv by lines. */
 	char *t = xstrdup(msg);
 	for (char *p = t; *p; p++)
@@ -114,11 +116,10 @@ char *mc_csv_cell(const char *msg)
 	return q;
 }
 
-/* "run,input,...," of run's drawn inputs, into a new line. */
-static row_text row_prefix(const campaign *cp, uint64_t run)
+/* "run,input,...," of run's drawn inputs vals, into a new line. */
+static row_text row_prefix(const campaign *cp, uint64_t run,
+			   const double *vals)
 {
-	double vals[64];
-	nt_dispersion_draw(&cp->disp, run, vals);
 	row_text l = { xrealloc(NULL, 256), 0, 256 };
 	text_unsigned(&l, (unsigned long long)run);
 	text_add(&l, ",", 1);
@@ -132,7 +133,7 @@ static row_text row_prefix(const campaign *cp, uint64_t run)
 char *mc_csv_row(const campaign *cp, const nt_mc_row *r)
 {
 	double v[N_OUT];
-	row_text l = row_prefix(cp, r->run);
+	row_text l = row_prefix(cp, r->run, r->inputs);
 	text_str(&l, nt_outcome_name(r->status));
 	text_add(&l, ",", 1);
 	mc_out_values(cp, r, v);
@@ -329,7 +330,9 @@ static int check_line(const campaign *cp, const char *line, size_t lineno,
 	if (cp->lines[*run])
 		return nutate_error_set(err, "%s:%zu: run %llu appears twice",
 					path, lineno, *run);
-	row_text prefix = row_prefix(cp, *run);
+	double vals[NT_DISPERSION_MAX];
+	nt_dispersion_draw(&cp->disp, *run, vals);
+	row_text prefix = row_prefix(cp, *run, vals);
 	int same = strncmp(line, prefix.s, prefix.n) == 0;
 	free(prefix.s);
 	if (!same)

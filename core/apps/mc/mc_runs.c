@@ -80,7 +80,7 @@ static void fly_model(const campaign *cp, nutate_model *m, uint64_t run,
  * -1 when the model refuses one (it is then unchanged). */
 static int set_values(campaign *cp, const double *vals)
 {
-	nutate_real v[64];
+	nutate_real v[NT_DISPERSION_MAX];
 	nt_dispersion_reals(&cp->disp, vals, v);
 	return nutate_model_set_reals(cp->model, v, cp->disp.n, NULL) ? -1
 								      : 0;
@@ -121,12 +121,13 @@ static void fly_from_text(const campaign *cp, uint64_t run,
 static void fly_run(campaign *cp, uint64_t run,
 		    const volatile sig_atomic_t *stop, nt_mc_row *row)
 {
-	double vals[64];
+	double vals[NT_DISPERSION_MAX];
 	nt_dispersion_draw(&cp->disp, run, vals);
 	if (!cp->opt->text_overrides && set_values(cp, vals) == 0)
 		fly_model(cp, cp->model, run, stop, row);
 	else
 		fly_from_text(cp, run, vals, stop, row);
+	memcpy(row->inputs, vals, cp->disp.n * sizeof *vals);
 }
 
 void mc_fly_nominal(campaign *cp)
@@ -189,6 +190,7 @@ typedef struct rounds {
 	size_t base;       /* this rank's first run in it */
 	nt_mc_row *window; /* the rows of runs base, base + 1, ... */
 	unsigned char *got;
+	size_t ready;      /* got[0 .. ready) are all set */
 	size_t cap;
 	nt_mc_row *all, *sorted; /* rank 0: a round's rows of every rank */
 	size_t *counts;
@@ -237,14 +239,17 @@ static int write_round(rounds *R, size_t n)
 {
 	campaign *cp = R->cp;
 	size_t off = 0, size = (size_t)cp->size;
-	for (size_t r = 0; r < size; r++) {
+	/* rank r's i-th row is run r + i size of the round; one rank's rows
+	 * are in order already */
+	for (size_t r = 0; size > 1 && r < size; r++) {
 		size_t k = R->counts[r] / sizeof *R->all;
 		for (size_t i = 0; i < k; i++)
 			R->sorted[r + i * size] = R->all[off + i];
 		off += k;
 	}
+	const nt_mc_row *rows = size > 1 ? R->sorted : R->all;
 	for (size_t i = 0; i < n; i++) {
-		const nt_mc_row *row = &R->sorted[i];
+		const nt_mc_row *row = &rows[i];
 		if (row->status == NT_OUTCOME_INTERRUPTED)
 			continue;
 		char *line = mc_csv_row(cp, row);
@@ -281,6 +286,7 @@ static void finish_round(rounds *R, size_t m)
 	memmove(R->window, R->window + m, (R->cap - m) * sizeof *R->window);
 	memmove(R->got, R->got + m, R->cap - m);
 	memset(R->got + R->cap - m, 0, m);
+	R->ready = 0;
 	R->base += m;
 	R->next++;
 	mc_show_progress(cp, 0);
@@ -296,10 +302,13 @@ static void finish_round(rounds *R, size_t m)
 static void finish_rounds(rounds *R, int force)
 {
 	while (!R->over && !R->failed && R->next < R->n_rounds) {
-		size_t m = round_runs(R, R->next, R->cp->rank), have = 0;
+		size_t m = round_runs(R, R->next, R->cp->rank);
 		make_room(R, m);
+		/* from where the last look stopped: a look per arrival */
+		size_t have = R->ready;
 		while (have < m && R->got[have])
 			have++;
+		R->ready = have;
 		if (have < m && !force)
 			return;
 		for (size_t i = have; i < m; i++)
@@ -376,8 +385,11 @@ static void lost(void *user, size_t job, nutate_status status,
 		nt_mc_row *row = &b->rows[i];
 		row->run = run_of(p->R, run_index(p, job, i));
 		row->status = died ? NT_OUTCOME_FAILED : NT_OUTCOME_INTERRUPTED;
-		if (died)
+		if (died) { /* written to mc.csv: with its inputs */
 			set_message(row, why);
+			nt_dispersion_draw(&p->R->cp->disp, row->run,
+					   row->inputs);
+		}
 	}
 }
 
