@@ -129,14 +129,21 @@ NUTATE_API int nutate_model_set_reals(nutate_model *model,
 {
 	NT_ERR_OR_SCRATCH(err);
 	nt_model *m = &model->m;
-	size_t cap = n ? n : 1, set = 0;
-	double *old = malloc(cap * sizeof *old);
-	target *t = malloc(cap * sizeof *t);
-	unsigned char *applied = calloc(cap, 1);
+	/* a campaign's handful of values on the stack, more on the heap */
+	enum { FEW = 16 };
+	double old_few[FEW];
+	target t_few[FEW];
+	unsigned char applied_few[FEW] = { 0 };
+	size_t set = 0;
+	double *old = n <= FEW ? old_few : malloc(n * sizeof *old);
+	target *t = n <= FEW ? t_few : malloc(n * sizeof *t);
+	unsigned char *applied = n <= FEW ? applied_few : calloc(n, 1);
 	if (!old || !t || !applied) {
-		free(old);
-		free(t);
-		free(applied);
+		if (n > FEW) {
+			free(old);
+			free(t);
+			free(applied);
+		}
 		return nt_err_set(err, "out of memory");
 	}
 	/* The checks before a flight, once for all the values. */
@@ -151,8 +158,10 @@ NUTATE_API int nutate_model_set_reals(nutate_model *model,
 		rc = nt_simulate_check(m, err);
 	if (rc)
 		roll_back(m, values, t, n, set, old, applied);
-	free(old);
-	free(t);
-	free(applied);
+	if (n > FEW) {
+		free(old);
+		free(t);
+		free(applied);
+	}
 	return rc ? NT_EINVAL : 0;
 }

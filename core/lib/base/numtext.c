@@ -175,21 +175,24 @@ static inline void copy_bytes(char *dst, const char *src, int n)
 }
 
 /* v's decimal digits, at least width of them (leading zeros): the
- * count written.  Eight at a time. */
+ * count written.  Eight at a time from the right, then the leading ones
+ * in pairs, all in 32-bit arithmetic. */
 static int put_digits(char *s, uint64_t v, int width)
 {
 	int n = digit_count(v);
 	if (n < width)
 		n = width;
-	char b[24];
-	put8(b + 16, (uint32_t)(v % 100000000));
-	if (n > 8) {
+	int i = n;
+	while (i > 8) {
+		put8(s + i - 8, (uint32_t)(v % 100000000));
 		v /= 100000000;
-		put8(b + 8, (uint32_t)(v % 100000000));
-		if (n > 16)
-			put8(b, (uint32_t)(v / 100000000));
+		i -= 8;
 	}
-	copy_bytes(s, b + 24 - n, n);
+	uint32_t w = (uint32_t)v;
+	for (; i >= 2; i -= 2, w /= 100)
+		put2(s + i - 2, w % 100);
+	if (i)
+		s[0] = (char)('0' + w);
 	return n;
 }
 

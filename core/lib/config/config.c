@@ -30,6 +30,13 @@ struct nt_config {
 	nt_value *values;
 };
 
+/* Whether two keys are the same: the first letters decide most (a
+ * section's keys are looked up at every change between flights). */
+static int same_key(const char *a, const char *b)
+{
+	return a[0] == b[0] && strcmp(a, b) == 0;
+}
+
 static size_t table_length(const nt_param *p)
 {
 	size_t n = 0;
@@ -215,7 +222,7 @@ static int parse_value(const nt_param *p, const char *text, nt_value *val,
 static const nt_param *find_param(const nt_param *params, const char *key)
 {
 	for (size_t i = 0; params && params[i].key; i++)
-		if (strcmp(params[i].key, key) == 0)
+		if (same_key(params[i].key, key))
 			return &params[i];
 	return NULL;
 }
@@ -362,13 +369,6 @@ void nt_config_free(nt_config *c)
 /* The value of a single key of that type.  A repeatable key has no one
  * value: its getters are the *_at ones (a STRING's first occurrence
  * stays readable, as it always was). */
-/* Whether two keys are the same: the first letters decide most (a
- * section's keys are looked up at every change between flights). */
-static int same_key(const char *a, const char *b)
-{
-	return a[0] == b[0] && strcmp(a, b) == 0;
-}
-
 static const nt_value *lookup(const nt_config *c, const char *key,
 			      nt_ptype type)
 {

@@ -380,7 +380,8 @@ int nt_settings_apply(nt_settings *s, const char *name, const nt_config *c,
 int nt_core_section_index(const char *name)
 {
 	for (int i = 0; nt_core_sections[i].name; i++)
-		if (strcmp(nt_core_sections[i].name, name) == 0)
+		if (nt_core_sections[i].name[0] == name[0] &&
+		    strcmp(nt_core_sections[i].name, name) == 0)
 			return i;
 	return -1;
 }
