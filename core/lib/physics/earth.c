@@ -75,9 +75,9 @@ void nt_fixed_from_geodetic(const nt_planet *p, double lat, double lon,
 			    double alt, double r[3])
 {
 	double a = p->radius, e2 = p->flattening * (2 - p->flattening);
-	double s = sin(lat), n = a / sqrt(1 - e2 * s * s);
-	r[0] = (n + alt) * cos(lat) * cos(lon);
-	r[1] = (n + alt) * cos(lat) * sin(lon);
+	double s = sin(lat), c = cos(lat), n = a / sqrt(1 - e2 * s * s);
+	r[0] = (n + alt) * c * cos(lon);
+	r[1] = (n + alt) * c * sin(lon);
 	r[2] = (n * (1 - e2) + alt) * s;
 }
 

@@ -47,14 +47,17 @@ static int given_velocity(const nt_initial *in, const double ned[3][3],
 {
 	const double *north = ned[0], *east = ned[1], *down = ned[2];
 	double g = in->flight_path_angle, az = in->azimuth;
+	/* each angle's sine and cosine once (the loop would take them at
+	 * every component: libm's may set errno, so they are not hoisted) */
+	double sg = sin(g), cg = cos(g), sa = sin(az), ca = cos(az);
 	for (int i = 0; i < 3; i++)
 		v[i] = in->has_velocity_ned
 			       ? in->velocity_ned[0] * north[i] +
 					 in->velocity_ned[1] * east[i] +
 					 in->velocity_ned[2] * down[i]
-			       : in->speed * (-sin(g) * down[i] +
-					      cos(g) * (cos(az) * north[i] +
-							sin(az) * east[i]));
+			       : in->speed * (-sg * down[i] +
+					      cg * (ca * north[i] +
+						    sa * east[i]));
 	return in->has_velocity_ned || in->velocity_earth;
 }
 
@@ -75,9 +78,8 @@ static void initial_attitude(const nt_initial *in, const double ned[3][3],
 		u1[i] = v[i] / speed;
 	}
 	velocity_frame(u1, up, ned[1], ned[0], in->azimuth, gc2v);
-	const double v2m[3][3] = { { cos(a0), 0, -sin(a0) },
-				   { 0, 1, 0 },
-				   { sin(a0), 0, cos(a0) } };
+	const double ca = cos(a0), sa = sin(a0);
+	const double v2m[3][3] = { { ca, 0, -sa }, { 0, 1, 0 }, { sa, 0, ca } };
 	nt_mat_mul(v2m, NT_CMAT(gc2v), gc2m);
 }
 
