@@ -63,6 +63,13 @@ static void text_add(row_text *l, const char *t, size_t len)
 	l->s[l->n] = '\0';
 }
 
+static void text_char(row_text *l, char c)
+{
+	text_room(l, 1);
+	l->s[l->n++] = c;
+	l->s[l->n] = '\0';
+}
+
 static void text_str(row_text *l, const char *t)
 {
 	text_add(l, t, strlen(t));
@@ -99,8 +106,6 @@ static void text_unsigned(row_text *l, unsigned long long v)
 
 char *mc_csv_cell(const char *msg)
 {
-	if (!msg[0]) /* most rows */
-		return xstrdup("");
 	/* One line a row: --resume reads mc.csv by lines. */
 	char *t = xstrdup(msg);
 	for (char *p = t; *p; p++)
@@ -122,10 +127,10 @@ static row_text row_prefix(const campaign *cp, uint64_t run,
 {
 	row_text l = { xrealloc(NULL, 256), 0, 256 };
 	text_unsigned(&l, (unsigned long long)run);
-	text_add(&l, ",", 1);
+	text_char(&l, ',');
 	for (size_t j = 0; j < cp->disp.n; j++) {
 		text_number(&l, vals[j], -NT_DISPERSION_DIGITS);
-		text_add(&l, ",", 1);
+		text_char(&l, ',');
 	}
 	return l;
 }
@@ -135,19 +140,21 @@ char *mc_csv_row(const campaign *cp, const nt_mc_row *r)
 	double v[N_OUT];
 	row_text l = row_prefix(cp, r->run, r->inputs);
 	text_str(&l, nt_outcome_name(r->status));
-	text_add(&l, ",", 1);
+	text_char(&l, ',');
 	mc_out_values(cp, r, v);
 	for (int k = 0; k < N_OUT; k++) {
 		if (r->status == NT_OUTCOME_OK)
 			text_number(&l, v[k], mc_out_decimals[k]);
-		text_add(&l, ",", 1);
+		text_char(&l, ',');
 	}
 	text_unsigned(&l, (unsigned long long)r->rhs_evaluations);
-	text_add(&l, ",", 1);
-	char *msg = mc_csv_cell(r->message);
-	text_str(&l, msg);
-	free(msg);
-	text_add(&l, "\n", 1);
+	text_char(&l, ',');
+	if (r->message[0]) { /* most rows have none */
+		char *msg = mc_csv_cell(r->message);
+		text_str(&l, msg);
+		free(msg);
+	}
+	text_char(&l, '\n');
 	return l.s;
 }
 
@@ -203,21 +210,24 @@ static int fixed_number(const char *p, size_t n, int decimals, double *v)
 	static const double tens[] = { 1, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6,
 				       1e7, 1e8, 1e9, 1e10, 1e11, 1e12,
 				       1e13, 1e14, 1e15, 1e16, 1e17 };
-	const char *s = p, *end = p + n;
+	const char *s = p, *end = p + n, *c;
 	int neg = s < end && *s == '-';
 	s += neg;
-	size_t whole = 0;
-	while (s + whole < end && s[whole] >= '0' && s[whole] <= '9')
-		whole++;
-	if (whole == 0 || (whole > 1 && *s == '0'))
+	uint64_t digits = 0; /* exact while at most 15 digits matter */
+	for (c = s; c < end && *c >= '0' && *c <= '9'; c++)
+		digits = digits * 10 + (uint64_t)(*c - '0');
+	size_t whole = (size_t)(c - s);
+	if (whole == 0 || (whole > 1 && *s == '0') || decimals > 17)
 		return -1;
-	const char *frac = s + whole + (decimals > 0);
-	if ((decimals > 0 && s[whole] != '.') ||
-	    frac + decimals != end || decimals > 17)
+	if (decimals > 0 && (c == end || *c++ != '.'))
 		return -1;
-	for (const char *c = frac; c < end; c++)
+	if (end - c != decimals)
+		return -1;
+	for (; c < end; c++) {
 		if (*c < '0' || *c > '9')
 			return -1;
+		digits = digits * 10 + (uint64_t)(*c - '0');
+	}
 	if (whole + (size_t)decimals > 15) {
 		char b[64], *e;
 		*v = strtod(p, &e);
@@ -228,13 +238,18 @@ static int fixed_number(const char *p, size_t n, int decimals, double *v)
 			       ? 0
 			       : -1;
 	}
-	uint64_t digits = 0;
-	for (const char *c = s; c < end; c++)
-		if (*c != '.')
-			digits = digits * 10 + (uint64_t)(*c - '0');
 	*v = (double)digits / tens[decimals];
 	*v = neg ? -*v : *v;
 	return 0;
+}
+
+/* The length of the cell at p: up to its comma or the line's end. */
+static size_t cell_length(const char *p)
+{
+	const char *q = p;
+	while (*q && *q != ',' && *q != '\n')
+		q++;
+	return (size_t)(q - p);
 }
 
 int mc_csv_parse(const campaign *cp, const char *line, int *status,
@@ -251,7 +266,7 @@ int mc_csv_parse(const campaign *cp, const char *line, int *status,
 			return -1;
 		p++;
 	}
-	size_t len = strcspn(p, ",");
+	size_t len = cell_length(p);
 	*status = -1;
 	for (int s = 0; s < NT_OUTCOME_INTERRUPTED; s++)
 		if (strlen(nt_outcome_name(s)) == len &&
@@ -263,7 +278,7 @@ int mc_csv_parse(const campaign *cp, const char *line, int *status,
 	/* The numbers exactly as mc_csv_row writes them: finite, in their
 	 * format, for an ok run; empty for the others. */
 	for (int k = 0; k < N_OUT; k++) {
-		size_t n = strcspn(p, ",\n");
+		size_t n = cell_length(p);
 		if (p[n] != ',')
 			return -1;
 		v[k] = NAN;

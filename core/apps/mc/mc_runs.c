@@ -239,15 +239,15 @@ static int write_round(rounds *R, size_t n)
 {
 	campaign *cp = R->cp;
 	size_t off = 0, size = (size_t)cp->size;
-	/* rank r's i-th row is run r + i size of the round; one rank's rows
-	 * are in order already */
+	/* rank r's i-th row is run r + i size of the round; a single rank's
+	 * rows are its window, in order */
 	for (size_t r = 0; size > 1 && r < size; r++) {
 		size_t k = R->counts[r] / sizeof *R->all;
 		for (size_t i = 0; i < k; i++)
 			R->sorted[r + i * size] = R->all[off + i];
 		off += k;
 	}
-	const nt_mc_row *rows = size > 1 ? R->sorted : R->all;
+	const nt_mc_row *rows = size > 1 ? R->sorted : R->window;
 	for (size_t i = 0; i < n; i++) {
 		const nt_mc_row *row = &rows[i];
 		if (row->status == NT_OUTCOME_INTERRUPTED)
@@ -276,7 +276,9 @@ static void finish_round(rounds *R, size_t m)
 		R->counts[r] = round_runs(R, R->next, r) * sizeof *R->window;
 		n += R->counts[r] / sizeof *R->window;
 	}
-	int failed = c->gather(c->ctx, R->window, m * sizeof *R->window,
+	/* a single rank has every row of the round in its window already */
+	int failed = cp->size > 1 &&
+		     c->gather(c->ctx, R->window, m * sizeof *R->window,
 			       R->all, R->counts) != 0;
 	if (failed)
 		nutate_error_set(R->err, "the rows of a round could not be "

@@ -252,7 +252,7 @@ NUTATE_API int nutate_model_fly(nutate_model *m,
 {
 	NT_ERR_OR_SCRATCH(err);
 	nutate_fly_options o = opt ? *opt : (nutate_fly_options){ 0 };
-	nt_settings files = m->m.settings;
+	nt_settings files; /* with the flight's directory: copied only then */
 	nt_output output;
 	fly_ctx f = { .model = m, .user = o.observer };
 	*out = (nutate_flight){ .status = NUTATE_FAILED };
@@ -260,6 +260,7 @@ NUTATE_API int nutate_model_fly(nutate_model *m,
 		if (strlen(o.output_dir) >= sizeof files.output_dir)
 			return nt_err_set(err, "output directory '%s': name "
 					  "too long", o.output_dir);
+		files = m->m.settings;
 		strcpy(files.output_dir, o.output_dir);
 		if (nt_output_open(&output, &files, err))
 			return NT_EINVAL;

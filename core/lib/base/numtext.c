@@ -82,10 +82,13 @@ static int scale(u128 num, int k, int p, scaled *out)
 {
 	if (p < 0 || p > 40)
 		return -1;
-	u128 f = pow5[p];
-	if (bits(num) + bits(f) > 128)
+	u128 v;
+	if (!(num >> 64) && p <= 27) /* one 64 x 64 multiplication */
+		v = (u128)(uint64_t)num * (uint64_t)pow5[p];
+	else if (bits(num) + bits(pow5[p]) > 128)
 		return -1;
-	u128 v = num * f;
+	else
+		v = num * pow5[p];
 	int t = k + p; /* v 2^t */
 	if (t >= 0) {
 		if (t >= 64 || bits(v) + t > 64)

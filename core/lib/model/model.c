@@ -620,7 +620,8 @@ static int recreate(nt_model *m, const nt_slot *only, const nt_config *cfg,
 		    uint32_t spared, nt_err *err)
 {
 	size_t n = m->n_forms + 3, made = 0;
-	nt_instance **fresh = calloc(n, sizeof *fresh);
+	nt_instance *few[16] = { 0 }; /* a model's slots, mostly */
+	nt_instance **fresh = n <= 16 ? few : calloc(n, sizeof *fresh);
 	if (!fresh)
 		return nt_err_set(err, "out of memory");
 	int rc = 0, owner;
@@ -641,7 +642,8 @@ static int recreate(nt_model *m, const nt_slot *only, const nt_config *cfg,
 	for (size_t i = 0; rc && i < n; i++)
 		if (fresh[i])
 			slot_at(m, i, &owner)->plugin->desc->destroy(fresh[i]);
-	free(fresh);
+	if (fresh != few)
+		free(fresh);
 	return rc;
 }
 
@@ -671,14 +673,14 @@ static int apply_core(nt_model *m, int index, const nt_config *cfg,
 		views[i] = i == index ? (nt_config *)cfg : m->core_cfg[i];
 	if (rc == 0)
 		rc = nt_settings_check(&m->settings, views, err);
-	if (rc == 0 && (strcmp(name, "vehicle") == 0 ||
-			strcmp(name, "planet") == 0))
+	/* what plugins read of the host: [vehicle] and [planet] */
+	int host = strcmp(name, "vehicle") == 0 || strcmp(name, "planet") == 0;
+	if (rc == 0 && host)
 		rc = recreate(m, NULL, NULL, spared_by(&old, &m->settings),
 			      err);
 	else if (rc == 0 && strcmp(name, "simulation") == 0)
 		rc = check_splitting(m, err);
-	if (rc == 0 && strcmp(name, "vehicle") && strcmp(name, "planet") &&
-	    !m->checks_deferred)
+	if (rc == 0 && !host && !m->checks_deferred)
 		rc = nt_simulate_check(m, err); /* recreate() ran it */
 	if (rc)
 		m->settings = old;
