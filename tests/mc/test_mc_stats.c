@@ -9,16 +9,52 @@
 #include <cmocka.h>
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "dispersion.h"
 #include "mc.h"
 
 #define close_to(a, b, tol) assert_true(fabs((a) - (b)) <= (tol))
 
+static int cmp_double(const void *a, const void *b)
+{
+	double x = *(const double *)a, y = *(const double *)b;
+	return (x > y) - (x < y);
+}
+
+/* By selection, exactly what the sorted order statistics give: random
+ * arrays of every small size, with and without repeated values. */
+static void test_quantile_selects(void **state)
+{
+	(void)state;
+	uint64_t z = 12345;
+	for (size_t n = 1; n < 200; n++)
+		for (int repeats = 0; repeats < 2; repeats++) {
+			double v[200], sorted[200], w[200];
+			for (size_t i = 0; i < n; i++) {
+				z = nt_rng_mix64(z);
+				v[i] = repeats ? (double)(z % 7)
+					       : (double)(z >> 11) * 0x1p-53;
+			}
+			memcpy(sorted, v, n * sizeof *v);
+			qsort(sorted, n, sizeof *sorted, cmp_double);
+			for (double q = 0; q <= 1; q += 0.05) {
+				memcpy(w, v, n * sizeof *v);
+				double h = (double)(n - 1) * q;
+				size_t lo = (size_t)floor(h);
+				double want = lo + 1 >= n ? sorted[n - 1]
+					: sorted[lo] + (h - (double)lo) *
+						(sorted[lo + 1] - sorted[lo]);
+				double got = nt_mc_quantile(w, n, q);
+				assert_memory_equal(&got, &want, sizeof got);
+			}
+		}
+}
+
 static void test_quantile(void **state)
 {
 	(void)state;
-	const double s[4] = { 1, 2, 3, 4 };
+	double s[4] = { 1, 2, 3, 4 };
 	close_to(nt_mc_quantile(s, 4, 0.5), 2.5, 1e-15);
 	close_to(nt_mc_quantile(s, 4, 0.9), 3.7, 1e-15); /* R: type 7 */
 	close_to(nt_mc_quantile(s, 4, 0), 1, 0);
@@ -136,6 +172,7 @@ int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_quantile),
+		cmocka_unit_test(test_quantile_selects),
 		cmocka_unit_test(test_four_points),
 		cmocka_unit_test(test_circular_normal),
 		cmocka_unit_test(test_degenerate),

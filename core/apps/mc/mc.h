@@ -123,9 +123,9 @@ typedef struct nt_mc_stats {
 	double inside;     /* fraction of the points inside the ellipse */
 } nt_mc_stats;
 
-/* The q-quantile of sorted[0..n) (linear between order statistics:
- * h = (n - 1) q, as R's type 7). */
-double nt_mc_quantile(const double *sorted, size_t n, double q);
+/* The q-quantile of v[0..n) (linear between order statistics: h =
+ * (n - 1) q, as R's type 7), by selection: v is reordered. */
+double nt_mc_quantile(double *v, size_t n, double q);
 
 /* Statistics of the points (x[i], y[i]); nominal may be NULL.  n >= 2
  * for the covariance and ellipse (else they are NAN).  Returns -1 when

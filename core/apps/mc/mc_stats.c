@@ -6,21 +6,53 @@
 
 #include "mc.h"
 
-static int cmp_double(const void *a, const void *b)
+/* The k-th smallest of v[0..n) (k < n, counted from 0), by Hoare's
+ * selection with a median-of-three pivot: v is reordered so that no
+ * element before k is greater and none after it smaller.  Linear in n,
+ * where sorting the radii of a 20,000-run campaign was the largest cost
+ * of its statistics. */
+static double select_kth(double *v, size_t n, size_t k)
 {
-	double x = *(const double *)a, y = *(const double *)b;
-	return (x > y) - (x < y);
+	ptrdiff_t lo = 0, hi = (ptrdiff_t)n - 1, want = (ptrdiff_t)k;
+	while (lo < hi) {
+		double a = v[lo], b = v[lo + (hi - lo) / 2], c = v[hi];
+		double pivot = a < b ? (b < c ? b : a < c ? c : a)
+				     : (a < c ? a : b < c ? c : b);
+		ptrdiff_t i = lo, j = hi;
+		while (i <= j) {
+			while (v[i] < pivot)
+				i++;
+			while (v[j] > pivot)
+				j--;
+			if (i <= j) {
+				double t = v[i];
+				v[i++] = v[j];
+				v[j--] = t;
+			}
+		}
+		/* v[lo..j] <= pivot <= v[i..hi], and v(j..i) == pivot */
+		if (want <= j)
+			hi = j;
+		else if (want >= i)
+			lo = i;
+		else
+			return v[want];
+	}
+	return v[want];
 }
 
-double nt_mc_quantile(const double *sorted, size_t n, double q)
+double nt_mc_quantile(double *v, size_t n, double q)
 {
 	if (n == 0)
 		return NAN;
 	double h = (double)(n - 1) * q;
 	size_t lo = (size_t)floor(h);
 	if (lo + 1 >= n)
-		return sorted[n - 1];
-	return sorted[lo] + (h - (double)lo) * (sorted[lo + 1] - sorted[lo]);
+		return select_kth(v, n, n - 1);
+	double a = select_kth(v, n, lo), b = v[lo + 1];
+	for (size_t i = lo + 2; i < n; i++) /* the next order statistic */
+		b = v[i] < b ? v[i] : b;
+	return a + (h - (double)lo) * (b - a);
 }
 
 static int radial_quantiles(const double *x, const double *y, size_t n,
@@ -31,7 +63,6 @@ static int radial_quantiles(const double *x, const double *y, size_t n,
 		return -1;
 	for (size_t i = 0; i < n; i++)
 		r[i] = hypot(x[i] - cx, y[i] - cy);
-	qsort(r, n, sizeof *r, cmp_double);
 	*q50 = nt_mc_quantile(r, n, 0.5);
 	*q90 = nt_mc_quantile(r, n, 0.9);
 	free(r);
