@@ -256,8 +256,8 @@ int mc_csv_parse(const campaign *cp, const char *line, int *status,
 		 double v[N_OUT])
 {
 	/* One line: its only break at its end (messages have none). */
-	const char *brk = strpbrk(line, "\r\n");
-	if (!brk || !line_ends(brk))
+	const char *brk = strchr(line, '\n');
+	if (!brk || !line_ends(brk) || strchr(line, '\r'))
 		return -1;
 	const char *p = line;
 	for (size_t k = 0; k < cp->disp.n + 1; k++) {
@@ -268,10 +268,12 @@ int mc_csv_parse(const campaign *cp, const char *line, int *status,
 	}
 	size_t len = cell_length(p);
 	*status = -1;
-	for (int s = 0; s < NT_OUTCOME_INTERRUPTED; s++)
-		if (strlen(nt_outcome_name(s)) == len &&
-		    strncmp(p, nt_outcome_name(s), len) == 0)
+	for (int s = 0; s < NT_OUTCOME_INTERRUPTED; s++) {
+		const char *name = nt_outcome_name(s);
+		if (name[0] == p[0] && strlen(name) == len &&
+		    strncmp(p, name, len) == 0)
 			*status = s;
+	}
 	if (*status < 0 || p[len] != ',')
 		return -1;
 	p += len + 1;
