@@ -4,7 +4,7 @@
 lib_sources = files(
   'base/error.c', 'base/files.c', 'base/numtext.c', 'base/units.c',
   'config/ini_file.c', 'config/config.c', 'config/settings.c',
-  'plugins/loader.c',
+  'plugins/loader.c', 'plugins/file_cache.c',
   'model/model.c',
   'physics/earth.c', 'physics/physics.c',
   'integrators/integrator.c', 'integrators/rk4.c', 'integrators/dopri5.c',

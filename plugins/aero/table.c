@@ -213,14 +213,34 @@ static int read_grid(table *self, const csv_table *t, long mach, long alpha,
 	return 0;
 }
 
-static int load_file(table *self, nt_err *err)
+/* The table's file, through the host when it keeps the files plugins
+ * read (ABI 1.3: a campaign that re-creates this plugin at every run reads
+ * it once), else from the file itself. */
+static int read_table(const nt_host *host, const char *path, csv_table *t,
+		      nt_err *err)
+{
+	char msg[sizeof err->msg];
+	int rc;
+	if (NT_HOST_HAS_READ_FILE(host)) {
+		size_t n;
+		const char *text = host->read_file(host, path, CSV_MAX_BYTES,
+						   &n, err);
+		if (!text)
+			return NT_EINVAL;
+		rc = csv_read_text(path, text, n, t, msg, sizeof msg);
+	} else {
+		rc = csv_read(path, t, msg, sizeof msg);
+	}
+	if (rc)
+		memcpy(err->msg, msg, sizeof msg);
+	return rc ? NT_EINVAL : 0;
+}
+
+static int load_file(const nt_host *host, table *self, nt_err *err)
 {
 	csv_table t;
-	char msg[sizeof err->msg];
-	if (csv_read(self->file, &t, msg, sizeof msg)) {
-		memcpy(err->msg, msg, sizeof msg);
+	if (read_table(host, self->file, &t, err))
 		return NT_EINVAL;
-	}
 	long mach, alpha, col[N_COEF];
 	int rc = map_columns(self, &t, &mach, &alpha, col, err);
 	if (rc == 0)
@@ -264,7 +284,7 @@ static int create(const nt_host *host, const nt_config *cfg,
 	strcpy(self->file, file);
 	self->outside = strcmp(outside, "error") == 0 ? OUTSIDE_ERROR
 						      : OUTSIDE_CLAMP;
-	int rc = load_file(self, err);
+	int rc = load_file(host, self, err);
 	if (rc) {
 		destroy(&self->base);
 		return rc;

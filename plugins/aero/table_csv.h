@@ -25,6 +25,7 @@
 #include <fcntl.h>
 #include <math.h>
 #include <stdarg.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -273,14 +274,11 @@ static inline FILE *csv_open(const char *path, char *msg, size_t len)
 	return f;
 }
 
-/* Read path into t.  0, or -1 with msg filled and t empty. */
-static inline int csv_read(const char *path, csv_table *t, char *msg,
-			   size_t len)
+/* The table in the stream f (closed here), read from path, into t.  0,
+ * or -1 with msg filled and t empty. */
+static inline int csv_parse(FILE *f, const char *path, csv_table *t,
+			    char *msg, size_t len)
 {
-	*t = (csv_table){ 0 };
-	FILE *f = csv_open(path, msg, len);
-	if (!f)
-		return -1;
 	char *text = NULL, **cells = NULL;
 	size_t text_cap = 0, cap = 0, line = 0, total = 0;
 	ssize_t got;
@@ -338,6 +336,32 @@ static inline int csv_read(const char *path, csv_table *t, char *msg,
 	if (rc)
 		csv_free(t);
 	return rc;
+}
+
+/* Read path into t.  0, or -1 with msg filled and t empty. */
+static inline int csv_read(const char *path, csv_table *t, char *msg,
+			   size_t len)
+{
+	*t = (csv_table){ 0 };
+	FILE *f = csv_open(path, msg, len);
+	return f ? csv_parse(f, path, t, msg, len) : -1;
+}
+
+/* The table of the n bytes at text (the file at path, read by the host:
+ * nt_host.read_file) into t, as csv_read. */
+static inline int csv_read_text(const char *path, const char *text,
+				size_t n, csv_table *t, char *msg, size_t len)
+{
+	*t = (csv_table){ 0 };
+	if (n == 0)
+		return csv_fail(msg, len, "%s: no header row (the file is "
+				"empty or holds only comments)", path);
+	/* "r": fmemopen only reads the buffer, which it cannot take const */
+	FILE *f = fmemopen((void *)(uintptr_t)text, n, "r");
+	if (!f)
+		return csv_fail(msg, len, "%s: cannot read: %s", path,
+				strerror(errno));
+	return csv_parse(f, path, t, msg, len);
 }
 
 /* Index of the column named name, or -1. */

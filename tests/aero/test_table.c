@@ -330,7 +330,7 @@ static const bad bad_tables[] = {
 	{ "bad_empty.csv", { "bad_empty.csv:", "no header row" } },
 	{ "bad_header_only.csv", { "bad_header_only.csv:",
 				   "no data rows after the header (line 1)" } },
-	{ "no-such-file.csv", { "no-such-file.csv: cannot open",
+	{ "no-such-file.csv", { "no-such-file.csv: cannot read",
 				"No such file" } },
 	{ "bad_nul.csv", { "bad_nul.csv:3:", "a NUL byte at column 9",
 			   "a table is text" } },
@@ -341,9 +341,9 @@ static const bad bad_tables[] = {
 			   "'inf' is not a finite number" } },
 	{ "bad_overflow.csv", { "bad_overflow.csv:3:", "column 3 (CA)",
 				"'1e999' is not a finite number" } },
-	{ "/dev/zero", { "/dev/zero: cannot open",
+	{ "/dev/zero", { "/dev/zero: cannot read",
 			 "not a regular file (a character device)" } },
-	{ ".", { ".: cannot open", "not a regular file (a directory)" } },
+	{ ".", { ".: cannot read", "Is a directory" } },
 };
 
 static void test_malformed(void **state)

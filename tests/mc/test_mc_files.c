@@ -4,7 +4,10 @@
  * (the config is read, the plugin directories scanned and the plugin
  * files mapped once, before the workers are forked), at -j 1 (in the
  * process) and at -j 2.  A campaign that read its config or opened a
- * plugin for each run fails it.  Skipped (exit 77) when strace is not
+ * plugin for each run fails it.  So does one whose `table` aero plugin
+ * is created again for every run (its reference area is dispersed) and
+ * read its CSV file each time: the host reads a plugin's file once per
+ * context (nt_host.read_file).  Skipped (exit 77) when strace is not
  * found or cannot trace here.
  *
  * argv[1]: the nutate program. */
@@ -22,8 +25,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-static const char *nutate;
-static char campaign[1024], tmp[64] = "/tmp/nutate-mc-files-XXXXXX";
+static const char *nutate, *campaign;
+static char strang[1024], table[1024], tmp[64] = "/tmp/nutate-mc-files-XXXXXX";
 
 static const char *const watched[] = { "openat", "open", "getdents64",
 				       "readlink", "readlinkat", NULL };
@@ -77,21 +80,22 @@ static size_t count_calls(const char *log)
 static size_t calls_of(const char *runs, const char *workers)
 {
 	char log[256], dir[256];
-	snprintf(log, sizeof log, "%s/strace-%s-%s.log", tmp, runs, workers);
-	snprintf(dir, sizeof dir, "%s/mc-%s-%s", tmp, runs, workers);
+	static int k;
+	snprintf(log, sizeof log, "%s/strace-%d.log", tmp, ++k);
+	snprintf(dir, sizeof dir, "%s/mc-%d", tmp, k);
 	char *const argv[] = {
 		"strace", "-f", "-qq", "-e",
 		"trace=openat,open,getdents64,readlink,readlinkat", "-o", log,
-		(char *)nutate, "mc", campaign, "-n", (char *)runs, "-j",
+		(char *)nutate, "mc", (char *)campaign, "-n", (char *)runs, "-j",
 		(char *)workers, "-o", dir, "--no-plot", NULL
 	};
 	assert_int_equal(run(argv), 0);
 	return count_calls(log);
 }
 
-static void test_no_file_per_run(void **state)
+static void no_file_per_run(const char *config)
 {
-	(void)state;
+	campaign = config;
 	const char *const workers[] = { "1", "2" };
 	for (size_t i = 0; i < 2; i++) {
 		size_t few = calls_of("20", workers[i]);
@@ -101,6 +105,42 @@ static void test_no_file_per_run(void **state)
 		assert_true(few > 0); /* the trace saw the start-up */
 		assert_int_equal(many, few);
 	}
+}
+
+static void test_no_file_per_run(void **state)
+{
+	(void)state;
+	no_file_per_run(strang);
+}
+
+/* The Strang campaign with the table aero plugin, its reference area
+ * dispersed: the plugin is created again for every run. */
+static void test_table_read_once(void **state)
+{
+	(void)state;
+	const char *root = getenv("NUTATE_SOURCE_ROOT");
+	char path[1024];
+	snprintf(path, sizeof path, "%s/configs/mc/strang-steep-low.ini",
+		 root ? root : ".");
+	FILE *in = fopen(path, "r");
+	FILE *out = fopen(table, "w");
+	assert_non_null(in);
+	assert_non_null(out);
+	char line[4096];
+	int skip = 0;
+	while (fgets(line, sizeof line, in)) {
+		if (line[0] == '[') /* its own [aero] is replaced below */
+			skip = strncmp(line, "[aero]", 6) == 0;
+		if (!skip)
+			fputs(line, out);
+	}
+	fprintf(out, "aero.reference_area = uniform 3.1 ft^2 3.2 ft^2\n\n"
+		"[aero]\nplugin = table\nfile = %s/configs/regress/tables/"
+		"cone.csv\nreference_area = 3.1416 ft^2\nreference_length = "
+		"2 ft\n", root ? root : ".");
+	fclose(in);
+	fclose(out);
+	no_file_per_run(table);
 }
 
 int main(int argc, char **argv)
@@ -117,8 +157,8 @@ int main(int argc, char **argv)
 	return 77;
 #endif
 	const char *root = getenv("NUTATE_SOURCE_ROOT");
-	snprintf(campaign, sizeof campaign,
-		 "%s/configs/mc/strang-steep-low.ini", root ? root : ".");
+	snprintf(strang, sizeof strang, "%s/configs/mc/strang-steep-low.ini",
+		 root ? root : ".");
 	char *const probe[] = { "strace", "-f", "-qq", "-o", "/dev/null",
 				"true", NULL };
 	if (run(probe) != 0) {
@@ -127,8 +167,10 @@ int main(int argc, char **argv)
 	}
 	if (!mkdtemp(tmp))
 		return 1;
+	snprintf(table, sizeof table, "%s/table.ini", tmp);
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_no_file_per_run),
+		cmocka_unit_test(test_table_read_once),
 	};
 	int rc = cmocka_run_group_tests(tests, NULL, NULL);
 	nftw(tmp, rm_entry, 16, FTW_DEPTH | FTW_PHYS);

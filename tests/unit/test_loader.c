@@ -67,8 +67,10 @@ static const broken_case broken[] = {
 	{ "bad_params.so", { "bad-params", "parameter table", "'density0'",
 			     "declared twice" } },
 	{ "null_create.so", { "create" } },
+#define STR_(x) #x
+#define STR(x) STR_(x)
 	{ "small_struct.so", { "8 bytes", "expected at least",
-			       "for ABI 1.2" } },
+			       "for ABI 1." STR(NT_ABI_MINOR) } },
 	{ "ops_wrong_kind.so", { "'ops-wrong-kind' is an aero plugin",
 				 "tagged kind 2 (atmosphere)",
 				 "wrong table" } },

@@ -36,12 +36,13 @@ extern "C" {
 #endif
 
 #define NT_ABI_MAJOR 1
-#define NT_ABI_MINOR 2 /* 1.1: the splitting operations of nt_formulation_ops,
+#define NT_ABI_MINOR 3 /* 1.1: the splitting operations of nt_formulation_ops,
 			* nt_atmosphere_ops.flags.
 			* 1.2: the `kind` tag of every ops table (the host
 			* checks it), nt_host.get_*_at for repeatable keys
 			* (whose values the host now validates),
-			* nt_plugin_desc.flags. */
+			* nt_plugin_desc.flags.
+			* 1.3: nt_host.read_file. */
 #define NT_PLUGIN_ENTRY "nt_plugin_query"
 #define NT_EXPORT __attribute__((visibility("default")))
 
@@ -212,7 +213,24 @@ struct nt_host {
 			  long *out);
 	int (*get_bool_at)(const nt_config *c, const char *key, size_t i,
 			   int *out);
+	/* ---- ABI 1.3 (NT_HOST_HAS_READ_FILE): the whole regular file at
+	 * path (relative to the current directory, as fopen), read on the
+	 * first call for that path in the host's context and kept for its
+	 * life, so that the instances created for many flights (a campaign
+	 * re-creates a plugin whose parameters it disperses) read it once.
+	 * NUL-terminated after *len bytes, which may hold NULs; the host's:
+	 * read-only, valid until the context is freed.  At most limit bytes.
+	 * NULL with "PATH: why" in err.  A file changed on disk after the
+	 * first read is not seen again by the same context. ---- */
+	const char *(*read_file)(const nt_host *h, const char *path,
+				 size_t limit, size_t *len, nt_err *err);
 };
+
+/* Whether host offers read_file (ABI 1.3). */
+#define NT_HOST_HAS_READ_FILE(host)                                            \
+	((host)->abi_minor >= 3 &&                                             \
+	 (host)->struct_size >= offsetof(nt_host, read_file) +                 \
+					sizeof((host)->read_file))
 
 /* Whether host offers the 1.2 getters of repeatable keys. */
 #define NT_HOST_HAS_AT(host)                                                   \
@@ -448,6 +466,7 @@ typedef struct nt_plugin_desc {
 #define NT_PLUGIN_DESC_SIZE_1_1 NT_PLUGIN_DESC_SIZE_1_0
 #define NT_PLUGIN_DESC_SIZE_1_2                                                \
 	(offsetof(nt_plugin_desc, flags) + sizeof(uint32_t))
+#define NT_PLUGIN_DESC_SIZE_1_3 NT_PLUGIN_DESC_SIZE_1_2
 
 /* The promises of descriptor d (0 for a plugin older than 1.2). */
 #define NT_PLUGIN_FLAGS(d)                                                     \

@@ -49,6 +49,13 @@ static void host_log(const nt_host *h, int level, const char *plugin,
 		  plugin ? plugin : "plugin", msg);
 }
 
+static const char *host_read_file(const nt_host *h, const char *path,
+				  size_t limit, size_t *len, nt_err *err)
+{
+	nt_model *m = h->ctx;
+	return nt_registry_read_file(m->registry, path, limit, len, err);
+}
+
 static void host_init(nt_model *m)
 {
 	m->host = (nt_host){
@@ -71,6 +78,7 @@ static void host_init(nt_model *m)
 		.get_vector_at = nt_config_get_vector_at,
 		.get_int_at = nt_config_get_int_at,
 		.get_bool_at = nt_config_get_bool_at,
+		.read_file = host_read_file,
 	};
 }
 

@@ -215,7 +215,8 @@ static size_t desc_size(uint32_t minor)
 {
 	static const size_t size[] = { NT_PLUGIN_DESC_SIZE_1_0,
 				       NT_PLUGIN_DESC_SIZE_1_1,
-				       NT_PLUGIN_DESC_SIZE_1_2 };
+				       NT_PLUGIN_DESC_SIZE_1_2,
+				       NT_PLUGIN_DESC_SIZE_1_3 };
 	_Static_assert(sizeof size / sizeof *size == NT_ABI_MINOR + 1,
 		       "one descriptor size per minor version");
 	return size[minor <= NT_ABI_MINOR ? minor : NT_ABI_MINOR];
@@ -523,6 +524,18 @@ int nt_registry_find(nt_registry *reg, const char *name, nt_kind kind,
 	return rc;
 }
 
+const char *nt_registry_read_file(nt_registry *reg, const char *path,
+				  size_t limit, size_t *len, nt_err *err)
+{
+	if (reg->lock)
+		pthread_mutex_lock(reg->lock);
+	const char *text = nt_file_cache_read(&reg->files, path, limit, len,
+					      err);
+	if (reg->lock)
+		pthread_mutex_unlock(reg->lock);
+	return text;
+}
+
 void nt_registry_close(nt_registry *reg)
 {
 	for (size_t i = 0; i < reg->n; i++)
@@ -544,6 +557,7 @@ void nt_registry_close(nt_registry *reg)
 	free(reg->handles);
 	free(reg->opened);
 	free(reg->dirs);
+	nt_file_cache_free(&reg->files);
 	if (reg->lock)
 		pthread_mutex_destroy(reg->lock);
 	free(reg->lock);

@@ -8,6 +8,7 @@
 
 #include <stddef.h>
 
+#include "file_cache.h"
 #include "nutate/plugin.h"
 
 typedef struct nt_plugin_entry {
@@ -30,8 +31,10 @@ typedef struct nt_registry {
 	char **dirs; /* search path, in order */
 	size_t n_dirs;
 	int scanned;
+	/* The files plugins read through nt_host.read_file. */
+	nt_file_cache files;
 	/* A pthread mutex: models built in several threads at once may open
-	 * plugins named by path. */
+	 * plugins named by path, and read files. */
 	void *lock;
 } nt_registry;
 
@@ -67,6 +70,11 @@ int nt_desc_check(const nt_plugin_desc *d, nt_err *err);
 const char *nt_kind_name(nt_kind kind);
 
 /* Only after every instance is destroyed. */
+/* nt_file_cache_read on the registry's files, under its lock: what
+ * nt_host.read_file does. */
+const char *nt_registry_read_file(nt_registry *reg, const char *path,
+				  size_t limit, size_t *len, nt_err *err);
+
 void nt_registry_close(nt_registry *reg);
 
 #endif
