@@ -108,9 +108,9 @@ NUTATE_API int nutate_quote_gnuplot(char *buf, size_t cap, const char *s,
 /* ---- writing numbers ---------------------------------------------------- */
 
 /* Numbers as the library's result files write them, in an eighth of
- * printf's instructions or less.  Each writes into buf (cap bytes, NUL-terminated
- * whenever cap > 0) and returns the length of the whole text, as
- * snprintf does.
+ * printf's instructions or less.  Each writes into buf (cap bytes,
+ * NUL-terminated whenever cap > 0) and returns the length of the whole
+ * text, as snprintf does.
  *
  *   nutate_format_g         exactly what snprintf(buf, cap, "%.*g",
  *                           precision, x) writes in the C locale.
