@@ -1,8 +1,9 @@
 """The trajectory in memory is trajectory.csv: for a range of configs, the
 arrays of Flight.trajectory, printed as the library's CSV writer prints
-each column, are the text of the trajectory.csv that `nutate run` writes
-for the same run, to the last printed digit; the impact is that of its
-summary.ini."""
+each column (the shortest digits that read back, Python's repr), are the
+text of the trajectory.csv that `nutate run` writes for the same run,
+character for character, and the file's numbers read back are the arrays
+bit for bit; the impact is that of its summary.ini."""
 import configparser
 import math
 import os
@@ -70,8 +71,9 @@ def test_columns_are_the_header(pair):
 
 
 def test_numbers_parse_back(pair):
-    """Each numeric column read from the file equals the array rounded to
-    the digits the file prints (a check independent of the text)."""
+    """Each numeric column read from the file is the array, exactly: the
+    file prints every number with the digits that read back as the same
+    double (a check independent of the text)."""
     flight, out = pair
     rows = np.genfromtxt(out / "trajectory.csv", delimiter=",", names=True,
                          dtype=None, encoding="utf-8")
@@ -81,8 +83,8 @@ def test_numbers_parse_back(pair):
         got = rows[rows.dtype.names[list(flight.columns).index(name)]]
         if t.dtype[name].kind == "U":
             continue  # the text columns: test_csv_text
-        printed = np.array([float(col.format % v) for v in t[name]])
-        assert np.array_equal(np.asarray(got, dtype=float), printed,
+        assert col.format == "shortest", name
+        assert np.array_equal(np.asarray(got, dtype=float), t[name] + 0.0,
                               equal_nan=True), name
 
 

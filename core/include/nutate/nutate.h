@@ -122,9 +122,10 @@ NUTATE_API int nutate_quote_gnuplot(char *buf, size_t cap, const char *s,
  *                           "1234567"), else %g's ("1e+16", "2.5e-07");
  *                           "-0" for minus zero, "inf", "-inf", "nan".
  *
- * Between about 1e-13 and 1e18 the digits come from exact 128-bit integer
- * arithmetic; other numbers (and precisions over 17) go to snprintf.  So
- * the text is the same either way, in every rounding case.
+ * Between about 1e-38 and 1e18 the digits come from exact integer
+ * arithmetic (the double times a power of ten, in at most 192 bits);
+ * other numbers (and precisions over 17) go to snprintf.  The text is
+ * the same either way, in every rounding case.
  *
  * nutate_round_g and nutate_round_f return the number such a text reads
  * back as (strtod of it), without the text: what a file that holds x in

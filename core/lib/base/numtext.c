@@ -24,18 +24,22 @@ typedef struct scaled {
 	int frac;   /* its fraction: EXACT .. ABOVE_HALF */
 } scaled;
 
-/* 5^0 .. 5^40 (5^27 is the last below 2^64). */
-static const u128 pow5[41] = {
-	(u128)1u,
-	(u128)5u,
-	(u128)25u,
-	(u128)125u,
-	(u128)625u,
-	(u128)3125u,
-	(u128)15625u,
-	(u128)78125u,
-	(u128)390625u,
-	(u128)1953125u,
+#define POW5_MAX 55 /* the last power of 5 below 2^128 */
+#define P27 ((u128)7450580596923828125ull) /* 5^27, the last below 2^64 */
+#define P27_64 7450580596923828125ull
+
+/* 5^0 .. 5^55. */
+static const u128 pow5[POW5_MAX + 1] = {
+	(u128)1ull,
+	(u128)5ull,
+	(u128)25ull,
+	(u128)125ull,
+	(u128)625ull,
+	(u128)3125ull,
+	(u128)15625ull,
+	(u128)78125ull,
+	(u128)390625ull,
+	(u128)1953125ull,
 	(u128)9765625ull,
 	(u128)48828125ull,
 	(u128)244140625ull,
@@ -54,59 +58,117 @@ static const u128 pow5[41] = {
 	(u128)298023223876953125ull,
 	(u128)1490116119384765625ull,
 	(u128)7450580596923828125ull,
-	(u128)7450580596923828125ull * 5ull,
-	(u128)7450580596923828125ull * 25ull,
-	(u128)7450580596923828125ull * 125ull,
-	(u128)7450580596923828125ull * 625ull,
-	(u128)7450580596923828125ull * 3125ull,
-	(u128)7450580596923828125ull * 15625ull,
-	(u128)7450580596923828125ull * 78125ull,
-	(u128)7450580596923828125ull * 390625ull,
-	(u128)7450580596923828125ull * 1953125ull,
-	(u128)7450580596923828125ull * 9765625ull,
-	(u128)7450580596923828125ull * 48828125ull,
-	(u128)7450580596923828125ull * 244140625ull,
-	(u128)7450580596923828125ull * 1220703125ull,
+	P27 * 5ull,
+	P27 * 25ull,
+	P27 * 125ull,
+	P27 * 625ull,
+	P27 * 3125ull,
+	P27 * 15625ull,
+	P27 * 78125ull,
+	P27 * 390625ull,
+	P27 * 1953125ull,
+	P27 * 9765625ull,
+	P27 * 48828125ull,
+	P27 * 244140625ull,
+	P27 * 1220703125ull,
+	P27 * 6103515625ull,
+	P27 * 30517578125ull,
+	P27 * 152587890625ull,
+	P27 * 762939453125ull,
+	P27 * 3814697265625ull,
+	P27 * 19073486328125ull,
+	P27 * 95367431640625ull,
+	P27 * 476837158203125ull,
+	P27 * 2384185791015625ull,
+	P27 * 11920928955078125ull,
+	P27 * 59604644775390625ull,
+	P27 * 298023223876953125ull,
+	P27 * 1490116119384765625ull,
+	P27 * 7450580596923828125ull,
+	P27 * P27_64 * 5ull,
 };
 
-static int bits(u128 v)
+/* A product of up to 192 bits: 64-bit limbs, the least first. */
+typedef struct wide {
+	uint64_t w[3];
+} wide;
+
+static wide mul_wide(uint64_t a, u128 b)
 {
-	uint64_t hi = (uint64_t)(v >> 64), lo = (uint64_t)v;
-	return hi ? 128 - __builtin_clzll(hi) : lo ? 64 - __builtin_clzll(lo)
-						   : 0;
+	u128 lo = (u128)a * (uint64_t)b, hi = (u128)a * (uint64_t)(b >> 64);
+	u128 mid = (lo >> 64) + (uint64_t)hi;
+	return (wide){ { (uint64_t)lo, (uint64_t)mid,
+			 (uint64_t)(hi >> 64) + (uint64_t)(mid >> 64) } };
 }
 
-/* num 2^k 10^p (p >= 0) as floor and fraction; -1 when the product does
- * not fit 128 bits or the floor does not fit 64. */
-static int scale(u128 num, int k, int p, scaled *out)
+/* Bit i of v (0 outside it). */
+static int wide_bit(const wide *v, int i)
 {
-	if (p < 0 || p > 40)
+	return i >= 0 && i < 192 && (v->w[i / 64] >> (i % 64) & 1);
+}
+
+/* Whether a bit of v at i or above (above: 1) or below i (above: 0) is
+ * set. */
+static int wide_any(const wide *v, int i, int above)
+{
+	for (int l = 0; l < 3; l++) {
+		int lo = 64 * l; /* the limb's bits: lo .. lo + 63 */
+		uint64_t mask = i <= lo ? ~0ull : i >= lo + 64 ? 0
+			      : ~0ull << (i - lo);
+		if (v->w[l] & (above ? mask : ~mask))
+			return 1;
+	}
+	return 0;
+}
+
+/* Bits s .. s + 63 of v (s >= 0). */
+static uint64_t wide_bits(const wide *v, int s)
+{
+	int l = s / 64, b = s % 64;
+	uint64_t lo = l < 3 ? v->w[l] >> b : 0;
+	uint64_t hi = b && l + 1 < 3 ? v->w[l + 1] << (64 - b) : 0;
+	return lo | hi;
+}
+
+/* v 2^-s (0 < s < 128) as floor and fraction. */
+static inline scaled shifted(u128 v, int s)
+{
+	u128 q = v >> s, r = v - (q << s), half = (u128)1 << (s - 1);
+	return (scaled){ (uint64_t)q, r == 0	  ? EXACT
+				      : r < half  ? BELOW_HALF
+				      : r == half ? HALF
+						  : ABOVE_HALF };
+}
+
+/* num 2^k 10^p = num 5^p 2^(k+p) (p >= 0) as floor and fraction; -1
+ * when p is beyond the table or the floor does not fit 64 bits. */
+static int scale(uint64_t num, int k, int p, scaled *out)
+{
+	if (p < 0 || p > POW5_MAX)
 		return -1;
-	u128 v;
-	if (!(num >> 64) && p <= 27) /* one 64 x 64 multiplication */
-		v = (u128)(uint64_t)num * (uint64_t)pow5[p];
-	else if (bits(num) + bits(pow5[p]) > 128)
-		return -1;
-	else
-		v = num * pow5[p];
-	int t = k + p; /* v 2^t */
-	if (t >= 0) {
-		if (t >= 64 || bits(v) + t > 64)
+	int t = k + p;
+	if (p <= 27 && t < 0 && t > -128) {
+		/* the common case: one 64 x 64 multiplication (< 2^127) */
+		u128 v = (u128)num * (uint64_t)pow5[p];
+		if ((v >> -t) >> 64)
 			return -1;
-		*out = (scaled){ (uint64_t)(v << t), EXACT };
+		*out = shifted(v, -t);
+		return 0;
+	}
+	wide v = mul_wide(num, pow5[p]);
+	if (t >= 0) {
+		if (t >= 64 || wide_any(&v, 64 - t, 1))
+			return -1;
+		*out = (scaled){ v.w[0] << t, EXACT };
 		return 0;
 	}
 	int s = -t;
-	if (s >= 128) {
-		*out = (scaled){ 0, v ? BELOW_HALF : EXACT };
-		return 0;
-	}
-	u128 q = v >> s, r = v - (q << s), half = (u128)1 << (s - 1);
-	if (q >> 64)
+	if (wide_any(&v, s + 64, 1))
 		return -1;
-	int frac = r == 0 ? EXACT : r < half ? BELOW_HALF
-				  : r == half ? HALF : ABOVE_HALF;
-	*out = (scaled){ (uint64_t)q, frac };
+	int half = wide_bit(&v, s - 1), rest = wide_any(&v, s - 1, 0);
+	*out = (scaled){ s < 192 ? wide_bits(&v, s) : 0,
+			 half ? (rest ? ABOVE_HALF : HALF)
+			      : (rest ? BELOW_HALF : EXACT) };
 	return 0;
 }
 
@@ -262,20 +324,22 @@ int nutate_format_f(char *buf, size_t cap, double x, int decimals)
  * range. */
 static int significant(double x, int P, uint64_t *digits, int *X)
 {
-	static const double tens[] = { 1e-13, 1e-12, 1e-11, 1e-10, 1e-9,
-				       1e-8,  1e-7,  1e-6,  1e-5,  1e-4,
-				       1e-3,  1e-2,  1e-1,  1e0,   1e1,
-				       1e2,   1e3,   1e4,   1e5,   1e6,
-				       1e7,   1e8,   1e9,   1e10,  1e11,
-				       1e12,  1e13,  1e14,  1e15,  1e16,
-				       1e17,  1e18,  1e19 };
+	static const double tens[] = { /* 10^-45 .. 10^20 */
+		1e-45, 1e-44, 1e-43, 1e-42, 1e-41, 1e-40, 1e-39, 1e-38, 1e-37, 1e-36,
+		1e-35, 1e-34, 1e-33, 1e-32, 1e-31, 1e-30, 1e-29, 1e-28, 1e-27, 1e-26,
+		1e-25, 1e-24, 1e-23, 1e-22, 1e-21, 1e-20, 1e-19, 1e-18, 1e-17, 1e-16,
+		1e-15, 1e-14, 1e-13, 1e-12, 1e-11, 1e-10, 1e-9, 1e-8, 1e-7, 1e-6,
+		1e-5, 1e-4, 1e-3, 1e-2, 1e-1, 1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7,
+		1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19,
+		1e20
+	};
 	uint64_t m;
 	int k;
 	split(x, &m, &k);
 	int E = decimal_exponent_estimate(m, k);
 	/* one pass, mostly: the estimate corrected (the check below makes
 	 * it exact) */
-	if (E >= -14 && E < 19 && x >= tens[E + 14])
+	if (E >= -46 && E < 20 && x >= tens[E + 46])
 		E++;
 	for (int pass = 0; pass < 3; pass++) {
 		scaled v;
@@ -421,12 +485,25 @@ typedef struct interval {
 static int read_back_interval(uint64_t m, int k, int p, interval *iv)
 {
 	int lower_closer = m == (UINT64_C(1) << 52) && k > -1074;
-	u128 up = 4 * (u128)m + 2;
-	u128 down = lower_closer ? 4 * (u128)m - 1 : 4 * (u128)m - 2;
+	uint64_t up = 4 * m + 2; /* < 2^55 */
+	uint64_t down = lower_closer ? 4 * m - 1 : 4 * m - 2;
 	scaled hi, lo;
-	if (scale(m, k, p, &iv->v) || scale(up, k - 2, p, &hi) ||
-	    scale(down, k - 2, p, &lo))
+	int s = -(k + p);
+	if (p <= 27 && s >= 1 && s <= 125) {
+		/* the common case: one multiplication for the three, m 5^p <
+		 * 2^116, and the bounds 4 m 5^p +- 2 (or 1) 5^p from it; the
+		 * floors fit 64 bits, as x 10^p < 10^19 */
+		uint64_t f = (uint64_t)pow5[p];
+		u128 v = (u128)m * f;
+		iv->v = shifted(v, s);
+		hi = shifted(4 * v + 2 * (u128)f, s + 2);
+		lo = shifted(4 * v - (lower_closer ? 1 : 2) * (u128)f, s + 2);
+		if ((v >> s) >> 64 || ((4 * v + 2 * (u128)f) >> (s + 2)) >> 64)
+			return -1;
+	} else if (scale(m, k, p, &iv->v) || scale(up, k - 2, p, &hi) ||
+		   scale(down, k - 2, p, &lo)) {
 		return -1;
+	}
 	int inclusive = !(m & 1);
 	iv->lo = lo.q + !(lo.frac == EXACT && inclusive);
 	iv->hi = hi.q - (hi.frac == EXACT && !inclusive);
@@ -458,24 +535,28 @@ static uint64_t shortest_digits(const interval *iv, int *dropped)
 }
 
 /* The shortest digits by printf, for numbers outside the exact range
- * (subnormals, beyond 10^-13 .. 10^18): the fewest %e digits that read
- * back.  The text's length. */
+ * (below about 10^-38, from 10^18): the fewest %e digits that read back.
+ * The text's length. */
 static int shortest_by_printf(char *s, double a)
 {
 	char e[40];
-	int P = 1;
-	for (; P < 17; P++) {
-		snprintf(e, sizeof e, "%.*e", P - 1, a);
+	/* reading back is monotone in the digits: the fewest by bisection */
+	int lo = 1, hi = 17;
+	while (lo < hi) {
+		int mid = (lo + hi) / 2;
+		snprintf(e, sizeof e, "%.*e", mid - 1, a);
 		if (strtod(e, NULL) == a)
-			break;
+			hi = mid;
+		else
+			lo = mid + 1;
 	}
-	snprintf(e, sizeof e, "%.*e", P - 1, a);
+	snprintf(e, sizeof e, "%.*e", lo - 1, a);
 	uint64_t digits = 0;
 	const char *c = e;
 	for (; *c != 'e'; c++)
 		if (*c != '.')
 			digits = digits * 10 + (uint64_t)(*c - '0');
-	return g_style(s, digits, P, atoi(c + 1), 16);
+	return g_style(s, digits, lo, atoi(c + 1), 16);
 }
 
 int nutate_format_shortest(char *buf, size_t cap, double x)

@@ -29,6 +29,52 @@ static units units_of(int imperial)
 			: (units){ "m", "m/s", "Pa", "kg*m^2/s", 1, 1, 1, 1 };
 }
 
+/* ---- a row: text appended to a line, written with one fwrite ----
+ * Every number is written with the fewest digits that read back as the
+ * double the flight holds (nutate_format_shortest): a trajectory file is
+ * the flight's state exactly, and costs no multi-precision printf. */
+
+enum { ROW_MAX = 4096 };
+
+typedef struct row_text {
+	char s[ROW_MAX];
+	size_t n;
+} row_text;
+
+/* The number v (-0 written as 0), then a comma unless it is the last. */
+static void row_number(row_text *r, double v)
+{
+	/* a shortest text is at most 24 bytes: the room is checked once,
+	 * for the whole row, by the caller's ROW_MAX */
+	r->n += (size_t)nutate_format_shortest(r->s + r->n, ROW_MAX - r->n,
+						v + 0.0);
+}
+
+static void row_char(row_text *r, char c)
+{
+	r->s[r->n++] = c;
+}
+
+/* n numbers v[i] / scale, each after a comma. */
+static void row_numbers(row_text *r, const double *v, size_t n, double scale)
+{
+	for (size_t i = 0; i < n; i++) {
+		row_char(r, ',');
+		row_number(r, v[i] / scale);
+	}
+}
+
+/* Text as one CSV cell (names come from configs and plugins). */
+static void row_cell(row_text *r, const char *text)
+{
+	int n = nutate_quote_csv(r->s + r->n, 256, text, strlen(text));
+	if (n < 0 || n >= 256) {
+		memcpy(r->s + r->n, "?", 2);
+		n = 1;
+	}
+	r->n += (size_t)n;
+}
+
 /* [output] columns = nesc: the columns of the NASA NESC check-case files
  * (tests/data/nesc: README.md, CASES.md section 4), in their order, names
  * and units, so that a trajectory diffs directly against them. */
@@ -52,49 +98,36 @@ static const char *const nesc_header =
 	"aero_bodyMoment_ftlbf_N,mach,dynamicPressure_lbf_ft2,"
 	"trueAirspeed_nmi_h\n";
 
-static void nesc_values(FILE *f, const double *v, size_t n, double scale)
-{
-	for (size_t i = 0; i < n; i++)
-		fprintf(f, ",%.15g", v[i] / scale + 0.0); /* no -0 */
-}
-
-/* n cells with no number. */
-static void nesc_empty(FILE *f, size_t n)
-{
-	for (size_t i = 0; i < n; i++)
-		fputc(',', f);
-}
-
 /* One row; aero loads that could not be evaluated are empty cells (a
  * result file holds no NaN). */
-static void write_nesc_row(FILE *f, const nt_event_record *r)
+static void nesc_row(row_text *row, const nt_event_record *r)
 {
 	const nutate_conditions *e = &r->env;
 	const nt_atmosphere *a = &e->air;
-	fprintf(f, "%.15g", r->t);
-	nesc_values(f, r->state.P, 3, FT);
-	nesc_values(f, e->position_fixed, 3, FT);
-	nesc_values(f, r->state.V, 3, FT);
-	nesc_values(f, e->velocity_ned, 3, FT);
+	row_number(row, r->t);
+	row_numbers(row, r->state.P, 3, FT);
+	row_numbers(row, e->position_fixed, 3, FT);
+	row_numbers(row, r->state.V, 3, FT);
+	row_numbers(row, e->velocity_ned, 3, FT);
 	double geo[4] = { e->altitude / FT, e->longitude * DEG,
 			  e->latitude * DEG, e->gravity / FT };
-	nesc_values(f, geo, 4, 1);
-	nesc_values(f, e->euler, 3, 1 / DEG);
-	nesc_values(f, r->state.omega, 3, 1 / DEG);
+	row_numbers(row, geo, 4, 1);
+	row_numbers(row, e->euler, 3, 1 / DEG);
+	row_numbers(row, r->state.omega, 3, 1 / DEG);
 	double air[5] = { -60 * e->velocity_ned[2] / FT, a->speed_of_sound / FT,
 			  a->density / NESC_SLUG_FT3, a->pressure / NESC_PSF,
 			  a->temperature * 1.8 };
-	nesc_values(f, air, 5, 1);
+	row_numbers(row, air, 5, 1);
 	if (e->has_aero) {
-		nesc_values(f, e->aero.force, 3, NESC_LBF);
-		nesc_values(f, e->aero.moment, 3, NESC_LBF * FT);
+		row_numbers(row, e->aero.force, 3, NESC_LBF);
+		row_numbers(row, e->aero.moment, 3, NESC_LBF * FT);
 	} else {
-		nesc_empty(f, 6);
+		for (int i = 0; i < 6; i++)
+			row_char(row, ',');
 	}
 	double flow[3] = { e->mach, e->dynamic_pressure / NESC_PSF,
 			   e->air_speed / NESC_KNOT };
-	nesc_values(f, flow, 3, 1);
-	fputc('\n', f);
+	row_numbers(row, flow, 3, 1);
 }
 
 static int make_dirs(const char *dir, nt_err *err)
@@ -212,7 +245,7 @@ int nt_output_open(nt_output *out, const nt_settings *s, nt_err *err)
 /* The thesis' amplitudes and phases (spec, "Angular momentum
  * transformation") of the canonical state: the quaternion pairs (q1, q4)
  * and (q2, q3), and H = I omega in body axes. */
-static void amplitude_columns(FILE *f, const nt_event_record *r,
+static void amplitude_columns(row_text *row, const nt_event_record *r,
 			      const nt_vehicle *veh, units u)
 {
 	const double *q = r->state.q, *w = r->state.omega;
@@ -220,18 +253,11 @@ static void amplitude_columns(FILE *f, const nt_event_record *r,
 	for (int i = 0; i < 3; i++)
 		h[i] = veh->inertia[i][0] * w[0] + veh->inertia[i][1] * w[1] +
 		       veh->inertia[i][2] * w[2];
-	fprintf(f, ",%.12f,%.12f,%.12f,%.12f,%.12g,%.12g,%.12f",
-		hypot(q[0], q[3]), atan2(q[0], q[3]), hypot(q[1], q[2]),
-		atan2(q[2], q[1]), h[0] / u.momentum_f,
-		hypot(h[1], h[2]) / u.momentum_f, atan2(h[1], h[2]));
-}
-
-/* Text as one CSV cell (names come from configs and plugins). */
-static void csv_cell(FILE *f, const char *text)
-{
-	char cell[256];
-	int n = nutate_quote_csv(cell, sizeof cell, text, strlen(text));
-	fputs(n >= 0 && (size_t)n < sizeof cell ? cell : "?", f);
+	double v[7] = { hypot(q[0], q[3]), atan2(q[0], q[3]),
+			hypot(q[1], q[2]), atan2(q[2], q[1]),
+			h[0] / u.momentum_f, hypot(h[1], h[2]) / u.momentum_f,
+			atan2(h[1], h[2]) };
+	row_numbers(row, v, 7, 1);
 }
 
 /* Text as one INI value of the summary. */
@@ -248,52 +274,57 @@ static void ini_value(FILE *f, const char *key, const char *text)
 		free(v);
 }
 
-static int write_row(void *ctx, const nt_event_record *r, nt_err *err)
+/* The default columns of row r (trajectory.csv's header). */
+static void default_row(row_text *row, const nt_event_record *r,
+			const nt_output *out)
 {
-	nt_output *out = ctx;
 	units u = units_of(out->imperial);
 	const nutate_conditions *e = &r->env;
 	const nt_canonical *c = &r->state;
-	FILE *f = out->trajectory;
+	row_number(row, r->t);
+	double flight[9] = { e->altitude / u.length_f, e->latitude * DEG,
+			     e->longitude * DEG, r->downrange / u.length_f,
+			     e->speed / u.speed_f, e->flight_path_angle * DEG,
+			     e->alpha * DEG, e->dynamic_pressure / u.pressure_f,
+			     e->mach };
+	row_numbers(row, flight, 9, 1);
+	row_numbers(row, c->P, 3, u.length_f);
+	row_numbers(row, c->V, 3, u.speed_f);
+	row_numbers(row, c->q, 4, 1);
+	row_numbers(row, c->omega, 3, 1);
+	row_numbers(row, &e->inertial_speed, 1, u.speed_f);
+	row_numbers(row, e->velocity_ned, 3, u.speed_f);
+	double euler[3] = { e->euler[0] * DEG, e->euler[1] * DEG,
+			    e->euler[2] * DEG };
+	row_numbers(row, euler, 3, 1);
+	row_numbers(row, &e->gravity, 1, u.length_f);
+	row_char(row, ',');
+	row_cell(row, r->formulation);
+	row_numbers(row, &r->step, 1, 1);
+	row_char(row, ',');
+	row_cell(row, r->name);
+	if (out->settings->amplitude_columns)
+		amplitude_columns(row, r, &out->settings->vehicle, u);
+}
+
+static int write_row(void *ctx, const nt_event_record *r, nt_err *err)
+{
+	nt_output *out = ctx;
 	char what[96];
 	if (nt_event_finite(r, what, sizeof what))
 		return nt_err_set(err, "%s/trajectory.partial.csv: the row at t "
 				  "= %.6f s would hold a non-finite %s",
 				  out->dir, r->t, what);
-	if (out->settings->nesc_columns) {
-		write_nesc_row(f, r);
-		return ferror(f) ? nt_err_set(err, "cannot write %s/trajectory."
-					      "partial.csv: %s", out->dir,
-					      strerror(errno))
-				 : 0;
-	}
-	fprintf(f, "%.9f,%.6f,%.9f,%.9f,%.6f,%.6f,%.9f,%.9f,%.9g,%.9g", r->t,
-		e->altitude / u.length_f, e->latitude * DEG,
-		e->longitude * DEG, r->downrange / u.length_f,
-		e->speed / u.speed_f, e->flight_path_angle * DEG,
-		e->alpha * DEG, e->dynamic_pressure / u.pressure_f, e->mach);
-	for (int i = 0; i < 3; i++)
-		fprintf(f, ",%.6f", c->P[i] / u.length_f);
-	for (int i = 0; i < 3; i++)
-		fprintf(f, ",%.9f", c->V[i] / u.speed_f);
-	for (int i = 0; i < 4; i++)
-		fprintf(f, ",%.12f", c->q[i]);
-	for (int i = 0; i < 3; i++)
-		fprintf(f, ",%.12g", c->omega[i]);
-	fprintf(f, ",%.9f", e->inertial_speed / u.speed_f);
-	for (int i = 0; i < 3; i++)
-		fprintf(f, ",%.9f", e->velocity_ned[i] / u.speed_f);
-	for (int i = 0; i < 3; i++)
-		fprintf(f, ",%.9f", e->euler[i] * DEG);
-	fprintf(f, ",%.9f", e->gravity / u.length_f);
-	fputc(',', f);
-	csv_cell(f, r->formulation);
-	fprintf(f, ",%.9g,", r->step);
-	csv_cell(f, r->name);
-	if (out->settings->amplitude_columns)
-		amplitude_columns(f, r, &out->settings->vehicle, u);
-	fputc('\n', f);
-	if (ferror(f))
+	/* at most 48 numbers of 24 bytes and two cells of 256: ROW_MAX */
+	row_text row;
+	row.n = 0;
+	if (out->settings->nesc_columns)
+		nesc_row(&row, r);
+	else
+		default_row(&row, r, out);
+	row_char(&row, '\n');
+	FILE *f = out->trajectory;
+	if (fwrite(row.s, 1, row.n, f) != row.n || ferror(f))
 		return nt_err_set(err, "cannot write %s/trajectory.partial.csv: "
 				  "%s", out->dir, strerror(errno));
 	return 0;

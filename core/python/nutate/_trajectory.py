@@ -21,56 +21,58 @@ DEG = 180 / math.pi
 Column = namedtuple("Column", "name unit header format doc")
 Column.__doc__ = """One column of a trajectory: its name (the field of the
 array), unit ("" for text and a dimensionless number), header as in
-trajectory.csv ("altitude [ft]"), the printf format trajectory.csv uses,
-and a doc string."""
+trajectory.csv ("altitude [ft]"), the format trajectory.csv uses ("%s"
+for text; "shortest" for a number: the fewest digits that read back as
+the same double, as shortest() writes them; a printf format for the SI
+columns of columns_si()), and a doc string."""
 
 # name, kind of unit, format, doc: the order and formats of output.c.
 # Kinds: s, deg, len, spd, pres, acc, one, rads, text, mom, rad.
 _SPEC = [
-    ("time", "s", "%.9f", "time since the start"),
-    ("altitude", "len", "%.6f", "geodetic altitude"),
-    ("latitude", "deg", "%.9f", "geodetic latitude"),
-    ("longitude", "deg", "%.9f", "longitude, earth-fixed"),
-    ("downrange", "len", "%.6f", "over the surface from the start"),
-    ("speed", "spd", "%.6f", "relative to the earth"),
-    ("flight_path_angle", "deg", "%.9f", "of the earth-relative velocity"),
-    ("angle_of_attack", "deg", "%.9f", "total angle of attack"),
-    ("dynamic_pressure", "pres", "%.9g", "air-relative"),
-    ("mach", "one", "%.9g", "0 without a speed of sound"),
-    ("Px", "len", "%.6f", "position, geocentric inertial"),
-    ("Py", "len", "%.6f", ""),
-    ("Pz", "len", "%.6f", ""),
-    ("Vx", "spd", "%.9f", "velocity, geocentric inertial"),
-    ("Vy", "spd", "%.9f", ""),
-    ("Vz", "spd", "%.9f", ""),
-    ("q1", "one", "%.12f", "attitude quaternion, q4 scalar"),
-    ("q2", "one", "%.12f", ""),
-    ("q3", "one", "%.12f", ""),
-    ("q4", "one", "%.12f", ""),
-    ("omega1", "rads", "%.12g", "body rates relative to the inertial frame"),
-    ("omega2", "rads", "%.12g", ""),
-    ("omega3", "rads", "%.12g", ""),
-    ("inertial_speed", "spd", "%.9f", ""),
-    ("v_north", "spd", "%.9f", "earth-relative velocity, north east down"),
-    ("v_east", "spd", "%.9f", ""),
-    ("v_down", "spd", "%.9f", ""),
-    ("yaw", "deg", "%.9f", "3-2-1 Euler angles from north east down"),
-    ("pitch", "deg", "%.9f", ""),
-    ("roll", "deg", "%.9f", ""),
-    ("gravity", "acc", "%.9f", "|g| without the centrifugal term"),
+    ("time", "s", "shortest", "time since the start"),
+    ("altitude", "len", "shortest", "geodetic altitude"),
+    ("latitude", "deg", "shortest", "geodetic latitude"),
+    ("longitude", "deg", "shortest", "longitude, earth-fixed"),
+    ("downrange", "len", "shortest", "over the surface from the start"),
+    ("speed", "spd", "shortest", "relative to the earth"),
+    ("flight_path_angle", "deg", "shortest", "of the earth-relative velocity"),
+    ("angle_of_attack", "deg", "shortest", "total angle of attack"),
+    ("dynamic_pressure", "pres", "shortest", "air-relative"),
+    ("mach", "one", "shortest", "0 without a speed of sound"),
+    ("Px", "len", "shortest", "position, geocentric inertial"),
+    ("Py", "len", "shortest", ""),
+    ("Pz", "len", "shortest", ""),
+    ("Vx", "spd", "shortest", "velocity, geocentric inertial"),
+    ("Vy", "spd", "shortest", ""),
+    ("Vz", "spd", "shortest", ""),
+    ("q1", "one", "shortest", "attitude quaternion, q4 scalar"),
+    ("q2", "one", "shortest", ""),
+    ("q3", "one", "shortest", ""),
+    ("q4", "one", "shortest", ""),
+    ("omega1", "rads", "shortest", "body rates relative to the inertial frame"),
+    ("omega2", "rads", "shortest", ""),
+    ("omega3", "rads", "shortest", ""),
+    ("inertial_speed", "spd", "shortest", ""),
+    ("v_north", "spd", "shortest", "earth-relative velocity, north east down"),
+    ("v_east", "spd", "shortest", ""),
+    ("v_down", "spd", "shortest", ""),
+    ("yaw", "deg", "shortest", "3-2-1 Euler angles from north east down"),
+    ("pitch", "deg", "shortest", ""),
+    ("roll", "deg", "shortest", ""),
+    ("gravity", "acc", "shortest", "|g| without the centrifugal term"),
     ("formulation", "text", "%s", "the formulation instance flying"),
-    ("step", "s", "%.9g", "the step that ended here"),
+    ("step", "s", "shortest", "the step that ended here"),
     ("event", "text", "%s", "the event's name on an event's row, else ''"),
 ]
 # [output] amplitudes = true: seven more, after event.
 _AMPLITUDES = [
-    ("A1", "one", "%.12f", "amplitude of the quaternion pair (q1, q4)"),
-    ("P1", "rad", "%.12f", "phase of (q1, q4): atan2(q1, q4)"),
-    ("A2", "one", "%.12f", "amplitude of the quaternion pair (q2, q3)"),
-    ("P2", "rad", "%.12f", "phase of (q2, q3): atan2(q3, q2)"),
-    ("H1", "mom", "%.12g", "body angular momentum H = I omega, x"),
-    ("Ah", "mom", "%.12g", "|(H2, H3)|"),
-    ("Ph", "rad", "%.12f", "atan2(H2, H3)"),
+    ("A1", "one", "shortest", "amplitude of the quaternion pair (q1, q4)"),
+    ("P1", "rad", "shortest", "phase of (q1, q4): atan2(q1, q4)"),
+    ("A2", "one", "shortest", "amplitude of the quaternion pair (q2, q3)"),
+    ("P2", "rad", "shortest", "phase of (q2, q3): atan2(q3, q2)"),
+    ("H1", "mom", "shortest", "body angular momentum H = I omega, x"),
+    ("Ah", "mom", "shortest", "|(H2, H3)|"),
+    ("Ph", "rad", "shortest", "atan2(H2, H3)"),
 ]
 
 _UNITS = {
@@ -214,10 +216,23 @@ def trajectory_si(rec, formulations):
     return _assemble(cols, values, {})
 
 
+def shortest(x):
+    """x as trajectory.csv writes a number (the library's
+    nutate_format_shortest): the fewest significant digits that read back
+    as x exactly, the nearest of them to x (Python's repr has the same
+    digits); fixed notation for decimal exponents -4 to 15, else
+    d.ddde+XX; no ".0" on a whole number, and 0 for -0."""
+    x = x + 0.0
+    if math.isinf(x):
+        return "inf" if x > 0 else "-inf"
+    r = repr(x)
+    return r[:-2] if r.endswith(".0") else r
+
+
 def _number(fmt, x):
     if math.isnan(x):  # glibc prints the sign of a NaN
         return "-nan" if math.copysign(1.0, x) < 0 else "nan"
-    return fmt % x
+    return shortest(x) if fmt == "shortest" else fmt % x
 
 
 def format_csv(traj, cols):
