@@ -25,11 +25,13 @@ static const nt_cached_file *add(nt_file_cache *c, const char *path,
 		c->files = f;
 		c->cap = cap;
 	}
-	char *p = strdup(path);
-	if (!p)
+	nt_cached_file *f = &c->files[c->n];
+	if (!(f->path = strdup(path)))
 		return NULL;
-	c->files[c->n] = (nt_cached_file){ p, text, len };
-	return &c->files[c->n++];
+	f->text = text;
+	f->len = len;
+	c->n++;
+	return f;
 }
 
 const char *nt_file_cache_read(nt_file_cache *c, const char *path,
