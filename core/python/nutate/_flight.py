@@ -256,7 +256,7 @@ class Flight:
         if self._trajectory is None:
             i = self._info
             self._trajectory = _trajectory.trajectory(
-                self.records, i["imperial"], i["amplitudes"], i["inertia"])
+                self.records, i["imperial"], i["amplitudes"], i.get("inertia"))
         return self._trajectory
 
     @property

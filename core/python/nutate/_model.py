@@ -358,6 +358,22 @@ class Model:
             "inertia": np.array(v.inertia, dtype=float),
         }
 
+    def _flight_info(self, trajectory):
+        """What a Flight needs of the model, its own (a later change of
+        the model does not reach a flight already flown): the config,
+        formulations, units and amplitudes, and the inertia the amplitude
+        columns of its trajectory are computed with (only then: reading
+        the vehicle's numbers at every flight of a sweep costs more than
+        the binding's call)."""
+        if self._info is None:
+            self._model_info()
+        i = self._info
+        out = {k: i[k] for k in ("config", "formulations", "imperial",
+                                 "amplitudes")}
+        if trajectory and i["amplitudes"]:
+            out["inertia"] = self._model_info()["inertia"].copy()
+        return out
+
     def _model_info(self):
         if self._info is not None and getattr(self, "_numbers_stale", False):
             # Numbers set between flights: read them again, not the
@@ -614,7 +630,7 @@ class Model:
                 self._apply(changes)
             else:
                 self._restore()
-            info = self._model_info()
+            info = self._flight_info(trajectory)
             self._busy = True
             try:
                 return self._fly(info, trajectory, interval, every_step,
