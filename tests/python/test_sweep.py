@@ -72,6 +72,34 @@ def test_two_keys_and_vectors(steep_low):
         same(swept, fresh)
 
 
+def test_a_sweep_of_numbers(steep_low):
+    """The same keys set to new numbers at every flight (a campaign's
+    sweep, which skips parsing the names after the first flight) fly as
+    models built from the text, also when a flight of the sweep changes a
+    value to text, to a numpy number or to an int, or changes nothing."""
+    model = nutate.Model(steep_low)
+    base = model.fly(trajectory=False)
+    rates = [20.0, 0.005, -0.003]
+    sweep = []
+    for i in range(6):
+        sweep.append({"initial.speed": 3650.0 + 10.0 * i,
+                      "initial.body_rates": [r * (1 + 0.01 * i)
+                                             for r in rates]})
+    sweep[3]["initial.speed"] = "12000 ft/s"
+    sweep[4]["initial.speed"] = np.float64(3700.0)
+    sweep[5]["initial.body_rates"] = [20, 0, 0]
+    for changes in sweep + [{}] + sweep[:2]:
+        swept = model.fly(changes, trajectory=False)
+        text = {k: (" ".join(repr(float(x)) for x in v)
+                    if isinstance(v, list) else
+                    v if isinstance(v, str) else repr(float(v)))
+                for k, v in changes.items()}
+        same(swept, nutate.run(steep_low, text, trajectory=False))
+        if not changes:
+            same(swept, base)
+    same(model.fly(trajectory=False), base)
+
+
 def test_the_model_is_restored(steep_low, config):
     """After fly(changes) the model flies as built; keys the config does
     not have (with a default, or without one) are undone too."""

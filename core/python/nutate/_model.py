@@ -563,7 +563,47 @@ class Model:
                                        ctypes.byref(self._err)):
             _raise_config(self._err)
         self._numbers_stale = True  # the vehicle's, the stop altitude
+        if all(counts):  # every change a number: the sweep's fast path
+            if not hasattr(self, "_sweeps"):
+                self._sweeps = {}
+            names = tuple("%s.%s" % (s_, k_) for s_, k_, _ in changes)
+            self._sweeps[names] = (plan, tuple(counts),
+                                   {(s_, k_) for s_, k_, _ in changes})
         return [c for c, n in zip(changes, counts) if n == 0]
+
+    def _sweep_step(self, changes):
+        """A sweep's next flight: changes (a dict) are numbers for the very
+        keys the model holds changed, in the same order, as the last call
+        set them all at once (_numbers_at_once left a plan for them).  Then
+        only the numbers go into the plan and one nutate_model_set_reals
+        call: no name is parsed, nothing is restored.  False (nothing
+        done) for anything else."""
+        plans = getattr(self, "_sweeps", None)
+        plan = plans.get(tuple(changes)) if plans else None
+        if plan is None:
+            return False
+        reals, layout, keys = plan
+        if self._pending.keys() != keys:
+            return False
+        i = 0
+        for value, n in zip(changes.values(), layout):
+            if n == 1:
+                if type(value) is not float:
+                    return False
+                reals[i].si = value
+            elif type(value) in (list, tuple) and len(value) == n:
+                for j, x in enumerate(value):
+                    if type(x) is not float:
+                        return False
+                    reals[i + j].si = x
+            else:
+                return False
+            i += n
+        if _lib.nutate_model_set_reals(self._handle, reals, len(reals),
+                                       ctypes.byref(self._err)):
+            _raise_config(self._err)
+        self._numbers_stale = True
+        return True
 
     def _apply(self, changes):
         """fly()'s changes, each remembered to be undone."""
@@ -617,7 +657,8 @@ class Model:
         check: raise SimulationError (carrying the flight) when the flight
         did not complete; with check=False the Flight is returned whatever
         its status."""
-        changes = _changes(changes, kw)
+        fast = type(changes) is dict and not kw and changes
+        changes = None if fast else _changes(changes, kw)
         if output is True:
             output = None if self._handle is None else self.info["output_dir"]
         out_dir = None if output is None else _lib.encode(output, "output")
@@ -626,9 +667,11 @@ class Model:
             if not interval > 0:
                 raise ValueError("interval must be a number of seconds > 0")
         with self._guard():
+            if fast and not self._sweep_step(fast):
+                changes = _changes(fast, kw)
             if changes:
                 self._apply(changes)
-            else:
+            elif not fast:
                 self._restore()
             info = self._flight_info(trajectory)
             self._busy = True
