@@ -43,8 +43,8 @@ class Event:
         one record of EVENT_DTYPE."""
         if isinstance(e, np.void):
             e = _lib.nutate_event.from_buffer_copy(e.tobytes())
-        self._e = e
-        self._vectors = {}
+        object.__setattr__(self, "_e", e)  # past the read-only guard
+        object.__setattr__(self, "_vectors", {})
 
     def __setattr__(self, name, value):
         if name in Event.UNITS:

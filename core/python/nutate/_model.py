@@ -21,8 +21,16 @@ _set_real_c = _lib.nutate_model_set_real
 _clear_c = _lib.nutate_flight_clear
 
 
+_EVENT_ARRAYS = {}
+
+
 def _EVENTS(n):
-    return _lib.nutate_event * n
+    """The ctypes array type of n events, made once for each n (making
+    one costs more than copying a flight's events)."""
+    t = _EVENT_ARRAYS.get(n)
+    if t is None:
+        t = _EVENT_ARRAYS[n] = _lib.nutate_event * n
+    return t
 _CORE = ("simulation", "planet", "vehicle", "initial", "output")
 _TRUE = ("true", "yes", "on", "1")
 
