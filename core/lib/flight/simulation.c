@@ -575,7 +575,12 @@ static int setup(sim *s)
 		setup_physics(s);
 	s->st = st->integrator;
 	s->ctl = nt_control_standard(s->st, st->rtol);
-	s->work = calloc(s->st->work_size(MAX_DIM) + 1,
+	/* room for the largest formulation the flight may switch to (the
+	 * methods lay their work out by the current dimension) */
+	size_t dim = 0;
+	for (size_t i = 0; i < m->n_forms; i++)
+		dim = m->forms[i].dim > dim ? m->forms[i].dim : dim;
+	s->work = calloc(s->st->work_size(dim ? dim : MAX_DIM) + 1,
 			 sizeof *s->work);
 	if (!s->work)
 		return nt_err_set(&s->err, "out of memory");
@@ -733,10 +738,8 @@ static int check_step_count(const sim *s, nt_err *err)
 int nt_simulate_check(nt_model *m, nt_err *err)
 {
 	nt_result res = { 0 };
-	sim *s = malloc(sizeof *s); /* zeroed by the assignment */
-	if (!s)
-		return nt_err_set(err, "out of memory");
-	*s = (sim){ .m = m, .res = &res };
+	/* on the stack (4.6 kB): a campaign checks before every run */
+	sim scratch = { .m = m, .res = &res }, *s = &scratch;
 	/* What a flight does first, without entering a formulation (whether
 	 * one can represent the initial state is the flight's to find). */
 	nt_canonical c0;
@@ -758,7 +761,6 @@ int nt_simulate_check(nt_model *m, nt_err *err)
 		*err = s->err;
 		nt_err_wrap(err, "%s: before the flight", m->ini.file);
 	}
-	free(s);
 	nt_result_free(&res);
 	return rc ? NT_EINVAL : 0;
 }
