@@ -1,5 +1,6 @@
 /* cmd_mc.c - `nutate mc CONFIG [-n N] [-j J] [-o DIR] [-s section.key=value]...
- * [--resume] [--no-plot] [--no-mpi] [--chunk K] [-v]` (see mc.h, docs/monte-carlo.md).
+ * [--resume] [--force] [--no-plot] [--no-mpi] [--chunk K] [-v]` (see mc.h,
+ * docs/monte-carlo.md).
  *
  * In an MPI build (meson -Dmpi=true), a process started by mpirun or srun
  * (found from the launcher's environment) joins the MPI job and takes its
@@ -56,6 +57,8 @@ int nt_cmd_mc(int argc, char **argv)
 			sets[o.n_overrides++] = argv[++i];
 		} else if (strcmp(a, "--resume") == 0) {
 			o.resume = 1;
+		} else if (strcmp(a, "--force") == 0) {
+			o.force = 1;
 		} else if (strcmp(a, "--no-plot") == 0) {
 			o.plot = 0;
 		} else if (strcmp(a, "--no-mpi") == 0) {

@@ -43,6 +43,8 @@ static const nt_cli_option mc_options[] = {
 	{ "-n", "N", "runs (default: [dispersion] runs)" }, JOBS,
 	{ "-o", "DIR", "the output directory (default mc-out)" }, SET,
 	{ "--resume", NULL, "keep the rows of DIR/mc.csv, fly the others" },
+	{ "--force", NULL, "replace the campaign DIR holds (without it, "
+	  "nutate mc refuses to)" },
 	{ "--no-plot", NULL, "write footprint.gp, do not run gnuplot" },
 	{ "--no-mpi", NULL, "in an MPI build, do not join an MPI job" },
 	{ "--chunk", "K", "runs a round per rank (default 1024)" }, VERBOSE,

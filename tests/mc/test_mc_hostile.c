@@ -9,7 +9,9 @@
  *   not fully understand: inf, nan, a NUL, a column more or less, a
  *   number not in its format, a run repeated or out of range, a bad
  *   message cell;
- * - the statistics of one impact say they are undefined, never nan.
+ * - the statistics of one impact say they are undefined, never nan;
+ * - a campaign in the output directory is kept unless --resume continues
+ *   or --force replaces it.
  *
  * argv[1]: the nutate program; $NUTATE_SOURCE_ROOT: the source tree. */
 #include <setjmp.h>
@@ -269,6 +271,48 @@ static void test_resume_refuses(void **state)
 	free(csv);
 }
 
+/* A campaign in the output directory is never replaced unasked: a second
+ * `nutate mc` into it exits 2, names --resume and --force, and leaves
+ * mc.csv as it was; --resume continues it, --force replaces it. */
+static void test_no_campaign_overwritten(void **state)
+{
+	(void)state;
+	char out[1024], path[1100], errf[1100];
+	snprintf(out, sizeof out, "%s/kept", tmp);
+	snprintf(path, sizeof path, "%s/mc.csv", out);
+	snprintf(errf, sizeof errf, "%s/kept.err", tmp);
+	char *first[] = { (char *)nutate, "mc", config, "-n", "4", "-j", "1",
+			  "-o", out, "--no-plot", NULL };
+	assert_int_equal(run_in(NULL, first, NULL), 0);
+	size_t len;
+	char *csv = slurp(path, &len);
+	char *again[] = { (char *)nutate, "mc", config, "-n", "6", "-j", "1",
+			  "-o", out, "--no-plot", NULL };
+	assert_int_equal(run_in(NULL, again, errf), 2);
+	char *msg = slurp(errf, NULL);
+	assert_non_null(strstr(msg, "holds a campaign (mc.csv)"));
+	assert_non_null(strstr(msg, "--resume"));
+	assert_non_null(strstr(msg, "--force"));
+	free(msg);
+	size_t len2;
+	char *same = slurp(path, &len2);
+	assert_true(len2 == len && memcmp(same, csv, len) == 0);
+	free(same);
+	char *resume[] = { (char *)nutate, "mc", config, "-n", "6", "-j", "1",
+			   "-o", out, "--no-plot", "--resume", NULL };
+	assert_int_equal(run_in(NULL, resume, NULL), 0);
+	char *grown = slurp(path, &len2);
+	assert_true(len2 > len && memcmp(grown, csv, len) == 0);
+	free(grown);
+	char *force[] = { (char *)nutate, "mc", config, "-n", "4", "-j", "1",
+			  "-o", out, "--no-plot", "--force", NULL };
+	assert_int_equal(run_in(NULL, force, NULL), 0);
+	char *again4 = slurp(path, &len2);
+	assert_true(len2 == len && memcmp(again4, csv, len) == 0);
+	free(again4);
+	free(csv);
+}
+
 static void test_one_impact_undefined(void **state)
 {
 	(void)state;
@@ -311,6 +355,7 @@ int main(int argc, char **argv)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_hostile_config_name),
 		cmocka_unit_test(test_resume_refuses),
+		cmocka_unit_test(test_no_campaign_overwritten),
 		cmocka_unit_test(test_one_impact_undefined),
 	};
 	int rc = cmocka_run_group_tests(tests, NULL, NULL);

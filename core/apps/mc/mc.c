@@ -92,10 +92,34 @@ static int setup(campaign *cp, nutate_error *err)
 	return 0;
 }
 
+/* A campaign found in DIR is kept unless asked for: continued with
+ * --resume, replaced with --force; otherwise refused before anything is
+ * flown or written. */
+static int check_dir_free(const campaign *cp, nutate_error *err)
+{
+	static const char *const files[] = { "mc.csv", "mc-summary.ini" };
+	if (cp->opt->resume || cp->opt->force)
+		return 0;
+	for (size_t i = 0; i < sizeof files / sizeof *files; i++) {
+		char *path = xprintf("%s/%s", cp->dir, files[i]);
+		int found = access(path, F_OK) == 0;
+		free(path);
+		if (found)
+			return nutate_error_set(err, "%s holds a campaign (%s): "
+						"continue it with --resume, "
+						"write elsewhere with -o DIR, "
+						"or replace it with --force",
+						cp->dir, files[i]);
+	}
+	return 0;
+}
+
 /* Rank 0: the nominal run, the output directory, mc.csv started (or
  * resumed). */
 static int start_files(campaign *cp, nutate_error *err)
 {
+	if (check_dir_free(cp, err))
+		return -1;
 	mc_fly_nominal(cp);
 	if (mkdir_p(cp->dir, err))
 		return -1;

@@ -82,6 +82,7 @@ typedef struct nt_mc_options {
 	const char *const *overrides; /* -s, applied to every run */
 	size_t n_overrides;
 	int resume;   /* keep the rows of DIR/mc.csv, fly the other runs */
+	int force;    /* replace a campaign found in DIR (else refused) */
 	int plot;     /* run gnuplot on footprint.gp when it is found */
 	int progress; /* the progress line: -1 when stderr is a terminal */
 	size_t chunk; /* runs per round per rank; 0: 1024 */

@@ -42,7 +42,9 @@ typedef struct nutate_mc_options {
 				   model is built; 0 or 1: every run in the
 				   calling process */
 	const char *output_dir; /* -o: where mc.csv, mc-summary.ini and the
-				   footprint files go; required (created) */
+				   footprint files go; required (created;
+				   a campaign there is replaced, as by
+				   nutate mc --force) */
 	const char *const *overrides; /* -s section.key=value, for every
 					 run (dispersion.seed=N changes
 					 the seed) */
