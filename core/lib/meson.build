@@ -2,10 +2,11 @@
 # source.  Only nutate/nutate.h (NUTATE_API) is exported from the shared
 # library; the static one serves the unit tests, which reach inside.
 lib_sources = files(
-  'base/error.c', 'base/files.c', 'base/numtext.c', 'base/units.c',
+  'base/error.c', 'base/files.c', 'base/numtext.c', 'base/sha256.c',
+  'base/units.c',
   'config/ini_file.c', 'config/config.c', 'config/settings.c',
   'plugins/loader.c', 'plugins/file_cache.c',
-  'model/model.c',
+  'model/model.c', 'model/provenance.c',
   'physics/earth.c', 'physics/physics.c',
   'integrators/integrator.c', 'integrators/rk4.c', 'integrators/dopri5.c',
   'integrators/dop853.c', 'integrators/control.c',

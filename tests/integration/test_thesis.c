@@ -7,6 +7,7 @@
 #include <stddef.h>
 #include <stdint.h>
 #include <cmocka.h>
+#include <ctype.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -255,6 +256,25 @@ static int file_contains(const char *path, const char *needle)
 	return found;
 }
 
+/* Whether a line of path holds "nan" as a word (a number printed as NaN:
+ * "nan", "-nan"), not inside one ("provenance"). */
+static int file_has_nan(const char *path)
+{
+	FILE *f = fopen(path, "r");
+	char line[4096];
+	int found = 0;
+	while (f && !found && fgets(line, sizeof line, f))
+		for (const char *p = line; !found && (p = strstr(p, "nan"));
+		     p++) {
+			int before = p > line && isalpha((unsigned char)p[-1]);
+			int after = isalpha((unsigned char)p[3]);
+			found = !before && !after;
+		}
+	if (f)
+		fclose(f);
+	return found;
+}
+
 /* A fresh output directory of this run's own (a fixed name in /tmp
  * would belong to whoever ran the tests first), and its removal. */
 static void scratch_dir(char *dir, size_t len)
@@ -302,8 +322,8 @@ static void test_zero_transverse_rate(void **state)
 	int st = run_program(args, out, sizeof out);
 	printf("%s", out);
 	int failed = file_contains(summary, "status = failed");
-	int nan_summary = file_contains(summary, "nan");
-	int nan_partial = file_contains(partial, "nan");
+	int nan_summary = file_has_nan(summary);
+	int nan_partial = file_has_nan(partial);
 	remove_dir(dir);
 	assert_int_equal(st, 1);
 	assert_non_null(strstr(out, "Ah = 0"));

@@ -73,13 +73,26 @@ static char *slurp(const char *path)
 	return s;
 }
 
+/* text without its "date = " line (mc-summary.ini's [provenance] says
+ * when it was written: the one line two equal campaigns differ in). */
+static char *undated(char *text)
+{
+	char *d = strstr(text, "\ndate = ");
+	if (d) {
+		char *end = strchr(d + 1, '\n');
+		memmove(d, end ? end : d + strlen(d),
+			strlen(end ? end : d + strlen(d)) + 1);
+	}
+	return text;
+}
+
 static void assert_same_file(const char *dir_a, const char *dir_b,
 			     const char *name)
 {
 	char a[256], b[256];
 	snprintf(a, sizeof a, "%s/%s", dir_a, name);
 	snprintf(b, sizeof b, "%s/%s", dir_b, name);
-	char *x = slurp(a), *y = slurp(b);
+	char *x = undated(slurp(a)), *y = undated(slurp(b));
 	if (strcmp(x, y) != 0)
 		fail_msg("%s and %s differ", a, b);
 	free(x), free(y);

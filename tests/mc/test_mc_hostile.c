@@ -19,6 +19,7 @@
 #include <stddef.h>
 #include <stdint.h>
 #include <cmocka.h>
+#include <ctype.h>
 #include <fcntl.h>
 #include <ftw.h>
 #include <stdio.h>
@@ -313,6 +314,18 @@ static void test_no_campaign_overwritten(void **state)
 	free(csv);
 }
 
+/* Whether text holds "nan" as a word (a number printed as NaN), not
+ * inside one ("provenance"). */
+static int has_nan(const char *text)
+{
+	for (const char *p = text; (p = strstr(p, "nan")); p++) {
+		int before = p > text && isalpha((unsigned char)p[-1]);
+		if (!before && !isalpha((unsigned char)p[3]))
+			return 1;
+	}
+	return 0;
+}
+
 static void test_one_impact_undefined(void **state)
 {
 	(void)state;
@@ -324,7 +337,7 @@ static void test_one_impact_undefined(void **state)
 	snprintf(path, sizeof path, "%s/mc-summary.ini", out);
 	char *sum = slurp(path, NULL);
 	assert_non_null(sum);
-	assert_null(strstr(sum, "nan"));
+	assert_false(has_nan(sum));
 	assert_null(strstr(sum, "inf"));
 	assert_non_null(strstr(sum, "\nsigma_downrange = ; undefined: fewer "
 				    "than 2 ok impacts\n"));
@@ -335,7 +348,7 @@ static void test_one_impact_undefined(void **state)
 	snprintf(path, sizeof path, "%s/footprint.dat", out);
 	char *dat = slurp(path, NULL);
 	assert_non_null(dat);
-	assert_null(strstr(dat, "nan"));
+	assert_false(has_nan(dat));
 	assert_null(strstr(dat, "inf"));
 	free(dat);
 }

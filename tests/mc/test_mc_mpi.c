@@ -129,6 +129,19 @@ static char *slurp(const char *path)
 	return s;
 }
 
+/* text without its "date = " line (mc-summary.ini's [provenance] says
+ * when it was written: the one line two equal campaigns differ in). */
+static char *undated(char *text)
+{
+	char *d = strstr(text, "\ndate = ");
+	if (d) {
+		char *end = strchr(d + 1, '\n');
+		memmove(d, end ? end : d + strlen(d),
+			strlen(end ? end : d + strlen(d)) + 1);
+	}
+	return text;
+}
+
 static void assert_same_files(const char *a, const char *b)
 {
 	static const char *const files[] = { "mc.csv", "mc-summary.ini",
@@ -137,7 +150,7 @@ static void assert_same_files(const char *a, const char *b)
 		char pa[300], pb[300];
 		snprintf(pa, sizeof pa, "%s/%s/%s", tmp, a, files[i]);
 		snprintf(pb, sizeof pb, "%s/%s/%s", tmp, b, files[i]);
-		char *x = slurp(pa), *y = slurp(pb);
+		char *x = undated(slurp(pa)), *y = undated(slurp(pb));
 		if (strcmp(x, y) != 0)
 			fail_msg("%s and %s differ", pa, pb);
 		free(x), free(y);

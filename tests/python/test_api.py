@@ -351,3 +351,37 @@ def test_columns():
     assert si["latitude"].unit == "deg" and "Ph" in si
     assert si["H1"].unit == "kg*m^2/s"
     assert list(nutate.columns_si())[-1] == "event"
+
+
+def test_summary_provenance(program, steep_low, tmp_path):
+    """summary.ini's [provenance]: this nutate's version, a UTC date, the
+    config's SHA-256 and every -s override, and each plugin's name,
+    version, file and SHA-256, all checked against the files themselves
+    (hashlib); configparser reads it (no key twice)."""
+    import hashlib
+    import re
+
+    def sha256(path):
+        with open(path, "rb") as f:
+            return hashlib.sha256(f.read()).hexdigest()
+
+    out = tmp_path / "run"
+    status, _, err = program("run", steep_low, "-s", "initial.speed=12100 ft/s",
+                             "-s", "policy.step=1/32 s", "-o", str(out))
+    assert status == 0, err
+    p = configparser.ConfigParser(interpolation=None)
+    p.read(out / "summary.ini")
+    prov = p["provenance"]
+    assert prov["nutate"] == nutate.library_version()
+    assert re.fullmatch(r"\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ", prov["date"])
+    assert prov["config_sha256"] == sha256(steep_low)
+    sets = [v for k, v in prov.items() if k.startswith("override_")]
+    assert "initial.speed=12100 ft/s" in sets
+    assert "policy.step=1/32 s" in sets
+    plugins = {k: v.split() for k, v in prov.items()
+               if k.startswith("plugin.")}
+    assert set(plugins) == {"plugin.atmosphere", "plugin.aero",
+                            "plugin.formulation.unmodified", "plugin.policy"}
+    for name, version, path, digest in plugins.values():
+        assert os.path.isfile(path) and digest == sha256(path), name
+    assert plugins["plugin.atmosphere"][0] == "exponential"

@@ -1281,8 +1281,10 @@ static char *lines_without(const char *path, const char *const *skip)
 static void assert_same_file(const char *dir_a, const char *dir_b,
 			     const char *name)
 {
+	/* the times of the run, its date, and the values set on top of the
+	 * config (the program's -o is one, the library's output_dir not) */
 	static const char *const skip[] = { "wall_time =", "cpu_time =",
-					    NULL };
+					    "date =", "override_", NULL };
 	static const char *const none[] = { NULL };
 	int summary = strcmp(name, "summary.ini") == 0;
 	char a[1024], b[1024];

@@ -217,6 +217,10 @@ int mc_write_summary(const campaign *cp, const mc_results *r,
 	}
 	write_runs(f, cp, r);
 	const char *inf = write_impacts(f, cp, r);
+	char *prov = nutate_model_provenance(cp->model);
+	if (prov)
+		fputs(prov, f);
+	free(prov);
 	int bad = ferror(f) | (fclose(f) != 0);
 	if (inf) {
 		nutate_error_set(err, "cannot write '%s': its %s is not "

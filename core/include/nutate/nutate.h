@@ -416,6 +416,21 @@ NUTATE_API void nutate_model_info_get(const nutate_model *m,
 NUTATE_API const char *nutate_model_formulation(const nutate_model *m,
 						size_t i);
 
+/* What made the model's results, as the INI section summary.ini ends with
+ * (malloc'ed text starting with a blank line; free it with free(); NULL
+ * when out of memory):
+ *
+ *   [provenance]
+ *   nutate = 0.1.0                       this library's version
+ *   date = 2026-12-16T22:40:05Z          now, UTC
+ *   config_sha256 = e221...               of the text the document was read from
+ *   override_1 = initial.speed=12100 ft/s   each value set on top of it
+ *   plugin.atmosphere = exponential 1.0 /path/exponential.so cb79...
+ *   ...                                  each plugin: name version file SHA-256
+ *
+ * The plugin files' digests are read once per context. */
+NUTATE_API char *nutate_model_provenance(nutate_model *m);
+
 /* The context the model was built in (nutate_model_new's ctx). */
 NUTATE_API nutate_context *nutate_model_context(const nutate_model *m);
 

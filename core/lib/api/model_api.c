@@ -76,6 +76,11 @@ NUTATE_API int nutate_model_set_real(nutate_model *m, const char *section,
 	return nt_model_set_real(&m->m, section, key, component, si, err);
 }
 
+NUTATE_API char *nutate_model_provenance(nutate_model *m)
+{
+	return nt_model_provenance(&m->m);
+}
+
 NUTATE_API void nutate_model_info_get(const nutate_model *m,
 				      nutate_model_info *out)
 {
@@ -276,8 +281,13 @@ NUTATE_API int nutate_model_fly(nutate_model *m,
 	nt_observer obs = { on_row, &f, common, common == 0 };
 	int use = f.out || (u && (u->event || u->values));
 	nt_simulate(&m->m, use ? &obs : NULL, o.stop, out);
-	if (f.out && nt_output_finish(&output, out, m->m.ini.file, err))
-		return NT_EFAIL;
+	if (f.out) {
+		char *prov = nt_model_provenance(&m->m);
+		int rc = nt_output_finish(&output, out, m->m.ini.file, prov, err);
+		free(prov);
+		if (rc)
+			return NT_EFAIL;
+	}
 	return out->status == NUTATE_COMPLETED ? 0 : 1;
 }
 

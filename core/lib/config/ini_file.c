@@ -9,6 +9,7 @@
 #include "error.h"
 #include "files.h"
 #include "ini_file.h"
+#include "sha256.h"
 
 /* inih (as Debian builds it) does not pass line numbers to the handler,
  * so the reader counts the lines it hands to inih.  The whole file is in
@@ -219,6 +220,7 @@ int nt_ini_read_mem(nt_ini *ini, const char *path, const char *text,
 		nt_err_set(err, "out of memory");
 		return read_fail(ini);
 	}
+	nt_sha256_of(text, len, ini->sha256); /* for the results' provenance */
 	if (len > NT_MAX_CONFIG_BYTES) {
 		nt_err_set(err, "%s: cannot read config: %zu bytes, more than "
 			   "the %u bytes (%u MiB) a config may have", path, len,
@@ -448,6 +450,7 @@ const char *nt_ini_entry_file(const nt_ini *ini, const nt_ini_entry *e)
 int nt_ini_copy(nt_ini *dst, const nt_ini *src, nt_err *err)
 {
 	*dst = (nt_ini){ 0 };
+	memcpy(dst->sha256, src->sha256, sizeof dst->sha256);
 	int rc = !(dst->file = strdup(src->file));
 	for (size_t i = 0; rc == 0 && i < src->n_sections; i++)
 		rc = add_section(dst, src->sections[i], src->section_lines[i]);

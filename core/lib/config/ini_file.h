@@ -23,6 +23,7 @@ typedef struct nt_ini_origin {
 
 typedef struct nt_ini {
 	char *file; /* path as given, or "<built-in default>" */
+	char sha256[65]; /* of the text it was read from ("" if none) */
 	nt_ini_entry *entries;
 	size_t n, cap;
 	char **sections; /* distinct section names, file order */

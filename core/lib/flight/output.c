@@ -393,7 +393,7 @@ static void event_sections(FILE *f, const nt_result *res, units u)
 }
 
 static void write_summary(FILE *f, const nt_result *res, const char *config,
-			  units u)
+			  const char *provenance, units u)
 {
 	fprintf(f, "; nutate run summary\n[run]\n");
 	fprintf(f, "status = %s\n", nt_run_status_name(res->status));
@@ -413,6 +413,8 @@ static void write_summary(FILE *f, const nt_result *res, const char *config,
 	fprintf(f, "rejected_steps = %lu\n", res->rejected_steps);
 	fprintf(f, "wall_time = %.6f s\n", res->wall_time);
 	fprintf(f, "cpu_time = %.6f s\n", res->cpu_time);
+	if (provenance)
+		fputs(provenance, f);
 }
 
 static int close_trajectory(nt_output *out, const nt_result *res, nt_err *err)
@@ -433,7 +435,8 @@ static int close_trajectory(nt_output *out, const nt_result *res, nt_err *err)
 }
 
 static int summary_file(nt_output *out, const nt_result *res,
-			const char *config, nt_err *err)
+			const char *config, const char *provenance,
+			nt_err *err)
 {
 	char tmp[600], final[600];
 	file_path(out, "summary.ini.tmp", tmp, sizeof tmp);
@@ -442,7 +445,7 @@ static int summary_file(nt_output *out, const nt_result *res,
 	if (!f)
 		return nt_err_set(err, "cannot write %s: %s", tmp,
 				  strerror(errno));
-	write_summary(f, res, config, units_of(out->imperial));
+	write_summary(f, res, config, provenance, units_of(out->imperial));
 	int bad = ferror(f);
 	bad |= fclose(f) != 0;
 	if (bad) {
@@ -458,7 +461,7 @@ static int summary_file(nt_output *out, const nt_result *res,
 }
 
 int nt_output_finish(nt_output *out, nt_result *res, const char *config,
-		     nt_err *err)
+		     const char *provenance, nt_err *err)
 {
 	int rc = out->trajectory ? close_trajectory(out, res, err) : 0;
 	/* (the lock is released below, once the summary is in place) */
@@ -468,7 +471,7 @@ int nt_output_finish(nt_output *out, nt_result *res, const char *config,
 			 err->msg);
 	}
 	nt_err err2 = { 0 };
-	int rc2 = summary_file(out, res, config, &err2);
+	int rc2 = summary_file(out, res, config, provenance, &err2);
 	if (rc2 && !rc)
 		*err = err2;
 	else if (rc2) /* both failed (disk full): say both */

@@ -30,9 +30,10 @@ int nt_output_open(nt_output *out, const nt_settings *s, nt_err *err);
 nt_observer nt_output_observer(nt_output *out);
 
 /* Close the trajectory (renamed when the run completed) and write the
- * summary.  A write failure (disk full) is reported in err and turns a
- * completed result into a failed one. */
+ * summary, provenance (its [provenance] section, or NULL) at its end.  A
+ * write failure (disk full) is reported in err and turns a completed
+ * result into a failed one. */
 int nt_output_finish(nt_output *out, nt_result *res, const char *config,
-		     nt_err *err);
+		     const char *provenance, nt_err *err);
 
 #endif

@@ -93,6 +93,14 @@ int nt_model_find_formulation(const nt_model *m, const char *name);
  * declares none). */
 nt_slot *nt_model_find_slot(nt_model *m, const char *section, int *owner);
 
+/* The [provenance] section of the model's result files, as INI text
+ * starting with a blank line (malloc'ed; NULL when out of memory): this
+ * nutate's version, the date (UTC), the config's SHA-256, every value set
+ * on top of it (-s, nutate_doc_assign: `override_N = S.K=V`), and
+ * each plugin's name, version, file and SHA-256 (`plugin.SECTION`).  The
+ * digests of the plugin files are read once per context. */
+char *nt_model_provenance(nt_model *m);
+
 /* Core section `core` (an index of nt_core_sections), or for core < 0
  * the plugin of `slot`, applied again from its view: what a changed
  * value of it reaches is rebuilt (see nt_model_set_real). */

@@ -13,6 +13,7 @@
 #include "error.h"
 #include "files.h"
 #include "loader.h"
+#include "sha256.h"
 
 /* ABI 1.2 put each ops table's kind after its struct_size, where 1.0 and
  * 1.1 tables have padding, so that their other members did not move.
@@ -127,7 +128,7 @@ static nt_plugin_entry *new_entry(const nt_plugin_desc *d, const char *path)
 		free(file);
 		return NULL;
 	}
-	*e = (nt_plugin_entry){ d, file };
+	*e = (nt_plugin_entry){ .desc = d, .file = file };
 	/* file is owned by *e, freed by free_entry; cppcheck 2.10 loses
 	 * ownership through the compound literal: */
 	/* cppcheck-suppress memleak */
@@ -534,6 +535,19 @@ const char *nt_registry_read_file(nt_registry *reg, const char *path,
 	if (reg->lock)
 		pthread_mutex_unlock(reg->lock);
 	return text;
+}
+
+const char *nt_registry_sha256(nt_registry *reg, const nt_plugin_entry *e)
+{
+	/* the digest is the registry's cache in its own entry */
+	nt_plugin_entry *mine = (nt_plugin_entry *)e;
+	if (reg->lock)
+		pthread_mutex_lock(reg->lock);
+	if (!mine->sha256[0])
+		nt_sha256_file(mine->file, mine->sha256);
+	if (reg->lock)
+		pthread_mutex_unlock(reg->lock);
+	return e->sha256;
 }
 
 void nt_registry_close(nt_registry *reg)

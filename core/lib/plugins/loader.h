@@ -14,6 +14,7 @@
 typedef struct nt_plugin_entry {
 	const nt_plugin_desc *desc;
 	char *file;
+	char sha256[65]; /* of file, once asked (nt_registry_sha256) */
 } nt_plugin_entry;
 
 typedef struct nt_registry {
@@ -74,6 +75,10 @@ const char *nt_kind_name(nt_kind kind);
  * nt_host.read_file does. */
 const char *nt_registry_read_file(nt_registry *reg, const char *path,
 				  size_t limit, size_t *len, nt_err *err);
+
+/* The SHA-256 of e's file, as hex: read the first time it is asked for
+ * (under the registry's lock), "" when the file cannot be read. */
+const char *nt_registry_sha256(nt_registry *reg, const nt_plugin_entry *e);
 
 void nt_registry_close(nt_registry *reg);
 

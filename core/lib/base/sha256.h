@@ -1,0 +1,28 @@
+/* sha256.h - SHA-256 (FIPS 180-4), for the provenance of result files:
+ * the config and every plugin file a run used, by content. */
+#ifndef NUTATE_SHA256_H
+#define NUTATE_SHA256_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+typedef struct nt_sha256 {
+	uint32_t h[8];
+	uint64_t bytes;      /* hashed so far */
+	unsigned char block[64];
+	size_t used;         /* bytes in block */
+} nt_sha256;
+
+void nt_sha256_init(nt_sha256 *s);
+void nt_sha256_add(nt_sha256 *s, const void *data, size_t len);
+/* The digest as 64 lowercase hex digits and a NUL, into hex. */
+void nt_sha256_hex(nt_sha256 *s, char hex[65]);
+
+/* The digest of len bytes at data, as hex. */
+void nt_sha256_of(const void *data, size_t len, char hex[65]);
+
+/* The digest of the regular file at path, as hex: 0, or -1 (hex "") when
+ * it cannot be read. */
+int nt_sha256_file(const char *path, char hex[65]);
+
+#endif

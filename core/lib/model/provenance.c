@@ -1,0 +1,99 @@
+/* provenance.c - what made a model's results (nt_model_provenance): the
+ * nutate that flew it, when, the config by content ([run] config has its
+ * path), the values
+ * set on top of it, and every plugin by name, version, file and content,
+ * as the [provenance] section of summary.ini and mc-summary.ini. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "loader.h"
+#include "model.h"
+#include "nutate/nutate.h"
+
+/* key = text, quoted as an INI value when it must be. */
+static void ini_line(FILE *f, const char *key, const char *text)
+{
+	char local[1024];
+	size_t len = strlen(text);
+	int n = nutate_quote_ini(local, sizeof local, text, len);
+	char *v = local;
+	if (n >= (int)sizeof local && (v = malloc((size_t)n + 1)))
+		nutate_quote_ini(v, (size_t)n + 1, text, len);
+	fprintf(f, "%s = %s\n", key, v ? v : "\"(out of memory)\"");
+	if (v != local)
+		free(v);
+}
+
+/* "NAME VERSION FILE SHA256" of the plugin in slot, under key. */
+static void plugin_line(FILE *f, nt_model *m, const char *key,
+			const nt_slot *slot)
+{
+	const nt_plugin_entry *e = slot->plugin;
+	const char *sha = nt_registry_sha256(m->registry, e);
+	size_t n = strlen(e->desc->name) + strlen(e->file) + 100;
+	char *text = malloc(n);
+	if (!text)
+		return;
+	snprintf(text, n, "%s %s %s %s", e->desc->name,
+		 e->desc->version ? e->desc->version : "-", e->file,
+		 sha[0] ? sha : "(unreadable)");
+	ini_line(f, key, text);
+	free(text);
+}
+
+/* One key a value (override_1, override_2, ...): a reader such as
+ * Python's configparser takes no key twice. */
+static void overrides(FILE *f, const nt_ini *ini)
+{
+	unsigned k = 0;
+	for (size_t i = 0; i < ini->n; i++) {
+		const nt_ini_entry *e = &ini->entries[i];
+		if (e->line != 0)
+			continue; /* from the file, not set on top of it */
+		size_t n = strlen(e->section) + strlen(e->key) +
+			   strlen(e->value) + 3;
+		char *text = malloc(n);
+		if (!text)
+			continue;
+		snprintf(text, n, "%s.%s=%s", e->section, e->key, e->value);
+		char key[32];
+		snprintf(key, sizeof key, "override_%u", ++k);
+		ini_line(f, key, text);
+		free(text);
+	}
+}
+
+char *nt_model_provenance(nt_model *m)
+{
+	char *text = NULL;
+	size_t len = 0;
+	FILE *f = open_memstream(&text, &len);
+	if (!f)
+		return NULL;
+	char date[40];
+	time_t now = time(NULL);
+	struct tm utc;
+	gmtime_r(&now, &utc);
+	strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", &utc);
+	fprintf(f, "\n[provenance]\nnutate = %s\ndate = %s\n",
+		nutate_version(), date);
+	fprintf(f, "config_sha256 = %s\n",
+		m->ini.sha256[0] ? m->ini.sha256 : "(no text)");
+	overrides(f, &m->ini);
+	plugin_line(f, m, "plugin.atmosphere", &m->atmosphere);
+	plugin_line(f, m, "plugin.aero", &m->aero);
+	for (size_t i = 0; i < m->n_forms; i++) {
+		char key[96];
+		snprintf(key, sizeof key, "plugin.formulation.%s",
+			 m->forms[i].name);
+		plugin_line(f, m, key, &m->forms[i].slot);
+	}
+	plugin_line(f, m, "plugin.policy", &m->policy);
+	if (fclose(f)) {
+		free(text);
+		return NULL;
+	}
+	return text;
+}
