@@ -24,6 +24,7 @@ catalogue_cases = [
   'inf',
   'vector-count',
   'wrong-dimension',
+  'bare-number',
   'unknown-unit',
   'negative-mass',
   'zero-length',

@@ -337,7 +337,12 @@ def test_units():
     assert nutate.unit_factor("rad/rad", like="1") == 1
     assert nutate.quantity("1/16 s", "s") == 0.0625
     assert nutate.quantity("12000 ft/s", "m/s") == 12000 * FT
-    assert nutate.quantity("3.5", "ft") == 3.5
+    assert nutate.quantity("0", "ft") == 0  # a bare number: 0 alone
+    with pytest.raises(nutate.ConfigError, match="'3.5 ft'"):
+        nutate.quantity("3.5", "ft")
+    assert nutate.quantity("3.5", "") == 3.5
+    assert nutate.si_unit("ft/s") == "m/s" and nutate.si_unit("deg") == "rad"
+    assert nutate.si_unit("slug*ft^2") == "kg*m^2" and nutate.si_unit("") == ""
     assert nutate.quantity("8 63.9 64.1 slug*ft^2", "kg*m^2", 3)[0] == \
         8 * nutate.unit_factor("slug*ft^2")
     assert nutate.dimension("ft/s") == "speed"

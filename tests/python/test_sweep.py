@@ -49,7 +49,7 @@ def test_sweep_in_si(steep_low):
         by_number = model.fly({"initial.flight_path_angle": math.radians(deg)},
                               trajectory=False)
         by_text = nutate.run(steep_low, {"initial.flight_path_angle":
-                                         repr(math.radians(deg))},
+                                         repr(math.radians(deg)) + " rad"},
                              trajectory=False)
         same(by_number, by_text)
         assert math.isclose(by_number.impact.time, nutate.run(
@@ -90,9 +90,10 @@ def test_a_sweep_of_numbers(steep_low):
     sweep[5]["initial.body_rates"] = [20, 0, 0]
     for changes in sweep + [{}] + sweep[:2]:
         swept = model.fly(changes, trajectory=False)
-        text = {k: (" ".join(repr(float(x)) for x in v)
+        si = {"initial.speed": " m/s", "initial.body_rates": " rad/s"}
+        text = {k: (" ".join(repr(float(x)) for x in v) + si[k]
                     if isinstance(v, list) else
-                    v if isinstance(v, str) else repr(float(v)))
+                    v if isinstance(v, str) else repr(float(v)) + si[k])
                 for k, v in changes.items()}
         same(swept, nutate.run(steep_low, text, trajectory=False))
         if not changes:

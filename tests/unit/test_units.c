@@ -177,9 +177,9 @@ static void test_fractions(void **state)
 {
 	(void)state;
 	assert_true(q1("1/16 s", "s") == 0.0625);
-	assert_true(q1("-1/8", "s") == -0.125);
+	assert_true(q1("-1/8 s", "s") == -0.125);
 	assert_true(q1("3/4 in", "m") == 0.75 * 0.0254);
-	assert_true(q1("1e1/-4", "m") == -2.5);
+	assert_true(q1("1e1/-4 m", "m") == -2.5);
 }
 
 static void test_angles(void **state)
@@ -191,15 +191,31 @@ static void test_angles(void **state)
 	assert_true(q1("0.5 rad", "deg") == 0.5);
 }
 
-static void test_bare_numbers_are_si(void **state)
+/* A bare number is a plain number's, or 0: a dimensional value without
+ * its unit is refused, naming the dimension and the key's unit (so that
+ * "altitude = 500000" is never taken for metres when ft was meant). */
+static void test_bare_numbers(void **state)
 {
 	(void)state;
-	assert_true(q1("12000", "ft/s") == 12000.0);
-	assert_true(q1("  -3.5e2  ", "deg") == -350.0);
-	assert_true(q1(".5", "slug") == 0.5);
 	assert_true(q1("5.", NULL) == 5.0);
 	assert_true(q1("0.3", "") == 0.3);
-	assert_true(q1("+7", "1/s") == 7.0);
+	assert_true(q1("0", "ft/s") == 0.0);
+	assert_true(q1("-0.0", "deg") == 0.0);
+	const char *m = q1_fail("12000", "ft/s");
+	check_has(m, "'12000' has no unit");
+	check_has(m, "a speed");
+	check_has(m, "'12000 ft/s'");
+	check_has(q1_fail("  -3.5e2  ", "deg"), "'-3.5e2 deg'");
+	check_has(q1_fail(".5", "slug"), "a mass");
+	check_has(q1_fail("+7", "1/s"), "'+7 1/s'");
+	check_has(q1_fail("1/16", "s"), "'1/16 s'");
+	double v[3];
+	char msg[256];
+	assert_int_equal(nt_quantity_parse("0 0 0", "ft", v, 3, NULL, msg,
+					   sizeof msg), 0);
+	assert_int_equal(nt_quantity_parse("0 5 0", "ft", v, 3, NULL, msg,
+					   sizeof msg), -1);
+	check_has(msg, "'0 5 0 ft'");
 }
 
 static void test_angle_is_a_dimension(void **state)
@@ -359,13 +375,18 @@ static void test_rest_mode(void **state)
 					   sizeof msg), 0);
 	assert_true(w == 16.0);
 
-	/* A token that is not a unit is left to the caller, value is SI. */
-	assert_int_equal(nt_quantity_parse("5 angmom", "ft", &v, 1, &rest,
+	/* A token that is not a unit is left to the caller (the number
+	 * itself must then be 0 or plain: "5 angmom" for a length is a
+	 * number without its unit). */
+	assert_int_equal(nt_quantity_parse("0 angmom", "ft", &v, 1, &rest,
 					   msg, sizeof msg), 0);
-	assert_true(v == 5.0);
+	assert_true(v == 0.0);
 	assert_string_equal(rest, "angmom");
 	assert_string_equal(msg, "");
-	assert_int_equal(nt_quantity_parse("1 2 3", "m", &v, 1, &rest, msg,
+	assert_int_equal(nt_quantity_parse("5 angmom", "ft", &v, 1, &rest,
+					   msg, sizeof msg), -1);
+	check_has(msg, "has no unit");
+	assert_int_equal(nt_quantity_parse("1 2 3", "", &v, 1, &rest, msg,
 					   sizeof msg), 0);
 	assert_string_equal(rest, "2 3");
 	assert_int_equal(nt_quantity_parse("7 s ", "s", &v, 1, &rest, msg,
@@ -487,7 +508,7 @@ int main(void)
 		cmocka_unit_test(test_vector),
 		cmocka_unit_test(test_fractions),
 		cmocka_unit_test(test_angles),
-		cmocka_unit_test(test_bare_numbers_are_si),
+		cmocka_unit_test(test_bare_numbers),
 		cmocka_unit_test(test_angle_is_a_dimension),
 		cmocka_unit_test(test_wrong_dimension),
 		cmocka_unit_test(test_unknown_unit),

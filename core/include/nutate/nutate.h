@@ -235,7 +235,10 @@ NUTATE_API const char *nutate_param_type_name(nt_ptype type);
 /* ---- units ---------------------------------------------------------------- */
 
 /* Parse n numbers and a unit ("12000 ft/s", "1/16 s", "8 63.9 64 slug*ft^2")
- * whose dimension is that of `unit`, into si[0..n).  A bare number is SI.
+ * whose dimension is that of `unit`, into si[0..n).  A bare number is
+ * taken for a plain (dimensionless) value, and for 0; for a dimensional
+ * one it is an error that names the dimension and `unit` ("'500000' has
+ * no unit, but the value is a length: ... '500000 ft'").
  * *rest (may be NULL) is set past what was read; without rest, trailing
  * text is an error. */
 NUTATE_API int nutate_quantity_parse(const char *text, const char *unit,
@@ -248,6 +251,12 @@ NUTATE_API int nutate_unit_factor(const char *unit, double *si_per_unit,
  * expression; "" dimensionless): "'ft' is a length, expected a speed". */
 NUTATE_API int nutate_unit_factor_like(const char *unit, const char *like,
 				       double *si_per_unit, nutate_error *err);
+/* The SI unit of unit's dimension ("ft/s" -> "m/s", "slug*ft^2" ->
+ * "kg*m^2", "deg" -> "rad", "" for a plain number) into buf (cap bytes),
+ * as snprintf: the text that writes a number in SI with its unit.  -1 for
+ * an unknown unit, with err. */
+NUTATE_API int nutate_unit_si(const char *unit, char *buf, size_t cap,
+			      nutate_error *err);
 /* A person's name for the dimension of unit ("speed", "inertia", ...,
  * "dimensionless"), into buf; NULL for an unknown unit. */
 NUTATE_API const char *nutate_unit_dimension(const char *unit, char *buf,

@@ -315,6 +315,18 @@ NUTATE_API int nutate_unit_factor(const char *unit, double *si_per_unit,
 	return 0;
 }
 
+NUTATE_API int nutate_unit_si(const char *unit, char *buf, size_t cap,
+			      nutate_error *err)
+{
+	NT_ERR_OR_SCRATCH(err);
+	nt_unit u;
+	char si[64];
+	if (nt_unit_parse(unit ? unit : "", &u, err->msg, sizeof err->msg))
+		return -1;
+	nt_dim_si_unit(u.dim, si, sizeof si);
+	return snprintf(buf, cap, "%s", si);
+}
+
 NUTATE_API int nutate_unit_factor_like(const char *unit, const char *like,
 				       double *si_per_unit, nutate_error *err)
 {

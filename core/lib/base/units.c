@@ -819,6 +819,36 @@ static int check_after_unit(sbuf *b, const char *unit, size_t n,
 	return -1;
 }
 
+/* Whether the count numbers at start (ending at end) hold one that is
+ * not 0; then the message: the dimension, and the value written with the
+ * key's documented unit. */
+static int bare_nonzero(sbuf *b, const char *start, size_t count,
+			const char *end, nt_dim want, const char *want_text)
+{
+	double v[64];
+	const char *q;
+	sbuf quiet = sb_init(NULL, 0);
+	if (count > 64 || scan_numbers(start, count, 1.0, v, &q, &quiet))
+		return 0;
+	int nonzero = 0;
+	for (size_t i = 0; i < count; i++)
+		nonzero |= v[i] != 0;
+	if (!nonzero)
+		return 0;
+	char w[128], si[64];
+	describe(want, w, sizeof w);
+	nt_dim_si_unit(want, si, sizeof si);
+	const char *unit = skip_blanks(want_text ? want_text : "");
+	int n = (int)(end - start);
+	while (n > 0 && is_blank(start[n - 1]))
+		n--;
+	sb_printf(b, "'%.*s' has no unit, but the value is %s: write it with "
+		  "one, e.g. '%.*s %s' (any unit of %s: %s, ...); a bare "
+		  "number is taken only for 0", n, start, w, n, start,
+		  *unit ? unit : si, w, si);
+	return 1;
+}
+
 int nt_quantity_parse(const char *text, const char *expected_unit,
 		      double *out, size_t count, const char **rest,
 		      char *msg, size_t msg_len)
@@ -852,6 +882,11 @@ int nt_quantity_parse(const char *text, const char *expected_unit,
 		return -1;
 	}
 	if (has_unit && !rest && check_after_unit(&b, p, n, after))
+		return -1;
+	/* A bare number for a dimensional value is refused unless it is 0:
+	 * "altitude = 500000" is not taken for metres when ft was meant. */
+	if (!has_unit && !dim_is_none(want.dim) &&
+	    bare_nonzero(&b, start, count, p, want.dim, expected_unit))
 		return -1;
 	/* A dimensionless value takes no unit at all, not even "m/km". */
 	if (has_unit && (dim_is_none(want.dim) ||

@@ -826,7 +826,7 @@ static char *si_text(const nt_config *c, const char *key)
 	while (p->key && strcmp(p->key, key) != 0)
 		p++;
 	size_t n = p->type == NT_P_VECTOR ? p->count : 1;
-	double v[NT_MAX_VECTOR], back[NT_MAX_VECTOR];
+	double v[NT_MAX_VECTOR];
 	if (!p->key || (p->type == NT_P_VECTOR
 				? nt_config_get_vector(c, key, v, n)
 				: nt_config_get_real(c, key, v)))
@@ -839,14 +839,8 @@ static char *si_text(const nt_config *c, const char *key)
 	for (size_t i = 0; i < n; i++)
 		len += (size_t)snprintf(buf + len, sizeof buf - len, "%s%.17g",
 					i ? " " : "", v[i]);
-	size_t bare = len;
-	if (*unit)
+	if (*unit) /* the SI unit: factor 1, so the text reads back exactly */
 		snprintf(buf + len, sizeof buf - len, " %s", unit);
-	/* A bare number is SI too: the fallback, should the unit not read
-	 * back exactly. */
-	if (nt_quantity_parse(buf, p->unit, back, n, NULL, msg, sizeof msg) ||
-	    memcmp(back, v, n * sizeof *v) != 0)
-		buf[bare] = '\0';
 	return strdup(buf);
 }
 

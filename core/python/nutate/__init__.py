@@ -35,13 +35,14 @@ from ._flight import Cost, Event, Flight
 from ._mc import Campaign, Quantity, mc
 from ._model import Model, run
 from ._trajectory import Column, columns, columns_si
-from ._units import dimension, quantity, unit_factor
+from ._units import dimension, quantity, si_unit, unit_factor
 
 __all__ = [
     "run", "Model", "mc", "Campaign", "Quantity", "Flight", "Event", "Cost", "Column", "plugins",
     "describe", "Context", "Param", "PluginInfo", "SectionInfo",
     "default_context", "NutateError", "ConfigError", "SimulationError",
     "columns", "columns_si", "unit_factor", "quantity", "dimension",
+    "si_unit",
     "library_version", "library_path", "__version__",
 ]
 

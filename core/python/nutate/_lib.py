@@ -393,6 +393,8 @@ nutate_param_type_name = _proto("nutate_param_type_name", _cp, _int)
 nutate_quantity_parse = _proto("nutate_quantity_parse", _int, _cp, _cp,
                                _P(_dbl), _size, _P(_cp), _err)
 nutate_unit_factor = _proto("nutate_unit_factor", _int, _cp, _P(_dbl), _err)
+nutate_unit_si = _proto("nutate_unit_si", _int, _cp, ctypes.c_char_p,
+                        ctypes.c_size_t, _err)
 nutate_unit_factor_like = _proto("nutate_unit_factor_like", _int, _cp, _cp,
                                  _P(_dbl), _err)
 nutate_unit_dimension = _proto("nutate_unit_dimension", _cp, _cp,

@@ -13,7 +13,7 @@ import numpy as np
 from . import _lib
 from ._context import default_context
 from ._errors import ConfigError
-from ._model import _overrides
+from ._model import _overrides, _si_resolver
 
 __all__ = ["mc", "Campaign", "Quantity"]
 
@@ -160,6 +160,21 @@ def _quiet_context(context):
     return handle
 
 
+def _overrides_of(path, overrides, context):
+    """The overrides as assignments, numbers in SI written with their
+    keys' SI units (the config read to find its plugins' keys)."""
+    if not overrides or isinstance(overrides, (str, list, tuple)):
+        return _overrides(overrides)
+    doc = ctypes.c_void_p()
+    err = _lib.nt_err()
+    if _lib.nutate_doc_read(ctypes.byref(doc), path, ctypes.byref(err)):
+        return _overrides(overrides)  # the campaign says what is wrong
+    try:
+        return _overrides(overrides, _si_resolver(context, doc))
+    finally:
+        _lib.nutate_doc_free(doc)
+
+
 def mc(config, runs=None, jobs=1, overrides=None, seed=None, output=None,
        context=None):
     """Run the Monte Carlo campaign of config (a config with a
@@ -190,7 +205,8 @@ def mc(config, runs=None, jobs=1, overrides=None, seed=None, output=None,
             not 1 <= jobs <= 4096:
         raise ConfigError("mc: jobs %r: expected a number of workers >= 1"
                           % (jobs,))
-    sets = _overrides(overrides)
+    context = context or default_context()
+    sets = _overrides_of(path, overrides, context)
     if seed is not None:
         if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
             raise ConfigError("mc: seed %r: expected an integer >= 0"
@@ -198,7 +214,6 @@ def mc(config, runs=None, jobs=1, overrides=None, seed=None, output=None,
         sets.append("dispersion.seed=%d" % seed)
     encoded = [_lib.encode(s, "an override") for s in sets]
     apps = _lib.apps()
-    context = context or default_context()
 
     keep = output is not None
     directory = os.fspath(output) if keep else tempfile.mkdtemp(

@@ -10,6 +10,7 @@ import numpy as np
 
 from . import _lib
 from ._context import default_context
+from ._units import si_unit
 from ._errors import ConfigError, SimulationError
 from ._flight import Flight
 
@@ -70,29 +71,56 @@ def _changes(changes, kw):
     return out
 
 
-def _override_text(value, what):
+def _override_text(value, what, si=""):
     """A value for a config document: text as it is; numbers (SI) as the
-    shortest text that reads back as exactly the same double; vectors of
-    numbers blank-separated; booleans as true/false."""
+    shortest text that reads back as exactly the same double, with si,
+    the SI unit of the key (a bare number is taken for a plain value or 0
+    alone); vectors of numbers blank-separated; booleans as true/false."""
+    unit = " " + si if si else ""
     if isinstance(value, str):
         return value
     if isinstance(value, (bool, np.bool_)):
         return "true" if value else "false"
     if isinstance(value, numbers.Integral):
-        return str(int(value))
+        return str(int(value)) + unit
     if isinstance(value, numbers.Real):
-        return repr(float(value))
+        return repr(float(value)) + unit
     if isinstance(value, (list, tuple, np.ndarray)) and len(value) and all(
             isinstance(v, numbers.Real) and not isinstance(v, bool)
             for v in np.asarray(value).ravel().tolist()):
-        return " ".join(repr(float(v)) for v in np.asarray(value).ravel())
+        return " ".join(repr(float(v))
+                        for v in np.asarray(value).ravel()) + unit
     raise TypeError("%s: a value is text ('12000 ft/s'), a number in SI, or "
                     "a list of numbers in SI, not %r" % (what, value))
 
 
-def _overrides(overrides):
+def _si_resolver(context, doc):
+    """si_of(section, key) for the overrides of a document: the SI unit of
+    the key as its section declares it (a core section, or the plugin the
+    document names for the section), "" when unknown (the key's error is
+    then the library's to give)."""
+    def si_of(section, key):
+        try:
+            if section in _CORE:
+                owner = context.describe(section)
+            else:
+                count = _lib.nutate_doc_count(doc, section.encode(),
+                                              b"plugin")
+                plugin = _lib.text(_lib.nutate_doc_get(
+                    doc, section.encode(), b"plugin", 0)) if count else None
+                owner = context.plugin(plugin) if plugin else None
+            p = owner.param(key) if owner is not None else None
+            return si_unit(p.unit) if p is not None and p.unit else ""
+        except (ConfigError, KeyError, ValueError, TypeError):
+            return ""
+    return si_of
+
+
+def _overrides(overrides, si_of=None):
     """run()'s and Model()'s overrides as "section.key=value" assignments:
-    a dict {"section.key": value} or a list of "section.key=value"."""
+    a dict {"section.key": value} or a list of "section.key=value".
+    si_of(section, key): the SI unit a number for that key is written
+    with ("" for none)."""
     if overrides is None:
         return []
     if isinstance(overrides, str):
@@ -103,7 +131,11 @@ def _overrides(overrides):
             if not isinstance(k, str):
                 raise TypeError("an override is named 'section.key', not %r"
                                 % (k,))
-            out.append("%s=%s" % (k, _override_text(v, k)))
+            si = ""
+            if si_of is not None and not isinstance(v, (str, bool)):
+                section, key = _split_key(k)
+                si = si_of(section, key)
+            out.append("%s=%s" % (k, _override_text(v, k, si)))
         return out
     out = []
     for a in overrides:
@@ -228,7 +260,7 @@ class Model:
         else:
             doc = _doc
         try:
-            for a in _overrides(overrides):
+            for a in _overrides(overrides, _si_resolver(self._context, doc)):
                 if _lib.nutate_doc_assign(doc, _lib.encode(a, "an override"),
                                           ctypes.byref(err)):
                     _raise_config(err)
@@ -464,8 +496,10 @@ class Model:
             if self._get(section, key) is None and math.isfinite(value):
                 # nutate_model_set_real changes a value the model has; a
                 # key the config leaves out gets the number as text that
-                # reads back as exactly the same double.
-                return self._set_one(section, key, repr(float(value)))
+                # reads back as exactly the same double, in SI.
+                si = si_unit(p.unit) if p is not None and p.unit else ""
+                return self._set_one(section, key,
+                                     _override_text(value, what, si))
             if _lib.nutate_model_set_real(self._handle, s, k, 0,
                                           float(value), ctypes.byref(err)):
                 _raise_config(err)

@@ -6,7 +6,25 @@ import ctypes
 from . import _lib
 from ._errors import ConfigError
 
-__all__ = ["unit_factor", "quantity", "dimension"]
+__all__ = ["unit_factor", "quantity", "dimension", "si_unit"]
+
+_SI = {}
+
+
+def si_unit(unit):
+    """The SI unit of unit's dimension: si_unit("ft/s") == "m/s",
+    si_unit("deg") == "rad", "" for a plain number; what a number in SI
+    is written with in a config ("3657.6 m/s": a bare number is taken for
+    a plain value or 0 alone).  ConfigError for an unknown unit."""
+    si = _SI.get(unit)
+    if si is None:
+        buf = ctypes.create_string_buffer(64)
+        err = _lib.nt_err()
+        if _lib.nutate_unit_si(_lib.encode(unit or "", "a unit"), buf,
+                               len(buf), ctypes.byref(err)) < 0:
+            raise ConfigError(_lib.text(err.msg))
+        si = _SI[unit] = buf.value.decode()
+    return si
 
 
 def unit_factor(unit, like=None):
@@ -30,7 +48,7 @@ def unit_factor(unit, like=None):
 def quantity(text, unit, n=1):
     """Parse "12000 ft/s", "1/16 s" or "8 63.9 64 slug*ft^2" (n numbers and
     one unit of the dimension of unit) into SI: a float for n = 1, else a
-    list.  A bare number is SI."""
+    list.  A bare number is taken for a plain value, or 0."""
     if not isinstance(n, int) or n < 1 or n > 64:
         raise ValueError("n must be an int from 1 to 64")
     si = (ctypes.c_double * n)()
