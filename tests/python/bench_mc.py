@@ -4,7 +4,8 @@
 inside `nutate mc -n 1000 -j 1` (the program's own CPU of the flights
 alone, and of the whole process) and once through nutate.Model.fly, with
 each run's drawn values (read back from mc.csv, in SI) as the changes of
-that flight.
+that flight; the two taken in turn, pair by pair, and the median ratio
+reported.
 
 The drawn values in mc.csv are printed to 12 digits, so the Python
 flights are the campaign's to that precision, not bit for bit: the
@@ -76,19 +77,11 @@ def python_sweep(config, changes):
     return time.process_time() - t0, own, times
 
 
-class _real(ctypes.Structure):
-    _fields_ = [("section", ctypes.c_char_p), ("key", ctypes.c_char_p),
-                ("component", ctypes.c_size_t), ("si", ctypes.c_double)]
-
-
 def ctypes_sweep(config, changes):
     """The floor: each run's values set at once by nutate_model_set_reals
     (as the mc sets them) and nutate_model_fly, through bare ctypes."""
     model = nutate.Model(config)
-    set_reals = _lib.lib.nutate_model_set_reals
-    set_reals.restype = ctypes.c_int
-    set_reals.argtypes = [ctypes.c_void_p, ctypes.POINTER(_real),
-                          ctypes.c_size_t, ctypes.POINTER(_lib.nt_err)]
+    set_reals = _lib.nutate_model_set_reals  # the package's own prototype
     fly, clear = _lib.nutate_model_fly, _lib.nutate_flight_clear
     raw, err = _lib.nutate_flight(), _lib.nt_err()
     arrays = []
@@ -98,7 +91,7 @@ def ctypes_sweep(config, changes):
             sec, key = name.rsplit(".", 1)
             for k, x in enumerate(v if isinstance(v, list) else [v]):
                 vals.append((sec.encode(), key.encode(), k, x))
-        arrays.append(((_real * len(vals))(*vals), len(vals)))
+        arrays.append(((_lib.nutate_real * len(vals))(*vals), len(vals)))
     h = model._handle
     t0 = time.process_time()
     for arr, n in arrays:
@@ -114,28 +107,36 @@ def main():
     ap.add_argument("config")
     ap.add_argument("--program", required=True)
     ap.add_argument("--runs", type=int, default=1000)
-    ap.add_argument("--repeat", type=int, default=5)
+    ap.add_argument("--repeat", type=int, default=7)
     a = ap.parse_args()
     runs = a.runs
-    mc_runs = [program_mc(a.program, a.config, runs)
-               for _ in range(a.repeat)]
-    flight, proc, d = min(mc_runs)
     campaign = nutate.mc(a.config, runs=runs)
     changes = changes_of(campaign)
-    best = min(python_sweep(a.config, changes) for _ in range(a.repeat))
-    cpu, own, times = best
-    floor = min(ctypes_sweep(a.config, changes) for _ in range(a.repeat))
+    # Side by side, pair by pair (mc, Model.fly, ctypes, mc, ...): the
+    # machine is shared, and a ratio of measurements taken together
+    # keeps its meaning when the load drifts; the median of the pairs.
+    pairs, last = [], None
+    for _ in range(a.repeat):
+        flight, proc, _ = program_mc(a.program, a.config, runs)
+        cpu, own, times = python_sweep(a.config, changes)
+        floor = ctypes_sweep(a.config, changes)
+        pairs.append((cpu / runs / flight, floor / runs / flight,
+                      own / runs / flight))
+        last = (flight, proc, cpu, own, floor, times)
+    med = [float(np.median([p[i] for p in pairs])) for i in range(3)]
+    flight, proc, cpu, own, floor, times = last
     dt = np.nanmax(np.abs(times - campaign.time))
-    print("runs %d, the least of %d; load average %.1f" %
+    print("runs %d, %d pairs side by side; load average %.1f" %
           (runs, a.repeat, os.getloadavg()[0]))
-    print("nutate mc -j 1: the flights alone %.1f us a run; the whole "
-          "process %.1f us a run" % (flight * 1e6, proc * 1e6))
-    print("Model.fly(changes, trajectory=False): %.1f us a flight "
-          "(%.2fx the mc's flights; its flights' own CPU %.1f us, %.2fx)"
-          % (cpu / runs * 1e6, cpu / runs / flight, own / runs * 1e6,
-             own / runs / flight))
-    print("nutate_model_set_reals + nutate_model_fly through ctypes: %.1f "
-          "us a flight (%.2fx)" % (floor / runs * 1e6, floor / runs / flight))
+    print("nutate mc -j 1 (last pair): the flights alone %.1f us a run; "
+          "the whole process %.1f us a run" % (flight * 1e6, proc * 1e6))
+    print("Model.fly(changes, trajectory=False): %.1f us a flight (last "
+          "pair); median of the pairs %.2fx the mc's flights (%s); its "
+          "flights' own CPU %.2fx" % (cpu / runs * 1e6, med[0],
+                                      " ".join("%.2f" % p[0] for p in pairs),
+                                      med[2]))
+    print("nutate_model_set_reals + nutate_model_fly through ctypes: "
+          "median %.2fx" % med[1])
     print("largest impact-time difference from mc.csv: %.3g s" % dt)
     return 0
 
