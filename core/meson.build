@@ -13,7 +13,8 @@ default_config_c = custom_target('default_config',
   command: [embed, '@INPUT@', '@OUTPUT@', 'nt_default_config'])
 
 # `nutate mc`; with -Dmpi=true its ranks split a campaign (apps/mc/mc_mpi.c).
-cli_sources = files('cli/main.c', 'cli/commands.c', 'cli/context.c',
+cli_sources = files('cli/main.c', 'cli/commands.c', 'cli/manual.c',
+  'cli/context.c',
   'cli/run_args.c',
   'cli/cmd_run.c', 'cli/cmd_check.c', 'cli/cmd_plugins.c',
   'cli/cmd_describe.c', 'cli/cmd_study.c', 'cli/cmd_regress.c',
@@ -36,6 +37,9 @@ nutate_exe = executable('nutate', cli_sources, default_config_c,
   # directory) still finds its libnutate.so.
   install_rpath: get_option('prefix') / get_option('libdir'),
   install: true)
+
+# The manual page and the bash completion (cli/meson.build).
+subdir('cli')
 
 install_headers('include/nutate/plugin.h', 'include/nutate/rotation.h',
   'include/nutate/apps.h',

@@ -293,15 +293,65 @@ static int describe_kind(const nutate_context *ctx, const char *name)
 	return -1;
 }
 
+/* Every name `nutate describe` takes, one a line (for completion). */
+static int list_names(void)
+{
+	for (const nutate_section_info *cs = nutate_core_sections(); cs->name;
+	     cs++)
+		printf("%s\n", cs->name);
+	for (const nt_app_format *f = nt_apps_formats(); f->name; f++)
+		printf("%s\n", f->name);
+	for (size_t k = 0; k < sizeof kind_names / sizeof *kind_names; k++)
+		printf("%s\n", kind_names[k]);
+	nutate_context *ctx = nt_cli_context(0);
+	if (!ctx)
+		return NT_EXIT_FAILED;
+	nutate_plugin_info p;
+	for (size_t i = 0; nutate_plugin_get(ctx, i, &p) == 0; i++)
+		printf("%s\n", p.name);
+	nutate_context_free(ctx);
+	return NT_EXIT_OK;
+}
+
+/* Every SECTION.KEY= that -s can set, one a line (for completion): the
+ * core sections' keys, and each plugin section's keys of the plugins
+ * found for it (a formulation's section is named by the config). */
+static int list_keys(void)
+{
+	for (const nutate_section_info *cs = nutate_core_sections(); cs->name;
+	     cs++)
+		for (const nt_param *p = cs->params; p->key; p++)
+			printf("%s.%s=\n", cs->name, p->key);
+	nutate_context *ctx = nt_cli_context(0);
+	if (!ctx)
+		return NT_EXIT_FAILED;
+	for (size_t k = 0; k < sizeof kind_names / sizeof *kind_names; k++) {
+		if (md_kinds[k] == NT_KIND_FORMULATION)
+			continue;
+		printf("%s.plugin=\n", kind_names[k]);
+		nutate_plugin_info p;
+		for (size_t i = 0; nutate_plugin_get(ctx, i, &p) == 0; i++)
+			for (const nt_param *q = p.params;
+			     p.kind == md_kinds[k] && q->key; q++)
+				printf("%s.%s=\n", kind_names[k], q->key);
+	}
+	nutate_context_free(ctx);
+	return NT_EXIT_OK;
+}
+
 int nt_cmd_describe(int argc, char **argv)
 {
 	if (argc != 1) {
 		fprintf(stderr, "usage: nutate describe PLUGIN|SECTION|"
-			"--markdown\n");
+			"--markdown|--names|--keys\n");
 		return NT_EXIT_USAGE;
 	}
 	if (strcmp(argv[0], "--markdown") == 0)
 		return describe_markdown();
+	if (strcmp(argv[0], "--names") == 0)
+		return list_names();
+	if (strcmp(argv[0], "--keys") == 0)
+		return list_keys();
 	if (describe_section(argv[0]) == 0)
 		return NT_EXIT_OK;
 	nutate_context *ctx = nt_cli_context(0);

@@ -8,50 +8,60 @@
 #include "study.h"
 
 #define SET { "-s", "section.key=value", "override one value of the config " \
-	      "(repeatable; the last of a key wins)" }
-#define VERBOSE { "-v", NULL, "plugin information messages on stderr" }
-#define JOBS { "-j", "J", "worker processes (default: the online CPUs)" }
-#define HELP { "-h, --help", NULL, "this help" }
-#define END { NULL, NULL, NULL }
+	      "(repeatable; the last of a key wins)", "--set" }
+#define VERBOSE { "-v", NULL, "plugin information messages on stderr", \
+		  "--verbose" }
+#define JOBS { "-j", "J", "worker processes (default: the online CPUs)", \
+	       "--jobs" }
+#define HELP { "-h", NULL, "this help", "--help" }
+#define END { NULL, NULL, NULL, NULL }
 
 static const nt_cli_option run_options[] = {
-	SET, { "-o", "DIR", "the output directory ([output] directory)" },
+	SET, { "-o", "DIR", "the output directory ([output] directory)",
+	  "--output" },
 	VERBOSE, HELP, END,
 };
 static const nt_cli_option check_options[] = { SET, VERBOSE, HELP, END };
 static const nt_cli_option study_options[] = {
-	JOBS, { "-o", "DIR", "the output directory (default study-out)" },
-	{ "-c", "CASE", "only this case (repeatable)" }, SET,
-	{ "--no-plot", NULL, "write the gnuplot scripts, do not run gnuplot" },
-	{ "-v", NULL, "a line per finished run" }, HELP, END,
+	JOBS, { "-o", "DIR", "the output directory (default study-out)",
+	  "--output" },
+	{ "-c", "CASE", "only this case (repeatable)", "--case" }, SET,
+	{ "--no-plot", NULL, "write the gnuplot scripts, do not run gnuplot", NULL },
+	{ "-v", NULL, "a line per finished run", "--verbose" }, HELP, END,
 };
 static const nt_cli_option regress_options[] = {
 	JOBS,
 	{ "--update", NULL, "write the baselines of every combination that "
-	  "does not pass" },
+	  "does not pass", NULL },
 	{ "--update-all", NULL, "rewrite the baseline of every combination "
-	  "that flew" },
+	  "that flew", NULL },
 	{ "--baselines", "DIR", "the baselines' directory instead of the "
-	  "manifest's" },
+	  "manifest's", NULL },
 	{ "-c", "GLOB", "only the combinations whose name matches "
-	  "(repeatable)" },
-	SET, { "--list", NULL, "print the combinations' names, fly nothing" },
-	{ "--config", "NAME", "print combination NAME's config, fly nothing" },
-	{ "-v", NULL, "every quantity of every run" }, HELP, END,
+	  "(repeatable)", "--combination" },
+	SET, { "--list", NULL, "print the combinations' names, fly nothing", NULL },
+	{ "--config", "NAME", "print combination NAME's config, fly nothing", NULL },
+	{ "-v", NULL, "every quantity of every run", "--verbose" }, HELP,
+	END,
 };
 static const nt_cli_option mc_options[] = {
-	{ "-n", "N", "runs (default: [dispersion] runs)" }, JOBS,
-	{ "-o", "DIR", "the output directory (default mc-out)" }, SET,
-	{ "--resume", NULL, "keep the rows of DIR/mc.csv, fly the others" },
+	{ "-n", "N", "runs (default: [dispersion] runs)", "--runs" }, JOBS,
+	{ "-o", "DIR", "the output directory (default mc-out)",
+	  "--output" }, SET,
+	{ "--resume", NULL, "keep the rows of DIR/mc.csv, fly the others", NULL },
 	{ "--force", NULL, "replace the campaign DIR holds (without it, "
-	  "nutate mc refuses to)" },
-	{ "--no-plot", NULL, "write footprint.gp, do not run gnuplot" },
-	{ "--no-mpi", NULL, "in an MPI build, do not join an MPI job" },
-	{ "--chunk", "K", "runs a round per rank (default 1024)" }, VERBOSE,
+	  "nutate mc refuses to)", NULL },
+	{ "--no-plot", NULL, "write footprint.gp, do not run gnuplot", NULL },
+	{ "--no-mpi", NULL, "in an MPI build, do not join an MPI job", NULL },
+	{ "--chunk", "K", "runs a round per rank (default 1024)", NULL }, VERBOSE,
 	HELP, END,
 };
 static const nt_cli_option describe_options[] = {
-	{ "--markdown", NULL, "the whole configuration reference" }, HELP,
+	{ "--markdown", NULL, "the whole configuration reference", NULL },
+	{ "--names", NULL, "every name it takes, one a line", NULL },
+	{ "--keys", NULL, "every SECTION.KEY= that -s sets, one a line",
+	  NULL },
+	HELP,
 	END,
 };
 static const nt_cli_option no_options[] = { HELP, END };
@@ -88,7 +98,7 @@ static void synopsis(FILE *f, const nt_cli_command *c)
 	fprintf(f, "nutate %s%s%s", c->name, *c->operands ? " " : "",
 		c->operands);
 	for (const nt_cli_option *o = c->options; o->flag; o++)
-		if (o->flag[0] == '-' && !strchr(o->flag, ','))
+		if (strcmp(o->flag, "-h") != 0)
 			fprintf(f, " [%s%s%s]%s", o->flag, o->arg ? " " : "",
 				o->arg ? o->arg : "",
 				strcmp(o->flag, "-s") == 0 ||
@@ -108,6 +118,7 @@ void nt_cli_usage(FILE *f)
 	}
 	fprintf(f, "       nutate help COMMAND | nutate COMMAND --help | "
 		"nutate --version\n"
+		"       nutate help --man | nutate help --bash-completion\n"
 		"With no CONFIG, 'run' flies the thesis' steep, low-velocity "
 		"case.\nExit status: 0 success, 1 the simulation failed, 2 "
 		"usage or configuration error.\n");
@@ -119,11 +130,54 @@ void nt_cli_help(FILE *f, const nt_cli_command *c)
 	synopsis(f, c);
 	fprintf(f, "\n%s.\n\noptions:\n", c->summary);
 	for (const nt_cli_option *o = c->options; o->flag; o++) {
-		char head[64];
-		snprintf(head, sizeof head, "%s%s%s", o->flag,
-			 o->arg ? " " : "", o->arg ? o->arg : "");
-		fprintf(f, "  %-24s %s\n", head, o->doc);
+		char head[96];
+		snprintf(head, sizeof head, "%s%s%s%s%s", o->flag,
+			 o->long_flag ? ", " : "",
+			 o->long_flag ? o->long_flag : "", o->arg ? " " : "",
+			 o->arg ? o->arg : "");
+		fprintf(f, "  %-32s %s\n", head, o->doc);
 	}
+}
+
+/* The option of c whose long flag is the start of a (up to '=' or its
+ * end), or NULL. */
+static const nt_cli_option *long_option(const nt_cli_command *c,
+					 const char *a, size_t n)
+{
+	for (const nt_cli_option *o = c->options; o->flag; o++)
+		if (o->long_flag && strlen(o->long_flag) == n &&
+		    strncmp(o->long_flag, a, n) == 0)
+			return o;
+	return NULL;
+}
+
+int nt_cli_short_flags(const nt_cli_command *c, int argc, char **argv,
+		       char ***out)
+{
+	/* at most one more argument for each (--set=X is two) */
+	char **v = malloc(((size_t)argc * 2 + 1) * sizeof *v);
+	if (!v)
+		return -1;
+	int n = 0;
+	for (int i = 0; i < argc; i++) {
+		const char *a = argv[i], *eq = strchr(a, '=');
+		size_t len = eq ? (size_t)(eq - a) : strlen(a);
+		const nt_cli_option *o =
+			a[0] == '-' && a[1] == '-' ? long_option(c, a, len)
+						   : NULL;
+		if (!o) {
+			v[n++] = argv[i];
+			continue;
+		}
+		v[n++] = (char *)o->flag;
+		if (eq && o->arg)
+			v[n++] = (char *)eq + 1;
+		else if (eq) /* --verbose=x: left for the command to refuse */
+			v[n - 1] = argv[i];
+	}
+	v[n] = NULL;
+	*out = v;
+	return n;
 }
 
 int nt_cli_usage_error(const char *name, const char *fmt, const char *arg)

@@ -10,6 +10,8 @@ typedef struct nt_cli_option {
 	const char *flag; /* "-s" */
 	const char *arg;  /* "section.key=value", or NULL: takes none */
 	const char *doc;
+	const char *long_flag; /* "--set": the same option, GNU style
+				* (--set X or --set=X); NULL: none */
 } nt_cli_option;
 
 typedef struct nt_cli_command {
@@ -39,5 +41,19 @@ int nt_cli_count(const char *s, unsigned long long max,
 
 /* One command's help: synopsis, summary and every option. */
 void nt_cli_help(FILE *f, const nt_cli_command *c);
+
+/* argv (argc arguments after the command's name) with every long option
+ * of c's table made its short flag ("--set=X" and "--set X" become "-s"
+ * "X"), into a new array (*out, its count the return; free(*out)); -1
+ * when out of memory.  The commands parse short flags alone. */
+int nt_cli_short_flags(const nt_cli_command *c, int argc, char **argv,
+		       char ***out);
+
+/* The manual page nutate(1), in troff, from the same tables. */
+void nt_cli_man_page(FILE *f);
+
+/* A bash completion script for the commands, their options, plugin
+ * names and config keys, from the same tables. */
+void nt_cli_bash_completion(FILE *f);
 
 #endif

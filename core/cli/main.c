@@ -1,6 +1,7 @@
 /* main.c - the nutate program: dispatch to a command.  Only main()
  * decides the process' exit status. */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
@@ -42,11 +43,19 @@ static int unknown(const char *cmd)
 	return NT_EXIT_USAGE;
 }
 
-/* `nutate help [COMMAND]`. */
+/* `nutate help [COMMAND | --man | --bash-completion]`. */
 static int help(int argc, char **argv)
 {
 	if (argc == 0) {
 		nt_cli_usage(stdout);
+		return NT_EXIT_OK;
+	}
+	if (strcmp(argv[0], "--man") == 0) {
+		nt_cli_man_page(stdout);
+		return NT_EXIT_OK;
+	}
+	if (strcmp(argv[0], "--bash-completion") == 0) {
+		nt_cli_bash_completion(stdout);
 		return NT_EXIT_OK;
 	}
 	const nt_cli_command *c = nt_cli_find(argv[0]);
@@ -75,5 +84,13 @@ int main(int argc, char **argv)
 		nt_cli_help(stdout, c);
 		return NT_EXIT_OK;
 	}
-	return c->run(argc - 2, argv + 2);
+	char **args;
+	int n = nt_cli_short_flags(c, argc - 2, argv + 2, &args);
+	if (n < 0) {
+		fprintf(stderr, "nutate: out of memory\n");
+		return NT_EXIT_FAILED;
+	}
+	int rc = c->run(n, args);
+	free(args);
+	return rc;
 }

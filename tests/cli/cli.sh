@@ -1,7 +1,9 @@
 #!/bin/sh
 # tests/cli/cli.sh NUTATE VERSION: the program's conventions: --version,
 # `help`, `COMMAND --help` for every command (exit 0, every option listed
-# in its synopsis), and "did you mean" for a mistyped command (exit 2).
+# in its synopsis), "did you mean" for a mistyped command (exit 2), long
+# options, and the bash completion of commands, options, plugin names and
+# config keys.
 nutate=$1
 version=$2
 failed=0
@@ -28,6 +30,41 @@ err=$("$nutate" stuy 2>&1)
 case $err in *"did you mean 'study'"*) ;; *) fail "no suggestion: '$err'" ;; esac
 "$nutate" >/dev/null 2>&1
 [ $? -eq 2 ] || fail "no command does not exit 2"
+
+# Long options: --set X and --output=DIR fly as -s X and -o DIR do.
+tmp=$(mktemp -d) || exit 1
+trap 'rm -rf "$tmp"' EXIT
+"$nutate" run -s "policy.step=1/8 s" -o "$tmp/short" >/dev/null ||
+	fail "run -s -o exits $?"
+"$nutate" run --set "policy.step=1/8 s" --output="$tmp/long" >/dev/null ||
+	fail "run --set --output= exits $?"
+cmp -s "$tmp/short/trajectory.csv" "$tmp/long/trajectory.csv" ||
+	fail "long options fly another trajectory"
+"$nutate" mc --runs=x 2>/dev/null
+[ $? -eq 2 ] || fail "mc --runs=x is not refused as -n x is"
+
+# The bash completion script, written from the same table.
+if command -v bash >/dev/null 2>&1; then
+	"$nutate" help --bash-completion >"$tmp/completion" ||
+		fail "help --bash-completion exits $?"
+	got=$(bash -c '
+		source "$1"
+		comp() { COMP_WORDS=("$2" "${@:3}")
+			COMP_CWORD=$(( ${#COMP_WORDS[@]} - 1 ))
+			COMPREPLY=(); _nutate; echo "${COMPREPLY[*]}"; }
+		comp "$1" "$2" m
+		comp "$1" "$2" mc --r
+		comp "$1" "$2" describe expon
+		comp "$1" "$2" run x.ini -s initial.spe
+		comp "$1" "$2" run x.ini --set atmosphere.densi' _ \
+		"$tmp/completion" "$nutate")
+	want="mc
+--runs --resume
+exponential
+initial.speed=
+atmosphere.density0="
+	[ "$got" = "$want" ] || fail "completion: got '$got'"
+fi
 
 [ $failed -eq 0 ] && echo "ok: the command-line conventions"
 exit $failed

@@ -30,3 +30,13 @@ test('embedding-code', find_program('python3'),
          '--root', meson.project_source_root(),
          '--whole', 'embed/embed.c', '--whole', 'embed/meson.build'],
   suite: 'docs')
+# docs/nutate.1 is exactly `nutate help --man` (the table of commands and
+# options); regenerate it with `ninja -C build update-man-page`.
+man_page = meson.project_source_root() / 'docs' / 'nutate.1'
+check_generated = files('check-generated.sh')
+test('man-page', docs_sh,
+  args: [check_generated, nutate_exe, man_page, '--', 'help', '--man'],
+  suite: 'docs')
+run_target('update-man-page',
+  command: [docs_sh, check_generated, nutate_exe, man_page, '--update',
+            '--', 'help', '--man'])
