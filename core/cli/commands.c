@@ -26,7 +26,8 @@ static const nt_cli_option study_options[] = {
 	JOBS, { "-o", "DIR", "the output directory (default study-out)",
 	  "--output" },
 	{ "-c", "CASE", "only this case (repeatable)", "--case" }, SET,
-	{ "--no-plot", NULL, "write the gnuplot scripts, do not run gnuplot", NULL },
+	{ "--no-plot", NULL, "write the gnuplot scripts, do not run gnuplot",
+	  NULL },
 	{ "-v", NULL, "a line per finished run", "--verbose" }, HELP, END,
 };
 static const nt_cli_option regress_options[] = {
@@ -39,8 +40,10 @@ static const nt_cli_option regress_options[] = {
 	  "manifest's", NULL },
 	{ "-c", "GLOB", "only the combinations whose name matches "
 	  "(repeatable)", "--combination" },
-	SET, { "--list", NULL, "print the combinations' names, fly nothing", NULL },
-	{ "--config", "NAME", "print combination NAME's config, fly nothing", NULL },
+	SET,
+	{ "--list", NULL, "print the combinations' names, fly nothing", NULL },
+	{ "--config", "NAME", "print combination NAME's config, fly nothing",
+	  NULL },
 	{ "-v", NULL, "every quantity of every run", "--verbose" }, HELP,
 	END,
 };
@@ -48,12 +51,14 @@ static const nt_cli_option mc_options[] = {
 	{ "-n", "N", "runs (default: [dispersion] runs)", "--runs" }, JOBS,
 	{ "-o", "DIR", "the output directory (default mc-out)",
 	  "--output" }, SET,
-	{ "--resume", NULL, "keep the rows of DIR/mc.csv, fly the others", NULL },
+	{ "--resume", NULL, "keep the rows of DIR/mc.csv, fly the others",
+	  NULL },
 	{ "--force", NULL, "replace the campaign DIR holds (without it, "
 	  "nutate mc refuses to)", NULL },
 	{ "--no-plot", NULL, "write footprint.gp, do not run gnuplot", NULL },
 	{ "--no-mpi", NULL, "in an MPI build, do not join an MPI job", NULL },
-	{ "--chunk", "K", "runs a round per rank (default 1024)", NULL }, VERBOSE,
+	{ "--chunk", "K", "runs a round per rank (default 1024)", NULL },
+	VERBOSE,
 	HELP, END,
 };
 static const nt_cli_option describe_options[] = {
