@@ -55,7 +55,7 @@ static const nt_param params[] = {
 	  .doc = "the CSV file of coefficients (docs/aero.md): a header row "
 		 "naming the columns (alpha_deg, optional mach, and CA CN or "
 		 "CD CL, Cm, Cl, Clp, Cmq, Cnr), then one row per grid point; "
-		 "a relative path is relative to the current directory" },
+		 "a relative path is relative to the config file's directory" },
 	{ .key = "reference_area", .type = NT_P_REAL, .unit = "ft^2",
 	  .flags = NT_P_REQUIRED | NT_P_RANGE | NT_P_MIN_EXCLUSIVE,
 	  .min = 0, .max = INFINITY, .doc = "reference area S" },

@@ -214,7 +214,8 @@ struct nt_host {
 	int (*get_bool_at)(const nt_config *c, const char *key, size_t i,
 			   int *out);
 	/* ---- ABI 1.3 (NT_HOST_HAS_READ_FILE): the whole regular file at
-	 * path (relative to the current directory, as fopen), read on the
+	 * path (a relative path is the config file's neighbour; the current
+	 * directory's for a config made from text), read on the
 	 * first call for that path in the host's context and kept for its
 	 * life, so that the instances created for many flights (a campaign
 	 * re-creates a plugin whose parameters it disperses) read it once.

@@ -49,11 +49,28 @@ static void host_log(const nt_host *h, int level, const char *plugin,
 		  plugin ? plugin : "plugin", msg);
 }
 
+/* A relative path a plugin reads is the config file's neighbour: a
+ * config names its tables where it lies, wherever nutate runs from (a
+ * config made from text, "<text>", has no directory: the current one). */
 static const char *host_read_file(const nt_host *h, const char *path,
 				  size_t limit, size_t *len, nt_err *err)
 {
 	nt_model *m = h->ctx;
-	return nt_registry_read_file(m->registry, path, limit, len, err);
+	const char *config = m->ini.file, *slash = strrchr(config, '/');
+	if (path[0] == '/' || !slash || config[0] == '<')
+		return nt_registry_read_file(m->registry, path, limit, len,
+					     err);
+	size_t n = (size_t)(slash - config) + strlen(path) + 2;
+	char *full = malloc(n);
+	if (!full) {
+		nt_err_set(err, "%s: out of memory", path);
+		return NULL;
+	}
+	snprintf(full, n, "%.*s/%s", (int)(slash - config), config, path);
+	const char *text = nt_registry_read_file(m->registry, full, limit, len,
+						 err);
+	free(full);
+	return text;
 }
 
 static void host_init(nt_model *m)
