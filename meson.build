@@ -27,6 +27,14 @@ if get_option('tests')
   subdir('tests')
 endif
 
+# What a user needs beside the program: the shipped configs (the thesis
+# corners, the schedules, the campaigns, the studies) and the manuals,
+# under share/nutate (`nutate run share/nutate/configs/thesis/steep-low.ini`
+# from anywhere: a config's tables are read beside it).
+install_subdir('configs', install_dir: get_option('datadir') / 'nutate')
+install_subdir('docs', install_dir: get_option('datadir') / 'nutate')
+install_data('README.md', install_dir: get_option('datadir') / 'nutate')
+
 summary({'plugin directory': get_option('prefix') / plugin_install_dir,
          'tests': get_option('tests'),
          'python package': nutate_py_found})

@@ -107,6 +107,26 @@ check "the staged nutate flies all four examples from plugindir" \
 	run.status=completed event.layer.time event.q-switch.time \
 	run.formulation_switches=1 impact.formulation=fine
 
+echo "=== what a user needs beside the program, installed"
+share=$(find "$stage" -path '*/share/nutate' -type d | head -n 1)
+check "the configs, docs, manual page and completion are installed" \
+	test -f "$share/configs/thesis/steep-low.ini" -a \
+	-f "$share/docs/config-reference.md" -a \
+	-n "$(find "$stage" -path '*/man1/nutate.1')" -a \
+	-n "$(find "$stage" -path '*/completions/nutate')"
+elsewhere=$(mktemp -d)
+check "the staged nutate flies without a config, from anywhere" \
+	sh -c "cd '$elsewhere' && NUTATE_PLUGIN_PATH='$plugindir' '$bin' run \
+	       -o out >/dev/null && test -s out/trajectory.csv"
+check "and an installed config, its table beside it, from anywhere" \
+	sh -c "cp '$root/tests/aero/case06-table.ini' \
+	       '$root/tests/aero/cd01.csv' '$elsewhere/' && cd / &&
+	       NUTATE_PLUGIN_PATH='$plugindir' '$bin' run \
+	       '$share/configs/thesis/steep-low.ini' -o '$elsewhere/thesis' \
+	       >/dev/null && NUTATE_PLUGIN_PATH='$plugindir' '$bin' run \
+	       '$elsewhere/case06-table.ini' -o '$elsewhere/table' >/dev/null"
+rm -rf "$elsewhere"
+
 echo "=== the guide's code is the examples' code"
 check "every code block of docs/plugin-guide.md is in docs/examples" \
 	python3 tests/docs/check-guide.py docs/plugin-guide.md docs/examples
