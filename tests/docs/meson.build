@@ -40,3 +40,14 @@ test('man-page', docs_sh,
 run_target('update-man-page',
   command: [docs_sh, check_generated, nutate_exe, man_page, '--update',
             '--', 'help', '--man'])
+# The example outputs the README and the guides show (blocks marked
+# <!-- output of: COMMAND -->) are what the program prints, times and
+# rates masked.
+test('example-outputs', find_program('python3'),
+  args: [files('check-outputs.py'), '--program', nutate_exe,
+         '--root', meson.project_source_root(),
+         meson.project_source_root() / 'README.md',
+         meson.project_source_root() / 'docs' / 'monte-carlo.md',
+         meson.project_source_root() / 'docs' / 'regression.md'],
+  env: {'NUTATE_PLUGIN_PATH': plugin_build_dir},
+  depends: plugin_targets, suite: 'docs', timeout: 300)

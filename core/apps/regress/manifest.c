@@ -9,6 +9,7 @@
  * validated the same way, and its other keys become the content of one
  * config section, checked when a combination's model is built. */
 #include <fnmatch.h>
+#include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -64,21 +65,24 @@ static char *join_path(const char *dir, const char *path)
 	return xprintf("%s/%s", dir, path);
 }
 
-/* {manifest_dir} in a value or a set: the manifest's directory, as the
- * manifest was named (so relative to the current directory, which is
- * what plugins resolve their files against). */
+/* {manifest_dir} in a value or a set: the manifest's directory, made
+ * absolute (a plugin reads a relative file beside the combination's case
+ * config, elsewhere than the manifest). */
 static char *expand(const rg_manifest *m, const char *s)
 {
 	static const char tag[] = "{manifest_dir}";
-	char *out = xstrdup(""), *p;
+	char *out = xstrdup(""), *p, *dir = NULL;
 	while ((p = strstr(s, tag))) {
-		char *next = xprintf("%s%.*s%s", out, (int)(p - s), s, m->dir);
+		if (!dir && !(dir = realpath(m->dir, NULL)))
+			dir = xstrdup(m->dir); /* a message will name it */
+		char *next = xprintf("%s%.*s%s", out, (int)(p - s), s, dir);
 		free(out);
 		out = next;
 		s = p + strlen(tag);
 	}
 	char *next = xprintf("%s%s", out, s);
 	free(out);
+	free(dir);
 	return next;
 }
 
