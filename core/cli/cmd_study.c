@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "cli.h"
 #include "commands.h"
@@ -52,6 +53,7 @@ int nt_cmd_study(int argc, char **argv)
 	o.cases = cases;
 	o.overrides = sets;
 	o.log = stderr;
+	o.progress = isatty(2); /* a line that redraws itself: terminals */
 	o.ctx = nt_cli_context(o.verbose);
 	if (!o.ctx)
 		return NT_EXIT_FAILED;

@@ -85,6 +85,10 @@ static void progress(void *vx, const nt_batch_record *r, size_t n_done,
 	if (x->verbose)
 		progress_line(x, r, x->map[r->job], x->n_before + n_done,
 			      x->n_batch);
+	else if (x->progress && x->log) /* a terminal's one line */
+		fprintf(x->log, "\rnutate: study: %zu/%zu runs of this round"
+			"%s", x->n_before + n_done, x->n_batch,
+			x->n_before + n_done == x->n_batch ? "\n" : "");
 }
 
 /* The record of a run whose document could not be made: failed, as the

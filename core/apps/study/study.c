@@ -170,7 +170,7 @@ int nt_study_run(const char *path, const nt_study_options *opt,
 	session x = { .ctx = opt->ctx, .overrides = opt->overrides,
 		      .n_overrides = opt->n_overrides, .cases = opt->cases,
 		      .n_cases = opt->n_cases, .verbose = opt->verbose,
-		      .log = opt->log };
+		      .progress = opt->progress, .log = opt->log };
 	x.outdir = opt->output_dir ? opt->output_dir : "study-out";
 	int rc = plan(&x, path, err);
 	if (rc) {

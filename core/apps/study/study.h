@@ -47,6 +47,8 @@ typedef struct nt_study_options {
 	size_t n_overrides;
 	int plot;    /* run gnuplot on the scripts, when it is found */
 	int verbose; /* a line per run */
+	int progress; /* without verbose: one line on log, rewritten as the
+			 runs end ("[12/149 runs]"), for a terminal */
 	FILE *log;   /* progress and notes; NULL: none */
 	/* Polled; when set, no further run is started, the running ones are
 	 * interrupted and nothing is written (returns 1).  May be NULL. */

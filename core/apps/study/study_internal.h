@@ -144,6 +144,7 @@ typedef struct session {
 	const char *const *cases; /* -c; none: every case */
 	size_t n_cases;
 	int verbose;
+	int progress;    /* the one rewritten line (nt_study_options) */
 	FILE *log;       /* NULL: no notes */
 	int check_only;  /* planned to be built, not flown: no directory
 			    for the histories' trajectories */
