@@ -11,6 +11,7 @@
 
 #include "error.h"
 #include "output.h"
+#include "quote.h"
 
 #define FT 0.3048
 #define SLUG_FT2_PSF 47.88025898033584 /* Pa per lbf/ft^2 */
@@ -260,20 +261,6 @@ static void amplitude_columns(row_text *row, const nt_event_record *r,
 	row_numbers(row, v, 7, 1);
 }
 
-/* Text as one INI value of the summary. */
-static void ini_value(FILE *f, const char *key, const char *text)
-{
-	char local[1024];
-	size_t len = strlen(text);
-	int n = nutate_quote_ini(local, sizeof local, text, len);
-	char *v = local;
-	if (n >= (int)sizeof local && (v = malloc((size_t)n + 1)))
-		nutate_quote_ini(v, (size_t)n + 1, text, len);
-	fprintf(f, "%s = %s\n", key, v ? v : "\"(out of memory)\"");
-	if (v != local)
-		free(v);
-}
-
 /* The default columns of row r (trajectory.csv's header). */
 static void default_row(row_text *row, const nt_event_record *r,
 			const nt_output *out)
@@ -371,7 +358,7 @@ static void state_section(FILE *f, const char *section,
 	vector_line(f, "velocity", r->state.V, 3, u.speed_f, u.speed);
 	vector_line(f, "quaternion", r->state.q, 4, 1, "");
 	vector_line(f, "body_rates", r->state.omega, 3, 1, "rad/s");
-	ini_value(f, "formulation", r->formulation);
+	nt_ini_line(f, "formulation", r->formulation);
 	fprintf(f, "step = %.12g s\n", r->step);
 }
 
@@ -398,8 +385,8 @@ static void write_summary(FILE *f, const nt_result *res, const char *config,
 	fprintf(f, "; nutate run summary\n[run]\n");
 	fprintf(f, "status = %s\n", nt_run_status_name(res->status));
 	if (res->message[0])
-		ini_value(f, "message", res->message);
-	ini_value(f, "config", config);
+		nt_ini_line(f, "message", res->message);
+	nt_ini_line(f, "config", config);
 	fprintf(f, "rereferences = %lu\n", res->rereferences);
 	fprintf(f, "formulation_switches = %lu\n", res->switches);
 	if (res->impacted)

@@ -3,9 +3,11 @@
  * "a,b", a plugin's message with a quote) stays one value, one cell or
  * one string (nutate.h, "Writing text into files"). */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "nutate/nutate.h"
+#include "quote.h"
 
 typedef struct out {
 	char *buf;
@@ -162,4 +164,17 @@ NUTATE_API int nutate_quote_gnuplot(char *buf, size_t cap, const char *s,
 	}
 	put(&o, '"');
 	return finish(&o);
+}
+
+void nt_ini_line(FILE *f, const char *key, const char *text)
+{
+	char local[1024];
+	size_t len = strlen(text);
+	int n = nutate_quote_ini(local, sizeof local, text, len);
+	char *v = local;
+	if (n >= (int)sizeof local && (v = malloc((size_t)n + 1)))
+		nutate_quote_ini(v, (size_t)n + 1, text, len);
+	fprintf(f, "%s = %s\n", key, v ? v : "\"(out of memory)\"");
+	if (v != local)
+		free(v);
 }

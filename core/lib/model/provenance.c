@@ -11,20 +11,7 @@
 #include "loader.h"
 #include "model.h"
 #include "nutate/nutate.h"
-
-/* key = text, quoted as an INI value when it must be. */
-static void ini_line(FILE *f, const char *key, const char *text)
-{
-	char local[1024];
-	size_t len = strlen(text);
-	int n = nutate_quote_ini(local, sizeof local, text, len);
-	char *v = local;
-	if (n >= (int)sizeof local && (v = malloc((size_t)n + 1)))
-		nutate_quote_ini(v, (size_t)n + 1, text, len);
-	fprintf(f, "%s = %s\n", key, v ? v : "\"(out of memory)\"");
-	if (v != local)
-		free(v);
-}
+#include "quote.h"
 
 /* "NAME VERSION FILE SHA256" of the plugin in slot, under key. */
 static void plugin_line(FILE *f, nt_model *m, const char *key,
@@ -39,7 +26,7 @@ static void plugin_line(FILE *f, nt_model *m, const char *key,
 	snprintf(text, n, "%s %s %s %s", e->desc->name,
 		 e->desc->version ? e->desc->version : "-", e->file,
 		 sha[0] ? sha : "(unreadable)");
-	ini_line(f, key, text);
+	nt_ini_line(f, key, text);
 	free(text);
 }
 
@@ -60,7 +47,7 @@ static void overrides(FILE *f, const nt_ini *ini)
 		snprintf(text, n, "%s.%s=%s", e->section, e->key, e->value);
 		char key[32];
 		snprintf(key, sizeof key, "override_%u", ++k);
-		ini_line(f, key, text);
+		nt_ini_line(f, key, text);
 		free(text);
 	}
 }
