@@ -1,6 +1,7 @@
 """nutate.mc (docs/python.md, "Monte Carlo"): the campaign in process is
 `nutate mc`'s, file for file, whatever the number of workers."""
 import os
+import re
 
 import numpy as np
 import pytest
@@ -26,8 +27,10 @@ def program_mc(program, mc_config, tmp_path_factory):
 
 
 def read(path):
+    """The file's bytes, without the date of its [provenance] (the one
+    line two equal campaigns differ in)."""
     with open(path, "rb") as f:
-        return f.read()
+        return re.sub(rb"\ndate = [^\n]*", b"", f.read())
 
 
 def test_files_are_the_programs(mc_config, program_mc, tmp_path):
