@@ -338,8 +338,11 @@ static outcome check_result(const run *r, const char *dir, const char *what)
 	      "trajectory.partial.csv", what);
 	if (sum)
 		check(strstr(sum, "\n[cost]\n") && strstr(sum, "\ncpu_time = ") &&
+		      strstr(sum, "\n[provenance]\n") &&
+		      strstr(sum, "\nplugin.policy = ") &&
 		      sum[strlen(sum) - 1] == '\n',
-		      "%s: summary.ini is complete (ends with [cost])", what);
+		      "%s: summary.ini is complete (its [cost], and its "
+		      "[provenance] to the policy's line, the last)", what);
 	if (traj)
 		check(check_csv(traj, "trajectory.csv") > 0 &&
 		      ends_at_impact(traj),
