@@ -14,7 +14,7 @@ apps_sources = files(
   'mc/mc_plot.c',
   'study/study_file.c', 'study/plan.c', 'study/fly.c', 'study/compare.c',
   'study/tables_csv.c', 'study/tables_md.c', 'study/plots.c',
-  'study/histories.c', 'study/study.c', 'study/check.c',
+  'study/histories.c', 'study/study.c', 'study/check.c', 'study/journal.c',
   'regress/manifest.c', 'regress/combinations.c', 'regress/baseline.c',
   'regress/report.c', 'regress/sections.c', 'regress/regress.c',
 )

@@ -1,5 +1,5 @@
 /* cmd_study.c - `nutate study STUDY.ini [-j J] [-o DIR] [-c CASE]...
- * [-s section.key=value]... [--no-plot] [-v]` (see study.h,
+ * [-s section.key=value]... [--no-plot] [--resume] [-v]` (see study.h,
  * docs/study.md). */
 #include <stdio.h>
 #include <stdlib.h>
@@ -40,6 +40,8 @@ int nt_cmd_study(int argc, char **argv)
 			sets[o.n_overrides++] = argv[++i];
 		} else if (strcmp(a, "--no-plot") == 0) {
 			o.plot = 0;
+		} else if (strcmp(a, "--resume") == 0) {
+			o.resume = 1;
 		} else if (strcmp(a, "-v") == 0) {
 			o.verbose = 1;
 		} else if (a[0] != '-' && !file) {

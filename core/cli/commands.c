@@ -28,6 +28,8 @@ static const nt_cli_option study_options[] = {
 	{ "-c", "CASE", "only this case (repeatable)", "--case" }, SET,
 	{ "--no-plot", NULL, "write the gnuplot scripts, do not run gnuplot",
 	  NULL },
+	{ "--resume", NULL, "take the runs DIR/study-runs.journal kept, fly "
+	  "the others", NULL },
 	{ "-v", NULL, "a line per finished run", "--verbose" }, HELP, END,
 };
 static const nt_cli_option regress_options[] = {

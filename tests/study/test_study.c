@@ -7,7 +7,8 @@
  * data and scripts are written when gnuplot is not on the PATH, and (when
  * it is) the PNG and SVG plots are drawn.  nt_study_check validates a
  * study without flying; nt_study_sections lists the study file's tables;
- * a set stop flag writes nothing. */
+ * a set stop flag writes nothing; an interrupted study resumes from the
+ * runs it kept. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -21,6 +22,7 @@
 #include <unistd.h>
 
 #include "apps.h"
+#include "batch.h"
 #include "study.h"
 
 #define MAX_ROWS 64
@@ -434,6 +436,76 @@ static void test_sections(void **state)
 }
 
 /* A stop flag already set: nothing flown, nothing written, 1. */
+/* A study's runs are kept in DIR/study-runs.journal as they end: an
+ * interrupted study (here, its journal cut after three runs and in the
+ * middle of the fourth) resumes with --resume, flies only the runs it
+ * lacks, and writes the tables of a whole study; a journal of another
+ * format is not used. */
+static void test_resume(void **state)
+{
+	(void)state;
+	char dir[64] = "/tmp/nutate-test-study-XXXXXX", path[128], log[160];
+	assert_non_null(mkdtemp(dir));
+	nt_err err = { 0 };
+	assert_int_equal(run_study(small, dir, 2, &err), 0);
+	snprintf(path, sizeof path, "%s/study-runs.journal", dir);
+	FILE *f = fopen(path, "rb");
+	assert_non_null(f);
+	static char buf[1 << 22];
+	size_t n = fread(buf, 1, sizeof buf, f), at;
+	fclose(f);
+	char *nl = memchr(buf, '\n', n);
+	assert_non_null(nl);
+	at = (size_t)(nl - buf) + 1;
+	for (int k = 0; k < 3; k++) { /* three whole runs */
+		uint32_t len;
+		memcpy(&len, buf + at, sizeof len);
+		at += sizeof len + len + sizeof(nt_batch_record);
+		assert_true(at < n);
+	}
+	f = fopen(path, "wb");
+	fwrite(buf, 1, at + 100, f); /* and the start of a fourth */
+	fclose(f);
+	char whole[128];
+	snprintf(whole, sizeof whole, "%s/small.csv", dir);
+	table *before = read_csv(whole);
+	snprintf(log, sizeof log, "%s/log", dir);
+	FILE *lf = fopen(log, "w");
+	nt_study_options o = { .ctx = ctx, .workers = 2, .output_dir = dir,
+			       .resume = 1, .log = lf };
+	assert_int_equal(nt_study_run(small, &o, &err), 0);
+	fclose(lf);
+	assert_non_null(strstr(slurp(log), "nutate: 3 runs taken from"));
+	table *after = read_csv(whole);
+	strip_times(before);
+	strip_times(after);
+	assert_int_equal(after->n_rows, before->n_rows);
+	for (size_t r = 0; r < after->n_rows; r++)
+		for (size_t c = 0; c < after->n_cols; c++)
+			assert_string_equal(after->cell[r][c],
+					    before->cell[r][c]);
+	/* the journal was written again whole: a second resume takes all */
+	lf = fopen(log, "w");
+	o.log = lf;
+	assert_int_equal(nt_study_run(small, &o, &err), 0);
+	fclose(lf);
+	assert_null(strstr(slurp(log), "nutate: 3 runs taken"));
+	assert_non_null(strstr(slurp(log), "runs taken from"));
+	/* another format: flown again, and said so */
+	f = fopen(path, "r+b");
+	fputc('X', f);
+	fclose(f);
+	lf = fopen(log, "w");
+	o.log = lf;
+	assert_int_equal(nt_study_run(small, &o, &err), 0);
+	fclose(lf);
+	assert_non_null(strstr(slurp(log), "is from another nutate"));
+	assert_null(strstr(slurp(log), "runs taken from"));
+	free(before);
+	free(after);
+	nftw(dir, rm_one, 8, FTW_DEPTH | FTW_PHYS);
+}
+
 static void test_stop(void **state)
 {
 	(void)state;
@@ -651,6 +723,7 @@ int main(void)
 		cmocka_unit_test(test_check),
 		cmocka_unit_test(test_sections),
 		cmocka_unit_test(test_stop),
+		cmocka_unit_test(test_resume),
 		cmocka_unit_test(test_plot_data_without_gnuplot),
 		cmocka_unit_test(test_plots_with_gnuplot),
 		cmocka_unit_test(test_hostile_text),

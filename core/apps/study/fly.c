@@ -80,8 +80,12 @@ static void progress_line(const session *x, const nt_batch_record *r,
 static void progress(void *vx, const nt_batch_record *r, size_t n_done,
 		     size_t n_total)
 {
-	const session *x = vx;
+	session *x = vx;
 	(void)n_total;
+	/* kept as it ends: an interrupt loses only the runs in flight */
+	char *key = x->journal.f ? study_run_key(x, x->map[r->job]) : NULL;
+	study_journal_add(&x->journal, key, r);
+	free(key);
 	if (x->verbose)
 		progress_line(x, r, x->map[r->job], x->n_before + n_done,
 			      x->n_batch);
@@ -114,6 +118,19 @@ static size_t pending_jobs(session *x, nt_batch_job *jobs, size_t *map)
 		const spec *s = &x->specs[i];
 		if (!s->doc) {
 			unbuilt(x, i);
+			if (x->verbose)
+				progress_line(x, &x->recs[i], i, ++x->n_before,
+					      x->n_batch);
+			continue;
+		}
+		char *key = x->journal.n ? study_run_key(x, i) : NULL;
+		const nt_batch_record *kept = study_journal_find(&x->journal,
+								 key);
+		free(key);
+		if (kept) { /* flown before this --resume */
+			x->recs[i] = *kept;
+			x->recs[i].job = i;
+			x->n_reused++;
 			if (x->verbose)
 				progress_line(x, &x->recs[i], i, ++x->n_before,
 					      x->n_batch);

@@ -343,6 +343,7 @@ void study_plan(session *x, study *st)
 
 void study_session_free(session *x)
 {
+	study_journal_close(&x->journal);
 	for (size_t i = 0; i < x->n_st; i++)
 		study_free(x->st[i]);
 	free(x->st);

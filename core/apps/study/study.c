@@ -185,11 +185,22 @@ int nt_study_run(const char *path, const nt_study_options *opt,
 	nt_batch_options bo = { .ctx = opt->ctx, .workers = opt->workers,
 				.stop = opt->stop };
 	nutate_error berr = { 0 };
+	if (mkdir_p(x.outdir, err) ||
+	    study_journal_open(&x.journal, x.outdir, opt->resume, opt->log,
+			       err)) {
+		study_session_free(&x);
+		return 2;
+	}
 	if (study_fly(&x, &bo, &berr)) {
-		study_note(&x, "nutate: %s\nnutate: no results written\n",
-			   berr.msg);
+		study_note(&x, "nutate: %s\nnutate: no results written; the "
+			   "runs that ended are kept in %s: --resume goes on "
+			   "from them\n", berr.msg, x.journal.path);
 		rc = 1;
 	} else {
+		if (x.n_reused)
+			study_note(&x, "nutate: %zu runs taken from %s, not "
+				   "flown again\n", x.n_reused,
+				   x.journal.path);
 		rc = write_results(&x, opt, err);
 	}
 	study_session_free(&x);

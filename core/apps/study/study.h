@@ -46,6 +46,8 @@ typedef struct nt_study_options {
 	const char *const *overrides; /* -s, applied to every run */
 	size_t n_overrides;
 	int plot;    /* run gnuplot on the scripts, when it is found */
+	int resume;  /* take the runs DIR/study-runs.journal kept (an
+			interrupted study's) instead of flying them again */
 	int verbose; /* a line per run */
 	int progress; /* without verbose: one line on log, rewritten as the
 			 runs end ("[12/149 runs]"), for a terminal */

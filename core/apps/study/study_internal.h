@@ -137,6 +137,15 @@ typedef struct task {
 	nt_state_error diff; /* between levels best - 1 and best */
 } task;
 
+/* The runs finished so far, kept in DIR (journal.c). */
+typedef struct study_journal {
+	char *path;
+	FILE *f;               /* appended as runs end; NULL: none kept */
+	char **keys;           /* the runs found there (--resume) */
+	nt_batch_record **recs;
+	size_t n;
+} study_journal;
+
 typedef struct session {
 	nutate_context *ctx;
 	const char *const *overrides; /* -s, applied to every run */
@@ -162,9 +171,26 @@ typedef struct session {
 	size_t n_before, n_batch; /* its progress lines: already counted,
 				     in all */
 	int failed;
+	study_journal journal;
+	size_t n_reused;  /* runs taken from the journal, not flown */
 	const char *outdir;
 	char *tmpdir; /* the histories' trajectories, removed at the end */
 } session;
+
+/* journal.c */
+/* What identifies run i for the journal (malloc'ed), or NULL for a run
+ * it does not keep (one that cannot be built, or leaves files). */
+char *study_run_key(const session *x, size_t i);
+/* DIR's journal: with resume, the runs it holds are read first; then it
+ * is written afresh with them, and the runs that end are appended. */
+int study_journal_open(study_journal *j, const char *dir, int resume,
+		       FILE *log, nutate_error *err);
+/* The record of the run with key, or NULL. */
+const nt_batch_record *study_journal_find(const study_journal *j,
+					  const char *key);
+void study_journal_add(study_journal *j, const char *key,
+		       const nt_batch_record *r);
+void study_journal_close(study_journal *j);
 
 /* study_file.c */
 /* Read the study (or collection of studies) in path and every file it
