@@ -5,6 +5,7 @@ apps_sources = files(
   'common/apps.c',
   'common/csv.c',
   'common/gnuplot.c',
+  'common/trajectory_plot.c',
   'common/outcome.c',
   'common/strlist.c',
   'batch/pool.c',

@@ -1,9 +1,11 @@
 /* cmd_run.c - `nutate run`: fly a config, print the impact, write the
- * trajectory and the summary. */
+ * trajectory and the summary, and with --plot draw the flight. */
 #include <stdio.h>
 #include <string.h>
 
 #include "cli.h"
+#include "gnuplot.h"
+#include "trajectory_plot.h"
 #include "run_args.h"
 
 #define DEG 57.29577951308232
@@ -28,7 +30,36 @@ static void print_impact(const nutate_flight *res, int imperial)
 		       res->events[i].env.altitude / f, l);
 }
 
-static int fly(nutate_model *m, const char *config_name)
+/* --plot: the quick look, of the default columns only. */
+static int plot(const nutate_model_info *info, const char *config_name)
+{
+	char path[1100];
+	snprintf(path, sizeof path, "%s/trajectory.csv", info->output_dir);
+	FILE *f = fopen(path, "r");
+	char head[16] = "";
+	if (f) {
+		if (!fgets(head, sizeof head, f))
+			head[0] = '\0';
+		fclose(f);
+	}
+	if (strncmp(head, "time [s],", 9) != 0) {
+		fprintf(stderr, "nutate: --plot: %s does not have the default "
+			"columns ([output] columns = nesc?): no picture\n",
+			path);
+		return NT_EXIT_FAILED;
+	}
+	nutate_error err = { 0 };
+	if (nt_trajectory_plot(info->output_dir, config_name, info->imperial,
+			       stderr, &err)) {
+		fprintf(stderr, "nutate: --plot: %s\n", err.msg);
+		return NT_EXIT_FAILED;
+	}
+	printf("plot: %s/trajectory.gp%s\n", info->output_dir,
+	       nt_gnuplot_found() ? ", trajectory.png, trajectory.svg" : "");
+	return NT_EXIT_OK;
+}
+
+static int fly(nutate_model *m, const char *config_name, int want_plot)
 {
 	nutate_model_info info;
 	nutate_model_info_get(m, &info);
@@ -53,6 +84,8 @@ static int fly(nutate_model *m, const char *config_name)
 	       res.rejected_steps, res.wall_time, info.output_dir);
 	int ok = rc == 0;
 	nutate_flight_clear(&res);
+	if (ok && want_plot)
+		return plot(&info, config_name);
 	return ok ? NT_EXIT_OK : NT_EXIT_FAILED;
 }
 
@@ -69,7 +102,7 @@ int nt_cmd_run(int argc, char **argv)
 	if (doc && nutate_model_new(&m, ctx, doc, &err))
 		fprintf(stderr, "nutate: %s\n", err.msg);
 	else if (doc)
-		rc = fly(m, run_args_name(&a));
+		rc = fly(m, run_args_name(&a), a.plot);
 	nutate_model_free(m);
 	nutate_doc_free(doc);
 	nutate_context_free(ctx);

@@ -19,6 +19,8 @@
 static const nt_cli_option run_options[] = {
 	SET, { "-o", "DIR", "the output directory ([output] directory)",
 	  "--output" },
+	{ "--plot", NULL, "draw the flight: DIR/trajectory.png and .svg "
+	  "(gnuplot)", NULL },
 	VERBOSE, HELP, END,
 };
 static const nt_cli_option check_options[] = { SET, VERBOSE, HELP, END };

@@ -22,6 +22,8 @@ int run_args_parse(int argc, char **argv, run_args *a)
 			a->output_dir = argv[++i];
 		else if (strcmp(arg, "-v") == 0)
 			a->verbose = 1;
+		else if (strcmp(arg, "--plot") == 0)
+			a->plot = 1;
 		else if (arg[0] != '-' && !a->config)
 			a->config = arg;
 		else {

@@ -15,6 +15,7 @@ typedef struct run_args {
 	size_t n_overrides;
 	const char *output_dir;
 	int verbose;
+	int plot; /* --plot: trajectory.gp, and its pictures with gnuplot */
 } run_args;
 
 /* Fill a from argv; prints why and returns -1 on a bad argument. */

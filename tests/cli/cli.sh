@@ -43,6 +43,16 @@ cmp -s "$tmp/short/trajectory.csv" "$tmp/long/trajectory.csv" ||
 "$nutate" mc --runs=x 2>/dev/null
 [ $? -eq 2 ] || fail "mc --runs=x is not refused as -n x is"
 
+# --plot: the script beside trajectory.csv, and its pictures with gnuplot.
+"$nutate" run -o "$tmp/plot" --plot >/dev/null || fail "run --plot exits $?"
+[ -s "$tmp/plot/trajectory.gp" ] || fail "run --plot wrote no trajectory.gp"
+if command -v gnuplot >/dev/null 2>&1; then
+	[ -s "$tmp/plot/trajectory.png" ] && [ -s "$tmp/plot/trajectory.svg" ] ||
+		fail "run --plot drew no trajectory.png and .svg"
+fi
+"$nutate" run -s output.columns=nesc -o "$tmp/nesc" --plot >/dev/null 2>&1
+[ $? -eq 1 ] || fail "run --plot of NESC columns does not refuse to draw"
+
 # The bash completion script, written from the same table.
 if command -v bash >/dev/null 2>&1; then
 	"$nutate" help --bash-completion >"$tmp/completion" ||
