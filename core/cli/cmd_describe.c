@@ -151,6 +151,39 @@ static const char *const md_kind_sections[] = {
 	"[atmosphere]", "[aero]", "[formulation.NAME]", "[policy]"
 };
 
+/* What `[output] columns` chooses from. */
+static void print_trajectory_columns(void)
+{
+	printf("\ncolumns of trajectory.csv ([output] columns), in the "
+	       "default order; unit si / imperial:\n");
+	const char *si, *imp, *doc;
+	for (size_t i = 0; nutate_trajectory_column(i, 1, &imp, &doc); i++) {
+		const char *name = nutate_trajectory_column(i, 0, &si, &doc);
+		char unit[64];
+		snprintf(unit, sizeof unit, "%s%s%s", *si ? si : "text",
+			 strcmp(si, imp) ? " / " : "",
+			 strcmp(si, imp) ? imp : "");
+		printf(*doc ? "  %-18s %-24s %s\n" : "  %-18s %s\n", name,
+		       unit, doc);
+	}
+}
+
+/* The same as a Markdown table, for the reference. */
+static void md_trajectory_columns(void)
+{
+	printf("The columns `columns` chooses from, in the default order "
+	       "(the last seven are\nthose `amplitudes` adds):\n\n"
+	       "| column | unit (si / imperial) | what |\n|---|---|---|\n");
+	const char *si, *imp, *doc;
+	for (size_t i = 0; nutate_trajectory_column(i, 1, &imp, &doc); i++) {
+		const char *name = nutate_trajectory_column(i, 0, &si, &doc);
+		printf("| `%s` | %s%s%s | %s |\n", name, *si ? si : "text",
+		       strcmp(si, imp) ? " / " : "", strcmp(si, imp) ? imp : "",
+		       doc);
+	}
+	printf("\n");
+}
+
 /* The applications' files and sections, for the reference. */
 static void describe_formats_markdown(void)
 {
@@ -221,6 +254,8 @@ static int describe_markdown(void)
 		md_sentence(cs->doc);
 		printf("\n\n");
 		md_params(cs->params);
+		if (strcmp(cs->name, "output") == 0)
+			md_trajectory_columns();
 	}
 	describe_formats_markdown();
 	printf("## Plugins\n\n"
@@ -257,6 +292,8 @@ static int describe_section(const char *name)
 		if (strcmp(cs->name, name) == 0) {
 			printf("[%s]: %s\n", cs->name, cs->doc);
 			print_params(cs->params);
+			if (strcmp(name, "output") == 0)
+				print_trajectory_columns();
 			return 0;
 		}
 	int found = -1;

@@ -30,24 +30,9 @@ static void print_impact(const nutate_flight *res, int imperial)
 		       res->events[i].env.altitude / f, l);
 }
 
-/* --plot: the quick look, of the default columns only. */
+/* --plot: the quick look (of the default columns only). */
 static int plot(const nutate_model_info *info, const char *config_name)
 {
-	char path[1100];
-	snprintf(path, sizeof path, "%s/trajectory.csv", info->output_dir);
-	FILE *f = fopen(path, "r");
-	char head[16] = "";
-	if (f) {
-		if (!fgets(head, sizeof head, f))
-			head[0] = '\0';
-		fclose(f);
-	}
-	if (strncmp(head, "time [s],", 9) != 0) {
-		fprintf(stderr, "nutate: --plot: %s does not have the default "
-			"columns ([output] columns = nesc?): no picture\n",
-			path);
-		return NT_EXIT_FAILED;
-	}
 	nutate_error err = { 0 };
 	if (nt_trajectory_plot(info->output_dir, config_name, info->imperial,
 			       stderr, &err)) {

@@ -5,6 +5,7 @@ lib_sources = files(
   'base/error.c', 'base/files.c', 'base/numtext.c', 'base/sha256.c',
   'base/units.c',
   'config/ini_file.c', 'config/config.c', 'config/settings.c',
+  'config/output_columns.c',
   'plugins/loader.c', 'plugins/file_cache.c',
   'model/model.c', 'model/provenance.c',
   'physics/earth.c', 'physics/physics.c',

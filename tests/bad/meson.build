@@ -25,6 +25,8 @@ catalogue_cases = [
   'vector-count',
   'wrong-dimension',
   'bare-number',
+  'unknown-column',
+  'column-twice',
   'unknown-unit',
   'negative-mass',
   'zero-length',

@@ -25,6 +25,11 @@ CASES = [
     ("nesc/case02.ini", []),
     ("nesc/case06.ini", ["output.interval=1/4 s"]),
     ("splitting/strang-steep-low.ini", []),
+    ("thesis/steep-low.ini",
+     ["output.columns=event altitude, P1 mach formulation time omega1"]),
+    ("formulations/angular-momentum-shallow-low.ini",
+     ["output.columns=time,Ah,latitude", "output.amplitudes=true",
+      "output.units=si"]),
 ]
 
 
@@ -92,11 +97,10 @@ def test_summary(pair):
     flight, out = pair
     p = configparser.ConfigParser(interpolation=None)
     p.read(out / "summary.ini")
-    imperial = flight.units["altitude"] == "ft"
-    lf = 0.3048 if imperial else 1.0
-    unit = "ft" if imperial else "m"
     e = flight.impact or flight.final
     section = "impact" if flight.impacted else "final"
+    unit = p[section]["altitude"].split()[-1]  # the chosen columns may
+    lf = {"ft": 0.3048, "m": 1.0}[unit]        # have no altitude
     assert p[section]["time"] == "%.12g s" % e.time
     assert p[section]["altitude"] == "%.12g %s" % (e.altitude / lf, unit)
     assert p[section]["longitude"] == "%.12g deg" % (e.longitude * 180 /
@@ -115,6 +119,8 @@ def test_event_rows(pair):
     """A row at t = 0, one at each event, the impact (or the end) last."""
     flight, _ = pair
     t = flight.trajectory
+    if "event" not in t.dtype.names:
+        pytest.skip("no event column chosen")
     assert t["time"][0] == 0.0
     named = list(t["event"][t["event"] != ""])
     assert named == [e.name for e in flight.events] + (

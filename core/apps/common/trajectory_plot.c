@@ -17,6 +17,40 @@
 enum { C_TIME = 1, C_ALT = 2, C_DOWN = 5, C_SPEED = 6, C_ALPHA = 8,
        C_QBAR = 9, C_MACH = 10, C_W1 = 21, C_W2 = 22, C_W3 = 23 };
 
+/* Whether DIR/trajectory.csv's header names the columns used here at
+ * their places: 0, or -1 with err (another [output] columns choice). */
+static int check_header(const char *dir, nutate_error *err)
+{
+	static const struct { int col; const char *name; } used[] = {
+		{ C_TIME, "time [" }, { C_ALT, "altitude [" },
+		{ C_DOWN, "downrange [" }, { C_SPEED, "speed [" },
+		{ C_ALPHA, "angle_of_attack [" }, { C_QBAR, "dynamic_pressure [" },
+		{ C_MACH, "mach [" }, { C_W1, "omega1 [" }, { C_W2, "omega2 [" },
+		{ C_W3, "omega3 [" },
+	};
+	char *path = xprintf("%s/trajectory.csv", dir);
+	FILE *f = fopen(path, "r");
+	char head[1024] = "";
+	if (!f || !fgets(head, sizeof head, f))
+		head[0] = '\0';
+	if (f)
+		fclose(f);
+	int ok = head[0] != '\0';
+	for (size_t i = 0; ok && i < sizeof used / sizeof *used; i++) {
+		const char *p = head;
+		for (int c = 1; p && c < used[i].col; c++)
+			if ((p = strchr(p, ',')))
+				p++;
+		ok = p && strncmp(p, used[i].name, strlen(used[i].name)) == 0;
+	}
+	if (!ok)
+		nutate_error_set(err, "%s does not have the default columns "
+				 "([output] columns is nesc or a choice): no "
+				 "picture", path);
+	free(path);
+	return ok ? 0 : -1;
+}
+
 static void panel(FILE *f, const char *title, const char *x, const char *y)
 {
 	fputs("set title ", f);
@@ -93,6 +127,8 @@ static void write_script(FILE *f, const char *config, int imperial)
 int nt_trajectory_plot(const char *dir, const char *config, int imperial,
 		       FILE *log, nutate_error *err)
 {
+	if (check_header(dir, err))
+		return -1;
 	char *path = xprintf("%s/trajectory.gp", dir);
 	FILE *f = fopen(path, "w");
 	if (!f) {

@@ -11,7 +11,8 @@
  * altitude against downrange and time, speed and Mach, dynamic
  * pressure, angle of attack, body rates.  config titles it; imperial:
  * the file's units.  A note on log when gnuplot is missing; -1 with err
- * when a file cannot be written or gnuplot fails. */
+ * when trajectory.csv lacks the default columns, a file cannot be
+ * written or gnuplot fails. */
 int nt_trajectory_plot(const char *dir, const char *config, int imperial,
 		       FILE *log, nutate_error *err);
 

@@ -533,6 +533,14 @@ typedef struct nutate_column {
 
 /* The columns of nutate_observer.values, in order; *n gets how many. */
 NUTATE_API const nutate_column *nutate_columns(size_t *n);
+/* The columns trajectory.csv can hold (`[output] columns`), in the
+ * default order; the last seven are those `[output] amplitudes` adds.
+ * The i-th column's name, with its unit in the file (imperial: 1 for
+ * `units = imperial`; "" for a text column) and what it is; NULL when i
+ * is past the last. */
+NUTATE_API const char *nutate_trajectory_column(size_t i, int imperial,
+						const char **unit,
+						const char **doc);
 /* A row's values, as the observer gets them: n of nutate_columns(). */
 NUTATE_API void nutate_event_values(const nutate_model *m,
 				    const nutate_event *row, double *values);

@@ -170,6 +170,18 @@ NUTATE_API const nutate_column *nutate_columns(size_t *n)
 	return columns;
 }
 
+NUTATE_API const char *nutate_trajectory_column(size_t i, int imperial,
+						const char **unit,
+						const char **doc)
+{
+	if (i >= NT_OUT_COLUMNS)
+		return NULL;
+	const nt_out_column *c = &nt_out_columns[i];
+	*unit = nt_out_column_unit(c->kind, imperial);
+	*doc = c->what;
+	return c->name;
+}
+
 NUTATE_API void nutate_event_values(const nutate_model *m,
 				    const nutate_event *r, double *v)
 {

@@ -7,6 +7,7 @@
 
 #include "error.h"
 #include "nutate/rotation.h"
+#include "output_columns.h"
 #include "settings.h"
 
 #define RANGE NT_P_RANGE
@@ -116,7 +117,6 @@ static const nt_param initial[] = {
 };
 
 static const char *const output_units[] = { "si", "imperial", NULL };
-static const char *const output_columns[] = { "default", "nesc", NULL };
 
 static const nt_param output[] = {
 	{ "directory", NT_P_STRING, NULL, "nutate-out", 0, 0, 0, 0, NULL,
@@ -128,10 +128,12 @@ static const nt_param output[] = {
 	{ "units", NT_P_ENUM, NULL, "si", 0, 0, 0, 0, output_units,
 	  "units of the trajectory and summary: si (m, m/s, kg) or imperial "
 	  "(ft, ft/s, slug); angles are always in degrees" },
-	{ "columns", NT_P_ENUM, NULL, "default", 0, 0, 0, 0, output_columns,
-	  "columns of trajectory.csv: default (nutate's, in `units`) or nesc "
+	{ "columns", NT_P_STRING, NULL, "default", 0, 0, 0, 0, NULL,
+	  "columns of trajectory.csv: default (nutate's, in `units`), nesc "
 	  "(the 37 columns of the NASA NESC check cases, with their names and "
-	  "units, whatever `units` says; see docs/verification.md)" },
+	  "units, whatever `units` says; see docs/verification.md), or column "
+	  "names in the order wanted, separated by commas or blanks (the "
+	  "columns `nutate describe output` lists)" },
 	{ "amplitudes", NT_P_BOOL, NULL, "false", 0, 0, 0, 0, NULL,
 	  "also write the attitude as the thesis' amplitudes and phases: A1, "
 	  "P1, A2, P2 of the geocentric-to-body quaternion and H1, Ah, Ph of "
@@ -253,7 +255,7 @@ static int read_initial(nt_settings *s, const nt_config *c, nt_err *err)
 	       nt_config_get_vector(c, "body_rates", i->body_rates, 3);
 }
 
-static int read_output(nt_settings *s, const nt_config *c)
+static int read_output(nt_settings *s, const nt_config *c, nt_err *err)
 {
 	const char *dir = nt_config_get_string(c, "directory");
 	const char *units = nt_config_get_string(c, "units");
@@ -263,8 +265,19 @@ static int read_output(nt_settings *s, const nt_config *c)
 	strcpy(s->output_dir, dir);
 	s->imperial = strcmp(units, "imperial") == 0;
 	s->nesc_columns = strcmp(columns, "nesc") == 0;
-	return nt_config_get_bool(c, "amplitudes", &s->amplitude_columns) ||
-	       nt_config_get_real(c, "interval", &s->output_interval);
+	int amplitudes;
+	if (nt_config_get_bool(c, "amplitudes", &amplitudes) ||
+	    nt_config_get_real(c, "interval", &s->output_interval))
+		return 1;
+	char msg[300], where[256];
+	if (!s->nesc_columns &&
+	    nt_out_columns_choose(columns, amplitudes, s->columns,
+				  &s->n_columns, msg, sizeof msg))
+		return nt_err_set(err, "%s: [output] columns: %s",
+				  nt_config_key_where(c, "columns", where,
+						      sizeof where),
+				  msg) != 0;
+	return 0;
 }
 
 /* Inverse of a symmetric positive definite 3x3 matrix by cofactors;
@@ -371,7 +384,7 @@ int nt_settings_apply(nt_settings *s, const char *name, const nt_config *c,
 	       : strcmp(name, "planet") == 0	 ? read_planet(s, c, err)
 	       : strcmp(name, "vehicle") == 0	 ? read_vehicle(s, c, err)
 	       : strcmp(name, "initial") == 0	 ? read_initial(s, c, err)
-						 : read_output(s, c);
+						 : read_output(s, c, err);
 	if (rc && !err->msg[0])
 		nt_err_set(err, "[%s]: internal error reading the section", name);
 	return rc ? NT_EINVAL : 0;

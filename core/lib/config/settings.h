@@ -6,6 +6,7 @@
 
 #include "config.h"
 #include "integrator.h"
+#include "output_columns.h"
 #include "nutate/nutate.h"
 #include "nutate/plugin.h"
 
@@ -34,7 +35,9 @@ typedef struct nt_settings {
 	double output_interval; /* s; 0: every step */
 	int imperial;           /* output units */
 	int nesc_columns;       /* [output] columns = nesc */
-	int amplitude_columns;  /* [output] amplitudes = true */
+	/* else the columns written, as indices into nt_out_columns */
+	unsigned char columns[NT_OUT_COLUMNS];
+	size_t n_columns;
 } nt_settings;
 
 /* The core's sections and their tables, for validation and 'describe'. */

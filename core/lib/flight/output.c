@@ -14,9 +14,7 @@
 #include "quote.h"
 
 #define FT 0.3048
-#define SLUG_FT2_PSF 47.88025898033584 /* Pa per lbf/ft^2 */
 #define DEG (180 / M_PI)
-#define SLUG_FT2 1.3558179483314004 /* kg m^2 per slug ft^2 */
 
 typedef struct units {
 	const char *length, *speed, *pressure, *momentum;
@@ -25,9 +23,14 @@ typedef struct units {
 
 static units units_of(int imperial)
 {
-	return imperial ? (units){ "ft", "ft/s", "lbf/ft^2", "slug*ft^2/s",
-				   FT, FT, SLUG_FT2_PSF, SLUG_FT2 }
-			: (units){ "m", "m/s", "Pa", "kg*m^2/s", 1, 1, 1, 1 };
+	return (units){ nt_out_column_unit(NT_COL_LENGTH, imperial),
+			nt_out_column_unit(NT_COL_SPEED, imperial),
+			nt_out_column_unit(NT_COL_PRESSURE, imperial),
+			nt_out_column_unit(NT_COL_MOMENTUM, imperial),
+			nt_out_column_scale(NT_COL_LENGTH, imperial),
+			nt_out_column_scale(NT_COL_SPEED, imperial),
+			nt_out_column_scale(NT_COL_PRESSURE, imperial),
+			nt_out_column_scale(NT_COL_MOMENTUM, imperial) };
 }
 
 /* ---- a row: text appended to a line, written with one fwrite ----
@@ -224,74 +227,86 @@ int nt_output_open(nt_output *out, const nt_settings *s, nt_err *err)
 		fputs(nesc_header, out->trajectory);
 		return 0;
 	}
-	units u = units_of(out->imperial);
-	const char *l = u.length, *v = u.speed;
-	fprintf(out->trajectory,
-		"time [s],altitude [%s],latitude [deg],longitude [deg],"
-		"downrange [%s],speed [%s],flight_path_angle [deg],"
-		"angle_of_attack [deg],dynamic_pressure [%s],mach [1],"
-		"Px [%s],Py [%s],Pz [%s],Vx [%s],Vy [%s],Vz [%s],"
-		"q1 [1],q2 [1],q3 [1],q4 [1],omega1 [rad/s],omega2 [rad/s],"
-		"omega3 [rad/s],inertial_speed [%s],v_north [%s],v_east [%s],"
-		"v_down [%s],yaw [deg],pitch [deg],roll [deg],gravity [%s/s^2],"
-		"formulation,step [s],event",
-		l, l, v, u.pressure, l, l, l, v, v, v, v, v, v, v, l);
-	if (s->amplitude_columns)
-		fprintf(out->trajectory, ",A1 [1],P1 [rad],A2 [1],P2 [rad],"
-			"H1 [%s],Ah [%s],Ph [rad]", u.momentum, u.momentum);
+	for (size_t k = 0; k < s->n_columns; k++) {
+		const nt_out_column *c = &nt_out_columns[s->columns[k]];
+		out->scale[s->columns[k]] = nt_out_column_scale(c->kind,
+								out->imperial);
+		out->any_amplitude |= s->columns[k] >= NT_OUT_DEFAULT;
+		fprintf(out->trajectory, k ? ",%s" : "%s", c->name);
+		if (c->kind != NT_COL_TEXT)
+			fprintf(out->trajectory, " [%s]",
+				nt_out_column_unit(c->kind, out->imperial));
+	}
 	fputc('\n', out->trajectory);
 	return 0;
 }
 
 /* The thesis' amplitudes and phases (spec, "Angular momentum
- * transformation") of the canonical state: the quaternion pairs (q1, q4)
- * and (q2, q3), and H = I omega in body axes. */
-static void amplitude_columns(row_text *row, const nt_event_record *r,
-			      const nt_vehicle *veh, units u)
+ * transformation") of the canonical state, in SI: the quaternion pairs
+ * (q1, q4) and (q2, q3), and H = I omega in body axes. */
+static void amplitudes(double v[7], const nt_event_record *r,
+		       const nt_vehicle *veh)
 {
 	const double *q = r->state.q, *w = r->state.omega;
 	double h[3];
 	for (int i = 0; i < 3; i++)
 		h[i] = veh->inertia[i][0] * w[0] + veh->inertia[i][1] * w[1] +
 		       veh->inertia[i][2] * w[2];
-	double v[7] = { hypot(q[0], q[3]), atan2(q[0], q[3]),
-			hypot(q[1], q[2]), atan2(q[2], q[1]),
-			h[0] / u.momentum_f, hypot(h[1], h[2]) / u.momentum_f,
-			atan2(h[1], h[2]) };
-	row_numbers(row, v, 7, 1);
+	v[0] = hypot(q[0], q[3]);
+	v[1] = atan2(q[0], q[3]);
+	v[2] = hypot(q[1], q[2]);
+	v[3] = atan2(q[2], q[1]);
+	v[4] = h[0];
+	v[5] = hypot(h[1], h[2]);
+	v[6] = atan2(h[1], h[2]);
 }
 
-/* The default columns of row r (trajectory.csv's header). */
-static void default_row(row_text *row, const nt_event_record *r,
-			const nt_output *out)
+/* Every number column of row r in SI, in nt_out_columns' order (the
+ * text columns' places hold 0); the amplitudes only when asked. */
+static void column_values(double v[NT_OUT_COLUMNS], const nt_event_record *r,
+			  const nt_vehicle *veh, int with_amplitudes)
 {
-	units u = units_of(out->imperial);
 	const nutate_conditions *e = &r->env;
 	const nt_canonical *c = &r->state;
-	row_number(row, r->t);
-	double flight[9] = { e->altitude / u.length_f, e->latitude * DEG,
-			     e->longitude * DEG, r->downrange / u.length_f,
-			     e->speed / u.speed_f, e->flight_path_angle * DEG,
-			     e->alpha * DEG, e->dynamic_pressure / u.pressure_f,
-			     e->mach };
-	row_numbers(row, flight, 9, 1);
-	row_numbers(row, c->P, 3, u.length_f);
-	row_numbers(row, c->V, 3, u.speed_f);
-	row_numbers(row, c->q, 4, 1);
-	row_numbers(row, c->omega, 3, 1);
-	row_numbers(row, &e->inertial_speed, 1, u.speed_f);
-	row_numbers(row, e->velocity_ned, 3, u.speed_f);
-	double euler[3] = { e->euler[0] * DEG, e->euler[1] * DEG,
-			    e->euler[2] * DEG };
-	row_numbers(row, euler, 3, 1);
-	row_numbers(row, &e->gravity, 1, u.length_f);
-	row_char(row, ',');
-	row_cell(row, r->formulation);
-	row_numbers(row, &r->step, 1, 1);
-	row_char(row, ',');
-	row_cell(row, r->name);
-	if (out->settings->amplitude_columns)
-		amplitude_columns(row, r, &out->settings->vehicle, u);
+	double head[10] = { r->t, e->altitude, e->latitude, e->longitude,
+			    r->downrange, e->speed, e->flight_path_angle,
+			    e->alpha, e->dynamic_pressure, e->mach };
+	memcpy(v, head, sizeof head);
+	memcpy(v + 10, c->P, 3 * sizeof *v);
+	memcpy(v + 13, c->V, 3 * sizeof *v);
+	memcpy(v + 16, c->q, 4 * sizeof *v);
+	memcpy(v + 20, c->omega, 3 * sizeof *v);
+	v[23] = e->inertial_speed;
+	memcpy(v + 24, e->velocity_ned, 3 * sizeof *v);
+	memcpy(v + 27, e->euler, 3 * sizeof *v);
+	v[30] = e->gravity;
+	v[31] = 0;
+	v[32] = r->step;
+	v[33] = 0;
+	if (with_amplitudes)
+		amplitudes(v + NT_OUT_DEFAULT, r, veh);
+}
+
+/* The chosen columns of row r (trajectory.csv's header). */
+static void chosen_row(row_text *row, const nt_event_record *r,
+		       const nt_output *out)
+{
+	const nt_settings *s = out->settings;
+	double v[NT_OUT_COLUMNS];
+	column_values(v, r, &s->vehicle, out->any_amplitude);
+	for (size_t k = 0; k < s->n_columns; k++) {
+		unsigned i = s->columns[k];
+		if (k)
+			row_char(row, ',');
+		if (i == 31)
+			row_cell(row, r->formulation);
+		else if (i == 33)
+			row_cell(row, r->name);
+		else if (nt_out_columns[i].kind == NT_COL_DEG)
+			row_number(row, v[i] * DEG);
+		else
+			row_number(row, v[i] / out->scale[i]);
+	}
 }
 
 static int write_row(void *ctx, const nt_event_record *r, nt_err *err)
@@ -308,7 +323,7 @@ static int write_row(void *ctx, const nt_event_record *r, nt_err *err)
 	if (out->settings->nesc_columns)
 		nesc_row(&row, r);
 	else
-		default_row(&row, r, out);
+		chosen_row(&row, r, out);
 	row_char(&row, '\n');
 	FILE *f = out->trajectory;
 	if (fwrite(row.s, 1, row.n, f) != row.n || ferror(f))

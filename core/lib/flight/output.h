@@ -19,6 +19,8 @@ typedef struct nt_output {
 	FILE *trajectory;
 	int imperial;
 	const nt_settings *settings;
+	double scale[NT_OUT_COLUMNS]; /* SI per unit of each chosen column */
+	int any_amplitude;            /* an amplitude column is chosen */
 } nt_output;
 
 /* Create DIR (and parents), take its lock (refused, NT_EINVAL, while

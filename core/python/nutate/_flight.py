@@ -243,7 +243,7 @@ class Flight:
     @property
     def columns(self):
         return _trajectory.columns(self._info["imperial"],
-                                   self._info["amplitudes"])
+                                   names=self._info["columns"])
 
     @property
     def units(self):
@@ -256,7 +256,8 @@ class Flight:
         if self._trajectory is None:
             i = self._info
             self._trajectory = _trajectory.trajectory(
-                self.records, i["imperial"], i["amplitudes"], i.get("inertia"))
+                self.records, i["imperial"], i["amplitudes"], i.get("inertia"),
+                i["columns"])
         return self._trajectory
 
     @property

@@ -13,6 +13,7 @@ from ._context import default_context
 from ._units import si_unit
 from ._errors import ConfigError, SimulationError
 from ._flight import Flight
+from . import _trajectory
 
 __all__ = ["Model", "run"]
 
@@ -409,7 +410,7 @@ class Model:
             self._model_info()
         i = self._info
         out = {k: i[k] for k in ("config", "formulations", "imperial",
-                                 "amplitudes")}
+                                 "amplitudes", "columns")}
         if trajectory and i["amplitudes"]:
             out["inertia"] = self._model_info()["inertia"].copy()
         return out
@@ -438,8 +439,13 @@ class Model:
             "formulations": tuple(forms),
             "output_dir": _lib.text(mi.output_dir),
             "imperial": bool(mi.imperial),
-            "amplitudes": amp in _TRUE,
         }
+        names = _trajectory.chosen(self._get("output", "columns"),
+                                   amp in _TRUE)
+        self._info["columns"] = names
+        # the inertia is read for the amplitude columns only
+        self._info["amplitudes"] = any(
+            n in _trajectory.AMPLITUDE_NAMES for n in names)
         self._info.update(self._vehicle_info(mi))
         self._numbers_stale = False
         return self._info

@@ -6,12 +6,13 @@ computes them (core/lib/flight/output.c), and formatted as it formats them.
 import ctypes
 import ctypes.util
 import math
+import re
 from collections import namedtuple
 
 import numpy as np
 
-__all__ = ["Column", "columns", "columns_si", "trajectory", "trajectory_si",
-           "format_csv"]
+__all__ = ["Column", "columns", "columns_si", "chosen", "trajectory",
+           "trajectory_si", "format_csv"]
 
 FT = 0.3048
 PSF = 47.88025898033584       # Pa per lbf/ft^2
@@ -89,10 +90,33 @@ def _unit(kind, imperial):
     return _FIXED[kind] if kind in _FIXED else _UNITS[imperial][kind]
 
 
-def columns(imperial, amplitudes=False):
+def chosen(text, amplitudes):
+    """The column names [output] columns = text and amplitudes choose, in
+    order (the library has validated the text): default, nesc (whose
+    arrays keep nutate's default columns), or names separated by commas
+    or blanks; amplitudes adds those of the seven not chosen."""
+    t = (text or "default").strip()
+    if t in ("default", "nesc"):
+        names = [s[0] for s in _SPEC]
+    else:
+        names = [w for w in re.split(r"[,\s]+", t) if w]
+    if amplitudes:
+        names += [a[0] for a in _AMPLITUDES if a[0] not in names]
+    return tuple(names)
+
+
+_BY_NAME = {s[0]: s for s in _SPEC + _AMPLITUDES}
+AMPLITUDE_NAMES = tuple(a[0] for a in _AMPLITUDES)
+
+
+def columns(imperial, amplitudes=False, names=None):
     """The columns of trajectory.csv for [output] units (imperial or si)
-    and amplitudes, in order: name -> Column."""
-    spec = _SPEC + (_AMPLITUDES if amplitudes else [])
+    and amplitudes, or the chosen names (chosen()), in order:
+    name -> Column."""
+    if names is not None:
+        spec = [_BY_NAME[n] for n in names]
+    else:
+        spec = _SPEC + (_AMPLITUDES if amplitudes else [])
     out = {}
     for name, kind, fmt, doc in spec:
         unit = _unit(kind, imperial)
@@ -192,12 +216,13 @@ def _assemble(cols, values, text):
     return out
 
 
-def trajectory(rec, imperial, amplitudes=False, inertia=None):
+def trajectory(rec, imperial, amplitudes=False, inertia=None, names=None):
     """The rows' records (nutate_event as a numpy array) as trajectory.csv
     has them: a structured array, one field per column of
-    columns(imperial, amplitudes), formulation and event as str."""
-    cols = columns(imperial, amplitudes)
-    values = _values(rec, imperial, DEG, amplitudes, inertia)
+    columns(imperial, amplitudes, names), formulation and event as str."""
+    cols = columns(imperial, amplitudes, names)
+    need = any(n in cols for n in AMPLITUDE_NAMES)
+    values = _values(rec, imperial, DEG, need, inertia)
     text = {"formulation": _decode(rec["formulation"]),
             "event": _decode(rec["name"])}
     return _assemble(cols, values, text)

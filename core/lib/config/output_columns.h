@@ -1,0 +1,42 @@
+/* output_columns.h - the columns trajectory.csv can hold, by name: the
+ * vocabulary of `[output] columns` (output_columns.c), read by the
+ * settings to validate a choice and by the output to write it. */
+#ifndef NUTATE_OUTPUT_COLUMNS_H
+#define NUTATE_OUTPUT_COLUMNS_H
+
+#include <stddef.h>
+
+/* What a column measures, which fixes its unit in si and imperial. */
+typedef enum nt_column_kind {
+	NT_COL_TIME, NT_COL_LENGTH, NT_COL_DEG, NT_COL_SPEED,
+	NT_COL_PRESSURE, NT_COL_ONE, NT_COL_RATE, NT_COL_ACCEL,
+	NT_COL_MOMENTUM, NT_COL_RAD, NT_COL_TEXT
+} nt_column_kind;
+
+typedef struct nt_out_column {
+	const char *name;
+	nt_column_kind kind;
+	const char *what;
+} nt_out_column;
+
+/* The table, in the default order: the first NT_OUT_DEFAULT are the
+ * default columns, the last NT_OUT_COLUMNS - NT_OUT_DEFAULT the
+ * amplitudes and phases of `[output] amplitudes`. */
+enum { NT_OUT_DEFAULT = 34, NT_OUT_COLUMNS = 41 };
+extern const nt_out_column nt_out_columns[NT_OUT_COLUMNS];
+
+/* The unit of a kind in the header ("" for text), and the SI value of
+ * one such unit (1 for text; degrees are written as radians times
+ * 180/pi, as everywhere in nutate's files). */
+const char *nt_out_column_unit(nt_column_kind k, int imperial);
+double nt_out_column_scale(nt_column_kind k, int imperial);
+
+/* The choice of `[output] columns = text` as indices into nt_out_columns,
+ * *n of them: "default" (with the amplitudes when amplitudes is set) or
+ * names separated by commas or blanks, each once; amplitudes adds those
+ * not chosen.  -1 with a message in msg naming the bad word. */
+int nt_out_columns_choose(const char *text, int amplitudes,
+			  unsigned char pick[NT_OUT_COLUMNS], size_t *n,
+			  char *msg, size_t len);
+
+#endif
