@@ -53,24 +53,6 @@ fi
 "$nutate" run -s output.columns=nesc -o "$tmp/nesc" --plot >/dev/null 2>&1
 [ $? -eq 1 ] || fail "run --plot of NESC columns does not refuse to draw"
 
-# [output] columns: the chosen columns, in their order, with their units,
-# listed by describe; a misspelt one is refused.
-"$nutate" run -o "$tmp/cols" -s 'output.columns=time, mach altitude event' \
-	>/dev/null || fail "run with chosen columns exits $?"
-[ "$(head -n 1 "$tmp/cols/trajectory.csv")" = \
-  "time [s],mach [1],altitude [ft],event" ] ||
-	fail "chosen columns: header '$(head -n 1 "$tmp/cols/trajectory.csv")'"
-[ "$(tail -n 1 "$tmp/cols/trajectory.csv" | cut -d, -f4)" = impact ] ||
-	fail "chosen columns: the last row is not the impact's"
-"$nutate" describe output | grep -q '^  Ah  *kg\*m^2/s / slug\*ft^2/s' ||
-	fail "describe output does not list the columns with their units"
-"$nutate" run -o "$tmp/cols2" -s 'output.columns=time alt' 2>"$tmp/err"
-[ $? -eq 2 ] && grep -q "no column named 'alt'" "$tmp/err" ||
-	fail "an unknown column is not refused"
-"$nutate" run -o "$tmp/cols" -s 'output.columns=time altitude' --plot \
-	>/dev/null 2>&1
-[ $? -eq 1 ] || fail "run --plot of chosen columns does not refuse to draw"
-
 # The bash completion script, written from the same table.
 if command -v bash >/dev/null 2>&1; then
 	"$nutate" help --bash-completion >"$tmp/completion" ||

@@ -30,6 +30,12 @@ CASES = [
     ("formulations/angular-momentum-shallow-low.ini",
      ["output.columns=time,Ah,latitude", "output.amplitudes=true",
       "output.units=si"]),
+    ("thesis/steep-low.ini",
+     ["output.columns=time g_load heading sideslip bank heating_rate",
+      "vehicle.nose_radius=0.5 ft", "output.interval=0.25 s"]),
+    ("thesis/shallow-high.ini",  # no nose radius: heating_rate is empty
+     ["output.columns=time heating_rate, g_load altitude",
+      "output.units=si"]),
 ]
 
 
@@ -89,6 +95,9 @@ def test_numbers_parse_back(pair):
         if t.dtype[name].kind == "U":
             continue  # the text columns: test_csv_text
         assert col.format == "shortest", name
+        if got.dtype.kind == "b":  # genfromtxt's reading of no value at all
+            assert np.isnan(t[name]).all(), name
+            continue
         assert np.array_equal(np.asarray(got, dtype=float), t[name] + 0.0,
                               equal_nan=True), name
 

@@ -541,6 +541,13 @@ NUTATE_API const nutate_column *nutate_columns(size_t *n);
 NUTATE_API const char *nutate_trajectory_column(size_t i, int imperial,
 						const char **unit,
 						const char **doc);
+/* A row's values in trajectory.csv's units (the model's [output] units),
+ * one per nutate_trajectory_column(), whatever [output] columns chooses:
+ * NaN where the file has an empty cell (what the run cannot give) and
+ * for the text columns. */
+NUTATE_API void nutate_trajectory_values(const nutate_model *m,
+					 const nutate_event *row,
+					 double *values);
 /* A row's values, as the observer gets them: n of nutate_columns(). */
 NUTATE_API void nutate_event_values(const nutate_model *m,
 				    const nutate_event *row, double *values);

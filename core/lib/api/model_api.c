@@ -1,5 +1,6 @@
 /* model_api.c - nutate_model: a document built once and flown many
  * times, with values changed between flights. */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -163,6 +164,8 @@ static const nutate_column columns[] = {
 	{ "event", "1", "1 on an event's row (its name in nutate_event)" },
 };
 #define N_COLUMNS (sizeof columns / sizeof *columns)
+_Static_assert(N_COLUMNS == NT_OUT_DEFAULT,
+	       "the observer's columns are trajectory.csv's default ones");
 
 NUTATE_API const nutate_column *nutate_columns(size_t *n)
 {
@@ -185,31 +188,25 @@ NUTATE_API const char *nutate_trajectory_column(size_t i, int imperial,
 NUTATE_API void nutate_event_values(const nutate_model *m,
 				    const nutate_event *r, double *v)
 {
-	const nutate_conditions *e = &r->env;
-	const nt_canonical *c = &r->state;
-	double head[] = { r->t, e->altitude, e->latitude, e->longitude,
-			  r->downrange, e->speed, e->flight_path_angle,
-			  e->alpha, e->dynamic_pressure, e->mach };
-	size_t k = 0;
-	for (size_t i = 0; i < sizeof head / sizeof *head; i++)
-		v[k++] = head[i];
-	for (int i = 0; i < 3; i++)
-		v[k++] = c->P[i];
-	for (int i = 0; i < 3; i++)
-		v[k++] = c->V[i];
-	for (int i = 0; i < 4; i++)
-		v[k++] = c->q[i];
-	for (int i = 0; i < 3; i++)
-		v[k++] = c->omega[i];
-	v[k++] = e->inertial_speed;
-	for (int i = 0; i < 3; i++)
-		v[k++] = e->velocity_ned[i];
-	for (int i = 0; i < 3; i++)
-		v[k++] = e->euler[i];
-	v[k++] = e->gravity;
-	v[k++] = nt_model_find_formulation(&m->m, r->formulation);
-	v[k++] = r->step;
-	v[k++] = r->name[0] != '\0';
+	double all[NT_OUT_COLUMNS];
+	nt_column_values(all, r, &m->m.settings, 0, 0);
+	memcpy(v, all, N_COLUMNS * sizeof *v);
+	v[NT_COLUMN_FORMULATION] = nt_model_find_formulation(&m->m,
+							     r->formulation);
+	v[NT_COLUMN_EVENT] = r->name[0] != '\0';
+}
+
+NUTATE_API void nutate_trajectory_values(const nutate_model *m,
+					 const nutate_event *r, double *v)
+{
+	const nt_settings *s = &m->m.settings;
+	nt_column_values(v, r, s, 1, 1);
+	for (size_t i = 0; i < NT_OUT_COLUMNS; i++) {
+		nt_column_kind k = nt_out_columns[i].kind;
+		v[i] = k == NT_COL_TEXT ? NAN
+		     : nt_out_column_in_file(k, v[i], nt_out_column_scale(
+							 k, s->imperial));
+	}
 }
 
 /* ---- flying ---- */

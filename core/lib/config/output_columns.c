@@ -10,6 +10,8 @@
 #define PSF 47.88025898033584	   /* Pa per lbf/ft^2 */
 #define SLUG_FT2 1.3558179483314004 /* kg m^2 per slug ft^2 */
 #define DEG_RAD (3.14159265358979323846 / 180)
+#define G0 9.80665                        /* m/s^2 */
+#define BTU_FT2_S (1055.05585262 / (FT * FT)) /* W/m^2 per BTU/(ft^2 s) */
 
 const nt_out_column nt_out_columns[NT_OUT_COLUMNS] = {
 	{ "time", NT_COL_TIME, "time since the start" },
@@ -53,16 +55,28 @@ const nt_out_column nt_out_columns[NT_OUT_COLUMNS] = {
 	{ "H1", NT_COL_MOMENTUM, "body angular momentum about the axis" },
 	{ "Ah", NT_COL_MOMENTUM, "its transverse amplitude" },
 	{ "Ph", NT_COL_RAD, "its transverse phase" },
+	{ "g_load", NT_COL_G, "sensed acceleration: |aero force| / (mass g0), "
+	  "g0 = 9.80665 m/s^2; empty where the aero was not evaluated" },
+	{ "heading", NT_COL_DEG, "of the earth-relative velocity, from north "
+	  "towards east, 0 to 360; empty when it is vertical" },
+	{ "sideslip", NT_COL_DEG, "asin(v / |V|) of the air-relative velocity "
+	  "in body axes; empty at no air speed" },
+	{ "bank", NT_COL_DEG, "of the wind axes about the air-relative "
+	  "velocity, from the vertical plane; empty when that is undefined" },
+	{ "heating_rate", NT_COL_HEAT_FLUX, "stagnation-point convective heat "
+	  "flux, Sutton-Graves k sqrt(rho / r) V^3, k = 1.7415e-4 "
+	  "kg^0.5/m, r = [vehicle] nose_radius; empty without it" },
 };
 
 const char *nt_out_column_unit(nt_column_kind k, int imperial)
 {
 	static const char *const si[] = { "s", "m", "deg", "m/s", "Pa", "1",
 					  "rad/s", "m/s^2", "kg*m^2/s", "rad",
-					  "" };
+					  "", "g0", "W/m^2" };
 	static const char *const imp[] = { "s", "ft", "deg", "ft/s",
 					   "lbf/ft^2", "1", "rad/s", "ft/s^2",
-					   "slug*ft^2/s", "rad", "" };
+					   "slug*ft^2/s", "rad", "", "g0",
+					   "BTU/(ft^2*s)" };
 	return imperial ? imp[k] : si[k];
 }
 
@@ -77,6 +91,10 @@ double nt_out_column_scale(nt_column_kind k, int imperial)
 		return imperial ? SLUG_FT2 : 1;
 	case NT_COL_DEG:
 		return DEG_RAD;
+	case NT_COL_G:
+		return G0;
+	case NT_COL_HEAT_FLUX:
+		return imperial ? BTU_FT2_S : 1;
 	default:
 		return 1;
 	}
@@ -147,7 +165,8 @@ int nt_out_columns_choose(const char *text, int amplitudes,
 	} else if (choose_names(text, pick, n, msg, len)) {
 		return -1;
 	}
-	for (int i = NT_OUT_DEFAULT; amplitudes && i < NT_OUT_COLUMNS; i++) {
+	for (int i = NT_OUT_DEFAULT; amplitudes && i < NT_OUT_AMPLITUDES_END;
+	     i++) {
 		int chosen = 0;
 		for (size_t k = 0; k < *n; k++)
 			chosen |= pick[k] == i;

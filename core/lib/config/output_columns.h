@@ -10,7 +10,7 @@
 typedef enum nt_column_kind {
 	NT_COL_TIME, NT_COL_LENGTH, NT_COL_DEG, NT_COL_SPEED,
 	NT_COL_PRESSURE, NT_COL_ONE, NT_COL_RATE, NT_COL_ACCEL,
-	NT_COL_MOMENTUM, NT_COL_RAD, NT_COL_TEXT
+	NT_COL_MOMENTUM, NT_COL_RAD, NT_COL_TEXT, NT_COL_G, NT_COL_HEAT_FLUX
 } nt_column_kind;
 
 typedef struct nt_out_column {
@@ -20,9 +20,13 @@ typedef struct nt_out_column {
 } nt_out_column;
 
 /* The table, in the default order: the first NT_OUT_DEFAULT are the
- * default columns, the last NT_OUT_COLUMNS - NT_OUT_DEFAULT the
- * amplitudes and phases of `[output] amplitudes`. */
-enum { NT_OUT_DEFAULT = 34, NT_OUT_COLUMNS = 41 };
+ * default columns, then up to NT_OUT_AMPLITUDES_END the amplitudes and
+ * phases of `[output] amplitudes`, then the re-entry columns chosen only
+ * by name.  Their indices: */
+enum { NT_OUT_DEFAULT = 34, NT_OUT_AMPLITUDES_END = 41, NT_OUT_COLUMNS = 46 };
+enum { NT_COLUMN_FORMULATION = 31, NT_COLUMN_EVENT = 33,
+       NT_COLUMN_G_LOAD = 41, NT_COLUMN_HEADING, NT_COLUMN_SIDESLIP,
+       NT_COLUMN_BANK, NT_COLUMN_HEATING };
 extern const nt_out_column nt_out_columns[NT_OUT_COLUMNS];
 
 /* The unit of a kind in the header ("" for text), and the SI value of
@@ -31,10 +35,20 @@ extern const nt_out_column nt_out_columns[NT_OUT_COLUMNS];
 const char *nt_out_column_unit(nt_column_kind k, int imperial);
 double nt_out_column_scale(nt_column_kind k, int imperial);
 
+/* The value si of a column of kind k in the file's unit, scale being
+ * nt_out_column_scale(k, ...): degrees are radians times 180/pi, as
+ * everywhere in nutate's files, the rest are divided by their unit. */
+static inline double nt_out_column_in_file(nt_column_kind k, double si,
+					   double scale)
+{
+	return k == NT_COL_DEG ? si * (180 / 3.14159265358979323846)
+			       : si / scale;
+}
+
 /* The choice of `[output] columns = text` as indices into nt_out_columns,
  * *n of them: "default" (with the amplitudes when amplitudes is set) or
- * names separated by commas or blanks, each once; amplitudes adds those
- * not chosen.  -1 with a message in msg naming the bad word. */
+ * names separated by commas or blanks, each once; amplitudes adds the
+ * amplitude columns not chosen.  -1 with a message in msg naming the bad word. */
 int nt_out_columns_choose(const char *text, int amplitudes,
 			  unsigned char pick[NT_OUT_COLUMNS], size_t *n,
 			  char *msg, size_t len);

@@ -77,6 +77,9 @@ static const nt_param vehicle[] = {
 	  "I11 I22 I33, the diagonal of the inertia matrix in body axes" },
 	{ "inertia_products", NT_P_VECTOR, "slug*ft^2", "0 0 0", 0, 3, 0, 0,
 	  NULL, "I12 I13 I23, the off-diagonal entries of the inertia matrix" },
+	{ "nose_radius", NT_P_REAL, "ft", NULL, POSITIVE, 0, 0, INFINITY, NULL,
+	  "radius of the nose at the stagnation point, for the heating_rate "
+	  "column of [output] columns (optional)" },
 	{ 0 },
 };
 
@@ -311,6 +314,10 @@ static int read_vehicle(nt_settings *s, const nt_config *c, nt_err *err)
 	    nt_config_get_real(c, "diameter", &v->diameter) ||
 	    nt_config_get_vector(c, "inertia", d, 3) ||
 	    nt_config_get_vector(c, "inertia_products", p, 3))
+		return 1;
+	s->nose_radius = 0;
+	if (nt_config_count(c, "nose_radius") &&
+	    nt_config_get_real(c, "nose_radius", &s->nose_radius))
 		return 1;
 	double m[3][3] = { { d[0], p[0], p[1] },
 			   { p[0], d[1], p[2] },

@@ -30,6 +30,7 @@ typedef struct nt_settings {
 	double rtol, atol;
 	nt_planet planet;
 	nt_vehicle vehicle;
+	double nose_radius;     /* m; 0: not given (no heating_rate) */
 	nt_initial initial;
 	char output_dir[512];
 	double output_interval; /* s; 0: every step */

@@ -10,7 +10,9 @@
 #include <unistd.h>
 
 #include "error.h"
+#include "nutate/rotation.h"
 #include "output.h"
+#include "physics.h"
 #include "quote.h"
 
 #define FT 0.3048
@@ -231,7 +233,9 @@ int nt_output_open(nt_output *out, const nt_settings *s, nt_err *err)
 		const nt_out_column *c = &nt_out_columns[s->columns[k]];
 		out->scale[s->columns[k]] = nt_out_column_scale(c->kind,
 								out->imperial);
-		out->any_amplitude |= s->columns[k] >= NT_OUT_DEFAULT;
+		out->any_amplitude |= s->columns[k] >= NT_OUT_DEFAULT &&
+				      s->columns[k] < NT_OUT_AMPLITUDES_END;
+		out->any_reentry |= s->columns[k] >= NT_OUT_AMPLITUDES_END;
 		fprintf(out->trajectory, k ? ",%s" : "%s", c->name);
 		if (c->kind != NT_COL_TEXT)
 			fprintf(out->trajectory, " [%s]",
@@ -261,11 +265,56 @@ static void amplitudes(double v[7], const nt_event_record *r,
 	v[6] = atan2(h[1], h[2]);
 }
 
-/* Every number column of row r in SI, in nt_out_columns' order (the
- * text columns' places hold 0); the amplitudes only when asked. */
-static void column_values(double v[NT_OUT_COLUMNS], const nt_event_record *r,
-			  const nt_vehicle *veh, int with_amplitudes)
+/* Heading, sideslip and bank of the flight (NaN where undefined). */
+static void flight_angles(double v[3], const nutate_conditions *e)
 {
+	const double *n = e->velocity_ned, *b = e->velocity_body;
+	double horizontal = hypot(n[0], n[1]);
+	v[0] = v[1] = v[2] = NAN;
+	if (horizontal > 1e-12 * e->speed && horizontal > 0)
+		v[0] = atan2(n[1], n[0]) + (n[1] < 0 ? 2 * M_PI : 0);
+	double va = nt_norm3(b);
+	if (!(va > 0))
+		return;
+	v[1] = asin(fmax(-1, fmin(1, b[1] / va)));
+	/* the wind axes in body axes: x along the air velocity, z in the
+	 * body's x-z plane; then both in NED */
+	double a = atan2(b[2], b[0]);
+	double xw[3] = { b[0] / va, b[1] / va, b[2] / va };
+	double zw[3] = { -sin(a), 0, cos(a) }, yw[3], m[3][3], x[3], y[3];
+	nt_cross3(zw, xw, yw);
+	nt_euler_to_matrix(e->euler, m);
+	nt_mat_t_vec(NT_CMAT(m), xw, x);
+	nt_mat_t_vec(NT_CMAT(m), yw, y);
+	double h = hypot(x[0], x[1]);
+	if (!(h > 1e-9))
+		return;
+	/* the zero-bank axes: y0 horizontal, z0 = x0 x y0 */
+	double y0[3] = { -x[1] / h, x[0] / h, 0 }, z0[3];
+	nt_cross3(x, y0, z0);
+	v[2] = atan2(nt_dot3(y, z0), nt_dot3(y, y0));
+}
+
+/* The re-entry columns in SI (NaN for what the run cannot give). */
+static void reentry_values(double v[5], const nt_event_record *r,
+			   const nt_settings *s)
+{
+	const nutate_conditions *e = &r->env;
+	v[0] = e->has_aero ? nt_norm3(e->aero.force) / s->vehicle.mass : NAN;
+	flight_angles(v + 1, e);
+	/* Sutton and Graves' stagnation-point heating for air, SI */
+	double va = e->air_speed;
+	v[4] = s->nose_radius > 0
+		       ? 1.7415e-4 * sqrt(e->air.density / s->nose_radius) *
+				 va * va * va
+		       : NAN;
+}
+
+void nt_column_values(double v[NT_OUT_COLUMNS], const nt_event_record *r,
+		      const nt_settings *s, int with_amplitudes,
+		      int with_reentry)
+{
+	const nt_vehicle *veh = &s->vehicle;
 	const nutate_conditions *e = &r->env;
 	const nt_canonical *c = &r->state;
 	double head[10] = { r->t, e->altitude, e->latitude, e->longitude,
@@ -285,6 +334,8 @@ static void column_values(double v[NT_OUT_COLUMNS], const nt_event_record *r,
 	v[33] = 0;
 	if (with_amplitudes)
 		amplitudes(v + NT_OUT_DEFAULT, r, veh);
+	if (with_reentry)
+		reentry_values(v + NT_OUT_AMPLITUDES_END, r, s);
 }
 
 /* The chosen columns of row r (trajectory.csv's header). */
@@ -293,19 +344,21 @@ static void chosen_row(row_text *row, const nt_event_record *r,
 {
 	const nt_settings *s = out->settings;
 	double v[NT_OUT_COLUMNS];
-	column_values(v, r, &s->vehicle, out->any_amplitude);
+	nt_column_values(v, r, s, out->any_amplitude, out->any_reentry);
 	for (size_t k = 0; k < s->n_columns; k++) {
 		unsigned i = s->columns[k];
 		if (k)
 			row_char(row, ',');
-		if (i == 31)
+		if (i == NT_COLUMN_FORMULATION)
 			row_cell(row, r->formulation);
-		else if (i == 33)
+		else if (i == NT_COLUMN_EVENT)
 			row_cell(row, r->name);
-		else if (nt_out_columns[i].kind == NT_COL_DEG)
-			row_number(row, v[i] * DEG);
+		else if (isnan(v[i]))
+			continue; /* an empty cell: no value, not a made-up 0 */
 		else
-			row_number(row, v[i] / out->scale[i]);
+			row_number(row, nt_out_column_in_file(
+						nt_out_columns[i].kind, v[i],
+						out->scale[i]));
 	}
 }
 

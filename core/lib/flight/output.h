@@ -21,11 +21,19 @@ typedef struct nt_output {
 	const nt_settings *settings;
 	double scale[NT_OUT_COLUMNS]; /* SI per unit of each chosen column */
 	int any_amplitude;            /* an amplitude column is chosen */
+	int any_reentry;              /* a re-entry column is chosen */
 } nt_output;
 
 /* Create DIR (and parents), take its lock (refused, NT_EINVAL, while
  * another run holds it), remove results of an earlier run, open the
  * partial trajectory and write its header. */
+/* Every number column of row r in SI, in nt_out_columns' order (the
+ * text columns' places hold 0, what the run cannot give NaN); the
+ * amplitudes and the re-entry columns only when asked. */
+void nt_column_values(double v[NT_OUT_COLUMNS], const nt_event_record *r,
+		      const nt_settings *s, int with_amplitudes,
+		      int with_reentry);
+
 int nt_output_open(nt_output *out, const nt_settings *s, nt_err *err);
 
 /* The observer that writes trajectory rows. */

@@ -28,8 +28,7 @@ static void velocity_frame(const double u1[3], const double up[3],
 	nt_cross3(rows[0], rows[1], rows[2]);
 }
 
-/* 3-2-1 Euler angles (yaw, pitch, roll) to the NED-to-body matrix. */
-static void euler_to_matrix(const double e[3], double m[3][3])
+void nt_euler_to_matrix(const double e[3], double m[3][3])
 {
 	double cy = cos(e[0]), sy = sin(e[0]), cp = cos(e[1]), sp = sin(e[1]);
 	double cr = cos(e[2]), sr = sin(e[2]);
@@ -67,7 +66,7 @@ static void initial_attitude(const nt_initial *in, const double ned[3][3],
 {
 	if (in->has_euler) {
 		double n2m[3][3];
-		euler_to_matrix(in->euler_angles, n2m);
+		nt_euler_to_matrix(in->euler_angles, n2m);
 		nt_mat_mul(NT_CMAT(n2m), ned, gc2m);
 		return;
 	}

@@ -47,6 +47,9 @@ typedef struct nt_environment {
 } nt_environment;
 
 /* The public part of env (nutate.h), for event records. */
+/* 3-2-1 Euler angles (yaw, pitch, roll) to the NED-to-body matrix. */
+void nt_euler_to_matrix(const double e[3], double m[3][3]);
+
 void nt_conditions_of(const nt_environment *env, nutate_conditions *out);
 
 /* The spec's initial canonical state. */

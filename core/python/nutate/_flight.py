@@ -257,7 +257,7 @@ class Flight:
             i = self._info
             self._trajectory = _trajectory.trajectory(
                 self.records, i["imperial"], i["amplitudes"], i.get("inertia"),
-                i["columns"])
+                i["columns"], i.get("reentry_values"))
         return self._trajectory
 
     @property

@@ -444,6 +444,8 @@ nutate_flight_clear = _proto("nutate_flight_clear", None, _P(nutate_flight))
 nutate_columns = _proto("nutate_columns", _P(nutate_column), _P(_size))
 nutate_event_values = _proto("nutate_event_values", None, _vp,
                              _P(nutate_event), _P(_dbl))
+nutate_trajectory_values = _proto("nutate_trajectory_values", None, _vp,
+                                  _P(nutate_event), _P(_dbl))
 nutate_model_fly = _proto("nutate_model_fly", _int, _vp,
                           _P(nutate_fly_options), _P(nutate_flight), _err)
 

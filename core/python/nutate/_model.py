@@ -188,6 +188,24 @@ class _Rows:
         return np.frombuffer(bytes(self.buf), dtype=_lib.EVENT_DTYPE)
 
 
+def _reentry_values(handle, records):
+    """The re-entry columns of each record, computed by the library with
+    the model as it flew (a later change of the model does not reach
+    them): name -> array in the file's units, NaN for an empty cell."""
+    n = len(records)
+    out = np.empty((n, _trajectory.ALL_COLUMNS))
+    base = records.ctypes.data
+    ev = ctypes.POINTER(_lib.nutate_event)
+    dbl = ctypes.POINTER(ctypes.c_double)
+    for i in range(n):
+        _lib.nutate_trajectory_values(
+            handle, ctypes.cast(base + i * _EVENT_SIZE, ev),
+            ctypes.cast(out[i].ctypes.data, dbl))
+    first = _trajectory.REENTRY_FIRST
+    return {name: out[:, first + j].copy()
+            for j, name in enumerate(_trajectory.REENTRY_NAMES)}
+
+
 class _Guard:
     __slots__ = ("model",)
 
@@ -410,7 +428,7 @@ class Model:
             self._model_info()
         i = self._info
         out = {k: i[k] for k in ("config", "formulations", "imperial",
-                                 "amplitudes", "columns")}
+                                 "amplitudes", "columns", "reentry")}
         if trajectory and i["amplitudes"]:
             out["inertia"] = self._model_info()["inertia"].copy()
         return out
@@ -446,6 +464,8 @@ class Model:
         # the inertia is read for the amplitude columns only
         self._info["amplitudes"] = any(
             n in _trajectory.AMPLITUDE_NAMES for n in names)
+        self._info["reentry"] = any(
+            n in _trajectory.REENTRY_NAMES for n in names)
         self._info.update(self._vehicle_info(mi))
         self._numbers_stale = False
         return self._info
@@ -753,8 +773,11 @@ class Model:
             saved = _lib.nutate_flight.from_buffer_copy(raw)
         finally:
             _clear_c(ctypes.byref(raw))
-        flight = Flight((saved, events), rows.records() if rows else None,
-                        info)
+        records = rows.records() if rows else None
+        if records is not None and info["reentry"]:
+            info = dict(info, reentry_values=_reentry_values(self._handle,
+                                                             records))
+        flight = Flight((saved, events), records, info)
         if rows is not None and rows.error is not None:
             raise rows.error
         if rc == _lib.NT_EFAIL:

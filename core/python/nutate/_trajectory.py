@@ -76,14 +76,24 @@ _AMPLITUDES = [
     ("Ph", "rad", "shortest", "atan2(H2, H3)"),
 ]
 
+# Chosen by name only; computed by the library (reentry_values()).
+_REENTRY = [
+    ("g_load", "g", "shortest", "sensed acceleration |aero force| / (m g0)"),
+    ("heading", "deg", "shortest", "of the earth-relative velocity, 0-360"),
+    ("sideslip", "deg", "shortest", "of the air-relative velocity"),
+    ("bank", "deg", "shortest", "of the wind axes about the air velocity"),
+    ("heating_rate", "heat", "shortest",
+     "stagnation-point heating, Sutton-Graves, [vehicle] nose_radius"),
+]
+
 _UNITS = {
     True: {"len": "ft", "spd": "ft/s", "pres": "lbf/ft^2", "acc": "ft/s^2",
-           "mom": "slug*ft^2/s"},
+           "mom": "slug*ft^2/s", "heat": "BTU/(ft^2*s)"},
     False: {"len": "m", "spd": "m/s", "pres": "Pa", "acc": "m/s^2",
-            "mom": "kg*m^2/s"},
+            "mom": "kg*m^2/s", "heat": "W/m^2"},
 }
 _FIXED = {"s": "s", "deg": "deg", "one": "1", "rads": "rad/s", "text": "",
-          "rad": "rad"}
+          "rad": "rad", "g": "g0"}
 
 
 def _unit(kind, imperial):
@@ -105,8 +115,12 @@ def chosen(text, amplitudes):
     return tuple(names)
 
 
-_BY_NAME = {s[0]: s for s in _SPEC + _AMPLITUDES}
+_BY_NAME = {s[0]: s for s in _SPEC + _AMPLITUDES + _REENTRY}
 AMPLITUDE_NAMES = tuple(a[0] for a in _AMPLITUDES)
+REENTRY_NAMES = tuple(a[0] for a in _REENTRY)
+# where the library's nutate_trajectory_values() puts them
+REENTRY_FIRST = len(_SPEC) + len(_AMPLITUDES)
+ALL_COLUMNS = REENTRY_FIRST + len(_REENTRY)
 
 
 def columns(imperial, amplitudes=False, names=None):
@@ -216,13 +230,17 @@ def _assemble(cols, values, text):
     return out
 
 
-def trajectory(rec, imperial, amplitudes=False, inertia=None, names=None):
+def trajectory(rec, imperial, amplitudes=False, inertia=None, names=None,
+               reentry=None):
     """The rows' records (nutate_event as a numpy array) as trajectory.csv
     has them: a structured array, one field per column of
-    columns(imperial, amplitudes, names), formulation and event as str."""
+    columns(imperial, amplitudes, names), formulation and event as str;
+    reentry: the re-entry columns' arrays (name -> array, NaN for an
+    empty cell), as the library computed them for the flight."""
     cols = columns(imperial, amplitudes, names)
     need = any(n in cols for n in AMPLITUDE_NAMES)
     values = _values(rec, imperial, DEG, need, inertia)
+    values.update(reentry or {})
     text = {"formulation": _decode(rec["formulation"]),
             "event": _decode(rec["name"])}
     return _assemble(cols, values, text)
@@ -255,8 +273,8 @@ def shortest(x):
 
 
 def _number(fmt, x):
-    if math.isnan(x):  # glibc prints the sign of a NaN
-        return "-nan" if math.copysign(1.0, x) < 0 else "nan"
+    if math.isnan(x):  # what the run cannot give: an empty cell
+        return ""
     return shortest(x) if fmt == "shortest" else fmt % x
 
 

@@ -1,0 +1,78 @@
+#!/bin/sh
+# tests/cli/columns.sh NUTATE STEEP_LOW_INI: trajectory.csv's chosen
+# columns ([output] columns): header, order and units; the describe list;
+# refused names; and the re-entry columns against what they are made of:
+# flight angles set up by the initial Euler angles, and g-load and
+# Sutton-Graves heating recomputed from the NESC columns of the same run.
+nutate=$1
+config=$2
+failed=0
+fail() { echo "FAIL: $*"; failed=1; }
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+"$nutate" run "$config" -o "$tmp/cols" \
+	-s 'output.columns=time, mach altitude event' >/dev/null ||
+	fail "run with chosen columns exits $?"
+[ "$(head -n 1 "$tmp/cols/trajectory.csv")" = \
+  "time [s],mach [1],altitude [ft],event" ] ||
+	fail "chosen columns: header '$(head -n 1 "$tmp/cols/trajectory.csv")'"
+[ "$(tail -n 1 "$tmp/cols/trajectory.csv" | cut -d, -f4)" = impact ] ||
+	fail "chosen columns: the last row is not the impact's"
+"$nutate" describe output | grep -q '^  Ah  *kg\*m^2/s / slug\*ft^2/s' ||
+	fail "describe output does not list the columns with their units"
+"$nutate" describe output | grep -q '^  heating_rate  *W/m^2 / BTU/(ft^2\*s)' ||
+	fail "describe output does not list heating_rate with its units"
+"$nutate" run "$config" -o "$tmp/bad" -s 'output.columns=time alt' 2>"$tmp/err"
+[ $? -eq 2 ] && grep -q "no column named 'alt'" "$tmp/err" ||
+	fail "an unknown column is not refused"
+"$nutate" run "$config" -o "$tmp/cols" -s 'output.columns=time altitude' \
+	--plot >/dev/null 2>&1
+[ $? -eq 1 ] || fail "run --plot of chosen columns does not refuse to draw"
+
+# Flight angles: a body set up along its velocity (heading 40 deg, path
+# -75 deg) and rolled 30 deg has heading 40, no sideslip or angle of
+# attack, and a bank of 30 deg; no nose radius, no heating value.
+grep -v '^angle_of_attack' "$config" >"$tmp/euler.ini"
+"$nutate" run "$tmp/euler.ini" -o "$tmp/euler" \
+	-s 'output.columns=time heading sideslip bank angle_of_attack heating_rate' \
+	-s 'initial.euler_angles=40 -75 30 deg' -s 'initial.azimuth=40 deg' \
+	-s 'initial.body_rates=0 0 0 rad/s' >/dev/null || fail "euler run exits $?"
+sed -n 2p "$tmp/euler/trajectory.csv" | awk -F, '
+	function off(x, want) { d = x - want; return d < -1e-9 || d > 1e-9 }
+	off($2, 40) || off($3, 0) || off($4, 30) || off($5, 0) || $6 != "" {
+		print "FAIL: flight angles at t = 0: " $0; exit 1 }' || failed=1
+
+# g-load and heating: the same run written twice, as chosen columns and as
+# the NESC columns (aero force in lbf, density in slug/ft^3, true airspeed
+# in knots), each row recomputed from the second with the config's mass.
+"$nutate" run "$config" -s 'vehicle.nose_radius=0.5 ft' \
+	-s 'output.interval=0.5 s' -o "$tmp/re" \
+	-s 'output.columns=time g_load heating_rate' >/dev/null ||
+	fail "re-entry columns run exits $?"
+"$nutate" run "$config" -s 'vehicle.nose_radius=0.5 ft' \
+	-s 'output.interval=0.5 s' -o "$tmp/nesc" -s output.columns=nesc \
+	>/dev/null || fail "nesc run exits $?"
+mass=$(sed -n 's/^mass *= *\([0-9.e+]*\) *slug.*/\1/p' "$config")
+paste -d, "$tmp/re/trajectory.csv" "$tmp/nesc/trajectory.csv" | awk -F, \
+	-v mass="$mass" '
+	NR == 1 { next }
+	{
+		lbf = 4.4482216152605; slug = 14.593902937206364
+		f = sqrt($32^2 + $33^2 + $34^2) * lbf
+		g = f / (mass * slug * 9.80665)
+		rho = $29 * slug / 0.3048^3; v = $40 * 1852 / 3600
+		q = 1.7415e-4 * sqrt(rho / (0.5 * 0.3048)) * v^3
+		q /= 1055.05585262 / 0.3048^2
+		if ($2 - g > 1e-9 * (g + 1e-30) || g - $2 > 1e-9 * (g + 1e-30) ||
+		    $3 - q > 1e-9 * q || q - $3 > 1e-9 * q) {
+			print "FAIL: row " NR ": g " $2 " against " g \
+			      ", heating " $3 " against " q; bad = 1; exit 1
+		}
+		n++
+	}
+	END { if (!bad && n < 80) { print "FAIL: only " n " rows"; exit 1 } }' ||
+	failed=1
+
+[ $failed -eq 0 ] && echo "ok: trajectory columns"
+exit $failed
