@@ -15,6 +15,9 @@ int nt_cmd_run(int argc, char **argv);
 int nt_cmd_check(int argc, char **argv);
 int nt_cmd_plugins(int argc, char **argv);
 int nt_cmd_describe(int argc, char **argv);
+int nt_cmd_plot(int argc, char **argv);
+/* The quick look of DIR/trajectory.csv, titled title (run --plot too). */
+int nt_cmd_plot_dir(const char *dir, const char *title);
 int nt_cmd_regress(int argc, char **argv); /* argv after "regress" */
 
 /* The built-in default config (configs/thesis/steep-low.ini). */

@@ -4,8 +4,6 @@
 #include <string.h>
 
 #include "cli.h"
-#include "gnuplot.h"
-#include "trajectory_plot.h"
 #include "run_args.h"
 
 #define DEG 57.29577951308232
@@ -28,20 +26,6 @@ static void print_impact(const nutate_flight *res, int imperial)
 		printf("event %s: t = %.6f s, altitude %.6f %s\n",
 		       res->events[i].name, res->events[i].t,
 		       res->events[i].env.altitude / f, l);
-}
-
-/* --plot: the quick look (of the default columns only). */
-static int plot(const nutate_model_info *info, const char *config_name)
-{
-	nutate_error err = { 0 };
-	if (nt_trajectory_plot(info->output_dir, config_name, info->imperial,
-			       stderr, &err)) {
-		fprintf(stderr, "nutate: --plot: %s\n", err.msg);
-		return NT_EXIT_FAILED;
-	}
-	printf("plot: %s/trajectory.gp%s\n", info->output_dir,
-	       nt_gnuplot_found() ? ", trajectory.png, trajectory.svg" : "");
-	return NT_EXIT_OK;
 }
 
 static int fly(nutate_model *m, const char *config_name, int want_plot)
@@ -70,7 +54,7 @@ static int fly(nutate_model *m, const char *config_name, int want_plot)
 	int ok = rc == 0;
 	nutate_flight_clear(&res);
 	if (ok && want_plot)
-		return plot(&info, config_name);
+		return nt_cmd_plot_dir(info.output_dir, config_name);
 	return ok ? NT_EXIT_OK : NT_EXIT_FAILED;
 }
 

@@ -86,6 +86,9 @@ const nt_cli_command nt_cli_commands[] = {
 	  "baselines", nt_cmd_regress, regress_options },
 	{ "mc", "CONFIG", "a Monte Carlo campaign of a config's [dispersion]",
 	  nt_cmd_mc, mc_options },
+	{ "plot", "[DIR]", "draw a run's trajectory.csv (default "
+	  "nutate-out) with gnuplot, as run --plot does", nt_cmd_plot,
+	  no_options },
 	{ "plugins", "", "the plugins found, the broken files, the search "
 	  "path", nt_cmd_plugins, no_options },
 	{ "describe", "PLUGIN|SECTION|FORMAT", "the parameters of a plugin "

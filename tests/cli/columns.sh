@@ -30,6 +30,20 @@ trap 'rm -rf "$tmp"' EXIT
 	--plot >/dev/null 2>&1
 [ $? -eq 1 ] || fail "run --plot of chosen columns does not refuse to draw"
 
+# nutate plot DIR finds the columns by name in any order, and draws the
+# g-load when the file has it.
+pick='omega3 omega2 omega1 g_load dynamic_pressure angle_of_attack speed'
+"$nutate" run "$config" -o "$tmp/pick" \
+	-s "output.columns=$pick downrange altitude time" >/dev/null ||
+	fail "run for nutate plot exits $?"
+"$nutate" plot "$tmp/pick" >/dev/null || fail "nutate plot DIR exits $?"
+grep -q "using (\$10):(\$5) with lines lw 2 title 'dynamic pressure'" \
+	"$tmp/pick/trajectory.gp" && grep -q "title 'g-load (g0)'" \
+	"$tmp/pick/trajectory.gp" ||
+	fail "nutate plot: dynamic pressure and g-load not found by name"
+"$nutate" plot "$tmp/none" 2>/dev/null
+[ $? -eq 1 ] || fail "nutate plot of a directory without a run is not exit 1"
+
 # Flight angles: a body set up along its velocity (heading 40 deg, path
 # -75 deg) and rolled 30 deg has heading 40, no sideslip or angle of
 # attack, and a bank of 30 deg; no nose radius, no heating value.

@@ -1,9 +1,10 @@
-/* trajectory_plot.c - the quick look of a run (`nutate run --plot`): a
- * gnuplot script beside trajectory.csv that draws altitude against
- * downrange and against time, speed and Mach, dynamic pressure, angle of
- * attack and the body rates, as trajectory.png and trajectory.svg when
- * gnuplot is found.  The columns are those of the default layout, by
- * number (trajectory.csv's header names them: output.c). */
+/* trajectory_plot.c - the quick look of a run (`nutate run --plot`,
+ * `nutate plot DIR`): a gnuplot script beside trajectory.csv that draws
+ * altitude against downrange and against time, speed and Mach, dynamic
+ * pressure and g-load, angle of attack and the body rates, as
+ * trajectory.png and trajectory.svg when gnuplot is found.  The columns
+ * are found by name in trajectory.csv's header, so any [output] columns
+ * that holds them will do. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -13,42 +14,101 @@
 #include "strlist.h"
 #include "trajectory_plot.h"
 
-/* The columns of trajectory.csv's default layout used here. */
-enum { C_TIME = 1, C_ALT = 2, C_DOWN = 5, C_SPEED = 6, C_ALPHA = 8,
-       C_QBAR = 9, C_MACH = 10, C_W1 = 21, C_W2 = 22, C_W3 = 23 };
+/* The columns drawn: the first ones are needed, the others drawn when the
+ * file has them. */
+enum { C_TIME, C_ALT, C_DOWN, C_SPEED, C_ALPHA, C_QBAR, C_W1, C_W2, C_W3,
+       C_NEEDED, C_MACH = C_NEEDED, C_GLOAD, C_COUNT };
+static const char *const column_names[C_COUNT] = {
+	"time", "altitude", "downrange", "speed", "angle_of_attack",
+	"dynamic_pressure", "omega1", "omega2", "omega3", "mach", "g_load",
+};
 
-/* Whether DIR/trajectory.csv's header names the columns used here at
- * their places: 0, or -1 with err (another [output] columns choice). */
-static int check_header(const char *dir, nutate_error *err)
+typedef struct plot_columns {
+	int at[C_COUNT];      /* 1-based column numbers, 0: not in the file */
+	char unit[C_COUNT][24]; /* as the header gives them */
+	int drawn[C_COUNT];   /* an optional column with a value above 0 */
+	double max[C_COUNT];  /* the largest value of each column */
+} plot_columns;
+
+/* Each header cell "name [unit]" (or "name") of line: its column. */
+static void find_columns(char *line, plot_columns *pc)
 {
-	static const struct { int col; const char *name; } used[] = {
-		{ C_TIME, "time [" }, { C_ALT, "altitude [" },
-		{ C_DOWN, "downrange [" }, { C_SPEED, "speed [" },
-		{ C_ALPHA, "angle_of_attack [" }, { C_QBAR, "dynamic_pressure [" },
-		{ C_MACH, "mach [" }, { C_W1, "omega1 [" }, { C_W2, "omega2 [" },
-		{ C_W3, "omega3 [" },
-	};
+	memset(pc, 0, sizeof *pc);
+	int col = 1;
+	for (char *cell = strtok(line, ",\r\n"); cell;
+	     cell = strtok(NULL, ",\r\n"), col++) {
+		char *bracket = strstr(cell, " [");
+		size_t n = bracket ? (size_t)(bracket - cell) : strlen(cell);
+		for (int c = 0; c < C_COUNT; c++) {
+			if (strlen(column_names[c]) != n ||
+			    strncmp(cell, column_names[c], n) != 0)
+				continue;
+			pc->at[c] = col;
+			if (bracket)
+				snprintf(pc->unit[c], sizeof pc->unit[c],
+					 "%.*s", (int)strcspn(bracket + 2, "]"),
+					 bracket + 2);
+		}
+	}
+}
+
+/* The largest value of each column, and whether the optional columns
+ * have a value above 0 in some row: a Mach
+ * of 0 from an atmosphere without a speed of sound, or a g-load left
+ * empty, is no value, and its curve is not drawn. */
+static void scan_optional(FILE *f, plot_columns *pc)
+{
+	char line[8192];
+	while (fgets(line, sizeof line, f)) {
+		int col = 1;
+		for (const char *p = line; *p; col++) {
+			for (int c = 0; c < C_COUNT; c++) {
+				if (pc->at[c] != col)
+					continue;
+				double v = strtod(p, NULL);
+				pc->drawn[c] |= v > 0;
+				if (v > pc->max[c])
+					pc->max[c] = v;
+			}
+			const char *comma = strchr(p, ',');
+			if (!comma)
+				break;
+			p = comma + 1;
+		}
+	}
+}
+
+/* DIR/trajectory.csv's columns: 0, or -1 with err naming what is missing. */
+static int read_columns(const char *dir, plot_columns *pc, nutate_error *err)
+{
 	char *path = xprintf("%s/trajectory.csv", dir);
 	FILE *f = fopen(path, "r");
-	char head[1024] = "";
-	if (!f || !fgets(head, sizeof head, f))
-		head[0] = '\0';
-	if (f)
-		fclose(f);
-	int ok = head[0] != '\0';
-	for (size_t i = 0; ok && i < sizeof used / sizeof *used; i++) {
-		const char *p = head;
-		for (int c = 1; p && c < used[i].col; c++)
-			if ((p = strchr(p, ',')))
-				p++;
-		ok = p && strncmp(p, used[i].name, strlen(used[i].name)) == 0;
+	char head[8192] = "";
+	if (!f) {
+		nutate_error_set(err, "cannot read %s: no trajectory to draw",
+				 path);
+		free(path);
+		return -1;
 	}
-	if (!ok)
-		nutate_error_set(err, "%s does not have the default columns "
-				 "([output] columns is nesc or a choice): no "
-				 "picture", path);
+	if (!fgets(head, sizeof head, f))
+		head[0] = '\0';
+	find_columns(head, pc);
+	scan_optional(f, pc);
+	fclose(f);
+	char missing[256] = "";
+	for (int c = 0; c < C_NEEDED; c++)
+		if (!pc->at[c])
+			snprintf(missing + strlen(missing),
+				 sizeof missing - strlen(missing), "%s%s",
+				 *missing ? ", " : "", column_names[c]);
+	if (*missing)
+		nutate_error_set(err, "%s has no column %s (the picture needs "
+				 "the default columns' time, altitude, "
+				 "downrange, speed, angle_of_attack, "
+				 "dynamic_pressure and omega1-3)", path,
+				 missing);
 	free(path);
-	return ok ? 0 : -1;
+	return *missing ? -1 : 0;
 }
 
 static void panel(FILE *f, const char *title, const char *x, const char *y)
@@ -62,17 +122,12 @@ static void panel(FILE *f, const char *title, const char *x, const char *y)
 	fputc('\n', f);
 }
 
-static void write_script(FILE *f, const char *config, int imperial)
+static void start(FILE *f, const char *title)
 {
-	const char *l = imperial ? "ft" : "m", *q = imperial ? "lbf/ft^2"
-							    : "Pa";
-	char len[32], down[32], spd[32], qbar[32];
-	snprintf(len, sizeof len, "altitude (1000 %s)", l);
-	snprintf(down, sizeof down, "downrange (1000 %s)", l);
-	snprintf(spd, sizeof spd, "speed (%s/s)", l);
-	snprintf(qbar, sizeof qbar, "dynamic pressure (%s)", q);
-	fputs("# nutate run --plot: a quick look at trajectory.csv; run "
-	      "gnuplot -e \"fmt='png'\" trajectory.gp\n"
+	/* ($N) rather than N: an empty cell is then undefined and breaks
+	 * the line, a gap where the run gave no value */
+	fputs("# nutate's quick look at trajectory.csv; run gnuplot -e "
+	      "\"fmt='png'\" trajectory.gp\n"
 	      "if (!exists(\"fmt\")) fmt = 'png'\n"
 	      "if (fmt eq 'svg') set terminal svg size 1500,1000 dynamic "
 	      "font 'Sans,12'; else set terminal pngcairo size 1500,1000 "
@@ -81,53 +136,97 @@ static void write_script(FILE *f, const char *config, int imperial)
 	      "set datafile separator ','\nset key top right noenhanced\n"
 	      "set grid\nset format y '%g'\n", f);
 	fputs("set multiplot layout 2,3 title ", f);
-	nt_gnuplot_strf(f, "%s", config);
+	nt_gnuplot_strf(f, "%s", title);
 	fputs(" noenhanced\n", f);
-	panel(f, "altitude against downrange", down, len);
+}
+
+/* A length's axis label and divisor: thousands from 10,000 up. */
+static double length_axis(const plot_columns *pc, int c, const char *name,
+			  char *label, size_t len)
+{
+	int k = pc->max[c] >= 1e4;
+	snprintf(label, len, "%s (%s%s)", name, k ? "1000 " : "", pc->unit[c]);
+	return k ? 1000 : 1;
+}
+
+static void altitude_panels(FILE *f, const plot_columns *pc)
+{
+	char y[64], x[64];
+	double ky = length_axis(pc, C_ALT, "altitude", y, sizeof y);
+	double kx = length_axis(pc, C_DOWN, "downrange", x, sizeof x);
+	panel(f, "altitude against downrange", x, y);
 	fprintf(f, "set yrange [0:*]\n"
-		"plot 'trajectory.csv' every ::1 using ($%d/1000):($%d/1000) "
-		"with lines lw 2 notitle\n", C_DOWN, C_ALT);
-	panel(f, "altitude against time", "time (s)", len);
-	fprintf(f, "plot 'trajectory.csv' every ::1 using %d:($%d/1000) "
-		"with lines lw 2 notitle\nset yrange [*:*]\n", C_TIME, C_ALT);
-	/* Mach only where the atmosphere gives a speed of sound: a Mach of
-	 * 0 from one without it is no value, and is not drawn as one */
-	panel(f, "speed and Mach", "time (s)", spd);
-	fprintf(f, "stats 'trajectory.csv' every ::1 using %d nooutput\n"
-		"if (STATS_max > 0) {\n"
-		"  set y2label 'Mach'; set y2tics; set ytics nomirror\n"
-		"  plot 'trajectory.csv' every ::1 using %d:%d with lines lw 2 "
-		"title 'speed', '' every ::1 using %d:($%d > 0 ? $%d : NaN) "
-		"axes x1y2 with lines lw 2 title 'Mach'\n"
-		"  unset y2label; unset y2tics; set ytics mirror\n"
-		"} else {\n"
-		"  set title 'speed (no Mach: the atmosphere gives no speed "
-		"of sound)'\n"
-		"  plot 'trajectory.csv' every ::1 using %d:%d with lines lw 2 "
-		"notitle\n}\n", C_MACH, C_TIME, C_SPEED, C_TIME, C_MACH, C_MACH,
-		C_TIME, C_SPEED);
-	panel(f, "dynamic pressure", "time (s)", qbar);
-	fprintf(f, "plot 'trajectory.csv' every ::1 using %d:%d with lines "
-		"lw 2 notitle\n", C_TIME, C_QBAR);
+		"plot 'trajectory.csv' every ::1 using ($%d/%g):($%d/%g) "
+		"with lines lw 2 notitle\n", pc->at[C_DOWN], kx, pc->at[C_ALT],
+		ky);
+	panel(f, "altitude against time", "time (s)", y);
+	fprintf(f, "plot 'trajectory.csv' every ::1 using ($%d):($%d/%g) "
+		"with lines lw 2 notitle\nset yrange [*:*]\n", pc->at[C_TIME],
+		pc->at[C_ALT], ky);
+}
+
+/* A left-axis curve and, when the file has it, a right-axis one; the
+ * right one only if it has a value somewhere (a Mach of 0 from an
+ * atmosphere without a speed of sound is no value). */
+static void two_axes(FILE *f, const plot_columns *pc, int left, int right,
+		     const char *left_name, const char *right_name,
+		     const char *missing)
+{
+	int t = pc->at[C_TIME], l = pc->at[left], r = pc->at[right];
+	if (pc->drawn[right]) {
+		fprintf(f, "set y2label '%s'; set y2tics; set ytics nomirror\n"
+			"plot 'trajectory.csv' every ::1 using ($%d):($%d) with "
+			"lines lw 2 title '%s', '' every ::1 using ($%d):($%d > 0 "
+			"? $%d : NaN) axes x1y2 with lines lw 2 title '%s'\n"
+			"unset y2label; unset y2tics; set ytics mirror\n",
+			right_name, t, l, left_name, t, r, r, right_name);
+		return;
+	}
+	fputs("set title ", f);
+	nt_gnuplot_str(f, missing);
+	fprintf(f, "\nplot 'trajectory.csv' every ::1 using ($%d):($%d) "
+		"with lines lw 2 notitle\n", t, l);
+}
+
+static void write_script(FILE *f, const char *title, const plot_columns *pc)
+{
+	start(f, title);
+	altitude_panels(f, pc);
+	char y[64];
+	snprintf(y, sizeof y, "speed (%s)", pc->unit[C_SPEED]);
+	panel(f, "speed and Mach", "time (s)", y);
+	two_axes(f, pc, C_SPEED, C_MACH, "speed", "Mach",
+		 pc->at[C_MACH] ? "speed (no Mach: the atmosphere gives no "
+				  "speed of sound)"
+				: "speed (no mach column)");
+	snprintf(y, sizeof y, "dynamic pressure (%s)", pc->unit[C_QBAR]);
+	panel(f, "dynamic pressure and g-load", "time (s)", y);
+	two_axes(f, pc, C_QBAR, C_GLOAD, "dynamic pressure", "g-load (g0)",
+		 pc->at[C_GLOAD] ? "dynamic pressure (no g-load: no aero "
+				   "loads)"
+				 : "dynamic pressure (g-load: add g_load to "
+				   "[output] columns)");
 	panel(f, "total angle of attack", "time (s)", "angle of attack (deg)");
-	fprintf(f, "plot 'trajectory.csv' every ::1 using %d:%d with lines "
-		"lw 2 notitle\n", C_TIME, C_ALPHA);
+	fprintf(f, "plot 'trajectory.csv' every ::1 using ($%d):($%d) with "
+		"lines lw 2 notitle\n", pc->at[C_TIME], pc->at[C_ALPHA]);
 	panel(f, "body rates (the spin on the right axis)", "time (s)",
 	      "omega2, omega3 (rad/s)");
+	int t = pc->at[C_TIME];
 	fprintf(f, "set y2label 'omega1 (rad/s)'\nset y2tics\n"
 		"set ytics nomirror\n"
-		"plot 'trajectory.csv' every ::1 using %d:%d with lines "
-		"title 'omega2', '' every ::1 using %d:%d with lines "
-		"title 'omega3', '' every ::1 using %d:%d axes x1y2 with lines "
-		"lw 2 title 'omega1'\n", C_TIME, C_W2, C_TIME, C_W3, C_TIME,
-		C_W1);
+		"plot 'trajectory.csv' every ::1 using ($%d):($%d) with lines "
+		"title 'omega2', '' every ::1 using ($%d):($%d) with lines "
+		"title 'omega3', '' every ::1 using ($%d):($%d) axes x1y2 with "
+		"lines lw 2 title 'omega1'\n", t, pc->at[C_W2], t, pc->at[C_W3],
+		t, pc->at[C_W1]);
 	fputs("unset multiplot\n", f);
 }
 
-int nt_trajectory_plot(const char *dir, const char *config, int imperial,
-		       FILE *log, nutate_error *err)
+int nt_trajectory_plot(const char *dir, const char *title, FILE *log,
+		       nutate_error *err)
 {
-	if (check_header(dir, err))
+	plot_columns pc;
+	if (read_columns(dir, &pc, err))
 		return -1;
 	char *path = xprintf("%s/trajectory.gp", dir);
 	FILE *f = fopen(path, "w");
@@ -136,14 +235,13 @@ int nt_trajectory_plot(const char *dir, const char *config, int imperial,
 		free(path);
 		return -1;
 	}
-	write_script(f, config, imperial);
+	write_script(f, title, &pc);
 	int bad = ferror(f) | (fclose(f) != 0);
-	if (bad) {
+	if (bad)
 		nutate_error_set(err, "cannot write '%s'", path);
-		free(path);
-		return -1;
-	}
 	free(path);
+	if (bad)
+		return -1;
 	if (!nt_gnuplot_found()) {
 		if (log)
 			fprintf(log, "nutate: gnuplot not found: wrote %s/"

@@ -6,14 +6,14 @@
 
 #include "nutate/nutate.h"
 
-/* DIR/trajectory.gp for the default columns of DIR/trajectory.csv, and,
- * when gnuplot is found, DIR/trajectory.png and DIR/trajectory.svg:
- * altitude against downrange and time, speed and Mach, dynamic
- * pressure, angle of attack, body rates.  config titles it; imperial:
- * the file's units.  A note on log when gnuplot is missing; -1 with err
- * when trajectory.csv lacks the default columns, a file cannot be
- * written or gnuplot fails. */
-int nt_trajectory_plot(const char *dir, const char *config, int imperial,
-		       FILE *log, nutate_error *err);
+/* DIR/trajectory.gp for DIR/trajectory.csv and, when gnuplot is found,
+ * DIR/trajectory.png and DIR/trajectory.svg: altitude against downrange
+ * and time, speed and Mach, dynamic pressure and g-load, angle of attack,
+ * body rates.  The columns are found by name (Mach and g-load drawn when
+ * the file has them); title heads the picture.  A note on log when
+ * gnuplot is missing; -1 with err when the file lacks a needed column, a
+ * file cannot be read or written, or gnuplot fails. */
+int nt_trajectory_plot(const char *dir, const char *title, FILE *log,
+		       nutate_error *err);
 
 #endif
