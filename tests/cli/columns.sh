@@ -12,10 +12,10 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
 "$nutate" run "$config" -o "$tmp/cols" \
-	-s 'output.columns=time, mach altitude event' >/dev/null ||
+	-s 'output.columns=time, mach altitude event_name' >/dev/null ||
 	fail "run with chosen columns exits $?"
 [ "$(head -n 1 "$tmp/cols/trajectory.csv")" = \
-  "time [s],mach [1],altitude [ft],event" ] ||
+  "time [s],mach [1],altitude [ft],event_name" ] ||
 	fail "chosen columns: header '$(head -n 1 "$tmp/cols/trajectory.csv")'"
 [ "$(tail -n 1 "$tmp/cols/trajectory.csv" | cut -d, -f4)" = impact ] ||
 	fail "chosen columns: the last row is not the impact's"

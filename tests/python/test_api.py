@@ -101,14 +101,20 @@ def test_trajectory_columns(steep_low):
     assert list(t.dtype.names) == list(f.columns)
     assert f.units["altitude"] == "ft" and f.units["time"] == "s"
     assert f.columns["dynamic_pressure"].header == "dynamic_pressure [lbf/ft^2]"
-    assert f.columns["formulation"].unit == "" and \
-        f.columns["formulation"].header == "formulation"
+    assert f.columns["formulation"].unit == "1" and \
+        f.columns["formulation"].header == "formulation [0 unmodified]"
     assert t["time"][0] == 0 and t["altitude"][0] == 500000
     assert abs(t["altitude"][-1]) < 1e-5
     assert np.all(np.diff(t["time"]) > 0)
-    assert t["event"][-1] == "impact" and "turbulence" in set(t["event"])
-    assert set(t["formulation"]) == {"unmodified"}
-    assert t.dtype["formulation"].kind == "U"
+    assert t["event"][-1] == 1 and t["event"].sum() == 2  # turbulence, impact
+    assert set(t["formulation"]) == {0.0}
+    assert t.dtype.kind == "V" and all(
+        t.dtype[n].kind == "f" for n in t.dtype.names)  # numbers only
+    named = nutate.run(steep_low, ["output.columns=time event_name "
+                                   "formulation_name"]).trajectory
+    assert named["event_name"][-1] == "impact"
+    assert "turbulence" in set(named["event_name"])
+    assert set(named["formulation_name"]) == {"unmodified"}
     assert len(t) == len(f.records)
     # In memory only: no directory was made.
     assert not os.path.exists("nutate-out")
@@ -154,7 +160,7 @@ def test_rows(steep_low):
     assert len(every.trajectory) == every.cost.steps + len(every.events) + 1
     five = m.fly(interval=5)
     t = five.trajectory
-    plain = t["time"][t["event"] == ""]
+    plain = t["time"][t["event"] == 0]
     assert np.all(np.isclose(plain % 5, 0, atol=0.07) |
                   np.isclose(plain % 5, 5, atol=0.07))
     assert len(five.trajectory) < len(m.fly().trajectory)

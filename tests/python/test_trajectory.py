@@ -131,8 +131,45 @@ def test_event_rows(pair):
     if "event" not in t.dtype.names:
         pytest.skip("no event column chosen")
     assert t["time"][0] == 0.0
-    named = list(t["event"][t["event"] != ""])
+    # the event column is 1 on an event's row; its record has the name
+    assert set(t["event"].tolist()) <= {0.0, 1.0}
+    names = flight.records["name"][t["event"] == 1]
+    named = [n.decode() for n in names]
     assert named == [e.name for e in flight.events] + (
         ["impact"] if flight.impacted else [])
     rec = flight.records[-1]
     assert rec["t"] == (flight.impact or flight.final).time
+
+
+def test_the_library_columns_are_ours():
+    """The package's table of trajectory.csv's columns is the library's
+    (nutate_trajectory_column): the same names in the same order, so that
+    nutate_trajectory_values() fills what the package reads."""
+    import ctypes
+    from nutate import _lib, _trajectory
+    unit, doc = ctypes.c_char_p(), ctypes.c_char_p()
+    names = []
+    while True:
+        n = _lib.nutate_trajectory_column(len(names), 0, ctypes.byref(unit),
+                                          ctypes.byref(doc))
+        if not n:
+            break
+        names.append(n.decode())
+    assert names == list(_trajectory._BY_NAME)
+    assert len(names) == _trajectory.ALL_COLUMNS == _lib.TRAJECTORY_COLUMNS
+
+
+def test_default_file_is_numbers(pair):
+    """Unless text columns are chosen, trajectory.csv is numbers only:
+    numpy.loadtxt reads it with no more than the delimiter and the header
+    line, and gets the arrays."""
+    flight, out = pair
+    t = flight.trajectory
+    if any(t.dtype[n].kind == "U" for n in t.dtype.names) or any(
+            np.isnan(t[n]).any() for n in t.dtype.names):
+        pytest.skip("text columns or empty cells chosen")
+    a = np.loadtxt(out / "trajectory.csv", delimiter=",", skiprows=1,
+                   ndmin=2)
+    assert a.shape == (len(t), len(t.dtype.names))
+    for k, name in enumerate(t.dtype.names):
+        assert np.array_equal(a[:, k], t[name] + 0.0), name

@@ -301,11 +301,12 @@ static long check_csv(const char *text, const char *what)
 	return check_csv_cut(text, what, 0);
 }
 
-/* The last row of a trajectory is the impact. */
+/* The last row of a trajectory is the impact's: an event's row (the
+ * default columns end with the event flag). */
 static int ends_at_impact(const char *text)
 {
 	size_t n = strlen(text);
-	const char *tail = ",impact\n";
+	const char *tail = ",1\n";
 	return n > strlen(tail) && strcmp(text + n - strlen(tail), tail) == 0;
 }
 
@@ -704,7 +705,9 @@ static int odd_names(void)
 	/* 3: a formulation named "a,b": one cell of the trajectory */
 	const char *args3[] = { "run", "-s", "formulation.a,b.plugin=quaternion",
 				"-s", "policy.formulation=a,b", "-s",
-				"output.interval=10 s", "-o", out, NULL };
+				"output.interval=10 s", "-s",
+				"output.columns=formulation time "
+				"formulation_name step", "-o", out, NULL };
 	start(&r, scratch, args3);
 	finish(&r, 60);
 	check(exit_status(&r) == 0, "formulation 'a,b' flies (exit %d): %s",
@@ -721,6 +724,10 @@ static int odd_names(void)
 		bad += csv_cells(p, n) != cols || !strstr(p, ",\"a,b\",");
 		p += n + (e != NULL);
 	}
+	/* and the formulation index's key names it in one header cell */
+	static const char key[] = "\"formulation [0 unmodified; 1 a,b]\",";
+	if (!traj || cols != 4 || strncmp(traj, key, strlen(key)))
+		bad++;
 	check(traj && rows > 0 && !bad, "every row keeps \"a,b\" as one cell "
 	      "(%d rows, %d bad)", rows, bad);
 	free(traj);

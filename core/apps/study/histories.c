@@ -17,16 +17,22 @@ static const char *const history_columns[H_N] = {
 	"time [s]", "altitude [ft]", "angle_of_attack [deg]", "q1 [1]",
 	"q2 [1]", "q3 [1]", "q4 [1]", "omega1 [rad/s]", "omega2 [rad/s]",
 	"omega3 [rad/s]", "A1 [1]", "P1 [rad]", "A2 [1]", "P2 [rad]",
-	"H1 [slug*ft^2/s]", "Ah [slug*ft^2/s]", "Ph [rad]", "event"
+	"H1 [slug*ft^2/s]", "Ah [slug*ft^2/s]", "Ph [rad]", "event [1]"
 };
+
+/* The same columns by name, in the same order: what a history flight
+ * writes (plan.c), whatever its config's [output] columns. */
+const char study_history_columns[] =
+	"time altitude angle_of_attack q1 q2 q3 q4 omega1 omega2 omega3 A1 P1 "
+	"A2 P2 H1 Ah Ph event";
 
 #define HISTORY_ROWS 250 /* at most about this many rows per history */
 
-/* A trajectory.csv as read: H_N - 1 numbers and an event per row. */
+/* A trajectory.csv as read: H_N numbers per row, the last 1 on an
+ * event's row. */
 typedef struct trajectory {
 	int idx[H_N]; /* the file's column of each */
 	double *rows; /* n x H_N */
-	char **events;
 	size_t n, cap;
 } trajectory;
 
@@ -81,34 +87,23 @@ static int read_row(trajectory *t, char *line)
 	if (t->n == t->cap) {
 		t->cap = t->cap ? 2 * t->cap : 1024;
 		t->rows = xrealloc(t->rows, t->cap * H_N * sizeof *t->rows);
-		t->events = xrealloc(t->events, t->cap * sizeof *t->events);
 	}
 	double *v = &t->rows[t->n * H_N];
-	char **event = &t->events[t->n];
 	int got = 0, col = 0;
-	*event = NULL;
 	for (char *p = line;; col++) {
 		size_t k = strcspn(p, ",");
 		for (int c = 0; c < H_N; c++) {
 			if (t->idx[c] != col)
 				continue;
-			if (c == H_EVENT) {
-				*event = xrealloc(NULL, k + 1);
-				memcpy(*event, p, k);
-				(*event)[k] = '\0';
-			} else {
-				v[c] = strtod(p, NULL);
-			}
+			v[c] = strtod(p, NULL);
 			got++;
 		}
 		if (!p[k])
 			break;
 		p += k + 1;
 	}
-	if (got != H_N) {
-		free(*event);
+	if (got != H_N)
 		return -1;
-	}
 	t->n++;
 	return 0;
 }
@@ -175,7 +170,7 @@ static void write_block(const trajectory *t, FILE *out, double align[3],
 			}
 		}
 		if (v[H_T] - kept < span / HISTORY_ROWS && i + 1 < n &&
-		    !(t->events[i] && t->events[i][0]))
+		    v[H_EVENT] == 0)
 			continue;
 		kept = v[H_T];
 		fprintf(out, "%.6f %.3f %.6g %.8g %.8g %.8g %.8g %.8g %.8g\n",
@@ -214,9 +209,7 @@ static int read_history(const char *dir, FILE *out, double align[3],
 		rc = read_trajectory(&t, f, msg, len);
 	if (rc == 0)
 		write_block(&t, out, align, aligned);
-	for (size_t i = 0; i < t.n; i++)
-		free(t.events[i]);
-	free(t.events), free(t.rows);
+	free(t.rows);
 	if (f)
 		fclose(f);
 	free(path);

@@ -169,7 +169,11 @@ static size_t add_history_spec(session *x, study *st, size_t ci, size_t hi)
 	sl_add(&set, "output.interval=0 s");
 	add_all(&set, &h->set);
 	add_cli_sets(x, &set);
-	sl_add(&set, "output.amplitudes=true"); /* what histories.c reads */
+	/* what histories.c reads, whatever the config chose */
+	sl_add(&set, "output.amplitudes=false");
+	char *columns = xprintf("output.columns=%s", study_history_columns);
+	sl_add(&set, columns);
+	free(columns);
 	sl_add(&set, "output.units=imperial");
 	spec *s = &x->specs[k];
 	spec_build(x, s, st, c, h->config, h->overlay, &set);

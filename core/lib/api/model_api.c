@@ -189,18 +189,15 @@ NUTATE_API void nutate_event_values(const nutate_model *m,
 				    const nutate_event *r, double *v)
 {
 	double all[NT_OUT_COLUMNS];
-	nt_column_values(all, r, &m->m.settings, 0, 0);
+	nt_column_values(all, r, &m->m, 0, 0);
 	memcpy(v, all, N_COLUMNS * sizeof *v);
-	v[NT_COLUMN_FORMULATION] = nt_model_find_formulation(&m->m,
-							     r->formulation);
-	v[NT_COLUMN_EVENT] = r->name[0] != '\0';
 }
 
 NUTATE_API void nutate_trajectory_values(const nutate_model *m,
 					 const nutate_event *r, double *v)
 {
 	const nt_settings *s = &m->m.settings;
-	nt_column_values(v, r, s, 1, 1);
+	nt_column_values(v, r, &m->m, 1, 1);
 	for (size_t i = 0; i < NT_OUT_COLUMNS; i++) {
 		nt_column_kind k = nt_out_columns[i].kind;
 		v[i] = k == NT_COL_TEXT ? NAN
@@ -276,7 +273,7 @@ NUTATE_API int nutate_model_fly(nutate_model *m,
 					  "too long", o.output_dir);
 		files = m->m.settings;
 		strcpy(files.output_dir, o.output_dir);
-		if (nt_output_open(&output, &files, err))
+		if (nt_output_open(&output, &files, &m->m, err))
 			return NT_EINVAL;
 		f.out = &output;
 	}

@@ -45,9 +45,11 @@ const nt_out_column nt_out_columns[NT_OUT_COLUMNS] = {
 	{ "pitch", NT_COL_DEG, "" },
 	{ "roll", NT_COL_DEG, "" },
 	{ "gravity", NT_COL_ACCEL, "|g| without the centrifugal term" },
-	{ "formulation", NT_COL_TEXT, "the formulation's section name" },
+	{ "formulation", NT_COL_INDEX, "the formulation flying, as its index "
+	  "in the header's key: [0 NAME; 1 NAME; ...]" },
 	{ "step", NT_COL_TIME, "the step that ended here" },
-	{ "event", NT_COL_TEXT, "the event's name on its row, else empty" },
+	{ "event", NT_COL_INDEX, "1 on an event's row, else 0 (event_name "
+	  "and summary.ini name it)" },
 	{ "A1", NT_COL_ONE, "amplitude of the quaternion pair (q1, q4)" },
 	{ "P1", NT_COL_RAD, "its phase, atan2(q1, q4)" },
 	{ "A2", NT_COL_ONE, "amplitude of the quaternion pair (q2, q3)" },
@@ -66,17 +68,21 @@ const nt_out_column nt_out_columns[NT_OUT_COLUMNS] = {
 	{ "heating_rate", NT_COL_HEAT_FLUX, "stagnation-point convective heat "
 	  "flux, Sutton-Graves k sqrt(rho / r) V^3, k = 1.7415e-4 "
 	  "kg^0.5/m, r = [vehicle] nose_radius; empty without it" },
+	{ "formulation_name", NT_COL_TEXT, "the formulation flying, by its "
+	  "[formulation.NAME]" },
+	{ "event_name", NT_COL_TEXT, "the event's name on its row, else "
+	  "empty" },
 };
 
 const char *nt_out_column_unit(nt_column_kind k, int imperial)
 {
 	static const char *const si[] = { "s", "m", "deg", "m/s", "Pa", "1",
 					  "rad/s", "m/s^2", "kg*m^2/s", "rad",
-					  "", "g0", "W/m^2" };
+					  "", "g0", "W/m^2", "1" };
 	static const char *const imp[] = { "s", "ft", "deg", "ft/s",
 					   "lbf/ft^2", "1", "rad/s", "ft/s^2",
 					   "slug*ft^2/s", "rad", "", "g0",
-					   "BTU/(ft^2*s)" };
+					   "BTU/(ft^2*s)", "1" };
 	return imperial ? imp[k] : si[k];
 }
 

@@ -10,7 +10,8 @@
 typedef enum nt_column_kind {
 	NT_COL_TIME, NT_COL_LENGTH, NT_COL_DEG, NT_COL_SPEED,
 	NT_COL_PRESSURE, NT_COL_ONE, NT_COL_RATE, NT_COL_ACCEL,
-	NT_COL_MOMENTUM, NT_COL_RAD, NT_COL_TEXT, NT_COL_G, NT_COL_HEAT_FLUX
+	NT_COL_MOMENTUM, NT_COL_RAD, NT_COL_TEXT, NT_COL_G, NT_COL_HEAT_FLUX,
+	NT_COL_INDEX /* a number standing for a name; its header has the key */
 } nt_column_kind;
 
 typedef struct nt_out_column {
@@ -20,13 +21,14 @@ typedef struct nt_out_column {
 } nt_out_column;
 
 /* The table, in the default order: the first NT_OUT_DEFAULT are the
- * default columns, then up to NT_OUT_AMPLITUDES_END the amplitudes and
- * phases of `[output] amplitudes`, then the re-entry columns chosen only
- * by name.  Their indices: */
-enum { NT_OUT_DEFAULT = 34, NT_OUT_AMPLITUDES_END = 41, NT_OUT_COLUMNS = 46 };
+ * default columns, all numbers; then up to NT_OUT_AMPLITUDES_END the
+ * amplitudes and phases of `[output] amplitudes`; then the columns chosen
+ * only by name: the re-entry ones and the names as text.  Indices: */
+enum { NT_OUT_DEFAULT = 34, NT_OUT_AMPLITUDES_END = 41, NT_OUT_COLUMNS = 48 };
 enum { NT_COLUMN_FORMULATION = 31, NT_COLUMN_EVENT = 33,
        NT_COLUMN_G_LOAD = 41, NT_COLUMN_HEADING, NT_COLUMN_SIDESLIP,
-       NT_COLUMN_BANK, NT_COLUMN_HEATING };
+       NT_COLUMN_BANK, NT_COLUMN_HEATING, NT_COLUMN_FORMULATION_NAME,
+       NT_COLUMN_EVENT_NAME };
 extern const nt_out_column nt_out_columns[NT_OUT_COLUMNS];
 
 /* The unit of a kind in the header ("" for text), and the SI value of

@@ -11,6 +11,7 @@
 
 #include "error.h"
 #include "nutate/rotation.h"
+#include "model.h"
 #include "output.h"
 #include "physics.h"
 #include "quote.h"
@@ -201,10 +202,39 @@ static void unlock_dir(nt_output *out)
 	out->lock_fd = -1;
 }
 
-int nt_output_open(nt_output *out, const nt_settings *s, nt_err *err)
+/* The header cell of column c: "name [unit]", "name" for text, and for
+ * the formulation index its key, "formulation [0 NAME; 1 NAME]". */
+static void header_cell(FILE *f, const nt_out_column *c, const nt_model *m,
+			int imperial)
+{
+	if (c->kind == NT_COL_TEXT) {
+		fputs(c->name, f);
+		return;
+	}
+	if (c != &nt_out_columns[NT_COLUMN_FORMULATION]) {
+		fprintf(f, "%s [%s]", c->name, nt_out_column_unit(c->kind,
+								   imperial));
+		return;
+	}
+	char key[1024];
+	size_t n = (size_t)snprintf(key, sizeof key, "%s [", c->name);
+	for (size_t i = 0; i < m->n_forms && n < sizeof key; i++)
+		n += (size_t)snprintf(key + n, sizeof key - n, "%s%zu %s",
+				      i ? "; " : "", i, m->forms[i].name);
+	if (n < sizeof key)
+		snprintf(key + n, sizeof key - n, "]");
+	/* a formulation's name is the config's: one CSV cell whatever it
+	 * holds */
+	char cell[2100];
+	int q = nutate_quote_csv(cell, sizeof cell, key, strlen(key));
+	fputs(q > 0 && (size_t)q < sizeof cell ? cell : c->name, f);
+}
+
+int nt_output_open(nt_output *out, const nt_settings *s, const nt_model *m,
+		   nt_err *err)
 {
 	*out = (nt_output){ .imperial = s->imperial, .settings = s,
-			    .lock_fd = -1 };
+			    .model = m, .lock_fd = -1 };
 	snprintf(out->dir, sizeof out->dir, "%s", s->output_dir);
 	if (make_dirs(out->dir, err) || lock_dir(out, err))
 		return NT_EINVAL;
@@ -236,10 +266,9 @@ int nt_output_open(nt_output *out, const nt_settings *s, nt_err *err)
 		out->any_amplitude |= s->columns[k] >= NT_OUT_DEFAULT &&
 				      s->columns[k] < NT_OUT_AMPLITUDES_END;
 		out->any_reentry |= s->columns[k] >= NT_OUT_AMPLITUDES_END;
-		fprintf(out->trajectory, k ? ",%s" : "%s", c->name);
-		if (c->kind != NT_COL_TEXT)
-			fprintf(out->trajectory, " [%s]",
-				nt_out_column_unit(c->kind, out->imperial));
+		if (k)
+			fputc(',', out->trajectory);
+		header_cell(out->trajectory, c, m, out->imperial);
 	}
 	fputc('\n', out->trajectory);
 	return 0;
@@ -311,9 +340,10 @@ static void reentry_values(double v[5], const nt_event_record *r,
 }
 
 void nt_column_values(double v[NT_OUT_COLUMNS], const nt_event_record *r,
-		      const nt_settings *s, int with_amplitudes,
+		      const nt_model *m, int with_amplitudes,
 		      int with_reentry)
 {
+	const nt_settings *s = &m->settings;
 	const nt_vehicle *veh = &s->vehicle;
 	const nutate_conditions *e = &r->env;
 	const nt_canonical *c = &r->state;
@@ -329,9 +359,9 @@ void nt_column_values(double v[NT_OUT_COLUMNS], const nt_event_record *r,
 	memcpy(v + 24, e->velocity_ned, 3 * sizeof *v);
 	memcpy(v + 27, e->euler, 3 * sizeof *v);
 	v[30] = e->gravity;
-	v[31] = 0;
+	v[NT_COLUMN_FORMULATION] = nt_model_find_formulation(m, r->formulation);
 	v[32] = r->step;
-	v[33] = 0;
+	v[NT_COLUMN_EVENT] = r->name[0] != '\0';
 	if (with_amplitudes)
 		amplitudes(v + NT_OUT_DEFAULT, r, veh);
 	if (with_reentry)
@@ -344,14 +374,15 @@ static void chosen_row(row_text *row, const nt_event_record *r,
 {
 	const nt_settings *s = out->settings;
 	double v[NT_OUT_COLUMNS];
-	nt_column_values(v, r, s, out->any_amplitude, out->any_reentry);
+	nt_column_values(v, r, out->model, out->any_amplitude,
+			 out->any_reentry);
 	for (size_t k = 0; k < s->n_columns; k++) {
 		unsigned i = s->columns[k];
 		if (k)
 			row_char(row, ',');
-		if (i == NT_COLUMN_FORMULATION)
+		if (i == NT_COLUMN_FORMULATION_NAME)
 			row_cell(row, r->formulation);
-		else if (i == NT_COLUMN_EVENT)
+		else if (i == NT_COLUMN_EVENT_NAME)
 			row_cell(row, r->name);
 		else if (isnan(v[i]))
 			continue; /* an empty cell: no value, not a made-up 0 */

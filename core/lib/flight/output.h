@@ -19,6 +19,7 @@ typedef struct nt_output {
 	FILE *trajectory;
 	int imperial;
 	const nt_settings *settings;
+	const nt_model *model; /* the one flown: its formulations' names */
 	double scale[NT_OUT_COLUMNS]; /* SI per unit of each chosen column */
 	int any_amplitude;            /* an amplitude column is chosen */
 	int any_reentry;              /* a re-entry column is chosen */
@@ -27,14 +28,16 @@ typedef struct nt_output {
 /* Create DIR (and parents), take its lock (refused, NT_EINVAL, while
  * another run holds it), remove results of an earlier run, open the
  * partial trajectory and write its header. */
-/* Every number column of row r in SI, in nt_out_columns' order (the
- * text columns' places hold 0, what the run cannot give NaN); the
- * amplitudes and the re-entry columns only when asked. */
+/* Every number column of row r of model m in SI, in nt_out_columns'
+ * order (the formulation as its index in m, the event 1 on an event's
+ * row; the text columns' places are left, what the run cannot give is
+ * NaN); the amplitudes and the re-entry columns only when asked. */
 void nt_column_values(double v[NT_OUT_COLUMNS], const nt_event_record *r,
-		      const nt_settings *s, int with_amplitudes,
+		      const nt_model *m, int with_amplitudes,
 		      int with_reentry);
 
-int nt_output_open(nt_output *out, const nt_settings *s, nt_err *err);
+int nt_output_open(nt_output *out, const nt_settings *s, const nt_model *m,
+		   nt_err *err);
 
 /* The observer that writes trajectory rows. */
 nt_observer nt_output_observer(nt_output *out);

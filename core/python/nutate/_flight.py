@@ -243,7 +243,8 @@ class Flight:
     @property
     def columns(self):
         return _trajectory.columns(self._info["imperial"],
-                                   names=self._info["columns"])
+                                   names=self._info["columns"],
+                                   formulations=self._info["formulations"])
 
     @property
     def units(self):
@@ -257,7 +258,7 @@ class Flight:
             i = self._info
             self._trajectory = _trajectory.trajectory(
                 self.records, i["imperial"], i["amplitudes"], i.get("inertia"),
-                i["columns"], i.get("reentry_values"))
+                i["columns"], i.get("reentry_values"), i["formulations"])
         return self._trajectory
 
     @property

@@ -446,6 +446,22 @@ nutate_event_values = _proto("nutate_event_values", None, _vp,
                              _P(nutate_event), _P(_dbl))
 nutate_trajectory_values = _proto("nutate_trajectory_values", None, _vp,
                                   _P(nutate_event), _P(_dbl))
+nutate_trajectory_column = _proto("nutate_trajectory_column", _cp, _size,
+                                  _int, _P(_cp), _P(_cp))
+
+
+def _count_trajectory_columns():
+    unit, doc = _cp(), _cp()
+    n = 0
+    while nutate_trajectory_column(n, 0, ctypes.byref(unit),
+                                   ctypes.byref(doc)):
+        n += 1
+    return n
+
+
+# how many values nutate_trajectory_values() writes
+TRAJECTORY_COLUMNS = _count_trajectory_columns()
+
 nutate_model_fly = _proto("nutate_model_fly", _int, _vp,
                           _P(nutate_fly_options), _P(nutate_flight), _err)
 

@@ -193,7 +193,7 @@ def _reentry_values(handle, records):
     the model as it flew (a later change of the model does not reach
     them): name -> array in the file's units, NaN for an empty cell."""
     n = len(records)
-    out = np.empty((n, _trajectory.ALL_COLUMNS))
+    out = np.empty((n, _lib.TRAJECTORY_COLUMNS))
     base = records.ctypes.data
     ev = ctypes.POINTER(_lib.nutate_event)
     dbl = ctypes.POINTER(ctypes.c_double)

@@ -61,9 +61,11 @@ _SPEC = [
     ("pitch", "deg", "shortest", ""),
     ("roll", "deg", "shortest", ""),
     ("gravity", "acc", "shortest", "|g| without the centrifugal term"),
-    ("formulation", "text", "%s", "the formulation instance flying"),
+    ("formulation", "index", "shortest",
+     "the formulation flying: its index in Flight.formulations (the "
+     "header's key)"),
     ("step", "s", "shortest", "the step that ended here"),
-    ("event", "text", "%s", "the event's name on an event's row, else ''"),
+    ("event", "one", "shortest", "1 on an event's row, else 0"),
 ]
 # [output] amplitudes = true: seven more, after event.
 _AMPLITUDES = [
@@ -85,6 +87,11 @@ _REENTRY = [
     ("heating_rate", "heat", "shortest",
      "stagnation-point heating, Sutton-Graves, [vehicle] nose_radius"),
 ]
+# The names as text, chosen by name only.
+_NAMES = [
+    ("formulation_name", "text", "%s", "the formulation flying"),
+    ("event_name", "text", "%s", "the event's name on an event's row, else ''"),
+]
 
 _UNITS = {
     True: {"len": "ft", "spd": "ft/s", "pres": "lbf/ft^2", "acc": "ft/s^2",
@@ -93,7 +100,7 @@ _UNITS = {
             "mom": "kg*m^2/s", "heat": "W/m^2"},
 }
 _FIXED = {"s": "s", "deg": "deg", "one": "1", "rads": "rad/s", "text": "",
-          "rad": "rad", "g": "g0"}
+          "rad": "rad", "g": "g0", "index": "1"}
 
 
 def _unit(kind, imperial):
@@ -115,18 +122,28 @@ def chosen(text, amplitudes):
     return tuple(names)
 
 
-_BY_NAME = {s[0]: s for s in _SPEC + _AMPLITUDES + _REENTRY}
+_BY_NAME = {s[0]: s for s in _SPEC + _AMPLITUDES + _REENTRY + _NAMES}
 AMPLITUDE_NAMES = tuple(a[0] for a in _AMPLITUDES)
 REENTRY_NAMES = tuple(a[0] for a in _REENTRY)
 # where the library's nutate_trajectory_values() puts them
 REENTRY_FIRST = len(_SPEC) + len(_AMPLITUDES)
-ALL_COLUMNS = REENTRY_FIRST + len(_REENTRY)
+ALL_COLUMNS = REENTRY_FIRST + len(_REENTRY) + len(_NAMES)
 
 
-def columns(imperial, amplitudes=False, names=None):
+def _header(name, kind, unit, formulations):
+    if kind == "text":
+        return name
+    if kind == "index":  # the key: "formulation [0 NAME; 1 NAME]"
+        return "%s [%s]" % (name, "; ".join(
+            "%d %s" % (i, f) for i, f in enumerate(formulations)))
+    return "%s [%s]" % (name, unit)
+
+
+def columns(imperial, amplitudes=False, names=None, formulations=()):
     """The columns of trajectory.csv for [output] units (imperial or si)
     and amplitudes, or the chosen names (chosen()), in order:
-    name -> Column."""
+    name -> Column; formulations: the model's, for the formulation
+    column's header."""
     if names is not None:
         spec = [_BY_NAME[n] for n in names]
     else:
@@ -134,7 +151,7 @@ def columns(imperial, amplitudes=False, names=None):
     out = {}
     for name, kind, fmt, doc in spec:
         unit = _unit(kind, imperial)
-        header = name if kind == "text" else "%s [%s]" % (name, unit)
+        header = _header(name, kind, unit, formulations)
         out[name] = Column(name, unit, header, fmt, doc)
     return out
 
@@ -144,8 +161,7 @@ def columns_si():
     formulation is an index and event 0 or 1 (unit "1")."""
     out = {}
     for name, kind, fmt, doc in _SPEC:
-        unit = ("rad" if kind == "deg" else "1" if kind == "text"
-                else _unit(kind, False))
+        unit = "rad" if kind == "deg" else _unit(kind, False)
         out[name] = Column(name, unit, "%s [%s]" % (name, unit), "%.17g",
                            doc)
     return out
@@ -230,32 +246,40 @@ def _assemble(cols, values, text):
     return out
 
 
+def _indices(rec, values, formulations):
+    """The formulation as its index in formulations (the model's
+    [formulation.NAME] sections, -1 for none), the event 1 on an event's
+    row."""
+    index = {n.encode(): i for i, n in enumerate(formulations)}
+    values["formulation"] = np.array(
+        [index.get(f, -1) for f in rec["formulation"].tolist()], dtype=float)
+    values["event"] = (rec["name"] != b"").astype(float)
+
+
 def trajectory(rec, imperial, amplitudes=False, inertia=None, names=None,
-               reentry=None):
+               reentry=None, formulations=()):
     """The rows' records (nutate_event as a numpy array) as trajectory.csv
     has them: a structured array, one field per column of
-    columns(imperial, amplitudes, names), formulation and event as str;
-    reentry: the re-entry columns' arrays (name -> array, NaN for an
-    empty cell), as the library computed them for the flight."""
-    cols = columns(imperial, amplitudes, names)
+    columns(imperial, amplitudes, names), the names as str; reentry: the
+    re-entry columns' arrays (name -> array, NaN for an empty cell), as
+    the library computed them for the flight."""
+    cols = columns(imperial, amplitudes, names, formulations)
     need = any(n in cols for n in AMPLITUDE_NAMES)
     values = _values(rec, imperial, DEG, need, inertia)
+    _indices(rec, values, formulations)
     values.update(reentry or {})
-    text = {"formulation": _decode(rec["formulation"]),
-            "event": _decode(rec["name"])}
+    text = {"formulation_name": _decode(rec["formulation"]),
+            "event_name": _decode(rec["name"])}
     return _assemble(cols, values, text)
 
 
 def trajectory_si(rec, formulations):
     """The same rows in the library's SI columns (nutate_columns()):
-    angles in rad, formulation as its index in formulations (the model's
-    [formulation.NAME] sections, -1 for none), event 1 on an event's row."""
+    angles in rad, formulation as its index in formulations, event 1 on an
+    event's row."""
     cols = columns_si()
     values = _values(rec, False, 1.0)
-    index = {n.encode(): i for i, n in enumerate(formulations)}
-    values["formulation"] = np.array(
-        [index.get(f, -1) for f in rec["formulation"].tolist()], dtype=float)
-    values["event"] = (rec["name"] != b"").astype(float)
+    _indices(rec, values, formulations)
     return _assemble(cols, values, {})
 
 
