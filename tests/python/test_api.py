@@ -190,7 +190,7 @@ def test_model(steep_low, tmp_path):
     assert a.impact.time == b.impact.time
     assert np.array_equal(a.impact.position, b.impact.position)
     assert a.cost.rhs_evaluations == b.cost.rhs_evaluations
-    assert np.array_equal(a.trajectory, b.trajectory)
+    assert a.trajectory.tobytes() == b.trajectory.tobytes()  # NaN too
     info = m.info
     assert info["integrator"] == "rk4" and info["policy"] == "fixed"
     assert info["formulations"] == ("unmodified",)

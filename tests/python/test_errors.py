@@ -341,7 +341,7 @@ def test_exceptions_in_the_observer(steep_low, monkeypatch):
     monkeypatch.undo()
     again = m.fly()
     assert again.impact.time == base.impact.time
-    assert np.array_equal(again.trajectory, base.trajectory)
+    assert again.trajectory.tobytes() == base.trajectory.tobytes()
 
 
 def test_describe_and_units_errors():

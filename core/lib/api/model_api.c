@@ -198,6 +198,7 @@ NUTATE_API void nutate_trajectory_values(const nutate_model *m,
 {
 	const nt_settings *s = &m->m.settings;
 	nt_column_values(v, r, &m->m, 1, 1);
+	nt_column_unknowns(v, r);
 	for (size_t i = 0; i < NT_OUT_COLUMNS; i++) {
 		nt_column_kind k = nt_out_columns[i].kind;
 		v[i] = k == NT_COL_TEXT ? NAN

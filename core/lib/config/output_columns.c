@@ -21,9 +21,11 @@ const nt_out_column nt_out_columns[NT_OUT_COLUMNS] = {
 	{ "downrange", NT_COL_LENGTH, "over the surface from the start" },
 	{ "speed", NT_COL_SPEED, "relative to the earth" },
 	{ "flight_path_angle", NT_COL_DEG, "of the earth-relative velocity" },
-	{ "angle_of_attack", NT_COL_DEG, "total angle of attack" },
+	{ "angle_of_attack", NT_COL_DEG, "total angle of attack; empty at no "
+	  "air speed" },
 	{ "dynamic_pressure", NT_COL_PRESSURE, "air-relative" },
-	{ "mach", NT_COL_ONE, "0 without a speed of sound" },
+	{ "mach", NT_COL_ONE, "empty when the atmosphere gives no speed of "
+	  "sound" },
 	{ "Px", NT_COL_LENGTH, "position, geocentric inertial" },
 	{ "Py", NT_COL_LENGTH, "" },
 	{ "Pz", NT_COL_LENGTH, "" },

@@ -105,8 +105,9 @@ static const char *const nesc_header =
 	"aero_bodyMoment_ftlbf_N,mach,dynamicPressure_lbf_ft2,"
 	"trueAirspeed_nmi_h\n";
 
-/* One row; aero loads that could not be evaluated are empty cells (a
- * result file holds no NaN). */
+/* One row; aero loads that could not be evaluated, and what the
+ * atmosphere does not give, are empty cells (a result file holds no
+ * NaN). */
 static void nesc_row(row_text *row, const nt_event_record *r)
 {
 	const nutate_conditions *e = &r->env;
@@ -121,10 +122,15 @@ static void nesc_row(row_text *row, const nt_event_record *r)
 	row_numbers(row, geo, 4, 1);
 	row_numbers(row, e->euler, 3, 1 / DEG);
 	row_numbers(row, r->state.omega, 3, 1 / DEG);
+	/* the atmosphere's 0 "has none" is an empty cell, as is Mach then */
 	double air[5] = { -60 * e->velocity_ned[2] / FT, a->speed_of_sound / FT,
 			  a->density / NESC_SLUG_FT3, a->pressure / NESC_PSF,
 			  a->temperature * 1.8 };
-	row_numbers(row, air, 5, 1);
+	for (int i = 0; i < 5; i++) {
+		row_char(row, ',');
+		if (i == 0 || i == 2 || air[i] > 0)
+			row_number(row, air[i]);
+	}
 	if (e->has_aero) {
 		row_numbers(row, e->aero.force, 3, NESC_LBF);
 		row_numbers(row, e->aero.moment, 3, NESC_LBF * FT);
@@ -132,9 +138,12 @@ static void nesc_row(row_text *row, const nt_event_record *r)
 		for (int i = 0; i < 6; i++)
 			row_char(row, ',');
 	}
-	double flow[3] = { e->mach, e->dynamic_pressure / NESC_PSF,
+	row_char(row, ',');
+	if (a->speed_of_sound > 0)
+		row_number(row, e->mach);
+	double flow[2] = { e->dynamic_pressure / NESC_PSF,
 			   e->air_speed / NESC_KNOT };
-	row_numbers(row, flow, 3, 1);
+	row_numbers(row, flow, 2, 1);
 }
 
 static int make_dirs(const char *dir, nt_err *err)
@@ -368,6 +377,14 @@ void nt_column_values(double v[NT_OUT_COLUMNS], const nt_event_record *r,
 		reentry_values(v + NT_OUT_AMPLITUDES_END, r, s);
 }
 
+void nt_column_unknowns(double v[NT_OUT_COLUMNS], const nt_event_record *r)
+{
+	if (!(r->env.air.speed_of_sound > 0))
+		v[9] = NAN; /* mach */
+	if (!(r->env.air_speed > 0))
+		v[7] = NAN; /* angle_of_attack */
+}
+
 /* The chosen columns of row r (trajectory.csv's header). */
 static void chosen_row(row_text *row, const nt_event_record *r,
 		       const nt_output *out)
@@ -376,6 +393,7 @@ static void chosen_row(row_text *row, const nt_event_record *r,
 	double v[NT_OUT_COLUMNS];
 	nt_column_values(v, r, out->model, out->any_amplitude,
 			 out->any_reentry);
+	nt_column_unknowns(v, r);
 	for (size_t k = 0; k < s->n_columns; k++) {
 		unsigned i = s->columns[k];
 		if (k)

@@ -36,6 +36,11 @@ void nt_column_values(double v[NT_OUT_COLUMNS], const nt_event_record *r,
 		      const nt_model *m, int with_amplitudes,
 		      int with_reentry);
 
+/* What the run could not give, in v (of nt_column_values) as NaN, an
+ * empty cell of the file: Mach without a speed of sound, the angle of
+ * attack at no air speed.  (The observer's SI rows keep their 0.) */
+void nt_column_unknowns(double v[NT_OUT_COLUMNS], const nt_event_record *r);
+
 int nt_output_open(nt_output *out, const nt_settings *s, const nt_model *m,
 		   nt_err *err);
 

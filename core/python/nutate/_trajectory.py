@@ -37,9 +37,11 @@ _SPEC = [
     ("downrange", "len", "shortest", "over the surface from the start"),
     ("speed", "spd", "shortest", "relative to the earth"),
     ("flight_path_angle", "deg", "shortest", "of the earth-relative velocity"),
-    ("angle_of_attack", "deg", "shortest", "total angle of attack"),
+    ("angle_of_attack", "deg", "shortest",
+     "total angle of attack; NaN at no air speed"),
     ("dynamic_pressure", "pres", "shortest", "air-relative"),
-    ("mach", "one", "shortest", "0 without a speed of sound"),
+    ("mach", "one", "shortest",
+     "NaN without a speed of sound (0 in trajectory_si)"),
     ("Px", "len", "shortest", "position, geocentric inertial"),
     ("Py", "len", "shortest", ""),
     ("Pz", "len", "shortest", ""),
@@ -267,6 +269,13 @@ def trajectory(rec, imperial, amplitudes=False, inertia=None, names=None,
     need = any(n in cols for n in AMPLITUDE_NAMES)
     values = _values(rec, imperial, DEG, need, inertia)
     _indices(rec, values, formulations)
+    # what the run cannot give is an empty cell, NaN here (the library's
+    # nt_column_unknowns)
+    env = rec["env"]
+    values["mach"] = np.where(env["air"]["speed_of_sound"] > 0,
+                              values["mach"], np.nan)
+    values["angle_of_attack"] = np.where(env["air_speed"] > 0,
+                                         values["angle_of_attack"], np.nan)
     values.update(reentry or {})
     text = {"formulation_name": _decode(rec["formulation"]),
             "event_name": _decode(rec["name"])}
