@@ -161,15 +161,19 @@ def test_the_library_columns_are_ours():
 
 def test_default_file_is_numbers(pair):
     """Unless text columns are chosen, trajectory.csv is numbers only:
-    numpy.loadtxt reads it with no more than the delimiter and the header
-    line, and gets the arrays."""
+    numpy.genfromtxt reads it with the delimiter and the header line alone
+    (an empty cell is NaN), and numpy.loadtxt too when no cell is empty;
+    both get the arrays."""
     flight, out = pair
     t = flight.trajectory
-    if any(t.dtype[n].kind == "U" for n in t.dtype.names) or any(
-            np.isnan(t[n]).any() for n in t.dtype.names):
-        pytest.skip("text columns or empty cells chosen")
-    a = np.loadtxt(out / "trajectory.csv", delimiter=",", skiprows=1,
-                   ndmin=2)
+    if any(t.dtype[n].kind == "U" for n in t.dtype.names):
+        pytest.skip("text columns chosen")
+    path = out / "trajectory.csv"
+    a = np.genfromtxt(path, delimiter=",", skip_header=1, ndmin=2)
+    empty = any(np.isnan(t[n]).any() for n in t.dtype.names)
+    if not empty:
+        assert np.array_equal(a, np.loadtxt(path, delimiter=",",
+                                            skiprows=1, ndmin=2))
     assert a.shape == (len(t), len(t.dtype.names))
     for k, name in enumerate(t.dtype.names):
-        assert np.array_equal(a[:, k], t[name] + 0.0), name
+        assert np.array_equal(a[:, k], t[name] + 0.0, equal_nan=True), name
