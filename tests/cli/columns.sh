@@ -88,5 +88,23 @@ paste -d, "$tmp/re/trajectory.csv" "$tmp/nesc/trajectory.csv" | awk -F, \
 	END { if (!bad && n < 80) { print "FAIL: only " n " rows"; exit 1 } }' ||
 	failed=1
 
+# The heat load is the heating rate integrated over the accepted steps:
+# with a row at every step, the trapezoids of the rows' heating rates.
+"$nutate" run "$config" -s 'vehicle.nose_radius=0.5 ft' \
+	-s 'output.interval=0 s' -s 'output.columns=time heating_rate heat_load' \
+	-o "$tmp/heat" >/dev/null || fail "heat load run exits $?"
+awk -F, 'NR == 2 && $3 != 0 { print "FAIL: heat load at t = 0: " $3; exit 1 }
+	NR > 2 {
+		sum += ($1 - t) * ($2 + q) / 2
+		d = $3 - sum; if (d < 0) d = -d
+		if (d > 1e-9 * sum) {
+			print "FAIL: heat load " $3 " at t = " $1 ", rows give " sum
+			exit 1
+		}
+	}
+	NR > 1 { t = $1; q = $2 }
+	END { if (NR < 600 || sum < 100) { print "FAIL: " NR " rows, " sum; exit 1 } }' \
+	"$tmp/heat/trajectory.csv" || failed=1
+
 [ $failed -eq 0 ] && echo "ok: trajectory columns"
 exit $failed

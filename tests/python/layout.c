@@ -93,6 +93,7 @@ int main(void)
 	M(nutate_event, name); M(nutate_event, t); M(nutate_event, state);
 	M(nutate_event, env); M(nutate_event, downrange);
 	M(nutate_event, formulation); M(nutate_event, step);
+	M(nutate_event, heat_load);
 
 	S(nutate_flight);
 	M(nutate_flight, status); M(nutate_flight, message);

@@ -31,7 +31,8 @@ CASES = [
      ["output.columns=time,Ah,latitude", "output.amplitudes=true",
       "output.units=si"]),
     ("thesis/steep-low.ini",
-     ["output.columns=time g_load heading sideslip bank heating_rate",
+     ["output.columns=time g_load heading sideslip bank heating_rate "
+      "heat_load",
       "vehicle.nose_radius=0.5 ft", "output.interval=0.25 s"]),
     ("thesis/shallow-high.ini",  # no nose radius: heating_rate is empty
      ["output.columns=time heating_rate, g_load altitude",

@@ -490,6 +490,10 @@ typedef struct nutate_event {
 	double downrange;     /* m, over the surface from the start */
 	char formulation[64]; /* the formulation instance flying */
 	double step;          /* s, the step that ended here */
+	/* J/m^2: the Sutton-Graves stagnation-point heating integrated
+	 * over the accepted steps so far ([vehicle] nose_radius; 0
+	 * without one) */
+	double heat_load;
 } nutate_event;
 
 typedef struct nutate_flight {

@@ -11,7 +11,7 @@
 #define SLUG_FT2 1.3558179483314004 /* kg m^2 per slug ft^2 */
 #define DEG_RAD (3.14159265358979323846 / 180)
 #define G0 9.80665                        /* m/s^2 */
-#define BTU_FT2_S (1055.05585262 / (FT * FT)) /* W/m^2 per BTU/(ft^2 s) */
+#define BTU_FT2_S (1055.05585262 / (FT * FT)) /* the IT BTU per ft^2, SI */
 
 const nt_out_column nt_out_columns[NT_OUT_COLUMNS] = {
 	{ "time", NT_COL_TIME, "time since the start" },
@@ -70,6 +70,9 @@ const nt_out_column nt_out_columns[NT_OUT_COLUMNS] = {
 	{ "heating_rate", NT_COL_HEAT_FLUX, "stagnation-point convective heat "
 	  "flux, Sutton-Graves k sqrt(rho / r) V^3, k = 1.7415e-4 "
 	  "kg^0.5/m, r = [vehicle] nose_radius; empty without it" },
+	{ "heat_load", NT_COL_HEAT_LOAD, "heating_rate integrated over the "
+	  "flight's accepted steps (trapezoids) from the start; empty "
+	  "without a nose radius" },
 	{ "formulation_name", NT_COL_TEXT, "the formulation flying, by its "
 	  "[formulation.NAME]" },
 	{ "event_name", NT_COL_TEXT, "the event's name on its row, else "
@@ -80,11 +83,11 @@ const char *nt_out_column_unit(nt_column_kind k, int imperial)
 {
 	static const char *const si[] = { "s", "m", "deg", "m/s", "Pa", "1",
 					  "rad/s", "m/s^2", "kg*m^2/s", "rad",
-					  "", "g0", "W/m^2", "1" };
+					  "", "g0", "W/m^2", "1", "J/m^2" };
 	static const char *const imp[] = { "s", "ft", "deg", "ft/s",
 					   "lbf/ft^2", "1", "rad/s", "ft/s^2",
 					   "slug*ft^2/s", "rad", "", "g0",
-					   "BTU/(ft^2*s)", "1" };
+					   "BTU/(ft^2*s)", "1", "BTU/ft^2" };
 	return imperial ? imp[k] : si[k];
 }
 
@@ -101,7 +104,8 @@ double nt_out_column_scale(nt_column_kind k, int imperial)
 		return DEG_RAD;
 	case NT_COL_G:
 		return G0;
-	case NT_COL_HEAT_FLUX:
+	case NT_COL_HEAT_FLUX: /* W/m^2 per BTU/(ft^2 s), J/m^2 per BTU/ft^2 */
+	case NT_COL_HEAT_LOAD:
 		return imperial ? BTU_FT2_S : 1;
 	default:
 		return 1;

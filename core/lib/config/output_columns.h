@@ -11,7 +11,8 @@ typedef enum nt_column_kind {
 	NT_COL_TIME, NT_COL_LENGTH, NT_COL_DEG, NT_COL_SPEED,
 	NT_COL_PRESSURE, NT_COL_ONE, NT_COL_RATE, NT_COL_ACCEL,
 	NT_COL_MOMENTUM, NT_COL_RAD, NT_COL_TEXT, NT_COL_G, NT_COL_HEAT_FLUX,
-	NT_COL_INDEX /* a number standing for a name; its header has the key */
+	NT_COL_INDEX, /* a number standing for a name; its header has the key */
+	NT_COL_HEAT_LOAD
 } nt_column_kind;
 
 typedef struct nt_out_column {
@@ -24,10 +25,11 @@ typedef struct nt_out_column {
  * default columns, all numbers; then up to NT_OUT_AMPLITUDES_END the
  * amplitudes and phases of `[output] amplitudes`; then the columns chosen
  * only by name: the re-entry ones and the names as text.  Indices: */
-enum { NT_OUT_DEFAULT = 34, NT_OUT_AMPLITUDES_END = 41, NT_OUT_COLUMNS = 48 };
+enum { NT_OUT_DEFAULT = 34, NT_OUT_AMPLITUDES_END = 41, NT_OUT_COLUMNS = 49 };
 enum { NT_COLUMN_FORMULATION = 31, NT_COLUMN_EVENT = 33,
        NT_COLUMN_G_LOAD = 41, NT_COLUMN_HEADING, NT_COLUMN_SIDESLIP,
-       NT_COLUMN_BANK, NT_COLUMN_HEATING, NT_COLUMN_FORMULATION_NAME,
+       NT_COLUMN_BANK, NT_COLUMN_HEATING, NT_COLUMN_HEAT_LOAD,
+       NT_COLUMN_FORMULATION_NAME,
        NT_COLUMN_EVENT_NAME };
 extern const nt_out_column nt_out_columns[NT_OUT_COLUMNS];
 

@@ -334,18 +334,17 @@ static void flight_angles(double v[3], const nutate_conditions *e)
 }
 
 /* The re-entry columns in SI (NaN for what the run cannot give). */
-static void reentry_values(double v[5], const nt_event_record *r,
+static void reentry_values(double v[6], const nt_event_record *r,
 			   const nt_settings *s)
 {
 	const nutate_conditions *e = &r->env;
 	v[0] = e->has_aero ? nt_norm3(e->aero.force) / s->vehicle.mass : NAN;
 	flight_angles(v + 1, e);
-	/* Sutton and Graves' stagnation-point heating for air, SI */
-	double va = e->air_speed;
-	v[4] = s->nose_radius > 0
-		       ? 1.7415e-4 * sqrt(e->air.density / s->nose_radius) *
-				 va * va * va
-		       : NAN;
+	v[4] = s->nose_radius > 0 ? nt_sutton_graves(e->air.density,
+						     e->air_speed,
+						     s->nose_radius)
+				  : NAN;
+	v[5] = s->nose_radius > 0 ? r->heat_load : NAN;
 }
 
 void nt_column_values(double v[NT_OUT_COLUMNS], const nt_event_record *r,

@@ -58,6 +58,9 @@ typedef struct sim {
 	double p0[3];
 	int started; /* a formulation holds a state */
 	unsigned guard_needs; /* NT_NEED_*: what the guards read */
+	/* With a nose radius: the heat load so far (J/m^2) and the heating
+	 * rate at the current state (W/m^2), its trapezoids' last side. */
+	double heat_load, heating;
 	/* Polled at every evaluation and every root-finding iteration, so
 	 * that a long step or event location stops too. */
 	const volatile sig_atomic_t *stop;

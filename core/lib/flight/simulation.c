@@ -310,7 +310,8 @@ int sim_record(sim *s, const double *y, nt_event_record *ev,
 		  const char *name)
 {
 	nt_environment env;
-	*ev = (nt_event_record){ .t = s->t, .step = s->h };
+	*ev = (nt_event_record){ .t = s->t, .step = s->h,
+				 .heat_load = s->heat_load };
 	nt_text_copy(ev->name, sizeof ev->name, name ? name : "");
 	nt_text_copy(ev->formulation, sizeof ev->formulation,
 		     sim_active(s)->name);
@@ -490,6 +491,37 @@ static void accept(sim *s, double h, int whole)
 		memcpy(s->dydt, end(s->work, n), n * sizeof *s->dydt);
 }
 
+/* The heating rate at the current state (W/m^2). */
+static int heating_now(sim *s, double *q)
+{
+	nt_canonical c;
+	nt_environment env;
+	int rc = sim_full_environment(s, s->t, s->y, &c, &env);
+	if (rc)
+		return rc;
+	nutate_conditions e;
+	nt_conditions_of(&env, &e);
+	*q = nt_sutton_graves(e.air.density, e.air_speed,
+			      s->m->settings.nose_radius);
+	return 0;
+}
+
+/* The heat load over the step of h just accepted: a trapezoid, its
+ * sides the heating at the step's two ends.  Only with a nose radius: it
+ * costs an atmosphere query a step. */
+static int add_heat(sim *s, double h)
+{
+	double q;
+	if (!(s->m->settings.nose_radius > 0))
+		return 0;
+	int rc = heating_now(s, &q);
+	if (rc == 0) {
+		s->heat_load += h * (s->heating + q) / 2;
+		s->heating = q;
+	}
+	return rc;
+}
+
 /* One accepted step, with events; *done at the ground or end_time. */
 static int advance(sim *s, int *done)
 {
@@ -510,6 +542,8 @@ static int advance(sim *s, int *done)
 				  "the time (%.17g s): below its resolution",
 				  h, s->t);
 	accept(s, h, h == h_taken);
+	if ((rc = add_heat(s, h)))
+		return rc;
 	if (any && (rc = sim_take_events(s, crossed, &end, &policy_changed)))
 		return rc;
 	*done = end;
@@ -622,7 +656,9 @@ static int fly(sim *s)
 {
 	nt_event_record ev;
 	const nt_settings *st = &s->m->settings;
-	int rc = takes_rows(s) ? sim_record(s, s->y, &ev, NULL) : 0;
+	int rc = st->nose_radius > 0 ? heating_now(s, &s->heating) : 0;
+	if (rc == 0 && takes_rows(s))
+		rc = sim_record(s, s->y, &ev, NULL);
 	if (rc == 0 && takes_rows(s))
 		rc = sim_emit_row(s, &ev);
 	s->next_output = row_interval(s);

@@ -6,6 +6,8 @@
 #ifndef NUTATE_PHYSICS_H
 #define NUTATE_PHYSICS_H
 
+#include <math.h>
+
 #include "nutate/nutate.h"
 #include "nutate/plugin.h"
 #include "settings.h"
@@ -47,6 +49,16 @@ typedef struct nt_environment {
 } nt_environment;
 
 /* The public part of env (nutate.h), for event records. */
+/* Sutton and Graves' stagnation-point convective heat flux for air,
+ * W/m^2: k sqrt(density / nose_radius) air_speed^3, k = 1.7415e-4
+ * kg^0.5/m (SI: kg/m^3, m, m/s). */
+static inline double nt_sutton_graves(double density, double air_speed,
+				      double nose_radius)
+{
+	return 1.7415e-4 * sqrt(density / nose_radius) * air_speed *
+	       air_speed * air_speed;
+}
+
 /* 3-2-1 Euler angles (yaw, pitch, roll) to the NED-to-body matrix. */
 void nt_euler_to_matrix(const double e[3], double m[3][3]);
 

@@ -33,7 +33,7 @@ class Event:
         "density": "kg/m^3", "temperature": "K", "pressure": "Pa",
         "speed_of_sound": "m/s", "wind_ned": "m/s", "has_aero": "",
         "aero_force": "N", "aero_moment": "N*m", "formulation": "",
-        "step": "s",
+        "step": "s", "heat_load": "J/m^2",
     }
 
     __slots__ = ("_e", "_vectors")
@@ -87,6 +87,7 @@ _SCALARS = {
     "temperature": ("env", "air", "temperature"),
     "pressure": ("env", "air", "pressure"),
     "speed_of_sound": ("env", "air", "speed_of_sound"), "step": ("step",),
+    "heat_load": ("heat_load",),
 }
 _VECTORS = {
     "position": ("state", "P"), "velocity": ("state", "V"),

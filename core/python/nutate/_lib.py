@@ -208,6 +208,7 @@ class nutate_event(ctypes.Structure):
         ("downrange", ctypes.c_double),
         ("formulation", ctypes.c_char * 64),
         ("step", ctypes.c_double),
+        ("heat_load", ctypes.c_double),
     ]
 
 

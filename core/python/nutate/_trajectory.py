@@ -88,6 +88,8 @@ _REENTRY = [
     ("bank", "deg", "shortest", "of the wind axes about the air velocity"),
     ("heating_rate", "heat", "shortest",
      "stagnation-point heating, Sutton-Graves, [vehicle] nose_radius"),
+    ("heat_load", "heatload", "shortest",
+     "heating_rate integrated over the accepted steps"),
 ]
 # The names as text, chosen by name only.
 _NAMES = [
@@ -97,9 +99,10 @@ _NAMES = [
 
 _UNITS = {
     True: {"len": "ft", "spd": "ft/s", "pres": "lbf/ft^2", "acc": "ft/s^2",
-           "mom": "slug*ft^2/s", "heat": "BTU/(ft^2*s)"},
+           "mom": "slug*ft^2/s", "heat": "BTU/(ft^2*s)",
+           "heatload": "BTU/ft^2"},
     False: {"len": "m", "spd": "m/s", "pres": "Pa", "acc": "m/s^2",
-            "mom": "kg*m^2/s", "heat": "W/m^2"},
+            "mom": "kg*m^2/s", "heat": "W/m^2", "heatload": "J/m^2"},
 }
 _FIXED = {"s": "s", "deg": "deg", "one": "1", "rads": "rad/s", "text": "",
           "rad": "rad", "g": "g0", "index": "1"}
