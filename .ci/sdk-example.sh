@@ -92,6 +92,11 @@ passed=$((passed + ${ok:-0}))
 failed=$((failed + ${bad:-0}))
 [ "${ok:-0}" -gt 0 ] || { echo "FAIL: no example test ran"; failed=$((failed + 1)); }
 
+check "the plugin guide's example outputs are the staged program's" \
+	env NUTATE_PLUGIN_PATH="$examples:$plugindir" python3 \
+	tests/docs/check-outputs.py --program "$bin" --root "$root" \
+	docs/plugin-guide.md
+
 echo "=== install the examples next to the built-in plugins"
 check "meson install puts the examples into plugindir" \
 	sh -c "meson install -C '$examples' &&

@@ -1,6 +1,7 @@
 # Documentation that is generated from, or copied from, the code, checked
 # so that it cannot drift (suite 'docs'):
 #  - docs/config-reference.md is exactly `nutate describe --markdown`;
+#  - the README's table of plugins lists every plugin the build ships;
 #    regenerate it with `ninja -C build update-config-reference`;
 #  - every marked code block of docs/plugin-guide.md is a verbatim excerpt
 #    of the docs/examples/ file it names;
@@ -18,6 +19,11 @@ run_target('update-config-reference',
   command: [docs_sh, check_reference, nutate_exe, config_reference,
             '--update'],
   depends: plugin_targets)
+test('readme-plugin-table', docs_sh,
+  args: [files('check-plugin-table.sh'), nutate_exe,
+         meson.project_source_root() / 'README.md'],
+  env: {'NUTATE_PLUGIN_PATH': plugin_build_dir},
+  depends: plugin_targets, suite: 'docs')
 test('plugin-guide-code', find_program('python3'),
   args: [files('check-guide.py'),
          meson.project_source_root() / 'docs' / 'plugin-guide.md',
