@@ -53,8 +53,10 @@ static int fly(nutate_model *m, const char *config_name, int want_plot)
 	       res.rejected_steps, res.wall_time, info.output_dir);
 	int ok = rc == 0;
 	nutate_flight_clear(&res);
-	if (ok && want_plot)
-		return nt_cmd_plot_dir(info.output_dir, config_name);
+	/* a failed run is drawn too, from the rows it kept: where it went
+	 * wrong is what its user wants to see */
+	if (want_plot && nt_cmd_plot_dir(info.output_dir, config_name))
+		ok = 0;
 	return ok ? NT_EXIT_OK : NT_EXIT_FAILED;
 }
 

@@ -41,6 +41,15 @@ grep -q "using (\$10):(\$5) with lines lw 2 title 'dynamic pressure'" \
 	"$tmp/pick/trajectory.gp" && grep -q "title 'g-load (g0)'" \
 	"$tmp/pick/trajectory.gp" ||
 	fail "nutate plot: dynamic pressure and g-load not found by name"
+# A run that fails is drawn from the rows it kept, and says so; it still
+# exits 1.
+"$nutate" run "$config" -s 'policy.step=0.2 s' -s 'output.interval=0 s' \
+	-o "$tmp/unstable" --plot >/dev/null 2>&1
+[ $? -eq 1 ] || fail "run --plot of an unstable run does not exit 1"
+grep -q "^data = \"trajectory.partial.csv\"" "$tmp/unstable/trajectory.gp" &&
+	grep -q "incomplete: the rows of trajectory.partial.csv" \
+	"$tmp/unstable/trajectory.gp" ||
+	fail "an unstable run is not drawn from its partial trajectory"
 "$nutate" plot "$tmp/none" 2>/dev/null
 [ $? -eq 1 ] || fail "nutate plot of a directory without a run is not exit 1"
 

@@ -28,6 +28,7 @@ typedef struct plot_columns {
 	char unit[C_COUNT][24]; /* as the header gives them */
 	int drawn[C_COUNT];   /* an optional column with a value above 0 */
 	double max[C_COUNT];  /* the largest value of each column */
+	const char *file;     /* trajectory.csv, or the partial one */
 } plot_columns;
 
 /* Each header cell "name [unit]" (or "name") of line: its column. */
@@ -78,21 +79,33 @@ static void scan_optional(FILE *f, plot_columns *pc)
 	}
 }
 
-/* DIR/trajectory.csv's columns: 0, or -1 with err naming what is missing. */
+/* DIR/trajectory.csv's columns, or those of trajectory.partial.csv, the
+ * rows a failed or interrupted run kept: 0, or -1 with err naming what
+ * is missing. */
 static int read_columns(const char *dir, plot_columns *pc, nutate_error *err)
 {
-	char *path = xprintf("%s/trajectory.csv", dir);
-	FILE *f = fopen(path, "r");
+	static const char *const files[] = { "trajectory.csv",
+					      "trajectory.partial.csv" };
+	char *path = NULL;
+	FILE *f = NULL;
+	for (int i = 0; i < 2 && !f; i++) {
+		free(path);
+		path = xprintf("%s/%s", dir, files[i]);
+		f = fopen(path, "r");
+		pc->file = files[i];
+	}
 	char head[8192] = "";
 	if (!f) {
-		nutate_error_set(err, "cannot read %s: no trajectory to draw",
-				 path);
+		nutate_error_set(err, "cannot read %s/trajectory.csv: no "
+				 "trajectory to draw", dir);
 		free(path);
 		return -1;
 	}
 	if (!fgets(head, sizeof head, f))
 		head[0] = '\0';
+	const char *file = pc->file;
 	find_columns(head, pc);
+	pc->file = file;
 	scan_optional(f, pc);
 	fclose(f);
 	char missing[256] = "";
@@ -115,18 +128,18 @@ static void panel(FILE *f, const char *title, const char *x, const char *y)
 {
 	fputs("set title ", f);
 	nt_gnuplot_str(f, title);
-	fputs("\nset xlabel ", f);
+	fputs(" noenhanced\nset xlabel ", f);
 	nt_gnuplot_str(f, x);
 	fputs("\nset ylabel ", f);
 	nt_gnuplot_str(f, y);
 	fputc('\n', f);
 }
 
-static void start(FILE *f, const char *title)
+static void start(FILE *f, const char *title, const char *file)
 {
 	/* ($N) rather than N: an empty cell is then undefined and breaks
 	 * the line, a gap where the run gave no value */
-	fputs("# nutate's quick look at trajectory.csv; run gnuplot -e "
+	fputs("# nutate's quick look at a run; run gnuplot -e "
 	      "\"fmt='png'\" trajectory.gp\n"
 	      "if (!exists(\"fmt\")) fmt = 'png'\n"
 	      "if (fmt eq 'svg') set terminal svg size 1500,1000 dynamic "
@@ -135,8 +148,14 @@ static void start(FILE *f, const char *title)
 	      "set output 'trajectory.'.fmt\n"
 	      "set datafile separator ','\nset key top right noenhanced\n"
 	      "set grid\nset format y '%g'\n", f);
-	fputs("set multiplot layout 2,3 title ", f);
-	nt_gnuplot_strf(f, "%s", title);
+	fputs("data = ", f);
+	nt_gnuplot_str(f, file);
+	fputs("\nset multiplot layout 2,3 title ", f);
+	if (strcmp(file, "trajectory.csv") == 0)
+		nt_gnuplot_strf(f, "%s", title);
+	else /* the rows a run kept before it failed */
+		nt_gnuplot_strf(f, "%s (incomplete: the rows of %s)", title,
+				file);
 	fputs(" noenhanced\n", f);
 }
 
@@ -156,11 +175,11 @@ static void altitude_panels(FILE *f, const plot_columns *pc)
 	double kx = length_axis(pc, C_DOWN, "downrange", x, sizeof x);
 	panel(f, "altitude against downrange", x, y);
 	fprintf(f, "set yrange [0:*]\n"
-		"plot 'trajectory.csv' every ::1 using ($%d/%g):($%d/%g) "
+		"plot data every ::1 using ($%d/%g):($%d/%g) "
 		"with lines lw 2 notitle\n", pc->at[C_DOWN], kx, pc->at[C_ALT],
 		ky);
 	panel(f, "altitude against time", "time (s)", y);
-	fprintf(f, "plot 'trajectory.csv' every ::1 using ($%d):($%d/%g) "
+	fprintf(f, "plot data every ::1 using ($%d):($%d/%g) "
 		"with lines lw 2 notitle\nset yrange [*:*]\n", pc->at[C_TIME],
 		pc->at[C_ALT], ky);
 }
@@ -175,7 +194,7 @@ static void two_axes(FILE *f, const plot_columns *pc, int left, int right,
 	int t = pc->at[C_TIME], l = pc->at[left], r = pc->at[right];
 	if (pc->drawn[right]) {
 		fprintf(f, "set y2label '%s'; set y2tics; set ytics nomirror\n"
-			"plot 'trajectory.csv' every ::1 using ($%d):($%d) with "
+			"plot data every ::1 using ($%d):($%d) with "
 			"lines lw 2 title '%s', '' every ::1 using ($%d):($%d > 0 "
 			"? $%d : NaN) axes x1y2 with lines lw 2 title '%s'\n"
 			"unset y2label; unset y2tics; set ytics mirror\n",
@@ -184,13 +203,13 @@ static void two_axes(FILE *f, const plot_columns *pc, int left, int right,
 	}
 	fputs("set title ", f);
 	nt_gnuplot_str(f, missing);
-	fprintf(f, "\nplot 'trajectory.csv' every ::1 using ($%d):($%d) "
+	fprintf(f, " noenhanced\nplot data every ::1 using ($%d):($%d) "
 		"with lines lw 2 notitle\n", t, l);
 }
 
 static void write_script(FILE *f, const char *title, const plot_columns *pc)
 {
-	start(f, title);
+	start(f, title, pc->file);
 	altitude_panels(f, pc);
 	char y[64];
 	snprintf(y, sizeof y, "speed (%s)", pc->unit[C_SPEED]);
@@ -207,14 +226,14 @@ static void write_script(FILE *f, const char *title, const plot_columns *pc)
 				 : "dynamic pressure (g-load: add g_load to "
 				   "[output] columns)");
 	panel(f, "total angle of attack", "time (s)", "angle of attack (deg)");
-	fprintf(f, "plot 'trajectory.csv' every ::1 using ($%d):($%d) with "
+	fprintf(f, "plot data every ::1 using ($%d):($%d) with "
 		"lines lw 2 notitle\n", pc->at[C_TIME], pc->at[C_ALPHA]);
 	panel(f, "body rates (the spin on the right axis)", "time (s)",
 	      "omega2, omega3 (rad/s)");
 	int t = pc->at[C_TIME];
 	fprintf(f, "set y2label 'omega1 (rad/s)'\nset y2tics\n"
 		"set ytics nomirror\n"
-		"plot 'trajectory.csv' every ::1 using ($%d):($%d) with lines "
+		"plot data every ::1 using ($%d):($%d) with lines "
 		"title 'omega2', '' every ::1 using ($%d):($%d) with lines "
 		"title 'omega3', '' every ::1 using ($%d):($%d) axes x1y2 with "
 		"lines lw 2 title 'omega1'\n", t, pc->at[C_W2], t, pc->at[C_W3],
