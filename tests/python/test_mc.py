@@ -50,6 +50,10 @@ def test_arrays_and_statistics(mc_config, program_mc):
     for section, values in want.items():
         for key, v in values.items():
             got = c.summary[section][key]
+            if (section, key) == ("provenance", "date"):
+                # the two campaigns may straddle a second
+                assert type(got) is type(v) and len(got) == len(v)
+                continue
             if isinstance(v, tuple):
                 assert np.array_equal(got[0], v[0]) and got[1] == v[1]
             else:
