@@ -2,7 +2,7 @@
  * (its appendix's "abc" and two-block message, the empty message, a
  * million 'a'), fed whole and in pieces of every size; and a file's
  * digest against the coreutils sha256sum of the same file when it is
- * installed. */
+ * installed; the processor's SHA instructions against the plain C. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -95,12 +95,56 @@ static void against_sha256sum(void **state)
 	unlink(path);
 }
 
+/* The processor's SHA instructions, where nt_sha256_init takes them,
+ * give the plain C compression's digests: random messages of every length
+ * up to 1,100 bytes, whole and in random pieces; and the vectors through
+ * the plain compression. */
+static void both_compressions(void **state)
+{
+	(void)state;
+	if (!nt_sha256_accelerated())
+		print_message("no SHA instructions here: the plain compression "
+			      "on both sides\n");
+	unsigned char msg[1100];
+	uint64_t x = 0x9e3779b97f4a7c15ull;
+	for (size_t len = 0; len <= sizeof msg; len += 1 + len / 16) {
+		for (size_t i = 0; i < len; i++) {
+			x = x * 6364136223846793005ull + 1442695040888963407ull;
+			msg[i] = (unsigned char)(x >> 56);
+		}
+		nt_sha256 a, b;
+		char ha[65], hb[65];
+		nt_sha256_init(&a);
+		nt_sha256_init_plain(&b);
+		nt_sha256_add(&b, msg, len);
+		for (size_t k = 0; k < len;) {
+			x = x * 6364136223846793005ull + 1442695040888963407ull;
+			size_t n = 1 + (size_t)(x >> 33) % 150;
+			n = n < len - k ? n : len - k;
+			nt_sha256_add(&a, msg + k, n);
+			k += n;
+		}
+		nt_sha256_hex(&a, ha);
+		nt_sha256_hex(&b, hb);
+		assert_string_equal(ha, hb);
+	}
+	for (size_t i = 0; i < sizeof vectors / sizeof *vectors; i++) {
+		nt_sha256 s;
+		char hex[65];
+		nt_sha256_init_plain(&s);
+		nt_sha256_add(&s, vectors[i].text, strlen(vectors[i].text));
+		nt_sha256_hex(&s, hex);
+		assert_string_equal(hex, vectors[i].hex);
+	}
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(known_vectors),
 		cmocka_unit_test(a_million_a),
 		cmocka_unit_test(against_sha256sum),
+		cmocka_unit_test(both_compressions),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -25,7 +25,7 @@ static uint32_t rotr(uint32_t x, int n)
 	return (x >> n) | (x << (32 - n));
 }
 
-static void compress(uint32_t h[8], const unsigned char *p)
+static void compress_one(uint32_t h[8], const unsigned char *p)
 {
 	uint32_t w[64];
 	for (int t = 0; t < 16; t++)
@@ -52,6 +52,72 @@ static void compress(uint32_t h[8], const unsigned char *p)
 	h[4] += e, h[5] += f, h[6] += g, h[7] += k;
 }
 
+static void compress_c(uint32_t h[8], const unsigned char *p, size_t n)
+{
+	for (; n; n--, p += 64)
+		compress_one(h, p);
+}
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <cpuid.h>
+#include <immintrin.h>
+
+/* The same compression with the SHA extensions (Intel's SHA-NI, AMD since
+ * Zen): four rounds of the message schedule and of the state at a time
+ * (sha256msg1/msg2, sha256rnds2), the state held as ABEF and CDGH. */
+__attribute__((target("sha,sse4.1"))) static void
+compress_ni(uint32_t h[8], const unsigned char *p, size_t n)
+{
+	const __m128i bswap = _mm_set_epi64x(0x0c0d0e0f08090a0bll,
+					     0x0405060700010203ll);
+	__m128i dcba = _mm_loadu_si128((const __m128i *)&h[0]);
+	__m128i hgfe = _mm_loadu_si128((const __m128i *)&h[4]);
+	__m128i cdab = _mm_shuffle_epi32(dcba, 0xb1);
+	__m128i efgh = _mm_shuffle_epi32(hgfe, 0x1b);
+	__m128i abef = _mm_alignr_epi8(cdab, efgh, 8);
+	__m128i cdgh = _mm_blend_epi16(efgh, cdab, 0xf0);
+	for (; n; n--, p += 64) {
+		__m128i abef0 = abef, cdgh0 = cdgh, w[4];
+		for (int i = 0; i < 16; i++) {
+			__m128i wi;
+			if (i < 4) {
+				wi = _mm_shuffle_epi8(_mm_loadu_si128(
+					(const __m128i *)(p + 16 * i)), bswap);
+			} else {
+				/* W[t-16] + s0(W[t-15]) + W[t-7], then s1 */
+				__m128i x = _mm_sha256msg1_epu32(w[i % 4],
+								 w[(i + 1) % 4]);
+				x = _mm_add_epi32(x, _mm_alignr_epi8(
+					w[(i + 3) % 4], w[(i + 2) % 4], 4));
+				wi = _mm_sha256msg2_epu32(x, w[(i + 3) % 4]);
+			}
+			w[i % 4] = wi;
+			__m128i k = _mm_add_epi32(wi, _mm_loadu_si128(
+				(const __m128i *)&K[4 * i]));
+			cdgh = _mm_sha256rnds2_epu32(cdgh, abef, k);
+			abef = _mm_sha256rnds2_epu32(abef, cdgh,
+						     _mm_shuffle_epi32(k, 0x0e));
+		}
+		abef = _mm_add_epi32(abef, abef0);
+		cdgh = _mm_add_epi32(cdgh, cdgh0);
+	}
+	__m128i feba = _mm_shuffle_epi32(abef, 0x1b);
+	__m128i dchg = _mm_shuffle_epi32(cdgh, 0xb1);
+	_mm_storeu_si128((__m128i *)&h[0], _mm_blend_epi16(feba, dchg, 0xf0));
+	_mm_storeu_si128((__m128i *)&h[4], _mm_alignr_epi8(dchg, feba, 8));
+}
+
+/* The processor's SHA extensions and SSE4.1 (CPUID leaf 7 EBX bit 29,
+ * leaf 1 ECX bit 19). */
+static int has_sha_ni(void)
+{
+	unsigned a, b, c, d;
+	if (!__get_cpuid_count(7, 0, &a, &b, &c, &d) || !(b & 1u << 29))
+		return 0;
+	return __get_cpuid(1, &a, &b, &c, &d) && (c & 1u << 19);
+}
+#endif
+
 void nt_sha256_init(nt_sha256 *s)
 {
 	static const uint32_t h0[8] = { 0x6a09e667, 0xbb67ae85, 0x3c6ef372,
@@ -60,21 +126,43 @@ void nt_sha256_init(nt_sha256 *s)
 	memcpy(s->h, h0, sizeof h0);
 	s->bytes = 0;
 	s->used = 0;
+	s->compress = compress_c;
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+	if (has_sha_ni())
+		s->compress = compress_ni;
+#endif
+}
+
+void nt_sha256_init_plain(nt_sha256 *s)
+{
+	nt_sha256_init(s);
+	s->compress = compress_c;
+}
+
+int nt_sha256_accelerated(void)
+{
+	nt_sha256 s;
+	nt_sha256_init(&s);
+	return s.compress != compress_c;
 }
 
 void nt_sha256_add(nt_sha256 *s, const void *data, size_t len)
 {
 	const unsigned char *p = data;
 	s->bytes += len;
-	while (len) {
+	if (s->used) { /* fill the block begun */
 		size_t n = 64 - s->used < len ? 64 - s->used : len;
 		memcpy(s->block + s->used, p, n);
 		s->used += n, p += n, len -= n;
-		if (s->used == 64) {
-			compress(s->h, s->block);
-			s->used = 0;
-		}
+		if (s->used < 64)
+			return;
+		s->compress(s->h, s->block, 1);
+		s->used = 0;
 	}
+	s->compress(s->h, p, len / 64); /* whole blocks in place */
+	p += len / 64 * 64;
+	memcpy(s->block, p, len % 64);
+	s->used = len % 64;
 }
 
 void nt_sha256_hex(nt_sha256 *s, char hex[65])

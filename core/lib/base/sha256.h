@@ -11,9 +11,17 @@ typedef struct nt_sha256 {
 	uint64_t bytes;      /* hashed so far */
 	unsigned char block[64];
 	size_t used;         /* bytes in block */
+	/* the compression of n blocks: the processor's SHA instructions
+	 * where it has them (x86-64), else FIPS 180-4 in plain C */
+	void (*compress)(uint32_t h[8], const unsigned char *p, size_t n);
 } nt_sha256;
 
 void nt_sha256_init(nt_sha256 *s);
+/* The same with the plain C compression whatever the processor has (the
+ * tests compare the two). */
+void nt_sha256_init_plain(nt_sha256 *s);
+/* 1 when nt_sha256_init takes the processor's SHA instructions. */
+int nt_sha256_accelerated(void);
 void nt_sha256_add(nt_sha256 *s, const void *data, size_t len);
 /* The digest as 64 lowercase hex digits and a NUL, into hex. */
 void nt_sha256_hex(nt_sha256 *s, char hex[65]);
