@@ -16,6 +16,15 @@ int nt_cmd_check(int argc, char **argv);
 int nt_cmd_plugins(int argc, char **argv);
 int nt_cmd_describe(int argc, char **argv);
 int nt_cmd_plot(int argc, char **argv);
+/* Fly m as `nutate run` does: the impact and events on stdout, its files
+ * in its [output] directory, with want_plot the quick look; the exit
+ * status (cmd_run.c). */
+int nt_cli_fly(nutate_model *m, const char *config_name, int want_plot);
+/* `nutate mc CONFIG --replay I`: run I of the campaign alone, as a plain
+ * run with its trajectory (cmd_mc_replay.c). */
+int nt_cli_mc_replay(const char *config, const char *const *sets, size_t n,
+		     unsigned long long run, const char *output_dir,
+		     int verbose);
 /* The quick look of DIR/trajectory.csv, titled title (run --plot too). */
 int nt_cmd_plot_dir(const char *dir, const char *title);
 int nt_cmd_regress(int argc, char **argv); /* argv after "regress" */

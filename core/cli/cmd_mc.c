@@ -22,58 +22,104 @@ static int usage_error(const char *fmt, const char *arg)
 }
 
 
-int nt_cmd_mc(int argc, char **argv)
+/* A run number: digits only, below 2^63. */
+static int parse_run(const char *s, unsigned long long *out)
 {
-	const char *file = NULL, *sets[MAX_ARGS];
-	nt_mc_options o = { .plot = 1, .progress = isatty(2), .overrides = sets,
-			    .log = stderr, .out = stdout,
-			    .stop = &nt_cli_stop };
-	int use_mpi = 1, verbose = 0;
+	if (!*s || strspn(s, "0123456789") != strlen(s) || strlen(s) > 18)
+		return -1;
+	*out = strtoull(s, NULL, 10);
+	return 0;
+}
+
+/* What the command line asks for. */
+typedef struct mc_args {
+	const char *file, *sets[MAX_ARGS];
+	nt_mc_options o;
+	int use_mpi, verbose, replay;
+	unsigned long long replay_run;
+} mc_args;
+
+/* A count option's value into *out: 0, or the usage error's status. */
+static int count_arg(const char *flag, const char *v, unsigned long long max,
+		     const char *what, unsigned long long *out)
+{
+	if (nt_cli_count(v, max, out) == 0)
+		return 0;
+	char fmt[160];
+	snprintf(fmt, sizeof fmt, "%s '%%s': expected %s", flag, what);
+	return usage_error(fmt, v);
+}
+
+/* argv into *m: 0, or the usage error's exit status. */
+static int parse_args(int argc, char **argv, mc_args *m)
+{
+	nt_mc_options *o = &m->o;
+	unsigned long long v;
 	for (int i = 0; i < argc; i++) {
 		const char *a = argv[i];
-		int more = i + 1 < argc;
-		unsigned long long v;
+		int more = i + 1 < argc, rc = 0;
 		if (strcmp(a, "-n") == 0 && more) {
-			if (nt_cli_count(argv[++i], 100000000, &v))
-				return usage_error("-n '%s': expected a number "
-						   "of runs from 1 to 1e8",
-						   argv[i]);
-			o.runs = (size_t)v;
+			rc = count_arg(a, argv[++i], 100000000, "a number of "
+				       "runs from 1 to 1e8", &v);
+			o->runs = (size_t)v;
 		} else if (strcmp(a, "-j") == 0 && more) {
-			if (nt_cli_count(argv[++i], 4096, &v))
-				return usage_error("-j '%s': expected a number "
-						   "of workers >= 1", argv[i]);
-			o.workers = (unsigned)v;
+			rc = count_arg(a, argv[++i], 4096, "a number of "
+				       "workers >= 1", &v);
+			o->workers = (unsigned)v;
 		} else if (strcmp(a, "--chunk") == 0 && more) {
-			if (nt_cli_count(argv[++i], 1000000, &v))
-				return usage_error("--chunk '%s': expected a "
-						   "number of runs >= 1",
-						   argv[i]);
-			o.chunk = (size_t)v;
+			rc = count_arg(a, argv[++i], 1000000, "a number of "
+				       "runs >= 1", &v);
+			o->chunk = (size_t)v;
 		} else if (strcmp(a, "-o") == 0 && more) {
-			o.output_dir = argv[++i];
+			o->output_dir = argv[++i];
 		} else if (strcmp(a, "-s") == 0 && more &&
-			   o.n_overrides < MAX_ARGS) {
-			sets[o.n_overrides++] = argv[++i];
+			   o->n_overrides < MAX_ARGS) {
+			m->sets[o->n_overrides++] = argv[++i];
+		} else if (strcmp(a, "--replay") == 0 && more) {
+			m->replay = 1;
+			if (parse_run(argv[++i], &m->replay_run))
+				rc = usage_error("--replay '%s': expected a "
+						 "run number from mc.csv (0, "
+						 "1, ...)", argv[i]);
 		} else if (strcmp(a, "--resume") == 0) {
-			o.resume = 1;
+			o->resume = 1;
 		} else if (strcmp(a, "--force") == 0) {
-			o.force = 1;
+			o->force = 1;
 		} else if (strcmp(a, "--no-plot") == 0) {
-			o.plot = 0;
+			o->plot = 0;
 		} else if (strcmp(a, "--no-mpi") == 0) {
-			use_mpi = 0;
+			m->use_mpi = 0;
 		} else if (strcmp(a, "-v") == 0) {
-			verbose = 1;
-		} else if (a[0] != '-' && !file) {
-			file = a;
+			m->verbose = 1;
+		} else if (a[0] != '-' && !m->file) {
+			m->file = a;
 		} else {
-			return usage_error("unexpected argument '%s'", a);
+			rc = usage_error("unexpected argument '%s'", a);
 		}
+		if (rc)
+			return rc;
 	}
-	if (!file)
+	if (!m->file)
 		return usage_error("%s", "needs a CONFIG file with a "
 				   "[dispersion] section");
+	return 0;
+}
+
+int nt_cmd_mc(int argc, char **argv)
+{
+	mc_args m = { .use_mpi = 1 };
+	m.o = (nt_mc_options){ .plot = 1, .progress = isatty(2),
+			       .overrides = m.sets, .log = stderr,
+			       .out = stdout, .stop = &nt_cli_stop };
+	int bad = parse_args(argc, argv, &m);
+	if (bad)
+		return bad;
+	nt_mc_options o = m.o;
+	const char *file = m.file;
+	int use_mpi = m.use_mpi, verbose = m.verbose;
+	if (m.replay)
+		return nt_cli_mc_replay(file, m.sets, o.n_overrides,
+					m.replay_run, o.output_dir, verbose);
 	nutate_error err = { 0 };
 	int rank = 0;
 #ifdef NT_HAVE_MPI

@@ -28,7 +28,7 @@ static void print_impact(const nutate_flight *res, int imperial)
 		       res->events[i].env.altitude / f, l);
 }
 
-static int fly(nutate_model *m, const char *config_name, int want_plot)
+int nt_cli_fly(nutate_model *m, const char *config_name, int want_plot)
 {
 	nutate_model_info info;
 	nutate_model_info_get(m, &info);
@@ -73,7 +73,7 @@ int nt_cmd_run(int argc, char **argv)
 	if (doc && nutate_model_new(&m, ctx, doc, &err))
 		fprintf(stderr, "nutate: %s\n", err.msg);
 	else if (doc)
-		rc = fly(m, run_args_name(&a), a.plot);
+		rc = nt_cli_fly(m, run_args_name(&a), a.plot);
 	nutate_model_free(m);
 	nutate_doc_free(doc);
 	nutate_context_free(ctx);

@@ -59,6 +59,9 @@ static const nt_cli_option mc_options[] = {
 	  NULL },
 	{ "--force", NULL, "replace the campaign DIR holds (without it, "
 	  "nutate mc refuses to)", NULL },
+	{ "--replay", "I", "fly run I of mc.csv alone, as nutate run does: "
+	  "its trajectory and summary in DIR (default the config's), after "
+	  "the nutate run command that flies it", NULL },
 	{ "--no-plot", NULL, "write footprint.gp, do not run gnuplot", NULL },
 	{ "--no-mpi", NULL, "in an MPI build, do not join an MPI job", NULL },
 	{ "--chunk", "K", "runs a round per rank (default 1024)", NULL },

@@ -69,7 +69,7 @@ if command -v bash >/dev/null 2>&1; then
 		comp "$1" "$2" run x.ini --set atmosphere.densi' _ \
 		"$tmp/completion" "$nutate")
 	want="mc
---runs --resume
+--runs --resume --replay
 exponential
 initial.speed=
 atmosphere.density0="

@@ -56,3 +56,8 @@ test('mc-hostile',
   args: [nutate_exe.full_path()],
   env: mc_test_env, depends: [nutate_exe, plugin_targets], suite: 'mc',
   timeout: 300)
+# nutate mc --replay I: run I alone, where mc.csv says it lands.
+test('mc-replay', find_program('sh'),
+  args: [files('replay.sh'), nutate_exe,
+         meson.project_source_root() / 'configs/mc/steep-low.ini'],
+  env: mc_test_env, depends: [nutate_exe, plugin_targets], suite: 'mc')

@@ -149,6 +149,15 @@ void nt_mc_mpi_end(nt_mc_comm *c);
  * plugins; *n gets the number of dispersed values. */
 int nt_mc_check(const nutate_model *m, size_t *n, nutate_error *err);
 
+/* The overrides that make run `run` of the campaign of doc (its
+ * [dispersion]) a plain run: "section.key=VALUE UNIT", one per dispersed
+ * key (a vector's components joined), as mc.csv's values apply them;
+ * NUL-separated in *text (the caller frees it), *n of them.  NT_EINVAL
+ * with err for a bad or missing [dispersion]. */
+int nt_mc_run_overrides(const nutate_doc *doc, const nutate_context *ctx,
+			uint64_t run, char **text, size_t *n,
+			nutate_error *err);
+
 /* The `nutate mc` command (cmd_mc.c): argv after "mc". */
 int nt_cmd_mc(int argc, char **argv);
 
