@@ -373,17 +373,17 @@ def callgrind_section(results):
 
     # 1. nutate's step, inclusive.
     fly = inclusive(inc, "fly")
-    attempt = inclusive(inc, "attempt")
+    attempt = inclusive(inc, "sim_attempt")
     rhs = inclusive(inc, "rhs")
     parts = [
         ("the whole flight (`fly`), per step", fly),
-        ("RK4 steps, event re-steps included (`attempt` -> `rk4.c:step`)",
+        ("RK4 steps, event re-steps included (`sim_attempt` -> `rk4.c:step`)",
          attempt),
         ("of which %.2f evaluations through the framework (`rhs`)" %
          (ev_n / st_n), rhs),
         ("of which `nt_rates_eval` (physics.c with both plugin calls)",
          inclusive(inc, "nt_rates_eval")),
-        ("checks after each step (`fly` minus `attempt`: guards' "
+        ("checks after each step (`fly` minus `sim_attempt`: guards' "
          "environment, `diverged`, output, formulation check)",
          fly - attempt),
         ("`nt_environment_eval` wherever called (rhs and step checks)",
@@ -391,7 +391,7 @@ def callgrind_section(results):
         ("`nt_geodetic_from_fixed` (latitude, longitude, altitude)",
          inclusive(inc, "nt_geodetic_from_fixed")),
         ("`to_canonical` (simulation.c and the formulation's)",
-         inclusive(inc, "to_canonical")),
+         inclusive(inc, "sim_to_canonical")),
     ]
     glines = ["| nutate, `-s 'output.interval=1000 s'` (inclusive) | "
               "instructions per step | per evaluation |", "|---|---:|---:|"]
@@ -469,7 +469,7 @@ def callgrind_section(results):
         "libm_n": libm(an) / ev_n, "libm_m": libm(am) / ev_m,
         "calls_n": sum(cn.values()) / ev_n, "calls_m": sum(cm.values()) / ev_m,
         "geodetic_eval": inclusive(inc, "nt_geodetic_from_fixed") / ev_n,
-        "canon_eval": inclusive(inc, "to_canonical") / ev_n,
+        "canon_eval": inclusive(inc, "sim_to_canonical") / ev_n,
         "mono_eval": (sum(am.values()) - am.get("monolithic.c", 0)) / ev_m,
         "evals_per_step": ev_n / st_n,
         "rows": per["nutate"][3] - per["nutate-quiet"][3],
@@ -630,42 +630,43 @@ def overhead_analysis(f):
         "* **The evaluations, about %.0f%%:** one evaluation through "
         "`rhs()` costs %s instructions against %s for the loop's inlined "
         "right-hand side (the same physics). The difference is the "
-        "environment the plugin ABI hands out, computed whether the models "
-        "use it or not: every evaluation computes the geodetic latitude and "
-        "longitude (`nt_geodetic_from_fixed`, %s instructions per "
-        "evaluation, two `atan2` and a `hypot`; the exponential atmosphere "
-        "reads only the altitude) and the planet-rotation transform "
-        "(`earth.c`, a `sincos` of zero on this non-rotating earth), fills "
-        "the plugins' query structs and checks every plugin output for "
-        "finiteness, and maps the state to the canonical one and back "
-        "(`to_canonical` %s per evaluation, with a finiteness check of the "
-        "state; the formulation's `derivative` copies again). `atan2` is "
+        "framework around it: the plugins' query structs filled and every "
+        "plugin output checked for finiteness, the planet-rotation "
+        "transform (`earth.c`, a `sincos` of zero on this non-rotating "
+        "earth), and the state mapped to the canonical one and back "
+        "(`sim_to_canonical`, %s per evaluation, with a finiteness check "
+        "of the state; the formulation's `derivative` copies again). The "
+        "geodetic latitude and longitude are computed only for plugins "
+        "that read them (`nt_geodetic_from_fixed`: %s per evaluation "
+        "here; the exponential atmosphere reads the altitude). `atan2` is "
         "called %.2f times per evaluation against %.2f, `hypot` %.2f "
         "against %.2f. The plugin calls themselves are cheap: all three "
         "plugins' own code is %s instructions per step." % (
             100 * ev_extra / extra, fmt(f["per_eval_n"]),
-            fmt(f["mono_eval"]), fmt(f["geodetic_eval"]),
-            fmt(f["canon_eval"]), c.get("atan2", 0), cm.get("atan2", 0),
+            fmt(f["mono_eval"]), fmt(f["canon_eval"]),
+            fmt(f["geodetic_eval"]), c.get("atan2", 0), cm.get("atan2", 0),
             c.get("hypot", 0), cm.get("hypot", 0), fmt(plug)),
         "* **The checks after each step, about %.0f%%:** %s instructions "
         "per step where the loop computes one altitude (a `sqrt`). To test "
         "its guards (100,000 ft and the ground, both altitudes) the core "
-        "evaluates the whole environment at every step's end: "
-        "`to_canonical`, the geodetic position, the north-east-down axes, "
-        "the flight-path and Euler angles (an `asin` and two more `atan2`) "
-        "and the atmosphere plugin; `diverged()` maps the state to "
-        "canonical once more." % (100 * f["checks"] / extra,
+        "maps the state to canonical at every step's end and computes the "
+        "position-and-attitude part of the environment "
+        "(`nt_environment_guards`: the geodetic altitude, the "
+        "north-east-down axes, the flight-path and Euler angles), the "
+        "atmosphere only for guards on air data; `diverged()` maps the "
+        "state to canonical once more." % (100 * f["checks"] / extra,
                                   fmt(f["checks"])),
         "* **The trajectory rows** of the configured 1 s interval add %s "
         "instructions per step on top (formatting each row's numbers); the "
         "loop writes nothing." % fmt(f["rows"]),
         "",
-        "What would close most of the gap, none of it in the plugin ABI's "
-        "shape: compute latitude and longitude only for plugins or guards "
-        "that read them (the thesis' models need the altitude, `|P| - R` "
-        "on a sphere), test altitude and time guards from the position "
-        "without the full environment, and skip the Euler angles and NED "
-        "axes except for output rows.",
+        "What would close more of the gap, none of it in the plugin ABI's "
+        "shape: test altitude and time guards from the position alone "
+        "(`|P| - R` on a sphere) without the axes and angles, compute the "
+        "Euler angles and NED axes only for output rows, map the state to "
+        "canonical once per step for the guards and `diverged()` together, "
+        "and check plugin outputs for finiteness once per evaluation "
+        "rather than per field.",
     ]
     return "\n".join(out)
 
