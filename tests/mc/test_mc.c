@@ -184,6 +184,27 @@ static void test_small_campaign(void **state)
 	assert_non_null(strstr(gp, "3-sigma ellipse"));
 	assert_non_null(strstr(gp, "CEP90 about the nominal"));
 	free(gp);
+	/* The histograms: each of the four blocks counts the 20 ok runs. */
+	snprintf(path, sizeof path, "%s/histograms.dat", d1);
+	char *hist = slurp(path);
+	assert_non_null(hist);
+	int blocks = 0;
+	for (char *b = strstr(hist, "# index "); b;
+	     b = strstr(b + 1, "# index ")) {
+		long total = 0;
+		for (char *l = strchr(b, '\n') + 1; *l && *l != '\n';
+		     l = strchr(l, '\n') + 1) {
+			double center;
+			long count;
+			assert_int_equal(sscanf(l, "%lf %ld", &center, &count),
+					 2);
+			total += count;
+		}
+		assert_int_equal(total, 20);
+		blocks++;
+	}
+	assert_int_equal(blocks, 4);
+	free(hist);
 
 	/* -j 2, and rounds of 3 runs: the same files. */
 	assert_int_equal(mc(campaign, "j2", 20, 2, 3, 0, NULL, 0, &err), 0);
@@ -193,6 +214,8 @@ static void test_small_campaign(void **state)
 	assert_same_file(d1, d2, "mc-summary.ini");
 	assert_same_file(d1, d2, "footprint.dat");
 	assert_same_file(d1, d2, "footprint.gp");
+	assert_same_file(d1, d2, "histograms.dat");
+	assert_same_file(d1, d2, "histograms.gp");
 }
 
 static void test_resume(void **state)

@@ -145,8 +145,9 @@ static char *undated(char *text)
 static void assert_same_files(const char *a, const char *b)
 {
 	static const char *const files[] = { "mc.csv", "mc-summary.ini",
-					     "footprint.dat", "footprint.gp" };
-	for (size_t i = 0; i < 4; i++) {
+					     "footprint.dat", "footprint.gp",
+					     "histograms.dat", "histograms.gp" };
+	for (size_t i = 0; i < sizeof files / sizeof *files; i++) {
 		char pa[300], pb[300];
 		snprintf(pa, sizeof pa, "%s/%s/%s", tmp, a, files[i]);
 		snprintf(pb, sizeof pb, "%s/%s/%s", tmp, b, files[i]);

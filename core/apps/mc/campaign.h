@@ -129,6 +129,10 @@ void mc_print_summary(const campaign *cp, const mc_results *r, double wall);
 
 int mc_write_footprint(const campaign *cp, const mc_results *r,
 		       nutate_error *err);
+/* histograms.dat and histograms.gp: impact time, speed, downrange and
+ * crossrange of the ok runs in bins (mc_hist.c). */
+int mc_write_histograms(const campaign *cp, const mc_results *r,
+			nutate_error *err);
 /* No impact to plot: no stale plot of an earlier campaign either. */
 void mc_remove_footprint(const campaign *cp);
 /* Run gnuplot on footprint.gp, when it is found; notes on cp->log.

@@ -181,7 +181,8 @@ static int finish_files(campaign *cp, double wall, nutate_error *err)
 	if (!rc && !res.n_ok)
 		mc_remove_footprint(cp);
 	if (rc || mc_write_summary(cp, &res, err) ||
-	    (res.n_ok && mc_write_footprint(cp, &res, err))) {
+	    (res.n_ok && (mc_write_footprint(cp, &res, err) ||
+			  mc_write_histograms(cp, &res, err)))) {
 		if (!err->msg[0])
 			nutate_error_set(err, "out of memory");
 		mc_results_free(&res);
@@ -192,8 +193,8 @@ static int finish_files(campaign *cp, double wall, nutate_error *err)
 	if (cp->opt->plot && res.n_ok)
 		mc_plot(cp, &plotted);
 	fprintf(cp->out, "wrote %s, %s/mc-summary.ini%s%s\n", cp->csv_path,
-		cp->dir, res.n_ok ? ", footprint.gp" : "",
-		plotted ? " and footprint.svg" : "");
+		cp->dir, res.n_ok ? ", footprint.gp, histograms.gp" : "",
+		plotted ? " and their .svg and .png" : "");
 	int status = 0;
 	if (res.n_rows < cp->runs) {
 		fprintf(cp->log, "nutate: mc: interrupted: %zu of %zu runs are "

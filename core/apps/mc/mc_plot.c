@@ -1,16 +1,15 @@
 /* mc_plot.c - the impact footprint: footprint.dat (the points, the
- * ellipse and the CEP circles), footprint.gp (its gnuplot script) and
- * footprint.svg, when gnuplot is found (see mc.h, docs/monte-carlo.md). */
+ * ellipse and the CEP circles), footprint.gp (its gnuplot script), and
+ * when gnuplot is found footprint.svg and .png with the histograms'
+ * (mc_hist.c) beside them (see mc.h, docs/monte-carlo.md). */
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/types.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include "campaign.h"
+#include "gnuplot.h"
 #include "strlist.h"
 
 /* "X Y\n", each with `decimals` ("%.*f"): one point of a data block,
@@ -126,10 +125,14 @@ static void write_gp(FILE *g, const campaign *cp, const mc_results *r,
 	int ell = !isnan(s->semi_major), nom = r->has_nominal;
 	double mx = s->mean[0], my = s->mean[1];
 	fprintf(g, "# nutate mc: the impact footprint of mc.csv; run "
-		"'gnuplot footprint.gp' in this directory\n");
-	fprintf(g, "set terminal svg size 900,760 dynamic enhanced font "
-		"'Helvetica,12' background rgb 'white'\n"
-		"set output 'footprint.svg'\nset title ");
+		"'gnuplot footprint.gp' in this directory (or gnuplot -e "
+		"\"fmt='png'\" footprint.gp)\n"
+		"if (!exists(\"fmt\")) fmt = 'svg'\n"
+		"if (fmt eq 'png') set terminal pngcairo size 900,760 enhanced "
+		"font 'Sans,11' background rgb 'white'; else set terminal svg "
+		"size 900,760 dynamic enhanced font 'Helvetica,12' background "
+		"rgb 'white'\n"
+		"set output 'footprint.'.fmt\nset title ");
 	char title[600];
 	snprintf(title, sizeof title, "%s: %zu impacts of %zu runs (seed "
 		 "%llu)", cp->config, r->n_ok, cp->runs,
@@ -217,69 +220,40 @@ int mc_write_footprint(const campaign *cp, const mc_results *r,
 
 void mc_remove_footprint(const campaign *cp)
 {
-	static const char *const names[] = { "footprint.dat", "footprint.gp",
-					     "footprint.svg" };
-	for (size_t i = 0; i < 3; i++) {
+	static const char *const names[] = {
+		"footprint.dat", "footprint.gp", "footprint.svg",
+		"footprint.png", "histograms.dat", "histograms.gp",
+		"histograms.svg", "histograms.png" };
+	for (size_t i = 0; i < sizeof names / sizeof *names; i++) {
 		char *p = xprintf("%s/%s", cp->dir, names[i]);
 		remove(p);
 		free(p);
 	}
 }
 
-static int have_program(const char *name)
-{
-	const char *path = getenv("PATH");
-	if (!path)
-		return 0;
-	char *p = xstrdup(path), *save = NULL;
-	int found = 0;
-	for (char *d = strtok_r(p, ":", &save); d && !found;
-	     d = strtok_r(NULL, ":", &save)) {
-		char *f = xprintf("%s/%s", *d ? d : ".", name);
-		found = access(f, X_OK) == 0;
-		free(f);
-	}
-	free(p);
-	return found;
-}
-
-static int run_gnuplot(const char *dir)
-{
-	fflush(NULL);
-	pid_t pid = fork();
-	if (pid < 0)
-		return -1;
-	if (pid == 0) {
-		if (chdir(dir) == 0 &&
-		    freopen("footprint-gnuplot.log", "w", stderr) &&
-		    freopen("/dev/null", "w", stdout))
-			execlp("gnuplot", "gnuplot", "footprint.gp",
-			       (char *)NULL);
-		_exit(127);
-	}
-	int st = 0;
-	while (waitpid(pid, &st, 0) < 0 && errno == EINTR)
-		;
-	int ok = WIFEXITED(st) && WEXITSTATUS(st) == 0;
-	if (ok) {
-		char *log = xprintf("%s/footprint-gnuplot.log", dir);
-		remove(log);
-		free(log);
-	}
-	return ok ? 0 : -1;
-}
-
 void mc_plot(const campaign *cp, int *plotted)
 {
 	*plotted = 0;
-	if (!have_program("gnuplot")) {
-		fprintf(cp->log, "nutate: mc: gnuplot not found: the plot is "
-			"skipped (run 'gnuplot footprint.gp' in %s later)\n",
-			cp->dir);
+	if (!nt_gnuplot_found()) {
+		fprintf(cp->log, "nutate: mc: gnuplot not found: the plots are "
+			"skipped (run 'gnuplot footprint.gp' and 'gnuplot "
+			"histograms.gp' in %s later)\n", cp->dir);
 		return;
 	}
-	*plotted = run_gnuplot(cp->dir) == 0;
-	if (!*plotted)
-		fprintf(cp->log, "nutate: mc: gnuplot failed, see "
-			"%s/footprint-gnuplot.log\n", cp->dir);
+	static const char *const scripts[] = { "footprint.gp",
+					       "histograms.gp" };
+	static const char *const fmts[] = { "svg", "png" };
+	char *log = xprintf("%s/mc-gnuplot.log", cp->dir);
+	remove(log);
+	int ok = 1;
+	for (int i = 0; i < 2; i++)
+		for (int k = 0; k < 2; k++)
+			ok &= nt_gnuplot_run(cp->dir, scripts[i], fmts[k],
+					     "mc-gnuplot.log") == 0;
+	*plotted = ok;
+	if (ok)
+		remove(log); /* nothing to read */
+	else
+		fprintf(cp->log, "nutate: mc: gnuplot failed, see %s\n", log);
+	free(log);
 }

@@ -189,7 +189,8 @@ def mc(config, runs=None, jobs=1, overrides=None, seed=None, output=None,
     overrides as for run(): {"section.key": value} or ["section.key=v"]
     seed      the [dispersion] seed (an override of dispersion.seed)
     output    a directory to write the files into and keep (mc.csv,
-              mc-summary.ini, footprint.dat, footprint.gp); None: a
+              mc-summary.ini, footprint.dat, footprint.gp, histograms.dat,
+              histograms.gp); None: a
               temporary directory, removed
 
     The files, and so the arrays, are those of the nutate program for the
