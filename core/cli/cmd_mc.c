@@ -37,6 +37,7 @@ typedef struct mc_args {
 	nt_mc_options o;
 	int use_mpi, verbose, replay;
 	unsigned long long replay_run;
+	nt_mc_keep keep;
 } mc_args;
 
 /* A count option's value into *out: 0, or the usage error's status. */
@@ -81,6 +82,11 @@ static int parse_args(int argc, char **argv, mc_args *m)
 				rc = usage_error("--replay '%s': expected a "
 						 "run number from mc.csv (0, "
 						 "1, ...)", argv[i]);
+		} else if (strcmp(a, "--keep") == 0 && more) {
+			nutate_error err = { 0 };
+			if (nt_mc_keep_parse(argv[++i], &m->keep, &err))
+				rc = usage_error("%s", err.msg);
+			o->keep = &m->keep;
 		} else if (strcmp(a, "--resume") == 0) {
 			o->resume = 1;
 		} else if (strcmp(a, "--force") == 0) {

@@ -59,6 +59,9 @@ static const nt_cli_option mc_options[] = {
 	  NULL },
 	{ "--force", NULL, "replace the campaign DIR holds (without it, "
 	  "nutate mc refuses to)", NULL },
+	{ "--keep", "RUNS", "also keep the trajectories of chosen runs in "
+	  "DIR/runs/run-I: '3,17,250', or 'worst N downrange|crossrange|time|"
+	  "speed|miss'", NULL },
 	{ "--replay", "I", "fly run I of mc.csv alone, as nutate run does: "
 	  "its trajectory and summary in DIR (default the config's), after "
 	  "the nutate run command that flies it", NULL },

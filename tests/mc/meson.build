@@ -61,3 +61,8 @@ test('mc-replay', find_program('sh'),
   args: [files('replay.sh'), nutate_exe,
          meson.project_source_root() / 'configs/mc/steep-low.ini'],
   env: mc_test_env, depends: [nutate_exe, plugin_targets], suite: 'mc')
+# nutate mc --keep: the trajectories of listed runs and of the worst.
+test('mc-keep', find_program('sh'),
+  args: [files('keep.sh'), nutate_exe,
+         meson.project_source_root() / 'configs/mc/steep-low.ini'],
+  env: mc_test_env, depends: [nutate_exe, plugin_targets], suite: 'mc')

@@ -69,6 +69,11 @@ void mc_fly_nominal(campaign *cp);
  * when the rows could not be gathered or written. */
 int mc_fly_pending(campaign *cp, const uint64_t *pending, size_t np,
 		   nutate_error *err);
+/* Run `run` (its drawn values vals) as a model of its own: the
+ * campaign's document with the values as text overrides.  0, or
+ * NT_EINVAL with err. */
+int mc_model_of_run(const campaign *cp, uint64_t run, const double *vals,
+		    nutate_model **m, nutate_error *err);
 /* Seconds on the monotonic clock. */
 double mc_now(void);
 /* The progress line on rank 0 (final: clear it). */
@@ -112,6 +117,7 @@ typedef struct mc_results {
 	size_t count[NT_OUTCOMES];
 	size_t n_rows;
 	double *x, *y, *t, *v;
+	uint64_t *run; /* the run of each ok row */
 	size_t n_ok;
 	double nominal[2];
 	int has_nominal;
@@ -129,6 +135,14 @@ void mc_print_summary(const campaign *cp, const mc_results *r, double wall);
 
 int mc_write_footprint(const campaign *cp, const mc_results *r,
 		       nutate_error *err);
+/* ---- mc_keep.c ---- */
+
+/* The --keep runs re-flown with their trajectories into DIR/runs/run-I
+ * (rank 0, after the campaign's files).  0, or -1 with err. */
+int mc_keep_runs(const campaign *cp, const mc_results *r, nutate_error *err);
+/* Before any flight: every listed run is one of the campaign's. */
+int mc_keep_check(const campaign *cp, nutate_error *err);
+
 /* histograms.dat and histograms.gp: impact time, speed, downrange and
  * crossrange of the ok runs in bins (mc_hist.c). */
 int mc_write_histograms(const campaign *cp, const mc_results *r,

@@ -84,6 +84,8 @@ static int setup(campaign *cp, nutate_error *err)
 	if (cp->runs == 0)
 		return nutate_error_set(err, "%s: how many runs? give -n N or "
 					"[dispersion] runs = N", cp->config);
+	if (mc_keep_check(cp, err))
+		return -1;
 	if (cp->rank == 0)
 		for (size_t i = 0; i < cp->disp.n_notes; i++)
 			fprintf(cp->log, "nutate: note: %s\n",
@@ -196,6 +198,10 @@ static int finish_files(campaign *cp, double wall, nutate_error *err)
 		cp->dir, res.n_ok ? ", footprint.gp, histograms.gp" : "",
 		plotted ? " and their .svg and .png" : "");
 	int status = 0;
+	if (res.n_rows == cp->runs && mc_keep_runs(cp, &res, err)) {
+		mc_results_free(&res);
+		return 2;
+	}
 	if (res.n_rows < cp->runs) {
 		fprintf(cp->log, "nutate: mc: interrupted: %zu of %zu runs are "
 			"in %s; continue with --resume\n", res.n_rows,

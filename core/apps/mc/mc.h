@@ -72,6 +72,23 @@ typedef struct nt_mc_comm {
 	int (*any)(void *ctx, int flag);
 } nt_mc_comm;
 
+/* --keep: the runs whose trajectories a campaign keeps. */
+#define NT_MC_KEEP_MAX 1000
+typedef enum nt_mc_keep_by {
+	NT_KEEP_LISTED, NT_KEEP_DOWNRANGE, NT_KEEP_CROSSRANGE, NT_KEEP_TIME,
+	NT_KEEP_SPEED, NT_KEEP_MISS
+} nt_mc_keep_by;
+typedef struct nt_mc_keep {
+	nt_mc_keep_by by; /* LISTED: runs[0..n); else the n worst by it */
+	size_t n;
+	uint64_t runs[NT_MC_KEEP_MAX];
+} nt_mc_keep;
+
+/* "3,17,250" (runs of mc.csv) or "worst N QUANTITY", QUANTITY one of
+ * downrange, crossrange, time, speed (farthest from the campaign's mean)
+ * or miss (farthest from the nominal impact): 0, or NT_EINVAL with err. */
+int nt_mc_keep_parse(const char *spec, nt_mc_keep *keep, nutate_error *err);
+
 typedef struct nt_mc_options {
 	/* The plugins, the log sink and the declared [dispersion] sections
 	 * (the program's context); required. */
@@ -97,6 +114,9 @@ typedef struct nt_mc_options {
 	 * values as text overrides ("section.key=VALUE UNIT"), instead of
 	 * setting them on one model: the same rows, far slower (tests). */
 	int text_overrides;
+	/* Runs flown again after the campaign with their trajectories, into
+	 * DIR/runs/run-I; NULL: none. */
+	const nt_mc_keep *keep;
 } nt_mc_options;
 
 /* Run the campaign of `config`.  Returns 0 when every run has its row

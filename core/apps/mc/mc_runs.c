@@ -86,26 +86,35 @@ static int set_values(campaign *cp, const double *vals)
 								      : 0;
 }
 
+int mc_model_of_run(const campaign *cp, uint64_t run, const double *vals,
+		    nutate_model **m, nutate_error *err)
+{
+	size_t len = 1025 * (cp->disp.n ? cp->disp.n : 1), n = 0;
+	char *buf = xrealloc(NULL, len);
+	nutate_doc *doc = NULL;
+	*m = NULL;
+	int rc = nt_dispersion_overrides(&cp->disp, vals, buf, len, &n)
+			 ? nutate_error_set(err, "the overrides of run %llu "
+					    "are too long",
+					    (unsigned long long)run)
+			 : nutate_doc_copy(&doc, cp->doc, err);
+	for (const char *p = buf; rc == 0 && n--; p += strlen(p) + 1)
+		rc = nutate_doc_assign(doc, p, err);
+	if (rc == 0)
+		rc = nutate_model_new(m, cp->ctx, doc, err);
+	nutate_doc_free(doc);
+	free(buf);
+	return rc;
+}
+
 /* The run built from the config with its values as text overrides. */
 static void fly_from_text(const campaign *cp, uint64_t run,
 			  const double *vals,
 			  const volatile sig_atomic_t *stop, nt_mc_row *row)
 {
-	size_t len = 1025 * (cp->disp.n ? cp->disp.n : 1), n = 0;
-	char *buf = xrealloc(NULL, len);
-	nutate_doc *doc = NULL;
 	nutate_model *m = NULL;
 	nutate_error err = { 0 };
-	int rc = nt_dispersion_overrides(&cp->disp, vals, buf, len, &n)
-			 ? nutate_error_set(&err, "the overrides of run %llu "
-					    "are too long",
-					    (unsigned long long)run)
-			 : nutate_doc_copy(&doc, cp->doc, &err);
-	for (const char *p = buf; rc == 0 && n--; p += strlen(p) + 1)
-		rc = nutate_doc_assign(doc, p, &err);
-	if (rc == 0)
-		rc = nutate_model_new(&m, cp->ctx, doc, &err);
-	if (rc == 0) {
+	if (mc_model_of_run(cp, run, vals, &m, &err) == 0) {
 		fly_model(cp, m, run, stop, row);
 	} else {
 		memset(row, 0, sizeof *row);
@@ -114,8 +123,6 @@ static void fly_from_text(const campaign *cp, uint64_t run,
 		set_message(row, err.msg);
 	}
 	nutate_model_free(m);
-	nutate_doc_free(doc);
-	free(buf);
 }
 
 static void fly_run(campaign *cp, uint64_t run,

@@ -54,7 +54,8 @@ int mc_results_gather(const campaign *cp, mc_results *r)
 	r->y = malloc(n * sizeof *r->y);
 	r->t = malloc(n * sizeof *r->t);
 	r->v = malloc(n * sizeof *r->v);
-	if (!r->x || !r->y || !r->t || !r->v)
+	r->run = malloc(n * sizeof *r->run);
+	if (!r->x || !r->y || !r->t || !r->v || !r->run)
 		return -1;
 	for (size_t i = 0; i < cp->runs; i++) {
 		int status;
@@ -66,6 +67,7 @@ int mc_results_gather(const campaign *cp, mc_results *r)
 		r->count[status]++;
 		if (status != NT_OUTCOME_OK)
 			continue;
+		r->run[r->n_ok] = i;
 		r->t[r->n_ok] = v[0];
 		r->x[r->n_ok] = v[3];
 		r->y[r->n_ok] = v[4];
@@ -86,7 +88,7 @@ int mc_results_gather(const campaign *cp, mc_results *r)
 
 void mc_results_free(mc_results *r)
 {
-	free(r->x), free(r->y), free(r->t), free(r->v);
+	free(r->x), free(r->y), free(r->t), free(r->v), free(r->run);
 }
 
 static const char *const count_keys[NT_OUTCOME_INTERRUPTED] = {

@@ -1,0 +1,53 @@
+#!/bin/sh
+# tests/mc/keep.sh NUTATE CONFIG: `nutate mc --keep` keeps the
+# trajectories of the listed runs, or of the N worst by a quantity (the
+# runs farthest from the campaign's mean, found here from mc.csv), each
+# landing where its mc.csv row says; a run outside the campaign is
+# refused before anything flies.
+nutate=$1
+config=$2
+failed=0
+fail() { echo "FAIL: $*"; failed=1; }
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+"$nutate" mc "$config" -n 12 -j 1 --no-plot -o "$tmp/w" \
+	--keep 'worst 2 downrange' >"$tmp/out" || fail "the campaign exits $?"
+# the two rows farthest from the mean downrange (column 14 of mc.csv)
+want=$(awk -F, 'NR > 1 && $10 == "ok" { d[$1] = $14; s += $14; n++ }
+	END { m = s / n
+		for (k = 0; k < 2; k++) { b = ""
+			for (r in d) if (!(r in used) && (b == "" ||
+			    (d[r] - m)^2 > (d[b] - m)^2)) b = r
+			used[b] = 1; printf "%s%s", k ? " " : "", b }
+		print "" }' "$tmp/w/mc.csv")
+got=$(sed -n 's/^kept: 2 runs in .*runs\/: //p' "$tmp/out")
+[ "$got" = "$want" ] || fail "kept '$got', the two worst by downrange are '$want'"
+for r in $want; do
+	t=$(awk '/^\[impact\]/ { s = 1 } s && $1 == "time" { printf "%.6f", $3; exit }' \
+		"$tmp/w/runs/run-$r/summary.ini")
+	row=$(awk -F, -v r="$r" '$1 == r { print $11 }' "$tmp/w/mc.csv")
+	[ -n "$t" ] && [ "$t" = "$row" ] ||
+		fail "kept run $r lands at t = '$t' s, mc.csv says '$row'"
+	[ -s "$tmp/w/runs/run-$r/trajectory.csv" ] ||
+		fail "kept run $r has no trajectory"
+done
+
+"$nutate" mc "$config" -n 12 -j 1 --no-plot -o "$tmp/l" --keep 0,5 \
+	>/dev/null || fail "--keep 0,5 exits $?"
+[ -s "$tmp/l/runs/run-0/trajectory.csv" ] &&
+	[ -s "$tmp/l/runs/run-5/trajectory.csv" ] &&
+	[ "$(ls "$tmp/l/runs" | wc -l)" -eq 2 ] ||
+	fail "--keep 0,5 did not keep exactly runs 0 and 5"
+
+"$nutate" mc "$config" -n 12 -o "$tmp/x" --keep 3,12 2>"$tmp/err"
+[ $? -eq 2 ] && grep -q "run 12 is not in this campaign of 12 runs" \
+	"$tmp/err" && [ ! -e "$tmp/x/mc.csv" ] ||
+	fail "a run outside the campaign is not refused before flying"
+for bad in 'worst 0 downrange' 'worst 3 altitude' '2,,3' 'x'; do
+	"$nutate" mc "$config" -n 12 -o "$tmp/y" --keep "$bad" 2>/dev/null
+	[ $? -eq 2 ] || fail "--keep '$bad' is not refused with exit 2"
+done
+
+[ $failed -eq 0 ] && echo "ok: keep"
+exit $failed
