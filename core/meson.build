@@ -16,7 +16,7 @@ default_config_c = custom_target('default_config',
 cli_sources = files('cli/main.c', 'cli/commands.c', 'cli/manual.c',
   'cli/context.c',
   'cli/run_args.c',
-  'cli/cmd_run.c', 'cli/cmd_plot.c', 'cli/cmd_mc_replay.c', 'cli/cmd_check.c', 'cli/cmd_plugins.c',
+  'cli/cmd_run.c', 'cli/cmd_plot.c', 'cli/cmd_mc_replay.c', 'cli/cmd_sensitivity.c', 'cli/cmd_check.c', 'cli/cmd_plugins.c',
   'cli/cmd_describe.c', 'cli/cmd_study.c', 'cli/cmd_regress.c',
   'cli/cmd_mc.c')
 cli_deps = [nutate_apps_dep]

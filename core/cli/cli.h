@@ -16,6 +16,7 @@ int nt_cmd_check(int argc, char **argv);
 int nt_cmd_plugins(int argc, char **argv);
 int nt_cmd_describe(int argc, char **argv);
 int nt_cmd_plot(int argc, char **argv);
+int nt_cmd_sensitivity(int argc, char **argv);
 /* Fly m as `nutate run` does: the impact and events on stdout, its files
  * in its [output] directory, with want_plot the quick look; the exit
  * status (cmd_run.c). */

@@ -71,6 +71,12 @@ static const nt_cli_option mc_options[] = {
 	VERBOSE,
 	HELP, END,
 };
+static const nt_cli_option sensitivity_options[] = {
+	SET, { "-o", "DIR", "the output directory (default sensitivity-out)",
+	  "--output" },
+	{ "--no-plot", NULL, "write tornado.gp, do not run gnuplot", NULL },
+	VERBOSE, HELP, END,
+};
 static const nt_cli_option describe_options[] = {
 	{ "--markdown", NULL, "the whole configuration reference", NULL },
 	{ "--names", NULL, "every name it takes, one a line", NULL },
@@ -92,6 +98,9 @@ const nt_cli_command nt_cli_commands[] = {
 	  "baselines", nt_cmd_regress, regress_options },
 	{ "mc", "CONFIG", "a Monte Carlo campaign of a config's [dispersion]",
 	  nt_cmd_mc, mc_options },
+	{ "sensitivity", "CONFIG", "the impact's derivatives with respect "
+	  "to each dispersed input, and the footprint they predict",
+	  nt_cmd_sensitivity, sensitivity_options },
 	{ "plot", "[DIR]", "draw a run's trajectory.csv (default "
 	  "nutate-out) with gnuplot, as run --plot does", nt_cmd_plot,
 	  no_options },

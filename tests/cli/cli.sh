@@ -13,7 +13,7 @@ out=$("$nutate" --version) || fail "--version exits $?"
 case $out in "nutate $version "*"plugin ABI "*) ;; *) fail "--version says '$out'" ;; esac
 
 "$nutate" help >/dev/null || fail "help exits $?"
-for cmd in run check study regress mc plot plugins describe; do
+for cmd in run check study regress mc sensitivity plot plugins describe; do
 	out=$("$nutate" "$cmd" --help) || fail "$cmd --help exits $?"
 	case $out in "usage: nutate $cmd"*) ;; *) fail "$cmd --help: '$out'" ;; esac
 	[ "$("$nutate" help "$cmd")" = "$out" ] ||

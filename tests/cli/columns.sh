@@ -6,10 +6,7 @@
 # Sutton-Graves heating recomputed from the NESC columns of the same run.
 nutate=$1
 config=$2
-failed=0
-fail() { echo "FAIL: $*"; failed=1; }
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+. "$(dirname "$0")/../tools/checks.sh"
 
 "$nutate" run "$config" -o "$tmp/cols" \
 	-s 'output.columns=time, mach altitude event_name' >/dev/null ||
@@ -115,5 +112,4 @@ awk -F, 'NR == 2 && $3 != 0 { print "FAIL: heat load at t = 0: " $3; exit 1 }
 	END { if (NR < 600 || sum < 100) { print "FAIL: " NR " rows, " sum; exit 1 } }' \
 	"$tmp/heat/trajectory.csv" || failed=1
 
-[ $failed -eq 0 ] && echo "ok: trajectory columns"
-exit $failed
+finish "trajectory columns"

@@ -6,10 +6,7 @@
 # refused before anything flies.
 nutate=$1
 config=$2
-failed=0
-fail() { echo "FAIL: $*"; failed=1; }
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+. "$(dirname "$0")/../tools/checks.sh"
 
 "$nutate" mc "$config" -n 12 -j 1 --no-plot -o "$tmp/w" \
 	--keep 'worst 2 downrange' >"$tmp/out" || fail "the campaign exits $?"
@@ -49,5 +46,4 @@ for bad in 'worst 0 downrange' 'worst 3 altitude' '2,,3' 'x'; do
 	[ $? -eq 2 ] || fail "--keep '$bad' is not refused with exit 2"
 done
 
-[ $failed -eq 0 ] && echo "ok: keep"
-exit $failed
+finish "keep"

@@ -66,3 +66,9 @@ test('mc-keep', find_program('sh'),
   args: [files('keep.sh'), nutate_exe,
          meson.project_source_root() / 'configs/mc/steep-low.ini'],
   env: mc_test_env, depends: [nutate_exe, plugin_targets], suite: 'mc')
+# nutate sensitivity: derivatives, and the linear covariance against a
+# campaign.
+test('mc-sensitivity', find_program('sh'),
+  args: [files('sensitivity.sh'), nutate_exe,
+         meson.project_source_root() / 'configs/mc/steep-low.ini'],
+  env: mc_test_env, depends: [nutate_exe, plugin_targets], suite: 'mc')

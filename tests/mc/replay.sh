@@ -5,10 +5,7 @@
 # `nutate run` command it prints does the same; bad uses exit 2.
 nutate=$1
 config=$2
-failed=0
-fail() { echo "FAIL: $*"; failed=1; }
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+. "$(dirname "$0")/../tools/checks.sh"
 
 "$nutate" mc "$config" -n 6 -j 1 --no-plot -o "$tmp/campaign" >/dev/null ||
 	fail "the campaign exits $?"
@@ -47,5 +44,4 @@ done
 [ $? -eq 2 ] && grep -q "no \[dispersion\]" "$tmp/err" ||
 	fail "--replay of a config without [dispersion] is not refused"
 
-[ $failed -eq 0 ] && echo "ok: replay"
-exit $failed
+finish "replay"

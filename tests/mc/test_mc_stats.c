@@ -13,6 +13,7 @@
 
 #include "dispersion.h"
 #include "mc.h"
+#include "sensitivity_files.h"
 
 #define close_to(a, b, tol) assert_true(fabs((a) - (b)) <= (tol))
 
@@ -168,6 +169,44 @@ static void test_degenerate(void **state)
 	assert_true(isnan(s.mean[0]));
 }
 
+/* The CEP of a normal footprint (linear covariance): the closed forms of
+ * the circular case (sqrt(2 ln 2) and sqrt(2 ln 10) sigma), the
+ * one-dimensional limit (0.6745 and 1.6449 sigma), and a rotated
+ * elliptical case against 200,000 samples' radial quantile. */
+static void test_normal_cep(void **state)
+{
+	(void)state;
+	assert_true(fabs(nt_normal_cep(4, 0, 4, 0.5) / 2 - sqrt(2 * log(2))) <
+		    1e-6);
+	assert_true(fabs(nt_normal_cep(4, 0, 4, 0.9) / 2 - sqrt(2 * log(10))) <
+		    1e-6);
+	assert_true(fabs(nt_normal_cep(9, 0, 0, 0.5) / 3 - 0.6744897502) <
+		    1e-6);
+	assert_true(fabs(nt_normal_cep(0, 0, 9, 0.9) / 3 - 1.6448536270) <
+		    1e-6);
+	/* sigmas 30 and 4, rotated by 0.6 rad */
+	double c = cos(0.6), s = sin(0.6), a = 900, b = 16;
+	double xx = a * c * c + b * s * s, yy = a * s * s + b * c * c;
+	double xy = (a - b) * c * s;
+	enum { N = 200000 };
+	double *r = malloc(N * sizeof *r);
+	assert_non_null(r);
+	for (int i = 0; i < N; i++) {
+		double u1 = nt_rng_uniform(7, (uint64_t)i, 1, 0);
+		double u2 = nt_rng_uniform(7, (uint64_t)i, 2, 0);
+		double z1 = nt_normal_quantile(u1) * 30, z2 =
+			nt_normal_quantile(u2) * 4;
+		r[i] = hypot(c * z1 - s * z2, s * z1 + c * z2);
+	}
+	for (int k = 0; k < 2; k++) {
+		double p = k ? 0.9 : 0.5;
+		double want = nt_mc_quantile(r, N, p);
+		double got = nt_normal_cep(xx, xy, yy, p);
+		assert_true(fabs(got - want) < 0.01 * want);
+	}
+	free(r);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -176,6 +215,7 @@ int main(void)
 		cmocka_unit_test(test_four_points),
 		cmocka_unit_test(test_circular_normal),
 		cmocka_unit_test(test_degenerate),
+		cmocka_unit_test(test_normal_cep),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,0 +1,32 @@
+/* sensitivity.h - `nutate sensitivity CONFIG`: the derivatives of the
+ * impact with respect to every dispersed input of [dispersion], by
+ * central differences on one built model, and the impact covariance
+ * they predict with the inputs' covariance (linear covariance), beside
+ * what `nutate mc` finds by flying them all (docs/monte-carlo.md). */
+#ifndef NUTATE_SENSITIVITY_H
+#define NUTATE_SENSITIVITY_H
+
+#include <signal.h>
+#include <stdio.h>
+
+#include "nutate/nutate.h"
+
+typedef struct nt_sens_options {
+	nutate_context *ctx;    /* required: the plugins */
+	const nutate_doc *doc;  /* the config with -s applied; required */
+	const char *config;     /* its name, for titles and messages */
+	const char *output_dir; /* NULL: "sensitivity-out" */
+	int plot;               /* run gnuplot on tornado.gp when found */
+	FILE *out, *log;        /* the table, notes; NULL: none */
+	const volatile sig_atomic_t *stop; /* NULL: never */
+} nt_sens_options;
+
+/* Fly the inputs' means and, for each input, +-1 sigma and +-sigma/2;
+ * write DIR/sensitivity.csv (the derivatives, the effect of one sigma,
+ * how far from linear), DIR/linear-covariance.ini (the predicted impact
+ * statistics) and the tornado plot.  0; 1 when a flight did not reach
+ * the ground or was stopped; NT_EINVAL with err for a bad config or
+ * [dispersion], or files that cannot be written. */
+int nt_sensitivity_run(const nt_sens_options *o, nutate_error *err);
+
+#endif

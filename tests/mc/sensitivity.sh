@@ -1,0 +1,48 @@
+#!/bin/sh
+# tests/mc/sensitivity.sh NUTATE CONFIG: `nutate sensitivity`
+# - the azimuth's derivative of the crossrange is the downrange's arc per
+#   radian (a geometric fact the flights must reproduce, within 1 %);
+# - the linear covariance predicts the footprint a 2000-run campaign of
+#   the same [dispersion] flies: sigmas within 10 %, CEP50 within 15 %;
+# - its files, and bad uses exit 2.
+nutate=$1
+config=$2
+. "$(dirname "$0")/../tools/checks.sh"
+
+"$nutate" sensitivity "$config" -o "$tmp/s" --no-plot >"$tmp/out" ||
+	fail "sensitivity exits $?"
+for f in sensitivity.csv linear-covariance.ini tornado.dat tornado.gp; do
+	[ -s "$tmp/s/$f" ] || fail "no $f"
+done
+n=$(awk -F, 'NR > 1' "$tmp/s/sensitivity.csv" | wc -l)
+[ "$n" -eq 8 ] || fail "sensitivity.csv has $n inputs, not the config's 8"
+# d crossrange / d azimuth (ft per deg) against downrange * pi / 180
+awk -F, 'NR == FNR && /^downrange =/ { split($0, a, " "); down = a[3]; next }
+	FNR > 1 && $1 == "initial.azimuth" {
+		want = down * 3.141592653589793 / 180; got = $9
+		if (got < 0.99 * want || got > 1.01 * want) {
+			print "FAIL: d crossrange / d azimuth " got " ft/deg, " \
+			      "the arc is " want; exit 1 }
+	}' "$tmp/s/linear-covariance.ini" "$tmp/s/sensitivity.csv" || failed=1
+
+"$nutate" mc "$config" -n 2000 --no-plot -o "$tmp/mc" >/dev/null ||
+	fail "the campaign exits $?"
+value() { awk -v k="$2" '$1 == k { print $3; exit }' "$1"; }
+for k in sigma_downrange sigma_crossrange cep50_mean; do
+	lin=$(value "$tmp/s/linear-covariance.ini" $k)
+	mc=$(value "$tmp/mc/mc-summary.ini" $k)
+	tol=0.10; [ $k = cep50_mean ] && tol=0.15
+	awk -v a="$lin" -v b="$mc" -v t="$tol" -v k="$k" 'BEGIN {
+		if (!(a > 0 && b > 0 && a < b * (1 + t) && a > b * (1 - t))) {
+			print "FAIL: " k ": linear " a ", Monte Carlo " b; exit 1 } }' ||
+		failed=1
+done
+
+"$nutate" sensitivity "$(dirname "$config")/../thesis/steep-low.ini" \
+	-o "$tmp/n" 2>"$tmp/err"
+[ $? -eq 2 ] && grep -q "no \[dispersion\]" "$tmp/err" ||
+	fail "a config without [dispersion] is not refused with exit 2"
+"$nutate" sensitivity "$config" --bad 2>/dev/null
+[ $? -eq 2 ] || fail "an unknown option is not refused with exit 2"
+
+finish "sensitivity"
