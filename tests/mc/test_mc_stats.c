@@ -207,6 +207,41 @@ static void test_normal_cep(void **state)
 	free(r);
 }
 
+/* The bootstrap's 95 % intervals cover the true values about 95 % of the
+ * time: 100 campaigns of 400 circular normal impacts (sigma 10), the
+ * CEP50 (10 sqrt(2 ln 2)) and the mean (0) inside in 85 to 100 of them;
+ * and the intervals are a function of the seed alone. */
+static void test_bootstrap_coverage(void **state)
+{
+	(void)state;
+	enum { TRIALS = 100, N = 400 };
+	double x[N], y[N], cep = 10 * sqrt(2 * log(2));
+	int cep_in = 0, mean_in = 0;
+	for (int t = 0; t < TRIALS; t++) {
+		for (int i = 0; i < N; i++) {
+			uint64_t k = (uint64_t)(t * N + i);
+			x[i] = 10 * nt_normal_quantile(nt_rng_uniform(3, k, 1, 0));
+			y[i] = 10 * nt_normal_quantile(nt_rng_uniform(3, k, 2, 0));
+		}
+		nt_mc_intervals ci, again;
+		assert_int_equal(nt_mc_bootstrap(x, y, N, 99 + (uint64_t)t, 200,
+						 &ci), 0);
+		cep_in += ci.lo[2] <= cep && cep <= ci.hi[2];
+		mean_in += ci.lo[0] <= 0 && 0 <= ci.hi[0];
+		assert_true(ci.lo[2] < ci.hi[2] && ci.lo[4] < ci.hi[4]);
+		if (t == 0) {
+			assert_int_equal(nt_mc_bootstrap(x, y, N, 99, 200,
+							 &again), 0);
+			assert_memory_equal(&ci, &again, sizeof ci);
+		}
+	}
+	assert_in_range(cep_in, 85, 100);
+	assert_in_range(mean_in, 85, 100);
+	nt_mc_intervals none;
+	assert_int_equal(nt_mc_bootstrap(x, y, 1, 1, 200, &none), 0);
+	assert_true(isnan(none.lo[0]) && isnan(none.hi[5]));
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -216,6 +251,7 @@ int main(void)
 		cmocka_unit_test(test_circular_normal),
 		cmocka_unit_test(test_degenerate),
 		cmocka_unit_test(test_normal_cep),
+		cmocka_unit_test(test_bootstrap_coverage),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

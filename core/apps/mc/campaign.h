@@ -122,6 +122,7 @@ typedef struct mc_results {
 	double nominal[2];
 	int has_nominal;
 	nt_mc_stats st;
+	nt_mc_intervals ci; /* 95 % bootstrap intervals of st */
 	double mt, st_t, mv, st_v; /* time and speed: mean, sigma */
 } mc_results;
 

@@ -144,6 +144,21 @@ typedef struct nt_mc_stats {
 	double inside;     /* fraction of the points inside the ellipse */
 } nt_mc_stats;
 
+/* 95 % bootstrap intervals of a footprint's statistics, in this order:
+ * the mean downrange and crossrange, CEP50 and CEP90 about the mean, the
+ * 3-sigma ellipse's semi-axes. */
+enum { NT_MC_INTERVALS = 6, NT_MC_RESAMPLES = 400 };
+typedef struct nt_mc_intervals {
+	int resamples;
+	double lo[NT_MC_INTERVALS], hi[NT_MC_INTERVALS]; /* NaN: undefined */
+} nt_mc_intervals;
+
+/* The intervals of the impacts (x, y)[0..n) by `resamples` resamples
+ * (each a function of seed and its number): 0, or -1 out of memory.
+ * Fewer than 2 impacts leave them NaN. */
+int nt_mc_bootstrap(const double *x, const double *y, size_t n,
+		    uint64_t seed, int resamples, nt_mc_intervals *ci);
+
 /* The q-quantile of v[0..n) (linear between order statistics: h =
  * (n - 1) q, as R's type 7), by selection: v is reordered. */
 double nt_mc_quantile(double *v, size_t n, double q);

@@ -83,7 +83,31 @@ int mc_results_gather(const campaign *cp, mc_results *r)
 	mean_sigma(r->t, r->n_ok, &r->mt, &r->st_t);
 	mean_sigma(r->v, r->n_ok, &r->mv, &r->st_v);
 	return nt_mc_statistics(r->x, r->y, r->n_ok,
-				r->has_nominal ? r->nominal : NULL, 3, &r->st);
+				r->has_nominal ? r->nominal : NULL, 3,
+				&r->st) ||
+	       nt_mc_bootstrap(r->x, r->y, r->n_ok, cp->disp.seed,
+			       NT_MC_RESAMPLES, &r->ci);
+}
+
+static const char *const ci_keys[NT_MC_INTERVALS] = {
+	"mean_downrange", "mean_crossrange", "cep50_mean", "cep90_mean",
+	"semi_major", "semi_minor"
+};
+
+/* [confidence]: each interval as "LO HI UNIT". */
+static void write_intervals(FILE *f, const campaign *cp, const mc_results *r)
+{
+	const nt_mc_intervals *ci = &r->ci;
+	fprintf(f, "\n[confidence]         ; 95 %% intervals, %d bootstrap "
+		"resamples of the ok impacts (seeded by the campaign)\n"
+		"resamples = %d\n", ci->resamples, ci->resamples);
+	for (int q = 0; q < NT_MC_INTERVALS; q++)
+		if (isnan(ci->lo[q]))
+			fprintf(f, "%s = ; undefined: fewer than 2 ok "
+				"impacts\n", ci_keys[q]);
+		else
+			fprintf(f, "%s = %.10g %.10g %s\n", ci_keys[q],
+				ci->lo[q], ci->hi[q], mc_len_unit(cp));
 }
 
 void mc_results_free(mc_results *r)
@@ -219,6 +243,7 @@ int mc_write_summary(const campaign *cp, const mc_results *r,
 	}
 	write_runs(f, cp, r);
 	const char *inf = write_impacts(f, cp, r);
+	write_intervals(f, cp, r);
 	char *prov = nutate_model_provenance(cp->model);
 	if (prov)
 		fputs(prov, f);
@@ -295,4 +320,11 @@ void mc_print_summary(const campaign *cp, const mc_results *r, double wall)
 	if (!isnan(s->inside))
 		fprintf(f, "; %.1f %% of the impacts inside", 100 * s->inside);
 	fprintf(f, "\n");
+	const nt_mc_intervals *ci = &r->ci;
+	if (!isnan(ci->lo[2]))
+		fprintf(f, "95 %% intervals (%d bootstrap resamples): CEP50 "
+			"%.2f to %.2f %s, CEP90 %.2f to %.2f %s, semi-major "
+			"axis %.2f to %.2f %s\n", ci->resamples, ci->lo[2],
+			ci->hi[2], l, ci->lo[3], ci->hi[3], l, ci->lo[4],
+			ci->hi[4], l);
 }
