@@ -38,6 +38,7 @@ typedef struct mc_args {
 	int use_mpi, verbose, replay;
 	unsigned long long replay_run;
 	nt_mc_keep keep;
+	nt_mc_until until;
 } mc_args;
 
 /* A count option's value into *out: 0, or the usage error's status. */
@@ -87,6 +88,11 @@ static int parse_args(int argc, char **argv, mc_args *m)
 			if (nt_mc_keep_parse(argv[++i], &m->keep, &err))
 				rc = usage_error("%s", err.msg);
 			o->keep = &m->keep;
+		} else if (strcmp(a, "--until") == 0 && more) {
+			nutate_error err = { 0 };
+			if (nt_mc_until_parse(argv[++i], &m->until, &err))
+				rc = usage_error("%s", err.msg);
+			o->until = &m->until;
 		} else if (strcmp(a, "--resume") == 0) {
 			o->resume = 1;
 		} else if (strcmp(a, "--force") == 0) {

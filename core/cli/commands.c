@@ -59,6 +59,9 @@ static const nt_cli_option mc_options[] = {
 	  NULL },
 	{ "--force", NULL, "replace the campaign DIR holds (without it, "
 	  "nutate mc refuses to)", NULL },
+	{ "--until", "TARGET", "fly in steps until the 95 % interval of a "
+	  "statistic is within P % of it, -n runs the most: 'cep90 rel 1%'",
+	  NULL },
 	{ "--keep", "RUNS", "also keep the trajectories of chosen runs in "
 	  "DIR/runs/run-I: '3,17,250', or 'worst N downrange|crossrange|time|"
 	  "speed|miss'", NULL },

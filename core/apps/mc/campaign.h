@@ -48,6 +48,10 @@ typedef struct campaign {
 	size_t received;          /* rows flown on this rank so far */
 	size_t total, done_before; /* runs to fly, runs resumed */
 	size_t flown;      /* rows written in this session (all ranks) */
+	/* --until: whether the target was met, the interval's half width
+	 * over the value at the last step */
+	int until_met;
+	double until_rel;
 	double flight_cpu; /* their flights' CPU time, s */
 } campaign;
 
@@ -76,6 +80,11 @@ int mc_model_of_run(const campaign *cp, uint64_t run, const double *vals,
 		    nutate_model **m, nutate_error *err);
 /* Seconds on the monotonic clock. */
 double mc_now(void);
+/* --until: fly pending[0..np) step by step until the target is met, then
+ * end the campaign at that step (cp->runs); mc_until.c.  0, or -1 with
+ * err. */
+int mc_fly_until(campaign *cp, const uint64_t *pending, size_t np,
+		 nutate_error *err);
 /* The progress line on rank 0 (final: clear it). */
 void mc_show_progress(campaign *cp, int final);
 /* Whether the caller asked the campaign to stop. */

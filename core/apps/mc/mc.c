@@ -208,6 +208,18 @@ static int finish_files(campaign *cp, double wall, nutate_error *err)
 			cp->runs, cp->csv_path);
 		status = 1;
 	}
+	if (cp->opt->until && res.n_rows == cp->runs) {
+		fprintf(cp->out, "until %s: %s at %zu runs (the interval's half "
+			"width is %.3g %% of the value)\n",
+			cp->opt->until->text, cp->until_met ? "met" : "NOT met",
+			cp->runs, 100 * cp->until_rel);
+		if (!cp->until_met) {
+			fprintf(cp->log, "nutate: mc: the target %s was not met "
+				"within the %zu runs allowed (-n): fly more, or "
+				"ask less\n", cp->opt->until->text, cp->runs);
+			status = 1;
+		}
+	}
 	if (cp->nominal.status != NT_OUTCOME_OK) {
 		fprintf(cp->log, "nutate: mc: the nominal run did not reach "
 			"the ground (%s): %s\n",
@@ -267,7 +279,8 @@ static int campaign_run(campaign *cp, nutate_error *err)
 			"worker%s\n", np, cp->size, cp->workers,
 			cp->workers == 1 ? "" : "s");
 	cp->t0 = cp->last = mc_now();
-	int rc = mc_fly_pending(cp, pending, np, err);
+	int rc = cp->opt->until ? mc_fly_until(cp, pending, np, err)
+				: mc_fly_pending(cp, pending, np, err);
 	double wall = mc_now() - cp->t0;
 	free(pending);
 	mc_show_progress(cp, 1);

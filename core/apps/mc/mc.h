@@ -89,6 +89,19 @@ typedef struct nt_mc_keep {
  * or miss (farthest from the nominal impact): 0, or NT_EINVAL with err. */
 int nt_mc_keep_parse(const char *spec, nt_mc_keep *keep, nutate_error *err);
 
+/* --until: fly until the 95 % interval of a statistic (NT_MC_INTERVALS'
+ * order) is within rel of its value. */
+typedef struct nt_mc_until {
+	int stat;
+	double rel;      /* 0.01: 1 % */
+	char text[64];   /* "cep90 rel 1 %" */
+} nt_mc_until;
+
+/* "STAT rel P%", STAT one of cep50, cep90, semi_major, semi_minor,
+ * mean_downrange, mean_crossrange: 0, or NT_EINVAL with err. */
+int nt_mc_until_parse(const char *spec, nt_mc_until *until,
+		      nutate_error *err);
+
 typedef struct nt_mc_options {
 	/* The plugins, the log sink and the declared [dispersion] sections
 	 * (the program's context); required. */
@@ -117,6 +130,9 @@ typedef struct nt_mc_options {
 	/* Runs flown again after the campaign with their trajectories, into
 	 * DIR/runs/run-I; NULL: none. */
 	const nt_mc_keep *keep;
+	/* Fly in steps until this target is met, the runs (-n) the most;
+	 * NULL: all the runs. */
+	const nt_mc_until *until;
 } nt_mc_options;
 
 /* Run the campaign of `config`.  Returns 0 when every run has its row

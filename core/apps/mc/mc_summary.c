@@ -101,6 +101,9 @@ static void write_intervals(FILE *f, const campaign *cp, const mc_results *r)
 	fprintf(f, "\n[confidence]         ; 95 %% intervals, %d bootstrap "
 		"resamples of the ok impacts (seeded by the campaign)\n"
 		"resamples = %d\n", ci->resamples, ci->resamples);
+	if (cp->opt->until)
+		fprintf(f, "until = %s\nuntil_met = %s\n", cp->opt->until->text,
+			cp->until_met ? "yes" : "no");
 	for (int q = 0; q < NT_MC_INTERVALS; q++)
 		if (isnan(ci->lo[q]))
 			fprintf(f, "%s = ; undefined: fewer than 2 ok "
