@@ -11,7 +11,7 @@ apps_sources = files(
   'batch/pool.c',
   'batch/batch.c',
   'mc/dispersion.c', 'mc/dispersion_read.c', 'mc/mc.c', 'mc/mc_runs.c',
-  'mc/mc_track.c', 'mc/mc_replay.c', 'mc/mc_hist.c', 'mc/mc_keep.c', 'mc/mc_bootstrap.c', 'mc/mc_until.c', 'mc/sensitivity.c', 'mc/sensitivity_files.c',
+  'mc/mc_track.c', 'mc/mc_replay.c', 'mc/mc_hist.c', 'mc/mc_keep.c', 'mc/mc_bootstrap.c', 'mc/mc_until.c', 'mc/mc_inputs.c', 'mc/sensitivity.c', 'mc/sensitivity_files.c',
   'mc/sensitivity_plot.c', 'mc/mc_csv.c', 'mc/mc_stats.c', 'mc/mc_summary.c',
   'mc/mc_plot.c',
   'study/study_file.c', 'study/plan.c', 'study/fly.c', 'study/compare.c',

@@ -4,6 +4,8 @@
 #   radian (a geometric fact the flights must reproduce, within 1 %);
 # - the linear covariance predicts the footprint a 2000-run campaign of
 #   the same [dispersion] flies: sigmas within 10 %, CEP50 within 15 %;
+# - mc's regression of the impacts on the inputs agrees with the
+#   derivatives;
 # - its files, and bad uses exit 2.
 nutate=$1
 config=$2
@@ -37,6 +39,22 @@ for k in sigma_downrange sigma_crossrange cep50_mean; do
 			print "FAIL: " k ": linear " a ", Monte Carlo " b; exit 1 } }' ||
 		failed=1
 done
+
+# mc's regression of the impacts on the inputs finds the same slopes as
+# the derivatives (the dominant ones, within 1 %), and fits the footprint
+slope() { awk -v k="$1" -v c="$2" '/^\[inputs\]/ { s = 1 }
+	s && $1 == k { print $(c + 2); exit }' "$tmp/mc/mc-summary.ini"; }
+deriv() { awk -F, -v k="$1" -v c="$2" '$1 == k { print $c }' \
+	"$tmp/s/sensitivity.csv"; }
+for pair in "initial.flight_path_angle 3 5" "initial.azimuth 4 9"; do
+	set -- $pair
+	a=$(slope "$1" "$2") b=$(deriv "$1" "$3")
+	awk -v a="$a" -v b="$b" 'BEGIN { exit !(b != 0 && (a - b) / b < 0.01 &&
+		(b - a) / b < 0.01) }' ||
+		fail "$1: mc's slope $a, the derivative $b"
+done
+awk '/^\[inputs\]/ { s = 1 } s && $1 == "r2" { exit !($3 > 0.99 && $4 > 0.99) }' \
+	"$tmp/mc/mc-summary.ini" || fail "the input fit's R^2 is not above 0.99"
 
 "$nutate" sensitivity "$(dirname "$config")/../thesis/steep-low.ini" \
 	-o "$tmp/n" 2>"$tmp/err"

@@ -145,6 +145,20 @@ void mc_print_summary(const campaign *cp, const mc_results *r, double wall);
 
 int mc_write_footprint(const campaign *cp, const mc_results *r,
 		       nutate_error *err);
+/* ---- mc_inputs.c ---- */
+
+/* The ok impacts against the drawn inputs: each input's correlation with
+ * the downrange and the crossrange ([j][0], [j][1]), the slopes of a
+ * least-squares fit of each on all the inputs (per unit of the input,
+ * NaN for an input the fit cannot separate) and the fits' R^2; n is 0
+ * when there are fewer rows than unknowns. */
+typedef struct mc_fit {
+	size_t n;
+	double corr[NT_DISPERSION_MAX][2], slope[NT_DISPERSION_MAX][2];
+	double r2[2];
+} mc_fit;
+void mc_input_fit(const campaign *cp, const mc_results *r, mc_fit *fit);
+
 /* ---- mc_keep.c ---- */
 
 /* The --keep runs re-flown with their trajectories into DIR/runs/run-I

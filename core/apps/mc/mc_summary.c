@@ -232,6 +232,35 @@ static const char *write_impacts(FILE *f, const campaign *cp,
 	return o.inf;
 }
 
+/* [inputs]: correlations and slopes, numbers only (units in the
+ * comment: the slopes are per unit of each input). */
+static void write_inputs(FILE *f, const campaign *cp, const mc_results *r)
+{
+	mc_fit fit;
+	mc_input_fit(cp, r, &fit);
+	const char *l = mc_len_unit(cp);
+	fprintf(f, "\n[inputs]             ; over the ok runs: each input's "
+		"correlation with the downrange and the crossrange, then the "
+		"slopes (%s per unit of the input) of a least-squares fit of "
+		"each on all the inputs\n", l);
+	if (!fit.n) {
+		fprintf(f, "rows = ; undefined: fewer ok runs than inputs + 2\n");
+		return;
+	}
+	fprintf(f, "rows = %zu\n", fit.n);
+	for (size_t j = 0; j < cp->disp.n; j++) {
+		fprintf(f, "%s =", cp->disp.p[j].name);
+		double v[4] = { fit.corr[j][0], fit.corr[j][1], fit.slope[j][0],
+				fit.slope[j][1] };
+		for (int k = 0; k < 4; k++)
+			fprintf(f, isnan(v[k]) ? " -" : " %.6g", v[k]);
+		fprintf(f, "  ; per %s\n", *cp->disp.p[j].unit
+						? cp->disp.p[j].unit : "1");
+	}
+	fprintf(f, "r2 = %.6f %.6f  ; of the downrange and crossrange fits\n",
+		fit.r2[0], fit.r2[1]);
+}
+
 int mc_write_summary(const campaign *cp, const mc_results *r,
 		     nutate_error *err)
 {
@@ -247,6 +276,7 @@ int mc_write_summary(const campaign *cp, const mc_results *r,
 	write_runs(f, cp, r);
 	const char *inf = write_impacts(f, cp, r);
 	write_intervals(f, cp, r);
+	write_inputs(f, cp, r);
 	char *prov = nutate_model_provenance(cp->model);
 	if (prov)
 		fputs(prov, f);
