@@ -93,6 +93,8 @@ static int parse_args(int argc, char **argv, mc_args *m)
 			if (nt_mc_until_parse(argv[++i], &m->until, &err))
 				rc = usage_error("%s", err.msg);
 			o->until = &m->until;
+		} else if (strcmp(a, "--linear") == 0) {
+			o->linear = 1;
 		} else if (strcmp(a, "--resume") == 0) {
 			o->resume = 1;
 		} else if (strcmp(a, "--force") == 0) {

@@ -48,7 +48,7 @@ int nt_cmd_sensitivity(int argc, char **argv)
 				      .config = a.config, .output_dir = dir,
 				      .plot = plot, .out = stdout,
 				      .log = stderr, .stop = &nt_cli_stop };
-		rc = nt_sensitivity_run(&o, &err);
+		rc = nt_sensitivity_run(&o, NULL, &err);
 		if (rc)
 			fprintf(stderr, "nutate: sensitivity: %s\n", err.msg);
 		rc = rc == 0 ? NT_EXIT_OK : rc == 1 ? NT_EXIT_FAILED

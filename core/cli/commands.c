@@ -62,6 +62,9 @@ static const nt_cli_option mc_options[] = {
 	{ "--until", "TARGET", "fly in steps until the 95 % interval of a "
 	  "statistic is within P % of it, -n runs the most: 'cep90 rel 1%'",
 	  NULL },
+	{ "--linear", NULL, "also predict the footprint by linear covariance "
+	  "(nutate sensitivity, 4N + 1 flights) and show it beside the "
+	  "campaign's", NULL },
 	{ "--keep", "RUNS", "also keep the trajectories of chosen runs in "
 	  "DIR/runs/run-I: '3,17,250', or 'worst N downrange|crossrange|time|"
 	  "speed|miss'", NULL },

@@ -5,7 +5,7 @@
 # - the linear covariance predicts the footprint a 2000-run campaign of
 #   the same [dispersion] flies: sigmas within 10 %, CEP50 within 15 %;
 # - mc's regression of the impacts on the inputs agrees with the
-#   derivatives;
+#   derivatives, and mc --linear shows the same prediction;
 # - its files, and bad uses exit 2.
 nutate=$1
 config=$2
@@ -27,8 +27,17 @@ awk -F, 'NR == FNR && /^downrange =/ { split($0, a, " "); down = a[3]; next }
 			      "the arc is " want; exit 1 }
 	}' "$tmp/s/linear-covariance.ini" "$tmp/s/sensitivity.csv" || failed=1
 
-"$nutate" mc "$config" -n 2000 --no-plot -o "$tmp/mc" >/dev/null ||
+"$nutate" mc "$config" -n 2000 --linear --no-plot -o "$tmp/mc" >/dev/null ||
 	fail "the campaign exits $?"
+# --linear: the same prediction beside the campaign's, and on its plot
+lin_mc=$(awk '/^\[linear\]/ { s = 1 } s && $1 == "sigma_downrange" { print $3; exit }' \
+	"$tmp/mc/mc-summary.ini")
+lin_s=$(awk '$1 == "sigma_downrange" { print $3; exit }' "$tmp/s/linear-covariance.ini")
+awk -v a="$lin_mc" -v b="$lin_s" 'BEGIN { exit !(a > 0 && (a - b)^2 < 1e-12 * b^2) }' ||
+	fail "mc --linear predicts sigma_downrange $lin_mc, sensitivity $lin_s"
+grep -q "index 8 with lines.*linear prediction" "$tmp/mc/footprint.gp" ||
+	fail "the footprint does not draw the linear prediction"
+[ -s "$tmp/mc/sensitivity.csv" ] || fail "mc --linear wrote no sensitivity.csv"
 value() { awk -v k="$2" '$1 == k { print $3; exit }' "$1"; }
 for k in sigma_downrange sigma_crossrange cep50_mean; do
 	lin=$(value "$tmp/s/linear-covariance.ini" $k)

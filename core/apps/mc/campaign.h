@@ -8,6 +8,7 @@
 #include <stdio.h>
 
 #include "dispersion.h"
+#include "sensitivity.h"
 #include "mc.h"
 
 /* The columns of an mc.csv row after the status: time, latitude,
@@ -132,6 +133,8 @@ typedef struct mc_results {
 	int has_nominal;
 	nt_mc_stats st;
 	nt_mc_intervals ci; /* 95 % bootstrap intervals of st */
+	int has_linear;     /* --linear: the sensitivity's prediction */
+	nt_sens_result lin;
 	double mt, st_t, mv, st_v; /* time and speed: mean, sigma */
 } mc_results;
 

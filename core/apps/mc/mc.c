@@ -172,6 +172,25 @@ static int share_pending(campaign *cp, uint64_t *pending, size_t *np,
 
 /* ---- the end ---- */
 
+/* --linear: the sensitivity analysis of the campaign's config, its files
+ * in DIR, its prediction into r.  0, or -1 with err. */
+static int mc_linear(const campaign *cp, mc_results *r, nutate_error *err)
+{
+	if (!cp->opt->linear)
+		return 0;
+	nt_sens_options so = { .ctx = cp->ctx, .doc = cp->doc,
+			       .config = cp->config, .output_dir = cp->dir,
+			       .plot = cp->opt->plot, .log = cp->log,
+			       .stop = cp->opt->stop };
+	int rc = nt_sensitivity_run(&so, &r->lin, err);
+	if (rc) {
+		nutate_error_wrap(err, "--linear");
+		return -1;
+	}
+	r->has_linear = 1;
+	return 0;
+}
+
 /* Rank 0: mc.csv in run order, the summary, the plot.  0, 1 when the
  * campaign was interrupted or the nominal run failed, 2 with err. */
 static int finish_files(campaign *cp, double wall, nutate_error *err)
@@ -179,7 +198,8 @@ static int finish_files(campaign *cp, double wall, nutate_error *err)
 	mc_results res = { 0 };
 	fclose(cp->csv);
 	cp->csv = NULL;
-	int rc = mc_csv_write(cp, err) || mc_results_gather(cp, &res);
+	int rc = mc_csv_write(cp, err) || mc_results_gather(cp, &res) ||
+		 mc_linear(cp, &res, err);
 	if (!rc && !res.n_ok)
 		mc_remove_footprint(cp);
 	if (rc || mc_write_summary(cp, &res, err) ||

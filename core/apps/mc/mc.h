@@ -133,6 +133,11 @@ typedef struct nt_mc_options {
 	/* Fly in steps until this target is met, the runs (-n) the most;
 	 * NULL: all the runs. */
 	const nt_mc_until *until;
+	/* 1: also run `nutate sensitivity` on the campaign's config (4N + 1
+	 * flights) and show its linear prediction beside the campaign's
+	 * figures: [linear] of mc-summary.ini, the footprint's dashed
+	 * ellipse, its files in DIR */
+	int linear;
 } nt_mc_options;
 
 /* Run the campaign of `config`.  Returns 0 when every run has its row

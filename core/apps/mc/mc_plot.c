@@ -111,6 +111,15 @@ static void write_dat(FILE *f, const campaign *cp, const mc_results *r,
 	fprintf(f, "# index 6: the mean\n%.4f %.4f\n\n\n", mx, my);
 	fprintf(f, "# index 7: the nominal impact\n%.4f %.4f\n",
 		nom ? r->nominal[0] : mx, nom ? r->nominal[1] : my);
+	if (r->has_linear) {
+		const nt_sens_result *L = &r->lin;
+		fprintf(f, "\n\n# index 8: the linear prediction's 3-sigma "
+			"ellipse (--linear)\n");
+		circle(f, L->mean[0], L->mean[1], L->semi_major, L->semi_minor,
+		       L->orientation);
+		half = fmax(half, L->semi_major + fmax(fabs(L->mean[0] - mx),
+						       fabs(L->mean[1] - my)));
+	}
 	if (ell)
 		half = fmax(half, s->semi_major);
 	*half_width = half > 0 ? 1.05 * half : 1;
@@ -165,6 +174,10 @@ static void write_gp(FILE *g, const campaign *cp, const mc_results *r,
 	if (nom)
 		fprintf(g, ", \\\n  '' index 7 with points pt 6 ps 2 lw 2 lc "
 			"rgb 'black' title 'nominal'");
+	if (r->has_linear)
+		fprintf(g, ", \\\n  '' index 8 with lines lw 2 dt 3 lc rgb "
+			"'#ff7f0e' title 'linear prediction, 3-sigma (%zu "
+			"flights)'", r->lin.flights);
 	fprintf(g, "\n");
 }
 

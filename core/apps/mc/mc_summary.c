@@ -232,6 +232,27 @@ static const char *write_impacts(FILE *f, const campaign *cp,
 	return o.inf;
 }
 
+/* [linear]: the prediction of --linear, in [impact]'s, [cep]'s and
+ * [ellipse]'s names. */
+static void write_linear(FILE *f, const campaign *cp, const mc_results *r)
+{
+	if (!r->has_linear)
+		return;
+	const nt_sens_result *L = &r->lin;
+	const char *l = mc_len_unit(cp);
+	fprintf(f, "\n[linear]             ; the footprint the inputs' "
+		"covariance predicts through the derivatives (nutate "
+		"sensitivity, %zu flights)\nflights = %zu\n", L->flights,
+		L->flights);
+	fprintf(f, "mean_downrange = %.10g %s\nmean_crossrange = %.10g %s\n"
+		"sigma_downrange = %.10g %s\nsigma_crossrange = %.10g %s\n"
+		"cep50_mean = %.10g %s\ncep90_mean = %.10g %s\n"
+		"semi_major = %.10g %s\nsemi_minor = %.10g %s\n"
+		"orientation = %.10g deg\n", L->mean[0], l, L->mean[1], l,
+		L->sigma[0], l, L->sigma[1], l, L->cep50, l, L->cep90, l,
+		L->semi_major, l, L->semi_minor, l, L->orientation * DEG);
+}
+
 /* [inputs]: correlations and slopes, numbers only (units in the
  * comment: the slopes are per unit of each input). */
 static void write_inputs(FILE *f, const campaign *cp, const mc_results *r)
@@ -276,6 +297,7 @@ int mc_write_summary(const campaign *cp, const mc_results *r,
 	write_runs(f, cp, r);
 	const char *inf = write_impacts(f, cp, r);
 	write_intervals(f, cp, r);
+	write_linear(f, cp, r);
 	write_inputs(f, cp, r);
 	char *prov = nutate_model_provenance(cp->model);
 	if (prov)
@@ -353,6 +375,13 @@ void mc_print_summary(const campaign *cp, const mc_results *r, double wall)
 	if (!isnan(s->inside))
 		fprintf(f, "; %.1f %% of the impacts inside", 100 * s->inside);
 	fprintf(f, "\n");
+	if (r->has_linear)
+		fprintf(f, "linear prediction (%zu flights): sigma %.2f %s and "
+			"%.2f %s; CEP50 %.2f %s, CEP90 %.2f %s; 3-sigma "
+			"semi-axes %.2f %s and %.2f %s\n", r->lin.flights,
+			r->lin.sigma[0], l, r->lin.sigma[1], l, r->lin.cep50, l,
+			r->lin.cep90, l, r->lin.semi_major, l,
+			r->lin.semi_minor, l);
 	const nt_mc_intervals *ci = &r->ci;
 	if (!isnan(ci->lo[2]))
 		fprintf(f, "95 %% intervals (%d bootstrap resamples): CEP50 "

@@ -159,7 +159,21 @@ static int setup(nt_sens *s, const nt_sens_options *o, nutate_error *err)
 	return 0;
 }
 
-int nt_sensitivity_run(const nt_sens_options *o, nutate_error *err)
+static void result_of(const nt_sens *s, nt_sens_result *r)
+{
+	*r = (nt_sens_result){
+		.flights = s->flights,
+		.mean = { s->base[NT_SENS_DOWN], s->base[NT_SENS_CROSS] },
+		.sigma = { sqrt(s->cov[NT_SENS_DOWN][NT_SENS_DOWN]),
+			   sqrt(s->cov[NT_SENS_CROSS][NT_SENS_CROSS]) },
+		.semi_major = s->semi_major, .semi_minor = s->semi_minor,
+		.orientation = s->orientation, .cep50 = s->cep50,
+		.cep90 = s->cep90,
+	};
+}
+
+int nt_sensitivity_run(const nt_sens_options *o, nt_sens_result *result,
+		       nutate_error *err)
 {
 	nt_sens *s = calloc(1, sizeof *s);
 	if (!s)
@@ -179,6 +193,8 @@ int nt_sensitivity_run(const nt_sens_options *o, nutate_error *err)
 	}
 	if (rc == 0)
 		nt_sens_print(s);
+	if (rc == 0 && result)
+		result_of(s, result);
 	nutate_model_free(s->m);
 	nt_dispersion_free(&s->d);
 	free(s->dir);

@@ -21,12 +21,24 @@ typedef struct nt_sens_options {
 	const volatile sig_atomic_t *stop; /* NULL: never */
 } nt_sens_options;
 
+/* What the analysis predicts, for a caller that shows it beside a
+ * campaign (nutate mc --linear): in the file's length unit. */
+typedef struct nt_sens_result {
+	size_t flights;
+	double mean[2];  /* downrange, crossrange at the inputs' means */
+	double sigma[2];
+	double semi_major, semi_minor, orientation; /* 3 sigma; rad */
+	double cep50, cep90; /* about the mean */
+} nt_sens_result;
+
 /* Fly the inputs' means and, for each input, +-1 sigma and +-sigma/2;
  * write DIR/sensitivity.csv (the derivatives, the effect of one sigma,
  * how far from linear), DIR/linear-covariance.ini (the predicted impact
  * statistics) and the tornado plot.  0; 1 when a flight did not reach
  * the ground or was stopped; NT_EINVAL with err for a bad config or
- * [dispersion], or files that cannot be written. */
-int nt_sensitivity_run(const nt_sens_options *o, nutate_error *err);
+ * [dispersion], or files that cannot be written.  result (NULL: none)
+ * gets the prediction. */
+int nt_sensitivity_run(const nt_sens_options *o, nt_sens_result *result,
+		       nutate_error *err);
 
 #endif
