@@ -194,12 +194,12 @@ int sim_side_of(double g)
 }
 
 /* Which guards the step of h into y_new crosses (or reaches). */
-static int crossings(sim *s, double h, int crossed[ALL_OWNERS][MAX_GUARDS],
-		     int *any)
+static int crossings(sim *s, double h, const nt_canonical *c_new,
+		     int crossed[ALL_OWNERS][MAX_GUARDS], int *any)
 {
-	nt_canonical c;
 	nt_environment env;
-	int rc = sim_environment(s, s->t + h, s->y_new, &c, &env);
+	int rc = nt_environment_guards(&s->ph, s->t + h, c_new, s->guard_needs,
+				       &env, &s->err);
 	*any = 0;
 	for (int o = 0; rc == 0 && o < ALL_OWNERS; o++)
 		for (size_t i = 0; rc == 0 && i < s->n_guards[o]; i++) {
@@ -219,14 +219,16 @@ static int crossings(sim *s, double h, int crossed[ALL_OWNERS][MAX_GUARDS],
  * reached yet crosses in a later step, one within its tolerance there is
  * reached at the same instant (e.g. a band edge on the turbulence
  * boundary), and neither needs locating. */
-static int earliest(sim *s, double *h, int crossed[ALL_OWNERS][MAX_GUARDS])
+static int earliest(sim *s, double *h, const nt_canonical *c_end,
+		    int crossed[ALL_OWNERS][MAX_GUARDS])
 {
 	double h_full = *h;
-	nt_canonical c0, c1;
+	nt_canonical c0, c1 = *c_end; /* c1: of y_new as it is shortened */
 	nt_environment e0, e1;
 	int rc = sim_environment(s, s->t, s->y, &c0, &e0);
 	if (rc == 0)
-		rc = sim_environment(s, s->t + *h, s->y_new, &c1, &e1);
+		rc = nt_environment_guards(&s->ph, s->t + *h, &c1,
+					   s->guard_needs, &e1, &s->err);
 	for (int o = 0; rc == 0 && o < ALL_OWNERS; o++)
 		for (size_t i = 0; rc == 0 && i < s->n_guards[o]; i++) {
 			const nt_guard *g = &s->guards[o][i];
@@ -252,16 +254,16 @@ static int earliest(sim *s, double *h, int crossed[ALL_OWNERS][MAX_GUARDS])
 
 /* Which guards the step of h into y_new crosses; the earliest crossing
  * time becomes *h (and y_new the state there). */
-int sim_find_events(sim *s, double *h, int crossed[ALL_OWNERS][MAX_GUARDS],
-		       int *any)
+int sim_find_events(sim *s, double *h, const nt_canonical *c_new,
+		    int crossed[ALL_OWNERS][MAX_GUARDS], int *any)
 {
-	int rc = crossings(s, *h, crossed, any);
+	int rc = crossings(s, *h, c_new, crossed, any);
 	if (rc || !*any)
 		return rc;
 	if (s->st->prepare_dense &&
 	    (rc = s->st->prepare_dense(s->work, &s->sys, s->t)))
 		return rc;
-	return earliest(s, h, crossed);
+	return earliest(s, h, c_new, crossed);
 }
 
 

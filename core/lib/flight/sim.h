@@ -93,8 +93,10 @@ int sim_full_environment(sim *s, double t, const double *y, nt_canonical *c,
 int sim_guard_value(sim *s, const nt_guard *g, double t,
 	const nt_environment *env, double *out);
 int sim_side_of(double g);
-int sim_find_events(sim *s, double *h, int crossed[ALL_OWNERS][MAX_GUARDS],
-	int *any);
+/* Which guards the step of *h into y_new (c_new: its canonical state)
+ * crosses, the step shortened to the earliest crossing. */
+int sim_find_events(sim *s, double *h, const nt_canonical *c_new,
+	int crossed[ALL_OWNERS][MAX_GUARDS], int *any);
 int sim_take_events(sim *s, int crossed[ALL_OWNERS][MAX_GUARDS], int *done,
 	int *policy_changed);
 int sim_initial_sides(sim *s, const nt_canonical *c);

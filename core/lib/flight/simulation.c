@@ -31,10 +31,24 @@ nt_formulation_slot *sim_active(const sim *s)
 	return &s->m->forms[s->active];
 }
 
+/* 1 when every v[i] is finite, by one sum: a NaN or an infinity makes it
+ * NaN or infinite, and then its product with 0 is not 0.  (A sum that
+ * overflows, of values beyond about 1e307, counts as not finite: for a
+ * state that is instability all the same.)  Half the cost of testing
+ * each value, twice at every step. */
+static int sum_finite(const double *v, size_t n, double sum)
+{
+	for (size_t i = 0; i < n; i++)
+		sum += v[i];
+	return sum * 0 == 0;
+}
+
 static int canonical_finite(const nt_canonical *c)
 {
-	return nt_all_finite(c->P, 3) && nt_all_finite(c->V, 3) &&
-	       nt_all_finite(c->q, 4) && nt_all_finite(c->omega, 3);
+	double sum = 0;
+	for (int i = 0; i < 3; i++)
+		sum += c->P[i] + c->V[i] + c->omega[i];
+	return sum_finite(c->q, 4, sum);
 }
 
 int sim_unstable(sim *s, const char *why)
@@ -46,7 +60,7 @@ int sim_unstable(sim *s, const char *why)
 int sim_to_canonical(sim *s, const double *y, nt_canonical *c)
 {
 	nt_formulation_slot *f = sim_active(s);
-	if (!nt_all_finite(y, f->dim))
+	if (!sum_finite(y, f->dim, 0))
 		return sim_unstable(s, "non-finite state");
 	int rc = f->ops->to_canonical(f->slot.inst, y, c, &s->err);
 	if (rc) {
@@ -417,21 +431,19 @@ static int check_formulation(sim *s)
 	return rc;
 }
 
-/* Growth that only a numerically unstable integration produces. */
-static int diverged(sim *s, const double *y)
+/* Growth that only a numerically unstable integration produces, in the
+ * canonical state c of a step's end. */
+static int diverged(sim *s, const nt_canonical *c)
 {
-	nt_canonical c;
-	if (sim_to_canonical(s, y, &c))
-		return 1;
-	if (nt_quat_norm(c.q) > 2 * s->q0_norm)
+	if (nt_quat_norm(c->q) > 2 * s->q0_norm)
 		return nt_err_set(&s->err, "quaternion norm %.3g grew past "
-				  "twice its initial value", nt_quat_norm(c.q));
-	if (nt_norm3(c.omega) > s->w_limit)
+				  "twice its initial value", nt_quat_norm(c->q));
+	if (nt_norm3(c->omega) > s->w_limit)
 		return nt_err_set(&s->err, "body rates %.3g rad/s grew past "
-				  "%.3g rad/s", nt_norm3(c.omega), s->w_limit);
-	if (nt_norm3(c.V) > s->v_limit)
+				  "%.3g rad/s", nt_norm3(c->omega), s->w_limit);
+	if (nt_norm3(c->V) > s->v_limit)
 		return nt_err_set(&s->err, "speed %.3g m/s grew past %.3g m/s",
-				  nt_norm3(c.V), s->v_limit);
+				  nt_norm3(c->V), s->v_limit);
 	return 0;
 }
 
@@ -530,11 +542,15 @@ static int advance(sim *s, int *done)
 	double h = trial_step(s);
 	int rc = s->st->has_error ? controlled_step(s, &h)
 				  : sim_attempt(s, &h, s->y_new, NULL);
-	if (rc == 0 && diverged(s, s->y_new))
+	/* the step's end as canonical once, for the divergence check and
+	 * the guards both */
+	nt_canonical c_new;
+	if (rc == 0 && (sim_to_canonical(s, s->y_new, &c_new) ||
+			diverged(s, &c_new)))
 		rc = NT_UNSTABLE;
 	double h_taken = h;
 	if (rc == 0)
-		rc = sim_find_events(s, &h, crossed, &any);
+		rc = sim_find_events(s, &h, &c_new, crossed, &any);
 	if (rc)
 		return rc;
 	if (!any && s->t + h == s->t)
