@@ -1,5 +1,6 @@
 /* simulation.c - the event loop (see simulation.h). */
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -271,53 +272,69 @@ int sim_add_event(nt_result *res, const nt_event_record *ev)
 	return 0;
 }
 
+/* The numbers of a record, by offset: one table for the test and for
+ * naming what failed it. */
+#define REC(field, n, name) { name, offsetof(nt_event_record, field), n, 0 }
+#define AERO(field, name) { name, offsetof(nt_event_record, field), 3, 1 }
+static const struct record_field {
+	const char *name;
+	size_t offset, n;
+	int aero; /* only when the aero loads were evaluated */
+} record_fields[] = {
+	REC(t, 1, "time"), REC(step, 1, "step"),
+	REC(downrange, 1, "downrange"), REC(heat_load, 1, "heat load"),
+	REC(state.P, 3, "position"), REC(state.V, 3, "velocity"),
+	REC(state.q, 4, "quaternion"), REC(state.omega, 3, "body rates"),
+	REC(env.altitude, 1, "altitude"), REC(env.latitude, 1, "latitude"),
+	REC(env.longitude, 1, "longitude"), REC(env.speed, 1, "speed"),
+	REC(env.flight_path_angle, 1, "flight path angle"),
+	REC(env.inertial_speed, 1, "inertial speed"),
+	REC(env.velocity_ned, 3, "velocity north east down"),
+	REC(env.euler, 3, "Euler angles"), REC(env.gravity, 1, "gravity"),
+	REC(env.position_fixed, 3, "earth-fixed position"),
+	REC(env.air.temperature, 1, "temperature"),
+	REC(env.air.pressure, 1, "pressure"),
+	REC(env.air.density, 1, "density"),
+	REC(env.air.speed_of_sound, 1, "speed of sound"),
+	REC(env.air.wind_ned, 3, "wind"),
+	REC(env.velocity_body, 3, "air-relative velocity"),
+	REC(env.air_speed, 1, "air speed"), REC(env.alpha, 1, "angle of attack"),
+	REC(env.theta_v, 1, "theta_v"),
+	REC(env.dynamic_pressure, 1, "dynamic pressure"),
+	REC(env.mach, 1, "Mach number"),
+	AERO(env.aero.force, "aerodynamic force"),
+	AERO(env.aero.moment, "aerodynamic moment"),
+};
+#undef REC
+#undef AERO
+#define N_RECORD_FIELDS (sizeof record_fields / sizeof *record_fields)
+
+static const double *field_of(const nt_event_record *r, size_t i)
+{
+	return (const double *)((const char *)r + record_fields[i].offset);
+}
+
 int nt_event_finite(const nt_event_record *r, char *what, size_t len)
 {
-	const nutate_conditions *e = &r->env;
-	const nt_atmosphere *a = &e->air;
-	const struct {
-		const char *name;
-		const double *v;
-		size_t n;
-	} fields[] = {
-		{ "time", &r->t, 1 },
-		{ "step", &r->step, 1 },
-		{ "downrange", &r->downrange, 1 },
-		{ "position", r->state.P, 3 },
-		{ "velocity", r->state.V, 3 },
-		{ "quaternion", r->state.q, 4 },
-		{ "body rates", r->state.omega, 3 },
-		{ "altitude", &e->altitude, 1 },
-		{ "latitude", &e->latitude, 1 },
-		{ "longitude", &e->longitude, 1 },
-		{ "speed", &e->speed, 1 },
-		{ "flight path angle", &e->flight_path_angle, 1 },
-		{ "inertial speed", &e->inertial_speed, 1 },
-		{ "velocity north east down", e->velocity_ned, 3 },
-		{ "Euler angles", e->euler, 3 },
-		{ "gravity", &e->gravity, 1 },
-		{ "earth-fixed position", e->position_fixed, 3 },
-		{ "temperature", &a->temperature, 1 },
-		{ "pressure", &a->pressure, 1 },
-		{ "density", &a->density, 1 },
-		{ "speed of sound", &a->speed_of_sound, 1 },
-		{ "wind", a->wind_ned, 3 },
-		{ "air-relative velocity", e->velocity_body, 3 },
-		{ "air speed", &e->air_speed, 1 },
-		{ "angle of attack", &e->alpha, 1 },
-		{ "theta_v", &e->theta_v, 1 },
-		{ "dynamic pressure", &e->dynamic_pressure, 1 },
-		{ "Mach number", &e->mach, 1 },
-		{ "aerodynamic force", e->aero.force, e->has_aero ? 3 : 0 },
-		{ "aerodynamic moment", e->aero.moment, e->has_aero ? 3 : 0 },
-	};
-	for (size_t i = 0; i < sizeof fields / sizeof *fields; i++)
-		for (size_t k = 0; k < fields[i].n; k++)
-			if (!isfinite(fields[i].v[k])) {
-				snprintf(what, len, "%s", fields[i].name);
+	/* one sum first (every row is tested): only a record that fails
+	 * it is searched for the number to name */
+	double sum = 0;
+	for (size_t i = 0; i < N_RECORD_FIELDS; i++)
+		if (!record_fields[i].aero || r->env.has_aero)
+			for (size_t k = 0; k < record_fields[i].n; k++)
+				sum += field_of(r, i)[k];
+	if (sum * 0 == 0)
+		return 0;
+	for (size_t i = 0; i < N_RECORD_FIELDS; i++)
+		for (size_t k = 0; k < record_fields[i].n; k++)
+			if ((!record_fields[i].aero || r->env.has_aero) &&
+			    !isfinite(field_of(r, i)[k])) {
+				snprintf(what, len, "%s", record_fields[i].name);
 				return -1;
 			}
-	return 0;
+	/* finite values whose sum overflows: not a state either */
+	snprintf(what, len, "sum of its numbers (beyond 1e307)");
+	return -1;
 }
 
 int sim_record(sim *s, const double *y, nt_event_record *ev,
