@@ -6,6 +6,7 @@
 #   the same [dispersion] flies: sigmas within 10 %, CEP50 within 15 %;
 # - mc's regression of the impacts on the inputs agrees with the
 #   derivatives, and mc --linear shows the same prediction;
+# - an event's time derivative is what two plain runs give;
 # - its files, and bad uses exit 2.
 nutate=$1
 config=$2
@@ -26,6 +27,22 @@ awk -F, 'NR == FNR && /^downrange =/ { split($0, a, " "); down = a[3]; next }
 			print "FAIL: d crossrange / d azimuth " got " ft/deg, " \
 			      "the arc is " want; exit 1 }
 	}' "$tmp/s/linear-covariance.ini" "$tmp/s/sensitivity.csv" || failed=1
+
+# an event's time moves as two plain runs say: the turbulence boundary
+# with the flight path angle at its mean and at +1 sigma (the config's
+# other values are their distributions' means)
+col=$(head -n 1 "$tmp/s/sensitivity.csv" | tr ',' '\n' |
+	grep -n '^event turbulence time at +1 sigma' | cut -d: -f1)
+plus=$(awk -F, -v c="$col" '$1 == "initial.flight_path_angle" { print $c }' \
+	"$tmp/s/sensitivity.csv")
+tev() { awk '/^\[event.turbulence\]/ { s = 1 } s && $1 == "time" { print $3; exit }' \
+	"$1/summary.ini"; }
+"$nutate" run "$config" -o "$tmp/r0" >/dev/null &&
+	"$nutate" run "$config" -s 'initial.flight_path_angle=-74.9 deg' \
+	-o "$tmp/r1" >/dev/null || fail "the plain runs exit $?"
+awk -v p="$plus" -v a="$(tev "$tmp/r0")" -v b="$(tev "$tmp/r1")" 'BEGIN {
+	d = b - a; exit !(p != "" && (p - d)^2 <= 1e-12 + 1e-8 * d^2) }' ||
+	fail "turbulence time at +1 sigma: '$plus' s, the runs say $(tev "$tmp/r1") - $(tev "$tmp/r0")"
 
 "$nutate" mc "$config" -n 2000 --linear --no-plot -o "$tmp/mc" >/dev/null ||
 	fail "the campaign exits $?"

@@ -15,10 +15,35 @@
 
 #define FT 0.3048
 
+/* The flight's event times into y[NT_SENS_OUT..]: the first flight (at
+ * the means) names the events, the others must have them.  0, or 1. */
+static int event_times(nt_sens *s, const nutate_flight *f, double *y,
+		       nutate_error *err)
+{
+	if (s->n_out == 0) {
+		s->n_out = NT_SENS_OUT;
+		for (size_t i = 0; i < f->n_events && i < NT_SENS_EVENTS; i++) {
+			snprintf(s->event[i], sizeof s->event[i], "%s",
+				 f->events[i].name);
+			s->n_out++;
+		}
+	}
+	for (size_t e = 0; e < s->n_out - NT_SENS_OUT; e++) {
+		const nutate_event *ev = nutate_flight_event(f, s->event[e]);
+		if (!ev)
+			return nutate_error_set(err, "its flight has no event "
+						"'%s': the input moves it out "
+						"of the flight", s->event[e]) != 0;
+		y[NT_SENS_OUT + e] = ev->t;
+	}
+	return 0;
+}
+
 /* Set vals (each in its parameter's unit) on the model and fly it: the
  * impact's downrange and crossrange on the nominal track, time and speed,
- * in the file's units.  0; 1 (with err) when it did not land. */
-static int fly_at(nt_sens *s, const double *vals, double y[NT_SENS_OUT],
+ * in the file's units, and the events' times.  0; 1 (with err) when it
+ * did not land or lost an event. */
+static int fly_at(nt_sens *s, const double *vals, double *y,
 		  nutate_error *err)
 {
 	nutate_real r[NT_DISPERSION_MAX];
@@ -37,6 +62,7 @@ static int fly_at(nt_sens *s, const double *vals, double y[NT_SENS_OUT],
 		y[NT_SENS_CROSS] = cross / l;
 		y[NT_SENS_TIME] = f.impact.t;
 		y[NT_SENS_SPEED] = f.impact.env.speed / l;
+		landed = event_times(s, &f, y, err) == 0;
 	} else {
 		nutate_error_set(err, "a flight did not reach the ground (%s): "
 				 "%s", nutate_status_name(f.status),
@@ -47,7 +73,7 @@ static int fly_at(nt_sens *s, const double *vals, double y[NT_SENS_OUT],
 }
 
 /* Input j at mean + k sigma, the others at their means. */
-static int fly_moved(nt_sens *s, size_t j, double k, double y[NT_SENS_OUT],
+static int fly_moved(nt_sens *s, size_t j, double k, double *y,
 		     nutate_error *err)
 {
 	double v[NT_DISPERSION_MAX];
@@ -65,14 +91,14 @@ static int fly_moved(nt_sens *s, size_t j, double k, double y[NT_SENS_OUT],
  * way (for the tornado). */
 static int derivatives(nt_sens *s, size_t j, nutate_error *err)
 {
-	double p1[NT_SENS_OUT], m1[NT_SENS_OUT], p2[NT_SENS_OUT],
-		m2[NT_SENS_OUT];
+	double p1[NT_SENS_MAX_OUT], m1[NT_SENS_MAX_OUT], p2[NT_SENS_MAX_OUT],
+		m2[NT_SENS_MAX_OUT];
 	int rc = fly_moved(s, j, 1, p1, err) || fly_moved(s, j, -1, m1, err) ||
 		 fly_moved(s, j, 0.5, p2, err) || fly_moved(s, j, -0.5, m2, err);
 	if (rc)
 		return rc;
 	double h = s->sigma[j];
-	for (int k = 0; k < NT_SENS_OUT; k++) {
+	for (size_t k = 0; k < s->n_out; k++) {
 		s->deriv[j][k] = (p1[k] - m1[k]) / (2 * h);
 		s->half_deriv[j][k] = (p2[k] - m2[k]) / h;
 		s->plus[j][k] = p1[k] - s->base[k];
@@ -88,7 +114,7 @@ static int derivatives(nt_sens *s, size_t j, nutate_error *err)
  * 2 y(mean), the curvature the same flights show. */
 static void nonlinearity(nt_sens *s)
 {
-	for (int k = 0; k < NT_SENS_OUT; k++) {
+	for (size_t k = 0; k < s->n_out; k++) {
 		double sd = sqrt(s->cov[k][k]), shift = 0;
 		for (size_t j = 0; j < s->d.n; j++) {
 			double dd = fabs(s->deriv[j][k] - s->half_deriv[j][k]);
@@ -119,8 +145,8 @@ static double input_cov(const nt_sens *s, size_t j, size_t k)
 /* The outputs' covariance J S J^T. */
 static void linear_covariance(nt_sens *s)
 {
-	for (int a = 0; a < NT_SENS_OUT; a++)
-		for (int b = 0; b < NT_SENS_OUT; b++) {
+	for (size_t a = 0; a < s->n_out; a++)
+		for (size_t b = 0; b < s->n_out; b++) {
 			double c = 0;
 			for (size_t j = 0; j < s->d.n; j++)
 				for (size_t k = 0; k < s->d.n; k++)

@@ -63,22 +63,41 @@ void nt_sens_ellipse(nt_sens *s)
 	s->cep90 = nt_normal_cep(xx, xy, yy, 0.9);
 }
 
-/* The unit of output k in the file's units. */
-static const char *out_unit(const nt_sens *s, int k)
+/* The unit of output k in the file's units (an event's time: s). */
+static const char *out_unit(const nt_sens *s, size_t k)
 {
 	static const char *const si[] = { "m", "m", "s", "m/s" };
 	static const char *const imp[] = { "ft", "ft", "s", "ft/s" };
-	return s->imperial ? imp[k] : si[k];
+	return k >= NT_SENS_OUT ? "s" : s->imperial ? imp[k] : si[k];
+}
+
+/* The name of output k: "downrange", ..., "event turbulence time". */
+static const char *out_name(const nt_sens *s, size_t k, char *buf,
+			    size_t len)
+{
+	if (k < NT_SENS_OUT)
+		return out_names[k];
+	snprintf(buf, len, "event %s time", s->event[k - NT_SENS_OUT]);
+	return buf;
 }
 
 static void write_csv(const nt_sens *s, FILE *f)
 {
 	fputs("input,unit,mean,sigma", f);
-	for (int k = 0; k < NT_SENS_OUT; k++)
-		fprintf(f, ",d %s / d input (%s per unit),%s at +1 sigma (%s),"
-			"%s at -1 sigma (%s),%s nonlinearity", out_names[k],
-			out_unit(s, k), out_names[k], out_unit(s, k),
-			out_names[k], out_unit(s, k), out_names[k]);
+	char b[100], cell[300];
+	for (size_t k = 0; k < s->n_out; k++) {
+		const char *n = out_name(s, k, b, sizeof b);
+		char head[600];
+		snprintf(head, sizeof head, "d %s / d input (%s per unit),%s "
+			 "at +1 sigma (%s),%s at -1 sigma (%s),%s "
+			 "nonlinearity", n, out_unit(s, k), n, out_unit(s, k),
+			 n, out_unit(s, k), n);
+		/* an event's name is a plugin's: quoted where it needs it */
+		for (char *c = strtok(head, ","); c; c = strtok(NULL, ",")) {
+			nutate_quote_csv(cell, sizeof cell, c, strlen(c));
+			fprintf(f, ",%s", cell);
+		}
+	}
 	fputc('\n', f);
 	for (size_t j = 0; j < s->d.n; j++) {
 		char cell[400];
@@ -86,7 +105,7 @@ static void write_csv(const nt_sens *s, FILE *f)
 		nutate_quote_csv(cell, sizeof cell, p->name, strlen(p->name));
 		fprintf(f, "%s,%s,%.12g,%.12g", cell, *p->unit ? p->unit : "1",
 			s->mean[j], s->sigma[j]);
-		for (int k = 0; k < NT_SENS_OUT; k++)
+		for (size_t k = 0; k < s->n_out; k++)
 			fprintf(f, ",%.9g,%.9g,%.9g,%.4f", s->deriv[j][k],
 				s->plus[j][k], s->minus[j][k],
 				s->nonlinear[j][k]);
@@ -113,6 +132,15 @@ static void write_ini(const nt_sens *s, FILE *f)
 		"orientation = %.9g deg\ncep50_mean = %.9g %s\n"
 		"cep90_mean = %.9g %s\n", s->semi_major, l, s->semi_minor, l,
 		s->orientation * 180 / M_PI, s->cep50, l, s->cep90, l);
+	for (size_t k = NT_SENS_OUT; k < s->n_out; k++) {
+		fputs("\n[event.", f);
+		for (const char *c = s->event[k - NT_SENS_OUT]; *c; c++)
+			fputc(*c == ']' || *c < ' ' ? '_' : *c, f);
+		fprintf(f, "]  ; its time, linear\ntime = %.12g s\nmean_time = "
+			"%.12g s  ; second order\nsigma_time = %.12g s\n",
+			s->base[k], s->base[k] + s->mean_shift[k],
+			sqrt(s->cov[k][k]));
+	}
 }
 
 int nt_sens_write(nt_sens *s, nutate_error *err)
@@ -167,6 +195,10 @@ void nt_sens_print(const nt_sens *s)
 		"%.2f %s about the mean\n", sqrt(s->cov[0][0]), l,
 		sqrt(s->cov[1][1]), l, s->semi_major, l, s->semi_minor, l,
 		s->orientation * 180 / M_PI, s->cep50, l, s->cep90, l);
+	for (size_t k = NT_SENS_OUT; k < s->n_out; k++)
+		fprintf(f, "event %s: at %.4f s, sigma %.4f s (second-order "
+			"mean %.4f s)\n", s->event[k - NT_SENS_OUT], s->base[k],
+			sqrt(s->cov[k][k]), s->base[k] + s->mean_shift[k]);
 	fprintf(f, "wrote %s/sensitivity.csv, %s/linear-covariance.ini, "
 		"tornado.gp\n", s->dir, s->dir);
 }

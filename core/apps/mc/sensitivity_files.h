@@ -7,9 +7,12 @@
 #include "campaign.h"
 #include "sensitivity.h"
 
-/* The outputs: the impact on the nominal track, its time and speed. */
+/* The outputs: the impact on the nominal track, its time and speed, then
+ * the time of each event of the flight at the inputs' means (up to
+ * NT_SENS_EVENTS of them). */
 enum { NT_SENS_DOWN, NT_SENS_CROSS, NT_SENS_TIME, NT_SENS_SPEED,
-       NT_SENS_OUT };
+       NT_SENS_OUT, NT_SENS_EVENTS = 8,
+       NT_SENS_MAX_OUT = NT_SENS_OUT + NT_SENS_EVENTS };
 
 typedef struct nt_sens {
 	const nt_sens_options *o;
@@ -20,21 +23,23 @@ typedef struct nt_sens {
 	char *dir;
 	size_t flights;
 	double mean[NT_DISPERSION_MAX], sigma[NT_DISPERSION_MAX]; /* units */
-	double base[NT_SENS_OUT]; /* at the means */
+	size_t n_out;             /* NT_SENS_OUT + the events' */
+	char event[NT_SENS_EVENTS][64]; /* their names */
+	double base[NT_SENS_MAX_OUT]; /* at the means */
 	/* per input: d output / d input from +-sigma and from +-sigma/2,
 	 * and the output's change at +-1 sigma; how far from linear (the
 	 * two derivatives' difference times sigma, over the output's
 	 * predicted sigma), and the worst of downrange and crossrange */
-	double deriv[NT_DISPERSION_MAX][NT_SENS_OUT];
-	double half_deriv[NT_DISPERSION_MAX][NT_SENS_OUT];
-	double plus[NT_DISPERSION_MAX][NT_SENS_OUT];
-	double minus[NT_DISPERSION_MAX][NT_SENS_OUT];
-	double nonlinear[NT_DISPERSION_MAX][NT_SENS_OUT];
+	double deriv[NT_DISPERSION_MAX][NT_SENS_MAX_OUT];
+	double half_deriv[NT_DISPERSION_MAX][NT_SENS_MAX_OUT];
+	double plus[NT_DISPERSION_MAX][NT_SENS_MAX_OUT];
+	double minus[NT_DISPERSION_MAX][NT_SENS_MAX_OUT];
+	double nonlinear[NT_DISPERSION_MAX][NT_SENS_MAX_OUT];
 	double worst_nonlinear[NT_DISPERSION_MAX];
 	/* predicted: the outputs' covariance; the 3-sigma ellipse and the
 	 * CEPs about the mean of downrange and crossrange */
-	double cov[NT_SENS_OUT][NT_SENS_OUT];
-	double mean_shift[NT_SENS_OUT]; /* second order, from the curvature */
+	double cov[NT_SENS_MAX_OUT][NT_SENS_MAX_OUT];
+	double mean_shift[NT_SENS_MAX_OUT]; /* second order, the curvature */
 	double semi_major, semi_minor, orientation, cep50, cep90;
 } nt_sens;
 
