@@ -8,6 +8,7 @@ plugin_sources = {
   'free-rigid-body': 'formulation/free_rigid_body.c',
   'exponential': 'atmosphere/exponential.c',
   'us1976': 'atmosphere/us1976.c',
+  'perturbed': 'atmosphere/perturbed.c',
   'thesis-cone': 'aero/thesis_cone.c',
   'constant': 'aero/constant.c',
   'table': 'aero/table.c',

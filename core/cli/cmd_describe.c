@@ -36,7 +36,13 @@ static void param_describe(const nt_param *p, int markdown, param_cells *c)
 				n += snprintf(c->type + n, sizeof c->type - n,
 					      "%s `%s`", k ? "," : "",
 					      p->choices[k]);
-	} else
+	} else if (p->type == NT_P_PLUGIN)
+		n = snprintf(c->type, sizeof c->type, "%s plugin",
+			     p->count == NT_KIND_ATMOSPHERE ? "atmosphere"
+			     : p->count == NT_KIND_AERO	    ? "aero"
+			     : p->count == NT_KIND_POLICY   ? "policy"
+							    : "formulation");
+	else
 		n = snprintf(c->type, sizeof c->type, "%s",
 			     nutate_param_type_name(p->type));
 	if ((p->flags & NT_P_REPEATABLE) && n < sizeof c->type)

@@ -7,7 +7,7 @@ lib_sources = files(
   'config/ini_file.c', 'config/config.c', 'config/settings.c',
   'config/output_columns.c',
   'plugins/loader.c', 'plugins/file_cache.c',
-  'model/model.c', 'model/provenance.c',
+  'model/model.c', 'model/model_change.c', 'model/provenance.c',
   'physics/earth.c', 'physics/physics.c',
   'integrators/integrator.c', 'integrators/rk4.c', 'integrators/dopri5.c',
   'integrators/dop853.c', 'integrators/control.c',

@@ -1,4 +1,4 @@
-# nutate-examples: the four example plugins of docs/plugin-guide.md, built
+# nutate-examples: the example plugins of docs/plugin-guide.md, built
 # the way any third-party plugin is: against the installed SDK, found by
 # pkg-config, never against nutate's source tree.
 project('nutate-examples', 'c',
@@ -22,11 +22,12 @@ two_layer = shared_module('two-layer', 'two_layer.c',
   install: true,
   install_dir: plugindir)
 
-# The other three, the same way.
+# The others, the same way.
 plugins = [two_layer]
 foreach name, source : {'constant-aero': 'constant_aero.c',
                         'q-switch': 'q_switch.c',
-                        'unit-quaternion': 'unit_quaternion.c'}
+                        'unit-quaternion': 'unit_quaternion.c',
+                        'scaled-density': 'scaled_density.c'}
   plugins += shared_module(name, source,
     name_prefix: '',
     gnu_symbol_visibility: 'hidden',
@@ -89,6 +90,19 @@ test('unit-quaternion', sh, args: [check, nutate_path, out / 'unit-quaternion',
     '-s', 'formulation.unmodified.plugin=unit-quaternion', '--',
     'run.status=completed', 'run.rereferences>100',
     'impact.time~default,1e-3', 'impact.formulation=unmodified'],
+  env: env, depends: plugins)
+# A plugin built on another (ABI 1.4): scaled-density on two-layer, its
+# base's layer event kept; with factor 1 the two-layer flight itself.
+test('scaled-density', sh, args: [check, nutate_path, out / 'scaled',
+    'run', configs / 'steep-low-scaled.ini', '--',
+    'run.status=completed', 'event.layer.altitude~150000,1e-5'],
+  env: env, depends: plugins)
+test('scaled-density-of-one', sh, args: [check, nutate_path,
+    out / 'scaled-one', 'run', configs / 'steep-low-scaled.ini',
+    '-s', 'atmosphere.factor=1', '-s',
+    'atmosphere.base.scale_height_upper=18755.0355316 ft', '--',
+    'run.status=completed', 'impact.time~default,1e-6',
+    'impact.downrange~default,1e-2', 'impact.speed~default,1e-3'],
   env: env, depends: plugins)
 # A config error: exit status 2 and a message naming the key.
 test('bad-parameter', sh, args: [check, nutate_path, out / 'bad-parameter',

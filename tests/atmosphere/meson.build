@@ -48,3 +48,17 @@ if plugin_files.has_key('us1976')
     depends: plugin_targets,
     suite: 'atmosphere')
 endif
+# The perturbed atmosphere through the ABI, built on the test's own base by
+# a fake host: seed 0 is the base, the profiles' statistics, bad sections.
+test('perturbed', executable('test_perturbed', 'test_perturbed.c',
+    include_directories: nutate_inc,
+    dependencies: [cmocka_dep, dl_dep, m_dep],
+    install: false),
+  args: [plugin_files['perturbed']],
+  suite: 'atmosphere', timeout: 120)
+# Composition through the real host: the perturbed atmosphere in flights
+# and a campaign (tests/atmosphere/composition.sh).
+test('composition', find_program('sh'),
+  args: [files('composition.sh'), nutate_exe, meson.project_source_root()],
+  env: {'NUTATE_PLUGIN_PATH': plugin_build_dir},
+  depends: [plugin_targets, nutate_exe], suite: 'atmosphere')

@@ -66,13 +66,13 @@ if command -v bash >/dev/null 2>&1; then
 		comp "$1" "$2" mc --r
 		comp "$1" "$2" describe expon
 		comp "$1" "$2" run x.ini -s initial.spe
-		comp "$1" "$2" run x.ini --set atmosphere.densi' _ \
+		comp "$1" "$2" run x.ini --set atmosphere.halv' _ \
 		"$tmp/completion" "$nutate")
 	want="mc
 --runs --resume --replay
 exponential
 initial.speed=
-atmosphere.density0="
+atmosphere.halving_altitude="
 	[ "$got" = "$want" ] || fail "completion: got '$got'"
 fi
 

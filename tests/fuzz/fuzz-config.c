@@ -267,6 +267,11 @@ static void check_param_value(const nt_config *c, const nt_param *p)
 		FUZZ_CHECK(!s || found);
 		return;
 	}
+	case NT_P_PLUGIN: { /* a non-empty name */
+		const char *s = nt_config_get_string(c, p->key);
+		FUZZ_CHECK(!s || *s);
+		return;
+	}
 	case NT_P_STRING:
 		if (p->flags & NT_P_REPEATABLE) {
 			size_t k = nt_config_count(c, p->key);

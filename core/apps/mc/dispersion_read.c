@@ -274,6 +274,15 @@ static int find_param(line_ctx *lc, nutate_error *err)
 	const nutate_doc_entry *e = &lc->e;
 	const char *section = lc->section, *key = lc->key;
 	const nt_param *p = section_params(lc->doc, lc->ctx, section);
+	const char *dot = strchr(section, '.');
+	if (!p && dot && strncmp(section, "formulation.", 12) != 0)
+		return nutate_error_set(err, "%s: [%s] %s: [%s] is the section "
+					"of a plugin another is built on, made "
+					"once with the model: its values cannot "
+					"be dispersed (disperse the plugin's "
+					"own, such as a perturbed atmosphere's "
+					"seed)", lc->where, e->section, e->key,
+					section);
 	if (!p)
 		return nutate_error_set(err, "%s: [%s] %s: there is no section "
 					"[%s] in the config", lc->where,

@@ -36,13 +36,15 @@ extern "C" {
 #endif
 
 #define NT_ABI_MAJOR 1
-#define NT_ABI_MINOR 3 /* 1.1: the splitting operations of nt_formulation_ops,
+#define NT_ABI_MINOR 4 /* 1.1: the splitting operations of nt_formulation_ops,
 			* nt_atmosphere_ops.flags.
 			* 1.2: the `kind` tag of every ops table (the host
 			* checks it), nt_host.get_*_at for repeatable keys
 			* (whose values the host now validates),
 			* nt_plugin_desc.flags.
-			* 1.3: nt_host.read_file. */
+			* 1.3: nt_host.read_file.
+			* 1.4: NT_P_PLUGIN parameters and nt_host.get_plugin:
+			* a plugin built on another (composition). */
 #define NT_PLUGIN_ENTRY "nt_plugin_query"
 #define NT_EXPORT __attribute__((visibility("default")))
 
@@ -79,6 +81,13 @@ typedef enum nt_ptype {
 	NT_P_BOOL = 4,   /* true|false|yes|no|on|off|1|0 */
 	NT_P_ENUM = 5,   /* one of `choices` */
 	NT_P_STRING = 6, /* free text, parsed by the plugin (host->parse_quantity helps) */
+	/* ABI 1.4: another plugin this one is built on, of the kind in
+	 * `count` (NT_KIND_*): its name (or a path to its .so file).  Its own
+	 * parameters are the section [SECTION.KEY] of the config (e.g.
+	 * [atmosphere.base] for the key `base` of [atmosphere]), validated
+	 * against its table.  The host creates it before this plugin,
+	 * destroys it after, and hands it over with get_plugin. */
+	NT_P_PLUGIN = 7,
 } nt_ptype;
 
 enum {
@@ -225,7 +234,21 @@ struct nt_host {
 	 * first read is not seen again by the same context. ---- */
 	const char *(*read_file)(const nt_host *h, const char *path,
 				 size_t limit, size_t *len, nt_err *err);
+	/* ---- ABI 1.4 (NT_HOST_HAS_GET_PLUGIN): the instance of the
+	 * NT_P_PLUGIN key `key` of section c, created by the host from its
+	 * section before create() was called; call its ops through
+	 * instance->desc->ops (of the declared kind).  It is the host's:
+	 * valid as long as the caller's instance, never destroyed by it.
+	 * NULL when key is not an NT_P_PLUGIN key of c. ---- */
+	const struct nt_instance *(*get_plugin)(const nt_config *c,
+						const char *key);
 };
+
+/* Whether host offers get_plugin (ABI 1.4). */
+#define NT_HOST_HAS_GET_PLUGIN(host)                                           \
+	((host)->abi_minor >= 4 &&                                             \
+	 (host)->struct_size >= offsetof(nt_host, get_plugin) +                \
+					sizeof((host)->get_plugin))
 
 /* Whether host offers read_file (ABI 1.3). */
 #define NT_HOST_HAS_READ_FILE(host)                                            \
@@ -468,6 +491,7 @@ typedef struct nt_plugin_desc {
 #define NT_PLUGIN_DESC_SIZE_1_2                                                \
 	(offsetof(nt_plugin_desc, flags) + sizeof(uint32_t))
 #define NT_PLUGIN_DESC_SIZE_1_3 NT_PLUGIN_DESC_SIZE_1_2
+#define NT_PLUGIN_DESC_SIZE_1_4 NT_PLUGIN_DESC_SIZE_1_2
 
 /* The promises of descriptor d (0 for a plugin older than 1.2). */
 #define NT_PLUGIN_FLAGS(d)                                                     \

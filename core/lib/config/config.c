@@ -28,6 +28,9 @@ struct nt_config {
 	const nt_param *params;
 	size_t n_params;
 	nt_value *values;
+	/* the instances of its NT_P_PLUGIN keys (the model's: model.c) */
+	const nt_config_child *children;
+	size_t n_children;
 };
 
 /* Whether two keys are the same: the first letters decide most (a
@@ -108,6 +111,7 @@ const char *nt_ptype_name(nt_ptype t)
 	case NT_P_BOOL: return "boolean";
 	case NT_P_ENUM: return "choice";
 	case NT_P_STRING: return "text";
+	case NT_P_PLUGIN: return "plugin";
 	}
 	return "?";
 }
@@ -209,6 +213,7 @@ static int parse_value(const nt_param *p, const char *text, nt_value *val,
 		snprintf(msg, len, "'%s' is not one of: %s", text, choices);
 		return -1;
 	case NT_P_STRING:
+	case NT_P_PLUGIN: /* a name: the model finds the plugin */
 		if (!*text) {
 			snprintf(msg, len, "empty value");
 			return -1;
@@ -486,7 +491,25 @@ const char *nt_config_get_string(const nt_config *c, const char *key)
 	const nt_value *v = lookup(c, key, NT_P_STRING);
 	if (!v)
 		v = lookup(c, key, NT_P_ENUM);
+	if (!v)
+		v = lookup(c, key, NT_P_PLUGIN);
 	return v ? v->text : NULL;
+}
+
+void nt_config_set_children(nt_config *c, const nt_config_child *children,
+			    size_t n)
+{
+	c->children = children;
+	c->n_children = n;
+}
+
+const nt_instance *nt_config_child_instance(const nt_config *c,
+					   const char *key)
+{
+	for (size_t i = 0; c && i < c->n_children; i++)
+		if (strcmp(c->children[i].key, key) == 0)
+			return c->children[i].inst;
+	return NULL;
 }
 
 size_t nt_config_count(const nt_config *c, const char *key)
@@ -601,9 +624,15 @@ static int check_param(const nt_param *p, nt_err *err)
 	if (!*p->key || strcmp(p->key, "plugin") == 0)
 		return nt_err_set(err, "parameter key '%s' is reserved",
 				  p->key);
-	if (p->type < NT_P_REAL || p->type > NT_P_STRING)
+	if (p->type < NT_P_REAL || p->type > NT_P_PLUGIN)
 		return nt_err_set(err, "parameter '%s': unknown type %d",
 				  p->key, (int)p->type);
+	if (p->type == NT_P_PLUGIN &&
+	    (p->count < NT_KIND_FORMULATION || p->count > NT_KIND_POLICY ||
+	     (p->flags & NT_P_REPEATABLE)))
+		return nt_err_set(err, "parameter '%s': a plugin parameter "
+				  "names one plugin of a kind (count: "
+				  "NT_KIND_*)", p->key);
 	if ((p->type == NT_P_REAL || p->type == NT_P_VECTOR) &&
 	    nt_unit_parse(p->unit ? p->unit : "", &u, msg, sizeof msg))
 		return nt_err_set(err, "parameter '%s': %s", p->key, msg);

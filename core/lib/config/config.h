@@ -76,6 +76,19 @@ int nt_config_get_int_at(const nt_config *c, const char *key, size_t i,
 int nt_config_get_bool_at(const nt_config *c, const char *key, size_t i,
 			  int *out);
 const char *nt_config_section(const nt_config *c);
+/* The instance the model made of a section's NT_P_PLUGIN key (ABI 1.4):
+ * what host->get_plugin hands a plugin. */
+typedef struct nt_config_child {
+	const char *key;
+	const nt_instance *inst;
+} nt_config_child;
+/* Attach them to c (the model owns them; c only points). */
+void nt_config_set_children(nt_config *c, const nt_config_child *children,
+			    size_t n);
+/* The instance of key, or NULL. */
+const nt_instance *nt_config_child_instance(const nt_config *c,
+					   const char *key);
+
 /* The file and line of a key, for messages by the caller ("file:line"). */
 const char *nt_config_key_where(const nt_config *c, const char *key,
 				char *buf, size_t len);

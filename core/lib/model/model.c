@@ -7,11 +7,11 @@
 
 #include "error.h"
 #include "model.h"
+#include "model_internal.h"
 #include "simulation.h"
 #include "splitting.h"
 #include "units.h"
 
-#define FORMULATION_PREFIX "formulation."
 #define MAX_GUARDS 64
 /* "[event." + name + ".NN]" of the summary within inih's 49 characters */
 #define NT_GUARD_NAME_MAX 40
@@ -96,11 +96,12 @@ static void host_init(nt_model *m)
 		.get_int_at = nt_config_get_int_at,
 		.get_bool_at = nt_config_get_bool_at,
 		.read_file = host_read_file,
+		.get_plugin = nt_config_child_instance,
 	};
 }
 
 /* name is s, or of the family "PREFIX.*" that s declares. */
-static int section_matches(const char *s, const char *name)
+int model_section_matches(const char *s, const char *name)
 {
 	size_t n = strlen(s);
 	if (n > 2 && strcmp(s + n - 2, ".*") == 0)
@@ -111,9 +112,22 @@ static int section_matches(const char *s, const char *name)
 static const char *const default_app_sections[] = { "dispersion",
 						    "dispersion.*", NULL };
 
-static const char *const *app_sections(const nt_model *m)
+const char *const *model_app_sections(const nt_model *m)
 {
 	return m->app_sections ? m->app_sections : default_app_sections;
+}
+
+/* [atmosphere.KEY] and the like: the section of a plugin another is
+ * built on (checked once the plugins are made: used_child_sections). */
+static int child_section_name(const char *name)
+{
+	for (size_t i = 0; i < 3; i++) {
+		size_t n = strlen(plugin_sections[i]);
+		if (strncmp(name, plugin_sections[i], n) == 0 &&
+		    name[n] == '.' && name[n + 1])
+			return 1;
+	}
+	return 0;
 }
 
 static int known_section(const nt_model *m, const char *name)
@@ -123,10 +137,30 @@ static int known_section(const nt_model *m, const char *name)
 	for (size_t i = 0; i < 3; i++)
 		if (strcmp(plugin_sections[i], name) == 0)
 			return 1;
-	for (const char *const *a = app_sections(m); *a; a++)
-		if (section_matches(*a, name))
+	if (child_section_name(name))
+		return 1;
+	for (const char *const *a = model_app_sections(m); *a; a++)
+		if (model_section_matches(*a, name))
 			return 1;
-	return section_matches(FORMULATION_PREFIX "*", name);
+	return model_section_matches(FORMULATION_PREFIX "*", name);
+}
+
+/* "file:line" of section i, or of the override that named it. */
+static void section_where(const nt_ini *ini, size_t i, char *where,
+			  size_t len)
+{
+	const char *s = ini->sections[i];
+	snprintf(where, len, "%s", ini->file);
+	if (ini->section_lines[i]) {
+		snprintf(where, len, "%s:%d", nt_ini_section_file(ini, s),
+			 ini->section_lines[i]);
+		return;
+	}
+	for (size_t k = 0; k < ini->n; k++) /* named only by an override */
+		if (strcmp(ini->entries[k].section, s) == 0) {
+			nt_config_where(ini, &ini->entries[k], where, len);
+			return;
+		}
 }
 
 static int check_sections(const nt_model *m, nt_err *err)
@@ -139,7 +173,7 @@ static int check_sections(const nt_model *m, nt_err *err)
 	for (size_t i = 0; i < 3; i++)
 		names[n++] = plugin_sections[i];
 	names[n++] = "formulation.NAME";
-	for (const char *const *a = app_sections(m); *a && n < 64; a++)
+	for (const char *const *a = model_app_sections(m); *a && n < 64; a++)
 		names[n++] = *a;
 	for (size_t i = 0; i < ini->n_sections; i++) {
 		const char *s = ini->sections[i];
@@ -147,17 +181,7 @@ static int check_sections(const nt_model *m, nt_err *err)
 			continue;
 		const char *near = nt_suggest(s, names, n);
 		char where[300];
-		if (ini->section_lines[i])
-			snprintf(where, sizeof where, "%s:%d",
-				 nt_ini_section_file(ini, s),
-				 ini->section_lines[i]);
-		else /* named only by an override: show it */
-			for (size_t k = 0; k < ini->n; k++)
-				if (strcmp(ini->entries[k].section, s) == 0) {
-					nt_config_where(ini, &ini->entries[k],
-							where, sizeof where);
-					break;
-				}
+		section_where(ini, i, where, sizeof where);
 		return nt_err_set(err, "%s: unknown section [%s]%s%s%s", where,
 				  s, near ? "; did you mean [" : "",
 				  near ? near : "", near ? "]?" : "");
@@ -190,7 +214,7 @@ static const char *status_name(int rc)
 }
 
 /* A new instance of slot's plugin from cfg into *inst. */
-static int instantiate(nt_model *m, const char *section, const nt_slot *slot,
+int model_instantiate(nt_model *m, const char *section, const nt_slot *slot,
 		       const nt_config *cfg, nt_instance **inst, nt_err *err)
 {
 	const nt_plugin_desc *d = slot->plugin->desc;
@@ -217,15 +241,87 @@ static int instantiate(nt_model *m, const char *section, const nt_slot *slot,
 	return 0;
 }
 
-/* The validated view of a plugin's section. */
-static int slot_config(nt_model *m, const char *section, const nt_slot *slot,
+/* The validated view of a plugin's section, linked to the plugins it is
+ * built on. */
+int model_slot_config(nt_model *m, const char *section, const nt_slot *slot,
 		       nt_config **cfg, nt_err *err)
 {
 	char owner[128];
 	const nt_plugin_desc *d = slot->plugin->desc;
 	snprintf(owner, sizeof owner, "plugin '%s'", d->name);
-	return nt_config_build(cfg, &m->ini, section, d->params, owner,
-			       "plugin", err);
+	int rc = nt_config_build(cfg, &m->ini, section, d->params, owner,
+				 "plugin", err);
+	if (rc == 0)
+		nt_config_set_children(*cfg, slot->links, slot->n_children);
+	return rc;
+}
+
+static void destroy_slot(nt_slot *slot);
+static int create_children(nt_model *m, const char *section, nt_slot *slot,
+			   int depth, nt_err *err);
+
+/* The plugin of kind `kind` named `name` (where: for messages) in slot,
+ * built on its own children, from `section`. */
+static int build_slot(nt_model *m, const char *section, nt_kind kind,
+		      const char *name, const char *where, int depth,
+		      nt_slot *slot, nt_err *err)
+{
+	if (nt_registry_find(m->registry, name, kind, where, &slot->plugin,
+			     err) ||
+	    create_children(m, section, slot, depth, err) ||
+	    model_slot_config(m, section, slot, &slot->cfg, err))
+		return NT_EINVAL;
+	return model_instantiate(m, section, slot, slot->cfg, &slot->inst, err);
+}
+
+/* The NT_P_PLUGIN keys of slot's plugin: each plugin named there created
+ * first, from [SECTION.KEY] (ABI 1.4, composition). */
+static int create_children(nt_model *m, const char *section, nt_slot *slot,
+			   int depth, nt_err *err)
+{
+	const nt_plugin_desc *d = slot->plugin->desc;
+	size_t n = 0;
+	for (const nt_param *p = d->params; p && p->key; p++)
+		n += p->type == NT_P_PLUGIN;
+	if (!n)
+		return 0;
+	if (strncmp(section, FORMULATION_PREFIX, strlen(FORMULATION_PREFIX)) ==
+	    0)
+		return nt_err_set(err, "[%s]: plugin '%s' is built on other "
+				  "plugins, which a formulation cannot be "
+				  "(their sections would name formulations)",
+				  section, d->name);
+	if (depth >= 4)
+		return nt_err_set(err, "[%s]: plugins built on plugins more than "
+				  "4 deep", section);
+	nt_config *own = NULL; /* the parent's names, before its links */
+	char owner[128];
+	snprintf(owner, sizeof owner, "plugin '%s'", d->name);
+	if (nt_config_build(&own, &m->ini, section, d->params, owner, "plugin",
+			    err))
+		return NT_EINVAL;
+	slot->children = calloc(n, sizeof *slot->children);
+	slot->links = calloc(n, sizeof *slot->links);
+	int rc = slot->children && slot->links ? 0
+		 : nt_err_set(err, "out of memory");
+	for (const nt_param *p = d->params; rc == 0 && p && p->key; p++) {
+		const char *name = p->type == NT_P_PLUGIN
+					   ? nt_config_get_string(own, p->key)
+					   : NULL;
+		if (!name)
+			continue; /* an optional one not given: none */
+		char child[160], where[300];
+		snprintf(child, sizeof child, "%s.%s", section, p->key);
+		nt_config_where(&m->ini, nt_ini_get(&m->ini, section, p->key, 0),
+				where, sizeof where);
+		size_t k = slot->n_children++;
+		rc = build_slot(m, child, (nt_kind)p->count, name, where,
+				depth + 1, &slot->children[k], err);
+		slot->links[k] = (nt_config_child){ p->key,
+						    slot->children[k].inst };
+	}
+	nt_config_free(own);
+	return rc;
 }
 
 /* Create the plugin named by `plugin` in `section`, of `kind`. */
@@ -240,19 +336,19 @@ static int create_slot(nt_model *m, const char *section, nt_kind kind,
 				  "lists them)", m->ini.file, section,
 				  nt_kind_name(kind));
 	slot_where(m, section, where, sizeof where);
-	if (nt_registry_find(m->registry, e->value, kind, where,
-			     &slot->plugin, err))
-		return NT_EINVAL;
-	if (slot_config(m, section, slot, &slot->cfg, err))
-		return NT_EINVAL;
-	return instantiate(m, section, slot, slot->cfg, &slot->inst, err);
+	return build_slot(m, section, kind, e->value, where, 0, slot, err);
 }
 
+/* The plugin, then the ones it is built on (they outlive it). */
 static void destroy_slot(nt_slot *slot)
 {
 	if (slot->inst)
 		slot->plugin->desc->destroy(slot->inst);
 	nt_config_free(slot->cfg);
+	for (size_t i = 0; i < slot->n_children; i++)
+		destroy_slot(&slot->children[i]);
+	free(slot->children);
+	free(slot->links);
 	*slot = (nt_slot){ 0 };
 }
 
@@ -296,7 +392,7 @@ int nt_model_find_formulation(const nt_model *m, const char *name)
 	return -1;
 }
 
-static int check_policy_names(nt_model *m, nt_err *err)
+int model_check_policy_names(nt_model *m, nt_err *err)
 {
 	const nt_policy_ops *ops = m->policy.plugin->desc->ops;
 	for (size_t i = 0; i < 256; i++) {
@@ -321,7 +417,7 @@ static int check_policy_names(nt_model *m, nt_err *err)
 
 /* A splitting integrator flies only formulations with the ABI 1.1 free
  * flow and kick: refuse the others here, before any run. */
-static int check_splitting(nt_model *m, nt_err *err)
+int model_check_splitting(nt_model *m, nt_err *err)
 {
 	const nt_policy_ops *ops = m->policy.plugin->desc->ops;
 	for (size_t i = 0; i < 256; i++) {
@@ -421,7 +517,7 @@ static int collect_guards_into(const nt_slot *slot, nt_guard_set *set,
 	return 0;
 }
 
-static int collect_guards(nt_model *m, int owner, const nt_slot *slot,
+int model_collect_guards(nt_model *m, int owner, const nt_slot *slot,
 			  nt_err *err)
 {
 	if (collect_guards_into(slot, &m->guards[owner], err) == 0)
@@ -465,6 +561,40 @@ static int open_registry(nt_model *m, const nt_model_options *opt,
 
 /* Every plugin, in the order they depend on each other, and the checks
  * across them. */
+/* Whether section is that of slot or of a plugin it is built on. */
+static int slot_has_section(const nt_slot *slot, const char *section)
+{
+	if (slot->cfg && strcmp(nt_config_section(slot->cfg), section) == 0)
+		return 1;
+	for (size_t i = 0; i < slot->n_children; i++)
+		if (slot_has_section(&slot->children[i], section))
+			return 1;
+	return 0;
+}
+
+/* Every [atmosphere.KEY]-like section belongs to a plugin built on by
+ * another: else it is an unknown section, named with its place. */
+static int used_child_sections(const nt_model *m, nt_err *err)
+{
+	const nt_slot *slots[] = { &m->atmosphere, &m->aero, &m->policy };
+	for (size_t i = 0; i < m->ini.n_sections; i++) {
+		const char *s = m->ini.sections[i];
+		if (!child_section_name(s))
+			continue;
+		int used = 0;
+		for (size_t k = 0; k < 3 && !used; k++)
+			used = slot_has_section(slots[k], s);
+		char where[300];
+		section_where(&m->ini, i, where, sizeof where);
+		if (!used)
+			return nt_err_set(err, "%s: unknown section [%s]: no "
+					  "plugin parameter of this config names "
+					  "a plugin with these parameters",
+					  where, s);
+	}
+	return 0;
+}
+
 static int create_plugins(nt_model *m, nt_err *err)
 {
 	int rc = create_slot(m, "atmosphere", NT_KIND_ATMOSPHERE,
@@ -476,15 +606,17 @@ static int create_plugins(nt_model *m, nt_err *err)
 	if (rc == 0)
 		rc = create_slot(m, "policy", NT_KIND_POLICY, &m->policy, err);
 	if (rc == 0)
-		rc = check_policy_names(m, err);
+		rc = used_child_sections(m, err);
 	if (rc == 0)
-		rc = check_splitting(m, err);
+		rc = model_check_policy_names(m, err);
 	if (rc == 0)
-		rc = collect_guards(m, NT_OWNER_ATMOSPHERE, &m->atmosphere, err);
+		rc = model_check_splitting(m, err);
 	if (rc == 0)
-		rc = collect_guards(m, NT_OWNER_AERO, &m->aero, err);
+		rc = model_collect_guards(m, NT_OWNER_ATMOSPHERE, &m->atmosphere, err);
 	if (rc == 0)
-		rc = collect_guards(m, NT_OWNER_POLICY, &m->policy, err);
+		rc = model_collect_guards(m, NT_OWNER_AERO, &m->aero, err);
+	if (rc == 0)
+		rc = model_collect_guards(m, NT_OWNER_POLICY, &m->policy, err);
 	if (rc == 0)
 		rc = nt_simulate_check(m, err);
 	return rc;
@@ -523,397 +655,3 @@ void nt_model_free(nt_model *m)
 	*m = (nt_model){ 0 };
 }
 
-/* ---- changing a built model ---------------------------------------------
- * A plugin keeps what create() read, so a changed section re-creates its
- * plugin; [vehicle] and [planet] reach every plugin through the host
- * table, so they re-create every plugin that may keep what changed of
- * them (NT_PLUGIN_NO_HOST_DATA, and NT_PLUGIN_NO_HOST_MASS for a new mass
- * alone, spare the others).  New instances are made before the old ones
- * go, so that a failure leaves the model as it was. */
-
-nt_slot *nt_model_find_slot(nt_model *m, const char *section, int *owner)
-{
-	*owner = -1;
-	if (strcmp(section, "atmosphere") == 0)
-		return *owner = NT_OWNER_ATMOSPHERE, &m->atmosphere;
-	if (strcmp(section, "aero") == 0)
-		return *owner = NT_OWNER_AERO, &m->aero;
-	if (strcmp(section, "policy") == 0)
-		return *owner = NT_OWNER_POLICY, &m->policy;
-	const size_t plen = strlen(FORMULATION_PREFIX);
-	if (strncmp(section, FORMULATION_PREFIX, plen) != 0)
-		return NULL;
-	int k = nt_model_find_formulation(m, section + plen);
-	return k < 0 ? NULL : &m->forms[k].slot;
-}
-
-/* Slots in creation order: atmosphere, aero, formulations, policy. */
-static nt_slot *slot_at(nt_model *m, size_t i, int *owner)
-{
-	*owner = -1;
-	if (i == 0)
-		return *owner = NT_OWNER_ATMOSPHERE, &m->atmosphere;
-	if (i == 1)
-		return *owner = NT_OWNER_AERO, &m->aero;
-	if (i < 2 + m->n_forms)
-		return &m->forms[i - 2].slot;
-	if (i == 2 + m->n_forms)
-		return *owner = NT_OWNER_POLICY, &m->policy;
-	return NULL;
-}
-
-/* What depends on the instances swapped in (fresh[i] non-NULL for
- * slot_at(i), of n): the formulations' dimensions, the policy's names of
- * them, the guards of the plugins that declare them. */
-static int check_instances(nt_model *m, nt_instance *const *fresh, size_t n,
-			   nt_err *err)
-{
-	int names = 0, rc = 0, owner;
-	for (size_t i = 0; i < n; i++) {
-		if (!fresh[i])
-			continue;
-		slot_at(m, i, &owner);
-		names |= owner < 0 || owner == NT_OWNER_POLICY;
-	}
-	for (size_t i = 0; i < m->n_forms; i++) {
-		nt_formulation_slot *f = &m->forms[i];
-		if (!fresh[2 + i])
-			continue;
-		f->dim = f->ops->dimension(f->slot.inst);
-		if (f->dim < 13 || f->dim > 64)
-			return nt_err_set(err, "[formulation.%s]: formulation "
-					  "'%s' has %zu states (13 to 64 "
-					  "supported)", f->name,
-					  f->slot.plugin->desc->name, f->dim);
-	}
-	if (names)
-		rc = check_policy_names(m, err);
-	if (rc == 0 && names)
-		rc = check_splitting(m, err);
-	for (size_t i = 0; rc == 0 && i < n; i++) {
-		nt_slot *slot = slot_at(m, i, &owner);
-		if (fresh[i] && owner >= 0)
-			rc = collect_guards(m, owner, slot, err);
-	}
-	if (rc == 0 && !m->checks_deferred)
-		rc = nt_simulate_check(m, err);
-	return rc;
-}
-
-/* The instances of fresh[i] and slot_at(i) (of n) exchanged, for the
- * non-NULL ones. */
-static void exchange(nt_model *m, nt_instance **fresh, size_t n, int sign)
-{
-	int owner;
-	for (size_t i = 0; i < n; i++)
-		if (fresh[i]) {
-			nt_slot *slot = slot_at(m, i, &owner);
-			nt_instance *t = slot->inst;
-			slot->inst = fresh[i];
-			slot->generation += (unsigned)sign;
-			fresh[i] = t;
-		}
-}
-
-/* Swap in the instances fresh[i] for slot_at(i) (NULL: keep); check; on
- * failure swap back.  The instances that lost are destroyed. */
-static int swap_instances(nt_model *m, nt_instance **fresh, size_t n,
-			  nt_err *err)
-{
-	exchange(m, fresh, n, 1);
-	int rc = check_instances(m, fresh, n, err);
-	if (rc) {
-		exchange(m, fresh, n, -1);
-		nt_err keep = *err;
-		check_instances(m, fresh, n, err); /* as it was: cannot fail */
-		*err = keep;
-	}
-	int owner;
-	for (size_t i = 0; i < n; i++) {
-		nt_slot *slot = slot_at(m, i, &owner);
-		if (fresh[i])
-			slot->plugin->desc->destroy(fresh[i]);
-		fresh[i] = NULL;
-	}
-	return rc;
-}
-
-/* Re-create the plugin of `only` (with cfg), or (only NULL, each with
- * its own view) every plugin that may keep what changed of the vehicle or
- * the planet: all but those promising one of the flags `spared`. */
-static int recreate(nt_model *m, const nt_slot *only, const nt_config *cfg,
-		    uint32_t spared, nt_err *err)
-{
-	size_t n = m->n_forms + 3, made = 0;
-	nt_instance *few[16] = { 0 }; /* a model's slots, mostly */
-	nt_instance **fresh = n <= 16 ? few : calloc(n, sizeof *fresh);
-	if (!fresh)
-		return nt_err_set(err, "out of memory");
-	int rc = 0, owner;
-	for (size_t i = 0; rc == 0 && i < n; i++) {
-		nt_slot *slot = slot_at(m, i, &owner);
-		if ((only && slot != only) ||
-		    (!only && (NT_PLUGIN_FLAGS(slot->plugin->desc) & spared)))
-			continue;
-		const nt_config *c = only ? cfg : slot->cfg;
-		rc = instantiate(m, nt_config_section(c), slot, c, &fresh[i],
-				 err);
-		made++;
-	}
-	if (rc == 0 && made == 0) /* nothing to swap in: the flight's check */
-		rc = m->checks_deferred ? 0 : nt_simulate_check(m, err);
-	else if (rc == 0)
-		rc = swap_instances(m, fresh, n, err);
-	for (size_t i = 0; rc && i < n; i++)
-		if (fresh[i])
-			slot_at(m, i, &owner)->plugin->desc->destroy(fresh[i]);
-	if (fresh != few)
-		free(fresh);
-	return rc;
-}
-
-/* The promises that spare a plugin re-creation after the core's values
- * went from `old` to `now`: keeping nothing of the vehicle and the planet
- * always; keeping nothing of the mass when nothing else changed. */
-static uint32_t spared_by(const nt_settings *old, const nt_settings *now)
-{
-	nt_vehicle v = old->vehicle;
-	v.mass = now->vehicle.mass;
-	int mass_only = memcmp(&v, &now->vehicle, sizeof v) == 0 &&
-			memcmp(&old->planet, &now->planet, sizeof old->planet) ==
-				0;
-	return NT_PLUGIN_NO_HOST_DATA | (mass_only ? NT_PLUGIN_NO_HOST_MASS : 0);
-}
-
-/* Core section `index` read again from cfg. */
-static int apply_core(nt_model *m, int index, const nt_config *cfg,
-		      nt_err *err)
-{
-	const char *name = nt_core_sections[index].name;
-	nt_settings old = m->settings;
-	err->msg[0] = '\0';
-	int rc = nt_settings_apply(&m->settings, name, cfg, err);
-	nt_config *views[NT_CORE_SECTIONS];
-	for (int i = 0; i < NT_CORE_SECTIONS; i++)
-		views[i] = i == index ? (nt_config *)cfg : m->core_cfg[i];
-	if (rc == 0)
-		rc = nt_settings_check(&m->settings, views, err);
-	/* what plugins read of the host: [vehicle] and [planet] */
-	int host = strcmp(name, "vehicle") == 0 || strcmp(name, "planet") == 0;
-	if (rc == 0 && host)
-		rc = recreate(m, NULL, NULL, spared_by(&old, &m->settings),
-			      err);
-	else if (rc == 0 && strcmp(name, "simulation") == 0)
-		rc = check_splitting(m, err);
-	if (rc == 0 && !host && !m->checks_deferred)
-		rc = nt_simulate_check(m, err); /* recreate() ran it */
-	if (rc)
-		m->settings = old;
-	return rc;
-}
-
-static int is_app_section(const nt_model *m, const char *section)
-{
-	for (const char *const *a = app_sections(m); *a; a++)
-		if (section_matches(*a, section))
-			return 1;
-	return 0;
-}
-
-/* The section's view rebuilt from the INI, and applied. */
-static int rebuild_section(nt_model *m, const char *section, int core,
-			   nt_slot *slot, nt_err *err)
-{
-	nt_config *cfg = NULL;
-	int rc = core >= 0
-			 ? nt_settings_section_config(&cfg, &m->ini, core, err)
-			 : slot_config(m, section, slot, &cfg, err);
-	if (rc == 0)
-		rc = core >= 0 ? apply_core(m, core, cfg, err)
-			       : recreate(m, slot, cfg, 0, err);
-	if (rc) {
-		nt_config_free(cfg);
-		return NT_EINVAL;
-	}
-	nt_config **keep = core >= 0 ? &m->core_cfg[core] : &slot->cfg;
-	nt_config_free(*keep);
-	*keep = cfg;
-	return 0;
-}
-
-/* Every view's texts at the INI's entries again (after one was added or
- * its text replaced). */
-static void relink_views(nt_model *m)
-{
-	for (int i = 0; i < NT_CORE_SECTIONS; i++)
-		nt_config_relink(m->core_cfg[i]);
-	int owner;
-	for (size_t i = 0; i < m->n_forms + 3; i++)
-		nt_config_relink(slot_at(m, i, &owner)->cfg);
-}
-
-/* A text of the INI changed before the model is rebuilt from it. */
-typedef struct text_change {
-	nt_ini_entry *e; /* the entry changed, or NULL: one was added */
-	char *old;       /* its text */
-	int line;
-	int had_section;
-} text_change;
-
-/* Put `value` (malloc'ed; taken) as the one text of section.key;
- * undo_text() puts back what was there, keep_text() frees it. */
-static int change_text(nt_model *m, const char *section, const char *key,
-		       char *value, text_change *tc, nt_err *err)
-{
-	nt_ini_entry *e = nt_ini_get(&m->ini, section, key, 0);
-	*tc = (text_change){ e, e ? e->value : NULL, e ? e->line : 0,
-			     nt_ini_has_section(&m->ini, section) };
-	if (e) {
-		e->value = value; /* the old text stays alive until success */
-		e->line = 0;
-		return 0;
-	}
-	int rc = nt_ini_add(&m->ini, section, key, value, err);
-	free(value);
-	return rc ? NT_EINVAL : 0;
-}
-
-static void undo_text(nt_model *m, const char *section, const char *key,
-		      const text_change *tc)
-{
-	if (tc->e) {
-		free(tc->e->value);
-		tc->e->value = tc->old;
-		tc->e->line = tc->line;
-		return;
-	}
-	nt_ini_remove(&m->ini, section, key);
-	if (!tc->had_section)
-		nt_ini_remove(&m->ini, section, NULL);
-	relink_views(m);
-}
-
-static void keep_text(nt_model *m, const text_change *tc)
-{
-	free(tc->old);
-	relink_views(m);
-}
-
-int nt_model_set(nt_model *m, const char *section, const char *key,
-		 const char *value, nt_err *err)
-{
-	int owner, core = nt_core_section_index(section);
-	nt_slot *slot = core < 0 ? nt_model_find_slot(m, section, &owner) : NULL;
-	if (core < 0 && !slot && is_app_section(m, section))
-		return nt_ini_set(&m->ini, section, key, value, err);
-	if (core < 0 && !slot)
-		return nt_err_set(err, "%s: the model has no section [%s]",
-				  m->ini.file, section);
-	if (slot && strcmp(key, "plugin") == 0)
-		return nt_err_set(err, "[%s] plugin: another plugin makes "
-				  "another model: set it in the document and "
-				  "build a new model", section);
-	if (nt_ini_count(&m->ini, section, key) > 1)
-		return nt_err_set(err, "[%s] %s appears several times in %s: "
-				  "change the document and build a new model",
-				  section, key, m->ini.file);
-	/* The section is rebuilt from its text: numbers set before must be
-	 * in it. */
-	if (nt_model_sync_doc(m, err))
-		return NT_EINVAL;
-	char *fresh = strdup(value);
-	text_change tc;
-	if (!fresh)
-		return nt_err_set(err, "out of memory");
-	if (change_text(m, section, key, fresh, &tc, err))
-		return NT_EINVAL;
-	int rc = rebuild_section(m, section, core, slot, err);
-	if (rc)
-		undo_text(m, section, key, &tc);
-	else
-		keep_text(m, &tc);
-	return rc;
-}
-
-/* The value of key in c as SI text ("3688.08 m/s", "8 70 64.1 kg*m^2")
- * that reads back as exactly the numbers c holds (malloc'ed). */
-static char *si_text(const nt_config *c, const char *key)
-{
-	const nt_param *p = nt_config_params(c);
-	while (p->key && strcmp(p->key, key) != 0)
-		p++;
-	size_t n = p->type == NT_P_VECTOR ? p->count : 1;
-	double v[NT_MAX_VECTOR];
-	if (!p->key || (p->type == NT_P_VECTOR
-				? nt_config_get_vector(c, key, v, n)
-				: nt_config_get_real(c, key, v)))
-		return NULL;
-	char buf[NT_MAX_VECTOR * 26 + 80], unit[64] = "", msg[256];
-	nt_unit u;
-	if (nt_unit_parse(p->unit ? p->unit : "", &u, msg, sizeof msg) == 0)
-		nt_dim_si_unit(u.dim, unit, sizeof unit);
-	size_t len = 0;
-	for (size_t i = 0; i < n; i++)
-		len += (size_t)snprintf(buf + len, sizeof buf - len, "%s%.17g",
-					i ? " " : "", v[i]);
-	if (*unit) /* the SI unit: factor 1, so the text reads back exactly */
-		snprintf(buf + len, sizeof buf - len, " %s", unit);
-	return strdup(buf);
-}
-
-/* The numbers set in cfg (of section) written into the INI. */
-static int sync_view(nt_model *m, nt_config *cfg, nt_err *err)
-{
-	for (size_t k = 0; k < nt_config_param_count(cfg); k++) {
-		const char *key = nt_config_stale_key(cfg, k);
-		char *text = key ? si_text(cfg, key) : NULL;
-		text_change tc;
-		if (key && (!text || change_text(m, nt_config_section(cfg),
-						  key, text, &tc, err)))
-			return text ? NT_EINVAL
-				    : nt_err_set(err, "out of memory");
-		if (key)
-			free(tc.old);
-	}
-	nt_config_clear_stale(cfg);
-	return 0;
-}
-
-int nt_model_sync_doc(nt_model *m, nt_err *err)
-{
-	int rc = 0, owner;
-	for (int i = 0; rc == 0 && i < NT_CORE_SECTIONS; i++)
-		rc = sync_view(m, m->core_cfg[i], err);
-	for (size_t i = 0; rc == 0 && i < m->n_forms + 3; i++)
-		rc = sync_view(m, slot_at(m, i, &owner)->cfg, err);
-	relink_views(m);
-	return rc;
-}
-
-int nt_model_apply(nt_model *m, int core, nt_slot *slot, nt_err *err)
-{
-	return core >= 0 ? apply_core(m, core, m->core_cfg[core], err)
-			 : recreate(m, slot, slot->cfg, 0, err);
-}
-
-int nt_model_set_real(nt_model *m, const char *section, const char *key,
-		      size_t component, double si, nt_err *err)
-{
-	int owner, core = nt_core_section_index(section);
-	nt_slot *slot = core < 0 ? nt_model_find_slot(m, section, &owner) : NULL;
-	if (core < 0 && !slot)
-		return nt_err_set(err, "%s: the model has no section [%s] with "
-				  "numbers to set", m->ini.file, section);
-	nt_config *cfg = core >= 0 ? m->core_cfg[core] : slot->cfg;
-	double old;
-	if (nt_config_set_real(cfg, key, component, si, &old, err))
-		return NT_EINVAL;
-	/* The document learns the number when it is next read or rebuilt
-	 * from (nt_model_sync_doc): no text made between two flights. */
-	int rc = nt_model_apply(m, core, slot, err);
-	if (rc) {
-		nt_err ignore = { 0 };
-		nt_config_set_real(cfg, key, component, old, NULL, &ignore);
-	}
-	return rc;
-}

@@ -16,6 +16,11 @@ typedef struct nt_slot {
 	nt_instance *inst;
 	unsigned generation; /* counts the instances swapped in: whether a
 			      * change of [vehicle] re-created this one */
+	/* The plugins it is built on (its NT_P_PLUGIN keys, ABI 1.4), each
+	 * from the section [SECTION.KEY], and their links for get_plugin. */
+	struct nt_slot *children;
+	nt_config_child *links;
+	size_t n_children;
 } nt_slot;
 
 typedef struct nt_formulation_slot {

@@ -217,7 +217,8 @@ static size_t desc_size(uint32_t minor)
 	static const size_t size[] = { NT_PLUGIN_DESC_SIZE_1_0,
 				       NT_PLUGIN_DESC_SIZE_1_1,
 				       NT_PLUGIN_DESC_SIZE_1_2,
-				       NT_PLUGIN_DESC_SIZE_1_3 };
+				       NT_PLUGIN_DESC_SIZE_1_3,
+				       NT_PLUGIN_DESC_SIZE_1_4 };
 	_Static_assert(sizeof size / sizeof *size == NT_ABI_MINOR + 1,
 		       "one descriptor size per minor version");
 	return size[minor <= NT_ABI_MINOR ? minor : NT_ABI_MINOR];

@@ -19,7 +19,8 @@ log = logging.getLogger("nutate")
 
 _TYPES = {_lib.NT_P_REAL: "real", _lib.NT_P_VECTOR: "vector",
           _lib.NT_P_INT: "int", _lib.NT_P_BOOL: "bool",
-          _lib.NT_P_ENUM: "enum", _lib.NT_P_STRING: "string"}
+          _lib.NT_P_ENUM: "enum", _lib.NT_P_STRING: "string",
+          _lib.NT_P_PLUGIN: "plugin"}
 _LEVELS = {_lib.NT_LOG_ERROR: logging.ERROR, _lib.NT_LOG_WARN: logging.WARNING,
            _lib.NT_LOG_INFO: logging.INFO}
 
@@ -28,7 +29,8 @@ _LEVELS = {_lib.NT_LOG_ERROR: logging.ERROR, _lib.NT_LOG_WARN: logging.WARNING,
 class Param:
     """One declared key of a section: what `nutate describe` lists.
 
-    type is "real", "vector", "int", "bool", "enum" or "string"
+    type is "real", "vector", "int", "bool", "enum", "string" or
+    "plugin" (the name of a plugin it is built on)
     (type_name is the reference's wording, "number with a unit", ...).
     unit is the unit values are shown in ("" for none); min and max are in
     SI, or None without a range.  default is the default as written in a

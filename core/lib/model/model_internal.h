@@ -1,0 +1,30 @@
+/* model_internal.h - what building a model (model.c) shares with
+ * changing one (model_change.c); not for the rest of the library. */
+#ifndef NUTATE_MODEL_INTERNAL_H
+#define NUTATE_MODEL_INTERNAL_H
+
+#include "model.h"
+
+#define FORMULATION_PREFIX "formulation."
+
+/* name is s, or of the family "PREFIX.*" that s declares. */
+int model_section_matches(const char *s, const char *name);
+/* The sections the applications read themselves (NULL-terminated). */
+const char *const *model_app_sections(const nt_model *m);
+/* A new instance of slot's plugin from cfg into *inst (messages name
+ * section). */
+int model_instantiate(nt_model *m, const char *section, const nt_slot *slot,
+		      const nt_config *cfg, nt_instance **inst, nt_err *err);
+/* The validated view of a plugin's section, linked to the plugins it is
+ * built on. */
+int model_slot_config(nt_model *m, const char *section, const nt_slot *slot,
+		      nt_config **cfg, nt_err *err);
+/* The policy names only formulation instances that exist. */
+int model_check_policy_names(nt_model *m, nt_err *err);
+/* A splitting integrator has formulations that offer it. */
+int model_check_splitting(nt_model *m, nt_err *err);
+/* The guards of slot's instance into m's set of owner. */
+int model_collect_guards(nt_model *m, int owner, const nt_slot *slot,
+			 nt_err *err);
+
+#endif
