@@ -311,7 +311,9 @@ static const struct record_field {
 
 static const double *field_of(const nt_event_record *r, size_t i)
 {
-	return (const double *)((const char *)r + record_fields[i].offset);
+	/* the offset was taken of a double member (REC, AERO) */
+	const void *field = (const char *)r + record_fields[i].offset;
+	return field;
 }
 
 int nt_event_finite(const nt_event_record *r, char *what, size_t len)
