@@ -2,11 +2,12 @@
 #   lib/   libnutate: the engine and its public API (nutate/nutate.h)
 #   apps/  batch, dispersion and mc, study, regress: on the public API
 #   cli/   the nutate program: arguments, terminal, signals, exit statuses
+# A file's bytes as a C string: the built-in config, the viewer's page.
+embed = executable('nutate-embed', 'tools/embed.c', native: true,
+  install: false)
 subdir('lib')
 subdir('apps')
 
-embed = executable('nutate-embed', 'tools/embed.c', native: true,
-  install: false)
 default_config_c = custom_target('default_config',
   input: meson.project_source_root() / 'configs/thesis/steep-low.ini',
   output: 'default_config.c',
@@ -16,7 +17,7 @@ default_config_c = custom_target('default_config',
 cli_sources = files('cli/main.c', 'cli/commands.c', 'cli/manual.c',
   'cli/context.c',
   'cli/run_args.c',
-  'cli/cmd_run.c', 'cli/cmd_plot.c', 'cli/cmd_mc_replay.c', 'cli/cmd_sensitivity.c', 'cli/cmd_check.c', 'cli/cmd_plugins.c',
+  'cli/cmd_run.c', 'cli/cmd_plot.c', 'cli/cmd_view.c', 'cli/cmd_mc_replay.c', 'cli/cmd_sensitivity.c', 'cli/cmd_check.c', 'cli/cmd_plugins.c',
   'cli/cmd_describe.c', 'cli/cmd_study.c', 'cli/cmd_regress.c',
   'cli/cmd_mc.c')
 cli_deps = [nutate_apps_dep]

@@ -32,4 +32,5 @@ subdir('regress')
 subdir('fuzz')      # suite fuzz-regress: replays tests/fuzz/<target>/
 subdir('runtime')   # suite runtime: disk full, file size limit, SIGINT/SIGTERM
 subdir('cli')       # suite cli: --version, help, --help, did you mean
+subdir('view')      # suite view: the 3-D replay's page (Chromium optional)
 subdir('python')    # suite python: the Python package (core/python)

@@ -19,8 +19,16 @@ apps_sources = files(
   'study/histories.c', 'study/study.c', 'study/check.c', 'study/journal.c',
   'regress/manifest.c', 'regress/combinations.c', 'regress/baseline.c',
   'regress/report.c', 'regress/sections.c', 'regress/regress.c',
+  'view/view.c', 'view/view_run.c',
 )
-apps_inc = include_directories('common', 'batch', 'mc', 'study', 'regress')
+# The viewer's page and script, in the program (view/view.c).
+foreach page : [['view.html', 'nt_view_html'], ['view.js', 'nt_view_js']]
+  apps_sources += custom_target(page[1],
+    input: 'view/page' / page[0], output: page[1] + '.c',
+    command: [embed, '@INPUT@', '@OUTPUT@', page[1]])
+endforeach
+apps_inc = include_directories('common', 'batch', 'mc', 'study', 'regress',
+  'view')
 # Compiled against the public header alone: an application sees nothing
 # of the library but nutate/nutate.h (and the header-only rotation.h).
 nutate_apps = static_library('nutate-apps', apps_sources,

@@ -17,10 +17,13 @@ int nt_cmd_plugins(int argc, char **argv);
 int nt_cmd_describe(int argc, char **argv);
 int nt_cmd_plot(int argc, char **argv);
 int nt_cmd_sensitivity(int argc, char **argv);
+/* What `nutate run` makes of a flight beside its files. */
+enum { NT_FLY_PLOT = 1, /* --plot: the quick look (gnuplot) */
+       NT_FLY_VIEW = 2  /* --view: DIR/view.html */ };
 /* Fly m as `nutate run` does: the impact and events on stdout, its files
- * in its [output] directory, with want_plot the quick look; the exit
+ * in its [output] directory, and what looks asks (NT_FLY_*); the exit
  * status (cmd_run.c). */
-int nt_cli_fly(nutate_model *m, const char *config_name, int want_plot);
+int nt_cli_fly(nutate_model *m, const char *config_name, int looks);
 /* `nutate mc CONFIG --replay I`: run I of the campaign alone, as a plain
  * run with its trajectory (cmd_mc_replay.c). */
 int nt_cli_mc_replay(const char *config, const char *const *sets, size_t n,
@@ -28,6 +31,10 @@ int nt_cli_mc_replay(const char *config, const char *const *sets, size_t n,
 		     int verbose);
 /* The quick look of DIR/trajectory.csv, titled title (run --plot too). */
 int nt_cmd_plot_dir(const char *dir, const char *title);
+int nt_cmd_view(int argc, char **argv);
+/* DIR/view.html of the runs in dirs (1 or 2), or the page at out; its
+ * name on stdout; the exit status (cmd_view.c). */
+int nt_cmd_view_dirs(const char *const *dirs, size_t n, const char *out);
 int nt_cmd_regress(int argc, char **argv); /* argv after "regress" */
 
 /* The built-in default config (configs/thesis/steep-low.ini). */

@@ -1,5 +1,6 @@
 /* cmd_run.c - `nutate run`: fly a config, print the impact, write the
- * trajectory and the summary, and with --plot draw the flight. */
+ * trajectory and the summary, with --plot draw the flight and with --view
+ * write its 3-D replay. */
 #include <stdio.h>
 #include <string.h>
 
@@ -28,7 +29,7 @@ static void print_impact(const nutate_flight *res, int imperial)
 		       res->events[i].env.altitude / f, l);
 }
 
-int nt_cli_fly(nutate_model *m, const char *config_name, int want_plot)
+int nt_cli_fly(nutate_model *m, const char *config_name, int looks)
 {
 	nutate_model_info info;
 	nutate_model_info_get(m, &info);
@@ -55,7 +56,11 @@ int nt_cli_fly(nutate_model *m, const char *config_name, int want_plot)
 	nutate_flight_clear(&res);
 	/* a failed run is drawn too, from the rows it kept: where it went
 	 * wrong is what its user wants to see */
-	if (want_plot && nt_cmd_plot_dir(info.output_dir, config_name))
+	if ((looks & NT_FLY_PLOT) &&
+	    nt_cmd_plot_dir(info.output_dir, config_name))
+		ok = 0;
+	const char *dir = info.output_dir;
+	if ((looks & NT_FLY_VIEW) && nt_cmd_view_dirs(&dir, 1, NULL))
 		ok = 0;
 	return ok ? NT_EXIT_OK : NT_EXIT_FAILED;
 }
@@ -73,7 +78,9 @@ int nt_cmd_run(int argc, char **argv)
 	if (doc && nutate_model_new(&m, ctx, doc, &err))
 		fprintf(stderr, "nutate: %s\n", err.msg);
 	else if (doc)
-		rc = nt_cli_fly(m, run_args_name(&a), a.plot);
+		rc = nt_cli_fly(m, run_args_name(&a),
+				(a.plot ? NT_FLY_PLOT : 0) |
+					(a.view ? NT_FLY_VIEW : 0));
 	nutate_model_free(m);
 	nutate_doc_free(doc);
 	nutate_context_free(ctx);

@@ -21,7 +21,14 @@ static const nt_cli_option run_options[] = {
 	  "--output" },
 	{ "--plot", NULL, "draw the flight: DIR/trajectory.png and .svg "
 	  "(gnuplot)", NULL },
+	{ "--view", NULL, "a row at every step ([output] interval = 0 s "
+	  "unless -s sets it) and DIR/view.html, the 3-D replay", NULL },
 	VERBOSE, HELP, END,
+};
+static const nt_cli_option view_options[] = {
+	{ "-o", "FILE", "the page (default DIR/view.html, of the first "
+	  "DIR)", "--output" },
+	HELP, END,
 };
 static const nt_cli_option check_options[] = { SET, VERBOSE, HELP, END };
 static const nt_cli_option study_options[] = {
@@ -110,6 +117,9 @@ const nt_cli_command nt_cli_commands[] = {
 	{ "plot", "[DIR]", "draw a run's trajectory.csv (default "
 	  "nutate-out) with gnuplot, as run --plot does", nt_cmd_plot,
 	  no_options },
+	{ "view", "[DIR] [DIR2]", "replay a run (default nutate-out) in "
+	  "3-D in a browser, or two overlaid: writes DIR/view.html",
+	  nt_cmd_view, view_options },
 	{ "plugins", "", "the plugins found, the broken files, the search "
 	  "path", nt_cmd_plugins, no_options },
 	{ "describe", "PLUGIN|SECTION|FORMAT", "the parameters of a plugin "

@@ -24,6 +24,8 @@ int run_args_parse(int argc, char **argv, run_args *a)
 			a->verbose = 1;
 		else if (strcmp(arg, "--plot") == 0)
 			a->plot = 1;
+		else if (strcmp(arg, "--view") == 0)
+			a->view = 1;
 		else if (arg[0] != '-' && !a->config)
 			a->config = arg;
 		else {
@@ -47,6 +49,9 @@ nutate_doc *run_args_doc(const run_args *a)
 	int rc = a->config ? nutate_doc_read(&doc, a->config, &err)
 			   : nutate_doc_parse(&doc, run_args_name(a),
 					      nt_default_config, &err);
+	/* the replay wants the attitude at every step, to show the spin */
+	if (rc == 0 && a->view)
+		rc = nutate_doc_set(doc, "output", "interval", "0 s", &err);
 	for (size_t i = 0; rc == 0 && i < a->n_overrides; i++)
 		rc = nutate_doc_assign(doc, a->overrides[i], &err);
 	if (rc == 0 && a->output_dir)

@@ -16,6 +16,7 @@ typedef struct run_args {
 	const char *output_dir;
 	int verbose;
 	int plot; /* --plot: trajectory.gp, and its pictures with gnuplot */
+	int view; /* --view: a row at every step, and DIR/view.html */
 } run_args;
 
 /* Fill a from argv; prints why and returns -1 on a bad argument. */
@@ -24,7 +25,8 @@ int run_args_parse(int argc, char **argv, run_args *a);
 /* The name messages give the config. */
 const char *run_args_name(const run_args *a);
 
-/* The config with -s and -o applied, or NULL after printing why. */
+/* The config with -s and -o applied (after --view's interval, so that
+ * -s output.interval wins), or NULL after printing why. */
 nutate_doc *run_args_doc(const run_args *a);
 
 #endif

@@ -13,8 +13,11 @@ int main(int argc, char **argv)
 		return 1;
 	fprintf(out, "/* generated from %s */\nconst char %s[] = {\n", argv[1],
 		argv[3]);
+	/* bytes above 127 (UTF-8 text) as octal character constants, which
+	 * a signed char holds without an overflow warning */
 	for (int c, n = 0; (c = fgetc(in)) != EOF; n++)
-		fprintf(out, "%d,%s", c, n % 16 == 15 ? "\n" : "");
+		fprintf(out, c < 128 ? "%d,%s" : "'\\%03o',%s", c,
+			n % 16 == 15 ? "\n" : "");
 	fprintf(out, "0 };\n");
 	return fclose(out) != 0 || ferror(in);
 }

@@ -55,6 +55,7 @@ test('example-outputs', find_program('python3'),
          meson.project_source_root() / 'README.md',
          meson.project_source_root() / 'docs' / 'monte-carlo.md',
          meson.project_source_root() / 'docs' / 'policies.md',
-         meson.project_source_root() / 'docs' / 'regression.md'],
+         meson.project_source_root() / 'docs' / 'regression.md',
+         meson.project_source_root() / 'docs' / 'viewer.md'],
   env: {'NUTATE_PLUGIN_PATH': plugin_build_dir},
   depends: plugin_targets, suite: 'docs', timeout: 300)

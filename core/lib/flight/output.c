@@ -15,6 +15,7 @@
 #include "output.h"
 #include "physics.h"
 #include "quote.h"
+#include "units.h"
 
 #define FT 0.3048
 #define DEG (180 / M_PI)
@@ -495,9 +496,33 @@ static void event_sections(FILE *f, const nt_result *res, units u)
 	}
 }
 
-static void write_summary(FILE *f, const nt_result *res, const char *config,
-			  const char *provenance, units u)
+/* [vehicle]: the body flown, in the run's units, for what reads a run
+ * without its config (the viewer draws the cone and interpolates the
+ * attitude with its inertia). */
+static void vehicle_section(FILE *f, const nt_vehicle *veh, int imperial)
 {
+	const char *mass = imperial ? "slug" : "kg";
+	const char *inertia = imperial ? "slug*ft^2" : "kg*m^2";
+	units u = units_of(imperial);
+	double m = veh->mass, d[3], p[3];
+	nt_unit_from_si(mass, veh->mass, &m);
+	for (int i = 0; i < 3; i++) {
+		nt_unit_from_si(inertia, veh->inertia[i][i], &d[i]);
+		nt_unit_from_si(inertia, veh->inertia[i / 2][1 + (i + 1) / 2],
+				&p[i]); /* I12, I13, I23 */
+	}
+	fprintf(f, "\n[vehicle]\nmass = %.12g %s\n", m, mass);
+	fprintf(f, "length = %.12g %s\n", veh->length / u.length_f, u.length);
+	fprintf(f, "diameter = %.12g %s\n", veh->diameter / u.length_f,
+		u.length);
+	vector_line(f, "inertia", d, 3, 1, inertia);
+	vector_line(f, "inertia_products", p, 3, 1, inertia);
+}
+
+static void write_summary(FILE *f, const nt_result *res, const char *config,
+			  const char *provenance, const nt_output *out)
+{
+	units u = units_of(out->imperial);
 	fprintf(f, "; nutate run summary\n[run]\n");
 	fprintf(f, "status = %s\n", nt_run_status_name(res->status));
 	if (res->message[0])
@@ -505,6 +530,7 @@ static void write_summary(FILE *f, const nt_result *res, const char *config,
 	nt_ini_line(f, "config", config);
 	fprintf(f, "rereferences = %lu\n", res->rereferences);
 	fprintf(f, "formulation_switches = %lu\n", res->switches);
+	vehicle_section(f, &out->settings->vehicle, out->imperial);
 	if (res->impacted)
 		state_section(f, "impact", &res->impact, u);
 	event_sections(f, res, u);
@@ -548,7 +574,7 @@ static int summary_file(nt_output *out, const nt_result *res,
 	if (!f)
 		return nt_err_set(err, "cannot write %s: %s", tmp,
 				  strerror(errno));
-	write_summary(f, res, config, provenance, units_of(out->imperial));
+	write_summary(f, res, config, provenance, out);
 	int bad = ferror(f);
 	bad |= fclose(f) != 0;
 	if (bad) {

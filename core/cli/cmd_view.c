@@ -1,0 +1,46 @@
+/* cmd_view.c - `nutate view [DIR] [DIR2] [-o FILE]`: the 3-D replay of a
+ * run already made, or of two overlaid, as one HTML page (docs/viewer.md). */
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+#include "commands.h"
+#include "view.h"
+
+int nt_cmd_view_dirs(const char *const *dirs, size_t n, const char *out)
+{
+	char path[1100];
+	if (!out) {
+		snprintf(path, sizeof path, "%s/view.html", dirs[0]);
+		out = path;
+	}
+	nutate_error err = { 0 };
+	if (nt_view_write(dirs, n, out, &err)) {
+		fprintf(stderr, "nutate: view: %s\n", err.msg);
+		return NT_EXIT_FAILED;
+	}
+	printf("view: %s (open it in a browser)\n", out);
+	return NT_EXIT_OK;
+}
+
+int nt_cmd_view(int argc, char **argv)
+{
+	const char *dirs[2], *out = NULL;
+	size_t n = 0;
+	for (int i = 0; i < argc; i++) {
+		if (strcmp(argv[i], "-o") == 0 && i + 1 < argc)
+			out = argv[++i];
+		else if (argv[i][0] == '-')
+			return nt_cli_usage_error("view", "unknown option '%s'",
+						  argv[i]);
+		else if (n == 2)
+			return nt_cli_usage_error("view", "shows one run or "
+						  "two, not also '%s'",
+						  argv[i]);
+		else
+			dirs[n++] = argv[i];
+	}
+	if (n == 0)
+		dirs[n++] = "nutate-out";
+	return nt_cmd_view_dirs(dirs, n, out);
+}
