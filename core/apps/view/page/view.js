@@ -281,6 +281,27 @@ function traceTimes(run, t) {
   return times;
 }
 
+/* The angle of attack as an arc from the velocity to the body axis,
+ * beyond the nose, labelled with the trajectory's value. */
+function alphaArc(ctx, cam, st, radius) {
+  const x = st.axes[0], v = st.velDir;
+  const angle = Math.acos(Math.max(-1, Math.min(1, dot(x, v))));
+  if (!(angle > 1e-4)) return;
+  const n = unit(cross(v, x)), w = cross(n, v);  /* the plane of v and x */
+  const r = radius, pts = [];  /* on the sphere: the trace meets it */
+  for (let j = 0; j <= 24; j++) {
+    const a = angle * j / 24;
+    pts.push(cam.project(add(scale(v, r * Math.cos(a)), scale(w, r * Math.sin(a)))));
+  }
+  ctx.strokeStyle = ctx.fillStyle = '#b36b00';
+  ctx.lineWidth = 2;
+  ctx.beginPath();
+  pts.forEach((p, i) => i ? ctx.lineTo(...p) : ctx.moveTo(...p));
+  ctx.stroke();
+  const a = st.alpha, end = pts[pts.length - 1];
+  ctx.fillText(`α ${a === null ? '-' : a.toFixed(2) + '°'}`, end[0] - 60, end[1] + 4);
+}
+
 /* North, east and up, small, in a corner: which way the camera looks. */
 function triad(ctx, cam, h) {
   const o = [34, h - 58];
@@ -305,6 +326,7 @@ function drawBodyPanel() {
   const noses = states.map((st, i) => drawBody(ctx, cam, st, runs[i], i > 0));
   states.forEach((st, i) => arrow(ctx, cam, [0, 0, 0], scale(st.velDir, radius),
     i ? '#5cb85c' : '#1e8c1e', i ? '' : 'velocity'));
+  alphaArc(ctx, cam, states[0], radius);
   const noseScreen = noses.map((p, i) => {
     const q = cam.project(p);
     ctx.fillStyle = runs[i].nose;
@@ -312,9 +334,7 @@ function drawBodyPanel() {
     return q;
   });
   triad(ctx, cam, h);
-  const a = states[0].alpha;
   ctx.fillStyle = '#222';
-  ctx.fillText(`angle of attack ${a === null ? '-' : a.toFixed(2) + '°'}`, 8, h - 10);
   ctx.fillText(`camera az ${view.az.toFixed(0)}°, el ${view.el.toFixed(0)}°`, w - 150, h - 10);
   return { cam, noseScreen, states, radius };
 }
@@ -383,9 +403,12 @@ function drawProfile(states) {
     `downrange (${u})`, `altitude (${u})`);
   runs.forEach(r => curve(ctx, m, r.data.columns.downrange, r.data.columns.altitude, r.color));
   ctx.fillStyle = '#444';
-  for (const e of runs[0].data.events) {
+  const labels = [];  /* where a name is written: one over another is left out */
+  for (const e of eventGroups()) {
     const x = m.X(e.downrange), y = m.Y(e.altitude);
     ctx.fillRect(x - 2, y - 2, 4, 4);
+    if (labels.some(p => Math.abs(p[0] - x) < 60 && Math.abs(p[1] - y) < 12)) continue;
+    labels.push([x, y]);
     const right = x + 6 + ctx.measureText(e.name).width > m.box.x + m.box.w;
     ctx.textAlign = right ? 'right' : 'left';
     ctx.fillText(e.name, right ? x - 6 : x + 6, y - 6);
@@ -464,21 +487,39 @@ function attitudeDifference(t) {
 function drawDiff() {
   const { ctx, w, h } = context('diff');
   const r0 = runs[0];
-  let ys, label;
-  if (runs.length === 1) {
-    ys = r0.data.columns.angle_of_attack.map(a => a === null ? 0 : a);
-    label = 'angle of attack (deg)';
-  } else {
-    if (!view.diff) view.diff = r0.t.map(attitudeDifference);
-    ys = view.diff;
-    label = 'attitude difference (deg)';
+  if (!view.diff) {  /* fixed for the page: on a grid finer than the rows */
+    const tEnd = Math.min(...runs.map(r => r.t[r.n - 1]));
+    const ts = traceTimes(r0, tEnd);
+    view.diff = { ts, ys: runs.length === 1
+      ? ts.map(t => { const st = stateAt(r0, t);
+        return Math.acos(Math.max(-1, Math.min(1, dot(st.axes[0], st.velDir)))) * DEG; })
+      : ts.map(attitudeDifference) };
   }
-  const m = axes(ctx, w, h, [r0.t[0], view.tEnd], [0, Math.max(1e-6, ...ys) * 1.05],
-    'time (s)', label);
-  curve(ctx, m, r0.t, ys, runs.length === 1 ? r0.color : '#555');
+  const { ts, ys } = view.diff;
+  const alpha = r0.data.columns.angle_of_attack;
+  const top = Math.max(1e-6, ...ys, ...(runs.length === 1 ? alpha.filter(a => a !== null) : []));
+  const m = axes(ctx, w, h, [r0.t[0], view.tEnd], [0, top * 1.05], 'time (s)',
+    runs.length === 1 ? 'angle of attack (deg)' : 'attitude difference (deg)');
+  curve(ctx, m, ts, ys, runs.length === 1 ? r0.color : '#555');
+  if (runs.length === 1 && r0.n <= 300) {  /* the file's own, where rows are few */
+    ctx.fillStyle = '#222';
+    r0.t.forEach((t, i) => { if (alpha[i] !== null) ctx.fillRect(m.X(t) - 1.5, m.Y(alpha[i]) - 1.5, 3, 3); });
+  }
   ctx.strokeStyle = NOW_COLOR;
   ctx.beginPath(); ctx.moveTo(m.X(view.t), m.box.y); ctx.lineTo(m.X(view.t), m.box.y + m.box.h);
   ctx.stroke();
+}
+
+/* The events, those at one time (a band edge on the turbulence
+ * boundary) as one, their names joined. */
+function eventGroups() {
+  const groups = [];
+  for (const e of runs[0].data.events) {
+    const g = groups.find(x => Math.abs(x.time - e.time) < 1e-6);
+    if (g) g.name += ', ' + e.name;
+    else groups.push({ ...e });
+  }
+  return groups.sort((a, b) => a.time - b.time);
 }
 
 function drawMarks() {
@@ -488,13 +529,14 @@ function drawMarks() {
   const X = t => pad + (t - view.tStart) / (view.tEnd - view.tStart) * (w - 2 * pad);
   ctx.font = '11px sans-serif';
   ctx.fillStyle = '#444'; ctx.strokeStyle = '#444';
-  let ends = [-1e9, -1e9];  /* where each of the two label lines is taken */
-  for (const e of runs[0].data.events) {
+  const ends = [-1e9, -1e9];  /* where each of the two label lines is taken */
+  for (const e of eventGroups()) {
     const x = X(e.time), text = `${e.name} ${e.time.toFixed(2)} s`;
     const tw = ctx.measureText(text).width;
     const left = x + 3 + tw > w ? x - 3 - tw : x + 3;
-    const line = left > ends[0] + 6 ? 0 : 1;
-    ctx.beginPath(); ctx.moveTo(x, 0); ctx.lineTo(x, 8 + 12 * line); ctx.stroke();
+    const line = left > ends[0] + 6 ? 0 : left > ends[1] + 6 ? 1 : -1;
+    ctx.beginPath(); ctx.moveTo(x, 0); ctx.lineTo(x, line ? 20 : 8); ctx.stroke();
+    if (line < 0) continue;  /* no room: the tick alone, the name in Now */
     ctx.fillText(text, left, 18 + 13 * line);
     ends[line] = left + tw;
   }
@@ -515,7 +557,7 @@ function drawReadout(states) {
   for (const [name, f] of rows)
     html += `<tr><td>${name}</td>` + states.map(s => `<td>${f(s)}</td>`).join('') + '</tr>';
   html += '</table>';
-  const next = runs[0].data.events.find(e => e.time >= view.t - 1e-9);
+  const next = eventGroups().find(e => e.time >= view.t - 1e-9);
   html += `<p>${next ? `next: ${escapeHtml(next.name)} at ${next.time.toFixed(3)} s` : ''}</p>`;
   html += '<p>Rows: ' + runs.map(r => `${r.n}`).join(', ') + '. Between rows the attitude is the torque-free motion from both neighbours.</p>';
   document.getElementById('readout').innerHTML = html;
