@@ -80,7 +80,7 @@ static int run(char *const *argv, const char *name)
 }
 
 static int mpi_mc(int ranks, const char *name, const char *runs,
-		  const char *chunk, int resume)
+		  const char *chunk, int resume, const char *until)
 {
 	char n[16], dir[256];
 	snprintf(n, sizeof n, "%d", ranks);
@@ -109,6 +109,10 @@ static int mpi_mc(int ranks, const char *name, const char *runs,
 	}
 	if (resume)
 		argv[k++] = "--resume";
+	if (until) {
+		argv[k++] = "--until";
+		argv[k++] = (char *)until;
+	}
 	argv[k] = NULL;
 	return run(argv, name);
 }
@@ -166,10 +170,10 @@ static void test_serial_equals_mpi(void **state)
 	char *argv[] = { (char *)nutate, "mc", campaign, "-n", "20", "-j", "2",
 			 "-o", dir, "--no-plot", NULL };
 	assert_int_equal(run(argv, "serial"), 0);
-	assert_int_equal(mpi_mc(2, "mpi2", "20", NULL, 0), 0);
+	assert_int_equal(mpi_mc(2, "mpi2", "20", NULL, 0, NULL), 0);
 	assert_same_files("serial", "mpi2");
 	/* Three ranks, rounds of 4 runs a rank: 2 rounds, uneven shares. */
-	assert_int_equal(mpi_mc(3, "mpi3", "20", "4", 0), 0);
+	assert_int_equal(mpi_mc(3, "mpi3", "20", "4", 0, NULL), 0);
 	assert_same_files("serial", "mpi3");
 	/* The log says it ran on the ranks. */
 	char log[300];
@@ -196,8 +200,31 @@ static void test_mpi_resume(void **state)
 	fputs(csv, f);
 	fclose(f);
 	free(csv);
-	assert_int_equal(mpi_mc(2, "resumed", "20", "3", 1), 0);
+	assert_int_equal(mpi_mc(2, "resumed", "20", "3", 1, NULL), 0);
 	assert_same_files("serial", "resumed");
+}
+
+/* --until on the ranks: each check reads only the rows below its step,
+ * so the campaign stops at the run the serial one stops at, with the
+ * same files. */
+static void test_mpi_until(void **state)
+{
+	(void)state;
+	char dir[256];
+	snprintf(dir, sizeof dir, "%s/until-serial", tmp);
+	char *argv[] = { (char *)nutate, "mc", campaign, "-n", "100000",
+			 "--until", "cep90 rel 2%", "-j", "2", "-o", dir,
+			 "--no-plot", NULL };
+	assert_int_equal(run(argv, "until-serial"), 0);
+	assert_int_equal(mpi_mc(3, "until-mpi3", "100000", NULL, 0,
+				"cep90 rel 2%"),
+			 0);
+	assert_same_files("until-serial", "until-mpi3");
+	char path[300];
+	snprintf(path, sizeof path, "%s/until-mpi3/mc-summary.ini", tmp);
+	char *text = slurp(path);
+	assert_non_null(strstr(text, "until_met = yes"));
+	free(text);
 }
 
 int main(int argc, char **argv)
@@ -220,6 +247,7 @@ int main(int argc, char **argv)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_serial_equals_mpi),
 		cmocka_unit_test(test_mpi_resume),
+		cmocka_unit_test(test_mpi_until),
 	};
 	int rc = cmocka_run_group_tests(tests, NULL, NULL);
 	nftw(tmp, rm_entry, 16, FTW_DEPTH | FTW_PHYS);
