@@ -6,7 +6,8 @@
 #   the same [dispersion] flies: sigmas within 10 %, CEP50 within 15 %;
 # - mc's regression of the impacts on the inputs agrees with the
 #   derivatives, and mc --linear shows the same prediction;
-# - an event's time derivative is what two plain runs give;
+# - an event's time, downrange and speed derivatives are what two plain
+#   runs give;
 # - its files, and bad uses exit 2.
 nutate=$1
 config=$2
@@ -20,7 +21,7 @@ done
 n=$(awk -F, 'NR > 1' "$tmp/s/sensitivity.csv" | wc -l)
 [ "$n" -eq 8 ] || fail "sensitivity.csv has $n inputs, not the config's 8"
 # d crossrange / d azimuth (ft per deg) against downrange * pi / 180
-awk -F, 'NR == FNR && /^downrange =/ { split($0, a, " "); down = a[3]; next }
+awk -F, 'NR == FNR && /^downrange =/ && down == "" { split($0, a, " "); down = a[3]; next }
 	FNR > 1 && $1 == "initial.azimuth" {
 		want = down * 3.141592653589793 / 180; got = $9
 		if (got < 0.99 * want || got > 1.01 * want) {
@@ -28,21 +29,26 @@ awk -F, 'NR == FNR && /^downrange =/ { split($0, a, " "); down = a[3]; next }
 			      "the arc is " want; exit 1 }
 	}' "$tmp/s/linear-covariance.ini" "$tmp/s/sensitivity.csv" || failed=1
 
-# an event's time moves as two plain runs say: the turbulence boundary
-# with the flight path angle at its mean and at +1 sigma (the config's
-# other values are their distributions' means)
-col=$(head -n 1 "$tmp/s/sensitivity.csv" | tr ',' '\n' |
-	grep -n '^event turbulence time at +1 sigma' | cut -d: -f1)
-plus=$(awk -F, -v c="$col" '$1 == "initial.flight_path_angle" { print $c }' \
-	"$tmp/s/sensitivity.csv")
-tev() { awk '/^\[event.turbulence\]/ { s = 1 } s && $1 == "time" { print $3; exit }' \
-	"$1/summary.ini"; }
+# an event's state moves as two plain runs say: the turbulence boundary's
+# time, downrange and speed with the flight path angle at its mean and
+# at +1 sigma (the config's other values are their distributions' means;
+# the flight stays in its plane, so the downrange on the nominal track is
+# summary.ini's)
 "$nutate" run "$config" -o "$tmp/r0" >/dev/null &&
 	"$nutate" run "$config" -s 'initial.flight_path_angle=-74.9 deg' \
 	-o "$tmp/r1" >/dev/null || fail "the plain runs exit $?"
-awk -v p="$plus" -v a="$(tev "$tmp/r0")" -v b="$(tev "$tmp/r1")" 'BEGIN {
-	d = b - a; exit !(p != "" && (p - d)^2 <= 1e-12 + 1e-8 * d^2) }' ||
-	fail "turbulence time at +1 sigma: '$plus' s, the runs say $(tev "$tmp/r1") - $(tev "$tmp/r0")"
+tev() { awk -v k="$2" '/^\[event.turbulence\]/ { s = 1 } s && $1 == k { print $3; exit }' \
+	"$1/summary.ini"; }
+for q in time downrange speed; do
+	col=$(head -n 1 "$tmp/s/sensitivity.csv" | tr ',' '\n' |
+		grep -n "^event turbulence $q at +1 sigma" | cut -d: -f1)
+	plus=$(awk -F, -v c="$col" '$1 == "initial.flight_path_angle" { print $c }' \
+		"$tmp/s/sensitivity.csv")
+	a=$(tev "$tmp/r0" $q) b=$(tev "$tmp/r1" $q)
+	awk -v p="$plus" -v a="$a" -v b="$b" 'BEGIN {
+		d = b - a; exit !(p != "" && d != 0 && (p - d)^2 <= 1e-12 + 1e-8 * d^2) }' ||
+		fail "turbulence $q at +1 sigma: '$plus', the runs say $b - $a"
+done
 
 "$nutate" mc "$config" -n 2000 --linear --no-plot -o "$tmp/mc" >/dev/null ||
 	fail "the campaign exits $?"

@@ -15,33 +15,47 @@
 
 #define FT 0.3048
 
-/* The flight's event times into y[NT_SENS_OUT..]: the first flight (at
- * the means) names the events, the others must have them.  0, or 1. */
-static int event_times(nt_sens *s, const nutate_flight *f, double *y,
-		       nutate_error *err)
+/* The four outputs of the impact or an event: its downrange and
+ * crossrange on the nominal track and its speed in the file's units, and
+ * its time. */
+static void state_outputs(const nt_sens *s, const nutate_event *ev,
+			  double *y)
+{
+	double down, cross, l = s->imperial ? FT : 1;
+	mc_track_point(&s->trk, ev, &down, &cross);
+	y[NT_SENS_DOWN] = down / l;
+	y[NT_SENS_CROSS] = cross / l;
+	y[NT_SENS_TIME] = ev->t;
+	y[NT_SENS_SPEED] = ev->env.speed / l;
+}
+
+/* The flight's events into y[NT_SENS_OUT..]: the first flight (at the
+ * means) names the events, the others must have them.  0, or 1. */
+static int event_outputs(nt_sens *s, const nutate_flight *f, double *y,
+			 nutate_error *err)
 {
 	if (s->n_out == 0) {
 		s->n_out = NT_SENS_OUT;
 		for (size_t i = 0; i < f->n_events && i < NT_SENS_EVENTS; i++) {
 			snprintf(s->event[i], sizeof s->event[i], "%s",
 				 f->events[i].name);
-			s->n_out++;
+			s->n_out += NT_SENS_OUT;
 		}
 	}
-	for (size_t e = 0; e < s->n_out - NT_SENS_OUT; e++) {
+	for (size_t e = 0; e < s->n_out / NT_SENS_OUT - 1; e++) {
 		const nutate_event *ev = nutate_flight_event(f, s->event[e]);
 		if (!ev)
 			return nutate_error_set(err, "its flight has no event "
 						"'%s': the input moves it out "
 						"of the flight", s->event[e]) != 0;
-		y[NT_SENS_OUT + e] = ev->t;
+		state_outputs(s, ev, y + NT_SENS_OUT * (e + 1));
 	}
 	return 0;
 }
 
 /* Set vals (each in its parameter's unit) on the model and fly it: the
  * impact's downrange and crossrange on the nominal track, time and speed,
- * in the file's units, and the events' times.  0; 1 (with err) when it
+ * in the file's units, and the same of each event.  0; 1 (with err) when it
  * did not land or lost an event. */
 static int fly_at(nt_sens *s, const double *vals, double *y,
 		  nutate_error *err)
@@ -56,13 +70,8 @@ static int fly_at(nt_sens *s, const double *vals, double *y,
 	s->flights++;
 	int landed = f.status == NUTATE_COMPLETED && f.impacted;
 	if (landed) {
-		double down, cross, l = s->imperial ? FT : 1;
-		mc_track_point(&s->trk, &f.impact, &down, &cross);
-		y[NT_SENS_DOWN] = down / l;
-		y[NT_SENS_CROSS] = cross / l;
-		y[NT_SENS_TIME] = f.impact.t;
-		y[NT_SENS_SPEED] = f.impact.env.speed / l;
-		landed = event_times(s, &f, y, err) == 0;
+		state_outputs(s, &f.impact, y);
+		landed = event_outputs(s, &f, y, err) == 0;
 	} else {
 		nutate_error_set(err, "a flight did not reach the ground (%s): "
 				 "%s", nutate_status_name(f.status),

@@ -63,12 +63,12 @@ void nt_sens_ellipse(nt_sens *s)
 	s->cep90 = nt_normal_cep(xx, xy, yy, 0.9);
 }
 
-/* The unit of output k in the file's units (an event's time: s). */
+/* The unit of output k in the file's units: that of its quantity. */
 static const char *out_unit(const nt_sens *s, size_t k)
 {
 	static const char *const si[] = { "m", "m", "s", "m/s" };
 	static const char *const imp[] = { "ft", "ft", "s", "ft/s" };
-	return k >= NT_SENS_OUT ? "s" : s->imperial ? imp[k] : si[k];
+	return s->imperial ? imp[k % NT_SENS_OUT] : si[k % NT_SENS_OUT];
 }
 
 /* The name of output k: "downrange", ..., "event turbulence time". */
@@ -77,7 +77,8 @@ static const char *out_name(const nt_sens *s, size_t k, char *buf,
 {
 	if (k < NT_SENS_OUT)
 		return out_names[k];
-	snprintf(buf, len, "event %s time", s->event[k - NT_SENS_OUT]);
+	snprintf(buf, len, "event %s %s", s->event[k / NT_SENS_OUT - 1],
+		 out_names[k % NT_SENS_OUT]);
 	return buf;
 }
 
@@ -113,18 +114,26 @@ static void write_csv(const nt_sens *s, FILE *f)
 	}
 }
 
+/* The four quantities of the impact (k0 = 0) or of an event, each at
+ * the means, its second-order mean and its linear sigma. */
+static void quantity_lines(const nt_sens *s, size_t k0, FILE *f)
+{
+	for (size_t k = k0; k < k0 + NT_SENS_OUT; k++) {
+		const char *n = out_names[k - k0], *u = out_unit(s, k);
+		fprintf(f, "%s = %.12g %s\nmean_%s = %.12g %s  ; second "
+			"order\nsigma_%s = %.12g %s\n", n, s->base[k], u, n,
+			s->base[k] + s->mean_shift[k], u, n,
+			sqrt(s->cov[k][k]), u);
+	}
+}
+
 static void write_ini(const nt_sens *s, FILE *f)
 {
 	const char *l = out_unit(s, NT_SENS_DOWN);
 	fprintf(f, "; nutate sensitivity: the impact statistics the inputs' "
 		"covariance predicts through the derivatives\n[linear]\n"
 		"inputs = %zu\nflights = %zu\n", s->d.n, s->flights);
-	for (int k = 0; k < NT_SENS_OUT; k++)
-		fprintf(f, "%s = %.12g %s\nmean_%s = %.12g %s  ; second "
-			"order\nsigma_%s = %.12g %s\n", out_names[k], s->base[k],
-			out_unit(s, k), out_names[k],
-			s->base[k] + s->mean_shift[k], out_unit(s, k),
-			out_names[k], sqrt(s->cov[k][k]), out_unit(s, k));
+	quantity_lines(s, 0, f);
 	double sx = sqrt(s->cov[0][0]), sy = sqrt(s->cov[1][1]);
 	if (sx > 0 && sy > 0)
 		fprintf(f, "correlation = %.9g\n", s->cov[0][1] / (sx * sy));
@@ -132,14 +141,12 @@ static void write_ini(const nt_sens *s, FILE *f)
 		"orientation = %.9g deg\ncep50_mean = %.9g %s\n"
 		"cep90_mean = %.9g %s\n", s->semi_major, l, s->semi_minor, l,
 		s->orientation * 180 / M_PI, s->cep50, l, s->cep90, l);
-	for (size_t k = NT_SENS_OUT; k < s->n_out; k++) {
+	for (size_t k = NT_SENS_OUT; k < s->n_out; k += NT_SENS_OUT) {
 		fputs("\n[event.", f);
-		for (const char *c = s->event[k - NT_SENS_OUT]; *c; c++)
+		for (const char *c = s->event[k / NT_SENS_OUT - 1]; *c; c++)
 			fputc(*c == ']' || *c < ' ' ? '_' : *c, f);
-		fprintf(f, "]  ; its time, linear\ntime = %.12g s\nmean_time = "
-			"%.12g s  ; second order\nsigma_time = %.12g s\n",
-			s->base[k], s->base[k] + s->mean_shift[k],
-			sqrt(s->cov[k][k]));
+		fputs("]  ; its state, linear\n", f);
+		quantity_lines(s, k, f);
 	}
 }
 
@@ -195,10 +202,17 @@ void nt_sens_print(const nt_sens *s)
 		"%.2f %s about the mean\n", sqrt(s->cov[0][0]), l,
 		sqrt(s->cov[1][1]), l, s->semi_major, l, s->semi_minor, l,
 		s->orientation * 180 / M_PI, s->cep50, l, s->cep90, l);
-	for (size_t k = NT_SENS_OUT; k < s->n_out; k++)
+	for (size_t e = NT_SENS_OUT; e < s->n_out; e += NT_SENS_OUT) {
+		size_t t = e + NT_SENS_TIME, d = e + NT_SENS_DOWN;
 		fprintf(f, "event %s: at %.4f s, sigma %.4f s (second-order "
-			"mean %.4f s)\n", s->event[k - NT_SENS_OUT], s->base[k],
-			sqrt(s->cov[k][k]), s->base[k] + s->mean_shift[k]);
+			"mean %.4f s); sigma downrange %.2f %s, crossrange "
+			"%.2f %s, speed %.3f %s\n", s->event[e / NT_SENS_OUT - 1],
+			s->base[t], sqrt(s->cov[t][t]),
+			s->base[t] + s->mean_shift[t], sqrt(s->cov[d][d]), l,
+			sqrt(s->cov[d + 1][d + 1]), l,
+			sqrt(s->cov[e + NT_SENS_SPEED][e + NT_SENS_SPEED]),
+			out_unit(s, NT_SENS_SPEED));
+	}
 	fprintf(f, "wrote %s/sensitivity.csv, %s/linear-covariance.ini, "
 		"tornado.gp\n", s->dir, s->dir);
 }

@@ -8,11 +8,12 @@
 #include "sensitivity.h"
 
 /* The outputs: the impact on the nominal track, its time and speed, then
- * the time of each event of the flight at the inputs' means (up to
- * NT_SENS_EVENTS of them). */
+ * the same four of each event of the flight at the inputs' means (up to
+ * NT_SENS_EVENTS of them): output NT_SENS_OUT + NT_SENS_OUT e + q is
+ * quantity q (NT_SENS_DOWN ...) of event e. */
 enum { NT_SENS_DOWN, NT_SENS_CROSS, NT_SENS_TIME, NT_SENS_SPEED,
        NT_SENS_OUT, NT_SENS_EVENTS = 8,
-       NT_SENS_MAX_OUT = NT_SENS_OUT + NT_SENS_EVENTS };
+       NT_SENS_MAX_OUT = NT_SENS_OUT * (1 + NT_SENS_EVENTS) };
 
 typedef struct nt_sens {
 	const nt_sens_options *o;
@@ -23,7 +24,7 @@ typedef struct nt_sens {
 	char *dir;
 	size_t flights;
 	double mean[NT_DISPERSION_MAX], sigma[NT_DISPERSION_MAX]; /* units */
-	size_t n_out;             /* NT_SENS_OUT + the events' */
+	size_t n_out;             /* NT_SENS_OUT for the impact and each event */
 	char event[NT_SENS_EVENTS][64]; /* their names */
 	double base[NT_SENS_MAX_OUT]; /* at the means */
 	/* per input: d output / d input from +-sigma and from +-sigma/2,
