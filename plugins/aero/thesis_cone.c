@@ -23,6 +23,7 @@ typedef struct cone {
 	double cos2_half;      /* cos^2 theta_h */
 	double tan_half;       /* tan theta_h */
 	double damping_cutoff; /* rad: Cd saturates above it */
+	double sin_cutoff, cos_cutoff;
 } cone;
 
 static const char *const yaw_signs[] = { "restoring", "thesis", NULL };
@@ -94,6 +95,8 @@ static int create(const nt_host *host, const nt_config *cfg,
 	self->sin2_half = sin(half) * sin(half);
 	self->cos2_half = cos(half) * cos(half);
 	self->tan_half = tan(half);
+	self->sin_cutoff = sin(self->damping_cutoff);
+	self->cos_cutoff = cos(self->damping_cutoff);
 	*out = &self->base;
 	return NT_OK;
 }
@@ -112,21 +115,37 @@ static size_t guards(const nt_instance *base, nt_guard *out, size_t max)
 	return 1;
 }
 
+/* The sines and cosines of the angle of attack, atan2(|(v2, v3)|, v1),
+ * and of theta_v = atan2(v2, v3), from the air-relative velocity itself:
+ * no angle is needed, so none is computed (NT_AERO_NO_ANGLES).  At no
+ * speed, or no cross flow, the angles are 0. */
+static void flow_angles(const nt_aero_query *q, double *sa, double *ca,
+			double *st, double *ct)
+{
+	const double *vb = q->velocity_body;
+	double cross = sqrt(vb[1] * vb[1] + vb[2] * vb[2]), v = q->speed;
+	*sa = v > 0 ? cross / v : 0;
+	*ca = v > 0 ? vb[0] / v : 1;
+	*st = cross > 0 ? vb[1] / cross : 0;
+	*ct = cross > 0 ? vb[2] / cross : 1;
+}
+
 static int eval(const nt_instance *base, const nt_aero_query *q,
 		nt_aero_loads *out, nt_err *err)
 {
 	const cone *self = (const cone *)base;
 	(void)err;
-	double sa = sin(q->alpha), s2a = sin(2 * q->alpha);
+	double sa, cos_a, st, ct;
+	flow_angles(q, &sa, &cos_a, &st, &ct);
+	double s2a = 2 * sa * cos_a;
 	double k = q->side[0] < 0 ? self->turbulence_factor : 1;
 	double ca = k * (2 * self->sin2_half + sa * sa * (1 - 3 * sa));
 	double cn = k * self->cos2_half * s2a;
 	double cp = k * -(1.0 / 3000) * self->tan_half * s2a;
-	double sd = q->alpha >= self->damping_cutoff ? sin(self->damping_cutoff)
-						     : sa;
+	/* alpha >= the cutoff, both in [0, pi], is cos alpha <= its cosine */
+	double sd = cos_a <= self->cos_cutoff ? self->sin_cutoff : sa;
 	double cd = k * -sd / self->sin2_half;
 	double qs = q->dynamic_pressure * self->area;
-	double st = sin(q->theta_v), ct = cos(q->theta_v);
 	double d = self->diameter;
 	double rate_arm = q->speed > 0 ? d / q->speed : 0;
 
@@ -144,6 +163,7 @@ static const nt_aero_ops ops = {
 	.struct_size = sizeof ops,
 	.kind = NT_KIND_AERO,
 	.eval = eval,
+	.flags = NT_AERO_NO_ANGLES, /* reads the velocity, not alpha */
 };
 
 static const nt_plugin_desc desc = {

@@ -53,6 +53,7 @@ catalogue_cases = [
   'unexpected-argument',
   'output-not-writable',
   'nan-aero',
+  'aero-broken-promise',
   'fatal-atmo',
   'unstable',
   'no-impact',

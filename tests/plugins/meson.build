@@ -19,6 +19,7 @@ test_plugin_names = [
   'silent_create',  # loads; create() fails without a message
   'retry_aero',     # loads; NT_RETRY at every evaluation
   'faint_sound',    # loads; speed of sound 1e-310 m/s: Mach overflows
+  'angle_promise',  # loads; promises NT_AERO_NO_ANGLES, reads alpha: NaN loads
 ]
 test_plugin_targets = []
 foreach name : test_plugin_names

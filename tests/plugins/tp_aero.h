@@ -31,4 +31,16 @@ static TP_UNUSED int tp_aero_create(const nt_host *host, const nt_config *cfg,
 	return NT_OK;
 }
 
+/* A drag that follows cos(alpha): for the plugins on what the core
+ * gives of the angles (angle_promise.c, valid/aero_1_4.c). */
+static TP_UNUSED int tp_cos_alpha_drag(const nt_instance *self,
+				       const nt_aero_query *q,
+				       nt_aero_loads *out, nt_err *err)
+{
+	(void)self, (void)err;
+	*out = (nt_aero_loads){ 0 };
+	out->force[0] = -1e-3 * q->dynamic_pressure * cos(q->alpha);
+	return NT_OK;
+}
+
 #endif

@@ -83,14 +83,15 @@ static const broken_case broken[] = {
 static const char *const loadable[] = {
 	"create_fails.so", "nan_aero.so",	"fatal_atmo.so",
 	"null_guard.so",   "silent_create.so", "retry_aero.so",
-	"faint_sound.so",
+	"faint_sound.so",  "angle_promise.so",
 };
 #define N_LOADABLE (sizeof loadable / sizeof *loadable)
 
 /* Valid ones, in TESTPLUGINS_DIR/valid (they fly). */
 static const char *const valid[] = { "valid/legacy_1_1.so",
 				     "valid/repeat_real.so",
-				     "valid/slow_aero.so" };
+				     "valid/slow_aero.so",
+				     "valid/aero_1_4.so" };
 #define N_VALID (sizeof valid / sizeof *valid)
 
 /* The C++ plugin, built when a C++ compiler was found. */

@@ -36,7 +36,7 @@ extern "C" {
 #endif
 
 #define NT_ABI_MAJOR 1
-#define NT_ABI_MINOR 4 /* 1.1: the splitting operations of nt_formulation_ops,
+#define NT_ABI_MINOR 5 /* 1.1: the splitting operations of nt_formulation_ops,
 			* nt_atmosphere_ops.flags.
 			* 1.2: the `kind` tag of every ops table (the host
 			* checks it), nt_host.get_*_at for repeatable keys
@@ -44,7 +44,8 @@ extern "C" {
 			* nt_plugin_desc.flags.
 			* 1.3: nt_host.read_file.
 			* 1.4: NT_P_PLUGIN parameters and nt_host.get_plugin:
-			* a plugin built on another (composition). */
+			* a plugin built on another (composition).
+			* 1.5: nt_aero_ops.flags (NT_AERO_NO_ANGLES). */
 #define NT_PLUGIN_ENTRY "nt_plugin_query"
 #define NT_EXPORT __attribute__((visibility("default")))
 
@@ -427,7 +428,26 @@ typedef struct nt_aero_ops {
 	uint32_t kind; /* ABI 1.2: NT_KIND_AERO */
 	int (*eval)(const nt_instance *self, const nt_aero_query *q,
 		    nt_aero_loads *out, nt_err *err);
+	/* ABI 1.5, optional: NT_AERO_* promises about what eval() reads.  An
+	 * older table, or 0, promises nothing. */
+	uint32_t flags;
 } nt_aero_ops;
+
+/* eval() reads the air-relative velocity (velocity_body, speed), never
+ * alpha or theta_v: the core then skips the two arctangents at every
+ * evaluation of the forces (they are NaN in its query there; the
+ * quantities a guard or an output reads are computed as before). */
+#define NT_AERO_NO_ANGLES (1u << 0)
+
+/* The size of a 1.0 aero ops table: what every aero plugin has. */
+#define NT_AERO_OPS_SIZE_1_0                                                   \
+	(offsetof(nt_aero_ops, eval) + sizeof(void (*)(void)))
+
+/* Whether an aero plugin's ops table makes that promise. */
+#define NT_AERO_IS_NO_ANGLES(ops)                                              \
+	((ops)->struct_size >=                                                 \
+		 offsetof(nt_aero_ops, flags) + sizeof((ops)->flags) &&        \
+	 ((ops)->flags & NT_AERO_NO_ANGLES))
 
 /* A policy's decision: which formulation instance, which step. */
 typedef struct nt_choice {
@@ -492,6 +512,7 @@ typedef struct nt_plugin_desc {
 	(offsetof(nt_plugin_desc, flags) + sizeof(uint32_t))
 #define NT_PLUGIN_DESC_SIZE_1_3 NT_PLUGIN_DESC_SIZE_1_2
 #define NT_PLUGIN_DESC_SIZE_1_4 NT_PLUGIN_DESC_SIZE_1_2
+#define NT_PLUGIN_DESC_SIZE_1_5 NT_PLUGIN_DESC_SIZE_1_2
 
 /* The promises of descriptor d (0 for a plugin older than 1.2). */
 #define NT_PLUGIN_FLAGS(d)                                                     \

@@ -130,14 +130,35 @@ static uint64_t wide_bits(const wide *v, int s)
 	return lo | hi;
 }
 
-/* v 2^-s (0 < s < 128) as floor and fraction. */
+/* How remainder r compares with half, both as (high, low) limbs. */
+static inline int fraction_of(uint64_t rh, uint64_t rl, uint64_t hh,
+			      uint64_t hl)
+{
+	if (!rh && !rl)
+		return EXACT;
+	if (rh != hh)
+		return rh < hh ? BELOW_HALF : ABOVE_HALF;
+	return rl < hl ? BELOW_HALF : rl == hl ? HALF : ABOVE_HALF;
+}
+
+/* v 2^-s (0 < s < 128) as floor (its low 64 bits) and fraction, in
+ * 64-bit limbs: a variable shift of a 128-bit integer costs several
+ * times as much, and this runs three times for every number a
+ * trajectory row writes. */
 static inline scaled shifted(u128 v, int s)
 {
-	u128 q = v >> s, r = v - (q << s), half = (u128)1 << (s - 1);
-	return (scaled){ (uint64_t)q, r == 0	  ? EXACT
-				      : r < half  ? BELOW_HALF
-				      : r == half ? HALF
-						  : ABOVE_HALF };
+	uint64_t lo = (uint64_t)v, hi = (uint64_t)(v >> 64);
+	if (s < 64) {
+		uint64_t mask = (UINT64_C(1) << s) - 1;
+		return (scaled){ (lo >> s) | (hi << (64 - s)),
+				 fraction_of(0, lo & mask, 0,
+					     UINT64_C(1) << (s - 1)) };
+	}
+	int t = s - 64; /* 0 .. 63 */
+	uint64_t rh = t ? hi & ((UINT64_C(1) << t) - 1) : 0;
+	return (scaled){ hi >> t,
+			 t ? fraction_of(rh, lo, UINT64_C(1) << (t - 1), 0)
+			   : fraction_of(0, lo, 0, UINT64_C(1) << 63) };
 }
 
 /* num 2^k 10^p = num 5^p 2^(k+p) (p >= 0) as floor and fraction; -1

@@ -630,6 +630,8 @@ static int setup_physics(sim *s)
 		.aero = m->aero.inst,
 		.aero_ops = m->aero.plugin->desc->ops,
 		.aero_side = s->side[NT_OWNER_AERO],
+		.aero_no_angles = NT_AERO_IS_NO_ANGLES(
+			(const nt_aero_ops *)m->aero.plugin->desc->ops),
 	};
 	sim_guard_tables(s);
 	return 0;

@@ -176,8 +176,11 @@ static void motion(const nt_settings *s, double t, const nt_canonical *c,
 	matrix_to_euler(NT_CMAT(n2m), env->euler);
 }
 
+/* The air at the body; with angles, the angle of attack and the
+ * velocity's roll angle too (else NaN: an aero plugin that promised
+ * NT_AERO_NO_ANGLES reads the velocity instead). */
 static int air(const nt_physics *ph, double t, const nt_canonical *c,
-	       nt_environment *env, nt_err *err)
+	       int angles, nt_environment *env, nt_err *err)
 {
 	nt_atmo_query q = { t, env->altitude, env->latitude, env->longitude,
 			    { c->P[0], c->P[1], c->P[2] }, ph->atmosphere_side };
@@ -210,8 +213,8 @@ static int air(const nt_physics *ph, double t, const nt_canonical *c,
 	nt_mat_vec(NT_CMAT(env->T), v_air, env->velocity_body);
 	const double *vb = env->velocity_body;
 	env->air_speed = nt_norm3(vb);
-	env->alpha = atan2(hypot(vb[1], vb[2]), vb[0]);
-	env->theta_v = atan2(vb[1], vb[2]);
+	env->alpha = angles ? atan2(hypot(vb[1], vb[2]), vb[0]) : NAN;
+	env->theta_v = angles ? atan2(vb[1], vb[2]) : NAN;
 	env->dynamic_pressure = a->density * env->air_speed * env->air_speed / 2;
 	env->mach = a->speed_of_sound > 0 ? env->air_speed / a->speed_of_sound
 					  : 0;
@@ -223,7 +226,7 @@ int nt_environment_eval(const nt_physics *ph, double t, const nt_canonical *c,
 {
 	position_and_attitude(ph->settings, t, c, 0, env);
 	motion(ph->settings, t, c, env);
-	return air(ph, t, c, env, err);
+	return air(ph, t, c, 1, env, err);
 }
 
 int nt_environment_guards(const nt_physics *ph, double t,
@@ -239,7 +242,7 @@ int nt_environment_guards(const nt_physics *ph, double t,
 			v_rel[i] = c->V[i] - wr[i];
 		env->speed = nt_norm3(v_rel);
 	}
-	return (needs & NT_NEED_AIR) ? air(ph, t, c, env, err) : 0;
+	return (needs & NT_NEED_AIR) ? air(ph, t, c, 1, env, err) : 0;
 }
 
 static int aero_loads(const nt_physics *ph, double t, const nt_canonical *c,
@@ -269,9 +272,11 @@ static int aero_loads(const nt_physics *ph, double t, const nt_canonical *c,
 	}
 	if (!nt_all_finite(loads->force, 3) ||
 	    !nt_all_finite(loads->moment, 3)) {
+		const double *vb = env->velocity_body;
 		nt_err_set(err, "aero plugin '%s' returned a non-finite force "
 			   "or moment at altitude %.3f m, alpha %.6g rad",
-			   ph->aero->desc->name, env->altitude, env->alpha);
+			   ph->aero->desc->name, env->altitude,
+			   atan2(hypot(vb[1], vb[2]), vb[0]));
 		return NT_ERANGE;
 	}
 	return 0;
@@ -297,7 +302,7 @@ int nt_rates_eval(const nt_physics *ph, double t, const nt_canonical *c,
 	nt_aero_loads loads;
 	/* Only what the forces need: env's motion fields stay unset here. */
 	position_and_attitude(s, t, c, ph->atmosphere_altitude_only, env);
-	int rc = air(ph, t, c, env, err);
+	int rc = air(ph, t, c, !ph->aero_no_angles, env, err);
 	if (rc == 0)
 		rc = aero_loads(ph, t, c, env, &loads, err);
 	if (rc)

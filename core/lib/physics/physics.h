@@ -22,6 +22,7 @@ typedef struct nt_physics {
 	const nt_instance *aero;
 	const nt_aero_ops *aero_ops;
 	const int *aero_side;
+	int aero_no_angles; /* NT_AERO_NO_ANGLES was promised */
 } nt_physics;
 
 /* What the body sees at one instant. */

@@ -182,7 +182,7 @@ static size_t ops_size(nt_kind kind)
 	switch (kind) {
 	case NT_KIND_FORMULATION: return NT_FORMULATION_OPS_SIZE_1_0;
 	case NT_KIND_ATMOSPHERE: return NT_ATMOSPHERE_OPS_SIZE_1_0;
-	case NT_KIND_AERO: return sizeof(nt_aero_ops);
+	case NT_KIND_AERO: return NT_AERO_OPS_SIZE_1_0;
 	case NT_KIND_POLICY: return sizeof(nt_policy_ops);
 	}
 	return 0;
@@ -218,7 +218,8 @@ static size_t desc_size(uint32_t minor)
 				       NT_PLUGIN_DESC_SIZE_1_1,
 				       NT_PLUGIN_DESC_SIZE_1_2,
 				       NT_PLUGIN_DESC_SIZE_1_3,
-				       NT_PLUGIN_DESC_SIZE_1_4 };
+				       NT_PLUGIN_DESC_SIZE_1_4,
+				       NT_PLUGIN_DESC_SIZE_1_5 };
 	_Static_assert(sizeof size / sizeof *size == NT_ABI_MINOR + 1,
 		       "one descriptor size per minor version");
 	return size[minor <= NT_ABI_MINOR ? minor : NT_ABI_MINOR];

@@ -3,6 +3,7 @@ valid_plugin_names = [
   'legacy_1_1',     # an ABI 1.1 atmosphere: 1.1 sizes, no kind tag
   'repeat_real',    # a repeatable number key 'layer', read at 1.2
   'slow_aero',      # 0.25 s per evaluation
+  'aero_1_4',       # an ABI 1.4 aero table (no flags): gets the angles
 ]
 foreach name : valid_plugin_names
   test_plugin_targets += shared_module(name, name + '.c',
@@ -22,3 +23,11 @@ if have_cxx_plugin
     override_options: ['cpp_std=c++17'],
     install: false)
 endif
+# An ABI 1.4 aero table, without the flags of 1.5, still gets the angle
+# of attack and flies.
+test('aero-abi-1-4', find_program('sh'),
+  args: [files('aero_1_4.sh'), nutate_exe,
+         meson.project_source_root() / 'configs/thesis/steep-low.ini',
+         meson.current_build_dir() / 'aero_1_4.so'],
+  env: {'NUTATE_PLUGIN_PATH': plugin_build_dir},
+  depends: [test_plugin_targets, plugin_targets], suite: 'plugins')
