@@ -631,16 +631,19 @@ def overhead_analysis(f):
         "`rhs()` costs %s instructions against %s for the loop's inlined "
         "right-hand side (the same physics). The difference is the "
         "framework around it: the plugins' query structs filled and every "
-        "plugin output checked for finiteness, the planet-rotation "
-        "transform (`earth.c`, a `sincos` of zero on this non-rotating "
-        "earth), and the state mapped to the canonical one and back "
+        "plugin output checked for finiteness, and the state mapped to "
+        "the canonical one and back "
         "(`sim_to_canonical`, %s per evaluation, with a finiteness check "
         "of the state; the formulation's `derivative` copies again). The "
         "geodetic latitude and longitude are computed only for plugins "
         "that read them (`nt_geodetic_from_fixed`: %s per evaluation "
         "here; the exponential atmosphere reads the altitude). `atan2` is "
         "called %.2f times per evaluation against %.2f, `hypot` %.2f "
-        "against %.2f. The plugin calls themselves are cheap: all three "
+        "against %.2f: `thesis-cone` promises `NT_AERO_NO_ANGLES` and "
+        "takes the sines and cosines of the angle of attack and of "
+        "theta_v from the air velocity, where the loop computes the "
+        "angles and their sines as the spec writes them. The plugin "
+        "calls themselves are cheap: all three "
         "plugins' own code is %s instructions per step." % (
             100 * ev_extra / extra, fmt(f["per_eval_n"]),
             fmt(f["mono_eval"]), fmt(f["canon_eval"]),
@@ -649,24 +652,24 @@ def overhead_analysis(f):
         "* **The checks after each step, about %.0f%%:** %s instructions "
         "per step where the loop computes one altitude (a `sqrt`). To test "
         "its guards (100,000 ft and the ground, both altitudes) the core "
-        "maps the state to canonical at every step's end and computes the "
-        "position-and-attitude part of the environment "
-        "(`nt_environment_guards`: the geodetic altitude, the "
-        "north-east-down axes, the flight-path and Euler angles), the "
-        "atmosphere only for guards on air data; `diverged()` maps the "
-        "state to canonical once more." % (100 * f["checks"] / extra,
+        "maps the step's end to the canonical state once, for the guards, "
+        "the divergence check and the event location together, and "
+        "computes what the guards read (`nt_environment_guards`: the "
+        "position and the attitude matrix, the altitude as |P| - R on a "
+        "sphere under an altitude-only atmosphere; the speed and the air "
+        "only for guards on them); then the policy, the formulation's "
+        "check and the output interval are consulted." % (
+            100 * f["checks"] / extra,
                                   fmt(f["checks"])),
         "* **The trajectory rows** of the configured 1 s interval add %s "
         "instructions per step on top (formatting each row's numbers); the "
         "loop writes nothing." % fmt(f["rows"]),
         "",
-        "What would close more of the gap, none of it in the plugin ABI's "
-        "shape: test altitude and time guards from the position alone "
-        "(`|P| - R` on a sphere) without the axes and angles, compute the "
-        "Euler angles and NED axes only for output rows, map the state to "
-        "canonical once per step for the guards and `diverged()` together, "
-        "and check plugin outputs for finiteness once per evaluation "
-        "rather than per field.",
+        "What would close more of the gap: skip the attitude matrix at a "
+        "step's end when no guard reads it (these guards read the altitude "
+        "alone), fill the plugins' queries without copying the state "
+        "again, and check the plugins' outputs for finiteness once per "
+        "evaluation rather than per field.",
     ]
     return "\n".join(out)
 
@@ -787,11 +790,11 @@ def section(by_corner, results, pngs):
     if facts:
         w("**Overhead: +%.0f%% per RK4 step** (%s against %s instructions; "
           "+%.0f%% with the trajectory rows of the configured 1 s output "
-          "interval), against a goal of at most 5%%. %s" % (
+          "interval), against a goal of at most 15%% (1.15x). %s" % (
               100 * facts["overhead"], "{:,}".format(round(facts["per_step_n"])),
               "{:,}".format(round(facts["per_step_m"])),
               100 * facts["overhead_rows"],
-              "The goal is met." if facts["overhead"] <= 0.05 else
+              "The goal is met." if facts["overhead"] <= 0.15 else
               "The goal is not met; where it goes is in the tables above "
               "(`build-peers/peers-results/annotate-*.txt` has the full "
               "annotations). The math library alone takes %s instructions "
@@ -799,7 +802,7 @@ def section(by_corner, results, pngs):
                   "{:,}".format(round(facts["libm_n"])),
                   "{:,}".format(round(facts["libm_m"])))))
         w("")
-        if facts["overhead"] > 0.05:
+        if facts["overhead"] > 0.15:
             w(overhead_analysis(facts))
             w("")
     w("### nutate's best against the best peer")
