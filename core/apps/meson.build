@@ -19,7 +19,7 @@ apps_sources = files(
   'study/histories.c', 'study/study.c', 'study/check.c', 'study/journal.c',
   'regress/manifest.c', 'regress/combinations.c', 'regress/baseline.c',
   'regress/report.c', 'regress/sections.c', 'regress/regress.c',
-  'view/view.c', 'view/view_run.c',
+  'view/view.c', 'view/view_run.c', 'view/view_summary.c',
 )
 # The viewer's page and script, in the program (view/view.c).
 foreach page : [['view.html', 'nt_view_html'], ['view.js', 'nt_view_js']]

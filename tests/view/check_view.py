@@ -1,10 +1,11 @@
 #!/usr/bin/python3
 """The viewer's page (docs/viewer.md), checked two ways.
 
-  check_view.py page NUTATE CONFIG WORKDIR
+  check_view.py page NUTATE CONFIG WORKDIR [NAN_AERO.so]
       `nutate run --view` and `nutate view`: the page is one file with
-      nothing to fetch, holds every row of the trajectory, and bad input
-      is refused with a reason.
+      nothing to fetch, holds every row of the trajectory, shows a failed
+      run (made with the test plugin NAN_AERO.so) from its kept rows, and
+      bad input is refused with a reason.
   check_view.py browser NUTATE CONFIG WORKDIR CHROMIUM
       the page loaded in headless Chromium at chosen times: the nose
       drawn where the trajectory's quaternion puts it, the attitude
@@ -330,7 +331,7 @@ def browser(nutate, config, workdir, exe):
     check_between_rows(exe, nutate, config, workdir, out, length)
 
 
-def page(nutate, config, workdir):
+def page(nutate, config, workdir, nan_aero=None):
     out = os.path.join(workdir, "run")
     rows = fly(nutate, config, out)
     summary = read_summary(os.path.join(out, "summary.ini"))
@@ -360,7 +361,25 @@ def page(nutate, config, workdir):
     two = os.path.join(workdir, "two.html")
     p = run([nutate, "view", out, coarse, "-o", two])
     check(os.path.exists(two) and two in p.stdout, "two runs into -o FILE")
+    if nan_aero:
+        failed_run(nutate, config, workdir, nan_aero)
     bad_cases(nutate, config, workdir, out)
+
+
+def failed_run(nutate, config, workdir, nan_aero):
+    """A run that failed is shown from the rows it kept, whatever the
+    length of its summary's message."""
+    out = os.path.join(workdir, "failed")
+    run([nutate, "run", config, "--view", "-o", out, "-s",
+         "aero.plugin=" + nan_aero], 1)
+    html = os.path.join(out, "view.html")
+    ok = os.path.exists(html)
+    data = json.loads(re.search(r"window\.NUTATE_RUNS = (\[.*?\]);\n",
+                                open(html).read(), re.S).group(1)) if ok else []
+    rows = read_trajectory(os.path.join(out, "trajectory.partial.csv"))
+    check(ok and data[0]["status"] == "failed" and
+          len(data[0]["columns"]["time"]) == len(rows),
+          f"a failed run: the page from its {len(rows)} kept rows")
 
 
 def bad_cases(nutate, config, workdir, out):
@@ -394,7 +413,8 @@ def main():
     shutil.rmtree(workdir, ignore_errors=True)
     os.makedirs(workdir)
     if mode == "page":
-        page(nutate, config, workdir)
+        page(nutate, config, workdir, sys.argv[5] if len(sys.argv) > 5
+             else None)
     else:
         browser(nutate, config, workdir, sys.argv[5])
     print(f"{len(failures)} failed")

@@ -6,9 +6,10 @@ view_check = files('check_view.py')
 view_config = meson.project_source_root() / 'configs/thesis/steep-low.ini'
 test('view-page', view_python,
   args: [view_check, 'page', nutate_exe, view_config,
-         meson.current_build_dir() / 'page'],
+         meson.current_build_dir() / 'page', test_plugin_dir / 'nan_aero.so'],
   env: {'NUTATE_PLUGIN_PATH': plugin_build_dir},
-  depends: plugin_targets, suite: 'view', timeout: 120)
+  depends: [plugin_targets, test_plugin_targets], suite: 'view',
+  timeout: 120)
 chromium = find_program('chromium', required: get_option('browser'))
 if chromium.found()
   test('view-browser', view_python,

@@ -1,13 +1,14 @@
 /* view_run.c - one run directory as the viewer's data: the trajectory's
  * columns it draws (copied as the file writes them, the flight's doubles
- * exactly), and from summary.ini the vehicle, the events and the impact. */
-#include <errno.h>
+ * exactly), and from summary.ini (view_summary.c) the vehicle, the
+ * events and the impact. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "view.h"
+#include "view_summary.h"
 
 const char *const nt_view_columns[] = {
 	"time", "altitude", "downrange", "latitude", "longitude", "speed",
@@ -24,22 +25,6 @@ typedef struct run_table {
 	size_t len[N_COLUMNS];
 	size_t rows;
 } run_table;
-
-/* JSON string of s, safe inside <script> too (no "</" can appear). */
-static void json_string(FILE *f, const char *s)
-{
-	fputc('"', f);
-	for (; *s; s++) {
-		unsigned char c = (unsigned char)*s;
-		if (c == '"' || c == '\\')
-			fprintf(f, "\\%c", c);
-		else if (c < 0x20 || c == '<' || c == '>' || c == '&')
-			fprintf(f, "\\u%04x", c);
-		else
-			fputc(c, f);
-	}
-	fputc('"', f);
-}
 
 /* The next cell of a CSV line at *p (quotes respected), NUL-terminated in
  * place; *p moves past its comma, NULL after the last cell. */
@@ -182,111 +167,20 @@ static int read_table(const char *dir, run_table *t, nutate_error *err)
 	return rc;
 }
 
-/* The leading number of summary.ini's section.key ("33.05 s"), or NAN. */
-static double summary_number(const nutate_doc *d, const char *section,
-			     const char *key, int i)
-{
-	const char *v = nutate_doc_get(d, section, key, 0);
-	char *end;
-	double x = v ? strtod(v, &end) : NAN;
-	for (; v && i > 0; i--)
-		x = strtod(end, &end);
-	return v && end != v ? x : NAN;
-}
-
-static void summary_json(FILE *f, const nutate_doc *d)
-{
-	const char *config = nutate_doc_get(d, "run", "config", 0);
-	const char *status = nutate_doc_get(d, "run", "status", 0);
-	fprintf(f, "\"config\":");
-	json_string(f, config ? config : "");
-	fprintf(f, ",\"status\":");
-	json_string(f, status ? status : "");
-	/* the -s overrides tell two runs of one config apart; the output's
-	 * own are left out */
-	fprintf(f, ",\"overrides\":[");
-	int n = 0;
-	for (int i = 1; i < 1000; i++) {
-		char key[32];
-		snprintf(key, sizeof key, "override_%d", i);
-		const char *v = nutate_doc_get(d, "provenance", key, 0);
-		if (!v)
-			break;
-		if (strncmp(v, "output.", 7) == 0)
-			continue;
-		fprintf(f, "%s", n++ ? "," : "");
-		json_string(f, v);
-	}
-	fprintf(f, "]");
-	fprintf(f, ",\"vehicle\":{\"length\":%.17g,\"diameter\":%.17g,"
-		"\"inertia\":[%.17g,%.17g,%.17g]},\"events\":[",
-		summary_number(d, "vehicle", "length", 0),
-		summary_number(d, "vehicle", "diameter", 0),
-		summary_number(d, "vehicle", "inertia", 0),
-		summary_number(d, "vehicle", "inertia", 1),
-		summary_number(d, "vehicle", "inertia", 2));
-	int first = 1;
-	for (size_t i = 0; i < nutate_doc_section_count(d); i++) {
-		const char *s = nutate_doc_section_name(d, i);
-		int impact = strcmp(s, "impact") == 0;
-		if (!impact && strncmp(s, "event.", 6) != 0)
-			continue;
-		char name[128];
-		snprintf(name, sizeof name, "%.*s", (int)strcspn(s + 6 * !impact,
-							      "."),
-			 s + 6 * !impact);
-		fprintf(f, "%s{\"name\":", first ? "" : ",");
-		json_string(f, name);
-		fprintf(f, ",\"time\":%.17g,\"altitude\":%.17g,"
-			"\"downrange\":%.17g}", summary_number(d, s, "time", 0),
-			summary_number(d, s, "altitude", 0),
-			summary_number(d, s, "downrange", 0));
-		first = 0;
-	}
-	fprintf(f, "]");
-}
-
-/* summary.ini, checked for what the viewer cannot do without. */
-static int read_summary(const char *dir, nutate_doc **d, nutate_error *err)
-{
-	char path[1200];
-	snprintf(path, sizeof path, "%s/summary.ini", dir);
-	FILE *f = fopen(path, "r");
-	if (!f)
-		return nutate_error_set(err, "cannot read %s: %s (a run's "
-					"directory has one)", path,
-					strerror(errno)),
-		       -1;
-	fclose(f);
-	if (nutate_doc_read(d, path, err))
-		return -1;
-	double length = summary_number(*d, "vehicle", "length", 0);
-	double diameter = summary_number(*d, "vehicle", "diameter", 0);
-	double ixx = summary_number(*d, "vehicle", "inertia", 0);
-	double iyy = summary_number(*d, "vehicle", "inertia", 2);
-	if (!(length > 0 && diameter > 0 && ixx > 0 && iyy > 0))
-		return nutate_error_set(err, "%s: [vehicle] needs length, "
-					"diameter and inertia above 0 (a "
-					"summary of nutate 0.1.0 or later)",
-					path),
-		       -1;
-	return 0;
-}
-
 int nt_view_run_json(FILE *f, const char *dir, nutate_error *err)
 {
 	run_table t = { .rows = 0 };
-	nutate_doc *d = NULL;
-	int rc = read_summary(dir, &d, err);
-	if (rc == 0)
-		rc = read_table(dir, &t, err);
+	view_summary sum;
+	if (view_summary_read(&sum, dir, err))
+		return -1;
+	int rc = read_table(dir, &t, err);
 	if (rc == 0) {
 		fprintf(f, "{\"dir\":");
-		json_string(f, dir);
+		view_json_string(f, dir);
 		fprintf(f, ",\"length_unit\":");
-		json_string(f, t.length_unit);
+		view_json_string(f, t.length_unit);
 		fprintf(f, ",");
-		summary_json(f, d);
+		view_summary_json(f, &sum);
 		fprintf(f, ",\"columns\":{");
 		for (int c = 0; c < N_COLUMNS; c++)
 			fprintf(f, "%s\"%s\":[%s]", c ? "," : "",
@@ -295,6 +189,6 @@ int nt_view_run_json(FILE *f, const char *dir, nutate_error *err)
 	}
 	for (int c = 0; c < N_COLUMNS; c++)
 		free(t.buf[c]);
-	nutate_doc_free(d);
+	view_summary_free(&sum);
 	return rc;
 }
