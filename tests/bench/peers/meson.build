@@ -4,6 +4,7 @@
 #   peers       the thesis model (model.h) through GSL, CVODE and ARKODE
 #   monolithic  the same model as plain C loops, no plugins: RK4, and the
 #               Strang splitting of configs/splitting/ (with torque_free.h)
+#   nutate_api  nutate through libnutate's API, no output files
 peers_gsl_dep = dependency('gsl')
 peers_sundials_deps = []
 foreach lib : ['sundials_cvode', 'sundials_arkode', 'sundials_nvecserial',
@@ -20,3 +21,7 @@ benchmark('peers-monolithic', monolithic_exe,
   args: ['steep-low', 'quaternion', '0.0625'], suite: 'peers')
 benchmark('peers-monolithic-strang', monolithic_exe,
   args: ['steep-low', 'strang', 'bands'], suite: 'peers')
+# nutate through its public API, as an embedding program flies it: a
+# model built once, flown without output (run.sh's "library" series).
+nutate_api_exe = executable('nutate_api', 'nutate_api.c',
+  dependencies: libnutate_dep)

@@ -37,6 +37,9 @@ METHOD_LABEL = {
     ("nutate", "rk4"): "nutate rk4 (fixed step)",
     ("nutate", "dopri5"): "nutate dopri5",
     ("nutate", "dop853"): "nutate dop853",
+    ("nutate-api", "rk4"): "nutate library rk4 (fixed step)",
+    ("nutate-api", "dopri5"): "nutate library dopri5",
+    ("nutate-api", "dop853"): "nutate library dop853",
 }
 FORM_SHORT = {"quaternion": "quat", "angular-momentum": "angmom"}
 
@@ -57,7 +60,8 @@ def num(s, default=math.nan):
 
 def label(tool, method, form):
     if form in ("schedule", "splitting"):
-        who = "plain C loop" if tool == "plain-c" else "nutate"
+        who = {"plain-c": "plain C loop",
+               "nutate-api": "nutate library"}.get(tool, "nutate")
         return "%s %s: %s" % (who, form, method)
     base = METHOD_LABEL.get((tool, method), "%s %s" % (tool, method))
     return "%s, %s" % (base, FORM_SHORT.get(form, form))
@@ -148,7 +152,8 @@ def cost_table(by_corner, thr):
     series = {}
     for c in CORNERS:
         for k, s in by_corner[c].items():
-            series.setdefault(k, s)
+            if s.tool != "nutate-api":  # the same evaluations as nutate's
+                series.setdefault(k, s)
     lines = ["| method | " + " | ".join(CORNERS) + " |",
              "|---|" + "---:|" * len(CORNERS)]
     for s0 in sorted(series.values(), key=order_key):
@@ -175,7 +180,10 @@ def best(by_corner, corner, pred, thr, key):
     return min(cands, key=lambda x: x[0]) if cands else None
 
 
-def ratio_table(by_corner, thr):
+def ratio_table(by_corner, thr, tool="nutate"):
+    """nutate's best (tool: "nutate", the program with its trajectory
+    rows, or "nutate-api", the library without output) against the
+    peers'."""
     lines = ["| corner | nutate's best (RHS evaluations, wall) | best peer "
              "(RHS evaluations, wall) | evaluations: nutate / peer | wall: "
              "nutate / peer | fastest peer by wall | wall: nutate's fastest / "
@@ -185,9 +193,9 @@ def ratio_table(by_corner, thr):
     for c in CORNERS:
         ev = lambda r: num(r["rhs"])
         wall = lambda r: num(r["wall_s"])
-        n = best(by_corner, c, lambda s: s.tool == "nutate", thr, ev)
+        n = best(by_corner, c, lambda s: s.tool == tool, thr, ev)
         p = best(by_corner, c, lambda s: s.peer, thr, ev)
-        nw = best(by_corner, c, lambda s: s.tool == "nutate", thr, wall)
+        nw = best(by_corner, c, lambda s: s.tool == tool, thr, wall)
         pw = best(by_corner, c, lambda s: s.peer, thr, wall)
         if not (n and p and nw and pw):
             lines.append("| %s | - | - | - | - | - | - |" % c)
@@ -506,7 +514,8 @@ def plots(by_corner, results, docs_dir):
     series = {}
     for c in CORNERS:
         for k, s in by_corner[c].items():
-            series.setdefault(k, s)
+            if s.tool != "nutate-api":  # the same evaluations as nutate's
+                series.setdefault(k, s)
     ordered = sorted(series.values(), key=order_key)
     blocks = []
     with open(data, "w") as f:
@@ -709,6 +718,8 @@ def section(by_corner, results, pngs):
     cg, facts = callgrind_section(results)
     rt1, summ = ratio_table(by_corner, 1.0)
     rt2, _ = ratio_table(by_corner, 0.01)
+    rt1_api, _ = ratio_table(by_corner, 1.0, "nutate-api")
+    rt2_api, _ = ratio_table(by_corner, 0.01, "nutate-api")
     out = []
     w = out.append
     w("## Peers")
@@ -751,7 +762,12 @@ def section(by_corner, results, pngs):
       "`rtol = atol = tol` swept, and every schedule in `configs/schedules/` "
       "(and `configs/splitting/`, when present) as it is; evaluations and "
       "wall time from `[cost]` of each `summary.ini` (which includes "
-      "writing the trajectory rows).")
+      "writing the trajectory rows). **nutate library:** each of those "
+      "flights again through the public API, as a program embedding "
+      "nutate flies it (`tests/bench/peers/nutate_api.c`: the model built "
+      "once, then flown with no output files and no observer), its wall "
+      "time the flight's (`nutate_flight.wall_time`). The plots leave the "
+      "library series out: their evaluations are nutate's.")
     w("* **The cost to land within 1 ft (0.01 ft)** is that of the loosest "
       "tolerance or largest step from which on every stricter one lands "
       "within 1 ft (0.01 ft) of the spec's reference impact position: a "
@@ -833,6 +849,15 @@ def section(by_corner, results, pngs):
     w("Within 0.01 ft:")
     w("")
     w(rt2)
+    w("")
+    w("Through the library, without trajectory output (`nutate_api`; the "
+      "same flights, evaluations and steps), within 1 ft:")
+    w("")
+    w(rt1_api)
+    w("")
+    w("Within 0.01 ft:")
+    w("")
+    w(rt2_api)
     w("")
     w("### Every method, per corner")
     w("")

@@ -14,7 +14,8 @@
 #    itself (configs/thesis with steps swept, rk4 and the
 #    error-controlled dopri5/dop853 with tolerances swept, every schedule in
 #    configs/schedules and configs/splitting), reading [cost] and [impact]
-#    from each summary.ini,
+#    from each summary.ini, and each of those flights again through the
+#    library API without output (tests/bench/peers/nutate_api),
 # 4. counts instructions with callgrind: nutate against the monolithic loop
 #    on steep-low, quaternion, RK4 at 1/16 s, and on the strang flight of
 #    configs/splitting/strang-steep-low.ini,
@@ -55,6 +56,7 @@ ninja -C "$build" >/dev/null
 nutate=$build/core/nutate
 peers=$build/tests/bench/peers/peers
 mono=$build/tests/bench/peers/monolithic
+api=$build/tests/bench/peers/nutate_api
 
 rm -rf "$out"
 mkdir -p "$out/runs"
@@ -121,23 +123,37 @@ nutate_point() {
 		cpu=$(awk -v a="$cpu" -v b="$c" 'BEGIN {print (a == "" || b + 0 < a + 0) ? b : a}')
 		awk -v w="$w" 'BEGIN {exit !(w + 0 < 0.05)}' || break
 	done
-	local row
+	local row sets=()
 	if [ -f "$dir/summary.ini" ]; then
 		row=$(summary_row "$dir/summary.ini" "$wall" "$cpu")
 	else
 		row="failed,,,,,,,,,,,"
 	fi
+	nutate_row "$corner" nutate "$method" "$form" "$kind" "$param" "$row"
+	rm -rf "$dir"
+	# the same flight through the library, no output (nutate_api)
+	while [ $# -gt 0 ]; do
+		[ "$1" = -s ] && sets+=("$2") && shift
+		shift
+	done
+	row=$(NUTATE_PLUGIN_PATH=$build/plugins "$api" "$config" \
+		${sets[@]+"${sets[@]}"} 2>/dev/null) || row="failed,,,,,,,,,,,"
+	nutate_row "$corner" nutate-api "$method" "$form" "$kind" "$param" "$row"
+}
+
+# nutate_row CORNER TOOL METHOD FORMULATION KIND PARAM ROW: one CSV row of
+# nutate.csv, with the impact's distance from the spec's reference.
+nutate_row() {
 	# shellcheck disable=SC2046
-	set -- $(ref_xyz "$corner")
-	echo "$corner,nutate,$method,$form,$kind,$param,$row" | awk -F, -v OFS=, \
-		-v rx="$1" -v ry="$2" -v rz="$3" '{
+	set -- "$@" $(ref_xyz "$1")
+	echo "$1,$2,$3,$4,$5,$6,$7" | awk -F, -v OFS=, \
+		-v rx="$8" -v ry="$9" -v rz="${10}" '{
 		err = ""
 		if ($7 == "ok")
 			err = sprintf("%.6g", sqrt(($15 - rx)^2 + ($16 - ry)^2 + ($17 - rz)^2))
 		print $1, $2, $3, $4, $5, $6, $7, $8, $9, $10, $11, $12, $13, $14,
 		      $15, $16, $17, err, 0, "", ""
 	}' >>"$out/nutate.csv"
-	rm -rf "$dir"
 }
 
 echo "run.sh: nutate sweeps and schedules ..." >&2
