@@ -329,6 +329,23 @@ def browser(nutate, config, workdir, exe):
         check_nose(exe, page, rows, length, workdir, t)
     check_impact(exe, page, summary, workdir)
     check_between_rows(exe, nutate, config, workdir, out, length)
+    check_at_rest(exe, nutate, config, workdir)
+
+
+def check_at_rest(exe, nutate, config, workdir):
+    """A body dropped from rest (NESC case 8) has no velocity direction
+    at the start: the page still draws every panel (its view-state is
+    written after the last one)."""
+    nesc = os.path.join(os.path.dirname(config), "..", "nesc", "case08.ini")
+    out = os.path.join(workdir, "at-rest")
+    fly(nutate, nesc, out)
+    state = chromium(exe, os.path.join(out, "view.html"), 0, workdir)
+    nose = state.get("nose", [[None]])[0]
+    top = state.get("diff_top")
+    check(state.get("t") == 0 and all(isinstance(v, float) for v in nose)
+          and isinstance(top, (int, float)) and 89 < top < 180,
+          f"a body at rest at t = 0: every panel drawn, the nose at {nose}, "
+          f"the angle-of-attack plot up to {top} deg")
 
 
 def page(nutate, config, workdir, nan_aero=None):

@@ -141,7 +141,8 @@ function stateAt(run, t) {
   const Ct = transpose(C);  /* rows: the body axes in inertial axes */
   const axes = Ct.map(toEnu);
   const vel = [v('v_east'), v('v_north'), -v('v_down')];
-  return { t, axes, C, vel, velDir: unit(vel),
+  /* no direction at rest (a body dropped from standstill): null */
+  return { t, axes, C, vel, velDir: norm(vel) > 0 ? unit(vel) : null,
     altitude: v('altitude'), downrange: v('downrange'), speed: v('speed'),
     latitude: v('latitude'), longitude: v('longitude'),
     alpha: v('angle_of_attack') };
@@ -285,6 +286,7 @@ function traceTimes(run, t) {
  * beyond the nose, labelled with the trajectory's value. */
 function alphaArc(ctx, cam, st, radius) {
   const x = st.axes[0], v = st.velDir;
+  if (!v) return;
   const angle = Math.acos(Math.max(-1, Math.min(1, dot(x, v))));
   if (!(angle > 1e-4)) return;
   const n = unit(cross(v, x)), w = cross(n, v);  /* the plane of v and x */
@@ -324,8 +326,8 @@ function drawBodyPanel() {
   drawSphere(ctx, cam, radius, view.t);
   const states = runs.map(r => stateAt(r, Math.min(view.t, r.t[r.n - 1])));
   const noses = states.map((st, i) => drawBody(ctx, cam, st, runs[i], i > 0));
-  states.forEach((st, i) => arrow(ctx, cam, [0, 0, 0], scale(st.velDir, radius),
-    i ? '#5cb85c' : '#1e8c1e', i ? '' : 'velocity'));
+  states.forEach((st, i) => st.velDir && arrow(ctx, cam, [0, 0, 0],
+    scale(st.velDir, radius), i ? '#5cb85c' : '#1e8c1e', i ? '' : 'velocity'));
   alphaArc(ctx, cam, states[0], radius);
   const noseScreen = noses.map((p, i) => {
     const q = cam.project(p);
@@ -346,7 +348,9 @@ function niceStep(span, n) {
 }
 
 function range(values, pad) {
-  let lo = Math.min(...values), hi = Math.max(...values);
+  const known = values.filter(v => v !== null && isFinite(v));
+  let lo = Math.min(...known), hi = Math.max(...known);
+  if (!known.length) { lo = 0; hi = 1; }
   if (!(hi > lo)) { lo -= 0.5; hi += 0.5; }
   const d = (hi - lo) * pad;
   return [lo - d, hi + d];
@@ -383,10 +387,17 @@ function axes(ctx, w, h, xr, yr, xlabel, ylabel, equal) {
   return { X, Y, box, xr, yr };
 }
 
+/* A polyline of the points (xs, ys), broken where a value is unknown. */
 function curve(ctx, m, xs, ys, color) {
   ctx.strokeStyle = color; ctx.lineWidth = 1.5;
   ctx.beginPath();
-  xs.forEach((x, i) => i ? ctx.lineTo(m.X(x), m.Y(ys[i])) : ctx.moveTo(m.X(x), m.Y(ys[i])));
+  let pen = false;
+  xs.forEach((x, i) => {
+    const y = ys[i];
+    if (!isFinite(x) || y === null || !isFinite(y)) { pen = false; return; }
+    pen ? ctx.lineTo(m.X(x), m.Y(y)) : ctx.moveTo(m.X(x), m.Y(y));
+    pen = true;
+  });
   ctx.stroke();
 }
 
@@ -434,6 +445,7 @@ function drawTrack(states) {
  * in degrees, right and up as the body panel's camera has them. */
 function noseOffset(st) {
   const v = st.velDir;
+  if (!v) return [NaN, NaN];
   let up = add([0, 0, 1], scale(v, -v[2]));
   up = norm(up) > 1e-9 ? unit(up) : unit(cross(v, [1, 0, 0]));
   const right = cross(v, up);
@@ -492,12 +504,15 @@ function drawDiff() {
     const ts = traceTimes(r0, tEnd);
     view.diff = { ts, ys: runs.length === 1
       ? ts.map(t => { const st = stateAt(r0, t);
-        return Math.acos(Math.max(-1, Math.min(1, dot(st.axes[0], st.velDir)))) * DEG; })
+        return st.velDir ? Math.acos(Math.max(-1, Math.min(1, dot(st.axes[0], st.velDir)))) * DEG
+          : NaN; })
       : ts.map(attitudeDifference) };
   }
   const { ts, ys } = view.diff;
   const alpha = r0.data.columns.angle_of_attack;
-  const top = Math.max(1e-6, ...ys, ...(runs.length === 1 ? alpha.filter(a => a !== null) : []));
+  const top = Math.max(1e-6, ...ys.filter(isFinite),
+    ...(runs.length === 1 ? alpha.filter(a => a !== null) : []));
+  view.diffTop = top;
   const m = axes(ctx, w, h, [r0.t[0], view.tEnd], [0, top * 1.05], 'time (s)',
     runs.length === 1 ? 'angle of attack (deg)' : 'attitude difference (deg)');
   curve(ctx, m, ts, ys, runs.length === 1 ? r0.color : '#555');
@@ -579,7 +594,7 @@ function draw() {
   stateEl.textContent = JSON.stringify({ t: view.t, camera: { az: view.az, el: view.el,
     scale: body.cam.s, cx: body.cam.cx, cy: body.cam.cy, radius: body.radius },
     panels: canvases, nose: body.noseScreen,
-    attitude: body.states.map(s => s.C), profile,
+    attitude: body.states.map(s => s.C), profile, diff_top: view.diffTop,
     readout: document.getElementById('readout').textContent });
 }
 
