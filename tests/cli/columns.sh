@@ -112,4 +112,26 @@ awk -F, 'NR == 2 && $3 != 0 { print "FAIL: heat load at t = 0: " $3; exit 1 }
 	END { if (NR < 600 || sum < 100) { print "FAIL: " NR " rows, " sum; exit 1 } }' \
 	"$tmp/heat/trajectory.csv" || failed=1
 
+# The Sutton-Graves constant is a parameter of its unit, kg^0.5/m: twice
+# the constant (given in slug^0.5/ft) doubles every heating rate and the
+# heat load; a constant of another dimension is refused with its key.
+k2=$(awk 'BEGIN { printf "%.17g", 2 * 1.7415e-4 * 0.3048 / sqrt(0.45359237 * 9.80665 / 0.3048) }')
+"$nutate" run "$config" -s 'vehicle.nose_radius=0.5 ft' \
+	-s "vehicle.heating_constant=$k2 slug^0.5/ft" \
+	-s 'output.interval=0 s' -s 'output.columns=time heating_rate heat_load' \
+	-o "$tmp/heat2" >/dev/null || fail "heating constant run exits $?"
+paste -d, "$tmp/heat/trajectory.csv" "$tmp/heat2/trajectory.csv" | awk -F, '
+	NR > 2 { for (i = 2; i <= 3; i++) { r = $(i + 3) / $i
+		if (r < 2 - 1e-12 || r > 2 + 1e-12) {
+			print "FAIL: twice the constant gives " r " times column " i
+			exit 1 } } n++ }
+	END { if (n < 600) { print "FAIL: " n " rows compared"; exit 1 } }' ||
+	failed=1
+"$nutate" run "$config" -s 'vehicle.nose_radius=0.5 ft' \
+	-s 'vehicle.heating_constant=1.7e-4 kg/m' -o "$tmp/heat3" \
+	>/dev/null 2>"$tmp/heat3.err"
+[ $? -eq 2 ] && grep -q "heating_constant" "$tmp/heat3.err" &&
+	grep -q "kg^0.5/m" "$tmp/heat3.err" ||
+	fail "a heating constant in kg/m is not refused: $(cat "$tmp/heat3.err")"
+
 finish "trajectory columns"

@@ -354,7 +354,8 @@ static void test_unit_parse_forms(void **state)
 	assert_int_equal(nt_unit_parse("1/s", &v, NULL, 0), 0);
 	assert_true(nt_dim_equal(u.dim, v.dim));
 	assert_int_equal(nt_unit_parse("kg/m*s", &u, NULL, 0), 0);
-	assert_int_equal(u.dim.time, -1);  /* the denominator is a product */
+	assert_int_equal(u.dim.time, -2);  /* the denominator is a product
+					    * (exponents in halves) */
 	assert_int_equal(nt_unit_parse("m/m", &u, NULL, 0), 0);
 	assert_false(nt_dim_equal(u.dim, v.dim));
 }
@@ -441,8 +442,10 @@ static void test_dim_names(void **state)
 
 static void test_unnamed_dims(void **state)
 {
-	nt_dim power = { .length = 2, .mass = 1, .time = -3 };
-	nt_dim odd = { .time = -2, .temperature = -1 };
+	/* exponents in halves: m^2 kg s^-3 */
+	nt_dim power = { .length = 4, .mass = 2, .time = -6 };
+	nt_dim odd = { .time = -4, .temperature = -2 };
+	nt_dim sutton = { .length = -2, .mass = 1 }; /* kg^0.5/m */
 	char buf[64];
 	nt_unit u;
 
@@ -455,6 +458,26 @@ static void test_unnamed_dims(void **state)
 	assert_string_equal(nt_dim_si_unit(odd, buf, sizeof buf), "1/s^2*K");
 	assert_int_equal(nt_unit_parse(buf, &u, NULL, 0), 0);
 	assert_true(nt_dim_equal(u.dim, odd));
+	/* half powers: the Sutton-Graves constant's unit, both ways */
+	assert_string_equal(nt_dim_si_unit(sutton, buf, sizeof buf),
+			    "kg^0.5/m");
+	assert_string_equal(nt_dim_name(sutton, buf, sizeof buf),
+			    "m^-1 kg^0.5");
+	assert_int_equal(nt_unit_parse("kg^0.5/m", &u, NULL, 0), 0);
+	assert_true(nt_dim_equal(u.dim, sutton) && u.factor == 1);
+	assert_int_equal(nt_unit_parse("slug^0.5/ft", &u, NULL, 0), 0);
+	assert_true(nt_dim_equal(u.dim, sutton));
+	assert_true(fabs(u.factor - sqrt(0.45359237 * 9.80665 / 0.3048) /
+				    0.3048) <= 1e-15 * u.factor);
+	assert_int_equal(nt_unit_parse("m^-1.5", &u, NULL, 0), 0);
+	assert_int_equal(u.dim.length, -3);
+	assert_string_equal(nt_dim_si_unit(u.dim, buf, sizeof buf), "1/m^1.5");
+	/* a '.' before a letter still multiplies; other fractions are refused */
+	assert_int_equal(nt_unit_parse("kg^2.m", &u, NULL, 0), 0);
+	assert_true(u.dim.mass == 4 && u.dim.length == 2);
+	assert_int_equal(nt_unit_parse("kg^0.6", &u, buf, sizeof buf), -1);
+	assert_non_null(strstr(buf, "whole or half number"));
+	assert_int_equal(nt_unit_parse("kg^0.55", &u, NULL, 0), -1);
 }
 
 static void test_messages_bounded(void **state)
@@ -473,9 +496,9 @@ static void test_messages_bounded(void **state)
 	memset(msg, 'X', sizeof msg);
 	assert_int_equal(nt_unit_parse("fts", &(nt_unit){ 0 }, msg, 1), -1);
 	assert_true(msg[0] == '\0' && msg[1] == 'X');
-	assert_string_equal(nt_dim_name((nt_dim){ .length = 1 }, msg, 3),
+	assert_string_equal(nt_dim_name((nt_dim){ .length = 2 }, msg, 3),
 			    "le");
-	assert_string_equal(nt_dim_name((nt_dim){ .length = 1 }, NULL, 0), "");
+	assert_string_equal(nt_dim_name((nt_dim){ .length = 2 }, NULL, 0), "");
 	assert_int_equal(nt_quantity_parse("1", "furlong", &v, 1, NULL, msg,
 					   sizeof msg), -1);
 	assert_int_equal(nt_quantity_parse(NULL, "m", &v, 1, NULL, msg,

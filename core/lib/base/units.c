@@ -173,6 +173,10 @@ static const char *skip_blanks(const char *p)
 
 /* ---- dimensions ------------------------------------------------------ */
 
+/* The tables below write whole exponents (LEN is length 1); a parsed
+ * dimension holds halves (nt_dim in units.h).  dim_exps gives a
+ * dimension's exponents as they are stored; halves() turns a table's
+ * into halves. */
 static void dim_exps(nt_dim d, int e[NDIM])
 {
 	e[0] = d.length;
@@ -184,9 +188,27 @@ static void dim_exps(nt_dim d, int e[NDIM])
 
 static nt_dim dim_from(const int e[NDIM])
 {
-	nt_dim d = { (signed char)e[0], (signed char)e[1], (signed char)e[2],
-		     (signed char)e[3], (signed char)e[4] };
+	nt_dim d = { (short)e[0], (short)e[1], (short)e[2], (short)e[3],
+		     (short)e[4] };
 	return d;
+}
+
+static nt_dim halves(nt_dim whole)
+{
+	int e[NDIM];
+	dim_exps(whole, e);
+	for (int i = 0; i < NDIM; i++)
+		e[i] *= 2;
+	return dim_from(e);
+}
+
+/* The exponent of h halves as a person writes it: "2", "-1", "0.5". */
+static void put_exponent(sbuf *b, int h)
+{
+	if (h % 2 == 0)
+		sb_printf(b, "^%d", h / 2);
+	else
+		sb_printf(b, "^%s%d.5", h < 0 ? "-" : "", abs(h) / 2);
 }
 
 int nt_dim_equal(nt_dim a, nt_dim b)
@@ -204,7 +226,7 @@ static int dim_is_none(nt_dim d)
 static const dim_def *find_dim(nt_dim d)
 {
 	for (size_t i = 0; i < COUNT(dims); i++)
-		if (nt_dim_equal(dims[i].dim, d))
+		if (nt_dim_equal(halves(dims[i].dim), d))
 			return &dims[i];
 	return NULL;
 }
@@ -230,8 +252,8 @@ const char *nt_dim_name(nt_dim d, char *buf, size_t len)
 		if (!e[i])
 			continue;
 		sb_printf(&b, "%s%s", b.pos ? " " : "", base_si[i]);
-		if (e[i] != 1)
-			sb_printf(&b, "^%d", e[i]);
+		if (e[i] != 2)
+			put_exponent(&b, e[i]);
 	}
 	return no_room(buf, len);
 }
@@ -246,8 +268,8 @@ static void si_product(sbuf *b, const int e[NDIM], int sign)
 		if (n <= 0)
 			continue;
 		sb_printf(b, "%s%s", first ? "" : "*", base_si[i]);
-		if (n != 1)
-			sb_printf(b, "^%d", n);
+		if (n != 2)
+			put_exponent(b, n);
 		first = 0;
 	}
 }
@@ -345,11 +367,13 @@ static void unknown_unit(sbuf *b, const char *name, size_t n)
 	sb_printf(b, "; combine them as in 'ft/s', 'slug*ft^2', 'kg/m^3')");
 }
 
-/* "^n" with an optional sign; *pp is at the '^'. */
+/* "^n" or "^n.5" with an optional sign, into *out in halves; *pp is at
+ * the '^'.  A '.' before a digit is the half ("kg^0.5"); before a letter
+ * it multiplies ("kg^2.m"). */
 static int parse_exponent(const char **pp, const char *end, int *out)
 {
 	const char *p = *pp + 1;
-	int sign = 1, n = 0, digits = 0;
+	int sign = 1, n = 0, digits = 0, half = 0;
 
 	if (p < end && (*p == '+' || *p == '-'))
 		sign = *p++ == '-' ? -1 : 1;
@@ -357,16 +381,23 @@ static int parse_exponent(const char **pp, const char *end, int *out)
 		n = 10 * n + (*p++ - '0');
 		digits++;
 	}
+	if (p + 1 < end && p[0] == '.' && is_digit(p[1])) {
+		if (p[1] != '5' || (p + 2 < end && is_digit(p[2])))
+			return -1; /* only halves: 0.5, 1.5, ... */
+		half = 1;
+		p += 2;
+	}
 	if (!digits || n > MAX_EXP)
 		return -1;
-	*out = sign * n;
+	*out = sign * (2 * n + half);
 	*pp = p;
 	return 0;
 }
 
-/* Fold u^power into the running factor and exponents.  Repeated
- * multiplication rather than pow() keeps small powers exactly as
- * rounded as writing them out by hand ("ft*ft"). */
+/* Fold u^(power/2) into the running factor and exponents (power in
+ * halves).  Repeated multiplication rather than pow() keeps small powers
+ * exactly as rounded as writing them out by hand ("ft*ft"); a half power
+ * takes one square root. */
 static int apply_unit(unit_ctx *c, const unit_def *u, int power)
 {
 	int e[NDIM];
@@ -374,15 +405,18 @@ static int apply_unit(unit_ctx *c, const unit_def *u, int power)
 	dim_exps(u->dim, e);
 	for (int i = 0; i < NDIM; i++) {
 		c->e[i] += power * e[i];
-		if (abs(c->e[i]) > MAX_EXP) {
+		if (abs(c->e[i]) > 2 * MAX_EXP) {
 			sb_printf(c->msg, "exponent too large in unit '%.*s'",
 				  qlen(c->n), c->s);
 			return -1;
 		}
 	}
-	for (int k = 0; k < abs(power); k++)
+	for (int k = 0; k < abs(power) / 2; k++)
 		c->factor = power > 0 ? c->factor * u->factor
 				      : c->factor / u->factor;
+	if (power % 2)
+		c->factor = power > 0 ? c->factor * sqrt(u->factor)
+				      : c->factor / sqrt(u->factor);
 	return 0;
 }
 
@@ -391,7 +425,7 @@ static int parse_factor(unit_ctx *c, const char **pp, int sign)
 {
 	const char *end = c->s + c->n, *p = *pp, *name = p;
 	const unit_def *u;
-	int power = 1;
+	int power = 2; /* in halves */
 
 	while (p < end && is_alpha(*p))
 		p++;
@@ -410,9 +444,9 @@ static int parse_factor(unit_ctx *c, const char **pp, int sign)
 		return -1;
 	}
 	if (p < end && *p == '^' && parse_exponent(&p, end, &power)) {
-		sb_printf(c->msg, "'^' in '%.*s' must be followed by an integer "
-			  "from -%d to %d, e.g. 'm^2' or 's^-1'",
-			  qlen(c->n), c->s, MAX_EXP, MAX_EXP);
+		sb_printf(c->msg, "'^' in '%.*s' must be followed by a whole "
+			  "or half number from -%d to %d, e.g. 'm^2', 's^-1' "
+			  "or 'kg^0.5'", qlen(c->n), c->s, MAX_EXP, MAX_EXP);
 		return -1;
 	}
 	*pp = p;

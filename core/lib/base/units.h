@@ -6,10 +6,11 @@
 
 #include <stddef.h>
 
-/* Exponents of the base dimensions.  Angle is a dimension of its own so
- * that "alpha = 5 ft" is caught. */
+/* Exponents of the base dimensions, in halves (kg^0.5 is mass 1, kg is
+ * mass 2: the Sutton-Graves constant is kg^0.5/m).  Angle is a dimension
+ * of its own so that "alpha = 5 ft" is caught. */
 typedef struct nt_dim {
-	signed char length, mass, time, angle, temperature;
+	short length, mass, time, angle, temperature;
 } nt_dim;
 
 typedef struct nt_unit {
@@ -18,7 +19,8 @@ typedef struct nt_unit {
 } nt_unit;
 
 /* Parse a unit expression: products with '*', one '/', powers with '^n'
- * (n may be negative), e.g. "slug*ft^2", "ft^3/s^2", "kg/m^3", "1/s", "deg".
+ * (n may be negative, and a whole or half number: "kg^0.5"), e.g.
+ * "slug*ft^2", "ft^3/s^2", "kg/m^3", "1/s", "deg".
  * The empty string is dimensionless with factor 1.  Returns 0, or -1 with
  * a message (naming the unknown unit) in msg. */
 int nt_unit_parse(const char *text, nt_unit *out, char *msg, size_t msg_len);

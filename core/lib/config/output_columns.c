@@ -68,8 +68,8 @@ const nt_out_column nt_out_columns[NT_OUT_COLUMNS] = {
 	{ "bank", NT_COL_DEG, "of the wind axes about the air-relative "
 	  "velocity, from the vertical plane; empty when that is undefined" },
 	{ "heating_rate", NT_COL_HEAT_FLUX, "stagnation-point convective heat "
-	  "flux, Sutton-Graves k sqrt(rho / r) V^3, k = 1.7415e-4 "
-	  "kg^0.5/m, r = [vehicle] nose_radius; empty without it" },
+	  "flux, Sutton-Graves k sqrt(rho / r) V^3, k = [vehicle] "
+	  "heating_constant, r = [vehicle] nose_radius; empty without it" },
 	{ "heat_load", NT_COL_HEAT_LOAD, "heating_rate integrated over the "
 	  "flight's accepted steps (trapezoids) from the start; empty "
 	  "without a nose radius" },

@@ -80,6 +80,11 @@ static const nt_param vehicle[] = {
 	{ "nose_radius", NT_P_REAL, "ft", NULL, POSITIVE, 0, 0, INFINITY, NULL,
 	  "radius of the nose at the stagnation point, for the heating_rate "
 	  "column of [output] columns (optional)" },
+	{ "heating_constant", NT_P_REAL, "kg^0.5/m", "1.7415e-4 kg^0.5/m",
+	  POSITIVE, 0, 0, INFINITY, NULL,
+	  "Sutton-Graves constant k of the heating_rate column, k sqrt(rho / "
+	  "nose_radius) V^3: of the atmosphere's gas (1.7415e-4 kg^0.5/m "
+	  "for air; about 1.9e-4 for Mars' CO2)" },
 	{ 0 },
 };
 
@@ -318,6 +323,8 @@ static int read_vehicle(nt_settings *s, const nt_config *c, nt_err *err)
 	s->nose_radius = 0;
 	if (nt_config_count(c, "nose_radius") &&
 	    nt_config_get_real(c, "nose_radius", &s->nose_radius))
+		return 1;
+	if (nt_config_get_real(c, "heating_constant", &s->heating_constant))
 		return 1;
 	double m[3][3] = { { d[0], p[0], p[1] },
 			   { p[0], d[1], p[2] },

@@ -31,6 +31,7 @@ typedef struct nt_settings {
 	nt_planet planet;
 	nt_vehicle vehicle;
 	double nose_radius;     /* m; 0: not given (no heating_rate) */
+	double heating_constant; /* kg^0.5/m, Sutton-Graves k */
 	nt_initial initial;
 	char output_dir[512];
 	double output_interval; /* s; 0: every step */

@@ -341,7 +341,8 @@ static void reentry_values(double v[6], const nt_event_record *r,
 	const nutate_conditions *e = &r->env;
 	v[0] = e->has_aero ? nt_norm3(e->aero.force) / s->vehicle.mass : NAN;
 	flight_angles(v + 1, e);
-	v[4] = s->nose_radius > 0 ? nt_sutton_graves(e->air.density,
+	v[4] = s->nose_radius > 0 ? nt_sutton_graves(s->heating_constant,
+						     e->air.density,
 						     e->air_speed,
 						     s->nose_radius)
 				  : NAN;

@@ -532,8 +532,8 @@ static int heating_now(sim *s, double *q)
 		return rc;
 	nutate_conditions e;
 	nt_conditions_of(&env, &e);
-	*q = nt_sutton_graves(e.air.density, e.air_speed,
-			      s->m->settings.nose_radius);
+	*q = nt_sutton_graves(s->m->settings.heating_constant, e.air.density,
+			      e.air_speed, s->m->settings.nose_radius);
 	return 0;
 }
 

@@ -50,14 +50,15 @@ typedef struct nt_environment {
 } nt_environment;
 
 /* The public part of env (nutate.h), for event records. */
-/* Sutton and Graves' stagnation-point convective heat flux for air,
- * W/m^2: k sqrt(density / nose_radius) air_speed^3, k = 1.7415e-4
- * kg^0.5/m (SI: kg/m^3, m, m/s). */
-static inline double nt_sutton_graves(double density, double air_speed,
-				      double nose_radius)
+/* Sutton and Graves' stagnation-point convective heat flux, W/m^2:
+ * k sqrt(density / nose_radius) air_speed^3, k the gas's constant
+ * ([vehicle] heating_constant; 1.7415e-4 kg^0.5/m for air; SI: kg/m^3,
+ * m, m/s). */
+static inline double nt_sutton_graves(double k, double density,
+				      double air_speed, double nose_radius)
 {
-	return 1.7415e-4 * sqrt(density / nose_radius) * air_speed *
-	       air_speed * air_speed;
+	return k * sqrt(density / nose_radius) * air_speed * air_speed *
+	       air_speed;
 }
 
 /* 3-2-1 Euler angles (yaw, pitch, roll) to the NED-to-body matrix. */
