@@ -83,12 +83,18 @@ static int derivative(const nt_instance *self, double t, const double *y,
 		      const nt_canonical *c, const nt_canonical_rates *r,
 		      double *dydt, nt_err *err)
 {
-	(void)self, (void)t, (void)c, (void)err;
+	(void)t, (void)err;
 	memcpy(dydt + V, r->V, sizeof r->V);
 	memcpy(dydt + P, r->P, sizeof r->P);
 	memcpy(dydt + W, r->omega, sizeof r->omega);
-	/* q' = Q(q) omega / 2 with the state's own q, not c->q: the
-	 * unmodified equations let |q| drift, which the thesis studies. */
+	/* q' = Q(q) omega / 2 with the state's own q: the unmodified
+	 * equations let |q| drift, which the thesis studies.  Unless q is
+	 * renormalised on the way out, c->q is the state's q, and the core's
+	 * r->q is exactly that rate. */
+	if (!((const quaternion *)self)->normalise) {
+		memcpy(dydt + Q, r->q, sizeof r->q);
+		return NT_OK;
+	}
 	double dq[4];
 	nt_quat_Q_mul(y + Q, c->omega, dq);
 	for (int i = 0; i < 4; i++)
