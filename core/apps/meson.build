@@ -6,6 +6,7 @@ apps_sources = files(
   'common/csv.c',
   'common/gnuplot.c',
   'common/trajectory_plot.c',
+  'common/trajectory_file.c',
   'common/outcome.c',
   'common/strlist.c',
   'batch/pool.c',

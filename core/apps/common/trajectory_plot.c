@@ -12,6 +12,7 @@
 #include "apps.h"
 #include "gnuplot.h"
 #include "strlist.h"
+#include "trajectory_file.h"
 #include "trajectory_plot.h"
 
 /* The columns drawn: the first ones are needed, the others drawn when the
@@ -31,26 +32,15 @@ typedef struct plot_columns {
 	const char *file;     /* trajectory.csv, or the partial one */
 } plot_columns;
 
-/* Each header cell "name [unit]" (or "name") of line: its column. */
+/* The header's columns (trajectory_file.c), 1-based as gnuplot counts
+ * them. */
 static void find_columns(char *line, plot_columns *pc)
 {
 	memset(pc, 0, sizeof *pc);
-	int col = 1;
-	for (char *cell = strtok(line, ",\r\n"); cell;
-	     cell = strtok(NULL, ",\r\n"), col++) {
-		char *bracket = strstr(cell, " [");
-		size_t n = bracket ? (size_t)(bracket - cell) : strlen(cell);
-		for (int c = 0; c < C_COUNT; c++) {
-			if (strlen(column_names[c]) != n ||
-			    strncmp(cell, column_names[c], n) != 0)
-				continue;
-			pc->at[c] = col;
-			if (bracket)
-				snprintf(pc->unit[c], sizeof pc->unit[c],
-					 "%.*s", (int)strcspn(bracket + 2, "]"),
-					 bracket + 2);
-		}
-	}
+	int at[C_COUNT];
+	nt_trajectory_columns(line, column_names, C_COUNT, at, pc->unit);
+	for (int c = 0; c < C_COUNT; c++)
+		pc->at[c] = at[c] + 1;
 }
 
 /* The largest value of each column, and whether the optional columns
@@ -84,44 +74,34 @@ static void scan_optional(FILE *f, plot_columns *pc)
  * is missing. */
 static int read_columns(const char *dir, plot_columns *pc, nutate_error *err)
 {
-	static const char *const files[] = { "trajectory.csv",
-					      "trajectory.partial.csv" };
-	char *path = NULL;
-	FILE *f = NULL;
-	for (int i = 0; i < 2 && !f; i++) {
-		free(path);
-		path = xprintf("%s/%s", dir, files[i]);
-		f = fopen(path, "r");
-		pc->file = files[i];
-	}
-	char head[8192] = "";
+	char path[1100], head[8192] = "";
+	FILE *f = nt_trajectory_open(dir, path, sizeof path);
 	if (!f) {
-		nutate_error_set(err, "cannot read %s/trajectory.csv: no "
-				 "trajectory to draw", dir);
-		free(path);
+		nutate_error_set(err, "cannot read %s: no trajectory to draw",
+				 path);
 		return -1;
 	}
 	if (!fgets(head, sizeof head, f))
 		head[0] = '\0';
-	const char *file = pc->file;
 	find_columns(head, pc);
-	pc->file = file;
+	const char *base = strrchr(path, '/');
+	pc->file = strcmp(base ? base + 1 : path, "trajectory.csv") == 0
+			   ? "trajectory.csv"
+			   : "trajectory.partial.csv";
 	scan_optional(f, pc);
 	fclose(f);
-	char missing[256] = "";
+	int at[C_NEEDED];
 	for (int c = 0; c < C_NEEDED; c++)
-		if (!pc->at[c])
-			snprintf(missing + strlen(missing),
-				 sizeof missing - strlen(missing), "%s%s",
-				 *missing ? ", " : "", column_names[c]);
-	if (*missing)
-		nutate_error_set(err, "%s has no column %s (the picture needs "
-				 "the default columns' time, altitude, "
-				 "downrange, speed, angle_of_attack, "
-				 "dynamic_pressure and omega1-3)", path,
-				 missing);
-	free(path);
-	return *missing ? -1 : 0;
+		at[c] = pc->at[c] - 1;
+	char missing[256];
+	if (!*nt_trajectory_missing(column_names, C_NEEDED, at, missing,
+				    sizeof missing))
+		return 0;
+	nutate_error_set(err, "%s has no column %s (the picture needs the "
+			 "default columns' time, altitude, downrange, speed, "
+			 "angle_of_attack, dynamic_pressure and omega1-3)",
+			 path, missing);
+	return -1;
 }
 
 static void panel(FILE *f, const char *title, const char *x, const char *y)

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "trajectory_file.h"
 #include "view.h"
 #include "view_summary.h"
 
@@ -19,57 +20,27 @@ enum { N_COLUMNS = 19, C_TIME = 0, C_ALTITUDE = 1, C_ALPHA = 6 };
 
 typedef struct run_table {
 	int at[N_COLUMNS];       /* 0-based cell of each column, -1: absent */
-	char length_unit[16];    /* the altitude's, as the header gives it */
+	char length_unit[24];    /* the altitude's, as the header gives it */
 	FILE *text[N_COLUMNS];   /* each column's JSON array, being written */
 	char *buf[N_COLUMNS];
 	size_t len[N_COLUMNS];
 	size_t rows;
 } run_table;
 
-/* The next cell of a CSV line at *p (quotes respected), NUL-terminated in
- * place; *p moves past its comma, NULL after the last cell. */
-static char *next_cell(char **p)
-{
-	char *cell = *p, *end = cell;
-	int quoted = 0;
-	for (; *end && (quoted || (*end != ',' && *end != '\n' &&
-				   *end != '\r')); end++)
-		quoted ^= *end == '"';
-	*p = *end == ',' ? end + 1 : NULL;
-	*end = '\0';
-	return cell;
-}
-
 static void find_columns(char *line, run_table *t)
 {
-	for (int c = 0; c < N_COLUMNS; c++)
-		t->at[c] = -1;
-	int i = 0;
-	for (char *p = line; p; i++) {
-		char *cell = next_cell(&p);
-		char *unit = strstr(cell, " [");
-		size_t n = unit ? (size_t)(unit - cell) : strlen(cell);
-		for (int c = 0; c < N_COLUMNS; c++)
-			if (strlen(nt_view_columns[c]) == n &&
-			    strncmp(cell, nt_view_columns[c], n) == 0)
-				t->at[c] = i;
-		if (unit && n == strlen("altitude") &&
-		    strncmp(cell, "altitude", n) == 0)
-			snprintf(t->length_unit, sizeof t->length_unit, "%.*s",
-				 (int)strcspn(unit + 2, "]"), unit + 2);
-	}
+	char units[N_COLUMNS][24];
+	nt_trajectory_columns(line, nt_view_columns, N_COLUMNS, t->at, units);
+	snprintf(t->length_unit, sizeof t->length_unit, "%s",
+		 units[C_ALTITUDE]);
 }
 
 static int missing_columns(const run_table *t, const char *file,
 			   nutate_error *err)
 {
-	char missing[512] = "";
-	for (int c = 0; c < N_COLUMNS; c++)
-		if (t->at[c] < 0)
-			snprintf(missing + strlen(missing),
-				 sizeof missing - strlen(missing), "%s%s",
-				 *missing ? ", " : "", nt_view_columns[c]);
-	if (!*missing)
+	char missing[512];
+	if (!*nt_trajectory_missing(nt_view_columns, N_COLUMNS, t->at, missing,
+				    sizeof missing))
 		return 0;
 	nutate_error_set(err, "%s has no column %s, which the viewer needs "
 			 "(the default [output] columns have all it reads)",
@@ -86,7 +57,7 @@ static int add_row(char *line, run_table *t, const char *file, size_t row,
 	char *cells[256];
 	size_t n = 0;
 	for (char *p = line; p && n < 256;)
-		cells[n++] = next_cell(&p);
+		cells[n++] = nt_csv_next_cell(&p);
 	for (int c = 0; c < N_COLUMNS; c++) {
 		const char *cell = (size_t)t->at[c] < n ? cells[t->at[c]] : NULL;
 		char *end;
@@ -107,21 +78,6 @@ static int add_row(char *line, run_table *t, const char *file, size_t row,
 	}
 	t->rows++;
 	return 0;
-}
-
-/* DIR/trajectory.csv, or the partial file of a run that did not
- * complete: its name into path. */
-static FILE *open_trajectory(const char *dir, char *path, size_t len)
-{
-	snprintf(path, len, "%s/trajectory.csv", dir);
-	FILE *f = fopen(path, "r");
-	if (!f) {
-		snprintf(path, len, "%s/trajectory.partial.csv", dir);
-		f = fopen(path, "r");
-	}
-	if (!f)
-		snprintf(path, len, "%s/trajectory.csv", dir);
-	return f;
 }
 
 static int read_rows(FILE *f, run_table *t, const char *path,
@@ -148,7 +104,7 @@ static int read_rows(FILE *f, run_table *t, const char *path,
 static int read_table(const char *dir, run_table *t, nutate_error *err)
 {
 	char path[1200];
-	FILE *f = open_trajectory(dir, path, sizeof path);
+	FILE *f = nt_trajectory_open(dir, path, sizeof path);
 	if (!f)
 		return nutate_error_set(err, "cannot read %s: no trajectory "
 					"to show", path), -1;

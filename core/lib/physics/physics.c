@@ -176,6 +176,13 @@ static void motion(const nt_settings *s, double t, const nt_canonical *c,
 	matrix_to_euler(NT_CMAT(n2m), env->euler);
 }
 
+/* The total angle of attack of the air-relative velocity vb (body
+ * axes), in [0, pi]. */
+static double angle_of_attack(const double vb[3])
+{
+	return atan2(hypot(vb[1], vb[2]), vb[0]);
+}
+
 /* The air at the body; with angles, the angle of attack and the
  * velocity's roll angle too (else NaN: an aero plugin that promised
  * NT_AERO_NO_ANGLES reads the velocity instead). */
@@ -213,7 +220,7 @@ static int air(const nt_physics *ph, double t, const nt_canonical *c,
 	nt_mat_vec(NT_CMAT(env->T), v_air, env->velocity_body);
 	const double *vb = env->velocity_body;
 	env->air_speed = nt_norm3(vb);
-	env->alpha = angles ? atan2(hypot(vb[1], vb[2]), vb[0]) : NAN;
+	env->alpha = angles ? angle_of_attack(vb) : NAN;
 	env->theta_v = angles ? atan2(vb[1], vb[2]) : NAN;
 	env->dynamic_pressure = a->density * env->air_speed * env->air_speed / 2;
 	env->mach = a->speed_of_sound > 0 ? env->air_speed / a->speed_of_sound
@@ -272,11 +279,10 @@ static int aero_loads(const nt_physics *ph, double t, const nt_canonical *c,
 	}
 	if (!nt_all_finite(loads->force, 3) ||
 	    !nt_all_finite(loads->moment, 3)) {
-		const double *vb = env->velocity_body;
 		nt_err_set(err, "aero plugin '%s' returned a non-finite force "
 			   "or moment at altitude %.3f m, alpha %.6g rad",
 			   ph->aero->desc->name, env->altitude,
-			   atan2(hypot(vb[1], vb[2]), vb[0]));
+			   angle_of_attack(env->velocity_body));
 		return NT_ERANGE;
 	}
 	return 0;

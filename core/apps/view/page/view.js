@@ -34,6 +34,8 @@ const transpose = m => [0, 1, 2].map(i => [m[0][i], m[1][i], m[2][i]]);
 const matVec = (m, v) => [dot(m[0], v), dot(m[1], v), dot(m[2], v)];
 const matMul = (a, b) => { const bt = transpose(b);
   return a.map(row => bt.map(col => dot(row, col))); };
+/* The angle (rad) between unit vectors a and b. */
+const angleBetween = (a, b) => Math.acos(Math.max(-1, Math.min(1, dot(a, b))));
 
 /* T (frame to body) of quaternion q = (q1, q2, q3, q4), as rotation.h. */
 function quatToMatrix(q) {
@@ -287,7 +289,7 @@ function traceTimes(run, t) {
 function alphaArc(ctx, cam, st, radius) {
   const x = st.axes[0], v = st.velDir;
   if (!v) return;
-  const angle = Math.acos(Math.max(-1, Math.min(1, dot(x, v))));
+  const angle = angleBetween(x, v);
   if (!(angle > 1e-4)) return;
   const n = unit(cross(v, x)), w = cross(n, v);  /* the plane of v and x */
   const r = radius, pts = [];  /* on the sphere: the trace meets it */
@@ -449,7 +451,7 @@ function noseOffset(st) {
   let up = add([0, 0, 1], scale(v, -v[2]));
   up = norm(up) > 1e-9 ? unit(up) : unit(cross(v, [1, 0, 0]));
   const right = cross(v, up);
-  const x = st.axes[0], a = Math.acos(Math.max(-1, Math.min(1, dot(x, v))));
+  const x = st.axes[0], a = angleBetween(x, v);
   const d = [dot(x, right), dot(x, up)], n = Math.hypot(...d);
   return n > 0 ? [a * DEG * d[0] / n, a * DEG * d[1] / n] : [0, 0];
 }
@@ -504,8 +506,7 @@ function drawDiff() {
     const ts = traceTimes(r0, tEnd);
     view.diff = { ts, ys: runs.length === 1
       ? ts.map(t => { const st = stateAt(r0, t);
-        return st.velDir ? Math.acos(Math.max(-1, Math.min(1, dot(st.axes[0], st.velDir)))) * DEG
-          : NaN; })
+        return st.velDir ? angleBetween(st.axes[0], st.velDir) * DEG : NaN; })
       : ts.map(attitudeDifference) };
   }
   const { ts, ys } = view.diff;
