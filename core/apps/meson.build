@@ -7,6 +7,7 @@ apps_sources = files(
   'common/gnuplot.c',
   'common/trajectory_plot.c',
   'common/trajectory_file.c',
+  'common/run_summary.c',
   'common/outcome.c',
   'common/strlist.c',
   'batch/pool.c',

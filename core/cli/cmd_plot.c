@@ -6,24 +6,19 @@
 #include "cli.h"
 #include "commands.h"
 #include "gnuplot.h"
+#include "run_summary.h"
 #include "trajectory_plot.h"
 
 /* The picture's title: the config summary.ini names, else the directory. */
 static void run_title(const char *dir, char *title, size_t len)
 {
-	char path[1100], line[1024];
-	snprintf(path, sizeof path, "%s/summary.ini", dir);
+	nt_run_summary sum = { 0 };
+	nutate_error err = { 0 };
 	snprintf(title, len, "%s", dir);
-	FILE *f = fopen(path, "r");
-	if (!f)
+	if (nt_run_summary_read(&sum, dir, &err))
 		return;
-	while (fgets(line, sizeof line, f))
-		if (strncmp(line, "config = ", 9) == 0) {
-			line[strcspn(line, "\r\n")] = '\0';
-			snprintf(title, len, "%s", line + 9);
-			break;
-		}
-	fclose(f);
+	nt_run_summary_value(&sum, "run", "config", title, len);
+	nt_run_summary_free(&sum);
 }
 
 int nt_cmd_plot_dir(const char *dir, const char *title)

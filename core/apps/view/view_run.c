@@ -126,7 +126,7 @@ static int read_table(const char *dir, run_table *t, nutate_error *err)
 int nt_view_run_json(FILE *f, const char *dir, nutate_error *err)
 {
 	run_table t = { .rows = 0 };
-	view_summary sum = { 0 };
+	nt_run_summary sum = { 0 };
 	if (view_summary_read(&sum, dir, err))
 		return -1;
 	int rc = read_table(dir, &t, err);
@@ -145,6 +145,6 @@ int nt_view_run_json(FILE *f, const char *dir, nutate_error *err)
 	}
 	for (int c = 0; c < N_COLUMNS; c++)
 		free(t.buf[c]);
-	view_summary_free(&sum);
+	nt_run_summary_free(&sum);
 	return rc;
 }
