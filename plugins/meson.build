@@ -14,6 +14,8 @@ plugin_sources = {
   'table': 'aero/table.c',
   'fixed': 'policy/fixed.c',
   'band-policies': 'policy/band_policies.c', # altitude-bands, adaptive
+  'constant-mass': 'mass/constant_mass.c',
+  'ablation': 'mass/ablation.c',
 }
 # us1976's generated table of knots (atmosphere/meson.build).
 subdir('atmosphere')

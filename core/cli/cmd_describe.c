@@ -41,6 +41,7 @@ static void param_describe(const nt_param *p, int markdown, param_cells *c)
 			     p->count == NT_KIND_ATMOSPHERE ? "atmosphere"
 			     : p->count == NT_KIND_AERO	    ? "aero"
 			     : p->count == NT_KIND_POLICY   ? "policy"
+			     : p->count == NT_KIND_MASS	    ? "mass"
 							    : "formulation");
 	else
 		n = snprintf(c->type, sizeof c->type, "%s",
@@ -150,11 +151,12 @@ static void md_params(const nt_param *params)
 }
 
 static const nt_kind md_kinds[] = { NT_KIND_ATMOSPHERE, NT_KIND_AERO,
-				    NT_KIND_FORMULATION, NT_KIND_POLICY };
+				    NT_KIND_FORMULATION, NT_KIND_POLICY,
+				    NT_KIND_MASS };
 static const char *const kind_names[] = { "atmosphere", "aero",
-					  "formulation", "policy" };
+					  "formulation", "policy", "mass" };
 static const char *const md_kind_sections[] = {
-	"[atmosphere]", "[aero]", "[formulation.NAME]", "[policy]"
+	"[atmosphere]", "[aero]", "[formulation.NAME]", "[policy]", "[mass]"
 };
 
 /* What `[output] columns` chooses from. */
@@ -320,7 +322,7 @@ static int describe_section(const char *name)
 /* A plugin section: what it takes, and the plugins found for it. */
 static int describe_kind(const nutate_context *ctx, const char *name)
 {
-	for (size_t k = 0; k < 4; k++) {
+	for (size_t k = 0; k < sizeof md_kinds / sizeof *md_kinds; k++) {
 		const char *kind = kind_names[k];
 		if (strncmp(name, kind, strlen(kind)) != 0 ||
 		    (name[strlen(kind)] && name[strlen(kind)] != '.'))

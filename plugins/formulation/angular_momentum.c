@@ -86,15 +86,13 @@ static int ah_check(double h1, double ah, nt_err *err)
 	return NT_ESINGULAR;
 }
 
-static int enter(nt_instance *base, double t, const nt_canonical *c,
-		 double *y, nt_err *err)
+/* Enter with the body's inertia at t: H = I omega (body axes). */
+static int enter_with(angular_momentum *self, double t, const nt_canonical *c,
+		      const double inertia[3][3], double *y, nt_err *err)
 {
-	angular_momentum *self = (angular_momentum *)base;
+	nt_instance *base = &self->base;
 	double h[3], q_aux[4];
-	/* through a const view: ISO C17 has no implicit double (*)[3] to
-	 * const double (*)[3] */
-	const angular_momentum *view = self;
-	nt_mat_vec(view->inertia, c->omega, h);
+	nt_mat_vec(inertia, c->omega, h);
 	double ah = hypot(h[1], h[2]);
 	int rc = ah_check(h[0], ah, err);
 	if (rc == NT_OK)
@@ -110,18 +108,50 @@ static int enter(nt_instance *base, double t, const nt_canonical *c,
 	return NT_OK;
 }
 
+static int enter(nt_instance *base, double t, const nt_canonical *c,
+		 double *y, nt_err *err)
+{
+	angular_momentum *self = (angular_momentum *)base;
+	return enter_with(self, t, c, NT_CMAT(self->inertia), y, err);
+}
+
+/* ABI 1.6: a body whose inertia varies; H is the body's, whatever I. */
+static int enter_body(nt_instance *base, double t, const nt_canonical *c,
+		      const nt_vehicle *body, double *y, nt_err *err)
+{
+	return enter_with((angular_momentum *)base, t, c,
+			  NT_CMAT(body->inertia), y, err);
+}
+
+/* The canonical state, the body rates omega = I^-1 H by inertia_inv. */
+static void canonical_with(const angular_momentum *self, const double *y,
+			   const double inertia_inv[3][3], nt_canonical *c)
+{
+	double q_aux[4];
+	double h[3] = { y[H1], y[AH] * sin(y[PH]), y[AH] * cos(y[PH]) };
+	memcpy(c->V, y + V, sizeof c->V);
+	memcpy(c->P, y + P, sizeof c->P);
+	nt_mat_vec(inertia_inv, h, c->omega);
+	ap_to_quat(y + AMP, q_aux);
+	ap_frame_to_gc(&self->frame, q_aux, c->q);
+}
+
 static int to_canonical(const nt_instance *base, const double *y,
 			nt_canonical *c, nt_err *err)
 {
 	const angular_momentum *self = (const angular_momentum *)base;
-	double q_aux[4];
-	double h[3] = { y[H1], y[AH] * sin(y[PH]), y[AH] * cos(y[PH]) };
 	(void)err;
-	memcpy(c->V, y + V, sizeof c->V);
-	memcpy(c->P, y + P, sizeof c->P);
-	nt_mat_vec(self->inertia_inv, h, c->omega);
-	ap_to_quat(y + AMP, q_aux);
-	ap_frame_to_gc(&self->frame, q_aux, c->q);
+	canonical_with(self, y, NT_CMAT(self->inertia_inv), c);
+	return NT_OK;
+}
+
+static int to_canonical_body(const nt_instance *base, const double *y,
+			     const nt_vehicle *body, nt_canonical *c,
+			     nt_err *err)
+{
+	(void)err;
+	canonical_with((const angular_momentum *)base, y,
+		       NT_CMAT(body->inertia_inv), c);
 	return NT_OK;
 }
 
@@ -181,6 +211,8 @@ static const nt_formulation_ops ops = {
 	.derivative = derivative,
 	.check = check,
 	.state_name = state_name,
+	.enter_body = enter_body,
+	.to_canonical_body = to_canonical_body,
 };
 
 static const nt_plugin_desc desc = {

@@ -86,41 +86,68 @@ static size_t dimension(const nt_instance *self)
 	return DIM;
 }
 
-/* omega = I^-1 T(q/|q|) H: body rates from the inertial momentum. */
-static void rates_of(const free_rigid_body *self, const double *y,
-		     double T[3][3], double w[3])
+/* The state from the canonical one, H = T^T I omega with the body's
+ * inertia at t. */
+static void state_of(const nt_canonical *c, const double inertia[3][3],
+		     double *y)
 {
-	double hb[3];
+	double T[3][3], hb[3];
+	memcpy(y + V, c->V, sizeof c->V);
+	memcpy(y + P, c->P, sizeof c->P);
+	memcpy(y + Q, c->q, sizeof c->q);
+	nt_quat_to_matrix(c->q, T);
+	nt_mat_vec(inertia, c->omega, hb);
+	nt_mat_t_vec(NT_CMAT(T), hb, y + H);
+}
+
+/* The canonical state; omega = I^-1 T(q/|q|) H, the body rates from the
+ * inertial momentum. */
+static void canonical_of(const double *y, const double inertia_inv[3][3],
+			 nt_canonical *c)
+{
+	double T[3][3], hb[3];
+	memcpy(c->V, y + V, sizeof c->V);
+	memcpy(c->P, y + P, sizeof c->P);
+	memcpy(c->q, y + Q, sizeof c->q);
 	nt_quat_to_matrix(y + Q, T);
 	nt_mat_vec(NT_CMAT(T), y + H, hb);
-	nt_mat_vec(NT_CMAT(self->inertia_inv), hb, w);
+	nt_mat_vec(inertia_inv, hb, c->omega);
 }
 
 static int enter(nt_instance *base, double t, const nt_canonical *c,
 		 double *y, nt_err *err)
 {
-	const free_rigid_body *self = (const free_rigid_body *)base;
-	double T[3][3], hb[3];
 	(void)t, (void)err;
-	memcpy(y + V, c->V, sizeof c->V);
-	memcpy(y + P, c->P, sizeof c->P);
-	memcpy(y + Q, c->q, sizeof c->q);
-	nt_quat_to_matrix(c->q, T);
-	nt_mat_vec(NT_CMAT(self->inertia), c->omega, hb);
-	nt_mat_t_vec(NT_CMAT(T), hb, y + H);
+	state_of(c, NT_CMAT(((const free_rigid_body *)base)->inertia), y);
 	return NT_OK;
 }
 
 static int to_canonical(const nt_instance *base, const double *y,
 			nt_canonical *c, nt_err *err)
 {
-	const free_rigid_body *self = (const free_rigid_body *)base;
-	double T[3][3];
 	(void)err;
-	memcpy(c->V, y + V, sizeof c->V);
-	memcpy(c->P, y + P, sizeof c->P);
-	memcpy(c->q, y + Q, sizeof c->q);
-	rates_of(self, y, T, c->omega);
+	canonical_of(y, NT_CMAT(((const free_rigid_body *)base)->inertia_inv),
+		     c);
+	return NT_OK;
+}
+
+/* ABI 1.6: a body whose inertia varies.  H is inertial and changes only
+ * by the moment (the inertia's change leaves it), so only the maps to
+ * and from the body rates read the body. */
+static int enter_body(nt_instance *base, double t, const nt_canonical *c,
+		      const nt_vehicle *body, double *y, nt_err *err)
+{
+	(void)base, (void)t, (void)err;
+	state_of(c, NT_CMAT(body->inertia), y);
+	return NT_OK;
+}
+
+static int to_canonical_body(const nt_instance *base, const double *y,
+			     const nt_vehicle *body, nt_canonical *c,
+			     nt_err *err)
+{
+	(void)base, (void)err;
+	canonical_of(y, NT_CMAT(body->inertia_inv), c);
 	return NT_OK;
 }
 
@@ -128,19 +155,14 @@ static int derivative(const nt_instance *base, double t, const double *y,
 		      const nt_canonical *c, const nt_canonical_rates *r,
 		      double *dydt, nt_err *err)
 {
-	const free_rigid_body *self = (const free_rigid_body *)base;
-	double T[3][3], hb[3], wxh[3], m[3];
-	(void)t, (void)err;
+	double T[3][3];
+	(void)base, (void)t, (void)err;
 	memcpy(dydt + V, r->V, sizeof r->V);
 	memcpy(dydt + P, r->P, sizeof r->P);
-	/* the moment M = H' + omega x I omega (body), then H_inertial' =
-	 * T^T M: the gyroscopic term is not a torque */
-	nt_mat_vec(NT_CMAT(self->inertia), c->omega, hb);
-	nt_cross3(c->omega, hb, wxh);
-	for (int i = 0; i < 3; i++)
-		m[i] = r->H[i] + wxh[i];
+	/* H_inertial' = T^T M: the moment itself (ABI 1.6), the gyroscopic
+	 * term of H' being no torque */
 	nt_quat_to_matrix(y + Q, T);
-	nt_mat_t_vec(NT_CMAT(T), m, dydt + H);
+	nt_mat_t_vec(NT_CMAT(T), r->moment, dydt + H);
 	double dq[4];
 	nt_quat_Q_mul(y + Q, c->omega, dq);
 	for (int i = 0; i < 4; i++)
@@ -181,7 +203,8 @@ static int free_flow(const nt_instance *base, double t, double h,
 {
 	const free_rigid_body *self = (const free_rigid_body *)base;
 	(void)t;
-	if (!env || env->struct_size < sizeof *env || !env->gravity) {
+	if (!env || env->struct_size < offsetof(nt_free_env, body) ||
+	    !env->gravity) {
 		snprintf(err->msg, sizeof err->msg,
 			 "free-rigid-body: the core gave no gravity to the "
 			 "free flow");
@@ -192,12 +215,17 @@ static int free_flow(const nt_instance *base, double t, double h,
 		return NT_OK;
 	long n = (long)ceil(fabs(h) / self->substep);
 	drift(env, h, n < 1 ? 1 : n, y_out + P, y_out + V);
-	/* the rotation: H (inertial) is constant, the attitude turns */
+	/* the rotation: H (inertial) is constant, the attitude turns; a
+	 * varying body turns with the inertia the core holds over the flow */
 	double T[3][3], mb[3], q1[4];
 	tf_step st;
+	tf_body held;
+	const nt_vehicle *body = NT_FREE_ENV_BODY(env);
+	if (body)
+		tf_body_init(NT_CMAT(body->inertia), &held);
 	nt_quat_to_matrix(y + Q, T);
 	nt_mat_vec(NT_CMAT(T), y + H, mb);
-	tf_flow(&self->body, mb, h, &st);
+	tf_flow(body ? &held : &self->body, mb, h, &st);
 	tf_quat_mul(st.q, y + Q, q1);
 	/* the sign that keeps q continuous across small steps */
 	double dot = 0;
@@ -239,6 +267,8 @@ static const nt_formulation_ops ops = {
 	.state_name = state_name,
 	.free_flow = free_flow,
 	.kick = kick,
+	.enter_body = enter_body,
+	.to_canonical_body = to_canonical_body,
 };
 
 static const nt_plugin_desc desc = {

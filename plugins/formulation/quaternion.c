@@ -118,6 +118,7 @@ static const nt_formulation_ops ops = {
 	.to_canonical = to_canonical,
 	.derivative = derivative,
 	.state_name = state_name,
+	.flags = NT_FORMULATION_NO_INERTIA, /* the state holds omega */
 };
 
 static const nt_plugin_desc desc = {

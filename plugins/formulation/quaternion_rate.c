@@ -144,6 +144,7 @@ static const nt_formulation_ops ops = {
 	.derivative = derivative,
 	.check = check,
 	.state_name = state_name,
+	.flags = NT_FORMULATION_NO_INERTIA, /* the state holds omega */
 };
 
 static const nt_plugin_desc desc = {

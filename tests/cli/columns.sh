@@ -94,22 +94,27 @@ paste -d, "$tmp/re/trajectory.csv" "$tmp/nesc/trajectory.csv" | awk -F, \
 	END { if (!bad && n < 80) { print "FAIL: only " n " rows"; exit 1 } }' ||
 	failed=1
 
-# The heat load is the heating rate integrated over the accepted steps:
-# with a row at every step, the trapezoids of the rows' heating rates.
+# The heat load is the heating rate integrated with the state, by the
+# run's method (RK4 at 1/16 s): with a row at every step, Simpson's rule
+# over pairs of equal steps of the rows' heating rates gives it to 1e-8
+# (up to the first band edge, where the steps part).
 "$nutate" run "$config" -s 'vehicle.nose_radius=0.5 ft' \
 	-s 'output.interval=0 s' -s 'output.columns=time heating_rate heat_load' \
 	-o "$tmp/heat" >/dev/null || fail "heat load run exits $?"
 awk -F, 'NR == 2 && $3 != 0 { print "FAIL: heat load at t = 0: " $3; exit 1 }
-	NR > 2 {
-		sum += ($1 - t) * ($2 + q) / 2
-		d = $3 - sum; if (d < 0) d = -d
-		if (d > 1e-9 * sum) {
-			print "FAIL: heat load " $3 " at t = " $1 ", rows give " sum
+	NR > 1 { k = NR - 2; t[k] = $1; q[k] = $2; Q[k] = $3 }
+	NR > 1 && k >= 2 && k % 2 == 0 && !parted {
+		h1 = t[k - 1] - t[k - 2]; h2 = t[k] - t[k - 1]
+		if (h1 - h2 > 1e-12 || h2 - h1 > 1e-12) { parted = 1; next }
+		sum += (t[k] - t[k - 2]) / 6 * (q[k - 2] + 4 * q[k - 1] + q[k])
+		d = Q[k] - sum; if (d < 0) d = -d
+		if (d > 1e-8 * sum) {
+			print "FAIL: heat load " Q[k] " at t = " t[k] ", rows give " sum
 			exit 1
 		}
+		n++
 	}
-	NR > 1 { t = $1; q = $2 }
-	END { if (NR < 600 || sum < 100) { print "FAIL: " NR " rows, " sum; exit 1 } }' \
+	END { if (n < 200 || sum < 10) { print "FAIL: " n " pairs, " sum; exit 1 } }' \
 	"$tmp/heat/trajectory.csv" || failed=1
 
 # The Sutton-Graves constant is a parameter of its unit, kg^0.5/m: twice

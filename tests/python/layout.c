@@ -31,6 +31,7 @@ int main(void)
 	S(nt_vehicle);
 	M(nt_vehicle, mass); M(nt_vehicle, length); M(nt_vehicle, diameter);
 	M(nt_vehicle, inertia); M(nt_vehicle, inertia_inv);
+	M(nt_vehicle, cm);
 
 	S(nt_planet);
 	M(nt_planet, radius); M(nt_planet, gm); M(nt_planet, flattening);
@@ -93,7 +94,7 @@ int main(void)
 	M(nutate_event, name); M(nutate_event, t); M(nutate_event, state);
 	M(nutate_event, env); M(nutate_event, downrange);
 	M(nutate_event, formulation); M(nutate_event, step);
-	M(nutate_event, heat_load);
+	M(nutate_event, heat_load); M(nutate_event, body);
 
 	S(nutate_flight);
 	M(nutate_flight, status); M(nutate_flight, message);

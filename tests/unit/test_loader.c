@@ -227,7 +227,7 @@ static const char *base_name(const char *path)
 static void test_good_plugins(void **state)
 {
 	(void)state;
-	int kinds[5] = { 0 };
+	int kinds[NT_KIND_MASS + 1] = { 0 };
 	assert_true(n_good >= 4);
 	for (int i = 0; i < n_good; i++) {
 		nt_registry reg = { 0 };
@@ -242,7 +242,7 @@ static void test_good_plugins(void **state)
 			assert_non_null(d->version);
 			assert_non_null(d->doc);
 			assert_true(d->kind >= NT_KIND_FORMULATION &&
-				    d->kind <= NT_KIND_POLICY);
+				    d->kind <= NT_KIND_MASS);
 			kinds[d->kind]++;
 		}
 		/* A file with one plugin is named exactly as the plugin; one
@@ -257,7 +257,7 @@ static void test_good_plugins(void **state)
 							reg.plugins[b]->desc->name);
 		nt_registry_close(&reg);
 	}
-	for (int k = NT_KIND_FORMULATION; k <= NT_KIND_POLICY; k++)
+	for (int k = NT_KIND_FORMULATION; k <= NT_KIND_MASS; k++)
 		if (!kinds[k])
 			fail_msg("no good %s plugin among the %d files",
 				 nt_kind_name((nt_kind)k), n_good);

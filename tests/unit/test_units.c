@@ -442,17 +442,17 @@ static void test_dim_names(void **state)
 
 static void test_unnamed_dims(void **state)
 {
-	/* exponents in halves: m^2 kg s^-3 */
-	nt_dim power = { .length = 4, .mass = 2, .time = -6 };
+	/* exponents in halves: m^2 kg s^-4 (no name) */
+	nt_dim power = { .length = 4, .mass = 2, .time = -8 };
 	nt_dim odd = { .time = -4, .temperature = -2 };
 	nt_dim sutton = { .length = -2, .mass = 1 }; /* kg^0.5/m */
 	char buf[64];
 	nt_unit u;
 
 	(void)state;
-	assert_string_equal(nt_dim_name(power, buf, sizeof buf), "m^2 kg s^-3");
+	assert_string_equal(nt_dim_name(power, buf, sizeof buf), "m^2 kg s^-4");
 	assert_string_equal(nt_dim_si_unit(power, buf, sizeof buf),
-			    "m^2*kg/s^3");
+			    "m^2*kg/s^4");
 	assert_int_equal(nt_unit_parse(buf, &u, NULL, 0), 0);
 	assert_true(nt_dim_equal(u.dim, power));
 	assert_string_equal(nt_dim_si_unit(odd, buf, sizeof buf), "1/s^2*K");

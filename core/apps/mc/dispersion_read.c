@@ -91,7 +91,7 @@ static size_t tokenize(char *s, char **tok, size_t max)
 static int is_plugin_section(const char *s)
 {
 	return strcmp(s, "atmosphere") == 0 || strcmp(s, "aero") == 0 ||
-	       strcmp(s, "policy") == 0 ||
+	       strcmp(s, "policy") == 0 || strcmp(s, "mass") == 0 ||
 	       (strncmp(s, "formulation.", 12) == 0 && s[12]);
 }
 

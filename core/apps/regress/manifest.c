@@ -34,7 +34,7 @@ const rg_quantity rg_quantities[Q_N] = {
 };
 
 static const char *const kind_names[] = { "", "formulation", "atmosphere",
-					  "aero", "policy" };
+					  "aero", "policy", "mass" };
 
 /* ---- small helpers ---- */
 
@@ -140,6 +140,8 @@ static int plugin_kind_of_section(const char *section)
 		return NT_KIND_AERO;
 	if (strcmp(section, "policy") == 0)
 		return NT_KIND_POLICY;
+	if (strcmp(section, "mass") == 0)
+		return NT_KIND_MASS;
 	if (starts(section, "formulation."))
 		return NT_KIND_FORMULATION;
 	return 0;
@@ -150,7 +152,7 @@ static void list_plugins(rg_manifest *m)
 {
 	nutate_plugin_info p;
 	for (size_t i = 0; nutate_plugin_get(m->ctx, i, &p) == 0; i++)
-		if (p.kind >= 1 && p.kind <= 4 &&
+		if (p.kind >= 1 && p.kind <= NT_KIND_MASS &&
 		    sl_find(&m->plugins[p.kind], p.name) < 0)
 			sl_add(&m->plugins[p.kind], p.name);
 }
@@ -760,7 +762,7 @@ void rg_manifest_free(rg_manifest *m)
 		nutate_doc_free(m->files[i].doc);
 	}
 	free(m->files);
-	for (int k = 0; k < 5; k++)
+	for (size_t k = 0; k < sizeof m->plugins / sizeof *m->plugins; k++)
 		sl_free(&m->plugins[k]);
 	sl_free(&m->notes);
 	nutate_doc_free(m->doc);

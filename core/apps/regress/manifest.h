@@ -113,7 +113,7 @@ typedef struct rg_manifest {
 	nutate_doc *settings; /* its [regress], [axis.*] and [tolerance*]
 				 sections, continued lines joined */
 	nutate_context *ctx;  /* the plugins, for globs on their names */
-	strlist plugins[5];   /* names by nt_kind */
+	strlist plugins[6];   /* names by nt_kind */
 	strlist notes;        /* printed on the log */
 } rg_manifest;
 

@@ -491,9 +491,13 @@ typedef struct nutate_event {
 	char formulation[64]; /* the formulation instance flying */
 	double step;          /* s, the step that ended here */
 	/* J/m^2: the Sutton-Graves stagnation-point heating integrated
-	 * over the accepted steps so far ([vehicle] nose_radius; 0
-	 * without one) */
+	 * with the state so far ([vehicle] nose_radius; 0 without one) */
 	double heat_load;
+	/* The body's mass properties here: [vehicle]'s, or those a [mass]
+	 * plugin gives at this time and heat load (mass, inertia about the
+	 * centre of mass and its inverse, the centre of mass in body axes;
+	 * length and diameter are [vehicle]'s). */
+	nt_vehicle body;
 } nutate_event;
 
 typedef struct nutate_flight {

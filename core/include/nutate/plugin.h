@@ -36,7 +36,7 @@ extern "C" {
 #endif
 
 #define NT_ABI_MAJOR 1
-#define NT_ABI_MINOR 5 /* 1.1: the splitting operations of nt_formulation_ops,
+#define NT_ABI_MINOR 6 /* 1.1: the splitting operations of nt_formulation_ops,
 			* nt_atmosphere_ops.flags.
 			* 1.2: the `kind` tag of every ops table (the host
 			* checks it), nt_host.get_*_at for repeatable keys
@@ -45,7 +45,12 @@ extern "C" {
 			* 1.3: nt_host.read_file.
 			* 1.4: NT_P_PLUGIN parameters and nt_host.get_plugin:
 			* a plugin built on another (composition).
-			* 1.5: nt_aero_ops.flags (NT_AERO_NO_ANGLES). */
+			* 1.5: nt_aero_ops.flags (NT_AERO_NO_ANGLES).
+			* 1.6: the mass kind (nt_mass_ops), nt_vehicle.cm,
+			* nt_canonical_rates.moment, the formulation's
+			* enter_body and to_canonical_body, and
+			* nt_free_env.body: bodies whose mass properties
+			* vary. */
 #define NT_PLUGIN_ENTRY "nt_plugin_query"
 #define NT_EXPORT __attribute__((visibility("default")))
 
@@ -54,6 +59,7 @@ typedef enum nt_kind {
 	NT_KIND_ATMOSPHERE = 2,
 	NT_KIND_AERO = 3,
 	NT_KIND_POLICY = 4,
+	NT_KIND_MASS = 5, /* ABI 1.6 */
 } nt_kind;
 
 /* Status codes.  Positive: recoverable, negative: fatal. */
@@ -117,11 +123,17 @@ typedef struct nt_param {
 
 /* ---- data the host shares ---------------------------------------------- */
 
+/* The body's mass properties ([vehicle], or a [mass] plugin's at one
+ * instant: see nt_mass_ops) and its size. */
 typedef struct nt_vehicle {
 	double mass;            /* kg */
 	double length, diameter; /* m */
-	double inertia[3][3];   /* kg m^2, body axes */
+	double inertia[3][3];   /* kg m^2 about the centre of mass, body axes */
 	double inertia_inv[3][3];
+	/* ABI 1.6: the centre of mass, body axes (m), from the point the
+	 * aero plugin's moments are taken about ([vehicle]'s centre of
+	 * mass: 0 for a constant body). */
+	double cm[3];
 } nt_vehicle;
 
 /* The planet ([planet] in the config).  Inertial axes coincide with the
@@ -144,10 +156,16 @@ typedef struct nt_canonical {
 
 /* Time derivatives of the canonical state, computed by the core from the
  * forces and moments it assembled: P' = V, V' = g + T^T F/m,
- * H' = M - omega x H (body axes, H = I omega), omega' = I^-1 H',
+ * H' = M - omega x H (body axes, H = I omega),
+ * omega' = I^-1 (H' - I' omega) (I' = 0 for a constant body),
  * q' = Q(q) omega / 2. */
 typedef struct nt_canonical_rates {
 	double P[3], V[3], q[4], omega[3], H[3];
+	/* ABI 1.6 (host->abi_minor >= 6): the moment M about the centre of
+	 * mass, body axes (N m), so that H' + omega x H needs no inertia.
+	 * With a varying inertia I(t): H' = M - omega x H still, and
+	 * omega' = I^-1 (H' - I' omega). */
+	double moment[3];
 } nt_canonical_rates;
 
 /* ---- guards: discontinuities and switching conditions ------------------ */
@@ -285,7 +303,19 @@ typedef struct nt_free_env {
 	/* Gravitational acceleration (m/s^2) at inertial position P (m). */
 	void (*gravity)(const struct nt_free_env *env, const double P[3],
 			double g[3]);
+	/* ABI 1.6 (NT_FREE_ENV_HAS_BODY): the mass properties to hold over
+	 * this flow, those of its middle, when they vary (a [mass] plugin);
+	 * NULL for a constant body, whose are the vehicle's. */
+	const nt_vehicle *body;
 } nt_free_env;
+
+/* Whether env carries the body of the flow (ABI 1.6); NULL there means a
+ * constant body too. */
+#define NT_FREE_ENV_BODY(env)                                                  \
+	((env)->struct_size >= offsetof(nt_free_env, body) +                   \
+				       sizeof((env)->body)                     \
+		 ? (env)->body                                                 \
+		 : NULL)
 
 /* The perturbation a kick applies: the aerodynamic loads, which are what
  * the canonical rates hold beyond the free motion (gravity, P' = V,
@@ -347,7 +377,39 @@ typedef struct nt_formulation_ops {
 	int (*kick)(const nt_instance *self, double t, const double *y,
 		    const nt_perturbation *p, double tau, double *y_out,
 		    nt_err *err);
+	/* ---- ABI 1.6, optional: a body whose mass properties vary (a [mass]
+	 * plugin other than `constant`).  enter and to_canonical with the
+	 * body's properties at that instant (inertia, inverse, centre of
+	 * mass), for a formulation whose map between its state and the
+	 * body rates reads the inertia (H = I omega).  The core calls them
+	 * instead of enter and to_canonical when the body varies; a
+	 * formulation that has neither flies a varying body only with
+	 * NT_FORMULATION_NO_INERTIA.  derivative() is called as always:
+	 * r->moment and r->H need no inertia. ---- */
+	uint32_t flags;
+	int (*enter_body)(nt_instance *self, double t, const nt_canonical *c,
+			  const nt_vehicle *body, double *y, nt_err *err);
+	int (*to_canonical_body)(const nt_instance *self, const double *y,
+				 const nt_vehicle *body, nt_canonical *c,
+				 nt_err *err);
 } nt_formulation_ops;
+
+/* flags: enter, to_canonical and derivative never read the inertia
+ * (the state holds the body rates): the formulation flies a varying body
+ * with the ops of ABI 1.0. */
+#define NT_FORMULATION_NO_INERTIA (1u << 0)
+
+/* Whether a formulation's table can fly a body whose mass properties
+ * vary: enter_body and to_canonical_body, or the promise. */
+#define NT_FORMULATION_HAS_BODY(ops)                                           \
+	((ops)->struct_size >= offsetof(nt_formulation_ops, to_canonical_body) \
+				       + sizeof((ops)->to_canonical_body) &&   \
+	 (ops)->enter_body && (ops)->to_canonical_body)
+#define NT_FORMULATION_FLAGS(ops)                                              \
+	((ops)->struct_size >= offsetof(nt_formulation_ops, flags) +           \
+				       sizeof((ops)->flags)                    \
+		 ? (ops)->flags                                                \
+		 : 0u)
 
 /* The size of a 1.0 formulation ops table: what every formulation has. */
 #define NT_FORMULATION_OPS_SIZE_1_0 offsetof(nt_formulation_ops, free_flow)
@@ -449,6 +511,52 @@ typedef struct nt_aero_ops {
 		 offsetof(nt_aero_ops, flags) + sizeof((ops)->flags) &&        \
 	 ((ops)->flags & NT_AERO_NO_ANGLES))
 
+/* ---- mass properties ([mass], ABI 1.6) ---------------------------------
+ * A mass plugin gives the body's mass, centre of mass and inertia as
+ * functions of the time and of the stagnation-point heat load, which the
+ * core integrates with the state (it needs [vehicle] nose_radius), and
+ * their partial derivatives with respect to both.  The core forms the
+ * rates by the chain rule with the heating rate of each evaluation:
+ * X' = dX/dt + dX/dQ q, q the heating rate (W/m^2).  The properties
+ * must be known before the state can be read (the body rates come from
+ * the angular momentum through the inertia), so they depend on
+ * integrated quantities, never on the state itself; a model of the
+ * history (ablation, a burn) fits that. */
+typedef struct nt_mass_query {
+	double t;         /* s */
+	double heat_load; /* J/m^2 since the start: the integral of q */
+} nt_mass_query;
+
+typedef struct nt_mass_props {
+	double mass;          /* kg */
+	double cm[3];         /* m, body axes (see nt_vehicle.cm) */
+	double inertia[3][3]; /* kg m^2 about the centre of mass, body axes */
+} nt_mass_props;
+
+typedef struct nt_mass_eval {
+	nt_mass_props value;
+	nt_mass_props per_second; /* partial derivatives with respect to t */
+	nt_mass_props per_heat;   /* ... with respect to the heat load,
+				     per J/m^2 */
+} nt_mass_eval;
+
+typedef struct nt_mass_ops {
+	uint32_t struct_size;
+	uint32_t kind; /* NT_KIND_MASS */
+	/* The properties at q; the core checks them (a positive mass, a
+	 * positive definite inertia, every number finite). */
+	int (*eval)(const nt_instance *self, const nt_mass_query *q,
+		    nt_mass_eval *out, nt_err *err);
+	uint32_t flags; /* NT_MASS_* */
+} nt_mass_ops;
+
+/* eval() returns [vehicle]'s properties (host->vehicle) at every query,
+ * with zero derivatives: the core then never calls it and flies the
+ * constant body ([mass] plugin = constant). */
+#define NT_MASS_CONSTANT (1u << 0)
+/* eval() reads the heat load: the run needs [vehicle] nose_radius. */
+#define NT_MASS_USES_HEAT (1u << 1)
+
 /* A policy's decision: which formulation instance, which step. */
 typedef struct nt_choice {
 	const char *formulation; /* NAME of a [formulation.NAME] section */
@@ -513,6 +621,7 @@ typedef struct nt_plugin_desc {
 #define NT_PLUGIN_DESC_SIZE_1_3 NT_PLUGIN_DESC_SIZE_1_2
 #define NT_PLUGIN_DESC_SIZE_1_4 NT_PLUGIN_DESC_SIZE_1_2
 #define NT_PLUGIN_DESC_SIZE_1_5 NT_PLUGIN_DESC_SIZE_1_2
+#define NT_PLUGIN_DESC_SIZE_1_6 NT_PLUGIN_DESC_SIZE_1_2
 
 /* The promises of descriptor d (0 for a plugin older than 1.2). */
 #define NT_PLUGIN_FLAGS(d)                                                     \

@@ -92,6 +92,28 @@ static inline void nt_mat_mul_t(const double a[3][3], const double b[3][3],
 				    a[i][2] * b[j][2];
 }
 
+/* Inverse of a symmetric positive definite 3x3 matrix by cofactors;
+ * returns -1 when it is not positive definite (Sylvester's criterion). */
+static inline int nt_mat_invert_spd(const double m[3][3], double inv[3][3])
+{
+	double m1 = m[0][0];
+	double m2 = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+	double c[3][3];
+	for (int i = 0; i < 3; i++)
+		for (int j = 0; j < 3; j++) {
+			int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+			int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+			c[i][j] = m[i1][j1] * m[i2][j2] - m[i1][j2] * m[i2][j1];
+		}
+	double det = m[0][0] * c[0][0] + m[0][1] * c[0][1] + m[0][2] * c[0][2];
+	if (!(m1 > 0 && m2 > 0 && det > 0))
+		return -1;
+	for (int i = 0; i < 3; i++)
+		for (int j = 0; j < 3; j++)
+			inv[i][j] = c[j][i] / det;
+	return 0;
+}
+
 static inline double nt_quat_norm(const double q[4])
 {
 	return sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);

@@ -35,6 +35,9 @@ static const char *const base_si[NDIM] = { "m", "kg", "s", "rad", "K" };
 #define TEMP { .temperature = 1 }
 #define FORCE { .length = 1, .mass = 1, .time = -2 }
 #define PRESS { .length = -1, .mass = 1, .time = -2 }
+#define ENERGY { .length = 2, .mass = 1, .time = -2 }
+#define POWER { .length = 2, .mass = 1, .time = -3 }
+#define BTU 1055.05585262         /* International Table BTU, exact in J */
 
 typedef struct unit_def {
 	const char *name;
@@ -65,6 +68,9 @@ static const unit_def units[] = {
 	{ "hPa", 100.0, PRESS },    { "bar", 1.0e5, PRESS },
 	{ "atm", 101325.0, PRESS }, { "psf", LBF / (FT * FT), PRESS },
 	{ "psi", LBF / (INCH * INCH), PRESS },
+	{ "J", 1.0, ENERGY },       { "kJ", 1000.0, ENERGY },
+	{ "MJ", 1.0e6, ENERGY },    { "BTU", BTU, ENERGY },
+	{ "W", 1.0, POWER },        { "kW", 1000.0, POWER },
 };
 
 typedef struct dim_def {
@@ -96,6 +102,10 @@ static const dim_def dims[] = {
 	 * cannot be told apart, so the name says so. */
 	{ "moment or energy", "N*m", { .length = 2, .mass = 1, .time = -2 } },
 	{ "gravitational parameter", "m^3/s^2", { .length = 3, .time = -2 } },
+	{ "power", "W", POWER },
+	{ "heat flux", "W/m^2", { .mass = 1, .time = -3 } },
+	{ "heat load", "J/m^2", { .mass = 1, .time = -2 } },
+	{ "specific energy", "J/kg", { .length = 2, .time = -2 } },
 };
 
 #define COUNT(a) (sizeof(a) / sizeof((a)[0]))

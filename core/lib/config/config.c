@@ -628,7 +628,7 @@ static int check_param(const nt_param *p, nt_err *err)
 		return nt_err_set(err, "parameter '%s': unknown type %d",
 				  p->key, (int)p->type);
 	if (p->type == NT_P_PLUGIN &&
-	    (p->count < NT_KIND_FORMULATION || p->count > NT_KIND_POLICY ||
+	    (p->count < NT_KIND_FORMULATION || p->count > NT_KIND_MASS ||
 	     (p->flags & NT_P_REPEATABLE)))
 		return nt_err_set(err, "parameter '%s': a plugin parameter "
 				  "names one plugin of a kind (count: "

@@ -9,6 +9,7 @@
 #define FT 0.3048
 #define PSF 47.88025898033584	   /* Pa per lbf/ft^2 */
 #define SLUG_FT2 1.3558179483314004 /* kg m^2 per slug ft^2 */
+#define SLUG 14.593902937206364     /* kg per slug */
 #define DEG_RAD (3.14159265358979323846 / 180)
 #define G0 9.80665                        /* m/s^2 */
 #define BTU_FT2_S (1055.05585262 / (FT * FT)) /* the IT BTU per ft^2, SI */
@@ -70,9 +71,17 @@ const nt_out_column nt_out_columns[NT_OUT_COLUMNS] = {
 	{ "heating_rate", NT_COL_HEAT_FLUX, "stagnation-point convective heat "
 	  "flux, Sutton-Graves k sqrt(rho / r) V^3, k = [vehicle] "
 	  "heating_constant, r = [vehicle] nose_radius; empty without it" },
-	{ "heat_load", NT_COL_HEAT_LOAD, "heating_rate integrated over the "
-	  "flight's accepted steps (trapezoids) from the start; empty "
-	  "without a nose radius" },
+	{ "heat_load", NT_COL_HEAT_LOAD, "heating_rate integrated with the "
+	  "state, by the run's method, from the start; empty without a nose "
+	  "radius" },
+	{ "mass", NT_COL_MASS, "the body's mass ([vehicle], or the [mass] "
+	  "plugin's at this time and heat load)" },
+	{ "Ixx", NT_COL_INERTIA, "the body's moments of inertia about its "
+	  "centre of mass, body axes" },
+	{ "Iyy", NT_COL_INERTIA, "" },
+	{ "Izz", NT_COL_INERTIA, "" },
+	{ "cm_x", NT_COL_LENGTH, "the centre of mass along the body x axis "
+	  "from [vehicle]'s (the aero moments' reference point)" },
 	{ "formulation_name", NT_COL_TEXT, "the formulation flying, by its "
 	  "[formulation.NAME]" },
 	{ "event_name", NT_COL_TEXT, "the event's name on its row, else "
@@ -83,11 +92,13 @@ const char *nt_out_column_unit(nt_column_kind k, int imperial)
 {
 	static const char *const si[] = { "s", "m", "deg", "m/s", "Pa", "1",
 					  "rad/s", "m/s^2", "kg*m^2/s", "rad",
-					  "", "g0", "W/m^2", "1", "J/m^2" };
+					  "", "g0", "W/m^2", "1", "J/m^2",
+					  "kg", "kg*m^2" };
 	static const char *const imp[] = { "s", "ft", "deg", "ft/s",
 					   "lbf/ft^2", "1", "rad/s", "ft/s^2",
 					   "slug*ft^2/s", "rad", "", "g0",
-					   "BTU/(ft^2*s)", "1", "BTU/ft^2" };
+					   "BTU/(ft^2*s)", "1", "BTU/ft^2",
+					   "slug", "slug*ft^2" };
 	return imperial ? imp[k] : si[k];
 }
 
@@ -98,8 +109,10 @@ double nt_out_column_scale(nt_column_kind k, int imperial)
 		return imperial ? FT : 1;
 	case NT_COL_PRESSURE:
 		return imperial ? PSF : 1;
-	case NT_COL_MOMENTUM:
+	case NT_COL_MOMENTUM: case NT_COL_INERTIA:
 		return imperial ? SLUG_FT2 : 1;
+	case NT_COL_MASS:
+		return imperial ? SLUG : 1;
 	case NT_COL_DEG:
 		return DEG_RAD;
 	case NT_COL_G:

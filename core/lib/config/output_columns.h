@@ -12,7 +12,7 @@ typedef enum nt_column_kind {
 	NT_COL_PRESSURE, NT_COL_ONE, NT_COL_RATE, NT_COL_ACCEL,
 	NT_COL_MOMENTUM, NT_COL_RAD, NT_COL_TEXT, NT_COL_G, NT_COL_HEAT_FLUX,
 	NT_COL_INDEX, /* a number standing for a name; its header has the key */
-	NT_COL_HEAT_LOAD
+	NT_COL_HEAT_LOAD, NT_COL_MASS, NT_COL_INERTIA
 } nt_column_kind;
 
 typedef struct nt_out_column {
@@ -25,12 +25,15 @@ typedef struct nt_out_column {
  * default columns, all numbers; then up to NT_OUT_AMPLITUDES_END the
  * amplitudes and phases of `[output] amplitudes`; then the columns chosen
  * only by name: the re-entry ones and the names as text.  Indices: */
-enum { NT_OUT_DEFAULT = 34, NT_OUT_AMPLITUDES_END = 41, NT_OUT_COLUMNS = 49 };
+enum { NT_OUT_DEFAULT = 34, NT_OUT_AMPLITUDES_END = 41, NT_OUT_COLUMNS = 54 };
 enum { NT_COLUMN_FORMULATION = 31, NT_COLUMN_EVENT = 33,
        NT_COLUMN_G_LOAD = 41, NT_COLUMN_HEADING, NT_COLUMN_SIDESLIP,
        NT_COLUMN_BANK, NT_COLUMN_HEATING, NT_COLUMN_HEAT_LOAD,
-       NT_COLUMN_FORMULATION_NAME,
+       NT_COLUMN_MASS, NT_COLUMN_IXX, NT_COLUMN_IYY, NT_COLUMN_IZZ,
+       NT_COLUMN_CM_X, NT_COLUMN_FORMULATION_NAME,
        NT_COLUMN_EVENT_NAME };
+/* The columns after the amplitudes that are numbers (re-entry, body). */
+enum { NT_OUT_REENTRY = NT_COLUMN_FORMULATION_NAME - NT_OUT_AMPLITUDES_END };
 extern const nt_out_column nt_out_columns[NT_OUT_COLUMNS];
 
 /* The unit of a kind in the header ("" for text), and the SI value of

@@ -288,28 +288,6 @@ static int read_output(nt_settings *s, const nt_config *c, nt_err *err)
 	return 0;
 }
 
-/* Inverse of a symmetric positive definite 3x3 matrix by cofactors;
- * returns -1 when it is not positive definite (Sylvester's criterion). */
-static int invert_spd(const double m[3][3], double inv[3][3])
-{
-	double m1 = m[0][0];
-	double m2 = m[0][0] * m[1][1] - m[0][1] * m[1][0];
-	double c[3][3];
-	for (int i = 0; i < 3; i++)
-		for (int j = 0; j < 3; j++) {
-			int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
-			int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
-			c[i][j] = m[i1][j1] * m[i2][j2] - m[i1][j2] * m[i2][j1];
-		}
-	double det = m[0][0] * c[0][0] + m[0][1] * c[0][1] + m[0][2] * c[0][2];
-	if (!(m1 > 0 && m2 > 0 && det > 0))
-		return -1;
-	for (int i = 0; i < 3; i++)
-		for (int j = 0; j < 3; j++)
-			inv[i][j] = c[j][i] / det;
-	return 0;
-}
-
 static int read_vehicle(nt_settings *s, const nt_config *c, nt_err *err)
 {
 	nt_vehicle *v = &s->vehicle;
@@ -330,7 +308,7 @@ static int read_vehicle(nt_settings *s, const nt_config *c, nt_err *err)
 			   { p[0], d[1], p[2] },
 			   { p[1], p[2], d[2] } };
 	memcpy(v->inertia, m, sizeof m);
-	if (invert_spd(NT_CMAT(m), v->inertia_inv)) {
+	if (nt_mat_invert_spd(NT_CMAT(m), v->inertia_inv)) {
 		char where[256];
 		/* Blame the products when they were given: the diagonal alone
 		 * was checked positive by its range. */

@@ -47,7 +47,8 @@ double sim_tolerance(const sim *s, const nt_guard *g)
 int sim_environment(sim *s, double t, const double *y, nt_canonical *c,
 		       nt_environment *env)
 {
-	int rc = sim_to_canonical(s, y, c);
+	nt_body b;
+	int rc = sim_to_canonical(s, t, y, c, &b);
 	return rc ? rc
 		  : nt_environment_guards(&s->ph, t, c, s->guard_needs, env,
 					  &s->err);
@@ -55,9 +56,12 @@ int sim_environment(sim *s, double t, const double *y, nt_canonical *c,
 
 /* The whole environment of state y, for trajectory rows and messages. */
 int sim_full_environment(sim *s, double t, const double *y,
-			    nt_canonical *c, nt_environment *env)
+			    nt_canonical *c, nt_environment *env,
+			    nt_vehicle *body)
 {
-	int rc = sim_to_canonical(s, y, c);
+	nt_body b;
+	int rc = sim_to_canonical(s, t, y, c, &b);
+	*body = s->body_varies && rc == 0 ? b.v : s->m->settings.vehicle;
 	return rc ? rc : nt_environment_eval(&s->ph, t, c, env, &s->err);
 }
 
@@ -174,7 +178,7 @@ static int locate(sim *s, const nt_guard *g, int side, bracket_end a,
 			return rc;
 		if (fabs(t.g) <= tol) {
 			*h_star = x;
-			memcpy(y_star, y_tmp, sim_active(s)->dim * sizeof *y_star);
+			memcpy(y_star, y_tmp, sim_dim(s) * sizeof *y_star);
 			return 0;
 		}
 		if ((t.g > 0) == (b.g > 0))

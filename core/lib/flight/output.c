@@ -334,12 +334,13 @@ static void flight_angles(double v[3], const nutate_conditions *e)
 	v[2] = atan2(nt_dot3(y, z0), nt_dot3(y, y0));
 }
 
-/* The re-entry columns in SI (NaN for what the run cannot give). */
-static void reentry_values(double v[6], const nt_event_record *r,
+/* The re-entry and body columns in SI (NaN for what the run cannot
+ * give). */
+static void reentry_values(double v[NT_OUT_REENTRY], const nt_event_record *r,
 			   const nt_settings *s)
 {
 	const nutate_conditions *e = &r->env;
-	v[0] = e->has_aero ? nt_norm3(e->aero.force) / s->vehicle.mass : NAN;
+	v[0] = e->has_aero ? nt_norm3(e->aero.force) / r->body.mass : NAN;
 	flight_angles(v + 1, e);
 	v[4] = s->nose_radius > 0 ? nt_sutton_graves(s->heating_constant,
 						     e->air.density,
@@ -347,6 +348,10 @@ static void reentry_values(double v[6], const nt_event_record *r,
 						     s->nose_radius)
 				  : NAN;
 	v[5] = s->nose_radius > 0 ? r->heat_load : NAN;
+	v[6] = r->body.mass;
+	for (int i = 0; i < 3; i++)
+		v[7 + i] = r->body.inertia[i][i];
+	v[10] = r->body.cm[0];
 }
 
 void nt_column_values(double v[NT_OUT_COLUMNS], const nt_event_record *r,
@@ -354,7 +359,7 @@ void nt_column_values(double v[NT_OUT_COLUMNS], const nt_event_record *r,
 		      int with_reentry)
 {
 	const nt_settings *s = &m->settings;
-	const nt_vehicle *veh = &s->vehicle;
+	const nt_vehicle *veh = &r->body;
 	const nutate_conditions *e = &r->env;
 	const nt_canonical *c = &r->state;
 	double head[10] = { r->t, e->altitude, e->latitude, e->longitude,

@@ -10,7 +10,7 @@
 #include "integrator.h"
 #include "simulation.h"
 
-#define MAX_DIM 64
+#define MAX_DIM 65 /* a formulation's 64 states at most, and the heat load */
 #define MAX_GUARDS 64
 #define MAX_RETRIES 40     /* halvings of a step after recoverable errors */
 #define MAX_LOCATE 100     /* iterations of the event root finder */
@@ -58,9 +58,14 @@ typedef struct sim {
 	double p0[3];
 	int started; /* a formulation holds a state */
 	unsigned guard_needs; /* NT_NEED_*: what the guards read */
-	/* With a nose radius: the heat load so far (J/m^2) and the heating
-	 * rate at the current state (W/m^2), its trapezoids' last side. */
-	double heat_load, heating;
+	/* The core's own states after the formulation's, integrated with
+	 * them: with [vehicle] nose_radius, the heat load (J/m^2) at
+	 * y[dim], its rate the heating rate (1 state, else 0).  Not in the
+	 * error norm: it follows the control of the state it is read from. */
+	size_t n_aux;
+	/* A [mass] plugin makes the body vary (s->ph.mass): every map of the
+	 * state to canonical reads the body at its time and heat load. */
+	int body_varies;
 	/* Polled at every evaluation and every root-finding iteration, so
 	 * that a long step or event location stops too. */
 	const volatile sig_atomic_t *stop;
@@ -73,8 +78,14 @@ int sim_stopped(const sim *s);
 nt_formulation_slot *sim_active(const sim *s);
 /* NT_UNSTABLE with why in s->err. */
 int sim_unstable(sim *s, const char *why);
-/* y of the active formulation to canonical, checked finite. */
-int sim_to_canonical(sim *s, const double *y, nt_canonical *c);
+/* The integrated states: the active formulation's and the core's. */
+size_t sim_dim(const sim *s);
+/* y at time t of the active formulation to canonical, checked finite;
+ * with a varying body, b is the body there (else untouched). */
+int sim_to_canonical(sim *s, double t, const double *y, nt_canonical *c,
+		     nt_body *b);
+/* b when the body varies, else NULL (nt_rates_eval's constant body). */
+const nt_body *sim_body(const sim *s, const nt_body *b);
 /* One step of *h from (t, y), halving *h after recoverable errors. */
 int sim_attempt(sim *s, double *h, double *y_out, double *y_err);
 int sim_add_event(nt_result *res, const nt_event_record *ev);
@@ -88,8 +99,10 @@ void sim_guard_tables(sim *s);
 double sim_tolerance(const sim *s, const nt_guard *g);
 int sim_environment(sim *s, double t, const double *y, nt_canonical *c,
 	nt_environment *env);
+/* The whole environment of y at t, and its body into *body (the
+ * constant one's when the body does not vary). */
 int sim_full_environment(sim *s, double t, const double *y, nt_canonical *c,
-	nt_environment *env);
+	nt_environment *env, nt_vehicle *body);
 int sim_guard_value(sim *s, const nt_guard *g, double t,
 	const nt_environment *env, double *out);
 int sim_side_of(double g);

@@ -58,12 +58,44 @@ int sim_unstable(sim *s, const char *why)
 	return NT_UNSTABLE;
 }
 
-int sim_to_canonical(sim *s, const double *y, nt_canonical *c)
+size_t sim_dim(const sim *s)
+{
+	return sim_active(s)->dim + s->n_aux;
+}
+
+const nt_body *sim_body(const sim *s, const nt_body *b)
+{
+	return s->body_varies ? b : NULL;
+}
+
+/* The heat load of state y (J/m^2): the core's state after the
+ * formulation's, when it integrates one. */
+static double heat_load_of(const sim *s, const double *y)
+{
+	return s->n_aux ? y[sim_active(s)->dim] : 0;
+}
+
+/* The body of a varying-mass run at (t, y), into b. */
+static int body_at(sim *s, double t, const double *y, nt_body *b)
+{
+	int rc = nt_body_eval(&s->ph, t, heat_load_of(s, y), b, &s->err);
+	return rc == NT_ERANGE ? NT_UNSTABLE : rc;
+}
+
+int sim_to_canonical(sim *s, double t, const double *y, nt_canonical *c,
+		     nt_body *b)
 {
 	nt_formulation_slot *f = sim_active(s);
-	if (!sum_finite(y, f->dim, 0))
+	if (!sum_finite(y, sim_dim(s), 0))
 		return sim_unstable(s, "non-finite state");
-	int rc = f->ops->to_canonical(f->slot.inst, y, c, &s->err);
+	int rc = 0;
+	if (!s->body_varies)
+		rc = f->ops->to_canonical(f->slot.inst, y, c, &s->err);
+	else if ((rc = body_at(s, t, y, b)) == 0)
+		rc = NT_FORMULATION_HAS_BODY(f->ops)
+			     ? f->ops->to_canonical_body(f->slot.inst, y, &b->v,
+							 c, &s->err)
+			     : f->ops->to_canonical(f->slot.inst, y, c, &s->err);
 	if (rc) {
 		nt_err_wrap(&s->err, "formulation '%s'", f->name);
 		return rc;
@@ -82,16 +114,20 @@ static int rhs(void *ctx, double t, const double *y, double *dydt)
 	nt_canonical c;
 	nt_canonical_rates r;
 	nt_environment env;
+	nt_body b;
 	if (sim_stopped(s))
 		return NT_STOPPED;
 	s->res->rhs_evaluations++;
-	int rc = sim_to_canonical(s, y, &c);
+	int rc = sim_to_canonical(s, t, y, &c, &b);
 	if (rc == 0)
-		rc = nt_rates_eval(&s->ph, t, &c, &r, &env, &s->err);
+		rc = nt_rates_eval(&s->ph, t, &c, sim_body(s, &b), &r, &env,
+				   &s->err);
 	if (rc == 0)
 		rc = f->ops->derivative(f->slot.inst, t, y, &c, &r, dydt,
 					&s->err);
-	if (rc == 0 && !nt_all_finite(dydt, f->dim))
+	if (s->n_aux)
+		dydt[f->dim] = env.heating; /* the heat load's */
+	if (rc == 0 && !nt_all_finite(dydt, sim_dim(s)))
 		return sim_unstable(s, "non-finite derivative");
 	return rc;
 }
@@ -109,20 +145,24 @@ static int split_rates(void *ctx, double t, const double *y, double *b)
 	nt_canonical c;
 	nt_canonical_rates r;
 	nt_environment env;
-	double mass = s->m->settings.vehicle.mass;
+	nt_body body;
 	if (sim_stopped(s))
 		return NT_STOPPED;
 	s->res->rhs_evaluations++;
-	int rc = sim_to_canonical(s, y, &c);
+	int rc = sim_to_canonical(s, t, y, &c, &body);
 	if (rc == 0)
-		rc = nt_rates_eval(&s->ph, t, &c, &r, &env, &s->err);
+		rc = nt_rates_eval(&s->ph, t, &c, sim_body(s, &body), &r, &env,
+				   &s->err);
 	if (rc)
 		return rc;
+	double mass = s->body_varies ? body.v.mass : s->m->settings.vehicle.mass;
 	nt_mat_t_vec(NT_CMAT(env.T), env.aero.force, b);
-	nt_mat_t_vec(NT_CMAT(env.T), env.aero.moment, b + 3);
+	nt_mat_t_vec(NT_CMAT(env.T), r.moment, b + 3);
 	for (int i = 0; i < 3; i++)
 		b[i] /= mass;
-	return nt_all_finite(b, NT_SPLIT_RATES) ? 0
+	if (s->n_aux)
+		b[NT_SPLIT_RATES] = env.heating; /* kicks the heat load */
+	return nt_all_finite(b, s->split.rate_dim) ? 0
 		: sim_unstable(s, "non-finite aerodynamic loads");
 }
 
@@ -135,9 +175,11 @@ static int split_kick(void *ctx, double t, const double *y, const double *b,
 	memcpy(p.accel, b, sizeof p.accel);
 	memcpy(p.moment, b + 3, sizeof p.moment);
 	int rc = f->ops->kick(f->slot.inst, t, y, &p, tau, y_out, &s->err);
+	if (s->n_aux)
+		y_out[f->dim] = y[f->dim] + tau * b[NT_SPLIT_RATES];
 	if (rc)
 		nt_err_wrap(&s->err, "formulation '%s': kick", f->name);
-	else if (!nt_all_finite(y_out, f->dim))
+	else if (!nt_all_finite(y_out, sim_dim(s)))
 		return sim_unstable(s, "non-finite state after a kick");
 	return rc;
 }
@@ -147,11 +189,23 @@ static int split_flow(void *ctx, double t, double h, const double *y,
 {
 	sim *s = ctx;
 	nt_formulation_slot *f = sim_active(s);
-	int rc = f->ops->free_flow(f->slot.inst, t, h, y, y_out, &s->free_env,
-				   &s->err);
+	nt_body b;
+	/* A varying body is held at its middle over the flow: time t + h/2
+	 * and the heat load after the opening half kick (Q + h/2 q).  The
+	 * adjoint step reads the same body, so the base step stays
+	 * symmetric: strang of second order, yoshida of fourth. */
+	int rc = s->body_varies ? body_at(s, t + h / 2, y, &b) : 0;
+	if (rc)
+		return rc;
+	s->free_env.body = s->body_varies ? &b.v : NULL;
+	rc = f->ops->free_flow(f->slot.inst, t, h, y, y_out, &s->free_env,
+			       &s->err);
+	s->free_env.body = NULL;
+	if (s->n_aux)
+		y_out[f->dim] = y[f->dim]; /* heated in the kicks only */
 	if (rc)
 		nt_err_wrap(&s->err, "formulation '%s': free flow", f->name);
-	else if (!nt_all_finite(y_out, f->dim))
+	else if (!nt_all_finite(y_out, sim_dim(s)))
 		return sim_unstable(s, "non-finite state after the free flow");
 	return rc;
 }
@@ -283,6 +337,8 @@ static const struct record_field {
 } record_fields[] = {
 	REC(t, 1, "time"), REC(step, 1, "step"),
 	REC(downrange, 1, "downrange"), REC(heat_load, 1, "heat load"),
+	REC(body.mass, 1, "mass"), REC(body.inertia, 9, "inertia"),
+	REC(body.cm, 3, "centre of mass"),
 	REC(state.P, 3, "position"), REC(state.V, 3, "velocity"),
 	REC(state.q, 4, "quaternion"), REC(state.omega, 3, "body rates"),
 	REC(env.altitude, 1, "altitude"), REC(env.latitude, 1, "latitude"),
@@ -344,11 +400,11 @@ int sim_record(sim *s, const double *y, nt_event_record *ev,
 {
 	nt_environment env;
 	*ev = (nt_event_record){ .t = s->t, .step = s->h,
-				 .heat_load = s->heat_load };
+				 .heat_load = heat_load_of(s, y) };
 	nt_text_copy(ev->name, sizeof ev->name, name ? name : "");
 	nt_text_copy(ev->formulation, sizeof ev->formulation,
 		     sim_active(s)->name);
-	int rc = sim_full_environment(s, s->t, y, &ev->state, &env);
+	int rc = sim_full_environment(s, s->t, y, &ev->state, &env, &ev->body);
 	nt_err aero_err; /* output only: a failure leaves NaN loads */
 	if (rc == 0)
 		nt_environment_aero(&s->ph, s->t, &ev->state, &env, &aero_err);
@@ -368,15 +424,25 @@ int sim_emit_row(sim *s, const nt_event_record *ev)
 	return s->obs->row(s->obs->ctx, ev, &s->err) ? NT_EFAIL : 0;
 }
 
-/* Enter formulation `index` from the canonical state c. */
+/* Enter formulation `index` from the canonical state c, the core's own
+ * states (the heat load) carried over. */
 static int enter(sim *s, int index, const nt_canonical *c)
 {
+	double heat = s->started ? heat_load_of(s, s->y) : 0;
+	nt_body b;
 	s->active = index;
 	nt_formulation_slot *f = sim_active(s);
 	if (nt_split_check(s->st, f->name, f->slot.plugin->desc->name, f->ops,
 			   &s->err))
 		return NT_EINVAL;
-	int rc = f->ops->enter(f->slot.inst, s->t, c, s->y, &s->err);
+	if (s->n_aux)
+		s->y[f->dim] = heat;
+	int rc = 0;
+	if (!s->body_varies || !NT_FORMULATION_HAS_BODY(f->ops))
+		rc = f->ops->enter(f->slot.inst, s->t, c, s->y, &s->err);
+	else if ((rc = body_at(s, s->t, s->y, &b)) == 0)
+		rc = f->ops->enter_body(f->slot.inst, s->t, c, &b.v, s->y,
+					&s->err);
 	s->have_dydt = 0;
 	if (rc)
 		nt_err_wrap(&s->err, "formulation '%s' (plugin '%s') cannot "
@@ -423,7 +489,8 @@ static int consult_policy(sim *s, int first)
 	if (!first && next == s->active)
 		return 0;
 	nt_canonical c;
-	if (!first && (rc = sim_to_canonical(s, s->y, &c)))
+	nt_body b;
+	if (!first && (rc = sim_to_canonical(s, s->t, s->y, &c, &b)))
 		return rc;
 	if (first)
 		nt_initial_state(&s->m->settings, &c);
@@ -441,8 +508,9 @@ static int check_formulation(sim *s)
 	int rc = f->ops->check(f->slot.inst, s->t, s->y, &s->err);
 	if (rc == NT_REENTER) {
 		nt_canonical c;
+		nt_body b;
 		s->res->rereferences++;
-		rc = sim_to_canonical(s, s->y, &c);
+		rc = sim_to_canonical(s, s->t, s->y, &c, &b);
 		return rc ? rc : enter(s, s->active, &c);
 	}
 	if (rc)
@@ -510,7 +578,7 @@ static int output_due(sim *s, nt_event_record *ev)
  * new state (events taken afterwards forget it again). */
 static void accept(sim *s, double h, int whole)
 {
-	size_t n = sim_active(s)->dim;
+	size_t n = sim_dim(s);
 	memcpy(s->y, s->y_new, n * sizeof *s->y);
 	s->t += h;
 	s->h = h;
@@ -520,37 +588,6 @@ static void accept(sim *s, double h, int whole)
 	s->have_dydt = whole && end;
 	if (s->have_dydt)
 		memcpy(s->dydt, end(s->work, n), n * sizeof *s->dydt);
-}
-
-/* The heating rate at the current state (W/m^2). */
-static int heating_now(sim *s, double *q)
-{
-	nt_canonical c;
-	nt_environment env;
-	int rc = sim_full_environment(s, s->t, s->y, &c, &env);
-	if (rc)
-		return rc;
-	nutate_conditions e;
-	nt_conditions_of(&env, &e);
-	*q = nt_sutton_graves(s->m->settings.heating_constant, e.air.density,
-			      e.air_speed, s->m->settings.nose_radius);
-	return 0;
-}
-
-/* The heat load over the step of h just accepted: a trapezoid, its
- * sides the heating at the step's two ends.  Only with a nose radius: it
- * costs an atmosphere query a step. */
-static int add_heat(sim *s, double h)
-{
-	double q;
-	if (!(s->m->settings.nose_radius > 0))
-		return 0;
-	int rc = heating_now(s, &q);
-	if (rc == 0) {
-		s->heat_load += h * (s->heating + q) / 2;
-		s->heating = q;
-	}
-	return rc;
 }
 
 /* One accepted step, with events; *done at the ground or end_time. */
@@ -564,7 +601,8 @@ static int advance(sim *s, int *done)
 	/* the step's end as canonical once, for the divergence check and
 	 * the guards both */
 	nt_canonical c_new;
-	if (rc == 0 && (sim_to_canonical(s, s->y_new, &c_new) ||
+	nt_body b_new;
+	if (rc == 0 && (sim_to_canonical(s, s->t + h, s->y_new, &c_new, &b_new) ||
 			diverged(s, &c_new)))
 		rc = NT_UNSTABLE;
 	double h_taken = h;
@@ -577,8 +615,6 @@ static int advance(sim *s, int *done)
 				  "the time (%.17g s): below its resolution",
 				  h, s->t);
 	accept(s, h, h == h_taken);
-	if ((rc = add_heat(s, h)))
-		return rc;
 	if (any && (rc = sim_take_events(s, crossed, &end, &policy_changed)))
 		return rc;
 	*done = end;
@@ -602,7 +638,9 @@ static void fail(sim *s, int rc)
 	/* Before a formulation holds a state, report the initial one. */
 	if (!s->started)
 		nt_initial_state(&s->m->settings, &c);
-	int rc_env = s->started ? sim_full_environment(s, s->t, s->y, &c, &env)
+	nt_vehicle body;
+	int rc_env = s->started ? sim_full_environment(s, s->t, s->y, &c, &env,
+						       &body)
 				: nt_environment_eval(&s->ph, s->t, &c, &env,
 						      &s->err);
 	if (rc_env == 0)
@@ -633,6 +671,14 @@ static int setup_physics(sim *s)
 		.aero_no_angles = NT_AERO_IS_NO_ANGLES(
 			(const nt_aero_ops *)m->aero.plugin->desc->ops),
 	};
+	const nt_mass_ops *mass = m->mass.plugin ? m->mass.plugin->desc->ops
+						 : NULL;
+	if (mass && !(mass->flags & NT_MASS_CONSTANT)) {
+		s->ph.mass = m->mass.inst;
+		s->ph.mass_ops = mass;
+	}
+	s->body_varies = s->ph.mass != NULL;
+	s->n_aux = m->settings.nose_radius > 0;
 	sim_guard_tables(s);
 	return 0;
 }
@@ -651,16 +697,16 @@ static int setup(sim *s)
 	size_t dim = 0;
 	for (size_t i = 0; i < m->n_forms; i++)
 		dim = m->forms[i].dim > dim ? m->forms[i].dim : dim;
-	s->work = calloc(s->st->work_size(dim ? dim : MAX_DIM) + 1,
-			 sizeof *s->work);
+	dim = (dim ? dim : MAX_DIM - 1) + s->n_aux;
+	s->work = calloc(s->st->work_size(dim) + 1, sizeof *s->work);
 	if (!s->work)
 		return nt_err_set(&s->err, "out of memory");
 	s->sys = (nt_system){ rhs, s, 0, NULL };
 	if (s->st->splitting) {
-		s->split = (nt_split){ NT_SPLIT_RATES, split_rates, split_kick,
-				       split_flow };
+		s->split = (nt_split){ NT_SPLIT_RATES + s->n_aux, split_rates,
+				       split_kick, split_flow };
 		s->free_env = (nt_free_env){ sizeof s->free_env, s,
-					     free_gravity };
+					     free_gravity, NULL };
 		s->sys.split = &s->split;
 	}
 	nt_initial_state(st, &c0);
@@ -693,14 +739,14 @@ static int fly(sim *s)
 {
 	nt_event_record ev;
 	const nt_settings *st = &s->m->settings;
-	int rc = st->nose_radius > 0 ? heating_now(s, &s->heating) : 0;
-	if (rc == 0 && takes_rows(s))
+	int rc = 0;
+	if (takes_rows(s))
 		rc = sim_record(s, s->y, &ev, NULL);
 	if (rc == 0 && takes_rows(s))
 		rc = sim_emit_row(s, &ev);
 	s->next_output = row_interval(s);
 	for (int done = 0; rc == 0 && !done;) {
-		s->sys.dim = sim_active(s)->dim;
+		s->sys.dim = sim_dim(s);
 		if (sim_stopped(s))
 			return NT_STOPPED;
 		if (s->t >= st->max_time) {
@@ -732,7 +778,7 @@ int nt_simulate(nt_model *m, const nt_observer *obs,
 	*s = (sim){ .m = m, .res = res, .obs = obs, .stop = stop };
 	int rc = setup(s);
 	if (rc == 0)
-		s->sys.dim = sim_active(s)->dim;
+		s->sys.dim = sim_dim(s);
 	if (rc == 0)
 		rc = fly(s);
 	if (rc == NT_STOPPED)
@@ -808,6 +854,34 @@ static int check_step_count(const sim *s, nt_err *err)
 	return 0;
 }
 
+/* A varying body ([mass] other than constant): the heat load it reads,
+ * formulations that can fly it, and its properties where it starts. */
+static int check_body(sim *s, nt_err *err)
+{
+	const nt_model *m = s->m;
+	if (!s->body_varies)
+		return 0;
+	const char *name = m->mass.plugin->desc->name;
+	if ((s->ph.mass_ops->flags & NT_MASS_USES_HEAT) &&
+	    !(m->settings.nose_radius > 0))
+		return nt_err_set(err, "[mass] plugin '%s' reads the heat load: "
+				  "give [vehicle] nose_radius (the heating "
+				  "rate needs it)", name);
+	for (size_t i = 0; i < m->n_forms; i++) {
+		const nt_formulation_slot *f = &m->forms[i];
+		if (!NT_FORMULATION_HAS_BODY(f->ops) &&
+		    !(NT_FORMULATION_FLAGS(f->ops) & NT_FORMULATION_NO_INERTIA))
+			return nt_err_set(err, "[formulation.%s]: plugin '%s' "
+					  "cannot fly a body whose inertia "
+					  "varies ([mass] plugin '%s'): it has "
+					  "no enter_body and to_canonical_body "
+					  "(plugin ABI 1.6)", f->name,
+					  f->slot.plugin->desc->name, name);
+	}
+	nt_body b;
+	return nt_body_eval(&s->ph, 0, 0, &b, err) ? NT_EINVAL : 0;
+}
+
 int nt_simulate_check(nt_model *m, nt_err *err)
 {
 	nt_result res = { 0 };
@@ -818,6 +892,8 @@ int nt_simulate_check(nt_model *m, nt_err *err)
 	nt_canonical c0;
 	nt_initial_state(&m->settings, &c0);
 	int rc = setup_physics(s);
+	if (rc == 0)
+		rc = check_body(s, &s->err);
 	if (rc == 0)
 		rc = check_mach_guards(s);
 	if (rc == 0)

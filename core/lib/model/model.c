@@ -16,8 +16,11 @@
 /* "[event." + name + ".NN]" of the summary within inih's 49 characters */
 #define NT_GUARD_NAME_MAX 40
 
+/* The plugin sections besides [formulation.NAME]: the first NT_OWNERS
+ * are the guard owners' (nt_model's owner order), then [mass]. */
 static const char *const plugin_sections[] = { "atmosphere", "aero",
-					       "policy" };
+					       "policy", "mass" };
+#define N_PLUGIN_SECTIONS (sizeof plugin_sections / sizeof *plugin_sections)
 
 static int host_parse_quantity(const nt_host *h, const char *text,
 			       const char *unit, double *si, const char **rest,
@@ -121,7 +124,7 @@ const char *const *model_app_sections(const nt_model *m)
  * built on (checked once the plugins are made: used_child_sections). */
 static int child_section_name(const char *name)
 {
-	for (size_t i = 0; i < 3; i++) {
+	for (size_t i = 0; i < N_PLUGIN_SECTIONS; i++) {
 		size_t n = strlen(plugin_sections[i]);
 		if (strncmp(name, plugin_sections[i], n) == 0 &&
 		    name[n] == '.' && name[n + 1])
@@ -134,7 +137,7 @@ static int known_section(const nt_model *m, const char *name)
 {
 	if (nt_core_section_index(name) >= 0)
 		return 1;
-	for (size_t i = 0; i < 3; i++)
+	for (size_t i = 0; i < N_PLUGIN_SECTIONS; i++)
 		if (strcmp(plugin_sections[i], name) == 0)
 			return 1;
 	if (child_section_name(name))
@@ -170,7 +173,7 @@ static int check_sections(const nt_model *m, nt_err *err)
 	size_t n = 0;
 	for (const nt_core_section *cs = nt_core_sections; cs->name; cs++)
 		names[n++] = cs->name;
-	for (size_t i = 0; i < 3; i++)
+	for (size_t i = 0; i < N_PLUGIN_SECTIONS; i++)
 		names[n++] = plugin_sections[i];
 	names[n++] = "formulation.NAME";
 	for (const char *const *a = model_app_sections(m); *a && n < 64; a++)
@@ -576,13 +579,14 @@ static int slot_has_section(const nt_slot *slot, const char *section)
  * another: else it is an unknown section, named with its place. */
 static int used_child_sections(const nt_model *m, nt_err *err)
 {
-	const nt_slot *slots[] = { &m->atmosphere, &m->aero, &m->policy };
+	const nt_slot *slots[] = { &m->atmosphere, &m->aero, &m->policy,
+				   &m->mass };
 	for (size_t i = 0; i < m->ini.n_sections; i++) {
 		const char *s = m->ini.sections[i];
 		if (!child_section_name(s))
 			continue;
 		int used = 0;
-		for (size_t k = 0; k < 3 && !used; k++)
+		for (size_t k = 0; k < 4 && !used; k++)
 			used = slot_has_section(slots[k], s);
 		char where[300];
 		section_where(&m->ini, i, where, sizeof where);
@@ -605,6 +609,8 @@ static int create_plugins(nt_model *m, nt_err *err)
 		rc = create_formulations(m, err);
 	if (rc == 0)
 		rc = create_slot(m, "policy", NT_KIND_POLICY, &m->policy, err);
+	if (rc == 0 && nt_ini_has_section(&m->ini, "mass"))
+		rc = create_slot(m, "mass", NT_KIND_MASS, &m->mass, err);
 	if (rc == 0)
 		rc = used_child_sections(m, err);
 	if (rc == 0)
@@ -637,8 +643,14 @@ int nt_model_load(nt_model *m, const nt_model_options *opt, nt_err *err)
 	return rc ? NT_EINVAL : 0;
 }
 
+size_t model_slot_count(const nt_model *m)
+{
+	return m->n_forms + 3 + (m->mass.plugin != NULL);
+}
+
 void nt_model_free(nt_model *m)
 {
+	destroy_slot(&m->mass);
 	destroy_slot(&m->policy);
 	for (size_t i = 0; m->forms && i < m->n_forms; i++)
 		destroy_slot(&m->forms[i].slot);

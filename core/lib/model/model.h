@@ -58,6 +58,8 @@ typedef struct nt_model {
 	int owns_registry;
 	nt_host host;
 	nt_slot atmosphere, aero, policy;
+	nt_slot mass; /* [mass]; empty (no plugin) without that section:
+			 the constant body of [vehicle] */
 	nt_formulation_slot *forms;
 	size_t n_forms;
 	nt_guard_set guards[NT_OWNERS];

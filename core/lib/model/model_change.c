@@ -29,6 +29,8 @@ nt_slot *nt_model_find_slot(nt_model *m, const char *section, int *owner)
 		return *owner = NT_OWNER_AERO, &m->aero;
 	if (strcmp(section, "policy") == 0)
 		return *owner = NT_OWNER_POLICY, &m->policy;
+	if (strcmp(section, "mass") == 0)
+		return m->mass.plugin ? &m->mass : NULL;
 	const size_t plen = strlen(FORMULATION_PREFIX);
 	if (strncmp(section, FORMULATION_PREFIX, plen) != 0)
 		return NULL;
@@ -36,7 +38,8 @@ nt_slot *nt_model_find_slot(nt_model *m, const char *section, int *owner)
 	return k < 0 ? NULL : &m->forms[k].slot;
 }
 
-/* Slots in creation order: atmosphere, aero, formulations, policy. */
+/* Slots in creation order: atmosphere, aero, formulations, policy, and
+ * mass when the model has one (model_slot_count). */
 static nt_slot *slot_at(nt_model *m, size_t i, int *owner)
 {
 	*owner = -1;
@@ -48,6 +51,8 @@ static nt_slot *slot_at(nt_model *m, size_t i, int *owner)
 		return &m->forms[i - 2].slot;
 	if (i == 2 + m->n_forms)
 		return *owner = NT_OWNER_POLICY, &m->policy;
+	if (i == 3 + m->n_forms && m->mass.plugin)
+		return &m->mass;
 	return NULL;
 }
 
@@ -149,7 +154,7 @@ static int recreate(nt_model *m, const nt_slot *only, const nt_config *cfg,
 		    uint32_t spared, nt_err *err)
 {
 	int owner;
-	for (size_t i = 0; !only && i < m->n_forms + 3; i++) {
+	for (size_t i = 0; !only && i < model_slot_count(m); i++) {
 		const nt_slot *c = stale_child(slot_at(m, i, &owner), spared);
 		if (c)
 			return nt_err_set(err, "[%s]: plugin '%s' is built on, "
@@ -159,7 +164,7 @@ static int recreate(nt_model *m, const nt_slot *only, const nt_config *cfg,
 					  nt_config_section(c->cfg),
 					  c->plugin->desc->name);
 	}
-	size_t n = m->n_forms + 3, made = 0;
+	size_t n = model_slot_count(m), made = 0;
 	nt_instance *few[16] = { 0 }; /* a model's slots, mostly */
 	nt_instance **fresh = n <= 16 ? few : calloc(n, sizeof *fresh);
 	if (!fresh)
@@ -263,7 +268,7 @@ static void relink_views(nt_model *m)
 	for (int i = 0; i < NT_CORE_SECTIONS; i++)
 		nt_config_relink(m->core_cfg[i]);
 	int owner;
-	for (size_t i = 0; i < m->n_forms + 3; i++)
+	for (size_t i = 0; i < model_slot_count(m); i++)
 		nt_config_relink(slot_at(m, i, &owner)->cfg);
 }
 
@@ -420,7 +425,7 @@ int nt_model_sync_doc(nt_model *m, nt_err *err)
 	int rc = 0, owner;
 	for (int i = 0; rc == 0 && i < NT_CORE_SECTIONS; i++)
 		rc = sync_view(m, m->core_cfg[i], err);
-	for (size_t i = 0; rc == 0 && i < m->n_forms + 3; i++)
+	for (size_t i = 0; rc == 0 && i < model_slot_count(m); i++)
 		rc = sync_view(m, slot_at(m, i, &owner)->cfg, err);
 	relink_views(m);
 	return rc;

@@ -23,6 +23,9 @@ int model_slot_config(nt_model *m, const char *section, const nt_slot *slot,
 int model_check_policy_names(nt_model *m, nt_err *err);
 /* A splitting integrator has formulations that offer it. */
 int model_check_splitting(nt_model *m, nt_err *err);
+/* How many plugin slots the model holds (model_change.c's slot_at):
+ * atmosphere, aero, the formulations, policy, and mass when given. */
+size_t model_slot_count(const nt_model *m);
 /* The guards of slot's instance into m's set of owner. */
 int model_collect_guards(nt_model *m, int owner, const nt_slot *slot,
 			 nt_err *err);

@@ -78,6 +78,8 @@ char *nt_model_provenance(nt_model *m)
 		plugin_line(f, m, key, &m->forms[i].slot);
 	}
 	plugin_line(f, m, "plugin.policy", &m->policy);
+	if (m->mass.plugin)
+		plugin_line(f, m, "plugin.mass", &m->mass);
 	if (fclose(f)) {
 		free(text);
 		return NULL;

@@ -301,10 +301,36 @@ int nt_environment_aero(const nt_physics *ph, double t, const nt_canonical *c,
 	return rc;
 }
 
+/* The aero moment about b's centre of mass, from the one about the
+ * reference point: M - cm x F (body axes). */
+static void moment_about_cm(const nt_body *b, const nt_aero_loads *loads,
+			    double m[3])
+{
+	double cxf[3];
+	nt_cross3(b->v.cm, loads->force, cxf);
+	for (int i = 0; i < 3; i++)
+		m[i] = loads->moment[i] - cxf[i];
+}
+
+/* omega' = I^-1 (H' - I' omega): the body rates' share of H' that the
+ * inertia's change takes (zero for a constant body). */
+static void body_rates(const nt_body *b, double heating,
+		       const nt_canonical *c, nt_canonical_rates *r)
+{
+	double rate[3][3], iw[3], dh[3];
+	nt_body_inertia_rate(b, heating, rate);
+	nt_mat_vec(NT_CMAT(rate), c->omega, iw);
+	for (int i = 0; i < 3; i++)
+		dh[i] = r->H[i] - iw[i];
+	nt_mat_vec(NT_CMAT(b->v.inertia_inv), dh, r->omega);
+}
+
 int nt_rates_eval(const nt_physics *ph, double t, const nt_canonical *c,
-		  nt_canonical_rates *r, nt_environment *env, nt_err *err)
+		  const nt_body *b, nt_canonical_rates *r, nt_environment *env,
+		  nt_err *err)
 {
 	const nt_settings *s = ph->settings;
+	const nt_vehicle *v = b ? &b->v : &s->vehicle;
 	nt_aero_loads loads;
 	/* Only what the forces need: env's motion fields stay unset here. */
 	position_and_attitude(s, t, c, ph->atmosphere_altitude_only, env);
@@ -315,17 +341,29 @@ int nt_rates_eval(const nt_physics *ph, double t, const nt_canonical *c,
 		return rc;
 	env->aero = loads;
 	env->has_aero = 1;
+	env->heating = s->nose_radius > 0
+			       ? nt_sutton_graves(s->heating_constant,
+						  env->air.density,
+						  env->air_speed, s->nose_radius)
+			       : 0;
+	if (b)
+		moment_about_cm(b, &loads, r->moment);
+	else
+		memcpy(r->moment, loads.moment, sizeof r->moment);
 	double g[3], f_inertial[3], h[3], wxh[3];
 	nt_gravity(&s->planet, c->P, g);
 	nt_mat_t_vec(NT_CMAT(env->T), loads.force, f_inertial);
-	nt_mat_vec(s->vehicle.inertia, c->omega, h);
+	nt_mat_vec(NT_CMAT(v->inertia), c->omega, h);
 	nt_cross3(c->omega, h, wxh);
 	for (int i = 0; i < 3; i++) {
 		r->P[i] = c->V[i];
-		r->V[i] = g[i] + f_inertial[i] / s->vehicle.mass;
-		r->H[i] = loads.moment[i] - wxh[i];
+		r->V[i] = g[i] + f_inertial[i] / v->mass;
+		r->H[i] = r->moment[i] - wxh[i];
 	}
-	nt_mat_vec(s->vehicle.inertia_inv, r->H, r->omega);
+	if (b)
+		body_rates(b, env->heating, c, r);
+	else
+		nt_mat_vec(NT_CMAT(v->inertia_inv), r->H, r->omega);
 	nt_quat_Q_mul(c->q, c->omega, r->q);
 	for (int i = 0; i < 4; i++)
 		r->q[i] /= 2;

@@ -23,7 +23,31 @@ typedef struct nt_physics {
 	const nt_aero_ops *aero_ops;
 	const int *aero_side;
 	int aero_no_angles; /* NT_AERO_NO_ANGLES was promised */
+	/* The [mass] plugin that makes the body vary; NULL for the
+	 * constant body of [vehicle] (no [mass], or NT_MASS_CONSTANT). */
+	const nt_instance *mass;
+	const nt_mass_ops *mass_ops;
 } nt_physics;
+
+/* The body at one evaluation when a [mass] plugin makes it vary
+ * (body.c): its properties (length and diameter are [vehicle]'s) and the
+ * plugin's partial derivatives, which give the rates once the heating
+ * rate of the evaluation is known. */
+typedef struct nt_body {
+	nt_vehicle v;
+	nt_mass_eval d;
+} nt_body;
+
+/* The body at time t (s) and heat load (J/m^2) from ph's mass plugin,
+ * checked: a positive mass, a positive definite inertia, every number
+ * finite (else NT_ERANGE naming the plugin). */
+int nt_body_eval(const nt_physics *ph, double t, double heat_load,
+		 nt_body *b, nt_err *err);
+
+/* The inertia's rate I' (kg m^2/s) at heating rate q (W/m^2):
+ * dI/dt + dI/dQ q; and the mass's (kg/s). */
+void nt_body_inertia_rate(const nt_body *b, double q, double rate[3][3]);
+double nt_body_mass_rate(const nt_body *b, double q);
 
 /* What the body sees at one instant. */
 typedef struct nt_environment {
@@ -47,6 +71,9 @@ typedef struct nt_environment {
 	 * nt_environment_aero; has_aero is 0 when they were not evaluated. */
 	int has_aero;
 	nt_aero_loads aero;
+	/* The stagnation-point heating rate (W/m^2; 0 without [vehicle]
+	 * nose_radius): filled by nt_rates_eval. */
+	double heating;
 } nt_environment;
 
 /* The public part of env (nutate.h), for event records. */
@@ -91,12 +118,16 @@ int nt_environment_guards(const nt_physics *ph, double t,
 			  const nt_canonical *c, unsigned needs,
 			  nt_environment *env, nt_err *err);
 
-/* Forces, moments and canonical rates at (t, c): queries atmosphere and
- * aero once each.  Fills only the fields of env the forces need (position,
- * attitude, air); nt_environment_eval fills them all.  Non-finite plugin outputs are fatal errors naming the
- * plugin. */
+/* Forces, moments and canonical rates at (t, c) of the body b (NULL:
+ * [vehicle]'s constant body): queries atmosphere and aero once each.
+ * With b, the aero moment is moved to b's centre of mass and the body
+ * rates get the inertia's change (omega' = I^-1 (H' - I' omega)).  Fills
+ * only the fields of env the forces need (position, attitude, air, the
+ * heating rate); nt_environment_eval fills them all.  Non-finite plugin
+ * outputs are fatal errors naming the plugin. */
 int nt_rates_eval(const nt_physics *ph, double t, const nt_canonical *c,
-		  nt_canonical_rates *r, nt_environment *env, nt_err *err);
+		  const nt_body *b, nt_canonical_rates *r, nt_environment *env,
+		  nt_err *err);
 
 /* Great-circle distance over the surface (radius: the planet's) between
  * the points below the initial position p0 (t = 0) and p at time t. */

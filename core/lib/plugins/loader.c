@@ -35,6 +35,7 @@ const char *nt_kind_name(nt_kind kind)
 	case NT_KIND_ATMOSPHERE: return "atmosphere";
 	case NT_KIND_AERO: return "aero";
 	case NT_KIND_POLICY: return "policy";
+	case NT_KIND_MASS: return "mass";
 	}
 	return "unknown-kind";
 }
@@ -184,6 +185,7 @@ static size_t ops_size(nt_kind kind)
 	case NT_KIND_ATMOSPHERE: return NT_ATMOSPHERE_OPS_SIZE_1_0;
 	case NT_KIND_AERO: return NT_AERO_OPS_SIZE_1_0;
 	case NT_KIND_POLICY: return sizeof(nt_policy_ops);
+	case NT_KIND_MASS: return sizeof(nt_mass_ops);
 	}
 	return 0;
 }
@@ -195,6 +197,7 @@ static const char *missing_op(const nt_plugin_desc *d)
 	const nt_atmosphere_ops *a = d->ops;
 	const nt_aero_ops *r = d->ops;
 	const nt_policy_ops *p = d->ops;
+	const nt_mass_ops *ms = d->ops;
 	switch (d->kind) {
 	case NT_KIND_FORMULATION:
 		return !f->dimension ? "dimension" : !f->enter ? "enter"
@@ -207,6 +210,8 @@ static const char *missing_op(const nt_plugin_desc *d)
 	case NT_KIND_POLICY:
 		return !p->formulation_name ? "formulation_name"
 		     : !p->choose ? "choose" : NULL;
+	case NT_KIND_MASS:
+		return !ms->eval ? "eval" : NULL;
 	}
 	return "kind";
 }
@@ -219,7 +224,8 @@ static size_t desc_size(uint32_t minor)
 				       NT_PLUGIN_DESC_SIZE_1_2,
 				       NT_PLUGIN_DESC_SIZE_1_3,
 				       NT_PLUGIN_DESC_SIZE_1_4,
-				       NT_PLUGIN_DESC_SIZE_1_5 };
+				       NT_PLUGIN_DESC_SIZE_1_5,
+				       NT_PLUGIN_DESC_SIZE_1_6 };
 	_Static_assert(sizeof size / sizeof *size == NT_ABI_MINOR + 1,
 		       "one descriptor size per minor version");
 	return size[minor <= NT_ABI_MINOR ? minor : NT_ABI_MINOR];
@@ -280,6 +286,7 @@ int nt_desc_check(const nt_plugin_desc *d, nt_err *err)
 					  : d->kind == NT_KIND_ATMOSPHERE
 						  ? "ATMOSPHERE"
 					  : d->kind == NT_KIND_AERO ? "AERO"
+					  : d->kind == NT_KIND_MASS ? "MASS"
 								    : "POLICY");
 		return nt_err_set(err, "plugin '%s' is %s %s plugin, but its ops "
 				  "table is tagged kind %u (%s): does .ops "

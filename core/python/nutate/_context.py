@@ -55,7 +55,7 @@ class Param:
 class PluginInfo:
     """A plugin found on the search path."""
     name: str
-    kind: str       # "formulation", "atmosphere", "aero", "policy"
+    kind: str       # "formulation", "atmosphere", "aero", "policy", "mass"
     version: str
     doc: str
     file: str
@@ -329,7 +329,7 @@ class Context:
 
 _PLUGIN_SECTIONS = (("atmosphere", "[atmosphere]"), ("aero", "[aero]"),
                     ("formulation", "[formulation.NAME]"),
-                    ("policy", "[policy]"))
+                    ("policy", "[policy]"), ("mass", "[mass]"))
 
 
 _default = None

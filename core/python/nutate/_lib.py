@@ -25,6 +25,7 @@ NT_KIND_FORMULATION = 1
 NT_KIND_ATMOSPHERE = 2
 NT_KIND_AERO = 3
 NT_KIND_POLICY = 4
+NT_KIND_MASS = 5
 
 NT_P_REAL = 1
 NT_P_VECTOR = 2
@@ -83,6 +84,7 @@ class nt_vehicle(ctypes.Structure):
         ("diameter", ctypes.c_double),
         ("inertia", c_double33),
         ("inertia_inv", c_double33),
+        ("cm", ctypes.c_double * 3),
     ]
 
 
@@ -210,6 +212,7 @@ class nutate_event(ctypes.Structure):
         ("formulation", ctypes.c_char * 64),
         ("step", ctypes.c_double),
         ("heat_load", ctypes.c_double),
+        ("body", nt_vehicle),
     ]
 
 

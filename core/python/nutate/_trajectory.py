@@ -89,7 +89,12 @@ _REENTRY = [
     ("heating_rate", "heat", "shortest",
      "stagnation-point heating, Sutton-Graves, [vehicle] nose_radius"),
     ("heat_load", "heatload", "shortest",
-     "heating_rate integrated over the accepted steps"),
+     "heating_rate integrated with the state"),
+    ("mass", "mass", "shortest", "the body's mass ([vehicle] or [mass])"),
+    ("Ixx", "inertia", "shortest", "moment of inertia about body x"),
+    ("Iyy", "inertia", "shortest", "moment of inertia about body y"),
+    ("Izz", "inertia", "shortest", "moment of inertia about body z"),
+    ("cm_x", "len", "shortest", "centre of mass along body x"),
 ]
 # The names as text, chosen by name only.
 _NAMES = [
@@ -100,9 +105,10 @@ _NAMES = [
 _UNITS = {
     True: {"len": "ft", "spd": "ft/s", "pres": "lbf/ft^2", "acc": "ft/s^2",
            "mom": "slug*ft^2/s", "heat": "BTU/(ft^2*s)",
-           "heatload": "BTU/ft^2"},
+           "heatload": "BTU/ft^2", "mass": "slug", "inertia": "slug*ft^2"},
     False: {"len": "m", "spd": "m/s", "pres": "Pa", "acc": "m/s^2",
-            "mom": "kg*m^2/s", "heat": "W/m^2", "heatload": "J/m^2"},
+            "mom": "kg*m^2/s", "heat": "W/m^2", "heatload": "J/m^2",
+            "mass": "kg", "inertia": "kg*m^2"},
 }
 _FIXED = {"s": "s", "deg": "deg", "one": "1", "rads": "rad/s", "text": "",
           "rad": "rad", "g": "g0", "index": "1"}
