@@ -184,6 +184,14 @@ static void test_normal_cep(void **state)
 		    1e-6);
 	assert_true(fabs(nt_normal_cep(0, 0, 9, 0.9) / 3 - 1.6448536270) <
 		    1e-6);
+	/* nearly one-dimensional (sigmas 883 and 0.01, an impact footprint
+	 * with no crossrange spread): the line's quantiles, not a failed
+	 * search's bound (the angles of a thin ellipse escaped a grid of
+	 * directions once) */
+	double thin = nt_normal_cep(883.0 * 883.0, 0, 1e-4, 0.5) / 883;
+	assert_true(fabs(thin - 0.6744897502) < 1e-6);
+	assert_true(fabs(nt_normal_cep(1e-4, 0, 883.0 * 883.0, 0.9) / 883 -
+			 1.6448536270) < 1e-6);
 	/* sigmas 30 and 4, rotated by 0.6 rad */
 	double c = cos(0.6), s = sin(0.6), a = 900, b = 16;
 	double xx = a * c * c + b * s * s, yy = a * s * s + b * c * c;

@@ -14,33 +14,34 @@ static const char *const out_names[NT_SENS_OUT] = { "downrange",
 						    "crossrange", "time",
 						    "speed" };
 
-/* P(|X| <= r) for X normal about 0 with inverse covariance (a, b; b, c)
- * and determinant det: along each direction u the radius has the
- * density of exp(-rho^2 k / 2) rho, k = u' S^-1 u. */
-static double inside(double a, double b, double c, double det, double r)
+/* P(|X| <= r) for X normal about 0 with principal variances l1, l2:
+ * X = (sqrt(l1) rho cos psi, sqrt(l2) rho sin psi) with (rho, psi) the
+ * polar form of a standard normal pair, so |X| <= r is rho^2 <= r^2 / v,
+ * v = l1 cos^2 psi + l2 sin^2 psi, of probability 1 - exp(-r^2 / 2v).
+ * Smooth in psi however thin the ellipse (the angle of the footprint's
+ * own axes would need ever more directions as it thins). */
+static double inside(double l1, double l2, double r)
 {
 	enum { N = 1440 };
 	double sum = 0;
 	for (int i = 0; i < N; i++) {
-		double th = 2 * M_PI * (i + 0.5) / N, x = cos(th), y = sin(th);
-		double k = a * x * x + 2 * b * x * y + c * y * y;
-		sum += -expm1(-r * r * k / 2) / k;
+		double ps = 2 * M_PI * (i + 0.5) / N, x = cos(ps), y = sin(ps);
+		double v = l1 * x * x + l2 * y * y;
+		sum += v > 0 ? -expm1(-r * r / (2 * v)) : 1;
 	}
-	return sum * (2 * M_PI / N) / (2 * M_PI * sqrt(det));
+	return sum / N;
 }
 
 double nt_normal_cep(double xx, double xy, double yy, double p)
 {
-	double det = xx * yy - xy * xy, tr = xx + yy;
-	if (!(tr > 0))
+	double half = 0.5 * (xx + yy), rad = hypot(0.5 * (xx - yy), xy);
+	double l1 = half + rad, l2 = fmax(half - rad, 0);
+	if (!(l1 > 0))
 		return 0;
-	if (!(det > 1e-12 * tr * tr)) /* all along one line */
-		return sqrt(tr) * nt_normal_quantile((1 + p) / 2);
-	double a = yy / det, b = -xy / det, c = xx / det;
-	double lo = 0, hi = 10 * sqrt(tr);
+	double lo = 0, hi = 10 * sqrt(l1 + l2);
 	for (int it = 0; it < 80; it++) {
 		double mid = (lo + hi) / 2;
-		if (inside(a, b, c, det, mid) < p)
+		if (inside(l1, l2, mid) < p)
 			lo = mid;
 		else
 			hi = mid;
