@@ -72,6 +72,11 @@ test('mc-sensitivity', find_program('sh'),
   args: [files('sensitivity.sh'), nutate_exe,
          meson.project_source_root() / 'configs/mc/steep-low.ini'],
   env: mc_test_env, depends: [nutate_exe, plugin_targets], suite: 'mc')
+# The ablation plugin's parameters dispersed: sensitivity and mc.
+test('mc-mass', find_program('sh'),
+  args: [files('mass_dispersion.sh'), nutate_exe,
+         meson.project_source_root() / 'configs/mc/ablation-steep-low.ini'],
+  env: mc_test_env, depends: [nutate_exe, plugin_targets], suite: 'mc')
 # nutate mc --until: a campaign that stops once its CEP90 is known to 2 %.
 test('mc-until', find_program('sh'),
   args: [files('until.sh'), nutate_exe,
