@@ -9,7 +9,7 @@
 #define FT 0.3048
 #define PSF 47.88025898033584	   /* Pa per lbf/ft^2 */
 #define SLUG_FT2 1.3558179483314004 /* kg m^2 per slug ft^2 */
-#define SLUG 14.593902937206364     /* kg per slug */
+#define SLUG (0.45359237 * 9.80665 / FT) /* kg per slug: lbf s^2/ft */
 #define DEG_RAD (3.14159265358979323846 / 180)
 #define G0 9.80665                        /* m/s^2 */
 #define BTU_FT2_S (1055.05585262 / (FT * FT)) /* the IT BTU per ft^2, SI */
