@@ -27,7 +27,8 @@ plugins = [two_layer]
 foreach name, source : {'constant-aero': 'constant_aero.c',
                         'q-switch': 'q_switch.c',
                         'unit-quaternion': 'unit_quaternion.c',
-                        'scaled-density': 'scaled_density.c'}
+                        'scaled-density': 'scaled_density.c',
+                        'steady-loss': 'steady_loss.c'}
   plugins += shared_module(name, source,
     name_prefix: '',
     gnu_symbol_visibility: 'hidden',
@@ -103,6 +104,20 @@ test('scaled-density-of-one', sh, args: [check, nutate_path,
     'atmosphere.base.scale_height_upper=18755.0355316 ft', '--',
     'run.status=completed', 'impact.time~default,1e-6',
     'impact.downrange~default,1e-2', 'impact.speed~default,1e-3'],
+  env: env, depends: plugins)
+# The example mass plugin (ABI 1.6) on the default case: shedding nothing
+# it is the constant body to the last digit, shedding 0.1 slug/s (8 % by
+# the ground) it flies a lighter body.
+test('steady-loss-of-none', sh, args: [check, nutate_path,
+    out / 'steady-none', 'run', '-s', 'mass.plugin=steady-loss',
+    '-s', 'mass.rate=0 slug/s', '-s', 'mass.floor=40 slug', '--',
+    'run.status=completed', 'impact.time~default,0',
+    'impact.downrange~default,0', 'impact.speed~default,0'],
+  env: env, depends: plugins)
+test('steady-loss', sh, args: [check, nutate_path, out / 'steady',
+    'run', '-s', 'mass.plugin=steady-loss', '-s', 'mass.rate=0.1 slug/s',
+    '-s', 'mass.floor=40 slug', '--', 'run.status=completed',
+    'impact.altitude~0,1e-6'],
   env: env, depends: plugins)
 # A config error: exit status 2 and a message naming the key.
 test('bad-parameter', sh, args: [check, nutate_path, out / 'bad-parameter',
