@@ -78,8 +78,12 @@ int sim_stopped(const sim *s);
 nt_formulation_slot *sim_active(const sim *s);
 /* NT_UNSTABLE with why in s->err. */
 int sim_unstable(sim *s, const char *why);
-/* The integrated states: the active formulation's and the core's. */
-size_t sim_dim(const sim *s);
+/* The integrated states: the active formulation's and the core's (set
+ * when a formulation is entered). */
+static inline size_t sim_dim(const sim *s)
+{
+	return s->sys.dim;
+}
 /* y at time t of the active formulation to canonical, checked finite;
  * with a varying body, b is the body there (else untouched). */
 int sim_to_canonical(sim *s, double t, const double *y, nt_canonical *c,

@@ -58,11 +58,6 @@ int sim_unstable(sim *s, const char *why)
 	return NT_UNSTABLE;
 }
 
-size_t sim_dim(const sim *s)
-{
-	return sim_active(s)->dim + s->n_aux;
-}
-
 const nt_body *sim_body(const sim *s, const nt_body *b)
 {
 	return s->body_varies ? b : NULL;
@@ -437,6 +432,7 @@ static int enter(sim *s, int index, const nt_canonical *c)
 		return NT_EINVAL;
 	if (s->n_aux)
 		s->y[f->dim] = heat;
+	s->sys.dim = f->dim + s->n_aux;
 	int rc = 0;
 	if (!s->body_varies || !NT_FORMULATION_HAS_BODY(f->ops))
 		rc = f->ops->enter(f->slot.inst, s->t, c, s->y, &s->err);
@@ -746,7 +742,6 @@ static int fly(sim *s)
 		rc = sim_emit_row(s, &ev);
 	s->next_output = row_interval(s);
 	for (int done = 0; rc == 0 && !done;) {
-		s->sys.dim = sim_dim(s);
 		if (sim_stopped(s))
 			return NT_STOPPED;
 		if (s->t >= st->max_time) {
@@ -777,8 +772,6 @@ int nt_simulate(nt_model *m, const nt_observer *obs,
 	double wall0 = now(CLOCK_MONOTONIC), cpu0 = now(CLOCK_THREAD_CPUTIME_ID);
 	*s = (sim){ .m = m, .res = res, .obs = obs, .stop = stop };
 	int rc = setup(s);
-	if (rc == 0)
-		s->sys.dim = sim_dim(s);
 	if (rc == 0)
 		rc = fly(s);
 	if (rc == NT_STOPPED)
