@@ -33,7 +33,8 @@ class Event:
         "density": "kg/m^3", "temperature": "K", "pressure": "Pa",
         "speed_of_sound": "m/s", "wind_ned": "m/s", "has_aero": "",
         "aero_force": "N", "aero_moment": "N*m", "formulation": "",
-        "step": "s", "heat_load": "J/m^2",
+        "step": "s", "heat_load": "J/m^2", "mass": "kg",
+        "inertia": "kg*m^2", "centre_of_mass": "m",
     }
 
     __slots__ = ("_e", "_vectors")
@@ -87,7 +88,7 @@ _SCALARS = {
     "temperature": ("env", "air", "temperature"),
     "pressure": ("env", "air", "pressure"),
     "speed_of_sound": ("env", "air", "speed_of_sound"), "step": ("step",),
-    "heat_load": ("heat_load",),
+    "heat_load": ("heat_load",), "mass": ("body", "mass"),
 }
 _VECTORS = {
     "position": ("state", "P"), "velocity": ("state", "V"),
@@ -98,6 +99,8 @@ _VECTORS = {
     "wind_ned": ("env", "air", "wind_ned"),
     "aero_force": ("env", "aero", "force"),
     "aero_moment": ("env", "aero", "moment"),
+    # the body here: [vehicle]'s, or the [mass] plugin's (docs/mass.md)
+    "inertia": ("body", "inertia"), "centre_of_mass": ("body", "cm"),
 }
 
 
