@@ -26,6 +26,7 @@ subdir('docs')
 subdir('bench')
 subdir('schedules')
 subdir('splitting')
+subdir('mass')      # suite mass: the mass plugins (ablation), the heat load
 subdir('study')
 subdir('mc')
 subdir('regress')

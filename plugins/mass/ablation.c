@@ -24,6 +24,8 @@
 #include "nutate/plugin.h"
 #include "nutate/rotation.h"
 
+#define SLUG (0.45359237 * 9.80665 / 0.3048) /* kg: lbf s^2/ft */
+
 typedef struct ablation {
 	nt_instance base;
 	double loss_per_heat;  /* A / H_abl: kg per J/m^2 */
@@ -87,8 +89,9 @@ static int read_params(const nt_host *host, const nt_config *cfg,
 	self->m0 = v->mass;
 	if (!(self->m_min < self->m0)) {
 		snprintf(err->msg, sizeof err->msg,
-			 "ablation: minimum_mass %g kg is not below [vehicle] "
-			 "mass %g kg", self->m_min, self->m0);
+			 "ablation: minimum_mass %g kg (%g slug) is not below "
+			 "[vehicle] mass %g kg (%g slug)", self->m_min,
+			 self->m_min / SLUG, self->m0, self->m0 / SLUG);
 		return NT_EINVAL;
 	}
 	double end[3][3] = { { d[0], p[0], p[1] },
