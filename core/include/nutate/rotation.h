@@ -21,10 +21,15 @@
  * evaluation). */
 static inline int nt_all_finite(const double *v, size_t n)
 {
-	double acc = 0;
-	for (size_t i = 0; i < n; i++)
+	double acc = 0, odd = 0; /* two sums: half the chain of adds */
+	size_t i = 0;
+	for (; i + 2 <= n; i += 2) {
 		acc += v[i] * 0.0;
-	return acc == 0;
+		odd += v[i + 1] * 0.0;
+	}
+	if (i < n)
+		acc += v[i] * 0.0;
+	return acc + odd == 0;
 }
 
 static inline double nt_dot3(const double a[3], const double b[3])

@@ -39,17 +39,23 @@ nt_formulation_slot *sim_active(const sim *s)
  * each value, twice at every step. */
 static int sum_finite(const double *v, size_t n, double sum)
 {
-	for (size_t i = 0; i < n; i++)
+	double odd = 0; /* two sums: half the chain of dependent adds */
+	size_t i = 0;
+	for (; i + 2 <= n; i += 2) {
 		sum += v[i];
-	return sum * 0 == 0;
+		odd += v[i + 1];
+	}
+	if (i < n)
+		sum += v[i];
+	return (sum + odd) * 0 == 0;
 }
 
 static int canonical_finite(const nt_canonical *c)
 {
-	double sum = 0;
-	for (int i = 0; i < 3; i++)
-		sum += c->P[i] + c->V[i] + c->omega[i];
-	return sum_finite(c->q, 4, sum);
+	double sum = c->P[0] + c->V[0] + c->omega[0];
+	double odd = c->P[1] + c->V[1] + c->omega[1];
+	sum += c->P[2] + c->V[2] + c->omega[2];
+	return sum_finite(c->q, 4, sum + odd);
 }
 
 int sim_unstable(sim *s, const char *why)
