@@ -58,7 +58,9 @@ static int eval(const nt_instance *base, const nt_mass_query *q,
 {
 	const steady_loss *self = (const steady_loss *)base;
 	(void)err;
-	memset(out, 0, sizeof *out); /* cm 0, every derivative 0 */
+	/* cm 0, every derivative 0, and spin_kept 0: the mass lost leaves
+	 * with the body's velocity where it was, taking its angular momentum */
+	memset(out, 0, sizeof *out);
 	double m = self->m0 - self->rate * q->t, dm = -self->rate;
 	if (m < self->floor)
 		m = self->floor, dm = 0;

@@ -15,7 +15,9 @@
  *
  * Every value is linear in Q above the floor, so its derivative with
  * respect to Q is its slope there and zero below; nothing depends on the
- * time by itself.  A heated area of 0 leaves the body of [vehicle] to
+ * time by itself.  The gas leaves with the surface's velocity (ejecta =
+ * surface: it takes its angular momentum away) or despun (it takes none,
+ * and the body keeps I omega).  A heated area of 0 leaves the body of [vehicle] to
  * the last bit. */
 #include <stdio.h>
 #include <stdlib.h>
@@ -32,7 +34,10 @@ typedef struct ablation {
 	double m0, m_min;      /* kg */
 	double i0[3][3], di[3][3]; /* kg m^2: I0, and I_end - I0 */
 	double cm_shift;       /* m, along body x at m_min */
+	double spin_kept;      /* nt_mass_eval.spin_kept: 0 or 1 (ejecta) */
 } ablation;
+
+static const char *const ejecta_choices[] = { "surface", "despun", NULL };
 
 static const nt_param params[] = {
 	{ .key = "heated_area", .type = NT_P_REAL, .unit = "ft^2",
@@ -66,6 +71,14 @@ static const nt_param params[] = {
 	  .doc = "move of the centre of mass along the body x axis (toward "
 		 "the nose: positive) at minimum_mass, from [vehicle]'s, "
 		 "where the aero moments are taken" },
+	{ .key = "ejecta", .type = NT_P_ENUM, .default_value = "surface",
+	  .choices = ejecta_choices,
+	  .doc = "what the ablated gas takes with it: surface (it leaves with "
+		 "the velocity of the surface, carrying its angular momentum "
+		 "away: I omega' = M - omega x I omega, the spin of a "
+		 "symmetric body stays) or despun (it leaves with no angular "
+		 "momentum about the centre of mass: the body keeps H = I "
+		 "omega and spins up as its inertia falls)" },
 	{ 0 },
 };
 
@@ -79,12 +92,14 @@ static int read_params(const nt_host *host, const nt_config *cfg,
 	    host->get_real(cfg, "minimum_mass", &self->m_min) ||
 	    host->get_vector(cfg, "end_inertia", d, 3) ||
 	    host->get_vector(cfg, "end_inertia_products", p, 3) ||
-	    host->get_real(cfg, "cm_shift", &self->cm_shift)) {
+	    host->get_real(cfg, "cm_shift", &self->cm_shift) ||
+	    !host->get_string(cfg, "ejecta")) {
 		snprintf(err->msg, sizeof err->msg,
 			 "ablation: cannot read its parameters");
 		return NT_EINVAL;
 	}
 	const nt_vehicle *v = host->vehicle;
+	self->spin_kept = strcmp(host->get_string(cfg, "ejecta"), "despun") == 0;
 	self->loss_per_heat = area / heat;
 	self->m0 = v->mass;
 	if (!(self->m_min < self->m0)) {
@@ -166,6 +181,7 @@ static int eval(const nt_instance *base, const nt_mass_query *q,
 	double span = self->m0 - self->m_min;
 	out->value.mass = m;
 	out->per_heat.mass = slope;
+	out->spin_kept = self->spin_kept;
 	props_at(self, (self->m0 - m) / span, &out->value, -slope / span,
 		 &out->per_heat);
 	return NT_OK;

@@ -5,7 +5,9 @@
 
 configs/ablation/CASE.ini (default steep-low and shallow-high), flown by
   the four formulations with RK4 at 1/16, 1/32 and 1/64 s (angular-
-  momentum, far more accurate, at 1/8, 1/16 and 1/32 s),
+  momentum, far more accurate, at 1/12, 1/24 and 1/48 s: from 1/8 s it
+  converges faster than its order on shallow-high, and by 1/32 s its
+  attitude is at the reference's floor on steep-low),
   free-rigid-body with strang at 1/4 to 1/32 s,
   free-rigid-body with yoshida at 1/10, 1/20 and 1/40 s,
 against a dop853 reference on the config's formulation (rtol 1e-13, atol
@@ -52,7 +54,7 @@ WITHIN = 10
 METHODS = [  # formulation, integrator, order, steps per second, first pair
     ("quaternion", "rk4", 4, [16, 32, 64], 1),
     ("quaternion-rate", "rk4", 4, [16, 32, 64], 1),
-    ("angular-momentum", "rk4", 4, [8, 16, 32], 0),
+    ("angular-momentum", "rk4", 4, [12, 24, 48], 0),
     ("free-rigid-body", "rk4", 4, [16, 32, 64], 1),
     ("free-rigid-body", "strang", 2, [4, 8, 16, 32], 0),
     ("free-rigid-body", "yoshida", 4, [10, 20, 40], 0),

@@ -5,7 +5,8 @@
 
 tests/mass/torque-free.ini: no aerodynamic force or moment, heating from
 the atmosphere, inertia 8 64 64 slug*ft^2 moving toward 6 50 50 (Ixx
-falls by 15 %), coning.  With no moment the inertial angular momentum
+falls by 15 %), coning, the ablated gas despun (ejecta = despun: it takes
+no angular momentum away).  With no moment the inertial angular momentum
 H = T(q)^T I(t) omega is constant, and since Iyy = Izz the axial
 component in body axes is too (Euler's equation: d(Ixx w1)/dt =
 (Iyy - Izz) w2 w3 = 0), so omega1(t) = Ixx(0) omega1(0) / Ixx(t).  The
@@ -23,6 +24,12 @@ each either at rounding (1e-12 relative, 1e-10 rad), or falling at the
 method's order (4, 2, 4) as the step halves.  Also the H1 column is
 Ixx omega1 of the row.  Then H alone for a body whose end inertia has
 products (its axes leave the principal ones as it ablates).
+
+Then the gas leaving with the surface's velocity (ejecta = surface): it
+takes I' omega of angular momentum away, so Ixx omega1' = 0 and
+It omega_t' = -(Ixx - It) omega1 (omega_t rotated): the spin omega1 and
+the transverse rate |omega_t| stay (at rounding, or falling at the
+method's order), while |H| falls with the inertia.
 """
 import os
 import sys
@@ -189,6 +196,30 @@ for formulation, integrator, p, per_s in METHODS:
     o = metric(name + " H", [1 / s for s in per_s], errs, p, REL_FLOOR)
     products.append((name, per_s, errs, o))
 
+# The gas leaving with the surface's velocity: the rates stay.
+surface = []
+for formulation, integrator, p, per_s in METHODS:
+    name = "%s/%s, ejecta surface" % (formulation, integrator)
+    per_s = per_s[-3:] if integrator == "rk4" else per_s[1:]
+    e_spin, e_perp = [], []
+    for s in per_s:
+        d, _ = nt.run(config, [
+            "formulation.main.plugin=" + formulation,
+            "simulation.integrator=" + integrator, "policy.step=1/%d s" % s,
+            "mass.ejecta=surface"], columns=COLS, every_step=True)
+        w_t = np.hypot(d["omega2"], d["omega3"])
+        e_spin.append(np.max(np.abs(d["omega1"] / d["omega1"][0] - 1)))
+        e_perp.append(np.max(np.abs(w_t / w_t[0] - 1)))
+        h = np.linalg.norm(body_momentum(d), axis=1)
+        print("  %s h = 1/%-3d spin %.3e  transverse %.3e  |H| %.4f of "
+              "its start" % (name, s, e_spin[-1], e_perp[-1], h[-1] / h[0]))
+        check(h[-1] < 0.95 * h[0], "  %s: |H| falls with the inertia" % name)
+    o_s = metric(name + " spin", [1 / s for s in per_s], e_spin, p,
+                 REL_FLOOR)
+    o_t = metric(name + " transverse", [1 / s for s in per_s], e_perp, p,
+                 REL_FLOOR)
+    surface.append((name, per_s, e_spin, e_perp, o_s, o_t))
+
 print("\nsummary (largest error over the flight; observed orders by halving)")
 for name, per_s, e_h, e_spin, e_phase, o_h, o_s, o_p in summary:
     def fmt(o):
@@ -202,4 +233,10 @@ for name, per_s, e_h, o_h in products:
     print("  %-40s h 1/%d..1/%d  H %.1e..%.1e [%s]" % (
         name, per_s[0], per_s[-1], e_h[0], e_h[-1],
         "rounding" if o_h is None else " ".join("%.2f" % x for x in o_h)))
+for name, per_s, e_s, e_t, o_s, o_t in surface:
+    def fmt(o):
+        return "rounding" if o is None else " ".join("%.2f" % x for x in o)
+    print("  %-40s h 1/%d..1/%d  spin %.1e..%.1e [%s]  transverse "
+          "%.1e..%.1e [%s]" % (name, per_s[0], per_s[-1], e_s[0], e_s[-1],
+                               fmt(o_s), e_t[0], e_t[-1], fmt(o_t)))
 finish("torque-free body with a varying inertia")

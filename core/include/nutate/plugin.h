@@ -156,15 +156,17 @@ typedef struct nt_canonical {
 
 /* Time derivatives of the canonical state, computed by the core from the
  * forces and moments it assembled: P' = V, V' = g + T^T F/m,
- * H' = M - omega x H (body axes, H = I omega),
+ * H' = M - omega x H (body axes, H = I omega; M the moment member below),
  * omega' = I^-1 (H' - I' omega) (I' = 0 for a constant body),
  * q' = Q(q) omega / 2. */
 typedef struct nt_canonical_rates {
 	double P[3], V[3], q[4], omega[3], H[3];
-	/* ABI 1.6 (host->abi_minor >= 6): the moment M about the centre of
-	 * mass, body axes (N m), so that H' + omega x H needs no inertia.
-	 * With a varying inertia I(t): H' = M - omega x H still, and
-	 * omega' = I^-1 (H' - I' omega). */
+	/* ABI 1.6 (host->abi_minor >= 6): the moment M on the body about
+	 * the centre of mass, body axes (N m), so that H' + omega x H needs
+	 * no inertia.  With a varying inertia I(t), M holds the angular
+	 * momentum the mass lost takes away, (1 - spin_kept) I' omega
+	 * (nt_mass_eval), beside the aerodynamic moment: H' = M - omega x H
+	 * still, and omega' = I^-1 (H' - I' omega). */
 	double moment[3];
 } nt_canonical_rates;
 
@@ -538,6 +540,14 @@ typedef struct nt_mass_eval {
 	nt_mass_props per_second; /* partial derivatives with respect to t */
 	nt_mass_props per_heat;   /* ... with respect to the heat load,
 				     per J/m^2 */
+	/* What the mass lost takes with it.  0: it leaves with the velocity
+	 * of the body where it was (a gas leaving an ablating surface), and
+	 * carries away its angular momentum, -I' omega: then
+	 * I omega' = M - omega x I omega, and the spin of a symmetric body
+	 * stays.  1: it leaves with no angular momentum about the centre of
+	 * mass, the body keeps H = I omega (d(I omega)/dt = M) and spins up
+	 * as its inertia falls.  Between: that share of it stays. */
+	double spin_kept;
 } nt_mass_eval;
 
 typedef struct nt_mass_ops {
@@ -552,7 +562,7 @@ typedef struct nt_mass_ops {
 
 /* eval() returns [vehicle]'s properties (host->vehicle) at every query,
  * with zero derivatives: the core then never calls it and flies the
- * constant body ([mass] plugin = constant). */
+ * constant body ([mass] plugin = constant-mass). */
 #define NT_MASS_CONSTANT (1u << 0)
 /* eval() reads the heat load: the run needs [vehicle] nose_radius. */
 #define NT_MASS_USES_HEAT (1u << 1)

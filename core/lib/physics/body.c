@@ -22,10 +22,12 @@ static int body_of(const nt_physics *ph, const nt_mass_eval *out,
 {
 	const char *name = ph->mass->desc->name;
 	if (!props_finite(&out->value) || !props_finite(&out->per_second) ||
-	    !props_finite(&out->per_heat))
+	    !props_finite(&out->per_heat) || !(out->spin_kept >= 0) ||
+	    !(out->spin_kept <= 1))
 		return nt_err_set(err, "mass plugin '%s' returned a non-finite "
-				  "value or derivative at t = %.6f s, heat "
-				  "load %g J/m^2", name, t, heat_load),
+				  "value or derivative, or a spin_kept outside "
+				  "0 to 1, at t = %.6f s, heat load %g J/m^2",
+				  name, t, heat_load),
 		       NT_ERANGE;
 	if (!(out->value.mass > 0))
 		return nt_err_set(err, "mass plugin '%s' returned a mass of %g "

@@ -301,25 +301,27 @@ int nt_environment_aero(const nt_physics *ph, double t, const nt_canonical *c,
 	return rc;
 }
 
-/* The aero moment about b's centre of mass, from the one about the
- * reference point: M - cm x F (body axes). */
-static void moment_about_cm(const nt_body *b, const nt_aero_loads *loads,
-			    double m[3])
+/* The moment on a varying body b (body axes): the aero moment moved from
+ * the reference point to b's centre of mass, M - cm x F, and the angular
+ * momentum the mass lost takes away, (1 - spin_kept) I' omega (see
+ * nt_mass_eval); and I' omega into iw. */
+static void body_moment(const nt_body *b, const nt_aero_loads *loads,
+			double heating, const double w[3], double m[3],
+			double iw[3])
 {
-	double cxf[3];
+	double cxf[3], rate[3][3];
 	nt_cross3(b->v.cm, loads->force, cxf);
+	nt_body_inertia_rate(b, heating, rate);
+	nt_mat_vec(NT_CMAT(rate), w, iw);
 	for (int i = 0; i < 3; i++)
-		m[i] = loads->moment[i] - cxf[i];
+		m[i] = loads->moment[i] - cxf[i] + (1 - b->d.spin_kept) * iw[i];
 }
 
-/* omega' = I^-1 (H' - I' omega): the body rates' share of H' that the
- * inertia's change takes (zero for a constant body). */
-static void body_rates(const nt_body *b, double heating,
-		       const nt_canonical *c, nt_canonical_rates *r)
+/* omega' = I^-1 (H' - I' omega): what of H' the inertia's change takes. */
+static void body_rates(const nt_body *b, const double iw[3],
+		       nt_canonical_rates *r)
 {
-	double rate[3][3], iw[3], dh[3];
-	nt_body_inertia_rate(b, heating, rate);
-	nt_mat_vec(NT_CMAT(rate), c->omega, iw);
+	double dh[3];
 	for (int i = 0; i < 3; i++)
 		dh[i] = r->H[i] - iw[i];
 	nt_mat_vec(NT_CMAT(b->v.inertia_inv), dh, r->omega);
@@ -346,8 +348,9 @@ int nt_rates_eval(const nt_physics *ph, double t, const nt_canonical *c,
 						  env->air.density,
 						  env->air_speed, s->nose_radius)
 			       : 0;
+	double iw[3] = { 0, 0, 0 }; /* I' omega */
 	if (b)
-		moment_about_cm(b, &loads, r->moment);
+		body_moment(b, &loads, env->heating, c->omega, r->moment, iw);
 	else
 		memcpy(r->moment, loads.moment, sizeof r->moment);
 	double g[3], f_inertial[3], h[3], wxh[3];
@@ -361,7 +364,7 @@ int nt_rates_eval(const nt_physics *ph, double t, const nt_canonical *c,
 		r->H[i] = r->moment[i] - wxh[i];
 	}
 	if (b)
-		body_rates(b, env->heating, c, r);
+		body_rates(b, iw, r);
 	else
 		nt_mat_vec(NT_CMAT(v->inertia_inv), r->H, r->omega);
 	nt_quat_Q_mul(c->q, c->omega, r->q);
