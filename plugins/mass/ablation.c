@@ -19,6 +19,7 @@
  * surface: it takes its angular momentum away) or despun (it takes none,
  * and the body keeps I omega).  A heated area of 0 leaves the body of [vehicle] to
  * the last bit. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -152,6 +153,28 @@ static void destroy(nt_instance *self)
 	free(self);
 }
 
+/* The heat load (J/m^2) at which the shield is gone; infinite when
+ * nothing ablates. */
+static double heat_when_gone(const ablation *self)
+{
+	return self->loss_per_heat > 0
+		       ? (self->m0 - self->m_min) / self->loss_per_heat
+		       : INFINITY;
+}
+
+/* The kink where the mass reaches minimum_mass, as a guard on the heat
+ * load: the core locates it, and no step straddles it. */
+static size_t guards(const nt_instance *base, nt_guard *out, size_t max)
+{
+	const ablation *self = (const ablation *)base;
+	double q = heat_when_gone(self);
+	if (!isfinite(q))
+		return 0;
+	if (max >= 1)
+		out[0] = (nt_guard){ NT_Q_HEAT_LOAD, q, "shield-gone" };
+	return 1;
+}
+
 /* The properties at fraction ablated f, and their slopes per J/m^2 at
  * df the slope of f. */
 static void props_at(const ablation *self, double f, nt_mass_props *v,
@@ -174,7 +197,10 @@ static int eval(const nt_instance *base, const nt_mass_query *q,
 	memset(out, 0, sizeof *out);
 	double m = self->m0 - self->loss_per_heat * q->heat_load;
 	double slope = -self->loss_per_heat; /* dm/dQ */
-	if (!(m > self->m_min)) { /* the shield is gone */
+	/* past the guard, by its side, so that every stage of a step sees
+	 * one regime (no guard: nothing ablates, or a host without sides) */
+	int guarded = q->side && isfinite(heat_when_gone(self));
+	if (guarded ? q->side[0] > 0 : !(m > self->m_min)) {
 		m = self->m_min;
 		slope = 0;
 	}
@@ -207,6 +233,7 @@ static const nt_plugin_desc desc = {
 	.params = params,
 	.create = create,
 	.destroy = destroy,
+	.guards = guards,
 	.ops = &ops,
 };
 

@@ -160,9 +160,21 @@ print("steep-low: RK4's heat load and Simpson's rule 1/16 s -> 1/32 s: "
 
 # The minimum mass reached.
 big = 100.0
-d, _ = nt.run(config, ["mass.cm_shift=%r ft" % CM_SHIFT_FT,
-                       "mass.heated_area=%r ft^2" % big], columns=COLS,
-              every_step=True)
+d, out = nt.run(config, ["mass.cm_shift=%r ft" % CM_SHIFT_FT,
+                         "mass.heated_area=%r ft^2" % big], columns=COLS +
+                ["event_name"], every_step=True)
+# The plugin's guard: the event shield-gone is located where the heat load
+# is the one that leaves minimum_mass, so that no step straddles the kink.
+q_gone = (M0 - M_MIN) * H_ABL / (big * FT * FT)
+rows = [i for i, n in enumerate(d["event_name"]) if n == "shield-gone"]
+check(len(rows) == 1, "minimum mass: one shield-gone event row")
+if rows:
+    q_ev = d["heat_load"][rows[0]]
+    check(abs(q_ev - q_gone) <= 1e-9 * q_gone, "minimum mass: the event at "
+          "heat load %.9e J/m^2, the floor's %.9e" % (q_ev, q_gone))
+    with open(os.path.join(out, "summary.ini")) as f:
+        check("[event.shield-gone]" in f.read(), "minimum mass: summary.ini "
+              "lists the event")
 free = M0 - big * FT * FT * d["heat_load"] / H_ABL
 gone = np.nonzero(free <= M_MIN)[0]
 check(len(gone) > 10, "minimum mass: %d rows past it" % len(gone))

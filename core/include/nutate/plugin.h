@@ -179,6 +179,7 @@ typedef enum nt_quantity {
 	NT_Q_SPEED = 3,            /* m/s, inertial */
 	NT_Q_DYNAMIC_PRESSURE = 4, /* Pa, air-relative */
 	NT_Q_MACH = 5,             /* needs an atmosphere giving a speed of sound */
+	NT_Q_HEAT_LOAD = 6,        /* J/m^2 (ABI 1.6), needs [vehicle] nose_radius */
 } nt_quantity;
 
 /* A guard g = quantity - threshold.  The core locates every sign change of
@@ -527,6 +528,8 @@ typedef struct nt_aero_ops {
 typedef struct nt_mass_query {
 	double t;         /* s */
 	double heat_load; /* J/m^2 since the start: the integral of q */
+	const int *side;  /* one per guard this plugin declared (a kink in
+			     its properties: a floor, a burnout) */
 } nt_mass_query;
 
 typedef struct nt_mass_props {

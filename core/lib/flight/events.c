@@ -49,9 +49,11 @@ int sim_environment(sim *s, double t, const double *y, nt_canonical *c,
 {
 	nt_body b;
 	int rc = sim_to_canonical(s, t, y, c, &b);
-	return rc ? rc
-		  : nt_environment_guards(&s->ph, t, c, s->guard_needs, env,
-					  &s->err);
+	if (rc == 0)
+		rc = nt_environment_guards(&s->ph, t, c, s->guard_needs, env,
+					   &s->err);
+	env->heat_load = sim_heat_load(s, y);
+	return rc;
 }
 
 /* The whole environment of state y, for trajectory rows and messages. */
@@ -62,7 +64,10 @@ int sim_full_environment(sim *s, double t, const double *y,
 	nt_body b;
 	int rc = sim_to_canonical(s, t, y, c, &b);
 	*body = s->body_varies && rc == 0 ? b.v : s->m->settings.vehicle;
-	return rc ? rc : nt_environment_eval(&s->ph, t, c, env, &s->err);
+	if (rc == 0)
+		rc = nt_environment_eval(&s->ph, t, c, env, &s->err);
+	env->heat_load = sim_heat_load(s, y);
+	return rc;
 }
 
 int sim_guard_value(sim *s, const nt_guard *g, double t,
@@ -204,6 +209,7 @@ static int crossings(sim *s, double h, const nt_canonical *c_new,
 	nt_environment env;
 	int rc = nt_environment_guards(&s->ph, s->t + h, c_new, s->guard_needs,
 				       &env, &s->err);
+	env.heat_load = sim_heat_load(s, s->y_new);
 	*any = 0;
 	for (int o = 0; rc == 0 && o < ALL_OWNERS; o++)
 		for (size_t i = 0; rc == 0 && i < s->n_guards[o]; i++) {
@@ -233,6 +239,7 @@ static int earliest(sim *s, double *h, const nt_canonical *c_end,
 	if (rc == 0)
 		rc = nt_environment_guards(&s->ph, s->t + *h, &c1,
 					   s->guard_needs, &e1, &s->err);
+	e1.heat_load = sim_heat_load(s, s->y_new);
 	for (int o = 0; rc == 0 && o < ALL_OWNERS; o++)
 		for (size_t i = 0; rc == 0 && i < s->n_guards[o]; i++) {
 			const nt_guard *g = &s->guards[o][i];
@@ -311,6 +318,7 @@ int sim_initial_sides(sim *s, const nt_canonical *c)
 {
 	nt_environment env;
 	int rc = nt_environment_eval(&s->ph, 0, c, &env, &s->err);
+	env.heat_load = 0; /* the flight starts cold */
 	for (int o = 0; rc == 0 && o < ALL_OWNERS; o++)
 		for (size_t i = 0; rc == 0 && i < s->n_guards[o]; i++) {
 			double v = 0;

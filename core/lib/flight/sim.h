@@ -88,6 +88,8 @@ static inline size_t sim_dim(const sim *s)
  * with a varying body, b is the body there (else untouched). */
 int sim_to_canonical(sim *s, double t, const double *y, nt_canonical *c,
 		     nt_body *b);
+/* The heat load of state y (J/m^2; 0 when the flight integrates none). */
+double sim_heat_load(const sim *s, const double *y);
 /* b when the body varies, else NULL (nt_rates_eval's constant body). */
 const nt_body *sim_body(const sim *s, const nt_body *b);
 /* One step of *h from (t, y), halving *h after recoverable errors. */

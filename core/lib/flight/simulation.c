@@ -69,9 +69,8 @@ const nt_body *sim_body(const sim *s, const nt_body *b)
 	return s->body_varies ? b : NULL;
 }
 
-/* The heat load of state y (J/m^2): the core's state after the
- * formulation's, when it integrates one. */
-static double heat_load_of(const sim *s, const double *y)
+/* The core's state after the formulation's, when it integrates one. */
+double sim_heat_load(const sim *s, const double *y)
 {
 	return s->n_aux ? y[sim_active(s)->dim] : 0;
 }
@@ -79,7 +78,7 @@ static double heat_load_of(const sim *s, const double *y)
 /* The body of a varying-mass run at (t, y), into b. */
 static int body_at(sim *s, double t, const double *y, nt_body *b)
 {
-	int rc = nt_body_eval(&s->ph, t, heat_load_of(s, y), b, &s->err);
+	int rc = nt_body_eval(&s->ph, t, sim_heat_load(s, y), b, &s->err);
 	return rc == NT_ERANGE ? NT_UNSTABLE : rc;
 }
 
@@ -401,7 +400,7 @@ int sim_record(sim *s, const double *y, nt_event_record *ev,
 {
 	nt_environment env;
 	*ev = (nt_event_record){ .t = s->t, .step = s->h,
-				 .heat_load = heat_load_of(s, y) };
+				 .heat_load = sim_heat_load(s, y) };
 	nt_text_copy(ev->name, sizeof ev->name, name ? name : "");
 	nt_text_copy(ev->formulation, sizeof ev->formulation,
 		     sim_active(s)->name);
@@ -429,7 +428,7 @@ int sim_emit_row(sim *s, const nt_event_record *ev)
  * states (the heat load) carried over. */
 static int enter(sim *s, int index, const nt_canonical *c)
 {
-	double heat = s->started ? heat_load_of(s, s->y) : 0;
+	double heat = s->started ? sim_heat_load(s, s->y) : 0;
 	nt_body b;
 	s->active = index;
 	nt_formulation_slot *f = sim_active(s);
@@ -672,6 +671,7 @@ static int setup_physics(sim *s)
 		.aero_side = s->side[NT_OWNER_AERO],
 		.aero_no_angles = NT_AERO_IS_NO_ANGLES(
 			(const nt_aero_ops *)m->aero.plugin->desc->ops),
+		.mass_side = s->side[NT_OWNER_MASS],
 	};
 	const nt_mass_ops *mass = m->mass.plugin ? m->mass.plugin->desc->ops
 						 : NULL;
@@ -793,17 +793,41 @@ int nt_simulate(nt_model *m, const nt_observer *obs,
 	return res->status == NT_RUN_COMPLETED ? 0 : 1;
 }
 
-/* Guards on Mach need a speed of sound where the flight starts. */
-static int check_mach_guards(sim *s)
+static const char *const owner_sections[NT_OWNERS] = { "atmosphere", "aero",
+							"policy", "mass" };
+
+/* The plugin of guard owner o. */
+static const char *owner_plugin(const nt_model *m, int o)
 {
-	static const char *const owners[] = { "atmosphere", "aero", "policy" };
-	const nt_guard *g = NULL;
+	const nt_slot *slot = o == NT_OWNER_ATMOSPHERE ? &m->atmosphere
+			    : o == NT_OWNER_AERO       ? &m->aero
+			    : o == NT_OWNER_POLICY     ? &m->policy
+						       : &m->mass;
+	return slot->plugin->desc->name;
+}
+
+/* The first guard on quantity q, and its owner; NULL when none. */
+static const nt_guard *guard_on(const sim *s, nt_quantity q, int *owner)
+{
+	for (int o = 0; o < NT_OWNERS; o++)
+		for (size_t i = 0; i < s->n_guards[o]; i++)
+			if (s->guards[o][i].quantity == q)
+				return *owner = o, &s->guards[o][i];
+	return NULL;
+}
+
+/* Guards on Mach need a speed of sound where the flight starts, guards
+ * on the heat load a nose radius. */
+static int check_guard_quantities(sim *s)
+{
 	int owner = 0;
-	for (int o = 0; !g && o < NT_OWNERS; o++)
-		for (size_t i = 0; !g && i < s->n_guards[o]; i++)
-			if (s->guards[o][i].quantity == NT_Q_MACH)
-				g = &s->guards[o][i], owner = o;
-	if (!g)
+	const nt_guard *g = guard_on(s, NT_Q_HEAT_LOAD, &owner);
+	if (g && !(s->m->settings.nose_radius > 0))
+		return nt_err_set(&s->err, "[%s] plugin '%s' declares guard '%s' "
+				  "on the heat load: give [vehicle] nose_radius",
+				  owner_sections[owner],
+				  owner_plugin(s->m, owner), g->name);
+	if (!(g = guard_on(s, NT_Q_MACH, &owner)))
 		return 0;
 	nt_canonical c;
 	nt_environment env;
@@ -814,11 +838,7 @@ static int check_mach_guards(sim *s)
 	return nt_err_set(&s->err, "[%s] plugin '%s' declares guard '%s' on "
 			  "the Mach number, but atmosphere plugin '%s' gives no "
 			  "speed of sound (0 at the start, altitude %.1f m)",
-			  owners[owner],
-			  owner == NT_OWNER_ATMOSPHERE
-				  ? s->m->atmosphere.plugin->desc->name
-			  : owner == NT_OWNER_AERO ? s->m->aero.plugin->desc->name
-						   : s->m->policy.plugin->desc->name,
+			  owner_sections[owner], owner_plugin(s->m, owner),
 			  g->name, s->m->atmosphere.plugin->desc->name,
 			  env.altitude);
 }
@@ -894,7 +914,7 @@ int nt_simulate_check(nt_model *m, nt_err *err)
 	if (rc == 0)
 		rc = check_body(s, &s->err);
 	if (rc == 0)
-		rc = check_mach_guards(s);
+		rc = check_guard_quantities(s);
 	if (rc == 0)
 		rc = sim_initial_sides(s, &c0);
 	const nt_policy_ops *ops = m->policy.plugin->desc->ops;

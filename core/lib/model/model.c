@@ -16,8 +16,8 @@
 /* "[event." + name + ".NN]" of the summary within inih's 49 characters */
 #define NT_GUARD_NAME_MAX 40
 
-/* The plugin sections besides [formulation.NAME]: the first NT_OWNERS
- * are the guard owners' (nt_model's owner order), then [mass]. */
+/* The plugin sections besides [formulation.NAME], in the guard owners'
+ * order (NT_OWNER_*). */
 static const char *const plugin_sections[] = { "atmosphere", "aero",
 					       "policy", "mass" };
 #define N_PLUGIN_SECTIONS (sizeof plugin_sections / sizeof *plugin_sections)
@@ -456,7 +456,7 @@ static int name_char(unsigned char c)
  * name: an [event.NAME] section of the summary and a trajectory cell. */
 static const char *guard_problem(const nt_guard *g, char *buf, size_t len)
 {
-	if (g->quantity < NT_Q_TIME || g->quantity > NT_Q_MACH)
+	if (g->quantity < NT_Q_TIME || g->quantity > NT_Q_HEAT_LOAD)
 		return snprintf(buf, len, "has unknown quantity %d (expected an "
 				"NT_Q_* of nutate/plugin.h)", (int)g->quantity),
 		       buf;
@@ -623,6 +623,8 @@ static int create_plugins(nt_model *m, nt_err *err)
 		rc = model_collect_guards(m, NT_OWNER_AERO, &m->aero, err);
 	if (rc == 0)
 		rc = model_collect_guards(m, NT_OWNER_POLICY, &m->policy, err);
+	if (rc == 0 && m->mass.plugin)
+		rc = model_collect_guards(m, NT_OWNER_MASS, &m->mass, err);
 	if (rc == 0)
 		rc = nt_simulate_check(m, err);
 	return rc;

@@ -32,7 +32,7 @@ typedef struct nt_formulation_slot {
 
 /* Who declared a guard; each owner has its own side array. */
 enum { NT_OWNER_ATMOSPHERE = 0, NT_OWNER_AERO = 1, NT_OWNER_POLICY = 2,
-       NT_OWNERS = 3 };
+       NT_OWNER_MASS = 3, NT_OWNERS = 4 };
 
 typedef struct nt_guard_set {
 	nt_guard *guards;

@@ -30,7 +30,7 @@ nt_slot *nt_model_find_slot(nt_model *m, const char *section, int *owner)
 	if (strcmp(section, "policy") == 0)
 		return *owner = NT_OWNER_POLICY, &m->policy;
 	if (strcmp(section, "mass") == 0)
-		return m->mass.plugin ? &m->mass : NULL;
+		return m->mass.plugin ? (*owner = NT_OWNER_MASS, &m->mass) : NULL;
 	const size_t plen = strlen(FORMULATION_PREFIX);
 	if (strncmp(section, FORMULATION_PREFIX, plen) != 0)
 		return NULL;
@@ -52,7 +52,7 @@ static nt_slot *slot_at(nt_model *m, size_t i, int *owner)
 	if (i == 2 + m->n_forms)
 		return *owner = NT_OWNER_POLICY, &m->policy;
 	if (i == 3 + m->n_forms && m->mass.plugin)
-		return &m->mass;
+		return *owner = NT_OWNER_MASS, &m->mass;
 	return NULL;
 }
 

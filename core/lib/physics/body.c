@@ -51,7 +51,7 @@ static int body_of(const nt_physics *ph, const nt_mass_eval *out,
 int nt_body_eval(const nt_physics *ph, double t, double heat_load,
 		 nt_body *b, nt_err *err)
 {
-	nt_mass_query q = { t, heat_load };
+	nt_mass_query q = { t, heat_load, ph->mass_side };
 	nt_mass_eval out = { 0 };
 	int rc = ph->mass_ops->eval(ph->mass, &q, &out, err);
 	if (rc) {

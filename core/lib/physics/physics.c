@@ -390,6 +390,7 @@ int nt_quantity_value(nt_quantity q, double t, const nt_environment *env,
 	case NT_Q_ALTITUDE: *out = env->altitude; return 0;
 	case NT_Q_SPEED: *out = env->speed; return 0;
 	case NT_Q_DYNAMIC_PRESSURE: *out = env->dynamic_pressure; return 0;
+	case NT_Q_HEAT_LOAD: *out = env->heat_load; return 0;
 	case NT_Q_MACH:
 		if (env->air.speed_of_sound > 0) {
 			*out = env->mach;

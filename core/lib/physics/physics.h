@@ -27,6 +27,7 @@ typedef struct nt_physics {
 	 * constant body of [vehicle] (no [mass], or NT_MASS_CONSTANT). */
 	const nt_instance *mass;
 	const nt_mass_ops *mass_ops;
+	const int *mass_side;
 } nt_physics;
 
 /* The body at one evaluation when a [mass] plugin makes it vary
@@ -74,6 +75,9 @@ typedef struct nt_environment {
 	/* The stagnation-point heating rate (W/m^2; 0 without [vehicle]
 	 * nose_radius): filled by nt_rates_eval. */
 	double heating;
+	/* The heat load of the state (J/m^2), which the flight integrates:
+	 * set by the flight for the guards that read it. */
+	double heat_load;
 } nt_environment;
 
 /* The public part of env (nutate.h), for event records. */
