@@ -23,6 +23,8 @@
 typedef struct units {
 	const char *length, *speed, *pressure, *momentum;
 	double length_f, speed_f, pressure_f, momentum_f; /* SI per unit */
+	int imperial;
+	int body; /* a [mass] plugin flies: each state says its body */
 } units;
 
 static units units_of(int imperial)
@@ -34,7 +36,8 @@ static units units_of(int imperial)
 			nt_out_column_scale(NT_COL_LENGTH, imperial),
 			nt_out_column_scale(NT_COL_SPEED, imperial),
 			nt_out_column_scale(NT_COL_PRESSURE, imperial),
-			nt_out_column_scale(NT_COL_MOMENTUM, imperial) };
+			nt_out_column_scale(NT_COL_MOMENTUM, imperial),
+			imperial, 0 };
 }
 
 /* ---- a row: text appended to a line, written with one fwrite ----
@@ -454,6 +457,21 @@ static void vector_line(FILE *f, const char *key, const double *v, size_t n,
 	fprintf(f, "%s%s\n", *unit ? " " : "", unit);
 }
 
+/* The body of a state whose mass properties vary: its mass, moments of
+ * inertia and centre of mass along body x. */
+static void body_lines(FILE *f, const nt_vehicle *b, units u)
+{
+	const char *mass = u.imperial ? "slug" : "kg";
+	const char *inertia = u.imperial ? "slug*ft^2" : "kg*m^2";
+	double m = b->mass, d[3];
+	nt_unit_from_si(mass, b->mass, &m);
+	for (int i = 0; i < 3; i++)
+		nt_unit_from_si(inertia, b->inertia[i][i], &d[i]);
+	fprintf(f, "mass = %.12g %s\n", m, mass);
+	vector_line(f, "inertia", d, 3, 1, inertia);
+	fprintf(f, "cm_x = %.12g %s\n", b->cm[0] / u.length_f, u.length);
+}
+
 static void state_section(FILE *f, const char *section,
 			  const nt_event_record *r, units u)
 {
@@ -483,6 +501,8 @@ static void state_section(FILE *f, const char *section,
 	vector_line(f, "body_rates", r->state.omega, 3, 1, "rad/s");
 	nt_ini_line(f, "formulation", r->formulation);
 	fprintf(f, "step = %.12g s\n", r->step);
+	if (u.body)
+		body_lines(f, &r->body, u);
 }
 
 /* Event sections are [event.NAME], [event.NAME.2], ... */
@@ -529,6 +549,7 @@ static void write_summary(FILE *f, const nt_result *res, const char *config,
 			  const char *provenance, const nt_output *out)
 {
 	units u = units_of(out->imperial);
+	u.body = out->model && out->model->mass.plugin;
 	fprintf(f, "; nutate run summary\n[run]\n");
 	fprintf(f, "status = %s\n", nt_run_status_name(res->status));
 	if (res->message[0])
