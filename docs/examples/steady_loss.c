@@ -4,6 +4,7 @@
  *     m(t) = max(m0 - rate t, floor),   I(t) = I0 m(t) / m0
  * m0 and I0 are [vehicle]'s.  It reads the time alone, not the heat
  * load, so it needs no nose radius. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -18,11 +19,11 @@ typedef struct steady_loss {
 
 static const nt_param params[] = {
 	{ .key = "rate", .type = NT_P_REAL, .unit = "slug/s",
-	  .flags = NT_P_REQUIRED | NT_P_RANGE, .min = 0, .max = 1e6,
+	  .flags = NT_P_REQUIRED | NT_P_RANGE, .min = 0, .max = INFINITY,
 	  .doc = "mass shed per second" },
 	{ .key = "floor", .type = NT_P_REAL, .unit = "slug",
 	  .flags = NT_P_REQUIRED | NT_P_RANGE | NT_P_MIN_EXCLUSIVE, .min = 0,
-	  .max = 1e12, .doc = "the mass below which nothing more is shed" },
+	  .max = INFINITY, .doc = "the mass below which nothing more is shed" },
 	{ 0 },
 };
 

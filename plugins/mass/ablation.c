@@ -42,23 +42,23 @@ static const char *const ejecta_choices[] = { "surface", "despun", NULL };
 
 static const nt_param params[] = {
 	{ .key = "heated_area", .type = NT_P_REAL, .unit = "ft^2",
-	  .flags = NT_P_REQUIRED | NT_P_RANGE, .min = 0, .max = 1e6,
+	  .flags = NT_P_REQUIRED | NT_P_RANGE, .min = 0, .max = INFINITY,
 	  .doc = "area A whose heating ablates the shield: mass is lost at A "
 		 "q / heat_of_ablation, q the stagnation-point heating rate "
 		 "(0: no ablation)" },
 	{ .key = "heat_of_ablation", .type = NT_P_REAL, .unit = "BTU/lbm",
 	  .flags = NT_P_REQUIRED | NT_P_RANGE | NT_P_MIN_EXCLUSIVE, .min = 0,
-	  .max = 1e12,
+	  .max = INFINITY,
 	  .doc = "effective heat of ablation: the heat that removes a unit "
 		 "of shield mass" },
 	{ .key = "minimum_mass", .type = NT_P_REAL, .unit = "slug",
 	  .flags = NT_P_REQUIRED | NT_P_RANGE | NT_P_MIN_EXCLUSIVE, .min = 0,
-	  .max = 1e12,
+	  .max = INFINITY,
 	  .doc = "the mass when the shield is gone (below [vehicle] mass): "
 		 "ablation stops there" },
 	{ .key = "end_inertia", .type = NT_P_VECTOR, .unit = "slug*ft^2",
 	  .count = 3, .flags = NT_P_REQUIRED | NT_P_RANGE | NT_P_MIN_EXCLUSIVE,
-	  .min = 0, .max = 1e12,
+	  .min = 0, .max = INFINITY,
 	  .doc = "moments of inertia Ixx Iyy Izz at minimum_mass, about the "
 		 "centre of mass then; between, the inertia moves with the "
 		 "mass from [vehicle]'s" },
@@ -67,8 +67,7 @@ static const nt_param params[] = {
 	  .default_value = "0 0 0 slug*ft^2",
 	  .doc = "products of inertia Ixy Ixz Iyz at minimum_mass" },
 	{ .key = "cm_shift", .type = NT_P_REAL, .unit = "ft",
-	  .default_value = "0 ft", .flags = NT_P_RANGE, .min = -1e3,
-	  .max = 1e3,
+	  .default_value = "0 ft",
 	  .doc = "move of the centre of mass along the body x axis (toward "
 		 "the nose: positive) at minimum_mass, from [vehicle]'s, "
 		 "where the aero moments are taken" },
