@@ -175,6 +175,12 @@ coning_mean() {
 	}
 	END { printf "%.9f\n", phi / (t - ts) }' "$1/trajectory.csv"
 }
+# periods_before NAME TE: TE less two nutation periods, 2 pi I_t / (Ixx
+# omega1) at the start of NAME
+periods_before() {
+	sed -n 2p "$1/trajectory.csv" | awk -F, -v t="$2" -v ix="$IXX" \
+		-v iy="$IYY" -v iz="$IZZ" -v w="$W1" '{ print t - 2 * atan2(0, -1) * ($iy + $iz) / ($ix * $w) }'
+}
 # it_change NAME T0 T1: the mean over [T0, T1] of the change (%) of the
 # torque-free coning rate H1 / I_t = Ixx omega1 / I_t, I_t = (Iyy + Izz) / 2
 it_change() {
@@ -193,9 +199,7 @@ it_change() {
 	echo "|---|---|---|---|---|---|---|"
 	for c in $corners; do
 		te=$(turbulence "abl-$c")
-		# two nutation periods, 2 pi I_t / (Ixx omega1) at the start
-		t0=$(sed -n 2p "con-$c/trajectory.csv" | awk -F, -v t="$te" -v ix="$IXX" \
-			-v iy="$IYY" -v iz="$IZZ" -v w="$W1" '{ print t - 2 * atan2(0, -1) * ($iy + $iz) / ($ix * $w) }')
+		t0=$(periods_before "con-$c" "$te")
 		dalpha "abl-$c" "con-$c" >"dalpha-$c"
 		awk -v c="$c" -v te="$te" \
 			-v na="$(coning_mean "abl-$c" "$t0" "$te")" -v nc="$(coning_mean "con-$c" "$t0" "$te")" \
@@ -213,8 +217,7 @@ it_change() {
 	echo "|---|---|---|---|---|---|---|"
 	for c in $corners; do
 		te=$(turbulence "abl-$c")
-		t0=$(sed -n 2p "con-$c/trajectory.csv" | awk -F, -v t="$te" -v ix="$IXX" \
-			-v iy="$IYY" -v iz="$IZZ" -v w="$W1" '{ print t - 2 * atan2(0, -1) * ($iy + $iz) / ($ix * $w) }')
+		t0=$(periods_before "con-$c" "$te")
 		awk -v c="$c" -v wd="$(last "desp-$c" $W1)" -v ws="$(last "abl-$c" $W1)" \
 			-v i="$(last "desp-$c" $IXX)" -v i0="$(sed -n 2p "desp-$c/trajectory.csv" | cut -d, -f$IXX)" \
 			-v nd="$(coning_mean "desp-$c" "$t0" "$te")" -v nc="$(coning_mean "con-$c" "$t0" "$te")" \
