@@ -126,9 +126,8 @@ static void geodetic(const nt_settings *s, double t, const nt_canonical *c,
 
 /* lean: latitude and longitude are not wanted (an altitude-only
  * atmosphere); on a sphere the altitude alone is then |P| - radius. */
-static void position_and_attitude(const nt_settings *s, double t,
-				  const nt_canonical *c, int lean,
-				  nt_environment *env)
+static void position(const nt_settings *s, double t, const nt_canonical *c,
+		     int lean, nt_environment *env)
 {
 	if (lean && s->planet.flattening == 0) {
 		env->altitude = nt_norm3(c->P) - s->planet.radius;
@@ -137,9 +136,16 @@ static void position_and_attitude(const nt_settings *s, double t,
 	} else {
 		geodetic(s, t, c, env);
 	}
-	nt_quat_to_matrix(c->q, env->T);
 	env->have_ned = 0;
 	env->has_aero = 0;
+}
+
+static void position_and_attitude(const nt_settings *s, double t,
+				  const nt_canonical *c, int lean,
+				  nt_environment *env)
+{
+	position(s, t, c, lean, env);
+	nt_quat_to_matrix(c->q, env->T);
 }
 
 /* The local north, east, down axes in inertial components, on demand. */
@@ -240,8 +246,14 @@ int nt_environment_guards(const nt_physics *ph, double t,
 			  const nt_canonical *c, unsigned needs,
 			  nt_environment *env, nt_err *err)
 {
-	position_and_attitude(ph->settings, t, c, ph->atmosphere_altitude_only,
-			      env);
+	/* Guards read the altitude, the speed, the air and the heat load:
+	 * without the air, neither the attitude nor (for an altitude) the
+	 * latitude and longitude. */
+	if (needs & NT_NEED_AIR)
+		position_and_attitude(ph->settings, t, c,
+				      ph->atmosphere_altitude_only, env);
+	else
+		position(ph->settings, t, c, 1, env);
 	if (needs & NT_NEED_SPEED) {
 		double wr[3], v_rel[3];
 		nt_planet_velocity(&ph->settings->planet, c->P, wr);

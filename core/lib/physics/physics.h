@@ -114,10 +114,11 @@ int nt_environment_aero(const nt_physics *ph, double t, const nt_canonical *c,
 /* What a guard check needs beyond position and attitude. */
 enum { NT_NEED_SPEED = 1u << 0, NT_NEED_AIR = 1u << 1 };
 
-/* The part of the environment guards read, at (t, c): altitude and
- * position always; the earth-relative speed and the air (dynamic pressure,
- * Mach) only when `needs` asks.  Guards are checked at every step, so
- * this skips what only output rows read. */
+/* The part of the environment guards read, at (t, c): the altitude
+ * always; the earth-relative speed and the air (dynamic pressure, Mach,
+ * and for them the attitude and the geodetic position) only when `needs`
+ * asks.  Guards are checked at every step, so this skips what only
+ * output rows read; env's other fields are unset. */
 int nt_environment_guards(const nt_physics *ph, double t,
 			  const nt_canonical *c, unsigned needs,
 			  nt_environment *env, nt_err *err);
