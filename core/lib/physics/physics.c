@@ -204,9 +204,12 @@ static int air(const nt_physics *ph, double t, const nt_canonical *c,
 		return rc;
 	}
 	const nt_atmosphere *a = &env->air;
-	if (!isfinite(a->density) || a->density < 0 ||
-	    !isfinite(a->temperature) || !isfinite(a->pressure) ||
-	    !isfinite(a->speed_of_sound) || !nt_all_finite(a->wind_ned, 3)) {
+	/* every number finite by one sum (as nt_all_finite), and a density
+	 * not below 0 */
+	double all = a->density + a->temperature + a->pressure +
+		     a->speed_of_sound + a->wind_ned[0] + a->wind_ned[1] +
+		     a->wind_ned[2];
+	if (!(all * 0 == 0) || a->density < 0) {
 		nt_err_set(err, "atmosphere plugin '%s' returned a non-finite "
 			   "or negative value (density %g kg/m^3) at altitude "
 			   "%.3f m", ph->atmosphere->desc->name, a->density,
@@ -279,11 +282,11 @@ static int aero_loads(const nt_physics *ph, double t, const nt_canonical *c,
 		.dynamic_pressure = env->dynamic_pressure, .mach = env->mach,
 		.side = ph->aero_side,
 	};
-	/* The air turns with the planet: rates relative to it. */
-	double spin[3] = { 0, 0, ph->settings->planet.rotation_rate }, ws[3];
-	nt_mat_vec(NT_CMAT(env->T), spin, ws);
+	/* The air turns with the planet: rates relative to it (the same
+	 * as the body's on a planet that does not turn). */
+	double rate = ph->settings->planet.rotation_rate;
 	for (int i = 0; i < 3; i++)
-		q.omega_air[i] = c->omega[i] - ws[i];
+		q.omega_air[i] = c->omega[i] - rate * env->T[i][2];
 	int rc = ph->aero_ops->eval(ph->aero, &q, loads, err);
 	if (rc) {
 		nt_err_wrap(err, "aero plugin '%s'", ph->aero->desc->name);
