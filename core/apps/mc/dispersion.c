@@ -20,20 +20,30 @@ uint64_t nt_rng_mix64(uint64_t z)
 
 /* Each key word is folded in by its own mixing round, with a distinct
  * constant, so that (seed, run) and (run, seed) differ. */
-uint64_t nt_rng_bits(uint64_t seed, uint64_t run, uint64_t stream,
-		     uint64_t k)
+uint64_t nt_rng_key(uint64_t seed, uint64_t run, uint64_t stream)
 {
 	uint64_t h = nt_rng_mix64(seed ^ 0x6A09E667F3BCC908u);
 	h = nt_rng_mix64(h ^ run ^ 0xBB67AE8584CAA73Bu);
-	h = nt_rng_mix64(h ^ stream ^ 0x3C6EF372FE94F82Bu);
-	return nt_rng_mix64(h ^ k ^ 0xA54FF53A5F1D36F1u);
+	return nt_rng_mix64(h ^ stream ^ 0x3C6EF372FE94F82Bu);
+}
+
+uint64_t nt_rng_bits(uint64_t seed, uint64_t run, uint64_t stream,
+		     uint64_t k)
+{
+	return nt_rng_mix64(nt_rng_key(seed, run, stream) ^ k ^
+			    0xA54FF53A5F1D36F1u);
+}
+
+double nt_rng_uniform_at(uint64_t key, uint64_t k)
+{
+	uint64_t b = nt_rng_mix64(key ^ k ^ 0xA54FF53A5F1D36F1u) >> 11;
+	return ((double)b + 0.5) * 0x1p-53;
 }
 
 double nt_rng_uniform(uint64_t seed, uint64_t run, uint64_t stream,
 		      uint64_t k)
 {
-	uint64_t b = nt_rng_bits(seed, run, stream, k) >> 11;
-	return ((double)b + 0.5) * 0x1p-53;
+	return nt_rng_uniform_at(nt_rng_key(seed, run, stream), k);
 }
 
 uint64_t nt_rng_stream(const char *name)

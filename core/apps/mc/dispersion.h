@@ -49,6 +49,12 @@ uint64_t nt_rng_bits(uint64_t seed, uint64_t run, uint64_t stream,
 double nt_rng_uniform(uint64_t seed, uint64_t run, uint64_t stream,
 		      uint64_t k);
 
+/* The same variates for many k of one (seed, run, stream): its key,
+ * folded once, then nt_rng_uniform_at(key, k) ==
+ * nt_rng_uniform(seed, run, stream, k), bit for bit. */
+uint64_t nt_rng_key(uint64_t seed, uint64_t run, uint64_t stream);
+double nt_rng_uniform_at(uint64_t key, uint64_t k);
+
 /* The stream of a parameter name: FNV-1a 64 of the text. */
 uint64_t nt_rng_stream(const char *name);
 

@@ -20,8 +20,10 @@ int nt_mc_bootstrap(const double *x, const double *y, size_t n,
 	int rc = xb && yb && v ? 0 : -1;
 	uint64_t stream = nt_rng_stream("bootstrap");
 	for (int b = 0; rc == 0 && b < resamples; b++) {
+		/* the resample's key folded once, its n draws from it */
+		uint64_t key = nt_rng_key(seed, (uint64_t)b, stream);
 		for (size_t k = 0; k < n; k++) {
-			double u = nt_rng_uniform(seed, (uint64_t)b, stream, k);
+			double u = nt_rng_uniform_at(key, k);
 			size_t i = (size_t)(u * (double)n);
 			i = i < n ? i : n - 1;
 			xb[k] = x[i], yb[k] = y[i];

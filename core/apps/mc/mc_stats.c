@@ -41,31 +41,47 @@ static double select_kth(double *v, size_t n, size_t k)
 	return v[want];
 }
 
-double nt_mc_quantile(double *v, size_t n, double q)
+/* The q-quantile of f(v[i]) for an increasing f (v reordered): the
+ * order statistics of v are f's, so f is applied to the two of them the
+ * quantile interpolates between (n > 0). */
+static double quantile_of(double *v, size_t n, double q, double (*f)(double))
 {
-	if (n == 0)
-		return NAN;
 	double h = (double)(n - 1) * q;
 	size_t lo = (size_t)floor(h);
 	if (lo + 1 >= n)
-		return select_kth(v, n, n - 1);
+		return f(select_kth(v, n, n - 1));
 	double a = select_kth(v, n, lo), b = v[lo + 1];
 	for (size_t i = lo + 2; i < n; i++) /* the next order statistic */
 		b = v[i] < b ? v[i] : b;
+	a = f(a), b = f(b);
 	return a + (h - (double)lo) * (b - a);
 }
 
+static double same(double x)
+{
+	return x;
+}
+
+double nt_mc_quantile(double *v, size_t n, double q)
+{
+	return n ? quantile_of(v, n, q, same) : NAN;
+}
+
+/* The radii's quantiles, selected among the squared radii (hypot at
+ * every point was half the cost of a bootstrap resample). */
 static int radial_quantiles(const double *x, const double *y, size_t n,
 			    double cx, double cy, double *q50, double *q90)
 {
-	double *r = malloc((n ? n : 1) * sizeof *r);
-	if (!r)
+	double *r2 = malloc((n ? n : 1) * sizeof *r2);
+	if (!r2)
 		return -1;
-	for (size_t i = 0; i < n; i++)
-		r[i] = hypot(x[i] - cx, y[i] - cy);
-	*q50 = nt_mc_quantile(r, n, 0.5);
-	*q90 = nt_mc_quantile(r, n, 0.9);
-	free(r);
+	for (size_t i = 0; i < n; i++) {
+		double dx = x[i] - cx, dy = y[i] - cy;
+		r2[i] = dx * dx + dy * dy;
+	}
+	*q50 = n ? quantile_of(r2, n, 0.5, sqrt) : NAN;
+	*q90 = n ? quantile_of(r2, n, 0.9, sqrt) : NAN;
+	free(r2);
 	return 0;
 }
 
