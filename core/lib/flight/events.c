@@ -63,7 +63,7 @@ int sim_full_environment(sim *s, double t, const double *y,
 {
 	nt_body b;
 	int rc = sim_to_canonical(s, t, y, c, &b);
-	*body = s->body_varies && rc == 0 ? b.v : s->m->settings.vehicle;
+	*body = sim_body_varies(s) && rc == 0 ? b.v : s->m->settings.vehicle;
 	if (rc == 0)
 		rc = nt_environment_eval(&s->ph, t, c, env, &s->err);
 	env->heat_load = sim_heat_load(s, y);

@@ -63,9 +63,6 @@ typedef struct sim {
 	 * y[dim], its rate the heating rate (1 state, else 0).  Not in the
 	 * error norm: it follows the control of the state it is read from. */
 	size_t n_aux;
-	/* A [mass] plugin makes the body vary (s->ph.mass): every map of the
-	 * state to canonical reads the body at its time and heat load. */
-	int body_varies;
 	/* Polled at every evaluation and every root-finding iteration, so
 	 * that a long step or event location stops too. */
 	const volatile sig_atomic_t *stop;
@@ -78,6 +75,12 @@ int sim_stopped(const sim *s);
 nt_formulation_slot *sim_active(const sim *s);
 /* NT_UNSTABLE with why in s->err. */
 int sim_unstable(sim *s, const char *why);
+/* A [mass] plugin makes the body vary (s->ph.mass set): every map of the
+ * state to canonical reads the body at its time and heat load. */
+static inline int sim_body_varies(const sim *s)
+{
+	return s->ph.mass != NULL;
+}
 /* The integrated states: the active formulation's and the core's (set
  * when a formulation is entered). */
 static inline size_t sim_dim(const sim *s)

@@ -66,7 +66,7 @@ int sim_unstable(sim *s, const char *why)
 
 const nt_body *sim_body(const sim *s, const nt_body *b)
 {
-	return s->body_varies ? b : NULL;
+	return sim_body_varies(s) ? b : NULL;
 }
 
 /* The core's state after the formulation's, when it integrates one. */
@@ -89,7 +89,7 @@ int sim_to_canonical(sim *s, double t, const double *y, nt_canonical *c,
 	if (!sum_finite(y, sim_dim(s), 0))
 		return sim_unstable(s, "non-finite state");
 	int rc = 0;
-	if (!s->body_varies)
+	if (!sim_body_varies(s))
 		rc = f->ops->to_canonical(f->slot.inst, y, c, &s->err);
 	else if ((rc = body_at(s, t, y, b)) == 0)
 		rc = NT_FORMULATION_HAS_BODY(f->ops)
@@ -155,7 +155,7 @@ static int split_rates(void *ctx, double t, const double *y, double *b)
 				   &s->err);
 	if (rc)
 		return rc;
-	double mass = s->body_varies ? body.v.mass : s->m->settings.vehicle.mass;
+	double mass = sim_body_varies(s) ? body.v.mass : s->m->settings.vehicle.mass;
 	nt_mat_t_vec(NT_CMAT(env.T), env.aero.force, b);
 	nt_mat_t_vec(NT_CMAT(env.T), r.moment, b + 3);
 	for (int i = 0; i < 3; i++)
@@ -194,10 +194,10 @@ static int split_flow(void *ctx, double t, double h, const double *y,
 	 * and the heat load after the opening half kick (Q + h/2 q).  The
 	 * adjoint step reads the same body, so the base step stays
 	 * symmetric: strang of second order, yoshida of fourth. */
-	int rc = s->body_varies ? body_at(s, t + h / 2, y, &b) : 0;
+	int rc = sim_body_varies(s) ? body_at(s, t + h / 2, y, &b) : 0;
 	if (rc)
 		return rc;
-	s->free_env.body = s->body_varies ? &b.v : NULL;
+	s->free_env.body = sim_body_varies(s) ? &b.v : NULL;
 	rc = f->ops->free_flow(f->slot.inst, t, h, y, y_out, &s->free_env,
 			       &s->err);
 	s->free_env.body = NULL;
@@ -439,7 +439,7 @@ static int enter(sim *s, int index, const nt_canonical *c)
 		s->y[f->dim] = heat;
 	s->sys.dim = f->dim + s->n_aux;
 	int rc = 0;
-	if (!s->body_varies || !NT_FORMULATION_HAS_BODY(f->ops))
+	if (!sim_body_varies(s) || !NT_FORMULATION_HAS_BODY(f->ops))
 		rc = f->ops->enter(f->slot.inst, s->t, c, s->y, &s->err);
 	else if ((rc = body_at(s, s->t, s->y, &b)) == 0)
 		rc = f->ops->enter_body(f->slot.inst, s->t, c, &b.v, s->y,
@@ -679,7 +679,6 @@ static int setup_physics(sim *s)
 		s->ph.mass = m->mass.inst;
 		s->ph.mass_ops = mass;
 	}
-	s->body_varies = s->ph.mass != NULL;
 	s->n_aux = m->settings.nose_radius > 0;
 	sim_guard_tables(s);
 	return 0;
@@ -793,17 +792,10 @@ int nt_simulate(nt_model *m, const nt_observer *obs,
 	return res->status == NT_RUN_COMPLETED ? 0 : 1;
 }
 
-static const char *const owner_sections[NT_OWNERS] = { "atmosphere", "aero",
-							"policy", "mass" };
-
 /* The plugin of guard owner o. */
 static const char *owner_plugin(const nt_model *m, int o)
 {
-	const nt_slot *slot = o == NT_OWNER_ATMOSPHERE ? &m->atmosphere
-			    : o == NT_OWNER_AERO       ? &m->aero
-			    : o == NT_OWNER_POLICY     ? &m->policy
-						       : &m->mass;
-	return slot->plugin->desc->name;
+	return nt_model_owner_slot(m, o)->plugin->desc->name;
 }
 
 /* The first guard on quantity q, and its owner; NULL when none. */
@@ -825,7 +817,7 @@ static int check_guard_quantities(sim *s)
 	if (g && !(s->m->settings.nose_radius > 0))
 		return nt_err_set(&s->err, "[%s] plugin '%s' declares guard '%s' "
 				  "on the heat load: give [vehicle] nose_radius",
-				  owner_sections[owner],
+				  nt_owner_section(owner),
 				  owner_plugin(s->m, owner), g->name);
 	if (!(g = guard_on(s, NT_Q_MACH, &owner)))
 		return 0;
@@ -838,7 +830,7 @@ static int check_guard_quantities(sim *s)
 	return nt_err_set(&s->err, "[%s] plugin '%s' declares guard '%s' on "
 			  "the Mach number, but atmosphere plugin '%s' gives no "
 			  "speed of sound (0 at the start, altitude %.1f m)",
-			  owner_sections[owner], owner_plugin(s->m, owner),
+			  nt_owner_section(owner), owner_plugin(s->m, owner),
 			  g->name, s->m->atmosphere.plugin->desc->name,
 			  env.altitude);
 }
@@ -878,7 +870,7 @@ static int check_step_count(const sim *s, nt_err *err)
 static int check_body(sim *s, nt_err *err)
 {
 	const nt_model *m = s->m;
-	if (!s->body_varies)
+	if (!sim_body_varies(s))
 		return 0;
 	const char *name = m->mass.plugin->desc->name;
 	if ((s->ph.mass_ops->flags & NT_MASS_USES_HEAT) &&

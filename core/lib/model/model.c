@@ -21,6 +21,21 @@
 static const char *const plugin_sections[] = { "atmosphere", "aero",
 					       "policy", "mass" };
 #define N_PLUGIN_SECTIONS (sizeof plugin_sections / sizeof *plugin_sections)
+_Static_assert(N_PLUGIN_SECTIONS == NT_OWNERS,
+	       "one plugin section a guard owner");
+
+const char *nt_owner_section(int owner)
+{
+	return plugin_sections[owner];
+}
+
+const nt_slot *nt_model_owner_slot(const nt_model *m, int owner)
+{
+	return owner == NT_OWNER_ATMOSPHERE ? &m->atmosphere
+	     : owner == NT_OWNER_AERO	    ? &m->aero
+	     : owner == NT_OWNER_POLICY	    ? &m->policy
+					    : &m->mass;
+}
 
 static int host_parse_quantity(const nt_host *h, const char *text,
 			       const char *unit, double *si, const char **rest,
@@ -579,15 +594,13 @@ static int slot_has_section(const nt_slot *slot, const char *section)
  * another: else it is an unknown section, named with its place. */
 static int used_child_sections(const nt_model *m, nt_err *err)
 {
-	const nt_slot *slots[] = { &m->atmosphere, &m->aero, &m->policy,
-				   &m->mass };
 	for (size_t i = 0; i < m->ini.n_sections; i++) {
 		const char *s = m->ini.sections[i];
 		if (!child_section_name(s))
 			continue;
 		int used = 0;
-		for (size_t k = 0; k < 4 && !used; k++)
-			used = slot_has_section(slots[k], s);
+		for (int o = 0; o < NT_OWNERS && !used; o++)
+			used = slot_has_section(nt_model_owner_slot(m, o), s);
 		char where[300];
 		section_where(&m->ini, i, where, sizeof where);
 		if (!used)

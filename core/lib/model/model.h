@@ -100,6 +100,12 @@ int nt_model_find_formulation(const nt_model *m, const char *name);
  * declares none). */
 nt_slot *nt_model_find_slot(nt_model *m, const char *section, int *owner);
 
+/* The section of guard owner `owner` (NT_OWNER_*: "atmosphere", "aero",
+ * "policy", "mass"), and its slot in m (the mass slot is empty without
+ * [mass]). */
+const char *nt_owner_section(int owner);
+const nt_slot *nt_model_owner_slot(const nt_model *m, int owner);
+
 /* The [provenance] section of the model's result files, as INI text
  * starting with a blank line (malloc'ed; NULL when out of memory): this
  * nutate's version, the date (UTC), the config's SHA-256, every value set
