@@ -198,7 +198,7 @@ static int eval(const nt_instance *base, const nt_mass_query *q,
 	double slope = -self->loss_per_heat; /* dm/dQ */
 	/* past the guard, by its side, so that every stage of a step sees
 	 * one regime (no guard: nothing ablates, or a host without sides) */
-	int guarded = q->side && isfinite(heat_when_gone(self));
+	int guarded = q->side && self->loss_per_heat > 0; /* see guards() */
 	if (guarded ? q->side[0] > 0 : !(m > self->m_min)) {
 		m = self->m_min;
 		slope = 0;
