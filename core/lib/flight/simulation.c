@@ -326,70 +326,80 @@ int sim_add_event(nt_result *res, const nt_event_record *ev)
 	return 0;
 }
 
-/* The numbers of a record, by offset: one table for the test and for
- * naming what failed it. */
-#define REC(field, n, name) { name, offsetof(nt_event_record, field), n, 0 }
-#define AERO(field, name) { name, offsetof(nt_event_record, field), 3, 1 }
-static const struct record_field {
-	const char *name;
-	size_t offset, n;
-	int aero; /* only when the aero loads were evaluated */
-} record_fields[] = {
-	REC(t, 1, "time"), REC(step, 1, "step"),
-	REC(downrange, 1, "downrange"), REC(heat_load, 1, "heat load"),
-	REC(body.mass, 1, "mass"), REC(body.inertia, 9, "inertia"),
-	REC(body.cm, 3, "centre of mass"),
-	REC(state.P, 3, "position"), REC(state.V, 3, "velocity"),
-	REC(state.q, 4, "quaternion"), REC(state.omega, 3, "body rates"),
-	REC(env.altitude, 1, "altitude"), REC(env.latitude, 1, "latitude"),
-	REC(env.longitude, 1, "longitude"), REC(env.speed, 1, "speed"),
-	REC(env.flight_path_angle, 1, "flight path angle"),
-	REC(env.inertial_speed, 1, "inertial speed"),
-	REC(env.velocity_ned, 3, "velocity north east down"),
-	REC(env.euler, 3, "Euler angles"), REC(env.gravity, 1, "gravity"),
-	REC(env.position_fixed, 3, "earth-fixed position"),
-	REC(env.air.temperature, 1, "temperature"),
-	REC(env.air.pressure, 1, "pressure"),
-	REC(env.air.density, 1, "density"),
-	REC(env.air.speed_of_sound, 1, "speed of sound"),
-	REC(env.air.wind_ned, 3, "wind"),
-	REC(env.velocity_body, 3, "air-relative velocity"),
-	REC(env.air_speed, 1, "air speed"), REC(env.alpha, 1, "angle of attack"),
-	REC(env.theta_v, 1, "theta_v"),
-	REC(env.dynamic_pressure, 1, "dynamic pressure"),
-	REC(env.mach, 1, "Mach number"),
-	AERO(env.aero.force, "aerodynamic force"),
-	AERO(env.aero.moment, "aerodynamic moment"),
-};
-#undef REC
-#undef AERO
-#define N_RECORD_FIELDS (sizeof record_fields / sizeof *record_fields)
+/* The numbers of a record: one list for the test and for naming what
+ * failed it.  X(field, count, name) for each; the aero loads, only when
+ * they were evaluated, by AERO. */
+#define RECORD_NUMBERS(X)                                                     \
+	X(t, 1, "time") X(step, 1, "step") X(downrange, 1, "downrange")       \
+	X(heat_load, 1, "heat load") X(body.mass, 1, "mass")                  \
+	X(body.inertia, 9, "inertia") X(body.cm, 3, "centre of mass")         \
+	X(state.P, 3, "position") X(state.V, 3, "velocity")                   \
+	X(state.q, 4, "quaternion") X(state.omega, 3, "body rates")           \
+	X(env.altitude, 1, "altitude") X(env.latitude, 1, "latitude")         \
+	X(env.longitude, 1, "longitude") X(env.speed, 1, "speed")             \
+	X(env.flight_path_angle, 1, "flight path angle")                      \
+	X(env.inertial_speed, 1, "inertial speed")                            \
+	X(env.velocity_ned, 3, "velocity north east down")                    \
+	X(env.euler, 3, "Euler angles") X(env.gravity, 1, "gravity")          \
+	X(env.position_fixed, 3, "earth-fixed position")                      \
+	X(env.air.temperature, 1, "temperature")                              \
+	X(env.air.pressure, 1, "pressure") X(env.air.density, 1, "density")   \
+	X(env.air.speed_of_sound, 1, "speed of sound")                        \
+	X(env.air.wind_ned, 3, "wind")                                        \
+	X(env.velocity_body, 3, "air-relative velocity")                      \
+	X(env.air_speed, 1, "air speed") X(env.alpha, 1, "angle of attack")   \
+	X(env.theta_v, 1, "theta_v")                                          \
+	X(env.dynamic_pressure, 1, "dynamic pressure")                        \
+	X(env.mach, 1, "Mach number")
+#define RECORD_AERO_NUMBERS(X)                                                \
+	X(env.aero.force, 3, "aerodynamic force")                             \
+	X(env.aero.moment, 3, "aerodynamic moment")
 
-static const double *field_of(const nt_event_record *r, size_t i)
+/* A field's numbers from its address: each is a double or an array of
+ * doubles (an inertia is 3 x 3). */
+#define NUMBERS_OF(r, field) ((const double *)(const void *)&(r)->field)
+
+static double sum_of(const double *v, size_t n)
 {
-	/* the offset was taken of a double member (REC, AERO) */
-	const void *field = (const char *)r + record_fields[i].offset;
-	return field;
+	double sum = 0;
+	for (size_t i = 0; i < n; i++)
+		sum += v[i];
+	return sum;
+}
+
+/* The name of the first field of r that holds a number not finite, else
+ * NULL. */
+static const char *first_not_finite(const nt_event_record *r)
+{
+#define CHECK(field, n, name)                                                 \
+	if (!nt_all_finite(NUMBERS_OF(r, field), n))                          \
+		return name;
+	RECORD_NUMBERS(CHECK)
+	if (r->env.has_aero) {
+		RECORD_AERO_NUMBERS(CHECK)
+	}
+#undef CHECK
+	return NULL;
 }
 
 int nt_event_finite(const nt_event_record *r, char *what, size_t len)
 {
-	/* one sum first (every row is tested): only a record that fails
-	 * it is searched for the number to name */
+	/* one sum first, unrolled field by field (every row is tested):
+	 * only a record that fails it is searched for the number to name */
 	double sum = 0;
-	for (size_t i = 0; i < N_RECORD_FIELDS; i++)
-		if (!record_fields[i].aero || r->env.has_aero)
-			for (size_t k = 0; k < record_fields[i].n; k++)
-				sum += field_of(r, i)[k];
+#define ADD(field, n, name) sum += sum_of(NUMBERS_OF(r, field), n);
+	RECORD_NUMBERS(ADD)
+	if (r->env.has_aero) {
+		RECORD_AERO_NUMBERS(ADD)
+	}
+#undef ADD
 	if (sum * 0 == 0)
 		return 0;
-	for (size_t i = 0; i < N_RECORD_FIELDS; i++)
-		for (size_t k = 0; k < record_fields[i].n; k++)
-			if ((!record_fields[i].aero || r->env.has_aero) &&
-			    !isfinite(field_of(r, i)[k])) {
-				snprintf(what, len, "%s", record_fields[i].name);
-				return -1;
-			}
+	const char *bad = first_not_finite(r);
+	if (bad) {
+		snprintf(what, len, "%s", bad);
+		return -1;
+	}
 	/* finite values whose sum overflows: not a state either */
 	snprintf(what, len, "sum of its numbers (beyond 1e307)");
 	return -1;
