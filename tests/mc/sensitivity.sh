@@ -5,7 +5,8 @@
 # - the linear covariance predicts the footprint a 2000-run campaign of
 #   the same [dispersion] flies: sigmas within 10 %, CEP50 within 15 %;
 # - mc's regression of the impacts on the inputs agrees with the
-#   derivatives, and mc --linear shows the same prediction;
+#   derivatives, and mc --linear shows the same prediction; with fewer
+#   runs than it has unknowns it says it has no fit;
 # - an event's time, downrange and speed derivatives are what two plain
 #   runs give;
 # - its files, and bad uses exit 2.
@@ -87,6 +88,13 @@ for pair in "initial.flight_path_angle 3 5" "initial.azimuth 4 9"; do
 done
 awk '/^\[inputs\]/ { s = 1 } s && $1 == "r2" { exit !($3 > 0.99 && $4 > 0.99) }' \
 	"$tmp/mc/mc-summary.ini" || fail "the input fit's R^2 is not above 0.99"
+# fewer ok runs than the fit's unknowns (8 inputs and a constant): no fit,
+# said so, and not a fit of zeros
+"$nutate" mc "$config" -n 6 -j 1 -o "$tmp/few" --no-plot >/dev/null ||
+	fail "a 6-run campaign exits $?"
+grep -q '^rows = ; undefined: fewer ok runs than inputs + 2' \
+	"$tmp/few/mc-summary.ini" ||
+	fail "6 ok runs and 8 inputs: [inputs] is not undefined"
 
 "$nutate" sensitivity "$(dirname "$config")/../thesis/steep-low.ini" \
 	-o "$tmp/n" 2>"$tmp/err"

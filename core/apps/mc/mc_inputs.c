@@ -9,16 +9,21 @@
 
 #include "campaign.h"
 
-/* The drawn inputs of a row (run, then n values) into x: 0, or -1. */
-static int row_inputs(const char *line, size_t n, double *x)
+/* The drawn inputs of each ok row, n_ok x d: the draws of its run as
+ * mc.csv reads back (nutate_round_g: what the row's %.12g text is as a
+ * double, without the text; a resumed row was checked to be those
+ * draws when it was read). */
+static double *ok_inputs(const campaign *cp, const mc_results *r)
 {
-	const char *p = strchr(line, ',');
-	for (size_t j = 0; p && j < n; j++) {
-		char *end;
-		x[j] = strtod(p + 1, &end);
-		p = *end == ',' ? end : NULL;
+	size_t d = cp->disp.n;
+	double *x = malloc((r->n_ok ? r->n_ok : 1) * d * sizeof *x);
+	for (size_t i = 0; x && i < r->n_ok; i++) {
+		double *xi = x + i * d;
+		nt_dispersion_draw(&cp->disp, r->run[i], xi);
+		for (size_t j = 0; j < d; j++)
+			xi[j] = nutate_round_g(xi[j], NT_DISPERSION_DIGITS);
 	}
-	return p ? 0 : -1;
+	return x;
 }
 
 /* Solve the d x d system a z = b in place (Gauss with partial pivoting);
@@ -53,22 +58,15 @@ static void solve(double *a, double *b, size_t d, unsigned char *bad)
 	}
 }
 
-/* The means of the inputs over the ok rows; their count. */
-static size_t input_means(const campaign *cp, const mc_results *r,
-			  double *mean)
+/* The means of the n x d inputs x. */
+static void input_means(const double *x, size_t n, size_t d, double *mean)
 {
-	size_t d = cp->disp.n, m = 0;
-	double x[NT_DISPERSION_MAX];
 	memset(mean, 0, d * sizeof *mean);
-	for (size_t i = 0; i < r->n_ok; i++)
-		if (row_inputs(cp->lines[r->run[i]], d, x) == 0) {
-			for (size_t j = 0; j < d; j++)
-				mean[j] += x[j];
-			m++;
-		}
-	for (size_t j = 0; m && j < d; j++)
-		mean[j] /= (double)m;
-	return m;
+	for (size_t i = 0; i < n; i++)
+		for (size_t j = 0; j < d; j++)
+			mean[j] += x[i * d + j];
+	for (size_t j = 0; n && j < d; j++)
+		mean[j] /= (double)n;
 }
 
 void mc_input_fit(const campaign *cp, const mc_results *r, mc_fit *fit)
@@ -76,25 +74,29 @@ void mc_input_fit(const campaign *cp, const mc_results *r, mc_fit *fit)
 	size_t d = cp->disp.n;
 	double mean[NT_DISPERSION_MAX], x[NT_DISPERSION_MAX];
 	memset(fit, 0, sizeof *fit);
-	fit->n = r->n_ok < 3 ? 0 : input_means(cp, r, mean);
-	if (fit->n < d + 2)
+	if (r->n_ok < 3 || r->n_ok < d + 2)
 		return; /* fewer rows than unknowns: no fit */
-	double *xx = calloc(d * d, sizeof *xx), xy[2][NT_DISPERSION_MAX] = { 0 };
-	double yy[2] = { 0 }, sd[NT_DISPERSION_MAX];
-	if (!xx)
+	double *in = ok_inputs(cp, r), *xx = calloc(d * d, sizeof *xx);
+	double xy[2][NT_DISPERSION_MAX] = { 0 }, yy[2] = { 0 };
+	double sd[NT_DISPERSION_MAX];
+	if (!in || !xx) {
+		free(in), free(xx);
 		return;
+	}
+	fit->n = r->n_ok;
+	input_means(in, r->n_ok, d, mean);
 	for (size_t i = 0; i < r->n_ok; i++) {
-		if (row_inputs(cp->lines[r->run[i]], d, x))
-			continue;
 		double y[2] = { r->x[i] - r->st.mean[0], r->y[i] - r->st.mean[1] };
+		for (size_t j = 0; j < d; j++)
+			x[j] = in[i * d + j] - mean[j];
 		for (size_t j = 0; j < d; j++) {
-			x[j] -= mean[j];
 			for (size_t k = 0; k < d; k++)
 				xx[j * d + k] += x[j] * x[k];
 			xy[0][j] += x[j] * y[0], xy[1][j] += x[j] * y[1];
 		}
 		yy[0] += y[0] * y[0], yy[1] += y[1] * y[1];
 	}
+	free(in);
 	for (size_t j = 0; j < d; j++) {
 		sd[j] = sqrt(xx[j * d + j]);
 		for (int o = 0; o < 2; o++)
