@@ -64,6 +64,39 @@ static void test_quantile(void **state)
 	assert_true(isnan(nt_mc_quantile(s, 0, 0.5)));
 }
 
+/* The radial quantiles against the sorted radii (the 90 % point is
+ * selected in the half the median's selection leaves), and the
+ * bootstrap's statistics bit for bit those of nt_mc_statistics: random
+ * footprints of many sizes, with repeated points. */
+static void test_interval_statistics(void **state)
+{
+	(void)state;
+	enum { MAX = 257 };
+	double x[MAX], y[MAX], r[MAX], scratch[MAX];
+	for (size_t n = 2; n <= MAX; n += n < 20 ? 1 : 37) {
+		for (size_t i = 0; i < n; i++) {
+			uint64_t k = n * 1000 + i;
+			x[i] = floor(8 * nt_rng_uniform(3, k, 1, 0)) * 100;
+			y[i] = 30 * nt_rng_uniform(3, k, 2, 0) - 10;
+		}
+		nt_mc_stats st;
+		assert_int_equal(nt_mc_statistics(x, y, n, NULL, 3, &st), 0);
+		for (size_t i = 0; i < n; i++)
+			r[i] = hypot(x[i] - st.mean[0], y[i] - st.mean[1]);
+		qsort(r, n, sizeof *r, cmp_double);
+		double h = (double)(n - 1) * 0.9, lo = floor(h);
+		size_t l = (size_t)lo, u = l + 1 < n ? l + 1 : l;
+		double want = r[l] + (h - lo) * (r[u] - r[l]);
+		close_to(st.cep90_mean, want, 1e-12 * (1 + want));
+		double w[NT_MC_INTERVALS];
+		nt_mc_interval_statistics(x, y, n, scratch, w);
+		double of_st[NT_MC_INTERVALS] = { st.mean[0], st.mean[1],
+						  st.cep50_mean, st.cep90_mean,
+						  st.semi_major, st.semi_minor };
+		assert_memory_equal(w, of_st, sizeof w);
+	}
+}
+
 /* Four points on the axes of an ellipse turned by th about (cx, cy). */
 static void test_four_points(void **state)
 {
@@ -255,6 +288,7 @@ int main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_quantile),
 		cmocka_unit_test(test_quantile_selects),
+		cmocka_unit_test(test_interval_statistics),
 		cmocka_unit_test(test_four_points),
 		cmocka_unit_test(test_circular_normal),
 		cmocka_unit_test(test_degenerate),

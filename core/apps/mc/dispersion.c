@@ -10,14 +10,6 @@
 
 /* ---- the generator ---- */
 
-uint64_t nt_rng_mix64(uint64_t z)
-{
-	z += 0x9E3779B97F4A7C15u;
-	z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9u;
-	z = (z ^ (z >> 27)) * 0x94D049BB133111EBu;
-	return z ^ (z >> 31);
-}
-
 /* Each key word is folded in by its own mixing round, with a distinct
  * constant, so that (seed, run) and (run, seed) differ. */
 uint64_t nt_rng_key(uint64_t seed, uint64_t run, uint64_t stream)
@@ -32,12 +24,6 @@ uint64_t nt_rng_bits(uint64_t seed, uint64_t run, uint64_t stream,
 {
 	return nt_rng_mix64(nt_rng_key(seed, run, stream) ^ k ^
 			    0xA54FF53A5F1D36F1u);
-}
-
-double nt_rng_uniform_at(uint64_t key, uint64_t k)
-{
-	uint64_t b = nt_rng_mix64(key ^ k ^ 0xA54FF53A5F1D36F1u) >> 11;
-	return ((double)b + 0.5) * 0x1p-53;
 }
 
 double nt_rng_uniform(uint64_t seed, uint64_t run, uint64_t stream,

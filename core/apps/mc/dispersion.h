@@ -38,8 +38,15 @@
 
 /* ---- the generator (no state: a pure function of its arguments) ---- */
 
-/* The splitmix64 finaliser (Steele, Lea and Flood 2014). */
-uint64_t nt_rng_mix64(uint64_t z);
+/* The splitmix64 finaliser (Steele, Lea and Flood 2014).  Inline: a
+ * bootstrap draws millions. */
+static inline uint64_t nt_rng_mix64(uint64_t z)
+{
+	z += 0x9E3779B97F4A7C15u;
+	z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9u;
+	z = (z ^ (z >> 27)) * 0x94D049BB133111EBu;
+	return z ^ (z >> 31);
+}
 
 /* 64 random bits keyed by (seed, run, stream, k). */
 uint64_t nt_rng_bits(uint64_t seed, uint64_t run, uint64_t stream,
@@ -53,7 +60,11 @@ double nt_rng_uniform(uint64_t seed, uint64_t run, uint64_t stream,
  * folded once, then nt_rng_uniform_at(key, k) ==
  * nt_rng_uniform(seed, run, stream, k), bit for bit. */
 uint64_t nt_rng_key(uint64_t seed, uint64_t run, uint64_t stream);
-double nt_rng_uniform_at(uint64_t key, uint64_t k);
+static inline double nt_rng_uniform_at(uint64_t key, uint64_t k)
+{
+	uint64_t b = nt_rng_mix64(key ^ k ^ 0xA54FF53A5F1D36F1u) >> 11;
+	return ((double)b + 0.5) * 0x1p-53;
+}
 
 /* The stream of a parameter name: FNV-1a 64 of the text. */
 uint64_t nt_rng_stream(const char *name);

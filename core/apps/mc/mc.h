@@ -180,6 +180,12 @@ typedef struct nt_mc_intervals {
 int nt_mc_bootstrap(const double *x, const double *y, size_t n,
 		    uint64_t seed, int resamples, nt_mc_intervals *ci);
 
+/* The statistics the intervals are of, in their order, of the impacts
+ * (x, y)[0..n) (n > 1), with n doubles of scratch: the numbers
+ * nt_mc_statistics gives them (k = 3), bit for bit, without the rest. */
+void nt_mc_interval_statistics(const double *x, const double *y, size_t n,
+			       double *scratch, double w[NT_MC_INTERVALS]);
+
 /* The q-quantile of v[0..n) (linear between order statistics: h =
  * (n - 1) q, as R's type 7), by selection: v is reordered. */
 double nt_mc_quantile(double *v, size_t n, double q);

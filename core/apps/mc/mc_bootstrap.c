@@ -16,8 +16,9 @@ int nt_mc_bootstrap(const double *x, const double *y, size_t n,
 	if (n < 2 || resamples < 2)
 		return 0;
 	double *xb = malloc(n * sizeof *xb), *yb = malloc(n * sizeof *yb);
+	double *r2 = malloc(n * sizeof *r2);
 	double *v = malloc((size_t)resamples * NT_MC_INTERVALS * sizeof *v);
-	int rc = xb && yb && v ? 0 : -1;
+	int rc = xb && yb && r2 && v ? 0 : -1;
 	uint64_t stream = nt_rng_stream("bootstrap");
 	for (int b = 0; rc == 0 && b < resamples; b++) {
 		/* the resample's key folded once, its n draws from it */
@@ -28,11 +29,8 @@ int nt_mc_bootstrap(const double *x, const double *y, size_t n,
 			i = i < n ? i : n - 1;
 			xb[k] = x[i], yb[k] = y[i];
 		}
-		nt_mc_stats s;
-		rc = nt_mc_statistics(xb, yb, n, NULL, 3, &s);
-		double w[NT_MC_INTERVALS] = { s.mean[0], s.mean[1],
-					      s.cep50_mean, s.cep90_mean,
-					      s.semi_major, s.semi_minor };
+		double w[NT_MC_INTERVALS];
+		nt_mc_interval_statistics(xb, yb, n, r2, w);
 		for (int q = 0; q < NT_MC_INTERVALS; q++)
 			v[(size_t)q * (size_t)resamples + (size_t)b] = w[q];
 	}
@@ -42,6 +40,6 @@ int nt_mc_bootstrap(const double *x, const double *y, size_t n,
 		ci->lo[q] = nt_mc_quantile(vq, (size_t)resamples, 0.025);
 		ci->hi[q] = nt_mc_quantile(vq, (size_t)resamples, 0.975);
 	}
-	free(xb), free(yb), free(v);
+	free(xb), free(yb), free(r2), free(v);
 	return rc;
 }
