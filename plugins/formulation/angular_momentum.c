@@ -123,25 +123,34 @@ static int enter_body(nt_instance *base, double t, const nt_canonical *c,
 			  NT_CMAT(body->inertia), y, err);
 }
 
-/* The canonical state, the body rates omega = I^-1 H by inertia_inv. */
+/* What one evaluation computes of y once (ABI 1.7): H2 and H3, and the
+ * auxiliary quaternion of the amplitudes and phases. */
+enum { KEEP_H2 = 0, KEEP_H3 = 1, KEEP_Q = 2, KEEP_N = 6 };
+_Static_assert(KEEP_N <= NT_FORMULATION_KEEP_MAX, "what an evaluation keeps");
+
+/* The canonical state, the body rates omega = I^-1 H by inertia_inv;
+ * keep: H2, H3 and the auxiliary q on the way (KEEP_*). */
 static void canonical_with(const angular_momentum *self, const double *y,
-			   const double inertia_inv[3][3], nt_canonical *c)
+			   const double inertia_inv[3][3], nt_canonical *c,
+			   double keep[KEEP_N])
 {
-	double q_aux[4];
 	double h[3] = { y[H1], y[AH] * sin(y[PH]), y[AH] * cos(y[PH]) };
 	memcpy(c->V, y + V, sizeof c->V);
 	memcpy(c->P, y + P, sizeof c->P);
 	nt_mat_vec(inertia_inv, h, c->omega);
-	ap_to_quat(y + AMP, q_aux);
-	ap_frame_to_gc(&self->frame, q_aux, c->q);
+	keep[KEEP_H2] = h[1];
+	keep[KEEP_H3] = h[2];
+	ap_to_quat(y + AMP, keep + KEEP_Q);
+	ap_frame_to_gc(&self->frame, keep + KEEP_Q, c->q);
 }
 
 static int to_canonical(const nt_instance *base, const double *y,
 			nt_canonical *c, nt_err *err)
 {
 	const angular_momentum *self = (const angular_momentum *)base;
+	double keep[KEEP_N];
 	(void)err;
-	canonical_with(self, y, NT_CMAT(self->inertia_inv), c);
+	canonical_with(self, y, NT_CMAT(self->inertia_inv), c, keep);
 	return NT_OK;
 }
 
@@ -149,15 +158,30 @@ static int to_canonical_body(const nt_instance *base, const double *y,
 			     const nt_vehicle *body, nt_canonical *c,
 			     nt_err *err)
 {
+	double keep[KEEP_N];
 	(void)err;
 	canonical_with((const angular_momentum *)base, y,
-		       NT_CMAT(body->inertia_inv), c);
+		       NT_CMAT(body->inertia_inv), c, keep);
 	return NT_OK;
 }
 
-static int derivative(const nt_instance *self, double t, const double *y,
-		      const nt_canonical *c, const nt_canonical_rates *r,
-		      double *dydt, nt_err *err)
+static int to_canonical_keep(const nt_instance *base, const double *y,
+			     const nt_vehicle *body, nt_canonical *c,
+			     double *keep, nt_err *err)
+{
+	const angular_momentum *self = (const angular_momentum *)base;
+	(void)err;
+	canonical_with(self, y,
+		       body ? NT_CMAT(body->inertia_inv)
+			    : NT_CMAT(self->inertia_inv),
+		       c, keep);
+	return NT_OK;
+}
+
+/* dy/dt with H2, H3 and the auxiliary q of y in keep (KEEP_*). */
+static int derivative_kept(const nt_instance *self, double t, const double *y,
+			   const nt_canonical *c, const nt_canonical_rates *r,
+			   const double *keep, double *dydt, nt_err *err)
 {
 	(void)self, (void)t;
 	/* Only an exact zero breaks the divisions; check() refuses small
@@ -170,18 +194,28 @@ static int derivative(const nt_instance *self, double t, const double *y,
 	memcpy(dydt + V, r->V, sizeof r->V);
 	memcpy(dydt + P, r->P, sizeof r->P);
 	/* H2, H3 and q from the state itself, unnormalised. */
-	double h2 = y[AH] * sin(y[PH]), h3 = y[AH] * cos(y[PH]);
 	dydt[H1] = r->H[0];
-	ap_polar_rate(h2, h3, r->H[1], r->H[2], y[AH], &dydt[AH], &dydt[PH]);
+	ap_polar_rate(keep[KEEP_H2], keep[KEEP_H3], r->H[1], r->H[2], y[AH],
+		      &dydt[AH], &dydt[PH]);
 	/* q' = Q(q) omega / 2 holds in any inertial frame (amplitude_phase.h),
 	 * so the auxiliary q moves with the same body rates. */
-	double q[4], dq[4];
-	ap_to_quat(y + AMP, q);
-	nt_quat_Q_mul(q, c->omega, dq);
+	double dq[4];
+	nt_quat_Q_mul(keep + KEEP_Q, c->omega, dq);
 	for (int i = 0; i < 4; i++)
 		dq[i] /= 2;
-	ap_rates(q, dq, y + AMP, dydt + AMP);
+	ap_rates(keep + KEEP_Q, dq, y + AMP, dydt + AMP);
 	return NT_OK;
+}
+
+static int derivative(const nt_instance *self, double t, const double *y,
+		      const nt_canonical *c, const nt_canonical_rates *r,
+		      double *dydt, nt_err *err)
+{
+	double keep[KEEP_N];
+	keep[KEEP_H2] = y[AH] * sin(y[PH]);
+	keep[KEEP_H3] = y[AH] * cos(y[PH]);
+	ap_to_quat(y + AMP, keep + KEEP_Q);
+	return derivative_kept(self, t, y, c, r, keep, dydt, err);
 }
 
 static int check(const nt_instance *base, double t, const double *y,
@@ -213,6 +247,8 @@ static const nt_formulation_ops ops = {
 	.state_name = state_name,
 	.enter_body = enter_body,
 	.to_canonical_body = to_canonical_body,
+	.to_canonical_keep = to_canonical_keep,
+	.derivative_kept = derivative_kept,
 };
 
 static const nt_plugin_desc desc = {

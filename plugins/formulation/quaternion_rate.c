@@ -82,12 +82,18 @@ static void body_rates(const double q[4], const double dq[4], double w[3])
 		w[i] *= 2 / n2;
 }
 
-static int to_canonical(const nt_instance *base, const double *y,
-			nt_canonical *c, nt_err *err)
+/* What one evaluation computes of y once (ABI 1.7): q and q' of the
+ * amplitudes and phases and their rates. */
+enum { KEEP_Q = 0, KEEP_DQ = 4, KEEP_N = 8 };
+_Static_assert(KEEP_N <= NT_FORMULATION_KEEP_MAX, "what an evaluation keeps");
+
+static int to_canonical_keep(const nt_instance *base, const double *y,
+			     const nt_vehicle *body, nt_canonical *c,
+			     double *keep, nt_err *err)
 {
 	const quaternion_rate *self = (const quaternion_rate *)base;
-	double q[4], dq[4];
-	(void)err;
+	double *q = keep + KEEP_Q, *dq = keep + KEEP_DQ;
+	(void)body, (void)err; /* the state holds the rates, not H */
 	memcpy(c->V, y + V, sizeof c->V);
 	memcpy(c->P, y + P, sizeof c->P);
 	ap_to_quat_rate(y + AMP, y + DA, q, dq);
@@ -96,9 +102,17 @@ static int to_canonical(const nt_instance *base, const double *y,
 	return NT_OK;
 }
 
-static int derivative(const nt_instance *self, double t, const double *y,
-		      const nt_canonical *c, const nt_canonical_rates *r,
-		      double *dydt, nt_err *err)
+static int to_canonical(const nt_instance *base, const double *y,
+			nt_canonical *c, nt_err *err)
+{
+	double keep[KEEP_N];
+	return to_canonical_keep(base, y, NULL, c, keep, err);
+}
+
+/* dy/dt with q and q' of y in keep (KEEP_*). */
+static int derivative_kept(const nt_instance *self, double t, const double *y,
+			   const nt_canonical *c, const nt_canonical_rates *r,
+			   const double *keep, double *dydt, nt_err *err)
 {
 	(void)self, (void)t;
 	int rc = ap_amplitudes_usable(y + AMP, NAME, err);
@@ -109,14 +123,23 @@ static int derivative(const nt_instance *self, double t, const double *y,
 	memcpy(dydt + AMP, y + DA, 4 * sizeof *y);
 	/* q, q' from the state itself (unnormalised); c->omega is the
 	 * omega of body_rates() from the same q, q'. */
-	double q[4], dq[4], ddq[4], u[4];
-	ap_to_quat_rate(y + AMP, y + DA, q, dq);
+	const double *q = keep + KEEP_Q, *dq = keep + KEEP_DQ;
+	double ddq[4], u[4];
 	nt_quat_Q_mul(dq, c->omega, ddq);
 	nt_quat_Q_mul(q, r->omega, u);
 	for (int i = 0; i < 4; i++)
 		ddq[i] = (ddq[i] + u[i]) / 2;
 	ap_accels(q, dq, ddq, y + AMP, y + DA, dydt + DA);
 	return NT_OK;
+}
+
+static int derivative(const nt_instance *self, double t, const double *y,
+		      const nt_canonical *c, const nt_canonical_rates *r,
+		      double *dydt, nt_err *err)
+{
+	double keep[KEEP_N];
+	ap_to_quat_rate(y + AMP, y + DA, keep + KEEP_Q, keep + KEEP_DQ);
+	return derivative_kept(self, t, y, c, r, keep, dydt, err);
 }
 
 static int check(const nt_instance *base, double t, const double *y,
@@ -145,6 +168,8 @@ static const nt_formulation_ops ops = {
 	.check = check,
 	.state_name = state_name,
 	.flags = NT_FORMULATION_NO_INERTIA, /* the state holds omega */
+	.to_canonical_keep = to_canonical_keep,
+	.derivative_kept = derivative_kept,
 };
 
 static const nt_plugin_desc desc = {

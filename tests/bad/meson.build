@@ -88,6 +88,7 @@ catalogue_cases = [
   'retry-forever',
   'retry-forever-controlled',
   'mach-overflow',
+  'stage-overflow',
   # the table plugin's file (plugins/aero/table_csv.h)
   'table-fifo',
   'table-dev-zero',

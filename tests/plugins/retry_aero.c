@@ -12,15 +12,4 @@ static int eval(const nt_instance *self, const nt_aero_query *q,
 	return NT_RETRY;
 }
 
-static const nt_aero_ops ops = {
-	.struct_size = sizeof ops,
-	.kind = NT_KIND_AERO,
-	.eval = eval,
-};
-
-static const nt_plugin_desc desc =
-	TP_DESC(NT_ABI_MAJOR, NT_ABI_MINOR, sizeof(nt_plugin_desc),
-		NT_KIND_AERO, "retry-aero", tp_aero_params, tp_aero_create,
-		&ops);
-
-TP_ENTRY(desc)
+TP_AERO_PLUGIN("retry-aero", eval)

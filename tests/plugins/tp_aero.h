@@ -43,4 +43,17 @@ static TP_UNUSED int tp_cos_alpha_drag(const nt_instance *self,
 	return NT_OK;
 }
 
+/* The rest of an aero test plugin whose eval() is `eval_`: its ops
+ * table, a descriptor with the thesis-cone keys, and the entry point. */
+#define TP_AERO_PLUGIN(name_, eval_)                                        \
+	static const nt_aero_ops ops = {                                    \
+		.struct_size = sizeof ops,                                  \
+		.kind = NT_KIND_AERO,                                       \
+		.eval = (eval_),                                            \
+	};                                                                  \
+	static const nt_plugin_desc desc = TP_DESC(                         \
+		NT_ABI_MAJOR, NT_ABI_MINOR, sizeof(nt_plugin_desc),         \
+		NT_KIND_AERO, name_, tp_aero_params, tp_aero_create, &ops); \
+	TP_ENTRY(desc)
+
 #endif

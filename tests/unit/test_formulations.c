@@ -10,9 +10,11 @@
  * and |q| != 1; (b) after enter() both amplitudes are >= |q|/2; (c) the
  * derivative pushed forward to canonical by central differences matches
  * the canonical rates; (d) angular-momentum refuses Ah = 0 cleanly; (e)
- * check() asks for NT_REENTER below the threshold; and (f) short RK4 runs
+ * check() asks for NT_REENTER below the threshold; (f) short RK4 runs
  * of the transformed formulations, re-referencing as check() asks, agree
- * with the quaternion formulation.
+ * with the quaternion formulation; and (g) what the transformed ones keep
+ * between the two calls of an evaluation gives their numbers bit for
+ * bit.
  */
 #include <dlfcn.h>
 #include <math.h>
@@ -537,6 +539,52 @@ static void test_derivative_pushforward(void **state)
 	}
 }
 
+/* ---- (g): what an evaluation keeps (ABI 1.7) --------------------------- */
+
+/* The transformed formulations keep what their derivative reads of y
+ * again: to_canonical_keep and derivative_kept give to_canonical's and
+ * derivative's numbers bit for bit. */
+static void test_kept_is_the_same(void **state)
+{
+	(void)state;
+	for (int p = 0; p < 2; p++) {
+		fixture *f = load(transformed[p]);
+		assert_true(NT_FORMULATION_HAS_KEEP(f->ops));
+		for (int k = 0; k < N_STATES; k++) {
+			rng g = { 777u + (uint64_t)k };
+			nt_canonical c0, c, ck;
+			nt_canonical_rates r;
+			double y[16], dydt[16], dydt_kept[16];
+			double keep[NT_FORMULATION_KEEP_MAX];
+			nt_err err = { { 0 } };
+			test_state(k, &c0);
+			enter_ok(f, &c0, y, k);
+			canon(f, y, &c);
+			assert_int_equal(f->ops->to_canonical_keep(f->inst, y, NULL,
+								   &ck, keep,
+								   &err),
+					 NT_OK);
+			assert_memory_equal(&ck, &c, sizeof c);
+			memset(&r, 0, sizeof r);
+			fake_rates(f, &g, &c, &r);
+			assert_int_equal(f->ops->derivative(f->inst, 0.0, y, &c,
+							    &r, dydt, &err),
+					 NT_OK);
+			assert_int_equal(f->ops->derivative_kept(f->inst, 0.0, y,
+								 &c, &r, keep,
+								 dydt_kept,
+								 &err),
+					 NT_OK);
+			assert_memory_equal(dydt_kept, dydt,
+					    f->dim * sizeof *dydt);
+		}
+		unload(f);
+	}
+	fixture *f = load("quaternion"); /* copies: nothing to keep */
+	assert_false(NT_FORMULATION_HAS_KEEP(f->ops));
+	unload(f);
+}
+
 /* ---- (d): angular-momentum with no pitch or yaw rate ------------------- */
 
 static void expect_singular_msg(const char *msg)
@@ -803,6 +851,7 @@ int main(int argc, char **argv)
 		cmocka_unit_test(test_round_trip),
 		cmocka_unit_test(test_amplitudes_after_enter),
 		cmocka_unit_test(test_derivative_pushforward),
+		cmocka_unit_test(test_kept_is_the_same),
 		cmocka_unit_test(test_ah_singular),
 		cmocka_unit_test(test_check_reenter),
 		cmocka_unit_test(test_threshold_param),

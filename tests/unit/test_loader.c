@@ -83,7 +83,7 @@ static const broken_case broken[] = {
 static const char *const loadable[] = {
 	"create_fails.so", "nan_aero.so",	"fatal_atmo.so",
 	"null_guard.so",   "silent_create.so", "retry_aero.so",
-	"faint_sound.so",  "angle_promise.so",
+	"faint_sound.so",  "angle_promise.so", "huge_force.so",
 };
 #define N_LOADABLE (sizeof loadable / sizeof *loadable)
 

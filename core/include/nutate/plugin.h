@@ -36,7 +36,7 @@ extern "C" {
 #endif
 
 #define NT_ABI_MAJOR 1
-#define NT_ABI_MINOR 6 /* 1.1: the splitting operations of nt_formulation_ops,
+#define NT_ABI_MINOR 7 /* 1.1: the splitting operations of nt_formulation_ops,
 			* nt_atmosphere_ops.flags.
 			* 1.2: the `kind` tag of every ops table (the host
 			* checks it), nt_host.get_*_at for repeatable keys
@@ -50,7 +50,10 @@ extern "C" {
 			* nt_canonical_rates.moment, the formulation's
 			* enter_body and to_canonical_body, and
 			* nt_free_env.body: bodies whose mass properties
-			* vary. */
+			* vary.
+			* 1.7: the formulation's to_canonical_keep and
+			* derivative_kept: what one evaluation computes of
+			* the state once, not twice. */
 #define NT_PLUGIN_ENTRY "nt_plugin_query"
 #define NT_EXPORT __attribute__((visibility("default")))
 
@@ -395,7 +398,35 @@ typedef struct nt_formulation_ops {
 	int (*to_canonical_body)(const nt_instance *self, const double *y,
 				 const nt_vehicle *body, nt_canonical *c,
 				 nt_err *err);
+	/* ---- ABI 1.7, optional (both or neither): one evaluation of the
+	 * equations in two calls that share what both compute of y (the
+	 * sines and cosines of phases, say).  to_canonical_keep does what
+	 * to_canonical does (to_canonical_body when body is not NULL) and
+	 * writes into keep whatever of y derivative would compute again, at
+	 * most NT_FORMULATION_KEEP_MAX numbers; in the same evaluation the
+	 * core then calls derivative_kept with that keep instead of
+	 * derivative.  The results must be derivative's, bit for bit.
+	 * Elsewhere (a step's end, a guard, a row) the core calls
+	 * to_canonical as before.  keep lives on the core's stack for one
+	 * evaluation: the instance stays unchanged. ---- */
+	int (*to_canonical_keep)(const nt_instance *self, const double *y,
+				 const nt_vehicle *body, nt_canonical *c,
+				 double *keep, nt_err *err);
+	int (*derivative_kept)(const nt_instance *self, double t,
+			       const double *y, const nt_canonical *c,
+			       const nt_canonical_rates *r, const double *keep,
+			       double *dydt, nt_err *err);
 } nt_formulation_ops;
+
+/* How many numbers an evaluation keeps between to_canonical_keep and
+ * derivative_kept. */
+#define NT_FORMULATION_KEEP_MAX 16
+
+/* Whether a formulation's table has the 1.7 pair. */
+#define NT_FORMULATION_HAS_KEEP(ops)                                           \
+	((ops)->struct_size >= offsetof(nt_formulation_ops, derivative_kept) + \
+				       sizeof((ops)->derivative_kept) &&       \
+	 (ops)->to_canonical_keep && (ops)->derivative_kept)
 
 /* flags: enter, to_canonical and derivative never read the inertia
  * (the state holds the body rates): the formulation flies a varying body
@@ -635,6 +666,7 @@ typedef struct nt_plugin_desc {
 #define NT_PLUGIN_DESC_SIZE_1_4 NT_PLUGIN_DESC_SIZE_1_2
 #define NT_PLUGIN_DESC_SIZE_1_5 NT_PLUGIN_DESC_SIZE_1_2
 #define NT_PLUGIN_DESC_SIZE_1_6 NT_PLUGIN_DESC_SIZE_1_2
+#define NT_PLUGIN_DESC_SIZE_1_7 NT_PLUGIN_DESC_SIZE_1_2
 
 /* The promises of descriptor d (0 for a plugin older than 1.2). */
 #define NT_PLUGIN_FLAGS(d)                                                     \

@@ -82,20 +82,27 @@ static int body_at(sim *s, double t, const double *y, nt_body *b)
 	return rc == NT_ERANGE ? NT_UNSTABLE : rc;
 }
 
-int sim_to_canonical(sim *s, double t, const double *y, nt_canonical *c,
-		     nt_body *b)
+/* The canonical image of y at t (with the body there, into b, when it
+ * varies); with keep, by the formulation's to_canonical_keep, which
+ * writes into keep what its derivative_kept reads of y.  y is not tested
+ * here: see sim_to_canonical and rhs. */
+static int canonical_of(sim *s, double t, const double *y, nt_canonical *c,
+			nt_body *b, double *keep)
 {
 	nt_formulation_slot *f = sim_active(s);
-	if (!sum_finite(y, sim_dim(s), 0))
-		return sim_unstable(s, "non-finite state");
+	const nt_formulation_ops *ops = f->ops;
+	const nt_vehicle *body = NULL;
 	int rc = 0;
-	if (!sim_body_varies(s))
-		rc = f->ops->to_canonical(f->slot.inst, y, c, &s->err);
-	else if ((rc = body_at(s, t, y, b)) == 0)
-		rc = NT_FORMULATION_HAS_BODY(f->ops)
-			     ? f->ops->to_canonical_body(f->slot.inst, y, &b->v,
-							 c, &s->err)
-			     : f->ops->to_canonical(f->slot.inst, y, c, &s->err);
+	if (sim_body_varies(s) && (rc = body_at(s, t, y, b)) == 0)
+		body = &b->v;
+	if (rc == 0 && keep)
+		rc = ops->to_canonical_keep(f->slot.inst, y, body, c, keep,
+					    &s->err);
+	else if (rc == 0)
+		rc = body && NT_FORMULATION_HAS_BODY(ops)
+			     ? ops->to_canonical_body(f->slot.inst, y, body, c,
+						      &s->err)
+			     : ops->to_canonical(f->slot.inst, y, c, &s->err);
 	if (rc) {
 		nt_err_wrap(&s->err, "formulation '%s'", f->name);
 		return rc;
@@ -105,8 +112,22 @@ int sim_to_canonical(sim *s, double t, const double *y, nt_canonical *c,
 	return 0;
 }
 
+int sim_to_canonical(sim *s, double t, const double *y, nt_canonical *c,
+		     nt_body *b)
+{
+	if (!sum_finite(y, sim_dim(s), 0))
+		return sim_unstable(s, "non-finite state");
+	return canonical_of(s, t, y, c, b, NULL);
+}
+
 /* dy/dt = f(t, y) for the integrator: the one place forces meet the
- * formulation.  No side effects beyond the evaluation counter. */
+ * formulation.  No side effects beyond the evaluation counter.  A
+ * formulation with the 1.7 pair keeps what both its calls compute of y
+ * (keep, for this evaluation only).  The state an integrator evaluates
+ * is a step's start (tested when it was accepted) plus multiples of
+ * derivatives tested here, so it is not tested again: a number that
+ * overflows in it reaches the canonical state, or the derivative, or
+ * the step's end, and each of them is tested. */
 static int rhs(void *ctx, double t, const double *y, double *dydt)
 {
 	sim *s = ctx;
@@ -115,16 +136,20 @@ static int rhs(void *ctx, double t, const double *y, double *dydt)
 	nt_canonical_rates r;
 	nt_environment env;
 	nt_body b;
+	double keep_room[NT_FORMULATION_KEEP_MAX];
+	double *keep = f->keeps ? keep_room : NULL;
 	if (sim_stopped(s))
 		return NT_STOPPED;
 	s->res->rhs_evaluations++;
-	int rc = sim_to_canonical(s, t, y, &c, &b);
+	int rc = canonical_of(s, t, y, &c, &b, keep);
 	if (rc == 0)
 		rc = nt_rates_eval(&s->ph, t, &c, sim_body(s, &b), &r, &env,
 				   &s->err);
 	if (rc == 0)
-		rc = f->ops->derivative(f->slot.inst, t, y, &c, &r, dydt,
-					&s->err);
+		rc = keep ? f->ops->derivative_kept(f->slot.inst, t, y, &c, &r,
+						    keep, dydt, &s->err)
+			  : f->ops->derivative(f->slot.inst, t, y, &c, &r,
+					       dydt, &s->err);
 	if (s->n_aux)
 		dydt[f->dim] = env.heating; /* the heat load's */
 	if (rc == 0 && !nt_all_finite(dydt, sim_dim(s)))

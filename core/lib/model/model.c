@@ -389,6 +389,7 @@ static int create_formulations(nt_model *m, nt_err *err)
 		if (create_slot(m, s, NT_KIND_FORMULATION, &f->slot, err))
 			return NT_EINVAL;
 		f->ops = f->slot.plugin->desc->ops;
+		f->keeps = NT_FORMULATION_HAS_KEEP(f->ops);
 		f->dim = f->ops->dimension(f->slot.inst);
 		if (f->dim < 13 || f->dim > 64)
 			return nt_err_set(err, "[%s]: formulation '%s' has %zu "

@@ -28,6 +28,7 @@ typedef struct nt_formulation_slot {
 	nt_slot slot;
 	const nt_formulation_ops *ops;
 	size_t dim;
+	int keeps; /* NT_FORMULATION_HAS_KEEP(ops), read at every evaluation */
 } nt_formulation_slot;
 
 /* Who declared a guard; each owner has its own side array. */
