@@ -31,6 +31,7 @@ typedef struct sim {
 	size_t n_guards[ALL_OWNERS];
 	int side[ALL_OWNERS][MAX_GUARDS];
 	int active; /* formulation index */
+	nt_formulation_slot *form; /* &m->forms[active] (sim_active) */
 	nt_choice choice;
 	double t, h;
 	double y[MAX_DIM], y_new[MAX_DIM];
@@ -72,7 +73,11 @@ typedef struct sim {
 /* Whether the stop flag is set. */
 int sim_stopped(const sim *s);
 /* The formulation instance flying. */
-nt_formulation_slot *sim_active(const sim *s);
+/* The formulation flying (read at every evaluation). */
+static inline nt_formulation_slot *sim_active(const sim *s)
+{
+	return s->form;
+}
 /* NT_UNSTABLE with why in s->err. */
 int sim_unstable(sim *s, const char *why);
 /* A [mass] plugin makes the body vary (s->ph.mass set): every map of the

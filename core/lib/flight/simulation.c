@@ -27,11 +27,6 @@ const char *nt_run_status_name(nt_run_status s)
 	return s <= NT_RUN_INTERRUPTED ? names[s] : "unknown";
 }
 
-nt_formulation_slot *sim_active(const sim *s)
-{
-	return &s->m->forms[s->active];
-}
-
 /* 1 when every v[i] is finite, by one sum: a NaN or an infinity makes it
  * NaN or infinite, and then its product with 0 is not 0.  (A sum that
  * overflows, of values beyond about 1e307, counts as not finite: for a
@@ -152,7 +147,7 @@ static int rhs(void *ctx, double t, const double *y, double *dydt)
 					       dydt, &s->err);
 	if (s->n_aux)
 		dydt[f->dim] = env.heating; /* the heat load's */
-	if (rc == 0 && !nt_all_finite(dydt, sim_dim(s)))
+	if (rc == 0 && !sum_finite(dydt, sim_dim(s), 0))
 		return sim_unstable(s, "non-finite derivative");
 	return rc;
 }
@@ -466,6 +461,7 @@ static int enter(sim *s, int index, const nt_canonical *c)
 	double heat = s->started ? sim_heat_load(s, s->y) : 0;
 	nt_body b;
 	s->active = index;
+	s->form = &s->m->forms[index];
 	nt_formulation_slot *f = sim_active(s);
 	if (nt_split_check(s->st, f->name, f->slot.plugin->desc->name, f->ops,
 			   &s->err))
@@ -728,6 +724,7 @@ static int setup(sim *s)
 		setup_physics(s);
 	s->st = st->integrator;
 	s->ctl = nt_control_standard(s->st, st->rtol);
+	s->form = &m->forms[s->active];
 	/* room for the largest formulation the flight may switch to (the
 	 * methods lay their work out by the current dimension) */
 	size_t dim = 0;

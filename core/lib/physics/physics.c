@@ -292,8 +292,11 @@ static int aero_loads(const nt_physics *ph, double t, const nt_canonical *c,
 		nt_err_wrap(err, "aero plugin '%s'", ph->aero->desc->name);
 		return rc;
 	}
-	if (!nt_all_finite(loads->force, 3) ||
-	    !nt_all_finite(loads->moment, 3)) {
+	/* every number finite by one sum (as sum_finite in simulation.c:
+	 * loads beyond 1e307 count as not finite) */
+	const double *f = loads->force, *m = loads->moment;
+	double all = (f[0] + m[0]) + (f[1] + m[1]) + (f[2] + m[2]);
+	if (!(all * 0 == 0)) {
 		nt_err_set(err, "aero plugin '%s' returned a non-finite force "
 			   "or moment at altitude %.3f m, alpha %.6g rad",
 			   ph->aero->desc->name, env->altitude,
