@@ -33,15 +33,6 @@ void sim_guard_tables(sim *s)
 		}
 }
 
-double sim_tolerance(const sim *s, const nt_guard *g)
-{
-	if (g->quantity == NT_Q_ALTITUDE)
-		return s->m->settings.event_tolerance;
-	if (g->quantity == NT_Q_TIME)
-		return 1e-12 * fmax(fabs(g->threshold), 1);
-	return 1e-10 * fmax(fabs(g->threshold), 1);
-}
-
 /* What the guards read of state y at time t: only the quantities the
  * declared guards need (see guard_needs). */
 int sim_environment(sim *s, double t, const double *y, nt_canonical *c,
@@ -73,6 +64,10 @@ int sim_full_environment(sim *s, double t, const double *y,
 int sim_guard_value(sim *s, const nt_guard *g, double t,
 		       const nt_environment *env, double *out)
 {
+	if (g->quantity == NT_Q_ALTITUDE) { /* most guards, at every step */
+		*out = env->altitude - g->threshold;
+		return 0;
+	}
 	double v = 0;
 	if (nt_quantity_value(g->quantity, t, env, &v, &s->err)) {
 		nt_err_wrap(&s->err, "guard '%s'", g->name);

@@ -4,6 +4,7 @@
 #ifndef NUTATE_SIM_H
 #define NUTATE_SIM_H
 
+#include <math.h>
 #include <signal.h>
 
 #include "control.h"
@@ -110,7 +111,16 @@ int sim_emit_row(sim *s, const nt_event_record *ev);
 
 /* ---- guards and events (events.c) ---- */
 void sim_guard_tables(sim *s);
-double sim_tolerance(const sim *s, const nt_guard *g);
+/* How close to its threshold a guard counts as reached (inline: every
+ * guard, after every step). */
+static inline double sim_tolerance(const sim *s, const nt_guard *g)
+{
+	if (g->quantity == NT_Q_ALTITUDE)
+		return s->m->settings.event_tolerance;
+	if (g->quantity == NT_Q_TIME)
+		return 1e-12 * fmax(fabs(g->threshold), 1);
+	return 1e-10 * fmax(fabs(g->threshold), 1);
+}
 int sim_environment(sim *s, double t, const double *y, nt_canonical *c,
 	nt_environment *env);
 /* The whole environment of y at t, and its body into *body (the

@@ -807,7 +807,7 @@ int nt_simulate(nt_model *m, const nt_observer *obs,
 		return 1;
 	}
 	double wall0 = now(CLOCK_MONOTONIC), cpu0 = now(CLOCK_THREAD_CPUTIME_ID);
-	*s = (sim){ .m = m, .res = res, .obs = obs, .stop = stop };
+	s->m = m, s->res = res, s->obs = obs, s->stop = stop; /* calloc: 0 */
 	int rc = setup(s);
 	if (rc == 0)
 		rc = fly(s);
