@@ -169,7 +169,9 @@ static int split_rates(void *ctx, double t, const double *y, double *b)
 	if (sim_stopped(s))
 		return NT_STOPPED;
 	s->res->rhs_evaluations++;
-	int rc = sim_to_canonical(s, t, y, &c, &body);
+	/* y is a step's start or what a kick or a free flow gave: each was
+	 * tested for finiteness (see rhs) */
+	int rc = canonical_of(s, t, y, &c, &body, NULL);
 	if (rc == 0)
 		rc = nt_rates_eval(&s->ph, t, &c, sim_body(s, &body), &r, &env,
 				   &s->err);
@@ -182,8 +184,9 @@ static int split_rates(void *ctx, double t, const double *y, double *b)
 		b[i] /= mass;
 	if (s->n_aux)
 		b[NT_SPLIT_RATES] = env.heating; /* kicks the heat load */
-	return nt_all_finite(b, s->split.rate_dim) ? 0
-		: sim_unstable(s, "non-finite aerodynamic loads");
+	return sum_finite(b, s->split.rate_dim, 0)
+		       ? 0
+		       : sim_unstable(s, "non-finite aerodynamic loads");
 }
 
 static int split_kick(void *ctx, double t, const double *y, const double *b,
@@ -199,7 +202,7 @@ static int split_kick(void *ctx, double t, const double *y, const double *b,
 		y_out[f->dim] = y[f->dim] + tau * b[NT_SPLIT_RATES];
 	if (rc)
 		nt_err_wrap(&s->err, "formulation '%s': kick", f->name);
-	else if (!nt_all_finite(y_out, sim_dim(s)))
+	else if (!sum_finite(y_out, sim_dim(s), 0))
 		return sim_unstable(s, "non-finite state after a kick");
 	return rc;
 }
@@ -225,7 +228,7 @@ static int split_flow(void *ctx, double t, double h, const double *y,
 		y_out[f->dim] = y[f->dim]; /* heated in the kicks only */
 	if (rc)
 		nt_err_wrap(&s->err, "formulation '%s': free flow", f->name);
-	else if (!nt_all_finite(y_out, sim_dim(s)))
+	else if (!sum_finite(y_out, sim_dim(s), 0))
 		return sim_unstable(s, "non-finite state after the free flow");
 	return rc;
 }

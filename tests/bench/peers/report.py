@@ -364,13 +364,23 @@ def callgrind_section(results):
     names = {"nutate": "nutate run (a trajectory row every 1 s, as configured)",
              "nutate-quiet": "nutate run `-s 'output.interval=1000 s'` "
                              "(rows only at the events)",
-             "mono": "monolithic loop (tests/bench/peers/monolithic.c)"}
-    for k in ("nutate", "nutate-quiet", "mono"):
+             "mono": "monolithic loop (tests/bench/peers/monolithic.c)",
+             "nutate-am": "angular-momentum: nutate run "
+                          "`configs/formulations/angular-momentum-steep-low.ini"
+                          " -s 'policy.step=1/16 s' -s 'output.interval=1000 s'`",
+             "mono-am": "angular-momentum: monolithic loop "
+                        "(`monolithic steep-low angular-momentum 0.0625`)"}
+    base = {"nutate": "mono", "nutate-quiet": "mono", "mono": None,
+            "nutate-am": "mono-am", "mono-am": None}
+    for k in ("nutate", "nutate-quiet", "mono", "nutate-am", "mono-am"):
+        if k not in per:
+            continue
         ir, st, ev, ps, pe = per[k]
+        b = base[k]
         lines.append("| %s | %s | %d | %d | %s | %s | %s |" % (
             names[k], fmt(ir), st, ev, fmt(ps), fmt(pe),
-            "1 (baseline)" if k == "mono" else "%.2fx (+%.0f%%)" % (
-                ps / mono, 100 * (ps / mono - 1))))
+            "1 (baseline)" if b is None else "%.2fx (+%.0f%%)" % (
+                ps / per[b][3], 100 * (ps / per[b][3] - 1))))
     table = "\n".join(lines)
 
     inc = annotate(os.path.join(results, "annotate-nutate-quiet-inclusive.txt"))
@@ -398,8 +408,8 @@ def callgrind_section(results):
          inclusive(inc, "nt_environment_eval")),
         ("`nt_geodetic_from_fixed` (latitude, longitude, altitude)",
          inclusive(inc, "nt_geodetic_from_fixed")),
-        ("`to_canonical` (simulation.c and the formulation's)",
-         inclusive(inc, "sim_to_canonical")),
+        ("`to_canonical` (simulation.c's `canonical_of` and the "
+         "formulation's)", inclusive(inc, "canonical_of")),
     ]
     glines = ["| nutate, `-s 'output.interval=1000 s'` (inclusive) | "
               "instructions per step | per evaluation |", "|---|---:|---:|"]
@@ -477,9 +487,11 @@ def callgrind_section(results):
         "libm_n": libm(an) / ev_n, "libm_m": libm(am) / ev_m,
         "calls_n": sum(cn.values()) / ev_n, "calls_m": sum(cm.values()) / ev_m,
         "geodetic_eval": inclusive(inc, "nt_geodetic_from_fixed") / ev_n,
-        "canon_eval": inclusive(inc, "sim_to_canonical") / ev_n,
+        "canon_eval": inclusive(inc, "canonical_of") / ev_n,
         "mono_eval": (sum(am.values()) - am.get("monolithic.c", 0)) / ev_m,
         "evals_per_step": ev_n / st_n,
+        "am": ((per["nutate-am"][3], per["mono-am"][3])
+               if "nutate-am" in per and "mono-am" in per else None),
         "rows": per["nutate"][3] - per["nutate-quiet"][3],
         "row_cost": (per["nutate"][0] - per["nutate-quiet"][0]) /
                     max(1, count_rows(results, "cg-nutate") -
@@ -642,8 +654,9 @@ def overhead_analysis(f):
         "framework around it: the plugins' query structs filled and every "
         "plugin output checked for finiteness, and the state mapped to "
         "the canonical one and back "
-        "(`sim_to_canonical`, %s per evaluation, with a finiteness check "
-        "of the state; the formulation's `derivative` copies again). The "
+        "(`canonical_of`, %s per evaluation with the step ends', "
+        "the canonical state tested for finiteness; the formulation's "
+        "`derivative` copies again). The "
         "geodetic latitude and longitude are computed only for plugins "
         "that read them (`nt_geodetic_from_fixed`: %s per evaluation "
         "here; the exponential atmosphere reads the altitude). `atan2` is "
@@ -674,11 +687,11 @@ def overhead_analysis(f):
         "instructions per step on top (formatting each row's numbers); the "
         "loop writes nothing." % fmt(f["rows"]),
         "",
-        "What would close more of the gap: skip the attitude matrix at a "
-        "step's end when no guard reads it (these guards read the altitude "
-        "alone), fill the plugins' queries without copying the state "
-        "again, and check the plugins' outputs for finiteness once per "
-        "evaluation rather than per field.",
+        "What would close more of the gap: the unmodified formulation's "
+        "two calls at every evaluation only copy (a formulation whose "
+        "state is laid out as the canonical state could be read in place), "
+        "and the plugins' queries are filled field by field from the "
+        "environment.",
     ]
     return "\n".join(out)
 
@@ -818,6 +831,16 @@ def section(by_corner, results, pngs):
                   "{:,}".format(round(facts["libm_n"])),
                   "{:,}".format(round(facts["libm_m"])))))
         w("")
+        if facts["am"]:
+            a, b = facts["am"]
+            w("**The angular-momentum formulation: %+.0f%% per RK4 step** "
+              "(%s against %s instructions, the loop on the same equations "
+              "with the same sines and cosines), against the same goal. %s" % (
+                  100 * (a / b - 1), "{:,}".format(round(a)),
+                  "{:,}".format(round(b)),
+                  "The goal is met." if a / b <= 1.15 else
+                  "The goal is not met."))
+            w("")
         if facts["overhead"] > 0.15:
             w(overhead_analysis(facts))
             w("")

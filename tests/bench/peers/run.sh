@@ -204,6 +204,17 @@ valgrind --tool=callgrind --toggle-collect=mono_fly \
 	--callgrind-out-file="$out/callgrind.mono" \
 	"$mono" steep-low quaternion 0.0625 >"$out/cg-mono.csv" \
 	2>"$out/callgrind-mono.log"
+# the same RK4 flight with the angular-momentum formulation, against the
+# loop on the same equations
+valgrind --tool=callgrind --toggle-collect=nt_simulate \
+	--callgrind-out-file="$out/callgrind.nutate-am" \
+	"$nutate" run configs/formulations/angular-momentum-steep-low.ini \
+	-o "$out/cg-nutate-am" -s "output.interval=1000 s" \
+	-s "policy.step=1/16 s" >/dev/null 2>"$out/callgrind-nutate-am.log"
+valgrind --tool=callgrind --toggle-collect=mono_fly \
+	--callgrind-out-file="$out/callgrind.mono-am" \
+	"$mono" steep-low angular-momentum 0.0625 >"$out/cg-mono-am.csv" \
+	2>"$out/callgrind-mono-am.log"
 # the strang flight of configs/splitting/strang-steep-low.ini: nutate run
 # (rows at the events), the flight alone (bench_throughput, no observer)
 # and the monolithic strang loop
@@ -222,7 +233,8 @@ valgrind --tool=callgrind --toggle-collect=mono_strang_fly \
 	--callgrind-out-file="$out/callgrind.mono-strang" \
 	"$mono" steep-low strang bands >"$out/cg-mono-strang.csv" \
 	2>"$out/callgrind-mono-strang.log"
-for k in nutate nutate-quiet mono nutate-strang nutate-strang-bare mono-strang; do
+for k in nutate nutate-quiet mono nutate-am mono-am nutate-strang \
+	nutate-strang-bare mono-strang; do
 	callgrind_annotate --auto=no --inclusive=yes "$out/callgrind.$k" \
 		>"$out/annotate-$k-inclusive.txt" 2>/dev/null
 	callgrind_annotate --auto=no "$out/callgrind.$k" \
@@ -238,6 +250,12 @@ done
 		'/^rhs_evaluations/ {print $3}' "$out/cg-nutate-quiet/summary.ini")"
 	echo "mono,$(cg_total "$out/callgrind.mono"),$(awk -F, 'NR == 2 {print $9}' \
 		"$out/cg-mono.csv"),$(awk -F, 'NR == 2 {print $8}' "$out/cg-mono.csv")"
+	echo "nutate-am,$(cg_total "$out/callgrind.nutate-am"),$(awk \
+		'/^steps/ {print $3}' "$out/cg-nutate-am/summary.ini"),$(awk \
+		'/^rhs_evaluations/ {print $3}' "$out/cg-nutate-am/summary.ini")"
+	echo "mono-am,$(cg_total "$out/callgrind.mono-am"),$(awk -F, \
+		'NR == 2 {print $9}' "$out/cg-mono-am.csv"),$(awk -F, \
+		'NR == 2 {print $8}' "$out/cg-mono-am.csv")"
 	for k in nutate-strang nutate-strang-bare; do
 		echo "$k,$(cg_total "$out/callgrind.$k"),$(awk '/^steps/ {print $3}' \
 			"$out/cg-nutate-strang/summary.ini"),$(awk \
