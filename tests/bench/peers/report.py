@@ -648,7 +648,7 @@ def overhead_analysis(f):
         "of the two runs; `build-peers/peers-results/annotate-*.txt`):" %
         fmt(extra),
         "",
-        "* **The evaluations, about %.0f%%:** one evaluation through "
+        "* **The evaluations, about %s a step:** one evaluation through "
         "`rhs()` costs %s instructions against %s for the loop's inlined "
         "right-hand side (the same physics). The difference is the "
         "framework around it: the plugins' query structs filled and every "
@@ -667,22 +667,20 @@ def overhead_analysis(f):
         "angles and their sines as the spec writes them. The plugin "
         "calls themselves are cheap: all three "
         "plugins' own code is %s instructions per step." % (
-            100 * ev_extra / extra, fmt(f["per_eval_n"]),
+            fmt(ev_extra), fmt(f["per_eval_n"]),
             fmt(f["mono_eval"]), fmt(f["canon_eval"]),
             fmt(f["geodetic_eval"]), c.get("atan2", 0), cm.get("atan2", 0),
             c.get("hypot", 0), cm.get("hypot", 0), fmt(plug)),
-        "* **The checks after each step, about %.0f%%:** %s instructions "
-        "per step where the loop computes one altitude (a `sqrt`). To test "
-        "its guards (100,000 ft and the ground, both altitudes) the core "
-        "maps the step's end to the canonical state once, for the guards, "
-        "the divergence check and the event location together, and "
-        "computes what the guards read (`nt_environment_guards`: the "
-        "position and the attitude matrix, the altitude as |P| - R on a "
-        "sphere under an altitude-only atmosphere; the speed and the air "
-        "only for guards on them); then the policy, the formulation's "
-        "check and the output interval are consulted." % (
-            100 * f["checks"] / extra,
-                                  fmt(f["checks"])),
+        "* **The checks after each step:** %s instructions per step "
+        "where the loop computes one altitude (a `sqrt`). To test its "
+        "guards (100,000 ft and the ground, both altitudes) the core maps "
+        "the step's end to the canonical state once, for the guards, the "
+        "divergence check and the event location together, and computes "
+        "what the guards read (`nt_environment_guards`: for altitudes the "
+        "position alone, |P| - R on a sphere; the attitude, the speed and "
+        "the air only for guards that read them); then the policy, the "
+        "formulation's check and the output interval are consulted." %
+        fmt(f["checks"]),
         "* **The trajectory rows** of the configured 1 s interval add %s "
         "instructions per step on top (formatting each row's numbers); the "
         "loop writes nothing." % fmt(f["rows"]),
