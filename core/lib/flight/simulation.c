@@ -163,23 +163,23 @@ static int split_rates(void *ctx, double t, const double *y, double *b)
 {
 	sim *s = ctx;
 	nt_canonical c;
-	nt_canonical_rates r;
 	nt_environment env;
 	nt_body body;
+	double moment[3], iw[3];
 	if (sim_stopped(s))
 		return NT_STOPPED;
 	s->res->rhs_evaluations++;
 	/* y is a step's start or what a kick or a free flow gave: each was
 	 * tested for finiteness (see rhs) */
 	int rc = canonical_of(s, t, y, &c, &body, NULL);
-	if (rc == 0)
-		rc = nt_rates_eval(&s->ph, t, &c, sim_body(s, &body), &r, &env,
-				   &s->err);
+	if (rc == 0) /* the loads alone: the kicks need no rates */
+		rc = nt_loads_eval(&s->ph, t, &c, sim_body(s, &body), moment,
+				   iw, &env, &s->err);
 	if (rc)
 		return rc;
 	double mass = sim_body_varies(s) ? body.v.mass : s->m->settings.vehicle.mass;
 	nt_mat_t_vec(NT_CMAT(env.T), env.aero.force, b);
-	nt_mat_t_vec(NT_CMAT(env.T), r.moment, b + 3);
+	nt_mat_t_vec(NT_CMAT(env.T), moment, b + 3);
 	for (int i = 0; i < 3; i++)
 		b[i] /= mass;
 	if (s->n_aux)

@@ -345,12 +345,14 @@ static void body_rates(const nt_body *b, const double iw[3],
 	nt_mat_vec(NT_CMAT(b->v.inertia_inv), dh, r->omega);
 }
 
-int nt_rates_eval(const nt_physics *ph, double t, const nt_canonical *c,
-		  const nt_body *b, nt_canonical_rates *r, nt_environment *env,
-		  nt_err *err)
+/* nt_loads_eval, inline in nt_rates_eval (the hot path of every method
+ * but the splitting ones). */
+static inline int loads_of(const nt_physics *ph, double t,
+			   const nt_canonical *c, const nt_body *b,
+			   double moment[3], double iw[3], nt_environment *env,
+			   nt_err *err)
 {
 	const nt_settings *s = ph->settings;
-	const nt_vehicle *v = b ? &b->v : &s->vehicle;
 	nt_aero_loads loads;
 	/* Only what the forces need: env's motion fields stay unset here. */
 	position_and_attitude(s, t, c, ph->atmosphere_altitude_only, env);
@@ -366,14 +368,34 @@ int nt_rates_eval(const nt_physics *ph, double t, const nt_canonical *c,
 						  env->air.density,
 						  env->air_speed, s->nose_radius)
 			       : 0;
-	double iw[3] = { 0, 0, 0 }; /* I' omega */
+	iw[0] = iw[1] = iw[2] = 0;
 	if (b)
-		body_moment(b, &loads, env->heating, c->omega, r->moment, iw);
+		body_moment(b, &loads, env->heating, c->omega, moment, iw);
 	else
-		memcpy(r->moment, loads.moment, sizeof r->moment);
+		memcpy(moment, loads.moment, 3 * sizeof *moment);
+	return 0;
+}
+
+int nt_loads_eval(const nt_physics *ph, double t, const nt_canonical *c,
+		  const nt_body *b, double moment[3], double iw[3],
+		  nt_environment *env, nt_err *err)
+{
+	return loads_of(ph, t, c, b, moment, iw, env, err);
+}
+
+int nt_rates_eval(const nt_physics *ph, double t, const nt_canonical *c,
+		  const nt_body *b, nt_canonical_rates *r, nt_environment *env,
+		  nt_err *err)
+{
+	const nt_settings *s = ph->settings;
+	const nt_vehicle *v = b ? &b->v : &s->vehicle;
+	double iw[3]; /* I' omega */
+	int rc = loads_of(ph, t, c, b, r->moment, iw, env, err);
+	if (rc)
+		return rc;
 	double g[3], f_inertial[3], h[3], wxh[3];
 	nt_gravity(&s->planet, c->P, g);
-	nt_mat_t_vec(NT_CMAT(env->T), loads.force, f_inertial);
+	nt_mat_t_vec(NT_CMAT(env->T), env->aero.force, f_inertial);
 	nt_mat_vec(NT_CMAT(v->inertia), c->omega, h);
 	nt_cross3(c->omega, h, wxh);
 	for (int i = 0; i < 3; i++) {
