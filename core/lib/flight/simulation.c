@@ -818,8 +818,14 @@ int nt_simulate(nt_model *m, const nt_observer *obs,
 		interrupted(s);
 	else if (rc)
 		fail(s, rc);
-	if (s->started)
+	if (s->started && rc == 0 && res->impacted) {
+		/* the flight stopped at the impact: its record is the final one */
+		res->final = res->impact;
+		nt_text_copy(res->final.name, sizeof res->final.name, "final");
+		res->has_final = 1;
+	} else if (s->started) {
 		res->has_final = sim_record(s, s->y, &res->final, "final") == 0;
+	}
 	res->wall_time = now(CLOCK_MONOTONIC) - wall0;
 	res->cpu_time = now(CLOCK_THREAD_CPUTIME_ID) - cpu0;
 	free(s->work);
