@@ -210,6 +210,48 @@ static void shortest_reads_back(void **state)
 	assert_string_equal(s, "nan");
 }
 
+/* Whether a text of `count` significant digits reads back as x: the
+ * nearest such (printf's) and the two beside it, which at a power of two,
+ * where the gap below is half the gap above, may read back when the
+ * nearest does not. */
+static int fewer_digits_read_back(double x, int count)
+{
+	char e[64], t[64];
+	snprintf(e, sizeof e, "%.*e", count - 1, x);
+	char *exp = strchr(e, 'e');
+	uint64_t d = 0;
+	for (const char *c = e; c < exp; c++)
+		if (*c >= '0' && *c <= '9')
+			d = d * 10 + (uint64_t)(*c - '0');
+	for (int k = -1; k <= 1; k++) {
+		snprintf(t, sizeof t, "%llue%d", (unsigned long long)(d + k),
+			 atoi(exp + 1) - (count - 1));
+		if (strtod(t, NULL) == fabs(x))
+			return 1;
+	}
+	return 0;
+}
+
+/* Every power of two, normal and subnormal (where the spacing of the
+ * doubles halves below it, and the interval that reads back is lopsided):
+ * reads back, and no text of one digit fewer does. */
+static void shortest_at_powers_of_two(void **state)
+{
+	(void)state;
+	for (int e = -1074; e <= 1023; e++) {
+		double x = ldexp(1.0, e);
+		char got[64], dg[32];
+		nutate_format_shortest(got, sizeof got, x);
+		if (strtod(got, NULL) != x)
+			fail_msg("shortest of 2^%d is '%s': does not read back",
+				 e, got);
+		int count = digits_of(got, dg);
+		if (count > 1 && fewer_digits_read_back(x, count - 1))
+			fail_msg("shortest of 2^%d is '%s': %d digits read back",
+				 e, got, count - 1);
+	}
+}
+
 /* A short buffer: a NUL-terminated prefix and the whole length, as
  * snprintf. */
 static void short_buffers(void **state)
@@ -231,6 +273,7 @@ int main(void)
 		cmocka_unit_test(g_matches_printf),
 		cmocka_unit_test(f_matches_printf),
 		cmocka_unit_test(shortest_reads_back),
+		cmocka_unit_test(shortest_at_powers_of_two),
 		cmocka_unit_test(short_buffers),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);

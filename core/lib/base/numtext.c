@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "nutate/nutate.h"
+#include "shortest.h"
 
 __extension__ typedef unsigned __int128 u128; /* gcc and clang */
 
@@ -494,92 +495,7 @@ double nutate_round_f(double x, int decimals)
 	return strtod(text, NULL);
 }
 
-/* ---- the shortest text that reads back ---- */
-
-/* The integers lo..hi (scaled by 10^p) that read back as x = m 2^k,
- * and x itself scaled: the halfway points to the neighbours bound them,
- * included when m is even (strtod rounds ties to even). */
-typedef struct interval {
-	uint64_t lo, hi;
-	scaled v;
-} interval;
-
-static int read_back_interval(uint64_t m, int k, int p, interval *iv)
-{
-	int lower_closer = m == (UINT64_C(1) << 52) && k > -1074;
-	uint64_t up = 4 * m + 2; /* < 2^55 */
-	uint64_t down = lower_closer ? 4 * m - 1 : 4 * m - 2;
-	scaled hi, lo;
-	int s = -(k + p);
-	if (p <= 27 && s >= 1 && s <= 125) {
-		/* the common case: one multiplication for the three, m 5^p <
-		 * 2^116, and the bounds 4 m 5^p +- 2 (or 1) 5^p from it; the
-		 * floors fit 64 bits, as x 10^p < 10^19 */
-		uint64_t f = (uint64_t)pow5[p];
-		u128 v = (u128)m * f;
-		iv->v = shifted(v, s);
-		hi = shifted(4 * v + 2 * (u128)f, s + 2);
-		lo = shifted(4 * v - (lower_closer ? 1 : 2) * (u128)f, s + 2);
-		if ((v >> s) >> 64 || ((4 * v + 2 * (u128)f) >> (s + 2)) >> 64)
-			return -1;
-	} else if (scale(m, k, p, &iv->v) || scale(up, k - 2, p, &hi) ||
-		   scale(down, k - 2, p, &lo)) {
-		return -1;
-	}
-	int inclusive = !(m & 1);
-	iv->lo = lo.q + !(lo.frac == EXACT && inclusive);
-	iv->hi = hi.q - (hi.frac == EXACT && !inclusive);
-	return iv->lo <= iv->hi ? 0 : -1;
-}
-
-/* The shortest digits in the interval nearest x: the digits, and the
- * power of ten j dropped from the scaled integers. */
-static uint64_t shortest_digits(const interval *iv, int *dropped)
-{
-	uint64_t lo = iv->lo, hi = iv->hi;
-	int j = 0;
-	while ((lo + 9) / 10 <= hi / 10) {
-		lo = (lo + 9) / 10;
-		hi /= 10;
-		j++;
-	}
-	uint64_t d = pow10_u64[j], c = iv->v.q / d, rem = iv->v.q % d;
-	int up;
-	if (j == 0)
-		up = iv->v.frac == ABOVE_HALF ||
-		     (iv->v.frac == HALF && (c & 1));
-	else
-		up = rem > d / 2 ||
-		     (rem == d / 2 && (iv->v.frac != EXACT || (c & 1)));
-	c += up;
-	*dropped = j;
-	return c < lo ? lo : c > hi ? hi : c;
-}
-
-/* The shortest digits by printf, for numbers outside the exact range
- * (below about 10^-38, from 10^18): the fewest %e digits that read back.
- * The text's length. */
-static int shortest_by_printf(char *s, double a)
-{
-	char e[40];
-	/* reading back is monotone in the digits: the fewest by bisection */
-	int lo = 1, hi = 17;
-	while (lo < hi) {
-		int mid = (lo + hi) / 2;
-		snprintf(e, sizeof e, "%.*e", mid - 1, a);
-		if (strtod(e, NULL) == a)
-			hi = mid;
-		else
-			lo = mid + 1;
-	}
-	snprintf(e, sizeof e, "%.*e", lo - 1, a);
-	uint64_t digits = 0;
-	const char *c = e;
-	for (; *c != 'e'; c++)
-		if (*c != '.')
-			digits = digits * 10 + (uint64_t)(*c - '0');
-	return g_style(s, digits, lo, atoi(c + 1), 16);
-}
+/* ---- the shortest text that reads back (the digits: shortest.c) ---- */
 
 int nutate_format_shortest(char *buf, size_t cap, double x)
 {
@@ -594,17 +510,10 @@ int nutate_format_shortest(char *buf, size_t cap, double x)
 		tmp[n++] = '0';
 		return deliver(buf, cap, tmp, n);
 	}
-	uint64_t m;
-	int k, j;
-	split(fabs(x), &m, &k);
-	int E = decimal_exponent_estimate(m, k), p = 17 - E;
-	interval iv;
-	if (read_back_interval(m, k, p, &iv)) {
-		n += shortest_by_printf(tmp + n, fabs(x));
-		return deliver(buf, cap, tmp, n);
-	}
-	uint64_t c = shortest_digits(&iv, &j);
+	uint64_t c;
+	int e;
+	nt_shortest_digits(fabs(x), &c, &e);
 	int count = digit_count(c);
-	n += g_style(tmp + n, c, count, count - 1 + j - p, 16);
+	n += g_style(tmp + n, c, count, count - 1 + e, 16);
 	return deliver(buf, cap, tmp, n);
 }
