@@ -2,9 +2,9 @@
 """pow5_table.py OUT.h - the powers of five that shortest.c multiplies by,
 computed here with Python's exact integers (never typed in by hand).
 
-For q = 0 .. INV_COUNT - 1: ceil-ish 2^(bits(5^q) - 1 + 125) / 5^q, the
-reciprocal of 5^q scaled to 125 significant bits (floor plus one, so that
-a product by it never falls below the exact one).  For i = 0 .. COUNT - 1:
+For q = 0 .. INV_COUNT - 1: floor(2^(bits(5^q) - 1 + 125) / 5^q) + 1,
+the reciprocal of 5^q scaled to 125 significant bits and rounded up, so
+that a product by it never falls below the exact one.  For i = 0 .. COUNT - 1:
 5^i to its leading 125 bits (floor).  Each as two 64-bit halves, the low
 first.  bits(5^e) is checked against the formula shortest.c uses.
 """

@@ -71,7 +71,8 @@ static void scale_up(uint64_t m, int e2, int down_gap, int accept,
 	s->v = mul_shift(mv, f, shift);
 	s->up = mul_shift(mv + 2, f, shift);
 	s->down = mul_shift(mv - 1 - down_gap, f, shift);
-	if (q > 21) /* 5^q above the mantissa's 55 bits: nothing exact */
+	if (q > 21) /* the paper's bound: past it no exactness changes the
+		       digits */
 		return;
 	if (mv % 5 == 0)
 		s->v_exact = divisible_by_pow5(mv, q);
