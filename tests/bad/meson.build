@@ -89,6 +89,7 @@ catalogue_cases = [
   'retry-forever-controlled',
   'mach-overflow',
   'stage-overflow',
+  'split-overflow',
   # the table plugin's file (plugins/aero/table_csv.h)
   'table-fifo',
   'table-dev-zero',
