@@ -105,19 +105,19 @@ static double guard_rate(const nt_guard *g, const nt_canonical *c)
 }
 
 /* Guard g at s->t + *x inside the step of h just taken, the state there
- * into y_out (*x may shrink, see state_inside). */
+ * into y_out and what the guards read of it into c and env (*x may
+ * shrink, see state_inside). */
 static int guard_inside(sim *s, const nt_guard *g, double *x, double h,
-			double *y_out, bracket_end *out)
+			double *y_out, nt_canonical *c, nt_environment *env,
+			bracket_end *out)
 {
-	nt_canonical c;
-	nt_environment env;
 	int rc = state_inside(s, x, h, y_out);
 	if (rc == 0)
-		rc = sim_environment(s, s->t + *x, y_out, &c, &env);
+		rc = sim_environment(s, s->t + *x, y_out, c, env);
 	if (rc == 0)
-		rc = sim_guard_value(s, g, s->t + *x, &env, &out->g);
+		rc = sim_guard_value(s, g, s->t + *x, env, &out->g);
 	out->x = *x;
-	out->rate = rc ? NAN : guard_rate(g, &c);
+	out->rate = rc ? NAN : guard_rate(g, c);
 	return rc;
 }
 
@@ -155,12 +155,15 @@ static int strictly_inside(double x, double a, double b)
  * variant of regula falsi keeps the bracket shrinking.  side is the side
  * the guard is on at the start. */
 static int locate(sim *s, const nt_guard *g, int side, bracket_end a,
-		  bracket_end b, double h_full, double *h_star, double *y_star)
+		  bracket_end b, double h_full, double *h_star, double *y_star,
+		  nt_canonical *c_star, nt_environment *e_star)
 {
 	double tol = sim_tolerance(s, g), a_weight = 1;
 	if (g->quantity == NT_Q_TIME) {
 		*h_star = g->threshold - s->t;
-		return state_inside(s, h_star, h_full, y_star);
+		int rc = state_inside(s, h_star, h_full, y_star);
+		return rc ? rc : sim_environment(s, s->t + *h_star, y_star,
+						 c_star, e_star);
 	}
 	if (!(side * a.g > 0))
 		a.g = side * tol / 2; /* it just left the threshold */
@@ -173,7 +176,8 @@ static int locate(sim *s, const nt_guard *g, int side, bracket_end a,
 		if (!strictly_inside(x, a.x, b.x))
 			x = (a.x + b.x) / 2;
 		bracket_end t;
-		int rc = guard_inside(s, g, &x, h_full, y_tmp, &t);
+		int rc = guard_inside(s, g, &x, h_full, y_tmp, c_star, e_star,
+				      &t);
 		if (rc)
 			return rc;
 		if (fabs(t.g) <= tol) {
@@ -199,18 +203,18 @@ int sim_side_of(double g)
 
 /* Which guards the step of h into y_new crosses (or reaches). */
 static int crossings(sim *s, double h, const nt_canonical *c_new,
-		     int crossed[ALL_OWNERS][MAX_GUARDS], int *any)
+		     int crossed[ALL_OWNERS][MAX_GUARDS], int *any,
+		     nt_environment *env)
 {
-	nt_environment env;
 	int rc = nt_environment_guards(&s->ph, s->t + h, c_new, s->guard_needs,
-				       &env, &s->err);
-	env.heat_load = sim_heat_load(s, s->y_new);
+				       env, &s->err);
+	env->heat_load = sim_heat_load(s, s->y_new);
 	*any = 0;
 	for (int o = 0; rc == 0 && o < ALL_OWNERS; o++)
 		for (size_t i = 0; rc == 0 && i < s->n_guards[o]; i++) {
 			const nt_guard *g = &s->guards[o][i];
 			double v = 0;
-			rc = sim_guard_value(s, g, s->t + h, &env, &v);
+			rc = sim_guard_value(s, g, s->t + h, env, &v);
 			crossed[o][i] = rc == 0 && (sim_side_of(v) != s->side[o][i] ||
 						    fabs(v) <= sim_tolerance(s, g));
 			*any |= crossed[o][i];
@@ -225,16 +229,12 @@ static int crossings(sim *s, double h, const nt_canonical *c_new,
  * reached at the same instant (e.g. a band edge on the turbulence
  * boundary), and neither needs locating. */
 static int earliest(sim *s, double *h, const nt_canonical *c_end,
-		    int crossed[ALL_OWNERS][MAX_GUARDS])
+		    int crossed[ALL_OWNERS][MAX_GUARDS], nt_environment *e_end)
 {
 	double h_full = *h;
-	nt_canonical c0, c1 = *c_end; /* c1: of y_new as it is shortened */
-	nt_environment e0, e1;
+	nt_canonical c0, c1 = *c_end; /* c1, e1: of y_new as it is shortened */
+	nt_environment e0, e1 = *e_end;
 	int rc = sim_environment(s, s->t, s->y, &c0, &e0);
-	if (rc == 0)
-		rc = nt_environment_guards(&s->ph, s->t + *h, &c1,
-					   s->guard_needs, &e1, &s->err);
-	e1.heat_load = sim_heat_load(s, s->y_new);
 	for (int o = 0; rc == 0 && o < ALL_OWNERS; o++)
 		for (size_t i = 0; rc == 0 && i < s->n_guards[o]; i++) {
 			const nt_guard *g = &s->guards[o][i];
@@ -248,45 +248,47 @@ static int earliest(sim *s, double *h, const nt_canonical *c_end,
 				continue;
 			bracket_end a = { 0, g0, guard_rate(g, &c0) };
 			bracket_end b = { *h, g1, guard_rate(g, &c1) };
+			/* the located state's c1 and e1 are the trial's */
 			rc = locate(s, g, s->side[o][i], a, b, h_full, &hs,
-				    s->y_new);
-			if (rc == 0) {
+				    s->y_new, &c1, &e1);
+			if (rc == 0)
 				*h = hs;
-				rc = sim_environment(s, s->t + hs, s->y_new, &c1, &e1);
-			}
 		}
+	if (rc == 0)
+		*e_end = e1;
 	return rc;
 }
 
 /* Which guards the step of h into y_new crosses; the earliest crossing
  * time becomes *h (and y_new the state there). */
 int sim_find_events(sim *s, double *h, const nt_canonical *c_new,
-		    int crossed[ALL_OWNERS][MAX_GUARDS], int *any)
+		    int crossed[ALL_OWNERS][MAX_GUARDS], int *any,
+		    nt_environment *env_end)
 {
-	int rc = crossings(s, *h, c_new, crossed, any);
+	int rc = crossings(s, *h, c_new, crossed, any, env_end);
 	if (rc || !*any)
 		return rc;
 	if (s->st->prepare_dense &&
 	    (rc = s->st->prepare_dense(s->work, &s->sys, s->t)))
 		return rc;
-	return earliest(s, h, c_new, crossed);
+	return earliest(s, h, c_new, crossed, env_end);
 }
 
 
 /* Flip the sides of the guards reached at the current state and record
  * them; *done is set when the ground or end_time was reached. */
 int sim_take_events(sim *s, int crossed[ALL_OWNERS][MAX_GUARDS],
-		       int *done, int *policy_changed)
+		       const nt_environment *env_now, int *done,
+		       int *policy_changed)
 {
-	nt_canonical c;
-	nt_environment env;
-	int rc = sim_environment(s, s->t, s->y, &c, &env);
+	const nt_environment *env = env_now;
+	int rc = 0;
 	for (int o = 0; rc == 0 && o < ALL_OWNERS; o++)
 		for (size_t i = 0; rc == 0 && i < s->n_guards[o]; i++) {
 			const nt_guard *g = &s->guards[o][i];
 			double v = 0;
 			if (!crossed[o][i] ||
-			    (rc = sim_guard_value(s, g, s->t, &env, &v)))
+			    (rc = sim_guard_value(s, g, s->t, env, &v)))
 				continue;
 			if (sim_side_of(v) == s->side[o][i] &&
 			    fabs(v) > sim_tolerance(s, g))

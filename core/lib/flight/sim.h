@@ -131,11 +131,15 @@ int sim_guard_value(sim *s, const nt_guard *g, double t,
 	const nt_environment *env, double *out);
 int sim_side_of(double g);
 /* Which guards the step of *h into y_new (c_new: its canonical state)
- * crosses, the step shortened to the earliest crossing. */
+ * crosses, the step shortened to the earliest crossing; what the guards
+ * read at the step's end, shortened or not, into env_end. */
 int sim_find_events(sim *s, double *h, const nt_canonical *c_new,
-	int crossed[ALL_OWNERS][MAX_GUARDS], int *any);
-int sim_take_events(sim *s, int crossed[ALL_OWNERS][MAX_GUARDS], int *done,
-	int *policy_changed);
+	int crossed[ALL_OWNERS][MAX_GUARDS], int *any,
+	nt_environment *env_end);
+/* The crossed guards reached at the state just accepted, env_now what
+ * the guards read there (sim_find_events' env_end). */
+int sim_take_events(sim *s, int crossed[ALL_OWNERS][MAX_GUARDS],
+	const nt_environment *env_now, int *done, int *policy_changed);
 int sim_initial_sides(sim *s, const nt_canonical *c);
 
 #endif

@@ -641,8 +641,9 @@ static int advance(sim *s, int *done)
 			diverged(s, &c_new)))
 		rc = NT_UNSTABLE;
 	double h_taken = h;
+	nt_environment env_end; /* what the guards read at the step's end */
 	if (rc == 0)
-		rc = sim_find_events(s, &h, &c_new, crossed, &any);
+		rc = sim_find_events(s, &h, &c_new, crossed, &any, &env_end);
 	if (rc)
 		return rc;
 	if (!any && s->t + h == s->t)
@@ -650,7 +651,8 @@ static int advance(sim *s, int *done)
 				  "the time (%.17g s): below its resolution",
 				  h, s->t);
 	accept(s, h, h == h_taken);
-	if (any && (rc = sim_take_events(s, crossed, &end, &policy_changed)))
+	if (any && (rc = sim_take_events(s, crossed, &env_end, &end,
+					 &policy_changed)))
 		return rc;
 	*done = end;
 	if (end)
