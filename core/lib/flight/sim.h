@@ -31,8 +31,7 @@ typedef struct sim {
 	const nt_guard *guards[ALL_OWNERS];
 	size_t n_guards[ALL_OWNERS];
 	int side[ALL_OWNERS][MAX_GUARDS];
-	int active; /* formulation index */
-	nt_formulation_slot *form; /* &m->forms[active] (sim_active) */
+	nt_formulation_slot *form; /* the formulation flying (sim_active) */
 	nt_choice choice;
 	double t, h;
 	double y[MAX_DIM], y_new[MAX_DIM];
@@ -73,8 +72,7 @@ typedef struct sim {
 /* ---- the loop's services (simulation.c) ---- */
 /* Whether the stop flag is set. */
 int sim_stopped(const sim *s);
-/* The formulation instance flying. */
-/* The formulation flying (read at every evaluation). */
+/* The formulation instance flying (read at every evaluation). */
 static inline nt_formulation_slot *sim_active(const sim *s)
 {
 	return s->form;

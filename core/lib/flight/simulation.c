@@ -457,15 +457,13 @@ int sim_emit_row(sim *s, const nt_event_record *ev)
 	return s->obs->row(s->obs->ctx, ev, &s->err) ? NT_EFAIL : 0;
 }
 
-/* Enter formulation `index` from the canonical state c, the core's own
- * states (the heat load) carried over. */
-static int enter(sim *s, int index, const nt_canonical *c)
+/* Enter formulation f (one of the model's) from the canonical state c,
+ * the core's own states (the heat load) carried over. */
+static int enter(sim *s, nt_formulation_slot *f, const nt_canonical *c)
 {
 	double heat = s->started ? sim_heat_load(s, s->y) : 0;
 	nt_body b;
-	s->active = index;
-	s->form = &s->m->forms[index];
-	nt_formulation_slot *f = sim_active(s);
+	s->form = f;
 	if (nt_split_check(s->st, f->name, f->slot.plugin->desc->name, f->ops,
 			   &s->err))
 		return NT_EINVAL;
@@ -521,7 +519,7 @@ static int consult_policy(sim *s, int first)
 				  s->choice.max_step);
 	s->h_next = s->choice.step; /* a new band's (first trial) step */
 	s->err_prev = 0;
-	if (!first && next == s->active)
+	if (!first && &s->m->forms[next] == s->form)
 		return 0;
 	nt_canonical c;
 	nt_body b;
@@ -531,7 +529,7 @@ static int consult_policy(sim *s, int first)
 		nt_initial_state(&s->m->settings, &c);
 	if (!first)
 		s->res->switches++;
-	return enter(s, next, &c);
+	return enter(s, &s->m->forms[next], &c);
 }
 
 /* After each step: the formulation may ask to be re-entered. */
@@ -546,7 +544,7 @@ static int check_formulation(sim *s)
 		nt_body b;
 		s->res->rereferences++;
 		rc = sim_to_canonical(s, s->t, s->y, &c, &b);
-		return rc ? rc : enter(s, s->active, &c);
+		return rc ? rc : enter(s, f, &c);
 	}
 	if (rc)
 		nt_err_wrap(&s->err, "formulation '%s'", f->name);
@@ -729,7 +727,7 @@ static int setup(sim *s)
 		setup_physics(s);
 	s->st = st->integrator;
 	s->ctl = nt_control_standard(s->st, st->rtol);
-	s->form = &m->forms[s->active];
+	s->form = &m->forms[0]; /* until the policy's first choice */
 	/* room for the largest formulation the flight may switch to (the
 	 * methods lay their work out by the current dimension) */
 	size_t dim = 0;
