@@ -631,14 +631,11 @@ static int create_plugins(nt_model *m, nt_err *err)
 		rc = model_check_policy_names(m, err);
 	if (rc == 0)
 		rc = model_check_splitting(m, err);
-	if (rc == 0)
-		rc = model_collect_guards(m, NT_OWNER_ATMOSPHERE, &m->atmosphere, err);
-	if (rc == 0)
-		rc = model_collect_guards(m, NT_OWNER_AERO, &m->aero, err);
-	if (rc == 0)
-		rc = model_collect_guards(m, NT_OWNER_POLICY, &m->policy, err);
-	if (rc == 0 && m->mass.plugin)
-		rc = model_collect_guards(m, NT_OWNER_MASS, &m->mass, err);
+	for (int o = 0; rc == 0 && o < NT_OWNERS; o++) {
+		const nt_slot *slot = nt_model_owner_slot(m, o);
+		if (slot->plugin) /* [mass] is optional */
+			rc = model_collect_guards(m, o, slot, err);
+	}
 	if (rc == 0)
 		rc = nt_simulate_check(m, err);
 	return rc;

@@ -23,14 +23,16 @@
 nt_slot *nt_model_find_slot(nt_model *m, const char *section, int *owner)
 {
 	*owner = -1;
-	if (strcmp(section, "atmosphere") == 0)
-		return *owner = NT_OWNER_ATMOSPHERE, &m->atmosphere;
-	if (strcmp(section, "aero") == 0)
-		return *owner = NT_OWNER_AERO, &m->aero;
-	if (strcmp(section, "policy") == 0)
-		return *owner = NT_OWNER_POLICY, &m->policy;
-	if (strcmp(section, "mass") == 0)
-		return m->mass.plugin ? (*owner = NT_OWNER_MASS, &m->mass) : NULL;
+	for (int o = 0; o < NT_OWNERS; o++) {
+		if (strcmp(section, nt_owner_section(o)) != 0)
+			continue;
+		/* m is the caller's to change: its slot too */
+		nt_slot *slot = (nt_slot *)nt_model_owner_slot(m, o);
+		if (!slot->plugin) /* [mass] is optional */
+			return NULL;
+		*owner = o;
+		return slot;
+	}
 	const size_t plen = strlen(FORMULATION_PREFIX);
 	if (strncmp(section, FORMULATION_PREFIX, plen) != 0)
 		return NULL;
