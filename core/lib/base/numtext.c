@@ -5,7 +5,8 @@
  * m 2^k (m < 2^53) times a power of ten 10^p, rounded to an integer; as
  * m 5^p 2^(k+p) that product fits 128 bits for p up to about 30, so it
  * rounds exactly with one multiplication and one shift.  Numbers outside
- * that range go to snprintf (or strtod), which writes the same text. */
+ * that range go to snprintf (or strtod), which writes the same text.  The
+ * shortest digits that read back come from shortest.c. */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -283,16 +284,10 @@ static int put_digits(char *s, uint64_t v, int width)
 	return n;
 }
 
-/* floor(log10(2^e)) for |e| < 1650. */
-static int log10_pow2(int e)
-{
-	return (int)(((int64_t)e * 78913) >> 18);
-}
-
 /* The decimal exponent of x = m 2^k, or one less. */
 static int decimal_exponent_estimate(uint64_t m, int k)
 {
-	return log10_pow2(k + 63 - __builtin_clzll(m));
+	return nt_log10_pow2(k + 63 - __builtin_clzll(m));
 }
 
 /* tmp (n bytes) into buf as snprintf would: the length.  The writers

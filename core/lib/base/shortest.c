@@ -16,13 +16,8 @@
 
 __extension__ typedef unsigned __int128 u128; /* gcc and clang */
 
-/* floor(log10(2^e)), floor(log10(5^e)) and the bit length of 5^e, for
- * the exponents of a double. */
-static int log10_of_pow2(int e)
-{
-	return (int)(((uint32_t)e * 78913) >> 18);
-}
-
+/* floor(log10(5^e)) and the bit length of 5^e, for the exponents of a
+ * double (floor(log10(2^e)): nt_log10_pow2). */
 static int log10_of_pow5(int e)
 {
 	return (int)(((uint32_t)e * 732923) >> 20);
@@ -63,7 +58,7 @@ typedef struct scaled3 {
 static void scale_up(uint64_t m, int e2, int down_gap, int accept,
 		     scaled3 *s)
 {
-	int q = log10_of_pow2(e2) - (e2 > 3);
+	int q = nt_log10_pow2(e2) - (e2 > 3);
 	int shift = -e2 + q + POW5_TABLE_BITS + pow5_bits(q) - 1;
 	const uint64_t *f = pow5_inverse[q];
 	uint64_t mv = 4 * m;

@@ -10,4 +10,10 @@
  * of those, the nearest to x (ties to even digits). */
 void nt_shortest_digits(double x, uint64_t *digits, int *exponent);
 
+/* floor(log10(2^e)) for |e| < 1650 (numtext.c and shortest.c). */
+static inline int nt_log10_pow2(int e)
+{
+	return (int)(((int64_t)e * 78913) >> 18);
+}
+
 #endif
