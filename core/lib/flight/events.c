@@ -278,10 +278,9 @@ int sim_find_events(sim *s, double *h, const nt_canonical *c_new,
 /* Flip the sides of the guards reached at the current state and record
  * them; *done is set when the ground or end_time was reached. */
 int sim_take_events(sim *s, int crossed[ALL_OWNERS][MAX_GUARDS],
-		       const nt_environment *env_now, int *done,
+		       const nt_environment *env, int *done,
 		       int *policy_changed)
 {
-	const nt_environment *env = env_now;
 	int rc = 0;
 	for (int o = 0; rc == 0 && o < ALL_OWNERS; o++)
 		for (size_t i = 0; rc == 0 && i < s->n_guards[o]; i++) {

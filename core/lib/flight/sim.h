@@ -134,10 +134,10 @@ int sim_side_of(double g);
 int sim_find_events(sim *s, double *h, const nt_canonical *c_new,
 	int crossed[ALL_OWNERS][MAX_GUARDS], int *any,
 	nt_environment *env_end);
-/* The crossed guards reached at the state just accepted, env_now what
- * the guards read there (sim_find_events' env_end). */
+/* The crossed guards reached at the state just accepted, env what the
+ * guards read there (sim_find_events' env_end). */
 int sim_take_events(sim *s, int crossed[ALL_OWNERS][MAX_GUARDS],
-	const nt_environment *env_now, int *done, int *policy_changed);
+	const nt_environment *env, int *done, int *policy_changed);
 int sim_initial_sides(sim *s, const nt_canonical *c);
 
 #endif
