@@ -173,6 +173,20 @@ static void check_shortest(double x)
 	if (strcmp(dg, de) != 0 && (b & ((1ull << 52) - 1)) != 0)
 		fail_msg("shortest of %a is '%s', printf's nearest '%s'", x,
 			 got, e);
+	/* The layout, character for character: printf's %f of those digits
+	 * in fixed notation, its %e beyond. */
+	if (strcmp(dg, de) == 0) {
+		int X = atoi(strchr(e, 'e') + 1);
+		char ref[400];
+		if (X >= -4 && X < 16)
+			snprintf(ref, sizeof ref, "%.*f",
+				 count - 1 - X > 0 ? count - 1 - X : 0, x);
+		else
+			snprintf(ref, sizeof ref, "%s", e);
+		if (strcmp(got, ref) != 0)
+			fail_msg("shortest of %a is '%s', laid out as '%s'", x,
+				 got, ref);
+	}
 	/* Fixed notation from 1e-4 to below 1e16, as documented. */
 	double a = fabs(x);
 	int fixed = strchr(got, 'e') == NULL;

@@ -262,26 +262,34 @@ static inline void copy_bytes(char *dst, const char *src, int n)
 		dst[i] = src[i];
 }
 
-/* v's decimal digits, at least width of them (leading zeros): the
- * count written.  Eight at a time from the right, then the leading ones
- * in pairs, all in 32-bit arithmetic. */
-static int put_digits(char *s, uint64_t v, int width)
+/* The n decimal digits of v < 10^n at s (leading zeros when v has
+ * fewer).  Eight at a time from the right, then the leading ones in
+ * pairs, all in 32-bit arithmetic. */
+static inline void put_n_digits(char *s, uint64_t v, int n)
 {
-	int n = digit_count(v);
-	if (n < width)
-		n = width;
-	int i = n;
-	while (i > 8) {
-		put8(s + i - 8, (uint32_t)(v % 100000000));
+	while (n > 8) {
+		put8(s + n - 8, (uint32_t)(v % 100000000));
 		v /= 100000000;
-		i -= 8;
+		n -= 8;
 	}
 	uint32_t w = (uint32_t)v;
-	for (; i >= 2; i -= 2, w /= 100)
-		put2(s + i - 2, w % 100);
-	if (i)
+	for (; n >= 2; n -= 2, w /= 100)
+		put2(s + n - 2, w % 100);
+	if (n)
 		s[0] = (char)('0' + w);
-	return n;
+}
+
+/* c at s, one byte up, and ch in the byte it leaves: a decimal point
+ * put between digits already written.  A move of a fixed 24 bytes, one
+ * or two vector moves where a loop of up to 17 would run: every writer
+ * here writes into at least 48 bytes (see deliver), so the bytes past
+ * the text that come along stay inside them. */
+static inline void insert_char(char *s, char ch)
+{
+	char t[24];
+	memcpy(t, s, sizeof t);
+	memcpy(s + 1, t, sizeof t);
+	s[0] = ch;
 }
 
 /* The decimal exponent of x = m 2^k, or one less. */
@@ -324,16 +332,14 @@ int nutate_format_f(char *buf, size_t cap, double x, int decimals)
 		if (scale(m, k, decimals, &v))
 			return snprintf(buf, cap, "%.*f", decimals, x);
 	}
-	char digits[24];
-	int d = put_digits(digits, nearest(v), decimals + 1);
-	copy_bytes(tmp + n, digits, d - decimals);
-	n += d - decimals;
-	if (decimals) {
-		tmp[n++] = '.';
-		copy_bytes(tmp + n, digits + d - decimals, decimals);
-		n += decimals;
-	}
-	return deliver(buf, cap, tmp, n);
+	uint64_t q = nearest(v);
+	int d = digit_count(q);
+	if (d < decimals + 1)
+		d = decimals + 1;
+	put_n_digits(tmp + n, q, d);
+	if (decimals)
+		insert_char(tmp + n + d - decimals, '.');
+	return deliver(buf, cap, tmp, n + d + (decimals > 0));
 }
 
 /* x > 0 rounded to P significant digits: the digits (an integer of P
@@ -377,46 +383,51 @@ static int significant(double x, int P, uint64_t *digits, int *X)
 	return -1;
 }
 
-/* Writes digits (count of them, the first of decimal exponent X) in
- * %g's style: fixed when -4 <= X < limit, else d.ddde+XX; trailing zeros
- * of the fraction dropped.  The length. */
-static int g_style(char *s, uint64_t digits, int count, int X, int limit)
+/* Writes c (count digits, no trailing zero; the first of decimal
+ * exponent X) in %g's style: fixed when -4 <= X < limit, else
+ * d.ddde+XX.  The digits go straight to where they stand; the point and
+ * the zeros come by fixed-size moves.  The length. */
+static int g_style(char *s, uint64_t c, int count, int X, int limit)
 {
-	char d[24];
-	put_digits(d, digits, count);
-	while (count > 1 && d[count - 1] == '0')
-		count--;
-	int n = 0;
 	if (X < -4 || X >= limit) {
-		s[n++] = d[0];
+		put_n_digits(s + 1, c, count);
+		s[0] = s[1];
+		int n = 1;
 		if (count > 1) {
-			s[n++] = '.';
-			copy_bytes(s + n, d + 1, count - 1);
-			n += count - 1;
+			s[1] = '.';
+			n = count + 1;
 		}
 		s[n++] = 'e';
 		s[n++] = X < 0 ? '-' : '+';
-		return n + put_digits(s + n, (uint64_t)abs(X), 2);
+		unsigned a = (unsigned)abs(X);
+		if (a >= 100) {
+			s[n++] = (char)('0' + a / 100);
+			a %= 100;
+		}
+		put2(s + n, a);
+		return n + 2;
 	}
-	if (X < 0) {
-		s[n++] = '0';
-		s[n++] = '.';
-		for (int i = 0; i < -X - 1; i++)
-			s[n++] = '0';
-		copy_bytes(s + n, d, count);
-		return n + count;
+	if (X < 0) { /* 0.000ddd: 1 - X bytes before the digits */
+		memcpy(s, "0.000", 5);
+		put_n_digits(s + 1 - X, c, count);
+		return 1 - X + count;
 	}
-	int whole = X + 1 < count ? X + 1 : count;
-	copy_bytes(s + n, d, whole);
-	n += whole;
-	for (int i = whole; i < X + 1; i++)
-		s[n++] = '0';
-	if (count > X + 1) {
-		s[n++] = '.';
-		copy_bytes(s + n, d + X + 1, count - X - 1);
-		n += count - X - 1;
+	put_n_digits(s, c, count);
+	if (count <= X + 1) { /* an integer: X + 1 - count <= 16 zeros */
+		memcpy(s + count, "0000000000000000", 16);
+		return X + 1;
 	}
-	return n;
+	insert_char(s + X + 1, '.');
+	return count + 1;
+}
+
+/* c (count digits) without its trailing zeros, for g_style. */
+static inline void drop_trailing_zeros(uint64_t *c, int *count)
+{
+	while (*count > 1 && *c % 10 == 0) {
+		*c /= 10;
+		--*count;
+	}
 }
 
 int nutate_format_g(char *buf, size_t cap, double x, int precision)
@@ -436,7 +447,9 @@ int nutate_format_g(char *buf, size_t cap, double x, int precision)
 	int X;
 	if (significant(fabs(x), P, &digits, &X))
 		return snprintf(buf, cap, "%.*g", precision, x);
-	n += g_style(tmp + n, digits, P, X, P);
+	int count = P;
+	drop_trailing_zeros(&digits, &count);
+	n += g_style(tmp + n, digits, count, X, P);
 	return deliver(buf, cap, tmp, n);
 }
 
@@ -508,7 +521,8 @@ int nutate_format_shortest(char *buf, size_t cap, double x)
 	uint64_t c;
 	int e;
 	nt_shortest_digits(fabs(x), &c, &e);
-	int count = digit_count(c);
-	n += g_style(tmp + n, c, count, count - 1 + e, 16);
+	int count = digit_count(c), X = count - 1 + e;
+	drop_trailing_zeros(&c, &count);
+	n += g_style(tmp + n, c, count, X, 16);
 	return deliver(buf, cap, tmp, n);
 }
