@@ -18,7 +18,7 @@ lib_sources = files(
   'integrators/integrator.c', 'integrators/rk4.c', 'integrators/dopri5.c',
   'integrators/dop853.c', 'integrators/control.c',
   'integrators/splitting.c',
-  'flight/simulation.c', 'flight/events.c', 'flight/output.c', 'flight/quote.c',
+  'flight/simulation.c', 'flight/evaluation.c', 'flight/events.c', 'flight/output.c', 'flight/quote.c',
   'api/context.c', 'api/document.c', 'api/model_api.c',
   'api/regress_support.c', 'api/mc_support.c',
 )

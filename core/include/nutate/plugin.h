@@ -405,10 +405,12 @@ typedef struct nt_formulation_ops {
 	 * writes into keep whatever of y derivative would compute again, at
 	 * most NT_FORMULATION_KEEP_MAX numbers; in the same evaluation the
 	 * core then calls derivative_kept with that keep instead of
-	 * derivative.  The results must be derivative's, bit for bit.
-	 * Elsewhere (a step's end, a guard, a row) the core calls
-	 * to_canonical as before.  keep lives on the core's stack for one
-	 * evaluation: the instance stays unchanged. ---- */
+	 * derivative.  The results must be derivative's, and the canonical
+	 * state to_canonical's, bit for bit.  A step's end may be mapped by
+	 * to_canonical_keep too, its c and keep then serving the next step's
+	 * first evaluation at that state; elsewhere (a guard inside a step, a
+	 * row) the core calls to_canonical as before.  keep is the core's
+	 * memory: the instance stays unchanged. ---- */
 	int (*to_canonical_keep)(const nt_instance *self, const double *y,
 				 const nt_vehicle *body, nt_canonical *c,
 				 double *keep, nt_err *err);

@@ -22,7 +22,10 @@ void sim_guard_tables(sim *s)
 	s->guards[OWNER_CORE] = s->core;
 	s->n_guards[OWNER_CORE] = st->end_time > 0 ? 2 : 1;
 	s->guard_needs = 0;
-	for (int o = 0; o < ALL_OWNERS; o++)
+	for (int o = 0; o < ALL_OWNERS; o++) {
+		/* unknown (0) until sim_initial_sides: a mass plugin reads its
+		 * sides when the body is checked, before the flight */
+		memset(s->side[o], 0, s->n_guards[o] * sizeof s->side[o][0]);
 		for (size_t i = 0; i < s->n_guards[o]; i++) {
 			nt_quantity q = s->guards[o][i].quantity;
 			s->guard_needs |= q == NT_Q_SPEED ? NT_NEED_SPEED
@@ -31,6 +34,7 @@ void sim_guard_tables(sim *s)
 						  ? NT_NEED_AIR
 						  : 0u;
 		}
+	}
 }
 
 /* What the guards read of state y at time t: only the quantities the
@@ -293,7 +297,8 @@ int sim_take_events(sim *s, int crossed[ALL_OWNERS][MAX_GUARDS],
 			    fabs(v) > sim_tolerance(s, g))
 				continue; /* crosses later, in another step */
 			s->side[o][i] = -s->side[o][i];
-			s->have_dydt = 0; /* the regime changed */
+			/* the regime changed, and with it maybe the body */
+			s->have_dydt = s->have_canonical = 0;
 			int ground = o == OWNER_CORE && i == CORE_GROUND;
 			*done |= o == OWNER_CORE;
 			*policy_changed |= o == NT_OWNER_POLICY;

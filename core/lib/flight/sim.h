@@ -6,6 +6,8 @@
 
 #include <math.h>
 #include <signal.h>
+#include <stddef.h>
+#include <string.h>
 
 #include "control.h"
 #include "integrator.h"
@@ -30,26 +32,19 @@ typedef struct sim {
 	nt_guard core[2];
 	const nt_guard *guards[ALL_OWNERS];
 	size_t n_guards[ALL_OWNERS];
-	int side[ALL_OWNERS][MAX_GUARDS];
 	nt_formulation_slot *form; /* the formulation flying (sim_active) */
 	nt_choice choice;
 	double t, h;
-	double y[MAX_DIM], y_new[MAX_DIM];
 	const nt_stepper_type *st;
 	double *work;
 	nt_system sys;
 	/* The next step: the policy's fixed step, or the error control's
-	 * trial (st->has_error).  Then the absolute tolerance of each
-	 * component (fixed when a formulation is entered, see control.h) and
-	 * the last step's error estimate. */
+	 * trial (st->has_error); the absolute tolerances and the last step's
+	 * error estimate are below. */
 	nt_control ctl;
 	double h_next, err_prev; /* err_prev: of the last accepted step */
-	double atol_i[MAX_DIM], y_err[MAX_DIM];
-	/* f(t, y) at the current state, when known (FSAL methods reuse it);
-	 * forgotten whenever the state or a regime changes other than by a
-	 * whole accepted step. */
-	double dydt[MAX_DIM];
-	int have_dydt;
+	int have_dydt; /* dydt below is f(t, y) */
+	int have_canonical, reuses_canonical; /* c_here below, see there */
 	/* The splitting methods' view of the problem (st->splitting). */
 	nt_split split;
 	nt_free_env free_env;
@@ -67,11 +62,45 @@ typedef struct sim {
 	/* Polled at every evaluation and every root-finding iteration, so
 	 * that a long step or event location stops too. */
 	const volatile sig_atomic_t *stop;
+
+	/* ---- From y on, every number is written before it is read (the
+	 * state by the formulation's enter, the sides of the guards there
+	 * are by sim_guard_tables), so a flight does not zero them
+	 * (sim_clear): 5 kB at every run of a campaign. ---- */
+	double y[MAX_DIM], y_new[MAX_DIM];
+	/* The absolute tolerance of each component (fixed when a formulation
+	 * is entered, see control.h) and the last step's error estimate. */
+	double atol_i[MAX_DIM], y_err[MAX_DIM];
+	/* f(t, y) at the current state, when known (FSAL methods reuse it);
+	 * forgotten whenever the state or a regime changes other than by a
+	 * whole accepted step. */
+	double dydt[MAX_DIM];
+	/* The side of each guard (+1: at or above its threshold). */
+	int side[ALL_OWNERS][MAX_GUARDS];
+	/* The canonical image of the current state and what the formulation
+	 * keeps of it, when known: a step's end computes it for its checks
+	 * and guards, and the next step's first evaluation at that state
+	 * reads it instead of computing it again.  Only for the methods
+	 * whose steps begin with an evaluation there (reuses_canonical: not
+	 * the first-same-as-last ones, not the splittings) and a body that
+	 * does not vary; known after a whole accepted step only, forgotten
+	 * with dydt. */
+	nt_canonical c_here;
+	double keep_here[NT_FORMULATION_KEEP_MAX];
 } sim;
+
+/* A flight's sim before its setup: zero up to y (see there). */
+static inline void sim_clear(sim *s)
+{
+	memset(s, 0, offsetof(sim, y));
+}
 
 /* ---- the loop's services (simulation.c) ---- */
 /* Whether the stop flag is set. */
-int sim_stopped(const sim *s);
+static inline int sim_stopped(const sim *s)
+{
+	return s->stop && *s->stop;
+}
 /* The formulation instance flying (read at every evaluation). */
 static inline nt_formulation_slot *sim_active(const sim *s)
 {
@@ -91,14 +120,6 @@ static inline size_t sim_dim(const sim *s)
 {
 	return s->sys.dim;
 }
-/* y at time t of the active formulation to canonical, checked finite;
- * with a varying body, b is the body there (else untouched). */
-int sim_to_canonical(sim *s, double t, const double *y, nt_canonical *c,
-		     nt_body *b);
-/* The heat load of state y (J/m^2; 0 when the flight integrates none). */
-double sim_heat_load(const sim *s, const double *y);
-/* b when the body varies, else NULL (nt_rates_eval's constant body). */
-const nt_body *sim_body(const sim *s, const nt_body *b);
 /* One step of *h from (t, y), halving *h after recoverable errors. */
 int sim_attempt(sim *s, double *h, double *y_out, double *y_err);
 int sim_add_event(nt_result *res, const nt_event_record *ev);
@@ -106,6 +127,27 @@ int sim_add_event(nt_result *res, const nt_event_record *ev);
 int sim_record(sim *s, const double *y, nt_event_record *ev, const char *name);
 /* ev to the observer, if any. */
 int sim_emit_row(sim *s, const nt_event_record *ev);
+
+/* ---- the evaluations (evaluation.c) ---- */
+/* y at time t of the active formulation to canonical, checked finite;
+ * with a varying body, b is the body there (else untouched); with keep,
+ * what the formulation keeps of y for its derivative (ABI 1.7). */
+int sim_tested_canonical(sim *s, double t, const double *y, nt_canonical *c,
+			 nt_body *b, double *keep);
+/* sim_tested_canonical without keep. */
+int sim_to_canonical(sim *s, double t, const double *y, nt_canonical *c,
+		     nt_body *b);
+/* The body of a varying-mass run at (t, y), into b. */
+int sim_body_at(sim *s, double t, const double *y, nt_body *b);
+/* The heat load of state y (J/m^2; 0 when the flight integrates none). */
+double sim_heat_load(const sim *s, const double *y);
+/* b when the body varies, else NULL (nt_rates_eval's constant body). */
+const nt_body *sim_body(const sim *s, const nt_body *b);
+/* dy/dt = f(t, y) for the integrators (nt_system's f, ctx the sim). */
+int sim_rhs(void *ctx, double t, const double *y, double *dydt);
+/* The flight's problem split for a splitting method: s->split,
+ * s->free_env and s->sys.split. */
+void sim_split_problem(sim *s);
 
 /* ---- guards and events (events.c) ---- */
 void sim_guard_tables(sim *s);

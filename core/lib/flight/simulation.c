@@ -7,7 +7,6 @@
 #include <time.h>
 
 #include "control.h"
-#include "earth.h"
 #include "error.h"
 #include "nutate/rotation.h"
 #include "sim.h"
@@ -15,229 +14,11 @@
 #include "text.h"
 
 
-int sim_stopped(const sim *s)
-{
-	return s->stop && *s->stop;
-}
-
 const char *nt_run_status_name(nt_run_status s)
 {
 	static const char *const names[] = { "completed", "unstable", "failed",
 					     "interrupted" };
 	return s <= NT_RUN_INTERRUPTED ? names[s] : "unknown";
-}
-
-/* 1 when every v[i] is finite, by one sum: a NaN or an infinity makes it
- * NaN or infinite, and then its product with 0 is not 0.  (A sum that
- * overflows, of values beyond about 1e307, counts as not finite: for a
- * state that is instability all the same.)  Half the cost of testing
- * each value, twice at every step. */
-static int sum_finite(const double *v, size_t n, double sum)
-{
-	double odd = 0; /* two sums: half the chain of dependent adds */
-	size_t i = 0;
-	for (; i + 2 <= n; i += 2) {
-		sum += v[i];
-		odd += v[i + 1];
-	}
-	if (i < n)
-		sum += v[i];
-	return (sum + odd) * 0 == 0;
-}
-
-static int canonical_finite(const nt_canonical *c)
-{
-	double sum = c->P[0] + c->V[0] + c->omega[0];
-	double odd = c->P[1] + c->V[1] + c->omega[1];
-	sum += c->P[2] + c->V[2] + c->omega[2];
-	return sum_finite(c->q, 4, sum + odd);
-}
-
-int sim_unstable(sim *s, const char *why)
-{
-	nt_err_set(&s->err, "%s", why);
-	return NT_UNSTABLE;
-}
-
-const nt_body *sim_body(const sim *s, const nt_body *b)
-{
-	return sim_body_varies(s) ? b : NULL;
-}
-
-/* The core's state after the formulation's, when it integrates one. */
-double sim_heat_load(const sim *s, const double *y)
-{
-	return s->n_aux ? y[sim_active(s)->dim] : 0;
-}
-
-/* The body of a varying-mass run at (t, y), into b. */
-static int body_at(sim *s, double t, const double *y, nt_body *b)
-{
-	int rc = nt_body_eval(&s->ph, t, sim_heat_load(s, y), b, &s->err);
-	return rc == NT_ERANGE ? NT_UNSTABLE : rc;
-}
-
-/* The canonical image of y at t (with the body there, into b, when it
- * varies); with keep, by the formulation's to_canonical_keep, which
- * writes into keep what its derivative_kept reads of y.  y is not tested
- * here: see sim_to_canonical and rhs. */
-static int canonical_of(sim *s, double t, const double *y, nt_canonical *c,
-			nt_body *b, double *keep)
-{
-	nt_formulation_slot *f = sim_active(s);
-	const nt_formulation_ops *ops = f->ops;
-	const nt_vehicle *body = NULL;
-	int rc = 0;
-	if (sim_body_varies(s) && (rc = body_at(s, t, y, b)) == 0)
-		body = &b->v;
-	if (rc == 0 && keep)
-		rc = ops->to_canonical_keep(f->slot.inst, y, body, c, keep,
-					    &s->err);
-	else if (rc == 0)
-		rc = body && NT_FORMULATION_HAS_BODY(ops)
-			     ? ops->to_canonical_body(f->slot.inst, y, body, c,
-						      &s->err)
-			     : ops->to_canonical(f->slot.inst, y, c, &s->err);
-	if (rc) {
-		nt_err_wrap(&s->err, "formulation '%s'", f->name);
-		return rc;
-	}
-	if (!canonical_finite(c))
-		return sim_unstable(s, "non-finite canonical state");
-	return 0;
-}
-
-int sim_to_canonical(sim *s, double t, const double *y, nt_canonical *c,
-		     nt_body *b)
-{
-	if (!sum_finite(y, sim_dim(s), 0))
-		return sim_unstable(s, "non-finite state");
-	return canonical_of(s, t, y, c, b, NULL);
-}
-
-/* dy/dt = f(t, y) for the integrator: the one place forces meet the
- * formulation.  No side effects beyond the evaluation counter.  A
- * formulation with the 1.7 pair keeps what both its calls compute of y
- * (keep, for this evaluation only).  The state an integrator evaluates
- * is a step's start (tested when it was accepted) plus multiples of
- * derivatives tested here, so it is not tested again: a number that
- * overflows in it reaches the canonical state, or the derivative, or
- * the step's end, and each of them is tested. */
-static int rhs(void *ctx, double t, const double *y, double *dydt)
-{
-	sim *s = ctx;
-	nt_formulation_slot *f = sim_active(s);
-	nt_canonical c;
-	nt_canonical_rates r;
-	nt_environment env;
-	nt_body b;
-	double keep_room[NT_FORMULATION_KEEP_MAX];
-	double *keep = f->keeps ? keep_room : NULL;
-	if (sim_stopped(s))
-		return NT_STOPPED;
-	s->res->rhs_evaluations++;
-	int rc = canonical_of(s, t, y, &c, &b, keep);
-	if (rc == 0)
-		rc = nt_rates_eval(&s->ph, t, &c, sim_body(s, &b), &r, &env,
-				   &s->err);
-	if (rc == 0)
-		rc = keep ? f->ops->derivative_kept(f->slot.inst, t, y, &c, &r,
-						    keep, dydt, &s->err)
-			  : f->ops->derivative(f->slot.inst, t, y, &c, &r,
-					       dydt, &s->err);
-	if (s->n_aux)
-		dydt[f->dim] = env.heating; /* the heat load's */
-	if (rc == 0 && !sum_finite(dydt, sim_dim(s), 0))
-		return sim_unstable(s, "non-finite derivative");
-	return rc;
-}
-
-/* ---- the problem split for the splitting methods (splitting.c) ----
- * The free flow and the kick are the formulation's (ABI 1.1); the core
- * supplies the perturbation: the aerodynamic loads of one force assembly
- * (counted as one evaluation), as an acceleration and a moment, both in
- * inertial axes, so that a frozen moment stays fixed in space when the
- * body turns under it (the predictor of splitting.c applies the rates of
- * a step's start after its free flow). */
-static int split_rates(void *ctx, double t, const double *y, double *b)
-{
-	sim *s = ctx;
-	nt_canonical c;
-	nt_environment env;
-	nt_body body;
-	double moment[3], iw[3];
-	if (sim_stopped(s))
-		return NT_STOPPED;
-	s->res->rhs_evaluations++;
-	/* y is a step's start or what a kick or a free flow gave: each was
-	 * tested for finiteness (see rhs) */
-	int rc = canonical_of(s, t, y, &c, &body, NULL);
-	if (rc == 0) /* the loads alone: the kicks need no rates */
-		rc = nt_loads_eval(&s->ph, t, &c, sim_body(s, &body), moment,
-				   iw, &env, &s->err);
-	if (rc)
-		return rc;
-	double mass = sim_body_varies(s) ? body.v.mass : s->m->settings.vehicle.mass;
-	nt_mat_t_vec(NT_CMAT(env.T), env.aero.force, b);
-	nt_mat_t_vec(NT_CMAT(env.T), moment, b + 3);
-	for (int i = 0; i < 3; i++)
-		b[i] /= mass;
-	if (s->n_aux)
-		b[NT_SPLIT_RATES] = env.heating; /* kicks the heat load */
-	return sum_finite(b, s->split.rate_dim, 0)
-		       ? 0
-		       : sim_unstable(s, "non-finite aerodynamic loads");
-}
-
-static int split_kick(void *ctx, double t, const double *y, const double *b,
-		      double tau, double *y_out)
-{
-	sim *s = ctx;
-	nt_formulation_slot *f = sim_active(s);
-	nt_perturbation p;
-	memcpy(p.accel, b, sizeof p.accel);
-	memcpy(p.moment, b + 3, sizeof p.moment);
-	int rc = f->ops->kick(f->slot.inst, t, y, &p, tau, y_out, &s->err);
-	if (s->n_aux)
-		y_out[f->dim] = y[f->dim] + tau * b[NT_SPLIT_RATES];
-	if (rc)
-		nt_err_wrap(&s->err, "formulation '%s': kick", f->name);
-	else if (!sum_finite(y_out, sim_dim(s), 0))
-		return sim_unstable(s, "non-finite state after a kick");
-	return rc;
-}
-
-static int split_flow(void *ctx, double t, double h, const double *y,
-		      double *y_out)
-{
-	sim *s = ctx;
-	nt_formulation_slot *f = sim_active(s);
-	nt_body b;
-	/* A varying body is held at its middle over the flow: time t + h/2
-	 * and the heat load after the opening half kick (Q + h/2 q).  The
-	 * adjoint step reads the same body, so the base step stays
-	 * symmetric: strang of second order, yoshida of fourth. */
-	int rc = sim_body_varies(s) ? body_at(s, t + h / 2, y, &b) : 0;
-	if (rc)
-		return rc;
-	s->free_env.body = sim_body_varies(s) ? &b.v : NULL;
-	rc = f->ops->free_flow(f->slot.inst, t, h, y, y_out, &s->free_env,
-			       &s->err);
-	s->free_env.body = NULL;
-	if (s->n_aux)
-		y_out[f->dim] = y[f->dim]; /* heated in the kicks only */
-	if (rc)
-		nt_err_wrap(&s->err, "formulation '%s': free flow", f->name);
-	else if (!sum_finite(y_out, sim_dim(s), 0))
-		return sim_unstable(s, "non-finite state after the free flow");
-	return rc;
-}
-
-static void free_gravity(const nt_free_env *env, const double P[3],
-			 double g[3])
-{
-	const sim *s = env->ctx;
-	nt_gravity(&s->m->settings.planet, P, g);
 }
 
 /* One step of size h from (t, y), starting from the known f(t, y) when
@@ -473,10 +254,10 @@ static int enter(sim *s, nt_formulation_slot *f, const nt_canonical *c)
 	int rc = 0;
 	if (!sim_body_varies(s) || !NT_FORMULATION_HAS_BODY(f->ops))
 		rc = f->ops->enter(f->slot.inst, s->t, c, s->y, &s->err);
-	else if ((rc = body_at(s, s->t, s->y, &b)) == 0)
+	else if ((rc = sim_body_at(s, s->t, s->y, &b)) == 0)
 		rc = f->ops->enter_body(f->slot.inst, s->t, c, &b.v, s->y,
 					&s->err);
-	s->have_dydt = 0;
+	s->have_dydt = s->have_canonical = 0;
 	if (rc)
 		nt_err_wrap(&s->err, "formulation '%s' (plugin '%s') cannot "
 			    "represent the state", f->name,
@@ -621,6 +402,17 @@ static void accept(sim *s, double h, int whole)
 	s->have_dydt = whole && end;
 	if (s->have_dydt)
 		memcpy(s->dydt, end(s->work, n), n * sizeof *s->dydt);
+	s->have_canonical = 0;
+}
+
+/* The canonical image of the state a whole step just reached (see
+ * sim.h), for the next step's first evaluation. */
+static void keep_canonical(sim *s, const nt_canonical *c, const double *keep)
+{
+	s->c_here = *c;
+	if (keep)
+		memcpy(s->keep_here, keep, sizeof s->keep_here);
+	s->have_canonical = 1;
 }
 
 /* One accepted step, with events; *done at the ground or end_time. */
@@ -631,11 +423,15 @@ static int advance(sim *s, int *done)
 	double h = trial_step(s);
 	int rc = s->st->has_error ? controlled_step(s, &h)
 				  : sim_attempt(s, &h, s->y_new, NULL);
-	/* the step's end as canonical once, for the divergence check and
-	 * the guards both */
+	/* the step's end as canonical once, for the divergence check, the
+	 * guards and the next step's first evaluation */
 	nt_canonical c_new;
 	nt_body b_new;
-	if (rc == 0 && (sim_to_canonical(s, s->t + h, s->y_new, &c_new, &b_new) ||
+	double keep_new[NT_FORMULATION_KEEP_MAX];
+	double *keep = s->reuses_canonical && sim_active(s)->keeps ? keep_new
+								    : NULL;
+	if (rc == 0 && (sim_tested_canonical(s, s->t + h, s->y_new, &c_new,
+					     &b_new, keep) ||
 			diverged(s, &c_new)))
 		rc = NT_UNSTABLE;
 	double h_taken = h;
@@ -649,6 +445,8 @@ static int advance(sim *s, int *done)
 				  "the time (%.17g s): below its resolution",
 				  h, s->t);
 	accept(s, h, h == h_taken);
+	if (h == h_taken && s->reuses_canonical)
+		keep_canonical(s, &c_new, keep);
 	if (any && (rc = sim_take_events(s, crossed, &env_end, &end,
 					 &policy_changed)))
 		return rc;
@@ -737,14 +535,11 @@ static int setup(sim *s)
 	s->work = calloc(s->st->work_size(dim) + 1, sizeof *s->work);
 	if (!s->work)
 		return nt_err_set(&s->err, "out of memory");
-	s->sys = (nt_system){ rhs, s, 0, NULL };
-	if (s->st->splitting) {
-		s->split = (nt_split){ NT_SPLIT_RATES + s->n_aux, split_rates,
-				       split_kick, split_flow };
-		s->free_env = (nt_free_env){ sizeof s->free_env, s,
-					     free_gravity, NULL };
-		s->sys.split = &s->split;
-	}
+	s->sys = (nt_system){ sim_rhs, s, 0, NULL };
+	s->reuses_canonical = !s->st->step_fsal && !s->st->splitting &&
+			      !sim_body_varies(s);
+	if (s->st->splitting)
+		sim_split_problem(s);
 	nt_initial_state(st, &c0);
 	memcpy(s->p0, c0.P, sizeof s->p0);
 	s->q0_norm = nt_quat_norm(c0.q);
@@ -803,14 +598,16 @@ int nt_simulate(nt_model *m, const nt_observer *obs,
 		const volatile sig_atomic_t *stop, nt_result *res)
 {
 	*res = (nt_result){ 0 };
-	sim *s = calloc(1, sizeof *s);
+	sim *s = malloc(sizeof *s);
+	if (s)
+		sim_clear(s);
 	if (!s) {
 		res->status = NT_RUN_FAILED;
 		snprintf(res->message, sizeof res->message, "out of memory");
 		return 1;
 	}
 	double wall0 = now(CLOCK_MONOTONIC), cpu0 = now(CLOCK_THREAD_CPUTIME_ID);
-	s->m = m, s->res = res, s->obs = obs, s->stop = stop; /* calloc: 0 */
+	s->m = m, s->res = res, s->obs = obs, s->stop = stop;
 	int rc = setup(s);
 	if (rc == 0)
 		rc = fly(s);
@@ -937,8 +734,11 @@ static int check_body(sim *s, nt_err *err)
 int nt_simulate_check(nt_model *m, nt_err *err)
 {
 	nt_result res = { 0 };
-	/* on the stack (4.6 kB): a campaign checks before every run */
-	sim scratch = { .m = m, .res = &res }, *s = &scratch;
+	/* on the stack (5.7 kB, of which the head is zeroed): a campaign
+	 * checks before every run */
+	sim scratch, *s = &scratch;
+	sim_clear(s);
+	s->m = m, s->res = &res;
 	/* What a flight does first, without entering a formulation (whether
 	 * one can represent the initial state is the flight's to find). */
 	nt_canonical c0;

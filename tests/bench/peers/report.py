@@ -392,12 +392,12 @@ def callgrind_section(results):
     # 1. nutate's step, inclusive.
     fly = inclusive(inc, "fly")
     attempt = inclusive(inc, "sim_attempt")
-    rhs = inclusive(inc, "rhs")
+    rhs = inclusive(inc, "sim_rhs")
     parts = [
         ("the whole flight (`fly`), per step", fly),
         ("RK4 steps, event re-steps included (`sim_attempt` -> `rk4.c:step`)",
          attempt),
-        ("of which %.2f evaluations through the framework (`rhs`)" %
+        ("of which %.2f evaluations through the framework (`sim_rhs`)" %
          (ev_n / st_n), rhs),
         ("of which `nt_rates_eval` (physics.c with both plugin calls)",
          inclusive(inc, "nt_rates_eval")),
@@ -408,7 +408,7 @@ def callgrind_section(results):
          inclusive(inc, "nt_environment_eval")),
         ("`nt_geodetic_from_fixed` (latitude, longitude, altitude)",
          inclusive(inc, "nt_geodetic_from_fixed")),
-        ("`to_canonical` (simulation.c's `canonical_of` and the "
+        ("`to_canonical` (evaluation.c's `canonical_of` and the "
          "formulation's)", inclusive(inc, "canonical_of")),
     ]
     glines = ["| nutate, `-s 'output.interval=1000 s'` (inclusive) | "
@@ -649,7 +649,7 @@ def overhead_analysis(f):
         fmt(extra),
         "",
         "* **The evaluations, about %s a step:** one evaluation through "
-        "`rhs()` costs %s instructions against %s for the loop's inlined "
+        "`sim_rhs()` costs %s instructions against %s for the loop's inlined "
         "right-hand side (the same physics). The difference is the "
         "framework around it: the plugins' query structs filled and every "
         "plugin output checked for finiteness, and the state mapped to "

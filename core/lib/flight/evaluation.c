@@ -1,0 +1,256 @@
+/* evaluation.c - what the integrators evaluate (see sim.h): a state to
+ * canonical form, the rates of the forces there, and the formulation's
+ * derivative of them; and the same problem split for the splitting
+ * methods (the loads, the kick, the free flow).  The event loop that
+ * calls them is simulation.c. */
+#include <math.h>
+#include <string.h>
+
+#include "earth.h"
+#include "error.h"
+#include "nutate/rotation.h"
+#include "sim.h"
+#include "splitting.h"
+
+/* 1 when every v[i] is finite, by one sum: a NaN or an infinity makes it
+ * NaN or infinite, and then its product with 0 is not 0.  (A sum that
+ * overflows, of values beyond about 1e307, counts as not finite: for a
+ * state that is instability all the same.)  Half the cost of testing
+ * each value, twice at every step. */
+static int sum_finite(const double *v, size_t n, double sum)
+{
+	double odd = 0; /* two sums: half the chain of dependent adds */
+	size_t i = 0;
+	for (; i + 2 <= n; i += 2) {
+		sum += v[i];
+		odd += v[i + 1];
+	}
+	if (i < n)
+		sum += v[i];
+	return (sum + odd) * 0 == 0;
+}
+
+static int canonical_finite(const nt_canonical *c)
+{
+	double sum = c->P[0] + c->V[0] + c->omega[0];
+	double odd = c->P[1] + c->V[1] + c->omega[1];
+	sum += c->P[2] + c->V[2] + c->omega[2];
+	return sum_finite(c->q, 4, sum + odd);
+}
+
+int sim_unstable(sim *s, const char *why)
+{
+	nt_err_set(&s->err, "%s", why);
+	return NT_UNSTABLE;
+}
+
+const nt_body *sim_body(const sim *s, const nt_body *b)
+{
+	return sim_body_varies(s) ? b : NULL;
+}
+
+double sim_heat_load(const sim *s, const double *y)
+{
+	return s->n_aux ? y[sim_active(s)->dim] : 0;
+}
+
+int sim_body_at(sim *s, double t, const double *y, nt_body *b)
+{
+	int rc = nt_body_eval(&s->ph, t, sim_heat_load(s, y), b, &s->err);
+	return rc == NT_ERANGE ? NT_UNSTABLE : rc;
+}
+
+/* The canonical image of y at t (with the body there, into b, when it
+ * varies); with keep, by the formulation's to_canonical_keep, which
+ * writes into keep what its derivative_kept reads of y.  y is not tested
+ * here: see sim_to_canonical and sim_rhs. */
+static int canonical_of(sim *s, double t, const double *y, nt_canonical *c,
+			nt_body *b, double *keep)
+{
+	nt_formulation_slot *f = sim_active(s);
+	const nt_formulation_ops *ops = f->ops;
+	const nt_vehicle *body = NULL;
+	int rc = 0;
+	if (sim_body_varies(s) && (rc = sim_body_at(s, t, y, b)) == 0)
+		body = &b->v;
+	if (rc == 0 && keep)
+		rc = ops->to_canonical_keep(f->slot.inst, y, body, c, keep,
+					    &s->err);
+	else if (rc == 0)
+		rc = body && NT_FORMULATION_HAS_BODY(ops)
+			     ? ops->to_canonical_body(f->slot.inst, y, body, c,
+						      &s->err)
+			     : ops->to_canonical(f->slot.inst, y, c, &s->err);
+	if (rc) {
+		nt_err_wrap(&s->err, "formulation '%s'", f->name);
+		return rc;
+	}
+	if (!canonical_finite(c))
+		return sim_unstable(s, "non-finite canonical state");
+	return 0;
+}
+
+int sim_tested_canonical(sim *s, double t, const double *y,
+			    nt_canonical *c, nt_body *b, double *keep)
+{
+	if (!sum_finite(y, sim_dim(s), 0))
+		return sim_unstable(s, "non-finite state");
+	return canonical_of(s, t, y, c, b, keep);
+}
+
+int sim_to_canonical(sim *s, double t, const double *y, nt_canonical *c,
+		     nt_body *b)
+{
+	return sim_tested_canonical(s, t, y, c, b, NULL);
+}
+
+/* The canonical image of (t, y) for an evaluation, with its body and
+ * the formulation's keep (when *keep is not NULL): the one the last
+ * step's end computed when (t, y) is the current state and it is known
+ * (see sim.h; the body is then the vehicle's), else canonical_of into
+ * the rooms *c, *b and *keep point to. */
+static int evaluation_canonical(sim *s, double t, const double *y,
+				nt_canonical **c, nt_body **b, double **keep)
+{
+	if (y == s->y && s->have_canonical && t == s->t) {
+		*c = &s->c_here;
+		if (*keep)
+			*keep = s->keep_here;
+		return 0;
+	}
+	return canonical_of(s, t, y, *c, *b, *keep);
+}
+
+/* dy/dt = f(t, y) for the integrator: the one place forces meet the
+ * formulation.  No side effects beyond the evaluation counter.  A
+ * formulation with the 1.7 pair keeps what both its calls compute of y
+ * (keep, for this evaluation only).  The state an integrator evaluates
+ * is a step's start (tested when it was accepted) plus multiples of
+ * derivatives tested here, so it is not tested again: a number that
+ * overflows in it reaches the canonical state, or the derivative, or
+ * the step's end, and each of them is tested. */
+int sim_rhs(void *ctx, double t, const double *y, double *dydt)
+{
+	sim *s = ctx;
+	nt_formulation_slot *f = sim_active(s);
+	nt_canonical c_room, *c = &c_room;
+	nt_canonical_rates r;
+	nt_environment env;
+	nt_body b_room, *b = &b_room;
+	double keep_room[NT_FORMULATION_KEEP_MAX];
+	double *keep = f->keeps ? keep_room : NULL;
+	if (sim_stopped(s))
+		return NT_STOPPED;
+	s->res->rhs_evaluations++;
+	int rc = evaluation_canonical(s, t, y, &c, &b, &keep);
+	if (rc == 0)
+		rc = nt_rates_eval(&s->ph, t, c, sim_body(s, b), &r, &env,
+				   &s->err);
+	if (rc == 0)
+		rc = keep ? f->ops->derivative_kept(f->slot.inst, t, y, c, &r,
+						    keep, dydt, &s->err)
+			  : f->ops->derivative(f->slot.inst, t, y, c, &r,
+					       dydt, &s->err);
+	if (s->n_aux)
+		dydt[f->dim] = env.heating; /* the heat load's */
+	if (rc == 0 && !sum_finite(dydt, sim_dim(s), 0))
+		return sim_unstable(s, "non-finite derivative");
+	return rc;
+}
+
+/* ---- the problem split for the splitting methods (splitting.c) ----
+ * The free flow and the kick are the formulation's (ABI 1.1); the core
+ * supplies the perturbation: the aerodynamic loads of one force assembly
+ * (counted as one evaluation), as an acceleration and a moment, both in
+ * inertial axes, so that a frozen moment stays fixed in space when the
+ * body turns under it (the predictor of splitting.c applies the rates of
+ * a step's start after its free flow). */
+static int split_rates(void *ctx, double t, const double *y, double *b)
+{
+	sim *s = ctx;
+	nt_canonical c;
+	nt_environment env;
+	nt_body body;
+	double moment[3], iw[3];
+	if (sim_stopped(s))
+		return NT_STOPPED;
+	s->res->rhs_evaluations++;
+	/* y is a step's start or what a kick or a free flow gave: each was
+	 * tested for finiteness (see rhs) */
+	int rc = canonical_of(s, t, y, &c, &body, NULL);
+	if (rc == 0) /* the loads alone: the kicks need no rates */
+		rc = nt_loads_eval(&s->ph, t, &c, sim_body(s, &body), moment,
+				   iw, &env, &s->err);
+	if (rc)
+		return rc;
+	double mass = sim_body_varies(s) ? body.v.mass : s->m->settings.vehicle.mass;
+	nt_mat_t_vec(NT_CMAT(env.T), env.aero.force, b);
+	nt_mat_t_vec(NT_CMAT(env.T), moment, b + 3);
+	for (int i = 0; i < 3; i++)
+		b[i] /= mass;
+	if (s->n_aux)
+		b[NT_SPLIT_RATES] = env.heating; /* kicks the heat load */
+	return sum_finite(b, s->split.rate_dim, 0)
+		       ? 0
+		       : sim_unstable(s, "non-finite aerodynamic loads");
+}
+
+static int split_kick(void *ctx, double t, const double *y, const double *b,
+		      double tau, double *y_out)
+{
+	sim *s = ctx;
+	nt_formulation_slot *f = sim_active(s);
+	nt_perturbation p;
+	memcpy(p.accel, b, sizeof p.accel);
+	memcpy(p.moment, b + 3, sizeof p.moment);
+	int rc = f->ops->kick(f->slot.inst, t, y, &p, tau, y_out, &s->err);
+	if (s->n_aux)
+		y_out[f->dim] = y[f->dim] + tau * b[NT_SPLIT_RATES];
+	if (rc)
+		nt_err_wrap(&s->err, "formulation '%s': kick", f->name);
+	else if (!sum_finite(y_out, sim_dim(s), 0))
+		return sim_unstable(s, "non-finite state after a kick");
+	return rc;
+}
+
+static int split_flow(void *ctx, double t, double h, const double *y,
+		      double *y_out)
+{
+	sim *s = ctx;
+	nt_formulation_slot *f = sim_active(s);
+	nt_body b;
+	/* A varying body is held at its middle over the flow: time t + h/2
+	 * and the heat load after the opening half kick (Q + h/2 q).  The
+	 * adjoint step reads the same body, so the base step stays
+	 * symmetric: strang of second order, yoshida of fourth. */
+	int rc = sim_body_varies(s) ? sim_body_at(s, t + h / 2, y, &b) : 0;
+	if (rc)
+		return rc;
+	s->free_env.body = sim_body_varies(s) ? &b.v : NULL;
+	rc = f->ops->free_flow(f->slot.inst, t, h, y, y_out, &s->free_env,
+			       &s->err);
+	s->free_env.body = NULL;
+	if (s->n_aux)
+		y_out[f->dim] = y[f->dim]; /* heated in the kicks only */
+	if (rc)
+		nt_err_wrap(&s->err, "formulation '%s': free flow", f->name);
+	else if (!sum_finite(y_out, sim_dim(s), 0))
+		return sim_unstable(s, "non-finite state after the free flow");
+	return rc;
+}
+
+static void free_gravity(const nt_free_env *env, const double P[3],
+			 double g[3])
+{
+	const sim *s = env->ctx;
+	nt_gravity(&s->m->settings.planet, P, g);
+}
+
+void sim_split_problem(sim *s)
+{
+	s->split = (nt_split){ NT_SPLIT_RATES + s->n_aux, split_rates,
+			       split_kick, split_flow };
+	s->free_env = (nt_free_env){ sizeof s->free_env, s, free_gravity,
+				     NULL };
+	s->sys.split = &s->split;
+}
