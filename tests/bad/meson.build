@@ -90,6 +90,8 @@ catalogue_cases = [
   'mach-overflow',
   'stage-overflow',
   'split-overflow',
+  'nan-derivative-k2',
+  'nan-derivative-k4',
   # the table plugin's file (plugins/aero/table_csv.h)
   'table-fifo',
   'table-dev-zero',

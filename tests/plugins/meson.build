@@ -21,6 +21,7 @@ test_plugin_names = [
   'faint_sound',    # loads; speed of sound 1e-310 m/s: Mach overflows
   'angle_promise',  # loads; promises NT_AERO_NO_ANGLES, reads alpha: NaN loads
   'huge_force',     # loads; a finite 1e306 N force: a stage state overflows
+  'nan_derivative', # loads; a formulation whose derivative is NaN from 1 s
 ]
 test_plugin_targets = []
 foreach name : test_plugin_names

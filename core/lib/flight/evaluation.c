@@ -126,9 +126,12 @@ static int evaluation_canonical(sim *s, double t, const double *y,
  * formulation with the 1.7 pair keeps what both its calls compute of y
  * (keep, for this evaluation only).  The state an integrator evaluates
  * is a step's start (tested when it was accepted) plus multiples of
- * derivatives tested here, so it is not tested again: a number that
- * overflows in it reaches the canonical state, or the derivative, or
- * the step's end, and each of them is tested. */
+ * derivatives, so it is not tested again: a number that overflows in it
+ * reaches the canonical state, or the derivative, or the step's end,
+ * and each of them is tested.  The derivative is tested here unless
+ * the method carries every one into a stage state or the step's end
+ * (s->tests_derivatives, sim.h): then those tests find it, in the same
+ * step, without a pass over it at each evaluation. */
 int sim_rhs(void *ctx, double t, const double *y, double *dydt)
 {
 	sim *s = ctx;
@@ -153,7 +156,7 @@ int sim_rhs(void *ctx, double t, const double *y, double *dydt)
 					       dydt, &s->err);
 	if (s->n_aux)
 		dydt[f->dim] = env.heating; /* the heat load's */
-	if (rc == 0 && !sum_finite(dydt, sim_dim(s), 0))
+	if (rc == 0 && s->tests_derivatives && !sum_finite(dydt, sim_dim(s), 0))
 		return sim_unstable(s, "non-finite derivative");
 	return rc;
 }

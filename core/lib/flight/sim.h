@@ -45,6 +45,11 @@ typedef struct sim {
 	double h_next, err_prev; /* err_prev: of the last accepted step */
 	int have_dydt; /* dydt below is f(t, y) */
 	int have_canonical, reuses_canonical; /* c_here below, see there */
+	/* Whether sim_rhs tests each derivative: not when the method's stage
+	 * states and step's end, each tested, carry every derivative it
+	 * evaluates (st->stages_carry_derivatives); on for the replay that
+	 * names a non-finite one (simulation.c, unstable_why). */
+	int tests_derivatives;
 	/* The splitting methods' view of the problem (st->splitting). */
 	nt_split split;
 	nt_free_env free_env;

@@ -415,6 +415,26 @@ static void keep_canonical(sim *s, const nt_canonical *c, const double *keep)
 	s->have_canonical = 1;
 }
 
+/* A step of h from the current state went non-finite with derivatives
+ * untested (see tests_derivatives): the step again, every derivative
+ * tested, so that the message names a non-finite derivative as the
+ * test at each evaluation would have (else the first message stays).
+ * The replay's evaluations are not counted: the run ends here. */
+__attribute__((cold, noinline)) static int unstable_why(sim *s, double h)
+{
+	nt_err first = s->err;
+	unsigned long evaluations = s->res->rhs_evaluations;
+	double y[MAX_DIM];
+	s->tests_derivatives = 1;
+	/* such a method carries no derivative out of a step (integrator.h) */
+	if (s->st->step(s->work, &s->sys, s->t, h, s->y, y, NULL) !=
+	    NT_UNSTABLE)
+		s->err = first;
+	s->tests_derivatives = 0;
+	s->res->rhs_evaluations = evaluations;
+	return NT_UNSTABLE;
+}
+
 /* One accepted step, with events; *done at the ground or end_time. */
 static int advance(sim *s, int *done)
 {
@@ -434,6 +454,8 @@ static int advance(sim *s, int *done)
 					     &b_new, keep) ||
 			diverged(s, &c_new)))
 		rc = NT_UNSTABLE;
+	if (rc == NT_UNSTABLE && !s->tests_derivatives)
+		rc = unstable_why(s, h);
 	double h_taken = h;
 	nt_environment env_end; /* what the guards read at the step's end */
 	if (rc == 0)
@@ -538,6 +560,7 @@ static int setup(sim *s)
 	s->sys = (nt_system){ sim_rhs, s, 0, NULL };
 	s->reuses_canonical = !s->st->step_fsal && !s->st->splitting &&
 			      !sim_body_varies(s);
+	s->tests_derivatives = !s->st->stages_carry_derivatives;
 	if (s->st->splitting)
 		sim_split_problem(s);
 	nt_initial_state(st, &c0);

@@ -76,6 +76,12 @@ typedef struct nt_stepper_type {
 	/* Nonzero: a splitting method, which needs the formulation's free flow
 	 * and kick (nt_system.split) to be of any use in a simulation. */
 	int splitting;
+	/* Nonzero: every derivative step() evaluates enters the state of a
+	 * later stage or y_out with a nonzero weight, and nothing else reads
+	 * it (no error estimate, no derivative carried out): a non-finite
+	 * derivative makes a state non-finite that the caller tests anyway,
+	 * in the same step (rk4). */
+	int stages_carry_derivatives;
 } nt_stepper_type;
 
 extern const nt_stepper_type nt_stepper_rk4;

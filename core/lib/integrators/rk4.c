@@ -40,4 +40,5 @@ const nt_stepper_type nt_stepper_rk4 = {
 	.order = 4,
 	.work_size = work_size,
 	.step = step,
+	.stages_carry_derivatives = 1, /* k1..k3 in a stage, all in y_out */
 };
