@@ -1,7 +1,9 @@
 /* quaternion.c - the unmodified 13-state equations of motion:
- * state (V, P, omega, q), the spec's "unmodified formulation".
- * The core computes all physics; this plugin only copies the canonical
- * state and its rates in and out of its own layout. */
+ * state (P, V, q, omega), the spec's "unmodified formulation".
+ * The core computes all physics; the state is the canonical one, laid
+ * out as nt_canonical, so the core reads it as that (ABI 1.8) and this
+ * plugin's copies in and out serve only where it asks them, and the
+ * option that renormalises q. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -9,7 +11,8 @@
 #include "nutate/plugin.h"
 #include "nutate/rotation.h"
 
-enum { V = 0, P = 3, W = 6, Q = 9, DIM = 13 };
+/* nt_canonical's order (state_is_canonical) */
+enum { P = 0, V = 3, Q = 6, W = 10, DIM = 13 };
 
 typedef struct quaternion {
 	nt_instance base;
@@ -104,10 +107,17 @@ static int derivative(const nt_instance *self, double t, const double *y,
 
 static const char *state_name(const nt_instance *self, size_t i)
 {
-	static const char *const names[DIM] = { "Vx", "Vy", "Vz", "Px", "Py",
-		"Pz", "omega1", "omega2", "omega3", "q1", "q2", "q3", "q4" };
+	static const char *const names[DIM] = { "Px", "Py", "Pz", "Vx", "Vy",
+		"Vz", "q1", "q2", "q3", "q4", "omega1", "omega2", "omega3" };
 	(void)self;
 	return i < DIM ? names[i] : NULL;
+}
+
+/* ABI 1.8: y is the canonical state, its derivative the canonical
+ * rates, unless q is renormalised on the way out. */
+static int state_is_canonical(const nt_instance *self)
+{
+	return !((const quaternion *)self)->normalise;
 }
 
 static const nt_formulation_ops ops = {
@@ -119,6 +129,7 @@ static const nt_formulation_ops ops = {
 	.derivative = derivative,
 	.state_name = state_name,
 	.flags = NT_FORMULATION_NO_INERTIA, /* the state holds omega */
+	.state_is_canonical = state_is_canonical,
 };
 
 static const nt_plugin_desc desc = {
@@ -128,7 +139,7 @@ static const nt_plugin_desc desc = {
 	.kind = NT_KIND_FORMULATION,
 	.name = "quaternion",
 	.version = "1.0",
-	.doc = "unmodified 13-state equations: V, P, body rates, quaternion",
+	.doc = "unmodified 13-state equations: P, V, quaternion, body rates",
 	.params = params,
 	.create = create,
 	.destroy = destroy,

@@ -92,6 +92,7 @@ catalogue_cases = [
   'split-overflow',
   'nan-derivative-k2',
   'nan-derivative-k4',
+  'false-canonical',
   # the table plugin's file (plugins/aero/table_csv.h)
   'table-fifo',
   'table-dev-zero',

@@ -22,6 +22,7 @@ test_plugin_names = [
   'angle_promise',  # loads; promises NT_AERO_NO_ANGLES, reads alpha: NaN loads
   'huge_force',     # loads; a finite 1e306 N force: a stage state overflows
   'nan_derivative', # loads; a formulation whose derivative is NaN from 1 s
+  'false_canonical',# loads; says its 14-number state is the canonical one
 ]
 test_plugin_targets = []
 foreach name : test_plugin_names

@@ -14,7 +14,8 @@
  * of the transformed formulations, re-referencing as check() asks, agree
  * with the quaternion formulation; and (g) what the transformed ones keep
  * between the two calls of an evaluation gives their numbers bit for
- * bit.
+ * bit; (h) quaternion's state is the canonical one, as it says (and only
+ * it, and not when it renormalises).
  */
 #include <dlfcn.h>
 #include <math.h>
@@ -585,6 +586,50 @@ static void test_kept_is_the_same(void **state)
 	unload(f);
 }
 
+/* ---- (h): a state that is the canonical one (ABI 1.8) ------------------ */
+
+/* quaternion says its state is the canonical one unless it renormalises
+ * q: then y must be nt_canonical's numbers and its derivative the head
+ * of the rates, bit for bit (the core reads them so, skipping both
+ * calls), and the transformed formulations must not say so. */
+static void test_state_is_canonical(void **state)
+{
+	(void)state;
+	fixture *f = load("quaternion");
+	assert_true(NT_FORMULATION_STATE_IS_CANONICAL(f->ops, f->inst));
+	assert_int_equal(f->dim, NT_CANONICAL_DIM);
+	for (int k = 0; k < N_STATES; k++) {
+		rng g = { 4242u + (uint64_t)k };
+		nt_canonical c0, c;
+		nt_canonical_rates r;
+		double y[16], dydt[16];
+		nt_err err = { { 0 } };
+		test_state(k, &c0);
+		enter_ok(f, &c0, y, k);
+		assert_memory_equal(y, &c0, sizeof c0);
+		canon(f, y, &c);
+		assert_memory_equal(&c, y, sizeof c);
+		memset(&r, 0, sizeof r);
+		fake_rates(f, &g, &c, &r);
+		assert_int_equal(f->ops->derivative(f->inst, 0.0, y, &c, &r,
+						    dydt, &err),
+				 NT_OK);
+		assert_memory_equal(dydt, &r, NT_CANONICAL_DIM * sizeof *dydt);
+	}
+	unload(f);
+	nt_err err;
+	int rc;
+	f = load_cfg("quaternion", "normalise", "true", &rc, &err);
+	assert_non_null(f);
+	assert_false(NT_FORMULATION_STATE_IS_CANONICAL(f->ops, f->inst));
+	unload(f);
+	for (int p = 0; p < 2; p++) {
+		f = load(transformed[p]);
+		assert_false(NT_FORMULATION_STATE_IS_CANONICAL(f->ops, f->inst));
+		unload(f);
+	}
+}
+
 /* ---- (d): angular-momentum with no pitch or yaw rate ------------------- */
 
 static void expect_singular_msg(const char *msg)
@@ -852,6 +897,7 @@ int main(int argc, char **argv)
 		cmocka_unit_test(test_amplitudes_after_enter),
 		cmocka_unit_test(test_derivative_pushforward),
 		cmocka_unit_test(test_kept_is_the_same),
+		cmocka_unit_test(test_state_is_canonical),
 		cmocka_unit_test(test_ah_singular),
 		cmocka_unit_test(test_check_reenter),
 		cmocka_unit_test(test_threshold_param),

@@ -36,7 +36,7 @@ extern "C" {
 #endif
 
 #define NT_ABI_MAJOR 1
-#define NT_ABI_MINOR 7 /* 1.1: the splitting operations of nt_formulation_ops,
+#define NT_ABI_MINOR 8 /* 1.1: the splitting operations of nt_formulation_ops,
 			* nt_atmosphere_ops.flags.
 			* 1.2: the `kind` tag of every ops table (the host
 			* checks it), nt_host.get_*_at for repeatable keys
@@ -53,7 +53,9 @@ extern "C" {
 			* vary.
 			* 1.7: the formulation's to_canonical_keep and
 			* derivative_kept: what one evaluation computes of
-			* the state once, not twice. */
+			* the state once, not twice.
+			* 1.8: the formulation's state_is_canonical: a
+			* state that is the canonical one, read as it. */
 #define NT_PLUGIN_ENTRY "nt_plugin_query"
 #define NT_EXPORT __attribute__((visibility("default")))
 
@@ -418,7 +420,21 @@ typedef struct nt_formulation_ops {
 			       const double *y, const nt_canonical *c,
 			       const nt_canonical_rates *r, const double *keep,
 			       double *dydt, nt_err *err);
+	/* ---- ABI 1.8, optional: nonzero when this instance's state is the
+	 * canonical state itself, its NT_CANONICAL_DIM numbers laid out as
+	 * nt_canonical (P V q omega) and its derivative the first as many of
+	 * nt_canonical_rates (P' V' q' omega').  In an evaluation the core
+	 * then reads y as the canonical state and writes the rates it
+	 * computed as dy/dt, without calling to_canonical or derivative;
+	 * those must still be given, and give the same numbers bit for bit
+	 * (the core calls them elsewhere).  Asked when the formulation is
+	 * entered. ---- */
+	int (*state_is_canonical)(const nt_instance *self);
 } nt_formulation_ops;
+
+/* The numbers of nt_canonical, which lead nt_canonical_rates in the same
+ * order. */
+#define NT_CANONICAL_DIM 13
 
 /* How many numbers an evaluation keeps between to_canonical_keep and
  * derivative_kept. */
@@ -429,6 +445,13 @@ typedef struct nt_formulation_ops {
 	((ops)->struct_size >= offsetof(nt_formulation_ops, derivative_kept) + \
 				       sizeof((ops)->derivative_kept) &&       \
 	 (ops)->to_canonical_keep && (ops)->derivative_kept)
+
+/* Whether a formulation instance's state is the canonical one (1.8). */
+#define NT_FORMULATION_STATE_IS_CANONICAL(ops, inst)                           \
+	((ops)->struct_size >=                                                 \
+		 offsetof(nt_formulation_ops, state_is_canonical) +            \
+			 sizeof((ops)->state_is_canonical) &&                  \
+	 (ops)->state_is_canonical && (ops)->state_is_canonical(inst))
 
 /* flags: enter, to_canonical and derivative never read the inertia
  * (the state holds the body rates): the formulation flies a varying body
@@ -669,6 +692,7 @@ typedef struct nt_plugin_desc {
 #define NT_PLUGIN_DESC_SIZE_1_5 NT_PLUGIN_DESC_SIZE_1_2
 #define NT_PLUGIN_DESC_SIZE_1_6 NT_PLUGIN_DESC_SIZE_1_2
 #define NT_PLUGIN_DESC_SIZE_1_7 NT_PLUGIN_DESC_SIZE_1_2
+#define NT_PLUGIN_DESC_SIZE_1_8 NT_PLUGIN_DESC_SIZE_1_2
 
 /* The promises of descriptor d (0 for a plugin older than 1.2). */
 #define NT_PLUGIN_FLAGS(d)                                                     \

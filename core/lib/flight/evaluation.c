@@ -4,6 +4,7 @@
  * methods (the loads, the kick, the free flow).  The event loop that
  * calls them is simulation.c. */
 #include <math.h>
+#include <stddef.h>
 #include <string.h>
 
 #include "earth.h"
@@ -11,6 +12,19 @@
 #include "nutate/rotation.h"
 #include "sim.h"
 #include "splitting.h"
+
+/* A state that is the canonical one (ABI 1.8) is copied as nt_canonical
+ * and its derivative from the head of nt_canonical_rates. */
+_Static_assert(sizeof(nt_canonical) == NT_CANONICAL_DIM * sizeof(double) &&
+		       offsetof(nt_canonical_rates, P) ==
+			       offsetof(nt_canonical, P) &&
+		       offsetof(nt_canonical_rates, V) ==
+			       offsetof(nt_canonical, V) &&
+		       offsetof(nt_canonical_rates, q) ==
+			       offsetof(nt_canonical, q) &&
+		       offsetof(nt_canonical_rates, omega) ==
+			       offsetof(nt_canonical, omega),
+	       "nt_canonical leads nt_canonical_rates, without padding");
 
 /* 1 when every v[i] is finite, by one sum: a NaN or an infinity makes it
  * NaN or infinite, and then its product with 0 is not 0.  (A sum that
@@ -30,7 +44,7 @@ static int sum_finite(const double *v, size_t n, double sum)
 	return (sum + odd) * 0 == 0;
 }
 
-static int canonical_finite(const nt_canonical *c)
+static inline int canonical_finite(const nt_canonical *c)
 {
 	double sum = c->P[0] + c->V[0] + c->omega[0];
 	double odd = c->P[1] + c->V[1] + c->omega[1];
@@ -159,6 +173,38 @@ int sim_rhs(void *ctx, double t, const double *y, double *dydt)
 	if (rc == 0 && s->tests_derivatives && !sum_finite(dydt, sim_dim(s), 0))
 		return sim_unstable(s, "non-finite derivative");
 	return rc;
+}
+
+/* sim_rhs for a formulation whose state is the canonical one (ABI 1.8,
+ * s->canonical_state): y is read as the canonical state and the rates
+ * the core computes are dy/dt, without the formulation's two calls.  The
+ * integrator is given this one instead when such a formulation is
+ * entered, so that sim_rhs carries no test for it. */
+int sim_canonical_rhs(void *ctx, double t, const double *y, double *dydt)
+{
+	sim *s = ctx;
+	nt_canonical c;
+	nt_canonical_rates r;
+	nt_environment env;
+	nt_body b;
+	if (sim_stopped(s))
+		return NT_STOPPED;
+	s->res->rhs_evaluations++;
+	memcpy(&c, y, sizeof c); /* the layout: see the assertion above */
+	int rc = sim_body_varies(s) ? sim_body_at(s, t, y, &b) : 0;
+	if (rc == 0 && !canonical_finite(&c))
+		rc = sim_unstable(s, "non-finite canonical state");
+	if (rc == 0)
+		rc = nt_rates_eval(&s->ph, t, &c, sim_body(s, &b), &r, &env,
+				   &s->err);
+	if (rc)
+		return rc;
+	memcpy(dydt, &r, NT_CANONICAL_DIM * sizeof *dydt);
+	if (s->n_aux)
+		dydt[NT_CANONICAL_DIM] = env.heating; /* the heat load's */
+	if (s->tests_derivatives && !sum_finite(dydt, sim_dim(s), 0))
+		return sim_unstable(s, "non-finite derivative");
+	return 0;
 }
 
 /* ---- the problem split for the splitting methods (splitting.c) ----

@@ -50,6 +50,10 @@ typedef struct sim {
 	 * evaluates (st->stages_carry_derivatives); on for the replay that
 	 * names a non-finite one (simulation.c, unstable_why). */
 	int tests_derivatives;
+	/* The formulation flying has a state that is the canonical one
+	 * (ABI 1.8, asked when it is entered): its evaluations are
+	 * sim_canonical_rhs, which read y as it. */
+	int canonical_state;
 	/* The splitting methods' view of the problem (st->splitting). */
 	nt_split split;
 	nt_free_env free_env;
@@ -148,8 +152,11 @@ int sim_body_at(sim *s, double t, const double *y, nt_body *b);
 double sim_heat_load(const sim *s, const double *y);
 /* b when the body varies, else NULL (nt_rates_eval's constant body). */
 const nt_body *sim_body(const sim *s, const nt_body *b);
-/* dy/dt = f(t, y) for the integrators (nt_system's f, ctx the sim). */
+/* dy/dt = f(t, y) for the integrators (nt_system's f, ctx the sim);
+ * sim_canonical_rhs when the formulation's state is the canonical one
+ * (s->canonical_state). */
 int sim_rhs(void *ctx, double t, const double *y, double *dydt);
+int sim_canonical_rhs(void *ctx, double t, const double *y, double *dydt);
 /* The flight's problem split for a splitting method: s->split,
  * s->free_env and s->sys.split. */
 void sim_split_problem(sim *s);

@@ -248,6 +248,16 @@ static int enter(sim *s, nt_formulation_slot *f, const nt_canonical *c)
 	if (nt_split_check(s->st, f->name, f->slot.plugin->desc->name, f->ops,
 			   &s->err))
 		return NT_EINVAL;
+	s->canonical_state = NT_FORMULATION_STATE_IS_CANONICAL(f->ops,
+							      f->slot.inst);
+	s->sys.f = s->canonical_state ? sim_canonical_rhs : sim_rhs;
+	if (s->canonical_state && f->dim != NT_CANONICAL_DIM)
+		return nt_err_set(&s->err, "formulation '%s' (plugin '%s') "
+				  "says its state is the canonical one "
+				  "(state_is_canonical) but has %zu states, "
+				  "not %d", f->name,
+				  f->slot.plugin->desc->name, f->dim,
+				  NT_CANONICAL_DIM);
 	if (s->n_aux)
 		s->y[f->dim] = heat;
 	s->sys.dim = f->dim + s->n_aux;
