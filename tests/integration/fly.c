@@ -43,7 +43,7 @@ int fly(flight *f, const char *config, const char *const *overrides,
 		fprintf(stderr, "load failed: %s\n", err.msg);
 		return -1;
 	}
-	nt_observer obs = { keep_row, f, 0, 0 };
+	nt_observer obs = { keep_row, f, 0, 0, 0 };
 	int rc = nt_simulate(&m, keep_rows ? &obs : NULL, NULL, &f->res);
 	if (rc)
 		fprintf(stderr, "%s: %s\n", config, f->res.message);

@@ -116,7 +116,7 @@ int main(void)
 
 	S(nutate_fly_options);
 	M(nutate_fly_options, observer); M(nutate_fly_options, stop);
-	M(nutate_fly_options, output_dir);
+	M(nutate_fly_options, output_dir); M(nutate_fly_options, skip_events);
 
 	/* The enums' size: ctypes mirrors them as int. */
 	printf("ENUM nt_kind %zu\nENUM nt_ptype %zu\nENUM nutate_status %zu\n",

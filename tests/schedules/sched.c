@@ -56,7 +56,7 @@ static int fly_options(flight *f, nt_model_options *opt,
 		snprintf(f->load_error, sizeof f->load_error, "%s", err.msg);
 		return -1;
 	}
-	nt_observer obs = { keep_row, f, 0, 0 };
+	nt_observer obs = { keep_row, f, 0, 0, 0 };
 	int rc = nt_simulate(&m, keep_rows ? &obs : NULL, NULL, &f->res);
 	if (rc)
 		fprintf(stderr, "%s: %s\n", opt->config_path, f->res.message);

@@ -1141,6 +1141,38 @@ static void test_observer_interval(void **state)
 	nutate_model_free(m);
 }
 
+/* skip_events: the same flight, the impact and the final state bit for
+ * bit, without the located events' records; an observer taking rows
+ * keeps them (its rows hold them). */
+static void test_skip_events(void **state)
+{
+	(void)state;
+	nutate_model *m = model_of(config("splitting/strang-steep-low.ini"),
+				   NULL);
+	nutate_flight all, lean, watched;
+	fly_ok(m, NULL, &all);
+	assert_true(all.n_events >= 3); /* bands and the turbulence */
+	nutate_fly_options skip = { .skip_events = 1 };
+	fly_ok(m, &skip, &lean);
+	assert_int_equal(lean.n_events, 0);
+	assert_null(nutate_flight_event(&lean, "turbulence"));
+	assert_memory_equal(&lean.impact, &all.impact, sizeof all.impact);
+	assert_memory_equal(&lean.final, &all.final, sizeof all.final);
+	assert_int_equal(lean.rhs_evaluations, all.rhs_evaluations);
+	assert_int_equal(lean.steps, all.steps);
+	rows r = { 0 };
+	nutate_columns(&r.ncols);
+	nutate_observer obs = { .values = on_values, .user = &r };
+	nutate_fly_options both = { .observer = &obs, .skip_events = 1 };
+	fly_ok(m, &both, &watched);
+	assert_int_equal(watched.n_events, all.n_events);
+	free(r.v);
+	nutate_flight_clear(&all);
+	nutate_flight_clear(&lean);
+	nutate_flight_clear(&watched);
+	nutate_model_free(m);
+}
+
 /* A callback that says stop: the flight fails with its message. */
 static void test_observer_stops(void **state)
 {
@@ -1541,6 +1573,7 @@ int main(void)
 		cmocka_unit_test(test_observer_values),
 		cmocka_unit_test(test_observer_every_step),
 		cmocka_unit_test(test_observer_interval),
+		cmocka_unit_test(test_skip_events),
 		cmocka_unit_test(test_observer_stops),
 		cmocka_unit_test(test_stop_flag),
 		cmocka_unit_test(test_threads),

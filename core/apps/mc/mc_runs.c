@@ -69,7 +69,8 @@ static void row_of_flight(const campaign *cp, uint64_t run,
 static void fly_model(const campaign *cp, nutate_model *m, uint64_t run,
 		      const volatile sig_atomic_t *stop, nt_mc_row *row)
 {
-	nutate_fly_options fo = { .stop = stop };
+	/* a run's row reads the impact alone */
+	nutate_fly_options fo = { .stop = stop, .skip_events = 1 };
 	nutate_flight f;
 	nutate_model_fly(m, &fo, &f, NULL);
 	row_of_flight(cp, run, &f, row);

@@ -572,6 +572,13 @@ typedef struct nutate_fly_options {
 	 * (DIR/.nutate.lock): a flight into a directory another one holds
 	 * fails with NT_EINVAL. */
 	const char *output_dir;
+	/* Nonzero: record no located event but the impact (out->events
+	 * stays empty).  The events still happen (guards' sides, regimes,
+	 * bands); what is saved is computing their records, for a caller
+	 * that reads the impact alone, as a campaign does.  Ignored when the
+	 * flight writes files or an observer takes rows: those hold every
+	 * event. */
+	int skip_events;
 } nutate_fly_options;
 
 /* Fly the model from its initial state into *out (which the caller

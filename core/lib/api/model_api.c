@@ -285,9 +285,10 @@ NUTATE_API int nutate_model_fly(nutate_model *m,
 								  : dt;
 	/* One cadence for both, or every step and each picks its own. */
 	double common = !f.out || !u || f.rows.dt == dt ? f.rows.dt : 0;
-	nt_observer obs = { on_row, &f, common, common == 0 };
 	int use = f.out || (u && (u->event || u->values));
-	nt_simulate(&m->m, use ? &obs : NULL, o.stop, out);
+	nt_observer obs = { use ? on_row : NULL, &f, common, use && common == 0,
+			    !use && o.skip_events };
+	nt_simulate(&m->m, use || obs.skips_events ? &obs : NULL, o.stop, out);
 	if (f.out) {
 		char *prov = nt_model_provenance(&m->m);
 		int rc = nt_output_finish(&output, out, m->m.ini.file, prov, err);

@@ -302,6 +302,8 @@ int sim_take_events(sim *s, int crossed[ALL_OWNERS][MAX_GUARDS],
 			int ground = o == OWNER_CORE && i == CORE_GROUND;
 			*done |= o == OWNER_CORE;
 			*policy_changed |= o == NT_OWNER_POLICY;
+			if (!ground && s->obs && s->obs->skips_events)
+				continue; /* taken, not recorded */
 			nt_event_record ev;
 			rc = sim_record(s, s->y, &ev, g->name);
 			if (rc == 0 && ground) {

@@ -445,7 +445,7 @@ static int write_row(void *ctx, const nt_event_record *r, nt_err *err)
 
 nt_observer nt_output_observer(nt_output *out)
 {
-	return (nt_observer){ write_row, out, 0, 0 };
+	return (nt_observer){ write_row, out, 0, 0, 0 };
 }
 
 static void vector_line(FILE *f, const char *key, const double *v, size_t n,

@@ -32,6 +32,9 @@ typedef struct nt_observer {
 	void *ctx;
 	double interval; /* s between rows; 0: [output] interval */
 	int every_step;  /* a row at every accepted step */
+	/* The caller reads no located event but the impact: without rows
+	 * (row NULL) the others are taken but not recorded. */
+	int skips_events;
 } nt_observer;
 
 const char *nt_run_status_name(nt_run_status s);

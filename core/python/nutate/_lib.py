@@ -268,6 +268,7 @@ class nutate_fly_options(ctypes.Structure):
         ("observer", ctypes.POINTER(nutate_observer)),
         ("stop", ctypes.POINTER(ctypes.c_int)),  # volatile sig_atomic_t
         ("output_dir", ctypes.c_char_p),
+        ("skip_events", ctypes.c_int),
     ]
 
 
