@@ -244,14 +244,24 @@ static inline void put2(char *s, uint32_t v)
 	memcpy(s, digit_pairs + 2 * v, 2);
 }
 
-/* The 8 digits of v < 10^8 at s, in 32-bit arithmetic. */
+/* The 8 digits of v < 10^8 at s.  y is v / 10^6 in 32.32 fixed point,
+ * rounded up: its integer part is the first pair, and each product of
+ * its fraction by 100 brings the next pair into the integer part, one
+ * multiplication a pair instead of a division.  The three products
+ * scale y's error by 10^6, so it must lie in [0, 2^-32 / 10^-6): C =
+ * ceil(2^48 / 10^6) over-estimates by at most 10^8 * 0.29 / 2^16 < 443
+ * units, the + 1 makes up for the shift's floor (every v < 10^8 was
+ * checked against printf when this was written). */
 static inline void put8(char *s, uint32_t v)
 {
-	uint32_t hi = v / 10000, lo = v % 10000;
-	put2(s, hi / 100);
-	put2(s + 2, hi % 100);
-	put2(s + 4, lo / 100);
-	put2(s + 6, lo % 100);
+	uint64_t y = ((uint64_t)v * 281474977u >> 16) + 1;
+	put2(s, (uint32_t)(y >> 32));
+	y = (uint64_t)(uint32_t)y * 100;
+	put2(s + 2, (uint32_t)(y >> 32));
+	y = (uint64_t)(uint32_t)y * 100;
+	put2(s + 4, (uint32_t)(y >> 32));
+	y = (uint64_t)(uint32_t)y * 100;
+	put2(s + 6, (uint32_t)(y >> 32));
 }
 
 /* n bytes from src to dst: the short copies of this file, without a
@@ -262,21 +272,38 @@ static inline void copy_bytes(char *dst, const char *src, int n)
 		dst[i] = src[i];
 }
 
+/* The last n <= 8 digits of v < 10^8 at s, and up to 8 - n bytes of
+ * no meaning after them: the 8 digits right-aligned in a scratch, then
+ * one move of a fixed 8 bytes, where a loop would run per pair. */
+static inline void put_tail(char *s, uint32_t v, int n)
+{
+	char t[24];
+	put8(t + 8, v);
+	memcpy(s, t + 16 - n, 8);
+}
+
 /* The n decimal digits of v < 10^n at s (leading zeros when v has
- * fewer).  Eight at a time from the right, then the leading ones in
- * pairs, all in 32-bit arithmetic. */
+ * fewer), n <= 20; up to 7 bytes after them may be overwritten (every
+ * writer here has 48 bytes of room, see deliver).  The digits left of
+ * the last eight go first, so that those eight overwrite what the
+ * first move left after it. */
 static inline void put_n_digits(char *s, uint64_t v, int n)
 {
-	while (n > 8) {
-		put8(s + n - 8, (uint32_t)(v % 100000000));
-		v /= 100000000;
-		n -= 8;
+	if (n <= 8) {
+		put_tail(s, (uint32_t)v, n);
+		return;
 	}
-	uint32_t w = (uint32_t)v;
-	for (; n >= 2; n -= 2, w /= 100)
-		put2(s + n - 2, w % 100);
-	if (n)
-		s[0] = (char)('0' + w);
+	uint32_t low = (uint32_t)(v % 100000000);
+	uint64_t high = v / 100000000; /* n - 8 digits */
+	int m = n - 8;
+	if (m > 8) { /* 17 to 20 digits: the head's first m - 8 apart */
+		put_tail(s, (uint32_t)(high / 100000000), m - 8);
+		high %= 100000000;
+		s += m - 8;
+		m = 8;
+	}
+	put_tail(s, (uint32_t)high, m);
+	put8(s + m, low);
 }
 
 /* c at s, one byte up, and ch in the byte it leaves: a decimal point
