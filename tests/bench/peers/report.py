@@ -392,12 +392,15 @@ def callgrind_section(results):
     # 1. nutate's step, inclusive.
     fly = inclusive(inc, "fly")
     attempt = inclusive(inc, "sim_attempt")
-    rhs = inclusive(inc, "sim_rhs")
+    # the unmodified formulation's state is the canonical one (ABI 1.8):
+    # its evaluations are sim_canonical_rhs
+    rhs = inclusive(inc, "sim_rhs") + inclusive(inc, "sim_canonical_rhs")
     parts = [
         ("the whole flight (`fly`), per step", fly),
         ("RK4 steps, event re-steps included (`sim_attempt` -> `rk4.c:step`)",
          attempt),
-        ("of which %.2f evaluations through the framework (`sim_rhs`)" %
+        ("of which %.2f evaluations through the framework "
+         "(`sim_canonical_rhs`: the state is the canonical one)" %
          (ev_n / st_n), rhs),
         ("of which `nt_rates_eval` (physics.c with both plugin calls)",
          inclusive(inc, "nt_rates_eval")),
@@ -649,14 +652,14 @@ def overhead_analysis(f):
         fmt(extra),
         "",
         "* **The evaluations, about %s a step:** one evaluation through "
-        "`sim_rhs()` costs %s instructions against %s for the loop's inlined "
-        "right-hand side (the same physics). The difference is the "
-        "framework around it: the plugins' query structs filled and every "
-        "plugin output checked for finiteness, and the state mapped to "
-        "the canonical one and back "
-        "(`canonical_of`, %s per evaluation with the step ends', "
-        "the canonical state tested for finiteness; the formulation's "
-        "`derivative` copies again). The "
+        "`sim_canonical_rhs()` costs %s instructions against %s for the "
+        "loop's inlined right-hand side (the same physics). The "
+        "difference is the framework around it: the plugins' query "
+        "structs filled and every plugin output checked for finiteness, "
+        "and the state copied as the canonical one and tested for "
+        "finiteness (the unmodified formulation's state is the canonical "
+        "one, plugin ABI 1.8, so neither of its calls is made; "
+        "`canonical_of` maps the step ends, %s per evaluation). The "
         "geodetic latitude and longitude are computed only for plugins "
         "that read them (`nt_geodetic_from_fixed`: %s per evaluation "
         "here; the exponential atmosphere reads the altitude). `atan2` is "
