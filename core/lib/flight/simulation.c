@@ -477,8 +477,8 @@ static int advance(sim *s, int *done)
 				  "the time (%.17g s): below its resolution",
 				  h, s->t);
 	accept(s, h, h == h_taken);
-	if (h == h_taken && s->reuses_canonical)
-		keep_canonical(s, &c_new, keep);
+	if (h == h_taken && s->reuses_canonical && !s->canonical_state)
+		keep_canonical(s, &c_new, keep); /* else y is read as it */
 	if (any && (rc = sim_take_events(s, crossed, &env_end, &end,
 					 &policy_changed)))
 		return rc;
