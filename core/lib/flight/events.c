@@ -22,7 +22,9 @@ void sim_guard_tables(sim *s)
 	s->guards[OWNER_CORE] = s->core;
 	s->n_guards[OWNER_CORE] = st->end_time > 0 ? 2 : 1;
 	s->guard_needs = 0;
+	s->guard_owners = 0;
 	for (int o = 0; o < ALL_OWNERS; o++) {
+		s->guard_owners |= s->n_guards[o] ? 1u << o : 0;
 		/* unknown (0) until sim_initial_sides: a mass plugin reads its
 		 * sides when the body is checked, before the flight */
 		memset(s->side[o], 0, s->n_guards[o] * sizeof s->side[o][0]);
@@ -65,13 +67,10 @@ int sim_full_environment(sim *s, double t, const double *y,
 	return rc;
 }
 
-int sim_guard_value(sim *s, const nt_guard *g, double t,
-		       const nt_environment *env, double *out)
+/* sim_guard_value but for an altitude guard's value. */
+static int quantity_guard_value(sim *s, const nt_guard *g, double t,
+				const nt_environment *env, double *out)
 {
-	if (g->quantity == NT_Q_ALTITUDE) { /* most guards, at every step */
-		*out = env->altitude - g->threshold;
-		return 0;
-	}
 	double v = 0;
 	if (nt_quantity_value(g->quantity, t, env, &v, &s->err)) {
 		nt_err_wrap(&s->err, "guard '%s'", g->name);
@@ -79,6 +78,23 @@ int sim_guard_value(sim *s, const nt_guard *g, double t,
 	}
 	*out = v - g->threshold;
 	return 0;
+}
+
+/* Inline where every step reads it: most guards are altitudes. */
+static inline int guard_value(sim *s, const nt_guard *g, double t,
+			      const nt_environment *env, double *out)
+{
+	if (g->quantity == NT_Q_ALTITUDE) {
+		*out = env->altitude - g->threshold;
+		return 0;
+	}
+	return quantity_guard_value(s, g, t, env, out);
+}
+
+int sim_guard_value(sim *s, const nt_guard *g, double t,
+		    const nt_environment *env, double *out)
+{
+	return guard_value(s, g, t, env, out);
 }
 
 /* The state at s->t + *x inside the step of h just taken: interpolated
@@ -214,15 +230,18 @@ static int crossings(sim *s, double h, const nt_canonical *c_new,
 				       env, &s->err);
 	env->heat_load = sim_heat_load(s, s->y_new);
 	*any = 0;
-	for (int o = 0; rc == 0 && o < ALL_OWNERS; o++)
+	/* the owners with guards only (most have none), in owner order */
+	for (unsigned m = s->guard_owners; rc == 0 && m; m &= m - 1) {
+		int o = __builtin_ctz(m);
 		for (size_t i = 0; rc == 0 && i < s->n_guards[o]; i++) {
 			const nt_guard *g = &s->guards[o][i];
 			double v = 0;
-			rc = sim_guard_value(s, g, s->t + h, env, &v);
+			rc = guard_value(s, g, s->t + h, env, &v);
 			crossed[o][i] = rc == 0 && (sim_side_of(v) != s->side[o][i] ||
 						    fabs(v) <= sim_tolerance(s, g));
 			*any |= crossed[o][i];
 		}
+	}
 	return rc;
 }
 

@@ -63,6 +63,7 @@ typedef struct sim {
 	double p0[3];
 	int started; /* a formulation holds a state */
 	unsigned guard_needs; /* NT_NEED_*: what the guards read */
+	unsigned guard_owners; /* bit o: owner o has guards (sim_guard_tables) */
 	/* The core's own states after the formulation's, integrated with
 	 * them: with [vehicle] nose_radius, the heat load (J/m^2) at
 	 * y[dim], its rate the heating rate (1 state, else 0).  Not in the
