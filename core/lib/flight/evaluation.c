@@ -138,7 +138,8 @@ static int evaluation_canonical(sim *s, double t, const double *y,
 /* dy/dt = f(t, y) for the integrator: the one place forces meet the
  * formulation.  No side effects beyond the evaluation counter.  A
  * formulation with the 1.7 pair keeps what both its calls compute of y
- * (keep, for this evaluation only).  The state an integrator evaluates
+ * (keep: computed in this evaluation, or by the step's end at the same
+ * state, see evaluation_canonical).  The state an integrator evaluates
  * is a step's start (tested when it was accepted) plus multiples of
  * derivatives, so it is not tested again: a number that overflows in it
  * reaches the canonical state, or the derivative, or the step's end,
