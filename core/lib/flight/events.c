@@ -67,7 +67,8 @@ int sim_full_environment(sim *s, double t, const double *y,
 	return rc;
 }
 
-/* sim_guard_value but for an altitude guard's value. */
+/* sim_guard_value of a guard on any quantity but the altitude: the
+ * quantity's value, computed from env. */
 static int quantity_guard_value(sim *s, const nt_guard *g, double t,
 				const nt_environment *env, double *out)
 {

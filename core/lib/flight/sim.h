@@ -74,8 +74,8 @@ typedef struct sim {
 	const volatile sig_atomic_t *stop;
 
 	/* ---- From y on, every number is written before it is read (the
-	 * state by the formulation's enter, the sides of the guards there
-	 * are by sim_guard_tables), so a flight does not zero them
+	 * state by the formulation's enter, the sides of the guards that
+	 * exist by sim_guard_tables), so a flight does not zero them
 	 * (sim_clear): 5 kB at every run of a campaign. ---- */
 	double y[MAX_DIM], y_new[MAX_DIM];
 	/* The absolute tolerance of each component (fixed when a formulation
