@@ -67,7 +67,7 @@ int sim_full_environment(sim *s, double t, const double *y,
 	return rc;
 }
 
-/* sim_guard_value of a guard on any quantity but the altitude: the
+/* guard_value of a guard on any quantity but the altitude: the
  * quantity's value, computed from env. */
 static int quantity_guard_value(sim *s, const nt_guard *g, double t,
 				const nt_environment *env, double *out)
@@ -81,7 +81,9 @@ static int quantity_guard_value(sim *s, const nt_guard *g, double t,
 	return 0;
 }
 
-/* Inline where every step reads it: most guards are altitudes. */
+/* The value of guard g (its quantity less its threshold) in env, at
+ * time t.  Inline where every step reads it: most guards are
+ * altitudes. */
 static inline int guard_value(sim *s, const nt_guard *g, double t,
 			      const nt_environment *env, double *out)
 {
@@ -90,12 +92,6 @@ static inline int guard_value(sim *s, const nt_guard *g, double t,
 		return 0;
 	}
 	return quantity_guard_value(s, g, t, env, out);
-}
-
-int sim_guard_value(sim *s, const nt_guard *g, double t,
-		    const nt_environment *env, double *out)
-{
-	return guard_value(s, g, t, env, out);
 }
 
 /* The state at s->t + *x inside the step of h just taken: interpolated
@@ -136,7 +132,7 @@ static int guard_inside(sim *s, const nt_guard *g, double *x, double h,
 	if (rc == 0)
 		rc = sim_environment(s, s->t + *x, y_out, c, env);
 	if (rc == 0)
-		rc = sim_guard_value(s, g, s->t + *x, env, &out->g);
+		rc = guard_value(s, g, s->t + *x, env, &out->g);
 	out->x = *x;
 	out->rate = rc ? NAN : guard_rate(g, c);
 	return rc;
@@ -264,11 +260,11 @@ static int earliest(sim *s, double *h, const nt_canonical *c_end,
 			const nt_guard *g = &s->guards[o][i];
 			double g0, g1, hs;
 			if (!crossed[o][i] ||
-			    (rc = sim_guard_value(s, g, s->t + *h, &e1, &g1)) ||
+			    (rc = guard_value(s, g, s->t + *h, &e1, &g1)) ||
 			    fabs(g1) <= sim_tolerance(s, g) ||
 			    sim_side_of(g1) == s->side[o][i])
 				continue;
-			if ((rc = sim_guard_value(s, g, s->t, &e0, &g0)))
+			if ((rc = guard_value(s, g, s->t, &e0, &g0)))
 				continue;
 			bracket_end a = { 0, g0, guard_rate(g, &c0) };
 			bracket_end b = { *h, g1, guard_rate(g, &c1) };
@@ -311,7 +307,7 @@ int sim_take_events(sim *s, int crossed[ALL_OWNERS][MAX_GUARDS],
 			const nt_guard *g = &s->guards[o][i];
 			double v = 0;
 			if (!crossed[o][i] ||
-			    (rc = sim_guard_value(s, g, s->t, env, &v)))
+			    (rc = guard_value(s, g, s->t, env, &v)))
 				continue;
 			if (sim_side_of(v) == s->side[o][i] &&
 			    fabs(v) > sim_tolerance(s, g))
@@ -345,7 +341,7 @@ int sim_initial_sides(sim *s, const nt_canonical *c)
 	for (int o = 0; rc == 0 && o < ALL_OWNERS; o++)
 		for (size_t i = 0; rc == 0 && i < s->n_guards[o]; i++) {
 			double v = 0;
-			rc = sim_guard_value(s, &s->guards[o][i], 0, &env, &v);
+			rc = guard_value(s, &s->guards[o][i], 0, &env, &v);
 			s->side[o][i] = sim_side_of(v);
 		}
 	if (rc == 0 && s->side[OWNER_CORE][0] < 0)

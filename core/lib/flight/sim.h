@@ -180,8 +180,6 @@ int sim_environment(sim *s, double t, const double *y, nt_canonical *c,
  * constant one's when the body does not vary). */
 int sim_full_environment(sim *s, double t, const double *y, nt_canonical *c,
 	nt_environment *env, nt_vehicle *body);
-int sim_guard_value(sim *s, const nt_guard *g, double t,
-	const nt_environment *env, double *out);
 int sim_side_of(double g);
 /* Which guards the step of *h into y_new (c_new: its canonical state)
  * crosses, the step shortened to the earliest crossing; what the guards
