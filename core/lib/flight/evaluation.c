@@ -225,8 +225,9 @@ static int split_rates(void *ctx, double t, const double *y, double *b)
 	if (sim_stopped(s))
 		return NT_STOPPED;
 	s->res->rhs_evaluations++;
-	/* y is a step's start or what a kick or a free flow gave: each was
-	 * tested for finiteness (see rhs) */
+	/* y is a step's start (tested) or what a kick gave: not tested
+	 * here, as a stage's state is not (see sim_rhs), but its canonical
+	 * state is, and the rest of it with the step's end */
 	int rc = canonical_of(s, t, y, &c, &body, NULL);
 	if (rc == 0) /* the loads alone: the kicks need no rates */
 		rc = nt_loads_eval(&s->ph, t, &c, sim_body(s, &body), moment,
@@ -256,10 +257,10 @@ static int split_kick(void *ctx, double t, const double *y, const double *b,
 	int rc = f->ops->kick(f->slot.inst, t, y, &p, tau, y_out, &s->err);
 	if (s->n_aux)
 		y_out[f->dim] = y[f->dim] + tau * b[NT_SPLIT_RATES];
+	/* y_out is tested where it is read: by the free flow, by the rates
+	 * (canonical_of) or with the step's end, each in this step */
 	if (rc)
 		nt_err_wrap(&s->err, "formulation '%s': kick", f->name);
-	else if (!sum_finite(y_out, sim_dim(s), 0))
-		return sim_unstable(s, "non-finite state after a kick");
 	return rc;
 }
 
@@ -269,6 +270,9 @@ static int split_flow(void *ctx, double t, double h, const double *y,
 	sim *s = ctx;
 	nt_formulation_slot *f = sim_active(s);
 	nt_body b;
+	/* y is a kick's: a flow is never given a non-finite state */
+	if (!sum_finite(y, sim_dim(s), 0))
+		return sim_unstable(s, "non-finite state after a kick");
 	/* A varying body is held at its middle over the flow: time t + h/2
 	 * and the heat load after the opening half kick (Q + h/2 q).  The
 	 * adjoint step reads the same body, so the base step stays
