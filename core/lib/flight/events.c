@@ -335,8 +335,9 @@ int sim_take_events(sim *s, int crossed[ALL_OWNERS][MAX_GUARDS],
 
 int sim_initial_sides(sim *s, const nt_canonical *c)
 {
-	nt_environment env;
-	int rc = nt_environment_eval(&s->ph, 0, c, &env, &s->err);
+	nt_environment env; /* what the guards read, as at every step */
+	int rc = nt_environment_guards(&s->ph, 0, c, s->guard_needs, &env,
+				       &s->err);
 	env.heat_load = 0; /* the flight starts cold */
 	for (int o = 0; rc == 0 && o < ALL_OWNERS; o++)
 		for (size_t i = 0; rc == 0 && i < s->n_guards[o]; i++) {
