@@ -64,6 +64,55 @@ static void test_quantile(void **state)
 	assert_true(isnan(nt_mc_quantile(s, 0, 0.5)));
 }
 
+/* The windowed selection gives the numbers of the selection among all,
+ * bit for bit, whether the quantiles are inside the windows or not: the
+ * windows of the footprint itself (inside), of a resample of it, narrow
+ * ones about the quantiles, ones below, above and empty.  want: the
+ * statistics of (x, y)[0..n). */
+static void windows_give_the_same(const double *x, const double *y,
+				  size_t n, const double want[NT_MC_INTERVALS])
+{
+	enum { MAX = 257 };
+	double scratch[2 * MAX], w[NT_MC_INTERVALS], r2c = want[2] * want[2];
+	double r9 = want[3] * want[3];
+	nt_mc_windows own, cases[12];
+	nt_mc_interval_windows(x, y, n, scratch, &own);
+	cases[0] = own;
+	double xr[MAX], yr[MAX]; /* a resample's windows */
+	for (size_t i = 0; i < n; i++) {
+		size_t k = (size_t)(nt_rng_uniform(5, i, 1, 0) * (double)n);
+		xr[i] = x[k < n ? k : n - 1], yr[i] = y[k < n ? k : n - 1];
+	}
+	nt_mc_interval_windows(xr, yr, n, scratch, &cases[1]);
+	cases[2] = (nt_mc_windows){ { r2c, r9 }, { r2c, r9 } };
+	cases[3] = (nt_mc_windows){ { -2, -2 }, { -1, -1 } };
+	cases[4] = (nt_mc_windows){ { 1e300, 1e300 }, { INFINITY, INFINITY } };
+	cases[5] = (nt_mc_windows){ { 1, 1 }, { 0, 0 } };
+	/* windows that end at a quantile's lower order statistic, begin at
+	 * its upper one, or hold exactly those two */
+	double s2[MAX];
+	for (size_t i = 0; i < n; i++) {
+		double dx = x[i] - want[0], dy = y[i] - want[1];
+		s2[i] = dx * dx + dy * dy;
+	}
+	qsort(s2, n, sizeof *s2, cmp_double);
+	size_t l[2] = { (size_t)floor((double)(n - 1) * 0.5),
+			(size_t)floor((double)(n - 1) * 0.9) };
+	for (int j = 0; j < 2; j++) {
+		size_t a = l[j] >= 2 ? l[j] - 2 : 0;
+		size_t u = l[j] + 1 < n ? l[j] + 1 : l[j];
+		size_t b = u + 2 < n ? u + 2 : n - 1;
+		cases[6 + 3 * j] = cases[7 + 3 * j] = cases[8 + 3 * j] = own;
+		cases[6 + 3 * j].lo[j] = s2[a], cases[6 + 3 * j].hi[j] = s2[l[j]];
+		cases[7 + 3 * j].lo[j] = s2[u], cases[7 + 3 * j].hi[j] = s2[b];
+		cases[8 + 3 * j].lo[j] = s2[l[j]], cases[8 + 3 * j].hi[j] = s2[u];
+	}
+	for (int c = 0; c < 12; c++) {
+		nt_mc_interval_statistics(x, y, n, scratch, &cases[c], w);
+		assert_memory_equal(w, want, sizeof w);
+	}
+}
+
 /* The radial quantiles against the sorted radii (the 90 % point is
  * selected in the half the median's selection leaves), and the
  * bootstrap's statistics bit for bit those of nt_mc_statistics: random
@@ -72,7 +121,7 @@ static void test_interval_statistics(void **state)
 {
 	(void)state;
 	enum { MAX = 257 };
-	double x[MAX], y[MAX], r[MAX], scratch[MAX];
+	double x[MAX], y[MAX], r[MAX], scratch[2 * MAX];
 	for (size_t n = 2; n <= MAX; n += n < 20 ? 1 : 37) {
 		for (size_t i = 0; i < n; i++) {
 			uint64_t k = n * 1000 + i;
@@ -89,11 +138,12 @@ static void test_interval_statistics(void **state)
 		double want = r[l] + (h - lo) * (r[u] - r[l]);
 		close_to(st.cep90_mean, want, 1e-12 * (1 + want));
 		double w[NT_MC_INTERVALS];
-		nt_mc_interval_statistics(x, y, n, scratch, w);
+		nt_mc_interval_statistics(x, y, n, scratch, NULL, w);
 		double of_st[NT_MC_INTERVALS] = { st.mean[0], st.mean[1],
 						  st.cep50_mean, st.cep90_mean,
 						  st.semi_major, st.semi_minor };
 		assert_memory_equal(w, of_st, sizeof w);
+		windows_give_the_same(x, y, n, of_st);
 	}
 }
 

@@ -180,11 +180,28 @@ typedef struct nt_mc_intervals {
 int nt_mc_bootstrap(const double *x, const double *y, size_t n,
 		    uint64_t seed, int resamples, nt_mc_intervals *ci);
 
+/* Where a resample's squared radii of CEP50 and CEP90 about its mean
+ * are expected (the impacts' length unit squared): the order statistics
+ * of all the impacts some ranks either side of the quantiles' (see
+ * mc_stats.c).  A resample whose quantiles lie inside is selected among
+ * the radii inside alone; one whose quantiles do not, among all: the
+ * numbers are the same either way, only the time differs. */
+typedef struct nt_mc_windows {
+	double lo[2], hi[2]; /* [0]: the median's, [1]: the 90 % point's */
+} nt_mc_windows;
+
+/* The windows of the impacts (x, y)[0..n) (n > 0), with n doubles of
+ * scratch. */
+void nt_mc_interval_windows(const double *x, const double *y, size_t n,
+			    double *scratch, nt_mc_windows *w);
+
 /* The statistics the intervals are of, in their order, of the impacts
- * (x, y)[0..n) (n > 1), with n doubles of scratch: the numbers
- * nt_mc_statistics gives them (k = 3), bit for bit, without the rest. */
+ * (x, y)[0..n) (n > 1), with 2n doubles of scratch and the windows (or
+ * NULL) of nt_mc_interval_windows: the numbers nt_mc_statistics gives
+ * them (k = 3), bit for bit, without the rest. */
 void nt_mc_interval_statistics(const double *x, const double *y, size_t n,
-			       double *scratch, double w[NT_MC_INTERVALS]);
+			       double *scratch, const nt_mc_windows *win,
+			       double w[NT_MC_INTERVALS]);
 
 /* The q-quantile of v[0..n) (linear between order statistics: h =
  * (n - 1) q, as R's type 7), by selection: v is reordered. */

@@ -16,10 +16,13 @@ int nt_mc_bootstrap(const double *x, const double *y, size_t n,
 	if (n < 2 || resamples < 2)
 		return 0;
 	double *xb = malloc(n * sizeof *xb), *yb = malloc(n * sizeof *yb);
-	double *r2 = malloc(n * sizeof *r2);
+	double *r2 = malloc(2 * n * sizeof *r2); /* scratch */
 	double *v = malloc((size_t)resamples * NT_MC_INTERVALS * sizeof *v);
 	int rc = xb && yb && r2 && v ? 0 : -1;
 	uint64_t stream = nt_rng_stream("bootstrap");
+	nt_mc_windows win;
+	if (rc == 0)
+		nt_mc_interval_windows(x, y, n, r2, &win);
 	for (int b = 0; rc == 0 && b < resamples; b++) {
 		/* the resample's key folded once, its n draws from it */
 		uint64_t key = nt_rng_key(seed, (uint64_t)b, stream);
@@ -30,7 +33,7 @@ int nt_mc_bootstrap(const double *x, const double *y, size_t n,
 			xb[k] = x[i], yb[k] = y[i];
 		}
 		double w[NT_MC_INTERVALS];
-		nt_mc_interval_statistics(xb, yb, n, r2, w);
+		nt_mc_interval_statistics(xb, yb, n, r2, &win, w);
 		for (int q = 0; q < NT_MC_INTERVALS; q++)
 			v[(size_t)q * (size_t)resamples + (size_t)b] = w[q];
 	}

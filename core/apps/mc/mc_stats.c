@@ -6,6 +6,14 @@
 
 #include "mc.h"
 
+/* A window's half-width in ranks, in units of sqrt(n): the rank, among
+ * all the impacts' squared radii about their mean, of a resample's
+ * order statistic has a spread of about sqrt(n q (1 - q)) <= sqrt(n) / 2
+ * (how many of its n draws fall below a given radius) and moves a
+ * little with the resample's mean; 8 sqrt(n) is many times that, and a
+ * miss costs time, not accuracy. */
+#define WINDOW_SIGMAS 8.0
+
 /* The k-th smallest of v[0..n) (k < n, counted from 0), by Hoare's
  * selection with a median-of-three pivot: v is reordered so that no
  * element before k is greater and none after it smaller.  Linear in n,
@@ -41,23 +49,32 @@ static double select_kth(double *v, size_t n, size_t k)
 	return v[want];
 }
 
-/* The q-quantile of f(v[i]) for an increasing f (n > 0), when v[0..from)
- * holds none greater than any of v[from..n) (so v[from..n) are the order
- * statistics from `from` on, in some order, and (n - 1) q >= from):
- * v[from..n) is reordered, and f is applied to the two order statistics
- * the quantile interpolates between. */
-static double quantile_from(double *v, size_t n, size_t from, double q,
-			    double (*f)(double))
+/* The q-quantile of f of n values (type 7, f increasing), of which
+ * v[0..m) hold the order statistics of ranks base to base + m - 1 in
+ * some order, and among them the two the quantile interpolates between
+ * (or the last of all): v is reordered, and f is applied to those two. */
+static double quantile_of(double *v, size_t m, size_t base, size_t n,
+			  double q, double (*f)(double))
 {
 	double h = (double)(n - 1) * q;
-	size_t lo = (size_t)floor(h);
+	size_t lo = (size_t)floor(h), k = lo - base;
 	if (lo + 1 >= n)
-		return f(select_kth(v + from, n - from, n - 1 - from));
-	double a = select_kth(v + from, n - from, lo - from), b = v[lo + 1];
-	for (size_t i = lo + 2; i < n; i++) /* the next order statistic */
+		return f(select_kth(v, m, m - 1));
+	double a = select_kth(v, m, k), b = v[k + 1];
+	for (size_t i = k + 2; i < m; i++) /* the next order statistic */
 		b = v[i] < b ? v[i] : b;
 	a = f(a), b = f(b);
 	return a + (h - (double)lo) * (b - a);
+}
+
+/* The q-quantile of f(v[i]) for an increasing f (n > 0), when v[0..from)
+ * holds none greater than any of v[from..n) (so v[from..n) are the order
+ * statistics from `from` on, in some order, and (n - 1) q >= from):
+ * v[from..n) is reordered. */
+static double quantile_from(double *v, size_t n, size_t from, double q,
+			    double (*f)(double))
+{
+	return quantile_of(v + from, n - from, from, n, q, f);
 }
 
 static double same(double x)
@@ -68,6 +85,18 @@ static double same(double x)
 double nt_mc_quantile(double *v, size_t n, double q)
 {
 	return n ? quantile_from(v, n, 0, q, same) : NAN;
+}
+
+static void footprint_mean(const double *x, const double *y, size_t n,
+			   double m[2])
+{
+	double sx = 0, sy = 0;
+	for (size_t i = 0; i < n; i++) {
+		sx += x[i];
+		sy += y[i];
+	}
+	m[0] = sx / (double)n;
+	m[1] = sy / (double)n;
 }
 
 /* The radii's median and 90 % point about (cx, cy), selected among the
@@ -92,16 +121,76 @@ static void radial_quantiles(const double *x, const double *y, size_t n,
 			     sqrt);
 }
 
-static void footprint_mean(const double *x, const double *y, size_t n,
-			   double m[2])
+/* The radial quantiles' probabilities, in the order of nt_mc_windows. */
+static const double radial_q[2] = { 0.5, 0.9 };
+
+/* One pass over the points about their mean m for radial_quantiles and
+ * covariance: the covariance into cov, as covariance gives it (the same
+ * sums in the same order), and the radial quantiles into q from the
+ * squared radii inside the windows alone: 1, or 0 when a window misses
+ * (the order statistics its quantile reads are not all inside it).  The
+ * radii below a window are counted and those inside kept (win: 2n
+ * doubles), so the ranks inside are known and the selection among them
+ * gives the numbers the selection among all gives. */
+static int windowed_pass(const double *x, const double *y, size_t n,
+			 const double m[2], const nt_mc_windows *w,
+			 double *win, double q[2], double cov[3])
 {
-	double sx = 0, sy = 0;
+	double *in0 = win, *in1 = win + n, xx = 0, xy = 0, yy = 0;
+	const double lo0 = w->lo[0], hi0 = w->hi[0], lo1 = w->lo[1],
+		     hi1 = w->hi[1], cx = m[0], cy = m[1];
+	/* how many are below each window and how many not above it: the
+	 * difference is how many are inside when lo <= hi */
+	size_t below0 = 0, below1 = 0, upto0 = 0, upto1 = 0;
+	if (!(lo0 <= hi0 && lo1 <= hi1))
+		return 0;
 	for (size_t i = 0; i < n; i++) {
-		sx += x[i];
-		sy += y[i];
+		double dx = x[i] - cx, dy = y[i] - cy;
+		xx += dx * dx;
+		xy += dx * dy;
+		yy += dy * dy;
+		double d = dx * dx + dy * dy;
+		/* no branches (most radii are outside): each radius is
+		 * written at its window's end, which moves on when it is
+		 * inside (the end <= i) */
+		in0[upto0 - below0] = d, in1[upto1 - below1] = d;
+		below0 += d < lo0, upto0 += d <= hi0;
+		below1 += d < lo1, upto1 += d <= hi1;
 	}
-	m[0] = sx / (double)n;
-	m[1] = sy / (double)n;
+	cov[0] = xx / (double)(n - 1);
+	cov[1] = xy / (double)(n - 1);
+	cov[2] = yy / (double)(n - 1);
+	double *in[2] = { in0, in1 };
+	size_t kept[2] = { upto0 - below0, upto1 - below1 };
+	size_t below[2] = { below0, below1 };
+	for (int j = 0; j < 2; j++) {
+		size_t lo = (size_t)floor((double)(n - 1) * radial_q[j]);
+		size_t top = lo + 1 < n ? lo + 1 : n - 1;
+		if (below[j] > lo || top >= below[j] + kept[j])
+			return 0;
+		q[j] = quantile_of(in[j], kept[j], below[j], n, radial_q[j],
+				   sqrt);
+	}
+	return 1;
+}
+
+void nt_mc_interval_windows(const double *x, const double *y, size_t n,
+			    double *scratch, nt_mc_windows *w)
+{
+	double m[2];
+	size_t margin = (size_t)ceil(WINDOW_SIGMAS * sqrt((double)n));
+	footprint_mean(x, y, n, m);
+	for (size_t i = 0; i < n; i++) {
+		double dx = x[i] - m[0], dy = y[i] - m[1];
+		scratch[i] = dx * dx + dy * dy;
+	}
+	for (int j = 0; j < 2; j++) {
+		size_t lo = (size_t)floor((double)(n - 1) * radial_q[j]);
+		size_t a = lo > margin ? lo - margin : 0;
+		size_t b = lo + 1 + margin < n ? lo + 1 + margin : n - 1;
+		w->lo[j] = select_kth(scratch, n, a);
+		w->hi[j] = select_kth(scratch, n, b);
+	}
 }
 
 /* The sample covariance xx, xy, yy about the mean m (n > 1). */
@@ -151,13 +240,16 @@ static double inside_fraction(const double *x, const double *y, size_t n,
 }
 
 void nt_mc_interval_statistics(const double *x, const double *y, size_t n,
-			       double *scratch, double w[NT_MC_INTERVALS])
+			       double *scratch, const nt_mc_windows *win,
+			       double w[NT_MC_INTERVALS])
 {
 	double m[2], cov[3];
 	footprint_mean(x, y, n, m);
 	w[0] = m[0], w[1] = m[1];
-	radial_quantiles(x, y, n, m[0], m[1], scratch, &w[2], &w[3]);
-	covariance(x, y, n, m, cov);
+	if (!win || !windowed_pass(x, y, n, m, win, scratch, &w[2], cov)) {
+		radial_quantiles(x, y, n, m[0], m[1], scratch, &w[2], &w[3]);
+		covariance(x, y, n, m, cov);
+	}
 	semi_axes(cov, 3, &w[4], &w[5]);
 }
 
