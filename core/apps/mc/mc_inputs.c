@@ -90,13 +90,16 @@ void mc_input_fit(const campaign *cp, const mc_results *r, mc_fit *fit)
 		for (size_t j = 0; j < d; j++)
 			x[j] = in[i * d + j] - mean[j];
 		for (size_t j = 0; j < d; j++) {
-			for (size_t k = 0; k < d; k++)
+			for (size_t k = j; k < d; k++) /* the upper half */
 				xx[j * d + k] += x[j] * x[k];
 			xy[0][j] += x[j] * y[0], xy[1][j] += x[j] * y[1];
 		}
 		yy[0] += y[0] * y[0], yy[1] += y[1] * y[1];
 	}
 	free(in);
+	for (size_t j = 0; j < d; j++) /* the same sums, bit for bit */
+		for (size_t k = 0; k < j; k++)
+			xx[j * d + k] = xx[k * d + j];
 	for (size_t j = 0; j < d; j++) {
 		sd[j] = sqrt(xx[j * d + j]);
 		for (int o = 0; o < 2; o++)
