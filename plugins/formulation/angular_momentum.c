@@ -236,6 +236,14 @@ static const char *state_name(const nt_instance *self, size_t i)
 	return i < DIM ? names[i] : NULL;
 }
 
+/* ABI 1.9: of the rates, H' (body axes) alone; omega and q' are the
+ * formulation's own. */
+static unsigned rates_read(const nt_instance *self)
+{
+	(void)self;
+	return NT_RATE_H;
+}
+
 static const nt_formulation_ops ops = {
 	.struct_size = sizeof ops,
 	.kind = NT_KIND_FORMULATION,
@@ -249,6 +257,7 @@ static const nt_formulation_ops ops = {
 	.to_canonical_body = to_canonical_body,
 	.to_canonical_keep = to_canonical_keep,
 	.derivative_kept = derivative_kept,
+	.rates_read = rates_read,
 };
 
 static const nt_plugin_desc desc = {

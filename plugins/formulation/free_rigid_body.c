@@ -257,6 +257,14 @@ static const char *state_name(const nt_instance *self, size_t i)
 	return i < DIM ? names[i] : NULL;
 }
 
+/* ABI 1.9: none of the rotational rates: H' is the moment, turned to
+ * inertial axes, and q' the formulation's own. */
+static unsigned rates_read(const nt_instance *self)
+{
+	(void)self;
+	return 0;
+}
+
 static const nt_formulation_ops ops = {
 	.struct_size = sizeof ops,
 	.kind = NT_KIND_FORMULATION,
@@ -269,6 +277,7 @@ static const nt_formulation_ops ops = {
 	.kick = kick,
 	.enter_body = enter_body,
 	.to_canonical_body = to_canonical_body,
+	.rates_read = rates_read,
 };
 
 static const nt_plugin_desc desc = {

@@ -120,6 +120,13 @@ static int state_is_canonical(const nt_instance *self)
 	return !((const quaternion *)self)->normalise;
 }
 
+/* ABI 1.9: omega', and q' unless q is renormalised (then its own). */
+static unsigned rates_read(const nt_instance *self)
+{
+	return ((const quaternion *)self)->normalise ? NT_RATE_OMEGA
+						      : NT_RATE_OMEGA | NT_RATE_Q;
+}
+
 static const nt_formulation_ops ops = {
 	.struct_size = sizeof ops,
 	.kind = NT_KIND_FORMULATION,
@@ -130,6 +137,7 @@ static const nt_formulation_ops ops = {
 	.state_name = state_name,
 	.flags = NT_FORMULATION_NO_INERTIA, /* the state holds omega */
 	.state_is_canonical = state_is_canonical,
+	.rates_read = rates_read,
 };
 
 static const nt_plugin_desc desc = {

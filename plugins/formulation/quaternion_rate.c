@@ -158,6 +158,13 @@ static const char *state_name(const nt_instance *self, size_t i)
 	return i < DIM ? names[i] : NULL;
 }
 
+/* ABI 1.9: of the rates, omega' alone; q' is the formulation's own. */
+static unsigned rates_read(const nt_instance *self)
+{
+	(void)self;
+	return NT_RATE_OMEGA;
+}
+
 static const nt_formulation_ops ops = {
 	.struct_size = sizeof ops,
 	.kind = NT_KIND_FORMULATION,
@@ -170,6 +177,7 @@ static const nt_formulation_ops ops = {
 	.flags = NT_FORMULATION_NO_INERTIA, /* the state holds omega */
 	.to_canonical_keep = to_canonical_keep,
 	.derivative_kept = derivative_kept,
+	.rates_read = rates_read,
 };
 
 static const nt_plugin_desc desc = {

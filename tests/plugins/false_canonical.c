@@ -20,4 +20,4 @@ static int says_canonical(const nt_instance *self)
 	return 1; /* it is not: 14 numbers, in another order */
 }
 
-TP_FORMULATION_PLUGIN("false-canonical", derivative, says_canonical)
+TP_FORMULATION_PLUGIN("false-canonical", derivative, says_canonical, NULL)

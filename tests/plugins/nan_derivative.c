@@ -16,4 +16,4 @@ static int derivative(const nt_instance *self, double t, const double *y,
 	return NT_OK;
 }
 
-TP_FORMULATION_PLUGIN("nan-derivative", derivative, NULL)
+TP_FORMULATION_PLUGIN("nan-derivative", derivative, NULL, NULL)

@@ -1,8 +1,8 @@
 /* tp_formulation.h - the unmodified formulation (V, P, omega, q: 13
  * states, or TP_DIM with the extra ones held at 0) for the test plugins
- * that break one thing of it: each gives its derivative and what it says
- * of its state (ABI 1.8, NULL: nothing), and TP_FORMULATION_PLUGIN
- * builds the rest. */
+ * that break one thing of it: each gives its derivative, what it says
+ * of its state (ABI 1.8, NULL: nothing) and which rates it reads (ABI
+ * 1.9, NULL: all), and TP_FORMULATION_PLUGIN builds the rest. */
 #ifndef NUTATE_TP_FORMULATION_H
 #define NUTATE_TP_FORMULATION_H
 
@@ -78,7 +78,8 @@ static const char *tp_form_state_name(const nt_instance *self, size_t i)
 }
 
 /* The ops, the descriptor and the entry point of the plugin name_. */
-#define TP_FORMULATION_PLUGIN(name_, derivative_, state_is_canonical_)     \
+#define TP_FORMULATION_PLUGIN(name_, derivative_, state_is_canonical_,     \
+			      rates_read_)                                 \
 	static const nt_formulation_ops tp_form_ops = {                    \
 		.struct_size = sizeof(nt_formulation_ops),                 \
 		.kind = NT_KIND_FORMULATION,                               \
@@ -89,6 +90,7 @@ static const char *tp_form_state_name(const nt_instance *self, size_t i)
 		.state_name = tp_form_state_name,                          \
 		.flags = NT_FORMULATION_NO_INERTIA,                        \
 		.state_is_canonical = (state_is_canonical_),               \
+		.rates_read = (rates_read_),                               \
 	};                                                                 \
 	static const nt_plugin_desc tp_form_desc =                         \
 		TP_DESC(NT_ABI_MAJOR, NT_ABI_MINOR, sizeof(nt_plugin_desc),  \

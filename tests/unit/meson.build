@@ -25,14 +25,15 @@ test('loader', test_loader,
   suite: 'plugins')
 
 if plugin_files.has_key('angular-momentum') and \
-   plugin_files.has_key('quaternion-rate')
+   plugin_files.has_key('quaternion-rate') and \
+   plugin_files.has_key('free-rigid-body')
   test_formulations = executable('test_formulations', 'test_formulations.c',
     include_directories: nutate_inc,
     dependencies: [cmocka_dep, dl_dep, m_dep],
     install: false)
   test('formulations', test_formulations,
     args: [plugin_files['quaternion'], plugin_files['angular-momentum'],
-           plugin_files['quaternion-rate']],
+           plugin_files['quaternion-rate'], plugin_files['free-rigid-body']],
     suite: 'plugins',
     timeout: 120)
 endif

@@ -630,6 +630,68 @@ static void test_state_is_canonical(void **state)
 	}
 }
 
+/* ---- (i): the rates a derivative reads (ABI 1.9) ----------------------- */
+
+/* f says its derivative reads the rotational rates `want` of r (the core
+ * computes only those and leaves the others NaN): with the others NaN it
+ * gives the numbers it gives with all of them, bit for bit. */
+static void reads_only(fixture *f, unsigned want)
+{
+	assert_int_equal(NT_FORMULATION_RATES_READ(f->ops, f->inst), want);
+	for (int k = 0; k < N_STATES; k++) {
+		rng g = { 9090u + (uint64_t)k };
+		nt_canonical c0, c;
+		nt_canonical_rates r, part;
+		double y[16], dydt[16], dydt_part[16];
+		nt_err err = { { 0 } };
+		test_state(k, &c0);
+		enter_ok(f, &c0, y, k);
+		canon(f, y, &c);
+		fake_rates(f, &g, &c, &r);
+		for (int i = 0; i < 3; i++)
+			r.moment[i] = 100 * uniform(&g);
+		part = r;
+		for (int i = 0; i < 3; i++) {
+			part.H[i] = want & NT_RATE_H ? r.H[i] : NAN;
+			part.omega[i] = want & NT_RATE_OMEGA ? r.omega[i] : NAN;
+		}
+		for (int i = 0; i < 4; i++)
+			part.q[i] = want & NT_RATE_Q ? r.q[i] : NAN;
+		assert_int_equal(f->ops->derivative(f->inst, 0.0, y, &c, &r,
+						    dydt, &err),
+				 NT_OK);
+		assert_int_equal(f->ops->derivative(f->inst, 0.0, y, &c, &part,
+						    dydt_part, &err),
+				 NT_OK);
+		assert_true(all_finite(dydt_part, f->dim));
+		assert_memory_equal(dydt_part, dydt, f->dim * sizeof *dydt);
+	}
+}
+
+static void test_rates_read(void **state)
+{
+	(void)state;
+	static const struct {
+		const char *name, *key, *value;
+		unsigned reads;
+	} cases[] = {
+		{ "quaternion", NULL, NULL, NT_RATE_OMEGA | NT_RATE_Q },
+		{ "quaternion", "normalise", "true", NT_RATE_OMEGA },
+		{ "angular-momentum", NULL, NULL, NT_RATE_H },
+		{ "quaternion-rate", NULL, NULL, NT_RATE_OMEGA },
+		{ "free-rigid-body", NULL, NULL, 0 },
+	};
+	for (size_t i = 0; i < sizeof cases / sizeof *cases; i++) {
+		nt_err err;
+		int rc;
+		fixture *f = load_cfg(cases[i].name, cases[i].key,
+				      cases[i].value, &rc, &err);
+		assert_non_null(f);
+		reads_only(f, cases[i].reads);
+		unload(f);
+	}
+}
+
 /* ---- (d): angular-momentum with no pitch or yaw rate ------------------- */
 
 static void expect_singular_msg(const char *msg)
@@ -898,6 +960,7 @@ int main(int argc, char **argv)
 		cmocka_unit_test(test_derivative_pushforward),
 		cmocka_unit_test(test_kept_is_the_same),
 		cmocka_unit_test(test_state_is_canonical),
+		cmocka_unit_test(test_rates_read),
 		cmocka_unit_test(test_ah_singular),
 		cmocka_unit_test(test_check_reenter),
 		cmocka_unit_test(test_threshold_param),

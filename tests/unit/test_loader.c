@@ -84,7 +84,7 @@ static const char *const loadable[] = {
 	"create_fails.so", "nan_aero.so",	"fatal_atmo.so",
 	"null_guard.so",   "silent_create.so", "retry_aero.so",
 	"faint_sound.so",  "angle_promise.so", "huge_force.so",
-	"nan_derivative.so", "false_canonical.so",
+	"nan_derivative.so", "false_canonical.so", "unread_rates.so",
 };
 #define N_LOADABLE (sizeof loadable / sizeof *loadable)
 

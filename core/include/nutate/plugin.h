@@ -36,7 +36,7 @@ extern "C" {
 #endif
 
 #define NT_ABI_MAJOR 1
-#define NT_ABI_MINOR 8 /* 1.1: the splitting operations of nt_formulation_ops,
+#define NT_ABI_MINOR 9 /* 1.1: the splitting operations of nt_formulation_ops,
 			* nt_atmosphere_ops.flags.
 			* 1.2: the `kind` tag of every ops table (the host
 			* checks it), nt_host.get_*_at for repeatable keys
@@ -55,7 +55,9 @@ extern "C" {
 			* derivative_kept: what one evaluation computes of
 			* the state once, not twice.
 			* 1.8: the formulation's state_is_canonical: a
-			* state that is the canonical one, read as it. */
+			* state that is the canonical one, read as it.
+			* 1.9: the formulation's rates_read: the rates its
+			* derivative reads, the others left uncomputed. */
 #define NT_PLUGIN_ENTRY "nt_plugin_query"
 #define NT_EXPORT __attribute__((visibility("default")))
 
@@ -430,7 +432,23 @@ typedef struct nt_formulation_ops {
 	 * (the core calls them elsewhere).  Asked when the formulation is
 	 * entered. ---- */
 	int (*state_is_canonical)(const nt_instance *self);
+	/* ---- ABI 1.9, optional: which of the rates that need more than
+	 * the loads derivative and derivative_kept read of r, as NT_RATE_*
+	 * bits; r->P, r->V and r->moment are always given.  The core
+	 * computes only those (H' = M - omega x I omega, omega' = I^-1 H',
+	 * q' = Q(q) omega / 2 are about 100 instructions an evaluation) and
+	 * sets the others to NaN, so that a derivative that reads one it
+	 * did not name turns non-finite and stops the run.  Asked when the
+	 * formulation is entered.  NULL: all of them. ---- */
+	unsigned (*rates_read)(const nt_instance *self);
 } nt_formulation_ops;
+
+/* The rates of nt_canonical_rates a formulation's derivative may read
+ * beyond P', V' and the moment (rates_read, ABI 1.9). */
+#define NT_RATE_H (1u << 0)     /* r->H */
+#define NT_RATE_OMEGA (1u << 1) /* r->omega */
+#define NT_RATE_Q (1u << 2)     /* r->q */
+#define NT_RATES_ALL (NT_RATE_H | NT_RATE_OMEGA | NT_RATE_Q)
 
 /* The numbers of nt_canonical, which lead nt_canonical_rates in the same
  * order. */
@@ -452,6 +470,15 @@ typedef struct nt_formulation_ops {
 		 offsetof(nt_formulation_ops, state_is_canonical) +            \
 			 sizeof((ops)->state_is_canonical) &&                  \
 	 (ops)->state_is_canonical && (ops)->state_is_canonical(inst))
+
+/* The rates a formulation instance's derivative reads (1.9): NT_RATE_*
+ * bits, all of them for a table without rates_read. */
+#define NT_FORMULATION_RATES_READ(ops, inst)                                   \
+	((ops)->struct_size >= offsetof(nt_formulation_ops, rates_read) +      \
+				       sizeof((ops)->rates_read) &&            \
+			 (ops)->rates_read                                     \
+		 ? (ops)->rates_read(inst) & NT_RATES_ALL                      \
+		 : NT_RATES_ALL)
 
 /* flags: enter, to_canonical and derivative never read the inertia
  * (the state holds the body rates): the formulation flies a varying body
@@ -693,6 +720,7 @@ typedef struct nt_plugin_desc {
 #define NT_PLUGIN_DESC_SIZE_1_6 NT_PLUGIN_DESC_SIZE_1_2
 #define NT_PLUGIN_DESC_SIZE_1_7 NT_PLUGIN_DESC_SIZE_1_2
 #define NT_PLUGIN_DESC_SIZE_1_8 NT_PLUGIN_DESC_SIZE_1_2
+#define NT_PLUGIN_DESC_SIZE_1_9 NT_PLUGIN_DESC_SIZE_1_2
 
 /* The promises of descriptor d (0 for a plugin older than 1.2). */
 #define NT_PLUGIN_FLAGS(d)                                                     \

@@ -162,8 +162,8 @@ int sim_rhs(void *ctx, double t, const double *y, double *dydt)
 	s->res->rhs_evaluations++;
 	int rc = evaluation_canonical(s, t, y, &c, &b, &keep);
 	if (rc == 0)
-		rc = nt_rates_eval(&s->ph, t, c, sim_body(s, b), &r, &env,
-				   &s->err);
+		rc = nt_rates_eval(&s->ph, t, c, sim_body(s, b),
+				   s->rates_read, &r, &env, &s->err);
 	if (rc == 0)
 		rc = keep ? f->ops->derivative_kept(f->slot.inst, t, y, c, &r,
 						    keep, dydt, &s->err)
@@ -196,8 +196,8 @@ int sim_canonical_rhs(void *ctx, double t, const double *y, double *dydt)
 	if (rc == 0 && !canonical_finite(&c))
 		rc = sim_unstable(s, "non-finite canonical state");
 	if (rc == 0)
-		rc = nt_rates_eval(&s->ph, t, &c, sim_body(s, &b), &r, &env,
-				   &s->err);
+		rc = nt_rates_eval(&s->ph, t, &c, sim_body(s, &b),
+				   NT_RATES_ALL, &r, &env, &s->err);
 	if (rc)
 		return rc;
 	memcpy(dydt, &r, NT_CANONICAL_DIM * sizeof *dydt);

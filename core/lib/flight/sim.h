@@ -54,6 +54,10 @@ typedef struct sim {
 	 * (ABI 1.8, asked when it is entered): its evaluations are
 	 * sim_canonical_rhs, which read y as it. */
 	int canonical_state;
+	/* The rates beyond P', V' and the moment that the formulation
+	 * flying reads (NT_RATE_*, ABI 1.9, asked when it is entered): the
+	 * only ones sim_rhs has computed. */
+	unsigned rates_read;
 	/* The splitting methods' view of the problem (st->splitting). */
 	nt_split split;
 	nt_free_env free_env;

@@ -251,6 +251,7 @@ static int enter(sim *s, nt_formulation_slot *f, const nt_canonical *c)
 	s->canonical_state = NT_FORMULATION_STATE_IS_CANONICAL(f->ops,
 							      f->slot.inst);
 	s->sys.f = s->canonical_state ? sim_canonical_rhs : sim_rhs;
+	s->rates_read = NT_FORMULATION_RATES_READ(f->ops, f->slot.inst);
 	if (s->canonical_state && f->dim != NT_CANONICAL_DIM)
 		return nt_err_set(&s->err, "formulation '%s' (plugin '%s') "
 				  "says its state is the canonical one "

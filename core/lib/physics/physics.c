@@ -383,9 +383,47 @@ int nt_loads_eval(const nt_physics *ph, double t, const nt_canonical *c,
 	return loads_of(ph, t, c, b, moment, iw, env, err);
 }
 
+/* The rotational rates of nt_rates_eval that `rates` asks for (H' for
+ * omega' too), the others NaN. */
+static void rotation_rates(const nt_canonical *c, const nt_vehicle *v,
+			   const nt_body *b, const double iw[3],
+			   unsigned rates, nt_canonical_rates *r)
+{
+	/* q, omega and H lie in one run of 10 numbers: NaN first, in a few
+	 * moves, where not all of them are read */
+	_Static_assert(offsetof(nt_canonical_rates, omega) ==
+				       offsetof(nt_canonical_rates, q) +
+					       4 * sizeof(double) &&
+			       offsetof(nt_canonical_rates, H) ==
+				       offsetof(nt_canonical_rates, omega) +
+					       3 * sizeof(double),
+		       "q, omega, H adjacent");
+	static const double unread[10] = { NAN, NAN, NAN, NAN, NAN,
+					   NAN, NAN, NAN, NAN, NAN };
+	if (rates != NT_RATES_ALL)
+		memcpy((char *)r + offsetof(nt_canonical_rates, q), unread,
+		       sizeof unread);
+	if (rates & (NT_RATE_H | NT_RATE_OMEGA)) {
+		double h[3], wxh[3];
+		nt_mat_vec(NT_CMAT(v->inertia), c->omega, h);
+		nt_cross3(c->omega, h, wxh);
+		for (int i = 0; i < 3; i++)
+			r->H[i] = r->moment[i] - wxh[i];
+	}
+	if ((rates & NT_RATE_OMEGA) && b)
+		body_rates(b, iw, r);
+	else if (rates & NT_RATE_OMEGA)
+		nt_mat_vec(NT_CMAT(v->inertia_inv), r->H, r->omega);
+	if (rates & NT_RATE_Q) {
+		nt_quat_Q_mul(c->q, c->omega, r->q);
+		for (int i = 0; i < 4; i++)
+			r->q[i] /= 2;
+	}
+}
+
 int nt_rates_eval(const nt_physics *ph, double t, const nt_canonical *c,
-		  const nt_body *b, nt_canonical_rates *r, nt_environment *env,
-		  nt_err *err)
+		  const nt_body *b, unsigned rates, nt_canonical_rates *r,
+		  nt_environment *env, nt_err *err)
 {
 	const nt_settings *s = ph->settings;
 	const nt_vehicle *v = b ? &b->v : &s->vehicle;
@@ -393,23 +431,14 @@ int nt_rates_eval(const nt_physics *ph, double t, const nt_canonical *c,
 	int rc = loads_of(ph, t, c, b, r->moment, iw, env, err);
 	if (rc)
 		return rc;
-	double g[3], f_inertial[3], h[3], wxh[3];
+	double g[3], f_inertial[3];
 	nt_gravity(&s->planet, c->P, g);
 	nt_mat_t_vec(NT_CMAT(env->T), env->aero.force, f_inertial);
-	nt_mat_vec(NT_CMAT(v->inertia), c->omega, h);
-	nt_cross3(c->omega, h, wxh);
 	for (int i = 0; i < 3; i++) {
 		r->P[i] = c->V[i];
 		r->V[i] = g[i] + f_inertial[i] / v->mass;
-		r->H[i] = r->moment[i] - wxh[i];
 	}
-	if (b)
-		body_rates(b, iw, r);
-	else
-		nt_mat_vec(NT_CMAT(v->inertia_inv), r->H, r->omega);
-	nt_quat_Q_mul(c->q, c->omega, r->q);
-	for (int i = 0; i < 4; i++)
-		r->q[i] /= 2;
+	rotation_rates(c, v, b, iw, rates, r);
 	return 0;
 }
 

@@ -126,13 +126,15 @@ int nt_environment_guards(const nt_physics *ph, double t,
 /* Forces, moments and canonical rates at (t, c) of the body b (NULL:
  * [vehicle]'s constant body): queries atmosphere and aero once each.
  * With b, the aero moment is moved to b's centre of mass and the body
- * rates get the inertia's change (omega' = I^-1 (H' - I' omega)).  Fills
- * only the fields of env the forces need (position, attitude, air, the
- * heating rate); nt_environment_eval fills them all.  Non-finite plugin
- * outputs are fatal errors naming the plugin. */
+ * rates get the inertia's change (omega' = I^-1 (H' - I' omega)).  Of
+ * the rates beyond P', V' and the moment, only those in `rates`
+ * (NT_RATE_* bits, what the formulation reads) are computed, the others
+ * set to NaN.  Fills only the fields of env the forces need (position,
+ * attitude, air, the heating rate); nt_environment_eval fills them all.
+ * Non-finite plugin outputs are fatal errors naming the plugin. */
 int nt_rates_eval(const nt_physics *ph, double t, const nt_canonical *c,
-		  const nt_body *b, nt_canonical_rates *r, nt_environment *env,
-		  nt_err *err);
+		  const nt_body *b, unsigned rates, nt_canonical_rates *r,
+		  nt_environment *env, nt_err *err);
 /* The part of nt_rates_eval a splitting method's kicks need: the aero
  * loads into env (and the heating rate), the moment on the body (body
  * axes: the aero moment, moved to b's centre of mass with b) and, with
