@@ -191,9 +191,12 @@ static double angle_of_attack(const double vb[3])
 
 /* The air at the body; with angles, the angle of attack and the
  * velocity's roll angle too (else NaN: an aero plugin that promised
- * NT_AERO_NO_ANGLES reads the velocity instead). */
-static int air(const nt_physics *ph, double t, const nt_canonical *c,
-	       int angles, nt_environment *env, nt_err *err)
+ * NT_AERO_NO_ANGLES reads the velocity instead).  Inline in each caller,
+ * as aero_loads below: both run at every evaluation (loads_of), where
+ * the calls and their saved registers were about 25 instructions each. */
+static inline __attribute__((always_inline)) int
+air(const nt_physics *ph, double t, const nt_canonical *c, int angles,
+    nt_environment *env, nt_err *err)
 {
 	nt_atmo_query q = { t, env->altitude, env->latitude, env->longitude,
 			    { c->P[0], c->P[1], c->P[2] }, ph->atmosphere_side };
@@ -267,9 +270,9 @@ int nt_environment_guards(const nt_physics *ph, double t,
 	return (needs & NT_NEED_AIR) ? air(ph, t, c, 1, env, err) : 0;
 }
 
-static int aero_loads(const nt_physics *ph, double t, const nt_canonical *c,
-		      const nt_environment *env, nt_aero_loads *loads,
-		      nt_err *err)
+static inline __attribute__((always_inline)) int
+aero_loads(const nt_physics *ph, double t, const nt_canonical *c,
+	   const nt_environment *env, nt_aero_loads *loads, nt_err *err)
 {
 	nt_aero_query q = {
 		.t = t, .altitude = env->altitude,
