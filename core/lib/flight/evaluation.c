@@ -115,6 +115,10 @@ int sim_tested_canonical(sim *s, double t, const double *y,
 int sim_to_canonical(sim *s, double t, const double *y, nt_canonical *c,
 		     nt_body *b)
 {
+	if (sim_in_view(s, t, y)) { /* a constant body: b is not read */
+		*c = s->c_here;
+		return 0;
+	}
 	return sim_tested_canonical(s, t, y, c, b, NULL);
 }
 
@@ -126,7 +130,7 @@ int sim_to_canonical(sim *s, double t, const double *y, nt_canonical *c,
 static int evaluation_canonical(sim *s, double t, const double *y,
 				nt_canonical **c, nt_body **b, double **keep)
 {
-	if (y == s->y && s->have_canonical && t == s->t) {
+	if (sim_in_view(s, t, y) && (!*keep || s->have_keep)) {
 		*c = &s->c_here;
 		if (*keep)
 			*keep = s->keep_here;
@@ -228,7 +232,11 @@ static int split_rates(void *ctx, double t, const double *y, double *b)
 	/* y is a step's start (tested) or what a kick gave: not tested
 	 * here, as a stage's state is not (see sim_rhs), but its canonical
 	 * state is, and the rest of it with the step's end */
-	int rc = canonical_of(s, t, y, &c, &body, NULL);
+	int rc = 0;
+	if (sim_in_view(s, t, y))
+		c = s->c_here;
+	else
+		rc = canonical_of(s, t, y, &c, &body, NULL);
 	if (rc == 0) /* the loads alone: the kicks need no rates */
 		rc = nt_loads_eval(&s->ph, t, &c, sim_body(s, &body), moment,
 				   iw, &env, &s->err);

@@ -248,7 +248,7 @@ static int crossings(sim *s, double h, const nt_canonical *c_new,
  * reached yet crosses in a later step, one within its tolerance there is
  * reached at the same instant (e.g. a band edge on the turbulence
  * boundary), and neither needs locating. */
-static int earliest(sim *s, double *h, const nt_canonical *c_end,
+static int earliest(sim *s, double *h, nt_canonical *c_end,
 		    int crossed[ALL_OWNERS][MAX_GUARDS], nt_environment *e_end)
 {
 	double h_full = *h;
@@ -275,13 +275,13 @@ static int earliest(sim *s, double *h, const nt_canonical *c_end,
 				*h = hs;
 		}
 	if (rc == 0)
-		*e_end = e1;
+		*e_end = e1, *c_end = c1;
 	return rc;
 }
 
 /* Which guards the step of h into y_new crosses; the earliest crossing
  * time becomes *h (and y_new the state there). */
-int sim_find_events(sim *s, double *h, const nt_canonical *c_new,
+int sim_find_events(sim *s, double *h, nt_canonical *c_new,
 		    int crossed[ALL_OWNERS][MAX_GUARDS], int *any,
 		    nt_environment *env_end)
 {
@@ -313,8 +313,10 @@ int sim_take_events(sim *s, int crossed[ALL_OWNERS][MAX_GUARDS],
 			    fabs(v) > sim_tolerance(s, g))
 				continue; /* crosses later, in another step */
 			s->side[o][i] = -s->side[o][i];
-			/* the regime changed, and with it maybe the body */
-			s->have_dydt = s->have_canonical = 0;
+			/* the regime changed, and with it the derivative (the
+			 * canonical image stays: the body does not vary, or
+			 * it was not kept) */
+			s->have_dydt = 0;
 			int ground = o == OWNER_CORE && i == CORE_GROUND;
 			*done |= o == OWNER_CORE;
 			*policy_changed |= o == NT_OWNER_POLICY;

@@ -44,7 +44,7 @@ typedef struct sim {
 	nt_control ctl;
 	double h_next, err_prev; /* err_prev: of the last accepted step */
 	int have_dydt; /* dydt below is f(t, y) */
-	int have_canonical, reuses_canonical; /* c_here below, see there */
+	int have_view, have_keep, reuses_canonical; /* c_here below */
 	/* Whether sim_rhs tests each derivative: not when the method's stage
 	 * states and step's end, each tested, carry every derivative it
 	 * evaluates (st->stages_carry_derivatives); on for the replay that
@@ -91,14 +91,17 @@ typedef struct sim {
 	double dydt[MAX_DIM];
 	/* The side of each guard (+1: at or above its threshold). */
 	int side[ALL_OWNERS][MAX_GUARDS];
-	/* The canonical image of the current state and what the formulation
-	 * keeps of it, when known: a step's end computes it for its checks
-	 * and guards, and the next step's first evaluation at that state
-	 * reads it instead of computing it again.  Only for the methods
-	 * whose steps begin with an evaluation there (reuses_canonical: not
-	 * the first-same-as-last ones, not the splittings) and a body that
-	 * does not vary; known after a whole accepted step only, forgotten
-	 * with dydt. */
+	/* The canonical image of the current state, when known (have_view):
+	 * a step's end computes it for its checks and guards (the last trial
+	 * of a located event, for a step it shortened), and whatever maps
+	 * the current state again reads it instead (an evaluation there, the
+	 * event location's bracket, a record, a new formulation's entry).
+	 * Only for a body that does not vary (the image does not depend on
+	 * the regime then); forgotten when a formulation is entered.
+	 * keep_here: what the formulation keeps of it (have_keep), after a
+	 * whole step of a method whose steps begin with an evaluation there
+	 * (reuses_canonical: not the first-same-as-last ones, not the
+	 * splittings), for the next step's first evaluation. */
 	nt_canonical c_here;
 	double keep_here[NT_FORMULATION_KEEP_MAX];
 } sim;
@@ -114,6 +117,12 @@ static inline void sim_clear(sim *s)
 static inline int sim_stopped(const sim *s)
 {
 	return s->stop && *s->stop;
+}
+/* Whether (t, y) is the current state and its canonical image is known
+ * (c_here). */
+static inline int sim_in_view(const sim *s, double t, const double *y)
+{
+	return s->have_view && y == s->y && t == s->t;
 }
 /* The formulation instance flying (read at every evaluation). */
 static inline nt_formulation_slot *sim_active(const sim *s)
@@ -148,7 +157,8 @@ int sim_emit_row(sim *s, const nt_event_record *ev);
  * what the formulation keeps of y for its derivative (ABI 1.7). */
 int sim_tested_canonical(sim *s, double t, const double *y, nt_canonical *c,
 			 nt_body *b, double *keep);
-/* sim_tested_canonical without keep. */
+/* sim_tested_canonical without keep; the known image when (t, y) is the
+ * current state (see c_here). */
 int sim_to_canonical(sim *s, double t, const double *y, nt_canonical *c,
 		     nt_body *b);
 /* The body of a varying-mass run at (t, y), into b. */
@@ -187,8 +197,9 @@ int sim_full_environment(sim *s, double t, const double *y, nt_canonical *c,
 int sim_side_of(double g);
 /* Which guards the step of *h into y_new (c_new: its canonical state)
  * crosses, the step shortened to the earliest crossing; what the guards
- * read at the step's end, shortened or not, into env_end. */
-int sim_find_events(sim *s, double *h, const nt_canonical *c_new,
+ * read at the step's end, shortened or not, into env_end, and its
+ * canonical state into c_new. */
+int sim_find_events(sim *s, double *h, nt_canonical *c_new,
 	int crossed[ALL_OWNERS][MAX_GUARDS], int *any,
 	nt_environment *env_end);
 /* The crossed guards reached at the state just accepted, env what the

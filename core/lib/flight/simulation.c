@@ -268,7 +268,7 @@ static int enter(sim *s, nt_formulation_slot *f, const nt_canonical *c)
 	else if ((rc = sim_body_at(s, s->t, s->y, &b)) == 0)
 		rc = f->ops->enter_body(f->slot.inst, s->t, c, &b.v, s->y,
 					&s->err);
-	s->have_dydt = s->have_canonical = 0;
+	s->have_dydt = s->have_view = s->have_keep = 0;
 	if (rc)
 		nt_err_wrap(&s->err, "formulation '%s' (plugin '%s') cannot "
 			    "represent the state", f->name,
@@ -413,17 +413,21 @@ static void accept(sim *s, double h, int whole)
 	s->have_dydt = whole && end;
 	if (s->have_dydt)
 		memcpy(s->dydt, end(s->work, n), n * sizeof *s->dydt);
-	s->have_canonical = 0;
+	s->have_view = s->have_keep = 0;
 }
 
-/* The canonical image of the state a whole step just reached (see
- * sim.h), for the next step's first evaluation. */
-static void keep_canonical(sim *s, const nt_canonical *c, const double *keep)
+/* The canonical image c of the state a step just reached, and what the
+ * formulation keeps of it (or NULL), for whatever maps that state again
+ * (see sim.h). */
+static void keep_view(sim *s, const nt_canonical *c, const double *keep)
 {
+	if (sim_body_varies(s) || s->canonical_state)
+		return; /* the image may change; y is its own image */
 	s->c_here = *c;
+	s->have_view = 1;
 	if (keep)
 		memcpy(s->keep_here, keep, sizeof s->keep_here);
-	s->have_canonical = 1;
+	s->have_keep = keep != NULL;
 }
 
 /* A step of h from the current state went non-finite with derivatives
@@ -478,8 +482,9 @@ static int advance(sim *s, int *done)
 				  "the time (%.17g s): below its resolution",
 				  h, s->t);
 	accept(s, h, h == h_taken);
-	if (h == h_taken && s->reuses_canonical && !s->canonical_state)
-		keep_canonical(s, &c_new, keep); /* else y is read as it */
+	/* c_new is the image of the state reached, located or not; keep
+	 * that of the whole step's end */
+	keep_view(s, &c_new, h == h_taken ? keep : NULL);
 	if (any && (rc = sim_take_events(s, crossed, &env_end, &end,
 					 &policy_changed)))
 		return rc;
