@@ -8,6 +8,7 @@
 #include "error.h"
 #include "nutate/rotation.h"
 #include "sim.h"
+#include "text.h"
 
 void sim_guard_tables(sim *s)
 {
@@ -297,11 +298,25 @@ int sim_find_events(sim *s, double *h, nt_canonical *c_new,
 
 /* Flip the sides of the guards reached at the current state and record
  * them; *done is set when the ground or end_time was reached. */
+/* Whether flipping a guard of owner o changes what a record of the same
+ * state holds: the atmosphere's, the aero's and the mass plugin's
+ * regimes do (the air, the loads, the body), the policy's and the
+ * core's do not. */
+static int changes_records(int o)
+{
+	return o == NT_OWNER_ATMOSPHERE || o == NT_OWNER_AERO ||
+	       o == NT_OWNER_MASS;
+}
+
 int sim_take_events(sim *s, int crossed[ALL_OWNERS][MAX_GUARDS],
 		       const nt_environment *env, int *done,
 		       int *policy_changed)
 {
 	int rc = 0;
+	/* every event here is at the current state: its record is made
+	 * once, and made again only after a regime it reads changed */
+	nt_event_record ev;
+	int have_record = 0;
 	for (int o = 0; rc == 0 && o < ALL_OWNERS; o++)
 		for (size_t i = 0; rc == 0 && i < s->n_guards[o]; i++) {
 			const nt_guard *g = &s->guards[o][i];
@@ -317,13 +332,17 @@ int sim_take_events(sim *s, int crossed[ALL_OWNERS][MAX_GUARDS],
 			 * canonical image stays: the body does not vary, or
 			 * it was not kept) */
 			s->have_dydt = 0;
+			have_record &= !changes_records(o);
 			int ground = o == OWNER_CORE && i == CORE_GROUND;
 			*done |= o == OWNER_CORE;
 			*policy_changed |= o == NT_OWNER_POLICY;
 			if (!ground && s->obs && s->obs->skips_events)
 				continue; /* taken, not recorded */
-			nt_event_record ev;
-			rc = sim_record(s, s->y, &ev, g->name);
+			if (have_record)
+				nt_text_copy(ev.name, sizeof ev.name, g->name);
+			else
+				rc = sim_record(s, s->y, &ev, g->name);
+			have_record = rc == 0;
 			if (rc == 0 && ground) {
 				s->res->impact = ev;
 				s->res->impacted = 1;

@@ -4,6 +4,7 @@ valid_plugin_names = [
   'repeat_real',    # a repeatable number key 'layer', read at 1.2
   'slow_aero',      # 0.25 s per evaluation
   'aero_1_4',       # an ABI 1.4 aero table (no flags): gets the angles
+  'guarded_atmo',   # the thesis atmosphere with an event that changes nothing
 ]
 foreach name : valid_plugin_names
   test_plugin_targets += shared_module(name, name + '.c',
@@ -29,5 +30,13 @@ test('aero-abi-1-4', find_program('sh'),
   args: [files('aero_1_4.sh'), nutate_exe,
          meson.project_source_root() / 'configs/thesis/steep-low.ini',
          meson.current_build_dir() / 'aero_1_4.so'],
+  env: {'NUTATE_PLUGIN_PATH': plugin_build_dir},
+  depends: [test_plugin_targets, plugin_targets], suite: 'plugins')
+# Events taken at one state share one record, made again after a regime
+# a record reads changes.
+test('coincident-events', find_program('sh'),
+  args: [files('coincident_events.sh'), nutate_exe,
+         meson.project_source_root() / 'configs/thesis/steep-low.ini',
+         meson.current_build_dir() / 'guarded_atmo.so'],
   env: {'NUTATE_PLUGIN_PATH': plugin_build_dir},
   depends: [test_plugin_targets, plugin_targets], suite: 'plugins')
