@@ -739,7 +739,7 @@ def section(by_corner, results, pngs):
     w("## Peers")
     w("")
     w("What nutate costs beside what a C user would otherwise pick, measured "
-      "on one machine in one run (issue 12). The same model everywhere: "
+      "on one machine in one run. The same model everywhere: "
       "`tests/bench/peers/model.h` writes the spec's equations out again as "
       "one plain C right-hand side (exponential density, the thesis cone "
       "with the tenfold coefficients below 100,000 ft, spherical gravity; "
