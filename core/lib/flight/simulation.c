@@ -637,14 +637,11 @@ int nt_simulate(nt_model *m, const nt_observer *obs,
 		const volatile sig_atomic_t *stop, nt_result *res)
 {
 	*res = (nt_result){ 0 };
-	sim *s = malloc(sizeof *s);
-	if (s)
-		sim_clear(s);
-	if (!s) {
-		res->status = NT_RUN_FAILED;
-		snprintf(res->message, sizeof res->message, "out of memory");
-		return 1;
-	}
+	/* on the stack, as nt_simulate_check's (5.7 kB, of which the head
+	 * is zeroed): a flight of a few hundred thousand instructions spent
+	 * 2,000 of them in malloc and free for it */
+	sim scratch, *s = &scratch;
+	sim_clear(s);
 	double wall0 = now(CLOCK_MONOTONIC), cpu0 = now(CLOCK_THREAD_CPUTIME_ID);
 	s->m = m, s->res = res, s->obs = obs, s->stop = stop;
 	int rc = setup(s);
@@ -665,7 +662,6 @@ int nt_simulate(nt_model *m, const nt_observer *obs,
 	res->wall_time = now(CLOCK_MONOTONIC) - wall0;
 	res->cpu_time = now(CLOCK_THREAD_CPUTIME_ID) - cpu0;
 	free(s->work);
-	free(s);
 	return res->status == NT_RUN_COMPLETED ? 0 : 1;
 }
 
