@@ -57,7 +57,7 @@ static double quantile_of(double *v, size_t m, size_t base, size_t n,
 			  double q, double (*f)(double))
 {
 	double h = (double)(n - 1) * q;
-	size_t lo = (size_t)floor(h), k = lo - base;
+	size_t lo = (size_t)floor(h), k = lo - base; /* lower_rank(n, q) */
 	if (lo + 1 >= n)
 		return f(select_kth(v, m, m - 1));
 	double a = select_kth(v, m, k), b = v[k + 1];
@@ -99,6 +99,27 @@ static void footprint_mean(const double *x, const double *y, size_t n,
 	m[1] = sy / (double)n;
 }
 
+/* The radial quantiles' probabilities: CEP50 and CEP90, in the order of
+ * nt_mc_windows. */
+static const double radial_q[2] = { 0.5, 0.9 };
+
+/* The rank of the lower of the two order statistics of n values that
+ * the q-quantile interpolates between (type 7). */
+static size_t lower_rank(size_t n, double q)
+{
+	return (size_t)floor((double)(n - 1) * q);
+}
+
+/* The squared radii of the points about (cx, cy) into r2[0..n). */
+static void squared_radii(const double *x, const double *y, size_t n,
+			  double cx, double cy, double *r2)
+{
+	for (size_t i = 0; i < n; i++) {
+		double dx = x[i] - cx, dy = y[i] - cy;
+		r2[i] = dx * dx + dy * dy;
+	}
+}
+
 /* The radii's median and 90 % point about (cx, cy), selected among the
  * squared radii (hypot at every point was half the cost of a bootstrap
  * resample), r2: n doubles of scratch.  The median's selection leaves
@@ -112,17 +133,11 @@ static void radial_quantiles(const double *x, const double *y, size_t n,
 		*q50 = *q90 = NAN;
 		return;
 	}
-	for (size_t i = 0; i < n; i++) {
-		double dx = x[i] - cx, dy = y[i] - cy;
-		r2[i] = dx * dx + dy * dy;
-	}
-	*q50 = quantile_from(r2, n, 0, 0.5, sqrt);
-	*q90 = quantile_from(r2, n, (size_t)floor((double)(n - 1) * 0.5), 0.9,
+	squared_radii(x, y, n, cx, cy, r2);
+	*q50 = quantile_from(r2, n, 0, radial_q[0], sqrt);
+	*q90 = quantile_from(r2, n, lower_rank(n, radial_q[0]), radial_q[1],
 			     sqrt);
 }
-
-/* The radial quantiles' probabilities, in the order of nt_mc_windows. */
-static const double radial_q[2] = { 0.5, 0.9 };
 
 /* One pass over the points about their mean m for radial_quantiles and
  * covariance: the covariance into cov, as covariance gives it (the same
@@ -164,7 +179,7 @@ static int windowed_pass(const double *x, const double *y, size_t n,
 	size_t kept[2] = { upto0 - below0, upto1 - below1 };
 	size_t below[2] = { below0, below1 };
 	for (int j = 0; j < 2; j++) {
-		size_t lo = (size_t)floor((double)(n - 1) * radial_q[j]);
+		size_t lo = lower_rank(n, radial_q[j]);
 		size_t top = lo + 1 < n ? lo + 1 : n - 1;
 		if (below[j] > lo || top >= below[j] + kept[j])
 			return 0;
@@ -180,12 +195,9 @@ void nt_mc_interval_windows(const double *x, const double *y, size_t n,
 	double m[2];
 	size_t margin = (size_t)ceil(WINDOW_SIGMAS * sqrt((double)n));
 	footprint_mean(x, y, n, m);
-	for (size_t i = 0; i < n; i++) {
-		double dx = x[i] - m[0], dy = y[i] - m[1];
-		scratch[i] = dx * dx + dy * dy;
-	}
+	squared_radii(x, y, n, m[0], m[1], scratch);
 	for (int j = 0; j < 2; j++) {
-		size_t lo = (size_t)floor((double)(n - 1) * radial_q[j]);
+		size_t lo = lower_rank(n, radial_q[j]);
 		size_t a = lo > margin ? lo - margin : 0;
 		size_t b = lo + 1 + margin < n ? lo + 1 + margin : n - 1;
 		w->lo[j] = select_kth(scratch, n, a);
