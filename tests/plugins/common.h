@@ -22,16 +22,34 @@ typedef struct tp_atmo {
 	double halving_altitude; /* m */
 } tp_atmo;
 
+/* The thesis atmosphere's two keys, for the tables of the plugins built
+ * on it (each adds its own keys and the terminating { 0 }). */
+#define TP_ATMO_PARAMS                                                     \
+	{ .key = "density0", .type = NT_P_REAL, .unit = "slug/ft^3",         \
+	  .default_value = "2.5033163e-6 slug/ft^3", .flags = NT_P_RANGE,    \
+	  .min = 0, .max = INFINITY, .doc = "density at zero altitude" },    \
+	{ .key = "halving_altitude", .type = NT_P_REAL, .unit = "ft",        \
+	  .default_value = "13000 ft",                                       \
+	  .flags = NT_P_RANGE | NT_P_MIN_EXCLUSIVE, .min = 0,                \
+	  .max = INFINITY, .doc = "altitude over which the density halves" }
+
 static const nt_param tp_atmo_params[] TP_UNUSED = {
-	{ .key = "density0", .type = NT_P_REAL, .unit = "slug/ft^3",
-	  .default_value = "2.5033163e-6 slug/ft^3", .flags = NT_P_RANGE,
-	  .min = 0, .max = INFINITY, .doc = "density at zero altitude" },
-	{ .key = "halving_altitude", .type = NT_P_REAL, .unit = "ft",
-	  .default_value = "13000 ft",
-	  .flags = NT_P_RANGE | NT_P_MIN_EXCLUSIVE, .min = 0, .max = INFINITY,
-	  .doc = "altitude over which the density halves" },
+	TP_ATMO_PARAMS,
 	{ 0 },
 };
+
+/* The two keys of TP_ATMO_PARAMS into self: 0, or NT_EINVAL with err
+ * set. */
+static TP_UNUSED int tp_atmo_read(const nt_host *host, const nt_config *cfg,
+				  tp_atmo *self, nt_err *err)
+{
+	if (host->get_real(cfg, "density0", &self->density0) ||
+	    host->get_real(cfg, "halving_altitude", &self->halving_altitude)) {
+		snprintf(err->msg, sizeof err->msg, "cannot read parameters");
+		return NT_EINVAL;
+	}
+	return NT_OK;
+}
 
 static TP_UNUSED int tp_atmo_create(const nt_host *host, const nt_config *cfg,
 				    nt_instance **out, nt_err *err)
@@ -41,9 +59,7 @@ static TP_UNUSED int tp_atmo_create(const nt_host *host, const nt_config *cfg,
 		snprintf(err->msg, sizeof err->msg, "out of memory");
 		return NT_ENOMEM;
 	}
-	if (host->get_real(cfg, "density0", &self->density0) ||
-	    host->get_real(cfg, "halving_altitude", &self->halving_altitude)) {
-		snprintf(err->msg, sizeof err->msg, "cannot read parameters");
+	if (tp_atmo_read(host, cfg, self, err)) {
 		free(self);
 		return NT_EINVAL;
 	}

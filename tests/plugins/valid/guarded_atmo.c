@@ -12,13 +12,7 @@ typedef struct guarded {
 } guarded;
 
 static const nt_param params[] = {
-	{ .key = "density0", .type = NT_P_REAL, .unit = "slug/ft^3",
-	  .default_value = "2.5033163e-6 slug/ft^3", .flags = NT_P_RANGE,
-	  .min = 0, .max = INFINITY, .doc = "density at zero altitude" },
-	{ .key = "halving_altitude", .type = NT_P_REAL, .unit = "ft",
-	  .default_value = "13000 ft",
-	  .flags = NT_P_RANGE | NT_P_MIN_EXCLUSIVE, .min = 0, .max = INFINITY,
-	  .doc = "altitude over which the density halves" },
+	TP_ATMO_PARAMS,
 	{ .key = "boundary", .type = NT_P_REAL, .unit = "ft",
 	  .default_value = "100000 ft", .flags = NT_P_RANGE, .min = 0,
 	  .max = INFINITY, .doc = "altitude of the event 'boundary'" },
@@ -33,9 +27,7 @@ static int create(const nt_host *host, const nt_config *cfg,
 		snprintf(err->msg, sizeof err->msg, "out of memory");
 		return NT_ENOMEM;
 	}
-	if (host->get_real(cfg, "density0", &self->air.density0) ||
-	    host->get_real(cfg, "halving_altitude",
-			   &self->air.halving_altitude) ||
+	if (tp_atmo_read(host, cfg, &self->air, err) ||
 	    host->get_real(cfg, "boundary", &self->boundary)) {
 		snprintf(err->msg, sizeof err->msg, "cannot read parameters");
 		free(self);

@@ -5,13 +5,7 @@
 #include "../common.h"
 
 static const nt_param params[] = {
-	{ .key = "density0", .type = NT_P_REAL, .unit = "slug/ft^3",
-	  .default_value = "2.5033163e-6 slug/ft^3", .flags = NT_P_RANGE,
-	  .min = 0, .max = INFINITY, .doc = "density at zero altitude" },
-	{ .key = "halving_altitude", .type = NT_P_REAL, .unit = "ft",
-	  .default_value = "13000 ft",
-	  .flags = NT_P_RANGE | NT_P_MIN_EXCLUSIVE, .min = 0, .max = INFINITY,
-	  .doc = "altitude over which the density halves" },
+	TP_ATMO_PARAMS,
 	{ .key = "layer", .type = NT_P_REAL, .unit = "ft",
 	  .flags = NT_P_REPEATABLE | NT_P_RANGE, .min = 0, .max = INFINITY,
 	  .doc = "repeatable: an altitude (unused)" },
