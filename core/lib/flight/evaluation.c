@@ -123,10 +123,10 @@ int sim_to_canonical(sim *s, double t, const double *y, nt_canonical *c,
 }
 
 /* The canonical image of (t, y) for an evaluation, with its body and
- * the formulation's keep (when *keep is not NULL): the one the last
- * step's end computed when (t, y) is the current state and it is known
- * (see sim.h; the body is then the vehicle's), else canonical_of into
- * the rooms *c, *b and *keep point to. */
+ * the formulation's keep (when *keep is not NULL): the known image of
+ * the current state when (t, y) is it (c_here, and keep_here when it
+ * was kept; see sim.h: the body is then the vehicle's), else
+ * canonical_of into the rooms *c, *b and *keep point to. */
 static int evaluation_canonical(sim *s, double t, const double *y,
 				nt_canonical **c, nt_body **b, double **keep)
 {

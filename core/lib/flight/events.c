@@ -296,8 +296,6 @@ int sim_find_events(sim *s, double *h, nt_canonical *c_new,
 }
 
 
-/* Flip the sides of the guards reached at the current state and record
- * them; *done is set when the ground or end_time was reached. */
 /* Whether flipping a guard of owner o changes what a record of the same
  * state holds: the atmosphere's, the aero's and the mass plugin's
  * regimes do (the air, the loads, the body), the policy's and the
@@ -308,6 +306,8 @@ static int changes_records(int o)
 	       o == NT_OWNER_MASS;
 }
 
+/* Flip the sides of the guards reached at the current state and record
+ * them; *done is set when the ground or end_time was reached. */
 int sim_take_events(sim *s, int crossed[ALL_OWNERS][MAX_GUARDS],
 		       const nt_environment *env, int *done,
 		       int *policy_changed)

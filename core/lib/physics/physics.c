@@ -414,7 +414,7 @@ static void rotation_rates(const nt_canonical *c, const nt_vehicle *v,
 			r->H[i] = r->moment[i] - wxh[i];
 	}
 	if ((rates & NT_RATE_OMEGA) && b)
-		body_rates(b, iw, r);
+		body_rates(b, iw, r); /* omega' = I^-1 (H' - I' omega) */
 	else if (rates & NT_RATE_OMEGA)
 		nt_mat_vec(NT_CMAT(v->inertia_inv), r->H, r->omega);
 	if (rates & NT_RATE_Q) {
