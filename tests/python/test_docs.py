@@ -48,10 +48,24 @@ def test_excerpts_are_verbatim():
             line, marker)
 
 
+def default_output():
+    """What the source tree's nutate-out holds: each file's name, size
+    and modification time (empty when there is none).  The README's
+    quick start writes one there before the tests run."""
+    top = os.path.join(ROOT, "nutate-out")
+    seen = {}
+    for base, _, files in os.walk(top):
+        for name in files:
+            st = os.stat(os.path.join(base, name))
+            seen[os.path.join(base, name)] = (st.st_size, st.st_mtime_ns)
+    return seen
+
+
 def test_python_blocks_run(tmp_path):
     code = [b for b in blocks() if b[1] == "python" and not b[2]]
     assert len(code) > 10
     env = {"__name__": "__docs__"}
+    before = default_output()
     old = os.getcwd()
     os.chdir(ROOT)
     try:
@@ -60,8 +74,9 @@ def test_python_blocks_run(tmp_path):
                 exec(compile(text, "python.md:%d" % line, "exec"), env)
     finally:
         os.chdir(old)
-    # Nothing written in the source tree.
-    assert not os.path.exists(os.path.join(ROOT, "nutate-out"))
+    # Nothing written in the source tree: its nutate-out, if the quick
+    # start made one, as it was.
+    assert default_output() == before
 
 
 def test_example_output_is_shown(tmp_path):
