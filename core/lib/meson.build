@@ -1,11 +1,11 @@
 # libnutate: the engine.  One folder a layer; each header sits beside its
 # source.  Only nutate/nutate.h (NUTATE_API) is exported from the shared
 # library; the static one serves the unit tests, which reach inside.
-# The powers of five the shortest digits multiply by, computed at build
+# The powers of ten the shortest digits multiply by, computed at build
 # time with exact integers.
-pow5_table_h = custom_target('pow5_table',
-  input: 'base/pow5_table.py',
-  output: 'pow5_table.h',
+pow10_table_h = custom_target('pow10_table',
+  input: 'base/pow10_table.py',
+  output: 'pow10_table.h',
   command: [import('python').find_installation(), '@INPUT@', '@OUTPUT@'])
 lib_sources = files(
   'base/error.c', 'base/files.c', 'base/numtext.c', 'base/sha256.c',
@@ -29,7 +29,7 @@ lib_args = ['-DNT_PLUGIN_INSTALL_DIR="@0@"'.format(
   '-DNT_VERSION="@0@"'.format(meson.project_version())]
 lib_deps = [inih_dep, dl_dep, m_dep, dependency('threads')]
 
-libnutate_both = both_libraries('nutate', lib_sources, pow5_table_h,
+libnutate_both = both_libraries('nutate', lib_sources, pow10_table_h,
   include_directories: lib_inc,
   c_args: lib_args,
   gnu_symbol_visibility: 'hidden',

@@ -5,7 +5,7 @@
  * digits end in ties, and on the edges (zeros, powers of two and ten,
  * subnormals, non-finite); nutate_round_* is strtod of that text; and
  * nutate_format_shortest reads back exactly with no fewer digits
- * possible. */
+ * possible, on the same doubles and on those its method treats apart. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -266,6 +266,23 @@ static void shortest_at_powers_of_two(void **state)
 	}
 }
 
+/* The paths of the digits' method apart from the general one: the
+ * smallest subnormals (a scaled value of one or two digits), integers
+ * below 2^53 (their own digits), and short decimals (whose digits end in
+ * zeros the method must drop). */
+static void shortest_small_and_short(void **state)
+{
+	(void)state;
+	for (uint64_t t = 1; t < 20000; t++)
+		check_shortest(from_bits(t));
+	for (int i = 1; i < 20000; i++) {
+		check_shortest((double)i * 1000);
+		check_shortest(i / 1000.0);
+		check_shortest(i * 1e-7);
+		check_shortest(9007199254740992.0 - i);
+	}
+}
+
 /* A short buffer: a NUL-terminated prefix and the whole length, as
  * snprintf. */
 static void short_buffers(void **state)
@@ -288,6 +305,7 @@ int main(void)
 		cmocka_unit_test(f_matches_printf),
 		cmocka_unit_test(shortest_reads_back),
 		cmocka_unit_test(shortest_at_powers_of_two),
+		cmocka_unit_test(shortest_small_and_short),
 		cmocka_unit_test(short_buffers),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);

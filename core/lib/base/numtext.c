@@ -244,24 +244,25 @@ static inline void put2(char *s, uint32_t v)
 	memcpy(s, digit_pairs + 2 * v, 2);
 }
 
-/* The 8 digits of v < 10^8 at s.  y is v / 10^6 in 32.32 fixed point,
- * rounded up: its integer part is the first pair, and each product of
- * its fraction by 100 brings the next pair into the integer part, one
- * multiplication a pair instead of a division.  The three products
- * scale y's error by 10^6, so it must lie in [0, 2^-32 / 10^-6): C =
- * ceil(2^48 / 10^6) over-estimates by at most 10^8 * 0.29 / 2^16 < 443
- * units, the + 1 makes up for the shift's floor (every v < 10^8 was
- * checked against printf when this was written). */
+/* The 8 digits of v < 10^8 at s, all at once in the lanes of one 64-bit
+ * word (the first digit in the lowest byte, swapped where the machine
+ * stores the highest first):
+ * the two halves of four digits in 32-bit lanes, then each lane divided
+ * by 100 into two 16-bit lanes and by 10 into bytes, every division a
+ * multiplication by a reciprocal that is exact below 10^4 and 100 (every
+ * v < 10^8 was checked against printf when this was written). */
 static inline void put8(char *s, uint32_t v)
 {
-	uint64_t y = ((uint64_t)v * 281474977u >> 16) + 1;
-	put2(s, (uint32_t)(y >> 32));
-	y = (uint64_t)(uint32_t)y * 100;
-	put2(s + 2, (uint32_t)(y >> 32));
-	y = (uint64_t)(uint32_t)y * 100;
-	put2(s + 4, (uint32_t)(y >> 32));
-	y = (uint64_t)(uint32_t)y * 100;
-	put2(s + 6, (uint32_t)(y >> 32));
+	uint64_t x = v / 10000 | (uint64_t)(v % 10000) << 32;
+	uint64_t hundreds = (x * 10486) >> 20 & 0x0000007f0000007full;
+	x = hundreds | (x - hundreds * 100) << 16;
+	uint64_t tens = (x * 103) >> 10 & 0x000f000f000f000full;
+	x = tens | (x - tens * 10) << 8;
+	x |= 0x3030303030303030ull; /* '0' in every byte */
+#if __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+	x = __builtin_bswap64(x);
+#endif
+	memcpy(s, &x, 8);
 }
 
 /* n bytes from src to dst: the short copies of this file, without a
@@ -410,20 +411,32 @@ static int significant(double x, int P, uint64_t *digits, int *X)
 	return -1;
 }
 
-/* Writes c (count digits, no trailing zero; the first of decimal
- * exponent X) in %g's style: fixed when -4 <= X < limit, else
- * d.ddde+XX.  The digits go straight to where they stand; the point and
- * the zeros come by fixed-size moves.  The length. */
+/* The 17 digits of f < 10^17 at s, leading zeros included: the first
+ * alone, then two runs of eight. */
+static inline void put17(char *s, uint64_t f)
+{
+	uint64_t high = f / 100000000; /* the first nine */
+	uint32_t first = (uint32_t)(high / 100000000);
+	s[0] = (char)('0' + first);
+	put8(s + 1, (uint32_t)(high - (uint64_t)first * 100000000));
+	put8(s + 9, (uint32_t)(f - high * 100000000));
+}
+
+/* Writes c (count <= 17 digits, no trailing zero; the first of decimal
+ * exponent X) in %g's style: fixed when -4 <= X < limit (<= 17), else
+ * d.ddde+XX.  The digits are padded with zeros to 17 in a scratch, always
+ * the same three stores; the point and the zeros of an integer come by
+ * moves of a fixed size, which may write past the text (every writer here
+ * has 48 bytes of room, see deliver).  The length. */
 static int g_style(char *s, uint64_t c, int count, int X, int limit)
 {
+	char d[40]; /* the 17 digits, and what a fixed move reads past them */
+	put17(d, c * pow10_u64[17 - count]);
 	if (X < -4 || X >= limit) {
-		put_n_digits(s + 1, c, count);
-		s[0] = s[1];
-		int n = 1;
-		if (count > 1) {
-			s[1] = '.';
-			n = count + 1;
-		}
+		s[0] = d[0];
+		s[1] = '.';
+		memcpy(s + 2, d + 1, 16);
+		int n = count > 1 ? count + 1 : 1;
 		s[n++] = 'e';
 		s[n++] = X < 0 ? '-' : '+';
 		unsigned a = (unsigned)abs(X);
@@ -436,15 +449,14 @@ static int g_style(char *s, uint64_t c, int count, int X, int limit)
 	}
 	if (X < 0) { /* 0.000ddd: 1 - X bytes before the digits */
 		memcpy(s, "0.000", 5);
-		put_n_digits(s + 1 - X, c, count);
+		memcpy(s + 1 - X, d, 17);
 		return 1 - X + count;
 	}
-	put_n_digits(s, c, count);
-	if (count <= X + 1) { /* an integer: X + 1 - count <= 16 zeros */
-		memcpy(s + count, "0000000000000000", 16);
+	memcpy(s, d, 17); /* an integer's trailing zeros are the padding */
+	if (count <= X + 1)
 		return X + 1;
-	}
-	insert_char(s + X + 1, '.');
+	s[X + 1] = '.';
+	memcpy(s + X + 2, d + X + 1, 16);
 	return count + 1;
 }
 
@@ -532,24 +544,27 @@ double nutate_round_f(double x, int decimals)
 
 /* ---- the shortest text that reads back (the digits: shortest.c) ---- */
 
+int nt_write_shortest(char *s, double x)
+{
+	int n = 0;
+	if (signbit(x))
+		s[n++] = '-';
+	if (x == 0) {
+		s[n] = '0';
+		return n + 1;
+	}
+	uint64_t c;
+	int e;
+	nt_shortest_digits(fabs(x), &c, &e);
+	int count = digit_count(c); /* no trailing zero: shortest.c */
+	return n + g_style(s + n, c, count, count - 1 + e, 16);
+}
+
 int nutate_format_shortest(char *buf, size_t cap, double x)
 {
 	if (!isfinite(x))
 		return snprintf(buf, cap, isnan(x) ? "nan" : x < 0 ? "-inf"
 								   : "inf");
 	char local[48], *tmp = cap >= sizeof local ? buf : local;
-	int n = 0;
-	if (signbit(x))
-		tmp[n++] = '-';
-	if (x == 0) {
-		tmp[n++] = '0';
-		return deliver(buf, cap, tmp, n);
-	}
-	uint64_t c;
-	int e;
-	nt_shortest_digits(fabs(x), &c, &e);
-	int count = digit_count(c), X = count - 1 + e;
-	drop_trailing_zeros(&c, &count);
-	n += g_style(tmp + n, c, count, X, 16);
-	return deliver(buf, cap, tmp, n);
+	return deliver(buf, cap, tmp, nt_write_shortest(tmp, x));
 }

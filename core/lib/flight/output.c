@@ -15,6 +15,7 @@
 #include "output.h"
 #include "physics.h"
 #include "quote.h"
+#include "shortest.h"
 #include "units.h"
 
 #define FT 0.3048
@@ -52,13 +53,14 @@ typedef struct row_text {
 	size_t n;
 } row_text;
 
-/* The number v (-0 written as 0), then a comma unless it is the last. */
+/* The number v (-0 written as 0). */
 static void row_number(row_text *r, double v)
 {
-	/* a shortest text is at most 24 bytes: the room is checked once,
-	 * for the whole row, by the caller's ROW_MAX */
-	r->n += (size_t)nutate_format_shortest(r->s + r->n, ROW_MAX - r->n,
-						v + 0.0);
+	/* a shortest text is at most 24 bytes, and its writer may use 48:
+	 * the room is checked once, for the whole row, by ROW_MAX */
+	char *at = r->s + r->n;
+	r->n += (size_t)(isfinite(v) ? nt_write_shortest(at, v + 0.0)
+				     : nutate_format_shortest(at, 48, v));
 }
 
 static void row_char(row_text *r, char c)
@@ -423,11 +425,8 @@ static void chosen_row(row_text *row, const nt_event_record *r,
 static int write_row(void *ctx, const nt_event_record *r, nt_err *err)
 {
 	nt_output *out = ctx;
-	char what[96];
-	if (nt_event_finite(r, what, sizeof what))
-		return nt_err_set(err, "%s/trajectory.partial.csv: the row at t "
-				  "= %.6f s would hold a non-finite %s",
-				  out->dir, r->t, what);
+	/* (every record a flight hands on was found finite as it was made,
+	 * sim_record: not tested again here) */
 	/* at most 48 numbers of 24 bytes and two cells of 256: ROW_MAX */
 	row_text row;
 	row.n = 0;
