@@ -6,7 +6,7 @@
  * m 5^p 2^(k+p) that product fits 128 bits for p up to about 30, so it
  * rounds exactly with one multiplication and one shift.  Numbers outside
  * that range go to snprintf (or strtod), which writes the same text.  The
- * shortest digits that read back come from shortest.c. */
+ * shortest digits that read back come from shortest.h. */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -14,9 +14,8 @@
 #include <string.h>
 
 #include "nutate/nutate.h"
-#include "shortest.h"
-
-__extension__ typedef unsigned __int128 u128; /* gcc and clang */
+#include "numtext.h"
+#include "shortest.h" /* the digits, and u128 */
 
 /* How a scaled number compares with the integer below it. */
 enum { EXACT, BELOW_HALF, HALF, ABOVE_HALF };
@@ -428,7 +427,8 @@ static inline void put17(char *s, uint64_t f)
  * the same three stores; the point and the zeros of an integer come by
  * moves of a fixed size, which may write past the text (every writer here
  * has 48 bytes of room, see deliver).  The length. */
-static int g_style(char *s, uint64_t c, int count, int X, int limit)
+static inline __attribute__((always_inline)) int
+g_style(char *s, uint64_t c, int count, int X, int limit)
 {
 	char d[40]; /* the 17 digits, and what a fixed move reads past them */
 	put17(d, c * pow10_u64[17 - count]);
@@ -542,7 +542,7 @@ double nutate_round_f(double x, int decimals)
 	return strtod(text, NULL);
 }
 
-/* ---- the shortest text that reads back (the digits: shortest.c) ---- */
+/* ---- the shortest text that reads back (the digits: shortest.h) ---- */
 
 int nt_write_shortest(char *s, double x)
 {
@@ -556,7 +556,7 @@ int nt_write_shortest(char *s, double x)
 	uint64_t c;
 	int e;
 	nt_shortest_digits(fabs(x), &c, &e);
-	int count = digit_count(c); /* no trailing zero: shortest.c */
+	int count = digit_count(c); /* no trailing zero: shortest.h */
 	return n + g_style(s + n, c, count, count - 1 + e, 16);
 }
 

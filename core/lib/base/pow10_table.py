@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""pow10_table.py OUT.h - the powers of ten that shortest.c multiplies by,
+"""pow10_table.py OUT.h - the powers of ten that shortest.h multiplies by,
 computed here with Python's exact integers (never typed in by hand).
 
 For each decimal exponent k from K_MIN to K_MAX (those the doubles need):
@@ -7,7 +7,7 @@ For each decimal exponent k from K_MIN to K_MAX (those the doubles need):
 above beta, so that a product by g never falls below the exact one.  Each
 g as its high part (g >> 63) and its low 63 bits.
 
-The formulas shortest.c uses for floor(log10(2^q)), floor(log10(3/4 2^q))
+The formulas shortest.h uses for floor(log10(2^q)), floor(log10(3/4 2^q))
 and floor(log2(10^e)) are checked here against exact comparisons over the
 whole range of a double's exponents: a wrong constant fails the build.
 """

@@ -12,10 +12,10 @@
 #include "error.h"
 #include "nutate/rotation.h"
 #include "model.h"
+#include "numtext.h"
 #include "output.h"
 #include "physics.h"
 #include "quote.h"
-#include "shortest.h"
 #include "units.h"
 
 #define FT 0.3048
