@@ -122,7 +122,9 @@ static int base_step(double *work, const split_run *r, double t, double h,
 	size_t n = r->n;
 	double *b0 = slot(work, n, W_B0), *ya = slot(work, n, W_YA);
 	double *yb = slot(work, n, W_YB), *yp = slot(work, n, W_YP);
-	double *yn = slot(work, n, W_YN);
+	/* one iteration (strang) kicks straight into y_out: no convergence
+	 * test reads yn then */
+	double *yn = max_it == 1 ? y_out : slot(work, n, W_YN);
 	int rc;
 	if (b0 != b_in)
 		memcpy(b0, b_in, r->r * sizeof *b0);
@@ -147,7 +149,8 @@ static int base_step(double *work, const split_run *r, double t, double h,
 		change_prev = change;
 		memcpy(yp, yn, n * sizeof *yp);
 	}
-	memcpy(y_out, yn, n * sizeof *y_out);
+	if (yn != y_out)
+		memcpy(y_out, yn, n * sizeof *y_out);
 	return 0;
 }
 
