@@ -48,28 +48,43 @@ static inline int pk_fail(pk_result *r, const char *why, double t)
 	return 1;
 }
 
-/* Fly once, and again (up to reps times in all, within about 0.05 s) when a
- * flight is short, keeping the fastest wall and CPU times: the counts do
- * not change between repeats, the times do (shared machine). */
+/* One flight into *r, timed: its wall time (s), and its CPU time into
+ * *cpu. */
+static inline double pk_fly_once(pk_fly_fn fly, const void *method,
+				 double param, pm_form form,
+				 const pm_corner *c, pk_result *r, double *cpu)
+{
+	pm_ctx m;
+	*r = (pk_result){ .ok = 1, .amp_min = 1 };
+	pm_init(&m, form);
+	double t0 = pk_clock(CLOCK_MONOTONIC);
+	double c0 = pk_clock(CLOCK_PROCESS_CPUTIME_ID);
+	fly(method, param, &m, c, r);
+	double dt = pk_clock(CLOCK_MONOTONIC) - t0;
+	*cpu = pk_clock(CLOCK_PROCESS_CPUTIME_ID) - c0;
+	r->nfe = m.nfe;
+	return dt;
+}
+
+/* Fly once, and again while less than budget seconds have passed, keeping
+ * the fastest wall and CPU times; a failed flight ends it.  The counts do
+ * not change between repeats, the times do: on a shared machine a few
+ * flights in a row can all fall in a slow spell, and the fastest of
+ * those spread over 50 ms (PK_BUDGET) is the flight's cost.  budget 0:
+ * exactly once (callgrind). */
+#define PK_BUDGET 0.05 /* s */
+
 static inline void pk_timed(pk_fly_fn fly, const void *method, double param,
-			    pm_form form, const pm_corner *c, int reps,
+			    pm_form form, const pm_corner *c, double budget,
 			    pk_result *r)
 {
-	double best = INFINITY, best_cpu = INFINITY, spent = 0;
-	for (int rep = 0; rep < reps; rep++) {
-		pm_ctx m;
-		pk_result one = { .ok = 1, .amp_min = 1 };
-		pm_init(&m, form);
-		double t0 = pk_clock(CLOCK_MONOTONIC);
-		double c0 = pk_clock(CLOCK_PROCESS_CPUTIME_ID);
-		fly(method, param, &m, c, &one);
-		double dt = pk_clock(CLOCK_MONOTONIC) - t0;
-		best_cpu = fmin(best_cpu, pk_clock(CLOCK_PROCESS_CPUTIME_ID) - c0);
-		one.nfe = m.nfe;
+	double best = INFINITY, best_cpu = INFINITY, spent = 0, cpu;
+	for (int rep = 0; rep == 0 || spent < budget; rep++) {
+		double dt = pk_fly_once(fly, method, param, form, c, r, &cpu);
 		spent += dt;
 		best = fmin(best, dt);
-		*r = one;
-		if (!one.ok || spent > 0.05)
+		best_cpu = fmin(best_cpu, cpu);
+		if (!r->ok)
 			break;
 	}
 	r->wall = best;

@@ -1,7 +1,8 @@
 # The peers benchmark (docs/performance.md, "Peers"; tests/bench/peers/run.sh
 # runs it all).  Built only with -Dpeers=true: GSL is GPL, and the product
 # never depends on it or on SUNDIALS.
-#   peers       the thesis model (model.h) through GSL, CVODE and ARKODE
+#   peers       the thesis model (model.h) through GSL, CVODE and ARKODE;
+#               --pair: one of them and nutate's library, flight for flight
 #   monolithic  the same model as plain C loops, no plugins: RK4, and the
 #               Strang splitting of configs/splitting/ (with torque_free.h)
 #   nutate_api  nutate through libnutate's API, no output files
@@ -11,8 +12,9 @@ foreach lib : ['sundials_cvode', 'sundials_arkode', 'sundials_nvecserial',
                'sundials_sunnonlinsolfixedpoint', 'sundials_generic']
   peers_sundials_deps += cc.find_library(lib, required: true)
 endforeach
+# (with libnutate for its side-by-side mode, `peers --pair`)
 peers_exe = executable('peers', 'peers.c',
-  dependencies: [peers_gsl_dep, peers_sundials_deps, m_dep])
+  dependencies: [peers_gsl_dep, peers_sundials_deps, m_dep, libnutate_dep])
 monolithic_exe = executable('monolithic', 'monolithic.c',
   include_directories: [nutate_inc,
                         include_directories('../../../plugins/formulation')],

@@ -298,7 +298,7 @@ int main(int argc, char **argv)
 			return 2;
 		}
 		pk_header(stdout);
-		pk_timed(mono_strang_fly, &bd, 0, PM_FRB, c, 1, &r);
+		pk_timed(mono_strang_fly, &bd, 0, PM_FRB, c, 0, &r);
 		pk_row(stdout, c, "plain-c", "strang", PM_FRB, "point", 0, &r);
 		return r.ok ? 0 : 1;
 	}
@@ -311,7 +311,7 @@ int main(int argc, char **argv)
 			return 2;
 		}
 		pk_header(stdout);
-		pk_timed(mono_fly, NULL, h, f, c, 1, &r); /* once: callgrind */
+		pk_timed(mono_fly, NULL, h, f, c, 0, &r); /* once: callgrind */
 		pk_row(stdout, c, "plain-c", "rk4", f, "step", h, &r);
 		return r.ok ? 0 : 1;
 	}
@@ -324,11 +324,12 @@ int main(int argc, char **argv)
 		for (int f = PM_QUAT; f <= PM_ANGMOM; f++)
 			for (int i = 0; i < PK_NSTEP; i++) {
 				pk_timed(mono_fly, NULL, pk_step(i), (pm_form)f,
-					 &pm_corners[ci], 5, &r);
+					 &pm_corners[ci], PK_BUDGET, &r);
 				pk_row(stdout, &pm_corners[ci], "plain-c", "rk4",
 				       (pm_form)f, "step", pk_step(i), &r);
 			}
-		pk_timed(mono_strang_fly, &bd, 0, PM_FRB, &pm_corners[ci], 5, &r);
+		pk_timed(mono_strang_fly, &bd, 0, PM_FRB, &pm_corners[ci],
+			 PK_BUDGET, &r);
 		pk_row(stdout, &pm_corners[ci], "plain-c", "strang", PM_FRB,
 		       "point", 0, &r);
 	}

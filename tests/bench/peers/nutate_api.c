@@ -1,8 +1,9 @@
 /* nutate_api.c - nutate flown as a program embedding it flies it: through
  * the public API alone (nutate/nutate.h), the model built once from a
  * config and its overrides, then flown without output files or observer.
- * The timing rule of the peers: one flight, repeated (up to 5 times)
- * while a flight takes under 50 ms, the fastest wall and CPU time kept.
+ * The timing rule of the peers (common.h, pk_timed): one flight, flown
+ * again while less than 50 ms have passed, the fastest wall and CPU time
+ * kept.
  * Prints the tail of a peers CSV row, as run.sh's summary_row does:
  *     status,rhs,steps,wall_s,cpu_s,t100k,t_impact,speed,x,y,z,
  * the impact position in ft and speed in ft/s, the units of the spec's
@@ -10,24 +11,10 @@
  * Usage: nutate_api CONFIG [SECTION.KEY=VALUE]... */
 #include <stdio.h>
 
-#include "nutate/nutate.h"
+#include "nutate_model.h"
 
 #define FT 0.3048
-
-static int build(nutate_context **ctx, nutate_model **m, int argc,
-		 char **argv, nutate_error *err)
-{
-	nutate_doc *doc = NULL;
-	int rc = nutate_context_new(ctx, NULL, err);
-	if (rc == 0)
-		rc = nutate_doc_read(&doc, argv[1], err);
-	for (int i = 2; rc == 0 && i < argc; i++)
-		rc = nutate_doc_assign(doc, argv[i], err);
-	if (rc == 0)
-		rc = nutate_model_new(m, *ctx, doc, err);
-	nutate_doc_free(doc);
-	return rc;
-}
+#define BUDGET 0.05 /* s: as the peers' PK_BUDGET */
 
 static void print_row(const nutate_flight *f, double wall, double cpu)
 {
@@ -54,22 +41,23 @@ int main(int argc, char **argv)
 	nutate_context *ctx = NULL;
 	nutate_model *m = NULL;
 	nutate_error err = { 0 };
-	if (build(&ctx, &m, argc, argv, &err)) {
+	if (pn_build(&ctx, &m, argv[1], argc - 2, argv + 2, &err)) {
 		fprintf(stderr, "nutate_api: %s\n", err.msg);
 		nutate_model_free(m);
 		nutate_context_free(ctx);
 		return 2;
 	}
 	nutate_flight f = { 0 };
-	double wall = 0, cpu = 0;
-	for (int i = 0; i < 5; i++) {
+	double wall = 0, cpu = 0, spent = 0;
+	for (int i = 0; i == 0 || spent < BUDGET; i++) {
 		nutate_flight_clear(&f);
 		nutate_model_fly(m, NULL, &f, NULL);
 		if (i == 0 || f.wall_time < wall)
 			wall = f.wall_time;
 		if (i == 0 || f.cpu_time < cpu)
 			cpu = f.cpu_time;
-		if (f.status != NUTATE_COMPLETED || f.wall_time >= 0.05)
+		spent += f.wall_time;
+		if (f.status != NUTATE_COMPLETED)
 			break;
 	}
 	print_row(&f, wall, cpu);

@@ -24,7 +24,10 @@
  * swept 1e-1 .. 1e-13; GSL rk4 steps swept 4 s .. 1/1024 s.
  *
  * Usage: peers [CORNER|all] [METHOD|all] [FORM|all]   CSV on stdout
- *        peers --list                                 method names */
+ *        peers --list                                 method names
+ *        peers --pair CORNER TOOL-METHOD FORM PARAM CONFIG [SET]...
+ *              one peer setting against a nutate config through the
+ *              library, flight for flight (see pair() below) */
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
 
@@ -35,6 +38,7 @@
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include "common.h"
+#include "nutate_model.h"
 
 /* ---- GSL ----------------------------------------------------------------- */
 
@@ -348,8 +352,108 @@ static int matches(const char *want, const char *have)
 	return strcmp(want, "all") == 0 || strcmp(want, have) == 0;
 }
 
+/* ---- side by side: one peer and nutate, flight for flight -------------
+ * The sweeps time each method in its own stretch of the run, and a shared
+ * machine has slow spells of seconds (a third slower): two methods timed
+ * minutes apart may fall in different ones.  Here the two alternate in
+ * rounds, PAIR_BLOCK flights of one then as many of the other (the order
+ * alternating), so that both see the same spells and each flies with its
+ * own code and data warm, as in the sweeps. */
+
+enum { PAIR_MAX = 5000, PAIR_MIN = 20, PAIR_BLOCK = 10 };
+#define PAIR_BUDGET 1.0 /* s of flights, both together */
+
+/* A sweep's own value nearest p (the CSV prints six digits). */
+static double sweep_value(const method *me, double p)
+{
+	int n = me->fixed ? PK_NSTEP : PK_NTOL;
+	double best = p;
+	for (int i = 0; i < n; i++) {
+		double v = me->fixed ? pk_step(i) : pk_tol(i);
+		if (fabs(v - p) <= 1e-5 * p)
+			best = v;
+	}
+	return best;
+}
+
+static int by_value(const void *a, const void *b)
+{
+	double x = *(const double *)a, y = *(const double *)b;
+	return x < y ? -1 : x > y;
+}
+
+/* peers --pair CORNER TOOL-METHOD FORMULATION PARAM CONFIG [SET]...:
+ * corner,peer,formulation,param,peer_wall_s,nutate_wall_s,
+ * fastest_ratio,median_ratio,rounds: the fastest flight of each, their
+ * ratio nutate / peer, and the median over the rounds of the ratio of the
+ * round's fastest flights. */
+static int pair(int argc, char **argv)
+{
+	const pm_corner *c = pm_corner_find(argv[2]);
+	const method *me = NULL;
+	for (int i = 0; i < NMETHODS; i++) {
+		char full[64];
+		snprintf(full, sizeof full, "%s-%s", methods[i].tool,
+			 methods[i].name);
+		if (strcmp(full, argv[3]) == 0)
+			me = &methods[i];
+	}
+	pm_form form = strcmp(argv[4], "quaternion") == 0 ? PM_QUAT : PM_ANGMOM;
+	nutate_context *ctx = NULL;
+	nutate_model *model = NULL;
+	nutate_error err = { 0 };
+	if (!c || !me ||
+	    pn_build(&ctx, &model, argv[6], argc - 7, argv + 7, &err)) {
+		fprintf(stderr, "peers --pair: %s\n",
+			!c ? "no such corner" : !me ? "no such method" : err.msg);
+		return 2;
+	}
+	double p = sweep_value(me, atof(argv[5])), cpu;
+	static double ratio[PAIR_MAX];
+	double fast_p = INFINITY, fast_n = INFINITY, spent = 0;
+	int n = 0, ok = 1;
+	nutate_flight f = { 0 };
+	gsl_set_error_handler_off();
+	for (; ok && n < PAIR_MAX && (n < PAIR_MIN || spent < PAIR_BUDGET); n++) {
+		pk_result r = { .ok = 1 };
+		double wp = INFINITY, wn = INFINITY; /* the round's fastest */
+		for (int k = 0; k < 2; k++) /* the order alternates */
+			for (int i = 0; i < PAIR_BLOCK && ok; i++)
+				if ((k == 0) == (n % 2 == 0)) {
+					double w = pk_fly_once(me->fly, me->desc,
+							       p, form, c, &r,
+							       &cpu);
+					wp = fmin(wp, w);
+					spent += w;
+					ok = r.ok;
+				} else {
+					nutate_flight_clear(&f);
+					nutate_model_fly(model, NULL, &f, NULL);
+					wn = fmin(wn, f.wall_time);
+					spent += f.wall_time;
+					ok = f.status == NUTATE_COMPLETED;
+				}
+		fast_p = fmin(fast_p, wp);
+		fast_n = fmin(fast_n, wn);
+		ratio[n] = wn / wp;
+	}
+	qsort(ratio, (size_t)n, sizeof *ratio, by_value);
+	if (ok)
+		printf("%s,%s,%s,%.6g,%.6g,%.6g,%.4f,%.4f,%d\n", c->name,
+		       argv[3], argv[4], p, fast_p, fast_n, fast_n / fast_p,
+		       ratio[n / 2], n);
+	else
+		printf("%s,%s,%s,%.6g,,,,,%d\n", c->name, argv[3], argv[4], p, n);
+	nutate_flight_clear(&f);
+	nutate_model_free(model);
+	nutate_context_free(ctx);
+	return ok ? 0 : 1;
+}
+
 int main(int argc, char **argv)
 {
+	if (argc > 6 && strcmp(argv[1], "--pair") == 0)
+		return pair(argc, argv);
 	if (argc > 1 && strcmp(argv[1], "--list") == 0) {
 		for (int i = 0; i < NMETHODS; i++)
 			printf("%s-%s\n", methods[i].tool, methods[i].name);
@@ -378,7 +482,7 @@ int main(int argc, char **argv)
 					double p = me->fixed ? pk_step(i) : pk_tol(i);
 					pk_result r;
 					pk_timed(me->fly, me->desc, p, (pm_form)f, c,
-						 5, &r);
+						 PK_BUDGET, &r);
 					pk_row(stdout, c, me->tool, me->name,
 					       (pm_form)f,
 					       me->fixed ? "step" : "tol", p, &r);

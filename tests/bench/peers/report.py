@@ -138,6 +138,8 @@ def param_text(s, r):
     if r is None or s.kind == "point":
         return ""
     p = num(r["param"])
+    if s.kind == "scale":
+        return "the band steps x%.3g" % p
     if s.kind == "step":
         n = 1 / p
         if p < 1 and abs(n - round(n)) < 1e-6 * n:
@@ -212,6 +214,64 @@ def ratio_table(by_corner, thr, tool="nutate"):
     return "\n".join(lines), summary
 
 
+def winners(by_corner):
+    """The fastest nutate library run and the fastest peer by the sweeps'
+    wall times, per threshold and corner: [(thr, corner, nutate, peer)],
+    each a best() triple."""
+    out = []
+    wall = lambda r: num(r["wall_s"])
+    for thr in (1.0, 0.01):
+        for c in CORNERS:
+            nw = best(by_corner, c, lambda s: s.tool == "nutate-api", thr,
+                      wall)
+            pw = best(by_corner, c, lambda s: s.peer, thr, wall)
+            if nw and pw:
+                out.append((thr, c, nw, pw))
+    return out
+
+
+def print_winners(by_corner):
+    """run.sh's side by side: one line per pair, tab-separated: threshold,
+    corner, peer, formulation, parameter, how to fly nutate's run."""
+    for thr, c, nw, pw in winners(by_corner):
+        print("\t".join(("%g" % thr, c, "%s-%s" % (pw[1].tool, pw[1].method),
+                         pw[1].form, pw[2]["param"], nw[2]["note"])))
+
+
+def side_by_side_table(by_corner, results):
+    """The winners flown again flight for flight (pairs.csv), and whether
+    the goals hold: nutate at most 0.5 of the peer's wall time within 1 ft,
+    at most 1 within 0.01 ft, by the median over the rounds."""
+    pairs = {(num(r["threshold_ft"]), r["corner"]): r for r in
+             read_csv(os.path.join(results, "pairs.csv"))}
+    lines = ["| within | corner | nutate library | fastest peer | fastest "
+             "flights, nutate / peer | ratio of the fastest | median of "
+             "the rounds' ratios (rounds) | goal |",
+             "|---|---|---|---|---:|---:|---:|---|"]
+    verdicts = []
+    for thr, c, nw, pw in winners(by_corner):
+        r = pairs.get((thr, c))
+        name = lambda b: b[1].name + (" at " + param_text(b[1], b[2])
+                                      if param_text(b[1], b[2]) else "")
+        if not r or not r.get("median_ratio"):
+            lines.append("| %g ft | %s | %s | %s | - | - | - | - |" % (
+                thr, c, name(nw), name(pw)))
+            continue
+        goal = 0.5 if thr == 1.0 else 1.0
+        med = num(r["median_ratio"])
+        verdicts.append(med <= goal)
+        lines.append("| %g ft | %s | %s | %s | %.1f / %.1f us | %.3f | "
+                     "%.3f (%d) | %s |" % (
+                         thr, c, name(nw), name(pw),
+                         1e6 * num(r["nutate_wall_s"]),
+                         1e6 * num(r["peer_wall_s"]),
+                         num(r["fastest_ratio"]), med,
+                         int(num(r["rounds"])),
+                         "met (at most %g)" % goal if med <= goal else
+                         "not met (at most %g)" % goal))
+    return "\n".join(lines), verdicts
+
+
 def agreement_table(by_corner):
     """Every method at its strictest setting against the spec's table."""
     lines = ["| corner | methods | strictest setting | largest impact-position "
@@ -223,7 +283,7 @@ def agreement_table(by_corner):
     for c in CORNERS:
         for group, pred in (("peers", lambda s: s.peer),
                             ("nutate", lambda s: s.tool == "nutate" and
-                             s.kind != "point"),
+                             s.kind in ("step", "tol")),
                             ("plain C", lambda s: s.tool == "plain-c" and
                              s.kind != "point")):
             tight = [s.tightest() for s in by_corner[c].values() if pred(s)]
@@ -390,13 +450,15 @@ def callgrind_section(results):
     _, st_m, ev_m, _, _ = per["mono"]
 
     # 1. nutate's step, inclusive.
-    fly = inclusive(inc, "fly")
+    # the whole flight: the function callgrind collects under (fly() and
+    # the step's checks are inlined into it)
+    fly = inclusive(inc, "nt_simulate")
     attempt = inclusive(inc, "sim_attempt")
     # the unmodified formulation's state is the canonical one (ABI 1.8):
     # its evaluations are sim_canonical_rhs
     rhs = inclusive(inc, "sim_rhs") + inclusive(inc, "sim_canonical_rhs")
     parts = [
-        ("the whole flight (`fly`), per step", fly),
+        ("the whole flight (`nt_simulate`), per step", fly),
         ("RK4 steps, event re-steps included (`sim_attempt` -> `rk4.c:step`)",
          attempt),
         ("of which %.2f evaluations through the framework "
@@ -404,8 +466,9 @@ def callgrind_section(results):
          (ev_n / st_n), rhs),
         ("of which `nt_rates_eval` (physics.c with both plugin calls)",
          inclusive(inc, "nt_rates_eval")),
-        ("checks after each step (`fly` minus `sim_attempt`: guards' "
-         "environment, `diverged`, output, formulation check)",
+        ("the rest: checks after each step and the flight's setup "
+         "(`nt_simulate` minus `sim_attempt`: guards' environment, "
+         "`diverged`, output, formulation check)",
          fly - attempt),
         ("`nt_environment_eval` wherever called (rhs and step checks)",
          inclusive(inc, "nt_environment_eval")),
@@ -524,7 +587,7 @@ FORMS = (("quaternion", "unmodified formulation"),
 def plots(by_corner, results, docs_dir):
     """Two PNGs (evaluations, wall time): rows = formulations, columns =
     corners; the single points (nutate's schedules, the plain C strang
-    loop) drawn in both rows."""
+    loop) and nutate's swept splittings drawn in both rows."""
     data = os.path.join(results, "peers-plot.dat")
     series = {}
     for c in CORNERS:
@@ -584,10 +647,9 @@ def plots(by_corner, results, docs_dir):
             g.write("set output '%s'\n" % os.path.join(docs_dir, png))
             g.write("set multiplot layout 2,4 margins 0.04,0.80,0.06,0.93 "
                     "spacing 0.035,0.09 title 'Peers against nutate: %s to "
-                    "land within a distance of the spec''s reference impact "
-                    "point (thick lines: nutate; large markers: nutate''s "
-                    "schedules and the plain C strang loop, drawn in both "
-                    "rows)' font 'sans,15'\n" %
+                    "land near the reference impact point (thick lines: "
+                    "nutate; large markers: single points; those and the "
+                    "splittings in both rows)' font 'sans,15'\n" %
                     ylabel)
             g.write("set logscale xy\nset grid\nset format x '10^{%L}'\n"
                     "set format y '10^{%L}'\n")
@@ -609,7 +671,8 @@ def plots(by_corner, results, docs_dir):
                     cmds = []
                     for (bc, s, idx) in blocks:
                         if bc != c or not (s.form == form or
-                                           s.kind == "point"):
+                                           s.kind == "point" or
+                                           s.form == "splitting"):
                             continue
                         title = s.name.replace("'", "")
                         if s.kind != "point":
@@ -688,11 +751,8 @@ def overhead_analysis(f):
         "instructions per step on top (formatting each row's numbers); the "
         "loop writes nothing." % fmt(f["rows"]),
         "",
-        "What would close more of the gap: the unmodified formulation's "
-        "two calls at every evaluation only copy (a formulation whose "
-        "state is laid out as the canonical state could be read in place), "
-        "and the plugins' queries are filled field by field from the "
-        "environment.",
+        "What would close more of the gap: the plugins' queries are "
+        "filled field by field from the environment.",
     ]
     return "\n".join(out)
 
@@ -716,7 +776,9 @@ def identity(by_corner):
     sa = by_corner["steep-low"].get(("plain-c", "strang", "splitting"))
     sb = by_corner["steep-low"].get(("nutate", "strang", "splitting"))
     ra = sa.rows[0] if sa and sa.rows else None
-    rb = sb.rows[0] if sb and sb.rows else None
+    # nutate's splitting is swept: its bands as configured are factor 1
+    rb = next((r for r in (sb.rows if sb else []) if num(r["param"]) == 1),
+              None)
     if ra and rb and ra["status"] == rb["status"] == "ok":
         d = math.sqrt(sum((num(ra[k]) - num(rb[k])) ** 2 for k in "xyz"))
         text += (" So do the two Strang splittings of "
@@ -773,8 +835,10 @@ def section(by_corner, results, pngs):
     w("* **nutate:** `configs/thesis/*.ini` with `-s 'policy.step=...'` "
       "(RK4, unmodified), `configs/formulations/angular-momentum-*.ini` "
       "likewise, both again with `simulation.integrator=dopri5|dop853` and "
-      "`rtol = atol = tol` swept, and every schedule in `configs/schedules/` "
-      "(and `configs/splitting/`, when present) as it is; evaluations and "
+      "`rtol = atol = tol` swept, every schedule in `configs/schedules/` "
+      "as it is, and the splittings of `configs/splitting/` with the step "
+      "of every band scaled by 1/4 to 8 (four factors an octave, as the "
+      "peers' steps are swept); evaluations and "
       "wall time from `[cost]` of each `summary.ini` (which includes "
       "writing the trajectory rows). **nutate library:** each of those "
       "flights again through the public API, as a program embedding "
@@ -783,10 +847,13 @@ def section(by_corner, results, pngs):
       "time the flight's (`nutate_flight.wall_time`). The plots leave the "
       "library series out: their evaluations are nutate's.")
     w("* **The cost to land within 1 ft (0.01 ft)** is that of the loosest "
-      "tolerance or largest step from which on every stricter one lands "
+      "tolerance, largest step or largest band-step factor from which on "
+      "every stricter one lands "
       "within 1 ft (0.01 ft) of the spec's reference impact position: a "
-      "lucky loose setting does not count. Wall times are the fastest of up "
-      "to 5 repeats (3 for nutate) of flights under 50 ms, on a machine "
+      "lucky loose setting does not count. Wall times are the fastest of "
+      "repeats: each flight flown again and again until 50 ms have passed "
+      "(the peers, the plain C loops and nutate's library alike; nutate "
+      "the program up to 3 times, each a process of its own), on a machine "
       "shared with other work: read them as ratios.")
     w("")
     w("Machine: %s, %s cores; %s, buildtype %s; GSL %s; SUNDIALS %s "
@@ -799,7 +866,7 @@ def section(by_corner, results, pngs):
           m.get("valgrind", "?"), m.get("load", "?"), m.get("date", "?")))
     w("")
     w("Rerun everything (installs the Debian packages it needs when run as "
-      "root, builds in `build-peers/`, about 6 minutes on this machine, "
+      "root, builds in `build-peers/`, about 10 minutes on this machine, "
       "regenerates this section and the plots):")
     w("")
     w("```sh")
@@ -883,6 +950,27 @@ def section(by_corner, results, pngs):
     w("")
     w(rt2_api)
     w("")
+    sbs, verdicts = side_by_side_table(by_corner, results)
+    w("### Side by side")
+    w("")
+    w("The sweeps time each method in its own stretch of the run, and this "
+      "shared machine has slow spells that last seconds (a flight a third "
+      "slower), so two methods timed minutes apart may not meet the same "
+      "machine. The fastest nutate library run and the fastest peer of the "
+      "tables above are therefore flown again in one process, flight for "
+      "flight (`peers --pair`: rounds of 10 flights of each, the order "
+      "alternating, for a second of flights in all): the ratio of their "
+      "fastest flights, and the median over the rounds of the ratio of "
+      "each round's fastest. The goals (nutate's fastest at most 0.5 of "
+      "the fastest peer's wall time within 1 ft, at most 1 within "
+      "0.01 ft) are read from the median.")
+    w("")
+    w(sbs)
+    w("")
+    if verdicts:
+        w("**%d of the %d goals are met side by side.**" % (
+            sum(verdicts), len(verdicts)))
+        w("")
     w("### Every method, per corner")
     w("")
     w("Right-hand-side evaluations (and wall time) to land within **1 ft**, "
@@ -934,10 +1022,13 @@ def replace_section(path, text):
 
 def main():
     if len(sys.argv) < 2:
-        sys.exit("usage: report.py RESULTS_DIR [--no-docs]")
+        sys.exit("usage: report.py RESULTS_DIR [--no-docs | --winners]")
     results = sys.argv[1]
     docs = "--no-docs" not in sys.argv
     by_corner = load(results)
+    if "--winners" in sys.argv:
+        print_winners(by_corner)
+        return
     docs_dir = os.path.join(ROOT, "docs", "performance") if docs else results
     os.makedirs(docs_dir, exist_ok=True)
     pngs = plots(by_corner, results, docs_dir)

@@ -13,9 +13,12 @@
 #    the steps swept, strang at the bands of configs/splitting/) and nutate
 #    itself (configs/thesis with steps swept, rk4 and the
 #    error-controlled dopri5/dop853 with tolerances swept, every schedule in
-#    configs/schedules and configs/splitting), reading [cost] and [impact]
+#    configs/schedules, the splittings of configs/splitting with their band
+#    steps scaled from 1/4 to 8 times), reading [cost] and [impact]
 #    from each summary.ini, and each of those flights again through the
-#    library API without output (tests/bench/peers/nutate_api),
+#    library API without output (tests/bench/peers/nutate_api), and the
+#    fastest of those and the fastest peer again side by side, flight for
+#    flight in one process (peers --pair),
 # 4. counts instructions with callgrind: nutate against the monolithic loop
 #    on steep-low, quaternion, RK4 at 1/16 s, and on the strang flight of
 #    configs/splitting/strang-steep-low.ini,
@@ -105,6 +108,18 @@ ref_xyz() {
 	esac
 }
 
+# scale_bands CONFIG FACTOR: CONFIG with the step of every [policy] band
+# (band = ALTITUDE UNIT FORMULATION STEP s, or below FORMULATION STEP s)
+# times FACTOR.
+scale_bands() {
+	awk -v k="$2" '
+	/^\[/ { policy = ($0 ~ /^\[policy\]/) }
+	policy && /^band *=/ && $NF == "s" {
+		$(NF - 1) = sprintf("%.6g", $(NF - 1) * k)
+	}
+	{ print }' "$1"
+}
+
 n_run=0
 # nutate_point CORNER METHOD FORMULATION KIND PARAM CONFIG [-s KEY=VALUE]...
 # Flies CONFIG (up to 3 times when a flight takes under 50 ms, keeping the
@@ -138,21 +153,27 @@ nutate_point() {
 	done
 	row=$(NUTATE_PLUGIN_PATH=$build/plugins "$api" "$config" \
 		${sets[@]+"${sets[@]}"} 2>/dev/null) || row="failed,,,,,,,,,,,"
-	nutate_row "$corner" nutate-api "$method" "$form" "$kind" "$param" "$row"
+	# the note: how to fly it again (config|set|...), for the side by side
+	local how=$config
+	for v in ${sets[@]+"${sets[@]}"}; do how="$how|$v"; done
+	nutate_row "$corner" nutate-api "$method" "$form" "$kind" "$param" \
+		"$row" "$how"
 }
 
-# nutate_row CORNER TOOL METHOD FORMULATION KIND PARAM ROW: one CSV row of
-# nutate.csv, with the impact's distance from the spec's reference.
+# nutate_row CORNER TOOL METHOD FORMULATION KIND PARAM ROW [NOTE]: one CSV
+# row of nutate.csv, with the impact's distance from the spec's reference;
+# NOTE (no commas) in the last column.
 nutate_row() {
+	local note=${8:-}
 	# shellcheck disable=SC2046
-	set -- "$@" $(ref_xyz "$1")
-	echo "$1,$2,$3,$4,$5,$6,$7" | awk -F, -v OFS=, \
+	set -- "$1" "$2" "$3" "$4" "$5" "$6" "$7" $(ref_xyz "$1")
+	echo "$1,$2,$3,$4,$5,$6,$7" | awk -F, -v OFS=, -v note="$note" \
 		-v rx="$8" -v ry="$9" -v rz="${10}" '{
 		err = ""
 		if ($7 == "ok")
 			err = sprintf("%.6g", sqrt(($15 - rx)^2 + ($16 - ry)^2 + ($17 - rz)^2))
 		print $1, $2, $3, $4, $5, $6, $7, $8, $9, $10, $11, $12, $13, $14,
-		      $15, $16, $17, err, 0, "", ""
+		      $15, $16, $17, err, 0, "", note
 	}' >>"$out/nutate.csv"
 }
 
@@ -161,6 +182,10 @@ head -n 1 "$out/monolithic.csv" >"$out/nutate.csv"
 # the sweeps of common.h: steps 4 s .. 1/1024 s, tolerances 1e-1 .. 1e-13
 steps=$(awk 'BEGIN {for (i = 0; i <= 48; i++) printf "%.17g ", 2^(2 - i / 4)}')
 tols=$(awk 'BEGIN {for (i = 0; i <= 48; i++) printf "%.6g ", 10^(-1 - i / 4)}')
+# the splittings' band steps: a quarter of those configured to 8 times
+# them, four a factor of two
+scales=$(awk 'BEGIN {for (i = -8; i <= 12; i++) printf "%.6g ", 2^(i / 4)}')
+mkdir -p "$out/splitting"
 for c in $corners; do
 	thesis=configs/thesis/$c.ini
 	angmom=configs/formulations/angular-momentum-$c.ini
@@ -179,14 +204,37 @@ for c in $corners; do
 			done
 		done
 	done
-	for f in configs/schedules/*-"$c".ini configs/splitting/*-"$c".ini; do
+	for f in configs/schedules/*-"$c".ini; do
+		[ -f "$f" ] || continue
+		nutate_point "$c" "$(basename "$f" "-$c.ini")" schedule point 0 "$f"
+	done
+	# the splittings swept as the peers' steps are: every band's step
+	# scaled by the factor (a config of its own in $out/splitting)
+	for f in configs/splitting/*-"$c".ini; do
 		[ -f "$f" ] || continue
 		name=$(basename "$f" "-$c.ini")
-		kind=schedule
-		case $f in configs/splitting/*) kind=splitting ;; esac
-		nutate_point "$c" "$name" "$kind" point 0 "$f"
+		for k in $scales; do
+			scaled=$out/splitting/$name-$c-$k.ini
+			scale_bands "$f" "$k" >"$scaled"
+			nutate_point "$c" "$name" splitting scale "$k" "$scaled"
+		done
 	done
 done
+
+# The fastest of nutate's library and the fastest peer, within 1 ft and
+# within 0.01 ft, again side by side: flight for flight in one process
+# (peers --pair), so that both meet the same slow spells of the machine.
+echo "run.sh: the fastest, side by side ..." >&2
+echo "threshold_ft,corner,peer,formulation,param,peer_wall_s,nutate_wall_s,fastest_ratio,median_ratio,rounds" \
+	>"$out/pairs.csv"
+python3 tests/bench/peers/report.py "$out" --winners |
+	while IFS=$'\t' read -r thr corner peer form param how; do
+		IFS='|' read -r -a fly <<<"$how"
+		row=$(NUTATE_PLUGIN_PATH=$build/plugins "$peers" --pair \
+			"$corner" "$peer" "$form" "$param" "${fly[@]}" \
+			2>/dev/null) || row="$corner,$peer,$form,$param,,,,,"
+		echo "$thr,$row" >>"$out/pairs.csv"
+	done
 
 # ---- instruction counts -------------------------------------------------------
 
