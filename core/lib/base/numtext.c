@@ -244,12 +244,12 @@ static inline void put2(char *s, uint32_t v)
 }
 
 /* The 8 digits of v < 10^8 at s, all at once in the lanes of one 64-bit
- * word (the first digit in the lowest byte, swapped where the machine
- * stores the highest first):
- * the two halves of four digits in 32-bit lanes, then each lane divided
- * by 100 into two 16-bit lanes and by 10 into bytes, every division a
- * multiplication by a reciprocal that is exact below 10^4 and 100 (every
- * v < 10^8 was checked against printf when this was written). */
+ * word, the first digit in the lowest byte (swapped where the machine
+ * stores the highest byte first): the two halves of four digits in 32-bit
+ * lanes, then each lane divided by 100 into two 16-bit lanes and each of
+ * those by 10 into bytes, every division a multiplication by a
+ * reciprocal that is exact below 10^4 and 100 (every v < 10^8 was checked
+ * against printf when this was written). */
 static inline void put8(char *s, uint32_t v)
 {
 	uint64_t x = v / 10000 | (uint64_t)(v % 10000) << 32;

@@ -42,9 +42,9 @@ static inline int log2_pow10(int e)
 }
 
 /* cp g 2^-127 rounded to odd (the floor, with its lowest bit set when
- * anything was cut off), g = g1 2^63 + g0 the table's entry.  Enough of
- * the product survives for every comparison made with it (the paper's
- * section 9). */
+ * anything was cut off), g = g1 2^63 + g0 the table's entry (g[0] = g1,
+ * g[1] = g0).  Enough of the product survives for every comparison made
+ * with it (the paper's section 9). */
 static inline uint64_t round_to_odd(const uint64_t g[2], uint64_t cp)
 {
 	u128 high = (u128)g[0] * cp;
@@ -54,10 +54,10 @@ static inline uint64_t round_to_odd(const uint64_t g[2], uint64_t cp)
 	return floor | (((z & INT64_MAX) + INT64_MAX) >> 63);
 }
 
-/* The decimal of x = c 2^q (0 < c < 2^54) with the fewest digits in its
+/* The decimal of x = c 2^q (0 < c < 2^53) with the fewest digits in its
  * rounding interval: digits 10^exponent, trailing zeros left in. */
 static inline void shortest_decimal(uint64_t c, int q, int regular,
-			     uint64_t *digits, int *exponent)
+				    uint64_t *digits, int *exponent)
 {
 	/* c 2^q, its lower and upper bounds, times 4 */
 	uint64_t cb = c << 2, cbr = cb + 2, cbl = regular ? cb - 2 : cb - 1;

@@ -425,9 +425,9 @@ static void chosen_row(row_text *row, const nt_event_record *r,
 static int write_row(void *ctx, const nt_event_record *r, nt_err *err)
 {
 	nt_output *out = ctx;
-	/* (every record a flight hands on was found finite as it was made,
-	 * sim_record: not tested again here) */
-	/* at most 48 numbers of 24 bytes and two cells of 256: ROW_MAX */
+	/* every record a flight hands on was found finite as it was made
+	 * (sim_record), so it is not tested again here; at most 48 numbers
+	 * of 24 bytes and two cells of 256 fit ROW_MAX */
 	row_text row;
 	row.n = 0;
 	if (out->settings->nesc_columns)
