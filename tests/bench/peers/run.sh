@@ -339,4 +339,7 @@ if [ "$quick" = 1 ]; then
 else
 	python3 tests/bench/peers/report.py "$out"
 fi
-echo "run.sh: done; results in $root/$out" >&2
+case $out in
+/*) echo "run.sh: done; results in $out" >&2 ;;
+*) echo "run.sh: done; results in $root/$out" >&2 ;;
+esac
