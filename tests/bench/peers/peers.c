@@ -406,6 +406,8 @@ static int pair(int argc, char **argv)
 	    pn_build(&ctx, &model, argv[6], argc - 7, argv + 7, &err)) {
 		fprintf(stderr, "peers --pair: %s\n",
 			!c ? "no such corner" : !me ? "no such method" : err.msg);
+		nutate_model_free(model);
+		nutate_context_free(ctx);
 		return 2;
 	}
 	double p = sweep_value(me, atof(argv[5])), cpu;
