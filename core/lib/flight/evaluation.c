@@ -222,27 +222,24 @@ int sim_canonical_rhs(void *ctx, double t, const double *y, double *dydt)
 static int split_rates(void *ctx, double t, const double *y, double *b)
 {
 	sim *s = ctx;
-	nt_canonical c;
+	nt_canonical c_room, *c = &c_room;
 	nt_environment env;
-	nt_body body;
-	double moment[3], iw[3];
+	nt_body body_room, *body = &body_room;
+	double moment[3], iw[3], *no_keep = NULL;
 	if (sim_stopped(s))
 		return NT_STOPPED;
 	s->res->rhs_evaluations++;
 	/* y is a step's start (tested) or what a kick gave: not tested
 	 * here, as a stage's state is not (see sim_rhs), but its canonical
 	 * state is, and the rest of it with the step's end */
-	int rc = 0;
-	if (sim_in_view(s, t, y))
-		c = s->c_here;
-	else
-		rc = canonical_of(s, t, y, &c, &body, NULL);
+	int rc = evaluation_canonical(s, t, y, &c, &body, &no_keep);
 	if (rc == 0) /* the loads alone: the kicks need no rates */
-		rc = nt_loads_eval(&s->ph, t, &c, sim_body(s, &body), moment,
+		rc = nt_loads_eval(&s->ph, t, c, sim_body(s, body), moment,
 				   iw, &env, &s->err);
 	if (rc)
 		return rc;
-	double mass = sim_body_varies(s) ? body.v.mass : s->m->settings.vehicle.mass;
+	double mass = sim_body_varies(s) ? body->v.mass
+					  : s->m->settings.vehicle.mass;
 	nt_mat_t_vec(NT_CMAT(env.T), env.aero.force, b);
 	nt_mat_t_vec(NT_CMAT(env.T), moment, b + 3);
 	for (int i = 0; i < 3; i++)
