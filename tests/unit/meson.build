@@ -61,3 +61,13 @@ if have_cxx_plugin
       install: false),
     suite: 'unit')
 endif
+
+# The same numbers through numtext.c's portable path, as a machine without
+# SSE2 builds it (the x86-64 build writes the digits in vector lanes).
+test('numtext-portable', executable('test_numtext_portable',
+    'test_numtext.c', '../../core/lib/base/numtext.c', pow10_table_h,
+    c_args: '-U__SSE2__',
+    include_directories: [nutate_inc, include_directories('../../core/lib/base')],
+    dependencies: [cmocka_dep, m_dep],
+    install: false),
+  suite: 'unit')

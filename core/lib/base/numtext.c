@@ -12,6 +12,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 #include "nutate/nutate.h"
 #include "numtext.h"
@@ -410,15 +413,49 @@ static int significant(double x, int P, uint64_t *digits, int *X)
 	return -1;
 }
 
+/* The 16 digits of v < 10^16 at s, leading zeros included.  With SSE2
+ * (every x86-64) both runs of eight go through the lanes of one 128-bit
+ * register at once, as put8 takes one run through a 64-bit word: each
+ * 64-bit lane divided by 10^4 into two 32-bit lanes, each of those by
+ * 100 into 16-bit lanes, each of those by 10 into bytes (the reciprocals
+ * 3518437209 / 2^45, 5243 / 2^19 and 6554 / 2^16 are exact below 10^8,
+ * 10^4 and 100; every run of eight was checked in both lanes against
+ * printf when this was written).  Half the instructions of two put8. */
+static inline void put16(char *s, uint64_t v)
+{
+	uint64_t high = v / 100000000;
+	uint64_t low = v - high * 100000000;
+#ifdef __SSE2__
+	__m128i x = _mm_set_epi64x((long long)low, (long long)high);
+	__m128i q = _mm_srli_epi64(
+		_mm_mul_epu32(x, _mm_set1_epi64x(3518437209)), 45);
+	__m128i r = _mm_sub_epi32(x, _mm_mul_epu32(q, _mm_set1_epi64x(10000)));
+	__m128i y = _mm_or_si128(q, _mm_slli_epi64(r, 32)); /* < 10^4 */
+	__m128i h = _mm_srli_epi16(_mm_mulhi_epu16(y, _mm_set1_epi32(5243)), 3);
+	__m128i z = _mm_or_si128(
+		h, _mm_slli_epi32(
+			   _mm_sub_epi16(y, _mm_mullo_epi16(h, _mm_set1_epi32(100))),
+			   16)); /* < 100 */
+	__m128i t = _mm_mulhi_epu16(z, _mm_set1_epi16(6554));
+	__m128i d = _mm_or_si128(
+		t, _mm_slli_epi16(
+			   _mm_sub_epi16(z, _mm_mullo_epi16(t, _mm_set1_epi16(10))),
+			   8));
+	_mm_storeu_si128((__m128i *)(void *)s,
+			 _mm_add_epi8(d, _mm_set1_epi8('0')));
+#else
+	put8(s, (uint32_t)high);
+	put8(s + 8, (uint32_t)low);
+#endif
+}
+
 /* The 17 digits of f < 10^17 at s, leading zeros included: the first
- * alone, then two runs of eight. */
+ * alone, then sixteen. */
 static inline void put17(char *s, uint64_t f)
 {
-	uint64_t high = f / 100000000; /* the first nine */
-	uint32_t first = (uint32_t)(high / 100000000);
+	uint64_t first = f / 10000000000000000ull;
 	s[0] = (char)('0' + first);
-	put8(s + 1, (uint32_t)(high - (uint64_t)first * 100000000));
-	put8(s + 9, (uint32_t)(f - high * 100000000));
+	put16(s + 1, f - first * 10000000000000000ull);
 }
 
 /* Writes c (count <= 17 digits, no trailing zero; the first of decimal
