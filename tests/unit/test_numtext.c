@@ -248,13 +248,14 @@ static int fewer_digits_read_back(double x, int count)
 
 /* Every power of two, normal and subnormal (where the spacing of the
  * doubles halves below it, and the interval that reads back is lopsided):
- * reads back, and no text of one digit fewer does. */
+ * reads back, no text of one digit fewer does, and of its digits it is
+ * the nearest (printf's, ties to even) whenever that one reads back. */
 static void shortest_at_powers_of_two(void **state)
 {
 	(void)state;
 	for (int e = -1074; e <= 1023; e++) {
 		double x = ldexp(1.0, e);
-		char got[64], dg[32];
+		char got[64], dg[32], e_text[64], de[32];
 		nutate_format_shortest(got, sizeof got, x);
 		if (strtod(got, NULL) != x)
 			fail_msg("shortest of 2^%d is '%s': does not read back",
@@ -263,6 +264,11 @@ static void shortest_at_powers_of_two(void **state)
 		if (count > 1 && fewer_digits_read_back(x, count - 1))
 			fail_msg("shortest of 2^%d is '%s': %d digits read back",
 				 e, got, count - 1);
+		snprintf(e_text, sizeof e_text, "%.*e", count - 1, x);
+		digits_of(e_text, de);
+		if (strtod(e_text, NULL) == x && strcmp(dg, de) != 0)
+			fail_msg("shortest of 2^%d is '%s', but the nearest '%s' "
+				 "reads back", e, got, e_text);
 	}
 }
 

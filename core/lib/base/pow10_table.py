@@ -2,19 +2,23 @@
 """pow10_table.py OUT.h - the powers of ten that shortest.h multiplies by,
 computed here with Python's exact integers (never typed in by hand).
 
-For each decimal exponent k from K_MIN to K_MAX (those the doubles need):
-10^-k = beta 2^r with 2^125 <= beta < 2^126, and g = floor(beta) + 1, just
-above beta, so that a product by g never falls below the exact one.  Each
-g as its high part (g >> 63) and its low 63 bits.
+For each decimal exponent k the doubles need (from the formulas below,
+over every binary exponent of a double): 10^k as a 128-bit integer phi
+with its highest bit set, rounded up, phi = ceil(10^k 2^(127 -
+floor(log2 10^k))), so that a product by phi never falls below the
+exact one.  Each phi as its high and low 64 bits.
 
 The formulas shortest.h uses for floor(log10(2^q)), floor(log10(3/4 2^q))
 and floor(log2(10^e)) are checked here against exact comparisons over the
-whole range of a double's exponents: a wrong constant fails the build.
+whole range they are used on: a wrong constant fails the build.  So are
+the shifts the method makes: every scaled significand fits 64 bits.
 """
 import sys
+from fractions import Fraction
+from math import ceil, floor
 
-K_MIN, K_MAX = -324, 292
 Q_MIN, Q_MAX = -1074, 971  # the binary exponents of c 2^q, c < 2^53
+KAPPA = 2  # the scaled interval is 10^KAPPA to 10^(KAPPA + 1) units wide
 
 
 def log10_pow2(q):
@@ -41,40 +45,92 @@ def exact_floor_log(num, den, base):
     return k
 
 
+def exponents():
+    """(q, k, beta, power_of_two) for every binary exponent q of a
+    double: k scales its rounding interval by 10^k, and beta lines its
+    significand up with phi_k; once for the regular interval and (q above
+    the subnormals' exponent) once for the power of two 2^52 2^q."""
+    for q in range(Q_MIN, Q_MAX + 1):
+        k = KAPPA - log10_pow2(q)
+        yield q, k, q + log2_pow10(k), False
+        if q > Q_MIN:
+            k = -log10_three_quarters_pow2(q)
+            yield q, k, q + log2_pow10(k), True
+
+
 def check_formulas():
     for q in range(Q_MIN, Q_MAX + 1):
         n, d = (2**q, 1) if q >= 0 else (1, 2**-q)
         assert log10_pow2(q) == exact_floor_log(n, d, 10), q
         assert log10_three_quarters_pow2(q) == \
             exact_floor_log(3 * n, 4 * d, 10), q
-    for e in range(-K_MAX, -K_MIN + 1):
+    ks = [k for _, k, _, _ in exponents()]
+    for e in range(min(ks), max(ks) + 1):
         n, d = (10**e, 1) if e >= 0 else (1, 10**-e)
         assert log2_pow10(e) == exact_floor_log(n, d, 2), e
+    for q, k, beta, power_of_two in exponents():
+        if power_of_two:  # the endpoints are phi's high part shifted
+            assert 0 <= beta and 11 - beta > 0 and 10 - beta > 0, q
+        else:  # (2c + 1) 2^beta, c < 2^53, fits 64 bits
+            assert 0 < beta and (2**54 - 1) << beta < 2**64, q
+    return min(ks), max(ks)
 
 
-def g_of(k):
-    if k <= 0:
-        p = 10**-k
-        r = p.bit_length() - 126
-        beta = p >> r if r >= 0 else p << -r
+def phi_of(k):
+    if k >= 0:
+        p = 10**k
+        s = 128 - p.bit_length()  # floor(log2 10^k) = bit_length - 1
+        phi = p << s if s >= 0 else -(-p >> -s)
     else:
-        d = 10**k
-        beta = (1 << (125 + d.bit_length())) // d
-    assert 1 << 125 <= beta < 1 << 126, k
-    return beta + 1
+        d = 10**-k  # floor(log2 10^k) = -bit_length(d): d is no power of 2
+        phi = -(-(1 << (127 + d.bit_length())) // d)
+    assert 1 << 127 <= phi < 1 << 128, k
+    return phi
+
+
+def check_powers_of_two():
+    """shortest.h's shortest_power_of_two takes the ends of a power of
+    two's interval, and x itself, from phi's high part by shifts and
+    corrects them by rules of q; here each against exact fractions, for
+    every normal power of two."""
+    for q, k, beta, power_of_two in exponents():
+        if not power_of_two:
+            continue
+        high = phi_of(k) >> 64
+        scale = Fraction(2)**q * Fraction(10)**k
+        lower_end = (2**52 - Fraction(1, 4)) * scale  # inside: c is even
+        upper_end = (2**52 + Fraction(1, 2)) * scale
+        x = 2**52 * scale
+        lower = (high - (high >> 54)) >> (11 - beta)
+        if q < 2 or q > 3:
+            lower += 1
+        assert lower == ceil(lower_end), q
+        assert (high + (high >> 53)) >> (11 - beta) == floor(upper_end), q
+        nearest = round(x)  # Python rounds halves to even, as wanted
+        if nearest < lower:
+            nearest += 1
+        y = ((high >> (10 - beta)) + 1) // 2
+        if q == -77 and y & 1:
+            y -= 1
+        elif y < lower:
+            y += 1
+        assert y == nearest, q
 
 
 def main(out):
-    check_formulas()
+    k_min, k_max = check_formulas()
+    check_powers_of_two()
     rows = []
-    for k in range(K_MIN, K_MAX + 1):
-        g = g_of(k)
-        rows.append("\t{ %dull, %dull }" % (g >> 63, g & (2**63 - 1)))
+    for k in range(k_min, k_max + 1):
+        phi = phi_of(k)
+        rows.append("\t{ %#018xull, %#018xull }"
+                    % (phi >> 64, phi & (2**64 - 1)))
     with open(out, "w") as f:
         f.write("/* generated by pow10_table.py: do not edit */\n")
-        f.write("#define POW10_K_MIN (%d)\n" % K_MIN)
-        f.write("static const uint64_t pow10_scaled[%d][2] = {\n"
-                % (K_MAX - K_MIN + 1))
+        f.write("#define POW10_K_MIN (%d)\n" % k_min)
+        f.write("#define POW10_K_MAX (%d)\n" % k_max)
+        f.write("static const uint64_t pow10_phi[%d][2] = {\n"
+                % (k_max - k_min + 1))
         f.write(",\n".join(rows) + "\n};\n")
 
 

@@ -1,18 +1,20 @@
-/* shortest.h - the shortest digits of a double by Giulietti's method
- * ("The Schubfach way to render doubles", 2020).  x = c 2^q reads back
- * from every decimal inside its rounding interval R, the halfway points
- * to its neighbours (themselves inside when c is even: strtod rounds ties
- * to even).  Scaled by 10^-k, for the k that makes R between 1 and 10
- * units wide, x and the two ends of R become 64-bit integers by one 64 x
- * 128-bit product each with a table of 126-bit powers of ten
- * (pow10_table.py, at build time), rounded to odd so that whether an end
- * is reached exactly survives the rounding.  Then R holds at most one
- * multiple of ten: when it does, that decimal has the fewest digits;
- * otherwise the digits are those of the scaled x or the integer above,
- * whichever R holds, or the nearer when it holds both (ties to even).
- * Unlike Adams's method (Ryu), no loop drops digits one by one.
- * Internal to the library, and inline: numtext.c's writer (the only
- * caller) runs it for every number of a trajectory row. */
+/* shortest.h - the shortest digits of a double by Jeon's method
+ * ("Dragonbox: A New Floating-Point Binary-to-Decimal Conversion
+ * Algorithm", 2020).  x = c 2^q reads back from every decimal inside its
+ * rounding interval, the halfway points to its neighbours (themselves
+ * inside when c is even: strtod rounds ties to even).  Scaled by 10^k, for
+ * the k that makes the interval 100 to 1000 units wide, its upper end
+ * becomes an integer by one 64 x 128-bit product with a table of 128-bit
+ * powers of ten (pow10_table.py, at build time), and the interval's
+ * width by a shift of the table's entry.  A multiple of 1000 units inside
+ * the interval (at most one fits) has the fewest digits; otherwise the
+ * multiple of 100 nearest x, of which the interval holds at least one.
+ * Only where the integer parts cannot tell (an end exactly reached, a tie)
+ * does a second product settle it, on about one number in a hundred,
+ * where Giulietti's method (Schubfach), used here before, made three
+ * products every time.  Internal to the library, and inline: numtext.c's
+ * writer (the only caller) runs it for every number of a trajectory
+ * row. */
 #ifndef NUTATE_SHORTEST_H
 #define NUTATE_SHORTEST_H
 
@@ -41,55 +43,114 @@ static inline int log2_pow10(int e)
 	return (int)(((int64_t)e * 1741647) >> 19);
 }
 
-/* cp g 2^-127 rounded to odd (the floor, with its lowest bit set when
- * anything was cut off), g = g1 2^63 + g0 the table's entry (g[0] = g1,
- * g[1] = g0).  Enough of the product survives for every comparison made
- * with it (the paper's section 9). */
-static inline uint64_t round_to_odd(const uint64_t g[2], uint64_t cp)
+enum { KAPPA = 2 }; /* the scaled interval: 10^KAPPA to 10^(KAPPA+1) wide */
+
+/* The table's phi = 10^k 2^(127 - floor(log2 10^k)), rounded up: its high
+ * and low 64 bits. */
+static inline const uint64_t *pow10_of(int k)
 {
-	u128 high = (u128)g[0] * cp;
-	uint64_t x1 = (uint64_t)(((u128)g[1] * cp) >> 64);
-	uint64_t z = ((uint64_t)high >> 1) + x1;
-	uint64_t floor = (uint64_t)(high >> 64) + (z >> 63);
-	return floor | (((z & INT64_MAX) + INT64_MAX) >> 63);
+	return pow10_phi[k - POW10_K_MIN];
 }
 
-/* The decimal of x = c 2^q (0 < c < 2^53) with the fewest digits in its
- * rounding interval: digits 10^exponent, trailing zeros left in. */
-static inline void shortest_decimal(uint64_t c, int q, int regular,
-				    uint64_t *digits, int *exponent)
+/* floor(u phi 2^-128), and whether bits 64 to 127 of u phi are all zero
+ * (which, with phi rounded up, is when u phi 2^-128 is an integer). */
+static inline uint64_t scaled_floor(const uint64_t phi[2], uint64_t u,
+				    int *integer)
 {
-	/* c 2^q, its lower and upper bounds, times 4 */
-	uint64_t cb = c << 2, cbr = cb + 2, cbl = regular ? cb - 2 : cb - 1;
-	uint64_t open = c & 1; /* an odd c: the bounds read as its neighbours */
-	/* at a power of two the gap below is half the gap above, and 3/4 of
-	 * it sets the scale */
-	int k = regular ? nt_log10_pow2(q) : log10_three_quarters_pow2(q);
-	int h = q + log2_pow10(-k) + 2;
-	const uint64_t *g = pow10_scaled[k - POW10_K_MIN];
-	uint64_t vb = round_to_odd(g, cb << h);
-	uint64_t vbl = round_to_odd(g, cbl << h);
-	uint64_t vbr = round_to_odd(g, cbr << h);
-	uint64_t s = vb >> 2; /* x scaled, floored */
-	*exponent = k;
-	if (s >= 10) { /* the multiples of ten either side of x */
-		uint64_t sp10 = s / 10 * 10, tp10 = sp10 + 10;
-		int u_in = vbl + open <= sp10 << 2;
-		int w_in = (tp10 << 2) + open <= vbr;
-		if (u_in != w_in) {
-			*digits = u_in ? sp10 : tp10;
+	u128 upper = (u128)u * phi[0] + (uint64_t)(((u128)u * phi[1]) >> 64);
+	*integer = (uint64_t)upper == 0;
+	return (uint64_t)(upper >> 64);
+}
+
+/* Of u 2^beta phi 2^-128: the parity of its floor, and whether it is an
+ * integer (the 64 bits below the unit all zero), from the low 128 bits
+ * of u phi. */
+static inline int scaled_parity(const uint64_t phi[2], uint64_t u, int beta,
+				int *integer)
+{
+	u128 low = (u128)u * phi[1];
+	uint64_t mid = u * phi[0] + (uint64_t)(low >> 64);
+	*integer = ((mid << beta) | ((uint64_t)low >> (64 - beta))) == 0;
+	return (int)(mid >> (64 - beta) & 1);
+}
+
+/* The decimal of x = c 2^q (0 < c < 2^53, not a power of two above the
+ * subnormals) with the fewest digits in its rounding interval, and of
+ * those the nearest x (ties to even): digits 10^exponent. */
+static inline void shortest_regular(uint64_t c, int q, uint64_t *digits,
+				    int *exponent)
+{
+	int k = KAPPA - nt_log10_pow2(q);
+	int beta = q + log2_pow10(k); /* 6 to 9: pow10_table.py checks */
+	const uint64_t *phi = pow10_of(k);
+	/* the interval's width, 2^q 10^k, and its upper end, floored */
+	uint32_t width = (uint32_t)(phi[0] >> (63 - beta));
+	int upper_integer, closed = (c & 1) == 0; /* even c: ends inside */
+	uint64_t upper = scaled_floor(phi, (2 * c + 1) << beta, &upper_integer);
+	uint64_t s = upper / 1000;
+	uint32_t r = (uint32_t)(upper - s * 1000); /* upper less 1000 s */
+	*exponent = KAPPA + 1 - k;
+	if (r < width) { /* 1000 s is inside, unless it is an open end */
+		if (r != 0 || !upper_integer || closed) {
+			*digits = s;
+			return;
+		}
+		s--; /* 1000 s is the upper end: none is inside */
+		r = 1000;
+	} else if (r == width) { /* 1000 s at or just above the lower end */
+		int lower_integer;
+		int odd = scaled_parity(phi, 2 * c - 1, beta, &lower_integer);
+		if (odd || (lower_integer && closed)) {
+			*digits = s;
 			return;
 		}
 	}
-	uint64_t t = s + 1;
-	int u_in = vbl + open <= s << 2, w_in = (t << 2) + open <= vbr;
-	if (u_in != w_in) {
-		*digits = u_in ? s : t;
+	/* the multiple of 100 units nearest x = upper - width / 2 */
+	uint32_t d = r + 50 - width / 2;
+	uint32_t t = d / 100;
+	uint64_t y = s * 10 + t;
+	*exponent = KAPPA - k;
+	if (d == t * 100) {
+		/* x is about halfway between 100 (y - 1) and 100 y units: the
+		 * floored parts put x's floor at 1000 s + d - 50, the exact
+		 * floor is that or one less (then x is below halfway), and
+		 * exactly halfway goes to the even one */
+		int x_integer;
+		int odd = scaled_parity(phi, 2 * c, beta, &x_integer);
+		if (odd != (int)(d & 1) || ((y & 1) && x_integer))
+			y--;
+	}
+	*digits = y;
+}
+
+/* The same for x = 2^52 2^q (a normal power of two, q > -1074): the gap
+ * below it is half the gap above, so its interval (2^52 - 1/4) 2^q to
+ * (2^52 + 1/2) 2^q is scaled to between 1 and 10 units; both ends come
+ * from the table's high part by shifts.  The corrections (which ends are
+ * integers, the one tie) are checked for every q by pow10_table.py. */
+static inline void shortest_power_of_two(int q, uint64_t *digits,
+					 int *exponent)
+{
+	int k = -log10_three_quarters_pow2(q);
+	int beta = q + log2_pow10(k); /* 0 to 3 */
+	uint64_t high = pow10_of(k)[0];
+	uint64_t lower = (high - (high >> 54)) >> (11 - beta);
+	uint64_t upper = (high + (high >> 53)) >> (11 - beta);
+	if (q < 2 || q > 3)
+		lower++; /* the lower end is no integer: the one above it */
+	uint64_t s = upper / 10;
+	if (lower <= s * 10) {
+		*digits = s;
+		*exponent = 1 - k;
 		return;
 	}
-	/* both: the nearer; cmp is 4x - 2(s + t) = 4(x - (s + 1/2)) */
-	int64_t cmp = (int64_t)(vb - ((s + t) << 1));
-	*digits = cmp < 0 || (cmp == 0 && (s & 1) == 0) ? s : t;
+	uint64_t y = ((high >> (10 - beta)) + 1) / 2; /* x, rounded up */
+	if (q == -77 && (y & 1))
+		y--; /* x is halfway: to even */
+	else if (y < lower)
+		y++;
+	*digits = y;
+	*exponent = -k;
 }
 
 /* x > 0 finite as digits 10^exponent, digits with the fewest decimal
@@ -108,8 +169,10 @@ static inline void nt_shortest_digits(double x, uint64_t *digits,
 	int e = 0;
 	if (q < 0 && q > -53 && (c & ((UINT64_C(1) << -q) - 1)) == 0)
 		d = c >> -q; /* an integer below 2^53: its own digits */
+	else if (fraction == 0 && biased > 1)
+		shortest_power_of_two(q, &d, &e);
 	else
-		shortest_decimal(c, q, fraction != 0 || biased <= 1, &d, &e);
+		shortest_regular(c, q, &d, &e);
 	while (d % 10 == 0) { /* d > 0, as x is */
 		d /= 10;
 		e++;
