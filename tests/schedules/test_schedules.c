@@ -331,6 +331,36 @@ static void test_bad_bands_refused(void **state)
 		       "band = below quart 1/8 s", "quart");
 }
 
+/* A step that ends within the event tolerance above a band edge reaches
+ * it there: the event is that step's end, not a located crossing in the
+ * next step.  At 1/16 s the steep dive falls about 725 ft a step, so
+ * with a tolerance of 1000 ft some step ends inside it; the shortcut
+ * that skips the altitude guards far from their thresholds must not
+ * skip that one. */
+static void test_edge_reached_within_tolerance(void **state)
+{
+	(void)state;
+	const double edge_ft = 300000, tol_ft = 1000;
+	char bands[512];
+	snprintf(bands, sizeof bands, "%s[policy]\nplugin = altitude-bands\n"
+		 "band = 300000 ft q1 1/16 s\nband = below q2 1/16 s\n",
+		 two_quaternions);
+	const char *ov[] = { "simulation.event_tolerance=1000 ft", NULL };
+	flight f;
+	assert_int_equal(fly_corner(&f, "steep-low", bands, ov, 1), 0);
+	const nt_event_record *e = flight_event(&f, "band-300000ft");
+	assert_non_null(e);
+	double alt_ft = e->env.altitude / FT, steps = e->t * 16;
+	if (!(alt_ft >= edge_ft && alt_ft <= edge_ft + tol_ft))
+		fail_msg("edge taken at %.3f ft", alt_ft);
+	if (fabs(steps - round(steps)) > 1e-9)
+		fail_msg("edge taken at t = %.9f s, inside a step", e->t);
+	/* and at the first step's end within the tolerance */
+	for (size_t i = 0; i < f.n_rows && f.rows[i].t < e->t; i++)
+		assert_true(f.rows[i].env.altitude / FT > edge_ft + tol_ft);
+	flight_free(&f);
+}
+
 /* The nutate program writes each band edge into summary.ini. */
 static void test_summary_has_edges(void **state)
 {
@@ -382,6 +412,7 @@ int main(void)
 		cmocka_unit_test(test_time_and_qbar_switches),
 		cmocka_unit_test(test_adaptive_bounds),
 		cmocka_unit_test(test_bad_bands_refused),
+		cmocka_unit_test(test_edge_reached_within_tolerance),
 		cmocka_unit_test(test_summary_has_edges),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);

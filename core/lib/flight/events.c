@@ -219,7 +219,37 @@ int sim_side_of(double g)
 	return g >= 0 ? 1 : -1;
 }
 
-/* Which guards the step of h into y_new crosses (or reaches). */
+/* The altitudes between which every guard on the altitude stays on its
+ * side and outside its tolerance, so that a step's end inside them
+ * crosses or reaches none (sim.h: altitude_low, altitude_high): above
+ * the highest threshold below (plus its tolerance), below the lowest
+ * above.  The margin of 1e-9 of the threshold keeps the shortcut on the
+ * safe side of the exact test's rounding (crossings), which the few
+ * steps ending in it, or outside, still make; an unknown side (0)
+ * leaves no window at all. */
+static void altitude_window(sim *s)
+{
+	double low = -INFINITY, high = INFINITY;
+	for (int o = 0; o < ALL_OWNERS; o++)
+		for (size_t i = 0; i < s->n_guards[o]; i++) {
+			const nt_guard *g = &s->guards[o][i];
+			if (g->quantity != NT_Q_ALTITUDE)
+				continue;
+			double a = g->threshold;
+			double reach = sim_tolerance(s, g) + 1e-9 * (fabs(a) + 1);
+			if (s->side[o][i] > 0)
+				low = fmax(low, a + reach);
+			else if (s->side[o][i] < 0)
+				high = fmin(high, a - reach);
+			else
+				low = INFINITY;
+		}
+	s->altitude_low = low;
+	s->altitude_high = high;
+}
+
+/* Which guards the step of h into y_new crosses (or reaches); those on
+ * the altitude only when it left their window (altitude_window). */
 static int crossings(sim *s, double h, const nt_canonical *c_new,
 		     int crossed[ALL_OWNERS][MAX_GUARDS], int *any,
 		     nt_environment *env)
@@ -228,12 +258,18 @@ static int crossings(sim *s, double h, const nt_canonical *c_new,
 				       env, &s->err);
 	env->heat_load = sim_heat_load(s, s->y_new);
 	*any = 0;
+	int inside = env->altitude > s->altitude_low &&
+		     env->altitude < s->altitude_high;
 	/* the owners with guards only (most have none), in owner order */
 	for (unsigned m = s->guard_owners; rc == 0 && m; m &= m - 1) {
 		int o = __builtin_ctz(m);
 		for (size_t i = 0; rc == 0 && i < s->n_guards[o]; i++) {
 			const nt_guard *g = &s->guards[o][i];
 			double v = 0;
+			if (inside && g->quantity == NT_Q_ALTITUDE) {
+				crossed[o][i] = 0;
+				continue;
+			}
 			rc = guard_value(s, g, s->t + h, env, &v);
 			crossed[o][i] = rc == 0 && (sim_side_of(v) != s->side[o][i] ||
 						    fabs(v) <= sim_tolerance(s, g));
@@ -351,6 +387,7 @@ int sim_take_events(sim *s, int crossed[ALL_OWNERS][MAX_GUARDS],
 			if (rc == 0)
 				rc = sim_emit_row(s, &ev);
 		}
+	altitude_window(s);
 	return rc;
 }
 
@@ -366,6 +403,7 @@ int sim_initial_sides(sim *s, const nt_canonical *c)
 			rc = guard_value(s, &s->guards[o][i], 0, &env, &v);
 			s->side[o][i] = sim_side_of(v);
 		}
+	altitude_window(s);
 	if (rc == 0 && s->side[OWNER_CORE][0] < 0)
 		rc = nt_err_set(&s->err, "the initial altitude %.3f m is below "
 				"the stop altitude", env.altitude);

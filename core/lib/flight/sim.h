@@ -91,6 +91,10 @@ typedef struct sim {
 	double dydt[MAX_DIM];
 	/* The side of each guard (+1: at or above its threshold). */
 	int side[ALL_OWNERS][MAX_GUARDS];
+	/* While the altitude stays strictly between these (m), no guard on
+	 * the altitude is crossed or reached: a step's end compares them
+	 * alone (see altitude_window in events.c). */
+	double altitude_low, altitude_high;
 	/* The canonical image of the current state, when known (have_view):
 	 * a step's end computes it for its checks and guards (the last trial
 	 * of a located event, for a step it shortened), and whatever maps
