@@ -25,8 +25,11 @@
  *                                        bands), CSV on stdout
  *        monolithic CORNER FORM STEP     one flight, one CSV row (for
  *                                        callgrind: --toggle-collect=mono_fly)
- *        monolithic CORNER strang bands  the strang flight, one CSV row
- *                                        (--toggle-collect=mono_strang_fly)
+ *        monolithic CORNER strang bands [FACTOR]
+ *                                        the strang flight, one CSV row
+ *                                        (--toggle-collect=mono_strang_fly),
+ *                                        every band's step times FACTOR
+ *                                        (default 1)
  * FORM is quaternion or angular-momentum; STEP in seconds. */
 #include "common.h"
 #include "torque_free.h"
@@ -230,22 +233,22 @@ static void ps_step_fn(void *ctx, const double *y, double h, double *out)
 	ps_step(ctx, y, h, out);
 }
 
-/* The whole strang flight: one loop.  method: the tf_body. */
+/* The whole strang flight: one loop.  method: the tf_body; every band's
+ * step times scale. */
 __attribute__((noinline)) static int mono_strang_fly(const void *method,
-						     double h_unused, pm_ctx *m,
+						     double scale, pm_ctx *m,
 						     const pm_corner *c,
 						     pk_result *r)
 {
 	double y[PM_DIM], yn[PM_DIM], b[6], t = 0;
 	int band = 0;
 	ps_ctx x = { m, method, b, { 0 } };
-	(void)h_unused;
 	pm_initial(m, c, y);
 	ps_rates(m, y, b);
 	for (;;) {
 		if (t >= PM_TMAX)
 			return pk_fail(r, "no impact before max_time", t);
-		double hs = fmin(ps_step_of[band], PM_TMAX - t);
+		double hs = fmin(ps_step_of[band] * scale, PM_TMAX - t);
 		ps_step(&x, y, hs, yn);
 		if (!pk_finite(yn, PM_DIM))
 			return pk_fail(r, "non-finite state", t);
@@ -291,14 +294,16 @@ int main(int argc, char **argv)
 	double J[3][3] = { { pm_inertia[0], 0, 0 }, { 0, pm_inertia[1], 0 },
 			   { 0, 0, pm_inertia[2] } };
 	tf_body_init((const double(*)[3])J, &bd);
-	if (argc == 4 && strcmp(argv[2], "strang") == 0) {
+	if ((argc == 4 || argc == 5) && strcmp(argv[2], "strang") == 0) {
 		const pm_corner *c = pm_corner_find(argv[1]);
-		if (!c || strcmp(argv[3], "bands") != 0) {
-			fprintf(stderr, "usage: monolithic CORNER strang bands\n");
+		double scale = argc == 5 ? atof(argv[4]) : 1;
+		if (!c || strcmp(argv[3], "bands") != 0 || !(scale > 0)) {
+			fprintf(stderr,
+				"usage: monolithic CORNER strang bands [FACTOR]\n");
 			return 2;
 		}
 		pk_header(stdout);
-		pk_timed(mono_strang_fly, &bd, 0, PM_FRB, c, 0, &r);
+		pk_timed(mono_strang_fly, &bd, scale, PM_FRB, c, 0, &r);
 		pk_row(stdout, c, "plain-c", "strang", PM_FRB, "point", 0, &r);
 		return r.ok ? 0 : 1;
 	}
@@ -328,7 +333,7 @@ int main(int argc, char **argv)
 				pk_row(stdout, &pm_corners[ci], "plain-c", "rk4",
 				       (pm_form)f, "step", pk_step(i), &r);
 			}
-		pk_timed(mono_strang_fly, &bd, 0, PM_FRB, &pm_corners[ci],
+		pk_timed(mono_strang_fly, &bd, 1, PM_FRB, &pm_corners[ci],
 			 PK_BUDGET, &r);
 		pk_row(stdout, &pm_corners[ci], "plain-c", "strang", PM_FRB,
 		       "point", 0, &r);

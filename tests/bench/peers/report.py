@@ -533,6 +533,18 @@ def callgrind_section(results):
                 snames[k], fmt(ir), st, ev, fmt(ps),
                 "1 (baseline)" if k == "mono-strang" else "%.2fx" % (
                     ps / ms_)))
+        if "nutate-strang-16" in per and "mono-strang-16" in per:
+            # the events spread over many steps: a step's own cost
+            m16 = per["mono-strang-16"][3]
+            for k, name in (("nutate-strang-16", "nutate, the flight alone "
+                             "at a sixteenth of every band's step"),
+                            ("mono-strang-16", "monolithic strang loop at "
+                             "a sixteenth (`... strang bands 0.0625`)")):
+                ir, st, ev, ps, pe = per[k]
+                slines.append("| %s | %s | %d | %d | %s | %s |" % (
+                    name, fmt(ir), st, ev, fmt(ps),
+                    "1 (its baseline)" if k == "mono-strang-16" else
+                    "%.2fx" % (ps / m16)))
         strang = ("\n\nThe strang flight of "
                   "`configs/splitting/strang-steep-low.ini` (8 s above "
                   "160,000 ft, 2 s to 100,000 ft, 0.5 s to 50,000 ft, 0.25 s "

@@ -281,8 +281,23 @@ valgrind --tool=callgrind --toggle-collect=mono_strang_fly \
 	--callgrind-out-file="$out/callgrind.mono-strang" \
 	"$mono" steep-low strang bands >"$out/cg-mono-strang.csv" \
 	2>"$out/callgrind-mono-strang.log"
+# the same flight at a sixteenth of every band's step (about 470 steps):
+# the four events spread thin, what a step itself costs either way
+scale_bands configs/splitting/strang-steep-low.ini 0.0625 \
+	>"$out/strang-steep-low-16.ini"
+"$nutate" run "$out/strang-steep-low-16.ini" -o "$out/cg-nutate-strang-16" \
+	-s "output.interval=1000 s" >/dev/null
+NUTATE_PLUGIN_PATH=$build/plugins valgrind --tool=callgrind \
+	--toggle-collect=nt_simulate \
+	--callgrind-out-file="$out/callgrind.nutate-strang-16" \
+	"$build/tests/bench/bench_throughput" "$out/strang-steep-low-16.ini" 1 \
+	>/dev/null 2>"$out/callgrind-nutate-strang-16.log"
+valgrind --tool=callgrind --toggle-collect=mono_strang_fly \
+	--callgrind-out-file="$out/callgrind.mono-strang-16" \
+	"$mono" steep-low strang bands 0.0625 >"$out/cg-mono-strang-16.csv" \
+	2>"$out/callgrind-mono-strang-16.log"
 for k in nutate nutate-quiet mono nutate-am mono-am nutate-strang \
-	nutate-strang-bare mono-strang; do
+	nutate-strang-bare mono-strang nutate-strang-16 mono-strang-16; do
 	callgrind_annotate --auto=no --inclusive=yes "$out/callgrind.$k" \
 		>"$out/annotate-$k-inclusive.txt" 2>/dev/null
 	callgrind_annotate --auto=no "$out/callgrind.$k" \
@@ -309,9 +324,15 @@ done
 			"$out/cg-nutate-strang/summary.ini"),$(awk \
 			'/^rhs_evaluations/ {print $3}' "$out/cg-nutate-strang/summary.ini")"
 	done
-	echo "mono-strang,$(cg_total "$out/callgrind.mono-strang"),$(awk -F, \
-		'NR == 2 {print $9}' "$out/cg-mono-strang.csv"),$(awk -F, \
-		'NR == 2 {print $8}' "$out/cg-mono-strang.csv")"
+	echo "nutate-strang-16,$(cg_total "$out/callgrind.nutate-strang-16"),$(awk \
+		'/^steps/ {print $3}' "$out/cg-nutate-strang-16/summary.ini"),$(awk \
+		'/^rhs_evaluations/ {print $3}' \
+		"$out/cg-nutate-strang-16/summary.ini")"
+	for k in mono-strang mono-strang-16; do
+		echo "$k,$(cg_total "$out/callgrind.$k"),$(awk -F, \
+			'NR == 2 {print $9}' "$out/cg-$k.csv"),$(awk -F, \
+			'NR == 2 {print $8}' "$out/cg-$k.csv")"
+	done
 } >"$out/callgrind.csv"
 
 # ---- the machine --------------------------------------------------------------
