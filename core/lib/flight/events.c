@@ -24,6 +24,7 @@ void sim_guard_tables(sim *s)
 	s->n_guards[OWNER_CORE] = st->end_time > 0 ? 2 : 1;
 	s->guard_needs = 0;
 	s->guard_owners = 0;
+	s->n_others = 0;
 	for (int o = 0; o < ALL_OWNERS; o++) {
 		s->guard_owners |= s->n_guards[o] ? 1u << o : 0;
 		/* unknown (0) until sim_initial_sides: a mass plugin reads its
@@ -31,6 +32,9 @@ void sim_guard_tables(sim *s)
 		memset(s->side[o], 0, s->n_guards[o] * sizeof s->side[o][0]);
 		for (size_t i = 0; i < s->n_guards[o]; i++) {
 			nt_quantity q = s->guards[o][i].quantity;
+			if (q != NT_Q_ALTITUDE)
+				s->others[s->n_others++] = (sim_guard_ref){
+					(unsigned char)o, (unsigned char)i };
 			s->guard_needs |= q == NT_Q_SPEED ? NT_NEED_SPEED
 					: q == NT_Q_DYNAMIC_PRESSURE ||
 							  q == NT_Q_MACH
@@ -248,8 +252,22 @@ static void altitude_window(sim *s)
 	s->altitude_high = high;
 }
 
-/* Which guards the step of h into y_new crosses (or reaches); those on
- * the altitude only when it left their window (altitude_window). */
+/* Whether guard i of owner o is crossed or reached in env at time t:
+ * on the other side of its threshold, or within its tolerance. */
+static inline int test_guard(sim *s, int o, size_t i, double t,
+			     const nt_environment *env, int *crossed)
+{
+	const nt_guard *g = &s->guards[o][i];
+	double v = 0;
+	int rc = guard_value(s, g, t, env, &v);
+	*crossed = rc == 0 && (sim_side_of(v) != s->side[o][i] ||
+			       fabs(v) <= sim_tolerance(s, g));
+	return rc;
+}
+
+/* Which guards the step of h into y_new crosses (or reaches); inside
+ * the altitude window (altitude_window) only those on other quantities,
+ * the rest not crossed. */
 static int crossings(sim *s, double h, const nt_canonical *c_new,
 		     int crossed[ALL_OWNERS][MAX_GUARDS], int *any,
 		     nt_environment *env)
@@ -258,21 +276,25 @@ static int crossings(sim *s, double h, const nt_canonical *c_new,
 				       env, &s->err);
 	env->heat_load = sim_heat_load(s, s->y_new);
 	*any = 0;
-	int inside = env->altitude > s->altitude_low &&
-		     env->altitude < s->altitude_high;
+	if (rc == 0 && env->altitude > s->altitude_low &&
+	    env->altitude < s->altitude_high) {
+		for (size_t k = 0; rc == 0 && k < s->n_others; k++) {
+			int o = s->others[k].owner, i = s->others[k].index;
+			rc = test_guard(s, o, (size_t)i, s->t + h, env,
+					&crossed[o][i]);
+			*any |= crossed[o][i];
+		}
+		for (int o = 0; *any && o < ALL_OWNERS; o++)
+			for (size_t i = 0; i < s->n_guards[o]; i++)
+				if (s->guards[o][i].quantity == NT_Q_ALTITUDE)
+					crossed[o][i] = 0;
+		return rc;
+	}
 	/* the owners with guards only (most have none), in owner order */
 	for (unsigned m = s->guard_owners; rc == 0 && m; m &= m - 1) {
 		int o = __builtin_ctz(m);
 		for (size_t i = 0; rc == 0 && i < s->n_guards[o]; i++) {
-			const nt_guard *g = &s->guards[o][i];
-			double v = 0;
-			if (inside && g->quantity == NT_Q_ALTITUDE) {
-				crossed[o][i] = 0;
-				continue;
-			}
-			rc = guard_value(s, g, s->t + h, env, &v);
-			crossed[o][i] = rc == 0 && (sim_side_of(v) != s->side[o][i] ||
-						    fabs(v) <= sim_tolerance(s, g));
+			rc = test_guard(s, o, i, s->t + h, env, &crossed[o][i]);
 			*any |= crossed[o][i];
 		}
 	}

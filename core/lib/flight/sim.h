@@ -24,6 +24,11 @@
 enum { OWNER_CORE = NT_OWNERS, ALL_OWNERS = NT_OWNERS + 1 };
 enum { CORE_GROUND = 0, CORE_END = 1 };
 
+/* A guard by its owner and its index among the owner's guards. */
+typedef struct sim_guard_ref {
+	unsigned char owner, index;
+} sim_guard_ref;
+
 typedef struct sim {
 	nt_model *m;
 	nt_physics ph;
@@ -95,6 +100,10 @@ typedef struct sim {
 	 * the altitude is crossed or reached: a step's end compares them
 	 * alone (see altitude_window in events.c). */
 	double altitude_low, altitude_high;
+	/* The guards on any other quantity, by owner and index: inside the
+	 * window, the only ones a step's end tests. */
+	sim_guard_ref others[ALL_OWNERS * MAX_GUARDS];
+	size_t n_others;
 	/* The canonical image of the current state, when known (have_view):
 	 * a step's end computes it for its checks and guards (the last trial
 	 * of a located event, for a step it shortened), and whatever maps
