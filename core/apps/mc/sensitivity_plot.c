@@ -110,7 +110,9 @@ int nt_sens_tornado(const nt_sens *s, nutate_error *err)
 		script(g, s, ord);
 		bad = ferror(f) | ferror(g);
 	}
-	bad |= (f && fclose(f) != 0) | (g && fclose(g) != 0);
+	/* both closed, whatever the first gives */
+	int f_failed = f && fclose(f) != 0, g_failed = g && fclose(g) != 0;
+	bad |= f_failed || g_failed;
 	if (bad)
 		nutate_error_set(err, "cannot write '%s' or '%s': %s", dat, gp,
 				 strerror(errno));
