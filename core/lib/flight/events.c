@@ -252,16 +252,22 @@ static void altitude_window(sim *s)
 	s->altitude_high = high;
 }
 
-/* Whether guard i of owner o is crossed or reached in env at time t:
+/* Whether guard g, on side `side`, is crossed or reached at its value v:
  * on the other side of its threshold, or within its tolerance. */
+static inline int crossed_or_reached(const sim *s, const nt_guard *g,
+				     int side, double v)
+{
+	return sim_side_of(v) != side || fabs(v) <= sim_tolerance(s, g);
+}
+
+/* Whether guard i of owner o is crossed or reached in env at time t. */
 static inline int test_guard(sim *s, int o, size_t i, double t,
 			     const nt_environment *env, int *crossed)
 {
 	const nt_guard *g = &s->guards[o][i];
 	double v = 0;
 	int rc = guard_value(s, g, t, env, &v);
-	*crossed = rc == 0 && (sim_side_of(v) != s->side[o][i] ||
-			       fabs(v) <= sim_tolerance(s, g));
+	*crossed = rc == 0 && crossed_or_reached(s, g, s->side[o][i], v);
 	return rc;
 }
 
@@ -382,8 +388,7 @@ int sim_take_events(sim *s, int crossed[ALL_OWNERS][MAX_GUARDS],
 			if (!crossed[o][i] ||
 			    (rc = guard_value(s, g, s->t, env, &v)))
 				continue;
-			if (sim_side_of(v) == s->side[o][i] &&
-			    fabs(v) > sim_tolerance(s, g))
+			if (!crossed_or_reached(s, g, s->side[o][i], v))
 				continue; /* crosses later, in another step */
 			s->side[o][i] = -s->side[o][i];
 			/* the regime changed, and with it the derivative (the
