@@ -11,10 +11,10 @@
  * Usage: nutate_api CONFIG [SECTION.KEY=VALUE]... */
 #include <stdio.h>
 
+#include "common.h" /* PK_BUDGET, the peers' timing rule */
 #include "nutate_model.h"
 
 #define FT 0.3048
-#define BUDGET 0.05 /* s: as the peers' PK_BUDGET */
 
 static void print_row(const nutate_flight *f, double wall, double cpu)
 {
@@ -49,7 +49,7 @@ int main(int argc, char **argv)
 	}
 	nutate_flight f = { 0 };
 	double wall = 0, cpu = 0, spent = 0;
-	for (int i = 0; i == 0 || spent < BUDGET; i++) {
+	for (int i = 0; i == 0 || spent < PK_BUDGET; i++) {
 		nutate_flight_clear(&f);
 		nutate_model_fly(m, NULL, &f, NULL);
 		if (i == 0 || f.wall_time < wall)

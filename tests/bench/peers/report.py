@@ -516,35 +516,33 @@ def callgrind_section(results):
     strang = ""
     if all(k in per for k in ("nutate-strang", "nutate-strang-bare",
                               "mono-strang")):
-        ms_ = per["mono-strang"][3]
-        snames = {
-            "nutate-strang": "nutate run `-s 'output.interval=1000 s'` "
-                             "(a trajectory row at each event)",
-            "nutate-strang-bare": "nutate, the flight alone (`bench_throughput`"
-                                  ", no observer: no rows written)",
-            "mono-strang": "monolithic strang loop (`monolithic steep-low "
-                           "strang bands`)"}
+        # (run, its name, its baseline run, what the baseline reads)
+        srows = [
+            ("nutate-strang", "nutate run `-s 'output.interval=1000 s'` "
+             "(a trajectory row at each event)", "mono-strang",
+             "1 (baseline)"),
+            ("nutate-strang-bare", "nutate, the flight alone "
+             "(`bench_throughput`, no observer: no rows written)",
+             "mono-strang", "1 (baseline)"),
+            ("mono-strang", "monolithic strang loop (`monolithic steep-low "
+             "strang bands`)", "mono-strang", "1 (baseline)")]
+        if "nutate-strang-16" in per and "mono-strang-16" in per:
+            # the events spread over many steps: a step's own cost
+            srows += [
+                ("nutate-strang-16", "nutate, the flight alone at a "
+                 "sixteenth of every band's step", "mono-strang-16",
+                 "1 (its baseline)"),
+                ("mono-strang-16", "monolithic strang loop at a sixteenth "
+                 "(`... strang bands 0.0625`)", "mono-strang-16",
+                 "1 (its baseline)")]
         slines = ["| run | instructions | strang steps | force assemblies | "
                   "instructions per step | per step against the monolithic "
                   "loop |", "|---|---:|---:|---:|---:|---:|"]
-        for k in ("nutate-strang", "nutate-strang-bare", "mono-strang"):
+        for k, name, base, base_text in srows:
             ir, st, ev, ps, pe = per[k]
             slines.append("| %s | %s | %d | %d | %s | %s |" % (
-                snames[k], fmt(ir), st, ev, fmt(ps),
-                "1 (baseline)" if k == "mono-strang" else "%.2fx" % (
-                    ps / ms_)))
-        if "nutate-strang-16" in per and "mono-strang-16" in per:
-            # the events spread over many steps: a step's own cost
-            m16 = per["mono-strang-16"][3]
-            for k, name in (("nutate-strang-16", "nutate, the flight alone "
-                             "at a sixteenth of every band's step"),
-                            ("mono-strang-16", "monolithic strang loop at "
-                             "a sixteenth (`... strang bands 0.0625`)")):
-                ir, st, ev, ps, pe = per[k]
-                slines.append("| %s | %s | %d | %d | %s | %s |" % (
-                    name, fmt(ir), st, ev, fmt(ps),
-                    "1 (its baseline)" if k == "mono-strang-16" else
-                    "%.2fx" % (ps / m16)))
+                name, fmt(ir), st, ev, fmt(ps),
+                base_text if k == base else "%.2fx" % (ps / per[base][3])))
         strang = ("\n\nThe strang flight of "
                   "`configs/splitting/strang-steep-low.ini` (8 s above "
                   "160,000 ft, 2 s to 100,000 ft, 0.5 s to 50,000 ft, 0.25 s "
