@@ -461,9 +461,9 @@ static inline void put17(char *s, uint64_t f)
 /* Writes c (count <= 17 digits, no trailing zero; the first of decimal
  * exponent X) in %g's style: fixed when -4 <= X < limit (<= 17), else
  * d.ddde+XX.  The digits are padded with zeros to 17 in a scratch, always
- * the same three stores; the point and the zeros of an integer come by
- * moves of a fixed size, which may write past the text (every writer here
- * has 48 bytes of room, see deliver).  The length. */
+ * written the same way (put17); the point and the zeros of an integer
+ * come by moves of a fixed size, which may write past the text (every
+ * writer here has 48 bytes of room, see deliver).  The length. */
 static inline __attribute__((always_inline)) int
 g_style(char *s, uint64_t c, int count, int X, int limit)
 {
