@@ -240,6 +240,19 @@ python3 tests/bench/peers/report.py "$out" --winners |
 
 echo "run.sh: callgrind ..." >&2
 cg_total() { awk '/^(summary|totals):/ {print $2; exit}' "$1"; }
+# cg_row RUN DIR: RUN's row of callgrind.csv, its steps and evaluations
+# from the summary.ini of the nutate run in $out/cg-DIR.
+cg_row() {
+	local summary=$out/cg-$2/summary.ini
+	echo "$1,$(cg_total "$out/callgrind.$1"),$(awk '/^steps/ {print $3}' \
+		"$summary"),$(awk '/^rhs_evaluations/ {print $3}' "$summary")"
+}
+# cg_mono_row RUN: the same from the monolithic loop's CSV, $out/cg-RUN.csv.
+cg_mono_row() {
+	local csv=$out/cg-$1.csv
+	echo "$1,$(cg_total "$out/callgrind.$1"),$(awk -F, 'NR == 2 {print $9}' \
+		"$csv"),$(awk -F, 'NR == 2 {print $8}' "$csv")"
+}
 valgrind --tool=callgrind --toggle-collect=nt_simulate \
 	--callgrind-out-file="$out/callgrind.nutate" \
 	"$nutate" run configs/thesis/steep-low.ini -o "$out/cg-nutate" \
@@ -305,34 +318,16 @@ for k in nutate nutate-quiet mono nutate-am mono-am nutate-strang \
 done
 {
 	echo "run,instructions,steps,rhs_evaluations"
-	echo "nutate,$(cg_total "$out/callgrind.nutate"),$(awk '/^steps/ {print $3}' \
-		"$out/cg-nutate/summary.ini"),$(awk '/^rhs_evaluations/ {print $3}' \
-		"$out/cg-nutate/summary.ini")"
-	echo "nutate-quiet,$(cg_total "$out/callgrind.nutate-quiet"),$(awk \
-		'/^steps/ {print $3}' "$out/cg-nutate-quiet/summary.ini"),$(awk \
-		'/^rhs_evaluations/ {print $3}' "$out/cg-nutate-quiet/summary.ini")"
-	echo "mono,$(cg_total "$out/callgrind.mono"),$(awk -F, 'NR == 2 {print $9}' \
-		"$out/cg-mono.csv"),$(awk -F, 'NR == 2 {print $8}' "$out/cg-mono.csv")"
-	echo "nutate-am,$(cg_total "$out/callgrind.nutate-am"),$(awk \
-		'/^steps/ {print $3}' "$out/cg-nutate-am/summary.ini"),$(awk \
-		'/^rhs_evaluations/ {print $3}' "$out/cg-nutate-am/summary.ini")"
-	echo "mono-am,$(cg_total "$out/callgrind.mono-am"),$(awk -F, \
-		'NR == 2 {print $9}' "$out/cg-mono-am.csv"),$(awk -F, \
-		'NR == 2 {print $8}' "$out/cg-mono-am.csv")"
-	for k in nutate-strang nutate-strang-bare; do
-		echo "$k,$(cg_total "$out/callgrind.$k"),$(awk '/^steps/ {print $3}' \
-			"$out/cg-nutate-strang/summary.ini"),$(awk \
-			'/^rhs_evaluations/ {print $3}' "$out/cg-nutate-strang/summary.ini")"
-	done
-	echo "nutate-strang-16,$(cg_total "$out/callgrind.nutate-strang-16"),$(awk \
-		'/^steps/ {print $3}' "$out/cg-nutate-strang-16/summary.ini"),$(awk \
-		'/^rhs_evaluations/ {print $3}' \
-		"$out/cg-nutate-strang-16/summary.ini")"
-	for k in mono-strang mono-strang-16; do
-		echo "$k,$(cg_total "$out/callgrind.$k"),$(awk -F, \
-			'NR == 2 {print $9}' "$out/cg-$k.csv"),$(awk -F, \
-			'NR == 2 {print $8}' "$out/cg-$k.csv")"
-	done
+	cg_row nutate nutate
+	cg_row nutate-quiet nutate-quiet
+	cg_mono_row mono
+	cg_row nutate-am nutate-am
+	cg_mono_row mono-am
+	cg_row nutate-strang nutate-strang
+	cg_row nutate-strang-bare nutate-strang # the same flight's counts
+	cg_row nutate-strang-16 nutate-strang-16
+	cg_mono_row mono-strang
+	cg_mono_row mono-strang-16
 } >"$out/callgrind.csv"
 
 # ---- the machine --------------------------------------------------------------
