@@ -407,6 +407,16 @@ def fmt(x):
     return "{:,}".format(round(x))
 
 
+def flow_per_assembly(results):
+    """What the strang flight's free flows cost against its force
+    assemblies (one of each a step, the events' few more apart), from the
+    flight at a sixteenth of its band steps: inclusive, NaN without it."""
+    inc = annotate(os.path.join(results,
+                                "annotate-nutate-strang-16-inclusive.txt"))
+    flow, rates = inclusive(inc, "free_flow"), inclusive(inc, "split_rates")
+    return flow / rates if rates else math.nan
+
+
 def callgrind_section(results):
     rows = {r["run"]: r for r in read_csv(os.path.join(results, "callgrind.csv"))}
     if not all(k in rows for k in ("nutate", "nutate-quiet", "mono")):
@@ -489,8 +499,9 @@ def callgrind_section(results):
 
     # 2. self costs by area, per step.
     an, am = by_area(selfq), by_area(selfm)
-    keys = sorted(set(an) | set(am), key=lambda k: -(an.get(k, 0) +
-                                                      am.get(k, 0)))
+    # ties by name: a set's order changes from run to run
+    keys = sorted(set(an) | set(am), key=lambda k: (-(an.get(k, 0) +
+                                                       am.get(k, 0)), k))
     alines = ["| self cost in | nutate per step | monolithic per step |",
               "|---|---:|---:|"]
     for k in keys:
@@ -507,7 +518,7 @@ def callgrind_section(results):
     cm = libm_calls(os.path.join(results, "callgrind.mono"))
     clines = ["| math function | nutate calls per evaluation | monolithic "
               "calls per evaluation |", "|---|---:|---:|"]
-    for k in sorted(set(cn) | set(cm), key=lambda k: -cn.get(k, 0)):
+    for k in sorted(set(cn) | set(cm), key=lambda k: (-cn.get(k, 0), k)):
         clines.append("| `%s` | %.2f | %.2f |" % (k, cn.get(k, 0) / ev_n,
                                                   cm.get(k, 0) / ev_m))
     calls = "\n".join(clines)
@@ -573,6 +584,7 @@ def callgrind_section(results):
                     max(1, count_rows(results, "cg-nutate") -
                         count_rows(results, "cg-nutate-quiet")),
         "rows_per_flight": count_rows(results, "cg-nutate"),
+        "flow_per_assembly": flow_per_assembly(results),
         "fly": fly / st_n,
         "areas_n": {k: v / st_n for k, v in an.items()},
         "calls_per_eval": {k: v / ev_n for k, v in cn.items()},
@@ -939,13 +951,16 @@ def section(by_corner, results, pngs):
           "land within 1 ft in a few hundred evaluations the rows are most "
           "of the wall time, which is why nutate needs fewer evaluations "
           "and still takes longer than the best peer, which writes nothing. "
-          "And `strang` counts force assemblies only: its free flow (the "
-          "torque-free rotation and the gravity drift) costs about 0.7 of "
-          "an assembly in instructions (see \"The free flow and the strang "
-          "step\" above), so its evaluation ratio flatters it a little; "
-          "its wall-time ratio does not." % (
+          "And `strang` counts force assemblies only: its free flows (the "
+          "torque-free rotation and the gravity drift) cost %.2f times its "
+          "force assemblies in instructions (the flight at a sixteenth of "
+          "its band steps, one of each a step: `free_flow` against "
+          "`split_rates`, inclusive; see also \"The free flow and the "
+          "strang step\" above), so its evaluation ratio flatters it; its "
+          "wall-time ratio does not." % (
               facts["rows_per_flight"], fmt(facts["row_cost"]),
-              round(facts["row_cost"] / facts["per_eval_n"])))
+              round(facts["row_cost"] / facts["per_eval_n"]),
+              facts["flow_per_assembly"]))
         w("")
     w("Within 0.01 ft:")
     w("")
