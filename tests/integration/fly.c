@@ -43,8 +43,9 @@ int fly(flight *f, const char *config, const char *const *overrides,
 		fprintf(stderr, "load failed: %s\n", err.msg);
 		return -1;
 	}
-	nt_observer obs = { keep_row, f, 0, 0, 0 };
-	int rc = nt_simulate(&m, keep_rows ? &obs : NULL, NULL, &f->res);
+	nt_observer obs = { keep_row, f, 0, keep_rows == FLY_EVERY_STEP, 0 };
+	int rc = nt_simulate(&m, keep_rows != FLY_NO_ROWS ? &obs : NULL, NULL,
+			     &f->res);
 	if (rc)
 		fprintf(stderr, "%s: %s\n", config, f->res.message);
 	nt_model_free(&m);

@@ -18,9 +18,14 @@ typedef struct flight {
 	char load_error[512];
 } flight;
 
+/* What fly() keeps of the trajectory: nothing, the rows of the config's
+ * output interval, or a row at every accepted step. */
+enum { FLY_NO_ROWS, FLY_ROWS, FLY_EVERY_STEP };
+
 /* Fly configs/CONFIG (relative to $NUTATE_SOURCE_ROOT) with NULL-ended
- * overrides "section.key=value".  Returns nt_simulate's status (0 ok),
- * or -1 when the config did not load. */
+ * overrides "section.key=value", keeping the rows keep_rows says.
+ * Returns nt_simulate's status (0 ok), or -1 when the config did not
+ * load. */
 int fly(flight *f, const char *config, const char *const *overrides,
 	int keep_rows);
 void flight_free(flight *f);

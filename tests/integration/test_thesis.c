@@ -333,6 +333,54 @@ static void test_zero_transverse_rate(void **state)
 	assert_false(nan_partial);
 }
 
+/* A trajectory row leaves the flight as it was: the impact bit for bit,
+ * the same steps and evaluations, with a row at every step or none.  The
+ * first evaluation after a row reads the loads the row's record
+ * assembled, so this holds only if those are exactly the evaluation's:
+ * the unmodified equations (the state the canonical one), the
+ * angular-momentum ones (their own map to it), dopri5 (which evaluates
+ * the state after each event), and NESC case 5, a turning sphere with an
+ * altitude-only atmosphere, where a record's geodetic altitude can differ
+ * in its last bit from an evaluation's |P| - radius. */
+static void test_rows_leave_the_flight(void **state)
+{
+	(void)state;
+	static const char *const dopri5[] = {
+		"simulation.integrator=dopri5", "simulation.rtol=1e-8",
+		"simulation.atol=1e-8", NULL
+	};
+	static const struct {
+		const char *config;
+		const char *const *overrides;
+	} cases[] = {
+		{ "thesis/steep-low.ini", NULL },
+		{ "formulations/angular-momentum-steep-low.ini", NULL },
+		{ "thesis/steep-low.ini", dopri5 },
+		{ "nesc/case05.ini", NULL },
+	};
+	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		flight plain, rows;
+		assert_int_equal(fly(&plain, cases[i].config,
+				     cases[i].overrides, FLY_NO_ROWS), 0);
+		assert_int_equal(fly(&rows, cases[i].config,
+				     cases[i].overrides, FLY_EVERY_STEP), 0);
+		const nt_result *a = &plain.res, *b = &rows.res;
+		assert_true(rows.n_rows > b->steps);
+		assert_int_equal(a->impacted, b->impacted);
+		nt_event_record last_a = a->impacted ? a->impact : a->final;
+		nt_event_record last_b = b->impacted ? b->impact : b->final;
+		if (memcmp(&last_a.state, &last_b.state, sizeof last_a.state) ||
+		    last_a.t != last_b.t)
+			fail_msg("%s: with a row at every step the last state "
+				 "differs (t = %.17g s; %.17g s without rows)",
+				 cases[i].config, last_b.t, last_a.t);
+		assert_int_equal(a->steps, b->steps);
+		assert_int_equal(a->rhs_evaluations, b->rhs_evaluations);
+		flight_free(&plain);
+		flight_free(&rows);
+	}
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -343,6 +391,7 @@ int main(void)
 		cmocka_unit_test(test_vertical_dive),
 		cmocka_unit_test(test_vertical_dive_rereferences),
 		cmocka_unit_test(test_zero_transverse_rate),
+		cmocka_unit_test(test_rows_leave_the_flight),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -127,8 +127,9 @@ int sim_to_canonical(sim *s, double t, const double *y, nt_canonical *c,
  * the current state when (t, y) is it (c_here, and keep_here when it
  * was kept; see sim.h: the body is then the vehicle's), else
  * canonical_of into the rooms *c, *b and *keep point to. */
-static int evaluation_canonical(sim *s, double t, const double *y,
-				nt_canonical **c, nt_body **b, double **keep)
+static inline __attribute__((always_inline)) int
+evaluation_canonical(sim *s, double t, const double *y, nt_canonical **c,
+		     nt_body **b, double **keep)
 {
 	if (sim_in_view(s, t, y) && (!*keep || s->have_keep)) {
 		*c = &s->c_here;
@@ -137,6 +138,30 @@ static int evaluation_canonical(sim *s, double t, const double *y,
 		return 0;
 	}
 	return canonical_of(s, t, y, *c, *b, *keep);
+}
+
+/* Whether (t, c) is exactly the state whose loads its record assembled
+ * (sim.h, loads_here). */
+static inline int loads_known(const sim *s, double t, const nt_canonical *c)
+{
+	return t == s->loads_t && memcmp(c, &s->loads_c, sizeof *c) == 0;
+}
+
+/* nt_rates_eval at (t, c) into r and env; with known, from the loads of
+ * the current state's record when (t, c) is that state (the body is
+ * then constant; env gets the heating rate alone, all the callers
+ * read of it). */
+static inline __attribute__((always_inline)) int
+rates_at(sim *s, int known, double t, const nt_canonical *c,
+	 const nt_body *b, unsigned rates, nt_canonical_rates *r,
+	 nt_environment *env)
+{
+	if (known && loads_known(s, t, c)) {
+		nt_rates_of_loads(&s->ph, c, rates, &s->loads_here, r);
+		env->heating = s->loads_here.heating;
+		return 0;
+	}
+	return nt_rates_eval(&s->ph, t, c, b, rates, r, env, &s->err);
 }
 
 /* dy/dt = f(t, y) for the integrator: the one place forces meet the
@@ -150,8 +175,11 @@ static int evaluation_canonical(sim *s, double t, const double *y,
  * and each of them is tested.  The derivative is tested here unless
  * the method carries every one into a stage state or the step's end
  * (s->tests_derivatives, sim.h): then those tests find it, in the same
- * step, without a pass over it at each evaluation. */
-int sim_rhs(void *ctx, double t, const double *y, double *dydt)
+ * step, without a pass over it at each evaluation.  With known, while
+ * the current state's record holds its loads (rhs_known), an evaluation
+ * of that state reads them. */
+static inline __attribute__((always_inline)) int
+rhs(void *ctx, double t, const double *y, double *dydt, int known)
 {
 	sim *s = ctx;
 	nt_formulation_slot *f = sim_active(s);
@@ -166,8 +194,8 @@ int sim_rhs(void *ctx, double t, const double *y, double *dydt)
 	s->res->rhs_evaluations++;
 	int rc = evaluation_canonical(s, t, y, &c, &b, &keep);
 	if (rc == 0)
-		rc = nt_rates_eval(&s->ph, t, c, sim_body(s, b),
-				   s->rates_read, &r, &env, &s->err);
+		rc = rates_at(s, known, t, c, sim_body(s, b), s->rates_read, &r,
+			      &env);
 	if (rc == 0)
 		rc = keep ? f->ops->derivative_kept(f->slot.inst, t, y, c, &r,
 						    keep, dydt, &s->err)
@@ -180,12 +208,23 @@ int sim_rhs(void *ctx, double t, const double *y, double *dydt)
 	return rc;
 }
 
+int sim_rhs(void *ctx, double t, const double *y, double *dydt)
+{
+	return rhs(ctx, t, y, dydt, 0);
+}
+
+static int rhs_known(void *ctx, double t, const double *y, double *dydt)
+{
+	return rhs(ctx, t, y, dydt, 1);
+}
+
 /* sim_rhs for a formulation whose state is the canonical one (ABI 1.8,
  * s->canonical_state): y is read as the canonical state and the rates
  * the core computes are dy/dt, without the formulation's two calls.  The
  * integrator is given this one instead when such a formulation is
  * entered, so that sim_rhs carries no test for it. */
-int sim_canonical_rhs(void *ctx, double t, const double *y, double *dydt)
+static inline __attribute__((always_inline)) int
+canonical_rhs(void *ctx, double t, const double *y, double *dydt, int known)
 {
 	sim *s = ctx;
 	nt_canonical c;
@@ -200,8 +239,8 @@ int sim_canonical_rhs(void *ctx, double t, const double *y, double *dydt)
 	if (rc == 0 && !canonical_finite(&c))
 		rc = sim_unstable(s, "non-finite canonical state");
 	if (rc == 0)
-		rc = nt_rates_eval(&s->ph, t, &c, sim_body(s, &b),
-				   NT_RATES_ALL, &r, &env, &s->err);
+		rc = rates_at(s, known, t, &c, sim_body(s, &b), NT_RATES_ALL,
+			      &r, &env);
 	if (rc)
 		return rc;
 	memcpy(dydt, &r, NT_CANONICAL_DIM * sizeof *dydt);
@@ -210,6 +249,26 @@ int sim_canonical_rhs(void *ctx, double t, const double *y, double *dydt)
 	if (s->tests_derivatives && !sum_finite(dydt, sim_dim(s), 0))
 		return sim_unstable(s, "non-finite derivative");
 	return 0;
+}
+
+int sim_canonical_rhs(void *ctx, double t, const double *y, double *dydt)
+{
+	return canonical_rhs(ctx, t, y, dydt, 0);
+}
+
+static int canonical_rhs_known(void *ctx, double t, const double *y,
+			       double *dydt)
+{
+	return canonical_rhs(ctx, t, y, dydt, 1);
+}
+
+void sim_choose_rhs(sim *s)
+{
+	if (s->canonical_state)
+		s->sys.f = s->have_loads ? canonical_rhs_known
+					 : sim_canonical_rhs;
+	else
+		s->sys.f = s->have_loads ? rhs_known : sim_rhs;
 }
 
 /* ---- the problem split for the splitting methods (splitting.c) ----

@@ -391,10 +391,11 @@ int sim_take_events(sim *s, int crossed[ALL_OWNERS][MAX_GUARDS],
 			if (!crossed_or_reached(s, g, s->side[o][i], v))
 				continue; /* crosses later, in another step */
 			s->side[o][i] = -s->side[o][i];
-			/* the regime changed, and with it the derivative (the
-			 * canonical image stays: the body does not vary, or
-			 * it was not kept) */
+			/* the regime changed, and with it the derivative and
+			 * the loads (the canonical image stays: the body does
+			 * not vary, or it was not kept) */
 			s->have_dydt = 0;
+			sim_forget_loads(s);
 			have_record &= !changes_records(o);
 			int ground = o == OWNER_CORE && i == CORE_GROUND;
 			*done |= o == OWNER_CORE;

@@ -50,6 +50,7 @@ typedef struct sim {
 	double h_next, err_prev; /* err_prev: of the last accepted step */
 	int have_dydt; /* dydt below is f(t, y) */
 	int have_view, have_keep, reuses_canonical; /* c_here below */
+	int have_loads; /* loads_here below */
 	/* Whether sim_rhs tests each derivative: not when the method's stage
 	 * states and step's end, each tested, carry every derivative it
 	 * evaluates (st->stages_carry_derivatives); on for the replay that
@@ -117,6 +118,16 @@ typedef struct sim {
 	 * splittings), for the next step's first evaluation. */
 	nt_canonical c_here;
 	double keep_here[NT_FORMULATION_KEEP_MAX];
+	/* The loads at the current state, when its record assembled them
+	 * (have_loads: a constant body, nt_loads_of_record), at loads_t and
+	 * loads_c: an evaluation at exactly that time and canonical state
+	 * (the first of an RK4 step after a trajectory row) reads them
+	 * instead of querying the atmosphere and the aero again.  Forgotten
+	 * with the state, at a formulation's entry and at any guard's flip
+	 * (the regimes the plugins read). */
+	nt_loads loads_here;
+	nt_canonical loads_c;
+	double loads_t;
 } sim;
 
 /* A flight's sim before its setup: zero up to y (see there). */
@@ -185,6 +196,19 @@ const nt_body *sim_body(const sim *s, const nt_body *b);
  * (s->canonical_state). */
 int sim_rhs(void *ctx, double t, const double *y, double *dydt);
 int sim_canonical_rhs(void *ctx, double t, const double *y, double *dydt);
+/* s->sys.f for the formulation flying: sim_rhs or sim_canonical_rhs,
+ * or while the current state's loads are known (have_loads) the same
+ * with a first look at them; an evaluation that never can read them
+ * pays no test for them. */
+void sim_choose_rhs(sim *s);
+/* The current state's loads are no longer its (sim.h, loads_here). */
+static inline void sim_forget_loads(sim *s)
+{
+	if (s->have_loads) {
+		s->have_loads = 0;
+		sim_choose_rhs(s);
+	}
+}
 /* The flight's problem split for a splitting method: s->split,
  * s->free_env and s->sys.split. */
 void sim_split_problem(sim *s);

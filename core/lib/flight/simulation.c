@@ -209,6 +209,18 @@ int nt_event_finite(const nt_event_record *r, char *what, size_t len)
 	return -1;
 }
 
+/* The loads the record of the current state c assembled, for the next
+ * evaluation there (see sim.h; a splitting method makes none there: its
+ * loads are at the predicted end of each step). */
+static void keep_loads(sim *s, const nt_canonical *c,
+		       const nt_environment *env)
+{
+	s->have_loads = nt_loads_of_record(&s->ph, c, env, &s->loads_here);
+	s->loads_c = *c;
+	s->loads_t = s->t;
+	sim_choose_rhs(s);
+}
+
 int sim_record(sim *s, const double *y, nt_event_record *ev,
 		  const char *name)
 {
@@ -222,6 +234,8 @@ int sim_record(sim *s, const double *y, nt_event_record *ev,
 	nt_err aero_err; /* output only: a failure leaves NaN loads */
 	if (rc == 0)
 		nt_environment_aero(&s->ph, s->t, &ev->state, &env, &aero_err);
+	if (rc == 0 && !sim_body_varies(s) && !s->st->splitting)
+		keep_loads(s, &ev->state, &env);
 	nt_conditions_of(&env, &ev->env);
 	ev->downrange = nt_downrange(&s->m->settings, s->p0, s->t, ev->state.P);
 	char what[96];
@@ -250,7 +264,8 @@ static int enter(sim *s, nt_formulation_slot *f, const nt_canonical *c)
 		return NT_EINVAL;
 	s->canonical_state = NT_FORMULATION_STATE_IS_CANONICAL(f->ops,
 							      f->slot.inst);
-	s->sys.f = s->canonical_state ? sim_canonical_rhs : sim_rhs;
+	s->have_loads = 0;
+	sim_choose_rhs(s);
 	s->rates_read = NT_FORMULATION_RATES_READ(f->ops, f->slot.inst);
 	if (s->canonical_state && f->dim != NT_CANONICAL_DIM)
 		return nt_err_set(&s->err, "formulation '%s' (plugin '%s') "
@@ -414,6 +429,7 @@ static void accept(sim *s, double h, int whole)
 	if (s->have_dydt)
 		memcpy(s->dydt, end(s->work, n), n * sizeof *s->dydt);
 	s->have_view = s->have_keep = 0;
+	sim_forget_loads(s);
 }
 
 /* The canonical image c of the state a step just reached, and what the

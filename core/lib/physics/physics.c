@@ -126,10 +126,15 @@ static void geodetic(const nt_settings *s, double t, const nt_canonical *c,
 
 /* lean: latitude and longitude are not wanted (an altitude-only
  * atmosphere); on a sphere the altitude alone is then |P| - radius. */
+static int sphere_altitude(const nt_settings *s, int lean)
+{
+	return lean && s->planet.flattening == 0;
+}
+
 static void position(const nt_settings *s, double t, const nt_canonical *c,
 		     int lean, nt_environment *env)
 {
-	if (lean && s->planet.flattening == 0) {
+	if (sphere_altitude(s, lean)) {
 		env->altitude = nt_norm3(c->P) - s->planet.radius;
 		env->latitude = env->longitude = 0;
 		env->have_latlon = 0;
@@ -348,6 +353,18 @@ static void body_rates(const nt_body *b, const double iw[3],
 	nt_mat_vec(NT_CMAT(b->v.inertia_inv), dh, r->omega);
 }
 
+/* The stagnation-point heating rate in env's air (0 without [vehicle]
+ * nose_radius). */
+static inline double heating_of(const nt_settings *s,
+				const nt_environment *env)
+{
+	return s->nose_radius > 0 ? nt_sutton_graves(s->heating_constant,
+						     env->air.density,
+						     env->air_speed,
+						     s->nose_radius)
+				  : 0;
+}
+
 /* nt_loads_eval, inline in nt_rates_eval (the hot path of every method
  * but the splitting ones). */
 static inline int loads_of(const nt_physics *ph, double t,
@@ -366,11 +383,7 @@ static inline int loads_of(const nt_physics *ph, double t,
 		return rc;
 	env->aero = loads;
 	env->has_aero = 1;
-	env->heating = s->nose_radius > 0
-			       ? nt_sutton_graves(s->heating_constant,
-						  env->air.density,
-						  env->air_speed, s->nose_radius)
-			       : 0;
+	env->heating = heating_of(s, env);
 	iw[0] = iw[1] = iw[2] = 0;
 	if (b)
 		body_moment(b, &loads, env->heating, c->omega, moment, iw);
@@ -387,10 +400,11 @@ int nt_loads_eval(const nt_physics *ph, double t, const nt_canonical *c,
 }
 
 /* The rotational rates of nt_rates_eval that `rates` asks for (H' for
- * omega' too), the others NaN. */
-static void rotation_rates(const nt_canonical *c, const nt_vehicle *v,
-			   const nt_body *b, const double iw[3],
-			   unsigned rates, nt_canonical_rates *r)
+ * omega' too), the others NaN.  Inline in rates_of's two callers, as it
+ * was in the one there was: it runs at every evaluation. */
+static inline __attribute__((always_inline)) void
+rotation_rates(const nt_canonical *c, const nt_vehicle *v, const nt_body *b,
+	       const double iw[3], unsigned rates, nt_canonical_rates *r)
 {
 	/* q, omega and H lie in one run of 10 numbers: NaN first, in a few
 	 * moves, where not all of them are read */
@@ -424,25 +438,61 @@ static void rotation_rates(const nt_canonical *c, const nt_vehicle *v,
 	}
 }
 
-int nt_rates_eval(const nt_physics *ph, double t, const nt_canonical *c,
-		  const nt_body *b, unsigned rates, nt_canonical_rates *r,
-		  nt_environment *env, nt_err *err)
+/* The rates from the loads: the moment already in r, the aero force in
+ * body axes T, I' omega in iw.  Inline in both callers: nt_rates_eval
+ * runs at every evaluation. */
+static inline __attribute__((always_inline)) void
+rates_of(const nt_physics *ph, const nt_canonical *c, const nt_body *b,
+	 unsigned rates, const double T[3][3], const double force[3],
+	 const double iw[3], nt_canonical_rates *r)
 {
 	const nt_settings *s = ph->settings;
 	const nt_vehicle *v = b ? &b->v : &s->vehicle;
-	double iw[3]; /* I' omega */
-	int rc = loads_of(ph, t, c, b, r->moment, iw, env, err);
-	if (rc)
-		return rc;
 	double g[3], f_inertial[3];
 	nt_gravity(&s->planet, c->P, g);
-	nt_mat_t_vec(NT_CMAT(env->T), env->aero.force, f_inertial);
+	nt_mat_t_vec(T, force, f_inertial);
 	for (int i = 0; i < 3; i++) {
 		r->P[i] = c->V[i];
 		r->V[i] = g[i] + f_inertial[i] / v->mass;
 	}
 	rotation_rates(c, v, b, iw, rates, r);
-	return 0;
+}
+
+int nt_rates_eval(const nt_physics *ph, double t, const nt_canonical *c,
+		  const nt_body *b, unsigned rates, nt_canonical_rates *r,
+		  nt_environment *env, nt_err *err)
+{
+	double iw[3]; /* I' omega */
+	int rc = loads_of(ph, t, c, b, r->moment, iw, env, err);
+	if (rc == 0)
+		rates_of(ph, c, b, rates, NT_CMAT(env->T), env->aero.force, iw,
+			 r);
+	return rc;
+}
+
+int nt_loads_of_record(const nt_physics *ph, const nt_canonical *c,
+		       const nt_environment *env, nt_loads *out)
+{
+	const nt_settings *s = ph->settings;
+	/* the record's air is at the geodetic altitude; an evaluation's
+	 * (loads_of) at |P| - radius where that is shorter (position) */
+	if (!env->has_aero ||
+	    (sphere_altitude(s, ph->atmosphere_altitude_only) &&
+	     !(nt_norm3(c->P) - s->planet.radius == env->altitude)))
+		return 0;
+	memcpy(out->T, env->T, sizeof out->T);
+	out->aero = env->aero;
+	out->heating = heating_of(s, env);
+	return 1;
+}
+
+void nt_rates_of_loads(const nt_physics *ph, const nt_canonical *c,
+		       unsigned rates, const nt_loads *l,
+		       nt_canonical_rates *r)
+{
+	static const double no_iw[3] = { 0, 0, 0 }; /* a constant body */
+	memcpy(r->moment, l->aero.moment, sizeof r->moment);
+	rates_of(ph, c, NULL, rates, NT_CMAT(l->T), l->aero.force, no_iw, r);
 }
 
 double nt_downrange(const nt_settings *s, const double p0[3], double t,

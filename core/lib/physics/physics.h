@@ -105,9 +105,10 @@ int nt_environment_eval(const nt_physics *ph, double t, const nt_canonical *c,
 			nt_environment *env, nt_err *err);
 
 /* The aero loads at (t, c) into env, which nt_environment_eval filled for
- * the same state: one more aero query, for output only (trajectory rows,
- * events), never made inside the integration.  On failure env->has_aero
- * stays 0, the loads are NaN and err says why. */
+ * the same state: one more aero query, for records (trajectory rows,
+ * events), whose loads the next evaluation at the same state may read
+ * (nt_loads_of_record).  On failure env->has_aero stays 0, the loads are
+ * NaN and err says why. */
 int nt_environment_aero(const nt_physics *ph, double t, const nt_canonical *c,
 			nt_environment *env, nt_err *err);
 
@@ -135,6 +136,30 @@ int nt_environment_guards(const nt_physics *ph, double t,
 int nt_rates_eval(const nt_physics *ph, double t, const nt_canonical *c,
 		  const nt_body *b, unsigned rates, nt_canonical_rates *r,
 		  nt_environment *env, nt_err *err);
+/* What a force assembly of the constant body gives the rates: the
+ * attitude (inertial to body), the aero loads (body axes), the heating
+ * rate (W/m^2). */
+typedef struct nt_loads {
+	double T[3][3];
+	nt_aero_loads aero;
+	double heating;
+} nt_loads;
+
+/* The loads an evaluation at (t, c) of the constant body would assemble,
+ * from env, which nt_environment_eval and nt_environment_aero filled for
+ * that state (a record): 1, or 0 when they are not those (the aero
+ * failed, or an evaluation would read the air at an altitude that
+ * differs in its last bits: an altitude-only atmosphere on a sphere
+ * takes |P| - radius, the record the geodetic path's, which on a turning
+ * sphere turns P first). */
+int nt_loads_of_record(const nt_physics *ph, const nt_canonical *c,
+		       const nt_environment *env, nt_loads *out);
+/* nt_rates_eval at c of the constant body from loads an evaluation at c
+ * assembled (nt_loads_of_record): the same rates, bit for bit, without
+ * the plugins' queries. */
+void nt_rates_of_loads(const nt_physics *ph, const nt_canonical *c,
+		       unsigned rates, const nt_loads *l,
+		       nt_canonical_rates *r);
 /* The part of nt_rates_eval a splitting method's kicks need: the aero
  * loads into env (and the heating rate), the moment on the body (body
  * axes: the aero moment, moved to b's centre of mass with b) and, with
