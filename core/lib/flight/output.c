@@ -53,14 +53,18 @@ typedef struct row_text {
 	size_t n;
 } row_text;
 
-/* The number v (-0 written as 0). */
+/* The number v (-0 written as 0) at p; past it.  A shortest text is at
+ * most 24 bytes, and its writer may use 48: the room is checked once,
+ * for the whole row, by ROW_MAX. */
+static char *number_at(char *p, double v)
+{
+	return p + (isfinite(v) ? nt_write_shortest(p, v + 0.0)
+				: nutate_format_shortest(p, 48, v));
+}
+
 static void row_number(row_text *r, double v)
 {
-	/* a shortest text is at most 24 bytes, and its writer may use 48:
-	 * the room is checked once, for the whole row, by ROW_MAX */
-	char *at = r->s + r->n;
-	r->n += (size_t)(isfinite(v) ? nt_write_shortest(at, v + 0.0)
-				     : nutate_format_shortest(at, 48, v));
+	r->n = (size_t)(number_at(r->s + r->n, v) - r->s);
 }
 
 static void row_char(row_text *r, char c)
@@ -278,6 +282,7 @@ int nt_output_open(nt_output *out, const nt_settings *s, const nt_model *m,
 		const nt_out_column *c = &nt_out_columns[s->columns[k]];
 		out->scale[s->columns[k]] = nt_out_column_scale(c->kind,
 								out->imperial);
+		out->kind[s->columns[k]] = c->kind;
 		out->any_amplitude |= s->columns[k] >= NT_OUT_DEFAULT &&
 				      s->columns[k] < NT_OUT_AMPLITUDES_END;
 		out->any_reentry |= s->columns[k] >= NT_OUT_AMPLITUDES_END;
@@ -396,7 +401,10 @@ void nt_column_unknowns(double v[NT_OUT_COLUMNS], const nt_event_record *r)
 		v[7] = NAN; /* angle_of_attack */
 }
 
-/* The chosen columns of row r (trajectory.csv's header). */
+/* The chosen columns of row r (trajectory.csv's header).  The numbers
+ * go where they stand through one pointer, which stays in a register
+ * across the number writer's calls (an index in row would be stored and
+ * loaded again around each), their kinds read from out. */
 static void chosen_row(row_text *row, const nt_event_record *r,
 		       const nt_output *out)
 {
@@ -405,21 +413,25 @@ static void chosen_row(row_text *row, const nt_event_record *r,
 	nt_column_values(v, r, out->model, out->any_amplitude,
 			 out->any_reentry);
 	nt_column_unknowns(v, r);
+	char *p = row->s + row->n;
 	for (size_t k = 0; k < s->n_columns; k++) {
 		unsigned i = s->columns[k];
 		if (k)
-			row_char(row, ',');
-		if (i == NT_COLUMN_FORMULATION_NAME)
-			row_cell(row, r->formulation);
-		else if (i == NT_COLUMN_EVENT_NAME)
-			row_cell(row, r->name);
-		else if (isnan(v[i]))
-			continue; /* an empty cell: no value, not a made-up 0 */
-		else
-			row_number(row, nt_out_column_in_file(
-						nt_out_columns[i].kind, v[i],
-						out->scale[i]));
+			*p++ = ',';
+		if (i == NT_COLUMN_FORMULATION_NAME ||
+		    i == NT_COLUMN_EVENT_NAME) {
+			row->n = (size_t)(p - row->s);
+			row_cell(row, i == NT_COLUMN_EVENT_NAME
+					      ? r->name
+					      : r->formulation);
+			p = row->s + row->n;
+		} else if (!isnan(v[i])) { /* NaN: an empty cell, not a 0 */
+			p = number_at(p, nt_out_column_in_file(out->kind[i],
+							       v[i],
+							       out->scale[i]));
+		}
 	}
+	row->n = (size_t)(p - row->s);
 }
 
 static int write_row(void *ctx, const nt_event_record *r, nt_err *err)

@@ -21,6 +21,7 @@ typedef struct nt_output {
 	const nt_settings *settings;
 	const nt_model *model; /* the one flown: its formulations' names */
 	double scale[NT_OUT_COLUMNS]; /* SI per unit of each chosen column */
+	nt_column_kind kind[NT_OUT_COLUMNS]; /* and its kind, at hand */
 	int any_amplitude;            /* an amplitude column is chosen */
 	int any_reentry;              /* a re-entry column is chosen */
 } nt_output;
