@@ -93,6 +93,7 @@ catalogue_cases = [
   'nan-derivative-k2',
   'nan-derivative-k4',
   'false-canonical',
+  'nan-enter',
   'unread-rates',
   # the table plugin's file (plugins/aero/table_csv.h)
   'table-fifo',

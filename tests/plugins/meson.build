@@ -23,6 +23,7 @@ test_plugin_names = [
   'huge_force',     # loads; a finite 1e306 N force: a stage state overflows
   'nan_derivative', # loads; a formulation whose derivative is NaN from 1 s
   'false_canonical',# loads; says its 14-number state is the canonical one
+  'nan_enter',      # loads; the state its entry gives holds a NaN
   'unread_rates',   # loads; says it reads omega' alone, reads q' too
 ]
 test_plugin_targets = []

@@ -13,6 +13,10 @@
 #ifndef TP_DIM
 #define TP_DIM 13
 #endif
+/* The entry (ABI 1.1 enter): tp_form_enter unless the plugin breaks it. */
+#ifndef TP_ENTER
+#define TP_ENTER tp_form_enter
+#endif
 
 enum { TP_V = 0, TP_P = 3, TP_W = 6, TP_Q = 9 };
 
@@ -69,6 +73,24 @@ static TP_UNUSED void tp_form_rates(const nt_canonical_rates *r, double *dydt)
 		dydt[i] = 0;
 }
 
+/* The unmodified derivative: the canonical rates as dy/dt. */
+static TP_UNUSED int tp_form_derivative(const nt_instance *self, double t,
+					const double *y, const nt_canonical *c,
+					const nt_canonical_rates *r,
+					double *dydt, nt_err *err)
+{
+	(void)self, (void)t, (void)y, (void)c, (void)err;
+	tp_form_rates(r, dydt);
+	return NT_OK;
+}
+
+/* ABI 1.8: says its state is the canonical one (true of TP_DIM 13). */
+static TP_UNUSED int tp_form_says_canonical(const nt_instance *self)
+{
+	(void)self;
+	return 1;
+}
+
 static const char *tp_form_state_name(const nt_instance *self, size_t i)
 {
 	static const char *const names[13] = { "Vx", "Vy", "Vz", "Px", "Py",
@@ -84,7 +106,7 @@ static const char *tp_form_state_name(const nt_instance *self, size_t i)
 		.struct_size = sizeof(nt_formulation_ops),                 \
 		.kind = NT_KIND_FORMULATION,                               \
 		.dimension = tp_form_dimension,                            \
-		.enter = tp_form_enter,                                    \
+		.enter = TP_ENTER,                                         \
 		.to_canonical = tp_form_to_canonical,                      \
 		.derivative = (derivative_),                               \
 		.state_name = tp_form_state_name,                          \

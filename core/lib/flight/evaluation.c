@@ -119,6 +119,13 @@ int sim_to_canonical(sim *s, double t, const double *y, nt_canonical *c,
 		*c = s->c_here;
 		return 0;
 	}
+	if (s->canonical_state && y == s->y && t == s->t &&
+	    !sim_body_varies(s)) {
+		/* the current state, tested when it was reached, is its own
+		 * image (ABI 1.8), as sim_canonical_rhs reads it */
+		memcpy(c, y, sizeof *c);
+		return 0;
+	}
 	return sim_tested_canonical(s, t, y, c, b, NULL);
 }
 

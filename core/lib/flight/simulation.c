@@ -284,6 +284,10 @@ static int enter(sim *s, nt_formulation_slot *f, const nt_canonical *c)
 		rc = f->ops->enter_body(f->slot.inst, s->t, c, &b.v, s->y,
 					&s->err);
 	s->have_dydt = s->have_view = s->have_keep = 0;
+	/* tested here, as a step's end is: the current state is always
+	 * finite (records read it without testing it, sim_to_canonical) */
+	if (rc == 0 && !nt_all_finite(s->y, f->dim))
+		rc = nt_err_set(&s->err, "the state it gave is not finite");
 	if (rc)
 		nt_err_wrap(&s->err, "formulation '%s' (plugin '%s') cannot "
 			    "represent the state", f->name,
