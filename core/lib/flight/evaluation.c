@@ -151,7 +151,7 @@ evaluation_canonical(sim *s, double t, const double *y, nt_canonical **c,
  * (sim.h, loads_here). */
 static inline int loads_known(const sim *s, double t, const nt_canonical *c)
 {
-	return t == s->loads_t && memcmp(c, &s->loads_c, sizeof *c) == 0;
+	return t == s->t && memcmp(c, &s->loads_c, sizeof *c) == 0;
 }
 
 /* nt_rates_eval at (t, c) into r and env; with known, from the loads of

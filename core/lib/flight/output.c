@@ -81,15 +81,16 @@ static void row_numbers(row_text *r, const double *v, size_t n, double scale)
 	}
 }
 
-/* Text as one CSV cell (names come from configs and plugins). */
-static void row_cell(row_text *r, const char *text)
+/* Text as one CSV cell at p (names come from configs and plugins); past
+ * it. */
+static char *cell_at(char *p, const char *text)
 {
-	int n = nutate_quote_csv(r->s + r->n, 256, text, strlen(text));
+	int n = nutate_quote_csv(p, 256, text, strlen(text));
 	if (n < 0 || n >= 256) {
-		memcpy(r->s + r->n, "?", 2);
+		memcpy(p, "?", 2);
 		n = 1;
 	}
-	r->n += (size_t)n;
+	return p + n;
 }
 
 /* [output] columns = nesc: the columns of the NASA NESC check-case files
@@ -419,17 +420,14 @@ static void chosen_row(row_text *row, const nt_event_record *r,
 		if (k)
 			*p++ = ',';
 		if (i == NT_COLUMN_FORMULATION_NAME ||
-		    i == NT_COLUMN_EVENT_NAME) {
-			row->n = (size_t)(p - row->s);
-			row_cell(row, i == NT_COLUMN_EVENT_NAME
-					      ? r->name
-					      : r->formulation);
-			p = row->s + row->n;
-		} else if (!isnan(v[i])) { /* NaN: an empty cell, not a 0 */
+		    i == NT_COLUMN_EVENT_NAME)
+			p = cell_at(p, i == NT_COLUMN_EVENT_NAME
+					       ? r->name
+					       : r->formulation);
+		else if (!isnan(v[i])) /* NaN: an empty cell, not a 0 */
 			p = number_at(p, nt_out_column_in_file(out->kind[i],
 							       v[i],
 							       out->scale[i]));
-		}
 	}
 	row->n = (size_t)(p - row->s);
 }

@@ -119,15 +119,14 @@ typedef struct sim {
 	nt_canonical c_here;
 	double keep_here[NT_FORMULATION_KEEP_MAX];
 	/* The loads at the current state, when its record assembled them
-	 * (have_loads: a constant body, nt_loads_of_record), at loads_t and
-	 * loads_c: an evaluation at exactly that time and canonical state
-	 * (the first of an RK4 step after a trajectory row) reads them
-	 * instead of querying the atmosphere and the aero again.  Forgotten
-	 * with the state, at a formulation's entry and at any guard's flip
-	 * (the regimes the plugins read). */
+	 * (have_loads: a constant body, nt_loads_of_record), at the
+	 * canonical state loads_c: an evaluation at exactly that state at
+	 * time t (the first of an RK4 step after a trajectory row) reads
+	 * them instead of querying the atmosphere and the aero again.
+	 * Forgotten with the state (and so with t), at a formulation's
+	 * entry and at any guard's flip (the regimes the plugins read). */
 	nt_loads loads_here;
 	nt_canonical loads_c;
-	double loads_t;
 } sim;
 
 /* A flight's sim before its setup: zero up to y (see there). */

@@ -217,7 +217,6 @@ static void keep_loads(sim *s, const nt_canonical *c,
 {
 	s->have_loads = nt_loads_of_record(&s->ph, c, env, &s->loads_here);
 	s->loads_c = *c;
-	s->loads_t = s->t;
 	sim_choose_rhs(s);
 }
 
