@@ -581,7 +581,11 @@ double nutate_round_f(double x, int decimals)
 
 /* ---- the shortest text that reads back (the digits: shortest.h) ---- */
 
-int nt_write_shortest(char *s, double x)
+/* x finite at s as nutate_format_shortest writes it, without a NUL: the
+ * length.  Inline in both writers below: a row's cells run it once a
+ * number, where a call's entry and exit were a tenth of its cost. */
+static inline __attribute__((always_inline)) int shortest_text(char *s,
+							       double x)
 {
 	int n = 0;
 	if (signbit(x))
@@ -597,11 +601,28 @@ int nt_write_shortest(char *s, double x)
 	return n + g_style(s + n, c, count, count - 1 + e, 16);
 }
 
+char *nt_write_cells(char *p, const double *v, size_t n)
+{
+	for (size_t i = 0; i < n; i++) {
+		double x = v[i];
+		if (i)
+			*p++ = ',';
+		if (isfinite(x)) {
+			p += shortest_text(p, x + 0.0); /* -0 as 0 */
+		} else if (isinf(x)) { /* as nutate_format_shortest */
+			int minus = x < 0;
+			memcpy(p, minus ? "-inf" : "inf", 4);
+			p += 3 + minus;
+		}
+	}
+	return p;
+}
+
 int nutate_format_shortest(char *buf, size_t cap, double x)
 {
 	if (!isfinite(x))
 		return snprintf(buf, cap, isnan(x) ? "nan" : x < 0 ? "-inf"
 								   : "inf");
 	char local[48], *tmp = cap >= sizeof local ? buf : local;
-	return deliver(buf, cap, tmp, nt_write_shortest(tmp, x));
+	return deliver(buf, cap, tmp, shortest_text(tmp, x));
 }

@@ -77,7 +77,8 @@ static inline int scaled_parity(const uint64_t phi[2], uint64_t u, int beta,
 /* The decimal of x = c 2^q (0 < c < 2^53, not a power of two above the
  * subnormals) with the fewest digits in its rounding interval, and of
  * those the nearest x (ties to even): digits 10^exponent. */
-static inline void shortest_regular(uint64_t c, int q, uint64_t *digits,
+static inline __attribute__((always_inline)) void
+shortest_regular(uint64_t c, int q, uint64_t *digits,
 				    int *exponent)
 {
 	int k = KAPPA - nt_log10_pow2(q);
@@ -156,7 +157,8 @@ static inline void shortest_power_of_two(int q, uint64_t *digits,
 /* x > 0 finite as digits 10^exponent, digits with the fewest decimal
  * digits whose text reads back as x (strtod, rounding to nearest) and,
  * of those, the nearest to x (ties to even digits); no trailing zero. */
-static inline void nt_shortest_digits(double x, uint64_t *digits,
+static inline __attribute__((always_inline)) void
+nt_shortest_digits(double x, uint64_t *digits,
 				      int *exponent)
 {
 	uint64_t bits;

@@ -53,13 +53,12 @@ typedef struct row_text {
 	size_t n;
 } row_text;
 
-/* The number v (-0 written as 0) at p; past it.  A shortest text is at
- * most 24 bytes, and its writer may use 48: the room is checked once,
- * for the whole row, by ROW_MAX. */
+/* The number v at p as a row's cell (nt_write_cells); past it.  A
+ * number's text is at most 24 bytes, and its writer may use 48: the room
+ * is checked once, for the whole row, by ROW_MAX. */
 static char *number_at(char *p, double v)
 {
-	return p + (isfinite(v) ? nt_write_shortest(p, v + 0.0)
-				: nutate_format_shortest(p, 48, v));
+	return nt_write_cells(p, &v, 1);
 }
 
 static void row_number(row_text *r, double v)
@@ -402,32 +401,46 @@ void nt_column_unknowns(double v[NT_OUT_COLUMNS], const nt_event_record *r)
 		v[7] = NAN; /* angle_of_attack */
 }
 
-/* The chosen columns of row r (trajectory.csv's header).  The numbers
- * go where they stand through one pointer, which stays in a register
- * across the number writer's calls (an index in row would be stored and
- * loaded again around each), their kinds read from out. */
+static int is_name_column(unsigned i)
+{
+	return i == NT_COLUMN_FORMULATION_NAME || i == NT_COLUMN_EVENT_NAME;
+}
+
+/* The chosen columns of row r (trajectory.csv's header): their numbers
+ * in the file's units first, then the text, each run of numbers between
+ * the name cells by one call of the cell writer, which runs the number
+ * writer inline. */
 static void chosen_row(row_text *row, const nt_event_record *r,
 		       const nt_output *out)
 {
 	const nt_settings *s = out->settings;
-	double v[NT_OUT_COLUMNS];
+	double v[NT_OUT_COLUMNS], file[NT_OUT_COLUMNS];
 	nt_column_values(v, r, out->model, out->any_amplitude,
 			 out->any_reentry);
 	nt_column_unknowns(v, r);
-	char *p = row->s + row->n;
-	for (size_t k = 0; k < s->n_columns; k++) {
+	size_t n = s->n_columns;
+	for (size_t k = 0; k < n; k++) {
 		unsigned i = s->columns[k];
+		file[k] = nt_out_column_in_file(out->kind[i], v[i],
+						out->scale[i]);
+	}
+	char *p = row->s + row->n;
+	for (size_t k = 0; k < n;) {
 		if (k)
 			*p++ = ',';
-		if (i == NT_COLUMN_FORMULATION_NAME ||
-		    i == NT_COLUMN_EVENT_NAME)
+		unsigned i = s->columns[k];
+		if (is_name_column(i)) {
 			p = cell_at(p, i == NT_COLUMN_EVENT_NAME
 					       ? r->name
 					       : r->formulation);
-		else if (!isnan(v[i])) /* NaN: an empty cell, not a 0 */
-			p = number_at(p, nt_out_column_in_file(out->kind[i],
-							       v[i],
-							       out->scale[i]));
+			k++;
+			continue;
+		}
+		size_t end = k + 1;
+		while (end < n && !is_name_column(s->columns[end]))
+			end++;
+		p = nt_write_cells(p, file + k, end - k);
+		k = end;
 	}
 	row->n = (size_t)(p - row->s);
 }
