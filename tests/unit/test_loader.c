@@ -398,6 +398,81 @@ static void test_search_path(void **state)
 	nt_registry_close(&reg);
 }
 
+static void copy_file(const char *from, const char *to)
+{
+	FILE *in = fopen(from, "rb"), *out = fopen(to, "wb");
+	assert_non_null(in);
+	assert_non_null(out);
+	char buf[65536];
+	size_t n;
+	while ((n = fread(buf, 1, sizeof buf, in)) > 0)
+		assert_int_equal(fwrite(buf, 1, n, out), n);
+	fclose(in);
+	assert_int_equal(fclose(out), 0);
+}
+
+/* One plugin name in two files: of one directory, the first by file name
+ * is used whatever order the file system lists them in, and the other is
+ * reported broken; of two directories of the search path, the earlier
+ * directory's is used and nothing is reported (it is how a user's own
+ * directory overrides the installed plugins). */
+static void test_one_name_two_files(void **state)
+{
+	(void)state;
+	char one[] = "/tmp/nutate-test-loader-XXXXXX";
+	char two[] = "/tmp/nutate-test-loader-XXXXXX";
+	char a[PATH_MAX], b[PATH_MAX], c[PATH_MAX];
+	assert_non_null(mkdtemp(one));
+	assert_non_null(mkdtemp(two));
+	snprintf(a, sizeof a, "%s/a-copy.so", one);
+	snprintf(b, sizeof b, "%s/b-copy.so", one);
+	snprintf(c, sizeof c, "%s/0-copy.so", two);
+	/* a first, and seven more after it: a file system lists them in an
+	 * order of its own (tmpfs: the newest first) */
+	copy_file(good[0], a);
+	char more[7][PATH_MAX];
+	for (int i = 0; i < 7; i++) {
+		snprintf(more[i], sizeof more[i], "%s/%c-copy.so", one, 'h' - i);
+		copy_file(good[0], more[i]);
+	}
+	copy_file(good[0], c); /* more[6] is b */
+	nt_registry reg;
+	nt_err err = { 0 };
+	registry_in(&reg, one);
+	assert_int_equal(nt_registry_scan(&reg, &err), 0);
+	assert_true(reg.n >= 1);
+	const char *name = reg.plugins[0]->desc->name;
+	const nt_plugin_entry *e = NULL;
+	assert_int_equal(nt_registry_find(&reg, name, reg.plugins[0]->desc->kind,
+					  "test", &e, &err), 0);
+	assert_string_equal(e->file, a);
+	assert_int_equal(reg.n_broken, 7); /* b to h: one each */
+	check_has(reg.broken[0], b);
+	check_has(reg.broken[0], "same directory");
+	check_has(reg.broken[0], a);
+	nt_registry_close(&reg);
+
+	char path[2 * PATH_MAX];
+	snprintf(path, sizeof path, "%s:%s", two, one);
+	setenv("NUTATE_PLUGIN_PATH", path, 1);
+	assert_int_equal(nt_registry_init(&reg, &err), 0);
+	unsetenv("NUTATE_PLUGIN_PATH");
+	assert_true(reg.n_dirs >= 2);
+	for (size_t i = 2; i < reg.n_dirs; i++) /* two and one alone */
+		free(reg.dirs[i]);
+	reg.n_dirs = 2;
+	assert_int_equal(nt_registry_scan(&reg, &err), 0);
+	assert_string_equal(reg.plugins[0]->file, c);
+	for (size_t i = 0; i < reg.n_broken; i++)
+		if (strstr(reg.broken[i], c))
+			fail_msg("reported: %s", reg.broken[i]);
+	nt_registry_close(&reg);
+	unlink(a), unlink(c);
+	for (int i = 0; i < 7; i++)
+		unlink(more[i]);
+	rmdir(one), rmdir(two);
+}
+
 /* nt_desc_check on descriptors built here. */
 static int dummy_create(const nt_host *h, const nt_config *c,
 			nt_instance **out, nt_err *err)
@@ -541,6 +616,7 @@ int main(int argc, char **argv)
 		cmocka_unit_test(test_find_by_path),
 		cmocka_unit_test(test_scan_remembers_broken),
 		cmocka_unit_test(test_search_path),
+		cmocka_unit_test(test_one_name_two_files),
 		cmocka_unit_test(test_desc_check),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);

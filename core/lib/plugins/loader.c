@@ -155,10 +155,28 @@ static int remember_broken(nt_registry *reg, const char *reason)
 	return 0;
 }
 
-static int add_plugin(nt_registry *reg, const nt_plugin_desc *d,
-		      const char *path)
+/* Whether files a and b are in one directory. */
+static int same_dir(const char *a, const char *b)
 {
-	if (lookup(reg, d->name))
+	const char *sa = strrchr(a, '/'), *sb = strrchr(b, '/');
+	size_t na = sa ? (size_t)(sa - a) : 0, nb = sb ? (size_t)(sb - b) : 0;
+	return na == nb && strncmp(a, b, na) == 0;
+}
+
+static int add_plugin(nt_registry *reg, const nt_plugin_desc *d,
+		      const char *path, int scanned)
+{
+	const nt_plugin_entry *known = lookup(reg, d->name);
+	if (known && scanned && same_dir(known->file, path)) {
+		/* two files of one directory: which is meant cannot be told,
+		 * so the second (by name) is reported, not silently lost */
+		char why[PATH_MAX * 2 + 128];
+		snprintf(why, sizeof why, "%s: plugin '%s' is in %s too, of the "
+			 "same directory, which is used: rename or remove one",
+			 path, d->name, known->file);
+		return remember_broken(reg, why);
+	}
+	if (known)
 		return 0; /* earlier in the search path wins */
 	if (reg->n == reg->cap) {
 		size_t cap = reg->cap ? 2 * reg->cap : 16;
@@ -327,7 +345,7 @@ int nt_desc_check(const nt_plugin_desc *d, nt_err *err)
 #endif
 
 static int open_descriptors(nt_registry *reg, void *h, const char *path,
-			    nt_err *err)
+			    int scanned, nt_err *err)
 {
 	nt_plugin_query_fn query;
 	*(void **)&query = dlsym(h, NT_PLUGIN_ENTRY);
@@ -344,7 +362,7 @@ static int open_descriptors(nt_registry *reg, void *h, const char *path,
 			nt_err_wrap(err, "%s", path);
 			return NT_EINVAL;
 		}
-		if (add_plugin(reg, d, path))
+		if (add_plugin(reg, d, path, scanned))
 			return nt_err_set(err, "out of memory");
 	}
 	return 0;
@@ -377,7 +395,9 @@ static void *opened_before(const nt_registry *reg, const char *real)
 	return NULL;
 }
 
-int nt_registry_open_file(nt_registry *reg, const char *path, nt_err *err)
+/* scanned: path was found by the scan of the search path (not named) */
+static int open_file(nt_registry *reg, const char *path, int scanned,
+		     nt_err *err)
 {
 	/* dlopen() of a FIFO would wait for a writer, and of a directory or
 	 * a device says something obscure: only regular files are opened. */
@@ -394,7 +414,12 @@ int nt_registry_open_file(nt_registry *reg, const char *path, nt_err *err)
 		dlclose(h);
 		return nt_err_set(err, "out of memory");
 	}
-	return open_descriptors(reg, h, path, err);
+	return open_descriptors(reg, h, path, scanned, err);
+}
+
+int nt_registry_open_file(nt_registry *reg, const char *path, nt_err *err)
+{
+	return open_file(reg, path, 0, err);
 }
 
 static int is_plugin_file(const char *name)
@@ -403,23 +428,57 @@ static int is_plugin_file(const char *name)
 	return n > 3 && strcmp(name + n - 3, ".so") == 0;
 }
 
+static int by_name(const void *a, const void *b)
+{
+	return strcmp(*(char *const *)a, *(char *const *)b);
+}
+
+/* The plugin files of dir into *names, sorted by name (malloc'ed, *n of
+ * them; -1 out of memory): the order of readdir is the file system's,
+ * and two files holding one plugin name must resolve the same way on
+ * every machine. */
+static int plugin_files(DIR *d, char ***names, size_t *n)
+{
+	size_t cap = 0;
+	struct dirent *e;
+	*names = NULL, *n = 0;
+	while ((e = readdir(d))) {
+		if (!is_plugin_file(e->d_name))
+			continue;
+		if (*n == cap) {
+			cap = cap ? 2 * cap : 16;
+			char **more = realloc(*names, cap * sizeof *more);
+			if (!more)
+				return -1;
+			*names = more;
+		}
+		if (!((*names)[*n] = strdup(e->d_name)))
+			return -1;
+		++*n;
+	}
+	if (*n)
+		qsort(*names, *n, sizeof **names, by_name);
+	return 0;
+}
+
 static int scan_dir(nt_registry *reg, const char *dir)
 {
 	DIR *d = opendir(dir);
 	if (!d)
 		return 0;
-	struct dirent *e;
-	int rc = 0;
-	while (rc == 0 && (e = readdir(d))) {
-		if (!is_plugin_file(e->d_name))
-			continue;
+	size_t n;
+	char **names;
+	int rc = plugin_files(d, &names, &n);
+	closedir(d);
+	for (size_t i = 0; i < n; i++) {
 		char path[PATH_MAX];
 		nt_err err = { 0 };
-		snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
-		if (nt_registry_open_file(reg, path, &err))
+		snprintf(path, sizeof path, "%s/%s", dir, names[i]);
+		if (rc == 0 && open_file(reg, path, 1, &err))
 			rc = remember_broken(reg, err.msg);
+		free(names[i]);
 	}
-	closedir(d);
+	free(names);
 	return rc;
 }
 
