@@ -779,7 +779,17 @@ static void test_model_set_real_then_text(void **state)
 	assert_int_equal(nutate_quantity_parse(text, "ft/s", &back, 1, NULL,
 					       &err), 0);
 	assert_true(same_bits(back, si));
-	assert_non_null(strstr(text, " m/s"));
+	assert_string_equal(text, "3688.0800000000004 m/s");
+	/* with the fewest digits that read back */
+	assert_int_equal(nutate_model_set_real(m, "initial", "speed", 0,
+					       3688.08, &err), 0);
+	assert_string_equal(nutate_doc_get(nutate_model_doc(m), "initial",
+					   "speed", 0),
+			    "3688.08 m/s");
+	assert_int_equal(nutate_model_set_real(m, "initial", "speed", 0, si,
+					       &err), 0);
+	/* asked for again: a number set is written into it when it is */
+	doc = nutate_model_doc(m);
 	nutate_model *again = new_model(doc);
 	nutate_flight a, b;
 	fly_ok(m, NULL, &a);
@@ -819,7 +829,8 @@ static void test_model_set_plugin_section(void **state)
 	/* Another plugin: a new model, not a change. */
 	assert_int_equal(nutate_model_set(m, "atmosphere", "plugin", "us1976",
 					  &err), NT_EINVAL);
-	assert_true(has(err.msg, "[atmosphere] plugin"));
+	assert_true(has(err.msg, "-s atmosphere.plugin=us1976: "
+				 "[atmosphere] plugin"));
 	assert_true(has(err.msg, "build a new model"));
 	/* A section the model does not have. */
 	assert_int_equal(nutate_model_set(m, "atmosfere", "x", "1", &err),

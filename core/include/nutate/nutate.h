@@ -40,8 +40,11 @@
  *    created; a document, a model and a flight belong to one thread at a
  *    time.  One model per thread, flown in several threads at once, is safe.
  *
- * Stable within a major version of the soname: structs here grow only at
- * their end, and then only those with a struct_size member. */
+ * Version 0 of the library (libnutate.so.0) keeps no binary
+ * compatibility between releases yet: a struct a program fills in, such
+ * as nutate_fly_options, may grow a member in a release, so build a
+ * program again against each release's nutate.h.  The plugin ABI
+ * (plugin.h) is versioned on its own. */
 #ifndef NUTATE_NUTATE_H
 #define NUTATE_NUTATE_H
 
@@ -369,7 +372,10 @@ NUTATE_API int nutate_model_new(nutate_model **out, nutate_context *ctx,
 NUTATE_API void nutate_model_free(nutate_model *m); /* accepts NULL */
 
 /* The document the model was built from, with every nutate_model_set and
- * nutate_model_set_real. */
+ * nutate_model_set_real so far: the numbers set by nutate_model_set_real
+ * are written into it when it is asked for, so ask again after a change
+ * rather than keep the pointer (it stays valid until the model is freed,
+ * but its text is only brought up to date by this call). */
 NUTATE_API const nutate_doc *nutate_model_doc(const nutate_model *m);
 
 /* Change section.key to value (text, as in a config file) between
@@ -382,9 +388,10 @@ NUTATE_API int nutate_model_set(nutate_model *m, const char *section,
 				nutate_error *err);
 /* The same for a number already in SI: component `component` of a vector
  * key (0 for a scalar), no text to format.  Range checks still apply.
- * The model's document then holds the whole value as SI text
- * ("3688.08 m/s") that reads back as exactly these numbers, so that a
- * later nutate_model_set of the same section keeps it. */
+ * The model's document then holds the whole value as SI text that reads
+ * back as exactly these numbers (3688.08 as "3688.08 m/s", 12100 * 0.3048
+ * as "3688.0800000000004 m/s"), so that a later nutate_model_set of the
+ * same section keeps it. */
 NUTATE_API int nutate_model_set_real(nutate_model *m, const char *section,
 				     const char *key, size_t component,
 				     double si, nutate_error *err);

@@ -348,14 +348,16 @@ int nt_model_set(nt_model *m, const char *section, const char *key,
 	for (const nt_param *p = slot ? slot->plugin->desc->params : NULL;
 	     p && p->key; p++)
 		if (p->type == NT_P_PLUGIN && strcmp(p->key, key) == 0)
-			return nt_err_set(err, "[%s] %s: the plugin it is built "
-					  "on makes another model: set it in the "
-					  "document and build a new model",
-					  section, key);
+			return nt_err_set(err, "-s %s.%s=%s: [%s] %s: the plugin "
+					  "it is built on makes another model: "
+					  "set it in the document and build a new "
+					  "model", section, key, value, section,
+					  key);
 	if (slot && strcmp(key, "plugin") == 0)
-		return nt_err_set(err, "[%s] plugin: another plugin makes "
-				  "another model: set it in the document and "
-				  "build a new model", section);
+		return nt_err_set(err, "-s %s.plugin=%s: [%s] plugin: another "
+				  "plugin makes another model: set it in the "
+				  "document and build a new model", section,
+				  value, section);
 	if (nt_ini_count(&m->ini, section, key) > 1)
 		return nt_err_set(err, "[%s] %s appears several times in %s: "
 				  "change the document and build a new model",
@@ -396,9 +398,12 @@ static char *si_text(const nt_config *c, const char *key)
 	if (nt_unit_parse(p->unit ? p->unit : "", &u, msg, sizeof msg) == 0)
 		nt_dim_si_unit(u.dim, unit, sizeof unit);
 	size_t len = 0;
-	for (size_t i = 0; i < n; i++)
-		len += (size_t)snprintf(buf + len, sizeof buf - len, "%s%.17g",
-					i ? " " : "", v[i]);
+	for (size_t i = 0; i < n; i++) { /* the shortest digits that read back */
+		if (i)
+			buf[len++] = ' ';
+		len += (size_t)nutate_format_shortest(buf + len,
+						      sizeof buf - len, v[i]);
+	}
 	if (*unit) /* the SI unit: factor 1, so the text reads back exactly */
 		snprintf(buf + len, sizeof buf - len, " %s", unit);
 	return strdup(buf);
