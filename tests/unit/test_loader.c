@@ -452,11 +452,12 @@ static void test_one_name_two_files(void **state)
 	check_has(reg.broken[0], a);
 	nt_registry_close(&reg);
 
-	char path[2 * PATH_MAX];
+	char path[2 * PATH_MAX + 2];
 	snprintf(path, sizeof path, "%s:%s", two, one);
 	setenv("NUTATE_PLUGIN_PATH", path, 1);
 	assert_int_equal(nt_registry_init(&reg, &err), 0);
 	unsetenv("NUTATE_PLUGIN_PATH");
+	assert_true(reg.n_dirs >= 2);
 	assert_true(reg.n_dirs >= 2);
 	for (size_t i = 2; i < reg.n_dirs; i++) /* two and one alone */
 		free(reg.dirs[i]);
@@ -466,6 +467,19 @@ static void test_one_name_two_files(void **state)
 	for (size_t i = 0; i < reg.n_broken; i++)
 		if (strstr(reg.broken[i], c))
 			fail_msg("reported: %s", reg.broken[i]);
+	nt_registry_close(&reg);
+
+	/* one twice, as NUTATE_PLUGIN_PATH and the build tree can be: each
+	 * file is read once, and none is reported as its own twin */
+	snprintf(path, sizeof path, "%s:%s", one, one);
+	setenv("NUTATE_PLUGIN_PATH", path, 1);
+	assert_int_equal(nt_registry_init(&reg, &err), 0);
+	unsetenv("NUTATE_PLUGIN_PATH");
+	for (size_t i = 2; i < reg.n_dirs; i++)
+		free(reg.dirs[i]);
+	reg.n_dirs = 2;
+	assert_int_equal(nt_registry_scan(&reg, &err), 0);
+	assert_int_equal(reg.n_broken, 7);
 	nt_registry_close(&reg);
 	unlink(a), unlink(c);
 	for (int i = 0; i < 7; i++)

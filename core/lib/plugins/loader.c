@@ -406,6 +406,8 @@ static int open_file(nt_registry *reg, const char *path, int scanned,
 	char real[PATH_MAX];
 	if (!realpath(path, real))
 		snprintf(real, sizeof real, "%s", path);
+	if (scanned && opened_before(reg, real))
+		return 0; /* a directory on the search path twice, or a link */
 	void *h = dlopen(path, RTLD_NOW | RTLD_LOCAL);
 	if (!h)
 		return nt_err_set(err, "dlopen(\"%s\") failed: %s; check its "
