@@ -144,6 +144,22 @@ static int check_unit(const char *u, const char *expected, char *msg,
 	return -1;
 }
 
+/* A bare number (but 0) for a value of a dimension, refused as in the
+ * rest of a config: "12000" for a speed may have meant ft/s, and would be
+ * flown in m/s. */
+static int bare_refused(const char *num, const char *expected, char *msg,
+			size_t len)
+{
+	char d[64];
+	const char *dim = nutate_unit_dimension(expected, d, sizeof d);
+	if (!*expected || !dim || strcmp(dim, "dimensionless") == 0)
+		return 0;
+	snprintf(msg, len, "'%s' has no unit, but the value is a %s: write it "
+		 "with one, e.g. '%s %s' (a bare number is refused, but 0)",
+		 num, dim, num, expected);
+	return -1;
+}
+
 typedef struct quantity {
 	double num;
 	const char *unit; /* NULL: bare (SI) */
@@ -180,6 +196,9 @@ static int parse_quantities(char **tok, size_t n, size_t want,
 			if (check_unit(tok[i], expected, msg, len))
 				return -1;
 			q[k].unit = tok[i++];
+		} else if (q[k].num != 0 && bare_refused(tok[i - 1], expected,
+							 msg, len)) {
+			return -1;
 		}
 		k++;
 	}

@@ -97,6 +97,14 @@ static void note_section(reader *rd, const char *buf)
 	const char *end = strchr(buf, ']');
 	if (*buf != '[' || !end)
 		return;
+	const char *after = end + 1 + strspn(end + 1, " \t\r\n");
+	if (*after && *after != ';' && *after != '#') {
+		int n = (int)strcspn(after, "\r\n");
+		problem(rd, "'%.*s' after the section name's ']': a section "
+			"line is '[name]', then at most a comment",
+			n < 40 ? n : 40, after);
+		return;
+	}
 	const char *a = buf + 1, *b = end;
 	while (a < b && (*a == ' ' || *a == '\t'))
 		a++;
@@ -200,6 +208,12 @@ static int handler(void *user, const char *section, const char *key,
 		   const char *value)
 {
 	parse_ctx *ctx = user;
+	if (!*section) {
+		problem(ctx->rd, "'%.40s = %.40s' before any [section]: every "
+			"key belongs to the section whose '[name]' line is "
+			"above it", key, value);
+		return 1;
+	}
 	int rc = add_entry(ctx->ini, section, key, value, ctx->rd->line);
 	if (rc)
 		ctx->failed = rc;
