@@ -164,6 +164,9 @@ def test_rows(steep_low):
     assert np.all(np.isclose(plain % 5, 0, atol=0.07) |
                   np.isclose(plain % 5, 5, atol=0.07))
     assert len(five.trajectory) < len(m.fly().trajectory)
+    # as text with a unit, as in a config
+    assert m.fly(interval="5 s").trajectory.tobytes() == t.tobytes()
+    assert len(m.fly(interval="1/12 min").trajectory) == len(t)
     none = m.fly(trajectory=False)
     assert none.trajectory is None and none.records is None
     assert none.trajectory_si is None
@@ -307,7 +310,10 @@ def test_plugins_and_describe():
     fs = nutate.describe("formulation.fast")
     assert fs.kind == "plugin section" and \
         {p.kind for p in fs.plugins} == {"formulation"}
-    assert nutate.describe("dispersion").kind == "section"
+    disp = nutate.describe("dispersion")  # as `nutate describe dispersion`
+    assert disp.kind == "section"
+    assert {p.key for p in disp.params} >= {"seed", "runs"}
+    assert disp.param("seed").type == "int"
     ctx = nutate.default_context()
     names = [s.name for s in ctx.sections()]
     assert names[:5] == ["simulation", "planet", "vehicle", "initial",

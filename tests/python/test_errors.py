@@ -7,7 +7,10 @@ import glob
 import logging
 import os
 import re
+import signal
 import shlex
+import threading
+import time
 
 import numpy as np
 import pytest
@@ -22,6 +25,7 @@ CATALOGUE = os.path.join(os.environ.get("NUTATE_SOURCE_ROOT", ""), "tests",
 # and the files of the study and regress applications.
 NOT_PYTHON = {"unexpected-argument": "an option of the program",
               "dispersion-unknown-key": "checked by `nutate mc`",
+              "dispersion-bare-number": "checked by `nutate mc`",
               "dispersion-seed-2p64": "checked by `nutate mc`",
               "dispersion-seed-negative": "checked by `nutate mc`",
               "dispersion-correlation-twice": "checked by `nutate mc`",
@@ -257,8 +261,10 @@ def test_bad_keywords(steep_low):
         m.fly(speed=1.0)
     with pytest.raises(ValueError):
         m.fly(interval=-1)
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError):  # ConfigError is a ValueError
         m.fly(interval="x")
+    with pytest.raises(nutate.ConfigError, match="expected a time"):
+        m.fly(interval="5 ft")
 
 
 def test_closed_model(steep_low):
@@ -311,6 +317,37 @@ def test_model_used_from_its_own_flight(config):
         log.setLevel(old)
     assert f.completed
     assert seen and "being flown" in seen[0]
+
+
+def test_ctrl_c_during_a_flight(steep_low, monkeypatch):
+    """A real SIGINT in the middle of a flight with a trajectory stops it
+    at its next step and raises KeyboardInterrupt once it has returned:
+    Python's handler runs between the observer's bytecodes, where a
+    KeyboardInterrupt could escape the ctypes callback and be lost."""
+    m = nutate.Model(steep_low, {"policy.step": "1/256 s"})
+    rows = len(m.fly(every_step=True).trajectory)  # a long flight
+    calls = []
+    keep = _model._Rows._keep
+
+    def ctrl_c():
+        time.sleep(0.005)  # the flight back in C, as at a real Ctrl-C
+        os.kill(os.getpid(), signal.SIGINT)
+
+    sender = threading.Thread(target=ctrl_c)
+
+    def signal_at_five(self, row):
+        calls.append(1)
+        if len(calls) == 5:
+            sender.start()
+        keep(self, row)
+
+    monkeypatch.setattr(_model._Rows, "_keep", signal_at_five)
+    with pytest.raises(KeyboardInterrupt):
+        m.fly(every_step=True)
+    sender.join()
+    assert 5 <= len(calls) < rows
+    monkeypatch.undo()
+    assert m.fly().completed
 
 
 def test_exceptions_in_the_observer(steep_low, monkeypatch):

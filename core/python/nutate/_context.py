@@ -160,6 +160,18 @@ _APP_SECTIONS = (_lib.nutate_section_info * 2)(
                              b"more [dispersion] sections"))
 
 
+def _declare_apps(handle):
+    """The applications' own declarations of their sections, with their
+    parameters (what `nutate describe dispersion` lists), where
+    libnutate-apps loads; else the placeholders below stand in for them
+    (a section declared already is left as it is)."""
+    try:
+        apps = _lib.apps()
+    except ImportError:
+        return
+    apps.nutate_apps_declare(handle, None)
+
+
 class _Owner:
     """A context's handle, freed once the Context and every model built
     from it are gone.  The garbage collector may finalise a context and
@@ -229,7 +241,12 @@ class Context:
         if _lib.nutate_context_new(ctypes.byref(handle), ctypes.byref(opt),
                                    ctypes.byref(err)):
             raise ConfigError(_lib.text(err.msg))
+        _declare_apps(handle)
+        declared = {_lib.text(_lib.nutate_declared_get(handle, i)[0].name)
+                    for i in range(_lib.nutate_declared_count(handle))}
         for i in range(len(_APP_SECTIONS)):
+            if _lib.text(_APP_SECTIONS[i].name) in declared:
+                continue
             if _lib.nutate_context_declare(handle, _APP_SECTIONS[i],
                                            ctypes.byref(err)):
                 _lib.nutate_context_free(handle)

@@ -1,16 +1,18 @@
 """Models: a config built once and flown many times; run() for one flight.
 """
 
+import contextlib
 import ctypes
 import math
 import numbers
+import signal
 import threading
 
 import numpy as np
 
 from . import _lib
 from ._context import default_context
-from ._units import si_unit
+from ._units import quantity, si_unit
 from ._errors import ConfigError, SimulationError
 from ._flight import Flight
 from . import _trajectory
@@ -186,6 +188,34 @@ class _Rows:
 
     def records(self):
         return np.frombuffer(bytes(self.buf), dtype=_lib.EVENT_DTYPE)
+
+
+@contextlib.contextmanager
+def _interrupt_stops(stop):
+    """Ctrl-C during a flight with an observer: Python runs its SIGINT
+    handler between two bytecodes of the observer, and a KeyboardInterrupt
+    raised on entering the ctypes callback, before its try, would escape
+    it (ctypes prints it and the flight goes on).  For the flight the
+    handler only sets the library's stop flag, so the flight ends as
+    interrupted at its next step; the caller raises KeyboardInterrupt
+    when it has returned.  Yields a list that is non-empty after a
+    Ctrl-C.  Outside the main thread, or under a handler of the
+    program's own, nothing changes."""
+    hit = []
+    if (threading.current_thread() is not threading.main_thread() or
+            signal.getsignal(signal.SIGINT) is not signal.default_int_handler):
+        yield hit
+        return
+
+    def on_sigint(signum, frame):
+        stop.value = 1
+        hit.append(signum)
+
+    old = signal.signal(signal.SIGINT, on_sigint)
+    try:
+        yield hit
+    finally:
+        signal.signal(signal.SIGINT, old)
 
 
 def _reentry_values(handle, records):
@@ -714,7 +744,8 @@ class Model:
         Model with it in its overrides.
 
         trajectory: True keeps the rows in memory (flight.trajectory): at
-        the model's [output] interval, or every interval seconds, or at
+        the model's [output] interval, or every interval (seconds, or text
+        with a unit: "5 s"), or at
         every accepted step with every_step=True; rows at every event too.
         False flies without them (the cheapest flight).
 
@@ -731,7 +762,9 @@ class Model:
             output = None if self._handle is None else self.info["output_dir"]
         out_dir = None if output is None else _lib.encode(output, "output")
         if interval is not None:
-            interval = float(interval)
+            # text with a unit as in a config ("5 s", "1/16 s"), or seconds
+            interval = (quantity(interval, "s") if isinstance(interval, str)
+                        else float(interval))
             if not interval > 0:
                 raise ValueError("interval must be a number of seconds > 0")
         with self._guard():
@@ -762,7 +795,15 @@ class Model:
         elif out_dir is not None:
             opts = ctypes.byref(_lib.nutate_fly_options(output_dir=out_dir))
         raw, err = self._raw, self._err
-        rc = _fly_c(self._handle, opts, ctypes.byref(raw), ctypes.byref(err))
+        if rows is None:
+            rc = _fly_c(self._handle, opts, ctypes.byref(raw),
+                        ctypes.byref(err))
+        else:
+            with _interrupt_stops(rows.stop) as hit:
+                rc = _fly_c(self._handle, opts, ctypes.byref(raw),
+                            ctypes.byref(err))
+            if hit and rows.error is None:
+                rows.error = KeyboardInterrupt()
         try:
             if rc == _lib.NT_EINVAL:
                 raise ConfigError("%s: %s" % (info["config"],
