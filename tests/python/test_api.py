@@ -402,3 +402,13 @@ def test_summary_provenance(program, steep_low, tmp_path):
     for name, version, path, digest in plugins.values():
         assert os.path.isfile(path) and digest == sha256(path), name
     assert plugins["plugin.atmosphere"][0] == "exponential"
+
+
+def test_wide_tolerance_one_event(steep_low):
+    """An event tolerance wider than a step's fall (1000 ft at about 800
+    ft a step) takes the turbulence boundary once: a guard taken inside
+    its tolerance is not taken again until it has left it."""
+    f = nutate.run(steep_low, {"simulation.event_tolerance": "1000 ft"},
+                   trajectory=False)
+    assert [e.name for e in f.events].count("turbulence") == 1
+    assert f.completed

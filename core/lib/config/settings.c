@@ -32,7 +32,8 @@ static const nt_param simulation[] = {
 	{ "event_tolerance", NT_P_REAL, "ft", "1e-6 ft", POSITIVE, 0, 0,
 	  INFINITY, NULL, "events are located to this altitude tolerance; "
 	  "it must be at least 16 times the spacing of doubles at the "
-	  "planet's radius (about 5e-8 ft on the earth)" },
+	  "planet's radius (about 5e-8 ft on the earth), and less than the "
+	  "initial altitude's height above stop_altitude" },
 	{ "rtol", NT_P_REAL, "", "1e-8", POSITIVE, 0, 0, 1, NULL,
 	  "relative tolerance of error-controlled integrators" },
 	{ "atol", NT_P_REAL, "", "1e-8", POSITIVE, 0, 0, INFINITY, NULL,
@@ -334,13 +335,38 @@ int nt_settings_check(const nt_settings *s, nt_config *const cfg[],
 {
 	const nt_config *sim = cfg[0], *init = cfg[3], *out = cfg[4];
 	char where[256];
-	if (s->initial.altitude < s->stop_altitude)
+	if (s->initial.altitude <= s->stop_altitude)
 		return nt_err_set(err, "%s: [simulation] stop_altitude = %.9g m "
-				  "is above [initial] altitude = %.9g m: the "
-				  "flight would end before it starts",
+				  "is not below [initial] altitude = %.9g m: "
+				  "the flight would end before it starts",
 				  nt_config_key_where(sim, "stop_altitude", where,
 						      sizeof where),
 				  s->stop_altitude, s->initial.altitude);
+	if (!(s->stop_altitude > -s->planet.radius))
+		return nt_err_set(err, "%s: [simulation] stop_altitude = %.9g m "
+				  "is at or below the planet's centre (its "
+				  "radius is %.9g m)",
+				  nt_config_key_where(sim, "stop_altitude", where,
+						      sizeof where),
+				  s->stop_altitude, s->planet.radius);
+	if (s->initial.altitude > 1000 * s->planet.radius)
+		return nt_err_set(err, "%s: [initial] altitude = %.9g m is more "
+				  "than 1000 times the planet's radius (%.9g "
+				  "m): not a re-entry",
+				  nt_config_key_where(init, "altitude", where,
+						      sizeof where),
+				  s->initial.altitude, s->planet.radius);
+	/* A flight that starts within the tolerance of the ground has
+	 * reached it: it would end at its first step. */
+	if (s->initial.altitude - s->stop_altitude <= s->event_tolerance)
+		return nt_err_set(err, "%s: [simulation] event_tolerance = %.9g "
+				  "m reaches from the stop altitude (%.9g m) "
+				  "to [initial] altitude (%.9g m): the flight "
+				  "would end at its first step",
+				  nt_config_key_where(sim, "event_tolerance",
+						      where, sizeof where),
+				  s->event_tolerance, s->stop_altitude,
+				  s->initial.altitude);
 	/* Altitudes are |P| - R to a few ulps of the radius: a tolerance
 	 * below that is never reached, and every event would fail to be
 	 * located at the first crossing. */
@@ -365,7 +391,6 @@ int nt_settings_check(const nt_settings *s, nt_config *const cfg[],
 				  nt_config_key_where(out, "interval", where,
 						      sizeof where),
 				  s->output_interval, t_end, 2 * ulp(t_end));
-	(void)init;
 	return 0;
 }
 

@@ -30,6 +30,7 @@ void sim_guard_tables(sim *s)
 		/* unknown (0) until sim_initial_sides: a mass plugin reads its
 		 * sides when the body is checked, before the flight */
 		memset(s->side[o], 0, s->n_guards[o] * sizeof s->side[o][0]);
+		memset(s->in_band[o], 0, sizeof s->in_band[o]);
 		for (size_t i = 0; i < s->n_guards[o]; i++) {
 			nt_quantity q = s->guards[o][i].quantity;
 			if (q != NT_Q_ALTITUDE)
@@ -254,10 +255,19 @@ static void altitude_window(sim *s)
 
 /* Whether guard g, on side `side`, is crossed or reached at its value v:
  * on the other side of its threshold, or within its tolerance. */
+/* Whether guard g (of side `side`, in_band as s->in_band) at value v is
+ * crossed or reached.  Within its tolerance of the threshold it is
+ * reached, unless it was taken there and has not left the band since: a
+ * tolerance wider than a step's change (event_tolerance = 1000 ft at
+ * 800 ft a step) would otherwise take one crossing at every step inside
+ * the band, flipping the side back and forth. */
 static inline int crossed_or_reached(const sim *s, const nt_guard *g,
-				     int side, double v)
+				     int side, int in_band, double v)
 {
-	return sim_side_of(v) != side || fabs(v) <= sim_tolerance(s, g);
+	int inside = fabs(v) <= sim_tolerance(s, g);
+	if (inside)
+		return !in_band;
+	return sim_side_of(v) != side;
 }
 
 /* Whether guard i of owner o is crossed or reached in env at time t. */
@@ -267,7 +277,10 @@ static inline int test_guard(sim *s, int o, size_t i, double t,
 	const nt_guard *g = &s->guards[o][i];
 	double v = 0;
 	int rc = guard_value(s, g, t, env, &v);
-	*crossed = rc == 0 && crossed_or_reached(s, g, s->side[o][i], v);
+	*crossed = rc == 0 && crossed_or_reached(s, g, s->side[o][i],
+						 s->in_band[o][i], v);
+	if (rc == 0 && fabs(v) > sim_tolerance(s, g))
+		s->in_band[o][i] = 0; /* out of the band it was taken in */
 	return rc;
 }
 
@@ -388,9 +401,11 @@ int sim_take_events(sim *s, int crossed[ALL_OWNERS][MAX_GUARDS],
 			if (!crossed[o][i] ||
 			    (rc = guard_value(s, g, s->t, env, &v)))
 				continue;
-			if (!crossed_or_reached(s, g, s->side[o][i], v))
+			if (!crossed_or_reached(s, g, s->side[o][i],
+						s->in_band[o][i], v))
 				continue; /* crosses later, in another step */
 			s->side[o][i] = -s->side[o][i];
+			s->in_band[o][i] = fabs(v) <= sim_tolerance(s, g);
 			/* the regime changed, and with it the derivative and
 			 * the loads (the canonical image stays: the body does
 			 * not vary, or it was not kept) */

@@ -97,6 +97,11 @@ typedef struct sim {
 	double dydt[MAX_DIM];
 	/* The side of each guard (+1: at or above its threshold). */
 	int side[ALL_OWNERS][MAX_GUARDS];
+	/* 1 for a guard taken within its tolerance of its threshold and not
+	 * beyond the tolerance since: reaching the threshold again from
+	 * inside that band is the same event, not another (events.c,
+	 * crossed_or_reached). */
+	unsigned char in_band[ALL_OWNERS][MAX_GUARDS];
 	/* While the altitude stays strictly between these (m), no guard on
 	 * the altitude is crossed or reached: a step's end compares them
 	 * alone (see altitude_window in events.c). */
