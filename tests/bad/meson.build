@@ -14,6 +14,7 @@ catalogue_cases = [
   'event-tolerance-reaches-start',
   'altitude-beyond-reentry',
   'stop-below-centre',
+  'inertia-no-body',
   'section-trailing-text',
   'key-before-section',
   'dispersion-seed-2p64',

@@ -75,7 +75,9 @@ static const nt_param vehicle[] = {
 	{ "diameter", NT_P_REAL, "ft", NULL, REQ | POSITIVE, 0, 0, INFINITY,
 	  NULL, "base diameter" },
 	{ "inertia", NT_P_VECTOR, "slug*ft^2", NULL, REQ, 3, 0, 0, NULL,
-	  "I11 I22 I33, the diagonal of the inertia matrix in body axes" },
+	  "I11 I22 I33, the diagonal of the inertia matrix in body axes; "
+	  "with inertia_products, positive definite and a rigid body's (no "
+	  "principal moment above the sum of the other two)" },
 	{ "inertia_products", NT_P_VECTOR, "slug*ft^2", "0 0 0", 0, 3, 0, 0,
 	  NULL, "I12 I13 I23, the off-diagonal entries of the inertia matrix" },
 	{ "nose_radius", NT_P_REAL, "ft", NULL, POSITIVE, 0, 0, INFINITY, NULL,
@@ -289,6 +291,29 @@ static int read_output(nt_settings *s, const nt_config *c, nt_err *err)
 	return 0;
 }
 
+/* Whether inertia J is a rigid body's: its principal moments keep the
+ * triangle inequality (each at most the sum of the other two), i.e. the
+ * body's second moment S = tr(J)/2 I - J (the integral of r r^T dm) is
+ * positive semidefinite: every principal minor of S at least 0, to a
+ * rounding of 1e-9 of J's scale (a flat plate sits on the bound). */
+static int of_a_body(const double J[3][3])
+{
+	double h = (J[0][0] + J[1][1] + J[2][2]) / 2, S[3][3], e = 1e-9 * h;
+	for (int i = 0; i < 3; i++)
+		for (int j = 0; j < 3; j++)
+			S[i][j] = (i == j ? h : 0) - J[i][j];
+	for (int i = 0; i < 3; i++) {
+		int a = (i + 1) % 3, b = (i + 2) % 3;
+		if (S[i][i] < -e ||
+		    S[a][a] * S[b][b] - S[a][b] * S[a][b] < -e * h)
+			return 0;
+	}
+	double det = S[0][0] * (S[1][1] * S[2][2] - S[1][2] * S[2][1]) -
+		     S[0][1] * (S[1][0] * S[2][2] - S[1][2] * S[2][0]) +
+		     S[0][2] * (S[1][0] * S[2][1] - S[1][1] * S[2][0]);
+	return det >= -e * h * h;
+}
+
 static int read_vehicle(nt_settings *s, const nt_config *c, nt_err *err)
 {
 	nt_vehicle *v = &s->vehicle;
@@ -320,6 +345,19 @@ static int read_vehicle(nt_settings *s, const nt_config *c, nt_err *err)
 				  "(inertia and inertia_products) is not "
 				  "positive definite", nt_config_key_where(c, key,
 				  where, sizeof where), key);
+	}
+	if (!of_a_body(NT_CMAT(m))) {
+		char where[256];
+		int k = d[0] >= d[1] && d[0] >= d[2] ? 0 : d[1] >= d[2] ? 1 : 2;
+		return nt_err_set(err, "%s: [vehicle] inertia: no rigid body has "
+				  "this inertia matrix: a principal moment is "
+				  "above the sum of the other two (%s%.6g kg*m^2 "
+				  "against %.6g)", nt_config_key_where(c,
+				  "inertia", where, sizeof where),
+				  p[0] || p[1] || p[2] ? "with the products; "
+						       "the diagonal's "
+						     : "",
+				  d[k], d[(k + 1) % 3] + d[(k + 2) % 3]);
 	}
 	return 0;
 }

@@ -569,10 +569,16 @@ class Model:
                     np.all(np.isfinite(values)):
                 return self._set_one(section, key, " ".join(
                     repr(x) for x in values.tolist()))
+            # every component at once: the section is checked with the
+            # whole new vector, never with a mix of old and new components
+            # (an inertia half changed need not be a body's)
+            reals = (_lib.nutate_real * len(values))()
             for i, x in enumerate(values.tolist()):
-                if _lib.nutate_model_set_real(self._handle, s, k, i, x,
-                                              ctypes.byref(err)):
-                    _raise_config(err)
+                reals[i].section, reals[i].key = s, k
+                reals[i].component, reals[i].si = i, x
+            if _lib.nutate_model_set_reals(self._handle, reals, len(values),
+                                           ctypes.byref(err)):
+                _raise_config(err)
         else:
             raise TypeError("%s: a value is text ('12000 ft/s'), a number in "
                             "SI or a list of numbers in SI, not %r" %
