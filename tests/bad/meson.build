@@ -15,6 +15,8 @@ catalogue_cases = [
   'altitude-beyond-reentry',
   'stop-below-centre',
   'inertia-no-body',
+  'policy-unknown-formulation',
+  'plugin-empty',
   'section-trailing-text',
   'key-before-section',
   'dispersion-seed-2p64',

@@ -584,6 +584,21 @@ static void test_not_a_number(void **state)
 	m = build_fails(&f, "[sec]\nstep = 1 s\ncount = 2.5\n", NULL);
 	check_all(m, "test.ini:3", "count", "not an integer", NULL);
 	release(&f);
+	m = build_fails(&f, "[sec]\nstep = 1 s\ncount = 1.5e1\n", NULL);
+	check_all(m, "test.ini:3", "count", "not an integer", NULL);
+	release(&f);
+	m = build_fails(&f, "[sec]\nstep = 1 s\nseed = 1e16\n", NULL);
+	check_all(m, "test.ini:3", "seed", "not an integer", NULL);
+	release(&f);
+	/* as describe writes a range's ends */
+	build(&f, "[sec]\nstep = 1 s\ncount = 1e1\nseed = -2E+3\n", NULL);
+	long count = 0, seed = 0;
+	assert_int_equal(f.rc, 0);
+	assert_int_equal(nt_config_get_int(f.cfg, "count", &count), 0);
+	assert_int_equal(nt_config_get_int(f.cfg, "seed", &seed), 0);
+	assert_int_equal(count, 10);
+	assert_int_equal(seed, -2000);
+	release(&f);
 	m = build_fails(&f, "[sec]\nstep = 1 s\nflag = maybe\n", NULL);
 	check_all(m, "test.ini:3", "flag", "maybe", NULL);
 	release(&f);

@@ -553,7 +553,8 @@ static int read_count(nt_dispersion *d, line_ctx *lc, int *have_seed,
 		return nutate_error_set(err, "%s: [%s] %s: '%s' is not %s",
 					lc->where, e->section, e->key, e->value,
 					seed ? "an integer from 0 to 2^64 - 1"
-					     : "a number of runs >= 1");
+					     : "a number of runs from 1 to "
+					       "100000000");
 	if (seed)
 		d->seed = (uint64_t)v;
 	else

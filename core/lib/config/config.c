@@ -1,4 +1,5 @@
 /* config.c - validation of INI sections against declared parameters. */
+#include <ctype.h>
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -172,6 +173,28 @@ static void list_choices(const char *const *c, char *buf, size_t len)
 					 i ? ", " : "", c[i]);
 }
 
+/* An integer written as describe writes a range's ends ("1e8", "1e+15"):
+ * digits, an exponent of at most 15, a whole number below 2^53; 1 and
+ * *out, else 0. */
+static int integer_in_e_notation(const char *text, long *out)
+{
+	char *end;
+	const char *p = text + (*text == '-' || *text == '+');
+	if (!isdigit((unsigned char)*p))
+		return 0;
+	while (isdigit((unsigned char)*p))
+		p++;
+	if (*p != 'e' && *p != 'E')
+		return 0;
+	long ex = strtol(p + 1, &end, 10);
+	double v = strtod(text, NULL);
+	if (*end || end == p + 1 || ex < 0 || ex > 15 || !(fabs(v) < 0x1p53) ||
+	    v != floor(v))
+		return 0;
+	*out = (long)v;
+	return 1;
+}
+
 /* Parse text for p into val; message into msg on failure. */
 static int parse_value(const nt_param *p, const char *text, nt_value *val,
 		       char *msg, size_t len)
@@ -192,6 +215,9 @@ static int parse_value(const nt_param *p, const char *text, nt_value *val,
 			snprintf(msg, len, "'%s' is out of the integer range", text);
 			return -1;
 		}
+		if (end != text && (*end == 'e' || *end == 'E') &&
+		    integer_in_e_notation(text, &val->i))
+			end = (char *)text + strlen(text); /* "1e8", as describe */
 		if (end == text || *end) {
 			snprintf(msg, len, "'%s' is not an integer", text);
 			return -1;

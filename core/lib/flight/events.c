@@ -215,8 +215,13 @@ static int locate(sim *s, const nt_guard *g, int side, bracket_end a,
 		b = t;
 		x = t.x - t.g / t.rate; /* NAN without a rate */
 	}
-	return nt_err_set(&s->err, "could not locate event '%s' to %g in %d "
-			  "iterations", g->name, tol, MAX_LOCATE);
+	static const char *const unit[] = { "", " s", " m", " m/s", " Pa",
+					    "", " J/m^2" };
+	size_t q = (size_t)g->quantity;
+	return nt_err_set(&s->err, "could not locate event '%s' to %g%s in %d "
+			  "iterations", g->name, tol,
+			  q < sizeof unit / sizeof *unit ? unit[q] : "",
+			  MAX_LOCATE);
 }
 
 int sim_side_of(double g)

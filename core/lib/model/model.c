@@ -411,6 +411,25 @@ int nt_model_find_formulation(const nt_model *m, const char *name)
 	return -1;
 }
 
+/* The [policy] entry whose value names formulation `name` (the policy
+ * reads its names from its keys: `formulation = X`, a band's line), or
+ * NULL. */
+static const nt_ini_entry *policy_entry_naming(const nt_ini *ini,
+					       const char *name)
+{
+	size_t n = strlen(name);
+	for (size_t i = 0; i < ini->n; i++) {
+		const nt_ini_entry *e = &ini->entries[i];
+		const char *at = strcmp(e->section, "policy") == 0
+					 ? strstr(e->value, name) : NULL;
+		for (; at; at = strstr(at + 1, name)) /* a whole word */
+			if ((at == e->value || strchr(" \t,", at[-1])) &&
+			    strchr(" \t,", at[n]))
+				return e;
+	}
+	return NULL;
+}
+
 int model_check_policy_names(nt_model *m, nt_err *err)
 {
 	const nt_policy_ops *ops = m->policy.plugin->desc->ops;
@@ -425,9 +444,12 @@ int model_check_policy_names(nt_model *m, nt_err *err)
 		for (size_t k = 0; k < m->n_forms && n < 64; k++)
 			names[n++] = m->forms[k].name;
 		const char *near = nt_suggest(name, names, n);
+		char where[512];
+		nt_config_where(&m->ini, policy_entry_naming(&m->ini, name),
+				where, sizeof where);
 		return nt_err_set(err, "%s: [policy] names formulation '%s', "
 				  "but there is no [formulation.%s] section%s%s%s",
-				  m->ini.file, name, name,
+				  where, name, name,
 				  near ? "; did you mean '" : "",
 				  near ? near : "", near ? "'?" : "");
 	}

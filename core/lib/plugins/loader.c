@@ -588,6 +588,14 @@ int nt_registry_find(nt_registry *reg, const char *name, nt_kind kind,
 		     const char *where, const nt_plugin_entry **out,
 		     nt_err *err)
 {
+	if (!*name)
+		return nt_err_set(err, "%s: an empty plugin name: expected the "
+				  "name of a%s %s plugin ('nutate plugins' lists "
+				  "them) or the path of a .so file", where,
+				  kind == NT_KIND_AERO ||
+						  kind == NT_KIND_ATMOSPHERE
+					  ? "n" : "",
+				  nt_kind_name(kind));
 	if (reg->lock) /* NULL in a registry not made by init */
 		pthread_mutex_lock(reg->lock);
 	int rc = strchr(name, '/')
