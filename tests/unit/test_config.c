@@ -299,14 +299,42 @@ static void test_ini_long_section_name(void **state)
 		  "51 characters", "at most 49", NULL);
 }
 
-/* Lines longer than inih's buffer, as before (the buffer is 200). */
+/* Lines longer than inih's buffer (200) are read by the reader itself,
+ * as inih reads a short one: the key and the value trimmed, an inline
+ * comment cut; past 4096 characters, or as a continuation, refused. */
 static void test_ini_long_line(void **state)
 {
 	(void)state;
-	char text[400] = "[a]\nx = ";
-	memset(text + 8, '1', 250);
-	strcpy(text + 258, "\ny = 2\n");
-	mem_fails(text, strlen(text), "m.ini:2:", "line longer than 197",
+	static char text[6000];
+	strcpy(text, "[ a ]\n  x :  ");
+	size_t at = strlen(text);
+	memset(text + at, '1', 250);
+	strcpy(text + at + 250, "  ; why\ny = 2\n");
+	nt_ini ini;
+	nt_err err = { 0 };
+	assert_int_equal(nt_ini_read(&ini, "m.ini", text, &err), 0);
+	assert_int_equal(ini.n, 2);
+	assert_string_equal(ini.entries[0].section, " a ");
+	assert_string_equal(ini.entries[0].key, "x");
+	assert_int_equal(strlen(ini.entries[0].value), 250);
+	assert_int_equal(ini.entries[0].line, 2);
+	assert_string_equal(ini.entries[1].value, "2");
+	assert_int_equal(ini.entries[1].line, 3);
+	nt_ini_free(&ini);
+
+	strcpy(text, "[a]\nx = ");
+	memset(text + 8, '1', 5000);
+	strcpy(text + 5008, "\n");
+	mem_fails(text, strlen(text), "m.ini:2:", "line longer than 4096",
+		  NULL);
+	strcpy(text, "[a]\nx = 1\n ");
+	memset(text + 11, '1', 250);
+	strcpy(text + 261, "\n");
+	mem_fails(text, strlen(text), "m.ini:3:", "a continuation line",
+		  NULL);
+	memset(text, '1', 250);
+	strcpy(text + 250, " = 1\n[a]\n");
+	mem_fails(text, strlen(text), "m.ini:1:", "before any [section]",
 		  NULL);
 }
 

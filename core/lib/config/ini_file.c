@@ -24,7 +24,13 @@ typedef struct reader {
 	int bad_line;        /* the first line with a problem (0: none) */
 	char bad[200];       /* what it is */
 	nt_ini *ini;
+	char section[64];    /* the section inih is in, as it names it */
+	int keys;            /* keys read in it so far (inih: prev_name) */
 } reader;
+
+/* A line may be this long; inih's own buffer holds 197 characters, and a
+ * longer `key = value` line is read here (long_entry). */
+#define LINE_MAX_CHARS 4096
 
 static int add_section(nt_ini *ini, const char *section, int line);
 static void free_entry(nt_ini_entry *e);
@@ -120,6 +126,65 @@ static void note_section(reader *rd, const char *buf)
 	memcpy(name, a, (size_t)(b - a));
 	name[b - a] = '\0';
 	add_section(rd->ini, name, rd->line);
+	/* inih passes the section as the text between the brackets */
+	snprintf(rd->section, sizeof rd->section, "%.*s", (int)n, buf + 1);
+	rd->keys = 0;
+}
+
+static int add_entry(nt_ini *ini, const char *section, const char *key,
+		     const char *value, int line);
+
+/* text[0..len) without the blanks at either end. */
+static void trim(const char **text, size_t *len)
+{
+	while (*len && (**text == ' ' || **text == '\t'))
+		++*text, --*len;
+	while (*len && strchr(" \t\r", (*text)[*len - 1]))
+		--*len;
+}
+
+/* A `key = value` line longer than inih's buffer, read as inih reads a
+ * short one: the key before the first '=' or ':', both trimmed, the
+ * value cut at an inline comment (';' after a blank).  0, or -1 with
+ * the problem noted (a comment line is 0 and nothing). */
+static int long_entry(reader *rd, const char *p, size_t len)
+{
+	trim(&p, &len);
+	if (!len || *p == ';' || *p == '#')
+		return 0;
+	if (*p == '[')
+		return problem(rd, "a section line of %zu characters: a "
+			       "section name has at most %d", len,
+			       INIH_SECTION_MAX);
+	if (len > LINE_MAX_CHARS)
+		return problem(rd, "line longer than %d characters",
+			       LINE_MAX_CHARS);
+	const char *eq = p;
+	while (eq < p + len && *eq != '=' && *eq != ':')
+		eq++;
+	if (eq == p + len)
+		return problem(rd, "a long line that is no 'key = value'");
+	if (!rd->section[0])
+		return problem(rd, "'%.40s' before any [section]: every key "
+			       "belongs to the section whose '[name]' line is "
+			       "above it", p);
+	const char *k = p, *v = eq + 1;
+	size_t kn = (size_t)(eq - p), vn = (size_t)(p + len - v);
+	for (size_t i = 1; i < vn; i++)
+		if (v[i] == ';' && (v[i - 1] == ' ' || v[i - 1] == '\t'))
+			vn = i;
+	trim(&k, &kn);
+	trim(&v, &vn);
+	char *key = strndup(k, kn), *value = strndup(v, vn);
+	int rc = key && value ? add_entry(rd->ini, rd->section, key, value,
+					  rd->line)
+			      : NT_ENOMEM;
+	rd->keys++;
+	free(key), free(value);
+	return rc ? problem(rd, rc == NT_ERANGE ? "more than %d entries"
+						 : "out of memory",
+			    NT_INI_MAX_ENTRIES)
+		  : 0;
 }
 
 typedef struct parse_ctx {
@@ -139,9 +204,14 @@ static char *read_line(char *buf, int size, void *stream)
 	size_t take = len + (nl != NULL);
 	scan_line(rd, rd->p, len);
 	if (take > (size_t)size - 1) {
-		problem(rd, "line longer than %d characters", size - 3);
-		memcpy(buf, rd->p, (size_t)size - 1);
-		buf[size - 1] = '\0';
+		/* past inih's buffer: an indented line after a key of the
+		 * section continues that key, which inih alone keeps */
+		if ((*rd->p == ' ' || *rd->p == '\t') && rd->keys)
+			problem(rd, "a continuation line longer than %d "
+				"characters", size - 3);
+		else
+			long_entry(rd, rd->p, len);
+		memcpy(buf, "\n", 2); /* inih sees an empty line */
 	} else {
 		memcpy(buf, rd->p, take);
 		buf[take] = '\0';
@@ -215,6 +285,7 @@ static int handler(void *user, const char *section, const char *key,
 		return 1;
 	}
 	int rc = add_entry(ctx->ini, section, key, value, ctx->rd->line);
+	ctx->rd->keys++;
 	if (rc)
 		ctx->failed = rc;
 	return rc == 0;
