@@ -17,6 +17,7 @@ catalogue_cases = [
   'inertia-no-body',
   'policy-unknown-formulation',
   'plugin-empty',
+  'section-twice',
   'section-trailing-text',
   'key-before-section',
   'dispersion-seed-2p64',

@@ -125,6 +125,13 @@ static void note_section(reader *rd, const char *buf)
 	char name[INIH_SECTION_MAX + 1];
 	memcpy(name, a, (size_t)(b - a));
 	name[b - a] = '\0';
+	for (size_t i = 0; i < rd->ini->n_sections; i++)
+		if (strcmp(rd->ini->sections[i], name) == 0) {
+			problem(rd, "section [%s] again (its first line is "
+				"%d): a section's keys go under one '[%s]' "
+				"line", name, rd->ini->section_lines[i], name);
+			return;
+		}
 	add_section(rd->ini, name, rd->line);
 	/* inih passes the section as the text between the brackets */
 	snprintf(rd->section, sizeof rd->section, "%.*s", (int)n, buf + 1);
