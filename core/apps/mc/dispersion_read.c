@@ -139,8 +139,12 @@ static int check_unit(const char *u, const char *expected, char *msg,
 	char a[64], b[64];
 	const char *da = nutate_unit_dimension(u, a, sizeof a);
 	const char *db = nutate_unit_dimension(expected, b, sizeof b);
-	snprintf(msg, len, "'%s' is a %s, expected a %s", u, da ? da : "?",
-		 db ? db : "?");
+	if (db && strcmp(db, "dimensionless") == 0)
+		snprintf(msg, len, "'%s' is a %s, but the value is a plain "
+			 "number (no unit)", u, da ? da : "?");
+	else
+		snprintf(msg, len, "'%s' is a %s, expected a %s", u,
+			 da ? da : "?", db ? db : "?");
 	return -1;
 }
 
@@ -315,9 +319,10 @@ static int find_param(line_ctx *lc, nutate_error *err)
 					key, strchr(section, '.') ? section + 12
 								  : section);
 	if (p->type != NT_P_REAL && p->type != NT_P_VECTOR)
-		return nutate_error_set(err, "%s: [%s] %s: a %s cannot be "
-					"dispersed (only numbers with a unit)",
-					lc->where, e->section, e->key,
+		return nutate_error_set(err, "%s: [%s] %s: its value is of type "
+					"'%s', which cannot be dispersed (only "
+					"numbers with a unit)", lc->where,
+					e->section, e->key,
 					nutate_param_type_name(p->type));
 	if (p->type == NT_P_VECTOR && lc->component < 0)
 		return nutate_error_set(err, "%s: [%s] %s is a vector of %u: "
