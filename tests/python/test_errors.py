@@ -162,6 +162,26 @@ def test_config_error_names_where(tmp_path, steep_low):
     assert (e.value.section, e.value.key) == ("initial", "speed")
     assert e.value.file is None
 
+    # what each kind of message names
+    bad.write_text(text.replace("speed = 12000 furlong/s", "sped = 1 ft/s"))
+    with pytest.raises(nutate.ConfigError) as e:
+        nutate.run(str(bad))
+    assert (e.value.file, e.value.section, e.value.key) == \
+        (str(bad), "initial", "sped")
+    with pytest.raises(nutate.ConfigError) as e:
+        nutate.run(str(tmp_path / "none.ini"))
+    assert e.value.file == str(tmp_path / "none.ini")
+    with pytest.raises(nutate.ConfigError) as e:
+        nutate.Model(steep_low).fly({"initial.body_rates": [1.0, 2.0]})
+    assert (e.value.section, e.value.key) == ("initial", "body_rates")
+    # a misspelt name is not read as a default
+    m = nutate.Model(steep_low)
+    assert m.get("vehicle.nose_radius") is None  # declared, not given
+    with pytest.raises(nutate.ConfigError, match="did you mean 'speed'"):
+        m.get("initial.sped")
+    with pytest.raises(nutate.ConfigError, match="did you mean 'density0'"):
+        m.get("atmosphere.densty0")
+
 
 def test_simulation_error(steep_low, program, tmp_path):
     status, _, stderr = program("run", steep_low, "-s", "policy.step=2 s",

@@ -9,6 +9,10 @@ _FILE_LINE = re.compile(r"^(?P<file>[^:\n]+):(?P<line>\d+): ")
 _OVERRIDE = re.compile(r"^-s (?P<section>[^=\s]+)\.(?P<key>[^.=\s]+)=")
 _SECTION_KEY = re.compile(r"\[(?P<section>[^\]\s]+)\](?: (?P<key>[A-Za-z0-9_]+)"
                           r"(?: =|:| '))?")
+# "file.ini: cannot read config: ...", "mine: [planet] ...", and the
+# package's own "initial.body_rates: 2 numbers given, ..."
+_LEADING_NAME = re.compile(r"^(?P<name>[^\s:\[-][^\s:]*): ")
+_KEY_NAMED = re.compile(r"(?:unknown|missing required) key '(?P<key>[^']+)'")
 
 
 class NutateError(Exception):
@@ -47,6 +51,17 @@ class ConfigError(NutateError, ValueError):
             m = _SECTION_KEY.search(message)
             if m:
                 self.section, self.key = m.group("section"), m.group("key")
+        m = None if self.file else _LEADING_NAME.match(message)
+        if m:
+            name = m.group("name")
+            if "/" in name or name.endswith(".ini") or "." not in name:
+                self.file = name
+            elif self.section is None:
+                self.section, self.key = name.rsplit(".", 1)
+        if self.key is None:
+            m = _KEY_NAMED.search(message)
+            if m:
+                self.key = m.group("key")
 
 
 class SimulationError(NutateError, RuntimeError):

@@ -3,6 +3,7 @@
 
 import contextlib
 import ctypes
+import difflib
 import math
 import numbers
 import signal
@@ -404,7 +405,26 @@ class Model:
         section, key = _split_key(name)
         with self._guard():
             self._restore()
-            return self._get(section, key)
+            value = self._get(section, key)
+            if value is None and key != "plugin":
+                self._check_declared(section, key)
+            return value
+
+    def _check_declared(self, section, key):
+        """ConfigError for a key its section does not declare (a
+        misspelt name would otherwise read as a default), with the nearest
+        names; sections the model has no parameters for pass."""
+        if section in _CORE:
+            owner = self._context.describe(section)
+        else:
+            plugin = self._get(section, "plugin")
+            owner = self._context.plugin(plugin) if plugin else None
+        keys = [p.key for p in owner.params] if owner is not None else []
+        if not keys or key in keys:
+            return
+        near = difflib.get_close_matches(key, keys, 1)
+        raise ConfigError("[%s] unknown key '%s'%s" % (
+            section, key, "; did you mean '%s'?" % near[0] if near else ""))
 
     def text(self):
         """The model's document as INI text, with every set() change."""
