@@ -414,11 +414,7 @@ class Model:
         """ConfigError for a key its section does not declare (a
         misspelt name would otherwise read as a default), with the nearest
         names; sections the model has no parameters for pass."""
-        if section in _CORE:
-            owner = self._context.describe(section)
-        else:
-            plugin = self._get(section, "plugin")
-            owner = self._context.plugin(plugin) if plugin else None
+        owner = self._declarer(section)
         keys = [p.key for p in owner.params] if owner is not None else []
         if not keys or key in keys:
             return
@@ -520,6 +516,14 @@ class Model:
         self._numbers_stale = False
         return self._info
 
+    def _declarer(self, section):
+        """What declares section's keys: the core's SectionInfo, the
+        section's plugin's PluginInfo, or None."""
+        if section in _CORE:
+            return self._context.describe(section)
+        plugin = self._get(section, "plugin")
+        return self._context.plugin(plugin) if plugin else None
+
     def _param(self, section, key):
         """The declared parameter section.key (a Param), or None."""
         found = self._params.get((section, key), False)
@@ -527,11 +531,7 @@ class Model:
             return found
         found = None
         try:
-            if section in _CORE:
-                owner = self._context.describe(section)
-            else:
-                plugin = self._get(section, "plugin")
-                owner = self._context.plugin(plugin) if plugin else None
+            owner = self._declarer(section)
             if owner is not None:
                 found = owner.param(key)
         except (ConfigError, KeyError, ValueError, TypeError):
