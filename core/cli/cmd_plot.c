@@ -39,6 +39,9 @@ int nt_cmd_plot(int argc, char **argv)
 		return nt_cli_usage_error("plot", "takes one directory, not "
 					  "'%s'", argv[argc - 1]);
 	const char *dir = argc ? argv[0] : "nutate-out";
+	int rc = nt_cli_run_dir("plot", dir);
+	if (rc)
+		return rc;
 	char title[1024];
 	run_title(dir, title, sizeof title);
 	return nt_cmd_plot_dir(dir, title);

@@ -42,5 +42,10 @@ int nt_cmd_view(int argc, char **argv)
 	}
 	if (n == 0)
 		dirs[n++] = "nutate-out";
+	for (size_t i = 0; i < n; i++) {
+		int rc = nt_cli_run_dir("view", dirs[i]);
+		if (rc)
+			return rc;
+	}
 	return nt_cmd_view_dirs(dirs, n, out);
 }

@@ -1,6 +1,7 @@
 /* commands.c - the program's commands and their options (commands.h). */
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "cli.h"
 #include "commands.h"
@@ -232,6 +233,21 @@ int nt_cli_usage_error(const char *name, const char *fmt, const char *arg)
 	if (c)
 		synopsis(stderr, c);
 	fputc('\n', stderr);
+	return NT_EXIT_USAGE;
+}
+
+int nt_cli_run_dir(const char *name, const char *dir)
+{
+	char path[4200];
+	snprintf(path, sizeof path, "%s/trajectory.csv", dir);
+	if (access(path, F_OK) == 0)
+		return 0;
+	snprintf(path, sizeof path, "%s/trajectory.partial.csv", dir);
+	if (access(path, F_OK) == 0)
+		return 0;
+	fprintf(stderr, "nutate: %s: %s holds no trajectory.csv (nor a failed "
+		"run's trajectory.partial.csv): not the directory of a run\n",
+		name, dir);
 	return NT_EXIT_USAGE;
 }
 

@@ -34,6 +34,10 @@ void nt_cli_usage(FILE *f);
 /* "nutate: NAME: " + fmt (with arg) + the command's synopsis, on
  * stderr; returns NT_EXIT_USAGE. */
 int nt_cli_usage_error(const char *name, const char *fmt, const char *arg);
+/* 0 when dir holds a run's trajectory (complete or not), else the message
+ * on stderr and NT_EXIT_USAGE: for commands that read a run (plot,
+ * view). */
+int nt_cli_run_dir(const char *name, const char *dir);
 
 /* s as a count from 1 to max (digits only): 0, or -1. */
 int nt_cli_count(const char *s, unsigned long long max,

@@ -48,7 +48,7 @@ grep -q "^data = \"trajectory.partial.csv\"" "$tmp/unstable/trajectory.gp" &&
 	"$tmp/unstable/trajectory.gp" ||
 	fail "an unstable run is not drawn from its partial trajectory"
 "$nutate" plot "$tmp/none" 2>/dev/null
-[ $? -eq 1 ] || fail "nutate plot of a directory without a run is not exit 1"
+[ $? -eq 2 ] || fail "nutate plot of a directory without a run is not exit 2"
 
 # Flight angles: a body set up along its velocity (heading 40 deg, path
 # -75 deg) and rolled 30 deg has heading 40, no sideslip or angle of

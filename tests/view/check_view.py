@@ -400,8 +400,8 @@ def failed_run(nutate, config, workdir, nan_aero):
 
 
 def bad_cases(nutate, config, workdir, out):
-    p = run([nutate, "view", os.path.join(workdir, "nowhere")], 1)
-    check("cannot read" in p.stderr and "nowhere" in p.stderr,
+    p = run([nutate, "view", os.path.join(workdir, "nowhere")], 2)
+    check("holds no trajectory.csv" in p.stderr and "nowhere" in p.stderr,
           f"a directory without a run: {p.stderr.strip()}")
     p = run([nutate, "view", out, out, out], 2)
     check("one run or two" in p.stderr, f"three runs: {p.stderr.strip()}")

@@ -356,8 +356,10 @@ static int check_line(const campaign *cp, const char *line, size_t lineno,
 		return nutate_error_set(err, "%s:%zu: run %llu's inputs are "
 					"not the draws of seed %llu (another "
 					"seed, other distributions or another "
-					"config?); remove the file or run "
-					"without --resume", path, lineno, *run,
+					"config?); remove the file, or start "
+					"the campaign again with --force "
+					"instead of --resume", path, lineno,
+					*run,
 					(unsigned long long)cp->disp.seed);
 	return 0;
 }
@@ -396,8 +398,9 @@ int mc_csv_read(campaign *cp, nutate_error *err)
 			rc = nutate_error_set(err, "%s: its columns are not "
 					      "those of this campaign's "
 					      "[dispersion] (or [output] "
-					      "units); remove it or run "
-					      "without --resume",
+					      "units); remove it, or start "
+					      "the campaign again with "
+					      "--force instead of --resume",
 					      cp->csv_path);
 		else if (lineno > 1 &&
 			 !(rc = check_line(cp, line, lineno, &run, err))) {
