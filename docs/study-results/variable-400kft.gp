@@ -1,14 +1,14 @@
-# Variable steps above 400,000 ft (thesis Tables 5.6, B.6, B.12, B.18): plots, drawn by 'nutate study configs/studies/variable-400kft.ini'.
-# In this directory: gnuplot variable-400kft.gp (SVG), gnuplot -e "fmt='png'" variable-400kft.gp (PNG).
+# "Variable steps above 400,000 ft (thesis Tables 5.6, B.6, B.12, B.18)": plots, drawn by nutate study "configs/studies/variable-400kft.ini".
+# In this directory: gnuplot "variable-400kft.gp" (SVG), gnuplot -e "fmt='png'" "variable-400kft.gp" (PNG).
 if (!exists("fmt")) fmt = 'svg'
 # PNG: libgd's png terminal (small files), else pngcairo.
 pngterm = strstrt(' '.GPVAL_TERMINALS.' ', ' png ') ? 'png' : 'pngcairo'
 term(w, h) = fmt eq 'png' ? sprintf("set terminal %s size %d,%d font 'sans,9'", pngterm, w * 4 / 5, h * 4 / 5) : sprintf("set terminal svg size %d,%d dynamic font 'sans,11'", w, h)
 common = "set grid; set key font ',9'"
 
-# steep-low: error against right-hand-side evaluations
+# "steep-low": error against right-hand-side evaluations
 eval term(1000, 440)
-set output 'variable-400kft-steep-low.'.fmt
+set output "variable-400kft-steep-low.".fmt
 reset
 eval common
 set logscale xy
@@ -18,19 +18,19 @@ set format x '10^{%L}'
 set format y '10^{%L}'
 set xlabel 'right-hand-side evaluations'
 unset key
-set multiplot title 'Steep dive, low velocity (-75 deg, 12,000 ft/s)'
+set multiplot title "Steep dive, low velocity (-75 deg, 12,000 ft/s)"
 set origin 0.0000,0.0818
 set size 0.5000,0.8364
 set ylabel 'position error (ft)'
-plot 'variable-400kft.dat' index 0 using 1:2 with points pt 5 ps 1.8 lc '#1f77b4' notitle, \
-     'variable-400kft.dat' index 1 using 1:2 with points pt 7 ps 1.8 lc '#d62728' notitle, \
-     'variable-400kft.dat' index 2 using 1:2 with points pt 9 ps 1.8 lc '#2ca02c' notitle
+plot "variable-400kft.dat" index 0 using 1:2 with points pt 5 ps 1.8 lc '#1f77b4' notitle, \
+     "variable-400kft.dat" index 1 using 1:2 with points pt 7 ps 1.8 lc '#d62728' notitle, \
+     "variable-400kft.dat" index 2 using 1:2 with points pt 9 ps 1.8 lc '#2ca02c' notitle
 set origin 0.5000,0.0818
 set size 0.5000,0.8364
 set ylabel 'attitude error, roll included (deg)'
-plot 'variable-400kft.dat' index 0 using 1:3 with points pt 5 ps 1.8 lc '#1f77b4' notitle, \
-     'variable-400kft.dat' index 1 using 1:3 with points pt 7 ps 1.8 lc '#d62728' notitle, \
-     'variable-400kft.dat' index 2 using 1:3 with points pt 9 ps 1.8 lc '#2ca02c' notitle
+plot "variable-400kft.dat" index 0 using 1:3 with points pt 5 ps 1.8 lc '#1f77b4' notitle, \
+     "variable-400kft.dat" index 1 using 1:3 with points pt 7 ps 1.8 lc '#d62728' notitle, \
+     "variable-400kft.dat" index 2 using 1:3 with points pt 9 ps 1.8 lc '#2ca02c' notitle
 set origin 0,0
 set size 1,0.0818
 unset border
@@ -42,14 +42,14 @@ unset logscale
 set xrange [0:1]
 set yrange [0:1]
 set key center center horizontal maxcols 3 samplen 2 font ',9'
-plot NaN with points pt 5 ps 1.8 lc '#1f77b4' title 'Step size of 16.0', \
-     NaN with points pt 7 ps 1.8 lc '#d62728' title 'Step size of 18.0', \
-     NaN with points pt 9 ps 1.8 lc '#2ca02c' title 'Unmodified at 1/16 s'
+plot NaN with points pt 5 ps 1.8 lc '#1f77b4' title "Step size of 16.0", \
+     NaN with points pt 7 ps 1.8 lc '#d62728' title "Step size of 18.0", \
+     NaN with points pt 9 ps 1.8 lc '#2ca02c' title "Unmodified at 1/16 s"
 unset multiplot
 
-# steep-high: error against right-hand-side evaluations
+# "steep-high": error against right-hand-side evaluations
 eval term(1000, 440)
-set output 'variable-400kft-steep-high.'.fmt
+set output "variable-400kft-steep-high.".fmt
 reset
 eval common
 set logscale xy
@@ -59,19 +59,19 @@ set format x '10^{%L}'
 set format y '10^{%L}'
 set xlabel 'right-hand-side evaluations'
 unset key
-set multiplot title 'Steep dive, high velocity (-75 deg, 15,000 ft/s)'
+set multiplot title "Steep dive, high velocity (-75 deg, 15,000 ft/s)"
 set origin 0.0000,0.0818
 set size 0.5000,0.8364
 set ylabel 'position error (ft)'
-plot 'variable-400kft.dat' index 3 using 1:2 with points pt 5 ps 1.8 lc '#1f77b4' notitle, \
-     'variable-400kft.dat' index 4 using 1:2 with points pt 7 ps 1.8 lc '#d62728' notitle, \
-     'variable-400kft.dat' index 5 using 1:2 with points pt 9 ps 1.8 lc '#2ca02c' notitle
+plot "variable-400kft.dat" index 3 using 1:2 with points pt 5 ps 1.8 lc '#1f77b4' notitle, \
+     "variable-400kft.dat" index 4 using 1:2 with points pt 7 ps 1.8 lc '#d62728' notitle, \
+     "variable-400kft.dat" index 5 using 1:2 with points pt 9 ps 1.8 lc '#2ca02c' notitle
 set origin 0.5000,0.0818
 set size 0.5000,0.8364
 set ylabel 'attitude error, roll included (deg)'
-plot 'variable-400kft.dat' index 3 using 1:3 with points pt 5 ps 1.8 lc '#1f77b4' notitle, \
-     'variable-400kft.dat' index 4 using 1:3 with points pt 7 ps 1.8 lc '#d62728' notitle, \
-     'variable-400kft.dat' index 5 using 1:3 with points pt 9 ps 1.8 lc '#2ca02c' notitle
+plot "variable-400kft.dat" index 3 using 1:3 with points pt 5 ps 1.8 lc '#1f77b4' notitle, \
+     "variable-400kft.dat" index 4 using 1:3 with points pt 7 ps 1.8 lc '#d62728' notitle, \
+     "variable-400kft.dat" index 5 using 1:3 with points pt 9 ps 1.8 lc '#2ca02c' notitle
 set origin 0,0
 set size 1,0.0818
 unset border
@@ -83,14 +83,14 @@ unset logscale
 set xrange [0:1]
 set yrange [0:1]
 set key center center horizontal maxcols 3 samplen 2 font ',9'
-plot NaN with points pt 5 ps 1.8 lc '#1f77b4' title 'Step size of 16.0', \
-     NaN with points pt 7 ps 1.8 lc '#d62728' title 'Step size of 18.0', \
-     NaN with points pt 9 ps 1.8 lc '#2ca02c' title 'Unmodified at 1/16 s'
+plot NaN with points pt 5 ps 1.8 lc '#1f77b4' title "Step size of 16.0", \
+     NaN with points pt 7 ps 1.8 lc '#d62728' title "Step size of 18.0", \
+     NaN with points pt 9 ps 1.8 lc '#2ca02c' title "Unmodified at 1/16 s"
 unset multiplot
 
-# shallow-low: error against right-hand-side evaluations
+# "shallow-low": error against right-hand-side evaluations
 eval term(1000, 440)
-set output 'variable-400kft-shallow-low.'.fmt
+set output "variable-400kft-shallow-low.".fmt
 reset
 eval common
 set logscale xy
@@ -100,19 +100,19 @@ set format x '10^{%L}'
 set format y '10^{%L}'
 set xlabel 'right-hand-side evaluations'
 unset key
-set multiplot title 'Shallow dive, low velocity (-45 deg, 12,000 ft/s)'
+set multiplot title "Shallow dive, low velocity (-45 deg, 12,000 ft/s)"
 set origin 0.0000,0.0818
 set size 0.5000,0.8364
 set ylabel 'position error (ft)'
-plot 'variable-400kft.dat' index 6 using 1:2 with points pt 5 ps 1.8 lc '#1f77b4' notitle, \
-     'variable-400kft.dat' index 7 using 1:2 with points pt 7 ps 1.8 lc '#d62728' notitle, \
-     'variable-400kft.dat' index 8 using 1:2 with points pt 9 ps 1.8 lc '#2ca02c' notitle
+plot "variable-400kft.dat" index 6 using 1:2 with points pt 5 ps 1.8 lc '#1f77b4' notitle, \
+     "variable-400kft.dat" index 7 using 1:2 with points pt 7 ps 1.8 lc '#d62728' notitle, \
+     "variable-400kft.dat" index 8 using 1:2 with points pt 9 ps 1.8 lc '#2ca02c' notitle
 set origin 0.5000,0.0818
 set size 0.5000,0.8364
 set ylabel 'attitude error, roll included (deg)'
-plot 'variable-400kft.dat' index 6 using 1:3 with points pt 5 ps 1.8 lc '#1f77b4' notitle, \
-     'variable-400kft.dat' index 7 using 1:3 with points pt 7 ps 1.8 lc '#d62728' notitle, \
-     'variable-400kft.dat' index 8 using 1:3 with points pt 9 ps 1.8 lc '#2ca02c' notitle
+plot "variable-400kft.dat" index 6 using 1:3 with points pt 5 ps 1.8 lc '#1f77b4' notitle, \
+     "variable-400kft.dat" index 7 using 1:3 with points pt 7 ps 1.8 lc '#d62728' notitle, \
+     "variable-400kft.dat" index 8 using 1:3 with points pt 9 ps 1.8 lc '#2ca02c' notitle
 set origin 0,0
 set size 1,0.0818
 unset border
@@ -124,14 +124,14 @@ unset logscale
 set xrange [0:1]
 set yrange [0:1]
 set key center center horizontal maxcols 3 samplen 2 font ',9'
-plot NaN with points pt 5 ps 1.8 lc '#1f77b4' title 'Step size of 16.0', \
-     NaN with points pt 7 ps 1.8 lc '#d62728' title 'Step size of 18.0', \
-     NaN with points pt 9 ps 1.8 lc '#2ca02c' title 'Unmodified at 1/16 s'
+plot NaN with points pt 5 ps 1.8 lc '#1f77b4' title "Step size of 16.0", \
+     NaN with points pt 7 ps 1.8 lc '#d62728' title "Step size of 18.0", \
+     NaN with points pt 9 ps 1.8 lc '#2ca02c' title "Unmodified at 1/16 s"
 unset multiplot
 
-# shallow-high: error against right-hand-side evaluations
+# "shallow-high": error against right-hand-side evaluations
 eval term(1000, 440)
-set output 'variable-400kft-shallow-high.'.fmt
+set output "variable-400kft-shallow-high.".fmt
 reset
 eval common
 set logscale xy
@@ -141,19 +141,19 @@ set format x '10^{%L}'
 set format y '10^{%L}'
 set xlabel 'right-hand-side evaluations'
 unset key
-set multiplot title 'Shallow dive, high velocity (-45 deg, 15,000 ft/s)'
+set multiplot title "Shallow dive, high velocity (-45 deg, 15,000 ft/s)"
 set origin 0.0000,0.0818
 set size 0.5000,0.8364
 set ylabel 'position error (ft)'
-plot 'variable-400kft.dat' index 9 using 1:2 with points pt 5 ps 1.8 lc '#1f77b4' notitle, \
-     'variable-400kft.dat' index 10 using 1:2 with points pt 7 ps 1.8 lc '#d62728' notitle, \
-     'variable-400kft.dat' index 11 using 1:2 with points pt 9 ps 1.8 lc '#2ca02c' notitle
+plot "variable-400kft.dat" index 9 using 1:2 with points pt 5 ps 1.8 lc '#1f77b4' notitle, \
+     "variable-400kft.dat" index 10 using 1:2 with points pt 7 ps 1.8 lc '#d62728' notitle, \
+     "variable-400kft.dat" index 11 using 1:2 with points pt 9 ps 1.8 lc '#2ca02c' notitle
 set origin 0.5000,0.0818
 set size 0.5000,0.8364
 set ylabel 'attitude error, roll included (deg)'
-plot 'variable-400kft.dat' index 9 using 1:3 with points pt 5 ps 1.8 lc '#1f77b4' notitle, \
-     'variable-400kft.dat' index 10 using 1:3 with points pt 7 ps 1.8 lc '#d62728' notitle, \
-     'variable-400kft.dat' index 11 using 1:3 with points pt 9 ps 1.8 lc '#2ca02c' notitle
+plot "variable-400kft.dat" index 9 using 1:3 with points pt 5 ps 1.8 lc '#1f77b4' notitle, \
+     "variable-400kft.dat" index 10 using 1:3 with points pt 7 ps 1.8 lc '#d62728' notitle, \
+     "variable-400kft.dat" index 11 using 1:3 with points pt 9 ps 1.8 lc '#2ca02c' notitle
 set origin 0,0
 set size 1,0.0818
 unset border
@@ -165,7 +165,7 @@ unset logscale
 set xrange [0:1]
 set yrange [0:1]
 set key center center horizontal maxcols 3 samplen 2 font ',9'
-plot NaN with points pt 5 ps 1.8 lc '#1f77b4' title 'Step size of 16.0', \
-     NaN with points pt 7 ps 1.8 lc '#d62728' title 'Step size of 18.0', \
-     NaN with points pt 9 ps 1.8 lc '#2ca02c' title 'Unmodified at 1/16 s'
+plot NaN with points pt 5 ps 1.8 lc '#1f77b4' title "Step size of 16.0", \
+     NaN with points pt 7 ps 1.8 lc '#d62728' title "Step size of 18.0", \
+     NaN with points pt 9 ps 1.8 lc '#2ca02c' title "Unmodified at 1/16 s"
 unset multiplot

@@ -1,14 +1,14 @@
-# Work-precision to 100,000 ft: RK4 against the error-controlled dopri5 and dop853 (not in the thesis): plots, drawn by 'nutate study configs/studies/work-precision-100kft.ini'.
-# In this directory: gnuplot work-precision-100kft.gp (SVG), gnuplot -e "fmt='png'" work-precision-100kft.gp (PNG).
+# "Work-precision to 100,000 ft: RK4 against the error-controlled dopri5 and dop853 (not in the thesis)": plots, drawn by nutate study "configs/studies/work-precision-100kft.ini".
+# In this directory: gnuplot "work-precision-100kft.gp" (SVG), gnuplot -e "fmt='png'" "work-precision-100kft.gp" (PNG).
 if (!exists("fmt")) fmt = 'svg'
 # PNG: libgd's png terminal (small files), else pngcairo.
 pngterm = strstrt(' '.GPVAL_TERMINALS.' ', ' png ') ? 'png' : 'pngcairo'
 term(w, h) = fmt eq 'png' ? sprintf("set terminal %s size %d,%d font 'sans,9'", pngterm, w * 4 / 5, h * 4 / 5) : sprintf("set terminal svg size %d,%d dynamic font 'sans,11'", w, h)
 common = "set grid; set key font ',9'"
 
-# steep-low: error against right-hand-side evaluations
+# "steep-low": error against right-hand-side evaluations
 eval term(1000, 460)
-set output 'work-precision-100kft-steep-low.'.fmt
+set output "work-precision-100kft-steep-low.".fmt
 reset
 eval common
 set logscale xy
@@ -18,25 +18,25 @@ set format x '10^{%L}'
 set format y '10^{%L}'
 set xlabel 'right-hand-side evaluations'
 unset key
-set multiplot title 'Steep dive, low velocity (-75 deg, 12,000 ft/s)'
+set multiplot title "Steep dive, low velocity (-75 deg, 12,000 ft/s)"
 set origin 0.0000,0.1217
 set size 0.5000,0.8000
 set ylabel 'position error (ft)'
-plot 'work-precision-100kft.dat' index 0 using 1:2 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 1 using 1:2 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 2 using 1:2 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
-     'work-precision-100kft.dat' index 3 using 1:2 with linespoints pt 7 ps 0.8 lc '#ff7f0e' notitle, \
-     'work-precision-100kft.dat' index 4 using 1:2 with linespoints pt 8 ps 0.8 lc '#9467bd' notitle, \
-     'work-precision-100kft.dat' index 5 using 1:2 with linespoints pt 9 ps 0.8 lc '#8c564b' notitle
+plot "work-precision-100kft.dat" index 0 using 1:2 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 1 using 1:2 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 2 using 1:2 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
+     "work-precision-100kft.dat" index 3 using 1:2 with linespoints pt 7 ps 0.8 lc '#ff7f0e' notitle, \
+     "work-precision-100kft.dat" index 4 using 1:2 with linespoints pt 8 ps 0.8 lc '#9467bd' notitle, \
+     "work-precision-100kft.dat" index 5 using 1:2 with linespoints pt 9 ps 0.8 lc '#8c564b' notitle
 set origin 0.5000,0.1217
 set size 0.5000,0.8000
 set ylabel 'attitude error, roll included (deg)'
-plot 'work-precision-100kft.dat' index 0 using 1:3 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 1 using 1:3 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 2 using 1:3 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
-     'work-precision-100kft.dat' index 3 using 1:3 with linespoints pt 7 ps 0.8 lc '#ff7f0e' notitle, \
-     'work-precision-100kft.dat' index 4 using 1:3 with linespoints pt 8 ps 0.8 lc '#9467bd' notitle, \
-     'work-precision-100kft.dat' index 5 using 1:3 with linespoints pt 9 ps 0.8 lc '#8c564b' notitle
+plot "work-precision-100kft.dat" index 0 using 1:3 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 1 using 1:3 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 2 using 1:3 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
+     "work-precision-100kft.dat" index 3 using 1:3 with linespoints pt 7 ps 0.8 lc '#ff7f0e' notitle, \
+     "work-precision-100kft.dat" index 4 using 1:3 with linespoints pt 8 ps 0.8 lc '#9467bd' notitle, \
+     "work-precision-100kft.dat" index 5 using 1:3 with linespoints pt 9 ps 0.8 lc '#8c564b' notitle
 set origin 0,0
 set size 1,0.1217
 unset border
@@ -48,17 +48,17 @@ unset logscale
 set xrange [0:1]
 set yrange [0:1]
 set key center center horizontal maxcols 3 samplen 2 font ',9'
-plot NaN with linespoints pt 4 ps 0.8 lc '#1f77b4' title 'RK4 unmodified', \
-     NaN with linespoints pt 5 ps 0.8 lc '#d62728' title 'RK4 angular-momentum', \
-     NaN with linespoints pt 6 ps 0.8 lc '#2ca02c' title 'RK4 quaternion-rate', \
-     NaN with linespoints pt 7 ps 0.8 lc '#ff7f0e' title 'dopri5 unmodified', \
-     NaN with linespoints pt 8 ps 0.8 lc '#9467bd' title 'dop853 unmodified', \
-     NaN with linespoints pt 9 ps 0.8 lc '#8c564b' title 'dop853 angular-momentum'
+plot NaN with linespoints pt 4 ps 0.8 lc '#1f77b4' title "RK4 unmodified", \
+     NaN with linespoints pt 5 ps 0.8 lc '#d62728' title "RK4 angular-momentum", \
+     NaN with linespoints pt 6 ps 0.8 lc '#2ca02c' title "RK4 quaternion-rate", \
+     NaN with linespoints pt 7 ps 0.8 lc '#ff7f0e' title "dopri5 unmodified", \
+     NaN with linespoints pt 8 ps 0.8 lc '#9467bd' title "dop853 unmodified", \
+     NaN with linespoints pt 9 ps 0.8 lc '#8c564b' title "dop853 angular-momentum"
 unset multiplot
 
-# steep-low: error against the step
+# "steep-low": error against the step
 eval term(1000, 800)
-set output 'work-precision-100kft-step-steep-low.'.fmt
+set output "work-precision-100kft-step-steep-low.".fmt
 reset
 eval common
 set logscale xy
@@ -68,47 +68,47 @@ set format x '%g'
 set format y '10^{%L}'
 set xlabel 'step (s)'
 unset key
-set multiplot title 'Steep dive, low velocity (-75 deg, 12,000 ft/s)'
+set multiplot title "Steep dive, low velocity (-75 deg, 12,000 ft/s)"
 set origin 0.0000,0.5162
 set size 0.5000,0.4462
 set ylabel 'position error (ft)'
 set yrange [1e-08:1]
-plot 'work-precision-100kft.dat' index 0 using 7:2 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 0 using 7:($8 > 0 ? 1 : NaN) with points pt 3 ps 1.6 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 1 using 7:2 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 1 using 7:($8 > 0 ? 0.333333 : NaN) with points pt 3 ps 1.6 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 2 using 7:2 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
-     'work-precision-100kft.dat' index 2 using 7:($8 > 0 ? 0.111111 : NaN) with points pt 3 ps 1.6 lc '#2ca02c' notitle
+plot "work-precision-100kft.dat" index 0 using 7:2 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 0 using 7:($8 > 0 ? 1 : NaN) with points pt 3 ps 1.6 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 1 using 7:2 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 1 using 7:($8 > 0 ? 0.333333 : NaN) with points pt 3 ps 1.6 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 2 using 7:2 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
+     "work-precision-100kft.dat" index 2 using 7:($8 > 0 ? 0.111111 : NaN) with points pt 3 ps 1.6 lc '#2ca02c' notitle
 set origin 0.5000,0.5162
 set size 0.5000,0.4462
 set ylabel 'velocity error (ft/s)'
 set yrange [1e-10:1]
-plot 'work-precision-100kft.dat' index 0 using 7:4 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 0 using 7:($8 > 0 ? 1 : NaN) with points pt 3 ps 1.6 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 1 using 7:4 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 1 using 7:($8 > 0 ? 0.333333 : NaN) with points pt 3 ps 1.6 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 2 using 7:4 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
-     'work-precision-100kft.dat' index 2 using 7:($8 > 0 ? 0.111111 : NaN) with points pt 3 ps 1.6 lc '#2ca02c' notitle
+plot "work-precision-100kft.dat" index 0 using 7:4 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 0 using 7:($8 > 0 ? 1 : NaN) with points pt 3 ps 1.6 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 1 using 7:4 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 1 using 7:($8 > 0 ? 0.333333 : NaN) with points pt 3 ps 1.6 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 2 using 7:4 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
+     "work-precision-100kft.dat" index 2 using 7:($8 > 0 ? 0.111111 : NaN) with points pt 3 ps 1.6 lc '#2ca02c' notitle
 set origin 0.0000,0.0700
 set size 0.5000,0.4462
 set ylabel 'nose-pointing error (deg)'
 set yrange [1e-10:100]
-plot 'work-precision-100kft.dat' index 0 using 7:5 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 0 using 7:($8 > 0 ? 100 : NaN) with points pt 3 ps 1.6 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 1 using 7:5 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 1 using 7:($8 > 0 ? 33.3333 : NaN) with points pt 3 ps 1.6 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 2 using 7:5 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
-     'work-precision-100kft.dat' index 2 using 7:($8 > 0 ? 11.1111 : NaN) with points pt 3 ps 1.6 lc '#2ca02c' notitle
+plot "work-precision-100kft.dat" index 0 using 7:5 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 0 using 7:($8 > 0 ? 100 : NaN) with points pt 3 ps 1.6 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 1 using 7:5 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 1 using 7:($8 > 0 ? 33.3333 : NaN) with points pt 3 ps 1.6 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 2 using 7:5 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
+     "work-precision-100kft.dat" index 2 using 7:($8 > 0 ? 11.1111 : NaN) with points pt 3 ps 1.6 lc '#2ca02c' notitle
 set origin 0.5000,0.0700
 set size 0.5000,0.4462
 set ylabel 'attitude error, roll included (deg)'
 set yrange [1e-09:1000]
-plot 'work-precision-100kft.dat' index 0 using 7:3 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 0 using 7:($8 > 0 ? 1000 : NaN) with points pt 3 ps 1.6 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 1 using 7:3 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 1 using 7:($8 > 0 ? 333.333 : NaN) with points pt 3 ps 1.6 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 2 using 7:3 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
-     'work-precision-100kft.dat' index 2 using 7:($8 > 0 ? 111.111 : NaN) with points pt 3 ps 1.6 lc '#2ca02c' notitle
+plot "work-precision-100kft.dat" index 0 using 7:3 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 0 using 7:($8 > 0 ? 1000 : NaN) with points pt 3 ps 1.6 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 1 using 7:3 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 1 using 7:($8 > 0 ? 333.333 : NaN) with points pt 3 ps 1.6 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 2 using 7:3 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
+     "work-precision-100kft.dat" index 2 using 7:($8 > 0 ? 111.111 : NaN) with points pt 3 ps 1.6 lc '#2ca02c' notitle
 set origin 0,0
 set size 1,0.0700
 unset border
@@ -120,15 +120,15 @@ unset logscale
 set xrange [0:1]
 set yrange [0:1]
 set key center center horizontal maxcols 3 samplen 2 font ',9'
-plot NaN with linespoints pt 4 ps 0.8 lc '#1f77b4' title 'RK4 unmodified', \
-     NaN with linespoints pt 5 ps 0.8 lc '#d62728' title 'RK4 angular-momentum', \
-     NaN with linespoints pt 6 ps 0.8 lc '#2ca02c' title 'RK4 quaternion-rate', \
+plot NaN with linespoints pt 4 ps 0.8 lc '#1f77b4' title "RK4 unmodified", \
+     NaN with linespoints pt 5 ps 0.8 lc '#d62728' title "RK4 angular-momentum", \
+     NaN with linespoints pt 6 ps 0.8 lc '#2ca02c' title "RK4 quaternion-rate", \
      NaN with points pt 3 ps 1.6 lc 'black' title 'unstable (drawn under the top edge)'
 unset multiplot
 
-# steep-high: error against right-hand-side evaluations
+# "steep-high": error against right-hand-side evaluations
 eval term(1000, 460)
-set output 'work-precision-100kft-steep-high.'.fmt
+set output "work-precision-100kft-steep-high.".fmt
 reset
 eval common
 set logscale xy
@@ -138,25 +138,25 @@ set format x '10^{%L}'
 set format y '10^{%L}'
 set xlabel 'right-hand-side evaluations'
 unset key
-set multiplot title 'Steep dive, high velocity (-75 deg, 15,000 ft/s)'
+set multiplot title "Steep dive, high velocity (-75 deg, 15,000 ft/s)"
 set origin 0.0000,0.1217
 set size 0.5000,0.8000
 set ylabel 'position error (ft)'
-plot 'work-precision-100kft.dat' index 6 using 1:2 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 7 using 1:2 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 8 using 1:2 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
-     'work-precision-100kft.dat' index 9 using 1:2 with linespoints pt 7 ps 0.8 lc '#ff7f0e' notitle, \
-     'work-precision-100kft.dat' index 10 using 1:2 with linespoints pt 8 ps 0.8 lc '#9467bd' notitle, \
-     'work-precision-100kft.dat' index 11 using 1:2 with linespoints pt 9 ps 0.8 lc '#8c564b' notitle
+plot "work-precision-100kft.dat" index 6 using 1:2 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 7 using 1:2 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 8 using 1:2 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
+     "work-precision-100kft.dat" index 9 using 1:2 with linespoints pt 7 ps 0.8 lc '#ff7f0e' notitle, \
+     "work-precision-100kft.dat" index 10 using 1:2 with linespoints pt 8 ps 0.8 lc '#9467bd' notitle, \
+     "work-precision-100kft.dat" index 11 using 1:2 with linespoints pt 9 ps 0.8 lc '#8c564b' notitle
 set origin 0.5000,0.1217
 set size 0.5000,0.8000
 set ylabel 'attitude error, roll included (deg)'
-plot 'work-precision-100kft.dat' index 6 using 1:3 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 7 using 1:3 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 8 using 1:3 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
-     'work-precision-100kft.dat' index 9 using 1:3 with linespoints pt 7 ps 0.8 lc '#ff7f0e' notitle, \
-     'work-precision-100kft.dat' index 10 using 1:3 with linespoints pt 8 ps 0.8 lc '#9467bd' notitle, \
-     'work-precision-100kft.dat' index 11 using 1:3 with linespoints pt 9 ps 0.8 lc '#8c564b' notitle
+plot "work-precision-100kft.dat" index 6 using 1:3 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 7 using 1:3 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 8 using 1:3 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
+     "work-precision-100kft.dat" index 9 using 1:3 with linespoints pt 7 ps 0.8 lc '#ff7f0e' notitle, \
+     "work-precision-100kft.dat" index 10 using 1:3 with linespoints pt 8 ps 0.8 lc '#9467bd' notitle, \
+     "work-precision-100kft.dat" index 11 using 1:3 with linespoints pt 9 ps 0.8 lc '#8c564b' notitle
 set origin 0,0
 set size 1,0.1217
 unset border
@@ -168,17 +168,17 @@ unset logscale
 set xrange [0:1]
 set yrange [0:1]
 set key center center horizontal maxcols 3 samplen 2 font ',9'
-plot NaN with linespoints pt 4 ps 0.8 lc '#1f77b4' title 'RK4 unmodified', \
-     NaN with linespoints pt 5 ps 0.8 lc '#d62728' title 'RK4 angular-momentum', \
-     NaN with linespoints pt 6 ps 0.8 lc '#2ca02c' title 'RK4 quaternion-rate', \
-     NaN with linespoints pt 7 ps 0.8 lc '#ff7f0e' title 'dopri5 unmodified', \
-     NaN with linespoints pt 8 ps 0.8 lc '#9467bd' title 'dop853 unmodified', \
-     NaN with linespoints pt 9 ps 0.8 lc '#8c564b' title 'dop853 angular-momentum'
+plot NaN with linespoints pt 4 ps 0.8 lc '#1f77b4' title "RK4 unmodified", \
+     NaN with linespoints pt 5 ps 0.8 lc '#d62728' title "RK4 angular-momentum", \
+     NaN with linespoints pt 6 ps 0.8 lc '#2ca02c' title "RK4 quaternion-rate", \
+     NaN with linespoints pt 7 ps 0.8 lc '#ff7f0e' title "dopri5 unmodified", \
+     NaN with linespoints pt 8 ps 0.8 lc '#9467bd' title "dop853 unmodified", \
+     NaN with linespoints pt 9 ps 0.8 lc '#8c564b' title "dop853 angular-momentum"
 unset multiplot
 
-# steep-high: error against the step
+# "steep-high": error against the step
 eval term(1000, 800)
-set output 'work-precision-100kft-step-steep-high.'.fmt
+set output "work-precision-100kft-step-steep-high.".fmt
 reset
 eval common
 set logscale xy
@@ -188,47 +188,47 @@ set format x '%g'
 set format y '10^{%L}'
 set xlabel 'step (s)'
 unset key
-set multiplot title 'Steep dive, high velocity (-75 deg, 15,000 ft/s)'
+set multiplot title "Steep dive, high velocity (-75 deg, 15,000 ft/s)"
 set origin 0.0000,0.5162
 set size 0.5000,0.4462
 set ylabel 'position error (ft)'
 set yrange [1e-09:1]
-plot 'work-precision-100kft.dat' index 6 using 7:2 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 6 using 7:($8 > 0 ? 1 : NaN) with points pt 3 ps 1.6 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 7 using 7:2 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 7 using 7:($8 > 0 ? 0.333333 : NaN) with points pt 3 ps 1.6 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 8 using 7:2 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
-     'work-precision-100kft.dat' index 8 using 7:($8 > 0 ? 0.111111 : NaN) with points pt 3 ps 1.6 lc '#2ca02c' notitle
+plot "work-precision-100kft.dat" index 6 using 7:2 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 6 using 7:($8 > 0 ? 1 : NaN) with points pt 3 ps 1.6 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 7 using 7:2 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 7 using 7:($8 > 0 ? 0.333333 : NaN) with points pt 3 ps 1.6 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 8 using 7:2 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
+     "work-precision-100kft.dat" index 8 using 7:($8 > 0 ? 0.111111 : NaN) with points pt 3 ps 1.6 lc '#2ca02c' notitle
 set origin 0.5000,0.5162
 set size 0.5000,0.4462
 set ylabel 'velocity error (ft/s)'
 set yrange [1e-11:1]
-plot 'work-precision-100kft.dat' index 6 using 7:4 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 6 using 7:($8 > 0 ? 1 : NaN) with points pt 3 ps 1.6 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 7 using 7:4 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 7 using 7:($8 > 0 ? 0.333333 : NaN) with points pt 3 ps 1.6 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 8 using 7:4 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
-     'work-precision-100kft.dat' index 8 using 7:($8 > 0 ? 0.111111 : NaN) with points pt 3 ps 1.6 lc '#2ca02c' notitle
+plot "work-precision-100kft.dat" index 6 using 7:4 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 6 using 7:($8 > 0 ? 1 : NaN) with points pt 3 ps 1.6 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 7 using 7:4 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 7 using 7:($8 > 0 ? 0.333333 : NaN) with points pt 3 ps 1.6 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 8 using 7:4 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
+     "work-precision-100kft.dat" index 8 using 7:($8 > 0 ? 0.111111 : NaN) with points pt 3 ps 1.6 lc '#2ca02c' notitle
 set origin 0.0000,0.0700
 set size 0.5000,0.4462
 set ylabel 'nose-pointing error (deg)'
 set yrange [1e-10:100]
-plot 'work-precision-100kft.dat' index 6 using 7:5 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 6 using 7:($8 > 0 ? 100 : NaN) with points pt 3 ps 1.6 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 7 using 7:5 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 7 using 7:($8 > 0 ? 33.3333 : NaN) with points pt 3 ps 1.6 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 8 using 7:5 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
-     'work-precision-100kft.dat' index 8 using 7:($8 > 0 ? 11.1111 : NaN) with points pt 3 ps 1.6 lc '#2ca02c' notitle
+plot "work-precision-100kft.dat" index 6 using 7:5 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 6 using 7:($8 > 0 ? 100 : NaN) with points pt 3 ps 1.6 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 7 using 7:5 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 7 using 7:($8 > 0 ? 33.3333 : NaN) with points pt 3 ps 1.6 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 8 using 7:5 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
+     "work-precision-100kft.dat" index 8 using 7:($8 > 0 ? 11.1111 : NaN) with points pt 3 ps 1.6 lc '#2ca02c' notitle
 set origin 0.5000,0.0700
 set size 0.5000,0.4462
 set ylabel 'attitude error, roll included (deg)'
 set yrange [1e-09:1000]
-plot 'work-precision-100kft.dat' index 6 using 7:3 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 6 using 7:($8 > 0 ? 1000 : NaN) with points pt 3 ps 1.6 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 7 using 7:3 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 7 using 7:($8 > 0 ? 333.333 : NaN) with points pt 3 ps 1.6 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 8 using 7:3 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
-     'work-precision-100kft.dat' index 8 using 7:($8 > 0 ? 111.111 : NaN) with points pt 3 ps 1.6 lc '#2ca02c' notitle
+plot "work-precision-100kft.dat" index 6 using 7:3 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 6 using 7:($8 > 0 ? 1000 : NaN) with points pt 3 ps 1.6 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 7 using 7:3 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 7 using 7:($8 > 0 ? 333.333 : NaN) with points pt 3 ps 1.6 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 8 using 7:3 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
+     "work-precision-100kft.dat" index 8 using 7:($8 > 0 ? 111.111 : NaN) with points pt 3 ps 1.6 lc '#2ca02c' notitle
 set origin 0,0
 set size 1,0.0700
 unset border
@@ -240,15 +240,15 @@ unset logscale
 set xrange [0:1]
 set yrange [0:1]
 set key center center horizontal maxcols 3 samplen 2 font ',9'
-plot NaN with linespoints pt 4 ps 0.8 lc '#1f77b4' title 'RK4 unmodified', \
-     NaN with linespoints pt 5 ps 0.8 lc '#d62728' title 'RK4 angular-momentum', \
-     NaN with linespoints pt 6 ps 0.8 lc '#2ca02c' title 'RK4 quaternion-rate', \
+plot NaN with linespoints pt 4 ps 0.8 lc '#1f77b4' title "RK4 unmodified", \
+     NaN with linespoints pt 5 ps 0.8 lc '#d62728' title "RK4 angular-momentum", \
+     NaN with linespoints pt 6 ps 0.8 lc '#2ca02c' title "RK4 quaternion-rate", \
      NaN with points pt 3 ps 1.6 lc 'black' title 'unstable (drawn under the top edge)'
 unset multiplot
 
-# shallow-low: error against right-hand-side evaluations
+# "shallow-low": error against right-hand-side evaluations
 eval term(1000, 460)
-set output 'work-precision-100kft-shallow-low.'.fmt
+set output "work-precision-100kft-shallow-low.".fmt
 reset
 eval common
 set logscale xy
@@ -258,25 +258,25 @@ set format x '10^{%L}'
 set format y '10^{%L}'
 set xlabel 'right-hand-side evaluations'
 unset key
-set multiplot title 'Shallow dive, low velocity (-45 deg, 12,000 ft/s)'
+set multiplot title "Shallow dive, low velocity (-45 deg, 12,000 ft/s)"
 set origin 0.0000,0.1217
 set size 0.5000,0.8000
 set ylabel 'position error (ft)'
-plot 'work-precision-100kft.dat' index 12 using 1:2 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 13 using 1:2 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 14 using 1:2 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
-     'work-precision-100kft.dat' index 15 using 1:2 with linespoints pt 7 ps 0.8 lc '#ff7f0e' notitle, \
-     'work-precision-100kft.dat' index 16 using 1:2 with linespoints pt 8 ps 0.8 lc '#9467bd' notitle, \
-     'work-precision-100kft.dat' index 17 using 1:2 with linespoints pt 9 ps 0.8 lc '#8c564b' notitle
+plot "work-precision-100kft.dat" index 12 using 1:2 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 13 using 1:2 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 14 using 1:2 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
+     "work-precision-100kft.dat" index 15 using 1:2 with linespoints pt 7 ps 0.8 lc '#ff7f0e' notitle, \
+     "work-precision-100kft.dat" index 16 using 1:2 with linespoints pt 8 ps 0.8 lc '#9467bd' notitle, \
+     "work-precision-100kft.dat" index 17 using 1:2 with linespoints pt 9 ps 0.8 lc '#8c564b' notitle
 set origin 0.5000,0.1217
 set size 0.5000,0.8000
 set ylabel 'attitude error, roll included (deg)'
-plot 'work-precision-100kft.dat' index 12 using 1:3 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 13 using 1:3 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 14 using 1:3 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
-     'work-precision-100kft.dat' index 15 using 1:3 with linespoints pt 7 ps 0.8 lc '#ff7f0e' notitle, \
-     'work-precision-100kft.dat' index 16 using 1:3 with linespoints pt 8 ps 0.8 lc '#9467bd' notitle, \
-     'work-precision-100kft.dat' index 17 using 1:3 with linespoints pt 9 ps 0.8 lc '#8c564b' notitle
+plot "work-precision-100kft.dat" index 12 using 1:3 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 13 using 1:3 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 14 using 1:3 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
+     "work-precision-100kft.dat" index 15 using 1:3 with linespoints pt 7 ps 0.8 lc '#ff7f0e' notitle, \
+     "work-precision-100kft.dat" index 16 using 1:3 with linespoints pt 8 ps 0.8 lc '#9467bd' notitle, \
+     "work-precision-100kft.dat" index 17 using 1:3 with linespoints pt 9 ps 0.8 lc '#8c564b' notitle
 set origin 0,0
 set size 1,0.1217
 unset border
@@ -288,17 +288,17 @@ unset logscale
 set xrange [0:1]
 set yrange [0:1]
 set key center center horizontal maxcols 3 samplen 2 font ',9'
-plot NaN with linespoints pt 4 ps 0.8 lc '#1f77b4' title 'RK4 unmodified', \
-     NaN with linespoints pt 5 ps 0.8 lc '#d62728' title 'RK4 angular-momentum', \
-     NaN with linespoints pt 6 ps 0.8 lc '#2ca02c' title 'RK4 quaternion-rate', \
-     NaN with linespoints pt 7 ps 0.8 lc '#ff7f0e' title 'dopri5 unmodified', \
-     NaN with linespoints pt 8 ps 0.8 lc '#9467bd' title 'dop853 unmodified', \
-     NaN with linespoints pt 9 ps 0.8 lc '#8c564b' title 'dop853 angular-momentum'
+plot NaN with linespoints pt 4 ps 0.8 lc '#1f77b4' title "RK4 unmodified", \
+     NaN with linespoints pt 5 ps 0.8 lc '#d62728' title "RK4 angular-momentum", \
+     NaN with linespoints pt 6 ps 0.8 lc '#2ca02c' title "RK4 quaternion-rate", \
+     NaN with linespoints pt 7 ps 0.8 lc '#ff7f0e' title "dopri5 unmodified", \
+     NaN with linespoints pt 8 ps 0.8 lc '#9467bd' title "dop853 unmodified", \
+     NaN with linespoints pt 9 ps 0.8 lc '#8c564b' title "dop853 angular-momentum"
 unset multiplot
 
-# shallow-low: error against the step
+# "shallow-low": error against the step
 eval term(1000, 800)
-set output 'work-precision-100kft-step-shallow-low.'.fmt
+set output "work-precision-100kft-step-shallow-low.".fmt
 reset
 eval common
 set logscale xy
@@ -308,47 +308,47 @@ set format x '%g'
 set format y '10^{%L}'
 set xlabel 'step (s)'
 unset key
-set multiplot title 'Shallow dive, low velocity (-45 deg, 12,000 ft/s)'
+set multiplot title "Shallow dive, low velocity (-45 deg, 12,000 ft/s)"
 set origin 0.0000,0.5162
 set size 0.5000,0.4462
 set ylabel 'position error (ft)'
 set yrange [1e-09:1]
-plot 'work-precision-100kft.dat' index 12 using 7:2 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 12 using 7:($8 > 0 ? 1 : NaN) with points pt 3 ps 1.6 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 13 using 7:2 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 13 using 7:($8 > 0 ? 0.333333 : NaN) with points pt 3 ps 1.6 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 14 using 7:2 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
-     'work-precision-100kft.dat' index 14 using 7:($8 > 0 ? 0.111111 : NaN) with points pt 3 ps 1.6 lc '#2ca02c' notitle
+plot "work-precision-100kft.dat" index 12 using 7:2 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 12 using 7:($8 > 0 ? 1 : NaN) with points pt 3 ps 1.6 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 13 using 7:2 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 13 using 7:($8 > 0 ? 0.333333 : NaN) with points pt 3 ps 1.6 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 14 using 7:2 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
+     "work-precision-100kft.dat" index 14 using 7:($8 > 0 ? 0.111111 : NaN) with points pt 3 ps 1.6 lc '#2ca02c' notitle
 set origin 0.5000,0.5162
 set size 0.5000,0.4462
 set ylabel 'velocity error (ft/s)'
 set yrange [1e-10:1]
-plot 'work-precision-100kft.dat' index 12 using 7:4 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 12 using 7:($8 > 0 ? 1 : NaN) with points pt 3 ps 1.6 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 13 using 7:4 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 13 using 7:($8 > 0 ? 0.333333 : NaN) with points pt 3 ps 1.6 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 14 using 7:4 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
-     'work-precision-100kft.dat' index 14 using 7:($8 > 0 ? 0.111111 : NaN) with points pt 3 ps 1.6 lc '#2ca02c' notitle
+plot "work-precision-100kft.dat" index 12 using 7:4 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 12 using 7:($8 > 0 ? 1 : NaN) with points pt 3 ps 1.6 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 13 using 7:4 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 13 using 7:($8 > 0 ? 0.333333 : NaN) with points pt 3 ps 1.6 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 14 using 7:4 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
+     "work-precision-100kft.dat" index 14 using 7:($8 > 0 ? 0.111111 : NaN) with points pt 3 ps 1.6 lc '#2ca02c' notitle
 set origin 0.0000,0.0700
 set size 0.5000,0.4462
 set ylabel 'nose-pointing error (deg)'
 set yrange [1e-10:100]
-plot 'work-precision-100kft.dat' index 12 using 7:5 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 12 using 7:($8 > 0 ? 100 : NaN) with points pt 3 ps 1.6 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 13 using 7:5 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 13 using 7:($8 > 0 ? 33.3333 : NaN) with points pt 3 ps 1.6 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 14 using 7:5 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
-     'work-precision-100kft.dat' index 14 using 7:($8 > 0 ? 11.1111 : NaN) with points pt 3 ps 1.6 lc '#2ca02c' notitle
+plot "work-precision-100kft.dat" index 12 using 7:5 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 12 using 7:($8 > 0 ? 100 : NaN) with points pt 3 ps 1.6 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 13 using 7:5 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 13 using 7:($8 > 0 ? 33.3333 : NaN) with points pt 3 ps 1.6 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 14 using 7:5 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
+     "work-precision-100kft.dat" index 14 using 7:($8 > 0 ? 11.1111 : NaN) with points pt 3 ps 1.6 lc '#2ca02c' notitle
 set origin 0.5000,0.0700
 set size 0.5000,0.4462
 set ylabel 'attitude error, roll included (deg)'
 set yrange [1e-09:1000]
-plot 'work-precision-100kft.dat' index 12 using 7:3 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 12 using 7:($8 > 0 ? 1000 : NaN) with points pt 3 ps 1.6 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 13 using 7:3 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 13 using 7:($8 > 0 ? 333.333 : NaN) with points pt 3 ps 1.6 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 14 using 7:3 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
-     'work-precision-100kft.dat' index 14 using 7:($8 > 0 ? 111.111 : NaN) with points pt 3 ps 1.6 lc '#2ca02c' notitle
+plot "work-precision-100kft.dat" index 12 using 7:3 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 12 using 7:($8 > 0 ? 1000 : NaN) with points pt 3 ps 1.6 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 13 using 7:3 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 13 using 7:($8 > 0 ? 333.333 : NaN) with points pt 3 ps 1.6 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 14 using 7:3 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
+     "work-precision-100kft.dat" index 14 using 7:($8 > 0 ? 111.111 : NaN) with points pt 3 ps 1.6 lc '#2ca02c' notitle
 set origin 0,0
 set size 1,0.0700
 unset border
@@ -360,15 +360,15 @@ unset logscale
 set xrange [0:1]
 set yrange [0:1]
 set key center center horizontal maxcols 3 samplen 2 font ',9'
-plot NaN with linespoints pt 4 ps 0.8 lc '#1f77b4' title 'RK4 unmodified', \
-     NaN with linespoints pt 5 ps 0.8 lc '#d62728' title 'RK4 angular-momentum', \
-     NaN with linespoints pt 6 ps 0.8 lc '#2ca02c' title 'RK4 quaternion-rate', \
+plot NaN with linespoints pt 4 ps 0.8 lc '#1f77b4' title "RK4 unmodified", \
+     NaN with linespoints pt 5 ps 0.8 lc '#d62728' title "RK4 angular-momentum", \
+     NaN with linespoints pt 6 ps 0.8 lc '#2ca02c' title "RK4 quaternion-rate", \
      NaN with points pt 3 ps 1.6 lc 'black' title 'unstable (drawn under the top edge)'
 unset multiplot
 
-# shallow-high: error against right-hand-side evaluations
+# "shallow-high": error against right-hand-side evaluations
 eval term(1000, 460)
-set output 'work-precision-100kft-shallow-high.'.fmt
+set output "work-precision-100kft-shallow-high.".fmt
 reset
 eval common
 set logscale xy
@@ -378,25 +378,25 @@ set format x '10^{%L}'
 set format y '10^{%L}'
 set xlabel 'right-hand-side evaluations'
 unset key
-set multiplot title 'Shallow dive, high velocity (-45 deg, 15,000 ft/s)'
+set multiplot title "Shallow dive, high velocity (-45 deg, 15,000 ft/s)"
 set origin 0.0000,0.1217
 set size 0.5000,0.8000
 set ylabel 'position error (ft)'
-plot 'work-precision-100kft.dat' index 18 using 1:2 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 19 using 1:2 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 20 using 1:2 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
-     'work-precision-100kft.dat' index 21 using 1:2 with linespoints pt 7 ps 0.8 lc '#ff7f0e' notitle, \
-     'work-precision-100kft.dat' index 22 using 1:2 with linespoints pt 8 ps 0.8 lc '#9467bd' notitle, \
-     'work-precision-100kft.dat' index 23 using 1:2 with linespoints pt 9 ps 0.8 lc '#8c564b' notitle
+plot "work-precision-100kft.dat" index 18 using 1:2 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 19 using 1:2 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 20 using 1:2 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
+     "work-precision-100kft.dat" index 21 using 1:2 with linespoints pt 7 ps 0.8 lc '#ff7f0e' notitle, \
+     "work-precision-100kft.dat" index 22 using 1:2 with linespoints pt 8 ps 0.8 lc '#9467bd' notitle, \
+     "work-precision-100kft.dat" index 23 using 1:2 with linespoints pt 9 ps 0.8 lc '#8c564b' notitle
 set origin 0.5000,0.1217
 set size 0.5000,0.8000
 set ylabel 'attitude error, roll included (deg)'
-plot 'work-precision-100kft.dat' index 18 using 1:3 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 19 using 1:3 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 20 using 1:3 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
-     'work-precision-100kft.dat' index 21 using 1:3 with linespoints pt 7 ps 0.8 lc '#ff7f0e' notitle, \
-     'work-precision-100kft.dat' index 22 using 1:3 with linespoints pt 8 ps 0.8 lc '#9467bd' notitle, \
-     'work-precision-100kft.dat' index 23 using 1:3 with linespoints pt 9 ps 0.8 lc '#8c564b' notitle
+plot "work-precision-100kft.dat" index 18 using 1:3 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 19 using 1:3 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 20 using 1:3 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
+     "work-precision-100kft.dat" index 21 using 1:3 with linespoints pt 7 ps 0.8 lc '#ff7f0e' notitle, \
+     "work-precision-100kft.dat" index 22 using 1:3 with linespoints pt 8 ps 0.8 lc '#9467bd' notitle, \
+     "work-precision-100kft.dat" index 23 using 1:3 with linespoints pt 9 ps 0.8 lc '#8c564b' notitle
 set origin 0,0
 set size 1,0.1217
 unset border
@@ -408,17 +408,17 @@ unset logscale
 set xrange [0:1]
 set yrange [0:1]
 set key center center horizontal maxcols 3 samplen 2 font ',9'
-plot NaN with linespoints pt 4 ps 0.8 lc '#1f77b4' title 'RK4 unmodified', \
-     NaN with linespoints pt 5 ps 0.8 lc '#d62728' title 'RK4 angular-momentum', \
-     NaN with linespoints pt 6 ps 0.8 lc '#2ca02c' title 'RK4 quaternion-rate', \
-     NaN with linespoints pt 7 ps 0.8 lc '#ff7f0e' title 'dopri5 unmodified', \
-     NaN with linespoints pt 8 ps 0.8 lc '#9467bd' title 'dop853 unmodified', \
-     NaN with linespoints pt 9 ps 0.8 lc '#8c564b' title 'dop853 angular-momentum'
+plot NaN with linespoints pt 4 ps 0.8 lc '#1f77b4' title "RK4 unmodified", \
+     NaN with linespoints pt 5 ps 0.8 lc '#d62728' title "RK4 angular-momentum", \
+     NaN with linespoints pt 6 ps 0.8 lc '#2ca02c' title "RK4 quaternion-rate", \
+     NaN with linespoints pt 7 ps 0.8 lc '#ff7f0e' title "dopri5 unmodified", \
+     NaN with linespoints pt 8 ps 0.8 lc '#9467bd' title "dop853 unmodified", \
+     NaN with linespoints pt 9 ps 0.8 lc '#8c564b' title "dop853 angular-momentum"
 unset multiplot
 
-# shallow-high: error against the step
+# "shallow-high": error against the step
 eval term(1000, 800)
-set output 'work-precision-100kft-step-shallow-high.'.fmt
+set output "work-precision-100kft-step-shallow-high.".fmt
 reset
 eval common
 set logscale xy
@@ -428,47 +428,47 @@ set format x '%g'
 set format y '10^{%L}'
 set xlabel 'step (s)'
 unset key
-set multiplot title 'Shallow dive, high velocity (-45 deg, 15,000 ft/s)'
+set multiplot title "Shallow dive, high velocity (-45 deg, 15,000 ft/s)"
 set origin 0.0000,0.5162
 set size 0.5000,0.4462
 set ylabel 'position error (ft)'
 set yrange [1e-09:10]
-plot 'work-precision-100kft.dat' index 18 using 7:2 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 18 using 7:($8 > 0 ? 10 : NaN) with points pt 3 ps 1.6 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 19 using 7:2 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 19 using 7:($8 > 0 ? 3.33333 : NaN) with points pt 3 ps 1.6 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 20 using 7:2 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
-     'work-precision-100kft.dat' index 20 using 7:($8 > 0 ? 1.11111 : NaN) with points pt 3 ps 1.6 lc '#2ca02c' notitle
+plot "work-precision-100kft.dat" index 18 using 7:2 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 18 using 7:($8 > 0 ? 10 : NaN) with points pt 3 ps 1.6 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 19 using 7:2 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 19 using 7:($8 > 0 ? 3.33333 : NaN) with points pt 3 ps 1.6 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 20 using 7:2 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
+     "work-precision-100kft.dat" index 20 using 7:($8 > 0 ? 1.11111 : NaN) with points pt 3 ps 1.6 lc '#2ca02c' notitle
 set origin 0.5000,0.5162
 set size 0.5000,0.4462
 set ylabel 'velocity error (ft/s)'
 set yrange [1e-10:1]
-plot 'work-precision-100kft.dat' index 18 using 7:4 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 18 using 7:($8 > 0 ? 1 : NaN) with points pt 3 ps 1.6 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 19 using 7:4 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 19 using 7:($8 > 0 ? 0.333333 : NaN) with points pt 3 ps 1.6 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 20 using 7:4 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
-     'work-precision-100kft.dat' index 20 using 7:($8 > 0 ? 0.111111 : NaN) with points pt 3 ps 1.6 lc '#2ca02c' notitle
+plot "work-precision-100kft.dat" index 18 using 7:4 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 18 using 7:($8 > 0 ? 1 : NaN) with points pt 3 ps 1.6 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 19 using 7:4 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 19 using 7:($8 > 0 ? 0.333333 : NaN) with points pt 3 ps 1.6 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 20 using 7:4 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
+     "work-precision-100kft.dat" index 20 using 7:($8 > 0 ? 0.111111 : NaN) with points pt 3 ps 1.6 lc '#2ca02c' notitle
 set origin 0.0000,0.0700
 set size 0.5000,0.4462
 set ylabel 'nose-pointing error (deg)'
 set yrange [1e-10:100]
-plot 'work-precision-100kft.dat' index 18 using 7:5 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 18 using 7:($8 > 0 ? 100 : NaN) with points pt 3 ps 1.6 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 19 using 7:5 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 19 using 7:($8 > 0 ? 33.3333 : NaN) with points pt 3 ps 1.6 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 20 using 7:5 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
-     'work-precision-100kft.dat' index 20 using 7:($8 > 0 ? 11.1111 : NaN) with points pt 3 ps 1.6 lc '#2ca02c' notitle
+plot "work-precision-100kft.dat" index 18 using 7:5 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 18 using 7:($8 > 0 ? 100 : NaN) with points pt 3 ps 1.6 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 19 using 7:5 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 19 using 7:($8 > 0 ? 33.3333 : NaN) with points pt 3 ps 1.6 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 20 using 7:5 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
+     "work-precision-100kft.dat" index 20 using 7:($8 > 0 ? 11.1111 : NaN) with points pt 3 ps 1.6 lc '#2ca02c' notitle
 set origin 0.5000,0.0700
 set size 0.5000,0.4462
 set ylabel 'attitude error, roll included (deg)'
 set yrange [1e-09:1000]
-plot 'work-precision-100kft.dat' index 18 using 7:3 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 18 using 7:($8 > 0 ? 1000 : NaN) with points pt 3 ps 1.6 lc '#1f77b4' notitle, \
-     'work-precision-100kft.dat' index 19 using 7:3 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 19 using 7:($8 > 0 ? 333.333 : NaN) with points pt 3 ps 1.6 lc '#d62728' notitle, \
-     'work-precision-100kft.dat' index 20 using 7:3 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
-     'work-precision-100kft.dat' index 20 using 7:($8 > 0 ? 111.111 : NaN) with points pt 3 ps 1.6 lc '#2ca02c' notitle
+plot "work-precision-100kft.dat" index 18 using 7:3 with linespoints pt 4 ps 0.8 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 18 using 7:($8 > 0 ? 1000 : NaN) with points pt 3 ps 1.6 lc '#1f77b4' notitle, \
+     "work-precision-100kft.dat" index 19 using 7:3 with linespoints pt 5 ps 0.8 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 19 using 7:($8 > 0 ? 333.333 : NaN) with points pt 3 ps 1.6 lc '#d62728' notitle, \
+     "work-precision-100kft.dat" index 20 using 7:3 with linespoints pt 6 ps 0.8 lc '#2ca02c' notitle, \
+     "work-precision-100kft.dat" index 20 using 7:($8 > 0 ? 111.111 : NaN) with points pt 3 ps 1.6 lc '#2ca02c' notitle
 set origin 0,0
 set size 1,0.0700
 unset border
@@ -480,8 +480,8 @@ unset logscale
 set xrange [0:1]
 set yrange [0:1]
 set key center center horizontal maxcols 3 samplen 2 font ',9'
-plot NaN with linespoints pt 4 ps 0.8 lc '#1f77b4' title 'RK4 unmodified', \
-     NaN with linespoints pt 5 ps 0.8 lc '#d62728' title 'RK4 angular-momentum', \
-     NaN with linespoints pt 6 ps 0.8 lc '#2ca02c' title 'RK4 quaternion-rate', \
+plot NaN with linespoints pt 4 ps 0.8 lc '#1f77b4' title "RK4 unmodified", \
+     NaN with linespoints pt 5 ps 0.8 lc '#d62728' title "RK4 angular-momentum", \
+     NaN with linespoints pt 6 ps 0.8 lc '#2ca02c' title "RK4 quaternion-rate", \
      NaN with points pt 3 ps 1.6 lc 'black' title 'unstable (drawn under the top edge)'
 unset multiplot
