@@ -399,6 +399,18 @@ static void test_check(void **state)
 		if (!strstr(e.msg, bad[i].want))
 			fail_msg("check %zu: '%s' lacks '%s'", i, e.msg,
 				 bad[i].want);
+		/* nutate study refuses the file the same way, before any
+		 * flight and before its output directory is made */
+		char out[] = "/tmp/nutate-test-check-out-XXXXXX";
+		assert_non_null(mkdtemp(out));
+		rmdir(out);
+		nt_err r = { 0 };
+		assert_int_equal(run_study(path, out, 1, &r), 2);
+		if (!strstr(r.msg, path) || !strstr(r.msg, e.msg))
+			fail_msg("study %zu: '%s' is not '%s: %s'", i, r.msg,
+				 path, e.msg);
+		struct stat st;
+		assert_int_not_equal(stat(out, &st), 0);
 		remove(path);
 	}
 }

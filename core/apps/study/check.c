@@ -41,8 +41,8 @@ static doc_text *spec_texts(const session *x, nutate_error *err)
 	return t;
 }
 
-/* Build the model of every distinct document. */
-static int build_all(const session *x, nutate_error *err)
+/* Build the model of every distinct document (study_internal.h). */
+int study_build_all(const session *x, nutate_error *err)
 {
 	doc_text *t = spec_texts(x, err);
 	if (!t)
@@ -79,7 +79,7 @@ int nt_study_check(nutate_context *ctx, const char *path, nutate_error *err)
 		study_plan_level(&x, t);
 	}
 	if (rc == 0)
-		rc = build_all(&x, err);
+		rc = study_build_all(&x, err);
 	study_session_free(&x);
 	return rc;
 }

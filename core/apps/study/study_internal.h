@@ -271,4 +271,10 @@ void study_remove_history_files(const char *dir);
 /* The [output] columns a history flight writes, by name (histories.c). */
 extern const char study_history_columns[];
 
+/* Build (and free) the model of every distinct document x plans, as
+ * `nutate check` does: 0, or NT_EINVAL with the first run's message.
+ * `nutate study` runs it before any flight, so that a study file whose
+ * settings no model accepts is an error of the file, not failed runs. */
+int study_build_all(const session *x, nutate_error *err);
+
 #endif
