@@ -34,6 +34,10 @@ pick='omega3 omega2 omega1 g_load dynamic_pressure angle_of_attack speed'
 	-s "output.columns=$pick downrange altitude time" >/dev/null ||
 	fail "run for nutate plot exits $?"
 "$nutate" plot "$tmp/pick" >/dev/null || fail "nutate plot DIR exits $?"
+if command -v gnuplot >/dev/null 2>&1; then
+	[ -e "$tmp/pick/trajectory.png" ] && [ ! -e "$tmp/pick/gnuplot.log" ] ||
+		fail "nutate plot drew no picture, or left gnuplot.log after it"
+fi
 grep -q "using (\$10):(\$5) with lines lw 2 title 'dynamic pressure'" \
 	"$tmp/pick/trajectory.gp" && grep -q "title 'g-load (g0)'" \
 	"$tmp/pick/trajectory.gp" ||

@@ -248,11 +248,17 @@ int nt_trajectory_plot(const char *dir, const char *title, FILE *log,
 		return 0;
 	}
 	static const char *const fmts[] = { "png", "svg" };
-	for (int i = 0; i < 2; i++)
+	char *messages = xprintf("%s/gnuplot.log", dir);
+	remove(messages); /* an earlier plot's */
+	int rc = 0;
+	for (int i = 0; rc == 0 && i < 2; i++)
 		if (nt_gnuplot_run(dir, "trajectory.gp", fmts[i],
 				   "gnuplot.log"))
-			return nutate_error_set(err, "gnuplot failed on %s/"
-						"trajectory.gp (its messages: "
-						"%s/gnuplot.log)", dir, dir);
-	return 0;
+			rc = nutate_error_set(err, "gnuplot failed on %s/"
+					      "trajectory.gp (its messages: "
+					      "%s)", dir, messages);
+	if (rc == 0)
+		remove(messages); /* nothing to read, as the campaign's */
+	free(messages);
+	return rc;
 }
