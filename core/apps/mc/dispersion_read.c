@@ -148,19 +148,17 @@ static int check_unit(const char *u, const char *expected, char *msg,
 	return -1;
 }
 
-/* A bare number (but 0) for a value of a dimension, refused as in the
- * rest of a config: "12000" for a speed may have meant ft/s, and would be
- * flown in m/s. */
+/* A bare number (but 0) for a value of a dimension is refused as in the
+ * rest of a config, by the core's own rule and message: "12000" for a
+ * speed may have meant ft/s, and would be drawn in m/s. */
 static int bare_refused(const char *num, const char *expected, char *msg,
 			size_t len)
 {
-	char d[64];
-	const char *dim = nutate_unit_dimension(expected, d, sizeof d);
-	if (!*expected || !dim || strcmp(dim, "dimensionless") == 0)
+	nutate_error e = { 0 };
+	double si;
+	if (nutate_quantity_parse(num, expected, &si, 1, NULL, &e) == 0)
 		return 0;
-	snprintf(msg, len, "'%s' has no unit, but the value is a %s: write it "
-		 "with one, e.g. '%s %s' (a bare number is refused, but 0)",
-		 num, dim, num, expected);
+	cut_printf(msg, len, "%s", e.msg);
 	return -1;
 }
 

@@ -141,6 +141,13 @@ static void note_section(reader *rd, const char *buf)
 static int add_entry(nt_ini *ini, const char *section, const char *key,
 		     const char *value, int line);
 
+/* A key above the file's first section line. */
+static int key_before_section(reader *rd, const char *line)
+{
+	return problem(rd, "'%.40s' before any [section]: every key belongs "
+		       "to the section whose '[name]' line is above it", line);
+}
+
 /* text[0..len) without the blanks at either end. */
 static void trim(const char **text, size_t *len)
 {
@@ -172,9 +179,7 @@ static int long_entry(reader *rd, const char *p, size_t len)
 	if (eq == p + len)
 		return problem(rd, "a long line that is no 'key = value'");
 	if (!rd->section[0])
-		return problem(rd, "'%.40s' before any [section]: every key "
-			       "belongs to the section whose '[name]' line is "
-			       "above it", p);
+		return key_before_section(rd, p);
 	const char *k = p, *v = eq + 1;
 	size_t kn = (size_t)(eq - p), vn = (size_t)(p + len - v);
 	for (size_t i = 1; i < vn; i++)
@@ -188,10 +193,10 @@ static int long_entry(reader *rd, const char *p, size_t len)
 			      : NT_ENOMEM;
 	rd->keys++;
 	free(key), free(value);
-	return rc ? problem(rd, rc == NT_ERANGE ? "more than %d entries"
-						 : "out of memory",
-			    NT_INI_MAX_ENTRIES)
-		  : 0;
+	if (rc == NT_ERANGE)
+		return problem(rd, "more than %d entries in one config",
+			       NT_INI_MAX_ENTRIES);
+	return rc ? problem(rd, "out of memory") : 0;
 }
 
 typedef struct parse_ctx {
@@ -286,9 +291,9 @@ static int handler(void *user, const char *section, const char *key,
 {
 	parse_ctx *ctx = user;
 	if (!*section) {
-		problem(ctx->rd, "'%.40s = %.40s' before any [section]: every "
-			"key belongs to the section whose '[name]' line is "
-			"above it", key, value);
+		char line[100];
+		snprintf(line, sizeof line, "%.40s = %.40s", key, value);
+		key_before_section(ctx->rd, line);
 		return 1;
 	}
 	int rc = add_entry(ctx->ini, section, key, value, ctx->rd->line);

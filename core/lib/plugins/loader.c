@@ -547,6 +547,12 @@ static int find_by_path(nt_registry *reg, const char *path, nt_kind kind,
 	return entry_of(reg, d, path, out, err);
 }
 
+/* "n" where the kind's name takes "an" ("an aero plugin"), else "". */
+static const char *article_n(nt_kind kind)
+{
+	return kind == NT_KIND_AERO || kind == NT_KIND_ATMOSPHERE ? "n" : "";
+}
+
 static int find_by_name(nt_registry *reg, const char *name, nt_kind kind,
 			const char *where, const nt_plugin_entry **out,
 			nt_err *err)
@@ -571,14 +577,8 @@ static int find_by_name(nt_registry *reg, const char *name, nt_kind kind,
 	if (p->desc->kind != kind)
 		return nt_err_set(err, "%s: plugin '%s' (%s) is a%s %s plugin, "
 				  "not a%s %s plugin", where, name, p->file,
-				  p->desc->kind == NT_KIND_AERO ||
-						  p->desc->kind ==
-							  NT_KIND_ATMOSPHERE
-					  ? "n" : "",
-				  nt_kind_name(p->desc->kind),
-				  kind == NT_KIND_AERO ||
-						  kind == NT_KIND_ATMOSPHERE
-					  ? "n" : "",
+				  article_n(p->desc->kind),
+				  nt_kind_name(p->desc->kind), article_n(kind),
 				  nt_kind_name(kind));
 	*out = p;
 	return 0;
@@ -592,10 +592,7 @@ int nt_registry_find(nt_registry *reg, const char *name, nt_kind kind,
 		return nt_err_set(err, "%s: an empty plugin name: expected the "
 				  "name of a%s %s plugin ('nutate plugins' lists "
 				  "them) or the path of a .so file", where,
-				  kind == NT_KIND_AERO ||
-						  kind == NT_KIND_ATMOSPHERE
-					  ? "n" : "",
-				  nt_kind_name(kind));
+				  article_n(kind), nt_kind_name(kind));
 	if (reg->lock) /* NULL in a registry not made by init */
 		pthread_mutex_lock(reg->lock);
 	int rc = strchr(name, '/')
