@@ -105,13 +105,11 @@ static void state_of(const nt_canonical *c, const double inertia[3][3],
 static void canonical_of(const double *y, const double inertia_inv[3][3],
 			 nt_canonical *c)
 {
-	double T[3][3], hb[3];
+	double T[3][3];
 	memcpy(c->V, y + V, sizeof c->V);
 	memcpy(c->P, y + P, sizeof c->P);
 	memcpy(c->q, y + Q, sizeof c->q);
-	nt_quat_to_matrix(y + Q, T);
-	nt_mat_vec(NT_CMAT(T), y + H, hb);
-	nt_mat_vec(inertia_inv, hb, c->omega);
+	nt_omega_of_momentum(y + Q, y + H, inertia_inv, T, c->omega);
 }
 
 static int enter(nt_instance *base, double t, const nt_canonical *c,
@@ -265,8 +263,33 @@ static unsigned rates_read(const nt_instance *self)
 	return 0;
 }
 
+/* ABI 1.10: V, P, H (inertial) and q are the canonical numbers as they
+ * are (to_canonical copies them and computes omega from H as
+ * nt_omega_of_momentum does, with the vehicle's inertia), and the kick
+ * adds to V and H alone. */
+static void state_layout(const nt_instance *self, nt_state_layout *layout)
+{
+	(void)self;
+	*layout = (nt_state_layout){ .P = P, .V = V, .q = Q, .H = H,
+				     .plain_kick = 1, .omega_of_H = 1 };
+}
+
+/* FREE_RIGID_BODY_AS_1_9: the test suite builds this file a second time
+ * as a plugin of ABI 1.9 sees it (named free-rigid-body-1.9, its table
+ * without state_layout), to fly the same numbers through the core's
+ * other paths (tests/splitting). */
+#ifdef FREE_RIGID_BODY_AS_1_9
+#define FRB_NAME "free-rigid-body-1.9"
+#define FRB_MINOR 9
+#define FRB_OPS_SIZE offsetof(nt_formulation_ops, state_layout)
+#else
+#define FRB_NAME "free-rigid-body"
+#define FRB_MINOR NT_ABI_MINOR
+#define FRB_OPS_SIZE sizeof(nt_formulation_ops)
+#endif
+
 static const nt_formulation_ops ops = {
-	.struct_size = sizeof ops,
+	.struct_size = FRB_OPS_SIZE,
 	.kind = NT_KIND_FORMULATION,
 	.dimension = dimension,
 	.enter = enter,
@@ -278,14 +301,15 @@ static const nt_formulation_ops ops = {
 	.enter_body = enter_body,
 	.to_canonical_body = to_canonical_body,
 	.rates_read = rates_read,
+	.state_layout = state_layout,
 };
 
 static const nt_plugin_desc desc = {
 	.abi_major = NT_ABI_MAJOR,
-	.abi_minor = NT_ABI_MINOR,
+	.abi_minor = FRB_MINOR,
 	.struct_size = sizeof desc,
 	.kind = NT_KIND_FORMULATION,
-	.name = "free-rigid-body",
+	.name = FRB_NAME,
 	.version = "1.0",
 	.doc = "13 states V, P, inertial angular momentum, quaternion; exact "
 	       "torque-free flow and kicks for the splitting integrators",

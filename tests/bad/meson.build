@@ -103,6 +103,7 @@ catalogue_cases = [
   'nan-derivative-k2',
   'nan-derivative-k4',
   'false-canonical',
+  'bad-layout',
   'nan-enter',
   'unread-rates',
   # the table plugin's file (plugins/aero/table_csv.h)

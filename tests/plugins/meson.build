@@ -25,6 +25,7 @@ test_plugin_names = [
   'false_canonical',# loads; says its 14-number state is the canonical one
   'nan_enter',      # loads; the state its entry gives holds a NaN
   'unread_rates',   # loads; says it reads omega' alone, reads q' too
+  'bad_layout',     # loads; says its quaternion starts at number 12 of 13
 ]
 test_plugin_targets = []
 foreach name : test_plugin_names

@@ -2,7 +2,8 @@
  * states, or TP_DIM with the extra ones held at 0) for the test plugins
  * that break one thing of it: each gives its derivative, what it says
  * of its state (ABI 1.8, NULL: nothing) and which rates it reads (ABI
- * 1.9, NULL: all), and TP_FORMULATION_PLUGIN builds the rest. */
+ * 1.9, NULL: all), and TP_FORMULATION_PLUGIN builds the rest (TP_LAYOUT:
+ * its state_layout, ABI 1.10). */
 #ifndef NUTATE_TP_FORMULATION_H
 #define NUTATE_TP_FORMULATION_H
 
@@ -12,6 +13,11 @@
 
 #ifndef TP_DIM
 #define TP_DIM 13
+#endif
+/* What it says of its state's layout (ABI 1.10): nothing unless the
+ * plugin breaks it. */
+#ifndef TP_LAYOUT
+#define TP_LAYOUT NULL
 #endif
 /* The entry (ABI 1.1 enter): tp_form_enter unless the plugin breaks it. */
 #ifndef TP_ENTER
@@ -113,6 +119,7 @@ static const char *tp_form_state_name(const nt_instance *self, size_t i)
 		.flags = NT_FORMULATION_NO_INERTIA,                        \
 		.state_is_canonical = (state_is_canonical_),               \
 		.rates_read = (rates_read_),                               \
+		.state_layout = TP_LAYOUT,                                 \
 	};                                                                 \
 	static const nt_plugin_desc tp_form_desc =                         \
 		TP_DESC(NT_ABI_MAJOR, NT_ABI_MINOR, sizeof(nt_plugin_desc),  \

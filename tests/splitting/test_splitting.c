@@ -25,8 +25,14 @@
  *     explicit kicks: 1/8 s diverges, 1/32 s lands within 1 ft);
  *  5. the ABI: a formulation whose ops table has the 1.0 size (the
  *     legacy_formulation.so built here) flies with rk4 and is refused by
- *     the splitting integrators, as quaternion is, with the message.
- * Usage: test_splitting LEGACY_PLUGIN.so */
+ *     the splitting integrators, as quaternion is, with the message;
+ *     free-rigid-body built as ABI 1.9 sees it (free_rigid_body_1_9.so,
+ *     without state_layout) flies what free-rigid-body flies bit for
+ *     bit with strang, yoshida, rk4 and dopri5: the core's own kicks,
+ *     maps and step-end checks (ABI 1.10) give the plugin's numbers, and
+ *     a flight whose body rates grow past their limit stops with the
+ *     same message at the same step.
+ * Usage: test_splitting LEGACY_PLUGIN.so FRB_1_9_PLUGIN.so */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -447,10 +453,61 @@ static void test_abi(const char *legacy)
 	flight_free(&g);
 }
 
+/* The same flight of configs/PATH, its formulation [formulation.FORM],
+ * with free-rigid-body and with its ABI 1.9 build. */
+static void expect_same(const char *path, const char *form,
+			const char *frb_1_9, const char *integ,
+			const char *extra)
+{
+	char stock[128], lp[1200], in[64];
+	snprintf(stock, sizeof stock, "formulation.%s.plugin=free-rigid-body",
+		 form);
+	snprintf(lp, sizeof lp, "formulation.%s.plugin=%s", form, frb_1_9);
+	snprintf(in, sizeof in, "simulation.integrator=%s", integ);
+	const char *with[] = { in, stock, extra, NULL },
+		   *without[] = { in, lp, extra, NULL };
+	flight f, g;
+	int rf = fly_file(&f, path, with, 0);
+	int rg = fly_file(&g, path, without, 0);
+	int same = rf == rg && rf >= 0 &&
+		   memcmp(&f.res.impact.state, &g.res.impact.state,
+			  sizeof f.res.impact.state) == 0 &&
+		   f.res.steps == g.res.steps &&
+		   f.res.rhs_evaluations == g.res.rhs_evaluations &&
+		   f.res.status == g.res.status &&
+		   strcmp(f.res.message, g.res.message) == 0;
+	printf("%s %s%s%s: free-rigid-body %s after %lu steps and %lu "
+	       "evaluations%s%s; its ABI 1.9 build %s after %lu and %lu: %s\n",
+	       path, integ, extra ? " with " : "", extra ? extra : "",
+	       nt_run_status_name(f.res.status), f.res.steps,
+	       f.res.rhs_evaluations, f.res.message[0] ? ", " : "",
+	       f.res.message, nt_run_status_name(g.res.status), g.res.steps,
+	       g.res.rhs_evaluations,
+	       same ? "the same to the last bit" : "DIFFERENT");
+	CHECK(same, "%s %s: the 1.10 layout changed the flight (%s | %s %s)",
+	      path, integ, f.load_error, g.load_error, g.res.message);
+	flight_free(&f);
+	flight_free(&g);
+}
+
+static void test_layout(const char *frb_1_9)
+{
+	static const char *const integ[] = { "strang", "yoshida", "rk4",
+					     "dopri5" };
+	for (int i = 0; i < 4; i++)
+		expect_same("thesis/steep-low.ini", "unmodified", frb_1_9,
+			    integ[i], NULL);
+	/* the body rates past 10 times their start: the bound on |H| no
+	 * longer holds them, and the exact test stops the run */
+	expect_same("splitting/strang-steep-low.ini", "frb", frb_1_9,
+		    "strang", "aero.turbulence_factor=1e5");
+}
+
 int main(int argc, char **argv)
 {
-	if (argc < 2) {
-		fprintf(stderr, "usage: test_splitting LEGACY_PLUGIN.so\n");
+	if (argc < 3) {
+		fprintf(stderr, "usage: test_splitting LEGACY_PLUGIN.so "
+			"FRB_1_9_PLUGIN.so\n");
 		return 2;
 	}
 	test_exactness();
@@ -458,6 +515,7 @@ int main(int argc, char **argv)
 	test_corners();
 	test_combinations();
 	test_abi(argv[1]);
+	test_layout(argv[2]);
 	printf("%d failures\n", failures);
 	return failures ? 1 : 0;
 }

@@ -36,7 +36,7 @@ extern "C" {
 #endif
 
 #define NT_ABI_MAJOR 1
-#define NT_ABI_MINOR 9 /* 1.1: the splitting operations of nt_formulation_ops,
+#define NT_ABI_MINOR 10 /* 1.1: the splitting operations of nt_formulation_ops,
 			* nt_atmosphere_ops.flags.
 			* 1.2: the `kind` tag of every ops table (the host
 			* checks it), nt_host.get_*_at for repeatable keys
@@ -57,7 +57,9 @@ extern "C" {
 			* 1.8: the formulation's state_is_canonical: a
 			* state that is the canonical one, read as it.
 			* 1.9: the formulation's rates_read: the rates its
-			* derivative reads, the others left uncomputed. */
+			* derivative reads, the others left uncomputed.
+			* 1.10: the formulation's state_layout: the
+			* canonical numbers its state holds as they are. */
 #define NT_PLUGIN_ENTRY "nt_plugin_query"
 #define NT_EXPORT __attribute__((visibility("default")))
 
@@ -340,6 +342,31 @@ typedef struct nt_perturbation {
 	double moment[3]; /* M about the centre of mass, inertial axes, N m */
 } nt_perturbation;
 
+/* ABI 1.10: the canonical numbers a formulation's state holds as they
+ * are, by their offset in y, -1 for one it does not hold as such (the
+ * numbers to_canonical would copy, bit for bit).  Where a step's end is
+ * only checked (the divergence limits, the guards: they read P, V, q and
+ * a bound on the body rates), the core then reads them in y instead of
+ * mapping the whole state; it maps it when something reads more (a row,
+ * a switch, the next step's first evaluation).  H is the angular
+ * momentum about the centre of mass in inertial axes, I T(q/|q|)^T omega
+ * with the vehicle's inertia I, so that |omega| <= |I^-1| |H|.
+ * plain_kick: kick() adds tau p->accel to V and tau p->moment to H and
+ * changes nothing else (V and H held): the core then kicks the state
+ * itself, without the call (kick must still be given, and give the same
+ * numbers bit for bit).  omega_of_H: to_canonical's omega is
+ * nt_omega_of_momentum(q, H, the vehicle's inertia_inv) of rotation.h
+ * (P, V, q and H held, the plugin's inertia the vehicle's): for a body
+ * that does not vary the core then maps the state to canonical itself,
+ * without the call (to_canonical must still be given).  A formulation
+ * that holds a number otherwise (the attitude as amplitudes and phases,
+ * H in body axes) says -1. */
+typedef struct nt_state_layout {
+	int P, V, q, H; /* offsets in y, or -1 */
+	int plain_kick; /* nonzero: the kick is V += tau accel, H += tau M */
+	int omega_of_H; /* nonzero: omega = nt_omega_of_momentum(q, H, I^-1) */
+} nt_state_layout;
+
 /* Every ops table starts with struct_size and, from ABI 1.2, kind: the
  * NT_KIND_* of the descriptor that carries it.  The host refuses a 1.2
  * plugin whose descriptor points at a table of another kind (e.g. an aero
@@ -441,7 +468,27 @@ typedef struct nt_formulation_ops {
 	 * did not name turns non-finite and stops the run.  Asked when the
 	 * formulation is entered.  NULL: all of them. ---- */
 	unsigned (*rates_read)(const nt_instance *self);
+	/* ---- ABI 1.10, optional: where this instance's state holds
+	 * canonical numbers as they are (nt_state_layout).  The core sets
+	 * every offset to -1 and the flags to 0 before asking, so the
+	 * function sets what it holds; asked when the formulation is
+	 * entered. ---- */
+	void (*state_layout)(const nt_instance *self, nt_state_layout *layout);
 } nt_formulation_ops;
+
+/* Fill *layout for a formulation instance: its state_layout (1.10), or
+ * nothing held as such for a table without one. */
+static inline void nt_formulation_layout(const nt_formulation_ops *ops,
+					 const nt_instance *inst,
+					 nt_state_layout *layout)
+{
+	layout->P = layout->V = layout->q = layout->H = -1;
+	layout->plain_kick = layout->omega_of_H = 0;
+	if (ops->struct_size >= offsetof(nt_formulation_ops, state_layout) +
+					sizeof(ops->state_layout) &&
+	    ops->state_layout)
+		ops->state_layout(inst, layout);
+}
 
 /* The rates of nt_canonical_rates a formulation's derivative may read
  * beyond P', V' and the moment (rates_read, ABI 1.9). */
@@ -721,6 +768,7 @@ typedef struct nt_plugin_desc {
 #define NT_PLUGIN_DESC_SIZE_1_7 NT_PLUGIN_DESC_SIZE_1_2
 #define NT_PLUGIN_DESC_SIZE_1_8 NT_PLUGIN_DESC_SIZE_1_2
 #define NT_PLUGIN_DESC_SIZE_1_9 NT_PLUGIN_DESC_SIZE_1_2
+#define NT_PLUGIN_DESC_SIZE_1_10 NT_PLUGIN_DESC_SIZE_1_2
 
 /* The promises of descriptor d (0 for a plugin older than 1.2). */
 #define NT_PLUGIN_FLAGS(d)                                                     \

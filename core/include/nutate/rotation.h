@@ -141,6 +141,22 @@ static inline void nt_quat_to_matrix(const double qin[4], double t[3][3])
 	t[2][2] = -q1 * q1 - q2 * q2 + q3 * q3 + q4 * q4;
 }
 
+/* The body rates of a body whose angular momentum is H in the frame's
+ * axes, at attitude q, of inverse inertia inertia_inv (body axes):
+ * omega = I^-1 T(q/|q|) H, and T(q/|q|) into T.  A formulation whose
+ * state holds H and q computes its canonical omega with this, so that
+ * the core may compute the same numbers itself (nt_state_layout's
+ * omega_of_H, ABI 1.10). */
+static inline void nt_omega_of_momentum(const double q[4], const double H[3],
+					const double inertia_inv[3][3],
+					double T[3][3], double omega[3])
+{
+	double hb[3];
+	nt_quat_to_matrix(q, T);
+	nt_mat_vec((const double(*)[3])T, H, hb);
+	nt_mat_vec(inertia_inv, hb, omega);
+}
+
 /* Inverse of nt_quat_to_matrix for a rotation matrix: the unit quaternion
  * with q4 >= 0 (Shepperd's method: divide by the largest component so the
  * result is accurate for every rotation). */

@@ -74,6 +74,25 @@ int sim_body_at(sim *s, double t, const double *y, nt_body *b)
 	return rc == NT_ERANGE ? NT_UNSTABLE : rc;
 }
 
+/* The canonical image of y by the layout (s->maps_itself): the numbers
+ * the state holds and omega as the formulation's to_canonical computes
+ * it, bit for bit (nt_omega_of_momentum, ABI 1.10), with T(q/|q|) into
+ * T; tested as canonical_of tests it. */
+static inline __attribute__((always_inline)) int
+mapped_by_core(sim *s, const double *y, nt_canonical *c, double T[3][3])
+{
+	const nt_state_layout *l = &s->layout;
+	memcpy(c->P, y + l->P, sizeof c->P);
+	memcpy(c->V, y + l->V, sizeof c->V);
+	memcpy(c->q, y + l->q, sizeof c->q);
+	nt_omega_of_momentum(y + l->q, y + l->H,
+			     NT_CMAT(s->m->settings.vehicle.inertia_inv), T,
+			     c->omega);
+	if (!canonical_finite(c))
+		return sim_unstable(s, "non-finite canonical state");
+	return 0;
+}
+
 /* The canonical image of y at t (with the body there, into b, when it
  * varies); with keep, by the formulation's to_canonical_keep, which
  * writes into keep what its derivative_kept reads of y.  y is not tested
@@ -85,6 +104,10 @@ static int canonical_of(sim *s, double t, const double *y, nt_canonical *c,
 	const nt_formulation_ops *ops = f->ops;
 	const nt_vehicle *body = NULL;
 	int rc = 0;
+	if (s->maps_itself && !keep) {
+		double T[3][3];
+		return mapped_by_core(s, y, c, T);
+	}
 	if (sim_body_varies(s) && (rc = sim_body_at(s, t, y, b)) == 0)
 		body = &b->v;
 	if (rc == 0 && keep)
@@ -112,9 +135,68 @@ int sim_tested_canonical(sim *s, double t, const double *y,
 	return canonical_of(s, t, y, c, b, keep);
 }
 
+/* An offset of n numbers in a state of dim: -1 (not held) or inside. */
+static int offset_fits(int offset, size_t n, size_t dim)
+{
+	return offset == -1 || (offset >= 0 && (size_t)offset + n <= dim);
+}
+
+int sim_take_layout(sim *s, const nt_formulation_slot *f)
+{
+	nt_state_layout *l = &s->layout;
+	nt_formulation_layout(f->ops, f->slot.inst, l);
+	if (!offset_fits(l->P, 3, f->dim) || !offset_fits(l->V, 3, f->dim) ||
+	    !offset_fits(l->q, 4, f->dim) || !offset_fits(l->H, 3, f->dim))
+		return nt_err_set(&s->err, "formulation '%s' (plugin '%s') "
+				  "lays out its state (state_layout) past "
+				  "its %zu numbers: P at %d, V at %d, q at "
+				  "%d, H at %d", f->name,
+				  f->slot.plugin->desc->name, f->dim, l->P,
+				  l->V, l->q, l->H);
+	int holds_all = l->P >= 0 && l->V >= 0 && l->q >= 0 && l->H >= 0;
+	s->maps_itself = holds_all && l->omega_of_H && !sim_body_varies(s);
+	s->kick_plain = l->plain_kick && l->V >= 0 && l->H >= 0;
+	s->split.kicked = NULL;
+	if (s->kick_plain) {
+		_Static_assert(NT_SPLIT_RATES == 6, "V, H, then the heat load");
+		s->kicked[0] = (size_t)l->V;
+		s->kicked[1] = (size_t)l->H;
+		s->kicked[2] = f->dim; /* the heat load, when flown */
+		s->split.kicked = s->kicked;
+	}
+	s->layout_view = holds_all && !sim_body_varies(s) &&
+			 !s->reuses_canonical && !s->canonical_state;
+	return 0;
+}
+
+int sim_layout_view(const sim *s, const double *y, nt_canonical *c)
+{
+	const nt_state_layout *l = &s->layout;
+	const double *q = y + l->q, *H = y + l->H;
+	double qq = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
+	/* omega = I^-1 T(q/|q|) H, T a rotation: |omega| <= |I^-1| |H|, to
+	 * a few roundings, which the margin covers; q = 0 has no image */
+	if (!(qq > 0) || !(s->inertia_inv_norm * nt_norm3(H) <=
+			   s->w_limit * (1 - 1e-9)) ||
+	    !sum_finite(y, sim_dim(s), 0))
+		return 0;
+	memcpy(c->P, y + l->P, sizeof c->P);
+	memcpy(c->V, y + l->V, sizeof c->V);
+	memcpy(c->q, q, sizeof c->q);
+	c->omega[0] = c->omega[1] = c->omega[2] = NAN; /* not computed */
+	return 1;
+}
+
 int sim_to_canonical(sim *s, double t, const double *y, nt_canonical *c,
 		     nt_body *b)
 {
+	if (s->have_view == VIEW_PARTIAL && y == s->y && t == s->t) {
+		/* a step's end checked on its layout: its whole image now */
+		int rc = sim_tested_canonical(s, t, y, &s->c_here, b, NULL);
+		if (rc)
+			return rc;
+		s->have_view = VIEW_FULL;
+	}
 	if (sim_in_view(s, t, y)) { /* a constant body: b is not read */
 		*c = s->c_here;
 		return 0;
@@ -298,10 +380,15 @@ static int split_rates(void *ctx, double t, const double *y, double *b)
 	/* y is a step's start (tested) or what a kick gave: not tested
 	 * here, as a stage's state is not (see sim_rhs), but its canonical
 	 * state is, and the rest of it with the step's end */
-	int rc = evaluation_canonical(s, t, y, &c, &body, &no_keep);
+	double T_room[3][3], (*T)[3] = NULL; /* T(q/|q|), when mapped */
+	int rc;
+	if (s->maps_itself && !sim_in_view(s, t, y))
+		rc = mapped_by_core(s, y, c, T = T_room);
+	else
+		rc = evaluation_canonical(s, t, y, &c, &body, &no_keep);
 	if (rc == 0) /* the loads alone: the kicks need no rates */
-		rc = nt_loads_eval(&s->ph, t, c, sim_body(s, body), moment,
-				   iw, &env, &s->err);
+		rc = nt_loads_eval(&s->ph, t, c, NT_CMAT(T), sim_body(s, body),
+				   moment, iw, &env, &s->err);
 	if (rc)
 		return rc;
 	double mass = sim_body_varies(s) ? body->v.mass
@@ -359,7 +446,7 @@ static int split_flow(void *ctx, double t, double h, const double *y,
 		y_out[f->dim] = y[f->dim]; /* heated in the kicks only */
 	if (rc)
 		nt_err_wrap(&s->err, "formulation '%s': free flow", f->name);
-	else if (!sum_finite(y_out, sim_dim(s), 0))
+	else if (s->tests_flows && !sum_finite(y_out, sim_dim(s), 0))
 		return sim_unstable(s, "non-finite state after the free flow");
 	return rc;
 }
@@ -374,7 +461,7 @@ static void free_gravity(const nt_free_env *env, const double P[3],
 void sim_split_problem(sim *s)
 {
 	s->split = (nt_split){ NT_SPLIT_RATES + s->n_aux, split_rates,
-			       split_kick, split_flow };
+			       split_kick, split_flow, NULL };
 	s->free_env = (nt_free_env){ sizeof s->free_env, s, free_gravity,
 				     NULL };
 	s->sys.split = &s->split;

@@ -294,10 +294,20 @@ static int crossings(sim *s, double h, const nt_canonical *c_new,
 		     int crossed[ALL_OWNERS][MAX_GUARDS], int *any,
 		     nt_environment *env)
 {
+	const nt_planet *planet = &s->m->settings.planet;
+	*any = 0;
+	if (s->n_others == 0 && s->guard_needs == 0 &&
+	    planet->flattening == 0) {
+		/* the guards read the altitude alone, |P| - radius on a
+		 * sphere (as nt_environment_guards gives it): inside the
+		 * window nothing is crossed, and env is not read */
+		double altitude = nt_norm3(c_new->P) - planet->radius;
+		if (altitude > s->altitude_low && altitude < s->altitude_high)
+			return 0;
+	}
 	int rc = nt_environment_guards(&s->ph, s->t + h, c_new, s->guard_needs,
 				       env, &s->err);
 	env->heat_load = sim_heat_load(s, s->y_new);
-	*any = 0;
 	if (rc == 0 && env->altitude > s->altitude_low &&
 	    env->altitude < s->altitude_high) {
 		for (size_t k = 0; rc == 0 && k < s->n_others; k++) {

@@ -49,13 +49,20 @@ typedef struct sim {
 	nt_control ctl;
 	double h_next, err_prev; /* err_prev: of the last accepted step */
 	int have_dydt; /* dydt below is f(t, y) */
-	int have_view, have_keep, reuses_canonical; /* c_here below */
+	int have_view; /* c_here below: VIEW_* */
+	int have_keep, reuses_canonical;
 	int have_loads; /* loads_here below */
 	/* Whether sim_rhs tests each derivative: not when the method's stage
 	 * states and step's end, each tested, carry every derivative it
 	 * evaluates (st->stages_carry_derivatives); on for the replay that
 	 * names a non-finite one (simulation.c, unstable_why). */
 	int tests_derivatives;
+	/* Whether split_flow tests the state a free flow gave: not in a
+	 * splitting method's step, whose rates at the predicted end
+	 * (canonical_of) or whose end test it in the same step; on for the
+	 * replay that names it (simulation.c, unstable_why), and for the
+	 * other methods (which have no flows). */
+	int tests_flows;
 	/* The formulation flying has a state that is the canonical one
 	 * (ABI 1.8, asked when it is entered): its evaluations are
 	 * sim_canonical_rhs, which read y as it. */
@@ -64,6 +71,24 @@ typedef struct sim {
 	 * flying reads (NT_RATE_*, ABI 1.9, asked when it is entered): the
 	 * only ones sim_rhs has computed. */
 	unsigned rates_read;
+	/* Where the formulation flying holds canonical numbers as they are
+	 * (ABI 1.10, asked when it is entered, offsets checked): with
+	 * kick_plain the core kicks V and H itself (split_kick); with
+	 * layout_view a step's end is checked on them (sim_layout_view)
+	 * and its whole image mapped only when something reads it (a
+	 * constant body, a method that does not start its next step with
+	 * an evaluation there). */
+	nt_state_layout layout;
+	int kick_plain, layout_view;
+	/* The layout's omega_of_H, a constant body: the core maps the
+	 * state to canonical itself (evaluation.c, mapped_by_core). */
+	int maps_itself;
+	/* With kick_plain, where the splitting methods kick (split.kicked):
+	 * V, H and the heat load. */
+	size_t kicked[3];
+	/* |I^-1| (Frobenius, >= the largest 1/I) of the constant body, for
+	 * the bound |omega| <= |I^-1| |H| (sim_layout_view). */
+	double inertia_inv_norm;
 	/* The splitting methods' view of the problem (st->splitting). */
 	nt_split split;
 	nt_free_env free_env;
@@ -83,11 +108,14 @@ typedef struct sim {
 	 * that a long step or event location stops too. */
 	const volatile sig_atomic_t *stop;
 
-	/* ---- From y on, every number is written before it is read (the
-	 * state by the formulation's enter, the sides of the guards that
-	 * exist by sim_guard_tables), so a flight does not zero them
-	 * (sim_clear): 5 kB at every run of a campaign. ---- */
-	double y[MAX_DIM], y_new[MAX_DIM];
+	/* The current state and a step's end: accept() swaps them. */
+	double *y, *y_new;
+
+	/* ---- From state_room on, every number is written before it is
+	 * read (the state by the formulation's enter, the sides of the
+	 * guards that exist by sim_guard_tables), so a flight does not zero
+	 * them (sim_clear): 5 kB at every run of a campaign. ---- */
+	double state_room[2][MAX_DIM]; /* y and y_new point here */
 	/* The absolute tolerance of each component (fixed when a formulation
 	 * is entered, see control.h) and the last step's error estimate. */
 	double atol_i[MAX_DIM], y_err[MAX_DIM];
@@ -117,6 +145,9 @@ typedef struct sim {
 	 * event location's bracket, a record, a new formulation's entry).
 	 * Only for a body that does not vary (the image does not depend on
 	 * the regime then); forgotten when a formulation is entered.
+	 * VIEW_PARTIAL: only the numbers the layout holds (P, V, q; omega
+	 * NaN), as a step's end checked them; sim_to_canonical completes
+	 * it when a record or an entry reads the state.
 	 * keep_here: what the formulation keeps of it (have_keep), after a
 	 * whole step of a method whose steps begin with an evaluation there
 	 * (reuses_canonical: not the first-same-as-last ones, not the
@@ -134,10 +165,15 @@ typedef struct sim {
 	nt_canonical loads_c;
 } sim;
 
+/* What c_here holds (sim.have_view). */
+enum { VIEW_NONE = 0, VIEW_FULL = 1, VIEW_PARTIAL = 2 };
+
 /* A flight's sim before its setup: zero up to y (see there). */
 static inline void sim_clear(sim *s)
 {
-	memset(s, 0, offsetof(sim, y));
+	memset(s, 0, offsetof(sim, state_room));
+	s->y = s->state_room[0];
+	s->y_new = s->state_room[1];
 }
 
 /* ---- the loop's services (simulation.c) ---- */
@@ -150,7 +186,7 @@ static inline int sim_stopped(const sim *s)
  * (c_here). */
 static inline int sim_in_view(const sim *s, double t, const double *y)
 {
-	return s->have_view && y == s->y && t == s->t;
+	return s->have_view == VIEW_FULL && y == s->y && t == s->t;
 }
 /* The formulation instance flying (read at every evaluation). */
 static inline nt_formulation_slot *sim_active(const sim *s)
@@ -185,6 +221,13 @@ int sim_emit_row(sim *s, const nt_event_record *ev);
  * what the formulation keeps of y for its derivative (ABI 1.7). */
 int sim_tested_canonical(sim *s, double t, const double *y, nt_canonical *c,
 			 nt_body *b, double *keep);
+/* With s->layout_view: whether the step's end y, tested finite, passes
+ * the divergence limit on the body rates by the bound |I^-1| |H| alone;
+ * then the numbers the layout holds into c (P, V, q; omega NaN) and 1.
+ * 0: the whole image is needed (sim_tested_canonical). */
+int sim_layout_view(const sim *s, const double *y, nt_canonical *c);
+/* The layout of formulation f checked and taken into s (ABI 1.10). */
+int sim_take_layout(sim *s, const nt_formulation_slot *f);
 /* sim_tested_canonical without keep; the known image when (t, y) is the
  * current state (see c_here). */
 int sim_to_canonical(sim *s, double t, const double *y, nt_canonical *c,

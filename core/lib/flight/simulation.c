@@ -266,6 +266,8 @@ static int enter(sim *s, nt_formulation_slot *f, const nt_canonical *c)
 	s->have_loads = 0;
 	sim_choose_rhs(s);
 	s->rates_read = NT_FORMULATION_RATES_READ(f->ops, f->slot.inst);
+	if (sim_take_layout(s, f))
+		return NT_EINVAL;
 	if (s->canonical_state && f->dim != NT_CANONICAL_DIM)
 		return nt_err_set(&s->err, "formulation '%s' (plugin '%s') "
 				  "says its state is the canonical one "
@@ -282,7 +284,8 @@ static int enter(sim *s, nt_formulation_slot *f, const nt_canonical *c)
 	else if ((rc = sim_body_at(s, s->t, s->y, &b)) == 0)
 		rc = f->ops->enter_body(f->slot.inst, s->t, c, &b.v, s->y,
 					&s->err);
-	s->have_dydt = s->have_view = s->have_keep = 0;
+	s->have_dydt = s->have_keep = 0;
+	s->have_view = VIEW_NONE;
 	/* tested here, as a step's end is: the current state is always
 	 * finite (records read it without testing it, sim_to_canonical) */
 	if (rc == 0 && !nt_all_finite(s->y, f->dim))
@@ -362,13 +365,14 @@ static int check_formulation(sim *s)
 }
 
 /* Growth that only a numerically unstable integration produces, in the
- * canonical state c of a step's end. */
-static int diverged(sim *s, const nt_canonical *c)
+ * canonical state c of a step's end; with partial (c from the layout,
+ * sim_layout_view) the body rates are within their limit already. */
+static int diverged(sim *s, const nt_canonical *c, int partial)
 {
 	if (nt_quat_norm(c->q) > 2 * s->q0_norm)
 		return nt_err_set(&s->err, "quaternion norm %.3g grew past "
 				  "twice its initial value", nt_quat_norm(c->q));
-	if (nt_norm3(c->omega) > s->w_limit)
+	if (!partial && nt_norm3(c->omega) > s->w_limit)
 		return nt_err_set(&s->err, "body rates %.3g rad/s grew past "
 				  "%.3g rad/s", nt_norm3(c->omega), s->w_limit);
 	if (nt_norm3(c->V) > s->v_limit)
@@ -422,7 +426,9 @@ static int output_due(sim *s, nt_event_record *ev)
 static void accept(sim *s, double h, int whole)
 {
 	size_t n = sim_dim(s);
-	memcpy(s->y, s->y_new, n * sizeof *s->y);
+	double *y_old = s->y; /* the new state in place, the old one free */
+	s->y = s->y_new;
+	s->y_new = y_old;
 	s->t += h;
 	s->h = h;
 	s->res->steps++;
@@ -431,40 +437,50 @@ static void accept(sim *s, double h, int whole)
 	s->have_dydt = whole && end;
 	if (s->have_dydt)
 		memcpy(s->dydt, end(s->work, n), n * sizeof *s->dydt);
-	s->have_view = s->have_keep = 0;
+	s->have_view = VIEW_NONE;
+	s->have_keep = 0;
 	sim_forget_loads(s);
 }
 
-/* The canonical image c of the state a step just reached, and what the
- * formulation keeps of it (or NULL), for whatever maps that state again
- * (see sim.h). */
-static void keep_view(sim *s, const nt_canonical *c, const double *keep)
+/* The canonical image c of the state a step just reached (partial: the
+ * layout's part of it), and what the formulation keeps of it (or NULL),
+ * for whatever maps that state again (see sim.h). */
+static void keep_view(sim *s, const nt_canonical *c, int partial,
+		      const double *keep)
 {
 	if (sim_body_varies(s) || s->canonical_state)
 		return; /* the image may change; y is its own image */
 	s->c_here = *c;
-	s->have_view = 1;
+	s->have_view = partial ? VIEW_PARTIAL : VIEW_FULL;
 	if (keep)
 		memcpy(s->keep_here, keep, sizeof s->keep_here);
 	s->have_keep = keep != NULL;
 }
 
 /* A step of h from the current state went non-finite with derivatives
- * untested (see tests_derivatives): the step again, every derivative
- * tested, so that the message names a non-finite derivative as the
- * test at each evaluation would have (else the first message stays).
- * The replay's evaluations are not counted: the run ends here. */
+ * or free flows untested (see tests_derivatives, tests_flows): the step
+ * again, from the same start (a splitting method's carried rates),
+ * every one tested, so that the message names a non-finite derivative
+ * or flow as the test at each would have (else the first message
+ * stays).  The replay's evaluations are not counted: the run ends
+ * here. */
 __attribute__((cold, noinline)) static int unstable_why(sim *s, double h)
 {
 	nt_err first = s->err;
 	unsigned long evaluations = s->res->rhs_evaluations;
+	int derivatives = s->tests_derivatives, flows = s->tests_flows;
 	double y[MAX_DIM];
-	s->tests_derivatives = 1;
-	/* such a method carries no derivative out of a step (integrator.h) */
-	if (s->st->step(s->work, &s->sys, s->t, h, s->y, y, NULL) !=
-	    NT_UNSTABLE)
+	s->tests_derivatives = s->tests_flows = 1;
+	/* rk4 carries no derivative out of a step (integrator.h) */
+	int rc = s->st->step_fsal && s->have_dydt
+			 ? s->st->step_fsal(s->work, &s->sys, s->t, h, s->y,
+					    s->dydt, y, NULL)
+			 : s->st->step(s->work, &s->sys, s->t, h, s->y, y,
+				       NULL);
+	if (rc != NT_UNSTABLE)
 		s->err = first;
-	s->tests_derivatives = 0;
+	s->tests_derivatives = derivatives;
+	s->tests_flows = flows;
 	s->res->rhs_evaluations = evaluations;
 	return NT_UNSTABLE;
 }
@@ -484,11 +500,14 @@ static int advance(sim *s, int *done)
 	double keep_new[NT_FORMULATION_KEEP_MAX];
 	double *keep = s->reuses_canonical && sim_active(s)->keeps ? keep_new
 								    : NULL;
-	if (rc == 0 && (sim_tested_canonical(s, s->t + h, s->y_new, &c_new,
-					     &b_new, keep) ||
-			diverged(s, &c_new)))
+	int partial = rc == 0 && s->layout_view &&
+		      sim_layout_view(s, s->y_new, &c_new);
+	if (rc == 0 && ((!partial &&
+			 sim_tested_canonical(s, s->t + h, s->y_new, &c_new,
+					      &b_new, keep)) ||
+			diverged(s, &c_new, partial)))
 		rc = NT_UNSTABLE;
-	if (rc == NT_UNSTABLE && !s->tests_derivatives)
+	if (rc == NT_UNSTABLE && !(s->tests_derivatives && s->tests_flows))
 		rc = unstable_why(s, h);
 	double h_taken = h;
 	nt_environment env_end; /* what the guards read at the step's end */
@@ -503,7 +522,8 @@ static int advance(sim *s, int *done)
 	accept(s, h, h == h_taken);
 	/* c_new is the image of the state reached, located or not; keep
 	 * that of the whole step's end */
-	keep_view(s, &c_new, h == h_taken ? keep : NULL);
+	keep_view(s, &c_new, partial && h == h_taken,
+		  h == h_taken ? keep : NULL);
 	if (any && (rc = sim_take_events(s, crossed, &env_end, &end,
 					 &policy_changed)))
 		return rc;
@@ -573,6 +593,14 @@ static int setup_physics(sim *s)
 	return 0;
 }
 
+static double frobenius(const double m[3][3])
+{
+	double sum = 0;
+	for (int i = 0; i < 3; i++)
+		sum += nt_dot3(m[i], m[i]);
+	return sqrt(sum);
+}
+
 static int setup(sim *s)
 {
 	nt_model *m = s->m;
@@ -596,12 +624,14 @@ static int setup(sim *s)
 	s->reuses_canonical = !s->st->step_fsal && !s->st->splitting &&
 			      !sim_body_varies(s);
 	s->tests_derivatives = !s->st->stages_carry_derivatives;
+	s->tests_flows = !s->st->splitting;
 	if (s->st->splitting)
 		sim_split_problem(s);
 	nt_initial_state(st, &c0);
 	memcpy(s->p0, c0.P, sizeof s->p0);
 	s->q0_norm = nt_quat_norm(c0.q);
 	s->w_limit = 10 * fmax(nt_norm3(c0.omega), 1);
+	s->inertia_inv_norm = frobenius(st->vehicle.inertia_inv);
 	s->v_limit = 10 * fmax(nt_norm3(c0.V), 1000);
 	int rc = sim_initial_sides(s, &c0);
 	if (rc == 0)

@@ -20,6 +20,11 @@ typedef struct nt_split {
 	/* y_out = the flow of A over h from (t, y) (y_out != y). */
 	int (*flow)(void *ctx, double t, double h, const double *y,
 		    double *y_out);
+	/* When not NULL: the kick is y_out = y with tau b[0..2] added to
+	 * y[kicked[0]..+2], tau b[3..5] to y[kicked[1]..+2] and tau b[6..]
+	 * to y[kicked[2]..] (rate_dim >= 6), nothing else, and the method
+	 * applies it itself instead of calling kick (the same numbers). */
+	const size_t *kicked;
 } nt_split;
 
 /* The problem as an integrator sees it: dy/dt = f(t, y).  f returns 0,

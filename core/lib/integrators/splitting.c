@@ -67,9 +67,22 @@ static int rates(const split_run *r, double t, const double *y, double *b)
 		     : r->sys->f(r->sys->ctx, t, y, b);
 }
 
-static int kick(const split_run *r, double t, const double *y,
-		const double *b, double tau, double *y_out)
+/* Inline in base_step, which kicks three times a step. */
+static inline __attribute__((always_inline)) int
+kick(const split_run *r, double t, const double *y, const double *b,
+     double tau, double *y_out)
 {
+	if (r->sp && r->sp->kicked) { /* three runs of components: inline */
+		const size_t *k = r->sp->kicked;
+		double *v = y_out + k[0], *m = y_out + k[1];
+		if (y_out != y)
+			memcpy(y_out, y, r->n * sizeof *y);
+		v[0] += tau * b[0], v[1] += tau * b[1], v[2] += tau * b[2];
+		m[0] += tau * b[3], m[1] += tau * b[4], m[2] += tau * b[5];
+		for (size_t i = 6; i < r->r; i++)
+			y_out[k[2] + i - 6] += tau * b[i];
+		return 0;
+	}
 	if (r->sp)
 		return r->sp->kick(r->sys->ctx, t, y, b, tau, y_out);
 	for (size_t i = 0; i < r->n; i++)
@@ -120,14 +133,16 @@ static int base_step(double *work, const split_run *r, double t, double h,
 		     double *b_out, int max_it)
 {
 	size_t n = r->n;
-	double *b0 = slot(work, n, W_B0), *ya = slot(work, n, W_YA);
-	double *yb = slot(work, n, W_YB), *yp = slot(work, n, W_YP);
-	/* one iteration (strang) kicks straight into y_out: no convergence
-	 * test reads yn then */
+	/* the start rates where they are, unless b_out overwrites them */
+	const double *b0 = b_out == b_in ? slot(work, n, W_B0) : b_in;
+	double *ya = slot(work, n, W_YA), *yp = slot(work, n, W_YP);
+	/* one iteration (strang) flows into y_out and kicks it there: no
+	 * convergence test reads yb or yn then */
+	double *yb = max_it == 1 ? y_out : slot(work, n, W_YB);
 	double *yn = max_it == 1 ? y_out : slot(work, n, W_YN);
 	int rc;
 	if (b0 != b_in)
-		memcpy(b0, b_in, r->r * sizeof *b0);
+		memcpy(slot(work, n, W_B0), b_in, r->r * sizeof *b0);
 	if ((rc = kick(r, t, y, b0, h / 2, ya)) ||
 	    (rc = flow(r, t, h, ya, yb)) ||
 	    (rc = kick(r, t + h, yb, b0, h / 2, yp)))

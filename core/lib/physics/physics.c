@@ -373,14 +373,20 @@ static inline double heating_of(const nt_settings *s,
 /* nt_loads_eval, inline in nt_rates_eval (the hot path of every method
  * but the splitting ones). */
 static inline int loads_of(const nt_physics *ph, double t,
-			   const nt_canonical *c, const nt_body *b,
-			   double moment[3], double iw[3], nt_environment *env,
-			   nt_err *err)
+			   const nt_canonical *c, const double (*T)[3],
+			   const nt_body *b, double moment[3], double iw[3],
+			   nt_environment *env, nt_err *err)
 {
 	const nt_settings *s = ph->settings;
 	nt_aero_loads loads;
 	/* Only what the forces need: env's motion fields stay unset here. */
-	position_and_attitude(s, t, c, ph->atmosphere_altitude_only, env);
+	if (T) { /* the caller's T(q/|q|) */
+		position(s, t, c, ph->atmosphere_altitude_only, env);
+		memcpy(env->T, T, sizeof env->T);
+	} else {
+		position_and_attitude(s, t, c, ph->atmosphere_altitude_only,
+				      env);
+	}
 	int rc = air(ph, t, c, !ph->aero_no_angles, env, err);
 	if (rc == 0)
 		rc = aero_loads(ph, t, c, env, &loads, err);
@@ -398,10 +404,10 @@ static inline int loads_of(const nt_physics *ph, double t,
 }
 
 int nt_loads_eval(const nt_physics *ph, double t, const nt_canonical *c,
-		  const nt_body *b, double moment[3], double iw[3],
-		  nt_environment *env, nt_err *err)
+		  const double (*T)[3], const nt_body *b, double moment[3],
+		  double iw[3], nt_environment *env, nt_err *err)
 {
-	return loads_of(ph, t, c, b, moment, iw, env, err);
+	return loads_of(ph, t, c, T, b, moment, iw, env, err);
 }
 
 /* The rotational rates of nt_rates_eval that `rates` asks for (H' for
@@ -468,7 +474,7 @@ int nt_rates_eval(const nt_physics *ph, double t, const nt_canonical *c,
 		  nt_environment *env, nt_err *err)
 {
 	double iw[3]; /* I' omega */
-	int rc = loads_of(ph, t, c, b, r->moment, iw, env, err);
+	int rc = loads_of(ph, t, c, NULL, b, r->moment, iw, env, err);
 	if (rc == 0)
 		rates_of(ph, c, b, rates, NT_CMAT(env->T), env->aero.force, iw,
 			 r);

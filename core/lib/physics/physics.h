@@ -163,10 +163,11 @@ void nt_rates_of_loads(const nt_physics *ph, const nt_canonical *c,
 /* The part of nt_rates_eval a splitting method's kicks need: the aero
  * loads into env (and the heating rate), the moment on the body (body
  * axes: the aero moment, moved to b's centre of mass with b) and, with
- * b, I' omega into iw (zero without). */
+ * b, I' omega into iw (zero without).  T: nt_quat_to_matrix(c->q) when
+ * the caller has it, else NULL. */
 int nt_loads_eval(const nt_physics *ph, double t, const nt_canonical *c,
-		  const nt_body *b, double moment[3], double iw[3],
-		  nt_environment *env, nt_err *err);
+		  const double (*T)[3], const nt_body *b, double moment[3],
+		  double iw[3], nt_environment *env, nt_err *err);
 
 /* Great-circle distance over the surface (radius: the planet's) between
  * the points below the initial position p0 (t = 0) and p at time t. */
