@@ -31,7 +31,8 @@ _Static_assert(sizeof(nt_canonical) == NT_CANONICAL_DIM * sizeof(double) &&
  * overflows, of values beyond about 1e307, counts as not finite: for a
  * state that is instability all the same.)  Half the cost of testing
  * each value, twice at every step. */
-static int sum_finite(const double *v, size_t n, double sum)
+static inline __attribute__((always_inline)) int
+sum_finite(const double *v, size_t n, double sum)
 {
 	double odd = 0; /* two sums: half the chain of dependent adds */
 	size_t i = 0;
@@ -42,6 +43,16 @@ static int sum_finite(const double *v, size_t n, double sum)
 	if (i < n)
 		sum += v[i];
 	return (sum + odd) * 0 == 0;
+}
+
+/* sum_finite of a state of the flight (sim_dim), the common length of
+ * 13 numbers (the canonical state's, most formulations') unrolled. */
+static inline __attribute__((always_inline)) int
+state_finite(const sim *s, const double *y)
+{
+	size_t n = sim_dim(s);
+	return n == NT_CANONICAL_DIM ? sum_finite(y, NT_CANONICAL_DIM, 0)
+				     : sum_finite(y, n, 0);
 }
 
 static inline int canonical_finite(const nt_canonical *c)
@@ -130,7 +141,7 @@ static int canonical_of(sim *s, double t, const double *y, nt_canonical *c,
 int sim_tested_canonical(sim *s, double t, const double *y,
 			    nt_canonical *c, nt_body *b, double *keep)
 {
-	if (!sum_finite(y, sim_dim(s), 0))
+	if (!state_finite(s, y))
 		return sim_unstable(s, "non-finite state");
 	return canonical_of(s, t, y, c, b, keep);
 }
@@ -178,7 +189,7 @@ int sim_layout_view(const sim *s, const double *y, nt_canonical *c)
 	 * a few roundings, which the margin covers; q = 0 has no image */
 	if (!(qq > 0) || !(s->inertia_inv_norm * nt_norm3(H) <=
 			   s->w_limit * (1 - 1e-9)) ||
-	    !sum_finite(y, sim_dim(s), 0))
+	    !state_finite(s, y))
 		return 0;
 	memcpy(c->P, y + l->P, sizeof c->P);
 	memcpy(c->V, y + l->V, sizeof c->V);
@@ -292,7 +303,7 @@ rhs(void *ctx, double t, const double *y, double *dydt, int known)
 					       dydt, &s->err);
 	if (s->n_aux)
 		dydt[f->dim] = env.heating; /* the heat load's */
-	if (rc == 0 && s->tests_derivatives && !sum_finite(dydt, sim_dim(s), 0))
+	if (rc == 0 && s->tests_derivatives && !state_finite(s, dydt))
 		return sim_unstable(s, "non-finite derivative");
 	return rc;
 }
@@ -335,7 +346,7 @@ canonical_rhs(void *ctx, double t, const double *y, double *dydt, int known)
 	memcpy(dydt, &r, NT_CANONICAL_DIM * sizeof *dydt);
 	if (s->n_aux)
 		dydt[NT_CANONICAL_DIM] = env.heating; /* the heat load's */
-	if (s->tests_derivatives && !sum_finite(dydt, sim_dim(s), 0))
+	if (s->tests_derivatives && !state_finite(s, dydt))
 		return sim_unstable(s, "non-finite derivative");
 	return 0;
 }
@@ -399,9 +410,10 @@ static int split_rates(void *ctx, double t, const double *y, double *b)
 		b[i] /= mass;
 	if (s->n_aux)
 		b[NT_SPLIT_RATES] = env.heating; /* kicks the heat load */
-	return sum_finite(b, s->split.rate_dim, 0)
-		       ? 0
-		       : sim_unstable(s, "non-finite aerodynamic loads");
+	/* the six loads by a sum of known length, then the heating rate */
+	int finite = sum_finite(b, NT_SPLIT_RATES, 0) &&
+		     sum_finite(b + NT_SPLIT_RATES, s->n_aux, 0);
+	return finite ? 0 : sim_unstable(s, "non-finite aerodynamic loads");
 }
 
 static int split_kick(void *ctx, double t, const double *y, const double *b,
@@ -429,7 +441,7 @@ static int split_flow(void *ctx, double t, double h, const double *y,
 	nt_formulation_slot *f = sim_active(s);
 	nt_body b;
 	/* y is a kick's: a flow is never given a non-finite state */
-	if (!sum_finite(y, sim_dim(s), 0))
+	if (!state_finite(s, y))
 		return sim_unstable(s, "non-finite state after a kick");
 	/* A varying body is held at its middle over the flow: time t + h/2
 	 * and the heat load after the opening half kick (Q + h/2 q).  The
@@ -446,7 +458,7 @@ static int split_flow(void *ctx, double t, double h, const double *y,
 		y_out[f->dim] = y[f->dim]; /* heated in the kicks only */
 	if (rc)
 		nt_err_wrap(&s->err, "formulation '%s': free flow", f->name);
-	else if (s->tests_flows && !sum_finite(y_out, sim_dim(s), 0))
+	else if (s->tests_flows && !state_finite(s, y_out))
 		return sim_unstable(s, "non-finite state after the free flow");
 	return rc;
 }

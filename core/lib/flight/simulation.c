@@ -113,7 +113,8 @@ static double trial_step(const sim *s)
 	double h = s->h_next;
 	if (s->st->has_error)
 		h = nt_control_clamp(h, s->choice.min_step, s->choice.max_step);
-	return fmin(h, s->m->settings.max_time - s->t);
+	double left = s->m->settings.max_time - s->t; /* both finite */
+	return h < left ? h : left;
 }
 
 int sim_add_event(nt_result *res, const nt_event_record *ev)

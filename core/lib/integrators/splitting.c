@@ -127,10 +127,12 @@ static int converged(size_t n, const double *yn, const double *yp,
 
 /* One base step S(h) from (t, y), b_in the rates at y, into y_out and its
  * end rates b_out (which may be b_in); iterations: 1 (strang) or until
- * converged (at most max_it). */
-static int base_step(double *work, const split_run *r, double t, double h,
-		     const double *y, const double *b_in, double *y_out,
-		     double *b_out, int max_it)
+ * converged (at most max_it).  Inline in strang's step, whose whole work
+ * it is. */
+static inline __attribute__((always_inline)) int
+base_step(double *work, const split_run *r, double t, double h,
+	  const double *y, const double *b_in, double *y_out, double *b_out,
+	  int max_it)
 {
 	size_t n = r->n;
 	/* the start rates where they are, unless b_out overwrites them */
