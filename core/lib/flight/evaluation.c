@@ -434,14 +434,25 @@ static int split_kick(void *ctx, double t, const double *y, const double *b,
 	return rc;
 }
 
+/* Whether what a plain kick (s->kick_plain) changes of y is finite: V,
+ * H and the heat load. */
+static inline int kicked_finite(const sim *s, const double *y)
+{
+	const double *v = y + s->layout.V, *m = y + s->layout.H;
+	double sum = (v[0] + v[1]) + (v[2] + m[0]) + (m[1] + m[2]);
+	return sum_finite(y + sim_active(s)->dim, s->n_aux, sum);
+}
+
 static int split_flow(void *ctx, double t, double h, const double *y,
 		      double *y_out)
 {
 	sim *s = ctx;
 	nt_formulation_slot *f = sim_active(s);
 	nt_body b;
-	/* y is a kick's: a flow is never given a non-finite state */
-	if (!state_finite(s, y))
+	/* y is a kick's: a flow is never given a non-finite state.  After a
+	 * plain kick only the kicked numbers are new: the rest is the step's
+	 * start or an earlier flow's end, both tested (tests_flows). */
+	if (!(s->kick_plain ? kicked_finite(s, y) : state_finite(s, y)))
 		return sim_unstable(s, "non-finite state after a kick");
 	/* A varying body is held at its middle over the flow: time t + h/2
 	 * and the heat load after the opening half kick (Q + h/2 q).  The

@@ -57,11 +57,12 @@ typedef struct sim {
 	 * evaluates (st->stages_carry_derivatives); on for the replay that
 	 * names a non-finite one (simulation.c, unstable_why). */
 	int tests_derivatives;
-	/* Whether split_flow tests the state a free flow gave: not in a
-	 * splitting method's step, whose rates at the predicted end
-	 * (canonical_of) or whose end test it in the same step; on for the
-	 * replay that names it (simulation.c, unstable_why), and for the
-	 * other methods (which have no flows). */
+	/* Whether split_flow tests the state a free flow gave: not in a step
+	 * whose flows all start from its start (strang: st->flows_from_start),
+	 * whose rates at the predicted end (canonical_of) or whose end test
+	 * it in the same step; on for the replay that names it (simulation.c,
+	 * unstable_why), for a method whose flows start from earlier flows'
+	 * ends (yoshida), and for the other methods (which have no flows). */
 	int tests_flows;
 	/* The formulation flying has a state that is the canonical one
 	 * (ABI 1.8, asked when it is entered): its evaluations are

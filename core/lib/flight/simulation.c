@@ -625,7 +625,7 @@ static int setup(sim *s)
 	s->reuses_canonical = !s->st->step_fsal && !s->st->splitting &&
 			      !sim_body_varies(s);
 	s->tests_derivatives = !s->st->stages_carry_derivatives;
-	s->tests_flows = !s->st->splitting;
+	s->tests_flows = !s->st->splitting || !s->st->flows_from_start;
 	if (s->st->splitting)
 		sim_split_problem(s);
 	nt_initial_state(st, &c0);

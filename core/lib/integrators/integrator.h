@@ -81,6 +81,10 @@ typedef struct nt_stepper_type {
 	/* Nonzero: a splitting method, which needs the formulation's free flow
 	 * and kick (nt_system.split) to be of any use in a simulation. */
 	int splitting;
+	/* Splitting: each free flow of a step starts from the step's start y,
+	 * kicked (strang); 0 when one starts from an earlier flow's end
+	 * (yoshida's three base steps). */
+	int flows_from_start;
 	/* Nonzero: every derivative step() evaluates enters the state of a
 	 * later stage or y_out with a nonzero weight, and nothing else reads
 	 * it (no error estimate, no derivative carried out): a non-finite

@@ -249,6 +249,7 @@ const nt_stepper_type nt_stepper_strang = {
 	.start = start,
 	.carry = carry,
 	.splitting = 1,
+	.flows_from_start = 1,
 };
 
 const nt_stepper_type nt_stepper_yoshida = {
