@@ -349,7 +349,7 @@ typedef struct nt_perturbation {
  * a bound on the body rates), the core then reads them in y instead of
  * mapping the whole state; it maps it when something reads more (a row,
  * a switch, the next step's first evaluation).  H is the angular
- * momentum about the centre of mass in inertial axes, I T(q/|q|)^T omega
+ * momentum about the centre of mass in inertial axes, T(q/|q|)^T I omega
  * with the vehicle's inertia I, so that |omega| <= |I^-1| |H|.
  * plain_kick: kick() adds tau p->accel to V and tau p->moment to H and
  * changes nothing else (V and H held): the core then kicks the state
