@@ -166,9 +166,8 @@ int sim_take_layout(sim *s, const nt_formulation_slot *f)
 				  l->V, l->q, l->H);
 	int holds_all = l->P >= 0 && l->V >= 0 && l->q >= 0 && l->H >= 0;
 	s->maps_itself = holds_all && l->omega_of_H && !sim_body_varies(s);
-	s->kick_plain = l->plain_kick && l->V >= 0 && l->H >= 0;
 	s->split.kicked = NULL;
-	if (s->kick_plain) {
+	if (l->plain_kick && l->V >= 0 && l->H >= 0) {
 		_Static_assert(NT_SPLIT_RATES == 6, "V, H, then the heat load");
 		s->kicked[0] = (size_t)l->V;
 		s->kicked[1] = (size_t)l->H;
@@ -434,13 +433,13 @@ static int split_kick(void *ctx, double t, const double *y, const double *b,
 	return rc;
 }
 
-/* Whether what a plain kick (s->kick_plain) changes of y is finite: V,
- * H and the heat load. */
+/* Whether what a plain kick changes of y is finite: the runs the
+ * splitting methods kick (s->kicked: V, H, the heat load). */
 static inline int kicked_finite(const sim *s, const double *y)
 {
-	const double *v = y + s->layout.V, *m = y + s->layout.H;
+	const double *v = y + s->kicked[0], *m = y + s->kicked[1];
 	double sum = (v[0] + v[1]) + (v[2] + m[0]) + (m[1] + m[2]);
-	return sum_finite(y + sim_active(s)->dim, s->n_aux, sum);
+	return sum_finite(y + s->kicked[2], s->n_aux, sum);
 }
 
 static int split_flow(void *ctx, double t, double h, const double *y,
@@ -452,7 +451,7 @@ static int split_flow(void *ctx, double t, double h, const double *y,
 	/* y is a kick's: a flow is never given a non-finite state.  After a
 	 * plain kick only the kicked numbers are new: the rest is the step's
 	 * start or an earlier flow's end, both tested (tests_flows). */
-	if (!(s->kick_plain ? kicked_finite(s, y) : state_finite(s, y)))
+	if (!(s->split.kicked ? kicked_finite(s, y) : state_finite(s, y)))
 		return sim_unstable(s, "non-finite state after a kick");
 	/* A varying body is held at its middle over the flow: time t + h/2
 	 * and the heat load after the opening half kick (Q + h/2 q).  The

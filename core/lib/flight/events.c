@@ -258,6 +258,13 @@ static void altitude_window(sim *s)
 	s->altitude_high = high;
 }
 
+/* Whether a step's end at this altitude lies inside the window, where
+ * no guard on the altitude is crossed or reached (altitude_window). */
+static inline int in_altitude_window(const sim *s, double altitude)
+{
+	return altitude > s->altitude_low && altitude < s->altitude_high;
+}
+
 /* Whether guard g (of side `side`, in_band as s->in_band) at value v is
  * crossed or reached.  Within its tolerance of the threshold it is
  * reached, unless it was taken there and has not left the band since: a
@@ -294,22 +301,18 @@ static int crossings(sim *s, double h, const nt_canonical *c_new,
 		     int crossed[ALL_OWNERS][MAX_GUARDS], int *any,
 		     nt_environment *env)
 {
-	const nt_planet *planet = &s->m->settings.planet;
+	double altitude;
 	*any = 0;
+	/* the guards on the altitude alone, on a sphere: inside the window
+	 * nothing is crossed, and env is not read */
 	if (s->n_others == 0 && s->guard_needs == 0 &&
-	    planet->flattening == 0) {
-		/* the guards read the altitude alone, |P| - radius on a
-		 * sphere (as nt_environment_guards gives it): inside the
-		 * window nothing is crossed, and env is not read */
-		double altitude = nt_norm3(c_new->P) - planet->radius;
-		if (altitude > s->altitude_low && altitude < s->altitude_high)
-			return 0;
-	}
+	    nt_guard_altitude(&s->ph, c_new->P, &altitude) &&
+	    in_altitude_window(s, altitude))
+		return 0;
 	int rc = nt_environment_guards(&s->ph, s->t + h, c_new, s->guard_needs,
 				       env, &s->err);
 	env->heat_load = sim_heat_load(s, s->y_new);
-	if (rc == 0 && env->altitude > s->altitude_low &&
-	    env->altitude < s->altitude_high) {
+	if (rc == 0 && in_altitude_window(s, env->altitude)) {
 		for (size_t k = 0; rc == 0 && k < s->n_others; k++) {
 			int o = s->others[k].owner, i = s->others[k].index;
 			rc = test_guard(s, o, (size_t)i, s->t + h, env,

@@ -74,18 +74,18 @@ typedef struct sim {
 	unsigned rates_read;
 	/* Where the formulation flying holds canonical numbers as they are
 	 * (ABI 1.10, asked when it is entered, offsets checked): with
-	 * kick_plain the core kicks V and H itself (split_kick); with
 	 * layout_view a step's end is checked on them (sim_layout_view)
 	 * and its whole image mapped only when something reads it (a
 	 * constant body, a method that does not start its next step with
 	 * an evaluation there). */
 	nt_state_layout layout;
-	int kick_plain, layout_view;
+	int layout_view;
 	/* The layout's omega_of_H, a constant body: the core maps the
 	 * state to canonical itself (evaluation.c, mapped_by_core). */
 	int maps_itself;
-	/* With kick_plain, where the splitting methods kick (split.kicked):
-	 * V, H and the heat load. */
+	/* The layout's plain_kick: where the splitting methods kick V, H
+	 * and the heat load themselves; split.kicked points here then, and
+	 * is NULL for a kick of the formulation's. */
 	size_t kicked[3];
 	/* |I^-1| (Frobenius, >= the largest 1/I) of the constant body, for
 	 * the bound |omega| <= |I^-1| |H| (sim_layout_view). */

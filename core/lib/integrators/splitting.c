@@ -135,16 +135,19 @@ base_step(double *work, const split_run *r, double t, double h,
 	  int max_it)
 {
 	size_t n = r->n;
-	/* the start rates where they are, unless b_out overwrites them */
-	const double *b0 = b_out == b_in ? slot(work, n, W_B0) : b_in;
 	double *ya = slot(work, n, W_YA), *yp = slot(work, n, W_YP);
 	/* one iteration (strang) flows into y_out and kicks it there: no
 	 * convergence test reads yb or yn then */
 	double *yb = max_it == 1 ? y_out : slot(work, n, W_YB);
 	double *yn = max_it == 1 ? y_out : slot(work, n, W_YN);
 	int rc;
-	if (b0 != b_in)
-		memcpy(slot(work, n, W_B0), b_in, r->r * sizeof *b0);
+	/* the start rates where they are, unless b_out overwrites them */
+	const double *b0 = b_in;
+	if (b_out == b_in) {
+		double *copy = slot(work, n, W_B0);
+		memcpy(copy, b_in, r->r * sizeof *copy);
+		b0 = copy;
+	}
 	if ((rc = kick(r, t, y, b0, h / 2, ya)) ||
 	    (rc = flow(r, t, h, ya, yb)) ||
 	    (rc = kick(r, t + h, yb, b0, h / 2, yp)))

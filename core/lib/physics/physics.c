@@ -131,16 +131,12 @@ static int sphere_altitude(const nt_settings *s, int lean)
 	return lean && s->planet.flattening == 0;
 }
 
-static double altitude_on_sphere(const nt_settings *s, const nt_canonical *c)
-{
-	return nt_norm3(c->P) - s->planet.radius;
-}
 
 static void position(const nt_settings *s, double t, const nt_canonical *c,
 		     int lean, nt_environment *env)
 {
 	if (sphere_altitude(s, lean)) {
-		env->altitude = altitude_on_sphere(s, c);
+		env->altitude = nt_sphere_altitude(&s->planet, c->P);
 		env->latitude = env->longitude = 0;
 		env->have_latlon = 0;
 	} else {
@@ -489,7 +485,7 @@ int nt_loads_of_record(const nt_physics *ph, const nt_canonical *c,
 	 * (loads_of) at |P| - radius where that is shorter (position) */
 	if (!env->has_aero ||
 	    (sphere_altitude(s, ph->atmosphere_altitude_only) &&
-	     !(altitude_on_sphere(s, c) == env->altitude)))
+	     !(nt_sphere_altitude(&s->planet, c->P) == env->altitude)))
 		return 0;
 	memcpy(out->T, env->T, sizeof out->T);
 	out->aero = env->aero;

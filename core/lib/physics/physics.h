@@ -10,6 +10,7 @@
 
 #include "nutate/nutate.h"
 #include "nutate/plugin.h"
+#include "nutate/rotation.h"
 #include "settings.h"
 
 /* Plugins the physics needs, with their guard sides. */
@@ -114,6 +115,27 @@ int nt_environment_aero(const nt_physics *ph, double t, const nt_canonical *c,
 
 /* What a guard check needs beyond position and attitude. */
 enum { NT_NEED_SPEED = 1u << 0, NT_NEED_AIR = 1u << 1 };
+
+/* |P| - radius: the altitude on a sphere. */
+static inline double nt_sphere_altitude(const nt_planet *p, const double P[3])
+{
+	return nt_norm3(P) - p->radius;
+}
+
+/* The altitude of P when the guards read nothing else (needs 0) and it
+ * is nt_sphere_altitude, on a sphere: 1 with it in *altitude, the number
+ * nt_environment_guards gives, bit for bit; 0 on an ellipsoid (its
+ * geodetic altitude: call nt_environment_guards).  Inline: a step's end
+ * asks it. */
+static inline int nt_guard_altitude(const nt_physics *ph, const double P[3],
+				    double *altitude)
+{
+	const nt_planet *p = &ph->settings->planet;
+	if (p->flattening != 0)
+		return 0;
+	*altitude = nt_sphere_altitude(p, P);
+	return 1;
+}
 
 /* The part of the environment guards read, at (t, c): the altitude
  * always; the earth-relative speed and the air (dynamic pressure, Mach,
