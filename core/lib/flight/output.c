@@ -41,15 +41,18 @@ static units units_of(int imperial)
 			imperial, 0 };
 }
 
-/* ---- a row: text appended to a line, written with one fwrite ----
+/* ---- a row: text appended to the rows not yet written ----
  * Every number is written with the fewest digits that read back as the
  * double the flight holds (nutate_format_shortest): a trajectory file is
- * the flight's state exactly, and costs no multi-precision printf. */
+ * the flight's state exactly, and costs no multi-precision printf.  The
+ * rows are written straight into out->rows and go to the file a few
+ * dozen at a time (flush_rows): one fwrite a row was about 240
+ * instructions, a fortieth of the row. */
 
-enum { ROW_MAX = 4096 };
+enum { ROW_MAX = 4096, ROWS_BUFFER = 8 * ROW_MAX };
 
 typedef struct row_text {
-	char s[ROW_MAX];
+	char *s; /* ROW_MAX bytes of room */
 	size_t n;
 } row_text;
 
@@ -267,8 +270,14 @@ int nt_output_open(nt_output *out, const nt_settings *s, const nt_model *m,
 			return NT_EINVAL;
 		}
 	}
+	if (!(out->rows = malloc(ROWS_BUFFER))) {
+		unlock_dir(out);
+		return nt_err_set(err, "out of memory");
+	}
 	file_path(out, "trajectory.partial.csv", path, sizeof path);
 	if (!(out->trajectory = fopen(path, "w"))) {
+		free(out->rows);
+		out->rows = NULL;
 		nt_err_set(err, "[output] directory '%s' is not writable: %s",
 			   out->dir, strerror(errno));
 		unlock_dir(out);
@@ -445,23 +454,33 @@ static void chosen_row(row_text *row, const nt_event_record *r,
 	row->n = (size_t)(p - row->s);
 }
 
+/* The rows held in out->rows to the trajectory file. */
+static int flush_rows(nt_output *out, nt_err *err)
+{
+	FILE *f = out->trajectory;
+	size_t n = out->rows_used;
+	out->rows_used = 0;
+	if (fwrite(out->rows, 1, n, f) != n || ferror(f))
+		return nt_err_set(err, "cannot write %s/trajectory.partial.csv: "
+				  "%s", out->dir, strerror(errno));
+	return 0;
+}
+
 static int write_row(void *ctx, const nt_event_record *r, nt_err *err)
 {
 	nt_output *out = ctx;
 	/* every record a flight hands on was found finite as it was made
 	 * (sim_record), so it is not tested again here; at most 48 numbers
 	 * of 24 bytes and two cells of 256 fit ROW_MAX */
-	row_text row;
-	row.n = 0;
+	if (out->rows_used > ROWS_BUFFER - ROW_MAX && flush_rows(out, err))
+		return NT_EFAIL;
+	row_text row = { out->rows + out->rows_used, 0 };
 	if (out->settings->nesc_columns)
 		nesc_row(&row, r);
 	else
 		chosen_row(&row, r, out);
 	row_char(&row, '\n');
-	FILE *f = out->trajectory;
-	if (fwrite(row.s, 1, row.n, f) != row.n || ferror(f))
-		return nt_err_set(err, "cannot write %s/trajectory.partial.csv: "
-				  "%s", out->dir, strerror(errno));
+	out->rows_used += row.n;
 	return 0;
 }
 
@@ -600,7 +619,10 @@ static int close_trajectory(nt_output *out, const nt_result *res, nt_err *err)
 	char partial[600], final[600];
 	file_path(out, "trajectory.partial.csv", partial, sizeof partial);
 	file_path(out, "trajectory.csv", final, sizeof final);
-	int bad = ferror(out->trajectory);
+	nt_err flush_err;
+	int bad = flush_rows(out, &flush_err) != 0;
+	free(out->rows);
+	out->rows = NULL;
 	bad |= fclose(out->trajectory) != 0;
 	out->trajectory = NULL;
 	if (bad)

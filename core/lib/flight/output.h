@@ -17,6 +17,8 @@ typedef struct nt_output {
 	char dir[512];
 	int lock_fd; /* NT_OUTPUT_LOCK, held from open to finish */
 	FILE *trajectory;
+	char *rows;       /* rows not yet written to it (output.c) */
+	size_t rows_used; /* their bytes */
 	int imperial;
 	const nt_settings *settings;
 	const nt_model *model; /* the one flown: its formulations' names */
