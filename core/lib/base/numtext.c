@@ -497,15 +497,6 @@ g_style(char *s, uint64_t c, int count, int X, int limit)
 	return count + 1;
 }
 
-/* c (count digits) without its trailing zeros, for g_style. */
-static inline void drop_trailing_zeros(uint64_t *c, int *count)
-{
-	while (*count > 1 && *c % 10 == 0) {
-		*c /= 10;
-		--*count;
-	}
-}
-
 int nutate_format_g(char *buf, size_t cap, double x, int precision)
 {
 	int P = precision == 0 ? 1 : precision;
@@ -523,8 +514,8 @@ int nutate_format_g(char *buf, size_t cap, double x, int precision)
 	int X;
 	if (significant(fabs(x), P, &digits, &X))
 		return snprintf(buf, cap, "%.*g", precision, x);
-	int count = P;
-	drop_trailing_zeros(&digits, &count);
+	/* digits has P digits: at most P - 1 trailing zeros */
+	int count = P - nt_drop_trailing_zeros(&digits);
 	n += g_style(tmp + n, digits, count, X, P);
 	return deliver(buf, cap, tmp, n);
 }
@@ -581,39 +572,45 @@ double nutate_round_f(double x, int decimals)
 
 /* ---- the shortest text that reads back (the digits: shortest.h) ---- */
 
-/* x finite at s as nutate_format_shortest writes it, without a NUL: the
+enum { SIGN_BIT = 63 };
+#define INFINITY_BITS UINT64_C(0x7ff0000000000000)
+
+/* x finite and not zero, |x| given by its bits, at s as
+ * nutate_format_shortest writes it but for the sign, without a NUL: the
  * length.  Inline in both writers below: a row's cells run it once a
  * number, where a call's entry and exit were a tenth of its cost. */
-static inline __attribute__((always_inline)) int shortest_text(char *s,
-							       double x)
+static inline __attribute__((always_inline)) int magnitude_text(char *s,
+								uint64_t a)
 {
-	int n = 0;
-	if (signbit(x))
-		s[n++] = '-';
-	if (x == 0) {
-		s[n] = '0';
-		return n + 1;
-	}
 	uint64_t c;
 	int e;
-	nt_shortest_digits(fabs(x), &c, &e);
+	nt_shortest_digits(a, &c, &e);
 	int count = digit_count(c); /* no trailing zero: shortest.h */
-	return n + g_style(s + n, c, count, count - 1 + e, 16);
+	return g_style(s, c, count, count - 1 + e, 16);
 }
 
+/* The cells read the bits of each number: its sign, zero, finite or not
+ * and the digits all come from them, without the floating-point tests
+ * and moves between registers that were a fifth of a number's cost. */
 char *nt_write_cells(char *p, const double *v, size_t n)
 {
 	for (size_t i = 0; i < n; i++) {
-		double x = v[i];
+		uint64_t bits, a;
+		memcpy(&bits, v + i, sizeof bits);
+		a = bits & ~(UINT64_C(1) << SIGN_BIT);
 		if (i)
 			*p++ = ',';
-		if (isfinite(x)) {
-			p += shortest_text(p, x + 0.0); /* -0 as 0 */
-		} else if (isinf(x)) { /* as nutate_format_shortest */
-			int minus = x < 0;
+		if (a == 0) { /* -0 as 0 */
+			*p++ = '0';
+		} else if (a < INFINITY_BITS) {
+			*p = '-';
+			p += bits >> SIGN_BIT;
+			p += magnitude_text(p, a);
+		} else if (a == INFINITY_BITS) { /* as nutate_format_shortest */
+			int minus = (int)(bits >> SIGN_BIT);
 			memcpy(p, minus ? "-inf" : "inf", 4);
 			p += 3 + minus;
-		}
+		} /* NaN: an empty cell */
 	}
 	return p;
 }
@@ -624,5 +621,14 @@ int nutate_format_shortest(char *buf, size_t cap, double x)
 		return snprintf(buf, cap, isnan(x) ? "nan" : x < 0 ? "-inf"
 								   : "inf");
 	char local[48], *tmp = cap >= sizeof local ? buf : local;
-	return deliver(buf, cap, tmp, shortest_text(tmp, x));
+	uint64_t bits;
+	memcpy(&bits, &x, sizeof bits);
+	int n = (int)(bits >> SIGN_BIT);
+	tmp[0] = '-';
+	uint64_t a = bits & ~(UINT64_C(1) << SIGN_BIT);
+	if (a == 0)
+		tmp[n++] = '0';
+	else
+		n += magnitude_text(tmp + n, a);
+	return deliver(buf, cap, tmp, n);
 }

@@ -154,31 +154,45 @@ static inline void shortest_power_of_two(int q, uint64_t *digits,
 	*exponent = -k;
 }
 
-/* x > 0 finite as digits 10^exponent, digits with the fewest decimal
- * digits whose text reads back as x (strtod, rounding to nearest) and,
- * of those, the nearest to x (ties to even digits); no trailing zero. */
-static inline __attribute__((always_inline)) void
-nt_shortest_digits(double x, uint64_t *digits,
-				      int *exponent)
+/* d > 0 without its trailing zeros: how many there were.  Eight at a
+ * time, then four, two and one (an integer's digits from the regular path
+ * carry up to 16 zeros, which one at a time were a hundred instructions);
+ * here and in numtext.c. */
+static inline int nt_drop_trailing_zeros(uint64_t *d)
 {
-	uint64_t bits;
-	memcpy(&bits, &x, sizeof bits);
+	int dropped = 0;
+	while (*d % 100000000 == 0) {
+		*d /= 100000000;
+		dropped += 8;
+	}
+	static const uint32_t tens[] = { 10000, 100, 10 };
+	for (int i = 0; i < 3; i++)
+		if (*d % tens[i] == 0) {
+			*d /= tens[i];
+			dropped += 4 >> i;
+		}
+	return dropped;
+}
+
+/* x > 0 finite, given by its bits, as digits 10^exponent, digits with the
+ * fewest decimal digits whose text reads back as x (strtod, rounding to
+ * nearest) and, of those, the nearest to x (ties to even digits); no
+ * trailing zero. */
+static inline __attribute__((always_inline)) void
+nt_shortest_digits(uint64_t bits, uint64_t *digits, int *exponent)
+{
 	uint64_t fraction = bits & ((UINT64_C(1) << 52) - 1);
-	int biased = (int)(bits >> 52 & 0x7ff);
+	int biased = (int)(bits >> 52); /* x > 0: no sign bit */
 	uint64_t c = biased ? fraction | UINT64_C(1) << 52 : fraction;
 	int q = (biased ? biased : 1) - 1075;
 	uint64_t d;
 	int e = 0;
-	if (q < 0 && q > -53 && (c & ((UINT64_C(1) << -q) - 1)) == 0)
-		d = c >> -q; /* an integer below 2^53: its own digits */
-	else if (fraction == 0 && biased > 1)
+	if (fraction == 0 && biased > 1)
 		shortest_power_of_two(q, &d, &e);
 	else
 		shortest_regular(c, q, &d, &e);
-	while (d % 10 == 0) { /* d > 0, as x is */
-		d /= 10;
-		e++;
-	}
+	if (d % 10 == 0) /* d > 0, as x is */
+		e += nt_drop_trailing_zeros(&d);
 	*digits = d;
 	*exponent = e;
 }
