@@ -30,8 +30,9 @@
  *     without state_layout) flies what free-rigid-body flies bit for
  *     bit with strang, yoshida, rk4 and dopri5: the core's own kicks,
  *     maps and step-end checks (ABI 1.10) give the plugin's numbers, and
- *     a flight whose body rates grow past their limit stops with the
- *     same message at the same step.
+ *     a flight whose body rates grow past their limit, or whose speed
+ *     does (NESC case 6 with thrust for drag), stops with the same
+ *     message at the same step.
  * Usage: test_splitting LEGACY_PLUGIN.so FRB_1_9_PLUGIN.so */
 #include <math.h>
 #include <stdio.h>
@@ -501,6 +502,10 @@ static void test_layout(const char *frb_1_9)
 	 * longer holds them, and the exact test stops the run */
 	expect_same("splitting/strang-steep-low.ini", "frb", frb_1_9,
 		    "strang", "aero.turbulence_factor=1e5");
+	/* thrust for drag: the speed past its limit, which the layout's
+	 * check of |V|^2 hands to the exact test, which stops the run */
+	expect_same("nesc/case06.ini", "main", frb_1_9, "strang",
+		    "aero.cd=-1e3");
 }
 
 int main(int argc, char **argv)

@@ -152,6 +152,22 @@ static int offset_fits(int offset, size_t n, size_t dim)
 	return offset == -1 || (offset >= 0 && (size_t)offset + n <= dim);
 }
 
+/* Whether the offsets of l (all held) lay P, V, q and H over the 13
+ * numbers of a canonical-sized state, each number once. */
+static int layout_covers(const nt_state_layout *l)
+{
+	const struct { int at, n; } run[] = { { l->P, 3 }, { l->V, 3 },
+					      { l->q, 4 }, { l->H, 3 } };
+	int seen[NT_CANONICAL_DIM] = { 0 };
+	for (size_t r = 0; r < sizeof run / sizeof *run; r++)
+		for (int i = 0; i < run[r].n; i++) {
+			int k = run[r].at + i;
+			if (k < 0 || k >= NT_CANONICAL_DIM || seen[k]++)
+				return 0;
+		}
+	return 1;
+}
+
 int sim_take_layout(sim *s, const nt_formulation_slot *f)
 {
 	nt_state_layout *l = &s->layout;
@@ -176,22 +192,31 @@ int sim_take_layout(sim *s, const nt_formulation_slot *f)
 	}
 	s->layout_view = holds_all && !sim_body_varies(s) &&
 			 !s->reuses_canonical && !s->canonical_state;
+	s->layout_is_state = holds_all && f->dim == NT_CANONICAL_DIM &&
+			     layout_covers(l);
 	return 0;
 }
 
 int sim_layout_view(const sim *s, const double *y, nt_canonical *c)
 {
 	const nt_state_layout *l = &s->layout;
-	const double *q = y + l->q, *H = y + l->H;
+	const double *P = y + l->P, *V = y + l->V, *q = y + l->q, *H = y + l->H;
 	double qq = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
-	/* omega = I^-1 T(q/|q|) H, T a rotation: |omega| <= |I^-1| |H|, to
-	 * a few roundings, which the margin covers; q = 0 has no image */
-	if (!(qq > 0) || !(s->inertia_inv_norm * nt_norm3(H) <=
-			   s->w_limit * (1 - 1e-9)) ||
-	    !state_finite(s, y))
+	double vv = nt_dot3(V, V), hh = nt_dot3(H, H);
+	/* omega = I^-1 T(q/|q|) H, T a rotation: |omega| <= |I^-1| |H|.  A
+	 * square within its bound is finite, and so are the numbers in it:
+	 * with P and the heat load tested too, the whole state is, when the
+	 * layout holds all of it; q = 0 has no image */
+	if (!(qq > 0 && qq <= s->q_within2 && vv <= s->v_within2 &&
+	      hh <= s->h_within2))
 		return 0;
-	memcpy(c->P, y + l->P, sizeof c->P);
-	memcpy(c->V, y + l->V, sizeof c->V);
+	if (s->layout_is_state
+		    ? !sum_finite(y + NT_CANONICAL_DIM, s->n_aux,
+				  P[0] + P[1] + P[2])
+		    : !state_finite(s, y))
+		return 0;
+	memcpy(c->P, P, sizeof c->P);
+	memcpy(c->V, V, sizeof c->V);
 	memcpy(c->q, q, sizeof c->q);
 	c->omega[0] = c->omega[1] = c->omega[2] = NAN; /* not computed */
 	return 1;

@@ -90,6 +90,13 @@ typedef struct sim {
 	/* |I^-1| (Frobenius, >= the largest 1/I) of the constant body, for
 	 * the bound |omega| <= |I^-1| |H| (sim_layout_view). */
 	double inertia_inv_norm;
+	/* The layout's P, V, q and H are the formulation's whole state, so
+	 * that their squares and P's sum test it all (sim_layout_view). */
+	int layout_is_state;
+	/* The divergence limits on |q|^2, |V|^2 and |H|^2 that
+	 * sim_layout_view holds a step's end to, each a little inside the
+	 * limit it stands for (see setup in simulation.c). */
+	double q_within2, v_within2, h_within2;
 	/* The splitting methods' view of the problem (st->splitting). */
 	nt_split split;
 	nt_free_env free_env;
@@ -222,10 +229,12 @@ int sim_emit_row(sim *s, const nt_event_record *ev);
  * what the formulation keeps of y for its derivative (ABI 1.7). */
 int sim_tested_canonical(sim *s, double t, const double *y, nt_canonical *c,
 			 nt_body *b, double *keep);
-/* With s->layout_view: whether the step's end y, tested finite, passes
- * the divergence limit on the body rates by the bound |I^-1| |H| alone;
+/* With s->layout_view: whether the step's end y is finite and within
+ * every divergence limit on the numbers the layout holds (the body rates
+ * by the bound |I^-1| |H| alone, each limit with a margin for rounding);
  * then the numbers the layout holds into c (P, V, q; omega NaN) and 1.
- * 0: the whole image is needed (sim_tested_canonical). */
+ * 0: the whole image is needed, and the exact tests (sim_tested_canonical
+ * and diverged). */
 int sim_layout_view(const sim *s, const double *y, nt_canonical *c);
 /* The layout of formulation f checked and taken into s (ABI 1.10). */
 int sim_take_layout(sim *s, const nt_formulation_slot *f);

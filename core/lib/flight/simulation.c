@@ -366,14 +366,16 @@ static int check_formulation(sim *s)
 }
 
 /* Growth that only a numerically unstable integration produces, in the
- * canonical state c of a step's end; with partial (c from the layout,
- * sim_layout_view) the body rates are within their limit already. */
+ * canonical state c of a step's end; with partial (c from the layout)
+ * sim_layout_view found it within every limit already. */
 static int diverged(sim *s, const nt_canonical *c, int partial)
 {
+	if (partial)
+		return 0;
 	if (nt_quat_norm(c->q) > 2 * s->q0_norm)
 		return nt_err_set(&s->err, "quaternion norm %.3g grew past "
 				  "twice its initial value", nt_quat_norm(c->q));
-	if (!partial && nt_norm3(c->omega) > s->w_limit)
+	if (nt_norm3(c->omega) > s->w_limit)
 		return nt_err_set(&s->err, "body rates %.3g rad/s grew past "
 				  "%.3g rad/s", nt_norm3(c->omega), s->w_limit);
 	if (nt_norm3(c->V) > s->v_limit)
@@ -602,6 +604,19 @@ static double frobenius(const double m[3][3])
 	return sqrt(sum);
 }
 
+/* The squares sim_layout_view holds a step's end to: |q| <= 2 |q0|,
+ * |V| <= v_limit and |I^-1| |H| <= w_limit (which bounds the body
+ * rates), each squared and taken a little inside (1e-12; 1e-9 for the
+ * bound, whose rounding is larger), so that a square within it is within
+ * the exact test too; the rest goes to the exact tests. */
+static void within_limits(sim *s)
+{
+	double q = 2 * s->q0_norm, h = s->w_limit / s->inertia_inv_norm;
+	s->q_within2 = q * q * (1 - 1e-12);
+	s->v_within2 = s->v_limit * s->v_limit * (1 - 1e-12);
+	s->h_within2 = h * h * (1 - 2e-9);
+}
+
 static int setup(sim *s)
 {
 	nt_model *m = s->m;
@@ -634,6 +649,7 @@ static int setup(sim *s)
 	s->w_limit = 10 * fmax(nt_norm3(c0.omega), 1);
 	s->inertia_inv_norm = frobenius(st->vehicle.inertia_inv);
 	s->v_limit = 10 * fmax(nt_norm3(c0.V), 1000);
+	within_limits(s);
 	int rc = sim_initial_sides(s, &c0);
 	if (rc == 0)
 		rc = consult_policy(s, 1);
