@@ -439,7 +439,7 @@ static void accept(sim *s, double h, int whole)
 		s->st->carry ? s->st->carry : s->st->end_derivative;
 	s->have_dydt = whole && end;
 	if (s->have_dydt)
-		memcpy(s->dydt, end(s->work, n), n * sizeof *s->dydt);
+		nt_state_copy(s->dydt, end(s->work, n), n);
 	s->have_view = VIEW_NONE;
 	s->have_keep = 0;
 	sim_forget_loads(s);

@@ -6,6 +6,22 @@
 #define NUTATE_INTEGRATOR_H
 
 #include <stddef.h>
+#include <string.h>
+
+#include "nutate/plugin.h" /* NT_CANONICAL_DIM */
+
+/* src into dst, n numbers of a state: for the common length, the
+ * canonical state's 13, a copy the compiler lays out as a few moves,
+ * where a length it does not know calls the library's memcpy with the
+ * caller's registers saved around it (the splitting methods' kicks and
+ * the carried rates, every step). */
+static inline void nt_state_copy(double *dst, const double *src, size_t n)
+{
+	if (n == NT_CANONICAL_DIM)
+		memcpy(dst, src, NT_CANONICAL_DIM * sizeof *dst);
+	else
+		memcpy(dst, src, n * sizeof *dst);
+}
 
 /* A problem split as y' = A(y) + B(y) for the splitting methods
  * (splitting.c): A, the free motion, has a flow the problem computes; B,

@@ -61,7 +61,8 @@ static split_run run_of(const nt_system *sys)
 	return r;
 }
 
-static int rates(const split_run *r, double t, const double *y, double *b)
+static inline __attribute__((always_inline)) int
+rates(const split_run *r, double t, const double *y, double *b)
 {
 	return r->sp ? r->sp->rates(r->sys->ctx, t, y, b)
 		     : r->sys->f(r->sys->ctx, t, y, b);
@@ -76,7 +77,7 @@ kick(const split_run *r, double t, const double *y, const double *b,
 		const size_t *k = r->sp->kicked;
 		double *v = y_out + k[0], *m = y_out + k[1];
 		if (y_out != y)
-			memcpy(y_out, y, r->n * sizeof *y);
+			nt_state_copy(y_out, y, r->n);
 		v[0] += tau * b[0], v[1] += tau * b[1], v[2] += tau * b[2];
 		m[0] += tau * b[3], m[1] += tau * b[4], m[2] += tau * b[5];
 		for (size_t i = 6; i < r->r; i++)
