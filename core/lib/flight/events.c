@@ -258,12 +258,6 @@ static void altitude_window(sim *s)
 	s->altitude_high = high;
 }
 
-/* Whether a step's end at this altitude lies inside the window, where
- * no guard on the altitude is crossed or reached (altitude_window). */
-static inline int in_altitude_window(const sim *s, double altitude)
-{
-	return altitude > s->altitude_low && altitude < s->altitude_high;
-}
 
 /* Whether guard g (of side `side`, in_band as s->in_band) at value v is
  * crossed or reached.  Within its tolerance of the threshold it is
@@ -296,23 +290,17 @@ static inline int test_guard(sim *s, int o, size_t i, double t,
 
 /* Which guards the step of h into y_new crosses (or reaches); inside
  * the altitude window (altitude_window) only those on other quantities,
- * the rest not crossed. */
+ * the rest not crossed.  (The event loop does not call it for a step's
+ * end that sim_crosses_nothing settles.) */
 static int crossings(sim *s, double h, const nt_canonical *c_new,
 		     int crossed[ALL_OWNERS][MAX_GUARDS], int *any,
 		     nt_environment *env)
 {
-	double altitude;
 	*any = 0;
-	/* the guards on the altitude alone, on a sphere: inside the window
-	 * nothing is crossed, and env is not read */
-	if (s->n_others == 0 && s->guard_needs == 0 &&
-	    nt_guard_altitude(&s->ph, c_new->P, &altitude) &&
-	    in_altitude_window(s, altitude))
-		return 0;
 	int rc = nt_environment_guards(&s->ph, s->t + h, c_new, s->guard_needs,
 				       env, &s->err);
 	env->heat_load = sim_heat_load(s, s->y_new);
-	if (rc == 0 && in_altitude_window(s, env->altitude)) {
+	if (rc == 0 && sim_in_altitude_window(s, env->altitude)) {
 		for (size_t k = 0; rc == 0 && k < s->n_others; k++) {
 			int o = s->others[k].owner, i = s->others[k].index;
 			rc = test_guard(s, o, (size_t)i, s->t + h, env,

@@ -289,6 +289,26 @@ int sim_environment(sim *s, double t, const double *y, nt_canonical *c,
 int sim_full_environment(sim *s, double t, const double *y, nt_canonical *c,
 	nt_environment *env, nt_vehicle *body);
 int sim_side_of(double g);
+/* Whether a step's end at this altitude lies inside the window, where
+ * no guard on the altitude is crossed or reached (events.c,
+ * altitude_window). */
+static inline int sim_in_altitude_window(const sim *s, double altitude)
+{
+	return altitude > s->altitude_low && altitude < s->altitude_high;
+}
+
+/* Whether the step's end c_new crosses no guard, by the shortcut that
+ * settles most steps: every guard on the altitude, on a sphere, and the
+ * altitude inside their window (then sim_find_events is not needed).
+ * Inline in the event loop, every step. */
+static inline int sim_crosses_nothing(const sim *s, const nt_canonical *c_new)
+{
+	double altitude;
+	return s->n_others == 0 && s->guard_needs == 0 &&
+	       nt_guard_altitude(&s->ph, c_new->P, &altitude) &&
+	       sim_in_altitude_window(s, altitude);
+}
+
 /* Which guards the step of *h into y_new (c_new: its canonical state)
  * crosses, the step shortened to the earliest crossing; what the guards
  * read at the step's end, shortened or not, into env_end, and its

@@ -514,7 +514,8 @@ static int advance(sim *s, int *done)
 		rc = unstable_why(s, h);
 	double h_taken = h;
 	nt_environment env_end; /* what the guards read at the step's end */
-	if (rc == 0)
+	any = 0;
+	if (rc == 0 && !sim_crosses_nothing(s, &c_new))
 		rc = sim_find_events(s, &h, &c_new, crossed, &any, &env_end);
 	if (rc)
 		return rc;
