@@ -252,6 +252,8 @@ static void header_cell(FILE *f, const nt_out_column *c, const nt_model *m,
 	fputs(q > 0 && (size_t)q < sizeof cell ? cell : c->name, f);
 }
 
+static void number_runs(nt_output *out);
+
 int nt_output_open(nt_output *out, const nt_settings *s, const nt_model *m,
 		   nt_err *err)
 {
@@ -300,6 +302,7 @@ int nt_output_open(nt_output *out, const nt_settings *s, const nt_model *m,
 		header_cell(out->trajectory, c, m, out->imperial);
 	}
 	fputc('\n', out->trajectory);
+	number_runs(out);
 	return 0;
 }
 
@@ -437,21 +440,30 @@ static void chosen_row(row_text *row, const nt_event_record *r,
 	for (size_t k = 0; k < n;) {
 		if (k)
 			*p++ = ',';
-		unsigned i = s->columns[k];
-		if (is_name_column(i)) {
-			p = cell_at(p, i == NT_COLUMN_EVENT_NAME
+		size_t end = out->run_end[k];
+		if (end == 0) { /* a name column */
+			p = cell_at(p, s->columns[k] == NT_COLUMN_EVENT_NAME
 					       ? r->name
 					       : r->formulation);
 			k++;
 			continue;
 		}
-		size_t end = k + 1;
-		while (end < n && !is_name_column(s->columns[end]))
-			end++;
 		p = nt_write_cells(p, file + k, end - k);
 		k = end;
 	}
 	row->n = (size_t)(p - row->s);
+}
+
+/* out->run_end of the chosen columns (see output.h). */
+static void number_runs(nt_output *out)
+{
+	const nt_settings *s = out->settings;
+	for (size_t k = s->n_columns; k-- > 0;)
+		out->run_end[k] =
+			is_name_column(s->columns[k]) ? 0
+			: k + 1 < s->n_columns && out->run_end[k + 1]
+				? out->run_end[k + 1]
+				: (unsigned char)(k + 1);
 }
 
 /* The rows held in out->rows to the trajectory file. */

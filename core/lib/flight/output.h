@@ -26,6 +26,10 @@ typedef struct nt_output {
 	nt_column_kind kind[NT_OUT_COLUMNS]; /* and its kind, at hand */
 	int any_amplitude;            /* an amplitude column is chosen */
 	int any_reentry;              /* a re-entry column is chosen */
+	/* Of the k-th chosen column: where the run of number columns from
+	 * it ends (one past its last), 0 for a name column; the row's
+	 * numbers go to the cell writer a run at a time. */
+	unsigned char run_end[NT_OUT_COLUMNS];
 } nt_output;
 
 /* Create DIR (and parents), take its lock (refused, NT_EINVAL, while
