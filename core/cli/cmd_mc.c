@@ -4,7 +4,8 @@
  *
  * In an MPI build (meson -Dmpi=true), a process started by mpirun or srun
  * (found from the launcher's environment) joins the MPI job and takes its
- * share of the runs; started alone, it runs as a serial build does. */
+ * share of the runs; started alone, it runs as a serial build does.  A
+ * build without MPI started as one of several ranks refuses to fly. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -119,6 +120,18 @@ static int parse_args(int argc, char **argv, mc_args *m)
 	return 0;
 }
 
+#ifndef NT_HAVE_MPI
+/* Each rank of mpirun -n R would fly the whole campaign, the same one,
+ * into the same directory: R times the work for one campaign's files. */
+static int refuse_launcher(void)
+{
+	fprintf(stderr, "nutate: mc: started by an MPI launcher, but this "
+		"nutate is built without MPI: build it with meson "
+		"-Dmpi=true, or run it without the launcher\n");
+	return NT_EXIT_USAGE;
+}
+#endif
+
 int nt_cmd_mc(int argc, char **argv)
 {
 	mc_args m = { .use_mpi = 1 };
@@ -138,7 +151,7 @@ int nt_cmd_mc(int argc, char **argv)
 	int rank = 0;
 #ifdef NT_HAVE_MPI
 	nt_mc_comm comm;
-	int mpi = use_mpi && nt_mc_mpi_launched();
+	int mpi = use_mpi && nt_mc_launched_ranks() > 0;
 	if (mpi) {
 		if (nt_mc_mpi_start(&comm, &err)) {
 			fprintf(stderr, "nutate: mc: %s\n", err.msg);
@@ -148,7 +161,8 @@ int nt_cmd_mc(int argc, char **argv)
 		rank = comm.rank;
 	}
 #else
-	(void)use_mpi;
+	if (use_mpi && nt_mc_launched_ranks() > 1)
+		return refuse_launcher();
 #endif
 	nt_cli_catch_signals();
 	o.ctx = nt_cli_context(verbose);

@@ -80,7 +80,8 @@ static const nt_cli_option mc_options[] = {
 	  "its trajectory and summary in DIR (default the config's), after "
 	  "the nutate run command that flies it", NULL },
 	{ "--no-plot", NULL, "write footprint.gp, do not run gnuplot", NULL },
-	{ "--no-mpi", NULL, "in an MPI build, do not join an MPI job", NULL },
+	{ "--no-mpi", NULL, "ignore an MPI launcher: run alone, as if "
+	  "started without it", NULL },
 	{ "--chunk", "K", "runs a round per rank (default 1024)", NULL },
 	VERBOSE,
 	HELP, END,

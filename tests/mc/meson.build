@@ -39,6 +39,12 @@ test('mc-mpi',
   args: [nutate_exe.full_path()],
   env: mc_test_env, depends: [nutate_exe, plugin_targets], suite: 'mc',
   timeout: 300)
+# A build without MPI under mpirun -n 2 refuses to fly; one rank flies.
+test('mc-launcher', find_program('sh'),
+  args: [files('launcher.sh'), nutate_exe,
+         meson.project_source_root() / 'configs/mc/steep-low.ini',
+         get_option('mpi').to_string()],
+  env: mc_test_env, depends: [nutate_exe, plugin_targets], suite: 'mc')
 # No file opened per run: openat, getdents64, readlink under strace -f
 # for 20 and 200 runs; skipped (77) without strace.
 test('mc-files',

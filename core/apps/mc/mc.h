@@ -213,11 +213,17 @@ double nt_mc_quantile(double *v, size_t n, double q);
 int nt_mc_statistics(const double *x, const double *y, size_t n,
 		     const double *nominal, double k, nt_mc_stats *s);
 
+/* ---- MPI launchers (mc_launcher.c, in every build) ---- */
+
+/* How many ranks an MPI launcher (mpirun, mpiexec, srun with PMI/PMIx)
+ * started, as the environment it gives them says: 0 when none started
+ * this process, 1 when its size variable says one rank, and 2 for more
+ * than one -- also when it names this rank without saying how many, as
+ * more than one cannot be ruled out. */
+int nt_mc_launched_ranks(void);
+
 /* ---- MPI (mc_mpi.c, built with meson -Dmpi=true only) ---- */
 
-/* Whether this process was started by an MPI launcher (mpirun, mpiexec,
- * srun with PMI/PMIx): its environment says so. */
-int nt_mc_mpi_launched(void);
 /* MPI_Init, and c for MPI_COMM_WORLD. */
 int nt_mc_mpi_start(nt_mc_comm *c, nutate_error *err);
 /* MPI_Finalize. */

@@ -11,20 +11,6 @@
 
 #include "mc.h"
 
-int nt_mc_mpi_launched(void)
-{
-	/* Open MPI's mpirun, PMIx and PMI-2 launchers (srun --mpi=pmix or
-	 * pmi2), MPICH's hydra, MVAPICH. */
-	static const char *const vars[] = { "OMPI_COMM_WORLD_SIZE", "PMIX_RANK",
-					    "PMI_RANK", "PMI_SIZE",
-					    "MPI_LOCALNRANKS",
-					    "MV2_COMM_WORLD_SIZE", NULL };
-	for (size_t i = 0; vars[i]; i++)
-		if (getenv(vars[i]))
-			return 1;
-	return 0;
-}
-
 static int bcast(void *ctx, void *buf, size_t bytes)
 {
 	(void)ctx;
