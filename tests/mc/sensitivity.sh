@@ -9,7 +9,7 @@
 #   runs than it has unknowns it says it has no fit;
 # - an event's time, downrange and speed derivatives are what two plain
 #   runs give;
-# - its files, and bad uses exit 2.
+# - its files, tornado.dat's columns with their unit, and bad uses exit 2.
 nutate=$1
 config=$2
 . "$(dirname "$0")/../tools/checks.sh"
@@ -19,6 +19,14 @@ config=$2
 for f in sensitivity.csv linear-covariance.ini tornado.dat tornado.gp; do
 	[ -s "$tmp/s/$f" ] || fail "no $f"
 done
+# tornado.dat names its columns and their unit, as footprint.dat does,
+# and the plot's axes carry the unit
+[ "$(head -n 1 "$tmp/s/tornado.dat")" = "# nutate sensitivity: row, change at +1 sigma, change at -1 sigma (ft) of the impact's downrange and crossrange" ] ||
+	fail "tornado.dat's header: '$(head -n 1 "$tmp/s/tornado.dat")'"
+[ "$(grep -c '^# index [01]: \(down\|cross\)range change (ft) at +1 and -1 sigma, by row$' \
+	"$tmp/s/tornado.dat")" -eq 2 ] || fail "tornado.dat's blocks do not say their unit"
+[ "$(grep -c "^set xlabel '\(down\|cross\)range change (ft)'$" "$tmp/s/tornado.gp")" -eq 2 ] ||
+	fail "tornado.gp's axes have no unit"
 n=$(awk -F, 'NR > 1' "$tmp/s/sensitivity.csv" | wc -l)
 [ "$n" -eq 8 ] || fail "sensitivity.csv has $n inputs, not the config's 8"
 # d crossrange / d azimuth (ft per deg) against downrange * pi / 180

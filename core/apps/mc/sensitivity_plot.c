@@ -28,11 +28,28 @@ static void by_effect(const nt_sens *s, int k, size_t *order)
 		}
 }
 
+/* The unit of downrange and crossrange, in the data and on the plot. */
+static const char *len_unit(const nt_sens *s)
+{
+	return s->imperial ? "ft" : "m";
+}
+
+/* What the columns are and their unit, as footprint.dat and
+ * histograms.dat say theirs: the row alone means nothing without the
+ * script's labels. */
+static void data_header(FILE *f, const nt_sens *s)
+{
+	fprintf(f, "# nutate sensitivity: row, change at +1 sigma, change at "
+		"-1 sigma (%s) of the impact's downrange and crossrange\n"
+		"# row: the input's place on tornado.gp's y axis, 1 at the "
+		"bottom, the largest effect at the top\n", len_unit(s));
+}
+
 /* Block k: "ROW PLUS MINUS" a line, the largest effect in the top row. */
 static void data_block(FILE *f, const nt_sens *s, int k, const size_t *ord)
 {
-	fprintf(f, "# index %d: %s change at +1 and -1 sigma, by row\n", k,
-		k ? "crossrange" : "downrange");
+	fprintf(f, "# index %d: %s change (%s) at +1 and -1 sigma, by row\n",
+		k, k ? "crossrange" : "downrange", len_unit(s));
 	for (size_t r = 0; r < s->d.n; r++) {
 		size_t j = ord[r];
 		fprintf(f, "%zu %.9g %.9g\n", s->d.n - r, s->plus[j][k],
@@ -50,7 +67,7 @@ static double tick_step(double m)
 
 static void panel(FILE *g, const nt_sens *s, int k, const size_t *ord)
 {
-	const char *l = s->imperial ? "ft" : "m";
+	const char *l = len_unit(s);
 	double m = 0;
 	for (size_t j = 0; j < s->d.n; j++)
 		m = fmax(m, fmax(fabs(s->plus[j][k]), fabs(s->minus[j][k])));
@@ -105,6 +122,7 @@ int nt_sens_tornado(const nt_sens *s, nutate_error *err)
 	FILE *f = fopen(dat, "w"), *g = f ? fopen(gp, "w") : NULL;
 	int bad = !f || !g;
 	if (!bad) {
+		data_header(f, s);
 		data_block(f, s, 0, ord[0]);
 		data_block(f, s, 1, ord[1]);
 		script(g, s, ord);
