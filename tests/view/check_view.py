@@ -3,15 +3,17 @@
 
   check_view.py page NUTATE CONFIG WORKDIR [NAN_AERO.so]
       `nutate run --view` and `nutate view`: the page is one file with
-      nothing to fetch, holds every row of the trajectory, shows a failed
-      run (made with the test plugin NAN_AERO.so) from its kept rows, and
-      bad input is refused with a reason.
+      nothing to fetch, holds every row of the trajectory, labels the
+      ground track's axes in degrees, shows a failed run (made with the
+      test plugin NAN_AERO.so) from its kept rows, and bad input is
+      refused with a reason.
   check_view.py browser NUTATE CONFIG WORKDIR CHROMIUM
       the page loaded in headless Chromium at chosen times: the nose
       drawn where the trajectory's quaternion puts it, the attitude
       between rows (the viewer's torque-free interpolation) against a run
       with rows 16 times finer, and the slider at the impact showing the
-      impact's altitude and point.
+      impact's altitude and point, and the axes of the profile and of the
+      ground track labelled with their units.
 
 The expected pixels are computed here from trajectory.csv with the
 camera docs/viewer.md defines; only the panels' places on the page and
@@ -317,6 +319,11 @@ def check_impact(exe, page, summary, workdir):
             (alt - yr[0]) / (yr[1] - yr[0]) * box["h"])
     check_dot(shot, NOW, panel, want, f"the current point on the profile "
               f"at the impact, downrange {down} and altitude {alt}")
+    unit_ = impact["downrange"].split()[1]
+    want = {"profile": [f"downrange ({unit_})", f"altitude ({unit_})"],
+            "track": ["longitude x cos(latitude) (deg)", "latitude (deg)"]}
+    got = {k: state.get(k, {}).get("labels") for k in want}
+    check(got == want, f"the axes drawn with their units: {got}")
 
 
 def browser(nutate, config, workdir, exe):
@@ -367,6 +374,9 @@ def page(nutate, config, workdir, nan_aero=None):
           "the page holds every row's time as trajectory.csv has it")
     check(data[0]["columns"]["q4"] == [r["q4"] for r in rows],
           "and every row's quaternion")
+    labels = ["'longitude x cos(latitude) (deg)'", "'latitude (deg)'"]
+    check(all(label in html for label in labels),
+          f"the ground track's axes are labelled with their unit {labels}")
     names = [e["name"] for e in data[0]["events"]]
     check(names == ["impact", "turbulence"] or
           sorted(names) == ["impact", "turbulence"],

@@ -386,7 +386,7 @@ function axes(ctx, w, h, xr, yr, xlabel, ylabel, equal) {
   ctx.save(); ctx.translate(12, box.y + box.h / 2); ctx.rotate(-Math.PI / 2);
   ctx.fillText(ylabel, 0, 0); ctx.restore();
   ctx.textAlign = 'left';
-  return { X, Y, box, xr, yr };
+  return { X, Y, box, xr, yr, labels: [xlabel, ylabel] };
 }
 
 /* A polyline of the points (xs, ys), broken where a value is unknown. */
@@ -429,7 +429,7 @@ function drawProfile(states) {
   }
   const st = states[0], p = [m.X(st.downrange), m.Y(st.altitude)];
   nowDot(ctx, ...p);
-  return { box: m.box, xr: m.xr, yr: m.yr, now: p };
+  return { box: m.box, xr: m.xr, yr: m.yr, now: p, labels: m.labels };
 }
 
 function drawTrack(states) {
@@ -437,10 +437,12 @@ function drawTrack(states) {
   const all = k => runs.flatMap(r => r.data.columns[k]);
   const lat = range(all('latitude'), 0.05), lon = range(all('longitude'), 0.05);
   const k = Math.cos((lat[0] + lat[1]) / 2 / DEG);  /* east-west deg shorten */
-  const m = axes(ctx, w, h, [lon[0] * k, lon[1] * k], lat, 'longitude x cos(latitude)', 'latitude', true);
+  const m = axes(ctx, w, h, [lon[0] * k, lon[1] * k], lat, 'longitude x cos(latitude) (deg)',
+    'latitude (deg)', true);
   runs.forEach(r => curve(ctx, m, r.data.columns.longitude.map(x => x * k),
     r.data.columns.latitude, r.color));
   nowDot(ctx, m.X(states[0].longitude * k), m.Y(states[0].latitude));
+  return { labels: m.labels };
 }
 
 /* The nose seen from behind the velocity: its offset from the velocity
@@ -585,7 +587,7 @@ function draw() {
   const body = drawBodyPanel();
   drawNose();
   const profile = drawProfile(body.states);
-  drawTrack(body.states);
+  const track = drawTrack(body.states);
   drawDiff();
   drawMarks();
   drawReadout(body.states);
@@ -595,7 +597,7 @@ function draw() {
   stateEl.textContent = JSON.stringify({ t: view.t, camera: { az: view.az, el: view.el,
     scale: body.cam.s, cx: body.cam.cx, cy: body.cam.cy, radius: body.radius },
     panels: canvases, nose: body.noseScreen,
-    attitude: body.states.map(s => s.C), profile, diff_top: view.diffTop,
+    attitude: body.states.map(s => s.C), profile, track, diff_top: view.diffTop,
     readout: document.getElementById('readout').textContent });
 }
 
