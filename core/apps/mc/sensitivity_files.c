@@ -215,5 +215,6 @@ void nt_sens_print(const nt_sens *s)
 			out_unit(s, NT_SENS_SPEED));
 	}
 	fprintf(f, "wrote %s/sensitivity.csv, %s/linear-covariance.ini, "
-		"tornado.gp\n", s->dir, s->dir);
+		"%s/tornado.dat, %s/tornado.gp\n", s->dir, s->dir, s->dir,
+		s->dir);
 }
