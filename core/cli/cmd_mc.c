@@ -132,6 +132,15 @@ static int refuse_launcher(void)
 }
 #endif
 
+/* --replay flies one run into one directory: under a launcher of R
+ * ranks, in either build, each rank would fly it, into that directory. */
+static int refuse_replay(void)
+{
+	fprintf(stderr, "nutate: mc: --replay flies one run of the campaign: "
+		"run it without the MPI launcher (or with --no-mpi)\n");
+	return NT_EXIT_USAGE;
+}
+
 int nt_cmd_mc(int argc, char **argv)
 {
 	mc_args m = { .use_mpi = 1 };
@@ -144,6 +153,8 @@ int nt_cmd_mc(int argc, char **argv)
 	nt_mc_options o = m.o;
 	const char *file = m.file;
 	int use_mpi = m.use_mpi, verbose = m.verbose;
+	if (m.replay && use_mpi && nt_mc_launched_ranks() > 1)
+		return refuse_replay();
 	if (m.replay)
 		return nt_cli_mc_replay(file, m.sets, o.n_overrides,
 					m.replay_run, o.output_dir, verbose);

@@ -2,7 +2,8 @@
 # tests/mc/launcher.sh NUTATE CONFIG MPI: a build without MPI (MPI is
 # "false") that an MPI launcher starts as one of several ranks refuses,
 # with exit 2 and one line saying why, before it flies or writes
-# anything; a launcher's single rank, or --no-mpi, flies as usual.
+# anything, and so does --replay; a launcher's single rank, or --no-mpi,
+# flies as usual.
 # Skipped (77) in an MPI build, where the same variables join an MPI job.
 nutate=$1
 config=$2
@@ -24,6 +25,15 @@ for var in OMPI_COMM_WORLD_SIZE=2 PMI_SIZE=4 MV2_COMM_WORLD_SIZE=3 \
 	[ ! -s "$tmp/out" ] && [ ! -e "$tmp/many" ] ||
 		fail "$var: it flew before refusing"
 done
+
+# --replay flies one run: refused under several ranks too, in any build
+OMPI_COMM_WORLD_SIZE=2 "$nutate" mc "$config" --replay 2 -o "$tmp/replay" \
+	>"$tmp/out" 2>"$tmp/err"
+rc=$?
+[ "$rc" -eq 2 ] || fail "--replay under a launcher: exit $rc, not 2"
+grep -qx "nutate: mc: --replay flies one run of the campaign: run it without the MPI launcher (or with --no-mpi)" "$tmp/err" ||
+	fail "--replay under a launcher: the message is '$(cat "$tmp/err")'"
+[ ! -e "$tmp/replay" ] || fail "--replay under a launcher: it flew"
 
 rows() { awk -F, 'NR > 1' "$1/mc.csv" | wc -l; }
 for var in OMPI_COMM_WORLD_SIZE=1 "PMI_SIZE=1 PMI_RANK=0"; do
