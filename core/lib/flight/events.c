@@ -258,7 +258,6 @@ static void altitude_window(sim *s)
 	s->altitude_high = high;
 }
 
-
 /* Whether guard g (of side `side`, in_band as s->in_band) at value v is
  * crossed or reached.  Within its tolerance of the threshold it is
  * reached, unless it was taken there and has not left the band since: a

@@ -454,16 +454,21 @@ static void chosen_row(row_text *row, const nt_event_record *r,
 	row->n = (size_t)(p - row->s);
 }
 
-/* out->run_end of the chosen columns (see output.h). */
+/* out->run_end of the chosen columns (see output.h), from the last: a
+ * number column's run ends where the next column's does, unless that is
+ * a name column or there is none. */
 static void number_runs(nt_output *out)
 {
 	const nt_settings *s = out->settings;
-	for (size_t k = s->n_columns; k-- > 0;)
-		out->run_end[k] =
-			is_name_column(s->columns[k]) ? 0
-			: k + 1 < s->n_columns && out->run_end[k + 1]
-				? out->run_end[k + 1]
-				: (unsigned char)(k + 1);
+	for (size_t k = s->n_columns; k-- > 0;) {
+		size_t next = k + 1;
+		int goes_on = next < s->n_columns && out->run_end[next];
+		if (is_name_column(s->columns[k]))
+			out->run_end[k] = 0;
+		else
+			out->run_end[k] = goes_on ? out->run_end[next]
+						  : (unsigned char)next;
+	}
 }
 
 /* The rows held in out->rows to the trajectory file. */

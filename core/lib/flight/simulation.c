@@ -607,8 +607,9 @@ static double frobenius(const double m[3][3])
 
 /* The squares sim_layout_view holds a step's end to: |q| <= 2 |q0|,
  * |V| <= v_limit and |I^-1| |H| <= w_limit (which bounds the body
- * rates), each squared and taken a little inside (1e-12; 1e-9 for the
- * bound, whose rounding is larger), so that a square within it is within
+ * rates), each squared and taken a little inside (1e-12 of the square;
+ * for the bound 2e-9, its 1e-9 on the norm as before, as the rounding of
+ * the exact body rates is larger), so that a square within it is within
  * the exact test too; the rest goes to the exact tests. */
 static void within_limits(sim *s)
 {

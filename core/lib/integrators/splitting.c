@@ -61,6 +61,8 @@ static split_run run_of(const nt_system *sys)
 	return r;
 }
 
+/* Inline in base_step: a call of its own at every force assembly was a
+ * frame for one more call. */
 static inline __attribute__((always_inline)) int
 rates(const split_run *r, double t, const double *y, double *b)
 {
