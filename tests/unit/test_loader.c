@@ -53,6 +53,15 @@ static void registry_in(nt_registry *reg, const char *dir)
 	reg->n_dirs = 1;
 }
 
+/* registry_in(dir), scanned. */
+static void scanned_in(nt_registry *reg, const char *dir)
+{
+	nt_err err = { 0 };
+	registry_in(reg, dir);
+	if (nt_registry_scan(reg, &err))
+		fail_msg("scan: %s", err.msg);
+}
+
 typedef struct broken_case {
 	const char *file;
 	const char *words[4]; /* all must appear in the message */
@@ -353,8 +362,7 @@ static void test_scan_remembers_broken(void **state)
 	(void)state;
 	nt_registry reg;
 	nt_err err = { 0 };
-	registry_in(&reg, test_dir);
-	assert_int_equal(nt_registry_scan(&reg, &err), 0);
+	scanned_in(&reg, test_dir);
 	assert_int_equal(reg.n, N_LOADABLE);
 	assert_int_equal(reg.n_broken, N_BROKEN);
 	for (size_t i = 0; i < N_BROKEN; i++) {
@@ -380,6 +388,33 @@ static void test_scan_remembers_broken(void **state)
 	/* scanning is done once */
 	assert_int_equal(nt_registry_scan(&reg, &err), 0);
 	assert_int_equal(reg.n_broken, N_BROKEN);
+	nt_registry_close(&reg);
+}
+
+/* A broken file that the scan of its directory opened and refused is
+ * refused again, with the same reason, when it is named by path: the
+ * scan's handle is not taken for one whose descriptors passed (a NULL
+ * create was called, a wrong ABI flown). */
+static void test_broken_by_path_after_scan(void **state)
+{
+	(void)state;
+	nt_registry reg;
+	nt_err err = { 0 };
+	scanned_in(&reg, test_dir);
+	for (size_t i = 0; i < N_BROKEN; i++) {
+		char path[PATH_MAX];
+		const nt_plugin_entry *p = NULL;
+		test_path(path, sizeof path, broken[i].file);
+		for (int again = 0; again < 2; again++) {
+			if (nt_registry_find(&reg, path, NT_KIND_AERO,
+					     "x.ini:3", &p, &err) == 0)
+				fail_msg("%s, named after the scan refused "
+					 "it, was accepted", path);
+			check_has(err.msg, "x.ini:3");
+			for (int w = 0; w < 4 && broken[i].words[w]; w++)
+				check_has(err.msg, broken[i].words[w]);
+		}
+	}
 	nt_registry_close(&reg);
 }
 
@@ -629,6 +664,7 @@ int main(int argc, char **argv)
 		cmocka_unit_test(test_find_by_name),
 		cmocka_unit_test(test_find_by_path),
 		cmocka_unit_test(test_scan_remembers_broken),
+		cmocka_unit_test(test_broken_by_path_after_scan),
 		cmocka_unit_test(test_search_path),
 		cmocka_unit_test(test_one_name_two_files),
 		cmocka_unit_test(test_desc_check),

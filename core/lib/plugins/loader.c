@@ -369,30 +369,30 @@ static int open_descriptors(nt_registry *reg, void *h, const char *path,
 	return 0;
 }
 
-/* Remember handle h of the file whose real path is real. */
-static int keep_handle(nt_registry *reg, void *h, const char *real)
+/* Remember the file whose real path is real, opened as h. */
+static int keep_file(nt_registry *reg, void *h, const char *real)
 {
-	void **hs = realloc(reg->handles, (reg->n_handles + 1) * sizeof *hs);
-	if (hs)
-		reg->handles = hs;
-	char **o = hs ? realloc(reg->opened, (reg->n_handles + 1) * sizeof *o)
-		      : NULL;
-	if (o)
-		reg->opened = o;
-	char *copy = o ? strdup(real) : NULL;
-	if (!copy)
+	char *copy = strdup(real);
+	nt_plugin_file *f = copy ? realloc(reg->opened,
+					   (reg->n_opened + 1) * sizeof *f)
+				 : NULL;
+	if (!f) {
+		free(copy);
 		return -1;
-	hs[reg->n_handles] = h;
-	o[reg->n_handles++] = copy;
+	}
+	reg->opened = f;
+	f += reg->n_opened++;
+	f->handle = h, f->real = copy, f->checked = 0, f->refused = NULL;
 	return 0;
 }
 
-/* The handle of a file opened before, by its real path, or NULL. */
-static void *opened_before(const nt_registry *reg, const char *real)
+/* The file opened before under its real path, or NULL. */
+static const nt_plugin_file *opened_before(const nt_registry *reg,
+					   const char *real)
 {
-	for (size_t i = 0; i < reg->n_handles; i++)
-		if (strcmp(reg->opened[i], real) == 0)
-			return reg->handles[i];
+	for (size_t i = 0; i < reg->n_opened; i++)
+		if (strcmp(reg->opened[i].real, real) == 0)
+			return &reg->opened[i];
 	return NULL;
 }
 
@@ -413,11 +413,16 @@ static int open_file(nt_registry *reg, const char *path, int scanned,
 	if (!h)
 		return nt_err_set(err, "dlopen(\"%s\") failed: %s; check its "
 				  "dependencies with ldd(1)", path, dlerror());
-	if (keep_handle(reg, h, real)) {
+	if (keep_file(reg, h, real)) {
 		dlclose(h);
 		return nt_err_set(err, "out of memory");
 	}
-	return open_descriptors(reg, h, path, scanned, err);
+	nt_plugin_file *f = &reg->opened[reg->n_opened - 1];
+	int rc = open_descriptors(reg, h, path, scanned, err);
+	f->checked = rc == 0;
+	if (rc)
+		f->refused = strdup(err->msg);
+	return rc;
 }
 
 int nt_registry_open_file(nt_registry *reg, const char *path, nt_err *err)
@@ -527,16 +532,22 @@ static int find_by_path(nt_registry *reg, const char *path, nt_kind kind,
 	if (nt_registry_scan(reg, err))
 		return NT_EINVAL;
 	char real[PATH_MAX];
-	void *h = realpath(path, real) ? opened_before(reg, real) : NULL;
-	if (!h && nt_registry_open_file(reg, path, err)) {
+	const nt_plugin_file *f = realpath(path, real) ? opened_before(reg, real)
+						       : NULL;
+	if (f && !f->checked) /* refused by the scan, or named before */
+		nt_err_set(err, "%s", f->refused ? f->refused
+				  : "its plugins were refused when it was "
+				    "first opened");
+	if ((f && !f->checked) ||
+	    (!f && nt_registry_open_file(reg, path, err))) {
 		nt_err_wrap(err, "%s", where);
 		return NT_EINVAL;
 	}
-	if (!h)
-		h = reg->handles[reg->n_handles - 1];
+	if (!f)
+		f = &reg->opened[reg->n_opened - 1];
 	/* Its descriptors passed the checks; pick the first of `kind`. */
 	nt_plugin_query_fn query;
-	*(void **)&query = dlsym(h, NT_PLUGIN_ENTRY);
+	*(void **)&query = dlsym(f->handle, NT_PLUGIN_ENTRY);
 	const nt_plugin_desc *d = query(0), *first = d;
 	for (uint32_t i = 1; d && d->kind != kind && i < 256; i++)
 		d = query(i);
@@ -639,15 +650,15 @@ void nt_registry_close(nt_registry *reg)
 		free(reg->broken[i]);
 	for (size_t i = 0; i < reg->n_dirs; i++)
 		free(reg->dirs[i]);
-	for (size_t i = 0; i < reg->n_handles; i++) {
+	for (size_t i = 0; i < reg->n_opened; i++) {
 		if (!KEEP_MAPPED)
-			dlclose(reg->handles[i]);
-		free(reg->opened[i]);
+			dlclose(reg->opened[i].handle);
+		free(reg->opened[i].real);
+		free(reg->opened[i].refused);
 	}
 	free(reg->extra);
 	free(reg->plugins);
 	free(reg->broken);
-	free(reg->handles);
 	free(reg->opened);
 	free(reg->dirs);
 	nt_file_cache_free(&reg->files);

@@ -17,6 +17,17 @@ typedef struct nt_plugin_entry {
 	char sha256[65]; /* of file, once asked (nt_registry_sha256) */
 } nt_plugin_entry;
 
+/* A plugin file the registry opened: its handle, its real path, whether
+ * its descriptors passed the checks, and why not (the checks' message;
+ * NULL when they passed, or out of memory).  A file named again by path
+ * is not opened again, and one that was refused is refused again. */
+typedef struct nt_plugin_file {
+	void *handle;
+	char *real;
+	int checked;
+	char *refused;
+} nt_plugin_file;
+
 typedef struct nt_registry {
 	/* Entries are allocated one by one, so that a pointer handed out by
 	 * nt_registry_find stays valid until nt_registry_close. */
@@ -26,9 +37,8 @@ typedef struct nt_registry {
 	size_t n_extra;
 	char **broken; /* "file: reason" of files that could not be used */
 	size_t n_broken;
-	void **handles;
-	char **opened; /* the real path of each handle */
-	size_t n_handles;
+	nt_plugin_file *opened; /* every file dlopen()ed, once each */
+	size_t n_opened;
 	char **dirs; /* search path, in order */
 	size_t n_dirs;
 	int scanned;
