@@ -693,7 +693,7 @@ static void test_doc_check(void **state)
 	nutate_doc_remove(doc, "mine", "spread");
 	assert_int_equal(nutate_doc_check(doc, "mine", params, "my app", &err),
 			 NT_EINVAL);
-	assert_true(has(err.msg, "c.ini: [mine] missing required key 'spread' "
+	assert_true(has(err.msg, "c.ini:1: [mine] missing required key 'spread' "
 			"for my app"));
 	nutate_doc_free(doc);
 }

@@ -61,6 +61,18 @@ const char *nt_config_where(const nt_ini *ini, const nt_ini_entry *e,
 	return buf;
 }
 
+const char *nt_config_section_where(const nt_ini *ini, const char *section,
+				    char *buf, size_t len)
+{
+	int line = nt_ini_section_line(ini, section);
+	if (line > 0)
+		snprintf(buf, len, "%s:%d", nt_ini_section_file(ini, section),
+			 line);
+	else
+		snprintf(buf, len, "%s", ini->file);
+	return buf;
+}
+
 /* Levenshtein distance, case-insensitive, on short words. */
 static size_t distance(const char *a, const char *b)
 {
@@ -343,8 +355,11 @@ static int fill_value(nt_config *c, size_t k, const char *owner, nt_err *err)
 		if (!(p->flags & NT_P_REQUIRED))
 			return 0;
 		return nt_err_set(err, "%s: [%s] missing required key '%s' "
-				  "for %s (%s%s%s)", c->ini->file, c->section,
-				  p->key, owner, p->doc ? p->doc : "",
+				  "for %s (%s%s%s)",
+				  nt_config_section_where(c->ini, c->section,
+							  where, sizeof where),
+				  c->section, p->key, owner,
+				  p->doc ? p->doc : "",
 				  p->unit && *p->unit ? ", e.g. in " : "",
 				  p->unit ? p->unit : "");
 	}
@@ -582,8 +597,9 @@ const char *nt_config_section(const nt_config *c)
 const char *nt_config_key_where(const nt_config *c, const char *key,
 				char *buf, size_t len)
 {
-	return nt_config_where(c->ini, nt_ini_get(c->ini, c->section, key, 0),
-			       buf, len);
+	const nt_ini_entry *e = nt_ini_get(c->ini, c->section, key, 0);
+	return e ? nt_config_where(c->ini, e, buf, len)
+		 : nt_config_section_where(c->ini, c->section, buf, len);
 }
 
 int nt_config_set_real(nt_config *c, const char *key, size_t component,

@@ -50,6 +50,10 @@ int nt_params_check(const nt_param *params, nt_err *err);
 /* "file:line" or "-s" for an entry, into buf. */
 const char *nt_config_where(const nt_ini *ini, const nt_ini_entry *e,
 			    char *buf, size_t len);
+/* "file:line" of section's header (where a key it lacks would go), or
+ * the file alone when it has none, into buf. */
+const char *nt_config_section_where(const nt_ini *ini, const char *section,
+				    char *buf, size_t len);
 
 /* The nearest of `candidates` (NULL-terminated) to `word`, or NULL when
  * none is close. */
@@ -89,7 +93,8 @@ void nt_config_set_children(nt_config *c, const nt_config_child *children,
 const nt_instance *nt_config_child_instance(const nt_config *c,
 					   const char *key);
 
-/* The file and line of a key, for messages by the caller ("file:line"). */
+/* The file and line of a key, for messages by the caller ("file:line");
+ * of its section's header when the key is not given. */
 const char *nt_config_key_where(const nt_config *c, const char *key,
 				char *buf, size_t len);
 

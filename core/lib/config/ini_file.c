@@ -531,6 +531,14 @@ static void forget_origin(nt_ini *ini, const char *section)
 	}
 }
 
+int nt_ini_section_line(const nt_ini *ini, const char *section)
+{
+	for (size_t i = 0; i < ini->n_sections; i++)
+		if (strcmp(ini->sections[i], section) == 0)
+			return ini->section_lines[i];
+	return 0;
+}
+
 const char *nt_ini_section_file(const nt_ini *ini, const char *section)
 {
 	for (size_t i = 0; i < ini->n_origins; i++)

@@ -75,6 +75,10 @@ nt_ini_entry *nt_ini_get(const nt_ini *ini, const char *section,
 			 const char *key, size_t i);
 int nt_ini_has_section(const nt_ini *ini, const char *section);
 
+/* The line of section's header, 0 when it has none in a file (absent,
+ * or made by -s). */
+int nt_ini_section_line(const nt_ini *ini, const char *section);
+
 /* The file whose line an entry's or a section's line is: an overlay's,
  * or the document's own. */
 const char *nt_ini_entry_file(const nt_ini *ini, const nt_ini_entry *e);

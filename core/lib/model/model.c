@@ -351,8 +351,10 @@ static int create_slot(nt_model *m, const char *section, nt_kind kind,
 	if (!e)
 		return nt_err_set(err, "%s: [%s] missing required key 'plugin' "
 				  "(the %s plugin to use; 'nutate plugins' "
-				  "lists them)", m->ini.file, section,
-				  nt_kind_name(kind));
+				  "lists them)",
+				  nt_config_section_where(&m->ini, section,
+							  where, sizeof where),
+				  section, nt_kind_name(kind));
 	slot_where(m, section, where, sizeof where);
 	return build_slot(m, section, kind, e->value, where, 0, slot, err);
 }
