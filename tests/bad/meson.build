@@ -105,6 +105,7 @@ catalogue_cases = [
   'false-canonical',
   'bad-layout',
   'nan-enter',
+  'failing-map',
   'unread-rates',
   # the table plugin's file (plugins/aero/table_csv.h)
   'table-fifo',

@@ -26,6 +26,7 @@ test_plugin_names = [
   'nan_enter',      # loads; the state its entry gives holds a NaN
   'unread_rates',   # loads; says it reads omega' alone, reads q' too
   'bad_layout',     # loads; says its quaternion starts at number 12 of 13
+  'failing_map',    # loads; its to_canonical fails from the start
 ]
 test_plugin_targets = []
 foreach name : test_plugin_names

@@ -23,6 +23,11 @@
 #ifndef TP_ENTER
 #define TP_ENTER tp_form_enter
 #endif
+/* Its map to the canonical state: tp_form_to_canonical unless the
+ * plugin breaks it. */
+#ifndef TP_TO_CANONICAL
+#define TP_TO_CANONICAL tp_form_to_canonical
+#endif
 
 enum { TP_V = 0, TP_P = 3, TP_W = 6, TP_Q = 9 };
 
@@ -57,8 +62,9 @@ static int tp_form_enter(nt_instance *self, double t, const nt_canonical *c,
 	return NT_OK;
 }
 
-static int tp_form_to_canonical(const nt_instance *self, const double *y,
-				nt_canonical *c, nt_err *err)
+static TP_UNUSED int tp_form_to_canonical(const nt_instance *self,
+					  const double *y, nt_canonical *c,
+					  nt_err *err)
 {
 	(void)self, (void)err;
 	memcpy(c->V, y + TP_V, sizeof c->V);
@@ -113,7 +119,7 @@ static const char *tp_form_state_name(const nt_instance *self, size_t i)
 		.kind = NT_KIND_FORMULATION,                               \
 		.dimension = tp_form_dimension,                            \
 		.enter = TP_ENTER,                                         \
-		.to_canonical = tp_form_to_canonical,                      \
+		.to_canonical = TP_TO_CANONICAL,                           \
 		.derivative = (derivative_),                               \
 		.state_name = tp_form_state_name,                          \
 		.flags = NT_FORMULATION_NO_INERTIA,                        \

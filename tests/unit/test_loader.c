@@ -94,7 +94,7 @@ static const char *const loadable[] = {
 	"null_guard.so",   "silent_create.so", "retry_aero.so",
 	"faint_sound.so",  "angle_promise.so", "huge_force.so",
 	"nan_derivative.so", "false_canonical.so", "unread_rates.so",
-	"nan_enter.so",    "bad_layout.so",
+	"nan_enter.so",    "bad_layout.so",     "failing_map.so",
 };
 #define N_LOADABLE (sizeof loadable / sizeof *loadable)
 

@@ -119,18 +119,25 @@ static int canonical_of(sim *s, double t, const double *y, nt_canonical *c,
 		double T[3][3];
 		return mapped_by_core(s, y, c, T);
 	}
-	if (sim_body_varies(s) && (rc = sim_body_at(s, t, y, b)) == 0)
+	if (sim_body_varies(s) && (rc = sim_body_at(s, t, y, b))) {
+		nt_err_wrap(&s->err, "formulation '%s'", f->name);
+		return rc;
+	}
+	if (sim_body_varies(s))
 		body = &b->v;
-	if (rc == 0 && keep)
+	int with_body = body && NT_FORMULATION_HAS_BODY(ops);
+	if (keep)
 		rc = ops->to_canonical_keep(f->slot.inst, y, body, c, keep,
 					    &s->err);
-	else if (rc == 0)
-		rc = body && NT_FORMULATION_HAS_BODY(ops)
-			     ? ops->to_canonical_body(f->slot.inst, y, body, c,
-						      &s->err)
-			     : ops->to_canonical(f->slot.inst, y, c, &s->err);
-	if (rc) {
-		nt_err_wrap(&s->err, "formulation '%s'", f->name);
+	else if (with_body)
+		rc = ops->to_canonical_body(f->slot.inst, y, body, c, &s->err);
+	else
+		rc = ops->to_canonical(f->slot.inst, y, c, &s->err);
+	if (rc) { /* who, and which of its calls */
+		nt_err_wrap(&s->err, "formulation '%s' (plugin '%s'): %s",
+			    f->name, f->slot.plugin->desc->name,
+			    keep ? "to_canonical_keep"
+			    : with_body ? "to_canonical_body" : "to_canonical");
 		return rc;
 	}
 	if (!canonical_finite(c))

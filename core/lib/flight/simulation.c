@@ -561,11 +561,15 @@ static void fail(sim *s, int rc)
 		alt = env.altitude;
 	s->err = keep;
 	res->status = rc == NT_UNSTABLE ? NT_RUN_UNSTABLE : NT_RUN_FAILED;
+	/* the altitude of a state that cannot be mapped is not known */
+	char where[64] = "altitude unknown";
+	if (isfinite(alt))
+		snprintf(where, sizeof where, "altitude %.1f m (%.0f ft)", alt,
+			 alt / 0.3048);
 	nt_msg_format(res->message, sizeof res->message,
-		 "%s: formulation '%s' at t = %.6f s, altitude %.1f m "
-		 "(%.0f ft), step %g s: %s",
+		 "%s: formulation '%s' at t = %.6f s, %s, step %g s: %s",
 		 rc == NT_UNSTABLE ? "unstable" : "failed", sim_active(s)->name,
-		 s->t, alt, alt / 0.3048, s->choice.step, s->err.msg);
+		 s->t, where, s->choice.step, s->err.msg);
 }
 
 /* The physics and the guard tables (no allocation). */
