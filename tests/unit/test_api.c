@@ -230,7 +230,9 @@ static void test_context_plugins(void **state)
 			 NT_EINVAL);
 	assert_true(has(err.msg, "unknown plugin 'quaternoin'"));
 	assert_true(has(err.msg, "did you mean 'quaternion'?"));
-	assert_true(has(err.msg, "broken plugin files"));
+	/* the broken files skipped are counted only when there are some */
+	assert_true(has(err.msg, "see 'nutate plugins')"));
+	assert_false(has(err.msg, "(0 broken"));
 	/* err may be NULL */
 	assert_int_equal(nutate_plugin_find(ctx, "no-such", &p, NULL),
 			 NT_EINVAL);

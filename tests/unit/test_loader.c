@@ -382,6 +382,16 @@ static void test_scan_remembers_broken(void **state)
 	snprintf(want, sizeof want, "%zu broken plugin files skipped",
 		 (size_t)N_BROKEN);
 	check_has(err.msg, want);
+	/* with none broken, none is said to be skipped */
+	nt_registry valid_only;
+	char valid_dir[PATH_MAX];
+	test_path(valid_dir, sizeof valid_dir, "valid");
+	scanned_in(&valid_only, valid_dir);
+	assert_int_not_equal(nt_registry_find(&valid_only, "no-such-plugin",
+					      NT_KIND_AERO, "x.ini:1", &p,
+					      &err), 0);
+	check_has(err.msg, "'no-such-plugin' (see 'nutate plugins')");
+	nt_registry_close(&valid_only);
 	assert_int_equal(nt_registry_find(&reg, "fatal-atmo",
 					  NT_KIND_ATMOSPHERE, "x.ini:1", &p,
 					  &err), 0);

@@ -579,12 +579,15 @@ static int find_by_name(nt_registry *reg, const char *name, nt_kind kind,
 			if (reg->plugins[i]->desc->kind == kind)
 				names[n++] = reg->plugins[i]->desc->name;
 		const char *near = nt_suggest(name, names, n);
-		return nt_err_set(err, "%s: unknown plugin '%s'%s%s%s (%zu "
-				  "broken plugin files skipped; see 'nutate "
-				  "plugins')", where, name,
+		char skipped[64] = ""; /* said only when there were some */
+		if (reg->n_broken)
+			snprintf(skipped, sizeof skipped, "%zu broken plugin "
+				 "file%s skipped; ", reg->n_broken,
+				 reg->n_broken == 1 ? "" : "s");
+		return nt_err_set(err, "%s: unknown plugin '%s'%s%s%s (%ssee "
+				  "'nutate plugins')", where, name,
 				  near ? "; did you mean '" : "",
-				  near ? near : "", near ? "'?" : "",
-				  reg->n_broken);
+				  near ? near : "", near ? "'?" : "", skipped);
 	}
 	if (p->desc->kind != kind)
 		return nt_err_set(err, "%s: plugin '%s' (%s) is a%s %s plugin, "
