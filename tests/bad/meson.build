@@ -104,6 +104,7 @@ catalogue_cases = [
   'nan-derivative-k4',
   'false-canonical',
   'bad-layout',
+  'check-bad-layout',
   'nan-enter',
   'failing-map',
   'unread-rates',

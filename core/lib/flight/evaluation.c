@@ -175,18 +175,25 @@ static int layout_covers(const nt_state_layout *l)
 	return 1;
 }
 
-int sim_take_layout(sim *s, const nt_formulation_slot *f)
+int sim_layout_of(const nt_formulation_slot *f, nt_state_layout *l,
+		  nt_err *err)
 {
-	nt_state_layout *l = &s->layout;
 	nt_formulation_layout(f->ops, f->slot.inst, l);
 	if (!offset_fits(l->P, 3, f->dim) || !offset_fits(l->V, 3, f->dim) ||
 	    !offset_fits(l->q, 4, f->dim) || !offset_fits(l->H, 3, f->dim))
-		return nt_err_set(&s->err, "formulation '%s' (plugin '%s') "
-				  "lays out its state (state_layout) past "
-				  "its %zu numbers: P at %d, V at %d, q at "
-				  "%d, H at %d", f->name,
-				  f->slot.plugin->desc->name, f->dim, l->P,
-				  l->V, l->q, l->H);
+		return nt_err_set(err, "formulation '%s' (plugin '%s') lays "
+				  "out its state (state_layout) past its %zu "
+				  "numbers: P at %d, V at %d, q at %d, H at %d",
+				  f->name, f->slot.plugin->desc->name, f->dim,
+				  l->P, l->V, l->q, l->H);
+	return 0;
+}
+
+int sim_take_layout(sim *s, const nt_formulation_slot *f)
+{
+	nt_state_layout *l = &s->layout;
+	if (sim_layout_of(f, l, &s->err))
+		return NT_EINVAL;
 	int holds_all = l->P >= 0 && l->V >= 0 && l->q >= 0 && l->H >= 0;
 	s->maps_itself = holds_all && l->omega_of_H && !sim_body_varies(s);
 	s->split.kicked = NULL;

@@ -236,6 +236,10 @@ int sim_tested_canonical(sim *s, double t, const double *y, nt_canonical *c,
  * 0: the whole image is needed, and the exact tests (sim_tested_canonical
  * and diverged). */
 int sim_layout_view(const sim *s, const double *y, nt_canonical *c);
+/* The layout of formulation f (ABI 1.10) into l, its offsets checked
+ * against f's state (an error naming f when one is past it). */
+int sim_layout_of(const nt_formulation_slot *f, nt_state_layout *l,
+		  nt_err *err);
 /* The layout of formulation f checked and taken into s (ABI 1.10). */
 int sim_take_layout(sim *s, const nt_formulation_slot *f);
 /* sim_tested_canonical without keep; the known image when (t, y) is the

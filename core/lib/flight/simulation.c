@@ -847,7 +847,8 @@ int nt_simulate_check(nt_model *m, nt_err *err)
 	sim_clear(s);
 	s->m = m, s->res = &res;
 	/* What a flight does first, without entering a formulation (whether
-	 * one can represent the initial state is the flight's to find). */
+	 * one can represent the initial state is the flight's to find; its
+	 * layout is checked here as entering it checks it). */
 	nt_canonical c0;
 	nt_initial_state(&m->settings, &c0);
 	int rc = setup_physics(s);
@@ -855,6 +856,11 @@ int nt_simulate_check(nt_model *m, nt_err *err)
 		rc = check_body(s, &s->err);
 	if (rc == 0)
 		rc = check_guard_quantities(s);
+	/* each formulation's layout, as entering it checks it */
+	for (size_t i = 0; rc == 0 && i < m->n_forms; i++) {
+		nt_state_layout layout;
+		rc = sim_layout_of(&m->forms[i], &layout, &s->err);
+	}
 	if (rc == 0)
 		rc = sim_initial_sides(s, &c0);
 	const nt_policy_ops *ops = m->policy.plugin->desc->ops;
