@@ -901,8 +901,11 @@ def section(by_corner, results, pngs):
       "run configs/thesis/steep-low.ini` (unmodified formulation, RK4, "
       "1/16 s; steps from its `summary.ini`) against "
       "`--toggle-collect=mono_fly` on the monolithic loop flying the same "
-      "trajectory (it counts its own steps). Instruction counts are exact "
-      "and repeatable.")
+      "trajectory (`monolithic steep-low quaternion 0.0625`; it counts its "
+      "own steps), both in this run's build (the machine line above says "
+      "which). Instruction counts are exact and repeatable (a run from "
+      "another directory or environment may differ by a few dozen "
+      "instructions in nutate's setup).")
     w("")
     w(cg)
     w("")
