@@ -27,6 +27,7 @@ test_plugin_names = [
   'unread_rates',   # loads; says it reads omega' alone, reads q' too
   'bad_layout',     # loads; says its quaternion starts at number 12 of 13
   'failing_map',    # loads; its to_canonical fails from the start
+  'second_bad',     # a good plugin, then one without create, in one file
 ]
 test_plugin_targets = []
 foreach name : test_plugin_names

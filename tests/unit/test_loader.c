@@ -85,6 +85,8 @@ static const broken_case broken[] = {
 				 "wrong table" } },
 	{ "ops_untagged.so", { "'ops-untagged'", "has no kind",
 			       ".kind = NT_KIND_ATMOSPHERE" } },
+	/* its first plugin good: the file refused whole, nothing registered */
+	{ "second_bad.so", { "descriptor 'second-bad' has no create" } },
 };
 #define N_BROKEN (sizeof broken / sizeof *broken)
 

@@ -358,14 +358,17 @@ static int open_descriptors(nt_registry *reg, void *h, const char *path,
 	if (!d)
 		return nt_err_set(err, "%s: %s(0) returned NULL: the file holds "
 				  "no plugin", path, NT_PLUGIN_ENTRY);
-	for (uint32_t i = 0; d && i < 256; d = query(++i)) {
+	/* every descriptor checked before any is registered: a file with a
+	 * bad one is refused whole, none of its plugins left usable */
+	for (uint32_t i = 0; d && i < 256; d = query(++i))
 		if (nt_desc_check(d, err)) {
 			nt_err_wrap(err, "%s", path);
 			return NT_EINVAL;
 		}
+	d = query(0);
+	for (uint32_t i = 0; d && i < 256; d = query(++i))
 		if (add_plugin(reg, d, path, scanned))
 			return nt_err_set(err, "out of memory");
-	}
 	return 0;
 }
 
