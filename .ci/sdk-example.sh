@@ -134,7 +134,8 @@ rm -rf "$elsewhere"
 
 echo "=== the guide's code is the examples' code"
 check "every code block of docs/plugin-guide.md is in docs/examples" \
-	python3 tests/docs/check-guide.py docs/plugin-guide.md docs/examples
+	python3 tests/docs/check-guide.py docs/plugin-guide.md docs/examples \
+	--root "$root"
 
 rm -f "$root/ci-sdk-test.log" "$root/build-ci-sdk-native.ini"
 finish
