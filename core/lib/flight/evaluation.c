@@ -119,12 +119,13 @@ static int canonical_of(sim *s, double t, const double *y, nt_canonical *c,
 		double T[3][3];
 		return mapped_by_core(s, y, c, T);
 	}
-	if (sim_body_varies(s) && (rc = sim_body_at(s, t, y, b))) {
-		nt_err_wrap(&s->err, "formulation '%s'", f->name);
-		return rc;
-	}
-	if (sim_body_varies(s))
+	if (sim_body_varies(s)) {
+		if ((rc = sim_body_at(s, t, y, b))) {
+			nt_err_wrap(&s->err, "formulation '%s'", f->name);
+			return rc;
+		}
 		body = &b->v;
+	}
 	int with_body = body && NT_FORMULATION_HAS_BODY(ops);
 	if (keep)
 		rc = ops->to_canonical_keep(f->slot.inst, y, body, c, keep,
