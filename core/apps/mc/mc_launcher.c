@@ -30,8 +30,9 @@ int nt_mc_launched_ranks(void)
 	int ranks = 0;
 	for (size_t i = 0; sizes[i]; i++) {
 		const char *s = getenv(sizes[i]);
-		if (s && ranks_in(s) > ranks)
-			ranks = ranks_in(s);
+		int n = s ? ranks_in(s) : 0;
+		if (n > ranks)
+			ranks = n;
 	}
 	for (size_t i = 0; !ranks && others[i]; i++)
 		if (getenv(others[i]))

@@ -354,9 +354,10 @@ typedef struct nt_perturbation {
  * plain_kick: kick() adds tau p->accel to V and tau p->moment to H and
  * changes nothing else (V and H held): the core then kicks the state
  * itself, without the call (kick must still be given, and give the same
- * numbers bit for bit).  omega_of_H: to_canonical's omega is
- * nt_omega_of_momentum(q, H, the vehicle's inertia_inv) of rotation.h
- * (P, V, q and H held, the plugin's inertia the vehicle's): for a body
+ * numbers bit for bit).  omega_of_H: to_canonical's omega is what
+ * nt_omega_of_momentum(q, H, the vehicle's inertia_inv, T, omega) of
+ * rotation.h writes into omega (P, V, q and H held, the plugin's inertia
+ * the vehicle's): for a body
  * that does not vary the core then maps the state to canonical itself,
  * without the call (to_canonical must still be given).  A formulation
  * that holds a number otherwise (the attitude as amplitudes and phases,
@@ -364,7 +365,7 @@ typedef struct nt_perturbation {
 typedef struct nt_state_layout {
 	int P, V, q, H; /* offsets in y, or -1 */
 	int plain_kick; /* nonzero: the kick is V += tau accel, H += tau M */
-	int omega_of_H; /* nonzero: omega = nt_omega_of_momentum(q, H, I^-1) */
+	int omega_of_H; /* nonzero: omega as nt_omega_of_momentum gives it */
 } nt_state_layout;
 
 /* Every ops table starts with struct_size and, from ABI 1.2, kind: the

@@ -95,7 +95,7 @@ typedef struct sim {
 	int layout_is_state;
 	/* The divergence limits on |q|^2, |V|^2 and |H|^2 that
 	 * sim_layout_view holds a step's end to, each a little inside the
-	 * limit it stands for (see setup in simulation.c). */
+	 * limit it stands for (simulation.c, within_limits). */
 	double q_within2, v_within2, h_within2;
 	/* The splitting methods' view of the problem (st->splitting). */
 	nt_split split;
@@ -176,7 +176,8 @@ typedef struct sim {
 /* What c_here holds (sim.have_view). */
 enum { VIEW_NONE = 0, VIEW_FULL = 1, VIEW_PARTIAL = 2 };
 
-/* A flight's sim before its setup: zero up to y (see there). */
+/* A flight's sim before its setup: zero up to state_room (see there),
+ * y and y_new pointing into it. */
 static inline void sim_clear(sim *s)
 {
 	memset(s, 0, offsetof(sim, state_room));

@@ -366,12 +366,10 @@ static int check_formulation(sim *s)
 }
 
 /* Growth that only a numerically unstable integration produces, in the
- * canonical state c of a step's end; with partial (c from the layout)
- * sim_layout_view found it within every limit already. */
-static int diverged(sim *s, const nt_canonical *c, int partial)
+ * canonical state c of a step's end (one the layout did not settle:
+ * sim_layout_view holds its own to every limit). */
+static int diverged(sim *s, const nt_canonical *c)
 {
-	if (partial)
-		return 0;
 	if (nt_quat_norm(c->q) > 2 * s->q0_norm)
 		return nt_err_set(&s->err, "quaternion norm %.3g grew past "
 				  "twice its initial value", nt_quat_norm(c->q));
@@ -505,10 +503,10 @@ static int advance(sim *s, int *done)
 								    : NULL;
 	int partial = rc == 0 && s->layout_view &&
 		      sim_layout_view(s, s->y_new, &c_new);
-	if (rc == 0 && ((!partial &&
-			 sim_tested_canonical(s, s->t + h, s->y_new, &c_new,
-					      &b_new, keep)) ||
-			diverged(s, &c_new, partial)))
+	if (rc == 0 && !partial &&
+	    (sim_tested_canonical(s, s->t + h, s->y_new, &c_new, &b_new,
+				  keep) ||
+	     diverged(s, &c_new)))
 		rc = NT_UNSTABLE;
 	if (rc == NT_UNSTABLE && !(s->tests_derivatives && s->tests_flows))
 		rc = unstable_why(s, h);

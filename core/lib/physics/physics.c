@@ -131,7 +131,6 @@ static int sphere_altitude(const nt_settings *s, int lean)
 	return lean && s->planet.flattening == 0;
 }
 
-
 static void position(const nt_settings *s, double t, const nt_canonical *c,
 		     int lean, nt_environment *env)
 {
