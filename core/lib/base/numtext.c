@@ -218,22 +218,6 @@ static void split(double x, uint64_t *m, int *k)
 	}
 }
 
-static const uint64_t pow10_u64[20] = {
-	1ull, 10ull, 100ull, 1000ull, 10000ull, 100000ull, 1000000ull,
-	10000000ull, 100000000ull, 1000000000ull, 10000000000ull,
-	100000000000ull, 1000000000000ull, 10000000000000ull,
-	100000000000000ull, 1000000000000000ull, 10000000000000000ull,
-	100000000000000000ull, 1000000000000000000ull,
-	10000000000000000000ull,
-};
-
-static int digit_count(uint64_t v)
-{
-	/* t is log10(v) or one less: 1233 / 4096 is just below log10(2) */
-	int t = ((64 - __builtin_clzll(v | 1)) * 1233) >> 12;
-	return t + (v >= pow10_u64[t]) + (v == 0);
-}
-
 static const char digit_pairs[] =
 	"00010203040506070809101112131415161718192021222324"
 	"25262728293031323334353637383940414243444546474849"
@@ -363,7 +347,7 @@ int nutate_format_f(char *buf, size_t cap, double x, int decimals)
 			return snprintf(buf, cap, "%.*f", decimals, x);
 	}
 	uint64_t q = nearest(v);
-	int d = digit_count(q);
+	int d = nt_digit_count(q);
 	if (d < decimals + 1)
 		d = decimals + 1;
 	put_n_digits(tmp + n, q, d);
@@ -400,9 +384,9 @@ static int significant(double x, int P, uint64_t *digits, int *X)
 		if (scale(m, k, P - 1 - E, &v))
 			return -1;
 		uint64_t d = nearest(v);
-		if (d >= pow10_u64[P])
+		if (d >= nt_pow10_u64[P])
 			E++;
-		else if (d < pow10_u64[P - 1])
+		else if (d < nt_pow10_u64[P - 1])
 			E--;
 		else {
 			*digits = d;
@@ -460,19 +444,21 @@ static inline void put17(char *s, uint64_t f)
 
 /* Writes c (count <= 17 digits, no trailing zero; the first of decimal
  * exponent X) in %g's style: fixed when -4 <= X < limit (<= 17), else
- * d.ddde+XX.  The digits are padded with zeros to 17 in a scratch, always
- * written the same way (put17); the point and the zeros of an integer
- * come by moves of a fixed size, which may write past the text (every
- * writer here has 48 bytes of room, see deliver).  The length. */
+ * d.ddde+XX.  The digits are padded with zeros to 17 and written where
+ * they stand, always the same way (put17); the point comes by a move of a
+ * fixed 16 bytes one byte up, and the zeros of an integer are the
+ * padding.  These moves may write past the text (every writer here has
+ * 48 bytes of room, see deliver).  Where the digits went to a scratch
+ * first, its copy to s was a tenth of the writer.  The length. */
 static inline __attribute__((always_inline)) int
 g_style(char *s, uint64_t c, int count, int X, int limit)
 {
-	char d[40]; /* the 17 digits, and what a fixed move reads past them */
-	put17(d, c * pow10_u64[17 - count]);
+	uint64_t padded = c * nt_pow10_u64[17 - count];
+	char rest[16];
 	if (X < -4 || X >= limit) {
-		s[0] = d[0];
+		put17(s + 1, padded); /* then the first digit before the point */
+		s[0] = s[1];
 		s[1] = '.';
-		memcpy(s + 2, d + 1, 16);
 		int n = count > 1 ? count + 1 : 1;
 		s[n++] = 'e';
 		s[n++] = X < 0 ? '-' : '+';
@@ -486,14 +472,15 @@ g_style(char *s, uint64_t c, int count, int X, int limit)
 	}
 	if (X < 0) { /* 0.000ddd: 1 - X bytes before the digits */
 		memcpy(s, "0.000", 5);
-		memcpy(s + 1 - X, d, 17);
+		put17(s + 1 - X, padded);
 		return 1 - X + count;
 	}
-	memcpy(s, d, 17); /* an integer's trailing zeros are the padding */
+	put17(s, padded);
 	if (count <= X + 1)
 		return X + 1;
+	memcpy(rest, s + X + 1, sizeof rest);
 	s[X + 1] = '.';
-	memcpy(s + X + 2, d + X + 1, 16);
+	memcpy(s + X + 2, rest, sizeof rest);
 	return count + 1;
 }
 
@@ -583,9 +570,8 @@ static inline __attribute__((always_inline)) int magnitude_text(char *s,
 								uint64_t a)
 {
 	uint64_t c;
-	int e;
-	nt_shortest_digits(a, &c, &e);
-	int count = digit_count(c); /* no trailing zero: shortest.h */
+	int e, count;
+	nt_shortest_digits(a, &c, &e, &count);
 	return g_style(s, c, count, count - 1 + e, 16);
 }
 

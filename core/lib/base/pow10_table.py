@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
 """pow10_table.py OUT.h - the powers of ten that shortest.h multiplies by,
-computed here with Python's exact integers (never typed in by hand).
+computed here with Python's exact integers (never typed in by hand), and
+for each binary exponent of a double the row of that table and the shift
+the regular path uses.
 
 For each decimal exponent k the doubles need (from the formulas below,
 over every binary exponent of a double): 10^k as a 128-bit integer phi
@@ -132,6 +134,26 @@ def main(out):
         f.write("static const uint64_t pow10_phi[%d][2] = {\n"
                 % (k_max - k_min + 1))
         f.write(",\n".join(rows) + "\n};\n")
+        f.write(regular_steps(k_min))
+
+
+def regular_steps(k_min):
+    """The regular path's k (as its row of pow10_phi) and beta for each
+    biased exponent of a double, 0 (the subnormals) to 2046, so that
+    shortest.h reads them where it computed them for every number."""
+    rows = []
+    for biased in range(0, 2047):
+        q = max(biased, 1) - 1075
+        k = KAPPA - log10_pow2(q)
+        beta = q + log2_pow10(k)
+        assert 0 <= k - k_min < 2**16 and 0 < beta < 2**8, biased
+        rows.append("{ %d, %d }" % (k - k_min, beta))
+    lines = [", ".join(rows[i:i + 6]) for i in range(0, len(rows), 6)]
+    return ("static const struct pow10_step {\n"
+            "\tuint16_t row; /* of pow10_phi: k - POW10_K_MIN */\n"
+            "\tuint8_t beta;\n"
+            "} pow10_steps[2047] = {\n\t" + ",\n\t".join(lines)
+            + "\n};\n")
 
 
 if __name__ == "__main__":

@@ -44,6 +44,7 @@ static inline int log2_pow10(int e)
 }
 
 enum { KAPPA = 2 }; /* the scaled interval: 10^KAPPA to 10^(KAPPA+1) wide */
+#define POW10_15 UINT64_C(1000000000000000)
 
 /* The table's phi = 10^k 2^(127 - floor(log2 10^k)), rounded up: its high
  * and low 64 bits. */
@@ -57,17 +58,25 @@ static inline const uint64_t *pow10_of(int k)
 static inline uint64_t scaled_floor(const uint64_t phi[2], uint64_t u,
 				    int *integer)
 {
-	u128 upper = (u128)u * phi[0] + (uint64_t)(((u128)u * phi[1]) >> 64);
-	*integer = (uint64_t)upper == 0;
-	return (uint64_t)(upper >> 64);
+	u128 high = (u128)u * phi[0];
+	uint64_t carry_in = (uint64_t)(((u128)u * phi[1]) >> 64);
+	uint64_t low = (uint64_t)high + carry_in;
+	*integer = low == 0;
+	return (uint64_t)(high >> 64) + (low < carry_in);
 }
 
-/* Of u 2^beta phi 2^-128: the parity of its floor, and whether it is an
- * integer (the 64 bits below the unit all zero), from the low 128 bits
- * of u phi. */
-static inline int scaled_parity(const uint64_t phi[2], uint64_t u, int beta,
-				int *integer)
+/* Of u 2^beta phi 2^-128, phi and beta those of the biased exponent:
+ * the parity of its floor, and whether it is an integer (the 64 bits
+ * below the unit all zero), from the low 128 bits of u phi.  Out of line,
+ * and from the biased exponent rather than phi and beta: it settles about
+ * one number in a hundred, and the registers its arguments held through
+ * the common path were moves to the stack and back in every number. */
+static __attribute__((noinline)) int scaled_parity(uint64_t u, int biased,
+						   int *integer)
 {
+	struct pow10_step step = pow10_steps[biased];
+	const uint64_t *phi = pow10_phi[step.row];
+	int beta = step.beta;
 	u128 low = (u128)u * phi[1];
 	uint64_t mid = u * phi[0] + (uint64_t)(low >> 64);
 	*integer = ((mid << beta) | ((uint64_t)low >> (64 - beta))) == 0;
@@ -75,15 +84,17 @@ static inline int scaled_parity(const uint64_t phi[2], uint64_t u, int beta,
 }
 
 /* The decimal of x = c 2^q (0 < c < 2^53, not a power of two above the
- * subnormals) with the fewest digits in its rounding interval, and of
- * those the nearest x (ties to even): digits 10^exponent. */
+ * subnormals; q = max(biased, 1) - 1075 of its biased exponent) with the
+ * fewest digits in its rounding interval, and of those the nearest x
+ * (ties to even): digits 10^exponent. */
 static inline __attribute__((always_inline)) void
-shortest_regular(uint64_t c, int q, uint64_t *digits,
-				    int *exponent)
+shortest_regular(uint64_t c, int biased, uint64_t *digits, int *exponent)
 {
-	int k = KAPPA - nt_log10_pow2(q);
-	int beta = q + log2_pow10(k); /* 6 to 9: pow10_table.py checks */
-	const uint64_t *phi = pow10_of(k);
+	/* k = KAPPA - floor(log10 2^q) and beta = q + floor(log2 10^k),
+	 * 6 to 9, from the table (pow10_table.py computes and checks them) */
+	struct pow10_step step = pow10_steps[biased];
+	int k = step.row + POW10_K_MIN, beta = step.beta;
+	const uint64_t *phi = pow10_phi[step.row];
 	/* the interval's width, 2^q 10^k, and its upper end, floored */
 	uint32_t width = (uint32_t)(phi[0] >> (63 - beta));
 	int upper_integer, closed = (c & 1) == 0; /* even c: ends inside */
@@ -100,7 +111,7 @@ shortest_regular(uint64_t c, int q, uint64_t *digits,
 		r = 1000;
 	} else if (r == width) { /* 1000 s at or just above the lower end */
 		int lower_integer;
-		int odd = scaled_parity(phi, 2 * c - 1, beta, &lower_integer);
+		int odd = scaled_parity(2 * c - 1, biased, &lower_integer);
 		if (odd || (lower_integer && closed)) {
 			*digits = s;
 			return;
@@ -117,7 +128,7 @@ shortest_regular(uint64_t c, int q, uint64_t *digits,
 		 * floor is that or one less (then x is below halfway), and
 		 * exactly halfway goes to the even one */
 		int x_integer;
-		int odd = scaled_parity(phi, 2 * c, beta, &x_integer);
+		int odd = scaled_parity(2 * c, biased, &x_integer);
 		if (odd != (int)(d & 1) || ((y & 1) && x_integer))
 			y--;
 	}
@@ -154,6 +165,24 @@ static inline void shortest_power_of_two(int q, uint64_t *digits,
 	*exponent = -k;
 }
 
+/* 10^0 .. 10^19 (here and in numtext.c). */
+static const uint64_t nt_pow10_u64[20] = {
+	1ull, 10ull, 100ull, 1000ull, 10000ull, 100000ull, 1000000ull,
+	10000000ull, 100000000ull, 1000000000ull, 10000000000ull,
+	100000000000ull, 1000000000000ull, 10000000000000ull,
+	100000000000000ull, 1000000000000000ull, 10000000000000000ull,
+	100000000000000000ull, 1000000000000000000ull,
+	10000000000000000000ull,
+};
+
+/* The number of decimal digits of v (1 for 0). */
+static inline int nt_digit_count(uint64_t v)
+{
+	/* t is log10(v) or one less: 1233 / 4096 is just below log10(2) */
+	int t = ((64 - __builtin_clzll(v | 1)) * 1233) >> 12;
+	return t + (v >= nt_pow10_u64[t]) + (v == 0);
+}
+
 /* d > 0 without its trailing zeros: how many there were.  Eight at a
  * time, then four, two and one (an integer's digits from the regular path
  * carry up to 16 zeros, which one at a time were a hundred instructions);
@@ -177,24 +206,37 @@ static inline int nt_drop_trailing_zeros(uint64_t *d)
 /* x > 0 finite, given by its bits, as digits 10^exponent, digits with the
  * fewest decimal digits whose text reads back as x (strtod, rounding to
  * nearest) and, of those, the nearest to x (ties to even digits); no
- * trailing zero. */
+ * trailing zero; count is how many digits digits has. */
 static inline __attribute__((always_inline)) void
-nt_shortest_digits(uint64_t bits, uint64_t *digits, int *exponent)
+nt_shortest_digits(uint64_t bits, uint64_t *digits, int *exponent,
+		   int *count)
 {
 	uint64_t fraction = bits & ((UINT64_C(1) << 52) - 1);
 	int biased = (int)(bits >> 52); /* x > 0: no sign bit */
 	uint64_t c = biased ? fraction | UINT64_C(1) << 52 : fraction;
 	int q = (biased ? biased : 1) - 1075;
 	uint64_t d;
-	int e = 0;
-	if (fraction == 0 && biased > 1)
+	int e = 0, n;
+	if (fraction == 0 && biased > 1) {
 		shortest_power_of_two(q, &d, &e);
-	else
-		shortest_regular(c, q, &d, &e);
-	if (d % 10 == 0) /* d > 0, as x is */
-		e += nt_drop_trailing_zeros(&d);
+		n = nt_digit_count(d);
+	} else {
+		shortest_regular(c, biased, &d, &e);
+		/* 15 to 17 digits: the scaled upper end is 100 2^52 to 1000
+		 * 2^53 units; two comparisons count them, where counting them
+		 * from their bits cost a dozen instructions a number of a
+		 * trajectory row */
+		n = biased ? 15 + (d >= POW10_15) + (d >= 10 * POW10_15)
+			   : nt_digit_count(d); /* a subnormal's: fewer */
+	}
+	if (d % 10 == 0) { /* d > 0, as x is */
+		int dropped = nt_drop_trailing_zeros(&d);
+		e += dropped;
+		n -= dropped;
+	}
 	*digits = d;
 	*exponent = e;
+	*count = n;
 }
 
 #endif
