@@ -164,9 +164,11 @@ int sim_add_event(nt_result *res, const nt_event_record *ev)
  * doubles (an inertia is 3 x 3). */
 #define NUMBERS_OF(r, field) ((const double *)(const void *)&(r)->field)
 
-static double sum_of(const double *v, size_t n)
+/* sum plus the n numbers v, one at a time: one addition with its load
+ * a number, where a sum of each field's own added to sum cost two more a
+ * field. */
+static inline double plus_all(double sum, const double *v, size_t n)
 {
-	double sum = 0;
 	for (size_t i = 0; i < n; i++)
 		sum += v[i];
 	return sum;
@@ -192,7 +194,7 @@ int nt_event_finite(const nt_event_record *r, char *what, size_t len)
 	/* one sum first, unrolled field by field (every row is tested):
 	 * only a record that fails it is searched for the number to name */
 	double sum = 0;
-#define ADD(field, n, name) sum += sum_of(NUMBERS_OF(r, field), n);
+#define ADD(field, n, name) sum = plus_all(sum, NUMBERS_OF(r, field), n);
 	RECORD_NUMBERS(ADD)
 	if (r->env.has_aero) {
 		RECORD_AERO_NUMBERS(ADD)
@@ -227,9 +229,14 @@ int sim_record(sim *s, const double *y, nt_event_record *ev,
 	nt_environment env;
 	*ev = (nt_event_record){ .t = s->t, .step = s->h,
 				 .heat_load = sim_heat_load(s, y) };
-	nt_text_copy(ev->name, sizeof ev->name, name ? name : "");
-	nt_text_copy(ev->formulation, sizeof ev->formulation,
-		     sim_active(s)->name);
+	if (name) /* a row's stays "" */
+		nt_text_copy(ev->name, sizeof ev->name, name);
+	/* the name as the model holds it, zeros after it included (the
+	 * model's formulations are zeroed before their names are copied in):
+	 * one move of a fixed size, where its length was measured first */
+	_Static_assert(sizeof ev->formulation == sizeof sim_active(s)->name,
+		       "a record's formulation holds the model's name");
+	memcpy(ev->formulation, sim_active(s)->name, sizeof ev->formulation);
 	int rc = sim_full_environment(s, s->t, y, &ev->state, &env, &ev->body);
 	nt_err aero_err; /* output only: a failure leaves NaN loads */
 	if (rc == 0)

@@ -103,12 +103,18 @@ void nt_initial_state(const nt_settings *s, nt_canonical *c)
 		c->omega[i] += in->body_rates[i];
 }
 
-/* Euler angles of the NED-to-body matrix. */
-static void matrix_to_euler(const double m[3][3], double e[3])
+/* Euler angles of the NED-to-body matrix T ned^T (T inertial to body,
+ * ned's rows the local axes): of its nine entries only the five the
+ * angles read, each the sum nt_mat_mul_t makes. */
+static void euler_angles(const double T[3][3], const double ned[3][3],
+			 double e[3])
 {
-	e[0] = atan2(m[0][1], m[0][0]);
-	e[1] = -asin(fmax(-1, fmin(1, m[0][2])));
-	e[2] = atan2(m[1][2], m[2][2]);
+	double m00 = nt_dot3(T[0], ned[0]), m01 = nt_dot3(T[0], ned[1]);
+	double m02 = nt_dot3(T[0], ned[2]), m12 = nt_dot3(T[1], ned[2]);
+	double m22 = nt_dot3(T[2], ned[2]);
+	e[0] = atan2(m01, m00);
+	e[1] = -asin(fmax(-1, fmin(1, m02)));
+	e[2] = atan2(m12, m22);
 }
 
 /* What the forces need: where the body is and how it is turned.  Kept
@@ -159,11 +165,16 @@ static void local_axes(const nt_settings *s, double t, nt_environment *env)
 	double ned_fixed[3][3];
 	if (env->have_ned)
 		return;
+	env->have_ned = 1;
+	if (s->planet.rotation_rate == 0) { /* earth-fixed axes are inertial */
+		nt_ned_axes(env->latitude, env->longitude, env->ned[0],
+			    env->ned[1], env->ned[2]);
+		return;
+	}
 	nt_ned_axes(env->latitude, env->longitude, ned_fixed[0], ned_fixed[1],
 		    ned_fixed[2]);
 	for (int k = 0; k < 3; k++)
 		nt_earth_to_inertial(&s->planet, t, ned_fixed[k], env->ned[k]);
-	env->have_ned = 1;
 }
 
 /* What guards and outputs add: the motion relative to the earth, the
@@ -171,7 +182,7 @@ static void local_axes(const nt_settings *s, double t, nt_environment *env)
 static void motion(const nt_settings *s, double t, const nt_canonical *c,
 		   nt_environment *env)
 {
-	double wr[3], v_rel[3], g[3], n2m[3][3];
+	double wr[3], v_rel[3], g[3];
 	local_axes(s, t, env);
 	nt_planet_velocity(&s->planet, c->P, wr);
 	for (int i = 0; i < 3; i++)
@@ -183,8 +194,7 @@ static void motion(const nt_settings *s, double t, const nt_canonical *c,
 		env->speed > 0 ? asin(-env->velocity_ned[2] / env->speed) : 0;
 	nt_gravity(&s->planet, c->P, g);
 	env->gravity = nt_norm3(g);
-	nt_mat_mul_t(NT_CMAT(env->T), NT_CMAT(env->ned), n2m);
-	matrix_to_euler(NT_CMAT(n2m), env->euler);
+	euler_angles(NT_CMAT(env->T), NT_CMAT(env->ned), env->euler);
 }
 
 /* The total angle of attack of the air-relative velocity vb (body
@@ -530,28 +540,23 @@ int nt_quantity_value(nt_quantity q, double t, const nt_environment *env,
 	return nt_err_set(err, "unknown guard quantity %d", (int)q);
 }
 
+/* What nutate_conditions shares with nt_environment, by name: numbers
+ * and structs, then arrays. */
+#define SHARED_FIELDS(X)                                                      \
+	X(altitude) X(latitude) X(longitude) X(speed) X(flight_path_angle)    \
+	X(inertial_speed) X(gravity) X(air) X(air_speed) X(alpha) X(theta_v)  \
+	X(dynamic_pressure) X(mach) X(has_aero) X(aero)
+#define SHARED_ARRAYS(X)                                                      \
+	X(velocity_ned) X(euler) X(position_fixed) X(velocity_body)
+
 void nt_conditions_of(const nt_environment *e, nutate_conditions *out)
 {
-	*out = (nutate_conditions){
-		.altitude = e->altitude,
-		.latitude = e->latitude,
-		.longitude = e->longitude,
-		.speed = e->speed,
-		.flight_path_angle = e->flight_path_angle,
-		.inertial_speed = e->inertial_speed,
-		.gravity = e->gravity,
-		.air = e->air,
-		.air_speed = e->air_speed,
-		.alpha = e->alpha,
-		.theta_v = e->theta_v,
-		.dynamic_pressure = e->dynamic_pressure,
-		.mach = e->mach,
-		.has_aero = e->has_aero,
-		.aero = e->aero,
-	};
-	memcpy(out->velocity_ned, e->velocity_ned, sizeof out->velocity_ned);
-	memcpy(out->euler, e->euler, sizeof out->euler);
-	memcpy(out->position_fixed, e->position_fixed,
-	       sizeof out->position_fixed);
-	memcpy(out->velocity_body, e->velocity_body, sizeof out->velocity_body);
+	/* field by field, not a compound literal: that zeroes the whole
+	 * struct first, a third of the copy's instructions at every row */
+#define COPY_FIELD(f) out->f = e->f;
+#define COPY_ARRAY(f) memcpy(out->f, e->f, sizeof out->f);
+	SHARED_FIELDS(COPY_FIELD)
+	SHARED_ARRAYS(COPY_ARRAY)
+#undef COPY_FIELD
+#undef COPY_ARRAY
 }

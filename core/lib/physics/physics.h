@@ -81,7 +81,6 @@ typedef struct nt_environment {
 	double heat_load;
 } nt_environment;
 
-/* The public part of env (nutate.h), for event records. */
 /* Sutton and Graves' stagnation-point convective heat flux, W/m^2:
  * k sqrt(density / nose_radius) air_speed^3, k the gas's constant
  * ([vehicle] heating_constant; 1.7415e-4 kg^0.5/m for air; SI: kg/m^3,
@@ -96,6 +95,9 @@ static inline double nt_sutton_graves(double k, double density,
 /* 3-2-1 Euler angles (yaw, pitch, roll) to the NED-to-body matrix. */
 void nt_euler_to_matrix(const double e[3], double m[3][3]);
 
+/* The public part of env (nutate.h), for event records: every field of
+ * out (its padding is left as it was: a record zeroed first keeps its
+ * zeros there). */
 void nt_conditions_of(const nt_environment *env, nutate_conditions *out);
 
 /* The spec's initial canonical state. */
