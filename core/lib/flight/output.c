@@ -254,6 +254,25 @@ static void header_cell(FILE *f, const nt_out_column *c, const nt_model *m,
 
 static void number_runs(nt_output *out);
 
+/* out's conversions of the chosen columns to the file's units (see
+ * output.h).  A unit of 1 SI is left out: x / 1 is x, to the bit. */
+static void column_units(nt_output *out)
+{
+	const nt_settings *s = out->settings;
+	out->in_table_order = 1;
+	for (size_t k = 0; k < s->n_columns; k++) {
+		nt_column_kind kind = nt_out_columns[s->columns[k]].kind;
+		double scale = nt_out_column_scale(kind, out->imperial);
+		out->in_table_order &= s->columns[k] == k;
+		if (kind == NT_COL_DEG) {
+			out->in_degrees[out->n_in_degrees++] = (unsigned char)k;
+		} else if (kind != NT_COL_TEXT && scale != 1) {
+			out->divisor[out->n_divided] = scale;
+			out->divided[out->n_divided++] = (unsigned char)k;
+		}
+	}
+}
+
 int nt_output_open(nt_output *out, const nt_settings *s, const nt_model *m,
 		   nt_err *err)
 {
@@ -289,11 +308,9 @@ int nt_output_open(nt_output *out, const nt_settings *s, const nt_model *m,
 		fputs(nesc_header, out->trajectory);
 		return 0;
 	}
+	column_units(out);
 	for (size_t k = 0; k < s->n_columns; k++) {
 		const nt_out_column *c = &nt_out_columns[s->columns[k]];
-		out->scale[s->columns[k]] = nt_out_column_scale(c->kind,
-								out->imperial);
-		out->kind[s->columns[k]] = c->kind;
 		out->any_amplitude |= s->columns[k] >= NT_OUT_DEFAULT &&
 				      s->columns[k] < NT_OUT_AMPLITUDES_END;
 		out->any_reentry |= s->columns[k] >= NT_OUT_AMPLITUDES_END;
@@ -426,15 +443,22 @@ static void chosen_row(row_text *row, const nt_event_record *r,
 		       const nt_output *out)
 {
 	const nt_settings *s = out->settings;
-	double v[NT_OUT_COLUMNS], file[NT_OUT_COLUMNS];
+	double v[NT_OUT_COLUMNS], chosen[NT_OUT_COLUMNS], *file = v;
 	nt_column_values(v, r, out->model, out->any_amplitude,
 			 out->any_reentry);
 	nt_column_unknowns(v, r);
 	size_t n = s->n_columns;
-	for (size_t k = 0; k < n; k++) {
-		unsigned i = s->columns[k];
-		file[k] = nt_out_column_in_file(out->kind[i], v[i],
-						out->scale[i]);
+	if (!out->in_table_order) {
+		for (size_t k = 0; k < n; k++)
+			chosen[k] = v[s->columns[k]];
+		file = chosen;
+	}
+	/* to the file's units (as nt_out_column_in_file converts them) */
+	for (size_t j = 0; j < out->n_divided; j++)
+		file[out->divided[j]] /= out->divisor[j];
+	for (size_t j = 0; j < out->n_in_degrees; j++) {
+		double *x = &file[out->in_degrees[j]];
+		*x = nt_out_column_in_file(NT_COL_DEG, *x, 1);
 	}
 	char *p = row->s + row->n;
 	for (size_t k = 0; k < n;) {

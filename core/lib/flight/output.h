@@ -22,8 +22,17 @@ typedef struct nt_output {
 	int imperial;
 	const nt_settings *settings;
 	const nt_model *model; /* the one flown: its formulations' names */
-	double scale[NT_OUT_COLUMNS]; /* SI per unit of each chosen column */
-	nt_column_kind kind[NT_OUT_COLUMNS]; /* and its kind, at hand */
+	/* The units of the chosen columns, as the rows convert them: the
+	 * places (in the chosen order) of the numbers divided by their unit,
+	 * with its value in SI, and of those written in degrees; the rest
+	 * (time in s, ratios, SI units) are written as the flight holds
+	 * them.  in_table_order: the chosen columns are the table's first
+	 * ones, in its order (the default), so the row's values are its
+	 * cells without being gathered. */
+	unsigned char divided[NT_OUT_COLUMNS], in_degrees[NT_OUT_COLUMNS];
+	double divisor[NT_OUT_COLUMNS];
+	size_t n_divided, n_in_degrees;
+	int in_table_order;
 	int any_amplitude;            /* an amplitude column is chosen */
 	int any_reentry;              /* a re-entry column is chosen */
 	/* Of the k-th chosen column: where the run of number columns from
@@ -32,9 +41,6 @@ typedef struct nt_output {
 	unsigned char run_end[NT_OUT_COLUMNS];
 } nt_output;
 
-/* Create DIR (and parents), take its lock (refused, NT_EINVAL, while
- * another run holds it), remove results of an earlier run, open the
- * partial trajectory and write its header. */
 /* Every number column of row r of model m in SI, in nt_out_columns'
  * order (the formulation as its index in m, the event 1 on an event's
  * row; the text columns' places are left, what the run cannot give is
@@ -48,6 +54,9 @@ void nt_column_values(double v[NT_OUT_COLUMNS], const nt_event_record *r,
  * attack at no air speed.  (The observer's SI rows keep their 0.) */
 void nt_column_unknowns(double v[NT_OUT_COLUMNS], const nt_event_record *r);
 
+/* Create DIR (and parents), take its lock (refused, NT_EINVAL, while
+ * another run holds it), remove results of an earlier run, open the
+ * partial trajectory and write its header. */
 int nt_output_open(nt_output *out, const nt_settings *s, const nt_model *m,
 		   nt_err *err);
 
