@@ -521,6 +521,67 @@ static void test_doc_bad_assignment(void **state)
 	nutate_doc_free(doc);
 }
 
+/* assign_at: an assignment written in another file (a study's or a
+ * manifest's set = line) keeps that place: where, entries, copies and a
+ * model's messages name it; it is still set on top of the document (the
+ * provenance's overrides), and a later set makes it an override again. */
+static void test_doc_assign_at(void **state)
+{
+	(void)state;
+	nutate_doc *doc = parse("a.ini", doc_text);
+	nutate_error err = { 0 };
+	char where[256];
+	assert_int_equal(nutate_doc_assign_at(doc, "simulation.max_time=300 s",
+					      "study.ini", 12, &err), 0);
+	assert_entry(doc, 1, "simulation", "max_time", "300 s", "study.ini",
+		     12);
+	assert_string_equal(nutate_doc_where(doc, "simulation", "max_time",
+					     where, sizeof where),
+			    "study.ini:12");
+	/* a key the document lacks: added, its new section has no line */
+	assert_int_equal(nutate_doc_assign_at(doc, "policy.step = 1/8 s",
+					      "study.ini", 13, &err), 0);
+	assert_entry(doc, 4, "policy", "step", "1/8 s", "study.ini", 13);
+	assert_int_equal(nutate_doc_section_line(doc, 2), 0);
+	nutate_doc *copy = NULL;
+	assert_int_equal(nutate_doc_copy(&copy, doc, &err), 0);
+	assert_entry(copy, 4, "policy", "step", "1/8 s", "study.ini", 13);
+	nutate_doc_free(copy);
+	/* set again without a place: an override (-s) of the document */
+	assert_int_equal(nutate_doc_set(doc, "simulation", "max_time", "100 s",
+					&err), 0);
+	assert_entry(doc, 1, "simulation", "max_time", "100 s", "a.ini", 0);
+	/* refusals name the place */
+	assert_int_equal(nutate_doc_assign_at(doc, "policystep=1 s",
+					      "study.ini", 14, &err),
+			 NT_EINVAL);
+	assert_string_equal(err.msg, "study.ini:14: 'policystep=1 s': expected "
+				     "section.key=value");
+	assert_int_equal(nutate_doc_assign_at(doc, "policy.step=1 s",
+					      "study.ini", 0, &err),
+			 NT_EINVAL);
+	nutate_doc_free(doc);
+
+	/* A model: its messages name the study's line; its provenance lists
+	 * the assignment among the overrides. */
+	doc = read_doc(config("thesis/steep-low.ini"));
+	assert_int_equal(nutate_doc_assign_at(doc, "policy.step=-1 s",
+					      "study.ini", 20, &err), 0);
+	nutate_model *m = NULL;
+	assert_int_equal(nutate_model_new(&m, ctx, doc, &err), NT_EINVAL);
+	if (strncmp(err.msg, "study.ini:20: [policy] step = -1 s: ", 36))
+		fail_msg("'%s' does not name study.ini:20", err.msg);
+	assert_int_equal(nutate_doc_assign_at(doc, "policy.step=1/8 s",
+					      "study.ini", 21, &err), 0);
+	m = new_model(doc);
+	char *prov = nutate_model_provenance(m);
+	assert_non_null(prov);
+	assert_true(has(prov, "override_1 = policy.step=1/8 s"));
+	free(prov);
+	nutate_model_free(m);
+	nutate_doc_free(doc);
+}
+
 /* overlay: a section of the overlay replaces the document's whole, its
  * entries keep the overlay's file and line; copy is independent. */
 static void test_doc_overlay_copy(void **state)
@@ -1574,6 +1635,7 @@ int main(void)
 		cmocka_unit_test(test_doc_read),
 		cmocka_unit_test(test_doc_edit),
 		cmocka_unit_test(test_doc_bad_assignment),
+		cmocka_unit_test(test_doc_assign_at),
 		cmocka_unit_test(test_doc_overlay_copy),
 		cmocka_unit_test(test_doc_errors),
 		cmocka_unit_test(test_doc_check),

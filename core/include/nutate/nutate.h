@@ -288,6 +288,16 @@ NUTATE_API const char *nutate_doc_name(const nutate_doc *doc);
  * error (edit those with nutate_doc_remove and nutate_doc_add). */
 NUTATE_API int nutate_doc_assign(nutate_doc *doc, const char *assignment,
 				 nutate_error *err);
+/* The same for an assignment written in another file, at file:line
+ * (line >= 1): a study's or a manifest's "set = section.key=value".  The
+ * entry keeps that place, so that every message about its value names
+ * file:line (nutate_doc_where) where an assignment of nutate_doc_assign
+ * is named "-s section.key=value"; like those it is set on top of the
+ * document, and a model's provenance lists it among the overrides.
+ * file NULL is nutate_doc_assign. */
+NUTATE_API int nutate_doc_assign_at(nutate_doc *doc, const char *assignment,
+				    const char *file, int line,
+				    nutate_error *err);
 /* The same with the parts apart. */
 NUTATE_API int nutate_doc_set(nutate_doc *doc, const char *section,
 			      const char *key, const char *value,
@@ -333,15 +343,16 @@ NUTATE_API const char *nutate_doc_get(const nutate_doc *doc,
 
 typedef struct nutate_doc_entry {
 	const char *section, *key, *value;
-	const char *file; /* where it was read */
-	int line;         /* 0: set through the API (an override) */
+	const char *file; /* where it was read (or assigned: nutate_doc_assign_at) */
+	int line;         /* 0: set through the API without a place (-s) */
 } nutate_doc_entry;
 
 NUTATE_API size_t nutate_doc_entry_count(const nutate_doc *doc);
 NUTATE_API int nutate_doc_entry_get(const nutate_doc *doc, size_t i,
 				    nutate_doc_entry *out);
 /* "file:line" of section.key's first occurrence (or "-s section.key=value"
- * for an override, or the file name when absent), into buf. */
+ * for an override without a place, or the file name when absent), into
+ * buf. */
 NUTATE_API const char *nutate_doc_where(const nutate_doc *doc,
 					const char *section, const char *key,
 					char *buf, size_t len);

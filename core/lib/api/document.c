@@ -77,6 +77,17 @@ NUTATE_API int nutate_doc_assign(nutate_doc *doc, const char *assignment,
 	return nt_ini_override(doc->ini, assignment, err);
 }
 
+NUTATE_API int nutate_doc_assign_at(nutate_doc *doc, const char *assignment,
+				    const char *file, int line,
+				    nutate_error *err)
+{
+	NT_ERR_OR_SCRATCH(err);
+	if (file && line <= 0)
+		return nt_err_set(err, "nutate_doc_assign_at: line %d of %s: "
+				  "lines count from 1", line, file);
+	return nt_ini_override_at(doc->ini, assignment, file, line, err);
+}
+
 NUTATE_API int nutate_doc_set(nutate_doc *doc, const char *section,
 			      const char *key, const char *value,
 			      nutate_error *err)
@@ -126,7 +137,8 @@ NUTATE_API int nutate_doc_join_continuations(nutate_doc *doc,
 		nt_ini_entry *prev = k ? &ini->entries[k - 1] : NULL;
 		if (prev && !listed(list_keys, e->key) &&
 		    strcmp(prev->section, e->section) == 0 &&
-		    strcmp(prev->key, e->key) == 0 && e->line > prev->line) {
+		    strcmp(prev->key, e->key) == 0 && e->line > prev->line &&
+		    !prev->file && !e->file) { /* of the document's own text */
 			size_t n = strlen(prev->value) + strlen(e->value) + 2;
 			char *j = malloc(n);
 			if (!j)
@@ -135,6 +147,7 @@ NUTATE_API int nutate_doc_join_continuations(nutate_doc *doc,
 			free(prev->value);
 			prev->value = j;
 			free(e->section), free(e->key), free(e->value);
+			free(e->file);
 			continue;
 		}
 		ini->entries[k++] = *e;

@@ -268,13 +268,23 @@ static int add_entry(nt_ini *ini, const char *section, const char *key,
 	}
 	nt_ini_entry *e = &ini->entries[ini->n];
 	*e = (nt_ini_entry){ strdup(section), strdup(key), strdup(value),
-			     line, 0 };
+			     line, 0, NULL };
 	if (!e->section || !e->key || !e->value) {
 		free(e->section), free(e->key), free(e->value);
 		return NT_ENOMEM;
 	}
 	ini->n++;
 	return add_section(ini, section, line) ? NT_ENOMEM : 0;
+}
+
+/* A copy of entry e at the end of ini, with the place it was written. */
+static int copy_entry(nt_ini *ini, const nt_ini_entry *e)
+{
+	int rc = add_entry(ini, e->section, e->key, e->value, e->line);
+	if (rc || !e->file)
+		return rc;
+	nt_ini_entry *c = &ini->entries[ini->n - 1];
+	return (c->file = strdup(e->file)) ? 0 : NT_ENOMEM;
 }
 
 /* The message of add_entry's status rc. */
@@ -383,50 +393,80 @@ static int check_text(const char *section, const char *key, const char *value,
 
 int nt_ini_override(nt_ini *ini, const char *assignment, nt_err *err)
 {
+	return nt_ini_override_at(ini, assignment, NULL, 0, err);
+}
+
+/* The section, key and value of "section.key=value", blanks around the
+ * key and the value dropped as in a file; where ("-s", or file:line:)
+ * begins the message of one that is not such. */
+typedef struct assignment_parts {
+	char section[128], key[128], value[512];
+} assignment_parts;
+
+static int split_assignment(const char *assignment, const char *where,
+			    assignment_parts *out, nt_err *err)
+{
 	const char *eq = strchr(assignment, '=');
 	const char *dot = NULL;
 	for (const char *p = assignment; eq && p < eq; p++)
 		if (*p == '.')
 			dot = p;
 	if (!eq || !dot || dot == assignment || dot + 1 == eq)
-		return nt_err_set(err,
-				  "-s '%s': expected section.key=value",
-				  assignment);
-	char section[128], key[128];
+		return nt_err_set(err, "%s '%s': expected section.key=value",
+				  where, assignment);
 	size_t ls = (size_t)(dot - assignment), lk = (size_t)(eq - dot - 1);
-	/* Blanks around the key and value mean nothing, as in the file. */
 	while (lk && (dot[lk] == ' ' || dot[lk] == '\t'))
 		lk--;
 	while (ls && (assignment[ls - 1] == ' ' || assignment[ls - 1] == '\t'))
 		ls--;
-	if (ls >= sizeof section || lk >= sizeof key)
-		return nt_err_set(err, "-s '%s': name too long", assignment);
-	memcpy(section, assignment, ls);
-	section[ls] = '\0';
-	memcpy(key, dot + 1, lk);
-	key[lk] = '\0';
+	if (ls >= sizeof out->section || lk >= sizeof out->key)
+		return nt_err_set(err, "%s '%s': name too long", where,
+				  assignment);
 	const char *value = eq + 1;
 	while (*value == ' ' || *value == '\t')
 		value++;
-	char trimmed[512];
 	size_t lv = strlen(value);
 	while (lv && (value[lv - 1] == ' ' || value[lv - 1] == '\t'))
 		lv--;
-	if (lv >= sizeof trimmed)
-		return nt_err_set(err, "-s '%s': value too long", assignment);
-	memcpy(trimmed, value, lv);
-	trimmed[lv] = '\0';
-	value = trimmed;
-	if (nt_ini_count(ini, section, key) > 1)
+	if (lv >= sizeof out->value)
+		return nt_err_set(err, "%s '%s': value too long", where,
+				  assignment);
+	snprintf(out->section, sizeof out->section, "%.*s", (int)ls,
+		 assignment);
+	snprintf(out->key, sizeof out->key, "%.*s", (int)lk, dot + 1);
+	snprintf(out->value, sizeof out->value, "%.*s", (int)lv, value);
+	return 0;
+}
+
+int nt_ini_override_at(nt_ini *ini, const char *assignment, const char *file,
+		       int line, nt_err *err)
+{
+	char where[300]; /* "-s" on the command line, else file:line: */
+	if (file)
+		snprintf(where, sizeof where, "%s:%d:", file, line);
+	else
+		snprintf(where, sizeof where, "-s");
+	assignment_parts a;
+	if (split_assignment(assignment, where, &a, err))
+		return NT_EINVAL;
+	if (nt_ini_count(ini, a.section, a.key) > 1)
 		return nt_err_set(err,
-				  "-s '%s': [%s] %s appears several times in "
+				  "%s '%s': [%s] %s appears several times in "
 				  "the file; edit the file instead",
-				  assignment, section, key);
-	if (check_text(section, key, value, err)) {
-		nt_err_wrap(err, "-s %s.%s", section, key);
+				  where, assignment, a.section, a.key);
+	if (check_text(a.section, a.key, a.value, err)) {
+		nt_err_wrap(err, "%s %s.%s", where, a.section, a.key);
 		return NT_EINVAL;
 	}
-	return nt_ini_set(ini, section, key, value, err);
+	if (nt_ini_set(ini, a.section, a.key, a.value, err))
+		return NT_EINVAL;
+	if (!file)
+		return 0;
+	nt_ini_entry *e = nt_ini_get(ini, a.section, a.key, 0);
+	if (!(e->file = strdup(file)))
+		return nt_err_set(err, "out of memory");
+	e->line = line;
+	return 0;
 }
 
 int nt_ini_set(nt_ini *ini, const char *section, const char *key,
@@ -446,6 +486,8 @@ int nt_ini_set(nt_ini *ini, const char *section, const char *key,
 	free(e->value);
 	e->value = v;
 	e->line = 0;
+	free(e->file);
+	e->file = NULL;
 	return 0;
 }
 
@@ -465,6 +507,7 @@ static void free_entry(nt_ini_entry *e)
 	free(e->section);
 	free(e->key);
 	free(e->value);
+	free(e->file);
 }
 
 size_t nt_ini_remove(nt_ini *ini, const char *section, const char *key)
@@ -549,6 +592,8 @@ const char *nt_ini_section_file(const nt_ini *ini, const char *section)
 
 const char *nt_ini_entry_file(const nt_ini *ini, const nt_ini_entry *e)
 {
+	if (e && e->file)
+		return e->file;
 	return e && e->line ? nt_ini_section_file(ini, e->section) : ini->file;
 }
 
@@ -560,8 +605,7 @@ int nt_ini_copy(nt_ini *dst, const nt_ini *src, nt_err *err)
 	for (size_t i = 0; rc == 0 && i < src->n_sections; i++)
 		rc = add_section(dst, src->sections[i], src->section_lines[i]);
 	for (size_t i = 0; rc == 0 && i < src->n; i++) {
-		const nt_ini_entry *e = &src->entries[i];
-		rc = add_entry(dst, e->section, e->key, e->value, e->line);
+		rc = copy_entry(dst, &src->entries[i]);
 	}
 	for (size_t i = 0; rc == 0 && i < src->n_origins; i++)
 		rc = set_origin(dst, src->origins[i].section,
@@ -584,8 +628,7 @@ int nt_ini_overlay(nt_ini *ini, const nt_ini *overlay, nt_err *err)
 		for (size_t i = 0; i < overlay->n; i++) {
 			const nt_ini_entry *e = &overlay->entries[i];
 			int rc = strcmp(e->section, name) == 0
-					 ? add_entry(ini, e->section, e->key,
-						     e->value, e->line)
+					 ? copy_entry(ini, e)
 					 : 0;
 			if (rc)
 				return entry_fail(rc, err);

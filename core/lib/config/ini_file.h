@@ -13,6 +13,10 @@ typedef struct nt_ini_entry {
 	char *section, *key, *value;
 	int line;      /* 0 for a -s override */
 	int used;      /* set by validation: the key was declared */
+	/* The file of an assignment written elsewhere than the document (a
+	 * study's or a manifest's set = line, nt_ini_override_at), line
+	 * being its line there; NULL for the document's own entries. */
+	char *file;
 } nt_ini_entry;
 
 /* A section that came from another file than the document's own (an
@@ -53,6 +57,12 @@ int nt_ini_read_mem(nt_ini *ini, const char *path, const char *text,
  * is after the last one).  A key not in the file is added. */
 int nt_ini_override(nt_ini *ini, const char *assignment, nt_err *err);
 
+/* The same for an assignment written at file:line (line > 0) of another
+ * file than ini's: the entry keeps that place for messages, and still
+ * counts as set on top of the document.  file NULL is nt_ini_override. */
+int nt_ini_override_at(nt_ini *ini, const char *assignment, const char *file,
+		       int line, nt_err *err);
+
 /* Replace the one value of section.key, or add it when absent (an error
  * when it appears several times).  The entry's line becomes 0.  Names
  * and values hold no control character but a tab (set, add, override). */
@@ -79,8 +89,8 @@ int nt_ini_has_section(const nt_ini *ini, const char *section);
  * or made by -s). */
 int nt_ini_section_line(const nt_ini *ini, const char *section);
 
-/* The file whose line an entry's or a section's line is: an overlay's,
- * or the document's own. */
+/* The file whose line an entry's or a section's line is: an
+ * assignment's own (nt_ini_override_at), an overlay's, or the document's. */
 const char *nt_ini_entry_file(const nt_ini *ini, const nt_ini_entry *e);
 const char *nt_ini_section_file(const nt_ini *ini, const char *section);
 

@@ -279,6 +279,7 @@ typedef struct text_change {
 	nt_ini_entry *e; /* the entry changed, or NULL: one was added */
 	char *old;       /* its text */
 	int line;
+	char *file;      /* and where it was written (nt_ini_entry) */
 	int had_section;
 } text_change;
 
@@ -289,10 +290,12 @@ static int change_text(nt_model *m, const char *section, const char *key,
 {
 	nt_ini_entry *e = nt_ini_get(&m->ini, section, key, 0);
 	*tc = (text_change){ e, e ? e->value : NULL, e ? e->line : 0,
+			     e ? e->file : NULL,
 			     nt_ini_has_section(&m->ini, section) };
 	if (e) {
 		e->value = value; /* the old text stays alive until success */
 		e->line = 0;
+		e->file = NULL;
 		return 0;
 	}
 	int rc = nt_ini_add(&m->ini, section, key, value, err);
@@ -307,6 +310,7 @@ static void undo_text(nt_model *m, const char *section, const char *key,
 		free(tc->e->value);
 		tc->e->value = tc->old;
 		tc->e->line = tc->line;
+		tc->e->file = tc->file;
 		return;
 	}
 	nt_ini_remove(&m->ini, section, key);
@@ -318,6 +322,7 @@ static void undo_text(nt_model *m, const char *section, const char *key,
 static void keep_text(nt_model *m, const text_change *tc)
 {
 	free(tc->old);
+	free(tc->file);
 	relink_views(m);
 }
 

@@ -37,7 +37,7 @@ static void overrides(FILE *f, const nt_ini *ini)
 	unsigned k = 0;
 	for (size_t i = 0; i < ini->n; i++) {
 		const nt_ini_entry *e = &ini->entries[i];
-		if (e->line != 0)
+		if (e->line != 0 && !e->file)
 			continue; /* from the file, not set on top of it */
 		size_t n = strlen(e->section) + strlen(e->key) +
 			   strlen(e->value) + 3;
