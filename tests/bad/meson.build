@@ -8,6 +8,7 @@ catalogue_cases = [
   'check-study-bad-key',
   'check-manifest-bad-run',
   'check-study-bad-overlay',
+  'check-study-bad-set',
   'dispersion-correlations-inconsistent',
   'dispersion-unknown-key',
   'dispersion-bare-number',

@@ -34,6 +34,8 @@ NOT_PYTHON = {"unexpected-argument": "an option of the program",
                   "checked by `nutate mc`",
               "check-study-bad-overlay":
                   "a study file, checked by `nutate study`",
+              "check-study-bad-set":
+                  "a study file, checked by `nutate study`",
               "check-manifest-bad-run":
                   "a regression manifest, checked by `nutate regress`"}
 

@@ -371,7 +371,8 @@ static void test_bad_study_file(void **state)
 }
 
 /* nt_study_check: small.ini builds; a run whose settings do not build a
- * model, or whose overlay file is missing, is named. */
+ * model, or whose overlay file is missing, is named, a setting by the
+ * study file's line that sets it (8: the method's set = line). */
 static void test_check(void **state)
 {
 	(void)state;
@@ -379,11 +380,14 @@ static void test_check(void **state)
 	assert_int_equal(nt_study_check(ctx, small, &err), 0);
 	const char *root = getenv("NUTATE_SOURCE_ROOT");
 	static const struct {
-		const char *method, *want;
+		const char *method, *at, *want;
 	} bad[] = {
-		{ "set = policy.step=-1 s\n", "t: a, m: " },
-		{ "overlay = no-such-overlay.ini\n", "t: a, m: overlay: " },
-		{ "set = policy.no_such_key=1\n", "no_such_key" },
+		{ "set = policy.step=-1 s\n", ":8: [policy] step = -1 s",
+		  "(t: a, m)" },
+		{ "overlay = no-such-overlay.ini\n", NULL,
+		  "overlay: " },
+		{ "set = policy.no_such_key=1\n", ":8: [policy] unknown key "
+		  "'no_such_key'", "(t: a, m)" },
 	};
 	for (size_t i = 0; i < sizeof bad / sizeof *bad; i++) {
 		char path[] = "/tmp/nutate-test-check-study-XXXXXX", text[2048];
@@ -399,6 +403,11 @@ static void test_check(void **state)
 		if (!strstr(e.msg, bad[i].want))
 			fail_msg("check %zu: '%s' lacks '%s'", i, e.msg,
 				 bad[i].want);
+		if (bad[i].at && (strncmp(e.msg, path, strlen(path)) ||
+				  strncmp(e.msg + strlen(path), bad[i].at,
+					  strlen(bad[i].at))))
+			fail_msg("check %zu: '%s' does not begin '%s%s'", i,
+				 e.msg, path, bad[i].at);
 		/* nutate study refuses the file the same way, before any
 		 * flight and before its output directory is made */
 		char out[] = "/tmp/nutate-test-check-out-XXXXXX";
@@ -406,9 +415,9 @@ static void test_check(void **state)
 		rmdir(out);
 		nt_err r = { 0 };
 		assert_int_equal(run_study(path, out, 1, &r), 2);
-		if (!strstr(r.msg, path) || !strstr(r.msg, e.msg))
-			fail_msg("study %zu: '%s' is not '%s: %s'", i, r.msg,
-				 path, e.msg);
+		if (strcmp(r.msg, e.msg))
+			fail_msg("study %zu: '%s' is not '%s'", i, r.msg,
+				 e.msg);
 		struct stat st;
 		assert_int_not_equal(stat(out, &st), 0);
 		remove(path);

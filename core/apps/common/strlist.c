@@ -42,18 +42,62 @@ char *xprintf(const char *fmt, ...)
 
 void sl_add(strlist *l, const char *s)
 {
+	sl_add_at(l, s, NULL, 0);
+}
+
+/* Room for the places of l's strings, from its first place on. */
+static void make_places(strlist *l)
+{
+	l->file = xrealloc(l->file, l->cap * sizeof *l->file);
+	l->line = xrealloc(l->line, l->cap * sizeof *l->line);
+}
+
+void sl_add_at(strlist *l, const char *s, const char *file, int line)
+{
 	if (l->n == l->cap) {
 		l->cap = l->cap ? 2 * l->cap : 8;
 		l->v = xrealloc(l->v, l->cap * sizeof *l->v);
+		if (l->file)
+			make_places(l);
+	}
+	if (file && !l->file) { /* the first place: the earlier have none */
+		make_places(l);
+		for (size_t i = 0; i < l->n; i++)
+			l->file[i] = NULL, l->line[i] = 0;
+	}
+	if (l->file) {
+		l->file[l->n] = file ? xstrdup(file) : NULL;
+		l->line[l->n] = file ? line : 0;
 	}
 	l->v[l->n++] = xstrdup(s);
 }
 
+const char *sl_file(const strlist *l, size_t i)
+{
+	return l->file ? l->file[i] : NULL;
+}
+
+int sl_line(const strlist *l, size_t i)
+{
+	return l->line ? l->line[i] : 0;
+}
+
+void sl_add_all(strlist *l, const strlist *from)
+{
+	for (size_t i = 0; i < from->n; i++)
+		sl_add_at(l, from->v[i], sl_file(from, i), sl_line(from, i));
+}
+
 void sl_free(strlist *l)
 {
-	for (size_t i = 0; i < l->n; i++)
+	for (size_t i = 0; i < l->n; i++) {
 		free(l->v[i]);
+		if (l->file)
+			free(l->file[i]);
+	}
 	free(l->v);
+	free(l->file);
+	free(l->line);
 	*l = (strlist){ 0 };
 }
 

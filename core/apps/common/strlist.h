@@ -16,6 +16,11 @@
 typedef struct strlist {
 	char **v;
 	size_t n, cap;
+	/* Where each string was read (sl_add_at), for messages: its file
+	 * and line, NULL and 0 for one from the command line or made by
+	 * the program; both NULL while no string has a place. */
+	char **file;
+	int *line;
 } strlist;
 
 void *xrealloc(void *p, size_t n);
@@ -23,11 +28,19 @@ char *xstrdup(const char *s);
 char *xprintf(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 
 void sl_add(strlist *l, const char *s);
+/* s, read at file:line (file NULL: no place). */
+void sl_add_at(strlist *l, const char *s, const char *file, int line);
+/* The i-th string's place: its file (NULL for none) and line. */
+const char *sl_file(const strlist *l, size_t i);
+int sl_line(const strlist *l, size_t i);
+/* The strings of from at the end of l, with their places. */
+void sl_add_all(strlist *l, const strlist *from);
 void sl_free(strlist *l);
 /* Append the words of s, split on blanks and commas. */
 void sl_split(strlist *l, const char *s);
 /* Index of s in l, or -1. */
 int sl_find(const strlist *l, const char *s);
+/* Sorts the strings of a list without places (names). */
 void sl_sort(strlist *l);
 /* Whether s is in l, which sl_sort sorted. */
 int sl_has(const strlist *l, const char *s);

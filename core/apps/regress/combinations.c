@@ -254,13 +254,9 @@ static int apply_value(rg_manifest *m, const rg_axis *ax, const rg_value *v,
 static void overrides_of(const rg_manifest *m, const rg_combo *c,
 			 const char *const *more, size_t n_more, strlist *sets)
 {
-	for (size_t i = 0; i < m->set.n; i++)
-		sl_add(sets, m->set.v[i]);
-	for (size_t a = 0; a < m->n_axes; a++) {
-		const rg_value *v = &m->axes[a].v[c->vi[a]];
-		for (size_t i = 0; i < v->set.n; i++)
-			sl_add(sets, v->set.v[i]);
-	}
+	sl_add_all(sets, &m->set);
+	for (size_t a = 0; a < m->n_axes; a++)
+		sl_add_all(sets, &m->axes[a].v[c->vi[a]].set);
 	for (size_t i = 0; i < n_more; i++)
 		sl_add(sets, more[i]);
 }
@@ -341,8 +337,11 @@ nutate_doc *rg_combination_doc(rg_manifest *m, const rg_combo *c,
 				 err);
 	strlist sets = { 0 };
 	overrides_of(m, c, overrides, n_overrides, &sets);
+	/* each keeps its place: the manifest's set = line, or -s */
 	for (size_t i = 0; rc == 0 && i < sets.n; i++)
-		if ((rc = nutate_doc_assign(doc, sets.v[i], err)))
+		if ((rc = nutate_doc_assign_at(doc, sets.v[i],
+					       sl_file(&sets, i),
+					       sl_line(&sets, i), err)))
 			nutate_error_wrap(err, "set");
 	if (rc == 0 && header)
 		*header = header_of(m, c, m->files[base].path, &sets);

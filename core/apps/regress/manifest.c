@@ -257,7 +257,7 @@ static int value_from_section(rg_manifest *m, const rg_axis *a, rg_value *v,
 					"section.key=value", m->path, e.line,
 					sec, e.value);
 			char *x = expand(m, e.value);
-			sl_add(&v->set, x);
+			sl_add_at(&v->set, x, m->path, e.line);
 			free(x);
 		} else if (strcmp(e.key, "config") == 0 ||
 			   strcmp(e.key, "overlay") == 0) {
@@ -562,7 +562,8 @@ static int read_regress(rg_manifest *m, nutate_error *err)
 							 "set", i),
 						s);
 		char *x = expand(m, s);
-		sl_add(&m->set, x);
+		sl_add_at(&m->set, x, m->path,
+			  key_line(m->settings, "regress", "set", i));
 		free(x);
 	}
 	return 0;

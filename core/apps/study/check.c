@@ -29,8 +29,9 @@ static doc_text *spec_texts(const session *x, nutate_error *err)
 		t[i].text = s->doc ? nutate_doc_text(s->doc) : NULL;
 		t[i].spec = i;
 		if (!t[i].text) {
-			nutate_error_set(err, "%s: %s", s->what,
-					 s->error ? s->error : "out of memory");
+			nutate_error_set(err, "%s (%s)",
+					 s->error ? s->error : "out of memory",
+					 s->what);
 			for (size_t k = 0; k <= i; k++)
 				free(t[k].text);
 			free(t);
@@ -54,9 +55,11 @@ int study_build_all(const session *x, nutate_error *err)
 		const spec *s = &x->specs[t[i].spec];
 		nutate_model *m = NULL;
 		nutate_error merr = { 0 };
+		/* the message names its file and line (a config's, the
+		 * study's for its settings, or -s), the run comes after */
 		if (nutate_model_new(&m, x->ctx, s->doc, &merr))
-			rc = nutate_error_set(err, "%s: %s", s->what,
-					      merr.msg);
+			rc = nutate_error_set(err, "%s (%s)", merr.msg,
+					      s->what);
 		nutate_model_free(m);
 	}
 	for (size_t i = 0; i < x->n_specs; i++)

@@ -74,7 +74,8 @@ static nutate_doc *run_config(session *x, const study *st, const scase *c,
 	return d;
 }
 
-/* s's document: the run's config, then the settings in order. */
+/* s's document: the run's config, then the settings in order, each
+ * keeping the place it was written (the study's line, or -s). */
 static void spec_build(session *x, spec *s, const study *st, const scase *c,
 		       const char *config, const char *overlay,
 		       const strlist *settings)
@@ -82,7 +83,9 @@ static void spec_build(session *x, spec *s, const study *st, const scase *c,
 	nutate_doc *d = run_config(x, st, c, config, overlay, &s->error);
 	nutate_error err = { 0 };
 	for (size_t i = 0; d && i < settings->n; i++)
-		if (nutate_doc_assign(d, settings->v[i], &err)) {
+		if (nutate_doc_assign_at(d, settings->v[i],
+					 sl_file(settings, i),
+					 sl_line(settings, i), &err)) {
 			s->error = xstrdup(err.msg);
 			nutate_doc_free(d);
 			d = NULL;
@@ -110,23 +113,10 @@ static size_t add_spec(session *x)
 	return x->n_specs++;
 }
 
-static void add_all(strlist *to, const strlist *from)
-{
-	for (size_t i = 0; i < from->n; i++)
-		sl_add(to, from->v[i]);
-}
-
 static void add_cli_sets(const session *x, strlist *to)
 {
 	for (size_t i = 0; i < x->n_overrides; i++)
 		sl_add(to, x->overrides[i]);
-}
-
-static void add_stop(const study *st, strlist *to)
-{
-	char *stop = xprintf("simulation.stop_altitude=%s", st->stop_text);
-	sl_add(to, stop);
-	free(stop);
 }
 
 static size_t add_run_spec(session *x, study *st, size_t ci, size_t mi,
@@ -136,14 +126,12 @@ static size_t add_run_spec(session *x, study *st, size_t ci, size_t mi,
 	const scase *c = &st->cases[ci];
 	const method *m = &st->methods[mi];
 	strlist set = { 0 };
-	add_stop(st, &set);
-	add_all(&set, &st->set);
-	add_all(&set, &m->set);
-	if (m->sweep) {
-		char *sw = xprintf("%s=%s", m->sweep, m->values[vi].setting);
-		sl_add(&set, sw);
-		free(sw);
-	}
+	sl_add_all(&set, &st->stop_set);
+	sl_add_all(&set, &st->set);
+	sl_add_all(&set, &m->set);
+	if (m->sweep)
+		sl_add_at(&set, m->sweep_sets.v[vi], sl_file(&m->sweep_sets, vi),
+			  sl_line(&m->sweep_sets, vi));
 	add_cli_sets(x, &set);
 	spec *s = &x->specs[k];
 	spec_build(x, s, st, c, m->config, m->overlay, &set);
@@ -164,10 +152,10 @@ static size_t add_history_spec(session *x, study *st, size_t ci, size_t hi)
 	const scase *c = &st->cases[ci];
 	const history *h = &st->hists[hi];
 	strlist set = { 0 };
-	add_stop(st, &set);
-	add_all(&set, &st->set);
+	sl_add_all(&set, &st->stop_set);
+	sl_add_all(&set, &st->set);
 	sl_add(&set, "output.interval=0 s");
-	add_all(&set, &h->set);
+	sl_add_all(&set, &h->set);
 	add_cli_sets(x, &set);
 	/* what histories.c reads, whatever the config chose */
 	sl_add(&set, "output.amplitudes=false");
@@ -204,10 +192,10 @@ char *study_level_text(const refspec *r, size_t level)
 static void ref_settings(const session *x, const study *st,
 			 const refspec *r, strlist *set)
 {
-	add_stop(st, set);
-	add_all(set, &st->set);
+	sl_add_all(set, &st->stop_set);
+	sl_add_all(set, &st->set);
 	add_cli_sets(x, set);
-	add_all(set, &r->set);
+	sl_add_all(set, &r->set);
 }
 
 void study_plan_level(session *x, task *t)

@@ -157,10 +157,8 @@ static int plan(session *x, const char *path, nutate_error *err)
 				 "of the study's cases)", path);
 		return 2;
 	}
-	if (study_build_all(x, err)) {
-		nutate_error_wrap(err, "%s", path);
+	if (study_build_all(x, err))
 		return 2;
-	}
 	return mkdir_p(x->outdir, err) ? 2 : 0;
 }
 

@@ -194,20 +194,27 @@ static const char *get(const nutate_doc *d, const char *section,
 	return nutate_doc_get(d, section, key, 0);
 }
 
+/* The i-th section.key of d as an entry (its value, file and line); 0
+ * when there is none. */
+static int entry_nth(const nutate_doc *d, const char *section,
+		     const char *key, size_t i, nutate_doc_entry *out)
+{
+	for (size_t k = 0; nutate_doc_entry_get(d, k, out) == 0; k++)
+		if (strcmp(out->section, section) == 0 &&
+		    strcmp(out->key, key) == 0 && i-- == 0)
+			return 1;
+	return 0;
+}
+
 /* "file:line" of the i-th section.key. */
 static const char *where_nth(const nutate_doc *d, const char *section,
 			     const char *key, size_t i, char *buf, size_t len)
 {
-	snprintf(buf, len, "%s", nutate_doc_name(d));
-	for (size_t k = 0; k < nutate_doc_entry_count(d); k++) {
-		nutate_doc_entry e;
-		nutate_doc_entry_get(d, k, &e);
-		if (strcmp(e.section, section) == 0 &&
-		    strcmp(e.key, key) == 0 && i-- == 0) {
-			snprintf(buf, len, "%s:%d", e.file, e.line);
-			break;
-		}
-	}
+	nutate_doc_entry e;
+	if (entry_nth(d, section, key, i, &e))
+		snprintf(buf, len, "%s:%d", e.file, e.line);
+	else
+		snprintf(buf, len, "%s", nutate_doc_name(d));
 	return buf;
 }
 
@@ -247,12 +254,14 @@ static char *dup_or(const char *s, const char *fallback)
 	return s ? xstrdup(s) : fallback ? xstrdup(fallback) : NULL;
 }
 
+/* Every value of section.key, in order, each with its file and line:
+ * the settings a run applies name them in their messages. */
 static void get_all(const nutate_doc *d, const char *section,
 		    const char *key, strlist *out)
 {
-	size_t n = nutate_doc_count(d, section, key);
-	for (size_t i = 0; i < n; i++)
-		sl_add(out, nutate_doc_get(d, section, key, i));
+	nutate_doc_entry e;
+	for (size_t i = 0; entry_nth(d, section, key, i, &e); i++)
+		sl_add_at(out, e.value, e.line ? e.file : NULL, e.line);
 }
 
 /* Every "section.key=value" of a set list must at least look like one. */
@@ -262,10 +271,16 @@ static int check_sets(const nutate_doc *d, const char *section,
 	for (size_t i = 0; i < set->n; i++) {
 		const char *s = set->v[i], *eq = strchr(s, '=');
 		const char *dot = strchr(s, '.');
+		char at[300];
+		if (sl_file(set, i))
+			snprintf(at, sizeof at, "%s:%d", sl_file(set, i),
+				 sl_line(set, i));
+		else
+			snprintf(at, sizeof at, "%s", nutate_doc_name(d));
 		if (!eq || !dot || dot > eq)
 			return nutate_error_set(err, "%s: [%s] set = '%s': "
 						"expected section.key=value",
-						nutate_doc_name(d), section, s);
+						at, section, s);
 	}
 	return 0;
 }
@@ -407,7 +422,7 @@ static void free_cases_methods(study *st)
 		method *m = &st->methods[i];
 		free(m->name), free(m->label), free(m->config);
 		free(m->overlay), free(m->sweep);
-		sl_free(&m->set);
+		sl_free(&m->set), sl_free(&m->sweep_sets);
 		free_values(m->values, m->n_values);
 	}
 	free(st->methods);
@@ -421,6 +436,7 @@ void study_free(study *st)
 	free(st->doc), free(st->sweep_label), free(st->stop_text);
 	free(st->cross_check);
 	sl_free(&st->set), sl_free(&st->ref_order), sl_free(&st->includes);
+	sl_free(&st->stop_set);
 	free_cases_methods(st);
 	for (size_t i = 0; i < st->n_refs; i++) {
 		refspec *r = &st->refs[i];
@@ -506,8 +522,19 @@ static int load_sweep(study *st, method *m, const char *sec,
 		char where[300], at[256];
 		snprintf(where, sizeof where, "%s: [%s] values",
 			 where_nth(d, sec, "values", 0, at, sizeof at), sec);
-		return parse_values(vals, where, &m->values, &m->n_values,
-				    NULL, err);
+		if (parse_values(vals, where, &m->values, &m->n_values, NULL,
+				 err))
+			return -1;
+		/* each value's setting, at the line of the values */
+		nutate_doc_entry e;
+		entry_nth(d, sec, "values", 0, &e);
+		for (size_t i = 0; i < m->n_values; i++) {
+			char *a = xprintf("%s=%s", m->sweep,
+					  m->values[i].setting);
+			sl_add_at(&m->sweep_sets, a, e.file, e.line);
+			free(a);
+		}
+		return 0;
 	}
 	m->values = xrealloc(NULL, sizeof *m->values);
 	m->values[0] = (value){ xstrdup(""), xstrdup(""), 0 };
@@ -821,6 +848,11 @@ static int study_load(const char *path, study **out, nutate_error *err)
 		return nutate_error_set(err, "%s: [study] needs stop_altitude "
 					"(e.g. 100000 ft)", path);
 	st->stop_text = xstrdup(stop);
+	nutate_doc_entry e;
+	entry_nth(d, "study", "stop_altitude", 0, &e);
+	char *stop_set = xprintf("simulation.stop_altitude=%s", stop);
+	sl_add_at(&st->stop_set, stop_set, e.file, e.line);
+	free(stop_set);
 	st->stop = real_of(d, "study", study_params, "stop_altitude");
 	st->repeat = uint_of(d, "study", study_params, "repeat");
 	get_all(d, "study", "set", &st->set);

@@ -47,6 +47,7 @@ typedef struct scase {
 typedef struct method {
 	char *name, *label, *config, *overlay, *sweep;
 	strlist set;
+	strlist sweep_sets; /* per value: "SWEEP=SETTING", at the values line */
 	value *values;
 	size_t n_values;
 } method;
@@ -87,6 +88,7 @@ typedef struct study {
 	double stop; /* m */
 	unsigned repeat;
 	strlist set, ref_order, includes;
+	strlist stop_set; /* "simulation.stop_altitude=...", at its line */
 	char *cross_check;
 	scase *cases;
 	size_t n_cases;
