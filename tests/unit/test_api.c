@@ -323,6 +323,7 @@ static void test_lifecycle(void **state)
 	nutate_model_free(m);
 	nutate_model_free(NULL);
 	nutate_doc_free(NULL);
+	nutate_flight_clear(NULL); /* every free function accepts NULL */
 }
 
 /* ---- documents ------------------------------------------------------------ */
@@ -949,6 +950,51 @@ static void test_model_set_vectors(void **state)
 	assert_int_equal(nutate_model_set_real(m, "initial", "sped", 0, 1,
 					       &err), NT_EINVAL);
 	assert_like_fresh(m, both);
+	nutate_model_free(m);
+}
+
+/* A number refused after it was stored (by the section's or the
+ * model's checks, not its range) leaves the document as it was, text
+ * and places; a number set is in the provenance without the document
+ * having been asked for. */
+static void test_model_set_real_refused_doc(void **state)
+{
+	(void)state;
+	nutate_model *m = model_of(config("thesis/steep-low.ini"), NULL);
+	nutate_error err = { 0 };
+	char *before = nutate_doc_text(nutate_model_doc(m));
+	char *prov0 = nutate_model_provenance(m);
+	assert_non_null(before);
+	assert_non_null(prov0);
+	assert_false(has(prov0, "override_"));
+	/* the start below the stop altitude: the model's checks refuse it */
+	assert_int_equal(nutate_model_set_real(m, "initial", "altitude", 0, 0,
+					       &err), NT_EINVAL);
+	/* a body that is no rigid body: the section's check */
+	assert_int_equal(nutate_model_set_real(m, "vehicle", "inertia", 2,
+					       1000, &err), NT_EINVAL);
+	nutate_real both[] = { { "initial", "speed", 0, 3000 },
+			       { "vehicle", "inertia", 2, 1000 } };
+	assert_int_equal(nutate_model_set_reals(m, both, 2, &err), NT_EINVAL);
+	char *after = nutate_doc_text(nutate_model_doc(m));
+	assert_string_equal(after, before);
+	char where[256];
+	assert_false(has(nutate_doc_where(nutate_model_doc(m), "initial",
+					  "altitude", where, sizeof where),
+			 "-s"));
+	char *prov1 = nutate_model_provenance(m);
+	assert_false(has(prov1, "override_"));
+	free(after), free(prov1);
+
+	/* accepted: the provenance lists it, the document not read first */
+	nutate_model_free(m);
+	m = model_of(config("thesis/steep-low.ini"), NULL);
+	assert_int_equal(nutate_model_set_real(m, "initial", "speed", 0, 3700,
+					       &err), 0);
+	char *prov2 = nutate_model_provenance(m);
+	assert_true(has(prov2, "override_1 = initial.speed=3700 m/s"));
+	free(prov2);
+	free(before), free(prov0);
 	nutate_model_free(m);
 }
 
@@ -1644,6 +1690,7 @@ int main(void)
 		cmocka_unit_test(test_model_set_plugin_section),
 		cmocka_unit_test(test_model_set_vectors),
 		cmocka_unit_test(test_model_set_out_of_range),
+		cmocka_unit_test(test_model_set_real_refused_doc),
 		cmocka_unit_test(test_columns),
 		cmocka_unit_test(test_observer_values),
 		cmocka_unit_test(test_observer_every_step),

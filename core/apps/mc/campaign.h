@@ -34,6 +34,8 @@ typedef struct campaign {
 	nutate_doc *doc;     /* the config with -s: what every run flies */
 	nutate_model *model; /* built once from doc; run values are set on
 				it between flights */
+	char *provenance;    /* the nominal model's, taken before any run's
+				values are set (NULL when out of memory) */
 	nt_dispersion disp;
 	mc_track trk;
 	int imperial;

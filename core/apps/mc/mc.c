@@ -59,6 +59,9 @@ static int build_model(campaign *cp, nutate_error *err)
 			return -1;
 	if (nutate_model_new(&cp->model, cp->ctx, cp->doc, err))
 		return -1;
+	/* what made the campaign: the config and -s, not the values of
+	 * the run flown last */
+	cp->provenance = nutate_model_provenance(cp->model);
 	nutate_model_info info;
 	nutate_model_info_get(cp->model, &info);
 	cp->imperial = info.imperial;
@@ -260,6 +263,7 @@ static void campaign_free(campaign *cp)
 	free(cp->lines);
 	free(cp->dir), free(cp->csv_path), free(cp->header);
 	nt_dispersion_free(&cp->disp);
+	free(cp->provenance);
 	nutate_model_free(cp->model);
 	nutate_doc_free(cp->doc);
 }

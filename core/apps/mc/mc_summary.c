@@ -299,10 +299,8 @@ int mc_write_summary(const campaign *cp, const mc_results *r,
 	write_intervals(f, cp, r);
 	write_linear(f, cp, r);
 	write_inputs(f, cp, r);
-	char *prov = nutate_model_provenance(cp->model);
-	if (prov)
-		fputs(prov, f);
-	free(prov);
+	if (cp->provenance)
+		fputs(cp->provenance, f);
 	int bad = ferror(f) | (fclose(f) != 0);
 	if (inf) {
 		nutate_error_set(err, "cannot write '%s': its %s is not "

@@ -455,7 +455,11 @@ NUTATE_API const char *nutate_model_formulation(const nutate_model *m,
  *   plugin.atmosphere = exponential 1.0 /path/exponential.so cb79...
  *   ...                                  each plugin: name version file SHA-256
  *
- * The plugin files' digests are read once per context. */
+ * The overrides are the values set on top of the document's text by
+ * nutate_doc_set, _assign, _assign_at, nutate_model_set and
+ * nutate_model_set_real(s) (these as SI text); sections that
+ * nutate_doc_overlay replaced, and keys nutate_doc_remove took, are not
+ * listed.  The plugin files' digests are read once per context. */
 NUTATE_API char *nutate_model_provenance(nutate_model *m);
 
 /* The context the model was built in (nutate_model_new's ctx). */
@@ -535,7 +539,8 @@ typedef struct nutate_flight {
 /* The first event named name, or NULL. */
 NUTATE_API const nutate_event *nutate_flight_event(const nutate_flight *f,
 						   const char *name);
-/* Free the events and zero f; the flight can be flown into again. */
+/* Free the events and zero f; the flight can be flown into again (NULL:
+ * nothing). */
 NUTATE_API void nutate_flight_clear(nutate_flight *f);
 
 /* The trajectory, row by row, as the flight goes: at every output

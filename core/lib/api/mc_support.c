@@ -78,7 +78,7 @@ static int applies(const target *t, size_t n, size_t i)
 
 /* Every value into its section's view; *set gets how many went in. */
 static int store(const nutate_real *values, const target *t, size_t n,
-		 double *old, size_t *set, nt_err *err)
+		 nt_real_undo *old, size_t *set, nt_err *err)
 {
 	for (*set = 0; *set < n; (*set)++) {
 		const nutate_real *v = &values[*set];
@@ -110,14 +110,13 @@ static int apply_all(nt_model *m, const target *t, size_t n,
 
 /* Back to the old numbers, in every view and in every section that was
  * applied with the new ones. */
-static void roll_back(nt_model *m, const nutate_real *values,
-		      const target *t, size_t n, size_t set, const double *old,
-		      const unsigned char *applied)
+static void roll_back(nt_model *m, const target *t, size_t n, size_t set,
+		      const nt_real_undo *old, const unsigned char *applied)
 {
 	nt_err ignore;
+	/* last first: a key set twice gets its first value back */
 	for (size_t i = set; i-- > 0;)
-		nt_config_set_real(t[i].cfg, values[i].key, values[i].component,
-				   old[i], NULL, &ignore);
+		nt_config_undo_real(t[i].cfg, &old[i]);
 	for (size_t i = 0; i < n; i++)
 		if (applied[i])
 			nt_model_apply(m, t[i].core, t[i].slot, &ignore);
@@ -131,11 +130,11 @@ NUTATE_API int nutate_model_set_reals(nutate_model *model,
 	nt_model *m = &model->m;
 	/* a campaign's handful of values on the stack, more on the heap */
 	enum { FEW = 16 };
-	double old_few[FEW];
+	nt_real_undo old_few[FEW];
 	target t_few[FEW];
 	unsigned char applied_few[FEW] = { 0 };
 	size_t set = 0;
-	double *old = n <= FEW ? old_few : malloc(n * sizeof *old);
+	nt_real_undo *old = n <= FEW ? old_few : malloc(n * sizeof *old);
 	target *t = n <= FEW ? t_few : malloc(n * sizeof *t);
 	unsigned char *applied = n <= FEW ? applied_few : calloc(n, 1);
 	if (!old || !t || !applied) {
@@ -157,7 +156,7 @@ NUTATE_API int nutate_model_set_reals(nutate_model *model,
 	if (rc == 0)
 		rc = nt_simulate_check(m, err);
 	if (rc)
-		roll_back(m, values, t, n, set, old, applied);
+		roll_back(m, t, n, set, old, applied);
 	if (n > FEW) {
 		free(old);
 		free(t);

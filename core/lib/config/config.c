@@ -603,7 +603,7 @@ const char *nt_config_key_where(const nt_config *c, const char *key,
 }
 
 int nt_config_set_real(nt_config *c, const char *key, size_t component,
-		       double si, double *old, nt_err *err)
+		       double si, nt_real_undo *undo, nt_err *err)
 {
 	for (size_t k = 0; k < c->n_params; k++) {
 		const nt_param *p = &c->params[k];
@@ -634,13 +634,21 @@ int nt_config_set_real(nt_config *c, const char *key, size_t component,
 		if (check_range(p, v, n, msg, sizeof msg))
 			return nt_err_set(err, "[%s] %s: %.17g SI: %s",
 					  c->section, key, si, msg);
-		if (old)
-			*old = val->v[component];
+		if (undo)
+			*undo = (nt_real_undo){ k, component,
+						val->v[component], val->stale };
 		val->v[component] = si;
 		val->stale = 1;
 		return 0;
 	}
 	return nt_err_set(err, "[%s] has no key '%s'", c->section, key);
+}
+
+void nt_config_undo_real(nt_config *c, const nt_real_undo *undo)
+{
+	nt_value *val = &c->values[undo->k];
+	val->v[undo->component] = undo->v;
+	val->stale = undo->stale;
 }
 
 void nt_config_relink(nt_config *c)

@@ -20,11 +20,23 @@ int nt_config_build(nt_config **out, nt_ini *ini, const char *section,
 		    const char *extra_key, nt_err *err);
 void nt_config_free(nt_config *cfg);
 
+/* What nt_config_set_real changed: the number a component had, and
+ * whether the key was already set as a number (stale) then. */
+typedef struct nt_real_undo {
+	size_t k, component; /* the table's key, and the component */
+	double v;
+	int stale;
+} nt_real_undo;
+
 /* Change component `component` of the number (or vector) `key` to si,
- * which must be in the declared range; *old (may be NULL) gets the value
- * it had.  The text in the INI stays as it was. */
+ * which must be in the declared range; *undo (may be NULL) gets what it
+ * replaced.  The text in the INI stays as it was. */
 int nt_config_set_real(nt_config *c, const char *key, size_t component,
-		       double si, double *old, nt_err *err);
+		       double si, nt_real_undo *undo, nt_err *err);
+/* Put back what nt_config_set_real replaced: the number, and the key's
+ * text as the INI's again when it was before (a refused change leaves
+ * no trace in the document). */
+void nt_config_undo_real(nt_config *c, const nt_real_undo *undo);
 
 /* Point c's texts at its INI's entries again after they changed (a value
  * replaced, entries added); the numbers stay as they are. */

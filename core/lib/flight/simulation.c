@@ -886,6 +886,8 @@ int nt_simulate_check(nt_model *m, nt_err *err)
 
 void nt_result_free(nt_result *res)
 {
+	if (!res) /* as every free function of the library */
+		return;
 	free(res->events);
 	*res = (nt_result){ 0 };
 }

@@ -457,15 +457,13 @@ int nt_model_set_real(nt_model *m, const char *section, const char *key,
 	if (core < 0 && !slot)
 		return no_such_section(m, section, err);
 	nt_config *cfg = core >= 0 ? m->core_cfg[core] : slot->cfg;
-	double old;
-	if (nt_config_set_real(cfg, key, component, si, &old, err))
+	nt_real_undo undo;
+	if (nt_config_set_real(cfg, key, component, si, &undo, err))
 		return NT_EINVAL;
 	/* The document learns the number when it is next read or rebuilt
 	 * from (nt_model_sync_doc): no text made between two flights. */
 	int rc = nt_model_apply(m, core, slot, err);
-	if (rc) {
-		nt_err ignore = { 0 };
-		nt_config_set_real(cfg, key, component, old, NULL, &ignore);
-	}
+	if (rc) /* the old number, its text still the document's */
+		nt_config_undo_real(cfg, &undo);
 	return rc;
 }

@@ -54,6 +54,11 @@ static void overrides(FILE *f, const nt_ini *ini)
 
 char *nt_model_provenance(nt_model *m)
 {
+	/* the numbers set as numbers into the text first, so that the
+	 * overrides list every value the model flies with */
+	nt_err ignore;
+	if (nt_model_sync_doc(m, &ignore))
+		return NULL;
 	char *text = NULL;
 	size_t len = 0;
 	FILE *f = open_memstream(&text, &len);
