@@ -253,8 +253,21 @@ static void test_resume(void **state)
 	csv = slurp(path);
 	assert_int_equal(count_lines(csv), 26);
 	free(csv);
-	/* Another seed cannot resume these rows. */
+	/* Another model cannot resume these rows: mc-provenance.ini says
+	 * what started the campaign (the config's SHA-256, each -s, the
+	 * plugins), whatever the rows' inputs. */
+	const char *const wider[] = { "vehicle.diameter=4 ft" };
+	assert_int_equal(mc(campaign, "part", 25, 1, 0, 1, wider, 1, &err), 2);
+	assert_non_null(strstr(err.msg, "mc-provenance.ini: the campaign in "));
+	assert_non_null(strstr(err.msg, "now: override_1 = vehicle.diameter=4 "
+				       "ft"));
+	/* Nor another seed; without that file (an older campaign) the
+	 * rows' inputs still tell. */
 	const char *const seed[] = { "dispersion.seed=7" };
+	assert_int_equal(mc(campaign, "part", 25, 1, 0, 1, seed, 1, &err), 2);
+	assert_non_null(strstr(err.msg, "override_1 = dispersion.seed=7"));
+	snprintf(path, sizeof path, "%s/mc-provenance.ini", part);
+	assert_int_equal(remove(path), 0);
 	assert_int_equal(mc(campaign, "part", 25, 1, 0, 1, seed, 1, &err), 2);
 	assert_non_null(strstr(err.msg, "mc.csv:2: run 0's inputs are not the "
 				       "draws of seed 7"));

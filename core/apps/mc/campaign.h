@@ -119,6 +119,19 @@ int mc_csv_parse(const campaign *cp, const char *line, int *status,
 		 double v[N_OUT]);
 /* --resume: the rows of an existing DIR/mc.csv into cp->lines. */
 int mc_csv_read(campaign *cp, nutate_error *err);
+
+/* A campaign's file written whole or not at all: mc_file_open opens
+ * PATH.tmp (its name into *tmp), mc_file_done closes it and renames it
+ * over path, or removes it and sets err naming path (-1); either way it
+ * frees *tmp.  NULL with err when the .tmp cannot be made. */
+FILE *mc_file_open(const char *path, char **tmp, nutate_error *err);
+int mc_file_done(FILE *f, char **tmp, const char *path, nutate_error *err);
+
+/* DIR/mc-provenance.ini (mc_provenance.c): cp->provenance written as the
+ * campaign starts; and, for --resume, checked against it (the date and
+ * the plugins' paths aside): -1 with err naming a line that differs. */
+int mc_provenance_write(const campaign *cp, nutate_error *err);
+int mc_provenance_check(const campaign *cp, nutate_error *err);
 /* DIR/mc.csv rewritten: the header and cp->lines in run order. */
 int mc_csv_write(campaign *cp, nutate_error *err);
 

@@ -102,7 +102,8 @@ static int setup(campaign *cp, nutate_error *err)
  * flown or written. */
 static int check_dir_free(const campaign *cp, nutate_error *err)
 {
-	static const char *const files[] = { "mc.csv", "mc-summary.ini" };
+	static const char *const files[] = { "mc.csv", "mc-summary.ini",
+					     "mc-provenance.ini" };
 	if (cp->opt->resume || cp->opt->force)
 		return 0;
 	for (size_t i = 0; i < sizeof files / sizeof *files; i++) {
@@ -128,9 +129,10 @@ static int start_files(campaign *cp, nutate_error *err)
 	mc_fly_nominal(cp);
 	if (mkdir_p(cp->dir, err))
 		return -1;
-	if (cp->opt->resume && mc_csv_read(cp, err))
+	if (cp->opt->resume &&
+	    (mc_provenance_check(cp, err) || mc_csv_read(cp, err)))
 		return -1;
-	if (mc_csv_write(cp, err))
+	if (mc_provenance_write(cp, err) || mc_csv_write(cp, err))
 		return -1;
 	cp->csv = fopen(cp->csv_path, "a");
 	if (!cp->csv)

@@ -301,30 +301,49 @@ int mc_csv_parse(const campaign *cp, const char *line, int *status,
 	return message_cell(p + n + 1) ? 0 : -1;
 }
 
+FILE *mc_file_open(const char *path, char **tmp, nutate_error *err)
+{
+	*tmp = xprintf("%s.tmp", path);
+	FILE *f = fopen(*tmp, "w");
+	if (!f) {
+		nutate_error_set(err, "cannot write '%s': %s", *tmp,
+				 strerror(errno));
+		free(*tmp);
+		*tmp = NULL;
+	}
+	return f;
+}
+
+int mc_file_done(FILE *f, char **tmp, const char *path, nutate_error *err)
+{
+	int bad = ferror(f);
+	bad |= fclose(f) != 0;
+	int e = errno;
+	if (!bad && rename(*tmp, path) == 0) {
+		free(*tmp);
+		*tmp = NULL;
+		return 0;
+	}
+	if (!bad)
+		e = errno;
+	nutate_error_set(err, "cannot write '%s': %s", path, strerror(e));
+	remove(*tmp);
+	free(*tmp);
+	*tmp = NULL;
+	return -1;
+}
+
 int mc_csv_write(campaign *cp, nutate_error *err)
 {
-	char *tmp = xprintf("%s.tmp", cp->csv_path);
-	FILE *f = fopen(tmp, "w");
-	if (!f) {
-		nutate_error_set(err, "cannot write '%s': %s", tmp,
-				 strerror(errno));
-		free(tmp);
+	char *tmp;
+	FILE *f = mc_file_open(cp->csv_path, &tmp, err);
+	if (!f)
 		return -1;
-	}
 	fputs(cp->header, f);
 	for (size_t i = 0; i < cp->runs; i++)
 		if (cp->lines[i])
 			fputs(cp->lines[i], f);
-	int bad = ferror(f) | (fclose(f) != 0);
-	if (bad || rename(tmp, cp->csv_path)) {
-		nutate_error_set(err, "cannot write '%s': %s", cp->csv_path,
-				 strerror(errno));
-		remove(tmp);
-		free(tmp);
-		return -1;
-	}
-	free(tmp);
-	return 0;
+	return mc_file_done(f, &tmp, cp->csv_path, err);
 }
 
 /* Line `lineno` of the file to resume: run `run`'s row, of this

@@ -285,13 +285,10 @@ static void write_inputs(FILE *f, const campaign *cp, const mc_results *r)
 int mc_write_summary(const campaign *cp, const mc_results *r,
 		     nutate_error *err)
 {
-	char *path = xprintf("%s/mc-summary.ini", cp->dir);
-	char *tmp = xprintf("%s.tmp", path);
-	FILE *f = fopen(tmp, "w");
+	char *path = xprintf("%s/mc-summary.ini", cp->dir), *tmp;
+	FILE *f = mc_file_open(path, &tmp, err);
 	if (!f) {
-		nutate_error_set(err, "cannot write '%s': %s", tmp,
-				 strerror(errno));
-		free(path), free(tmp);
+		free(path);
 		return -1;
 	}
 	write_runs(f, cp, r);
@@ -301,24 +298,19 @@ int mc_write_summary(const campaign *cp, const mc_results *r,
 	write_inputs(f, cp, r);
 	if (cp->provenance)
 		fputs(cp->provenance, f);
-	int bad = ferror(f) | (fclose(f) != 0);
 	if (inf) {
+		fclose(f);
+		remove(tmp);
+		free(tmp);
 		nutate_error_set(err, "cannot write '%s': its %s is not "
 				 "finite (the impacts of mc.csv overflow); no "
 				 "result file holds such a number", path, inf);
-		remove(tmp);
-		free(path), free(tmp);
+		free(path);
 		return -1;
 	}
-	if (bad || rename(tmp, path)) {
-		nutate_error_set(err, "cannot write '%s': %s", path,
-				 strerror(errno));
-		remove(tmp);
-		free(path), free(tmp);
-		return -1;
-	}
-	free(path), free(tmp);
-	return 0;
+	int rc = mc_file_done(f, &tmp, path, err);
+	free(path);
+	return rc;
 }
 
 void mc_print_summary(const campaign *cp, const mc_results *r, double wall)
