@@ -7,6 +7,7 @@ catalogue_cases = [
   'missing-config',
   'check-study-bad-key',
   'check-manifest-bad-run',
+  'check-manifest-bad-value',
   'check-study-bad-overlay',
   'check-study-bad-set',
   'dispersion-correlations-inconsistent',

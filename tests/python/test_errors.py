@@ -37,6 +37,8 @@ NOT_PYTHON = {"unexpected-argument": "an option of the program",
               "check-study-bad-set":
                   "a study file, checked by `nutate study`",
               "check-manifest-bad-run":
+                  "a regression manifest, checked by `nutate regress`",
+              "check-manifest-bad-value":
                   "a regression manifest, checked by `nutate regress`"}
 
 

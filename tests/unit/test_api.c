@@ -561,6 +561,13 @@ static void test_doc_assign_at(void **state)
 	assert_int_equal(nutate_doc_assign_at(doc, "policy.step=1 s",
 					      "study.ini", 0, &err),
 			 NT_EINVAL);
+	/* add_at: a repeatable key's values, each with its own line */
+	assert_int_equal(nutate_doc_add_at(doc, "policy", "band", "1 s",
+					   "manifest.ini", 30, &err), 0);
+	assert_int_equal(nutate_doc_add_at(doc, "policy", "band", "2 s",
+					   "manifest.ini", 31, &err), 0);
+	assert_entry(doc, 5, "policy", "band", "1 s", "manifest.ini", 30);
+	assert_entry(doc, 6, "policy", "band", "2 s", "manifest.ini", 31);
 	nutate_doc_free(doc);
 
 	/* A model: its messages name the study's line; its provenance lists

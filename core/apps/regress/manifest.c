@@ -228,14 +228,18 @@ static int check_value_keys(const rg_manifest *m, const char *sec,
 	return rc;
 }
 
-/* key = value of the axis' section, as value v has it. */
+/* key = value of the axis' section, as value v has it: written at line
+ * of the manifest (0: made by nutate, an implicit plugin = NAME), which
+ * messages about it name. */
 static int value_key(const rg_manifest *m, const rg_axis *a, rg_value *v,
-		     const char *key, const char *value, nutate_error *err)
+		     const char *key, const char *value, int line,
+		     nutate_error *err)
 {
 	if (!v->section && nutate_doc_parse(&v->section, m->path, "", err))
 		return NT_EINVAL;
 	char *x = expand(m, value);
-	int rc = nutate_doc_add(v->section, a->section, key, x, err);
+	int rc = nutate_doc_add_at(v->section, a->section, key, x,
+				   line ? m->path : NULL, line, err);
 	free(x);
 	return rc;
 }
@@ -266,7 +270,7 @@ static int value_from_section(rg_manifest *m, const rg_axis *a, rg_value *v,
 				rg_file_index(m, path);
 			free(path);
 		} else {
-			rc = value_key(m, a, v, e.key, e.value, err);
+			rc = value_key(m, a, v, e.key, e.value, e.line, err);
 		}
 	}
 	return rc;
@@ -294,7 +298,7 @@ static int add_value(rg_manifest *m, rg_axis *a, const char *name, int line,
 	if (nutate_doc_has_section(m->doc, sec))
 		rc = value_from_section(m, a, v, sec, err);
 	else if (a->kind && sl_find(&m->plugins[a->kind], name) >= 0)
-		rc = value_key(m, a, v, "plugin", name, err);
+		rc = value_key(m, a, v, "plugin", name, 0, err);
 	else if (a->kind)
 		rc = nutate_error_set(err, "%s:%d: axis '%s': no section [%s] "
 				      "and no %s plugin '%s' (see 'nutate "

@@ -306,6 +306,13 @@ NUTATE_API int nutate_doc_set(nutate_doc *doc, const char *section,
 NUTATE_API int nutate_doc_add(nutate_doc *doc, const char *section,
 			      const char *key, const char *value,
 			      nutate_error *err);
+/* The same for a value written at file:line (line >= 1) of another file,
+ * as nutate_doc_assign_at: messages name that place.  file NULL is
+ * nutate_doc_add. */
+NUTATE_API int nutate_doc_add_at(nutate_doc *doc, const char *section,
+				 const char *key, const char *value,
+				 const char *file, int line,
+				 nutate_error *err);
 /* Remove every occurrence of section.key; key NULL removes the section
  * with all its keys.  Returns how many entries went. */
 NUTATE_API size_t nutate_doc_remove(nutate_doc *doc, const char *section,
@@ -456,7 +463,7 @@ NUTATE_API const char *nutate_model_formulation(const nutate_model *m,
  *   ...                                  each plugin: name version file SHA-256
  *
  * The overrides are the values set on top of the document's text by
- * nutate_doc_set, _assign, _assign_at, nutate_model_set and
+ * nutate_doc_set, _add, _assign, their _at, nutate_model_set and
  * nutate_model_set_real(s) (these as SI text); sections that
  * nutate_doc_overlay replaced, and keys nutate_doc_remove took, are not
  * listed.  The plugin files' digests are read once per context. */

@@ -104,6 +104,18 @@ NUTATE_API int nutate_doc_add(nutate_doc *doc, const char *section,
 	return nt_ini_add(doc->ini, section, key, value, err);
 }
 
+NUTATE_API int nutate_doc_add_at(nutate_doc *doc, const char *section,
+				 const char *key, const char *value,
+				 const char *file, int line,
+				 nutate_error *err)
+{
+	NT_ERR_OR_SCRATCH(err);
+	if (file && line <= 0)
+		return nt_err_set(err, "nutate_doc_add_at: line %d of %s: "
+				  "lines count from 1", line, file);
+	return nt_ini_add_at(doc->ini, section, key, value, file, line, err);
+}
+
 NUTATE_API size_t nutate_doc_remove(nutate_doc *doc, const char *section,
 				    const char *key)
 {

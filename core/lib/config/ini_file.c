@@ -502,6 +502,20 @@ int nt_ini_add(nt_ini *ini, const char *section, const char *key,
 	return rc ? entry_fail(rc, err) : 0;
 }
 
+int nt_ini_add_at(nt_ini *ini, const char *section, const char *key,
+		  const char *value, const char *file, int line, nt_err *err)
+{
+	if (nt_ini_add(ini, section, key, value, err))
+		return NT_EINVAL;
+	if (!file)
+		return 0;
+	nt_ini_entry *e = &ini->entries[ini->n - 1];
+	if (!(e->file = strdup(file)))
+		return nt_err_set(err, "out of memory");
+	e->line = line;
+	return 0;
+}
+
 static void free_entry(nt_ini_entry *e)
 {
 	free(e->section);

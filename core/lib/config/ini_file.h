@@ -63,6 +63,11 @@ int nt_ini_override(nt_ini *ini, const char *assignment, nt_err *err);
 int nt_ini_override_at(nt_ini *ini, const char *assignment, const char *file,
 		       int line, nt_err *err);
 
+/* nt_ini_add for a value written at file:line (line > 0) of another file
+ * than ini's (file NULL: nt_ini_add). */
+int nt_ini_add_at(nt_ini *ini, const char *section, const char *key,
+		  const char *value, const char *file, int line, nt_err *err);
+
 /* Replace the one value of section.key, or add it when absent (an error
  * when it appears several times).  The entry's line becomes 0.  Names
  * and values hold no control character but a tab (set, add, override). */
