@@ -9,6 +9,7 @@
  * and computes the statistics from the rows as written, so a resumed
  * campaign gives the same files as one that was never interrupted. */
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -234,10 +235,16 @@ static int finish_files(campaign *cp, double wall, nutate_error *err)
 		status = 1;
 	}
 	if (cp->opt->until && res.n_rows == cp->runs) {
-		fprintf(cp->out, "until %s: %s at %zu runs (the interval's half "
-			"width is %.3g %% of the value)\n",
+		fprintf(cp->out, "until %s: %s at %zu runs ",
 			cp->opt->until->text, cp->until_met ? "met" : "NOT met",
-			cp->runs, 100 * cp->until_rel);
+			cp->runs);
+		if (isfinite(cp->until_rel))
+			fprintf(cp->out, "(the interval's half width is %.3g %% "
+				"of the value)\n", 100 * cp->until_rel);
+		else /* no interval, or a value of 0 */
+			fprintf(cp->out, "(the interval's width relative to the "
+				"value is undefined: %zu ok impacts)\n",
+				res.n_ok);
 		if (!cp->until_met) {
 			fprintf(cp->log, "nutate: mc: the target %s was not met "
 				"within the %zu runs allowed (-n): fly more, or "
