@@ -424,6 +424,39 @@ static void test_check(void **state)
 	}
 }
 
+/* A reference whose refined key no model has is refused before anything
+ * flies, named by the study's refine = line (9), as nutate check does;
+ * it was flown, every level an error whose message went nowhere, and the
+ * study said the reference did not converge. */
+static void test_bad_reference(void **state)
+{
+	(void)state;
+	const char *root = getenv("NUTATE_SOURCE_ROOT");
+	char path[] = "/tmp/nutate-test-bad-ref-XXXXXX", text[2048];
+	snprintf(text, sizeof text,
+		 "[study]\nname = t\nstop_altitude = 100000 ft\n"
+		 "reference = r\n[case.a]\nconfig = %s/configs/thesis/"
+		 "steep-low.ini\n[reference.r]\nset = policy.plugin=fixed\n"
+		 "refine = policy.stp\nstart = 1/16 s\n[method.m]\n"
+		 "set = policy.step=1 s\n", root ? root : ".");
+	write_study(path, text);
+	char out[] = "/tmp/nutate-test-bad-ref-out-XXXXXX";
+	assert_non_null(mkdtemp(out));
+	rmdir(out);
+	nt_err e = { 0 };
+	assert_int_equal(run_study(path, out, 1, &e), 2);
+	char want[200];
+	snprintf(want, sizeof want, "%s:9: [policy] unknown key 'stp'", path);
+	if (strncmp(e.msg, want, strlen(want)))
+		fail_msg("'%s' does not begin '%s'", e.msg, want);
+	struct stat st;
+	assert_int_not_equal(stat(out, &st), 0); /* nothing written */
+	nt_err c = { 0 };
+	assert_int_equal(nt_study_check(ctx, path, &c), NT_EINVAL);
+	assert_int_equal(strncmp(c.msg, want, strlen(want)), 0);
+	remove(path);
+}
+
 /* The study file's tables: every family, and every default valid. */
 static void test_sections(void **state)
 {
@@ -742,6 +775,7 @@ int main(void)
 		cmocka_unit_test(test_same_output_for_any_j),
 		cmocka_unit_test(test_bad_study_file),
 		cmocka_unit_test(test_check),
+		cmocka_unit_test(test_bad_reference),
 		cmocka_unit_test(test_sections),
 		cmocka_unit_test(test_stop),
 		cmocka_unit_test(test_resume),

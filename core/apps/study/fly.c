@@ -182,10 +182,12 @@ int study_fly(session *x, const nt_batch_options *base, nutate_error *err)
 			task *t = &x->tasks[i];
 			if (t->done)
 				continue;
-			size_t add = round ? LATER_ROUND_LEVELS
-					   : FIRST_ROUND_LEVELS;
-			for (size_t k = 0;
-			     k < add && t->n_levels < t->ref->max_levels; k++)
+			/* the first round's levels were planned, and their
+			 * models built, with the runs (study_plan_first) */
+			size_t want = round ? t->n_levels + LATER_ROUND_LEVELS
+					    : FIRST_ROUND_LEVELS;
+			while (t->n_levels < want &&
+			       t->n_levels < t->ref->max_levels)
 				study_plan_level(x, t);
 			pending = 1;
 		}

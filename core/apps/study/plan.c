@@ -208,7 +208,7 @@ void study_plan_level(session *x, task *t)
 	ref_settings(x, st, t->ref, &set);
 	char *v = xprintf("%s=%.17g %s", t->ref->refine,
 			  study_level_value(t->ref, level), t->ref->unit);
-	sl_add(&set, v);
+	sl_add_at(&set, v, t->ref->refine_file, t->ref->refine_line);
 	free(v);
 	spec *s = &x->specs[k];
 	spec_build(x, s, st, c, t->ref->config, t->ref->overlay, &set);
@@ -219,6 +219,16 @@ void study_plan_level(session *x, task *t)
 	free(lt);
 	s->repeat = 1;
 	t->spec[t->n_levels++] = k;
+}
+
+void study_plan_first(session *x)
+{
+	for (size_t i = 0; i < x->n_tasks; i++) {
+		task *t = &x->tasks[i];
+		while (t->n_levels < FIRST_ROUND_LEVELS &&
+		       t->n_levels < t->ref->max_levels)
+			study_plan_level(x, t);
+	}
 }
 
 /* A reference shared by every study that would compute the same one. */

@@ -157,6 +157,7 @@ static int plan(session *x, const char *path, nutate_error *err)
 				 "of the study's cases)", path);
 		return 2;
 	}
+	study_plan_first(x);
 	if (study_build_all(x, err))
 		return 2;
 	return mkdir_p(x->outdir, err) ? 2 : 0;

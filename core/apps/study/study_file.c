@@ -443,6 +443,7 @@ void study_free(study *st)
 		free(r->name), free(r->label);
 		free(r->config), free(r->overlay);
 		free(r->refine), free(r->unit), free(r->integrator);
+		free(r->refine_file);
 		sl_free(&r->set);
 	}
 	free(st->refs);
@@ -680,6 +681,11 @@ static int load_refinement(study *st, refspec *r, const char *sec,
 					"section.key (e.g. policy.step) and "
 					"start = VALUE", st->path, sec);
 	r->refine = xstrdup(refine);
+	nutate_doc_entry e;
+	if (entry_nth(d, sec, "refine", 0, &e) && e.line) {
+		r->refine_file = xstrdup(e.file);
+		r->refine_line = e.line;
+	}
 	value *v = NULL;
 	size_t nv = 0;
 	char where[300], at[256];

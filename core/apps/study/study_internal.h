@@ -54,6 +54,8 @@ typedef struct method {
 
 typedef struct refspec {
 	char *name, *label, *config, *overlay, *refine, *unit, *integrator;
+	char *refine_file; /* where refine = was written, for messages */
+	int refine_line;
 	strlist set;
 	double start, factor; /* in the numbers of `unit` */
 	double pos_tol, vel_tol, att_tol; /* SI; 0: not checked */
@@ -210,10 +212,14 @@ char *study_number_text(double v);
 
 /* plan.c */
 /* Keep the selected cases of st and add its runs, histories and
- * references (their first levels are added by fly.c). */
+ * references (their levels are added by study_plan_first and fly.c). */
 void study_plan(session *x, study *st);
 /* One more refinement level of t. */
 void study_plan_level(session *x, task *t);
+/* The first round of every reference's levels (the first that
+ * study_fly flies), so that their models are built, and refused, with
+ * the runs' before anything is flown. */
+void study_plan_first(session *x);
 double study_level_value(const refspec *r, size_t level);
 char *study_level_text(const refspec *r, size_t level);
 void study_session_free(session *x);
