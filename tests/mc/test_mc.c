@@ -576,6 +576,43 @@ static void assert_config_error(const char *dispersion, const char *words)
 			 words);
 }
 
+/* --linear with an input of sigma 0 (nothing to differentiate) is
+ * refused before the campaign flies, naming the config's line; it was
+ * refused after the runs, with mc.csv written and no summary. */
+static void test_linear_refused_first(void **state)
+{
+	(void)state;
+	char *text = slurp(campaign);
+	char *disp = strstr(text, "\n[dispersion]");
+	assert_non_null(disp);
+	disp[1] = '\0';
+	char cfg[300];
+	snprintf(cfg, sizeof cfg, "%s/flat.ini", tmp);
+	FILE *f = fopen(cfg, "w");
+	fprintf(f, "%s[dispersion]\nseed = 5\nvehicle.mass = normal 50 slug "
+		"1 slug\ninitial.speed = normal 12000 ft/s 0 ft/s\n", text);
+	fclose(f);
+	int line = 4; /* the speed: [dispersion]'s fourth line */
+	for (const char *p = text; *p; p++)
+		line += *p == '\n';
+	free(text);
+	char dir[300];
+	snprintf(dir, sizeof dir, "%s/flat", tmp);
+	FILE *null = fopen("/dev/null", "w");
+	nt_mc_options o = { .ctx = ctx, .runs = 20, .workers = 1,
+			    .output_dir = dir, .linear = 1, .log = null,
+			    .out = null, .text_overrides = text_path };
+	nt_err err = { 0 };
+	assert_int_equal(nt_mc_run(cfg, &o, &err), 2);
+	fclose(null);
+	char want[400];
+	snprintf(want, sizeof want, "--linear: %s:%d: [dispersion] "
+		 "initial.speed: its sigma is 0", cfg, line);
+	if (!strstr(err.msg, want))
+		fail_msg("'%s' lacks '%s'", err.msg, want);
+	assert_int_not_equal(access(dir, F_OK), 0); /* nothing written */
+}
+
 static void test_config_errors(void **state)
 {
 	(void)state;
@@ -611,6 +648,7 @@ int main(void)
 		cmocka_unit_test(test_set_values_bitwise),
 		cmocka_unit_test(test_worker_killed),
 		cmocka_unit_test(test_linear_speed),
+		cmocka_unit_test(test_linear_refused_first),
 		cmocka_unit_test(test_config_errors),
 	};
 	return cmocka_run_group_tests(tests, setup, teardown);

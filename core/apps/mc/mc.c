@@ -84,6 +84,12 @@ static int setup(campaign *cp, nutate_error *err)
 		return nutate_error_set(err, "%s: no [dispersion] section with "
 					"a value to disperse (see "
 					"docs/monte-carlo.md)", cp->config);
+	/* --linear's flights come after the campaign's: what would refuse
+	 * them is refused before any run */
+	if (o->linear && nt_sens_check_inputs(&cp->disp, cp->config, err)) {
+		nutate_error_wrap(err, "--linear");
+		return -1;
+	}
 	cp->runs = o->runs ? o->runs : (size_t)cp->disp.runs;
 	if (cp->runs == 0)
 		return nutate_error_set(err, "%s: how many runs? give -n N or "

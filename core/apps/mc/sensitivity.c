@@ -165,6 +165,21 @@ static void linear_covariance(nt_sens *s)
 		}
 }
 
+int nt_sens_check_inputs(const nt_dispersion *d, const char *config,
+			 nutate_error *err)
+{
+	for (size_t j = 0; j < d->n; j++) {
+		double mean, sigma;
+		nt_dist_moments(&d->p[j].dist, &mean, &sigma);
+		if (!(sigma > 0))
+			return nutate_error_set(err, "%s:%d: [dispersion] %s: "
+						"its sigma is 0: nothing to "
+						"differentiate", config,
+						d->p[j].line, d->p[j].name);
+	}
+	return 0;
+}
+
 static int setup(nt_sens *s, const nt_sens_options *o, nutate_error *err)
 {
 	*s = (nt_sens){ .o = o };
@@ -179,14 +194,10 @@ static int setup(nt_sens *s, const nt_sens_options *o, nutate_error *err)
 	nutate_model_info info;
 	nutate_model_info_get(s->m, &info);
 	s->imperial = info.imperial;
-	for (size_t j = 0; j < s->d.n; j++) {
+	if (nt_sens_check_inputs(&s->d, o->config, err))
+		return NT_EINVAL;
+	for (size_t j = 0; j < s->d.n; j++)
 		nt_dist_moments(&s->d.p[j].dist, &s->mean[j], &s->sigma[j]);
-		if (!(s->sigma[j] > 0))
-			return nutate_error_set(err, "[dispersion] %s: its "
-						"sigma is 0: nothing to "
-						"differentiate",
-						s->d.p[j].name);
-	}
 	s->dir = xstrdup(o->output_dir ? o->output_dir : "sensitivity-out");
 	struct stat st;
 	if (mkdir(s->dir, 0777) && (stat(s->dir, &st) || !S_ISDIR(st.st_mode)))
@@ -214,9 +225,7 @@ int nt_sensitivity_run(const nt_sens_options *o, nt_sens_result *result,
 	if (!s)
 		return nutate_error_set(err, "out of memory");
 	int rc = setup(s, o, err);
-	if (rc == 0)
-		rc = fly_at(s, s->mean, s->base, err);
-	if (rc)
+	if (rc == 0 && (rc = fly_at(s, s->mean, s->base, err)))
 		nutate_error_wrap(err, "the inputs' means");
 	for (size_t j = 0; rc == 0 && j < s->d.n; j++)
 		rc = derivatives(s, j, err);

@@ -9,6 +9,7 @@
 #include <signal.h>
 #include <stdio.h>
 
+#include "dispersion.h"
 #include "nutate/nutate.h"
 
 typedef struct nt_sens_options {
@@ -40,5 +41,12 @@ typedef struct nt_sens_result {
  * gets the prediction. */
 int nt_sensitivity_run(const nt_sens_options *o, nt_sens_result *result,
 		       nutate_error *err);
+
+/* Whether every dispersed input of d (read from config) can be
+ * differentiated: a sigma above 0.  NT_EINVAL with err naming the
+ * config's line of the first that cannot: `nutate mc --linear` asks
+ * before it flies the campaign. */
+int nt_sens_check_inputs(const nt_dispersion *d, const char *config,
+			 nutate_error *err);
 
 #endif
