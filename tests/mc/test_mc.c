@@ -513,6 +513,28 @@ static void fly_at(double v, double *down, double *t)
 /* Only the entry speed dispersed, N(12000, 10 ft/s): the mean and sigma
  * of the impact downrange and time are those of the linearisation of one
  * run, within the sampling error of N = 400. */
+/* TMP/NAME.ini: the campaign's config with [dispersion] replaced by
+ * dispersion (the section's lines after its header); the number of the
+ * header's line into *header_line (may be NULL). */
+static void campaign_with(const char *name, const char *dispersion,
+			  char *cfg, size_t len, int *header_line)
+{
+	char *text = slurp(campaign);
+	char *disp = strstr(text, "\n[dispersion]");
+	assert_non_null(disp);
+	disp[1] = '\0';
+	snprintf(cfg, len, "%s/%s.ini", tmp, name);
+	FILE *f = fopen(cfg, "w");
+	fprintf(f, "%s[dispersion]\n%s", text, dispersion);
+	fclose(f);
+	int line = 1;
+	for (const char *p = text; *p; p++)
+		line += *p == '\n';
+	if (header_line)
+		*header_line = line;
+	free(text);
+}
+
 static void test_linear_speed(void **state)
 {
 	(void)state;
@@ -523,17 +545,10 @@ static void test_linear_speed(void **state)
 	fly_at(12000 - sv, &dm, &tm);
 	double sd = fabs(dp - dm) / 2, st = fabs(tp - tm) / 2;
 	/* The campaign file with only the speed dispersed. */
-	char *text = slurp(campaign);
-	char *disp = strstr(text, "\n[dispersion]");
-	assert_non_null(disp);
-	disp[1] = '\0';
-	char cfg[300];
-	snprintf(cfg, sizeof cfg, "%s/speed.ini", tmp);
-	FILE *f = fopen(cfg, "w");
-	fprintf(f, "%s[dispersion]\nseed = 99\ninitial.speed = normal 12000 "
-		"ft/s %g ft/s\n", text, sv);
-	fclose(f);
-	free(text);
+	char cfg[300], disp[200];
+	snprintf(disp, sizeof disp, "seed = 99\ninitial.speed = normal 12000 "
+		 "ft/s %g ft/s\n", sv);
+	campaign_with("speed", disp, cfg, sizeof cfg, NULL);
 	enum { n = 400 };
 	nt_err err;
 	assert_int_equal(mc(cfg, "speed", n, 2, 0, 0, NULL, 0, &err), 0);
@@ -582,20 +597,12 @@ static void assert_config_error(const char *dispersion, const char *words)
 static void test_linear_refused_first(void **state)
 {
 	(void)state;
-	char *text = slurp(campaign);
-	char *disp = strstr(text, "\n[dispersion]");
-	assert_non_null(disp);
-	disp[1] = '\0';
 	char cfg[300];
-	snprintf(cfg, sizeof cfg, "%s/flat.ini", tmp);
-	FILE *f = fopen(cfg, "w");
-	fprintf(f, "%s[dispersion]\nseed = 5\nvehicle.mass = normal 50 slug "
-		"1 slug\ninitial.speed = normal 12000 ft/s 0 ft/s\n", text);
-	fclose(f);
-	int line = 4; /* the speed: [dispersion]'s fourth line */
-	for (const char *p = text; *p; p++)
-		line += *p == '\n';
-	free(text);
+	int line;
+	campaign_with("flat", "seed = 5\nvehicle.mass = normal 50 slug 1 slug\n"
+		      "initial.speed = normal 12000 ft/s 0 ft/s\n", cfg,
+		      sizeof cfg, &line);
+	line += 3; /* the speed, three lines below the header */
 	char dir[300];
 	snprintf(dir, sizeof dir, "%s/flat", tmp);
 	FILE *null = fopen("/dev/null", "w");
