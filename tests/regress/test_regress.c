@@ -860,6 +860,38 @@ static void baselines_are_validated(void **state)
 			      "unknown section [costs]");
 	expect_baseline_error("position = ", "position = 1 2 ft",
 			      "[impact] position = 1 2 ft");
+	/* an event section left out of the sequence, or named otherwise,
+	 * is not silently skipped (it was: never compared) */
+	expect_baseline_error("[cost]", "[event.3]\nname = x\ntime = 1 s\n"
+			      "altitude = 1 ft\n[cost]",
+			      "[event.3] without [event.2] before it");
+	expect_baseline_error("[event.1]", "[event.01]",
+			      "unknown section [event.01]");
+}
+
+/* A count written with an exponent is the number it says: 263e1 is
+ * 2630 (it was read as 263), so a run of 2628 drifts by -2. */
+static void counts_read_as_numbers(void **state)
+{
+	(void)state;
+	char dir[64], path[128], bdir[160];
+	temp_dir(dir, sizeof dir, NULL);
+	manifest_copy(dir, path, sizeof path, bdir, sizeof bdir);
+	edit_baseline(bdir, AM_FAST, "rhs_evaluations = 2628",
+		      "rhs_evaluations = 263e1");
+	result r = run_with(path, (args){ 0 });
+	assert_int_equal(r.rc, 1);
+	assert_row(&r, AM_FAST, "drift");
+	const char *d = strstr(r.out, AM_FAST "  drift");
+	assert_non_null(d);
+	char line[400];
+	snprintf(line, sizeof line, "%.*s", (int)strcspn(d, "\n"), d);
+	if (!strstr(line, "cost.rhs_evaluations") || !strstr(line, " -2 "))
+		fail_msg("not a drift of -2 evaluations: %s", line);
+	result_free(&r);
+	remove_dir(bdir);
+	unlink(path);
+	rmdir(dir);
 }
 
 static void sections_are_tables(void **state)
@@ -910,6 +942,7 @@ int main(void)
 		cmocka_unit_test(unreadable_baseline_is_an_error_row),
 		cmocka_unit_test(stop_flag_interrupts),
 		cmocka_unit_test(baselines_are_validated),
+		cmocka_unit_test(counts_read_as_numbers),
 		cmocka_unit_test(sections_are_tables),
 	};
 	int rc = cmocka_run_group_tests(tests, NULL, NULL);

@@ -148,6 +148,16 @@ typedef struct baseline {
 	double count[N_COUNTS];
 } baseline;
 
+/* N of [event.N] (1, 2, ...: digits, no leading zero), else 0. */
+static size_t event_number(const char *section)
+{
+	const char *n = section + strlen("event.");
+	if (*n < '1' || *n > '9' || n[strspn(n, "0123456789")] != '\0' ||
+	    strlen(n) > 9)
+		return 0;
+	return (size_t)strtoul(n, NULL, 10);
+}
+
 /* Every section of a baseline known, and its keys those of its table. */
 static int check_sections(const nutate_doc *d, nutate_error *err)
 {
@@ -158,15 +168,16 @@ static int check_sections(const nutate_doc *d, nutate_error *err)
 			table = rg_run_params;
 		else if (strcmp(s, "impact") == 0 || strcmp(s, "final") == 0)
 			table = rg_state_params;
-		else if (starts(s, "event.") && s[6])
+		else if (starts(s, "event.") && event_number(s) > 0)
 			table = rg_event_params;
 		else if (strcmp(s, "cost") == 0)
 			table = rg_cost_params;
 		else
 			return nutate_error_set(
 				err, "%s:%d: unknown section [%s] (a baseline "
-				"has [run], [impact] or [final], [event.N] and "
-				"[cost])", nutate_doc_name(d),
+				"has [run], [impact] or [final], [event.N] "
+				"with N = 1, 2, ... and [cost])",
+				nutate_doc_name(d),
 				nutate_doc_section_line(d, i), s);
 		if (nutate_doc_check(d, s, table, RG_BASELINE_OWNER, err))
 			return NT_EINVAL;
@@ -228,14 +239,32 @@ static int read_state(const nutate_doc *d, baseline *b, nutate_error *err)
 	return 0;
 }
 
-/* [event.1], [event.2], ... up to the first one missing. */
+/* An [event.N] beyond the events read (one before it is missing): an
+ * error naming it, else 0. */
+static int event_after_gap(const nutate_doc *d, size_t n_ev,
+			   nutate_error *err)
+{
+	for (size_t i = 0; i < nutate_doc_section_count(d); i++) {
+		const char *s = nutate_doc_section_name(d, i);
+		if (starts(s, "event.") && event_number(s) > n_ev)
+			return nutate_error_set(
+				err, "%s:%d: [%s] without [event.%zu] before "
+				"it: the events are [event.1], [event.2], ... "
+				"with none left out", nutate_doc_name(d),
+				nutate_doc_section_line(d, i), s, n_ev + 1);
+	}
+	return 0;
+}
+
+/* [event.1], [event.2], ... up to the first one missing, and none after
+ * it. */
 static int read_events(const nutate_doc *d, baseline *b, nutate_error *err)
 {
 	for (size_t k = 1;; k++) {
 		char es[40];
 		snprintf(es, sizeof es, "event.%zu", k);
 		if (!nutate_doc_has_section(d, es))
-			return 0;
+			return event_after_gap(d, b->n_ev, err);
 		b->ev = xrealloc(b->ev, k * sizeof *b->ev);
 		bevent *e = &b->ev[k - 1];
 		b->n_ev = k;
@@ -247,8 +276,8 @@ static int read_events(const nutate_doc *d, baseline *b, nutate_error *err)
 	}
 }
 
-/* The counts (validated: integers >= 0); a counter the baseline
- * predates is not compared. */
+/* The counts (validated: integers >= 0, which may be written 1e3, so
+ * read as numbers); a counter the baseline predates is not compared. */
 static void read_counts(const nutate_doc *d, baseline *b)
 {
 	for (int q = Q_FIRST_COUNT; q < Q_N; q++) {
@@ -257,7 +286,7 @@ static void read_counts(const nutate_doc *d, baseline *b)
 		if (!v)
 			continue;
 		b->has_count[q - Q_FIRST_COUNT] = 1;
-		b->count[q - Q_FIRST_COUNT] = (double)strtoull(v, NULL, 10);
+		b->count[q - Q_FIRST_COUNT] = strtod(v, NULL);
 	}
 }
 
