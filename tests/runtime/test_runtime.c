@@ -456,6 +456,38 @@ static int disk_full(void)
 
 /* ---- a file size limit: EFBIG, no privilege needed -------------------- */
 
+/* nutate mc under the limit: mc.csv (about 10 KB for 50 runs) fits, the
+ * footprint's data (about 24 KB) does not: the message names that file
+ * and says why, and no cut footprint.dat is left. */
+static void mc_file_size_limit(const char *scratch, const struct rlimit *lim,
+			       const struct rlimit *old)
+{
+	char out[700], cfg[700];
+	snprintf(out, sizeof out, "%s/mc", scratch);
+	const char *src = getenv("NUTATE_SOURCE_ROOT");
+	snprintf(cfg, sizeof cfg, "%s/configs/mc/steep-low.ini",
+		 src ? src : ".");
+	const char *args[] = { "mc", cfg, "-n", "50", "-j", "1", "--no-plot",
+			       "-o", out, NULL };
+	run r;
+	if (setrlimit(RLIMIT_FSIZE, lim))
+		die("setrlimit");
+	start(&r, scratch, args);
+	if (setrlimit(RLIMIT_FSIZE, old))
+		die("setrlimit");
+	finish(&r, 60);
+	check(exit_status(&r) == 2, "mc: exit status 2 (got %d)",
+	      exit_status(&r));
+	check(strstr(r.err, "footprint.dat") &&
+	      strstr(r.err, "File too large") && !strstr(r.err, ".gp"),
+	      "mc: the message names footprint.dat and says 'File too "
+	      "large': %s", r.err);
+	check(!exists(path_in(out, "footprint.dat")),
+	      "mc: no cut footprint.dat is left");
+	check(exists(path_in(out, "mc.csv")), "mc: mc.csv is kept");
+	run_free(&r);
+}
+
 static int file_size_limit(void)
 {
 	char *scratch = make_scratch();
@@ -506,6 +538,7 @@ static int file_size_limit(void)
 	      strstr(o.message, "File too large"),
 	      "the summary's message says why: '%s'", o.message);
 	run_free(&r);
+	mc_file_size_limit(scratch, &lim, &old);
 	remove_tree(scratch);
 	return failures ? 1 : 0;
 }

@@ -126,6 +126,16 @@ int mc_csv_read(campaign *cp, nutate_error *err);
  * frees *tmp.  NULL with err when the .tmp cannot be made. */
 FILE *mc_file_open(const char *path, char **tmp, nutate_error *err);
 int mc_file_done(FILE *f, char **tmp, const char *path, nutate_error *err);
+/* Two such files of dir at once (a plot's data and its script): both
+ * opened, or neither (-1 with err); mc_pair_done finishes both, -1 with
+ * err naming the first that failed. */
+typedef struct mc_pair {
+	char *path[2], *tmp[2];
+	FILE *f[2];
+} mc_pair;
+int mc_pair_open(mc_pair *p, const char *dir, const char *first,
+		 const char *second, nutate_error *err);
+int mc_pair_done(mc_pair *p, nutate_error *err);
 
 /* DIR/mc-provenance.ini (mc_provenance.c): cp->provenance written as the
  * campaign starts; and, for --resume, checked against it (the date and

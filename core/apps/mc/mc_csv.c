@@ -333,6 +333,39 @@ int mc_file_done(FILE *f, char **tmp, const char *path, nutate_error *err)
 	return -1;
 }
 
+int mc_pair_open(mc_pair *p, const char *dir, const char *first,
+		 const char *second, nutate_error *err)
+{
+	*p = (mc_pair){ .path = { xprintf("%s/%s", dir, first),
+				  xprintf("%s/%s", dir, second) },
+			.tmp = { NULL, NULL }, .f = { NULL, NULL } };
+	for (int i = 0; i < 2; i++)
+		if (!(p->f[i] = mc_file_open(p->path[i], &p->tmp[i], err))) {
+			if (i) { /* the first is left as it was */
+				fclose(p->f[0]);
+				remove(p->tmp[0]);
+				free(p->tmp[0]);
+			}
+			free(p->path[0]), free(p->path[1]);
+			return -1;
+		}
+	return 0;
+}
+
+int mc_pair_done(mc_pair *p, nutate_error *err)
+{
+	int rc = mc_file_done(p->f[0], &p->tmp[0], p->path[0], err);
+	if (rc) { /* the second goes too */
+		fclose(p->f[1]);
+		remove(p->tmp[1]);
+		free(p->tmp[1]);
+	} else {
+		rc = mc_file_done(p->f[1], &p->tmp[1], p->path[1], err);
+	}
+	free(p->path[0]), free(p->path[1]);
+	return rc;
+}
+
 int mc_csv_write(campaign *cp, nutate_error *err)
 {
 	char *tmp;

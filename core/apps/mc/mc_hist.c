@@ -2,7 +2,6 @@
  * counts of impact time, speed, downrange and crossrange in bins) and
  * histograms.gp, the four panels beside the footprint (see campaign.h,
  * docs/monte-carlo.md). */
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -89,32 +88,18 @@ static void script(FILE *g, const campaign *cp, const mc_results *r,
 int mc_write_histograms(const campaign *cp, const mc_results *r,
 			nutate_error *err)
 {
-	char *dat = xprintf("%s/histograms.dat", cp->dir);
-	char *gp = xprintf("%s/histograms.gp", cp->dir);
-	FILE *f = fopen(dat, "w");
-	FILE *g = f ? fopen(gp, "w") : NULL;
-	int bad = !f || !g;
-	if (bad) {
-		nutate_error_set(err, "cannot write '%s': %s", f ? gp : dat,
-				 strerror(errno));
-	} else {
-		double w[4];
-		fprintf(f, "# nutate mc: the impacts of the ok runs of mc.csv "
-			"in bins (time s, speed %s/s, downrange and crossrange "
-			"%s)\n", mc_len_unit(cp), mc_len_unit(cp));
-		block(f, 0, "impact time", r->t, r->n_ok, &w[0]);
-		block(f, 1, "impact speed", r->v, r->n_ok, &w[1]);
-		block(f, 2, "downrange", r->x, r->n_ok, &w[2]);
-		block(f, 3, "crossrange", r->y, r->n_ok, &w[3]);
-		script(g, cp, r, w);
-		bad = ferror(f) | ferror(g);
-		if (bad)
-			nutate_error_set(err, "cannot write '%s'", dat);
-	}
-	if (f && fclose(f) && !bad)
-		bad = nutate_error_set(err, "cannot write '%s'", dat) != 0;
-	if (g && fclose(g) && !bad)
-		bad = nutate_error_set(err, "cannot write '%s'", gp) != 0;
-	free(dat), free(gp);
-	return bad ? -1 : 0;
+	mc_pair p;
+	if (mc_pair_open(&p, cp->dir, "histograms.dat", "histograms.gp", err))
+		return -1;
+	double w[4];
+	FILE *f = p.f[0];
+	fprintf(f, "# nutate mc: the impacts of the ok runs of mc.csv in bins "
+		"(time s, speed %s/s, downrange and crossrange %s)\n",
+		mc_len_unit(cp), mc_len_unit(cp));
+	block(f, 0, "impact time", r->t, r->n_ok, &w[0]);
+	block(f, 1, "impact speed", r->v, r->n_ok, &w[1]);
+	block(f, 2, "downrange", r->x, r->n_ok, &w[2]);
+	block(f, 3, "crossrange", r->y, r->n_ok, &w[3]);
+	script(p.f[1], cp, r, w);
+	return mc_pair_done(&p, err);
 }

@@ -2,7 +2,6 @@
  * ellipse and the CEP circles), footprint.gp (its gnuplot script), and
  * when gnuplot is found footprint.svg and .png with the histograms'
  * (mc_hist.c) beside them (see mc.h, docs/monte-carlo.md). */
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -207,28 +206,13 @@ int mc_write_footprint(const campaign *cp, const mc_results *r,
 					"finite (they overflow); no result "
 					"file holds such a number", cp->dir);
 
-	char *dat = xprintf("%s/footprint.dat", cp->dir);
-	char *gp = xprintf("%s/footprint.gp", cp->dir);
-	FILE *f = fopen(dat, "w");
-	FILE *g = f ? fopen(gp, "w") : NULL;
-	if (!f || !g) {
-		nutate_error_set(err, "cannot write '%s': %s", f ? gp : dat,
-				 strerror(errno));
-		if (f)
-			fclose(f);
-		free(dat), free(gp);
+	mc_pair p;
+	if (mc_pair_open(&p, cp->dir, "footprint.dat", "footprint.gp", err))
 		return -1;
-	}
 	double half;
-	write_dat(f, cp, r, &half);
-	write_gp(g, cp, r, half);
-	int bad = ferror(f) | ferror(g);
-	bad |= fclose(f) != 0;
-	bad |= fclose(g) != 0;
-	if (bad)
-		nutate_error_set(err, "cannot write '%s'", gp);
-	free(dat), free(gp);
-	return bad ? -1 : 0;
+	write_dat(p.f[0], cp, r, &half);
+	write_gp(p.f[1], cp, r, half);
+	return mc_pair_done(&p, err);
 }
 
 void mc_remove_footprint(const campaign *cp)
