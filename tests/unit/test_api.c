@@ -906,9 +906,11 @@ static void test_model_set_plugin_section(void **state)
 	/* A section the model does not have. */
 	assert_int_equal(nutate_model_set(m, "atmosfere", "x", "1", &err),
 			 NT_EINVAL);
-	assert_true(has(err.msg, "no section [atmosfere]"));
+	assert_true(has(err.msg, "no section [atmosfere]; did you mean "
+			"[atmosphere]?"));
 	assert_int_equal(nutate_model_set_real(m, "atmosfere", "x", 0, 1, &err),
 			 NT_EINVAL);
+	assert_true(has(err.msg, "did you mean [atmosphere]?"));
 	/* A key the plugin does not declare. */
 	assert_int_equal(nutate_model_set(m, "atmosphere", "density", "1 kg/m^3",
 					  &err), NT_EINVAL);
@@ -977,9 +979,18 @@ static void test_model_set_real_refused_doc(void **state)
 	/* the start below the stop altitude: the model's checks refuse it */
 	assert_int_equal(nutate_model_set_real(m, "initial", "altitude", 0, 0,
 					       &err), NT_EINVAL);
-	/* a body that is no rigid body: the section's check */
+	/* a body that is no rigid body: the section's check, named by the
+	 * -s of the value refused (not by the file's line of the old one) */
 	assert_int_equal(nutate_model_set_real(m, "vehicle", "inertia", 2,
 					       1000, &err), NT_EINVAL);
+	assert_true(has(err.msg, "-s vehicle.inertia=") &&
+		    has(err.msg, " 1000 kg*m^2: [vehicle] inertia"));
+	/* a range: the value in SI with its unit, as a -s */
+	assert_int_equal(nutate_model_set_real(m, "initial", "latitude", 0, 2,
+					       &err), NT_EINVAL);
+	assert_string_equal(err.msg, "-s initial.latitude=2 rad: [initial] "
+				     "latitude = 2 rad: must be in [-90 deg, "
+				     "90 deg]");
 	nutate_real both[] = { { "initial", "speed", 0, 3000 },
 			       { "vehicle", "inertia", 2, 1000 } };
 	assert_int_equal(nutate_model_set_reals(m, both, 2, &err), NT_EINVAL);

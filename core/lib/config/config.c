@@ -9,6 +9,7 @@
 
 #include "config.h"
 #include "error.h"
+#include "nutate/nutate.h" /* nutate_format_shortest */
 #include "units.h"
 
 typedef struct nt_value {
@@ -597,9 +598,40 @@ const char *nt_config_section(const nt_config *c)
 const char *nt_config_key_where(const nt_config *c, const char *key,
 				char *buf, size_t len)
 {
+	/* a number set through the API (nt_config_set_real): no line of the
+	 * file says it, the -s of its value as SI text does */
+	for (size_t k = 0; k < c->n_params; k++)
+		if (c->values[k].stale && same_key(c->params[k].key, key)) {
+			const nt_param *p = &c->params[k];
+			char text[NT_SI_TEXT_MAX];
+			nt_si_text(p, c->values[k].v,
+				   p->type == NT_P_VECTOR ? p->count : 1, text,
+				   sizeof text);
+			snprintf(buf, len, "-s %s.%s=%s", c->section, key, text);
+			return buf;
+		}
 	const nt_ini_entry *e = nt_ini_get(c->ini, c->section, key, 0);
 	return e ? nt_config_where(c->ini, e, buf, len)
 		 : nt_config_section_where(c->ini, c->section, buf, len);
+}
+
+void nt_si_text(const nt_param *p, const double *v, size_t n, char *buf,
+		size_t len)
+{
+	char unit[64] = "", msg[256];
+	nt_unit u;
+	if (nt_unit_parse(p->unit ? p->unit : "", &u, msg, sizeof msg) == 0)
+		nt_dim_si_unit(u.dim, unit, sizeof unit);
+	size_t used = 0;
+	buf[0] = '\0';
+	for (size_t i = 0; i < n && used + 30 < len; i++) {
+		if (i)
+			buf[used++] = ' ';
+		used += (size_t)nutate_format_shortest(buf + used, len - used,
+						       v[i]);
+	}
+	if (*unit && used < len)
+		snprintf(buf + used, len - used, " %s", unit);
 }
 
 int nt_config_set_real(nt_config *c, const char *key, size_t component,
@@ -631,9 +663,14 @@ int nt_config_set_real(nt_config *c, const char *key, size_t component,
 		memcpy(v, val->v, sizeof v);
 		v[component] = si;
 		char msg[400];
-		if (check_range(p, v, n, msg, sizeof msg))
-			return nt_err_set(err, "[%s] %s: %.17g SI: %s",
-					  c->section, key, si, msg);
+		if (check_range(p, v, n, msg, sizeof msg)) {
+			/* as a -s of the whole value would be named */
+			char text[NT_SI_TEXT_MAX];
+			nt_si_text(p, v, n, text, sizeof text);
+			return nt_err_set(err, "-s %s.%s=%s: [%s] %s = %s: %s",
+					  c->section, key, text, c->section,
+					  key, text, msg);
+		}
 		if (undo)
 			*undo = (nt_real_undo){ k, component,
 						val->v[component], val->stale };

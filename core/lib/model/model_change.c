@@ -337,8 +337,13 @@ static int no_such_section(const nt_model *m, const char *section,
 				  "another is built on, made once with the "
 				  "model: set it in the document and build a "
 				  "new model", m->ini.file, section);
-	return nt_err_set(err, "%s: the model has no section [%s]",
-			  m->ini.file, section);
+	/* the nearest of the sections the model's document has */
+	const char *near = nt_suggest(section,
+				      (const char *const *)m->ini.sections,
+				      m->ini.n_sections);
+	return nt_err_set(err, "%s: the model has no section [%s]%s%s%s",
+			  m->ini.file, section, near ? "; did you mean [" : "",
+			  near ? near : "", near ? "]?" : "");
 }
 
 int nt_model_set(nt_model *m, const char *section, const char *key,
@@ -398,19 +403,8 @@ static char *si_text(const nt_config *c, const char *key)
 				? nt_config_get_vector(c, key, v, n)
 				: nt_config_get_real(c, key, v)))
 		return NULL;
-	char buf[NT_MAX_VECTOR * 26 + 80], unit[64] = "", msg[256];
-	nt_unit u;
-	if (nt_unit_parse(p->unit ? p->unit : "", &u, msg, sizeof msg) == 0)
-		nt_dim_si_unit(u.dim, unit, sizeof unit);
-	size_t len = 0;
-	for (size_t i = 0; i < n; i++) { /* the shortest digits that read back */
-		if (i)
-			buf[len++] = ' ';
-		len += (size_t)nutate_format_shortest(buf + len,
-						      sizeof buf - len, v[i]);
-	}
-	if (*unit) /* the SI unit: factor 1, so the text reads back exactly */
-		snprintf(buf + len, sizeof buf - len, " %s", unit);
+	char buf[NT_SI_TEXT_MAX];
+	nt_si_text(p, v, n, buf, sizeof buf);
 	return strdup(buf);
 }
 
