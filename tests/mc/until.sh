@@ -47,10 +47,15 @@ done
 	fail "an unreachable target does not exit 1 with its reason"
 # no run reaches the ground: no interval, said so, never a nan
 "$nutate" mc "$config" -n 1000 --until 'cep90 rel 50%' --no-plot \
-	-o "$tmp/g" -s 'simulation.max_time=1 s' >"$tmp/out" 2>/dev/null
+	-o "$tmp/g" -s 'simulation.max_time=1 s' >"$tmp/out" 2>"$tmp/err"
 [ $? -eq 1 ] && grep -q "undefined: 0 ok impacts" "$tmp/out" &&
 	! grep -qiw nan "$tmp/out" ||
 	fail "with no ok impact the interval is not said to be undefined"
+# the nominal run's status said once, not "failed: failed:"
+grep -q "^nominal run: failed: formulation" "$tmp/out" &&
+	grep -q "did not reach the ground: failed: formulation" "$tmp/err" &&
+	! grep -q "failed: failed" "$tmp/out" "$tmp/err" ||
+	fail "the nominal run's failure is not said once"
 for bad in 'cep90 rel 0%' 'cep95 rel 1%' 'cep90 1%'; do
 	"$nutate" mc "$config" -n 2000 --until "$bad" -o "$tmp/f" 2>/dev/null
 	[ $? -eq 2 ] || fail "--until '$bad' is not refused with exit 2"

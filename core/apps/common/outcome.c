@@ -1,4 +1,7 @@
 /* outcome.c - see outcome.h. */
+#include <stdio.h>
+#include <string.h>
+
 #include "outcome.h"
 
 const char *nt_outcome_name(int outcome)
@@ -23,4 +26,14 @@ nt_outcome nt_outcome_of_flight(const nutate_flight *f)
 		break;
 	}
 	return NT_OUTCOME_FAILED;
+}
+
+void nt_outcome_text(const char *name, const char *message, char *buf,
+		     size_t len)
+{
+	size_t k = strlen(name);
+	if (strncmp(message, name, k) == 0 && message[k] == ':')
+		snprintf(buf, len, "%s", message);
+	else
+		snprintf(buf, len, "%s: %s", name, message);
 }

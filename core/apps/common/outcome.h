@@ -21,6 +21,12 @@ typedef enum nt_outcome {
  * "unknown" for anything else. */
 const char *nt_outcome_name(int outcome);
 
+/* "NAME: message" of a run that did not complete, into buf: message
+ * alone when it begins with the name already (a flight's message says
+ * "failed: ..." itself), so that no line reads "failed: failed: ...". */
+void nt_outcome_text(const char *name, const char *message, char *buf,
+		     size_t len);
+
 /* The outcome of a flight (built: the model was built and flown). */
 nt_outcome nt_outcome_of_flight(const nutate_flight *f);
 

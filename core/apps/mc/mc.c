@@ -259,10 +259,11 @@ static int finish_files(campaign *cp, double wall, nutate_error *err)
 		}
 	}
 	if (cp->nominal.status != NT_OUTCOME_OK) {
+		char text[sizeof cp->nominal.message + 40];
+		nt_outcome_text(nt_outcome_name(cp->nominal.status),
+				cp->nominal.message, text, sizeof text);
 		fprintf(cp->log, "nutate: mc: the nominal run did not reach "
-			"the ground (%s): %s\n",
-			nt_outcome_name(cp->nominal.status),
-			cp->nominal.message);
+			"the ground: %s\n", text);
 		status = 1;
 	}
 	mc_results_free(&res);

@@ -336,10 +336,12 @@ void mc_print_summary(const campaign *cp, const mc_results *r, double wall)
 	if (r->has_nominal)
 		fprintf(f, "nominal impact: downrange %.2f %s, crossrange %.2f "
 			"%s\n", r->nominal[0], l, r->nominal[1], l);
-	else
-		fprintf(f, "nominal run: %s: %s\n",
-			nt_outcome_name(cp->nominal.status),
-			cp->nominal.message);
+	else {
+		char text[sizeof cp->nominal.message + 40];
+		nt_outcome_text(nt_outcome_name(cp->nominal.status),
+				cp->nominal.message, text, sizeof text);
+		fprintf(f, "nominal run: %s\n", text);
+	}
 	if (s->n == 0)
 		return;
 	if (s->n == 1) {

@@ -226,8 +226,8 @@ static void history_block(session *x, study *st, size_t ci, history *h,
 	char msg[900] = "";
 	fprintf(f, "# %s %s\n", st->cases[ci].name, h->name);
 	if (!study_rec_ok(b)) {
-		snprintf(msg, sizeof msg, "%s: %s", study_status_text(b),
-			 b->message);
+		nt_outcome_text(study_status_text(b), b->message, msg,
+				sizeof msg);
 		read_history(s->output_dir, f, align, aligned,
 			     msg + strlen(msg), 0);
 	} else if (read_history(s->output_dir, f, align, aligned, msg,
