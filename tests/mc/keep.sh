@@ -37,6 +37,24 @@ done
 	[ "$(ls "$tmp/l/runs" | wc -l)" -eq 2 ] ||
 	fail "--keep 0,5 did not keep exactly runs 0 and 5"
 
+# --force replaces the campaign, its kept runs too
+"$nutate" mc "$config" -n 12 -j 1 --no-plot -o "$tmp/l" --force --keep 1 \
+	>/dev/null || fail "--force --keep 1 exits $?"
+[ "$(ls "$tmp/l/runs")" = "run-1" ] ||
+	fail "--force left the replaced campaign's runs: $(ls "$tmp/l/runs")"
+# a run whose model is refused (an error row) has no files, and the
+# line says only the runs kept
+failures=$(dirname "$0")/failures.ini
+"$nutate" mc "$failures" -n 40 -j 1 --no-plot -o "$tmp/f" >/dev/null
+e=$(awk -F, '$4 == "error" { print $1; exit }' "$tmp/f/mc.csv")
+o=$(awk -F, '$4 == "ok" { print $1; exit }' "$tmp/f/mc.csv")
+"$nutate" mc "$failures" -n 40 -j 1 --no-plot -o "$tmp/f" --force \
+	--keep "$o,$e" >"$tmp/out" 2>"$tmp/err" || fail "--keep $o,$e exits $?"
+grep -q "^kept: 1 run in .*runs/: $o\$" "$tmp/out" &&
+	grep -q "run $e has no files: its model is refused" "$tmp/err" &&
+	[ "$(ls "$tmp/f/runs")" = "run-$o" ] ||
+	fail "the error row $e was said kept, or the ok row $o was not"
+
 "$nutate" mc "$config" -n 12 -o "$tmp/x" --keep 3,12 2>"$tmp/err"
 [ $? -eq 2 ] && grep -q "run 12 is not in this campaign of 12 runs" \
 	"$tmp/err" && [ ! -e "$tmp/x/mc.csv" ] ||

@@ -194,6 +194,9 @@ void mc_input_fit(const campaign *cp, const mc_results *r, mc_fit *fit);
 int mc_keep_runs(const campaign *cp, const mc_results *r, nutate_error *err);
 /* Before any flight: every listed run is one of the campaign's. */
 int mc_keep_check(const campaign *cp, nutate_error *err);
+/* DIR/runs/run-N of a campaign --force replaces: gone, so that no run of
+ * the old campaign stands beside the new one's. */
+void mc_keep_clear(const campaign *cp);
 
 /* histograms.dat and histograms.gp: impact time, speed, downrange and
  * crossrange of the ok runs in bins (mc_hist.c). */

@@ -139,6 +139,8 @@ static int start_files(campaign *cp, nutate_error *err)
 	if (cp->opt->resume &&
 	    (mc_provenance_check(cp, err) || mc_csv_read(cp, err)))
 		return -1;
+	if (cp->opt->force)
+		mc_keep_clear(cp);
 	if (mc_provenance_write(cp, err) || mc_csv_write(cp, err))
 		return -1;
 	cp->csv = fopen(cp->csv_path, "a");

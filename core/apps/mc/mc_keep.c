@@ -1,11 +1,13 @@
 /* mc_keep.c - `nutate mc --keep`: the trajectories of chosen runs, flown
  * again after the campaign (their values are a function of the seed and
  * the run alone) into DIR/runs/run-I, each a `nutate run` directory. */
+#include <dirent.h>
 #include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "campaign.h"
 #include "strlist.h"
@@ -114,22 +116,35 @@ static size_t worst_runs(const mc_results *r, const nt_mc_keep *k,
 }
 
 /* Run `run` again with its files in dir. */
+/* Run `run` flown again into dir: 1 when its files are there.  A run
+ * whose model is refused (an error row of mc.csv) has none: said on the
+ * log, not an error.  *rc gets -1, with err, when files could not be
+ * written. */
 static int keep_one(const campaign *cp, uint64_t run, const char *dir,
-		    nutate_error *err)
+		    int *rc, nutate_error *err)
 {
 	double vals[NT_DISPERSION_MAX];
 	nt_dispersion_draw(&cp->disp, run, vals);
 	nutate_model *m = NULL;
-	if (mc_model_of_run(cp, run, vals, &m, err))
-		return -1;
+	nutate_error merr = { 0 };
+	if (mc_model_of_run(cp, run, vals, &m, &merr)) {
+		fprintf(cp->log, "nutate: mc: --keep: run %llu has no files: "
+			"its model is refused (%s)\n",
+			(unsigned long long)run, merr.msg);
+		return 0;
+	}
 	nutate_fly_options fo = { .stop = cp->opt->stop, .output_dir = dir };
 	nutate_flight f;
-	int rc = nutate_model_fly(m, &fo, &f, err);
+	int frc = nutate_model_fly(m, &fo, &f, err);
 	nutate_flight_clear(&f);
 	nutate_model_free(m);
 	/* a run that failed keeps its partial trajectory: that is its
 	 * point; only files that could not be written are an error */
-	return rc == NT_EINVAL || rc == NT_EFAIL ? -1 : 0;
+	if (frc == NT_EINVAL || frc == NT_EFAIL) {
+		*rc = -1;
+		return 0;
+	}
+	return 1;
 }
 
 int mc_keep_check(const campaign *cp, nutate_error *err)
@@ -156,17 +171,55 @@ int mc_keep_runs(const campaign *cp, const mc_results *r, nutate_error *err)
 		memcpy(runs, k->runs, n * sizeof *runs);
 	char *root = xprintf("%s/runs", cp->dir);
 	mkdir(root, 0777);
-	fprintf(cp->out, "kept: %zu run%s in %s/:", n, n == 1 ? "" : "s",
-		root);
 	int rc = 0;
+	size_t kept = 0;
+	char *list = xstrdup("");
 	for (size_t i = 0; rc == 0 && i < n; i++) {
 		char *dir = xprintf("%s/run-%llu", root,
 				    (unsigned long long)runs[i]);
-		rc = keep_one(cp, runs[i], dir, err);
-		fprintf(cp->out, " %llu", (unsigned long long)runs[i]);
+		int got = keep_one(cp, runs[i], dir, &rc, err);
+		if (got) { /* the line says which runs are there */
+			char *more = xprintf("%s %llu", list,
+					     (unsigned long long)runs[i]);
+			free(list);
+			list = more;
+			kept++;
+		}
 		free(dir);
 	}
-	fprintf(cp->out, "\n");
+	if (rc == 0)
+		fprintf(cp->out, "kept: %zu run%s in %s/:%s\n", kept,
+			kept == 1 ? "" : "s", root, list);
+	free(list);
 	free(root);
 	return rc;
+}
+
+/* The run-N directories of DIR/runs (a replaced campaign's), and
+ * DIR/runs when nothing else is in it; only the files a run writes go. */
+void mc_keep_clear(const campaign *cp)
+{
+	static const char *const files[] = { "trajectory.csv",
+		"trajectory.partial.csv", "summary.ini", "summary.ini.tmp",
+		".nutate.lock" };
+	char *root = xprintf("%s/runs", cp->dir);
+	DIR *d = opendir(root);
+	for (struct dirent *e; d && (e = readdir(d));) {
+		const char *n = e->d_name;
+		if (strncmp(n, "run-", 4) || !n[4] ||
+		    n[4 + strspn(n + 4, "0123456789")])
+			continue;
+		for (size_t i = 0; i < sizeof files / sizeof *files; i++) {
+			char *p = xprintf("%s/%s/%s", root, n, files[i]);
+			unlink(p);
+			free(p);
+		}
+		char *dir = xprintf("%s/%s", root, n);
+		rmdir(dir);
+		free(dir);
+	}
+	if (d)
+		closedir(d);
+	rmdir(root);
+	free(root);
 }
