@@ -352,6 +352,18 @@ static void test_bad_study_file(void **state)
 		{ "[study]\nstop_altitude = 0 ft\nreference = r\n[case.a]\n"
 		  "config = x.ini\n[method.m]\nsweep = policy.step\n"
 		  "values = 1 fortnights\n", ":8: [method.m] values: " },
+		/* the study's own cross-references name their line too */
+		{ "[study]\nstop_altitude = 0 ft\nreference = rf\n[case.a]\n"
+		  "config = x.ini\n[method.m]\nset = policy.step=1 s\n"
+		  "[reference.r]\nrefine = a.b\nstart = 1 s\n",
+		  ":3: [study] reference names 'rf' but there is no "
+		  "[reference.rf]" },
+		{ "[study]\ntitle = t\n[case.a]\nconfig = x.ini\n",
+		  ":1: [study] needs stop_altitude" },
+		{ "[study]\nstop_altitude = 0 ft\nreference = r\n"
+		  "cases = a b\n[case.a]\nconfig = x.ini\n[method.m]\n"
+		  "set = policy.step=1 s\n",
+		  ":4: [study] cases names 'b' but there is no [case.b]" },
 	};
 	for (size_t i = 0; i < sizeof bad / sizeof *bad; i++) {
 		char path[] = "/tmp/nutate-test-bad-study-XXXXXX";

@@ -218,6 +218,20 @@ static const char *where_nth(const nutate_doc *d, const char *section,
 	return buf;
 }
 
+/* "file:line" of section's header (the file alone when it has none):
+ * for a key the section lacks. */
+static const char *where_section(const nutate_doc *d, const char *section,
+				 char *buf, size_t len)
+{
+	snprintf(buf, len, "%s", nutate_doc_name(d));
+	for (size_t i = 0; i < nutate_doc_section_count(d); i++)
+		if (strcmp(nutate_doc_section_name(d, i), section) == 0 &&
+		    nutate_doc_section_line(d, i) > 0)
+			snprintf(buf, len, "%s:%d", nutate_doc_name(d),
+				 nutate_doc_section_line(d, i));
+	return buf;
+}
+
 static const nt_param *param_of(const nt_param *table, const char *key)
 {
 	while (strcmp(table->key, key) != 0)
@@ -489,9 +503,12 @@ static int load_cases(study *st, nutate_error *err)
 		char sec[200];
 		snprintf(sec, sizeof sec, "case.%s", order.v[i]);
 		if (sl_find(&names, order.v[i]) < 0) {
+			char at[256];
 			rc = nutate_error_set(err, "%s: [study] cases names "
 					      "'%s' but there is no [%s]",
-					      st->path, order.v[i], sec);
+					      where_nth(d, "study", "cases", 0,
+							at, sizeof at),
+					      order.v[i], sec);
 			break;
 		}
 		scase *c = &st->cases[st->n_cases++];
@@ -513,12 +530,18 @@ static int load_sweep(study *st, method *m, const char *sec,
 {
 	const nutate_doc *d = st->file;
 	const char *vals = get(d, sec, "values");
+	char at0[256];
 	if (!m->sweep != !vals)
 		return nutate_error_set(err, "%s: [%s] sweep = KEY and values "
-					"= LIST go together", st->path, sec);
+					"= LIST go together",
+					where_section(d, sec, at0, sizeof at0),
+					sec);
 	if (m->sweep && !strchr(m->sweep, '.'))
 		return nutate_error_set(err, "%s: [%s] sweep = '%s': expected "
-					"section.key", st->path, sec, m->sweep);
+					"section.key",
+					where_nth(d, sec, "sweep", 0, at0,
+						  sizeof at0),
+					sec, m->sweep);
 	if (vals) {
 		char where[300], at[256];
 		snprintf(where, sizeof where, "%s: [%s] values",
@@ -555,9 +578,12 @@ static int load_methods(study *st, nutate_error *err)
 		char sec[200];
 		snprintf(sec, sizeof sec, "method.%s", order.v[i]);
 		if (sl_find(&names, order.v[i]) < 0) {
+			char at[256];
 			rc = nutate_error_set(err, "%s: [study] methods names "
 					      "'%s' but there is no [%s]",
-					      st->path, order.v[i], sec);
+					      where_nth(d, "study", "methods", 0,
+							at, sizeof at),
+					      order.v[i], sec);
 			break;
 		}
 		method *m = &st->methods[st->n_methods++];
@@ -766,25 +792,32 @@ static int choose_ref(study *st, const strlist *list, const char *key,
 {
 	for (size_t i = 0; i < list->n; i++) {
 		const refspec *r = find_ref(st, list->v[i]);
+		char at[256];
 		if (!r)
 			return nutate_error_set(err, "%s: [study] %s names "
 						"'%s' but there is no "
-						"[reference.%s]", st->path,
+						"[reference.%s]",
+						where_nth(st->file, "study", key,
+							  0, at, sizeof at),
 						key, list->v[i], list->v[i]);
 		if (!r->integrator || integrator_known(r->integrator)) {
 			*out = r;
 			return 0;
 		}
 	}
+	char at[256];
 	return nutate_error_set(err, "%s: [study] %s: none of the references "
 				"can be computed by this build (their "
 				"integrators are unknown; see 'nutate "
-				"describe simulation')", st->path, key);
+				"describe simulation')",
+				where_nth(st->file, "study", key, 0, at,
+					  sizeof at), key);
 }
 
 /* [study] reference and cross_check. */
 static int choose_refs(study *st, nutate_error *err)
 {
+	char at[256]; /* file:line for messages */
 	const nutate_doc *d = st->file;
 	sl_split(&st->ref_order, get(d, "study", "reference"));
 	if (st->ref_order.n == 0 && st->n_methods == 0)
@@ -793,7 +826,9 @@ static int choose_refs(study *st, nutate_error *err)
 		return nutate_error_set(err, "%s: [study] needs reference = "
 					"NAME (a [reference.NAME] section; "
 					"several names: the first this build "
-					"can compute)", st->path);
+					"can compute)",
+					where_section(st->file, "study", at,
+						      sizeof at));
 	if (choose_ref(st, &st->ref_order, "reference", &st->ref_used, err))
 		return -1;
 	const char *cc = get(d, "study", "cross_check");
@@ -812,6 +847,7 @@ static int choose_refs(study *st, nutate_error *err)
 /* What every study file has: its name, title and includes. */
 static int study_head(study *st, const char *path, nutate_error *err)
 {
+	char at[256]; /* file:line for messages */
 	if (nutate_doc_read(&st->file, path, err) ||
 	    nutate_doc_join_continuations(st->file, list_keys, err) ||
 	    check_file(st->file, err))
@@ -825,7 +861,9 @@ static int study_head(study *st, const char *path, nutate_error *err)
 	for (const char *p = st->name; *p; p++)
 		if (*p == '/' || *p == ' ')
 			return nutate_error_set(err, "%s: [study] name = '%s': "
-						"no blanks or slashes", path,
+						"no blanks or slashes",
+						where_nth(d, "study", "name", 0,
+							  at, sizeof at),
 						st->name);
 	st->title = dup_or(get(d, "study", "title"), st->name);
 	st->doc = dup_or(get(d, "study", "doc"), NULL);
@@ -838,6 +876,7 @@ static int study_head(study *st, const char *path, nutate_error *err)
 
 static int study_load(const char *path, study **out, nutate_error *err)
 {
+	char at[256]; /* file:line for messages */
 	study *st = xrealloc(NULL, sizeof *st);
 	*st = (study){ 0 };
 	*out = st;
@@ -852,7 +891,9 @@ static int study_load(const char *path, study **out, nutate_error *err)
 	const char *stop = get(d, "study", "stop_altitude");
 	if (!stop)
 		return nutate_error_set(err, "%s: [study] needs stop_altitude "
-					"(e.g. 100000 ft)", path);
+					"(e.g. 100000 ft)",
+					where_section(d, "study", at,
+						      sizeof at));
 	st->stop_text = xstrdup(stop);
 	nutate_doc_entry e;
 	entry_nth(d, "study", "stop_altitude", 0, &e);
