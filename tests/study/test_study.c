@@ -364,6 +364,16 @@ static void test_bad_study_file(void **state)
 		  "cases = a b\n[case.a]\nconfig = x.ini\n[method.m]\n"
 		  "set = policy.step=1 s\n",
 		  ":4: [study] cases names 'b' but there is no [case.b]" },
+		/* the thesis' numbers: a number (or 'unstable') a value */
+		{ "[study]\nstop_altitude = 0 ft\nreference = r\n[case.a]\n"
+		  "config = x.ini\n[method.m]\nsweep = policy.step\n"
+		  "values = 1 2 s\n[thesis.a.m]\nvelocity = 1e-2 nan\n",
+		  ":10: [thesis.a.m] velocity = '1e-2 nan': expected 2 finite "
+		  "numbers or 'unstable'" },
+		{ "[study]\nstop_altitude = 0 ft\nreference = r\n[case.a]\n"
+		  "config = x.ini\n[method.m]\nset = policy.step=1 s\n"
+		  "[thesis.b.m]\nvelocity = 1\n",
+		  ":8: [thesis.b.m]: no case and method of the study" },
 	};
 	for (size_t i = 0; i < sizeof bad / sizeof *bad; i++) {
 		char path[] = "/tmp/nutate-test-bad-study-XXXXXX";

@@ -664,6 +664,68 @@ static int load_ratios(study *st, nutate_error *err)
 }
 
 /* [study] thesis_reference = METHOD [VALUE]. */
+/* The method of [thesis.CASE.METHOD] named by section, or NULL when no
+ * case and method of the study make that name. */
+static const method *thesis_method(const study *st, const char *section)
+{
+	for (size_t c = 0; c < st->n_cases; c++) {
+		char *pre = xprintf("thesis.%s.", st->cases[c].name);
+		int match = starts(section, pre);
+		size_t n = strlen(pre);
+		free(pre);
+		for (size_t m = 0; match && m < st->n_methods; m++)
+			if (strcmp(section + n, st->methods[m].name) == 0)
+				return &st->methods[m];
+	}
+	return NULL;
+}
+
+/* Every [thesis.CASE.METHOD] of a case and a method of the study, each
+ * of its values a finite number or "unstable" (the thesis' word for a run
+ * that diverged), one per value of the method: they go into the tables'
+ * number columns. */
+static int load_thesis_values(study *st, nutate_error *err)
+{
+	const nutate_doc *d = st->file;
+	char at[256];
+	for (size_t i = 0; i < nutate_doc_section_count(d); i++) {
+		const char *sec = nutate_doc_section_name(d, i);
+		if (!starts(sec, "thesis."))
+			continue;
+		const method *m = thesis_method(st, sec);
+		if (!m)
+			return nutate_error_set(err, "%s: [%s]: no case and "
+						"method of the study make that "
+						"name ([thesis.CASE.METHOD])",
+						where_section(d, sec, at,
+							      sizeof at), sec);
+		nutate_doc_entry e;
+		for (size_t k = 0; nutate_doc_entry_get(d, k, &e) == 0; k++) {
+			if (strcmp(e.section, sec))
+				continue;
+			strlist l = { 0 };
+			sl_split(&l, e.value);
+			int rc = l.n == m->n_values ? 0 : -1;
+			for (size_t j = 0; rc == 0 && j < l.n; j++) {
+				char *end;
+				double x = strtod(l.v[j], &end);
+				rc = strcmp(l.v[j], "unstable") &&
+				     (end == l.v[j] || *end || !isfinite(x));
+			}
+			sl_free(&l);
+			if (rc)
+				return nutate_error_set(
+					err, "%s:%d: [%s] %s = '%s': expected "
+					"%zu finite number%s or 'unstable', one "
+					"per value of [method.%s]", e.file,
+					e.line, sec, e.key, e.value,
+					m->n_values,
+					m->n_values == 1 ? "" : "s", m->name);
+		}
+	}
+	return 0;
+}
+
 static int load_thesis_reference(study *st, nutate_error *err)
 {
 	const nutate_doc *d = st->file;
@@ -906,7 +968,7 @@ static int study_load(const char *path, study **out, nutate_error *err)
 	if (check_sets(d, "study", &st->set, err) || load_cases(st, err) ||
 	    load_histories(st, err) || load_methods(st, err) ||
 	    load_refs(st, err) || load_ratios(st, err) ||
-	    load_thesis_reference(st, err))
+	    load_thesis_values(st, err) || load_thesis_reference(st, err))
 		return -1;
 	return choose_refs(st, err);
 }
