@@ -16,7 +16,7 @@ apps_sources = files(
   'mc/mc_track.c', 'mc/mc_replay.c', 'mc/mc_hist.c', 'mc/mc_keep.c', 'mc/mc_bootstrap.c', 'mc/mc_until.c', 'mc/mc_inputs.c', 'mc/sensitivity.c', 'mc/sensitivity_files.c',
   'mc/sensitivity_plot.c', 'mc/mc_csv.c', 'mc/mc_stats.c', 'mc/mc_summary.c',
   'mc/mc_plot.c', 'mc/mc_launcher.c', 'mc/mc_provenance.c',
-  'study/study_file.c', 'study/plan.c', 'study/fly.c', 'study/compare.c',
+  'study/study_file.c', 'study/study_sections.c', 'study/plan.c', 'study/fly.c', 'study/compare.c',
   'study/tables_csv.c', 'study/tables_md.c', 'study/plots.c',
   'study/histories.c', 'study/study.c', 'study/check.c', 'study/journal.c',
   'regress/manifest.c', 'regress/combinations.c', 'regress/baseline.c',

@@ -210,6 +210,15 @@ int study_has_thesis(const study *st, size_t ci, const char *key);
 /* "1/2048" for a unit fraction, %g otherwise. */
 char *study_number_text(double v);
 
+/* study_sections.c: the tables of [study] and [reference.NAME], and
+ * every section of d checked against its table (unknown sections, keys,
+ * values). */
+extern const nt_param study_params[], study_ref_params[];
+/* The keys that may be given several times, each entry one value
+ * (NULL-terminated, for nutate_doc_join_continuations). */
+extern const char *const study_list_keys[];
+int study_check_file(const nutate_doc *d, nutate_error *err);
+
 /* plan.c */
 /* Keep the selected cases of st and add its runs, histories and
  * references (their levels are added by study_plan_first and fly.c). */
