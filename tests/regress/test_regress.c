@@ -511,6 +511,7 @@ static void globs_and_exclusions(void **state)
 	write_manifest(path,
 		       "exclude = formulation=quaternion-* policy=slow\n"
 		       "exclude = *+angular-momentum+slow\n"
+		       "exclude = steep-high+*\n"
 		       "[axis.formulation]\nsection = formulation.main\n"
 		       "replaces = formulation.*\nvalues = *\n"
 		       "[policy.fast]\nplugin = fixed\nformulation = main\n"
@@ -519,6 +520,12 @@ static void globs_and_exclusions(void **state)
 		       "step = 1 s\n");
 	result r = run_with(path, (args){ .list = 1 });
 	assert_int_equal(r.rc, 0);
+	/* the exclusion that matches nothing: a note on the log, after
+	 * "nutate: " as every line nutate writes there */
+	if (!strstr(r.log, "nutate: note: ") ||
+	    !strstr(r.log, ":5: exclude = steep-high+* matches no "
+			   "combination"))
+		fail_msg("no note of the unmatched exclusion in: %s", r.log);
 	/* Every formulation plugin found, in name order, each with both
 	 * policies, less the exclusions. */
 	assert_non_null(strstr(r.out, "steep-low+angular-momentum+fast\n"));

@@ -96,12 +96,12 @@ static int show_config(run *r, nutate_error *err)
 static void print_notes(const run *r)
 {
 	for (size_t i = 0; i < r->m.notes.n; i++)
-		fprintf(r->log, "%s\n", r->m.notes.v[i]);
+		fprintf(r->log, "nutate: %s\n", r->m.notes.v[i]);
 	for (size_t e = 0; e < r->m.n_ex; e++)
 		if (!r->m.ex[e].hits)
-			fprintf(r->log, "note: %s:%d: exclude = %s matches no "
-				"combination\n", r->path, r->m.ex[e].line,
-				r->m.ex[e].text);
+			fprintf(r->log, "nutate: note: %s:%d: exclude = %s "
+				"matches no combination\n", r->path,
+				r->m.ex[e].line, r->m.ex[e].text);
 }
 
 /* --list: the names (with -v, the excluded ones too). */

@@ -144,8 +144,9 @@ void rg_note_stale_baselines(FILE *log, const char *dir, const rg_combo *c,
 	for (size_t i = 0; i < stale.n; i++) {
 		char *stem = xprintf("%.*s", (int)(strlen(stale.v[i]) - 4),
 				     stale.v[i]);
-		fprintf(log, "note: %s/%s names no combination of the manifest"
-			"%s (remove it with git rm)\n", dir, stale.v[i],
+		fprintf(log, "nutate: note: %s/%s names no combination of "
+			"the manifest%s (remove it with git rm)\n", dir,
+			stale.v[i],
 			sl_find(excluded, stem) >= 0 ? " (it is excluded)" : "");
 		free(stem);
 	}
