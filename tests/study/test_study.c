@@ -364,6 +364,10 @@ static void test_bad_study_file(void **state)
 		  "cases = a b\n[case.a]\nconfig = x.ini\n[method.m]\n"
 		  "set = policy.step=1 s\n",
 		  ":4: [study] cases names 'b' but there is no [case.b]" },
+		{ "[study]\nstop_altitude = 0 ft\nreference = r\n"
+		  "methods = m m\n[case.a]\nconfig = x.ini\n[method.m]\n"
+		  "set = policy.step=1 s\n",
+		  ":4: [study] methods names 'm' twice" },
 		/* the thesis' numbers: a number (or 'unstable') a value */
 		{ "[study]\nstop_altitude = 0 ft\nreference = r\n[case.a]\n"
 		  "config = x.ini\n[method.m]\nsweep = policy.step\n"

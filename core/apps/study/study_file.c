@@ -316,12 +316,30 @@ static void sections_with(const nutate_doc *d, const char *prefix,
 	sl_free(&want);
 }
 
+/* A name that [study] key (cases, methods) gives twice: an error naming
+ * its line, else 0. */
+static int listed_twice(const study *st, const char *key, const strlist *l,
+			nutate_error *err)
+{
+	for (size_t i = 0; i < l->n; i++)
+		for (size_t j = 0; j < i; j++)
+			if (strcmp(l->v[i], l->v[j]) == 0) {
+				char at[256];
+				return nutate_error_set(
+					err, "%s: [study] %s names '%s' twice",
+					where_nth(st->file, "study", key, 0, at,
+						  sizeof at),
+					key, l->v[i]);
+			}
+	return 0;
+}
+
 static int load_cases(study *st, nutate_error *err)
 {
 	const nutate_doc *d = st->file;
 	strlist order = { 0 }, names = { 0 };
 	sections_with(d, "case.", get(d, "study", "cases"), &order, &names);
-	int rc = 0;
+	int rc = listed_twice(st, "cases", &order, err);
 	st->cases = xrealloc(NULL, (order.n + 1) * sizeof *st->cases);
 	for (size_t i = 0; rc == 0 && i < order.n; i++) {
 		char sec[200];
@@ -396,7 +414,7 @@ static int load_methods(study *st, nutate_error *err)
 	strlist order = { 0 }, names = { 0 };
 	sections_with(d, "method.", get(d, "study", "methods"), &order,
 		      &names);
-	int rc = 0;
+	int rc = listed_twice(st, "methods", &order, err);
 	st->methods = xrealloc(NULL, (order.n + 1) * sizeof *st->methods);
 	for (size_t i = 0; rc == 0 && i < order.n; i++) {
 		char sec[200];
