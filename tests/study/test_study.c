@@ -368,6 +368,9 @@ static void test_bad_study_file(void **state)
 		  "methods = m m\n[case.a]\nconfig = x.ini\n[method.m]\n"
 		  "set = policy.step=1 s\n",
 		  ":4: [study] methods names 'm' twice" },
+		{ "[study]\ninclude = x.ini\nrepeat = 5\n",
+		  ":3: [study] repeat: a study file with [study] include = is "
+		  "a collection" },
 		/* the thesis' numbers: a number (or 'unstable') a value */
 		{ "[study]\nstop_altitude = 0 ft\nreference = r\n[case.a]\n"
 		  "config = x.ini\n[method.m]\nsweep = policy.step\n"

@@ -749,6 +749,25 @@ static int choose_refs(study *st, nutate_error *err)
 }
 
 /* What every study file has: its name, title and includes. */
+/* A collection (a [study] with include =) reads its included studies
+ * and nothing else of its own: anything but [study] name, title, doc and
+ * include is refused, naming its line, where it was silently ignored. */
+static int collection_only(const nutate_doc *d, nutate_error *err)
+{
+	static const char *const keys[] = { "name", "title", "doc", "include",
+					    NULL };
+	nutate_doc_entry e;
+	for (size_t i = 0; nutate_doc_entry_get(d, i, &e) == 0; i++)
+		if (strcmp(e.section, "study") || !in_list(keys, e.key))
+			return nutate_error_set(
+				err, "%s:%d: [%s] %s: a study file with "
+				"[study] include = is a collection of the "
+				"studies it names, read as they are; give "
+				"this in those files", e.file, e.line,
+				e.section, e.key);
+	return 0;
+}
+
 static int study_head(study *st, const char *path, nutate_error *err)
 {
 	char at[256]; /* file:line for messages */
@@ -775,7 +794,7 @@ static int study_head(study *st, const char *path, nutate_error *err)
 	for (size_t i = 0; i < n_inc; i++)
 		sl_split(&st->includes, nutate_doc_get(d, "study", "include",
 						       i));
-	return 0;
+	return n_inc ? collection_only(d, err) : 0;
 }
 
 static int study_load(const char *path, study **out, nutate_error *err)
