@@ -368,6 +368,9 @@ static void test_bad_study_file(void **state)
 		  "methods = m m\n[case.a]\nconfig = x.ini\n[method.m]\n"
 		  "set = policy.step=1 s\n",
 		  ":4: [study] methods names 'm' twice" },
+		/* a key written twice is not a continuation of the first */
+		{ "[study]\nstop_altitude = 100000 ft\nstop_altitude = 0 ft\n",
+		  ":3: [study] key 'stop_altitude' given twice" },
 		{ "[study]\ninclude = x.ini\nrepeat = 5\n",
 		  ":3: [study] repeat: a study file with [study] include = is "
 		  "a collection" },

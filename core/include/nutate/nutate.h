@@ -323,10 +323,12 @@ NUTATE_API int nutate_doc_overlay(nutate_doc *doc, const nutate_doc *overlay,
 				  nutate_error *err);
 
 /* A value continued on indented lines reaches the document as one entry
- * per line, all of the same key.  Join each run of adjacent entries of a
- * key into its first, separated by blanks, except for the keys in
+ * per line, all of the same key.  Join each continuation line's entry
+ * into the entry before it, separated by a blank, except for the keys in
  * list_keys (NULL-terminated, may be NULL), whose entries each stand for
- * one value of a list. */
+ * one value of a list.  A key written again on a line of its own is not
+ * a continuation: it stays a second entry (nutate_doc_check then calls
+ * it given twice). */
 NUTATE_API int nutate_doc_join_continuations(nutate_doc *doc,
 					     const char *const *list_keys,
 					     nutate_error *err);

@@ -147,7 +147,7 @@ NUTATE_API int nutate_doc_join_continuations(nutate_doc *doc,
 	for (size_t i = 0; i < ini->n; i++) {
 		nt_ini_entry *e = &ini->entries[i];
 		nt_ini_entry *prev = k ? &ini->entries[k - 1] : NULL;
-		if (prev && !listed(list_keys, e->key) &&
+		if (prev && e->continued && !listed(list_keys, e->key) &&
 		    strcmp(prev->section, e->section) == 0 &&
 		    strcmp(prev->key, e->key) == 0 && e->line > prev->line &&
 		    !prev->file && !e->file) { /* of the document's own text */

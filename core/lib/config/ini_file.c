@@ -26,6 +26,7 @@ typedef struct reader {
 	nt_ini *ini;
 	char section[64];    /* the section inih is in, as it names it */
 	int keys;            /* keys read in it so far (inih: prev_name) */
+	int indented;        /* the line read last begins with a blank */
 } reader;
 
 /* A line may be this long; inih's own buffer holds 197 characters, and a
@@ -211,6 +212,7 @@ static char *read_line(char *buf, int size, void *stream)
 	if (rd->p >= rd->end)
 		return NULL;
 	rd->line++;
+	rd->indented = *rd->p == ' ' || *rd->p == '\t';
 	const char *nl = memchr(rd->p, '\n', (size_t)(rd->end - rd->p));
 	size_t len = nl ? (size_t)(nl - rd->p) : (size_t)(rd->end - rd->p);
 	size_t take = len + (nl != NULL);
@@ -268,7 +270,7 @@ static int add_entry(nt_ini *ini, const char *section, const char *key,
 	}
 	nt_ini_entry *e = &ini->entries[ini->n];
 	*e = (nt_ini_entry){ strdup(section), strdup(key), strdup(value),
-			     line, 0, NULL };
+			     line, 0, NULL, 0 };
 	if (!e->section || !e->key || !e->value) {
 		free(e->section), free(e->key), free(e->value);
 		return NT_ENOMEM;
@@ -281,9 +283,12 @@ static int add_entry(nt_ini *ini, const char *section, const char *key,
 static int copy_entry(nt_ini *ini, const nt_ini_entry *e)
 {
 	int rc = add_entry(ini, e->section, e->key, e->value, e->line);
-	if (rc || !e->file)
+	if (rc)
 		return rc;
 	nt_ini_entry *c = &ini->entries[ini->n - 1];
+	c->continued = e->continued;
+	if (!e->file)
+		return 0;
 	return (c->file = strdup(e->file)) ? 0 : NT_ENOMEM;
 }
 
@@ -307,6 +312,9 @@ static int handler(void *user, const char *section, const char *key,
 		return 1;
 	}
 	int rc = add_entry(ctx->ini, section, key, value, ctx->rd->line);
+	/* an indented line after a key is inih's continuation of it */
+	if (rc == 0 && ctx->rd->keys && ctx->rd->indented)
+		ctx->ini->entries[ctx->ini->n - 1].continued = 1;
 	ctx->rd->keys++;
 	if (rc)
 		ctx->failed = rc;

@@ -17,6 +17,10 @@ typedef struct nt_ini_entry {
 	 * study's or a manifest's set = line, nt_ini_override_at), line
 	 * being its line there; NULL for the document's own entries. */
 	char *file;
+	/* Read from an indented line after a key: inih's continuation of
+	 * that key's value (nutate_doc_join_continuations joins these, and
+	 * only these, into the entry before). */
+	int continued;
 } nt_ini_entry;
 
 /* A section that came from another file than the document's own (an
