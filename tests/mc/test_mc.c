@@ -620,6 +620,32 @@ static void test_linear_refused_first(void **state)
 	assert_int_not_equal(access(dir, F_OK), 0); /* nothing written */
 }
 
+/* Impacts all at one point (nothing dispersed but a sigma of 0): a
+ * spread of exactly 0 and the statistics that need one undefined, where
+ * the rounding of the mean made sigmas of 1e-11 ft, a correlation of 1
+ * and an orientation. */
+static void test_no_spread(void **state)
+{
+	(void)state;
+	char cfg[300];
+	campaign_with("still", "seed = 1\ninitial.speed = normal 12000 ft/s "
+		      "0 ft/s\n", cfg, sizeof cfg, NULL);
+	nt_err err;
+	assert_int_equal(mc(cfg, "still", 10, 1, 0, 0, NULL, 0, &err), 0);
+	char path[300];
+	snprintf(path, sizeof path, "%s/still/mc-summary.ini", tmp);
+	char *sum = slurp(path);
+	static const char *const want[] = {
+		"\nsigma_downrange = 0 ft\n", "\nsigma_crossrange = 0 ft\n",
+		"\nsigma_time = 0 s\n", "\nsigma_speed = 0 ft/s\n",
+		"\ncorrelation = ; undefined: a sigma is 0\n",
+		"\norientation = ; undefined: the impacts have no spread\n" };
+	for (size_t i = 0; i < sizeof want / sizeof *want; i++)
+		if (!strstr(sum, want[i]))
+			fail_msg("mc-summary.ini lacks '%s'", want[i] + 1);
+	free(sum);
+}
+
 static void test_config_errors(void **state)
 {
 	(void)state;
@@ -656,6 +682,7 @@ int main(void)
 		cmocka_unit_test(test_worker_killed),
 		cmocka_unit_test(test_linear_speed),
 		cmocka_unit_test(test_linear_refused_first),
+		cmocka_unit_test(test_no_spread),
 		cmocka_unit_test(test_config_errors),
 	};
 	return cmocka_run_group_tests(tests, setup, teardown);

@@ -207,6 +207,10 @@ void nt_mc_interval_statistics(const double *x, const double *y, size_t n,
  * (n - 1) q, as R's type 7), by selection: v is reordered. */
 double nt_mc_quantile(double *v, size_t n, double q);
 
+/* The mean of n values (NaN for none); exactly the value when they are
+ * all one, so that a spread about it is exactly 0. */
+double nt_mc_mean(const double *v, size_t n);
+
 /* Statistics of the points (x[i], y[i]); nominal may be NULL.  n >= 2
  * for the covariance and ellipse (else they are NAN).  Returns -1 when
  * out of memory. */

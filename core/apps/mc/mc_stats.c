@@ -87,16 +87,24 @@ double nt_mc_quantile(double *v, size_t n, double q)
 	return n ? quantile_from(v, n, 0, q, same) : NAN;
 }
 
+double nt_mc_mean(const double *v, size_t n)
+{
+	double sum = 0;
+	size_t same = 0;
+	for (size_t i = 0; i < n; i++) {
+		sum += v[i];
+		same += v[i] == v[0];
+	}
+	/* values all one: that value, not the few ulps of rounding the sum
+	 * gives, so that their spread is exactly 0 */
+	return n == 0 ? NAN : same == n ? v[0] : sum / (double)n;
+}
+
 static void footprint_mean(const double *x, const double *y, size_t n,
 			   double m[2])
 {
-	double sx = 0, sy = 0;
-	for (size_t i = 0; i < n; i++) {
-		sx += x[i];
-		sy += y[i];
-	}
-	m[0] = sx / (double)n;
-	m[1] = sy / (double)n;
+	m[0] = nt_mc_mean(x, n);
+	m[1] = nt_mc_mean(y, n);
 }
 
 /* The radial quantiles' probabilities: CEP50 and CEP90, in the order of
@@ -297,7 +305,10 @@ int nt_mc_statistics(const double *x, const double *y, size_t n,
 	if (cov[0] > 0 && cov[2] > 0)
 		s->correlation = cov[1] / (s->sigma[0] * s->sigma[1]);
 	semi_axes(cov, k, &s->semi_major, &s->semi_minor);
-	s->orientation = 0.5 * atan2(2 * cov[1], cov[0] - cov[2]);
+	/* no spread at all: no axis to point (atan2 of 0, 0 would say 0) */
+	s->orientation = cov[0] > 0 || cov[2] > 0
+				 ? 0.5 * atan2(2 * cov[1], cov[0] - cov[2])
+				 : NAN;
 	s->inside = inside_fraction(x, y, n, s->mean, cov, k);
 	return 0;
 }

@@ -36,10 +36,7 @@ static void summary_num(sum_out *o, const char *key, double v,
 
 static void mean_sigma(const double *v, size_t n, double *m, double *s)
 {
-	double a = 0;
-	for (size_t i = 0; i < n; i++)
-		a += v[i];
-	*m = n ? a / (double)n : NAN;
+	*m = nt_mc_mean(v, n);
 	double q = 0;
 	for (size_t i = 0; i < n; i++)
 		q += (v[i] - *m) * (v[i] - *m);
@@ -225,6 +222,8 @@ static const char *write_impacts(FILE *f, const campaign *cp,
 		"mean\nsigmas = 3\n");
 	summary_num(&o, "semi_major", s->semi_major, l);
 	summary_num(&o, "semi_minor", s->semi_minor, l);
+	if (s->n >= 2)
+		o.why = "the impacts have no spread";
 	summary_num(&o, "orientation", s->orientation * DEG, "deg");
 	if (s->n >= 2)
 		o.why = "the covariance is singular";
@@ -351,8 +350,12 @@ void mc_print_summary(const campaign *cp, const mc_results *r, double wall)
 		return;
 	}
 	fprintf(f, "impact mean: downrange %.2f %s, crossrange %.2f %s; sigma "
-		"%.2f %s and %.2f %s, correlation %.3f\n", s->mean[0], l,
-		s->mean[1], l, s->sigma[0], l, s->sigma[1], l, s->correlation);
+		"%.2f %s and %.2f %s, ", s->mean[0], l, s->mean[1], l,
+		s->sigma[0], l, s->sigma[1], l);
+	if (isfinite(s->correlation))
+		fprintf(f, "correlation %.3f\n", s->correlation);
+	else
+		fprintf(f, "correlation undefined (a sigma is 0)\n");
 	fprintf(f, "CEP50 %.2f %s, CEP90 %.2f %s about the mean", s->cep50_mean,
 		l, s->cep90_mean, l);
 	if (s->has_nominal)
@@ -361,9 +364,13 @@ void mc_print_summary(const campaign *cp, const mc_results *r, double wall)
 	fprintf(f, "\n");
 	if (isnan(s->semi_major))
 		return;
-	fprintf(f, "3-sigma ellipse: semi-axes %.2f %s and %.2f %s, major "
-		"axis %.2f deg from downrange", s->semi_major, l, s->semi_minor,
-		l, s->orientation * DEG);
+	fprintf(f, "3-sigma ellipse: semi-axes %.2f %s and %.2f %s, ",
+		s->semi_major, l, s->semi_minor, l);
+	if (isfinite(s->orientation))
+		fprintf(f, "major axis %.2f deg from downrange",
+			s->orientation * DEG);
+	else
+		fprintf(f, "no major axis (no spread)");
 	if (!isnan(s->inside))
 		fprintf(f, "; %.1f %% of the impacts inside", 100 * s->inside);
 	fprintf(f, "\n");
