@@ -456,6 +456,49 @@ static int disk_full(void)
 
 /* ---- a file size limit: EFBIG, no privilege needed -------------------- */
 
+/* The path of a file of the source tree ($NUTATE_SOURCE_ROOT). */
+static void source_file(const char *name, char *buf, size_t len)
+{
+	const char *src = getenv("NUTATE_SOURCE_ROOT");
+	snprintf(buf, len, "%s/%s", src ? src : ".", name);
+}
+
+/* Run args under the file size limit lim (old put back as soon as the
+ * child is started: nothing is written here while lim is set). */
+static void run_limited(run *r, const char *scratch, const char *const *args,
+			const struct rlimit *lim, const struct rlimit *old,
+			double timeout)
+{
+	if (setrlimit(RLIMIT_FSIZE, lim))
+		die("setrlimit");
+	start(r, scratch, args);
+	if (setrlimit(RLIMIT_FSIZE, old))
+		die("setrlimit");
+	finish(r, timeout);
+}
+
+/* nutate study under a limit of 4 KiB: its journal of finished runs
+ * outgrows it, which is said once (it was silent, and a resume flew the
+ * runs after it again without a word), and a table or plot that cannot
+ * be written is named with why. */
+static void study_file_size_limit(const char *scratch,
+				  const struct rlimit *old)
+{
+	char out[700], file[700];
+	snprintf(out, sizeof out, "%s/study", scratch);
+	source_file("tests/study/small.ini", file, sizeof file);
+	const char *args[] = { "study", file, "--no-plot", "-o", out, NULL };
+	struct rlimit lim = { 4096, old->rlim_max };
+	run r;
+	run_limited(&r, scratch, args, &lim, old, 120);
+	check(exit_status(&r) != 0, "study: a failed exit status (got %d)",
+	      exit_status(&r));
+	check(strstr(r.err, "cannot write the journal") &&
+	      strstr(r.err, "File too large"),
+	      "study: the journal's failure is said: %s", r.err);
+	run_free(&r);
+}
+
 /* nutate mc under the limit: mc.csv (about 10 KB for 50 runs) fits, the
  * footprint's data (about 24 KB) does not: the message names that file
  * and says why, and no cut footprint.dat is left. */
@@ -464,18 +507,11 @@ static void mc_file_size_limit(const char *scratch, const struct rlimit *lim,
 {
 	char out[700], cfg[700];
 	snprintf(out, sizeof out, "%s/mc", scratch);
-	const char *src = getenv("NUTATE_SOURCE_ROOT");
-	snprintf(cfg, sizeof cfg, "%s/configs/mc/steep-low.ini",
-		 src ? src : ".");
+	source_file("configs/mc/steep-low.ini", cfg, sizeof cfg);
 	const char *args[] = { "mc", cfg, "-n", "50", "-j", "1", "--no-plot",
 			       "-o", out, NULL };
 	run r;
-	if (setrlimit(RLIMIT_FSIZE, lim))
-		die("setrlimit");
-	start(&r, scratch, args);
-	if (setrlimit(RLIMIT_FSIZE, old))
-		die("setrlimit");
-	finish(&r, 60);
+	run_limited(&r, scratch, args, lim, old, 60);
 	check(exit_status(&r) == 2, "mc: exit status 2 (got %d)",
 	      exit_status(&r));
 	check(strstr(r.err, "footprint.dat") &&
@@ -510,12 +546,7 @@ static int file_size_limit(void)
 			       NULL };
 	run r;
 	signal(SIGXFSZ, SIG_IGN);
-	if (setrlimit(RLIMIT_FSIZE, &lim))
-		die("setrlimit");
-	start(&r, scratch, args);
-	if (setrlimit(RLIMIT_FSIZE, &old))
-		die("setrlimit");
-	finish(&r, 60);
+	run_limited(&r, scratch, args, &lim, &old, 60);
 	outcome o = check_result(&r, out, "16 KiB file size limit");
 	check(o.exit == 1, "exit status 1 (got %d)", o.exit);
 	check(strstr(r.err, "trajectory.partial.csv") &&
@@ -539,6 +570,7 @@ static int file_size_limit(void)
 	      "the summary's message says why: '%s'", o.message);
 	run_free(&r);
 	mc_file_size_limit(scratch, &lim, &old);
+	study_file_size_limit(scratch, &old);
 	remove_tree(scratch);
 	return failures ? 1 : 0;
 }

@@ -5,6 +5,7 @@
  * trajectory.png and trajectory.svg when gnuplot is found.  The columns
  * are found by name in trajectory.csv's header, so any [output] columns
  * that holds them will do. */
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -230,14 +231,16 @@ int nt_trajectory_plot(const char *dir, const char *title, FILE *log,
 	char *path = xprintf("%s/trajectory.gp", dir);
 	FILE *f = fopen(path, "w");
 	if (!f) {
-		nutate_error_set(err, "cannot write '%s'", path);
+		nutate_error_set(err, "cannot write '%s': %s",
+				path, strerror(errno));
 		free(path);
 		return -1;
 	}
 	write_script(f, title, &pc);
 	int bad = ferror(f) | (fclose(f) != 0);
 	if (bad)
-		nutate_error_set(err, "cannot write '%s'", path);
+		nutate_error_set(err, "cannot write '%s': %s",
+				path, strerror(errno));
 	free(path);
 	if (bad)
 		return -1;

@@ -84,7 +84,13 @@ static void progress(void *vx, const nt_batch_record *r, size_t n_done,
 	(void)n_total;
 	/* kept as it ends: an interrupt loses only the runs in flight */
 	char *key = x->journal.f ? study_run_key(x, x->map[r->job]) : NULL;
+	int failed = x->journal.failed;
 	study_journal_add(&x->journal, key, r);
+	if (!failed && x->journal.failed)
+		study_note(x, "nutate: study: cannot write the journal %s: %s; "
+			   "a --resume flies the runs that end from now on "
+			   "again\n", x->journal.path,
+			   strerror(x->journal.failed));
 	free(key);
 	if (x->verbose)
 		progress_line(x, r, x->map[r->job], x->n_before + n_done,

@@ -262,7 +262,8 @@ int study_write_histories(session *x, study *st, nutate_error *err)
 				history_block(x, st, ci, &st->hists[hi], f,
 					      align, &aligned, &block);
 	}
-	int rc = fclose(f) ? nutate_error_set(err, "cannot write '%s'", dat)
+	int rc = fclose(f) ? nutate_error_set(err, "cannot write '%s': %s",
+			dat, strerror(errno))
 			   : 0;
 	free(dat);
 	return rc;

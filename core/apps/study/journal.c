@@ -104,13 +104,16 @@ const nt_batch_record *study_journal_find(const study_journal *j,
 void study_journal_add(study_journal *j, const char *key,
 		       const nt_batch_record *r)
 {
-	if (!j->f || !key || r->status == NUTATE_INTERRUPTED)
+	if (!j->f || j->failed || !key || r->status == NUTATE_INTERRUPTED)
 		return;
 	uint32_t n = (uint32_t)strlen(key);
-	fwrite(&n, sizeof n, 1, j->f);
-	fwrite(key, 1, n, j->f);
-	fwrite(r, sizeof *r, 1, j->f);
-	fflush(j->f); /* a run is kept once it is written */
+	errno = 0;
+	int ok = fwrite(&n, sizeof n, 1, j->f) == 1 &&
+		 fwrite(key, 1, n, j->f) == n &&
+		 fwrite(r, sizeof *r, 1, j->f) == 1 &&
+		 fflush(j->f) == 0; /* a run is kept once it is written */
+	if (!ok) /* the runs after it are not kept: said once (fly.c) */
+		j->failed = errno ? errno : EIO;
 }
 
 void study_journal_close(study_journal *j)

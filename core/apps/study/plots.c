@@ -362,9 +362,11 @@ int study_write_plot(const session *x, const study *st, const char *dir,
 		}
 	}
 	if (d && fclose(d) && !rc)
-		rc = nutate_error_set(err, "cannot write '%s'", dat);
+		rc = nutate_error_set(err, "cannot write '%s': %s",
+				dat, strerror(errno));
 	if (g && fclose(g) && !rc)
-		rc = nutate_error_set(err, "cannot write '%s'", gp);
+		rc = nutate_error_set(err, "cannot write '%s': %s",
+				gp, strerror(errno));
 	free(dat), free(gp);
 	return rc;
 }

@@ -148,6 +148,7 @@ typedef struct study_journal {
 	char **keys;           /* the runs found there (--resume) */
 	nt_batch_record **recs;
 	size_t n;
+	int failed;            /* errno of the first write that failed */
 } study_journal;
 
 typedef struct session {

@@ -83,7 +83,8 @@ int study_write_csv(const session *x, const study *st, const char *path,
 	for (size_t i = 0; i < st->n_runs; i++)
 		csv_run(f, x, st, &st->runs[i]);
 	if (fclose(f))
-		return nutate_error_set(err, "cannot write '%s'", path);
+		return nutate_error_set(err, "cannot write '%s': %s",
+				path, strerror(errno));
 	return 0;
 }
 
@@ -158,6 +159,7 @@ int study_write_ref_csv(const session *x, const study *st, const char *path,
 				     "cross-check");
 	}
 	if (fclose(f))
-		return nutate_error_set(err, "cannot write '%s'", path);
+		return nutate_error_set(err, "cannot write '%s': %s",
+				path, strerror(errno));
 	return 0;
 }

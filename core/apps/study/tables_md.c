@@ -577,7 +577,8 @@ int study_write_md(const session *x, const study *st, const char *path,
 	if (st->n_ratios)
 		md_ratios(f, x, st);
 	if (fclose(f))
-		return nutate_error_set(err, "cannot write '%s'", path);
+		return nutate_error_set(err, "cannot write '%s': %s",
+				path, strerror(errno));
 	return 0;
 }
 
@@ -606,6 +607,7 @@ int study_write_index(const session *x, const char *path, const char *title,
 				st->n_hists * st->n_cases, st->name);
 	}
 	if (fclose(f))
-		return nutate_error_set(err, "cannot write '%s'", path);
+		return nutate_error_set(err, "cannot write '%s': %s",
+				path, strerror(errno));
 	return 0;
 }
