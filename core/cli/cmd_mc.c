@@ -67,11 +67,11 @@ static int parse_args(int argc, char **argv, mc_args *m)
 			o->runs = (size_t)v;
 		} else if (strcmp(a, "-j") == 0 && more) {
 			rc = count_arg(a, argv[++i], 4096, "a number of "
-				       "workers >= 1", &v);
+				       "workers from 1 to 4096", &v);
 			o->workers = (unsigned)v;
 		} else if (strcmp(a, "--chunk") == 0 && more) {
 			rc = count_arg(a, argv[++i], 1000000, "a number of "
-				       "runs >= 1", &v);
+				       "runs from 1 to 1e6", &v);
 			o->chunk = (size_t)v;
 		} else if (strcmp(a, "-o") == 0 && more) {
 			o->output_dir = argv[++i];
@@ -155,6 +155,12 @@ int nt_cmd_mc(int argc, char **argv)
 	int use_mpi = m.use_mpi, verbose = m.verbose;
 	if (m.replay && use_mpi && nt_mc_launched_ranks() > 1)
 		return refuse_replay();
+	if (m.replay && o.runs && m.replay_run >= o.runs) {
+		fprintf(stderr, "nutate: mc: --replay %llu: a campaign of %zu "
+			"runs (-n) has the runs 0 to %zu\n", m.replay_run,
+			o.runs, o.runs - 1);
+		return NT_EXIT_USAGE;
+	}
 	if (m.replay)
 		return nt_cli_mc_replay(file, m.sets, o.n_overrides,
 					m.replay_run, o.output_dir, verbose);

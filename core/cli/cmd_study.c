@@ -28,7 +28,7 @@ int nt_cmd_study(int argc, char **argv)
 		if (strcmp(a, "-j") == 0 && more) {
 			if (nt_cli_count(argv[++i], 4096, &j))
 				return usage_error("-j '%s': expected a number "
-						   "of workers >= 1", argv[i]);
+						   "of workers from 1 to 4096", argv[i]);
 			o.workers = (unsigned)j;
 		} else if (strcmp(a, "-o") == 0 && more) {
 			o.output_dir = argv[++i];

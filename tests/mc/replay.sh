@@ -39,6 +39,10 @@ done
 
 "$nutate" mc "$config" --replay x -o "$tmp/x" 2>/dev/null
 [ $? -eq 2 ] || fail "--replay x is not refused with exit 2"
+"$nutate" mc "$config" --replay 3 -n 2 -o "$tmp/z" 2>"$tmp/err"
+[ $? -eq 2 ] && grep -q "a campaign of 2 runs (-n) has the runs 0 to 1" \
+	"$tmp/err" && [ ! -e "$tmp/z" ] ||
+	fail "--replay 3 -n 2, a run outside the campaign, is not refused"
 "$nutate" mc "$(dirname "$config")/../thesis/steep-low.ini" --replay 1 \
 	-o "$tmp/y" 2>"$tmp/err"
 [ $? -eq 2 ] && grep -q "no \[dispersion\]" "$tmp/err" ||

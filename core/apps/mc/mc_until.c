@@ -25,8 +25,8 @@ int nt_mc_until_parse(const char *spec, nt_mc_until *u, nutate_error *err)
 	if (sscanf(spec, "%31s rel %lf%%%n", stat, &p, &used) != 2 ||
 	    spec[used] || !(p > 0 && p < 100))
 		return nutate_error_set(err, "--until '%s': expected 'STAT rel "
-					"P%%' with P from 0 to 100, e.g. 'cep90 "
-					"rel 1%%'", spec);
+					"P%%' with P above 0 and below 100, "
+					"e.g. 'cep90 rel 1%%'", spec);
 	for (int q = 0; q < NT_MC_INTERVALS; q++)
 		if (strcmp(stat, stat_names[q]) == 0) {
 			u->stat = q;

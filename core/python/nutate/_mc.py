@@ -204,8 +204,8 @@ def mc(config, runs=None, jobs=1, overrides=None, seed=None, output=None,
                               "1 to 1e8" % (runs,))
     if isinstance(jobs, bool) or not isinstance(jobs, int) or \
             not 1 <= jobs <= 4096:
-        raise ConfigError("mc: jobs %r: expected a number of workers >= 1"
-                          % (jobs,))
+        raise ConfigError("mc: jobs %r: expected a number of workers from "
+                          "1 to 4096" % (jobs,))
     context = context or default_context()
     sets = _overrides_of(path, overrides, context)
     if seed is not None:
