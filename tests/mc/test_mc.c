@@ -669,6 +669,11 @@ static void test_config_errors(void **state)
 	assert_config_error("correlation = vehicle.mass initial.speed 0.5",
 			    "'vehicle.mass' is not dispersed");
 	assert_config_error("seeds = 4", "unknown key 'seeds'");
+	assert_config_error("aero.plugin = uniform 1 2",
+			    "the plugin a section names cannot be dispersed");
+	/* describe is pointed at the formulation's plugin, not its name */
+	assert_config_error("formulation.angmom.nosuch = normal 1 s 1 s",
+			    "see 'nutate describe angular-momentum'");
 }
 
 int main(void)

@@ -310,12 +310,19 @@ static int find_param(line_ctx *lc, nutate_error *err)
 					e->section, e->key, section);
 	while (p->key && strcmp(p->key, key) != 0)
 		p++;
+	if (!p->key && strcmp(key, "plugin") == 0)
+		return nutate_error_set(err, "%s: [%s] %s: the plugin a section "
+					"names cannot be dispersed: a campaign "
+					"flies one model (a campaign per plugin, "
+					"or nutate regress, compares them)",
+					lc->where, e->section, e->key);
+	/* describe knows plugins by name, not a formulation's instance */
+	const char *plugin = nutate_doc_get(lc->doc, section, "plugin", 0);
 	if (!p->key)
 		return nutate_error_set(err, "%s: [%s] %s: [%s] has no key "
 					"'%s' (see 'nutate describe %s')",
 					lc->where, e->section, e->key, section,
-					key, strchr(section, '.') ? section + 12
-								  : section);
+					key, plugin ? plugin : section);
 	if (p->type != NT_P_REAL && p->type != NT_P_VECTOR)
 		return nutate_error_set(err, "%s: [%s] %s: its value is of type "
 					"'%s', which cannot be dispersed (only "
