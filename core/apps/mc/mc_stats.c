@@ -87,24 +87,37 @@ double nt_mc_quantile(double *v, size_t n, double q)
 	return n ? quantile_from(v, n, 0, q, same) : NAN;
 }
 
+/* Whether the n > 0 values are all v[0]: out at the first that is not
+ * (the second, for values with a spread). */
+static int all_one(const double *v, size_t n)
+{
+	for (size_t i = 1; i < n; i++)
+		if (v[i] != v[0])
+			return 0;
+	return 1;
+}
+
 double nt_mc_mean(const double *v, size_t n)
 {
 	double sum = 0;
-	size_t same = 0;
-	for (size_t i = 0; i < n; i++) {
+	for (size_t i = 0; i < n; i++)
 		sum += v[i];
-		same += v[i] == v[0];
-	}
 	/* values all one: that value, not the few ulps of rounding the sum
 	 * gives, so that their spread is exactly 0 */
-	return n == 0 ? NAN : same == n ? v[0] : sum / (double)n;
+	return n == 0 ? NAN : all_one(v, n) ? v[0] : sum / (double)n;
 }
 
+/* As nt_mc_mean of each, in one pass (the bootstrap takes hundreds). */
 static void footprint_mean(const double *x, const double *y, size_t n,
 			   double m[2])
 {
-	m[0] = nt_mc_mean(x, n);
-	m[1] = nt_mc_mean(y, n);
+	double sx = 0, sy = 0;
+	for (size_t i = 0; i < n; i++) {
+		sx += x[i];
+		sy += y[i];
+	}
+	m[0] = n && all_one(x, n) ? x[0] : sx / (double)n;
+	m[1] = n && all_one(y, n) ? y[0] : sy / (double)n;
 }
 
 /* The radial quantiles' probabilities: CEP50 and CEP90, in the order of
