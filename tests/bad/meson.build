@@ -69,6 +69,7 @@ catalogue_cases = [
   'fatal-atmo',
   'unstable',
   'no-impact',
+  'no-stop',
   # the config file and its text (ini_file.c, files.c)
   'config-nul-byte',
   'config-carriage-return',

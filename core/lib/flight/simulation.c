@@ -696,8 +696,15 @@ static int fly(sim *s)
 		if (sim_stopped(s))
 			return NT_STOPPED;
 		if (s->t >= st->max_time) {
-			nt_err_set(&s->err, "no ground impact before max_time "
-				   "= %g s", st->max_time);
+			if (st->stop_altitude == 0)
+				nt_err_set(&s->err, "no ground impact before "
+					   "max_time = %g s", st->max_time);
+			else /* the stop is no ground: name it */
+				nt_err_set(&s->err, "the stop altitude %.1f m "
+					   "(%.0f ft) not reached before "
+					   "max_time = %g s", st->stop_altitude,
+					   st->stop_altitude / 0.3048,
+					   st->max_time);
 			return NT_EFAIL;
 		}
 		if (s->res->steps >= st->max_steps) {
