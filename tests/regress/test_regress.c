@@ -613,6 +613,12 @@ static void manifest_errors_name_file_and_line(void **state)
 			      "[tolerance] position = '1 s'");
 	expect_manifest_error(FORMS POLICY "[tolerance]\nheight = 1 ft\n",
 			      "unknown key 'height'");
+	/* a count is compared in whole numbers; the example has no blank
+	 * where a count has no unit */
+	expect_manifest_error(FORMS POLICY "[tolerance]\nrhs_evaluations = "
+			      "1.5\n", "rhs_evaluations = '1.5': a count's "
+			      "tolerance is a whole number (expected ABSOLUTE "
+			      "[UNIT] [rel RELATIVE], e.g. '2 rel 1e-12')");
 	expect_manifest_error("[axis.formulation]\nsection = formulation.main\n"
 			      "values = quaternion no-such-plugin\n" POLICY,
 			      "no section [formulation.no-such-plugin] and no "

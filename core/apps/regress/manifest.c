@@ -10,6 +10,7 @@
  * config section, checked when a combination's model is built. */
 #include <fnmatch.h>
 #include <limits.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -659,15 +660,20 @@ int rg_parse_tolerance(const rg_manifest *m, const char *section,
 		rc = -1;
 	if (rc == 0 && (abs < 0 || r < 0))
 		rc = nutate_error_set(&e, "a tolerance cannot be negative");
+	if (rc == 0 && q >= Q_FIRST_COUNT && abs != floor(abs))
+		rc = nutate_error_set(&e, "a count's tolerance is a whole "
+				      "number");
 	if (rc == 0 && !*a && !rel)
 		rc = nutate_error_set(&e, "empty");
 	free(s);
+	const char *unit = rg_quantities[q].unit;
 	if (rc)
 		return nutate_error_set(err, "%s:%d: [%s] %s = '%s': %s "
 					"(expected ABSOLUTE [UNIT] [rel "
-					"RELATIVE], e.g. '1e-4 %s rel 1e-12')",
+					"RELATIVE], e.g. '%s%s%s rel 1e-12')",
 					m->path, line, section, key, value,
-					e.msg, rg_quantities[q].unit);
+					e.msg, q >= Q_FIRST_COUNT ? "2" : "1e-4",
+					*unit ? " " : "", unit);
 	t->given[q] = 1;
 	t->abs[q] = abs;
 	t->rel[q] = r;
