@@ -466,9 +466,11 @@ NUTATE_API const char *nutate_model_formulation(const nutate_model *m,
  *
  * The overrides are the values set on top of the document's text by
  * nutate_doc_set, _add, _assign, their _at, nutate_model_set and
- * nutate_model_set_real(s) (these as SI text); sections that
- * nutate_doc_overlay replaced, and keys nutate_doc_remove took, are not
- * listed.  The plugin files' digests are read once per context. */
+ * nutate_model_set_real(s) (these as SI text), in the document's order
+ * (a key the text has keeps its place there; one it lacks comes after
+ * the text's); sections that nutate_doc_overlay replaced, and keys
+ * nutate_doc_remove took, are not listed.  The plugin files' digests
+ * are read once per context. */
 NUTATE_API char *nutate_model_provenance(nutate_model *m);
 
 /* The context the model was built in (nutate_model_new's ctx). */
