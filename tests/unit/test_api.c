@@ -586,6 +586,16 @@ static void test_doc_assign_at(void **state)
 	assert_non_null(prov);
 	assert_true(has(prov, "override_1 = policy.step=1/8 s"));
 	free(prov);
+	/* the number set over it replaces the text and its place: the
+	 * place is freed with the text (the sanitizer build's leak check) */
+	assert_int_equal(nutate_model_set_real(m, "policy", "step", 0, 0.25,
+					       &err), 0);
+	prov = nutate_model_provenance(m);
+	assert_true(has(prov, "override_1 = policy.step=0.25 s"));
+	assert_string_equal(nutate_doc_where(nutate_model_doc(m), "policy",
+					     "step", where, sizeof where),
+			    "-s policy.step=0.25 s");
+	free(prov);
 	nutate_model_free(m);
 	nutate_doc_free(doc);
 }

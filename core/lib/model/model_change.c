@@ -419,8 +419,8 @@ static int sync_view(nt_model *m, nt_config *cfg, nt_err *err)
 						  key, text, &tc, err)))
 			return text ? NT_EINVAL
 				    : nt_err_set(err, "out of memory");
-		if (key)
-			free(tc.old);
+		if (key) /* the text replaced, and where it was written */
+			free(tc.old), free(tc.file);
 	}
 	nt_config_clear_stale(cfg);
 	return 0;
