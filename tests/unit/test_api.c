@@ -598,6 +598,24 @@ static void test_doc_assign_at(void **state)
 	free(prov);
 	nutate_model_free(m);
 	nutate_doc_free(doc);
+
+	/* A section an overlay put in is not the config's text either: its
+	 * keys are overrides of the provenance (they were left out, and
+	 * config_sha256 did not tell the model apart). */
+	doc = read_doc(config("thesis/steep-low.ini"));
+	nutate_doc *ov = parse("ov.ini", "[atmosphere]\nplugin = exponential\n"
+				       "density0 = 2.5033163e-6 slug/ft^3\n"
+				       "halving_altitude = 20000 ft\n");
+	assert_int_equal(nutate_doc_overlay(doc, ov, &err), 0);
+	m = new_model(doc);
+	prov = nutate_model_provenance(m);
+	assert_true(has(prov, "= atmosphere.halving_altitude=20000 ft"));
+	assert_true(has(prov, "= atmosphere.plugin=exponential"));
+	assert_false(has(prov, "= initial.speed")); /* the text's own */
+	free(prov);
+	nutate_model_free(m);
+	nutate_doc_free(ov);
+	nutate_doc_free(doc);
 }
 
 /* overlay: a section of the overlay replaces the document's whole, its

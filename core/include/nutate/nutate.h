@@ -464,12 +464,13 @@ NUTATE_API const char *nutate_model_formulation(const nutate_model *m,
  *   plugin.atmosphere = exponential 1.0 /path/exponential.so cb79...
  *   ...                                  each plugin: name version file SHA-256
  *
- * The overrides are the values set on top of the document's text by
- * nutate_doc_set, _add, _assign, their _at, nutate_model_set and
- * nutate_model_set_real(s) (these as SI text), in the document's order
- * (a key the text has keeps its place there; one it lacks comes after
- * the text's); sections that nutate_doc_overlay replaced, and keys
- * nutate_doc_remove took, are not listed.  The plugin files' digests
+ * The overrides are every value the text the document was read from
+ * does not give (config_sha256 covers that text): those of
+ * nutate_doc_set, _add, _assign, their _at, nutate_model_set,
+ * nutate_model_set_real(s) (these as SI text) and the keys of the
+ * sections nutate_doc_overlay put in, in the document's order (a key the
+ * text has keeps its place there; one it lacks comes after the text's).
+ * Keys nutate_doc_remove took are not listed.  The plugin files' digests
  * are read once per context. */
 NUTATE_API char *nutate_model_provenance(nutate_model *m);
 

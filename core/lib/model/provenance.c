@@ -37,8 +37,12 @@ static void overrides(FILE *f, const nt_ini *ini)
 	unsigned k = 0;
 	for (size_t i = 0; i < ini->n; i++) {
 		const nt_ini_entry *e = &ini->entries[i];
-		if (e->line != 0 && !e->file)
-			continue; /* from the file, not set on top of it */
+		/* from the config's own text (its SHA-256 covers it), not set
+		 * on top of it: an override, an assignment from another file,
+		 * or a section an overlay replaced */
+		if (e->line != 0 &&
+		    strcmp(nt_ini_entry_file(ini, e), ini->file) == 0)
+			continue;
 		size_t n = strlen(e->section) + strlen(e->key) +
 			   strlen(e->value) + 3;
 		char *text = malloc(n);
