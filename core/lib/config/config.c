@@ -604,9 +604,7 @@ const char *nt_config_key_where(const nt_config *c, const char *key,
 		if (c->values[k].stale && same_key(c->params[k].key, key)) {
 			const nt_param *p = &c->params[k];
 			char text[NT_SI_TEXT_MAX];
-			nt_si_text(p, c->values[k].v,
-				   p->type == NT_P_VECTOR ? p->count : 1, text,
-				   sizeof text);
+			nt_si_text(p, c->values[k].v, text, sizeof text);
 			snprintf(buf, len, "-s %s.%s=%s", c->section, key, text);
 			return buf;
 		}
@@ -615,9 +613,9 @@ const char *nt_config_key_where(const nt_config *c, const char *key,
 		 : nt_config_section_where(c->ini, c->section, buf, len);
 }
 
-void nt_si_text(const nt_param *p, const double *v, size_t n, char *buf,
-		size_t len)
+void nt_si_text(const nt_param *p, const double *v, char *buf, size_t len)
 {
+	size_t n = p->type == NT_P_VECTOR ? p->count : 1;
 	char unit[64] = "", msg[256];
 	nt_unit u;
 	if (nt_unit_parse(p->unit ? p->unit : "", &u, msg, sizeof msg) == 0)
@@ -666,7 +664,7 @@ int nt_config_set_real(nt_config *c, const char *key, size_t component,
 		if (check_range(p, v, n, msg, sizeof msg)) {
 			/* as a -s of the whole value would be named */
 			char text[NT_SI_TEXT_MAX];
-			nt_si_text(p, v, n, text, sizeof text);
+			nt_si_text(p, v, text, sizeof text);
 			return nt_err_set(err, "-s %s.%s=%s: [%s] %s = %s: %s",
 					  c->section, key, text, c->section,
 					  key, text, msg);

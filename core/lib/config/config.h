@@ -20,12 +20,12 @@ int nt_config_build(nt_config **out, nt_ini *ini, const char *section,
 		    const char *extra_key, nt_err *err);
 void nt_config_free(nt_config *cfg);
 
-/* The n numbers v of parameter p in SI as text, "3688.0800000000004
- * m/s": each with the fewest digits that read back, then the SI unit of
- * p's kind (factor 1, so the text reads back as exactly v). */
+/* The numbers v of parameter p (its count of them) in SI as text,
+ * "3688.0800000000004 m/s": each with the fewest digits that read back,
+ * then the SI unit of p's kind (factor 1, so the text reads back as
+ * exactly v). */
 #define NT_SI_TEXT_MAX (NT_MAX_VECTOR * 26 + 80)
-void nt_si_text(const nt_param *p, const double *v, size_t n, char *buf,
-		size_t len);
+void nt_si_text(const nt_param *p, const double *v, char *buf, size_t len);
 
 /* What nt_config_set_real changed: the number a component had, and
  * whether the key was already set as a number (stale) then. */

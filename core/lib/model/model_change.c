@@ -404,7 +404,7 @@ static char *si_text(const nt_config *c, const char *key)
 				: nt_config_get_real(c, key, v)))
 		return NULL;
 	char buf[NT_SI_TEXT_MAX];
-	nt_si_text(p, v, n, buf, sizeof buf);
+	nt_si_text(p, v, buf, sizeof buf);
 	return strdup(buf);
 }
 
