@@ -82,9 +82,6 @@ NUTATE_API int nutate_doc_assign_at(nutate_doc *doc, const char *assignment,
 				    nutate_error *err)
 {
 	NT_ERR_OR_SCRATCH(err);
-	if (file && line <= 0)
-		return nt_err_set(err, "nutate_doc_assign_at: line %d of %s: "
-				  "lines count from 1", line, file);
 	return nt_ini_override_at(doc->ini, assignment, file, line, err);
 }
 
@@ -110,9 +107,6 @@ NUTATE_API int nutate_doc_add_at(nutate_doc *doc, const char *section,
 				 nutate_error *err)
 {
 	NT_ERR_OR_SCRATCH(err);
-	if (file && line <= 0)
-		return nt_err_set(err, "nutate_doc_add_at: line %d of %s: "
-				  "lines count from 1", line, file);
 	return nt_ini_add_at(doc->ini, section, key, value, file, line, err);
 }
 

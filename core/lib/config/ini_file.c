@@ -446,9 +446,33 @@ static int split_assignment(const char *assignment, const char *where,
 	return 0;
 }
 
+/* Whether file:line can be an entry's place (file NULL: no place); a
+ * refusal is made before the document changes. */
+static int bad_place(const char *file, int line, nt_err *err)
+{
+	if (file && line <= 0)
+		return nt_err_set(err, "line %d of %s: lines count from 1",
+				  line, file);
+	return 0;
+}
+
+/* e written at file:line (after bad_place; file NULL: nothing). */
+static int put_place(nt_ini_entry *e, const char *file, int line,
+		     nt_err *err)
+{
+	if (!file)
+		return 0;
+	if (!(e->file = strdup(file)))
+		return nt_err_set(err, "out of memory");
+	e->line = line;
+	return 0;
+}
+
 int nt_ini_override_at(nt_ini *ini, const char *assignment, const char *file,
 		       int line, nt_err *err)
 {
+	if (bad_place(file, line, err))
+		return NT_EINVAL;
 	char where[300]; /* "-s" on the command line, else file:line: */
 	if (file)
 		snprintf(where, sizeof where, "%s:%d:", file, line);
@@ -468,13 +492,8 @@ int nt_ini_override_at(nt_ini *ini, const char *assignment, const char *file,
 	}
 	if (nt_ini_set(ini, a.section, a.key, a.value, err))
 		return NT_EINVAL;
-	if (!file)
-		return 0;
-	nt_ini_entry *e = nt_ini_get(ini, a.section, a.key, 0);
-	if (!(e->file = strdup(file)))
-		return nt_err_set(err, "out of memory");
-	e->line = line;
-	return 0;
+	return put_place(nt_ini_get(ini, a.section, a.key, 0), file, line,
+			 err);
 }
 
 int nt_ini_set(nt_ini *ini, const char *section, const char *key,
@@ -513,15 +532,10 @@ int nt_ini_add(nt_ini *ini, const char *section, const char *key,
 int nt_ini_add_at(nt_ini *ini, const char *section, const char *key,
 		  const char *value, const char *file, int line, nt_err *err)
 {
-	if (nt_ini_add(ini, section, key, value, err))
+	if (bad_place(file, line, err) ||
+	    nt_ini_add(ini, section, key, value, err))
 		return NT_EINVAL;
-	if (!file)
-		return 0;
-	nt_ini_entry *e = &ini->entries[ini->n - 1];
-	if (!(e->file = strdup(file)))
-		return nt_err_set(err, "out of memory");
-	e->line = line;
-	return 0;
+	return put_place(&ini->entries[ini->n - 1], file, line, err);
 }
 
 static void free_entry(nt_ini_entry *e)
