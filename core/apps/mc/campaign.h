@@ -126,6 +126,9 @@ int mc_csv_read(campaign *cp, nutate_error *err);
  * frees *tmp.  NULL with err when the .tmp cannot be made. */
 FILE *mc_file_open(const char *path, char **tmp, nutate_error *err);
 int mc_file_done(FILE *f, char **tmp, const char *path, nutate_error *err);
+/* The file of mc_file_open given up: closed, the .tmp removed, *tmp
+ * freed (the file at path is left as it was). */
+void mc_file_drop(FILE *f, char **tmp);
 /* Two such files of dir at once (a plot's data and its script): both
  * opened, or neither (-1 with err); mc_pair_done finishes both, -1 with
  * err naming the first that failed. */

@@ -314,22 +314,27 @@ FILE *mc_file_open(const char *path, char **tmp, nutate_error *err)
 	return f;
 }
 
+void mc_file_drop(FILE *f, char **tmp)
+{
+	if (f)
+		fclose(f);
+	remove(*tmp);
+	free(*tmp);
+	*tmp = NULL;
+}
+
 int mc_file_done(FILE *f, char **tmp, const char *path, nutate_error *err)
 {
 	int bad = ferror(f);
 	bad |= fclose(f) != 0;
-	int e = errno;
 	if (!bad && rename(*tmp, path) == 0) {
 		free(*tmp);
 		*tmp = NULL;
 		return 0;
 	}
-	if (!bad)
-		e = errno;
-	nutate_error_set(err, "cannot write '%s': %s", path, strerror(e));
-	remove(*tmp);
-	free(*tmp);
-	*tmp = NULL;
+	/* errno: of the write or close that failed, else of the rename */
+	nutate_error_set(err, "cannot write '%s': %s", path, strerror(errno));
+	mc_file_drop(NULL, tmp);
 	return -1;
 }
 
@@ -341,11 +346,8 @@ int mc_pair_open(mc_pair *p, const char *dir, const char *first,
 			.tmp = { NULL, NULL }, .f = { NULL, NULL } };
 	for (int i = 0; i < 2; i++)
 		if (!(p->f[i] = mc_file_open(p->path[i], &p->tmp[i], err))) {
-			if (i) { /* the first is left as it was */
-				fclose(p->f[0]);
-				remove(p->tmp[0]);
-				free(p->tmp[0]);
-			}
+			if (i) /* the first is left as it was */
+				mc_file_drop(p->f[0], &p->tmp[0]);
 			free(p->path[0]), free(p->path[1]);
 			return -1;
 		}
@@ -355,13 +357,10 @@ int mc_pair_open(mc_pair *p, const char *dir, const char *first,
 int mc_pair_done(mc_pair *p, nutate_error *err)
 {
 	int rc = mc_file_done(p->f[0], &p->tmp[0], p->path[0], err);
-	if (rc) { /* the second goes too */
-		fclose(p->f[1]);
-		remove(p->tmp[1]);
-		free(p->tmp[1]);
-	} else {
+	if (rc) /* the second goes too */
+		mc_file_drop(p->f[1], &p->tmp[1]);
+	else
 		rc = mc_file_done(p->f[1], &p->tmp[1], p->path[1], err);
-	}
 	free(p->path[0]), free(p->path[1]);
 	return rc;
 }

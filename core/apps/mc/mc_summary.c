@@ -298,9 +298,7 @@ int mc_write_summary(const campaign *cp, const mc_results *r,
 	if (cp->provenance)
 		fputs(cp->provenance, f);
 	if (inf) {
-		fclose(f);
-		remove(tmp);
-		free(tmp);
+		mc_file_drop(f, &tmp);
 		nutate_error_set(err, "cannot write '%s': its %s is not "
 				 "finite (the impacts of mc.csv overflow); no "
 				 "result file holds such a number", path, inf);
