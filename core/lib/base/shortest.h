@@ -44,7 +44,6 @@ static inline int log2_pow10(int e)
 }
 
 enum { KAPPA = 2 }; /* the scaled interval: 10^KAPPA to 10^(KAPPA+1) wide */
-#define POW10_15 UINT64_C(1000000000000000)
 
 /* The table's phi = 10^k 2^(127 - floor(log2 10^k)), rounded up: its high
  * and low 64 bits. */
@@ -226,7 +225,8 @@ nt_shortest_digits(uint64_t bits, uint64_t *digits, int *exponent,
 		 * 2^53 units; two comparisons count them, where counting them
 		 * from their bits cost a dozen instructions a number of a
 		 * trajectory row */
-		n = biased ? 15 + (d >= POW10_15) + (d >= 10 * POW10_15)
+		n = biased ? 15 + (d >= nt_pow10_u64[15]) +
+				     (d >= nt_pow10_u64[16])
 			   : nt_digit_count(d); /* a subnormal's: fewer */
 	}
 	if (d % 10 == 0) { /* d > 0, as x is */
