@@ -141,6 +141,16 @@ int sl_has(const strlist *l, const char *s)
 	return l->n && bsearch(&s, l->v, l->n, sizeof *l->v, cmp_str);
 }
 
+int doc_entry_nth(const nutate_doc *d, const char *section, const char *key,
+		  size_t i, nutate_doc_entry *out)
+{
+	for (size_t k = 0; nutate_doc_entry_get(d, k, out) == 0; k++)
+		if (strcmp(out->section, section) == 0 &&
+		    strcmp(out->key, key) == 0 && i-- == 0)
+			return 1;
+	return 0;
+}
+
 int starts(const char *s, const char *prefix)
 {
 	return strncmp(s, prefix, strlen(prefix)) == 0;

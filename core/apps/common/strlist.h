@@ -11,6 +11,7 @@
 
 #include <stddef.h>
 
+#include "nutate/nutate.h"
 #include "nutate/plugin.h"
 
 typedef struct strlist {
@@ -47,6 +48,11 @@ int sl_has(const strlist *l, const char *s);
 
 /* s begins with prefix. */
 int starts(const char *s, const char *prefix);
+/* The i-th section.key of the file d was read from (its value, file and
+ * line), into out: 1, or 0 when there is none. */
+int doc_entry_nth(const nutate_doc *d, const char *section, const char *key,
+		  size_t i, nutate_doc_entry *out);
+
 /* s is one of the NULL-terminated l. */
 int in_list(const char *const *l, const char *s);
 

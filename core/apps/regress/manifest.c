@@ -100,11 +100,7 @@ static int key_line(const nutate_doc *doc, const char *section,
 		    const char *key, size_t k)
 {
 	nutate_doc_entry e;
-	for (size_t i = 0; nutate_doc_entry_get(doc, i, &e) == 0; i++)
-		if (strcmp(e.section, section) == 0 &&
-		    strcmp(e.key, key) == 0 && k-- == 0)
-			return e.line;
-	return 0;
+	return doc_entry_nth(doc, section, key, k, &e) ? e.line : 0;
 }
 
 static const char *setting(const rg_manifest *m, const char *section,

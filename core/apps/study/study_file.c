@@ -18,24 +18,12 @@ static const char *get(const nutate_doc *d, const char *section,
 	return nutate_doc_get(d, section, key, 0);
 }
 
-/* The i-th section.key of d as an entry (its value, file and line); 0
- * when there is none. */
-static int entry_nth(const nutate_doc *d, const char *section,
-		     const char *key, size_t i, nutate_doc_entry *out)
-{
-	for (size_t k = 0; nutate_doc_entry_get(d, k, out) == 0; k++)
-		if (strcmp(out->section, section) == 0 &&
-		    strcmp(out->key, key) == 0 && i-- == 0)
-			return 1;
-	return 0;
-}
-
 /* "file:line" of the i-th section.key. */
 static const char *where_nth(const nutate_doc *d, const char *section,
 			     const char *key, size_t i, char *buf, size_t len)
 {
 	nutate_doc_entry e;
-	if (entry_nth(d, section, key, i, &e))
+	if (doc_entry_nth(d, section, key, i, &e))
 		snprintf(buf, len, "%s:%d", e.file, e.line);
 	else
 		snprintf(buf, len, "%s", nutate_doc_name(d));
@@ -98,7 +86,7 @@ static void get_all(const nutate_doc *d, const char *section,
 		    const char *key, strlist *out)
 {
 	nutate_doc_entry e;
-	for (size_t i = 0; entry_nth(d, section, key, i, &e); i++)
+	for (size_t i = 0; doc_entry_nth(d, section, key, i, &e); i++)
 		sl_add_at(out, e.value, e.line ? e.file : NULL, e.line);
 }
 
@@ -393,7 +381,7 @@ static int load_sweep(study *st, method *m, const char *sec,
 			return -1;
 		/* each value's setting, at the line of the values */
 		nutate_doc_entry e;
-		entry_nth(d, sec, "values", 0, &e);
+		doc_entry_nth(d, sec, "values", 0, &e);
 		for (size_t i = 0; i < m->n_values; i++) {
 			char *a = xprintf("%s=%s", m->sweep,
 					  m->values[i].setting);
@@ -612,7 +600,7 @@ static int load_refinement(study *st, refspec *r, const char *sec,
 					"start = VALUE", st->path, sec);
 	r->refine = xstrdup(refine);
 	nutate_doc_entry e;
-	if (entry_nth(d, sec, "refine", 0, &e) && e.line) {
+	if (doc_entry_nth(d, sec, "refine", 0, &e) && e.line) {
 		r->refine_file = xstrdup(e.file);
 		r->refine_line = e.line;
 	}
@@ -819,7 +807,7 @@ static int study_load(const char *path, study **out, nutate_error *err)
 						      sizeof at));
 	st->stop_text = xstrdup(stop);
 	nutate_doc_entry e;
-	entry_nth(d, "study", "stop_altitude", 0, &e);
+	doc_entry_nth(d, "study", "stop_altitude", 0, &e);
 	char *stop_set = xprintf("simulation.stop_altitude=%s", stop);
 	sl_add_at(&st->stop_set, stop_set, e.file, e.line);
 	free(stop_set);
