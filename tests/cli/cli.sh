@@ -42,6 +42,23 @@ cmp -s "$tmp/short/trajectory.csv" "$tmp/long/trajectory.csv" ||
 	fail "long options fly another trajectory"
 "$nutate" mc --runs=x 2>/dev/null
 [ $? -eq 2 ] || fail "mc --runs=x is not refused as -n x is"
+# An option's number out of its range is refused (exit 2) with the range,
+# before the config is read.
+refused() { # WANT ARG...: exits 2, and stderr has WANT
+	want=$1
+	shift
+	err=$("$nutate" "$@" 2>&1 >/dev/null)
+	[ $? -eq 2 ] || fail "'$*' does not exit 2"
+	case $err in *"$want"*) ;; *) fail "'$*' says '$err'" ;; esac
+}
+for j in 0 4097 -1 2.5; do
+	refused "-j '$j': expected a number of workers from 1 to 4096" \
+		mc no-such.ini -j "$j"
+done
+for p in 0 100 150 -1; do
+	refused "--until 'cep90 rel $p%': expected 'STAT rel P%' with P above 0 and below 100" \
+		mc no-such.ini --until "cep90 rel $p%"
+done
 
 # --plot: the script beside trajectory.csv, and its pictures with gnuplot.
 "$nutate" run -o "$tmp/plot" --plot >/dev/null || fail "run --plot exits $?"
