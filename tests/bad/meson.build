@@ -100,6 +100,7 @@ catalogue_cases = [
   'guard-name-too-long',
   'retry-forever',
   'retry-forever-controlled',
+  'retry-creep',
   'mach-overflow',
   'stage-overflow',
   'split-overflow',

@@ -18,6 +18,7 @@ test_plugin_names = [
   'null_guard',     # loads; its guard has no name
   'silent_create',  # loads; create() fails without a message
   'retry_aero',     # loads; NT_RETRY at every evaluation
+  'retry_below',    # loads; NT_RETRY below 100,000 ft, which a fall must cross
   'faint_sound',    # loads; speed of sound 1e-310 m/s: Mach overflows
   'angle_promise',  # loads; promises NT_AERO_NO_ANGLES, reads alpha: NaN loads
   'huge_force',     # loads; a finite 1e306 N force: a stage state overflows

@@ -94,7 +94,8 @@ static const broken_case broken[] = {
 static const char *const loadable[] = {
 	"create_fails.so", "nan_aero.so",	"fatal_atmo.so",
 	"null_guard.so",   "silent_create.so", "retry_aero.so",
-	"faint_sound.so",  "angle_promise.so", "huge_force.so",
+	"retry_below.so",  "faint_sound.so",  "angle_promise.so",
+	"huge_force.so",
 	"nan_derivative.so", "false_canonical.so", "unread_rates.so",
 	"nan_enter.so",    "bad_layout.so",     "failing_map.so",
 };

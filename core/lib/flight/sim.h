@@ -15,7 +15,6 @@
 
 #define MAX_DIM 65 /* a formulation's 64 states at most, and the heat load */
 #define MAX_GUARDS 64
-#define MAX_RETRIES 40     /* halvings of a step after recoverable errors */
 #define MAX_LOCATE 100     /* iterations of the event root finder */
 #define NT_UNSTABLE (-1000) /* internal: the state went non-finite */
 #define NT_STOPPED (-1001)  /* internal: the stop flag was seen */

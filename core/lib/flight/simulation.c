@@ -40,30 +40,38 @@ static int one_step(sim *s, double h, double *y_out, double *y_err)
 			     y_err);
 }
 
+/* The shortest step, 1e-12 of the time (or 1e-12 s before 1 s): below
+ * it the error control has failed, not just been cautious, and a plugin
+ * that still asks for a smaller step is not given one. */
+static double step_floor(const sim *s)
+{
+	return 1e-12 * fmax(1.0, fabs(s->t));
+}
+
 /* One step of size h from (t, y) into y_out (and its error estimate into
  * y_err, when not NULL), halving h after recoverable errors.  *h is the
- * step actually taken. */
+ * step actually taken.  The halvings stop at the shortest step
+ * (step_floor), which bounds them (below 80 for any step up to 1e12 s)
+ * and the run: a plugin that asks for a smaller step wherever the flight
+ * must go would otherwise be met by ever shorter steps, each closer to
+ * that place, none reaching it, and the run would creep on in steps too
+ * short to move the body. */
 int sim_attempt(sim *s, double *h, double *y_out, double *y_err)
 {
 	for (int tries = 0;; tries++) {
 		int rc = one_step(s, *h, y_out, y_err);
 		if (rc <= 0)
 			return rc;
-		if (tries == MAX_RETRIES) {
+		if (fabs(*h) / 2 < step_floor(s)) {
 			nt_err_wrap(&s->err, "still recoverable (status %d) "
-				    "after %d halvings of the step, to %g s",
-				    rc, MAX_RETRIES, *h);
+				    "after %d halvings of the step, to %g s "
+				    "(the shortest step at t = %g s is %g s)",
+				    rc, tries, *h, s->t, step_floor(s));
 			return NT_EFAIL;
 		}
 		s->res->rejected_steps++;
 		*h /= 2;
 	}
-}
-
-/* Below this the error control has failed, not just been cautious. */
-static double step_floor(const sim *s)
-{
-	return 1e-12 * fmax(1.0, fabs(s->t));
 }
 
 /* The error norm of the step just taken into y_new (see control.h). */
