@@ -96,6 +96,7 @@ catalogue_cases = [
   'stop-above-start',
   'mach-band-no-speed-of-sound',
   'band-option-twice',
+  'plugin-twice',
   'band-inf',
   'guard-name-too-long',
   'retry-forever',

@@ -291,6 +291,19 @@ static int unknown_key(nt_config *c, const nt_ini_entry *e, const char *owner,
 			  "describe')", where, c->section, e->key, owner);
 }
 
+/* The second entry of a key that may be given once, named by its line. */
+static int given_twice(nt_config *c, const nt_ini_entry *e, nt_err *err)
+{
+	if (nt_ini_get(c->ini, c->section, e->key, 1) != e)
+		return 0;
+	char where[256];
+	return nt_err_set(err, "%s: [%s] key '%s' given twice",
+			  nt_config_where(c->ini, e, where, sizeof where),
+			  c->section, e->key);
+}
+
+/* Every entry of the section is a declared key (or extra_key, the
+ * section's own "plugin"), and one not repeatable is given once. */
 static int check_entries(nt_config *c, const char *owner,
 			 const char *extra_key, nt_err *err)
 {
@@ -300,20 +313,16 @@ static int check_entries(nt_config *c, const char *owner,
 			continue;
 		if (extra_key && strcmp(e->key, extra_key) == 0) {
 			e->used = 1;
+			if (given_twice(c, e, err))
+				return NT_EINVAL;
 			continue;
 		}
 		const nt_param *p = find_param(c->params, e->key);
 		if (!p)
 			return unknown_key(c, e, owner, extra_key, err);
 		e->used = 1;
-		if (!(p->flags & NT_P_REPEATABLE) &&
-		    nt_ini_get(c->ini, c->section, e->key, 1) == e) {
-			char where[256];
-			return nt_err_set(err, "%s: [%s] key '%s' given twice",
-					  nt_config_where(c->ini, e, where,
-							  sizeof where),
-					  c->section, e->key);
-		}
+		if (!(p->flags & NT_P_REPEATABLE) && given_twice(c, e, err))
+			return NT_EINVAL;
 	}
 	return 0;
 }
