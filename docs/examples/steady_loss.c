@@ -3,7 +3,8 @@
  * coat) until a floor, its inertia shrinking in proportion:
  *     m(t) = max(m0 - rate t, floor),   I(t) = I0 m(t) / m0
  * m0 and I0 are [vehicle]'s.  It reads the time alone, not the heat
- * load, so it needs no nose radius. */
+ * load, so it needs no nose radius.  The floor is a kink in m(t): a
+ * guard on the time marks it. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -52,8 +53,31 @@ static void destroy(nt_instance *self)
 	free(self);
 }
 
+/* The time (s) at which the mass reaches the floor; infinite when it
+ * never does. */
+static double time_at_floor(const steady_loss *self)
+{
+	return self->rate > 0 && self->m0 > self->floor
+		       ? (self->m0 - self->floor) / self->rate
+		       : INFINITY;
+}
+
+/* The kink where the mass reaches the floor, as a guard on the time:
+ * the core locates it, and no step straddles it. */
+static size_t guards(const nt_instance *base, nt_guard *out, size_t max)
+{
+	double t = time_at_floor((const steady_loss *)base);
+	if (!isfinite(t))
+		return 0;
+	if (max >= 1)
+		out[0] = (nt_guard){ NT_Q_TIME, t, "floor-reached" };
+	return 1;
+}
+
 /* The properties at q->t and their partial derivatives: with respect
- * to the time (per_second) and to the heat load (per_heat: none here). */
+ * to the time (per_second) and to the heat load (per_heat: none here).
+ * Past the floor by the guard's side, not by the mass computed, so that
+ * every stage of a step sees one regime. */
 static int eval(const nt_instance *base, const nt_mass_query *q,
 		nt_mass_eval *out, nt_err *err)
 {
@@ -63,7 +87,9 @@ static int eval(const nt_instance *base, const nt_mass_query *q,
 	 * with the body's velocity where it was, taking its angular momentum */
 	memset(out, 0, sizeof *out);
 	double m = self->m0 - self->rate * q->t, dm = -self->rate;
-	if (m < self->floor)
+	int guarded = q->side && isfinite(time_at_floor(self));
+	int floored = guarded ? q->side[0] > 0 : m < self->floor;
+	if (floored)
 		m = self->floor, dm = 0;
 	out->value.mass = m;
 	out->per_second.mass = dm;
@@ -95,6 +121,7 @@ static const nt_plugin_desc desc = {
 	.params = params,
 	.create = create,
 	.destroy = destroy,
+	.guards = guards,
 	.ops = &ops,
 };
 

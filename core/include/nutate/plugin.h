@@ -217,8 +217,9 @@ struct nt_host {
 	const nt_vehicle *vehicle;
 	const nt_planet *planet;
 	/* Validated values of a section; defaults already applied.  Return 0,
-	 * or NT_EINVAL when the key is not declared, has the wrong type or is
-	 * repeatable (read those with count and get_*_at). */
+	 * or NT_EINVAL when the key is not declared, has the wrong type, is
+	 * repeatable (read those with count and get_*_at) or is optional
+	 * without a default and not given (count() says whether it is). */
 	int (*get_real)(const nt_config *c, const char *key, double *out);
 	int (*get_vector)(const nt_config *c, const char *key, double *out,
 			  size_t n);
@@ -226,7 +227,9 @@ struct nt_host {
 	int (*get_bool)(const nt_config *c, const char *key, int *out);
 	/* ENUM and STRING values; NULL when absent.  Valid while cfg is. */
 	const char *(*get_string)(const nt_config *c, const char *key);
-	/* Repeatable keys: how many times the key appears, and the i-th. */
+	/* How many times the section writes the key (a default is not
+	 * counted: 0 or 1 for a key that is not repeatable), and the i-th
+	 * text of a repeatable key. */
 	size_t (*count)(const nt_config *c, const char *key);
 	const char *(*get_string_at)(const nt_config *c, const char *key,
 				     size_t i);
