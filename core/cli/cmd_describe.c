@@ -90,6 +90,25 @@ static void print_params(const nt_param *params)
 
 /* ---- nutate describe --markdown: docs/config-reference.md ------------ */
 
+/* The units known by name, with their dimension and size in SI. */
+static void md_units(void)
+{
+	printf("## Units\n\n"
+	       "| unit | dimension | in SI |\n|---|---|---|\n");
+	for (size_t i = 0; nutate_unit_name(i); i++) {
+		const char *u = nutate_unit_name(i);
+		char dim[64], si[64];
+		double f = 0;
+		nutate_unit_factor(u, &f, NULL);
+		nutate_unit_si(u, si, sizeof si, NULL);
+		printf("| `%s` | %s | %.10g %s |\n", u,
+		       nutate_unit_dimension(u, dim, sizeof dim), f, si);
+	}
+	printf("\nTemperatures are absolute (`K`, `degR`): there is no "
+	       "unit with an offset,\nsuch as degrees Celsius or "
+	       "Fahrenheit.\n\n");
+}
+
 /* Text for a Markdown table cell: '|' would end the cell, '*' and '<'
  * would start emphasis or HTML. */
 static void md_text(const char *s)
@@ -245,19 +264,21 @@ static int describe_markdown(void)
 	       "unit?), but for 0. Ranges\n  are shown in the listed unit: "
 	       "`[` and `]` include the bound, `(` and `)`\n  exclude it. "
 	       "Units combine with `*` (or `.`), one `/` and whole or\n  half "
-	       "powers: `slug*ft^2`, `ft^3/s^2`, `kg^0.5/m`.\n"
+	       "powers: `slug*ft^2`, `ft^3/s^2`, `kg^0.5/m`. The units "
+	       "known by name\n  are listed under [Units](#units).\n"
 	       "- **Vectors** are the numbers, then one unit: "
 	       "`inertia = 8.0 63.9 64.1 slug*ft^2`.\n"
 	       "- **Booleans** are `true`, `false`, `yes`, `no`, `on`, `off`, "
 	       "`1` or `0`.\n"
 	       "- **Overrides.** Any key can be set on the command line: "
 	       "`-s 'policy.step=1/64 s'`.\n"
-	       "- **Plugin sections.** `[atmosphere]`, `[aero]`, `[policy]` "
-	       "and every\n  `[formulation.NAME]` name their plugin with "
+	       "- **Plugin sections.** `[atmosphere]`, `[aero]`, `[policy]`, "
+	       "`[mass]` and every\n  `[formulation.NAME]` name their plugin with "
 	       "`plugin = NAME` (or a path to\n  a `.so` file, with a `/`); "
 	       "the other keys of the section are the\n  plugin's parameters, "
-	       "listed below.\n\n"
-	       "## Core sections\n\n");
+	       "listed below.\n\n");
+	md_units();
+	printf("## Core sections\n\n");
 	for (const nutate_section_info *cs = nutate_core_sections(); cs->name;
 	     cs++) {
 		printf("### [%s]\n\n", cs->name);

@@ -1652,6 +1652,31 @@ static int fly_noisy(nutate_context *c, const char *path, nutate_flight *f)
 	return rc;
 }
 
+/* The units known by name: each parses as itself, with the dimension and
+ * size the table of the config reference shows, and the unknown-unit
+ * message lists the same names in the same order. */
+static void test_unit_names(void **state)
+{
+	(void)state;
+	nutate_error err;
+	char listed[2048] = "", dim[64];
+	size_t n = 0;
+	for (const char *u; (u = nutate_unit_name(n)); n++) {
+		double f = 0;
+		assert_int_equal(nutate_unit_factor(u, &f, &err), 0);
+		assert_true(f > 0);
+		assert_non_null(nutate_unit_dimension(u, dim, sizeof dim));
+		snprintf(listed + strlen(listed), sizeof listed - strlen(listed),
+			 "%s%s", n ? ", " : "(known: ", u);
+	}
+	assert_true(n > 30);
+	assert_null(nutate_unit_name(n));
+	assert_string_equal(nutate_unit_name(0), "m");
+	double f;
+	assert_int_not_equal(nutate_unit_factor("furlong", &f, &err), 0);
+	assert_true(has(err.msg, listed));
+}
+
 static void test_never_prints(void **state)
 {
 	(void)state;
@@ -1746,6 +1771,7 @@ int main(void)
 		cmocka_unit_test(test_stop_flag),
 		cmocka_unit_test(test_threads),
 		cmocka_unit_test(test_fly_output_dir),
+		cmocka_unit_test(test_unit_names),
 		cmocka_unit_test(test_never_prints),
 	};
 	return cmocka_run_group_tests(tests, setup, teardown);

@@ -247,6 +247,10 @@ NUTATE_API const char *nutate_param_type_name(nt_ptype type);
 NUTATE_API int nutate_quantity_parse(const char *text, const char *unit,
 				     double *si, size_t n, const char **rest,
 				     nutate_error *err);
+/* The i-th unit nutate knows by name ("m", "km", ..., "ft", ...; NULL
+ * past the last): with nutate_unit_factor and nutate_unit_dimension, the
+ * table of units a config may use and combine. */
+NUTATE_API const char *nutate_unit_name(size_t i);
 /* SI per `unit` ("ft" -> 0.3048), or NT_EINVAL for an unknown unit. */
 NUTATE_API int nutate_unit_factor(const char *unit, double *si_per_unit,
 				  nutate_error *err);

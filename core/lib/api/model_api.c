@@ -312,6 +312,11 @@ NUTATE_API int nutate_quantity_parse(const char *text, const char *unit,
 	return 0;
 }
 
+NUTATE_API const char *nutate_unit_name(size_t i)
+{
+	return nt_unit_name(i);
+}
+
 NUTATE_API int nutate_unit_factor(const char *unit, double *si_per_unit,
 				  nutate_error *err)
 {

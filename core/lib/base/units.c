@@ -362,6 +362,11 @@ static const unit_def *find_unit_nocase(const char *name, size_t n)
 	return NULL;
 }
 
+const char *nt_unit_name(size_t i)
+{
+	return i < COUNT(units) ? units[i].name : NULL;
+}
+
 static void unknown_unit(sbuf *b, const char *name, size_t n)
 {
 	const unit_def *near = find_unit_nocase(name, n);
@@ -372,8 +377,8 @@ static void unknown_unit(sbuf *b, const char *name, size_t n)
 		return;
 	}
 	sb_printf(b, " (known:");
-	for (size_t i = 0; i < COUNT(units); i++)
-		sb_printf(b, "%s %s", i ? "," : "", units[i].name);
+	for (size_t i = 0; nt_unit_name(i); i++)
+		sb_printf(b, "%s %s", i ? "," : "", nt_unit_name(i));
 	sb_printf(b, "; combine them as in 'ft/s', 'slug*ft^2', 'kg/m^3')");
 }
 

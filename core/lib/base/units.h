@@ -25,6 +25,9 @@ typedef struct nt_unit {
  * a message (naming the unknown unit) in msg. */
 int nt_unit_parse(const char *text, nt_unit *out, char *msg, size_t msg_len);
 
+/* The name of the i-th unit known by name (NULL past the last), in the
+ * order the unknown-unit message lists them. */
+const char *nt_unit_name(size_t i);
 int nt_dim_equal(nt_dim a, nt_dim b);
 
 /* A person's name for a dimension: "length", "speed", "inertia", ...
