@@ -97,6 +97,7 @@ catalogue_cases = [
   'mach-band-no-speed-of-sound',
   'band-option-twice',
   'plugin-twice',
+  'child-section-misspelt',
   'band-inf',
   'guard-name-too-long',
   'retry-forever',

@@ -292,6 +292,39 @@ static int build_slot(nt_model *m, const char *section, nt_kind kind,
 	return model_instantiate(m, section, slot, slot->cfg, &slot->inst, err);
 }
 
+/* A plugin built on failed and its section is not in the config: say
+ * so, and name the config's nearest unused section of that family (a
+ * misspelt [atmosphere.bse] is otherwise only an unknown section once
+ * every plugin is made, and the failure names a section nobody wrote). */
+static int no_child_section(const nt_model *m, const char *section,
+			    const char *key, const char *key_where,
+			    nt_err *err)
+{
+	char child[160];
+	snprintf(child, sizeof child, "%s.%s", section, key);
+	const char *near = nt_suggest(child, (const char *const *)m->ini.sections,
+				      m->ini.n_sections);
+	char msg[sizeof err->msg], hint[400] = "";
+	snprintf(msg, sizeof msg, "%s", err->msg);
+	for (size_t i = 0; near && i < m->ini.n_sections; i++) {
+		char where[300];
+		if (strcmp(m->ini.sections[i], near) != 0)
+			continue;
+		section_where(&m->ini, i, where, sizeof where);
+		snprintf(hint, sizeof hint, ": did you mean [%s] (%s)?", near,
+			 where);
+	}
+	char named[400]; /* "F:26: [atmosphere] base", or the -s itself */
+	if (strncmp(key_where, "-s ", 3) == 0)
+		snprintf(named, sizeof named, "%s", key_where);
+	else
+		snprintf(named, sizeof named, "%s: [%s] %s", key_where,
+			 section, key);
+	return nt_err_set(err, "%s; the config has no section [%s] for the "
+			  "parameters of the plugin named by %s%s", msg, child,
+			  named, hint);
+}
+
 /* The NT_P_PLUGIN keys of slot's plugin: each plugin named there created
  * first, from [SECTION.KEY] (ABI 1.4, composition). */
 static int create_children(nt_model *m, const char *section, nt_slot *slot,
@@ -335,6 +368,8 @@ static int create_children(nt_model *m, const char *section, nt_slot *slot,
 		size_t k = slot->n_children++;
 		rc = build_slot(m, child, (nt_kind)p->count, name, where,
 				depth + 1, &slot->children[k], err);
+		if (rc && !nt_ini_has_section(&m->ini, child))
+			rc = no_child_section(m, section, p->key, where, err);
 		slot->links[k] = (nt_config_child){ p->key,
 						    slot->children[k].inst };
 	}

@@ -5,6 +5,7 @@ valid_plugin_names = [
   'slow_aero',      # 0.25 s per evaluation
   'aero_1_4',       # an ABI 1.4 aero table (no flags): gets the angles
   'guarded_atmo',   # the thesis atmosphere with an event that changes nothing
+  'required_atmo',  # the thesis atmosphere, density0 required (no default)
 ]
 foreach name : valid_plugin_names
   test_plugin_targets += shared_module(name, name + '.c',
