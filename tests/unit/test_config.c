@@ -76,6 +76,8 @@ static const nt_param table[] = {
 	{ "label", NT_P_STRING, NULL, NULL, 0, 0, 0, 0, NULL, "free text" },
 	{ "item", NT_P_STRING, NULL, NULL, NT_P_REPEATABLE, 0, 0, 0, NULL,
 	  "may repeat" },
+	{ "depth", NT_P_REAL, "m", "-1 m", NT_P_RANGE | NT_P_MAX_EXCLUSIVE, 0,
+	  -INFINITY, 0, NULL, "below 0" },
 	{ 0 },
 };
 
@@ -684,6 +686,11 @@ static void test_out_of_range(void **state)
 	release(&f);
 	m = build_fails(&f, "[sec]\nstep = 1 s\ncount = 11\n", NULL);
 	check_all(m, "count", "[1, 10]", NULL);
+	release(&f);
+	/* no lower bound: a bound, not a range from -inf */
+	m = build_fails(&f, "[sec]\nstep = 1 s\ndepth = 0 m\n", NULL);
+	check_all(m, "depth", "must be less than 0 m", NULL);
+	assert_null(strstr(m, "inf"));
 	release(&f);
 }
 

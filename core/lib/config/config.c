@@ -155,6 +155,11 @@ static int check_range(const nt_param *p, const double *v, size_t n,
 				 (p->flags & NT_P_MIN_EXCLUSIVE) ? "greater than"
 								 : "at least",
 				 lo_s);
+		else if (isinf(p->min)) /* not "[-inf, 0]" */
+			snprintf(msg, len, "must be %s %s",
+				 (p->flags & NT_P_MAX_EXCLUSIVE) ? "less than"
+								 : "at most",
+				 hi_s);
 		else
 			snprintf(msg, len, "must be in %c%s, %s%c",
 				 (p->flags & NT_P_MIN_EXCLUSIVE) ? '(' : '[', lo_s,
