@@ -438,3 +438,38 @@ def test_context_without_plugins(tmp_path, steep_low):
     assert "unknown plugin" in str(e.value)
     with pytest.raises(TypeError):
         nutate.Context(plugin_path=[None])
+
+
+@pytest.mark.parametrize("value, error", [
+    (5.0, nutate.ConfigError), (np.float64(5.0), nutate.ConfigError),
+    ([1.0, 2.0], nutate.ConfigError), ([[1.0, 2.0, 3.0]], TypeError),
+    (np.ones((3, 1)), TypeError), (np.ones((1, 3)), TypeError),
+    (["1", "2", "3"], TypeError),
+])
+def test_vector_keys_take_their_count(steep_low, value, error):
+    """A vector key takes exactly its count of numbers, flat: one number
+    would change its first component alone, and a nested list would be
+    flattened into components it was not meant for."""
+    m = nutate.Model(steep_low)
+    text = m.text()
+    for key in ("initial.body_rates", "vehicle.inertia"):
+        with pytest.raises(error, match=key):
+            m.set({key: value})
+        with pytest.raises(error, match=key):
+            m.fly({key: value})
+        with pytest.raises(error):
+            nutate.run(steep_low, {key: value})
+        assert m.text() == text
+    m.set({"initial.body_rates": np.array([19.0, 0.01, 0.0])})
+    assert m.get("initial.body_rates") == "19 0.01 0 rad/s"
+
+
+def test_numbers_of_any_kind(steep_low):
+    """A 0-d array is its number, for run() as for fly(); an integer no
+    double holds names its key."""
+    m = nutate.Model(steep_low)
+    t = m.fly({"initial.speed": np.array(3700.0)}, trajectory=False)
+    assert nutate.run(steep_low, {"initial.speed": np.array(3700.0)},
+                      trajectory=False).impact.time == t.impact.time
+    with pytest.raises(nutate.ConfigError, match="initial.speed: an integer"):
+        m.fly({"initial.speed": 10 ** 400})

@@ -75,6 +75,53 @@ def _changes(changes, kw):
     return out
 
 
+def _real(x, what):
+    """x (a number) as a float; an integer too large for a double is
+    refused, naming the key, rather than raising OverflowError."""
+    try:
+        return float(x)
+    except OverflowError:
+        raise ConfigError("%s: an integer of %d digits does not fit in a "
+                          "double" % (what, len(str(abs(x)))))
+
+
+def _numbers(value, what):
+    """A number or vector of numbers of the caller: an int (kept exact,
+    for an integer key), a float, or for a list, tuple or 1-D array a
+    list of floats; a 0-d array is its one number.  None for a value
+    that is not numbers (text, a bool, ...).  A nested list or an array
+    of another shape is refused, not flattened: its numbers would land
+    in components they were not meant for."""
+    if isinstance(value, np.ndarray) and value.ndim == 0:
+        value = value.item()
+    if isinstance(value, (bool, np.bool_, str)):
+        return None
+    if isinstance(value, numbers.Integral):
+        return int(value)
+    if isinstance(value, numbers.Real):
+        return _real(value, what)
+    if isinstance(value, np.ndarray) and value.ndim != 1:
+        raise TypeError("%s: a vector is a list or 1-D array of numbers, "
+                        "not an array of shape %s" % (what, value.shape))
+    if not isinstance(value, (list, tuple, np.ndarray)):
+        return None
+    items = value.tolist() if isinstance(value, np.ndarray) else value
+    if not all(isinstance(v, numbers.Real) and
+               not isinstance(v, (bool, np.bool_)) for v in items):
+        raise TypeError("%s: a vector is a flat list of numbers, not %r"
+                        % (what, value))
+    return [_real(v, what) for v in items]
+
+
+def _count_check(found, count, what):
+    """A vector key of count numbers takes exactly count: a single number
+    would set the first component alone (the words of the config
+    reader's message)."""
+    if count and found != count:
+        raise ConfigError("%s: expected %d numbers, found %d" %
+                          (what, count, found))
+
+
 def _override_text(value, what, si=""):
     """A value for a config document: text as it is; numbers (SI) as the
     shortest text that reads back as exactly the same double, with si,
@@ -85,15 +132,13 @@ def _override_text(value, what, si=""):
         return value
     if isinstance(value, (bool, np.bool_)):
         return "true" if value else "false"
-    if isinstance(value, numbers.Integral):
-        return str(int(value)) + unit
-    if isinstance(value, numbers.Real):
-        return repr(float(value)) + unit
-    if isinstance(value, (list, tuple, np.ndarray)) and len(value) and all(
-            isinstance(v, numbers.Real) and not isinstance(v, bool)
-            for v in np.asarray(value).ravel().tolist()):
-        return " ".join(repr(float(v))
-                        for v in np.asarray(value).ravel()) + unit
+    x = _numbers(value, what)
+    if isinstance(x, list) and x:
+        return " ".join(repr(v) for v in x) + unit
+    if isinstance(x, int):
+        return str(x) + unit
+    if isinstance(x, float):
+        return repr(x) + unit
     raise TypeError("%s: a value is text ('12000 ft/s'), a number in SI, or "
                     "a list of numbers in SI, not %r" % (what, value))
 
@@ -541,6 +586,12 @@ class Model:
 
     # ---- changes ----
 
+    def _vector_count(self, section, key):
+        """How many numbers the vector key section.key takes; 0 for a key
+        that is no vector (or not declared)."""
+        p = self._param(section, key)
+        return p.count if p is not None and p.type == "vector" else 0
+
     def _set_one(self, section, key, value):
         err = self._err
         names = self._names.get((section, key))
@@ -548,8 +599,8 @@ class Model:
             names = (_lib.encode(section, "a section"),
                      _lib.encode(key, "a key"))
         s, k = names
-        if type(value) is float and names is not None and \
-                (section, key) in self._present:
+        if type(value) is float and (section, key) in self._present and \
+                not self._vector_count(section, key):
             # The sweep's case, first: a number for a key the model has.
             if _set_real_c(self._handle, s, k, 0, value, ctypes.byref(err)):
                 _raise_config(err)
@@ -557,56 +608,60 @@ class Model:
         what = "%s.%s" % (section, key)
         if isinstance(value, (bool, np.bool_)):
             value = "true" if value else "false"
+        if not isinstance(value, str):
+            x = _numbers(value, what)
+            if x is None:
+                raise TypeError("%s: a value is text ('12000 ft/s'), a "
+                                "number in SI or a list of numbers in SI, "
+                                "not %r" % (what, value))
+            value = self._number_or_text(section, key, x, what)
         if isinstance(value, str):
-            if _lib.nutate_model_set(self._handle, s, k,
-                                     _lib.encode(value, what),
-                                     ctypes.byref(err)):
-                _raise_config(err)
-        elif isinstance(value, numbers.Real):
-            p = self._param(section, key)
-            if p is not None and p.type == "int":
-                if value != int(value):
-                    raise ConfigError("%s: %r is not an integer" %
-                                      (what, value))
-                return self._set_one(section, key, str(int(value)))
-            if self._get(section, key) is None and math.isfinite(value):
-                # nutate_model_set_real changes a value the model has; a
-                # key the config leaves out gets the number as text that
-                # reads back as exactly the same double, in SI.
-                si = si_unit(p.unit) if p is not None and p.unit else ""
-                return self._set_one(section, key,
-                                     _override_text(value, what, si))
-            if _lib.nutate_model_set_real(self._handle, s, k, 0,
-                                          float(value), ctypes.byref(err)):
-                _raise_config(err)
-        elif isinstance(value, (list, tuple, np.ndarray)):
-            values = np.asarray(value, dtype=float).ravel()
-            p = self._param(section, key)
-            if p is not None and p.type == "vector" and len(values) != p.count:
-                raise ConfigError("%s: %d numbers given, the key has %d" %
-                                  (what, len(values), p.count))
-            if self._get(section, key) is None and \
-                    np.all(np.isfinite(values)):
-                return self._set_one(section, key, " ".join(
-                    repr(x) for x in values.tolist()))
-            # every component at once: the section is checked with the
-            # whole new vector, never with a mix of old and new components
-            # (an inertia half changed need not be a body's)
-            reals = (_lib.nutate_real * len(values))()
-            for i, x in enumerate(values.tolist()):
-                reals[i].section, reals[i].key = s, k
-                reals[i].component, reals[i].si = i, x
-            if _lib.nutate_model_set_reals(self._handle, reals, len(values),
-                                           ctypes.byref(err)):
-                _raise_config(err)
+            rc = _lib.nutate_model_set(self._handle, s, k,
+                                       _lib.encode(value, what),
+                                       ctypes.byref(err))
+        elif isinstance(value, list):
+            rc = self._set_vector(s, k, value)
         else:
-            raise TypeError("%s: a value is text ('12000 ft/s'), a number in "
-                            "SI or a list of numbers in SI, not %r" %
-                            (what, value))
+            rc = _lib.nutate_model_set_real(self._handle, s, k, 0, value,
+                                            ctypes.byref(err))
+        if rc:
+            _raise_config(err)
         if section in ("output", "vehicle"):
             self._info = None
         self._names[(section, key)] = names
         self._present.add((section, key))  # the document has it now
+
+    def _number_or_text(self, section, key, x, what):
+        """The number or vector x for section.key, checked against the
+        key: as text for an integer key, and for a key the config leaves
+        out (nutate_model_set_real changes a value the model has; text
+        that reads back as exactly the same doubles, in SI); else x as
+        float(s)."""
+        many = isinstance(x, list)
+        _count_check(len(x) if many else 1,
+                     self._vector_count(section, key), what)
+        p = self._param(section, key)
+        if p is not None and p.type == "int" and not many:
+            if x != int(x):
+                raise ConfigError("%s: %r is not an integer" % (what, x))
+            return str(int(x))
+        x = x if many else _real(x, what)
+        if self._get(section, key) is None and \
+                all(math.isfinite(v) for v in (x if many else [x])):
+            si = si_unit(p.unit) if p is not None and p.unit else ""
+            return _override_text(x, what, si)
+        return x
+
+    def _set_vector(self, s, k, values):
+        """Every component at once: the section is checked with the whole
+        new vector, never with a mix of old and new components (an
+        inertia half changed need not be a body's)."""
+        reals = (_lib.nutate_real * len(values))()
+        for i, x in enumerate(values):
+            reals[i].section, reals[i].key = s, k
+            reals[i].component, reals[i].si = i, x
+        return _lib.nutate_model_set_reals(self._handle, reals, len(values),
+                                           ctypes.byref(self._err))
 
     def _restore_one(self, section, key, old):
         """Put section.key back to its text before the change.  A key the
@@ -640,13 +695,14 @@ class Model:
         if (section, key) not in self._present or \
                 (section, key) not in self._names:
             return 0
+        count = self._vector_count(section, key)
         if type(value) is float:
-            return 1
+            return 0 if count else 1  # _set_one refuses it for a vector
         if not isinstance(value, (list, tuple, np.ndarray)):
             return 0
-        p = self._param(section, key)
-        return p.count if p is not None and p.type == "vector" and \
-            len(value) == p.count else 0
+        # a nested list or another shape is refused, not flattened
+        x = _numbers(value, "%s.%s" % (section, key))
+        return count if len(x) == count else 0
 
     def _numbers_at_once(self, changes):
         """Of changes, the numbers for keys the model has, set in one call
