@@ -473,3 +473,24 @@ def test_numbers_of_any_kind(steep_low):
                       trajectory=False).impact.time == t.impact.time
     with pytest.raises(nutate.ConfigError, match="initial.speed: an integer"):
         m.fly({"initial.speed": 10 ** 400})
+
+
+def test_set_refused_leaves_the_model(steep_low):
+    """set() with several changes is all or nothing: a change refused
+    puts back those before it."""
+    m = nutate.Model(steep_low)
+    base = m.fly(trajectory=False)
+    text = m.text()
+    for changes in ({"initial.speed": "12100 ft/s", "vehicle.mass": -1.0},
+                    {"initial.speed": 3700.0, "policy.step": 1 / 32,
+                     "vehicle.mass": "-50 slug"},
+                    {"simulation.rtol": 1e-9, "initial.sped": 1.0}):
+        with pytest.raises(nutate.ConfigError):
+            m.set(changes)
+        assert m.text() == text
+        assert m.get("initial.speed") == "12000 ft/s"
+        assert m.fly(trajectory=False).impact.time == base.impact.time
+    m.set({"initial.speed": "12100 ft/s"})
+    assert m.get("initial.speed") == "12100 ft/s"
+    m.fly({"initial.speed": "11000 ft/s"}, trajectory=False)
+    assert m.get("initial.speed") == "12100 ft/s"

@@ -803,12 +803,15 @@ class Model:
 
     def set(self, changes=None, **kw):
         """Change the model for good: the same changes as fly() takes, kept
-        for every later flight (and by copy())."""
+        for every later flight (and by copy()).  All or nothing: when one
+        is refused, the model is left as it was."""
         changes = _changes(changes, kw)
         with self._guard():
             self._restore()
-            for section, key, value in changes:
-                self._set_one(section, key, value)
+            # as fly() does, so that a change refused puts back those
+            # before it: all or nothing
+            self._apply(changes)
+            self._pending.clear()  # kept: nothing to undo
 
     # ---- flying ----
 
