@@ -2,13 +2,14 @@
  * with ctypes (core/python/nutate/_lib.py), and the offset and size of
  * each member, as the compiler lays them out from the headers.
  * test_layout.py compares them with the mirrors: a struct changed in
- * nutate.h or plugin.h without its mirror fails the test.
+ * nutate.h, plugin.h or apps.h without its mirror fails the test.
  *
  * Output: "STRUCT SIZE" and "STRUCT.MEMBER OFFSET SIZE" lines, then
  * "CONST NAME VALUE" lines for the enums and flags the package uses. */
 #include <stddef.h>
 #include <stdio.h>
 
+#include "nutate/apps.h"
 #include "nutate/nutate.h"
 
 #define S(t) printf("%s %zu\n", #t, sizeof(t))
@@ -117,6 +118,13 @@ int main(void)
 	S(nutate_fly_options);
 	M(nutate_fly_options, observer); M(nutate_fly_options, stop);
 	M(nutate_fly_options, output_dir); M(nutate_fly_options, skip_events);
+
+	S(nutate_mc_options);
+	M(nutate_mc_options, runs); M(nutate_mc_options, jobs);
+	M(nutate_mc_options, output_dir); M(nutate_mc_options, overrides);
+	M(nutate_mc_options, n_overrides); M(nutate_mc_options, log);
+	M(nutate_mc_options, out); M(nutate_mc_options, stop);
+	M(nutate_mc_options, resume); M(nutate_mc_options, force);
 
 	/* The enums' size: ctypes mirrors them as int. */
 	printf("ENUM nt_kind %zu\nENUM nt_ptype %zu\nENUM nutate_status %zu\n",

@@ -128,3 +128,21 @@ def test_bad_config_is_the_programs_message(config, program, tmp_path):
 def test_bad_arguments(mc_config, kw):
     with pytest.raises(nutate.ConfigError):
         nutate.mc(mc_config, **kw)
+
+
+def test_a_campaign_in_output_is_kept(mc_config, tmp_path):
+    """A campaign already in output= is refused, as `nutate mc` refuses
+    it, unless resume= continues it or force= replaces it."""
+    d = str(tmp_path)
+    first = nutate.mc(mc_config, runs=5, output=d)
+    before = read(os.path.join(d, "mc.csv"))
+    with pytest.raises(nutate.ConfigError, match="holds a campaign "
+                       r"\(mc.csv\): continue it with resume"):
+        nutate.mc(mc_config, runs=5, output=d, seed=3)
+    assert read(os.path.join(d, "mc.csv")) == before
+    more = nutate.mc(mc_config, runs=8, output=d, resume=True)
+    assert len(more) == 8 and list(more.time[:5]) == list(first.time)
+    again = nutate.mc(mc_config, runs=3, output=d, seed=3, force=True)
+    assert len(again) == 3
+    with pytest.raises(nutate.ConfigError, match="output=DIR"):
+        nutate.mc(mc_config, runs=3, force=True)

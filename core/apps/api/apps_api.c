@@ -69,9 +69,9 @@ NUTATE_APPS_API int nutate_mc_run(nutate_context *ctx, const char *config,
 		.log = opt->log ? opt->log : devnull,
 		.out = opt->out ? opt->out : devnull,
 		.stop = opt->stop,
-		/* a caller names its directory: its files are replaced, as
-		 * nutate mc --force does (the program refuses without it) */
-		.force = 1,
+		.resume = opt->resume,
+		.force = opt->force,
+		.api = 1,
 	};
 	int rc = nt_mc_run(config, &o, err);
 	if (devnull)

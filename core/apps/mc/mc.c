@@ -117,6 +117,13 @@ static int check_dir_free(const campaign *cp, nutate_error *err)
 		char *path = xprintf("%s/%s", cp->dir, files[i]);
 		int found = access(path, F_OK) == 0;
 		free(path);
+		if (found && cp->opt->api)
+			return nutate_error_set(err, "%s holds a campaign (%s): "
+						"continue it with resume, "
+						"write elsewhere with another "
+						"output directory, or replace "
+						"it with force", cp->dir,
+						files[i]);
 		if (found)
 			return nutate_error_set(err, "%s holds a campaign (%s): "
 						"continue it with --resume, "

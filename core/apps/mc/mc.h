@@ -138,6 +138,10 @@ typedef struct nt_mc_options {
 	 * figures: [linear] of mc-summary.ini, the footprint's dashed
 	 * ellipse, its files in DIR */
 	int linear;
+	/* 1: called through nutate/apps.h, whose callers set the fields of
+	 * nutate_mc_options, not the program's options: messages name
+	 * those */
+	int api;
 } nt_mc_options;
 
 /* Run the campaign of `config`.  Returns 0 when every run has its row

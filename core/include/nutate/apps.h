@@ -43,8 +43,8 @@ typedef struct nutate_mc_options {
 				   calling process */
 	const char *output_dir; /* -o: where mc.csv, mc-summary.ini and the
 				   footprint files go; required (created;
-				   a campaign there is replaced, as by
-				   nutate mc --force) */
+				   a campaign already there is refused,
+				   unless resume or force) */
 	const char *const *overrides; /* -s section.key=value, for every
 					 run (dispersion.seed=N changes
 					 the seed) */
@@ -55,6 +55,9 @@ typedef struct nutate_mc_options {
 	 * flight stop, the rows so far are written, and nutate_mc_run
 	 * returns 1.  NULL: never. */
 	const volatile sig_atomic_t *stop;
+	int resume; /* --resume: keep the rows of output_dir/mc.csv and fly
+		       the other runs (the same config, overrides and seed) */
+	int force;  /* --force: replace a campaign found in output_dir */
 } nutate_mc_options;
 
 /* Run the Monte Carlo campaign of config (docs/monte-carlo.md) on ctx

@@ -511,7 +511,12 @@ class nutate_mc_options(ctypes.Structure):
         ("log", _vp),
         ("out", _vp),
         ("stop", _P(ctypes.c_int)),   # sig_atomic_t is int on Linux
+        ("resume", ctypes.c_int),
+        ("force", ctypes.c_int),
     ]
+
+
+STRUCTS[nutate_mc_options.__name__] = nutate_mc_options  # test_layout
 
 
 def apps_library_path():

@@ -176,7 +176,7 @@ def _overrides_of(path, overrides, context):
 
 
 def mc(config, runs=None, jobs=1, overrides=None, seed=None, output=None,
-       context=None):
+       context=None, *, resume=False, force=False):
     """Run the Monte Carlo campaign of config (a config with a
     [dispersion] section: docs/monte-carlo.md) in this process, as
     `nutate mc config -n runs -j jobs -s ...` does, and return a Campaign.
@@ -191,7 +191,12 @@ def mc(config, runs=None, jobs=1, overrides=None, seed=None, output=None,
     output    a directory to write the files into and keep (mc.csv,
               mc-summary.ini, footprint.dat, footprint.gp, histograms.dat,
               histograms.gp); None: a
-              temporary directory, removed
+              temporary directory, removed.  A campaign already in
+              output (mc.csv, mc-summary.ini or mc-provenance.ini) is
+              refused, as by the program, unless
+    resume    True: its rows are kept and the other runs flown (nutate mc
+              --resume: the same config, overrides and seed), or
+    force     True: it is replaced (nutate mc --force)
 
     The files, and so the arrays, are those of the nutate program for the
     same config, runs, overrides and seed, whatever jobs.  ConfigError
@@ -217,6 +222,9 @@ def mc(config, runs=None, jobs=1, overrides=None, seed=None, output=None,
     apps = _lib.apps()
 
     keep = output is not None
+    if (resume or force) and not keep:
+        raise ConfigError("mc: resume and force are for a campaign in "
+                          "output=DIR")
     directory = os.fspath(output) if keep else tempfile.mkdtemp(
         prefix="nutate-mc-")
     quiet = None
@@ -232,7 +240,8 @@ def mc(config, runs=None, jobs=1, overrides=None, seed=None, output=None,
         opt = _lib.nutate_mc_options(
             runs=runs or 0, jobs=jobs,
             output_dir=_lib.encode(directory, "output"),
-            overrides=array, n_overrides=len(encoded))
+            overrides=array, n_overrides=len(encoded),
+            resume=1 if resume else 0, force=1 if force else 0)
         rc = apps.nutate_mc_run(handle, path, ctypes.byref(opt),
                                 ctypes.byref(err))
         if rc == 2:
