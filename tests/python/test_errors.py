@@ -494,3 +494,14 @@ def test_set_refused_leaves_the_model(steep_low):
     assert m.get("initial.speed") == "12100 ft/s"
     m.fly({"initial.speed": "11000 ft/s"}, trajectory=False)
     assert m.get("initial.speed") == "12100 ft/s"
+
+
+def test_unknown_section_in_a_change(steep_low):
+    """A key taken for a section is an unknown section, as run() says,
+    not the section of a plugin another is built on."""
+    m = nutate.Model(steep_low)
+    with pytest.raises(nutate.ConfigError) as e:
+        m.fly({"initial.speed.x": 1})
+    assert str(e.value).endswith("unknown section [initial.speed]")
+    with pytest.raises(nutate.ConfigError, match="unknown section"):
+        nutate.run(steep_low, {"initial.speed.x": 1})

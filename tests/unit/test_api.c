@@ -934,8 +934,18 @@ static void test_model_set_plugin_section(void **state)
 	/* A section the model does not have. */
 	assert_int_equal(nutate_model_set(m, "atmosfere", "x", "1", &err),
 			 NT_EINVAL);
-	assert_true(has(err.msg, "no section [atmosfere]; did you mean "
+	assert_true(has(err.msg, "unknown section [atmosfere]; did you mean "
 			"[atmosphere]?"));
+	/* A key taken for a section: no section of any config, as the
+	 * config reader says; not one of a plugin built on. */
+	assert_int_equal(nutate_model_set(m, "initial.speed", "x", "1", &err),
+			 NT_EINVAL);
+	assert_true(has(err.msg, "unknown section [initial.speed]"));
+	/* A section a config may have, but not this model's. */
+	assert_int_equal(nutate_model_set(m, "formulation.nosuch", "step",
+					  "1 s", &err), NT_EINVAL);
+	assert_true(has(err.msg, "the model has no section "
+			"[formulation.nosuch]"));
 	assert_int_equal(nutate_model_set_real(m, "atmosfere", "x", 0, 1, &err),
 			 NT_EINVAL);
 	assert_true(has(err.msg, "did you mean [atmosphere]?"));

@@ -137,7 +137,7 @@ const char *const *model_app_sections(const nt_model *m)
 
 /* [atmosphere.KEY] and the like: the section of a plugin another is
  * built on (checked once the plugins are made: used_child_sections). */
-static int child_section_name(const char *name)
+int model_child_section(const char *name)
 {
 	for (size_t i = 0; i < N_PLUGIN_SECTIONS; i++) {
 		size_t n = strlen(plugin_sections[i]);
@@ -148,14 +148,14 @@ static int child_section_name(const char *name)
 	return 0;
 }
 
-static int known_section(const nt_model *m, const char *name)
+int model_known_section(const nt_model *m, const char *name)
 {
 	if (nt_core_section_index(name) >= 0)
 		return 1;
 	for (size_t i = 0; i < N_PLUGIN_SECTIONS; i++)
 		if (strcmp(plugin_sections[i], name) == 0)
 			return 1;
-	if (child_section_name(name))
+	if (model_child_section(name))
 		return 1;
 	for (const char *const *a = model_app_sections(m); *a; a++)
 		if (model_section_matches(*a, name))
@@ -195,7 +195,7 @@ static int check_sections(const nt_model *m, nt_err *err)
 		names[n++] = *a;
 	for (size_t i = 0; i < ini->n_sections; i++) {
 		const char *s = ini->sections[i];
-		if (known_section(m, s))
+		if (model_known_section(m, s))
 			continue;
 		const char *near = nt_suggest(s, names, n);
 		char where[300];
@@ -621,7 +621,7 @@ static int used_child_sections(const nt_model *m, nt_err *err)
 {
 	for (size_t i = 0; i < m->ini.n_sections; i++) {
 		const char *s = m->ini.sections[i];
-		if (!child_section_name(s))
+		if (!model_child_section(s))
 			continue;
 		int used = 0;
 		for (int o = 0; o < NT_OWNERS && !used; o++)

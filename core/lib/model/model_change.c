@@ -327,12 +327,13 @@ static void keep_text(nt_model *m, const text_change *tc)
 }
 
 /* A section no slot has: that of a plugin built on (made once with the
- * model), or none at all. */
+ * model), one a config may have but the model's has not, or no section
+ * of any config ([initial.speed], a key taken for a section), as the
+ * config reader calls it. */
 static int no_such_section(const nt_model *m, const char *section,
 			   nt_err *err)
 {
-	if (strchr(section, '.') &&
-	    strncmp(section, FORMULATION_PREFIX, strlen(FORMULATION_PREFIX)))
+	if (model_child_section(section))
 		return nt_err_set(err, "%s: [%s] is the section of a plugin "
 				  "another is built on, made once with the "
 				  "model: set it in the document and build a "
@@ -341,8 +342,11 @@ static int no_such_section(const nt_model *m, const char *section,
 	const char *near = nt_suggest(section,
 				      (const char *const *)m->ini.sections,
 				      m->ini.n_sections);
-	return nt_err_set(err, "%s: the model has no section [%s]%s%s%s",
-			  m->ini.file, section, near ? "; did you mean [" : "",
+	return nt_err_set(err, "%s: %s [%s]%s%s%s", m->ini.file,
+			  model_known_section(m, section) ?
+				  "the model has no section" :
+				  "unknown section",
+			  section, near ? "; did you mean [" : "",
 			  near ? near : "", near ? "]?" : "");
 }
 

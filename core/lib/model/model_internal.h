@@ -9,6 +9,12 @@
 
 /* name is s, or of the family "PREFIX.*" that s declares. */
 int model_section_matches(const char *s, const char *name);
+/* [atmosphere.KEY] and the like: the name of the section of a plugin
+ * another is built on. */
+int model_child_section(const char *name);
+/* A section a config may have: a core, plugin, formulation or
+ * application section, or a plugin's built on. */
+int model_known_section(const nt_model *m, const char *name);
 /* The sections the applications read themselves (NULL-terminated). */
 const char *const *model_app_sections(const nt_model *m);
 /* A new instance of slot's plugin from cfg into *inst (messages name
