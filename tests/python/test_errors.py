@@ -505,3 +505,14 @@ def test_unknown_section_in_a_change(steep_low):
     assert str(e.value).endswith("unknown section [initial.speed]")
     with pytest.raises(nutate.ConfigError, match="unknown section"):
         nutate.run(steep_low, {"initial.speed.x": 1})
+
+
+def test_get_unknown_section(steep_low):
+    """get() of a section the model has not raises, as for a key its
+    section does not declare: None would read as a default."""
+    m = nutate.Model(steep_low)
+    with pytest.raises(nutate.ConfigError, match=r"unknown section \[nosuch\]"):
+        m.get("nosuch.key")
+    with pytest.raises(nutate.ConfigError, match=r"did you mean \[atmosphere\]"):
+        m.get("atmosfere.density0")
+    assert m.get("simulation.rtol") is None  # a default

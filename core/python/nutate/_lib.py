@@ -417,6 +417,8 @@ nutate_doc_remove = _proto("nutate_doc_remove", _size, _vp, _cp, _cp)
 nutate_doc_count = _proto("nutate_doc_count", _size, _vp, _cp, _cp)
 nutate_doc_get = _proto("nutate_doc_get", _cp, _vp, _cp, _cp, _size)
 nutate_doc_has_section = _proto("nutate_doc_has_section", _int, _vp, _cp)
+nutate_doc_section_count = _proto("nutate_doc_section_count", _size, _vp)
+nutate_doc_section_name = _proto("nutate_doc_section_name", _cp, _vp, _size)
 nutate_doc_entry_count = _proto("nutate_doc_entry_count", _size, _vp)
 nutate_doc_entry_get = _proto("nutate_doc_entry_get", _int, _vp, _size,
                               _P(nutate_doc_entry))

@@ -456,10 +456,20 @@ class Model:
             return value
 
     def _check_declared(self, section, key):
-        """ConfigError for a key its section does not declare (a
-        misspelt name would otherwise read as a default), with the nearest
-        names; sections the model has no parameters for pass."""
+        """ConfigError for a key its section does not declare, or a
+        section neither declared nor in the document (a misspelt name
+        would otherwise read as a default), with the nearest names;
+        sections of the document with no parameters (an application's)
+        pass."""
         owner = self._declarer(section)
+        doc = self._doc()
+        if owner is None and not _lib.nutate_doc_has_section(
+                doc, section.encode()):
+            names = [_lib.text(_lib.nutate_doc_section_name(doc, i)) for i
+                     in range(_lib.nutate_doc_section_count(doc))]
+            near = difflib.get_close_matches(section, names, 1)
+            raise ConfigError("unknown section [%s]%s" % (
+                section, "; did you mean [%s]?" % near[0] if near else ""))
         keys = [p.key for p in owner.params] if owner is not None else []
         if not keys or key in keys:
             return
