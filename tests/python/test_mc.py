@@ -123,11 +123,30 @@ def test_bad_config_is_the_programs_message(config, program, tmp_path):
     assert "nutate: " + str(e.value) + "\n" == err
 
 
-@pytest.mark.parametrize("kw", [{"runs": 0}, {"runs": "5"}, {"jobs": 0},
-                                {"seed": -1}, {"seed": 1.5}])
+@pytest.mark.parametrize("kw", [{"runs": 0}, {"runs": 10 ** 12},
+                                {"jobs": 0}, {"seed": -1}])
 def test_bad_arguments(mc_config, kw):
     with pytest.raises(nutate.ConfigError):
         nutate.mc(mc_config, **kw)
+
+
+@pytest.mark.parametrize("kw", [{"runs": "5"}, {"runs": 5.0},
+                                {"runs": True}, {"jobs": 1.0},
+                                {"seed": 1.5}, {"seed": np.float64(7)}])
+def test_arguments_of_the_wrong_type(mc_config, kw):
+    """A number of runs, workers or a seed is an integer: the message
+    names the argument and the type given."""
+    name, value = next(iter(kw.items()))
+    with pytest.raises(TypeError, match="mc: %s: expected .*, not %s$" %
+                       (name, type(value).__name__)):
+        nutate.mc(mc_config, **kw)
+
+
+def test_numpy_integers(mc_config):
+    c = nutate.mc(mc_config, runs=np.int64(3), jobs=np.int32(1),
+                  seed=np.uint64(7))
+    assert len(c) == 3 and list(c.time) == list(
+        nutate.mc(mc_config, runs=3, seed=7).time)
 
 
 def test_a_campaign_in_output_is_kept(mc_config, tmp_path):

@@ -1,5 +1,7 @@
-"""The exceptions of the package."""
+"""The exceptions of the package, and the checks of arguments that raise
+them."""
 
+import numbers
 import re
 
 __all__ = ["NutateError", "ConfigError", "SimulationError"]
@@ -79,3 +81,22 @@ class SimulationError(NutateError, RuntimeError):
     def status(self):
         """The flight's status: "unstable", "failed" or "interrupted"."""
         return self.flight.status if self.flight is not None else "failed"
+
+
+def argument_type(name, expected, value):
+    """The TypeError of an argument of the wrong type: the argument's
+    name, what it takes, and the type it was given."""
+    return TypeError("%s: expected %s, not %s" % (name, expected,
+                                                  type(value).__name__))
+
+
+def integer(value, name, lo, hi, expected):
+    """value, an integer (numpy's too; not a bool, not a float even if
+    whole) from lo to hi (None: no bound), as an int.  TypeError for
+    another type, ConfigError out of range; both say expected."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise argument_type(name, expected, value)
+    v = int(value)
+    if v < lo or (hi is not None and v > hi):
+        raise ConfigError("%s %d: expected %s" % (name, v, expected))
+    return v

@@ -12,7 +12,7 @@ import numpy as np
 
 from . import _lib
 from ._context import default_context
-from ._errors import ConfigError
+from ._errors import ConfigError, integer
 from ._model import _overrides, _si_resolver
 
 __all__ = ["mc", "Campaign", "Quantity"]
@@ -203,20 +203,14 @@ def mc(config, runs=None, jobs=1, overrides=None, seed=None, output=None,
     (the program's message) for a bad config, [dispersion] or argument."""
     path = _lib.encode(config, "config")
     if runs is not None:
-        if isinstance(runs, bool) or not isinstance(runs, int) or \
-                not 1 <= runs <= 100000000:
-            raise ConfigError("mc: runs %r: expected a number of runs from "
-                              "1 to 1e8" % (runs,))
-    if isinstance(jobs, bool) or not isinstance(jobs, int) or \
-            not 1 <= jobs <= 4096:
-        raise ConfigError("mc: jobs %r: expected a number of workers from "
-                          "1 to 4096" % (jobs,))
+        runs = integer(runs, "mc: runs", 1, 100000000,
+                       "a number of runs from 1 to 1e8")
+    jobs = integer(jobs, "mc: jobs", 1, 4096,
+                   "a number of workers from 1 to 4096")
     context = context or default_context()
     sets = _overrides_of(path, overrides, context)
     if seed is not None:
-        if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
-            raise ConfigError("mc: seed %r: expected an integer >= 0"
-                              % (seed,))
+        seed = integer(seed, "mc: seed", 0, None, "an integer >= 0")
         sets.append("dispersion.seed=%d" % seed)
     encoded = [_lib.encode(s, "an override") for s in sets]
     apps = _lib.apps()
