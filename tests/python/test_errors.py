@@ -516,3 +516,16 @@ def test_get_unknown_section(steep_low):
     with pytest.raises(nutate.ConfigError, match=r"did you mean \[atmosphere\]"):
         m.get("atmosfere.density0")
     assert m.get("simulation.rtol") is None  # a default
+
+
+def test_units_handed_out_are_taken_back(steep_low):
+    """Every unit the package names (Event.unit, a column's unit) is one
+    value() and unit_factor() take: "1" for a plain number too."""
+    f = nutate.run(steep_low)
+    e = f.impact
+    for name, unit in nutate.Event.UNITS.items():
+        if unit:  # "" names text
+            assert np.all(e.value(name, nutate.Event.unit(name)) ==
+                          getattr(e, name)), name
+    assert nutate.unit_factor(f.columns_si()["mach"].unit) == 1.0
+    assert nutate.si_unit("1") == "" and nutate.quantity("0.5", "1") == 0.5

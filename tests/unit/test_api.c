@@ -199,6 +199,34 @@ static void test_version(void **state)
 	assert_string_equal(nutate_version(), NT_EXPECTED_VERSION);
 }
 
+/* The unit of a plain number that nutate_columns() gives, "1", is taken
+ * back by every unit function, as "" is. */
+static void test_unit_of_a_plain_number(void **state)
+{
+	(void)state;
+	nutate_error err = { 0 };
+	double f = 0, si = 0;
+	char buf[64];
+	size_t n = 0;
+	const nutate_column *cols = nutate_columns(&n);
+	int found = 0;
+	for (size_t i = 0; i < n; i++)
+		found |= strcmp(cols[i].unit, "1") == 0;
+	assert_true(found);
+	assert_int_equal(nutate_unit_factor("1", &f, &err), 0);
+	assert_true(f == 1.0);
+	assert_int_equal(nutate_unit_factor_like("1", "", &f, &err), 0);
+	assert_int_equal(nutate_unit_factor_like("", "1", &f, &err), 0);
+	assert_int_equal(nutate_unit_factor_like("ft", "1", &f, &err),
+			 NT_EINVAL);
+	assert_int_equal(nutate_unit_si("1", buf, sizeof buf, &err), 0);
+	assert_string_equal(buf, "");
+	assert_non_null(nutate_unit_dimension("1", buf, sizeof buf));
+	assert_int_equal(nutate_quantity_parse("0.5", "1", &si, 1, NULL, &err),
+			 0);
+	assert_true(si == 0.5);
+}
+
 static void test_context_plugins(void **state)
 {
 	(void)state;
@@ -1731,6 +1759,7 @@ int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_version),
+		cmocka_unit_test(test_unit_of_a_plain_number),
 		cmocka_unit_test(test_context_plugins),
 		cmocka_unit_test(test_context_own_path),
 		cmocka_unit_test(test_lifecycle),

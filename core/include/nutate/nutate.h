@@ -247,7 +247,9 @@ NUTATE_API const char *nutate_param_type_name(nt_ptype type);
 NUTATE_API int nutate_quantity_parse(const char *text, const char *unit,
 				     double *si, size_t n, const char **rest,
 				     nutate_error *err);
-/* SI per `unit` ("ft" -> 0.3048), or NT_EINVAL for an unknown unit. */
+/* SI per `unit` ("ft" -> 0.3048), or NT_EINVAL for an unknown unit.  In
+ * the unit functions here "" and "1" (the unit of a plain number in
+ * nutate_columns()) are a plain number's unit. */
 NUTATE_API int nutate_unit_factor(const char *unit, double *si_per_unit,
 				  nutate_error *err);
 /* The same, and the unit must be of the dimension of `like` (a unit

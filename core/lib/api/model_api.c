@@ -301,12 +301,20 @@ NUTATE_API int nutate_model_fly(nutate_model *m,
 
 /* ---- units ---- */
 
+/* A unit expression of the API: "1", the unit nutate_columns() gives a
+ * plain number, is that plain number's, as "" is (no config writes a
+ * unit "1", and the config reader takes it for a number). */
+static const char *api_unit(const char *unit)
+{
+	return !unit || strcmp(unit, "1") == 0 ? "" : unit;
+}
+
 NUTATE_API int nutate_quantity_parse(const char *text, const char *unit,
 				     double *si, size_t n, const char **rest,
 				     nutate_error *err)
 {
 	NT_ERR_OR_SCRATCH(err);
-	if (nt_quantity_parse(text, unit, si, n, rest, err->msg,
+	if (nt_quantity_parse(text, api_unit(unit), si, n, rest, err->msg,
 			      sizeof err->msg))
 		return NT_EINVAL;
 	return 0;
@@ -317,7 +325,7 @@ NUTATE_API int nutate_unit_factor(const char *unit, double *si_per_unit,
 {
 	NT_ERR_OR_SCRATCH(err);
 	nt_unit u;
-	if (nt_unit_parse(unit, &u, err->msg, sizeof err->msg))
+	if (nt_unit_parse(api_unit(unit), &u, err->msg, sizeof err->msg))
 		return NT_EINVAL;
 	*si_per_unit = u.factor;
 	return 0;
@@ -329,7 +337,7 @@ NUTATE_API int nutate_unit_si(const char *unit, char *buf, size_t cap,
 	NT_ERR_OR_SCRATCH(err);
 	nt_unit u;
 	char si[64];
-	if (nt_unit_parse(unit ? unit : "", &u, err->msg, sizeof err->msg))
+	if (nt_unit_parse(api_unit(unit), &u, err->msg, sizeof err->msg))
 		return -1;
 	nt_dim_si_unit(u.dim, si, sizeof si);
 	return snprintf(buf, cap, "%s", si);
@@ -341,8 +349,8 @@ NUTATE_API int nutate_unit_factor_like(const char *unit, const char *like,
 	NT_ERR_OR_SCRATCH(err);
 	nt_unit u, w;
 	char a[64], b[64];
-	if (nt_unit_parse(unit, &u, err->msg, sizeof err->msg) ||
-	    nt_unit_parse(like ? like : "", &w, err->msg, sizeof err->msg))
+	if (nt_unit_parse(api_unit(unit), &u, err->msg, sizeof err->msg) ||
+	    nt_unit_parse(api_unit(like), &w, err->msg, sizeof err->msg))
 		return NT_EINVAL;
 	if (!nt_dim_equal(u.dim, w.dim))
 		return nt_err_set(err, "'%s' is %s, expected %s", unit,
@@ -357,7 +365,7 @@ NUTATE_API const char *nutate_unit_dimension(const char *unit, char *buf,
 {
 	nt_unit u;
 	char msg[256];
-	if (nt_unit_parse(unit, &u, msg, sizeof msg))
+	if (nt_unit_parse(api_unit(unit), &u, msg, sizeof msg))
 		return NULL;
 	return nt_dim_name(u.dim, buf, len);
 }

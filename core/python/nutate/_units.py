@@ -28,8 +28,9 @@ def si_unit(unit):
 
 
 def unit_factor(unit, like=None):
-    """SI per unit: unit_factor("ft") == 0.3048.  With like (a unit
-    expression; "" or "1" for dimensionless), unit must be of its dimension.
+    """SI per unit: unit_factor("ft") == 0.3048 ("" or "1": a plain
+    number, as Event.UNITS and the columns name it).  With like (a unit
+    expression), unit must be of its dimension.
     ConfigError for an unknown unit or a wrong dimension."""
     f = ctypes.c_double()
     err = _lib.nt_err()
@@ -37,7 +38,6 @@ def unit_factor(unit, like=None):
     if like is None:
         rc = _lib.nutate_unit_factor(u, ctypes.byref(f), ctypes.byref(err))
     else:
-        like = "" if like == "1" else like
         rc = _lib.nutate_unit_factor_like(u, _lib.encode(like, "a unit"),
                                           ctypes.byref(f), ctypes.byref(err))
     if rc:
