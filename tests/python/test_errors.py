@@ -310,8 +310,11 @@ def test_output_not_writable(steep_low, program, tmp_path):
     with pytest.raises(nutate.ConfigError) as e:
         nutate.run(steep_low, {"output.directory": bad}, output=True)
     assert "nutate: " + str(e.value) == stderr.splitlines()[0]
-    with pytest.raises(nutate.ConfigError):
+    # output= given: the argument is named, not the config
+    with pytest.raises(nutate.ConfigError) as e:
         nutate.run(steep_low, output=bad)
+    assert str(e.value).startswith("output=%r: " % bad)
+    assert steep_low not in str(e.value) and e.value.file is None
     with pytest.raises(TypeError):
         nutate.run(steep_low, output=3)
 

@@ -853,6 +853,10 @@ class Model:
         its status."""
         fast = type(changes) is dict and not kw and changes
         changes = None if fast else _changes(changes, kw)
+        # a directory refused is the config's [output] directory, or the
+        # caller's output=
+        where = None if output is None or output is True else \
+            "output=%r" % (output,)
         if output is True:
             output = None if self._handle is None else self.info["output_dir"]
         out_dir = None if output is None else _lib.encode(output, "output")
@@ -873,11 +877,12 @@ class Model:
             self._busy = True
             try:
                 return self._fly(info, trajectory, interval, every_step,
-                                 out_dir, check)
+                                 out_dir, check, where)
             finally:
                 self._busy = False
 
-    def _fly(self, info, trajectory, interval, every_step, out_dir, check):
+    def _fly(self, info, trajectory, interval, every_step, out_dir, check,
+             where=None):
         self._context.sync_log_level()
         rows = opts = None
         if trajectory:
@@ -901,8 +906,11 @@ class Model:
                 rows.error = KeyboardInterrupt()
         try:
             if rc == _lib.NT_EINVAL:
-                raise ConfigError("%s: %s" % (info["config"],
-                                              _lib.text(err.msg)))
+                e = ConfigError("%s: %s" % (where or info["config"],
+                                            _lib.text(err.msg)))
+                if where:
+                    e.file = None  # an argument, not a file
+                raise e
             n = raw.n_events
             events = (_EVENTS(n).from_buffer_copy(ctypes.string_at(
                 raw.events, n * _EVENT_SIZE)) if n else ())
