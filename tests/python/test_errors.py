@@ -532,3 +532,35 @@ def test_units_handed_out_are_taken_back(steep_low):
                           getattr(e, name)), name
     assert nutate.unit_factor(f.columns_si()["mach"].unit) == 1.0
     assert nutate.si_unit("1") == "" and nutate.quantity("0.5", "1") == 0.5
+
+
+def _flight_of(path):
+    return nutate.run(path, trajectory=False)
+
+
+@pytest.mark.parametrize("call, error, words", [
+    (lambda m, c: m.fly(interval="abc"), nutate.ConfigError,
+     "interval='abc': expected 1 number"),
+    (lambda m, c: m.fly(interval=[1]), TypeError,
+     "interval: expected a number of seconds > 0, .*not list"),
+    (lambda m, c: m.fly(interval=10 ** 400), nutate.ConfigError,
+     "interval=<an integer of 401 digits>: expected"),
+    (lambda m, c: m.fly(interval=True), TypeError, "interval: .*not bool"),
+    (lambda m, c: _flight_of(c).impact.value("formulation", ""), TypeError,
+     r"Event.value\('formulation'\): expected the name of a number, not str"),
+    (lambda m, c: nutate.Model(c, 5), TypeError,
+     "overrides: expected a dict .* or a list of 'section.key=value', "
+     "not int"),
+    (lambda m, c: nutate.run(c, context="x"), TypeError,
+     "context: expected a nutate.Context or None, not str"),
+    (lambda m, c: nutate.plugins(context=1), TypeError, "context: "),
+    (lambda m, c: m.fly(5), TypeError, "changes: expected a dict"),
+])
+def test_arguments_are_named(steep_low, call, error, words):
+    """A wrong argument raises TypeError, ValueError or ConfigError that
+    names it and what it takes, never a bare error of Python's."""
+    m = nutate.Model(steep_low)
+    with pytest.raises(error, match="^" + words) as e:
+        call(m, steep_low)
+    if isinstance(e.value, nutate.ConfigError):
+        assert e.value.file is None  # an argument, not a file

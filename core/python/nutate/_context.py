@@ -10,7 +10,7 @@ from dataclasses import dataclass, field
 from typing import Optional, Tuple
 
 from . import _lib
-from ._errors import ConfigError
+from ._errors import ConfigError, argument_type
 
 __all__ = ["Context", "Param", "PluginInfo", "SectionInfo", "plugins",
            "describe", "default_context"]
@@ -363,10 +363,20 @@ def default_context():
         return _default
 
 
+def context_of(context):
+    """The context argument of a call: a Context, or None for the default
+    one."""
+    if context is None:
+        return default_context()
+    if not isinstance(context, Context):
+        raise argument_type("context", "a nutate.Context or None", context)
+    return context
+
+
 def plugins(context=None):
     """Every plugin found on the search path, as PluginInfo (name, kind,
     version, doc, file, abi, params)."""
-    return (context or default_context()).plugins()
+    return context_of(context).plugins()
 
 
 def describe(name, context=None):
@@ -374,4 +384,4 @@ def describe(name, context=None):
     section ("simulation", "initial", ...) or a PluginInfo for a plugin,
     each with its params (key, type, unit, default, range, choices, doc).
     ConfigError, suggesting the nearest plugin names, for anything else."""
-    return (context or default_context()).describe(name)
+    return context_of(context).describe(name)

@@ -5,6 +5,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import _lib, _trajectory
+from ._errors import argument_type
 
 __all__ = ["Event", "Cost", "Flight"]
 
@@ -61,7 +62,11 @@ class Event:
         """Attribute name in unit ("ft", "deg", "ft/s", "lbf/ft^2"), which
         must be of its dimension (ConfigError otherwise)."""
         from ._units import unit_factor
-        return getattr(self, name) / unit_factor(unit, like=self.UNITS[name])
+        v = getattr(self, name)
+        if not self.UNITS[name]:  # "": text, or a bool
+            raise argument_type("Event.value(%r)" % name,
+                                "the name of a number", v)
+        return v / unit_factor(unit, like=self.UNITS[name])
 
     def as_dict(self):
         """Every attribute, name -> value (SI)."""

@@ -11,7 +11,7 @@ import tempfile
 import numpy as np
 
 from . import _lib
-from ._context import default_context
+from ._context import context_of
 from ._errors import ConfigError, integer
 from ._model import _overrides, _si_resolver
 
@@ -207,7 +207,7 @@ def mc(config, runs=None, jobs=1, overrides=None, seed=None, output=None,
                        "a number of runs from 1 to 1e8")
     jobs = integer(jobs, "mc: jobs", 1, 4096,
                    "a number of workers from 1 to 4096")
-    context = context or default_context()
+    context = context_of(context)
     sets = _overrides_of(path, overrides, context)
     if seed is not None:
         seed = integer(seed, "mc: seed", 0, None, "an integer >= 0")

@@ -12,9 +12,9 @@ import threading
 import numpy as np
 
 from . import _lib
-from ._context import default_context
-from ._units import quantity, si_unit
-from ._errors import ConfigError, SimulationError
+from ._context import context_of
+from ._units import seconds, si_unit
+from ._errors import ConfigError, SimulationError, argument_type
 from ._flight import Flight
 from . import _trajectory
 
@@ -63,8 +63,8 @@ def _changes(changes, kw):
     out = []
     if changes is not None:
         if not hasattr(changes, "items"):
-            raise TypeError("changes must be a dict {'section.key': value}, "
-                            "not %s" % type(changes).__name__)
+            raise argument_type("changes", "a dict {'section.key': value}",
+                                changes)
         for name, value in changes.items():
             out.append(_split_key(name) + (value,))
     for name, value in kw.items():
@@ -186,6 +186,9 @@ def _overrides(overrides, si_of=None):
                 si = si_of(section, key)
             out.append("%s=%s" % (k, _override_text(v, k, si)))
         return out
+    if not isinstance(overrides, (list, tuple)):
+        raise argument_type("overrides", "a dict {'section.key': value} or "
+                            "a list of 'section.key=value'", overrides)
     out = []
     for a in overrides:
         if not isinstance(a, str):
@@ -339,7 +342,7 @@ class Model:
         self._err = _lib.nt_err()
         self._handle = None
         self._busy = False
-        self._context = context or default_context()
+        self._context = context_of(context)
         self._pending = {}   # (section, key) -> text before the change
         self._info = None
         self._params = {}
@@ -861,11 +864,7 @@ class Model:
             output = None if self._handle is None else self.info["output_dir"]
         out_dir = None if output is None else _lib.encode(output, "output")
         if interval is not None:
-            # text with a unit as in a config ("5 s", "1/16 s"), or seconds
-            interval = (quantity(interval, "s") if isinstance(interval, str)
-                        else float(interval))
-            if not interval > 0:
-                raise ValueError("interval must be a number of seconds > 0")
+            interval = seconds(interval, "interval")
         with self._guard():
             if fast and not self._sweep_step(fast):
                 changes = _changes(fast, kw)
@@ -906,11 +905,8 @@ class Model:
                 rows.error = KeyboardInterrupt()
         try:
             if rc == _lib.NT_EINVAL:
-                e = ConfigError("%s: %s" % (where or info["config"],
-                                            _lib.text(err.msg)))
-                if where:
-                    e.file = None  # an argument, not a file
-                raise e
+                raise ConfigError("%s: %s" % (where or info["config"],
+                                              _lib.text(err.msg)))
             n = raw.n_events
             events = (_EVENTS(n).from_buffer_copy(ctypes.string_at(
                 raw.events, n * _EVENT_SIZE)) if n else ())

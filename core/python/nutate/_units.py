@@ -2,13 +2,15 @@
 a config file."""
 
 import ctypes
+import numbers
 
 from . import _lib
-from ._errors import ConfigError
+from ._errors import ConfigError, argument_type
 
 __all__ = ["unit_factor", "quantity", "dimension", "si_unit"]
 
 _SI = {}
+_SECONDS = "a number of seconds > 0, or text with a unit ('5 s')"
 
 
 def si_unit(unit):
@@ -70,3 +72,25 @@ def dimension(unit):
         unit_factor(unit)  # raises with the library's message
         raise ConfigError("unknown unit '%s'" % unit)
     return _lib.text(r)
+
+
+def seconds(value, name):
+    """The duration argument name: text with a unit as in a config
+    ("5 s", "1/16 s") or a number of seconds, > 0, as a float.  Its
+    errors name the argument."""
+    if isinstance(value, str):
+        try:
+            t = quantity(value, "s")
+        except ConfigError as e:
+            raise ConfigError("%s=%r: %s" % (name, value, e)) from None
+    elif isinstance(value, numbers.Real) and not isinstance(value, bool):
+        try:
+            t = float(value)
+        except OverflowError:
+            raise ConfigError("%s=<an integer of %d digits>: expected %s"
+                              % (name, len(str(value)), _SECONDS)) from None
+    else:
+        raise argument_type(name, _SECONDS, value)
+    if not 0 < t < float("inf"):
+        raise ConfigError("%s=%r: expected %s" % (name, value, _SECONDS))
+    return t
