@@ -178,3 +178,14 @@ def test_default_file_is_numbers(pair):
     assert a.shape == (len(t), len(t.dtype.names))
     for k, name in enumerate(t.dtype.names):
         assert np.array_equal(a[:, k], t[name] + 0.0, equal_nan=True), name
+
+
+def test_docstring_says_the_column_types(steep_low):
+    """help(Flight) says what the trajectory's formulation and event
+    columns hold: float64 numbers, as the array has them."""
+    t = nutate.run(steep_low).trajectory
+    assert t.dtype["formulation"] == np.float64
+    assert t.dtype["event"] == np.float64
+    doc = " ".join(nutate.Flight.__doc__.split())
+    assert "formulation and event are str" not in doc
+    assert "formulation is a float64" in doc and "event a float64" in doc

@@ -185,7 +185,10 @@ class Flight:
                  formulation switches, wall and CPU time
     trajectory   the rows of trajectory.csv as a numpy structured array:
                  the same columns (fields), in the same units ([output]
-                 units of the config); formulation and event are str.
+                 units of the config); formulation is a float64, the
+                 index into formulations, and event a float64, 1 on an
+                 event's row and 0 elsewhere (the columns
+                 formulation_name and event_name are str).
                  None when the flight was flown without one.
     columns      name -> Column(name, unit, header, format, doc) of the
                  trajectory, in order; units: name -> unit
