@@ -52,3 +52,13 @@ def test_without_matplotlib(steep_low):
                          text=True, env=os.environ, timeout=120)
     assert out.returncode == 0, out.stderr
     assert out.stdout.strip() == "ok"
+
+
+def test_plot_names_the_columns_it_needs(steep_low):
+    """A trajectory of chosen columns without those of the panels: the
+    error names every column missing, before anything is drawn."""
+    f = nutate.run(steep_low, {"output.columns": "time altitude mach"})
+    with pytest.raises(ValueError, match="needs the trajectory columns "
+                       "time altitude speed .*leave out speed "
+                       "dynamic_pressure angle_of_attack omega1"):
+        f.plot(show=False)

@@ -14,6 +14,19 @@ _PANELS = [
 ]
 
 
+def _check_columns(traj):
+    """ValueError naming the columns of the panels that [output] columns
+    left out of the trajectory (numpy would say only 'no field of name'
+    of the first, with half a figure drawn)."""
+    need = ["time"] + [c for col, _ in _PANELS
+                       for c in (col if isinstance(col, tuple) else (col,))]
+    missing = [c for c in need if c not in traj.dtype.names]
+    if missing:
+        raise ValueError("Flight.plot() needs the trajectory columns %s; "
+                         "this flight's [output] columns leave out %s" %
+                         (" ".join(need), " ".join(missing)))
+
+
 def _pyplot(show):
     try:
         import matplotlib
@@ -38,6 +51,7 @@ def plot_flight(flight, path=None, show=None, title=None):
     if traj is None:
         raise ValueError("this flight was flown without a trajectory "
                          "(trajectory=False)")
+    _check_columns(traj)
     plt, figure = _pyplot(show)
     fig = figure(figsize=(10, 9))
     units = flight.units
