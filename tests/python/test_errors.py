@@ -310,8 +310,11 @@ def test_output_not_writable(steep_low, program, tmp_path):
     with pytest.raises(nutate.ConfigError) as e:
         nutate.run(steep_low, {"output.directory": bad}, output=True)
     assert "nutate: " + str(e.value) == stderr.splitlines()[0]
-    with pytest.raises(nutate.ConfigError):
+    # output= given: the argument is named, not the config
+    with pytest.raises(nutate.ConfigError) as e:
         nutate.run(steep_low, output=bad)
+    assert str(e.value).startswith("output=%r: " % bad)
+    assert steep_low not in str(e.value) and e.value.file is None
     with pytest.raises(TypeError):
         nutate.run(steep_low, output=3)
 
@@ -438,3 +441,126 @@ def test_context_without_plugins(tmp_path, steep_low):
     assert "unknown plugin" in str(e.value)
     with pytest.raises(TypeError):
         nutate.Context(plugin_path=[None])
+
+
+@pytest.mark.parametrize("value, error", [
+    (5.0, nutate.ConfigError), (np.float64(5.0), nutate.ConfigError),
+    ([1.0, 2.0], nutate.ConfigError), ([[1.0, 2.0, 3.0]], TypeError),
+    (np.ones((3, 1)), TypeError), (np.ones((1, 3)), TypeError),
+    (["1", "2", "3"], TypeError),
+])
+def test_vector_keys_take_their_count(steep_low, value, error):
+    """A vector key takes exactly its count of numbers, flat: one number
+    would change its first component alone, and a nested list would be
+    flattened into components it was not meant for."""
+    m = nutate.Model(steep_low)
+    text = m.text()
+    for key in ("initial.body_rates", "vehicle.inertia"):
+        with pytest.raises(error, match=key):
+            m.set({key: value})
+        with pytest.raises(error, match=key):
+            m.fly({key: value})
+        with pytest.raises(error):
+            nutate.run(steep_low, {key: value})
+        assert m.text() == text
+    m.set({"initial.body_rates": np.array([19.0, 0.01, 0.0])})
+    assert m.get("initial.body_rates") == "19 0.01 0 rad/s"
+
+
+def test_numbers_of_any_kind(steep_low):
+    """A 0-d array is its number, for run() as for fly(); an integer no
+    double holds names its key."""
+    m = nutate.Model(steep_low)
+    t = m.fly({"initial.speed": np.array(3700.0)}, trajectory=False)
+    assert nutate.run(steep_low, {"initial.speed": np.array(3700.0)},
+                      trajectory=False).impact.time == t.impact.time
+    with pytest.raises(nutate.ConfigError, match="initial.speed: an integer"):
+        m.fly({"initial.speed": 10 ** 400})
+
+
+def test_set_refused_leaves_the_model(steep_low):
+    """set() with several changes is all or nothing: a change refused
+    puts back those before it."""
+    m = nutate.Model(steep_low)
+    base = m.fly(trajectory=False)
+    text = m.text()
+    for changes in ({"initial.speed": "12100 ft/s", "vehicle.mass": -1.0},
+                    {"initial.speed": 3700.0, "policy.step": 1 / 32,
+                     "vehicle.mass": "-50 slug"},
+                    {"simulation.rtol": 1e-9, "initial.sped": 1.0}):
+        with pytest.raises(nutate.ConfigError):
+            m.set(changes)
+        assert m.text() == text
+        assert m.get("initial.speed") == "12000 ft/s"
+        assert m.fly(trajectory=False).impact.time == base.impact.time
+    m.set({"initial.speed": "12100 ft/s"})
+    assert m.get("initial.speed") == "12100 ft/s"
+    m.fly({"initial.speed": "11000 ft/s"}, trajectory=False)
+    assert m.get("initial.speed") == "12100 ft/s"
+
+
+def test_unknown_section_in_a_change(steep_low):
+    """A key taken for a section is an unknown section, as run() says,
+    not the section of a plugin another is built on."""
+    m = nutate.Model(steep_low)
+    with pytest.raises(nutate.ConfigError) as e:
+        m.fly({"initial.speed.x": 1})
+    assert str(e.value).endswith("unknown section [initial.speed]")
+    with pytest.raises(nutate.ConfigError, match="unknown section"):
+        nutate.run(steep_low, {"initial.speed.x": 1})
+
+
+def test_get_unknown_section(steep_low):
+    """get() of a section the model has not raises, as for a key its
+    section does not declare: None would read as a default."""
+    m = nutate.Model(steep_low)
+    with pytest.raises(nutate.ConfigError, match=r"unknown section \[nosuch\]"):
+        m.get("nosuch.key")
+    with pytest.raises(nutate.ConfigError, match=r"did you mean \[atmosphere\]"):
+        m.get("atmosfere.density0")
+    assert m.get("simulation.rtol") is None  # a default
+
+
+def test_units_handed_out_are_taken_back(steep_low):
+    """Every unit the package names (Event.unit, a column's unit) is one
+    value() and unit_factor() take: "1" for a plain number too."""
+    f = nutate.run(steep_low)
+    e = f.impact
+    for name, unit in nutate.Event.UNITS.items():
+        if unit:  # "" names text
+            assert np.all(e.value(name, nutate.Event.unit(name)) ==
+                          getattr(e, name)), name
+    assert nutate.unit_factor(f.columns_si()["mach"].unit) == 1.0
+    assert nutate.si_unit("1") == "" and nutate.quantity("0.5", "1") == 0.5
+
+
+def _flight_of(path):
+    return nutate.run(path, trajectory=False)
+
+
+@pytest.mark.parametrize("call, error, words", [
+    (lambda m, c: m.fly(interval="abc"), nutate.ConfigError,
+     "interval='abc': expected 1 number"),
+    (lambda m, c: m.fly(interval=[1]), TypeError,
+     "interval: expected a number of seconds > 0, .*not list"),
+    (lambda m, c: m.fly(interval=10 ** 400), nutate.ConfigError,
+     "interval=<an integer of 401 digits>: expected"),
+    (lambda m, c: m.fly(interval=True), TypeError, "interval: .*not bool"),
+    (lambda m, c: _flight_of(c).impact.value("formulation", ""), TypeError,
+     r"Event.value\('formulation'\): expected the name of a number, not str"),
+    (lambda m, c: nutate.Model(c, 5), TypeError,
+     "overrides: expected a dict .* or a list of 'section.key=value', "
+     "not int"),
+    (lambda m, c: nutate.run(c, context="x"), TypeError,
+     "context: expected a nutate.Context or None, not str"),
+    (lambda m, c: nutate.plugins(context=1), TypeError, "context: "),
+    (lambda m, c: m.fly(5), TypeError, "changes: expected a dict"),
+])
+def test_arguments_are_named(steep_low, call, error, words):
+    """A wrong argument raises TypeError, ValueError or ConfigError that
+    names it and what it takes, never a bare error of Python's."""
+    m = nutate.Model(steep_low)
+    with pytest.raises(error, match="^" + words) as e:
+        call(m, steep_low)
+    if isinstance(e.value, nutate.ConfigError):
+        assert e.value.file is None  # an argument, not a file

@@ -199,6 +199,34 @@ static void test_version(void **state)
 	assert_string_equal(nutate_version(), NT_EXPECTED_VERSION);
 }
 
+/* The unit of a plain number that nutate_columns() gives, "1", is taken
+ * back by every unit function, as "" is. */
+static void test_unit_of_a_plain_number(void **state)
+{
+	(void)state;
+	nutate_error err = { 0 };
+	double f = 0, si = 0;
+	char buf[64];
+	size_t n = 0;
+	const nutate_column *cols = nutate_columns(&n);
+	int found = 0;
+	for (size_t i = 0; i < n; i++)
+		found |= strcmp(cols[i].unit, "1") == 0;
+	assert_true(found);
+	assert_int_equal(nutate_unit_factor("1", &f, &err), 0);
+	assert_true(f == 1.0);
+	assert_int_equal(nutate_unit_factor_like("1", "", &f, &err), 0);
+	assert_int_equal(nutate_unit_factor_like("", "1", &f, &err), 0);
+	assert_int_equal(nutate_unit_factor_like("ft", "1", &f, &err),
+			 NT_EINVAL);
+	assert_int_equal(nutate_unit_si("1", buf, sizeof buf, &err), 0);
+	assert_string_equal(buf, "");
+	assert_non_null(nutate_unit_dimension("1", buf, sizeof buf));
+	assert_int_equal(nutate_quantity_parse("0.5", "1", &si, 1, NULL, &err),
+			 0);
+	assert_true(si == 0.5);
+}
+
 static void test_context_plugins(void **state)
 {
 	(void)state;
@@ -934,8 +962,18 @@ static void test_model_set_plugin_section(void **state)
 	/* A section the model does not have. */
 	assert_int_equal(nutate_model_set(m, "atmosfere", "x", "1", &err),
 			 NT_EINVAL);
-	assert_true(has(err.msg, "no section [atmosfere]; did you mean "
+	assert_true(has(err.msg, "unknown section [atmosfere]; did you mean "
 			"[atmosphere]?"));
+	/* A key taken for a section: no section of any config, as the
+	 * config reader says; not one of a plugin built on. */
+	assert_int_equal(nutate_model_set(m, "initial.speed", "x", "1", &err),
+			 NT_EINVAL);
+	assert_true(has(err.msg, "unknown section [initial.speed]"));
+	/* A section a config may have, but not this model's. */
+	assert_int_equal(nutate_model_set(m, "formulation.nosuch", "step",
+					  "1 s", &err), NT_EINVAL);
+	assert_true(has(err.msg, "the model has no section "
+			"[formulation.nosuch]"));
 	assert_int_equal(nutate_model_set_real(m, "atmosfere", "x", 0, 1, &err),
 			 NT_EINVAL);
 	assert_true(has(err.msg, "did you mean [atmosphere]?"));
@@ -1746,6 +1784,7 @@ int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_version),
+		cmocka_unit_test(test_unit_of_a_plain_number),
 		cmocka_unit_test(test_context_plugins),
 		cmocka_unit_test(test_context_own_path),
 		cmocka_unit_test(test_lifecycle),

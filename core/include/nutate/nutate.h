@@ -251,7 +251,9 @@ NUTATE_API int nutate_quantity_parse(const char *text, const char *unit,
  * past the last): with nutate_unit_factor and nutate_unit_dimension, the
  * table of units a config may use and combine. */
 NUTATE_API const char *nutate_unit_name(size_t i);
-/* SI per `unit` ("ft" -> 0.3048), or NT_EINVAL for an unknown unit. */
+/* SI per `unit` ("ft" -> 0.3048), or NT_EINVAL for an unknown unit.  In
+ * the unit functions here "" and "1" (the unit of a plain number in
+ * nutate_columns()) are a plain number's unit. */
 NUTATE_API int nutate_unit_factor(const char *unit, double *si_per_unit,
 				  nutate_error *err);
 /* The same, and the unit must be of the dimension of `like` (a unit

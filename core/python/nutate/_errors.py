@@ -1,5 +1,7 @@
-"""The exceptions of the package."""
+"""The exceptions of the package, and the checks of arguments that raise
+them."""
 
+import numbers
 import re
 
 __all__ = ["NutateError", "ConfigError", "SimulationError"]
@@ -10,8 +12,9 @@ _OVERRIDE = re.compile(r"^-s (?P<section>[^=\s]+)\.(?P<key>[^.=\s]+)=")
 _SECTION_KEY = re.compile(r"\[(?P<section>[^\]\s]+)\](?: (?P<key>[A-Za-z0-9_]+)"
                           r"(?: =|:| '))?")
 # "file.ini: cannot read config: ...", "mine: [planet] ...", and the
-# package's own "initial.body_rates: 2 numbers given, ..."
-_LEADING_NAME = re.compile(r"^(?P<name>[^\s:\[-][^\s:]*): ")
+# package's own "initial.body_rates: expected 3 numbers, ..." (not an
+# argument's "interval='abc': ...")
+_LEADING_NAME = re.compile(r"^(?P<name>[^\s:\[=-][^\s:=]*): ")
 _KEY_NAMED = re.compile(r"(?:unknown|missing required) key '(?P<key>[^']+)'")
 
 
@@ -79,3 +82,22 @@ class SimulationError(NutateError, RuntimeError):
     def status(self):
         """The flight's status: "unstable", "failed" or "interrupted"."""
         return self.flight.status if self.flight is not None else "failed"
+
+
+def argument_type(name, expected, value):
+    """The TypeError of an argument of the wrong type: the argument's
+    name, what it takes, and the type it was given."""
+    return TypeError("%s: expected %s, not %s" % (name, expected,
+                                                  type(value).__name__))
+
+
+def integer(value, name, lo, hi, expected):
+    """value, an integer (numpy's too; not a bool, not a float even if
+    whole) from lo to hi (None: no bound), as an int.  TypeError for
+    another type, ConfigError out of range; both say expected."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise argument_type(name, expected, value)
+    v = int(value)
+    if v < lo or (hi is not None and v > hi):
+        raise ConfigError("%s %d: expected %s" % (name, v, expected))
+    return v

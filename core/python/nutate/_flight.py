@@ -5,6 +5,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import _lib, _trajectory
+from ._errors import argument_type
 
 __all__ = ["Event", "Cost", "Flight"]
 
@@ -61,7 +62,11 @@ class Event:
         """Attribute name in unit ("ft", "deg", "ft/s", "lbf/ft^2"), which
         must be of its dimension (ConfigError otherwise)."""
         from ._units import unit_factor
-        return getattr(self, name) / unit_factor(unit, like=self.UNITS[name])
+        v = getattr(self, name)
+        if not self.UNITS[name]:  # "": text, or a bool
+            raise argument_type("Event.value(%r)" % name,
+                                "the name of a number", v)
+        return v / unit_factor(unit, like=self.UNITS[name])
 
     def as_dict(self):
         """Every attribute, name -> value (SI)."""
@@ -180,7 +185,10 @@ class Flight:
                  formulation switches, wall and CPU time
     trajectory   the rows of trajectory.csv as a numpy structured array:
                  the same columns (fields), in the same units ([output]
-                 units of the config); formulation and event are str.
+                 units of the config); formulation is a float64, the
+                 index into formulations, and event a float64, 1 on an
+                 event's row and 0 elsewhere (the columns
+                 formulation_name and event_name are str).
                  None when the flight was flown without one.
     columns      name -> Column(name, unit, header, format, doc) of the
                  trajectory, in order; units: name -> unit

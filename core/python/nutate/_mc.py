@@ -11,8 +11,8 @@ import tempfile
 import numpy as np
 
 from . import _lib
-from ._context import default_context
-from ._errors import ConfigError
+from ._context import context_of
+from ._errors import ConfigError, integer
 from ._model import _overrides, _si_resolver
 
 __all__ = ["mc", "Campaign", "Quantity"]
@@ -176,7 +176,7 @@ def _overrides_of(path, overrides, context):
 
 
 def mc(config, runs=None, jobs=1, overrides=None, seed=None, output=None,
-       context=None):
+       context=None, *, resume=False, force=False):
     """Run the Monte Carlo campaign of config (a config with a
     [dispersion] section: docs/monte-carlo.md) in this process, as
     `nutate mc config -n runs -j jobs -s ...` does, and return a Campaign.
@@ -191,32 +191,34 @@ def mc(config, runs=None, jobs=1, overrides=None, seed=None, output=None,
     output    a directory to write the files into and keep (mc.csv,
               mc-summary.ini, footprint.dat, footprint.gp, histograms.dat,
               histograms.gp); None: a
-              temporary directory, removed
+              temporary directory, removed.  A campaign already in
+              output (mc.csv, mc-summary.ini or mc-provenance.ini) is
+              refused, as by the program, unless
+    resume    True: its rows are kept and the other runs flown (nutate mc
+              --resume: the same config, overrides and seed), or
+    force     True: it is replaced (nutate mc --force)
 
     The files, and so the arrays, are those of the nutate program for the
     same config, runs, overrides and seed, whatever jobs.  ConfigError
     (the program's message) for a bad config, [dispersion] or argument."""
     path = _lib.encode(config, "config")
     if runs is not None:
-        if isinstance(runs, bool) or not isinstance(runs, int) or \
-                not 1 <= runs <= 100000000:
-            raise ConfigError("mc: runs %r: expected a number of runs from "
-                              "1 to 1e8" % (runs,))
-    if isinstance(jobs, bool) or not isinstance(jobs, int) or \
-            not 1 <= jobs <= 4096:
-        raise ConfigError("mc: jobs %r: expected a number of workers from "
-                          "1 to 4096" % (jobs,))
-    context = context or default_context()
+        runs = integer(runs, "mc: runs", 1, 100000000,
+                       "a number of runs from 1 to 1e8")
+    jobs = integer(jobs, "mc: jobs", 1, 4096,
+                   "a number of workers from 1 to 4096")
+    context = context_of(context)
     sets = _overrides_of(path, overrides, context)
     if seed is not None:
-        if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
-            raise ConfigError("mc: seed %r: expected an integer >= 0"
-                              % (seed,))
+        seed = integer(seed, "mc: seed", 0, None, "an integer >= 0")
         sets.append("dispersion.seed=%d" % seed)
     encoded = [_lib.encode(s, "an override") for s in sets]
     apps = _lib.apps()
 
     keep = output is not None
+    if (resume or force) and not keep:
+        raise ConfigError("mc: resume and force are for a campaign in "
+                          "output=DIR")
     directory = os.fspath(output) if keep else tempfile.mkdtemp(
         prefix="nutate-mc-")
     quiet = None
@@ -232,7 +234,8 @@ def mc(config, runs=None, jobs=1, overrides=None, seed=None, output=None,
         opt = _lib.nutate_mc_options(
             runs=runs or 0, jobs=jobs,
             output_dir=_lib.encode(directory, "output"),
-            overrides=array, n_overrides=len(encoded))
+            overrides=array, n_overrides=len(encoded),
+            resume=1 if resume else 0, force=1 if force else 0)
         rc = apps.nutate_mc_run(handle, path, ctypes.byref(opt),
                                 ctypes.byref(err))
         if rc == 2:

@@ -12,9 +12,9 @@ import threading
 import numpy as np
 
 from . import _lib
-from ._context import default_context
-from ._units import quantity, si_unit
-from ._errors import ConfigError, SimulationError
+from ._context import context_of
+from ._units import seconds, si_unit
+from ._errors import ConfigError, SimulationError, argument_type
 from ._flight import Flight
 from . import _trajectory
 
@@ -63,8 +63,8 @@ def _changes(changes, kw):
     out = []
     if changes is not None:
         if not hasattr(changes, "items"):
-            raise TypeError("changes must be a dict {'section.key': value}, "
-                            "not %s" % type(changes).__name__)
+            raise argument_type("changes", "a dict {'section.key': value}",
+                                changes)
         for name, value in changes.items():
             out.append(_split_key(name) + (value,))
     for name, value in kw.items():
@@ -73,6 +73,53 @@ def _changes(changes, kw):
                             "written section__key=value)" % name)
         out.append(_split_key(name.replace("__", ".")) + (value,))
     return out
+
+
+def _real(x, what):
+    """x (a number) as a float; an integer too large for a double is
+    refused, naming the key, rather than raising OverflowError."""
+    try:
+        return float(x)
+    except OverflowError:
+        raise ConfigError("%s: an integer of %d digits does not fit in a "
+                          "double" % (what, len(str(abs(x)))))
+
+
+def _numbers(value, what):
+    """A number or vector of numbers of the caller: an int (kept exact,
+    for an integer key), a float, or for a list, tuple or 1-D array a
+    list of floats; a 0-d array is its one number.  None for a value
+    that is not numbers (text, a bool, ...).  A nested list or an array
+    of another shape is refused, not flattened: its numbers would land
+    in components they were not meant for."""
+    if isinstance(value, np.ndarray) and value.ndim == 0:
+        value = value.item()
+    if isinstance(value, (bool, np.bool_, str)):
+        return None
+    if isinstance(value, numbers.Integral):
+        return int(value)
+    if isinstance(value, numbers.Real):
+        return _real(value, what)
+    if isinstance(value, np.ndarray) and value.ndim != 1:
+        raise TypeError("%s: a vector is a list or 1-D array of numbers, "
+                        "not an array of shape %s" % (what, value.shape))
+    if not isinstance(value, (list, tuple, np.ndarray)):
+        return None
+    items = value.tolist() if isinstance(value, np.ndarray) else value
+    if not all(isinstance(v, numbers.Real) and
+               not isinstance(v, (bool, np.bool_)) for v in items):
+        raise TypeError("%s: a vector is a flat list of numbers, not %r"
+                        % (what, value))
+    return [_real(v, what) for v in items]
+
+
+def _count_check(found, count, what):
+    """A vector key of count numbers takes exactly count: a single number
+    would set the first component alone (the words of the config
+    reader's message)."""
+    if count and found != count:
+        raise ConfigError("%s: expected %d numbers, found %d" %
+                          (what, count, found))
 
 
 def _override_text(value, what, si=""):
@@ -85,15 +132,13 @@ def _override_text(value, what, si=""):
         return value
     if isinstance(value, (bool, np.bool_)):
         return "true" if value else "false"
-    if isinstance(value, numbers.Integral):
-        return str(int(value)) + unit
-    if isinstance(value, numbers.Real):
-        return repr(float(value)) + unit
-    if isinstance(value, (list, tuple, np.ndarray)) and len(value) and all(
-            isinstance(v, numbers.Real) and not isinstance(v, bool)
-            for v in np.asarray(value).ravel().tolist()):
-        return " ".join(repr(float(v))
-                        for v in np.asarray(value).ravel()) + unit
+    x = _numbers(value, what)
+    if isinstance(x, list) and x:
+        return " ".join(repr(v) for v in x) + unit
+    if isinstance(x, int):
+        return str(x) + unit
+    if isinstance(x, float):
+        return repr(x) + unit
     raise TypeError("%s: a value is text ('12000 ft/s'), a number in SI, or "
                     "a list of numbers in SI, not %r" % (what, value))
 
@@ -141,6 +186,9 @@ def _overrides(overrides, si_of=None):
                 si = si_of(section, key)
             out.append("%s=%s" % (k, _override_text(v, k, si)))
         return out
+    if not isinstance(overrides, (list, tuple)):
+        raise argument_type("overrides", "a dict {'section.key': value} or "
+                            "a list of 'section.key=value'", overrides)
     out = []
     for a in overrides:
         if not isinstance(a, str):
@@ -294,7 +342,7 @@ class Model:
         self._err = _lib.nt_err()
         self._handle = None
         self._busy = False
-        self._context = context or default_context()
+        self._context = context_of(context)
         self._pending = {}   # (section, key) -> text before the change
         self._info = None
         self._params = {}
@@ -411,10 +459,20 @@ class Model:
             return value
 
     def _check_declared(self, section, key):
-        """ConfigError for a key its section does not declare (a
-        misspelt name would otherwise read as a default), with the nearest
-        names; sections the model has no parameters for pass."""
+        """ConfigError for a key its section does not declare, or a
+        section neither declared nor in the document (a misspelt name
+        would otherwise read as a default), with the nearest names;
+        sections of the document with no parameters (an application's)
+        pass."""
         owner = self._declarer(section)
+        doc = self._doc()
+        if owner is None and not _lib.nutate_doc_has_section(
+                doc, section.encode()):
+            names = [_lib.text(_lib.nutate_doc_section_name(doc, i)) for i
+                     in range(_lib.nutate_doc_section_count(doc))]
+            near = difflib.get_close_matches(section, names, 1)
+            raise ConfigError("unknown section [%s]%s" % (
+                section, "; did you mean [%s]?" % near[0] if near else ""))
         keys = [p.key for p in owner.params] if owner is not None else []
         if not keys or key in keys:
             return
@@ -541,6 +599,12 @@ class Model:
 
     # ---- changes ----
 
+    def _vector_count(self, section, key):
+        """How many numbers the vector key section.key takes; 0 for a key
+        that is no vector (or not declared)."""
+        p = self._param(section, key)
+        return p.count if p is not None and p.type == "vector" else 0
+
     def _set_one(self, section, key, value):
         err = self._err
         names = self._names.get((section, key))
@@ -548,8 +612,8 @@ class Model:
             names = (_lib.encode(section, "a section"),
                      _lib.encode(key, "a key"))
         s, k = names
-        if type(value) is float and names is not None and \
-                (section, key) in self._present:
+        if type(value) is float and (section, key) in self._present and \
+                not self._vector_count(section, key):
             # The sweep's case, first: a number for a key the model has.
             if _set_real_c(self._handle, s, k, 0, value, ctypes.byref(err)):
                 _raise_config(err)
@@ -557,56 +621,60 @@ class Model:
         what = "%s.%s" % (section, key)
         if isinstance(value, (bool, np.bool_)):
             value = "true" if value else "false"
+        if not isinstance(value, str):
+            x = _numbers(value, what)
+            if x is None:
+                raise TypeError("%s: a value is text ('12000 ft/s'), a "
+                                "number in SI or a list of numbers in SI, "
+                                "not %r" % (what, value))
+            value = self._number_or_text(section, key, x, what)
         if isinstance(value, str):
-            if _lib.nutate_model_set(self._handle, s, k,
-                                     _lib.encode(value, what),
-                                     ctypes.byref(err)):
-                _raise_config(err)
-        elif isinstance(value, numbers.Real):
-            p = self._param(section, key)
-            if p is not None and p.type == "int":
-                if value != int(value):
-                    raise ConfigError("%s: %r is not an integer" %
-                                      (what, value))
-                return self._set_one(section, key, str(int(value)))
-            if self._get(section, key) is None and math.isfinite(value):
-                # nutate_model_set_real changes a value the model has; a
-                # key the config leaves out gets the number as text that
-                # reads back as exactly the same double, in SI.
-                si = si_unit(p.unit) if p is not None and p.unit else ""
-                return self._set_one(section, key,
-                                     _override_text(value, what, si))
-            if _lib.nutate_model_set_real(self._handle, s, k, 0,
-                                          float(value), ctypes.byref(err)):
-                _raise_config(err)
-        elif isinstance(value, (list, tuple, np.ndarray)):
-            values = np.asarray(value, dtype=float).ravel()
-            p = self._param(section, key)
-            if p is not None and p.type == "vector" and len(values) != p.count:
-                raise ConfigError("%s: %d numbers given, the key has %d" %
-                                  (what, len(values), p.count))
-            if self._get(section, key) is None and \
-                    np.all(np.isfinite(values)):
-                return self._set_one(section, key, " ".join(
-                    repr(x) for x in values.tolist()))
-            # every component at once: the section is checked with the
-            # whole new vector, never with a mix of old and new components
-            # (an inertia half changed need not be a body's)
-            reals = (_lib.nutate_real * len(values))()
-            for i, x in enumerate(values.tolist()):
-                reals[i].section, reals[i].key = s, k
-                reals[i].component, reals[i].si = i, x
-            if _lib.nutate_model_set_reals(self._handle, reals, len(values),
-                                           ctypes.byref(err)):
-                _raise_config(err)
+            rc = _lib.nutate_model_set(self._handle, s, k,
+                                       _lib.encode(value, what),
+                                       ctypes.byref(err))
+        elif isinstance(value, list):
+            rc = self._set_vector(s, k, value)
         else:
-            raise TypeError("%s: a value is text ('12000 ft/s'), a number in "
-                            "SI or a list of numbers in SI, not %r" %
-                            (what, value))
+            rc = _lib.nutate_model_set_real(self._handle, s, k, 0, value,
+                                            ctypes.byref(err))
+        if rc:
+            _raise_config(err)
         if section in ("output", "vehicle"):
             self._info = None
         self._names[(section, key)] = names
         self._present.add((section, key))  # the document has it now
+
+    def _number_or_text(self, section, key, x, what):
+        """The number or vector x for section.key, checked against the
+        key: as text for an integer key, and for a key the config leaves
+        out (nutate_model_set_real changes a value the model has; text
+        that reads back as exactly the same doubles, in SI); else x as
+        float(s)."""
+        many = isinstance(x, list)
+        _count_check(len(x) if many else 1,
+                     self._vector_count(section, key), what)
+        p = self._param(section, key)
+        if p is not None and p.type == "int" and not many:
+            if x != int(x):
+                raise ConfigError("%s: %r is not an integer" % (what, x))
+            return str(int(x))
+        x = x if many else _real(x, what)
+        if self._get(section, key) is None and \
+                all(math.isfinite(v) for v in (x if many else [x])):
+            si = si_unit(p.unit) if p is not None and p.unit else ""
+            return _override_text(x, what, si)
+        return x
+
+    def _set_vector(self, s, k, values):
+        """Every component at once: the section is checked with the whole
+        new vector, never with a mix of old and new components (an
+        inertia half changed need not be a body's)."""
+        reals = (_lib.nutate_real * len(values))()
+        for i, x in enumerate(values):
+            reals[i].section, reals[i].key = s, k
+            reals[i].component, reals[i].si = i, x
+        return _lib.nutate_model_set_reals(self._handle, reals, len(values),
+                                           ctypes.byref(self._err))
 
     def _restore_one(self, section, key, old):
         """Put section.key back to its text before the change.  A key the
@@ -640,13 +708,14 @@ class Model:
         if (section, key) not in self._present or \
                 (section, key) not in self._names:
             return 0
+        count = self._vector_count(section, key)
         if type(value) is float:
-            return 1
+            return 0 if count else 1  # _set_one refuses it for a vector
         if not isinstance(value, (list, tuple, np.ndarray)):
             return 0
-        p = self._param(section, key)
-        return p.count if p is not None and p.type == "vector" and \
-            len(value) == p.count else 0
+        # a nested list or another shape is refused, not flattened
+        x = _numbers(value, "%s.%s" % (section, key))
+        return count if len(x) == count else 0
 
     def _numbers_at_once(self, changes):
         """Of changes, the numbers for keys the model has, set in one call
@@ -747,12 +816,15 @@ class Model:
 
     def set(self, changes=None, **kw):
         """Change the model for good: the same changes as fly() takes, kept
-        for every later flight (and by copy())."""
+        for every later flight (and by copy()).  All or nothing: when one
+        is refused, the model is left as it was."""
         changes = _changes(changes, kw)
         with self._guard():
             self._restore()
-            for section, key, value in changes:
-                self._set_one(section, key, value)
+            # as fly() does, so that a change refused puts back those
+            # before it: all or nothing
+            self._apply(changes)
+            self._pending.clear()  # kept: nothing to undo
 
     # ---- flying ----
 
@@ -784,15 +856,15 @@ class Model:
         its status."""
         fast = type(changes) is dict and not kw and changes
         changes = None if fast else _changes(changes, kw)
+        # a directory refused is the config's [output] directory, or the
+        # caller's output=
+        where = None if output is None or output is True else \
+            "output=%r" % (output,)
         if output is True:
             output = None if self._handle is None else self.info["output_dir"]
         out_dir = None if output is None else _lib.encode(output, "output")
         if interval is not None:
-            # text with a unit as in a config ("5 s", "1/16 s"), or seconds
-            interval = (quantity(interval, "s") if isinstance(interval, str)
-                        else float(interval))
-            if not interval > 0:
-                raise ValueError("interval must be a number of seconds > 0")
+            interval = seconds(interval, "interval")
         with self._guard():
             if fast and not self._sweep_step(fast):
                 changes = _changes(fast, kw)
@@ -804,11 +876,12 @@ class Model:
             self._busy = True
             try:
                 return self._fly(info, trajectory, interval, every_step,
-                                 out_dir, check)
+                                 out_dir, check, where)
             finally:
                 self._busy = False
 
-    def _fly(self, info, trajectory, interval, every_step, out_dir, check):
+    def _fly(self, info, trajectory, interval, every_step, out_dir, check,
+             where=None):
         self._context.sync_log_level()
         rows = opts = None
         if trajectory:
@@ -832,7 +905,7 @@ class Model:
                 rows.error = KeyboardInterrupt()
         try:
             if rc == _lib.NT_EINVAL:
-                raise ConfigError("%s: %s" % (info["config"],
+                raise ConfigError("%s: %s" % (where or info["config"],
                                               _lib.text(err.msg)))
             n = raw.n_events
             events = (_EVENTS(n).from_buffer_copy(ctypes.string_at(

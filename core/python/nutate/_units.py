@@ -2,13 +2,15 @@
 a config file."""
 
 import ctypes
+import numbers
 
 from . import _lib
-from ._errors import ConfigError
+from ._errors import ConfigError, argument_type
 
 __all__ = ["unit_factor", "quantity", "dimension", "si_unit"]
 
 _SI = {}
+_SECONDS = "a number of seconds > 0, or text with a unit ('5 s')"
 
 
 def si_unit(unit):
@@ -28,8 +30,9 @@ def si_unit(unit):
 
 
 def unit_factor(unit, like=None):
-    """SI per unit: unit_factor("ft") == 0.3048.  With like (a unit
-    expression; "" or "1" for dimensionless), unit must be of its dimension.
+    """SI per unit: unit_factor("ft") == 0.3048 ("" or "1": a plain
+    number, as Event.UNITS and the columns name it).  With like (a unit
+    expression), unit must be of its dimension.
     ConfigError for an unknown unit or a wrong dimension."""
     f = ctypes.c_double()
     err = _lib.nt_err()
@@ -37,7 +40,6 @@ def unit_factor(unit, like=None):
     if like is None:
         rc = _lib.nutate_unit_factor(u, ctypes.byref(f), ctypes.byref(err))
     else:
-        like = "" if like == "1" else like
         rc = _lib.nutate_unit_factor_like(u, _lib.encode(like, "a unit"),
                                           ctypes.byref(f), ctypes.byref(err))
     if rc:
@@ -70,3 +72,25 @@ def dimension(unit):
         unit_factor(unit)  # raises with the library's message
         raise ConfigError("unknown unit '%s'" % unit)
     return _lib.text(r)
+
+
+def seconds(value, name):
+    """The duration argument name: text with a unit as in a config
+    ("5 s", "1/16 s") or a number of seconds, > 0, as a float.  Its
+    errors name the argument."""
+    if isinstance(value, str):
+        try:
+            t = quantity(value, "s")
+        except ConfigError as e:
+            raise ConfigError("%s=%r: %s" % (name, value, e)) from None
+    elif isinstance(value, numbers.Real) and not isinstance(value, bool):
+        try:
+            t = float(value)
+        except OverflowError:
+            raise ConfigError("%s=<an integer of %d digits>: expected %s"
+                              % (name, len(str(value)), _SECONDS)) from None
+    else:
+        raise argument_type(name, _SECONDS, value)
+    if not 0 < t < float("inf"):
+        raise ConfigError("%s=%r: expected %s" % (name, value, _SECONDS))
+    return t
