@@ -91,7 +91,7 @@ def test_event_attributes(steep_low):
     assert e.value("latitude", "deg") == e.latitude / (math.pi / 180)
     with pytest.raises(nutate.ConfigError):
         e.value("speed", "ft")
-    assert e.has_aero and e.density > 0 and e.mach == 0
+    assert e.has_aero and e.density > 0 and math.isnan(e.mach)
     assert e.name == "impact" and e.step > 0
 
 
@@ -412,3 +412,17 @@ def test_wide_tolerance_one_event(steep_low):
                    trajectory=False)
     assert [e.name for e in f.events].count("turbulence") == 1
     assert f.completed
+
+
+def test_event_mach_without_speed_of_sound(steep_low, config):
+    """Where the atmosphere gives no speed of sound (the thesis' exponential
+    one) an event's Mach number is NaN, as the trajectory's column is; with
+    one (us1976) it is the trajectory's number."""
+    m = nutate.Model(steep_low)
+    f = m.fly()
+    assert math.isnan(f.impact.mach)
+    assert np.isnan(f.trajectory["mach"][-1])
+    std = nutate.Model(config("nesc/case01.ini")).fly()  # us1976
+    last = std.events[-1]
+    assert last.mach > 0
+    assert last.mach == std.trajectory_si["mach"][-1]

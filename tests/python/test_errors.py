@@ -528,8 +528,9 @@ def test_units_handed_out_are_taken_back(steep_low):
     e = f.impact
     for name, unit in nutate.Event.UNITS.items():
         if unit:  # "" names text
-            assert np.all(e.value(name, nutate.Event.unit(name)) ==
-                          getattr(e, name)), name
+            np.testing.assert_array_equal(  # NaN == NaN: mach here
+                e.value(name, nutate.Event.unit(name)), getattr(e, name),
+                err_msg=name)
     assert nutate.unit_factor(f.columns_si()["mach"].unit) == 1.0
     assert nutate.si_unit("1") == "" and nutate.quantity("0.5", "1") == 0.5
 
