@@ -565,3 +565,15 @@ def test_arguments_are_named(steep_low, call, error, words):
         call(m, steep_low)
     if isinstance(e.value, nutate.ConfigError):
         assert e.value.file is None  # an argument, not a file
+
+
+def test_event_names_not_attributes(steep_low):
+    """Event.unit and value() of a name that is no attribute: a KeyError
+    that says so and suggests the nearest."""
+    e = nutate.run(steep_low).impact
+    for call in (lambda: nutate.Event.unit("sped"),
+                 lambda: e.value("sped", "ft/s")):
+        with pytest.raises(KeyError, match="no attribute 'sped'.*'speed'"):
+            call()
+    with pytest.raises(KeyError, match="Event.UNITS"):
+        nutate.Event.unit("zzzzzz")

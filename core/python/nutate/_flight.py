@@ -1,5 +1,6 @@
 """The result of one flight: Flight, its events and its cost."""
 
+import difflib
 from dataclasses import dataclass
 
 import numpy as np
@@ -55,18 +56,25 @@ class Event:
 
     @classmethod
     def unit(cls, name):
-        """The SI unit of attribute name ("m", "rad", ...)."""
-        return cls.UNITS[name]
+        """The SI unit of attribute name ("m", "rad", ...); KeyError, with
+        the nearest name, for a name that is no attribute."""
+        try:
+            return cls.UNITS[name]
+        except (KeyError, TypeError):
+            near = difflib.get_close_matches(str(name), cls.UNITS, 1)
+            raise KeyError("an event has no attribute %r%s (Event.UNITS "
+                           "lists them)" % (name, "; did you mean %r?" %
+                                            near[0] if near else "")) \
+                from None
 
     def value(self, name, unit):
         """Attribute name in unit ("ft", "deg", "ft/s", "lbf/ft^2"), which
         must be of its dimension (ConfigError otherwise)."""
         from ._units import unit_factor
-        v = getattr(self, name)
-        if not self.UNITS[name]:  # "": text, or a bool
+        if not self.unit(name):  # "": text, or a bool
             raise argument_type("Event.value(%r)" % name,
-                                "the name of a number", v)
-        return v / unit_factor(unit, like=self.UNITS[name])
+                                "the name of a number", getattr(self, name))
+        return getattr(self, name) / unit_factor(unit, like=self.UNITS[name])
 
     def as_dict(self):
         """Every attribute, name -> value (SI)."""
