@@ -13,6 +13,7 @@ test_plugin_names = [
   'create_fails',   # loads; create() fails with "deliberate failure"
   'nan_aero',       # loads; NaN force below 400,000 ft
   'fatal_atmo',     # loads; NT_EFAIL below 300,000 ft
+  'bad_air',        # loads; a number of its air wrong below 300,000 ft
   'ops_wrong_kind', # ABI 1.2 aero descriptor with an atmosphere's ops table
   'ops_untagged',   # ABI 1.2 ops table without its kind
   'null_guard',     # loads; its guard has no name

@@ -1,5 +1,6 @@
 /* physics.c - initial state, environment and force assembly. */
 #include <math.h>
+#include <stddef.h>
 #include <string.h>
 
 #include "earth.h"
@@ -204,6 +205,66 @@ static double angle_of_attack(const double vb[3])
 	return atan2(hypot(vb[1], vb[2]), vb[0]);
 }
 
+/* The numbers of an atmosphere, to name the one air() refuses. */
+typedef struct air_number {
+	const char *name, *unit;
+	size_t offset;
+	/* why a value below 0 is refused; NULL: it may be (a wind) */
+	const char *below_zero;
+} air_number;
+
+#define WIND_NED(i) (offsetof(nt_atmosphere, wind_ned) + (i) * sizeof(double))
+static const air_number air_numbers[] = {
+	{ "density", "kg/m^3", offsetof(nt_atmosphere, density),
+	  "below 0 (a vacuum is 0)" },
+	{ "temperature", "K", offsetof(nt_atmosphere, temperature), NULL },
+	{ "pressure", "Pa", offsetof(nt_atmosphere, pressure), NULL },
+	{ "speed_of_sound", "m/s", offsetof(nt_atmosphere, speed_of_sound),
+	  NULL },
+	{ "wind_ned[0]", "m/s", WIND_NED(0), NULL },
+	{ "wind_ned[1]", "m/s", WIND_NED(1), NULL },
+	{ "wind_ned[2]", "m/s", WIND_NED(2), NULL },
+};
+#undef WIND_NED
+#define N_AIR_NUMBERS (sizeof air_numbers / sizeof *air_numbers)
+
+static double air_value(const nt_atmosphere *a, size_t i)
+{
+	double x;
+	memcpy(&x, (const char *)a + air_numbers[i].offset, sizeof x);
+	return x;
+}
+
+/* air()'s refusal, off its fast path (which tests a sum): the first
+ * number that is not finite or is below 0 where it must not be, or, when
+ * each is finite but their sum is not, the largest. */
+__attribute__((cold, noinline)) static int
+air_refused(const nt_physics *ph, const nt_environment *env, nt_err *err)
+{
+	const nt_atmosphere *a = &env->air;
+	size_t bad = 0, largest = 0;
+	const char *why = NULL;
+	for (size_t i = 0; i < N_AIR_NUMBERS && !why; i++) {
+		double x = air_value(a, i);
+		if (!isfinite(x))
+			why = "not a finite number";
+		else if (x < 0)
+			why = air_numbers[i].below_zero;
+		bad = i;
+		if (fabs(x) > fabs(air_value(a, largest)))
+			largest = i;
+	}
+	if (!why) {
+		bad = largest;
+		why = "too large: the numbers of the air overflow when added";
+	}
+	nt_err_set(err, "atmosphere plugin '%s' returned %s = %g %s at "
+		   "altitude %.3f m: %s", ph->atmosphere->desc->name,
+		   air_numbers[bad].name, air_value(a, bad),
+		   air_numbers[bad].unit, env->altitude, why);
+	return NT_ERANGE;
+}
+
 /* The air at the body; with angles, the angle of attack and the
  * velocity's roll angle too (else NaN: an aero plugin that promised
  * NT_AERO_NO_ANGLES reads the velocity instead).  Inline in each caller,
@@ -227,13 +288,8 @@ air(const nt_physics *ph, double t, const nt_canonical *c, int angles,
 	double all = a->density + a->temperature + a->pressure +
 		     a->speed_of_sound + a->wind_ned[0] + a->wind_ned[1] +
 		     a->wind_ned[2];
-	if (!(all * 0 == 0) || a->density < 0) {
-		nt_err_set(err, "atmosphere plugin '%s' returned a non-finite "
-			   "or negative value (density %g kg/m^3) at altitude "
-			   "%.3f m", ph->atmosphere->desc->name, a->density,
-			   env->altitude);
-		return NT_ERANGE;
-	}
+	if (!(all * 0 == 0) || a->density < 0)
+		return air_refused(ph, env, err);
 	double v_air[3], wind[3] = { 0, 0, 0 }, wr[3];
 	if (a->wind_ned[0] != 0 || a->wind_ned[1] != 0 || a->wind_ned[2] != 0) {
 		if (!env->have_latlon) /* the wind's axes need them */
