@@ -3,7 +3,8 @@
  * `value`: nan, inf, -inf, negative (-300 in SI: m/s, K, Pa, kg/m^3) or
  * huge (1e308: two of them overflow when added).  The run must fail
  * naming the plugin, the number and its value with its unit, not another
- * number of the air. */
+ * number of the air.  The value minus-zero (-0, which is 0) is not wrong:
+ * that run flies as with 0 (zero_air.sh). */
 #include <string.h>
 
 #include "common.h"
@@ -14,8 +15,9 @@ static const char *const fields[] = { "density",    "temperature",
 				      "pressure",   "speed_of_sound",
 				      "wind_north", "wind_east",
 				      "wind_down",  NULL };
-static const char *const values[] = { "nan",	  "inf",  "-inf",
-				      "negative", "huge", NULL };
+static const char *const values[] = { "nan",      "inf",  "-inf",
+				      "negative", "huge", "minus-zero",
+				      NULL };
 
 static const nt_param params[] = {
 	TP_ATMO_PARAMS,
@@ -43,7 +45,8 @@ static int index_of(const char *const *list, const char *s)
 static int create(const nt_host *host, const nt_config *cfg,
 		  nt_instance **out, nt_err *err)
 {
-	static const double as[] = { NAN, INFINITY, -INFINITY, -300, 1e308 };
+	static const double as[] = { NAN, INFINITY, -INFINITY, -300, 1e308,
+				     -0.0 };
 	bad_air *self = calloc(1, sizeof *self);
 	if (!self) {
 		snprintf(err->msg, sizeof err->msg, "out of memory");

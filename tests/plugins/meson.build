@@ -44,3 +44,10 @@ test_plugin_dir = meson.current_build_dir()
 # down in <build>/tests/plugins/valid: whatever is directly in
 # <build>/tests/plugins must fail (.ci/checked.sh runs each).
 subdir('valid')
+# A -0 is 0, not a number below 0: an atmosphere that gives it flies.
+test('atmosphere-minus-zero', find_program('sh'),
+  args: [files('zero_air.sh'), nutate_exe,
+         meson.project_source_root() / 'configs/thesis/steep-low.ini',
+         test_plugin_dir / 'bad_air.so'],
+  env: {'NUTATE_PLUGIN_PATH': plugin_build_dir},
+  depends: [test_plugin_targets, plugin_targets], suite: 'plugins')

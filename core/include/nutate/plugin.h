@@ -562,10 +562,12 @@ typedef struct nt_atmo_query {
 	const int *side;          /* one per guard this plugin declared */
 } nt_atmo_query;
 
+/* The four numbers before the wind are never below 0: a negative one
+ * ends the run, as a non-finite number does. */
 typedef struct nt_atmosphere {
 	double temperature;    /* K; 0 when the model has none */
 	double pressure;       /* Pa; 0 when the model has none */
-	double density;        /* kg/m^3 */
+	double density;        /* kg/m^3; 0 is a vacuum */
 	double speed_of_sound; /* m/s; 0 when the model has none */
 	/* Wind relative to the planet's surface, in local north, east, down
 	 * components (m/s); zero when still.  The core turns it into the

@@ -1,6 +1,7 @@
 /* physics.c - initial state, environment and force assembly. */
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
 #include <string.h>
 
 #include "earth.h"
@@ -213,18 +214,20 @@ typedef struct air_number {
 	const char *below_zero;
 } air_number;
 
+#define NONE "below 0 (0 when the model has none)"
 #define WIND_NED(i) (offsetof(nt_atmosphere, wind_ned) + (i) * sizeof(double))
 static const air_number air_numbers[] = {
 	{ "density", "kg/m^3", offsetof(nt_atmosphere, density),
 	  "below 0 (a vacuum is 0)" },
-	{ "temperature", "K", offsetof(nt_atmosphere, temperature), NULL },
-	{ "pressure", "Pa", offsetof(nt_atmosphere, pressure), NULL },
+	{ "temperature", "K", offsetof(nt_atmosphere, temperature), NONE },
+	{ "pressure", "Pa", offsetof(nt_atmosphere, pressure), NONE },
 	{ "speed_of_sound", "m/s", offsetof(nt_atmosphere, speed_of_sound),
-	  NULL },
+	  NONE },
 	{ "wind_ned[0]", "m/s", WIND_NED(0), NULL },
 	{ "wind_ned[1]", "m/s", WIND_NED(1), NULL },
 	{ "wind_ned[2]", "m/s", WIND_NED(2), NULL },
 };
+#undef NONE
 #undef WIND_NED
 #define N_AIR_NUMBERS (sizeof air_numbers / sizeof *air_numbers)
 
@@ -235,15 +238,32 @@ static double air_value(const nt_atmosphere *a, size_t i)
 	return x;
 }
 
-/* air()'s refusal, off its fast path (which tests a sum): the first
- * number that is not finite or is below 0 where it must not be, or, when
- * each is finite but their sum is not, the largest. */
+/* The sign bits of the numbers of the air that are never below 0, in
+ * one.  Read before air()'s sum, they are or'ed from memory: four
+ * instructions, where the least of the doubles (minsd) also cost the
+ * register copies the compiler makes around each. */
+static inline uint64_t signs_of(const nt_atmosphere *a)
+{
+	uint64_t t, p, d, s;
+	memcpy(&t, &a->temperature, sizeof t);
+	memcpy(&p, &a->pressure, sizeof p);
+	memcpy(&d, &a->density, sizeof d);
+	memcpy(&s, &a->speed_of_sound, sizeof s);
+	return t | p | d | s;
+}
+
+/* air()'s test again, number by number, once its fast one failed (by a
+ * sum that overflowed, or a sign bit that may be a -0's): 0, or
+ * NT_ERANGE naming the first number that is not finite or is below 0
+ * where it must not be, or when each is but their sum is not, the
+ * largest. */
 __attribute__((cold, noinline)) static int
-air_refused(const nt_physics *ph, const nt_environment *env, nt_err *err)
+air_wrong(const nt_physics *ph, const nt_environment *env, nt_err *err)
 {
 	const nt_atmosphere *a = &env->air;
 	size_t bad = 0, largest = 0;
 	const char *why = NULL;
+	double all = 0; /* air()'s sum, in its order */
 	for (size_t i = 0; i < N_AIR_NUMBERS && !why; i++) {
 		double x = air_value(a, i);
 		if (!isfinite(x))
@@ -251,9 +271,12 @@ air_refused(const nt_physics *ph, const nt_environment *env, nt_err *err)
 		else if (x < 0)
 			why = air_numbers[i].below_zero;
 		bad = i;
+		all += x;
 		if (fabs(x) > fabs(air_value(a, largest)))
 			largest = i;
 	}
+	if (!why && isfinite(all))
+		return 0; /* a -0 */
 	if (!why) {
 		bad = largest;
 		why = "too large: the numbers of the air overflow when added";
@@ -283,13 +306,16 @@ air(const nt_physics *ph, double t, const nt_canonical *c, int angles,
 		return rc;
 	}
 	const nt_atmosphere *a = &env->air;
-	/* every number finite by one sum (as nt_all_finite), and a density
-	 * not below 0 */
+	/* every number finite by one sum (as nt_all_finite), and none but
+	 * the wind's below 0 by their sign bits; air_wrong tells a -0, which
+	 * is 0, from a number below 0 */
+	uint64_t signs = signs_of(a);
 	double all = a->density + a->temperature + a->pressure +
 		     a->speed_of_sound + a->wind_ned[0] + a->wind_ned[1] +
 		     a->wind_ned[2];
-	if (!(all * 0 == 0) || a->density < 0)
-		return air_refused(ph, env, err);
+	if ((!(all * 0 == 0) || signs >> 63) &&
+	    (rc = air_wrong(ph, env, err)))
+		return rc;
 	double v_air[3], wind[3] = { 0, 0, 0 }, wr[3];
 	if (a->wind_ned[0] != 0 || a->wind_ned[1] != 0 || a->wind_ned[2] != 0) {
 		if (!env->have_latlon) /* the wind's axes need them */
