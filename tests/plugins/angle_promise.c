@@ -14,7 +14,7 @@ static const nt_aero_ops promising_ops = {
 
 static const nt_plugin_desc desc =
 	TP_DESC(NT_ABI_MAJOR, NT_ABI_MINOR, sizeof(nt_plugin_desc),
-		NT_KIND_AERO, "broken-promise", tp_aero_params, tp_aero_create,
+		NT_KIND_AERO, "broken-promise", tp_aero_params, tp_bare_create,
 		&promising_ops);
 
 TP_ENTRY(desc)

@@ -67,6 +67,19 @@ static TP_UNUSED int tp_atmo_create(const nt_host *host, const nt_config *cfg,
 	return NT_OK;
 }
 
+/* create() of a plugin that keeps nothing of its own: a bare instance. */
+static TP_UNUSED int tp_bare_create(const nt_host *host, const nt_config *cfg,
+				    nt_instance **out, nt_err *err)
+{
+	(void)host, (void)cfg;
+	*out = calloc(1, sizeof **out);
+	if (!*out) {
+		snprintf(err->msg, sizeof err->msg, "out of memory");
+		return NT_ENOMEM;
+	}
+	return NT_OK;
+}
+
 static TP_UNUSED void tp_destroy(nt_instance *self)
 {
 	free(self);

@@ -18,19 +18,6 @@ static const nt_param tp_aero_params[] TP_UNUSED = {
 	{ 0 },
 };
 
-static TP_UNUSED int tp_aero_create(const nt_host *host, const nt_config *cfg,
-				    nt_instance **out, nt_err *err)
-{
-	(void)host, (void)cfg;
-	nt_instance *self = calloc(1, sizeof *self);
-	if (!self) {
-		snprintf(err->msg, sizeof err->msg, "out of memory");
-		return NT_ENOMEM;
-	}
-	*out = self;
-	return NT_OK;
-}
-
 /* A drag that follows cos(alpha): for the plugins on what the core
  * gives of the angles (angle_promise.c, valid/aero_1_4.c). */
 static TP_UNUSED int tp_cos_alpha_drag(const nt_instance *self,
@@ -53,7 +40,7 @@ static TP_UNUSED int tp_cos_alpha_drag(const nt_instance *self,
 	};                                                                  \
 	static const nt_plugin_desc desc = TP_DESC(                         \
 		NT_ABI_MAJOR, NT_ABI_MINOR, sizeof(nt_plugin_desc),         \
-		NT_KIND_AERO, name_, tp_aero_params, tp_aero_create, &ops); \
+		NT_KIND_AERO, name_, tp_aero_params, tp_bare_create, &ops); \
 	TP_ENTRY(desc)
 
 #endif

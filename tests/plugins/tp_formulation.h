@@ -31,18 +31,6 @@
 
 enum { TP_V = 0, TP_P = 3, TP_W = 6, TP_Q = 9 };
 
-static int tp_form_create(const nt_host *host, const nt_config *cfg,
-			  nt_instance **out, nt_err *err)
-{
-	(void)host, (void)cfg;
-	*out = calloc(1, sizeof **out); /* keeps nothing of its own */
-	if (!*out) {
-		snprintf(err->msg, sizeof err->msg, "out of memory");
-		return NT_ENOMEM;
-	}
-	return NT_OK;
-}
-
 static size_t tp_form_dimension(const nt_instance *self)
 {
 	(void)self;
@@ -129,7 +117,7 @@ static const char *tp_form_state_name(const nt_instance *self, size_t i)
 	};                                                                 \
 	static const nt_plugin_desc tp_form_desc =                         \
 		TP_DESC(NT_ABI_MAJOR, NT_ABI_MINOR, sizeof(nt_plugin_desc),  \
-			NT_KIND_FORMULATION, name_, NULL, tp_form_create,    \
+			NT_KIND_FORMULATION, name_, NULL, tp_bare_create,    \
 			&tp_form_ops);                                       \
 	TP_ENTRY(tp_form_desc)
 

@@ -12,6 +12,6 @@ static const nt_aero_ops ops = {
 
 static const nt_plugin_desc desc =
 	TP_DESC(NT_ABI_MAJOR, 4, NT_PLUGIN_DESC_SIZE_1_4, NT_KIND_AERO,
-		"aero-1-4", tp_aero_params, tp_aero_create, &ops);
+		"aero-1-4", tp_aero_params, tp_bare_create, &ops);
 
 TP_ENTRY(desc)
