@@ -18,6 +18,11 @@ test_plugin_names = [
   'ops_untagged',   # ABI 1.2 ops table without its kind
   'null_guard',     # loads; its guard has no name
   'silent_create',  # loads; create() fails without a message
+  'silent_atmo',    # loads; eval() fails without a message below 300,000 ft
+  'silent_aero',    # loads; eval() fails without a message below 300,000 ft
+  'silent_policy',  # loads; choose() fails without a message
+  'silent_mass',    # loads; eval() fails without a message
+  'silent_derivative', # loads; derivative() fails without a message from 1 s
   'retry_aero',     # loads; NT_RETRY at every evaluation
   'faint_sound',    # loads; speed of sound 1e-310 m/s: Mach overflows
   'angle_promise',  # loads; promises NT_AERO_NO_ANGLES, reads alpha: NaN loads

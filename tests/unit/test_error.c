@@ -1,7 +1,8 @@
 /* test_error.c - error messages that do not fit their 512 bytes
  * (error.c): the middle is cut, the start (where) and the end (why)
  * are kept, by nt_err_set, nt_err_wrap and nt_msg_format alike, and the
- * cuts fall between UTF-8 characters. */
+ * cuts fall between UTF-8 characters; and the message of a plugin's
+ * failure that came without one (nt_err_no_message). */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -104,6 +105,29 @@ static void test_utf8_boundaries(void **state)
 	}
 }
 
+/* A plugin's failure without a message gets one naming the function
+ * and the status; one with a message keeps it, cut to its buffer. */
+static void test_no_message(void **state)
+{
+	(void)state;
+	nt_err err = { { 0 } };
+	nt_err_no_message(&err, "eval", NT_EFAIL);
+	assert_string_equal(err.msg, "eval() failed with status -4 (NT_EFAIL) "
+			    "and no message (the plugin did not fill "
+			    "err->msg)");
+	err.msg[0] = '\0';
+	nt_err_no_message(&err, NULL, 7);
+	assert_string_equal(err.msg, "failed with status 7 (an unknown "
+			    "status) and no message (the plugin did not "
+			    "fill err->msg)");
+	nt_err_set(&err, "below my model");
+	nt_err_no_message(&err, "eval", NT_ERANGE);
+	assert_string_equal(err.msg, "below my model");
+	memset(err.msg, 'x', sizeof err.msg); /* no NUL: cut */
+	nt_err_no_message(&err, "eval", NT_ERANGE);
+	assert_int_equal(strlen(err.msg), sizeof err.msg - 1);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -111,6 +135,7 @@ int main(void)
 		cmocka_unit_test(test_long_context_keeps_reason),
 		cmocka_unit_test(test_format_small_buffers),
 		cmocka_unit_test(test_utf8_boundaries),
+		cmocka_unit_test(test_no_message),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -97,7 +97,8 @@ static const char *const loadable[] = {
 	"faint_sound.so",  "angle_promise.so", "huge_force.so",
 	"nan_derivative.so", "false_canonical.so", "unread_rates.so",
 	"nan_enter.so",    "bad_layout.so",     "failing_map.so",
-	"bad_air.so",
+	"bad_air.so",	   "silent_atmo.so",    "silent_aero.so",
+	"silent_policy.so", "silent_mass.so",   "silent_derivative.so",
 };
 #define N_LOADABLE (sizeof loadable / sizeof *loadable)
 

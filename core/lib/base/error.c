@@ -95,3 +95,28 @@ void nt_err_wrap(nt_err *err, const char *fmt, ...)
 	old[sizeof old - 1] = '\0';
 	nt_msg_format(err->msg, sizeof err->msg, "%s: %s", prefix, old);
 }
+
+/* The name of a plugin status (NT_EFAIL). */
+static const char *status_name(int rc)
+{
+	switch (rc) {
+	case NT_RETRY: return "NT_RETRY";
+	case NT_REENTER: return "NT_REENTER";
+	case NT_EINVAL: return "NT_EINVAL";
+	case NT_ENOMEM: return "NT_ENOMEM";
+	case NT_ERANGE: return "NT_ERANGE";
+	case NT_EFAIL: return "NT_EFAIL";
+	case NT_ESINGULAR: return "NT_ESINGULAR";
+	}
+	return "an unknown status";
+}
+
+void nt_err_no_message(nt_err *err, const char *call, int rc)
+{
+	err->msg[sizeof err->msg - 1] = '\0'; /* whatever the plugin did */
+	if (err->msg[0])
+		return;
+	nt_err_set(err, "%s%sfailed with status %d (%s) and no message (the "
+		   "plugin did not fill err->msg)", call ? call : "",
+		   call ? "() " : "", rc, status_name(rc));
+}

@@ -23,6 +23,13 @@ int nt_err_set(nt_err *err, const char *fmt, ...)
 void nt_err_wrap(nt_err *err, const char *fmt, ...)
 	__attribute__((format(printf, 2, 3)));
 
+/* After a plugin's function `call` (NULL when the caller's context names
+ * it) returned rc != 0: err->msg as the plugin left it (cut to its
+ * buffer), or, when it left none, one that says so: "create() failed
+ * with status -4 (NT_EFAIL) and no message (the plugin did not fill
+ * err->msg)".  Callers then wrap it with who failed, as for any. */
+void nt_err_no_message(nt_err *err, const char *call, int rc);
+
 /* snprintf into buf (len > 0 bytes), cutting the middle of a text that
  * does not fit (see above) instead of its end. */
 void nt_msg_format(char *buf, size_t len, const char *fmt, ...)

@@ -135,6 +135,7 @@ static int canonical_of(sim *s, double t, const double *y, nt_canonical *c,
 	else
 		rc = ops->to_canonical(f->slot.inst, y, c, &s->err);
 	if (rc) { /* who, and which of its calls */
+		nt_err_no_message(&s->err, NULL, rc);
 		nt_err_wrap(&s->err, "formulation '%s' (plugin '%s'): %s",
 			    f->name, f->slot.plugin->desc->name,
 			    keep ? "to_canonical_keep"
@@ -303,6 +304,17 @@ rates_at(sim *s, int known, double t, const nt_canonical *c,
 	return nt_rates_eval(&s->ph, t, c, b, rates, r, env, &s->err);
 }
 
+/* rhs() failed with rc, in its own calls (which say why) or in the
+ * formulation's derivative (or derivative_kept, with kept), which may
+ * not have: off the path of every evaluation. */
+__attribute__((cold, noinline)) static int
+rhs_failed(sim *s, int kept, int rc)
+{
+	nt_err_no_message(&s->err, kept ? "derivative_kept" : "derivative",
+			  rc);
+	return rc;
+}
+
 /* dy/dt = f(t, y) for the integrator: the one place forces meet the
  * formulation.  No side effects beyond the evaluation counter.  A
  * formulation with the 1.7 pair keeps what both its calls compute of y
@@ -344,7 +356,7 @@ rhs(void *ctx, double t, const double *y, double *dydt, int known)
 		dydt[f->dim] = env.heating; /* the heat load's */
 	if (rc == 0 && s->tests_derivatives && !state_finite(s, dydt))
 		return sim_unstable(s, "non-finite derivative");
-	return rc;
+	return rc ? rhs_failed(s, keep != NULL, rc) : 0;
 }
 
 int sim_rhs(void *ctx, double t, const double *y, double *dydt)
@@ -468,8 +480,10 @@ static int split_kick(void *ctx, double t, const double *y, const double *b,
 		y_out[f->dim] = y[f->dim] + tau * b[NT_SPLIT_RATES];
 	/* y_out is tested where it is read: by the free flow, by the rates
 	 * (canonical_of) or with the step's end, each in this step */
-	if (rc)
+	if (rc) {
+		nt_err_no_message(&s->err, NULL, rc);
 		nt_err_wrap(&s->err, "formulation '%s': kick", f->name);
+	}
 	return rc;
 }
 
@@ -506,9 +520,10 @@ static int split_flow(void *ctx, double t, double h, const double *y,
 	s->free_env.body = NULL;
 	if (s->n_aux)
 		y_out[f->dim] = y[f->dim]; /* heated in the kicks only */
-	if (rc)
+	if (rc) {
+		nt_err_no_message(&s->err, NULL, rc);
 		nt_err_wrap(&s->err, "formulation '%s': free flow", f->name);
-	else if (s->tests_flows && !state_finite(s, y_out))
+	} else if (s->tests_flows && !state_finite(s, y_out))
 		return sim_unstable(s, "non-finite state after the free flow");
 	return rc;
 }

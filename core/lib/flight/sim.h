@@ -100,7 +100,8 @@ typedef struct sim {
 	/* The splitting methods' view of the problem (st->splitting). */
 	nt_split split;
 	nt_free_env free_env;
-	nt_err err;      /* why the last evaluation failed */
+	nt_err err; /* why the last evaluation failed; empty until then
+		       (simulation.c, forget_failure) */
 	double q0_norm, w_limit, v_limit; /* divergence limits */
 	double next_output;
 	double p0[3];

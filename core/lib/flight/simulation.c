@@ -40,6 +40,15 @@ static int one_step(sim *s, double h, double *y_out, double *y_err)
 			     y_err);
 }
 
+/* A failure the flight goes on from (a retry, a rejected step, a
+ * formulation's request to be re-entered) leaves no message: so s->err
+ * is empty whenever a plugin is called, and one that fails without a
+ * message is said to (nt_err_no_message), not given an older one. */
+static void forget_failure(sim *s)
+{
+	s->err.msg[0] = '\0';
+}
+
 /* One step of size h from (t, y) into y_out (and its error estimate into
  * y_err, when not NULL), halving h after recoverable errors.  *h is the
  * step actually taken. */
@@ -55,6 +64,7 @@ int sim_attempt(sim *s, double *h, double *y_out, double *y_err)
 				    rc, MAX_RETRIES, *h);
 			return NT_EFAIL;
 		}
+		forget_failure(s);
 		s->res->rejected_steps++;
 		*h /= 2;
 	}
@@ -103,6 +113,7 @@ static int controlled_step(sim *s, double *h)
 			return rc ? rc
 				  : nt_err_set(&s->err, "error control: the "
 					       "step fell to %g s", *h);
+		forget_failure(s);
 	}
 }
 
@@ -239,6 +250,7 @@ int sim_record(sim *s, const double *y, nt_event_record *ev,
 	memcpy(ev->formulation, sim_active(s)->name, sizeof ev->formulation);
 	int rc = sim_full_environment(s, s->t, y, &ev->state, &env, &ev->body);
 	nt_err aero_err; /* output only: a failure leaves NaN loads */
+	aero_err.msg[0] = '\0'; /* nt_err_no_message reads it */
 	if (rc == 0)
 		nt_environment_aero(&s->ph, s->t, &ev->state, &env, &aero_err);
 	if (rc == 0 && !sim_body_varies(s) && !s->st->splitting)
@@ -259,12 +271,29 @@ int sim_emit_row(sim *s, const nt_event_record *ev)
 	return s->obs->row(s->obs->ctx, ev, &s->err) ? NT_EFAIL : 0;
 }
 
+/* The state of formulation f from c into s->y, by its enter (or, with
+ * a body that varies, enter_body). */
+static int entered_state(sim *s, nt_formulation_slot *f,
+			 const nt_canonical *c)
+{
+	nt_body b;
+	int body = sim_body_varies(s) && NT_FORMULATION_HAS_BODY(f->ops);
+	int rc = body ? sim_body_at(s, s->t, s->y, &b) : 0;
+	if (rc)
+		return rc;
+	rc = body ? f->ops->enter_body(f->slot.inst, s->t, c, &b.v, s->y,
+				       &s->err)
+		  : f->ops->enter(f->slot.inst, s->t, c, s->y, &s->err);
+	if (rc)
+		nt_err_no_message(&s->err, body ? "enter_body" : "enter", rc);
+	return rc;
+}
+
 /* Enter formulation f (one of the model's) from the canonical state c,
  * the core's own states (the heat load) carried over. */
 static int enter(sim *s, nt_formulation_slot *f, const nt_canonical *c)
 {
 	double heat = s->started ? sim_heat_load(s, s->y) : 0;
-	nt_body b;
 	s->form = f;
 	if (nt_split_check(s->st, f->name, f->slot.plugin->desc->name, f->ops,
 			   &s->err))
@@ -286,12 +315,7 @@ static int enter(sim *s, nt_formulation_slot *f, const nt_canonical *c)
 	if (s->n_aux)
 		s->y[f->dim] = heat;
 	s->sys.dim = f->dim + s->n_aux;
-	int rc = 0;
-	if (!sim_body_varies(s) || !NT_FORMULATION_HAS_BODY(f->ops))
-		rc = f->ops->enter(f->slot.inst, s->t, c, s->y, &s->err);
-	else if ((rc = sim_body_at(s, s->t, s->y, &b)) == 0)
-		rc = f->ops->enter_body(f->slot.inst, s->t, c, &b.v, s->y,
-					&s->err);
+	int rc = entered_state(s, f, c);
 	s->have_dydt = s->have_keep = 0;
 	s->have_view = VIEW_NONE;
 	/* tested here, as a step's end is: the current state is always
@@ -323,6 +347,7 @@ static int consult_policy(sim *s, int first)
 	int rc = ops->choose(s->m->policy.inst, s->t, s->side[NT_OWNER_POLICY],
 			     &s->choice, &s->err);
 	if (rc) {
+		nt_err_no_message(&s->err, "choose", rc);
 		nt_err_wrap(&s->err, "policy '%s'",
 			    s->m->policy.plugin->desc->name);
 		return rc;
@@ -363,12 +388,15 @@ static int check_formulation(sim *s)
 	if (rc == NT_REENTER) {
 		nt_canonical c;
 		nt_body b;
+		forget_failure(s);
 		s->res->rereferences++;
 		rc = sim_to_canonical(s, s->t, s->y, &c, &b);
 		return rc ? rc : enter(s, f, &c);
 	}
-	if (rc)
+	if (rc) {
+		nt_err_no_message(&s->err, "check", rc);
 		nt_err_wrap(&s->err, "formulation '%s'", f->name);
+	}
 	return rc;
 }
 
@@ -878,8 +906,10 @@ int nt_simulate_check(nt_model *m, nt_err *err)
 	const nt_policy_ops *ops = m->policy.plugin->desc->ops;
 	if (rc == 0 &&
 	    (rc = ops->choose(m->policy.inst, 0, s->side[NT_OWNER_POLICY],
-			      &s->choice, &s->err)))
+			      &s->choice, &s->err))) {
+		nt_err_no_message(&s->err, "choose", rc);
 		nt_err_wrap(&s->err, "policy '%s'", m->policy.plugin->desc->name);
+	}
 	s->st = m->settings.integrator;
 	if (rc == 0 && choice_valid(&s->choice))
 		rc = check_step_count(s, &s->err);

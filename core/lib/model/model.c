@@ -217,20 +217,6 @@ static void slot_where(const nt_model *m, const char *section, char *where,
 	snprintf(where + n, len - n, ": [%s]", section);
 }
 
-static const char *status_name(int rc)
-{
-	switch (rc) {
-	case NT_RETRY: return "NT_RETRY";
-	case NT_REENTER: return "NT_REENTER";
-	case NT_EINVAL: return "NT_EINVAL";
-	case NT_ENOMEM: return "NT_ENOMEM";
-	case NT_ERANGE: return "NT_ERANGE";
-	case NT_EFAIL: return "NT_EFAIL";
-	case NT_ESINGULAR: return "NT_ESINGULAR";
-	}
-	return "an unknown status";
-}
-
 /* A new instance of slot's plugin from cfg into *inst. */
 int model_instantiate(nt_model *m, const char *section, const nt_slot *slot,
 		       const nt_config *cfg, nt_instance **inst, nt_err *err)
@@ -239,15 +225,12 @@ int model_instantiate(nt_model *m, const char *section, const nt_slot *slot,
 	*inst = NULL;
 	err->msg[0] = '\0';
 	int rc = d->create(&m->host, cfg, inst, err);
-	err->msg[sizeof err->msg - 1] = '\0'; /* whatever the plugin did */
 	if (rc || !*inst) {
 		char where[300];
 		if (!rc)
 			nt_err_set(err, "create() returned no instance");
-		else if (!err->msg[0])
-			nt_err_set(err, "create() failed with status %d (%s) "
-				   "and no message (the plugin did not fill "
-				   "err->msg)", rc, status_name(rc));
+		else
+			nt_err_no_message(err, "create", rc);
 		slot_where(m, section, where, sizeof where);
 		nt_err_wrap(err, "%s: plugin '%s' (%s) could not be created",
 			    where, d->name, slot->plugin->file);

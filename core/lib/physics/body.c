@@ -55,6 +55,7 @@ int nt_body_eval(const nt_physics *ph, double t, double heat_load,
 	nt_mass_eval out = { 0 };
 	int rc = ph->mass_ops->eval(ph->mass, &q, &out, err);
 	if (rc) {
+		nt_err_no_message(err, "eval", rc);
 		nt_err_wrap(err, "mass plugin '%s'", ph->mass->desc->name);
 		return rc;
 	}

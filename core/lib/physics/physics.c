@@ -301,6 +301,7 @@ air(const nt_physics *ph, double t, const nt_canonical *c, int angles,
 			    { c->P[0], c->P[1], c->P[2] }, ph->atmosphere_side };
 	int rc = ph->atmosphere_ops->eval(ph->atmosphere, &q, &env->air, err);
 	if (rc) {
+		nt_err_no_message(err, "eval", rc);
 		nt_err_wrap(err, "atmosphere plugin '%s'",
 			    ph->atmosphere->desc->name);
 		return rc;
@@ -389,6 +390,7 @@ aero_loads(const nt_physics *ph, double t, const nt_canonical *c,
 		q.omega_air[i] = c->omega[i] - rate * env->T[i][2];
 	int rc = ph->aero_ops->eval(ph->aero, &q, loads, err);
 	if (rc) {
+		nt_err_no_message(err, "eval", rc);
 		nt_err_wrap(err, "aero plugin '%s'", ph->aero->desc->name);
 		return rc;
 	}

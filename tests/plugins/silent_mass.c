@@ -1,0 +1,23 @@
+/* silent_mass.c - a mass plugin whose eval fails (NT_EFAIL) without
+ * filling the message: the check before the flight must say that eval()
+ * failed with that status and no message. */
+#include "common.h"
+
+static int eval(const nt_instance *self, const nt_mass_query *q,
+		nt_mass_eval *out, nt_err *err)
+{
+	(void)self, (void)q, (void)out, (void)err;
+	return NT_EFAIL;
+}
+
+static const nt_mass_ops ops = {
+	.struct_size = sizeof ops,
+	.kind = NT_KIND_MASS,
+	.eval = eval,
+};
+
+static const nt_plugin_desc desc =
+	TP_DESC(NT_ABI_MAJOR, NT_ABI_MINOR, sizeof(nt_plugin_desc),
+		NT_KIND_MASS, "silent-mass", NULL, tp_bare_create, &ops);
+
+TP_ENTRY(desc)

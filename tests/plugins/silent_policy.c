@@ -1,0 +1,39 @@
+/* silent_policy.c - a policy (the keys of fixed) whose choose fails
+ * (NT_EFAIL) without filling the message: the check before the flight
+ * must say that choose() failed with that status and no message. */
+#include "common.h"
+
+static const nt_param params[] = {
+	{ .key = "formulation", .type = NT_P_STRING,
+	  .default_value = "unmodified",
+	  .doc = "ignored: the formulation is unmodified" },
+	{ .key = "step", .type = NT_P_REAL, .unit = "s",
+	  .default_value = "1/16 s", .doc = "ignored" },
+	{ 0 },
+};
+
+static const char *formulation_name(const nt_instance *self, size_t i)
+{
+	(void)self;
+	return i == 0 ? "unmodified" : NULL;
+}
+
+static int choose(const nt_instance *self, double t, const int *side,
+		  nt_choice *out, nt_err *err)
+{
+	(void)self, (void)t, (void)side, (void)out, (void)err;
+	return NT_EFAIL;
+}
+
+static const nt_policy_ops ops = {
+	.struct_size = sizeof ops,
+	.kind = NT_KIND_POLICY,
+	.formulation_name = formulation_name,
+	.choose = choose,
+};
+
+static const nt_plugin_desc desc =
+	TP_DESC(NT_ABI_MAJOR, NT_ABI_MINOR, sizeof(nt_plugin_desc),
+		NT_KIND_POLICY, "silent-policy", params, tp_bare_create, &ops);
+
+TP_ENTRY(desc)
