@@ -23,6 +23,7 @@ test_plugin_names = [
   'silent_policy',  # loads; choose() fails without a message
   'silent_mass',    # loads; eval() fails without a message
   'silent_derivative', # loads; derivative() fails without a message from 1 s
+  'bad_choice',     # loads; a policy whose choice is wrong (its key 'wrong')
   'retry_aero',     # loads; NT_RETRY at every evaluation
   'faint_sound',    # loads; speed of sound 1e-310 m/s: Mach overflows
   'angle_promise',  # loads; promises NT_AERO_NO_ANGLES, reads alpha: NaN loads

@@ -99,6 +99,7 @@ static const char *const loadable[] = {
 	"nan_enter.so",    "bad_layout.so",     "failing_map.so",
 	"bad_air.so",	   "silent_atmo.so",    "silent_aero.so",
 	"silent_policy.so", "silent_mass.so",   "silent_derivative.so",
+	"bad_choice.so",
 };
 #define N_LOADABLE (sizeof loadable / sizeof *loadable)
 

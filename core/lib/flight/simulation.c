@@ -331,13 +331,40 @@ static int enter(sim *s, nt_formulation_slot *f, const nt_canonical *c)
 	return rc;
 }
 
-/* A positive finite step, bounds of 0 (none) or positive and ordered. */
-static int choice_valid(const nt_choice *c)
+/* What is wrong with the step and bounds of choice c, or NULL: a
+ * positive finite step, bounds of 0 (none) or positive, and ordered. */
+static const char *choice_wrong(const nt_choice *c)
 {
-	return c->step > 0 && isfinite(c->step) && c->min_step >= 0 &&
-	       c->max_step >= 0 && isfinite(c->min_step) &&
-	       isfinite(c->max_step) &&
-	       (c->max_step == 0 || c->min_step <= c->max_step);
+	if (!(c->step > 0 && isfinite(c->step)))
+		return "a step must be finite and above 0";
+	if (!(c->min_step >= 0 && c->max_step >= 0 &&
+	      isfinite(c->min_step) && isfinite(c->max_step)))
+		return "min_step and max_step must be finite, 0 (no bound) "
+		       "or above";
+	if (!(c->max_step == 0 || c->min_step <= c->max_step))
+		return "min_step must be at most max_step (unless that is 0)";
+	return NULL;
+}
+
+/* The policy's choice (into s->choice) refused: a formulation the
+ * model does not have, or a step or bound no flight takes. */
+static int choice_refused(sim *s, int next)
+{
+	const nt_choice *c = &s->choice;
+	const char *policy = s->m->policy.plugin->desc->name;
+	char why[400];
+	if (!c->formulation)
+		return nt_err_set(&s->err, "policy '%s' chose no formulation "
+				  "(its choice's formulation is NULL)", policy);
+	if (next < 0) {
+		nt_model_no_formulation(s->m, c->formulation, why, sizeof why);
+		return nt_err_set(&s->err, "policy '%s' chose formulation "
+				  "'%s', but %s", policy, c->formulation, why);
+	}
+	return nt_err_set(&s->err, "policy '%s' chose formulation '%s' with "
+			  "step %g s (min_step %g s, max_step %g s): %s",
+			  policy, c->formulation, c->step, c->min_step,
+			  c->max_step, choice_wrong(c));
 }
 
 /* Ask the policy; switch formulation (through canonical) if it says so. */
@@ -355,14 +382,8 @@ static int consult_policy(sim *s, int first)
 	int next = s->choice.formulation
 			   ? nt_model_find_formulation(s->m, s->choice.formulation)
 			   : -1;
-	if (next < 0 || !choice_valid(&s->choice))
-		return nt_err_set(&s->err, "policy '%s' chose formulation '%s' "
-				  "with step %g s (min %g s, max %g s)",
-				  s->m->policy.plugin->desc->name,
-				  s->choice.formulation ? s->choice.formulation
-							: "(none)",
-				  s->choice.step, s->choice.min_step,
-				  s->choice.max_step);
+	if (next < 0 || choice_wrong(&s->choice))
+		return choice_refused(s, next);
 	s->h_next = s->choice.step; /* a new band's (first trial) step */
 	s->err_prev = 0;
 	if (!first && &s->m->forms[next] == s->form)
@@ -911,7 +932,7 @@ int nt_simulate_check(nt_model *m, nt_err *err)
 		nt_err_wrap(&s->err, "policy '%s'", m->policy.plugin->desc->name);
 	}
 	s->st = m->settings.integrator;
-	if (rc == 0 && choice_valid(&s->choice))
+	if (rc == 0 && !choice_wrong(&s->choice))
 		rc = check_step_count(s, &s->err);
 	if (rc) {
 		*err = s->err;

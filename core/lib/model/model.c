@@ -415,6 +415,26 @@ static const nt_ini_entry *policy_entry_naming(const nt_ini *ini,
 	return NULL;
 }
 
+void nt_model_no_formulation(const nt_model *m, const char *name,
+			     char *buf, size_t len)
+{
+	const char *names[64] = { NULL };
+	size_t n = 0;
+	for (size_t k = 0; k < m->n_forms && n < 64; k++)
+		names[n++] = m->forms[k].name;
+	const char *near = nt_suggest(name, names, n);
+	size_t at = (size_t)snprintf(buf, len, "there is no [formulation.%s] "
+				     "section", name);
+	if (near && at < len)
+		snprintf(buf + at, len - at, "; did you mean '%s'?", near);
+	for (size_t k = 0; !near && k < n && at < len; k++) {
+		const char *sep = k == 0 ? ": the config has "
+				  : k + 1 == n ? " and " : ", ";
+		at += (size_t)snprintf(buf + at, len - at, "%s[formulation.%s]",
+				       sep, names[k]);
+	}
+}
+
 int model_check_policy_names(nt_model *m, nt_err *err)
 {
 	const nt_policy_ops *ops = m->policy.plugin->desc->ops;
@@ -424,19 +444,12 @@ int model_check_policy_names(nt_model *m, nt_err *err)
 			return 0;
 		if (nt_model_find_formulation(m, name) >= 0)
 			continue;
-		const char *names[64];
-		size_t n = 0;
-		for (size_t k = 0; k < m->n_forms && n < 64; k++)
-			names[n++] = m->forms[k].name;
-		const char *near = nt_suggest(name, names, n);
-		char where[512];
+		char where[512], why[512];
 		nt_config_where(&m->ini, policy_entry_naming(&m->ini, name),
 				where, sizeof where);
+		nt_model_no_formulation(m, name, why, sizeof why);
 		return nt_err_set(err, "%s: [policy] names formulation '%s', "
-				  "but there is no [formulation.%s] section%s%s%s",
-				  where, name, name,
-				  near ? "; did you mean '" : "",
-				  near ? near : "", near ? "'?" : "");
+				  "but %s", where, name, why);
 	}
 	return nt_err_set(err, "[policy]: too many formulation names");
 }

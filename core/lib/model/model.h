@@ -95,6 +95,11 @@ void nt_model_free(nt_model *m);
 
 /* Index of formulation instance NAME, or -1. */
 int nt_model_find_formulation(const nt_model *m, const char *name);
+/* Why m has no formulation instance NAME, into buf: "there is no
+ * [formulation.NAME] section", and the name it has nearest to NAME or
+ * else the names it has. */
+void nt_model_no_formulation(const nt_model *m, const char *name,
+			     char *buf, size_t len);
 
 /* The slot of plugin section `section` ("atmosphere", "formulation.NAME"
  * ...), or NULL; *owner its guard owner (-1: a formulation, which
