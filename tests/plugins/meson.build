@@ -13,10 +13,17 @@ test_plugin_names = [
   'create_fails',   # loads; create() fails with "deliberate failure"
   'nan_aero',       # loads; NaN force below 400,000 ft
   'fatal_atmo',     # loads; NT_EFAIL below 300,000 ft
+  'bad_air',        # loads; a number of its air wrong below 300,000 ft
   'ops_wrong_kind', # ABI 1.2 aero descriptor with an atmosphere's ops table
   'ops_untagged',   # ABI 1.2 ops table without its kind
   'null_guard',     # loads; its guard has no name
   'silent_create',  # loads; create() fails without a message
+  'silent_atmo',    # loads; eval() fails without a message below 300,000 ft
+  'silent_aero',    # loads; eval() fails without a message below 300,000 ft
+  'silent_policy',  # loads; choose() fails without a message
+  'silent_mass',    # loads; eval() fails without a message
+  'silent_derivative', # loads; derivative() fails without a message from 1 s
+  'bad_choice',     # loads; a policy whose choice is wrong (its key 'wrong')
   'retry_aero',     # loads; NT_RETRY at every evaluation
   'retry_below',    # loads; NT_RETRY below 100,000 ft, which a fall must cross
   'faint_sound',    # loads; speed of sound 1e-310 m/s: Mach overflows
@@ -44,3 +51,10 @@ test_plugin_dir = meson.current_build_dir()
 # down in <build>/tests/plugins/valid: whatever is directly in
 # <build>/tests/plugins must fail (.ci/checked.sh runs each).
 subdir('valid')
+# A -0 is 0, not a number below 0: an atmosphere that gives it flies.
+test('atmosphere-minus-zero', find_program('sh'),
+  args: [files('zero_air.sh'), nutate_exe,
+         meson.project_source_root() / 'configs/thesis/steep-low.ini',
+         test_plugin_dir / 'bad_air.so'],
+  env: {'NUTATE_PLUGIN_PATH': plugin_build_dir},
+  depends: [test_plugin_targets, plugin_targets], suite: 'plugins')

@@ -98,6 +98,9 @@ static const char *const loadable[] = {
 	"huge_force.so",
 	"nan_derivative.so", "false_canonical.so", "unread_rates.so",
 	"nan_enter.so",    "bad_layout.so",     "failing_map.so",
+	"bad_air.so",	   "silent_atmo.so",    "silent_aero.so",
+	"silent_policy.so", "silent_mass.so",   "silent_derivative.so",
+	"bad_choice.so",
 };
 #define N_LOADABLE (sizeof loadable / sizeof *loadable)
 

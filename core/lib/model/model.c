@@ -217,20 +217,6 @@ static void slot_where(const nt_model *m, const char *section, char *where,
 	snprintf(where + n, len - n, ": [%s]", section);
 }
 
-static const char *status_name(int rc)
-{
-	switch (rc) {
-	case NT_RETRY: return "NT_RETRY";
-	case NT_REENTER: return "NT_REENTER";
-	case NT_EINVAL: return "NT_EINVAL";
-	case NT_ENOMEM: return "NT_ENOMEM";
-	case NT_ERANGE: return "NT_ERANGE";
-	case NT_EFAIL: return "NT_EFAIL";
-	case NT_ESINGULAR: return "NT_ESINGULAR";
-	}
-	return "an unknown status";
-}
-
 /* A new instance of slot's plugin from cfg into *inst. */
 int model_instantiate(nt_model *m, const char *section, const nt_slot *slot,
 		       const nt_config *cfg, nt_instance **inst, nt_err *err)
@@ -239,15 +225,12 @@ int model_instantiate(nt_model *m, const char *section, const nt_slot *slot,
 	*inst = NULL;
 	err->msg[0] = '\0';
 	int rc = d->create(&m->host, cfg, inst, err);
-	err->msg[sizeof err->msg - 1] = '\0'; /* whatever the plugin did */
 	if (rc || !*inst) {
 		char where[300];
 		if (!rc)
 			nt_err_set(err, "create() returned no instance");
-		else if (!err->msg[0])
-			nt_err_set(err, "create() failed with status %d (%s) "
-				   "and no message (the plugin did not fill "
-				   "err->msg)", rc, status_name(rc));
+		else
+			nt_err_no_message(err, "create", rc);
 		slot_where(m, section, where, sizeof where);
 		nt_err_wrap(err, "%s: plugin '%s' (%s) could not be created",
 			    where, d->name, slot->plugin->file);
@@ -467,6 +450,26 @@ static const nt_ini_entry *policy_entry_naming(const nt_ini *ini,
 	return NULL;
 }
 
+void nt_model_no_formulation(const nt_model *m, const char *name,
+			     char *buf, size_t len)
+{
+	const char *names[64] = { NULL };
+	size_t n = 0;
+	for (size_t k = 0; k < m->n_forms && n < 64; k++)
+		names[n++] = m->forms[k].name;
+	const char *near = nt_suggest(name, names, n);
+	size_t at = (size_t)snprintf(buf, len, "there is no [formulation.%s] "
+				     "section", name);
+	if (near && at < len)
+		snprintf(buf + at, len - at, "; did you mean '%s'?", near);
+	for (size_t k = 0; !near && k < n && at < len; k++) {
+		const char *sep = k == 0 ? ": the config has "
+				  : k + 1 == n ? " and " : ", ";
+		at += (size_t)snprintf(buf + at, len - at, "%s[formulation.%s]",
+				       sep, names[k]);
+	}
+}
+
 int model_check_policy_names(nt_model *m, nt_err *err)
 {
 	const nt_policy_ops *ops = m->policy.plugin->desc->ops;
@@ -476,19 +479,12 @@ int model_check_policy_names(nt_model *m, nt_err *err)
 			return 0;
 		if (nt_model_find_formulation(m, name) >= 0)
 			continue;
-		const char *names[64];
-		size_t n = 0;
-		for (size_t k = 0; k < m->n_forms && n < 64; k++)
-			names[n++] = m->forms[k].name;
-		const char *near = nt_suggest(name, names, n);
-		char where[512];
+		char where[512], why[512];
 		nt_config_where(&m->ini, policy_entry_naming(&m->ini, name),
 				where, sizeof where);
+		nt_model_no_formulation(m, name, why, sizeof why);
 		return nt_err_set(err, "%s: [policy] names formulation '%s', "
-				  "but there is no [formulation.%s] section%s%s%s",
-				  where, name, name,
-				  near ? "; did you mean '" : "",
-				  near ? near : "", near ? "'?" : "");
+				  "but %s", where, name, why);
 	}
 	return nt_err_set(err, "[policy]: too many formulation names");
 }
