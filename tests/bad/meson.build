@@ -82,6 +82,7 @@ catalogue_cases = [
   'plugin-ops-wrong-kind',
   'plugin-ops-untagged',
   'plugin-null-guard',
+  'plugin-blank-guard',
   'plugin-silent-create',
   'plugin-fifo',
   'repeatable-not-a-number',

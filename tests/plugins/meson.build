@@ -28,6 +28,7 @@ test_plugin_names = [
   'bad_layout',     # loads; says its quaternion starts at number 12 of 13
   'failing_map',    # loads; its to_canonical fails from the start
   'second_bad',     # a good plugin, then one without create, in one file
+  'blank_guard',    # loads; its guard's name has a blank
 ]
 test_plugin_targets = []
 foreach name : test_plugin_names

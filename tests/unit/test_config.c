@@ -840,6 +840,27 @@ static void test_params_check(void **state)
 	check_all(params_fail(empty_range), "'r'", "empty range", NULL);
 }
 
+/* The words a message has for a name's first unfit character. */
+static void test_name_problem(void **state)
+{
+	(void)state;
+	char buf[200];
+	assert_null(nt_name_problem("turbulence", NULL, buf, sizeof buf));
+	assert_null(nt_name_problem("band-1.5km", NULL, buf, sizeof buf));
+	assert_non_null(nt_name_problem("band-1.5km", ".", buf, sizeof buf));
+	assert_string_equal(buf, "'band-1.5km' holds '.' (0x2E)");
+	assert_null(nt_name_problem("\xC3\xA9t\xC3\xA9", NULL, buf,
+				    sizeof buf));
+	nt_name_problem("a b", NULL, buf, sizeof buf);
+	assert_string_equal(buf, "'a b' holds a blank (0x20)");
+	nt_name_problem("a\x7F", NULL, buf, sizeof buf);
+	assert_string_equal(buf, "'?' holds a control character (0x7F)");
+	nt_name_problem("x\\", NULL, buf, sizeof buf);
+	assert_string_equal(buf, "'x\\' holds '\\' (0x5C)");
+	nt_name_problem("q\"", NULL, buf, sizeof buf);
+	assert_string_equal(buf, "'q\"' holds '\"' (0x22)");
+}
+
 /* ---- settings.c on the thesis config ------------------------------ */
 
 static void test_thesis_settings(void **state)
@@ -908,6 +929,7 @@ int main(int argc, char **argv)
 		cmocka_unit_test(test_empty_string),
 		cmocka_unit_test(test_suggest),
 		cmocka_unit_test(test_params_check),
+		cmocka_unit_test(test_name_problem),
 		cmocka_unit_test(test_thesis_settings),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);

@@ -97,6 +97,7 @@ static const char *const loadable[] = {
 	"faint_sound.so",  "angle_promise.so", "huge_force.so",
 	"nan_derivative.so", "false_canonical.so", "unread_rates.so",
 	"nan_enter.so",    "bad_layout.so",     "failing_map.so",
+	"blank_guard.so",
 };
 #define N_LOADABLE (sizeof loadable / sizeof *loadable)
 

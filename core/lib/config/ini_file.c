@@ -399,6 +399,43 @@ static int check_text(const char *section, const char *key, const char *value,
 	return 0;
 }
 
+static int is_control(unsigned char c)
+{
+	return c < ' ' || c == 0x7F;
+}
+
+/* Whether byte c may stand in a name (nt_name_problem). */
+static int name_char(unsigned char c, const char *also)
+{
+	return c > ' ' && c != 0x7F && !strchr("[],;#=\"\\", c) &&
+	       !(also && strchr(also, c));
+}
+
+const char *nt_name_problem(const char *name, const char *also, char *buf,
+			    size_t len)
+{
+	const char *bad = name;
+	while (*bad && name_char((unsigned char)*bad, also))
+		bad++;
+	unsigned char c = (unsigned char)*bad;
+	if (!c)
+		return NULL;
+	int shown = 1;
+	for (const char *p = name; *p; p++)
+		shown &= !is_control((unsigned char)*p);
+	char what[40];
+	if (c == ' ')
+		snprintf(what, sizeof what, "a blank (0x20)");
+	else if (c == '\t')
+		snprintf(what, sizeof what, "a tab (0x09)");
+	else if (is_control(c))
+		snprintf(what, sizeof what, "a control character (0x%02X)", c);
+	else
+		snprintf(what, sizeof what, "'%c' (0x%02X)", c, c);
+	snprintf(buf, len, "'%s' holds %s", shown ? name : "?", what);
+	return buf;
+}
+
 int nt_ini_override(nt_ini *ini, const char *assignment, nt_err *err)
 {
 	return nt_ini_override_at(ini, assignment, NULL, 0, err);

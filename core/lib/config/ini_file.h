@@ -103,6 +103,17 @@ int nt_ini_section_line(const nt_ini *ini, const char *section);
 const char *nt_ini_entry_file(const nt_ini *ini, const nt_ini_entry *e);
 const char *nt_ini_section_file(const nt_ini *ini, const char *section);
 
+/* What makes name unfit to be a name in nutate's files (a section's or
+ * a key's, a CSV cell): a blank or a control character (inih trims or
+ * refuses them, a line would break), one of [ ] , ; # = " \ (a
+ * section's end, a cell's end, a comment, inih's end of a key, a
+ * quote), or one of `also`.  NULL when there is none; else buf, with the
+ * first such character for a message: "'my key' holds a blank (0x20)"
+ * ('?' for a name with a control character, which would break the
+ * message's line). */
+const char *nt_name_problem(const char *name, const char *also, char *buf,
+			    size_t len);
+
 void nt_ini_free(nt_ini *ini);
 
 #endif

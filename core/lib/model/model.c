@@ -479,19 +479,6 @@ int model_check_splitting(nt_model *m, nt_err *err)
 	return 0;
 }
 
-/* Whether printable c may stand in a guard's name (not one of
- * [],;#="\ that would break its section name or CSV cell). */
-static int name_char(unsigned char c)
-{
-	switch (c) {
-	case '[': case ']': case ',': case ';': case '#': case '=': case '"':
-	case '\\':
-		return 0;
-	default:
-		return 1;
-	}
-}
-
 /* What is wrong with a guard, or NULL.  Its name becomes an event's
  * name: an [event.NAME] section of the summary and a trajectory cell. */
 static const char *guard_problem(const nt_guard *g, char *buf, size_t len)
@@ -516,18 +503,11 @@ static const char *guard_problem(const nt_guard *g, char *buf, size_t len)
 				"[event.NAME.N] section stays within inih's 49",
 				n, g->name, NT_GUARD_NAME_MAX),
 		       buf;
-	for (const char *p = g->name; *p; p++) {
-		unsigned char c = (unsigned char)*p;
-		if (c <= ' ' || c == 0x7F || !name_char(c))
-			return snprintf(buf, len, "has a name with %s%c%s "
-					"(0x%02X): '%s' would not stay one "
-					"section name or CSV cell",
-					c > ' ' && c != 0x7F ? "'" : "",
-					c > ' ' && c != 0x7F ? c : '?',
-					c > ' ' && c != 0x7F ? "'" : "", c,
-					c >= ' ' && c != 0x7F ? g->name : "?"),
-			       buf;
-	}
+	char why[120];
+	if (nt_name_problem(g->name, NULL, why, sizeof why))
+		return snprintf(buf, len, "has a name that would not stay one "
+				"section name or CSV cell: %s", why),
+		       buf;
 	return NULL;
 }
 
