@@ -28,6 +28,9 @@ test_plugin_names = [
   'bad_layout',     # loads; says its quaternion starts at number 12 of 13
   'failing_map',    # loads; its to_canonical fails from the start
   'second_bad',     # a good plugin, then one without create, in one file
+  'required_default', # a parameter both NT_P_REQUIRED and defaulted
+  'int_unit',       # an NT_P_INT parameter with a unit
+  'blank_key',      # a parameter key with a blank
   'blank_guard',    # loads; its guard's name has a blank
 ]
 test_plugin_targets = []

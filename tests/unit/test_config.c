@@ -819,7 +819,7 @@ static void test_params_check(void **state)
 		{ "", NT_P_STRING, NULL, NULL, 0, 0, 0, 0, NULL, NULL },
 		{ 0 },
 	};
-	check_has(params_fail(empty_key), "reserved");
+	check_has(params_fail(empty_key), "a parameter key is empty");
 
 	const nt_param bad_type[] = {
 		{ "x", (nt_ptype)99, NULL, NULL, 0, 0, 0, 0, NULL, NULL },
@@ -838,6 +838,64 @@ static void test_params_check(void **state)
 		{ 0 },
 	};
 	check_all(params_fail(empty_range), "'r'", "empty range", NULL);
+}
+
+/* A table whose one key is `key`, of type NT_P_REAL in metres. */
+static const char *key_fails(const char *key)
+{
+	const nt_param t[] = {
+		{ key, NT_P_REAL, "m", NULL, 0, 0, 0, 0, NULL, NULL },
+		{ 0 },
+	};
+	return params_fail(t);
+}
+
+/* What a table says that the core would drop or misread: a key that no
+ * config can write, a required key with a default, a unit on a type
+ * that takes none. */
+static void test_params_check_contradictions(void **state)
+{
+	(void)state;
+	check_all(key_fails("my key"), "parameter key 'my key' holds a blank "
+		  "(0x20)", "no key of a config", NULL);
+	check_has(key_fails("a=b"), "'a=b' holds '=' (0x3D)");
+	check_has(key_fails("a.b"), "'a.b' holds '.' (0x2E)");
+	check_has(key_fails("a:b"), "'a:b' holds ':' (0x3A)");
+	check_has(key_fails("a;b"), "'a;b' holds ';' (0x3B)");
+	check_has(key_fails("a\tb"), "'?' holds a tab (0x09)");
+	check_has(key_fails("a\nb"), "'?' holds a control character (0x0A)");
+	check_has(key_fails("[a]"), "'[a]' holds '[' (0x5B)");
+
+	const nt_param required_default[] = {
+		{ "h", NT_P_REAL, "m", "1 m", NT_P_REQUIRED, 0, 0, 0, NULL,
+		  NULL },
+		{ 0 },
+	};
+	check_all(params_fail(required_default), "'h'", "required, and a "
+		  "default ('1 m')", NULL);
+	const nt_param int_unit[] = {
+		{ "n", NT_P_INT, "m", "3", 0, 0, 0, 0, NULL, NULL },
+		{ 0 },
+	};
+	check_all(params_fail(int_unit), "'n'", "unit 'm' on an integer",
+		  "takes none", NULL);
+	const nt_param bool_unit[] = {
+		{ "b", NT_P_BOOL, "s", NULL, 0, 0, 0, 0, NULL, NULL },
+		{ 0 },
+	};
+	check_all(params_fail(bool_unit), "'b'", "unit 's' on a boolean",
+		  NULL);
+	/* a unit that says "dimensionless" is no unit */
+	const nt_param int_no_unit[] = {
+		{ "n", NT_P_INT, "", "3", 0, 0, 0, 0, NULL, NULL },
+		{ "m", NT_P_INT, NULL, NULL, NT_P_REQUIRED, 0, 0, 0, NULL, NULL },
+		{ "key-with_dash2", NT_P_BOOL, NULL, NULL, 0, 0, 0, 0, NULL,
+		  NULL },
+		{ 0 },
+	};
+	nt_err err = { 0 };
+	if (nt_params_check(int_no_unit, &err))
+		fail_msg("%s", err.msg);
 }
 
 /* The words a message has for a name's first unfit character. */
@@ -929,6 +987,7 @@ int main(int argc, char **argv)
 		cmocka_unit_test(test_empty_string),
 		cmocka_unit_test(test_suggest),
 		cmocka_unit_test(test_params_check),
+		cmocka_unit_test(test_params_check_contradictions),
 		cmocka_unit_test(test_name_problem),
 		cmocka_unit_test(test_thesis_settings),
 	};

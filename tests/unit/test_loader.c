@@ -87,6 +87,12 @@ static const broken_case broken[] = {
 			       ".kind = NT_KIND_ATMOSPHERE" } },
 	/* its first plugin good: the file refused whole, nothing registered */
 	{ "second_bad.so", { "descriptor 'second-bad' has no create" } },
+	{ "required_default.so", { "'required-default' parameter table",
+				   "'density0': required, and a default" } },
+	{ "int_unit.so", { "'int-unit' parameter table",
+			   "'layers': unit 'm' on an integer" } },
+	{ "blank_key.so", { "'blank-key' parameter table",
+			    "'scale factor' holds a blank (0x20)" } },
 };
 #define N_BROKEN (sizeof broken / sizeof *broken)
 

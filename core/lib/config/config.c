@@ -701,14 +701,31 @@ const nt_param *nt_config_params(const nt_config *c)
 	return c->params;
 }
 
-static int check_param(const nt_param *p, nt_err *err)
+/* p's key: not empty, not the section's own `plugin`, and only what a
+ * config's key can hold: besides nt_name_problem's, no '.' (-s
+ * section.key=value and a plugin key's [SECTION.KEY] split at the last
+ * one) and no ':' (inih ends a key there, as at '='). */
+static int check_key(const nt_param *p, nt_err *err)
+{
+	char why[200];
+	if (!*p->key)
+		return nt_err_set(err, "a parameter key is empty");
+	if (strcmp(p->key, "plugin") == 0)
+		return nt_err_set(err, "parameter key 'plugin' is reserved");
+	if (nt_name_problem(p->key, ".:", why, sizeof why))
+		return nt_err_set(err, "parameter key %s, which no key of a "
+				  "config can hold", why);
+	return 0;
+}
+
+/* p's type and what it takes: a plugin's kind, a vector's count, an
+ * enum's choices, and a unit on a number or a vector only (any other
+ * type's value has no unit, so one there would be shown and ignored). */
+static int check_type(const nt_param *p, nt_err *err)
 {
 	char msg[400];
 	nt_unit u;
-	nt_value val;
-	if (!*p->key || strcmp(p->key, "plugin") == 0)
-		return nt_err_set(err, "parameter key '%s' is reserved",
-				  p->key);
+	int number = p->type == NT_P_REAL || p->type == NT_P_VECTOR;
 	if (p->type < NT_P_REAL || p->type > NT_P_PLUGIN)
 		return nt_err_set(err, "parameter '%s': unknown type %d",
 				  p->key, (int)p->type);
@@ -718,8 +735,13 @@ static int check_param(const nt_param *p, nt_err *err)
 		return nt_err_set(err, "parameter '%s': a plugin parameter "
 				  "names one plugin of a kind (count: "
 				  "NT_KIND_*)", p->key);
-	if ((p->type == NT_P_REAL || p->type == NT_P_VECTOR) &&
-	    nt_unit_parse(p->unit ? p->unit : "", &u, msg, sizeof msg))
+	if (!number && p->unit && *p->unit)
+		return nt_err_set(err, "parameter '%s': unit '%s' on a%s %s, "
+				  "which takes none: only a number or a vector "
+				  "has a unit (leave .unit NULL)", p->key,
+				  p->unit, p->type == NT_P_INT ? "n" : "",
+				  nt_ptype_name(p->type));
+	if (number && nt_unit_parse(p->unit ? p->unit : "", &u, msg, sizeof msg))
 		return nt_err_set(err, "parameter '%s': %s", p->key, msg);
 	if (p->type == NT_P_VECTOR &&
 	    (p->count < 1 || p->count > NT_MAX_VECTOR))
@@ -729,8 +751,23 @@ static int check_param(const nt_param *p, nt_err *err)
 	if (p->type == NT_P_ENUM && (!p->choices || !p->choices[0]))
 		return nt_err_set(err, "parameter '%s': choice without choices",
 				  p->key);
+	return 0;
+}
+
+/* p's range and default: a range that holds a value, and a default that
+ * parses into it, on a key that may have one (a required key's value is
+ * the config's, a repeatable key's count too). */
+static int check_default(const nt_param *p, nt_err *err)
+{
+	char msg[400];
+	nt_value val;
 	if ((p->flags & NT_P_RANGE) && !(p->min <= p->max))
 		return nt_err_set(err, "parameter '%s': empty range", p->key);
+	if (p->default_value && (p->flags & NT_P_REQUIRED))
+		return nt_err_set(err, "parameter '%s': required, and a default "
+				  "('%s'): a required key has none (the config "
+				  "must give it); drop NT_P_REQUIRED or the "
+				  "default", p->key, p->default_value);
 	if (p->default_value && (p->flags & NT_P_REPEATABLE))
 		return nt_err_set(err, "parameter '%s': a repeatable key has no "
 				  "default (its count is what the config "
@@ -740,6 +777,12 @@ static int check_param(const nt_param *p, nt_err *err)
 		return nt_err_set(err, "parameter '%s': default '%s': %s",
 				  p->key, p->default_value, msg);
 	return 0;
+}
+
+static int check_param(const nt_param *p, nt_err *err)
+{
+	return check_key(p, err) || check_type(p, err) ||
+	       check_default(p, err);
 }
 
 int nt_params_check(const nt_param *params, nt_err *err)
