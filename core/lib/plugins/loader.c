@@ -259,7 +259,10 @@ static uint32_t ops_kind(const void *ops)
 	return ((const uint32_t *)ops)[1];
 }
 
-int nt_desc_check(const nt_plugin_desc *d, nt_err *err)
+/* The version and the size of the descriptor: its own minor's size, so
+ * that a descriptor that grows in a later minor does not shut out the
+ * plugins built before. */
+static int check_version(const nt_plugin_desc *d, nt_err *err)
 {
 	if (d->abi_major != NT_ABI_MAJOR)
 		return nt_err_set(err, "built for plugin ABI %u.%u, but this "
@@ -274,8 +277,6 @@ int nt_desc_check(const nt_plugin_desc *d, nt_err *err)
 				  "rebuild the plugin against this nutate's SDK",
 				  d->abi_major, d->abi_minor, NT_ABI_MAJOR,
 				  NT_ABI_MINOR);
-	/* The size of the plugin's own minor: a descriptor that grows in a
-	 * later minor must not shut out the plugins built before. */
 	if (d->struct_size < desc_size(d->abi_minor))
 		return nt_err_set(err, "descriptor is %u bytes, expected at "
 				  "least %zu for ABI %u.%u (set .struct_size = "
@@ -291,34 +292,47 @@ int nt_desc_check(const nt_plugin_desc *d, nt_err *err)
 		return nt_err_set(err, "descriptor%s%s%s has no %s",
 				  d->name ? " '" : "", d->name ? d->name : "",
 				  d->name ? "'" : "", missing);
+	return 0;
+}
+
+/* ABI 1.2: the ops table says the descriptor's kind. */
+static int check_ops_kind(const nt_plugin_desc *d, nt_err *err)
+{
+	if (d->abi_minor < 2) /* padding there, read as nothing */
+		return 0;
+	uint32_t k = ops_kind(d->ops);
+	if (k == (uint32_t)d->kind)
+		return 0;
+	if (k == 0)
+		return nt_err_set(err, "plugin '%s' (ABI %u.%u): its %s ops "
+				  "table has no kind: set .kind = NT_KIND_%s in "
+				  "it (ABI 1.2 tags every ops table)", d->name,
+				  d->abi_major, d->abi_minor,
+				  nt_kind_name(d->kind),
+				  d->kind == NT_KIND_FORMULATION ? "FORMULATION"
+				  : d->kind == NT_KIND_ATMOSPHERE ? "ATMOSPHERE"
+				  : d->kind == NT_KIND_AERO	  ? "AERO"
+				  : d->kind == NT_KIND_MASS	  ? "MASS"
+								  : "POLICY");
+	return nt_err_set(err, "plugin '%s' is %s %s plugin, but its ops "
+			  "table is tagged kind %u (%s): does .ops point at "
+			  "the wrong table?", d->name,
+			  d->kind == NT_KIND_AERO ||
+					  d->kind == NT_KIND_ATMOSPHERE
+				  ? "an" : "a",
+			  nt_kind_name(d->kind), k, nt_kind_name((nt_kind)k));
+}
+
+/* The kind, its ops table's tag and size, and the functions the core
+ * calls without checking for NULL. */
+static int check_ops(const nt_plugin_desc *d, nt_err *err)
+{
 	if (ops_size(d->kind) == 0)
 		return nt_err_set(err, "plugin '%s' has unknown kind %d "
 				  "(expected an NT_KIND_* of nutate/plugin.h)",
 				  d->name, (int)d->kind);
-	if (d->abi_minor >= 2 && ops_kind(d->ops) != (uint32_t)d->kind) {
-		uint32_t k = ops_kind(d->ops);
-		if (k == 0)
-			return nt_err_set(err, "plugin '%s' (ABI %u.%u): its %s "
-					  "ops table has no kind: set .kind = "
-					  "NT_KIND_%s in it (ABI 1.2 tags every "
-					  "ops table)", d->name, d->abi_major,
-					  d->abi_minor, nt_kind_name(d->kind),
-					  d->kind == NT_KIND_FORMULATION
-						  ? "FORMULATION"
-					  : d->kind == NT_KIND_ATMOSPHERE
-						  ? "ATMOSPHERE"
-					  : d->kind == NT_KIND_AERO ? "AERO"
-					  : d->kind == NT_KIND_MASS ? "MASS"
-								    : "POLICY");
-		return nt_err_set(err, "plugin '%s' is %s %s plugin, but its ops "
-				  "table is tagged kind %u (%s): does .ops "
-				  "point at the wrong table?", d->name,
-				  d->kind == NT_KIND_AERO ||
-						  d->kind == NT_KIND_ATMOSPHERE
-					  ? "an" : "a",
-				  nt_kind_name(d->kind), k,
-				  nt_kind_name((nt_kind)k));
-	}
+	if (check_ops_kind(d, err))
+		return NT_EINVAL;
 	if (*(const uint32_t *)d->ops < ops_size(d->kind))
 		return nt_err_set(err, "plugin '%s': %s ops table is %u bytes, "
 				  "expected at least %zu (is .kind right? set "
@@ -330,6 +344,13 @@ int nt_desc_check(const nt_plugin_desc *d, nt_err *err)
 	if (op)
 		return nt_err_set(err, "plugin '%s': required %s function '%s' "
 				  "is NULL", d->name, nt_kind_name(d->kind), op);
+	return 0;
+}
+
+int nt_desc_check(const nt_plugin_desc *d, nt_err *err)
+{
+	if (check_version(d, err) || check_ops(d, err))
+		return NT_EINVAL;
 	if (nt_params_check(d->params, err)) {
 		nt_err_wrap(err, "plugin '%s' parameter table", d->name);
 		return NT_EINVAL;
