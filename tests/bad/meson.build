@@ -83,6 +83,7 @@ catalogue_cases = [
   'plugin-ops-untagged',
   'plugin-null-guard',
   'plugin-blank-guard',
+  'plugin-heat-guard-1-5',
   'plugin-silent-create',
   'plugin-fifo',
   'repeatable-not-a-number',

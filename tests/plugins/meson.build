@@ -32,6 +32,9 @@ test_plugin_names = [
   'int_unit',       # an NT_P_INT parameter with a unit
   'blank_key',      # a parameter key with a blank
   'blank_guard',    # loads; its guard's name has a blank
+  'plugin_key_1_3', # an NT_P_PLUGIN key (ABI 1.4) in an ABI 1.3 plugin
+  'mass_1_5',       # a mass plugin (ABI 1.6) that says ABI 1.5
+  'heat_guard_1_5', # loads; an ABI 1.5 plugin with a heat-load guard (1.6)
 ]
 test_plugin_targets = []
 foreach name : test_plugin_names

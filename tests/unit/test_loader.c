@@ -93,6 +93,12 @@ static const broken_case broken[] = {
 			   "'layers': unit 'm' on an integer" } },
 	{ "blank_key.so", { "'blank-key' parameter table",
 			    "'scale factor' holds a blank (0x20)" } },
+	{ "plugin_key_1_3.so", { "'plugin-key-1-3' says ABI 1.3",
+				 "NT_P_PLUGIN, key 'base'", "is ABI 1.4",
+				 "at least 4" } },
+	{ "mass_1_5.so", { "'mass-1-5' says ABI 1.5",
+			   "the mass kind (NT_KIND_MASS) is ABI 1.6",
+			   "at least 6" } },
 };
 #define N_BROKEN (sizeof broken / sizeof *broken)
 
@@ -103,7 +109,7 @@ static const char *const loadable[] = {
 	"faint_sound.so",  "angle_promise.so", "huge_force.so",
 	"nan_derivative.so", "false_canonical.so", "unread_rates.so",
 	"nan_enter.so",    "bad_layout.so",     "failing_map.so",
-	"blank_guard.so",
+	"blank_guard.so",  "heat_guard_1_5.so",
 };
 #define N_LOADABLE (sizeof loadable / sizeof *loadable)
 
@@ -603,6 +609,60 @@ static void test_desc_check(void **state)
 	assert_string_equal(nt_kind_name((nt_kind)42), "unknown-kind");
 }
 
+static int dummy_mass(const nt_instance *self, const nt_mass_query *q,
+		      nt_mass_eval *out, nt_err *err)
+{
+	(void)self, (void)q, (void)out, (void)err;
+	return NT_OK;
+}
+
+/* What a minor added to an enum is refused in a plugin that says an
+ * older minor, and taken from that minor on; a table larger than its
+ * minor's (members it appended, read by struct_size) is not refused. */
+static void test_desc_minor_features(void **state)
+{
+	(void)state;
+	nt_err err = { 0 };
+	const nt_mass_ops mass = { .struct_size = sizeof mass,
+				   .kind = NT_KIND_MASS, .eval = dummy_mass };
+	nt_plugin_desc d = {
+		.abi_major = NT_ABI_MAJOR, .abi_minor = 6,
+		.struct_size = sizeof d, .kind = NT_KIND_MASS, .name = "m",
+		.create = dummy_create, .destroy = dummy_destroy, .ops = &mass,
+	};
+	assert_int_equal(nt_desc_check(&d, &err), 0);
+	d.abi_minor = 5;
+	assert_int_not_equal(nt_desc_check(&d, &err), 0);
+	check_has(err.msg, "plugin 'm' says ABI 1.5, but the mass kind "
+		  "(NT_KIND_MASS) is ABI 1.6");
+
+	const nt_atmosphere_ops atmo = { .struct_size = sizeof atmo,
+					 .kind = NT_KIND_ATMOSPHERE,
+					 .eval = dummy_eval };
+	const nt_param on[] = {
+		{ .key = "under", .type = NT_P_PLUGIN,
+		  .count = NT_KIND_ATMOSPHERE, .flags = NT_P_REQUIRED },
+		{ 0 },
+	};
+	d = (nt_plugin_desc){
+		.abi_major = NT_ABI_MAJOR, .abi_minor = 4,
+		.struct_size = sizeof d, .kind = NT_KIND_ATMOSPHERE,
+		.name = "a", .params = on, .create = dummy_create,
+		.destroy = dummy_destroy, .ops = &atmo,
+	};
+	assert_int_equal(nt_desc_check(&d, &err), 0);
+	d.abi_minor = 3;
+	assert_int_not_equal(nt_desc_check(&d, &err), 0);
+	check_has(err.msg, "plugin 'a' says ABI 1.3, but a plugin parameter "
+		  "(NT_P_PLUGIN, key 'under') is ABI 1.4: set .abi_minor");
+	/* an ABI 1.0 atmosphere built with this header: its table has the
+	 * 1.1 flags, which is no feature of an enum */
+	d.params = NULL;
+	d.abi_minor = 0;
+	assert_int_equal(nt_desc_check(&d, &err), 0);
+	assert_int_equal(nt_desc_needs_minor(&d, 0, "x", &err), 0);
+}
+
 /* A plugin in C++ loads and flies (steep-low's first 20 s). */
 static void test_cxx_plugin(void **state)
 {
@@ -687,6 +747,7 @@ int main(int argc, char **argv)
 		cmocka_unit_test(test_search_path),
 		cmocka_unit_test(test_one_name_two_files),
 		cmocka_unit_test(test_desc_check),
+		cmocka_unit_test(test_desc_minor_features),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

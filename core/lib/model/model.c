@@ -534,6 +534,10 @@ static int collect_guards_into(const nt_slot *slot, nt_guard_set *set,
 		if (bad)
 			return nt_err_set(err, "plugin '%s': guard %zu of %zu %s",
 					  d->name, i + 1, n, bad);
+		if (buf[i].quantity == NT_Q_HEAT_LOAD &&
+		    nt_desc_needs_minor(d, 6, "a guard on the heat load "
+					"(NT_Q_HEAT_LOAD)", err))
+			return NT_EINVAL;
 		set->guards[i] = buf[i];
 	}
 	set->n = n;

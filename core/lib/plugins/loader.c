@@ -347,6 +347,39 @@ static int check_ops(const nt_plugin_desc *d, nt_err *err)
 	return 0;
 }
 
+int nt_desc_needs_minor(const nt_plugin_desc *d, uint32_t minor,
+			const char *feature, nt_err *err)
+{
+	if (d->abi_minor >= minor)
+		return 0;
+	return nt_err_set(err, "plugin '%s' says ABI %u.%u, but %s is ABI "
+			  "%d.%u: set .abi_minor = NT_ABI_MINOR (at least %u)",
+			  d->name, d->abi_major, d->abi_minor, feature,
+			  NT_ABI_MAJOR, minor, minor);
+}
+
+/* The values of enums that a minor added, as the descriptor shows them:
+ * a plugin that uses one says that minor, so that an older host refuses
+ * it plainly ("newer than this nutate") instead of misreading it.  (A
+ * member a minor appended is read by struct_size, whatever the minor.)
+ * The guards' NT_Q_HEAT_LOAD is checked when they are collected. */
+static int check_minor_features(const nt_plugin_desc *d, nt_err *err)
+{
+	if (d->kind == NT_KIND_MASS &&
+	    nt_desc_needs_minor(d, 6, "the mass kind (NT_KIND_MASS)", err))
+		return NT_EINVAL;
+	for (const nt_param *p = d->params; p && p->key; p++) {
+		char what[160];
+		if (p->type != NT_P_PLUGIN)
+			continue;
+		snprintf(what, sizeof what, "a plugin parameter (NT_P_PLUGIN, "
+			 "key '%.80s')", p->key);
+		if (nt_desc_needs_minor(d, 4, what, err))
+			return NT_EINVAL;
+	}
+	return 0;
+}
+
 int nt_desc_check(const nt_plugin_desc *d, nt_err *err)
 {
 	if (check_version(d, err) || check_ops(d, err))
@@ -355,7 +388,7 @@ int nt_desc_check(const nt_plugin_desc *d, nt_err *err)
 		nt_err_wrap(err, "plugin '%s' parameter table", d->name);
 		return NT_EINVAL;
 	}
-	return 0;
+	return check_minor_features(d, err);
 }
 
 /* Under AddressSanitizer a dlclose()d plugin's leaks cannot be

@@ -78,6 +78,12 @@ int nt_registry_open_file(nt_registry *reg, const char *path, nt_err *err);
 /* Check one descriptor as the loader does (exposed for tests). */
 int nt_desc_check(const nt_plugin_desc *d, nt_err *err);
 
+/* 0 when descriptor d says ABI minor `minor` or a later one; else
+ * NT_EINVAL with err naming the plugin, `feature` and the minor it
+ * needs (a value of an enum that minor added). */
+int nt_desc_needs_minor(const nt_plugin_desc *d, uint32_t minor,
+			const char *feature, nt_err *err);
+
 const char *nt_kind_name(nt_kind kind);
 
 /* Only after every instance is destroyed. */
