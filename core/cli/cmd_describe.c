@@ -386,6 +386,34 @@ static int list_keys(void)
 	return NT_EXIT_OK;
 }
 
+static void print_plugin(const nutate_plugin_info *p)
+{
+	printf("%s (%s plugin, version %s, ABI %u.%u)\n  file: %s\n  %s\n",
+	       p->name, p->kind_name, *p->version ? p->version : "-",
+	       p->abi_major, p->abi_minor, p->file, p->doc);
+	print_params(p->params);
+}
+
+/* The plugin called name, or a plugin section's plugins; a name that is
+ * neither is refused, with the reason when a broken file declares it. */
+static int describe_plugin(const nutate_context *ctx, const char *name)
+{
+	nutate_plugin_info p;
+	nutate_error err;
+	if (nutate_plugin_find(ctx, name, &p, &err) == 0) {
+		print_plugin(&p);
+		return NT_EXIT_OK;
+	}
+	if (describe_kind(ctx, name) == 0)
+		return NT_EXIT_OK;
+	if (nutate_broken_find(ctx, name))
+		fprintf(stderr, "nutate: %s\n", err.msg);
+	else
+		fprintf(stderr, "nutate: no plugin or section named '%s' (see "
+			"'nutate plugins')\n", name);
+	return NT_EXIT_USAGE;
+}
+
 int nt_cmd_describe(int argc, char **argv)
 {
 	if (argc != 1) {
@@ -404,22 +432,7 @@ int nt_cmd_describe(int argc, char **argv)
 	nutate_context *ctx = nt_cli_context(0);
 	if (!ctx)
 		return NT_EXIT_FAILED;
-	int rc = NT_EXIT_USAGE;
-	nutate_plugin_info p;
-	for (size_t i = 0; nutate_plugin_get(ctx, i, &p) == 0; i++) {
-		if (strcmp(p.name, argv[0]) != 0)
-			continue;
-		printf("%s (%s plugin, version %s, ABI %u.%u)\n  file: %s\n  %s\n",
-		       p.name, p.kind_name, *p.version ? p.version : "-",
-		       p.abi_major, p.abi_minor, p.file, p.doc);
-		print_params(p.params);
-		rc = NT_EXIT_OK;
-	}
-	if (rc != NT_EXIT_OK && describe_kind(ctx, argv[0]) == 0)
-		rc = NT_EXIT_OK;
-	if (rc != NT_EXIT_OK)
-		fprintf(stderr, "nutate: no plugin or section named '%s' (see "
-			"'nutate plugins')\n", argv[0]);
+	int rc = describe_plugin(ctx, argv[0]);
 	nutate_context_free(ctx);
 	return rc;
 }

@@ -50,3 +50,10 @@ test_plugin_dir = meson.current_build_dir()
 # down in <build>/tests/plugins/valid: whatever is directly in
 # <build>/tests/plugins must fail (.ci/checked.sh runs each).
 subdir('valid')
+# A plugin of a file the loader refused, named by its name: the file and
+# the reason, from `nutate check` and `nutate describe`.
+test('broken-by-name', find_program('sh'),
+  args: [files('broken_by_name.sh'), nutate_exe,
+         meson.project_source_root() / 'configs/thesis/steep-low.ini',
+         test_plugin_dir],
+  depends: [test_plugin_targets, plugin_targets], suite: 'plugins')

@@ -415,6 +415,18 @@ def test_describe_and_units_errors():
     assert "thesis-cone" in str(e.value)
     with pytest.raises(TypeError):
         nutate.describe(None)
+    # a name that a refused file declares: that file and why
+    broken = nutate.Context(plugin_path=[os.environ["NUTATE_TEST_PLUGINS"]],
+                            default_path=False)
+    with pytest.raises(nutate.ConfigError) as e:
+        broken.describe("null-create")
+    assert str(e.value).startswith(
+        "plugin 'null-create' is in a broken file, which was skipped: ")
+    assert "null_create.so: descriptor 'null-create' has no create" in \
+        str(e.value)
+    with pytest.raises(nutate.ConfigError) as e:
+        broken.describe("no-such")
+    assert str(e.value).startswith("no plugin or section named 'no-such'")
     with pytest.raises(nutate.ConfigError):
         nutate.unit_factor("furlong")
     with pytest.raises(nutate.ConfigError) as e:

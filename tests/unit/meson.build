@@ -47,9 +47,10 @@ test_api = executable('test_api', 'test_api.c',
   install: false)
 test('api', test_api,
   env: {'NUTATE_PLUGIN_PATH': plugin_build_dir,
+        'NUTATE_TEST_PLUGINS': test_plugin_dir,
         'NUTATE_SOURCE_ROOT': meson.project_source_root(),
         'NUTATE_PROGRAM': nutate_exe.full_path()},
-  depends: [plugin_targets, nutate_exe],
+  depends: [plugin_targets, test_plugin_targets, nutate_exe],
   suite: 'unit',
   timeout: 120)
 

@@ -271,6 +271,40 @@ static void test_context_own_path(void **state)
 	nutate_context_free(NULL);
 }
 
+/* A name that a broken file of the search path declares: the file and
+ * why it was refused, not "unknown plugin". */
+static void test_context_broken_named(void **state)
+{
+	(void)state;
+	nutate_context *c = NULL;
+	nutate_error err = { 0 };
+	nutate_context_options opt = {
+		.plugin_path = getenv("NUTATE_TEST_PLUGINS"),
+		.no_default_path = 1,
+	};
+	assert_non_null(opt.plugin_path);
+	assert_int_equal(nutate_context_new(&c, &opt, &err), 0);
+	assert_true(nutate_broken_count(c) > 0);
+	const char *why = nutate_broken_find(c, "null-create");
+	assert_non_null(why);
+	assert_true(has(why, "null_create.so"));
+	assert_true(has(why, "has no create"));
+	nutate_plugin_info p;
+	assert_int_equal(nutate_plugin_find(c, "null-create", &p, &err),
+			 NT_EINVAL);
+	assert_true(has(err.msg, "plugin 'null-create' is in a broken file, "
+			"which was skipped: "));
+	assert_true(has(err.msg, why));
+	/* a plugin that loaded, and a name nothing declares */
+	assert_null(nutate_broken_find(c, "create-fails"));
+	assert_null(nutate_broken_find(c, "no-such"));
+	assert_int_equal(nutate_plugin_find(c, "no-such", &p, &err),
+			 NT_EINVAL);
+	assert_true(has(err.msg, "unknown plugin 'no-such'"));
+	assert_true(has(err.msg, "broken plugin files skipped"));
+	nutate_context_free(c);
+}
+
 /* Read, build, fly twice: the same flight bit for bit. */
 static void test_lifecycle(void **state)
 {
@@ -1723,6 +1757,7 @@ int main(void)
 		cmocka_unit_test(test_version),
 		cmocka_unit_test(test_context_plugins),
 		cmocka_unit_test(test_context_own_path),
+		cmocka_unit_test(test_context_broken_named),
 		cmocka_unit_test(test_lifecycle),
 		cmocka_unit_test(test_doc_read),
 		cmocka_unit_test(test_doc_edit),

@@ -416,6 +416,65 @@ static void test_scan_remembers_broken(void **state)
 	nt_registry_close(&reg);
 }
 
+/* A plugin named by a broken file of the search path is not said to be
+ * unknown: the file and the reason it was refused are.  So for each
+ * descriptor of the file up to the refused one; a name that cannot be
+ * read (another major, a descriptor too small for it) stays unknown, and
+ * a file named by path leaves no names behind. */
+static void test_broken_by_name(void **state)
+{
+	(void)state;
+	nt_registry reg;
+	nt_err err = { 0 };
+	const nt_plugin_entry *p = NULL;
+	scanned_in(&reg, test_dir);
+	static const struct {
+		const char *name, *file, *why;
+	} named[] = {
+		{ "null-create", "null_create.so", "has no create" },
+		{ "bad-params", "bad_params.so", "declared twice" },
+		{ "second-bad-good", "second_bad.so",
+		  "descriptor 'second-bad' has no create" },
+		{ "second-bad", "second_bad.so",
+		  "descriptor 'second-bad' has no create" },
+		{ "mass-1-5", "mass_1_5.so", "is ABI 1.6" },
+	};
+	for (size_t i = 0; i < sizeof named / sizeof *named; i++) {
+		char path[PATH_MAX];
+		test_path(path, sizeof path, named[i].file);
+		assert_int_not_equal(nt_registry_find(&reg, named[i].name,
+						      NT_KIND_ATMOSPHERE,
+						      "x.ini:7: [atmosphere]",
+						      &p, &err), 0);
+		check_has(err.msg, "x.ini:7: [atmosphere]: plugin '");
+		check_has(err.msg, "is in a broken file, which was skipped");
+		check_has(err.msg, path);
+		check_has(err.msg, named[i].why);
+		assert_non_null(nt_registry_broken_of(&reg, named[i].name));
+		assert_int_not_equal(nt_registry_lookup(&reg, named[i].name,
+							&p, &err), 0);
+		check_has(err.msg, path);
+	}
+	const char *unreadable[] = { "bad-abi-major", "small-struct" };
+	for (size_t i = 0; i < 2; i++) {
+		assert_int_not_equal(nt_registry_find(&reg, unreadable[i],
+						      NT_KIND_ATMOSPHERE, "x",
+						      &p, &err), 0);
+		check_has(err.msg, "unknown plugin");
+		assert_null(nt_registry_broken_of(&reg, unreadable[i]));
+	}
+	assert_null(nt_registry_broken_of(&reg, "fatal-atmo"));
+	nt_registry_close(&reg);
+
+	nt_registry by_path = { 0 };
+	char path[PATH_MAX];
+	test_path(path, sizeof path, "null_create.so");
+	assert_int_not_equal(nt_registry_open_file(&by_path, path, &err), 0);
+	by_path.scanned = 1;
+	assert_null(nt_registry_broken_of(&by_path, "null-create"));
+	nt_registry_close(&by_path);
+}
+
 /* A broken file that the scan of its directory opened and refused is
  * refused again, with the same reason, when it is named by path: the
  * scan's handle is not taken for one whose descriptors passed (a NULL
@@ -744,6 +803,7 @@ int main(int argc, char **argv)
 		cmocka_unit_test(test_find_by_path),
 		cmocka_unit_test(test_scan_remembers_broken),
 		cmocka_unit_test(test_broken_by_path_after_scan),
+		cmocka_unit_test(test_broken_by_name),
 		cmocka_unit_test(test_search_path),
 		cmocka_unit_test(test_one_name_two_files),
 		cmocka_unit_test(test_desc_check),

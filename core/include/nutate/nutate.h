@@ -197,12 +197,18 @@ NUTATE_API size_t nutate_plugin_count(const nutate_context *ctx);
 NUTATE_API int nutate_plugin_get(const nutate_context *ctx, size_t i,
 				 nutate_plugin_info *out);
 /* The plugin called name, or NT_EINVAL with a message that suggests the
- * nearest names and counts broken files. */
+ * nearest names and counts broken files, or, when a broken file of the
+ * search path declares name, says that file and why it was refused. */
 NUTATE_API int nutate_plugin_find(const nutate_context *ctx, const char *name,
 				  nutate_plugin_info *out, nutate_error *err);
 /* Files that could not be used: "file: reason". */
 NUTATE_API size_t nutate_broken_count(const nutate_context *ctx);
 NUTATE_API const char *nutate_broken_get(const nutate_context *ctx, size_t i);
+/* The "file: reason" of a broken file of the search path that declares a
+ * plugin called name (its descriptors up to the one refused, as far as
+ * they can be read), or NULL.  Valid until the context is freed. */
+NUTATE_API const char *nutate_broken_find(const nutate_context *ctx,
+					  const char *name);
 /* The directories searched, in order. */
 NUTATE_API size_t nutate_search_dir_count(const nutate_context *ctx);
 NUTATE_API const char *nutate_search_dir_get(const nutate_context *ctx,

@@ -124,22 +124,17 @@ NUTATE_API int nutate_plugin_find(const nutate_context *c, const char *name,
 				  nutate_plugin_info *out, nutate_error *err)
 {
 	NT_ERR_OR_SCRATCH(err);
-	const nt_registry *r = &c->registry;
-	const char *names[256];
-	size_t n = 0;
-	for (size_t i = 0; i < r->n; i++) {
-		if (strcmp(r->plugins[i]->desc->name, name) == 0) {
-			info_of(r->plugins[i], out);
-			return 0;
-		}
-		if (n < 256)
-			names[n++] = r->plugins[i]->desc->name;
-	}
-	const char *near = nt_suggest(name, names, n);
-	return nt_err_set(err, "unknown plugin '%s'%s%s%s (%zu broken plugin "
-			  "files skipped; see 'nutate plugins')", name,
-			  near ? "; did you mean '" : "", near ? near : "",
-			  near ? "'?" : "", r->n_broken);
+	const nt_plugin_entry *e;
+	if (nt_registry_lookup(&c->registry, name, &e, err))
+		return NT_EINVAL;
+	info_of(e, out);
+	return 0;
+}
+
+NUTATE_API const char *nutate_broken_find(const nutate_context *c,
+					  const char *name)
+{
+	return nt_registry_broken_of(&c->registry, name);
 }
 
 NUTATE_API size_t nutate_broken_count(const nutate_context *c)

@@ -399,11 +399,35 @@ int nt_desc_check(const nt_plugin_desc *d, nt_err *err)
 #define KEEP_MAPPED 0
 #endif
 
-static int open_descriptors(nt_registry *reg, void *h, const char *path,
-			    int scanned, nt_err *err)
+/* The name descriptor d declares, when it can be read: one of another
+ * major may be laid out otherwise, and one too small for it has none. */
+static const char *declared_name(const nt_plugin_desc *d)
+{
+	return d && d->abi_major == NT_ABI_MAJOR &&
+			       d->struct_size >= offsetof(nt_plugin_desc, name) +
+							 sizeof d->name
+		       ? d->name
+		       : NULL;
+}
+
+/* Into f, refused: the names its descriptors 0 to last declare.  Only
+ * for messages, so out of memory keeps fewer. */
+static void keep_names(nt_plugin_file *f, nt_plugin_query_fn query,
+		       uint32_t last)
+{
+	f->names = calloc(last + 1, sizeof *f->names);
+	for (uint32_t i = 0; f->names && i <= last; i++) {
+		const char *name = declared_name(query(i));
+		if (name && (f->names[f->n_names] = strndup(name, 256)))
+			f->n_names++;
+	}
+}
+
+static int open_descriptors(nt_registry *reg, nt_plugin_file *f,
+			    const char *path, int scanned, nt_err *err)
 {
 	nt_plugin_query_fn query;
-	*(void **)&query = dlsym(h, NT_PLUGIN_ENTRY);
+	*(void **)&query = dlsym(f->handle, NT_PLUGIN_ENTRY);
 	if (!query)
 		return nt_err_set(err, "%s: no entry point '%s': not a nutate "
 				  "plugin, or it was not defined with NT_EXPORT "
@@ -417,6 +441,8 @@ static int open_descriptors(nt_registry *reg, void *h, const char *path,
 	for (uint32_t i = 0; d && i < 256; d = query(++i))
 		if (nt_desc_check(d, err)) {
 			nt_err_wrap(err, "%s", path);
+			if (scanned)
+				keep_names(f, query, i);
 			return NT_EINVAL;
 		}
 	d = query(0);
@@ -439,7 +465,7 @@ static int keep_file(nt_registry *reg, void *h, const char *real)
 	}
 	reg->opened = f;
 	f += reg->n_opened++;
-	f->handle = h, f->real = copy, f->checked = 0, f->refused = NULL;
+	*f = (nt_plugin_file){ .handle = h, .real = copy };
 	return 0;
 }
 
@@ -475,7 +501,7 @@ static int open_file(nt_registry *reg, const char *path, int scanned,
 		return nt_err_set(err, "out of memory");
 	}
 	nt_plugin_file *f = &reg->opened[reg->n_opened - 1];
-	int rc = open_descriptors(reg, h, path, scanned, err);
+	int rc = open_descriptors(reg, f, path, scanned, err);
 	f->checked = rc == 0;
 	if (rc)
 		f->refused = strdup(err->msg);
@@ -622,6 +648,44 @@ static const char *article_n(nt_kind kind)
 	return kind == NT_KIND_AERO || kind == NT_KIND_ATMOSPHERE ? "n" : "";
 }
 
+/* The file of the search path that was refused and declares name. */
+static const nt_plugin_file *refused_with(const nt_registry *reg,
+					  const char *name)
+{
+	for (size_t i = 0; i < reg->n_opened; i++)
+		for (size_t k = 0; k < reg->opened[i].n_names; k++)
+			if (strcmp(reg->opened[i].names[k], name) == 0)
+				return &reg->opened[i];
+	return NULL;
+}
+
+/* The message of a name the search path has no plugin of: the file
+ * that declares it when one was refused (the reason it is missing), or
+ * the nearest name of kind (0: of any kind) and the broken files
+ * skipped. */
+static int unknown_plugin(const nt_registry *reg, const char *name,
+			  nt_kind kind, nt_err *err)
+{
+	const nt_plugin_file *f = refused_with(reg, name);
+	if (f && f->refused)
+		return nt_err_set(err, "plugin '%s' is in a broken file, which "
+				  "was skipped: %s", name, f->refused);
+	const char *names[256];
+	size_t n = 0;
+	for (size_t i = 0; i < reg->n && n < 256; i++)
+		if (!kind || reg->plugins[i]->desc->kind == kind)
+			names[n++] = reg->plugins[i]->desc->name;
+	const char *near = nt_suggest(name, names, n);
+	char skipped[64] = ""; /* said only when there were some */
+	if (reg->n_broken)
+		snprintf(skipped, sizeof skipped, "%zu broken plugin file%s "
+			 "skipped; ", reg->n_broken,
+			 reg->n_broken == 1 ? "" : "s");
+	return nt_err_set(err, "unknown plugin '%s'%s%s%s (%ssee 'nutate "
+			  "plugins')", name, near ? "; did you mean '" : "",
+			  near ? near : "", near ? "'?" : "", skipped);
+}
+
 static int find_by_name(nt_registry *reg, const char *name, nt_kind kind,
 			const char *where, const nt_plugin_entry **out,
 			nt_err *err)
@@ -630,21 +694,9 @@ static int find_by_name(nt_registry *reg, const char *name, nt_kind kind,
 		return NT_EINVAL;
 	const nt_plugin_entry *p = lookup(reg, name);
 	if (!p) {
-		const char *names[256];
-		size_t n = 0;
-		for (size_t i = 0; i < reg->n && n < 256; i++)
-			if (reg->plugins[i]->desc->kind == kind)
-				names[n++] = reg->plugins[i]->desc->name;
-		const char *near = nt_suggest(name, names, n);
-		char skipped[64] = ""; /* said only when there were some */
-		if (reg->n_broken)
-			snprintf(skipped, sizeof skipped, "%zu broken plugin "
-				 "file%s skipped; ", reg->n_broken,
-				 reg->n_broken == 1 ? "" : "s");
-		return nt_err_set(err, "%s: unknown plugin '%s'%s%s%s (%ssee "
-				  "'nutate plugins')", where, name,
-				  near ? "; did you mean '" : "",
-				  near ? near : "", near ? "'?" : "", skipped);
+		unknown_plugin(reg, name, kind, err);
+		nt_err_wrap(err, "%s", where);
+		return NT_EINVAL;
 	}
 	if (p->desc->kind != kind)
 		return nt_err_set(err, "%s: plugin '%s' (%s) is a%s %s plugin, "
@@ -673,6 +725,30 @@ int nt_registry_find(nt_registry *reg, const char *name, nt_kind kind,
 	if (reg->lock)
 		pthread_mutex_unlock(reg->lock);
 	return rc;
+}
+
+int nt_registry_lookup(const nt_registry *reg, const char *name,
+		       const nt_plugin_entry **out, nt_err *err)
+{
+	if (reg->lock)
+		pthread_mutex_lock(reg->lock);
+	*out = lookup(reg, name);
+	int rc = *out ? 0 : unknown_plugin(reg, name, (nt_kind)0, err);
+	if (reg->lock)
+		pthread_mutex_unlock(reg->lock);
+	return rc;
+}
+
+const char *nt_registry_broken_of(const nt_registry *reg, const char *name)
+{
+	if (reg->lock)
+		pthread_mutex_lock(reg->lock);
+	const nt_plugin_file *f = refused_with(reg, name);
+	/* reg->opened may move once unlocked, the text of a reason not */
+	const char *why = f ? f->refused : NULL;
+	if (reg->lock)
+		pthread_mutex_unlock(reg->lock);
+	return why;
 }
 
 const char *nt_registry_read_file(nt_registry *reg, const char *path,
@@ -715,6 +791,9 @@ void nt_registry_close(nt_registry *reg)
 			dlclose(reg->opened[i].handle);
 		free(reg->opened[i].real);
 		free(reg->opened[i].refused);
+		for (size_t k = 0; k < reg->opened[i].n_names; k++)
+			free(reg->opened[i].names[k]);
+		free(reg->opened[i].names);
 	}
 	free(reg->extra);
 	free(reg->plugins);

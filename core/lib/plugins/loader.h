@@ -20,12 +20,17 @@ typedef struct nt_plugin_entry {
 /* A plugin file the registry opened: its handle, its real path, whether
  * its descriptors passed the checks, and why not (the checks' message;
  * NULL when they passed, or out of memory).  A file named again by path
- * is not opened again, and one that was refused is refused again. */
+ * is not opened again, and one that was refused is refused again.  Of a
+ * file of the search path that was refused, the names its descriptors
+ * declare (those up to the one refused, as far as they can be read), so
+ * that a config naming one is told why it is missing. */
 typedef struct nt_plugin_file {
 	void *handle;
 	char *real;
 	int checked;
 	char *refused;
+	char **names;
+	size_t n_names;
 } nt_plugin_file;
 
 typedef struct nt_registry {
@@ -71,6 +76,17 @@ int nt_registry_scan(nt_registry *reg, nt_err *err);
 int nt_registry_find(nt_registry *reg, const char *name, nt_kind kind,
 		     const char *where, const nt_plugin_entry **out,
 		     nt_err *err);
+
+/* The plugin called name on the search path into *out (under the
+ * registry's lock, as nt_registry_find), or NT_EINVAL with the message
+ * of nt_registry_find's unknown name without its place: the nearest
+ * names of every kind, or the broken file that declared name. */
+int nt_registry_lookup(const nt_registry *reg, const char *name,
+		       const nt_plugin_entry **out, nt_err *err);
+
+/* "file: reason" of a file of the search path that was refused and
+ * declares a plugin called name, or NULL. */
+const char *nt_registry_broken_of(const nt_registry *reg, const char *name);
 
 /* Open one file and add its valid descriptors; errors name the file. */
 int nt_registry_open_file(nt_registry *reg, const char *path, nt_err *err);

@@ -324,7 +324,8 @@ class Context:
         with its params; a plugin ("thesis-cone") as a PluginInfo; a plugin
         section ("atmosphere", "formulation.fast") as a SectionInfo of kind
         "plugin section" whose plugins are those found for it.
-        ConfigError when it is none of these."""
+        ConfigError when it is none of these (saying the file and why
+        it was refused when a broken plugin file declares name)."""
         name = _lib.encode(name, "a name").decode()
         for s in self.sections():
             if s.name == name:
@@ -340,6 +341,8 @@ class Context:
                     doc="%s: 'plugin = NAME' (or a path to a .so file) and "
                         "that plugin's parameters" % section, params=(),
                     plugins=tuple(p for p in found if p.kind == kind))
+        if _lib.nutate_broken_find(self._handle, _lib.encode(name, "a name")):
+            self.plugin(name)  # raises the library's words: file, reason
         raise ConfigError("no plugin or section named '%s' (see 'nutate "
                           "plugins')" % name)
 
