@@ -414,10 +414,28 @@ static int describe_plugin(const nutate_context *ctx, const char *name)
 	return NT_EXIT_USAGE;
 }
 
+/* Every plugin of the file at path, opened as `plugin = PATH` opens it
+ * (that file's plugins, whatever the search path holds). */
+static int describe_file(nutate_context *ctx, const char *path)
+{
+	nutate_plugin_info p;
+	nutate_error err;
+	if (nutate_plugin_file(ctx, path, 0, &p, &err)) {
+		fprintf(stderr, "nutate: %s\n", err.msg);
+		return NT_EXIT_USAGE;
+	}
+	for (size_t i = 1;; i++) {
+		print_plugin(&p);
+		if (nutate_plugin_file(ctx, path, i, &p, NULL))
+			return NT_EXIT_OK;
+		printf("\n");
+	}
+}
+
 int nt_cmd_describe(int argc, char **argv)
 {
 	if (argc != 1) {
-		fprintf(stderr, "usage: nutate describe PLUGIN|SECTION|"
+		fprintf(stderr, "usage: nutate describe PLUGIN|FILE.so|SECTION|"
 			"--markdown|--names|--keys\n");
 		return NT_EXIT_USAGE;
 	}
@@ -432,7 +450,9 @@ int nt_cmd_describe(int argc, char **argv)
 	nutate_context *ctx = nt_cli_context(0);
 	if (!ctx)
 		return NT_EXIT_FAILED;
-	int rc = describe_plugin(ctx, argv[0]);
+	/* a '/' makes a path, as in a config's `plugin =` */
+	int rc = strchr(argv[0], '/') ? describe_file(ctx, argv[0])
+				      : describe_plugin(ctx, argv[0]);
 	nutate_context_free(ctx);
 	return rc;
 }

@@ -124,8 +124,9 @@ const nt_cli_command nt_cli_commands[] = {
 	  nt_cmd_view, view_options },
 	{ "plugins", "", "the plugins found, the broken files, the search "
 	  "path", nt_cmd_plugins, no_options },
-	{ "describe", "PLUGIN|SECTION|FORMAT", "the parameters of a plugin "
-	  "or a section", nt_cmd_describe, describe_options },
+	{ "describe", "PLUGIN|FILE.so|SECTION|FORMAT", "the parameters of a "
+	  "plugin (by name, or those of a .so file named by a path with a "
+	  "'/') or a section", nt_cmd_describe, describe_options },
 	{ NULL, NULL, NULL, NULL, NULL },
 };
 

@@ -57,3 +57,8 @@ test('broken-by-name', find_program('sh'),
          meson.project_source_root() / 'configs/thesis/steep-low.ini',
          test_plugin_dir],
   depends: [test_plugin_targets, plugin_targets], suite: 'plugins')
+# `nutate describe PATH`: the plugins of that file, as `plugin = PATH`.
+test('describe-by-path', find_program('sh'),
+  args: [files('describe_by_path.sh'), nutate_exe, plugin_build_dir,
+         test_plugin_dir],
+  depends: [test_plugin_targets, plugin_targets], suite: 'plugins')

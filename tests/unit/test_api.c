@@ -305,6 +305,40 @@ static void test_context_broken_named(void **state)
 	nutate_context_free(c);
 }
 
+/* The plugins of a file named by path, as a config's `plugin = PATH`. */
+static void test_plugin_file(void **state)
+{
+	(void)state;
+	nutate_context *c = NULL;
+	nutate_error err = { 0 };
+	assert_int_equal(nutate_context_new(&c, NULL, &err), 0);
+	char path[4096];
+	snprintf(path, sizeof path, "%s/band-policies.so",
+		 getenv("NUTATE_PLUGIN_PATH"));
+	nutate_plugin_info p;
+	assert_int_equal(nutate_plugin_file(c, path, 0, &p, &err), 0);
+	assert_string_equal(p.name, "altitude-bands");
+	assert_string_equal(p.file, path);
+	assert_int_equal(nutate_plugin_file(c, path, 1, &p, &err), 0);
+	assert_string_equal(p.name, "adaptive");
+	assert_int_equal(nutate_plugin_file(c, path, 2, &p, &err), NT_EINVAL);
+	assert_true(has(err.msg, "band-policies.so holds 2 plugins, not 3"));
+	assert_int_equal(nutate_plugin_file(c, "band-policies.so", 0, &p,
+					    &err), NT_EINVAL);
+	assert_true(has(err.msg, "has no '/'): write ./band-policies.so"));
+	snprintf(path, sizeof path, "%s/null_create.so",
+		 getenv("NUTATE_TEST_PLUGINS"));
+	for (int again = 0; again < 2; again++) {
+		assert_int_equal(nutate_plugin_file(c, path, 0, &p, NULL),
+				 NT_EINVAL);
+		assert_int_equal(nutate_plugin_file(c, path, 0, &p, &err),
+				 NT_EINVAL);
+		assert_true(has(err.msg, "null_create.so: descriptor "
+				"'null-create' has no create"));
+	}
+	nutate_context_free(c);
+}
+
 /* Read, build, fly twice: the same flight bit for bit. */
 static void test_lifecycle(void **state)
 {
@@ -1758,6 +1792,7 @@ int main(void)
 		cmocka_unit_test(test_context_plugins),
 		cmocka_unit_test(test_context_own_path),
 		cmocka_unit_test(test_context_broken_named),
+		cmocka_unit_test(test_plugin_file),
 		cmocka_unit_test(test_lifecycle),
 		cmocka_unit_test(test_doc_read),
 		cmocka_unit_test(test_doc_edit),

@@ -201,6 +201,15 @@ NUTATE_API int nutate_plugin_get(const nutate_context *ctx, size_t i,
  * search path declares name, says that file and why it was refused. */
 NUTATE_API int nutate_plugin_find(const nutate_context *ctx, const char *name,
 				  nutate_plugin_info *out, nutate_error *err);
+/* The i-th plugin (from 0) of the file at path, which must hold a '/'
+ * (./my_atmosphere.so), opened and checked as a config's `plugin = PATH`
+ * is, once however often it is named: NT_EINVAL with the reason when the
+ * file is refused, or past its last plugin.  As a path in a config, it
+ * is that file's plugin even when the search path has one of its name;
+ * out stays valid until the context is freed. */
+NUTATE_API int nutate_plugin_file(nutate_context *ctx, const char *path,
+				  size_t i, nutate_plugin_info *out,
+				  nutate_error *err);
 /* Files that could not be used: "file: reason". */
 NUTATE_API size_t nutate_broken_count(const nutate_context *ctx);
 NUTATE_API const char *nutate_broken_get(const nutate_context *ctx, size_t i);

@@ -131,6 +131,18 @@ NUTATE_API int nutate_plugin_find(const nutate_context *c, const char *name,
 	return 0;
 }
 
+NUTATE_API int nutate_plugin_file(nutate_context *c, const char *path,
+				  size_t i, nutate_plugin_info *out,
+				  nutate_error *err)
+{
+	NT_ERR_OR_SCRATCH(err);
+	const nt_plugin_entry *e;
+	if (nt_registry_file_plugin(&c->registry, path, i, &e, err))
+		return NT_EINVAL;
+	info_of(e, out);
+	return 0;
+}
+
 NUTATE_API const char *nutate_broken_find(const nutate_context *c,
 					  const char *name)
 {

@@ -606,28 +606,37 @@ static int entry_of(nt_registry *reg, const nt_plugin_desc *d,
 	return 0;
 }
 
-static int find_by_path(nt_registry *reg, const char *path, nt_kind kind,
-			const char *where, const nt_plugin_entry **out,
-			nt_err *err)
+/* The file at path into *out, its descriptors checked: opened once,
+ * however often it is named, and refused again for the same reason.
+ * The search path is scanned first, so that a file named by path never
+ * shadows a plugin of the same name there. */
+static int open_named(nt_registry *reg, const char *path,
+		      const nt_plugin_file **out, nt_err *err)
 {
-	/* Scan first, so that a file named by path never shadows a plugin
-	 * of the same name on the search path. */
 	if (nt_registry_scan(reg, err))
 		return NT_EINVAL;
 	char real[PATH_MAX];
 	const nt_plugin_file *f = realpath(path, real) ? opened_before(reg, real)
 						       : NULL;
 	if (f && !f->checked) /* refused by the scan, or named before */
-		nt_err_set(err, "%s", f->refused ? f->refused
-				  : "its plugins were refused when it was "
-				    "first opened");
-	if ((f && !f->checked) ||
-	    (!f && nt_registry_open_file(reg, path, err))) {
+		return nt_err_set(err, "%s", f->refused ? f->refused
+					 : "its plugins were refused when it "
+					   "was first opened");
+	if (!f && nt_registry_open_file(reg, path, err))
+		return NT_EINVAL;
+	*out = f ? f : &reg->opened[reg->n_opened - 1];
+	return 0;
+}
+
+static int find_by_path(nt_registry *reg, const char *path, nt_kind kind,
+			const char *where, const nt_plugin_entry **out,
+			nt_err *err)
+{
+	const nt_plugin_file *f;
+	if (open_named(reg, path, &f, err)) {
 		nt_err_wrap(err, "%s", where);
 		return NT_EINVAL;
 	}
-	if (!f)
-		f = &reg->opened[reg->n_opened - 1];
 	/* Its descriptors passed the checks; pick the first of `kind`. */
 	nt_plugin_query_fn query;
 	*(void **)&query = dlsym(f->handle, NT_PLUGIN_ENTRY);
@@ -722,6 +731,40 @@ int nt_registry_find(nt_registry *reg, const char *name, nt_kind kind,
 	int rc = strchr(name, '/')
 			 ? find_by_path(reg, name, kind, where, out, err)
 			 : find_by_name(reg, name, kind, where, out, err);
+	if (reg->lock)
+		pthread_mutex_unlock(reg->lock);
+	return rc;
+}
+
+/* The index-th plugin of f, which passed the checks (opened as path). */
+static int nth_plugin(nt_registry *reg, const nt_plugin_file *f,
+		      const char *path, size_t index,
+		      const nt_plugin_entry **out, nt_err *err)
+{
+	nt_plugin_query_fn query;
+	*(void **)&query = dlsym(f->handle, NT_PLUGIN_ENTRY);
+	uint32_t n = 0;
+	while (n < 256 && query(n))
+		n++;
+	if (index >= n)
+		return nt_err_set(err, "%s holds %u plugin%s, not %zu", path, n,
+				  n == 1 ? "" : "s", index + 1);
+	return entry_of(reg, query((uint32_t)index), path, out, err);
+}
+
+int nt_registry_file_plugin(nt_registry *reg, const char *path, size_t index,
+			    const nt_plugin_entry **out, nt_err *err)
+{
+	/* without a '/', dlopen() would search the library path instead */
+	if (!strchr(path, '/'))
+		return nt_err_set(err, "'%s' is no path to a plugin file (it "
+				  "has no '/'): write ./%s", path, path);
+	if (reg->lock)
+		pthread_mutex_lock(reg->lock);
+	const nt_plugin_file *f;
+	int rc = open_named(reg, path, &f, err);
+	if (rc == 0)
+		rc = nth_plugin(reg, f, path, index, out, err);
 	if (reg->lock)
 		pthread_mutex_unlock(reg->lock);
 	return rc;

@@ -77,6 +77,14 @@ int nt_registry_find(nt_registry *reg, const char *name, nt_kind kind,
 		     const char *where, const nt_plugin_entry **out,
 		     nt_err *err);
 
+/* The index-th plugin (from 0) of the file at path (with a '/', as a
+ * config's `plugin = PATH`), opened and checked as nt_registry_find
+ * opens a path: NT_EINVAL when the file is refused (the reason, which
+ * starts with the file) or holds no index-th plugin.  *out stays valid
+ * until nt_registry_close. */
+int nt_registry_file_plugin(nt_registry *reg, const char *path, size_t index,
+			    const nt_plugin_entry **out, nt_err *err);
+
 /* The plugin called name on the search path into *out (under the
  * registry's lock, as nt_registry_find), or NT_EINVAL with the message
  * of nt_registry_find's unknown name without its place: the nearest
