@@ -407,10 +407,56 @@ static int list_keys(void)
 	return NT_EXIT_OK;
 }
 
+static void print_plugin(const nutate_plugin_info *p)
+{
+	printf("%s (%s plugin, version %s, ABI %u.%u)\n  file: %s\n  %s\n",
+	       p->name, p->kind_name, *p->version ? p->version : "-",
+	       p->abi_major, p->abi_minor, p->file, p->doc);
+	print_params(p->params);
+}
+
+/* The plugin called name, or a plugin section's plugins; a name that is
+ * neither is refused, with the reason when a broken file declares it. */
+static int describe_plugin(const nutate_context *ctx, const char *name)
+{
+	nutate_plugin_info p;
+	nutate_error err;
+	if (nutate_plugin_find(ctx, name, &p, &err) == 0) {
+		print_plugin(&p);
+		return NT_EXIT_OK;
+	}
+	if (describe_kind(ctx, name) == 0)
+		return NT_EXIT_OK;
+	if (nutate_broken_find(ctx, name))
+		fprintf(stderr, "nutate: %s\n", err.msg);
+	else
+		fprintf(stderr, "nutate: no plugin or section named '%s' (see "
+			"'nutate plugins')\n", name);
+	return NT_EXIT_USAGE;
+}
+
+/* Every plugin of the file at path, opened as `plugin = PATH` opens it
+ * (that file's plugins, whatever the search path holds). */
+static int describe_file(nutate_context *ctx, const char *path)
+{
+	nutate_plugin_info p;
+	nutate_error err;
+	if (nutate_plugin_file(ctx, path, 0, &p, &err)) {
+		fprintf(stderr, "nutate: %s\n", err.msg);
+		return NT_EXIT_USAGE;
+	}
+	for (size_t i = 1;; i++) {
+		print_plugin(&p);
+		if (nutate_plugin_file(ctx, path, i, &p, NULL))
+			return NT_EXIT_OK;
+		printf("\n");
+	}
+}
+
 int nt_cmd_describe(int argc, char **argv)
 {
 	if (argc != 1) {
-		fprintf(stderr, "usage: nutate describe PLUGIN|SECTION|"
+		fprintf(stderr, "usage: nutate describe PLUGIN|FILE.so|SECTION|"
 			"--markdown|--names|--keys\n");
 		return NT_EXIT_USAGE;
 	}
@@ -425,22 +471,9 @@ int nt_cmd_describe(int argc, char **argv)
 	nutate_context *ctx = nt_cli_context(0);
 	if (!ctx)
 		return NT_EXIT_FAILED;
-	int rc = NT_EXIT_USAGE;
-	nutate_plugin_info p;
-	for (size_t i = 0; nutate_plugin_get(ctx, i, &p) == 0; i++) {
-		if (strcmp(p.name, argv[0]) != 0)
-			continue;
-		printf("%s (%s plugin, version %s, ABI %u.%u)\n  file: %s\n  %s\n",
-		       p.name, p.kind_name, *p.version ? p.version : "-",
-		       p.abi_major, p.abi_minor, p.file, p.doc);
-		print_params(p.params);
-		rc = NT_EXIT_OK;
-	}
-	if (rc != NT_EXIT_OK && describe_kind(ctx, argv[0]) == 0)
-		rc = NT_EXIT_OK;
-	if (rc != NT_EXIT_OK)
-		fprintf(stderr, "nutate: no plugin or section named '%s' (see "
-			"'nutate plugins')\n", argv[0]);
+	/* a '/' makes a path, as in a config's `plugin =` */
+	int rc = strchr(argv[0], '/') ? describe_file(ctx, argv[0])
+				      : describe_plugin(ctx, argv[0]);
 	nutate_context_free(ctx);
 	return rc;
 }

@@ -94,6 +94,8 @@ catalogue_cases = [
   'plugin-ops-wrong-kind',
   'plugin-ops-untagged',
   'plugin-null-guard',
+  'plugin-blank-guard',
+  'plugin-heat-guard-1-5',
   'plugin-silent-create',
   'plugin-silent-atmosphere',
   'plugin-silent-aero',

@@ -36,6 +36,13 @@ test_plugin_names = [
   'bad_layout',     # loads; says its quaternion starts at number 12 of 13
   'failing_map',    # loads; its to_canonical fails from the start
   'second_bad',     # a good plugin, then one without create, in one file
+  'required_default', # a parameter both NT_P_REQUIRED and defaulted
+  'int_unit',       # an NT_P_INT parameter with a unit
+  'blank_key',      # a parameter key with a blank
+  'blank_guard',    # loads; its guard's name has a blank
+  'plugin_key_1_3', # an NT_P_PLUGIN key (ABI 1.4) in an ABI 1.3 plugin
+  'mass_1_5',       # a mass plugin (ABI 1.6) that says ABI 1.5
+  'heat_guard_1_5', # loads; an ABI 1.5 plugin with a heat-load guard (1.6)
 ]
 test_plugin_targets = []
 foreach name : test_plugin_names
@@ -57,4 +64,16 @@ test('atmosphere-minus-zero', find_program('sh'),
          meson.project_source_root() / 'configs/thesis/steep-low.ini',
          test_plugin_dir / 'bad_air.so'],
   env: {'NUTATE_PLUGIN_PATH': plugin_build_dir},
+  depends: [test_plugin_targets, plugin_targets], suite: 'plugins')
+# A plugin of a file the loader refused, named by its name: the file and
+# the reason, from `nutate check` and `nutate describe`.
+test('broken-by-name', find_program('sh'),
+  args: [files('broken_by_name.sh'), nutate_exe,
+         meson.project_source_root() / 'configs/thesis/steep-low.ini',
+         test_plugin_dir],
+  depends: [test_plugin_targets, plugin_targets], suite: 'plugins')
+# `nutate describe PATH`: the plugins of that file, as `plugin = PATH`.
+test('describe-by-path', find_program('sh'),
+  args: [files('describe_by_path.sh'), nutate_exe, plugin_build_dir,
+         test_plugin_dir],
   depends: [test_plugin_targets, plugin_targets], suite: 'plugins')

@@ -87,6 +87,18 @@ static const broken_case broken[] = {
 			       ".kind = NT_KIND_ATMOSPHERE" } },
 	/* its first plugin good: the file refused whole, nothing registered */
 	{ "second_bad.so", { "descriptor 'second-bad' has no create" } },
+	{ "required_default.so", { "'required-default' parameter table",
+				   "'density0': required, and a default" } },
+	{ "int_unit.so", { "'int-unit' parameter table",
+			   "'layers': unit 'm' on an integer" } },
+	{ "blank_key.so", { "'blank-key' parameter table",
+			    "'scale factor' holds a blank (0x20)" } },
+	{ "plugin_key_1_3.so", { "'plugin-key-1-3' says ABI 1.3",
+				 "NT_P_PLUGIN, key 'base'", "is ABI 1.4",
+				 "at least 4" } },
+	{ "mass_1_5.so", { "'mass-1-5' says ABI 1.5",
+			   "the mass kind (NT_KIND_MASS) is ABI 1.6",
+			   "at least 6" } },
 };
 #define N_BROKEN (sizeof broken / sizeof *broken)
 
@@ -101,6 +113,7 @@ static const char *const loadable[] = {
 	"bad_air.so",	   "silent_atmo.so",    "silent_aero.so",
 	"silent_policy.so", "silent_mass.so",   "silent_derivative.so",
 	"bad_choice.so",
+	"blank_guard.so",  "heat_guard_1_5.so",
 };
 #define N_LOADABLE (sizeof loadable / sizeof *loadable)
 
@@ -407,6 +420,65 @@ static void test_scan_remembers_broken(void **state)
 	nt_registry_close(&reg);
 }
 
+/* A plugin named by a broken file of the search path is not said to be
+ * unknown: the file and the reason it was refused are.  So for each
+ * descriptor of the file up to the refused one; a name that cannot be
+ * read (another major, a descriptor too small for it) stays unknown, and
+ * a file named by path leaves no names behind. */
+static void test_broken_by_name(void **state)
+{
+	(void)state;
+	nt_registry reg;
+	nt_err err = { 0 };
+	const nt_plugin_entry *p = NULL;
+	scanned_in(&reg, test_dir);
+	static const struct {
+		const char *name, *file, *why;
+	} named[] = {
+		{ "null-create", "null_create.so", "has no create" },
+		{ "bad-params", "bad_params.so", "declared twice" },
+		{ "second-bad-good", "second_bad.so",
+		  "descriptor 'second-bad' has no create" },
+		{ "second-bad", "second_bad.so",
+		  "descriptor 'second-bad' has no create" },
+		{ "mass-1-5", "mass_1_5.so", "is ABI 1.6" },
+	};
+	for (size_t i = 0; i < sizeof named / sizeof *named; i++) {
+		char path[PATH_MAX];
+		test_path(path, sizeof path, named[i].file);
+		assert_int_not_equal(nt_registry_find(&reg, named[i].name,
+						      NT_KIND_ATMOSPHERE,
+						      "x.ini:7: [atmosphere]",
+						      &p, &err), 0);
+		check_has(err.msg, "x.ini:7: [atmosphere]: plugin '");
+		check_has(err.msg, "is in a broken file, which was skipped");
+		check_has(err.msg, path);
+		check_has(err.msg, named[i].why);
+		assert_non_null(nt_registry_broken_of(&reg, named[i].name));
+		assert_int_not_equal(nt_registry_lookup(&reg, named[i].name,
+							&p, &err), 0);
+		check_has(err.msg, path);
+	}
+	const char *unreadable[] = { "bad-abi-major", "small-struct" };
+	for (size_t i = 0; i < 2; i++) {
+		assert_int_not_equal(nt_registry_find(&reg, unreadable[i],
+						      NT_KIND_ATMOSPHERE, "x",
+						      &p, &err), 0);
+		check_has(err.msg, "unknown plugin");
+		assert_null(nt_registry_broken_of(&reg, unreadable[i]));
+	}
+	assert_null(nt_registry_broken_of(&reg, "fatal-atmo"));
+	nt_registry_close(&reg);
+
+	nt_registry by_path = { 0 };
+	char path[PATH_MAX];
+	test_path(path, sizeof path, "null_create.so");
+	assert_int_not_equal(nt_registry_open_file(&by_path, path, &err), 0);
+	by_path.scanned = 1;
+	assert_null(nt_registry_broken_of(&by_path, "null-create"));
+	nt_registry_close(&by_path);
+}
+
 /* A broken file that the scan of its directory opened and refused is
  * refused again, with the same reason, when it is named by path: the
  * scan's handle is not taken for one whose descriptors passed (a NULL
@@ -600,6 +672,60 @@ static void test_desc_check(void **state)
 	assert_string_equal(nt_kind_name((nt_kind)42), "unknown-kind");
 }
 
+static int dummy_mass(const nt_instance *self, const nt_mass_query *q,
+		      nt_mass_eval *out, nt_err *err)
+{
+	(void)self, (void)q, (void)out, (void)err;
+	return NT_OK;
+}
+
+/* What a minor added to an enum is refused in a plugin that says an
+ * older minor, and taken from that minor on; a table larger than its
+ * minor's (members it appended, read by struct_size) is not refused. */
+static void test_desc_minor_features(void **state)
+{
+	(void)state;
+	nt_err err = { 0 };
+	const nt_mass_ops mass = { .struct_size = sizeof mass,
+				   .kind = NT_KIND_MASS, .eval = dummy_mass };
+	nt_plugin_desc d = {
+		.abi_major = NT_ABI_MAJOR, .abi_minor = 6,
+		.struct_size = sizeof d, .kind = NT_KIND_MASS, .name = "m",
+		.create = dummy_create, .destroy = dummy_destroy, .ops = &mass,
+	};
+	assert_int_equal(nt_desc_check(&d, &err), 0);
+	d.abi_minor = 5;
+	assert_int_not_equal(nt_desc_check(&d, &err), 0);
+	check_has(err.msg, "plugin 'm' says ABI 1.5, but the mass kind "
+		  "(NT_KIND_MASS) is ABI 1.6");
+
+	const nt_atmosphere_ops atmo = { .struct_size = sizeof atmo,
+					 .kind = NT_KIND_ATMOSPHERE,
+					 .eval = dummy_eval };
+	const nt_param on[] = {
+		{ .key = "under", .type = NT_P_PLUGIN,
+		  .count = NT_KIND_ATMOSPHERE, .flags = NT_P_REQUIRED },
+		{ 0 },
+	};
+	d = (nt_plugin_desc){
+		.abi_major = NT_ABI_MAJOR, .abi_minor = 4,
+		.struct_size = sizeof d, .kind = NT_KIND_ATMOSPHERE,
+		.name = "a", .params = on, .create = dummy_create,
+		.destroy = dummy_destroy, .ops = &atmo,
+	};
+	assert_int_equal(nt_desc_check(&d, &err), 0);
+	d.abi_minor = 3;
+	assert_int_not_equal(nt_desc_check(&d, &err), 0);
+	check_has(err.msg, "plugin 'a' says ABI 1.3, but a plugin parameter "
+		  "(NT_P_PLUGIN, key 'under') is ABI 1.4: set .abi_minor");
+	/* an ABI 1.0 atmosphere built with this header: its table has the
+	 * 1.1 flags, which is no feature of an enum */
+	d.params = NULL;
+	d.abi_minor = 0;
+	assert_int_equal(nt_desc_check(&d, &err), 0);
+	assert_int_equal(nt_desc_needs_minor(&d, 0, "x", &err), 0);
+}
+
 /* A plugin in C++ loads and flies (steep-low's first 20 s). */
 static void test_cxx_plugin(void **state)
 {
@@ -681,9 +807,11 @@ int main(int argc, char **argv)
 		cmocka_unit_test(test_find_by_path),
 		cmocka_unit_test(test_scan_remembers_broken),
 		cmocka_unit_test(test_broken_by_path_after_scan),
+		cmocka_unit_test(test_broken_by_name),
 		cmocka_unit_test(test_search_path),
 		cmocka_unit_test(test_one_name_two_files),
 		cmocka_unit_test(test_desc_check),
+		cmocka_unit_test(test_desc_minor_features),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -259,7 +259,10 @@ static uint32_t ops_kind(const void *ops)
 	return ((const uint32_t *)ops)[1];
 }
 
-int nt_desc_check(const nt_plugin_desc *d, nt_err *err)
+/* The version and the size of the descriptor: its own minor's size, so
+ * that a descriptor that grows in a later minor does not shut out the
+ * plugins built before. */
+static int check_version(const nt_plugin_desc *d, nt_err *err)
 {
 	if (d->abi_major != NT_ABI_MAJOR)
 		return nt_err_set(err, "built for plugin ABI %u.%u, but this "
@@ -274,8 +277,6 @@ int nt_desc_check(const nt_plugin_desc *d, nt_err *err)
 				  "rebuild the plugin against this nutate's SDK",
 				  d->abi_major, d->abi_minor, NT_ABI_MAJOR,
 				  NT_ABI_MINOR);
-	/* The size of the plugin's own minor: a descriptor that grows in a
-	 * later minor must not shut out the plugins built before. */
 	if (d->struct_size < desc_size(d->abi_minor))
 		return nt_err_set(err, "descriptor is %u bytes, expected at "
 				  "least %zu for ABI %u.%u (set .struct_size = "
@@ -291,34 +292,47 @@ int nt_desc_check(const nt_plugin_desc *d, nt_err *err)
 		return nt_err_set(err, "descriptor%s%s%s has no %s",
 				  d->name ? " '" : "", d->name ? d->name : "",
 				  d->name ? "'" : "", missing);
+	return 0;
+}
+
+/* ABI 1.2: the ops table says the descriptor's kind. */
+static int check_ops_kind(const nt_plugin_desc *d, nt_err *err)
+{
+	if (d->abi_minor < 2) /* padding there, read as nothing */
+		return 0;
+	uint32_t k = ops_kind(d->ops);
+	if (k == (uint32_t)d->kind)
+		return 0;
+	if (k == 0)
+		return nt_err_set(err, "plugin '%s' (ABI %u.%u): its %s ops "
+				  "table has no kind: set .kind = NT_KIND_%s in "
+				  "it (ABI 1.2 tags every ops table)", d->name,
+				  d->abi_major, d->abi_minor,
+				  nt_kind_name(d->kind),
+				  d->kind == NT_KIND_FORMULATION ? "FORMULATION"
+				  : d->kind == NT_KIND_ATMOSPHERE ? "ATMOSPHERE"
+				  : d->kind == NT_KIND_AERO	  ? "AERO"
+				  : d->kind == NT_KIND_MASS	  ? "MASS"
+								  : "POLICY");
+	return nt_err_set(err, "plugin '%s' is %s %s plugin, but its ops "
+			  "table is tagged kind %u (%s): does .ops point at "
+			  "the wrong table?", d->name,
+			  d->kind == NT_KIND_AERO ||
+					  d->kind == NT_KIND_ATMOSPHERE
+				  ? "an" : "a",
+			  nt_kind_name(d->kind), k, nt_kind_name((nt_kind)k));
+}
+
+/* The kind, its ops table's tag and size, and the functions the core
+ * calls without checking for NULL. */
+static int check_ops(const nt_plugin_desc *d, nt_err *err)
+{
 	if (ops_size(d->kind) == 0)
 		return nt_err_set(err, "plugin '%s' has unknown kind %d "
 				  "(expected an NT_KIND_* of nutate/plugin.h)",
 				  d->name, (int)d->kind);
-	if (d->abi_minor >= 2 && ops_kind(d->ops) != (uint32_t)d->kind) {
-		uint32_t k = ops_kind(d->ops);
-		if (k == 0)
-			return nt_err_set(err, "plugin '%s' (ABI %u.%u): its %s "
-					  "ops table has no kind: set .kind = "
-					  "NT_KIND_%s in it (ABI 1.2 tags every "
-					  "ops table)", d->name, d->abi_major,
-					  d->abi_minor, nt_kind_name(d->kind),
-					  d->kind == NT_KIND_FORMULATION
-						  ? "FORMULATION"
-					  : d->kind == NT_KIND_ATMOSPHERE
-						  ? "ATMOSPHERE"
-					  : d->kind == NT_KIND_AERO ? "AERO"
-					  : d->kind == NT_KIND_MASS ? "MASS"
-								    : "POLICY");
-		return nt_err_set(err, "plugin '%s' is %s %s plugin, but its ops "
-				  "table is tagged kind %u (%s): does .ops "
-				  "point at the wrong table?", d->name,
-				  d->kind == NT_KIND_AERO ||
-						  d->kind == NT_KIND_ATMOSPHERE
-					  ? "an" : "a",
-				  nt_kind_name(d->kind), k,
-				  nt_kind_name((nt_kind)k));
-	}
+	if (check_ops_kind(d, err))
+		return NT_EINVAL;
 	if (*(const uint32_t *)d->ops < ops_size(d->kind))
 		return nt_err_set(err, "plugin '%s': %s ops table is %u bytes, "
 				  "expected at least %zu (is .kind right? set "
@@ -330,11 +344,51 @@ int nt_desc_check(const nt_plugin_desc *d, nt_err *err)
 	if (op)
 		return nt_err_set(err, "plugin '%s': required %s function '%s' "
 				  "is NULL", d->name, nt_kind_name(d->kind), op);
+	return 0;
+}
+
+int nt_desc_needs_minor(const nt_plugin_desc *d, uint32_t minor,
+			const char *feature, nt_err *err)
+{
+	if (d->abi_minor >= minor)
+		return 0;
+	return nt_err_set(err, "plugin '%s' says ABI %u.%u, but %s is ABI "
+			  "%d.%u: set .abi_minor = NT_ABI_MINOR (at least %u)",
+			  d->name, d->abi_major, d->abi_minor, feature,
+			  NT_ABI_MAJOR, minor, minor);
+}
+
+/* The values of enums that a minor added, as the descriptor shows them:
+ * a plugin that uses one says that minor, so that an older host refuses
+ * it plainly ("newer than this nutate") instead of misreading it.  (A
+ * member a minor appended is read by struct_size, whatever the minor.)
+ * The guards' NT_Q_HEAT_LOAD is checked when they are collected. */
+static int check_minor_features(const nt_plugin_desc *d, nt_err *err)
+{
+	if (d->kind == NT_KIND_MASS &&
+	    nt_desc_needs_minor(d, 6, "the mass kind (NT_KIND_MASS)", err))
+		return NT_EINVAL;
+	for (const nt_param *p = d->params; p && p->key; p++) {
+		char what[160];
+		if (p->type != NT_P_PLUGIN)
+			continue;
+		snprintf(what, sizeof what, "a plugin parameter (NT_P_PLUGIN, "
+			 "key '%.80s')", p->key);
+		if (nt_desc_needs_minor(d, 4, what, err))
+			return NT_EINVAL;
+	}
+	return 0;
+}
+
+int nt_desc_check(const nt_plugin_desc *d, nt_err *err)
+{
+	if (check_version(d, err) || check_ops(d, err))
+		return NT_EINVAL;
 	if (nt_params_check(d->params, err)) {
 		nt_err_wrap(err, "plugin '%s' parameter table", d->name);
 		return NT_EINVAL;
 	}
-	return 0;
+	return check_minor_features(d, err);
 }
 
 /* Under AddressSanitizer a dlclose()d plugin's leaks cannot be
@@ -345,11 +399,35 @@ int nt_desc_check(const nt_plugin_desc *d, nt_err *err)
 #define KEEP_MAPPED 0
 #endif
 
-static int open_descriptors(nt_registry *reg, void *h, const char *path,
-			    int scanned, nt_err *err)
+/* The name descriptor d declares, when it can be read: one of another
+ * major may be laid out otherwise, and one too small for it has none. */
+static const char *declared_name(const nt_plugin_desc *d)
+{
+	return d && d->abi_major == NT_ABI_MAJOR &&
+			       d->struct_size >= offsetof(nt_plugin_desc, name) +
+							 sizeof d->name
+		       ? d->name
+		       : NULL;
+}
+
+/* Into f, refused: the names its descriptors 0 to last declare.  Only
+ * for messages, so out of memory keeps fewer. */
+static void keep_names(nt_plugin_file *f, nt_plugin_query_fn query,
+		       uint32_t last)
+{
+	f->names = calloc(last + 1, sizeof *f->names);
+	for (uint32_t i = 0; f->names && i <= last; i++) {
+		const char *name = declared_name(query(i));
+		if (name && (f->names[f->n_names] = strndup(name, 256)))
+			f->n_names++;
+	}
+}
+
+static int open_descriptors(nt_registry *reg, nt_plugin_file *f,
+			    const char *path, int scanned, nt_err *err)
 {
 	nt_plugin_query_fn query;
-	*(void **)&query = dlsym(h, NT_PLUGIN_ENTRY);
+	*(void **)&query = dlsym(f->handle, NT_PLUGIN_ENTRY);
 	if (!query)
 		return nt_err_set(err, "%s: no entry point '%s': not a nutate "
 				  "plugin, or it was not defined with NT_EXPORT "
@@ -363,6 +441,8 @@ static int open_descriptors(nt_registry *reg, void *h, const char *path,
 	for (uint32_t i = 0; d && i < 256; d = query(++i))
 		if (nt_desc_check(d, err)) {
 			nt_err_wrap(err, "%s", path);
+			if (scanned)
+				keep_names(f, query, i);
 			return NT_EINVAL;
 		}
 	d = query(0);
@@ -385,7 +465,7 @@ static int keep_file(nt_registry *reg, void *h, const char *real)
 	}
 	reg->opened = f;
 	f += reg->n_opened++;
-	f->handle = h, f->real = copy, f->checked = 0, f->refused = NULL;
+	*f = (nt_plugin_file){ .handle = h, .real = copy };
 	return 0;
 }
 
@@ -421,7 +501,7 @@ static int open_file(nt_registry *reg, const char *path, int scanned,
 		return nt_err_set(err, "out of memory");
 	}
 	nt_plugin_file *f = &reg->opened[reg->n_opened - 1];
-	int rc = open_descriptors(reg, h, path, scanned, err);
+	int rc = open_descriptors(reg, f, path, scanned, err);
 	f->checked = rc == 0;
 	if (rc)
 		f->refused = strdup(err->msg);
@@ -526,28 +606,37 @@ static int entry_of(nt_registry *reg, const nt_plugin_desc *d,
 	return 0;
 }
 
-static int find_by_path(nt_registry *reg, const char *path, nt_kind kind,
-			const char *where, const nt_plugin_entry **out,
-			nt_err *err)
+/* The file at path into *out, its descriptors checked: opened once,
+ * however often it is named, and refused again for the same reason.
+ * The search path is scanned first, so that a file named by path never
+ * shadows a plugin of the same name there. */
+static int open_named(nt_registry *reg, const char *path,
+		      const nt_plugin_file **out, nt_err *err)
 {
-	/* Scan first, so that a file named by path never shadows a plugin
-	 * of the same name on the search path. */
 	if (nt_registry_scan(reg, err))
 		return NT_EINVAL;
 	char real[PATH_MAX];
 	const nt_plugin_file *f = realpath(path, real) ? opened_before(reg, real)
 						       : NULL;
 	if (f && !f->checked) /* refused by the scan, or named before */
-		nt_err_set(err, "%s", f->refused ? f->refused
-				  : "its plugins were refused when it was "
-				    "first opened");
-	if ((f && !f->checked) ||
-	    (!f && nt_registry_open_file(reg, path, err))) {
+		return nt_err_set(err, "%s", f->refused ? f->refused
+					 : "its plugins were refused when it "
+					   "was first opened");
+	if (!f && nt_registry_open_file(reg, path, err))
+		return NT_EINVAL;
+	*out = f ? f : &reg->opened[reg->n_opened - 1];
+	return 0;
+}
+
+static int find_by_path(nt_registry *reg, const char *path, nt_kind kind,
+			const char *where, const nt_plugin_entry **out,
+			nt_err *err)
+{
+	const nt_plugin_file *f;
+	if (open_named(reg, path, &f, err)) {
 		nt_err_wrap(err, "%s", where);
 		return NT_EINVAL;
 	}
-	if (!f)
-		f = &reg->opened[reg->n_opened - 1];
 	/* Its descriptors passed the checks; pick the first of `kind`. */
 	nt_plugin_query_fn query;
 	*(void **)&query = dlsym(f->handle, NT_PLUGIN_ENTRY);
@@ -568,6 +657,44 @@ static const char *article_n(nt_kind kind)
 	return kind == NT_KIND_AERO || kind == NT_KIND_ATMOSPHERE ? "n" : "";
 }
 
+/* The file of the search path that was refused and declares name. */
+static const nt_plugin_file *refused_with(const nt_registry *reg,
+					  const char *name)
+{
+	for (size_t i = 0; i < reg->n_opened; i++)
+		for (size_t k = 0; k < reg->opened[i].n_names; k++)
+			if (strcmp(reg->opened[i].names[k], name) == 0)
+				return &reg->opened[i];
+	return NULL;
+}
+
+/* The message of a name the search path has no plugin of: the file
+ * that declares it when one was refused (the reason it is missing), or
+ * the nearest name of kind (0: of any kind) and the broken files
+ * skipped. */
+static int unknown_plugin(const nt_registry *reg, const char *name,
+			  nt_kind kind, nt_err *err)
+{
+	const nt_plugin_file *f = refused_with(reg, name);
+	if (f && f->refused)
+		return nt_err_set(err, "plugin '%s' is in a broken file, which "
+				  "was skipped: %s", name, f->refused);
+	const char *names[256];
+	size_t n = 0;
+	for (size_t i = 0; i < reg->n && n < 256; i++)
+		if (!kind || reg->plugins[i]->desc->kind == kind)
+			names[n++] = reg->plugins[i]->desc->name;
+	const char *near = nt_suggest(name, names, n);
+	char skipped[64] = ""; /* said only when there were some */
+	if (reg->n_broken)
+		snprintf(skipped, sizeof skipped, "%zu broken plugin file%s "
+			 "skipped; ", reg->n_broken,
+			 reg->n_broken == 1 ? "" : "s");
+	return nt_err_set(err, "unknown plugin '%s'%s%s%s (%ssee 'nutate "
+			  "plugins')", name, near ? "; did you mean '" : "",
+			  near ? near : "", near ? "'?" : "", skipped);
+}
+
 static int find_by_name(nt_registry *reg, const char *name, nt_kind kind,
 			const char *where, const nt_plugin_entry **out,
 			nt_err *err)
@@ -576,21 +703,9 @@ static int find_by_name(nt_registry *reg, const char *name, nt_kind kind,
 		return NT_EINVAL;
 	const nt_plugin_entry *p = lookup(reg, name);
 	if (!p) {
-		const char *names[256];
-		size_t n = 0;
-		for (size_t i = 0; i < reg->n && n < 256; i++)
-			if (reg->plugins[i]->desc->kind == kind)
-				names[n++] = reg->plugins[i]->desc->name;
-		const char *near = nt_suggest(name, names, n);
-		char skipped[64] = ""; /* said only when there were some */
-		if (reg->n_broken)
-			snprintf(skipped, sizeof skipped, "%zu broken plugin "
-				 "file%s skipped; ", reg->n_broken,
-				 reg->n_broken == 1 ? "" : "s");
-		return nt_err_set(err, "%s: unknown plugin '%s'%s%s%s (%ssee "
-				  "'nutate plugins')", where, name,
-				  near ? "; did you mean '" : "",
-				  near ? near : "", near ? "'?" : "", skipped);
+		unknown_plugin(reg, name, kind, err);
+		nt_err_wrap(err, "%s", where);
+		return NT_EINVAL;
 	}
 	if (p->desc->kind != kind)
 		return nt_err_set(err, "%s: plugin '%s' (%s) is a%s %s plugin, "
@@ -619,6 +734,64 @@ int nt_registry_find(nt_registry *reg, const char *name, nt_kind kind,
 	if (reg->lock)
 		pthread_mutex_unlock(reg->lock);
 	return rc;
+}
+
+/* The index-th plugin of f, which passed the checks (opened as path). */
+static int nth_plugin(nt_registry *reg, const nt_plugin_file *f,
+		      const char *path, size_t index,
+		      const nt_plugin_entry **out, nt_err *err)
+{
+	nt_plugin_query_fn query;
+	*(void **)&query = dlsym(f->handle, NT_PLUGIN_ENTRY);
+	uint32_t n = 0;
+	while (n < 256 && query(n))
+		n++;
+	if (index >= n)
+		return nt_err_set(err, "%s holds %u plugin%s, not %zu", path, n,
+				  n == 1 ? "" : "s", index + 1);
+	return entry_of(reg, query((uint32_t)index), path, out, err);
+}
+
+int nt_registry_file_plugin(nt_registry *reg, const char *path, size_t index,
+			    const nt_plugin_entry **out, nt_err *err)
+{
+	/* without a '/', dlopen() would search the library path instead */
+	if (!strchr(path, '/'))
+		return nt_err_set(err, "'%s' is no path to a plugin file (it "
+				  "has no '/'): write ./%s", path, path);
+	if (reg->lock)
+		pthread_mutex_lock(reg->lock);
+	const nt_plugin_file *f;
+	int rc = open_named(reg, path, &f, err);
+	if (rc == 0)
+		rc = nth_plugin(reg, f, path, index, out, err);
+	if (reg->lock)
+		pthread_mutex_unlock(reg->lock);
+	return rc;
+}
+
+int nt_registry_lookup(const nt_registry *reg, const char *name,
+		       const nt_plugin_entry **out, nt_err *err)
+{
+	if (reg->lock)
+		pthread_mutex_lock(reg->lock);
+	*out = lookup(reg, name);
+	int rc = *out ? 0 : unknown_plugin(reg, name, (nt_kind)0, err);
+	if (reg->lock)
+		pthread_mutex_unlock(reg->lock);
+	return rc;
+}
+
+const char *nt_registry_broken_of(const nt_registry *reg, const char *name)
+{
+	if (reg->lock)
+		pthread_mutex_lock(reg->lock);
+	const nt_plugin_file *f = refused_with(reg, name);
+	/* reg->opened may move once unlocked, the text of a reason not */
+	const char *why = f ? f->refused : NULL;
+	if (reg->lock)
+		pthread_mutex_unlock(reg->lock);
+	return why;
 }
 
 const char *nt_registry_read_file(nt_registry *reg, const char *path,
@@ -661,6 +834,9 @@ void nt_registry_close(nt_registry *reg)
 			dlclose(reg->opened[i].handle);
 		free(reg->opened[i].real);
 		free(reg->opened[i].refused);
+		for (size_t k = 0; k < reg->opened[i].n_names; k++)
+			free(reg->opened[i].names[k]);
+		free(reg->opened[i].names);
 	}
 	free(reg->extra);
 	free(reg->plugins);
