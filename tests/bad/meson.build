@@ -101,6 +101,8 @@ catalogue_cases = [
   'plugin-silent-aero',
   'plugin-silent-policy',
   'plugin-silent-mass',
+  'mass-spin-kept-seven',
+  'mass-nan-inertia',
   'plugin-silent-derivative',
   'plugin-fifo',
   'repeatable-not-a-number',

@@ -22,6 +22,7 @@ test_plugin_names = [
   'silent_aero',    # loads; eval() fails without a message below 300,000 ft
   'silent_policy',  # loads; choose() fails without a message
   'silent_mass',    # loads; eval() fails without a message
+  'bad_mass',       # loads; spin_kept 7 or a NaN inertia from t = 1 s
   'silent_derivative', # loads; derivative() fails without a message from 1 s
   'bad_choice',     # loads; a policy whose choice is wrong (its key 'wrong')
   'retry_aero',     # loads; NT_RETRY at every evaluation

@@ -112,6 +112,7 @@ static const char *const loadable[] = {
 	"nan_enter.so",    "bad_layout.so",     "failing_map.so",
 	"bad_air.so",	   "silent_atmo.so",    "silent_aero.so",
 	"silent_policy.so", "silent_mass.so",   "silent_derivative.so",
+	"bad_mass.so",
 	"bad_choice.so",
 	"blank_guard.so",  "heat_guard_1_5.so",
 };
