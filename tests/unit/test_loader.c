@@ -175,6 +175,8 @@ static void test_not_a_shared_object(void **state)
 	assert_int_not_equal(nt_registry_open_file(&reg, path, &err), 0);
 	check_has(err.msg, "dlopen");
 	check_has(err.msg, path);
+	check_has(err.msg, "not a shared object (no ELF header)");
+	assert_null(strstr(err.msg, "ldd")); /* no library it needs is missing */
 	nt_registry_close(&reg);
 	unlink(path);
 	rmdir(dir);

@@ -479,6 +479,26 @@ static const nt_plugin_file *opened_before(const nt_registry *reg,
 	return NULL;
 }
 
+/* Why dlopen() refused path: a file that is no shared object at all
+ * (empty, text) is said to be one; for a shared object the usual cause
+ * is a library it needs, which ldd(1) lists. */
+static int dlopen_failed(const char *path, nt_err *err)
+{
+	const char *why = dlerror();
+	unsigned char head[4] = { 0 };
+	FILE *f = fopen(path, "rb");
+	size_t n = f ? fread(head, 1, sizeof head, f) : 0;
+	if (f)
+		fclose(f);
+	if (n < 4 || memcmp(head, "\177ELF", 4) != 0)
+		return nt_err_set(err, "dlopen(\"%s\") failed: %s; it is not "
+				  "a shared object (no ELF header): build the "
+				  "plugin with shared_module() or "
+				  "'cc -shared -fPIC'", path, why);
+	return nt_err_set(err, "dlopen(\"%s\") failed: %s; check its "
+			  "dependencies with ldd(1)", path, why);
+}
+
 /* scanned: path was found by the scan of the search path (not named) */
 static int open_file(nt_registry *reg, const char *path, int scanned,
 		     nt_err *err)
@@ -494,8 +514,7 @@ static int open_file(nt_registry *reg, const char *path, int scanned,
 		return 0; /* a directory on the search path twice, or a link */
 	void *h = dlopen(path, RTLD_NOW | RTLD_LOCAL);
 	if (!h)
-		return nt_err_set(err, "dlopen(\"%s\") failed: %s; check its "
-				  "dependencies with ldd(1)", path, dlerror());
+		return dlopen_failed(path, err);
 	if (keep_file(reg, h, real)) {
 		dlclose(h);
 		return nt_err_set(err, "out of memory");
