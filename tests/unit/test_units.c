@@ -204,8 +204,9 @@ static void test_bare_numbers(void **state)
 	const char *m = q1_fail("12000", "ft/s");
 	check_has(m, "'12000' has no unit");
 	check_has(m, "a speed");
-	check_has(m, "'12000 ft/s'");
-	check_has(q1_fail("  -3.5e2  ", "deg"), "'-3.5e2 deg'");
+	check_has(m, "'12000 ft/s' or '12000 m/s'"); /* meant in which? */
+	check_has(q1_fail("  -3.5e2  ", "deg"), "'-3.5e2 deg' or '-3.5e2 rad'");
+	assert_null(strstr(q1_fail("4", "m"), " or ")); /* the key's is SI */
 	check_has(q1_fail(".5", "slug"), "a mass");
 	check_has(q1_fail("+7", "1/s"), "'+7 1/s'");
 	check_has(q1_fail("1/16", "s"), "'1/16 s'");

@@ -891,10 +891,15 @@ static int bare_nonzero(sbuf *b, const char *start, size_t count,
 	int n = (int)(end - start);
 	while (n > 0 && is_blank(start[n - 1]))
 		n--;
+	/* both the key's unit and SI where they differ: which one the
+	 * number was meant in, the message cannot know */
+	char also[96] = "";
+	if (*unit && strcmp(unit, si) != 0 && *si)
+		snprintf(also, sizeof also, " or '%.*s %s'", n, start, si);
 	sb_printf(b, "'%.*s' has no unit, but the value is %s: write it with "
-		  "one, e.g. '%.*s %s' (any unit of %s: %s, ...); a bare "
+		  "one, e.g. '%.*s %s'%s (any unit of %s: %s, ...); a bare "
 		  "number is taken only for 0", n, start, w, n, start,
-		  *unit ? unit : si, w, si);
+		  *unit ? unit : si, also, w, si);
 	return 1;
 }
 
