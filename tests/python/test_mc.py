@@ -165,3 +165,9 @@ def test_a_campaign_in_output_is_kept(mc_config, tmp_path):
     assert len(again) == 3
     with pytest.raises(nutate.ConfigError, match="output=DIR"):
         nutate.mc(mc_config, runs=3, force=True)
+    # a resume by another seed names the arguments, not the options
+    with pytest.raises(nutate.ConfigError,
+                       match="config, overrides and plugins it was started "
+                       "with, or start it again with force") as e:
+        nutate.mc(mc_config, runs=5, output=d, seed=4, resume=True)
+    assert "--" not in str(e.value) and "-s" not in str(e.value)

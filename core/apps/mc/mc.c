@@ -107,29 +107,39 @@ static int setup(campaign *cp, nutate_error *err)
 /* A campaign found in DIR is kept unless asked for: continued with
  * --resume, replaced with --force; otherwise refused before anything is
  * flown or written. */
+const char *nt_mc_option(const nt_mc_options *o, const char *name)
+{
+	static const char *const names[][3] = {
+		{ "resume", "--resume", "resume" },
+		{ "force", "--force", "force" },
+		{ "output", "-o DIR", "another output directory" },
+		{ "set", "-s", "overrides" },
+	};
+	for (size_t i = 0; i < sizeof names / sizeof *names; i++)
+		if (strcmp(names[i][0], name) == 0)
+			return names[i][o->api ? 2 : 1];
+	return name;
+}
+
 static int check_dir_free(const campaign *cp, nutate_error *err)
 {
 	static const char *const files[] = { "mc.csv", "mc-summary.ini",
 					     "mc-provenance.ini" };
-	if (cp->opt->resume || cp->opt->force)
+	const nt_mc_options *o = cp->opt;
+	if (o->resume || o->force)
 		return 0;
 	for (size_t i = 0; i < sizeof files / sizeof *files; i++) {
 		char *path = xprintf("%s/%s", cp->dir, files[i]);
 		int found = access(path, F_OK) == 0;
 		free(path);
-		if (found && cp->opt->api)
-			return nutate_error_set(err, "%s holds a campaign (%s): "
-						"continue it with resume, "
-						"write elsewhere with another "
-						"output directory, or replace "
-						"it with force", cp->dir,
-						files[i]);
 		if (found)
-			return nutate_error_set(err, "%s holds a campaign (%s): "
-						"continue it with --resume, "
-						"write elsewhere with -o DIR, "
-						"or replace it with --force",
-						cp->dir, files[i]);
+			return nutate_error_set(
+				err, "%s holds a campaign (%s): continue it "
+				"with %s, write elsewhere with %s, or replace "
+				"it with %s", cp->dir, files[i],
+				nt_mc_option(o, "resume"),
+				nt_mc_option(o, "output"),
+				nt_mc_option(o, "force"));
 	}
 	return 0;
 }
@@ -245,8 +255,8 @@ static int finish_files(campaign *cp, double wall, nutate_error *err)
 	}
 	if (res.n_rows < cp->runs) {
 		fprintf(cp->log, "nutate: mc: interrupted: %zu of %zu runs are "
-			"in %s; continue with --resume\n", res.n_rows,
-			cp->runs, cp->csv_path);
+			"in %s; continue with %s\n", res.n_rows, cp->runs,
+			cp->csv_path, nt_mc_option(cp->opt, "resume"));
 		status = 1;
 	}
 	if (cp->opt->until && res.n_rows == cp->runs) {

@@ -144,6 +144,11 @@ typedef struct nt_mc_options {
 	int api;
 } nt_mc_options;
 
+/* How a message names option `name` ("resume", "force", "output",
+ * "set") to the caller: the program's "--resume", or through
+ * nutate/apps.h the field ("resume", "another output directory"). */
+const char *nt_mc_option(const nt_mc_options *o, const char *name);
+
 /* Run the campaign of `config`.  Returns 0 when every run has its row
  * (failed runs are rows too) and the nominal run reached the ground, 1
  * when the campaign was interrupted or the nominal run failed (the

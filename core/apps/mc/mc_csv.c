@@ -408,10 +408,11 @@ static int check_line(const campaign *cp, const char *line, size_t lineno,
 					"not the draws of seed %llu (another "
 					"seed, other distributions or another "
 					"config?); remove the file, or start "
-					"the campaign again with --force "
-					"instead of --resume", path, lineno,
-					*run,
-					(unsigned long long)cp->disp.seed);
+					"the campaign again with %s instead "
+					"of %s", path, lineno, *run,
+					(unsigned long long)cp->disp.seed,
+					nt_mc_option(cp->opt, "force"),
+					nt_mc_option(cp->opt, "resume"));
 	return 0;
 }
 
@@ -450,9 +451,10 @@ int mc_csv_read(campaign *cp, nutate_error *err)
 					      "those of this campaign's "
 					      "[dispersion] (or [output] "
 					      "units); remove it, or start "
-					      "the campaign again with "
-					      "--force instead of --resume",
-					      cp->csv_path);
+					      "the campaign again with %s "
+					      "instead of %s", cp->csv_path,
+					      nt_mc_option(cp->opt, "force"),
+					      nt_mc_option(cp->opt, "resume"));
 		else if (lineno > 1 &&
 			 !(rc = check_line(cp, line, lineno, &run, err))) {
 			cp->lines[run] = xstrdup(line);

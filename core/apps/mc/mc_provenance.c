@@ -100,10 +100,12 @@ int mc_provenance_check(const campaign *cp, nutate_error *err)
 	if (gone || added)
 		rc = nutate_error_set(err, "%s: the campaign in %s was started "
 				      "by another model (then: %s; now: %s): "
-				      "resume it with the config, -s and "
+				      "resume it with the config, %s and "
 				      "plugins it was started with, or start "
-				      "it again with --force", path, cp->dir,
-				      gone ? gone : "-", added ? added : "-");
+				      "it again with %s", path, cp->dir,
+				      gone ? gone : "-", added ? added : "-",
+				      nt_mc_option(cp->opt, "set"),
+				      nt_mc_option(cp->opt, "force"));
 	sl_free(&then), sl_free(&now);
 	free(path);
 	return rc;
