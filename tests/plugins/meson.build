@@ -35,6 +35,9 @@ test_plugin_names = [
   'nan_enter',      # loads; the state its entry gives holds a NaN
   'unread_rates',   # loads; says it reads omega' alone, reads q' too
   'bad_layout',     # loads; says its quaternion starts at number 12 of 13
+  'lying_layout',   # loads; its layout swaps P and V
+  'lying_omega',    # loads; its layout says H where omega is, omega_of_H
+  'false_order',    # loads; says canonical, 13 numbers in another order
   'failing_map',    # loads; its to_canonical fails from the start
   'second_bad',     # a good plugin, then one without create, in one file
   'required_default', # a parameter both NT_P_REQUIRED and defaulted

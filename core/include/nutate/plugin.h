@@ -364,7 +364,9 @@ typedef struct nt_perturbation {
  * that does not vary the core then maps the state to canonical itself,
  * without the call (to_canonical must still be given).  A formulation
  * that holds a number otherwise (the attitude as amplitudes and phases,
- * H in body axes) says -1. */
+ * H in body axes) says -1.  The core holds these promises to the
+ * formulation's own calls once, when it enters it (a broken one stops
+ * the run at t = 0), not at every step. */
 typedef struct nt_state_layout {
 	int P, V, q, H; /* offsets in y, or -1 */
 	int plain_kick; /* nonzero: the kick is V += tau accel, H += tau M */

@@ -213,6 +213,94 @@ int sim_take_layout(sim *s, const nt_formulation_slot *f)
 	return 0;
 }
 
+/* Whether the n numbers at y equal those at c, within rel of their
+ * largest magnitude (0: exactly). */
+static int same_numbers(const double *y, const double *c, int n, double rel)
+{
+	double big = 0;
+	for (int i = 0; i < n; i++)
+		big = fmax(big, fmax(fabs(y[i]), fabs(c[i])));
+	for (int i = 0; i < n; i++)
+		if (!(fabs(y[i] - c[i]) <= rel * big))
+			return 0;
+	return 1;
+}
+
+static int broken_promise(sim *s, const nt_formulation_slot *f,
+			  const char *promise, const char *what)
+{
+	return nt_err_set(&s->err, "formulation '%s' (plugin '%s') says %s, "
+			  "but its own %s gives other numbers for the state "
+			  "it entered (checked once, at its entry)", f->name,
+			  f->slot.plugin->desc->name, promise, what);
+}
+
+/* The plain kick's promise: its kick of the entered state by a test
+ * perturbation is the core's (V += tau a, H += tau M, nothing else). */
+static int kick_kept(sim *s, const nt_formulation_slot *f)
+{
+	const nt_state_layout *l = &s->layout;
+	nt_perturbation p = { { 1, -2, 3 }, { 0.5, -0.25, 2 } };
+	double tau = 0.125, mine[MAX_DIM], core[MAX_DIM];
+	memcpy(core, s->y, f->dim * sizeof *core);
+	for (int i = 0; i < 3; i++) {
+		core[l->V + i] += tau * p.accel[i];
+		core[l->H + i] += tau * p.moment[i];
+	}
+	int rc = f->ops->kick(f->slot.inst, s->t, s->y, &p, tau, mine,
+			      &s->err);
+	if (rc) {
+		nt_err_no_message(&s->err, "kick", rc);
+		nt_err_wrap(&s->err, "formulation '%s' (plugin '%s')", f->name,
+			    f->slot.plugin->desc->name);
+		return -1;
+	}
+	return same_numbers(mine, core, (int)f->dim, 0);
+}
+
+int sim_check_promises(sim *s, const nt_formulation_slot *f)
+{
+	const nt_state_layout *l = &s->layout;
+	int held = l->P >= 0 || l->V >= 0 || l->q >= 0 || l->H >= 0;
+	if (!held && !s->canonical_state)
+		return 0;
+	nt_canonical c;
+	nt_body b;
+	int by_core = s->maps_itself;
+	s->maps_itself = 0; /* the formulation's own to_canonical */
+	int rc = canonical_of(s, s->t, s->y, &c, &b, NULL);
+	s->maps_itself = by_core;
+	if (rc)
+		return rc;
+	const double *y = s->y;
+	if (s->canonical_state &&
+	    !same_numbers(y, &c.P[0], NT_CANONICAL_DIM, 0))
+		return broken_promise(s, f, "its state is the canonical one "
+				      "(state_is_canonical)", "to_canonical");
+	if ((l->P >= 0 && !same_numbers(y + l->P, c.P, 3, 0)) ||
+	    (l->V >= 0 && !same_numbers(y + l->V, c.V, 3, 0)) ||
+	    (l->q >= 0 && !same_numbers(y + l->q, c.q, 4, 0)))
+		return broken_promise(s, f, "where its state holds P, V and q "
+				      "(state_layout)", "to_canonical");
+	if (by_core) { /* omega from H, to rounding */
+		double T[3][3], w[3];
+		nt_omega_of_momentum(y + l->q, y + l->H,
+				     NT_CMAT(s->m->settings.vehicle.inertia_inv),
+				     T, w);
+		if (!same_numbers(w, c.omega, 3, 1e-12))
+			return broken_promise(s, f, "its omega is I^-1 T(q) H "
+					      "(state_layout omega_of_H)",
+					      "to_canonical");
+	}
+	int kept = s->split.kicked && NT_FORMULATION_HAS_SPLIT(f->ops)
+			   ? kick_kept(s, f)
+			   : 1;
+	if (kept < 0)
+		return NT_EFAIL;
+	return kept ? 0 : broken_promise(s, f, "its kick is plain "
+					 "(state_layout plain_kick)", "kick");
+}
+
 int sim_layout_view(const sim *s, const double *y, nt_canonical *c)
 {
 	const nt_state_layout *l = &s->layout;

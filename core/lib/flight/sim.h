@@ -243,6 +243,12 @@ int sim_layout_of(const nt_formulation_slot *f, nt_state_layout *l,
 		  nt_err *err);
 /* The layout of formulation f checked and taken into s (ABI 1.10). */
 int sim_take_layout(sim *s, const nt_formulation_slot *f);
+/* What the entered formulation f promised of its state s->y, held to
+ * its own calls once, at its entry: the numbers state_layout says it
+ * holds as they are (and omega from H), the kick it says is plain, a
+ * state it says is the canonical one.  An error naming f and the first
+ * promise its calls break. */
+int sim_check_promises(sim *s, const nt_formulation_slot *f);
 /* sim_tested_canonical without keep; the known image when (t, y) is the
  * current state (see c_here). */
 int sim_to_canonical(sim *s, double t, const double *y, nt_canonical *c,

@@ -330,6 +330,8 @@ static int enter(sim *s, nt_formulation_slot *f, const nt_canonical *c)
 	 * finite (records read it without testing it, sim_to_canonical) */
 	if (rc == 0 && !nt_all_finite(s->y, f->dim))
 		rc = nt_err_set(&s->err, "the state it gave is not finite");
+	else if (rc == 0 && (rc = sim_check_promises(s, f)))
+		return rc; /* named the formulation itself */
 	if (rc)
 		nt_err_wrap(&s->err, "formulation '%s' (plugin '%s') cannot "
 			    "represent the state", f->name,
