@@ -401,7 +401,8 @@ typedef struct nt_formulation_ops {
 	 * represented (message says why). */
 	int (*check)(const nt_instance *self, double t, const double *y,
 		     nt_err *err);
-	/* Optional: name of state component i, for logs ("A1", "P2", ...). */
+	/* Optional: name of state component i ("A1", "P2", ...), which the
+	 * core's messages use (a non-finite derivative names its number). */
 	const char *(*state_name)(const nt_instance *self, size_t i);
 	/* ---- ABI 1.1, optional (both or neither): the splitting integrators
 	 * (strang, yoshida) need them; the other integrators never call them.

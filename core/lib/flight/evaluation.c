@@ -4,6 +4,7 @@
  * methods (the loads, the kick, the free flow).  The event loop that
  * calls them is simulation.c. */
 #include <math.h>
+#include <stdio.h>
 #include <stddef.h>
 #include <string.h>
 
@@ -66,6 +67,34 @@ static inline int canonical_finite(const nt_canonical *c)
 int sim_unstable(sim *s, const char *why)
 {
 	nt_err_set(&s->err, "%s", why);
+	return NT_UNSTABLE;
+}
+
+/* The derivative of formulation f is not finite: which number, by the
+ * formulation's own name for it, and the rates it said it reads, whose
+ * others the core left NaN (ABI 1.9).  Off the path of a finite one. */
+static int derivative_not_finite(sim *s, const nt_formulation_slot *f,
+				 const double *dydt)
+{
+	size_t i = 0;
+	while (i < f->dim && isfinite(dydt[i]))
+		i++;
+	if (i == f->dim) /* the heat load's, the core's own */
+		return sim_unstable(s, "non-finite derivative of the heat load");
+	const char *name = f->ops->state_name
+				   ? f->ops->state_name(f->slot.inst, i)
+				   : NULL;
+	char unread[64] = "";
+	unsigned left = NT_RATES_ALL & ~s->rates_read;
+	if (left)
+		snprintf(unread, sizeof unread, "; its rates_read leaves%s%s%s "
+			 "NaN", left & NT_RATE_H ? " H'" : "",
+			 left & NT_RATE_OMEGA ? " omega'" : "",
+			 left & NT_RATE_Q ? " q'" : "");
+	nt_err_set(&s->err, "formulation '%s' (plugin '%s'): non-finite "
+		   "derivative: number %zu (%s) is %g%s", f->name,
+		   f->slot.plugin->desc->name, i, name ? name : "unnamed",
+		   dydt[i], unread);
 	return NT_UNSTABLE;
 }
 
@@ -443,7 +472,7 @@ rhs(void *ctx, double t, const double *y, double *dydt, int known)
 	if (s->n_aux)
 		dydt[f->dim] = env.heating; /* the heat load's */
 	if (rc == 0 && s->tests_derivatives && !state_finite(s, dydt))
-		return sim_unstable(s, "non-finite derivative");
+		return derivative_not_finite(s, f, dydt);
 	return rc ? rhs_failed(s, keep != NULL, rc) : 0;
 }
 
