@@ -267,8 +267,9 @@ int sim_record(sim *s, const double *y, nt_event_record *ev,
 	ev->downrange = nt_downrange(&s->m->settings, s->p0, s->t, ev->state.P);
 	char what[96];
 	if (rc == 0 && nt_event_finite(ev, what, sizeof what))
-		return nt_err_set(&s->err, "the %s is not finite: no result "
-				  "file holds such a number", what);
+		return nt_err_set(&s->err, "the record of this state holds "
+				  "a number that is not finite (%s): no "
+				  "result file holds such a number", what);
 	return rc;
 }
 
