@@ -19,6 +19,11 @@
 #ifndef TP_LAYOUT
 #define TP_LAYOUT NULL
 #endif
+/* Its flags: its calls never read the inertia (it flies a varying
+ * body), unless the plugin breaks that. */
+#ifndef TP_FLAGS
+#define TP_FLAGS NT_FORMULATION_NO_INERTIA
+#endif
 /* The entry (ABI 1.1 enter): tp_form_enter unless the plugin breaks it. */
 #ifndef TP_ENTER
 #define TP_ENTER tp_form_enter
@@ -110,7 +115,7 @@ static const char *tp_form_state_name(const nt_instance *self, size_t i)
 		.to_canonical = TP_TO_CANONICAL,                           \
 		.derivative = (derivative_),                               \
 		.state_name = tp_form_state_name,                          \
-		.flags = NT_FORMULATION_NO_INERTIA,                        \
+		.flags = TP_FLAGS,                                         \
 		.state_is_canonical = (state_is_canonical_),               \
 		.rates_read = (rates_read_),                               \
 		.state_layout = TP_LAYOUT,                                 \

@@ -903,7 +903,10 @@ static int check_body(sim *s, nt_err *err)
 					  "cannot fly a body whose inertia "
 					  "varies ([mass] plugin '%s'): it has "
 					  "no enter_body and to_canonical_body "
-					  "(plugin ABI 1.6)", f->name,
+					  "(plugin ABI 1.6), and does not say "
+					  "that its calls never read the "
+					  "inertia (NT_FORMULATION_NO_INERTIA)",
+					  f->name,
 					  f->slot.plugin->desc->name, name);
 	}
 	nt_body b;
