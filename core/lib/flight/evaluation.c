@@ -70,6 +70,32 @@ int sim_unstable(sim *s, const char *why)
 	return NT_UNSTABLE;
 }
 
+/* The canonical state c of the active formulation is not finite: which
+ * number, off the path of a finite one. */
+static int canonical_not_finite(sim *s, const nt_canonical *c)
+{
+	static const char *const part[] = { "P", "V", "q", "omega" };
+	static const int first[] = { 0, 3, 6, 10, 13 };
+	const double *n = c->P; /* P, V, q, omega: 13 numbers in a row */
+	int i = 0;
+	while (i < NT_CANONICAL_DIM && isfinite(n[i]))
+		i++;
+	int k = 0;
+	while (k < 3 && i >= first[k + 1])
+		k++;
+	const nt_formulation_slot *f = sim_active(s);
+	if (i == NT_CANONICAL_DIM) /* finite numbers, their sum beyond 1e307 */
+		nt_err_set(&s->err, "formulation '%s' (plugin '%s'): non-"
+			   "finite canonical state: its numbers sum past "
+			   "1e307", f->name, f->slot.plugin->desc->name);
+	else
+		nt_err_set(&s->err, "formulation '%s' (plugin '%s'): non-"
+			   "finite canonical state: %s[%d] = %g", f->name,
+			   f->slot.plugin->desc->name, part[k], i - first[k],
+			   n[i]);
+	return NT_UNSTABLE;
+}
+
 /* The derivative of formulation f is not finite: which number, by the
  * formulation's own name for it, and the rates it said it reads, whose
  * others the core left NaN (ABI 1.9).  Off the path of a finite one. */
@@ -129,7 +155,7 @@ mapped_by_core(sim *s, const double *y, nt_canonical *c, double T[3][3])
 			     NT_CMAT(s->m->settings.vehicle.inertia_inv), T,
 			     c->omega);
 	if (!canonical_finite(c))
-		return sim_unstable(s, "non-finite canonical state");
+		return canonical_not_finite(s, c);
 	return 0;
 }
 
@@ -172,7 +198,7 @@ static int canonical_of(sim *s, double t, const double *y, nt_canonical *c,
 		return rc;
 	}
 	if (!canonical_finite(c))
-		return sim_unstable(s, "non-finite canonical state");
+		return canonical_not_finite(s, c);
 	return 0;
 }
 
@@ -505,7 +531,7 @@ canonical_rhs(void *ctx, double t, const double *y, double *dydt, int known)
 	memcpy(&c, y, sizeof c); /* the layout: see the assertion above */
 	int rc = sim_body_varies(s) ? sim_body_at(s, t, y, &b) : 0;
 	if (rc == 0 && !canonical_finite(&c))
-		rc = sim_unstable(s, "non-finite canonical state");
+		rc = canonical_not_finite(s, &c);
 	if (rc == 0)
 		rc = rates_at(s, known, t, &c, sim_body(s, &b), NT_RATES_ALL,
 			      &r, &env);
