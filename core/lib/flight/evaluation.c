@@ -273,8 +273,10 @@ int sim_take_layout(sim *s, const nt_formulation_slot *f)
 static int same_numbers(const double *y, const double *c, int n, double rel)
 {
 	double big = 0;
-	for (int i = 0; i < n; i++)
-		big = fmax(big, fmax(fabs(y[i]), fabs(c[i])));
+	for (int i = 0; rel > 0 && i < n; i++) {
+		double a = fabs(y[i]) > fabs(c[i]) ? fabs(y[i]) : fabs(c[i]);
+		big = a > big ? a : big;
+	}
 	for (int i = 0; i < n; i++)
 		if (!(fabs(y[i] - c[i]) <= rel * big))
 			return 0;
