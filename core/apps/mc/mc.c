@@ -104,9 +104,6 @@ static int setup(campaign *cp, nutate_error *err)
 	return 0;
 }
 
-/* A campaign found in DIR is kept unless asked for: continued with
- * --resume, replaced with --force; otherwise refused before anything is
- * flown or written. */
 const char *nt_mc_option(const nt_mc_options *o, const char *name)
 {
 	static const char *const names[][3] = {
@@ -121,6 +118,9 @@ const char *nt_mc_option(const nt_mc_options *o, const char *name)
 	return name;
 }
 
+/* A campaign found in DIR is kept unless asked for: continued with
+ * --resume, replaced with --force; otherwise refused before anything is
+ * flown or written. */
 static int check_dir_free(const campaign *cp, nutate_error *err)
 {
 	static const char *const files[] = { "mc.csv", "mc-summary.ini",

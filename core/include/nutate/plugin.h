@@ -365,8 +365,9 @@ typedef struct nt_perturbation {
  * without the call (to_canonical must still be given).  A formulation
  * that holds a number otherwise (the attitude as amplitudes and phases,
  * H in body axes) says -1.  The core holds these promises to the
- * formulation's own calls once, when it enters it (a broken one stops
- * the run at t = 0), not at every step. */
+ * formulation's own calls when it enters it (not on a re-entry the
+ * formulation asked for), not at every step: a broken one stops the
+ * run there. */
 typedef struct nt_state_layout {
 	int P, V, q, H; /* offsets in y, or -1 */
 	int plain_kick; /* nonzero: the kick is V += tau accel, H += tau M */

@@ -105,8 +105,14 @@ static int derivative_not_finite(sim *s, const nt_formulation_slot *f,
 	size_t i = 0;
 	while (i < f->dim && isfinite(dydt[i]))
 		i++;
-	if (i == f->dim) /* the heat load's, the core's own */
+	if (i == f->dim && s->n_aux && !isfinite(dydt[f->dim]))
 		return sim_unstable(s, "non-finite derivative of the heat load");
+	if (i == f->dim) { /* finite numbers, their sum beyond 1e307 */
+		nt_err_set(&s->err, "formulation '%s' (plugin '%s'): non-"
+			   "finite derivative: its numbers sum past 1e307",
+			   f->name, f->slot.plugin->desc->name);
+		return NT_UNSTABLE;
+	}
 	const char *name = f->ops->state_name
 				   ? f->ops->state_name(f->slot.inst, i)
 				   : NULL;
@@ -268,17 +274,13 @@ int sim_take_layout(sim *s, const nt_formulation_slot *f)
 	return 0;
 }
 
-/* Whether the n numbers at y equal those at c, within rel of their
- * largest magnitude (0: exactly). */
-static int same_numbers(const double *y, const double *c, int n, double rel)
+/* Whether the n numbers at y equal those at c, bit for bit as the
+ * promises of plugin.h say (-0 and 0 alike; no NaN here: the entered
+ * state and its image are tested finite). */
+static int same_numbers(const double *y, const double *c, int n)
 {
-	double big = 0;
-	for (int i = 0; rel > 0 && i < n; i++) {
-		double a = fabs(y[i]) > fabs(c[i]) ? fabs(y[i]) : fabs(c[i]);
-		big = a > big ? a : big;
-	}
 	for (int i = 0; i < n; i++)
-		if (!(fabs(y[i] - c[i]) <= rel * big))
+		if (!(y[i] == c[i]))
 			return 0;
 	return 1;
 }
@@ -288,7 +290,7 @@ static int broken_promise(sim *s, const nt_formulation_slot *f,
 {
 	return nt_err_set(&s->err, "formulation '%s' (plugin '%s') says %s, "
 			  "but its own %s gives other numbers for the state "
-			  "it entered (checked once, at its entry)", f->name,
+			  "it entered (checked when it is entered)", f->name,
 			  f->slot.plugin->desc->name, promise, what);
 }
 
@@ -312,7 +314,7 @@ static int kick_kept(sim *s, const nt_formulation_slot *f)
 			    f->slot.plugin->desc->name);
 		return -1;
 	}
-	return same_numbers(mine, core, (int)f->dim, 0);
+	return same_numbers(mine, core, (int)f->dim);
 }
 
 int sim_check_promises(sim *s, const nt_formulation_slot *f)
@@ -331,25 +333,26 @@ int sim_check_promises(sim *s, const nt_formulation_slot *f)
 		return rc;
 	const double *y = s->y;
 	if (s->canonical_state &&
-	    !same_numbers(y, &c.P[0], NT_CANONICAL_DIM, 0))
+	    !same_numbers(y, &c.P[0], NT_CANONICAL_DIM))
 		return broken_promise(s, f, "its state is the canonical one "
 				      "(state_is_canonical)", "to_canonical");
-	if ((l->P >= 0 && !same_numbers(y + l->P, c.P, 3, 0)) ||
-	    (l->V >= 0 && !same_numbers(y + l->V, c.V, 3, 0)) ||
-	    (l->q >= 0 && !same_numbers(y + l->q, c.q, 4, 0)))
+	if ((l->P >= 0 && !same_numbers(y + l->P, c.P, 3)) ||
+	    (l->V >= 0 && !same_numbers(y + l->V, c.V, 3)) ||
+	    (l->q >= 0 && !same_numbers(y + l->q, c.q, 4)))
 		return broken_promise(s, f, "where its state holds P, V and q "
 				      "(state_layout)", "to_canonical");
-	if (by_core) { /* omega from H, to rounding */
+	if (by_core) { /* omega from H, bit for bit (plugin.h) */
 		double T[3][3], w[3];
 		nt_omega_of_momentum(y + l->q, y + l->H,
 				     NT_CMAT(s->m->settings.vehicle.inertia_inv),
 				     T, w);
-		if (!same_numbers(w, c.omega, 3, 1e-12))
+		if (!same_numbers(w, c.omega, 3))
 			return broken_promise(s, f, "its omega is I^-1 T(q) H "
 					      "(state_layout omega_of_H)",
 					      "to_canonical");
 	}
-	int kept = s->split.kicked && NT_FORMULATION_HAS_SPLIT(f->ops)
+	int kept = s->st->splitting && s->split.kicked &&
+				   NT_FORMULATION_HAS_SPLIT(f->ops)
 			   ? kick_kept(s, f)
 			   : 1;
 	if (kept < 0)

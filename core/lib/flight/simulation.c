@@ -223,11 +223,11 @@ int nt_event_finite(const nt_event_record *r, char *what, size_t len)
 		return 0;
 	const char *bad = first_not_finite(r);
 	if (bad) {
-		snprintf(what, len, "%s", bad);
+		snprintf(what, len, "%s: not finite", bad);
 		return -1;
 	}
 	/* finite values whose sum overflows: not a state either */
-	snprintf(what, len, "sum of its numbers (beyond 1e307)");
+	snprintf(what, len, "its numbers sum past 1e307");
 	return -1;
 }
 
@@ -267,9 +267,9 @@ int sim_record(sim *s, const double *y, nt_event_record *ev,
 	ev->downrange = nt_downrange(&s->m->settings, s->p0, s->t, ev->state.P);
 	char what[96];
 	if (rc == 0 && nt_event_finite(ev, what, sizeof what))
-		return nt_err_set(&s->err, "the record of this state holds "
-				  "a number that is not finite (%s): no "
-				  "result file holds such a number", what);
+		return nt_err_set(&s->err, "the record of this state cannot "
+				  "be written (%s): no result file holds such "
+				  "a number", what);
 	return rc;
 }
 
@@ -303,6 +303,7 @@ static int entered_state(sim *s, nt_formulation_slot *f,
 static int enter(sim *s, nt_formulation_slot *f, const nt_canonical *c)
 {
 	double heat = s->started ? sim_heat_load(s, s->y) : 0;
+	int again = s->started && s->form == f; /* a re-entry (NT_REENTER) */
 	s->form = f;
 	if (nt_split_check(s->st, f->name, f->slot.plugin->desc->name, f->ops,
 			   &s->err))
@@ -331,7 +332,7 @@ static int enter(sim *s, nt_formulation_slot *f, const nt_canonical *c)
 	 * finite (records read it without testing it, sim_to_canonical) */
 	if (rc == 0 && !nt_all_finite(s->y, f->dim))
 		rc = nt_err_set(&s->err, "the state it gave is not finite");
-	else if (rc == 0 && (rc = sim_check_promises(s, f)))
+	else if (rc == 0 && !again && (rc = sim_check_promises(s, f)))
 		return rc; /* named the formulation itself */
 	if (rc)
 		nt_err_wrap(&s->err, "formulation '%s' (plugin '%s') cannot "

@@ -55,7 +55,8 @@ void nt_result_free(nt_result *res);
 int nt_simulate_check(nt_model *m, nt_err *err);
 
 /* 0 when every number of r that a result file shows is finite; else -1
- * and what it is ("Mach number") in what. */
+ * and what is not ("Mach number: not finite", or that the numbers sum
+ * past 1e307) in what. */
 int nt_event_finite(const nt_event_record *r, char *what, size_t len);
 
 #endif

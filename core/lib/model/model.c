@@ -276,15 +276,13 @@ static int build_slot(nt_model *m, const char *section, nt_kind kind,
 }
 
 /* A plugin built on failed and its section is not in the config: say
- * so, and name the config's nearest unused section of that family (a
+ * so, and name the config's nearest section, if one is near (a
  * misspelt [atmosphere.bse] is otherwise only an unknown section once
  * every plugin is made, and the failure names a section nobody wrote). */
 static int no_child_section(const nt_model *m, const char *section,
-			    const char *key, const char *key_where,
-			    nt_err *err)
+			    const char *key, const char *child,
+			    const char *key_where, nt_err *err)
 {
-	char child[160];
-	snprintf(child, sizeof child, "%s.%s", section, key);
 	const char *near = nt_suggest(child, (const char *const *)m->ini.sections,
 				      m->ini.n_sections);
 	char msg[sizeof err->msg], hint[400] = "";
@@ -352,7 +350,8 @@ static int create_children(nt_model *m, const char *section, nt_slot *slot,
 		rc = build_slot(m, child, (nt_kind)p->count, name, where,
 				depth + 1, &slot->children[k], err);
 		if (rc && !nt_ini_has_section(&m->ini, child))
-			rc = no_child_section(m, section, p->key, where, err);
+			rc = no_child_section(m, section, p->key, child, where,
+					      err);
 		slot->links[k] = (nt_config_child){ p->key,
 						    slot->children[k].inst };
 	}

@@ -715,6 +715,8 @@ class Model:
             return 0
         # a nested list or another shape is refused, not flattened
         x = _numbers(value, "%s.%s" % (section, key))
+        if not isinstance(x, list):  # a 0-d array: one number
+            return 0 if count else 1
         return count if len(x) == count else 0
 
     def _numbers_at_once(self, changes):
