@@ -38,7 +38,6 @@ test_plugin_names = [
   'lying_layout',   # loads; its layout swaps P and V
   'lying_omega',    # loads; its layout says H where omega is, omega_of_H
   'false_order',    # loads; says canonical, 13 numbers in another order
-  'needs_inertia',  # loads; no NO_INERTIA flag, no enter_body
   'failing_map',    # loads; its to_canonical fails from the start
   'second_bad',     # a good plugin, then one without create, in one file
   'required_default', # a parameter both NT_P_REQUIRED and defaulted

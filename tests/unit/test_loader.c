@@ -111,7 +111,6 @@ static const char *const loadable[] = {
 	"nan_derivative.so", "false_canonical.so", "unread_rates.so",
 	"nan_enter.so",    "bad_layout.so",     "failing_map.so",
 	"lying_layout.so", "lying_omega.so",   "false_order.so",
-	"needs_inertia.so",
 	"bad_air.so",	   "silent_atmo.so",    "silent_aero.so",
 	"silent_policy.so", "silent_mass.so",   "silent_derivative.so",
 	"bad_mass.so",

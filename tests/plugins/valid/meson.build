@@ -6,6 +6,7 @@ valid_plugin_names = [
   'aero_1_4',       # an ABI 1.4 aero table (no flags): gets the angles
   'guarded_atmo',   # the thesis atmosphere with an event that changes nothing
   'required_atmo',  # the thesis atmosphere, density0 required (no default)
+  'needs_inertia',  # unmodified 13 states, no NO_INERTIA flag, no enter_body
 ]
 foreach name : valid_plugin_names
   test_plugin_targets += shared_module(name, name + '.c',

@@ -4,6 +4,6 @@
  * inertia varies, and a [mass] plugin's run must be refused before the
  * flight, saying what it lacks and what would do instead. */
 #define TP_FLAGS 0u
-#include "tp_formulation.h"
+#include "../tp_formulation.h"
 
 TP_FORMULATION_PLUGIN("needs-inertia", tp_form_derivative, NULL, NULL)
