@@ -130,6 +130,7 @@ catalogue_cases = [
   'layout-lie',
   'layout-omega-lie',
   'canonical-order-lie',
+  'kick-lie',
   'formulation-needs-inertia',
   'nan-derivative-k2',
   'nan-derivative-k4',

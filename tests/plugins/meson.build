@@ -38,6 +38,7 @@ test_plugin_names = [
   'lying_layout',   # loads; its layout swaps P and V
   'lying_omega',    # loads; its layout says H where omega is, omega_of_H
   'false_order',    # loads; says canonical, 13 numbers in another order
+  'lying_kick',     # loads; promises a plain kick, turns q too
   'failing_map',    # loads; its to_canonical fails from the start
   'second_bad',     # a good plugin, then one without create, in one file
   'required_default', # a parameter both NT_P_REQUIRED and defaulted

@@ -111,6 +111,7 @@ static const char *const loadable[] = {
 	"nan_derivative.so", "false_canonical.so", "unread_rates.so",
 	"nan_enter.so",    "bad_layout.so",     "failing_map.so",
 	"lying_layout.so", "lying_omega.so",   "false_order.so",
+	"lying_kick.so",
 	"bad_air.so",	   "silent_atmo.so",    "silent_aero.so",
 	"silent_policy.so", "silent_mass.so",   "silent_derivative.so",
 	"bad_mass.so",

@@ -458,8 +458,12 @@ rates_at(sim *s, int known, double t, const nt_canonical *c,
 __attribute__((cold, noinline)) static int
 rhs_failed(sim *s, int kept, int rc)
 {
-	nt_err_no_message(&s->err, kept ? "derivative_kept" : "derivative",
-			  rc);
+	const char *call = kept ? "derivative_kept" : "derivative";
+	const nt_formulation_slot *f = sim_active(s);
+	nt_err_no_message(&s->err, call, rc);
+	if (rc < 0) /* a retry's message is the plugin's, wrapped if fatal */
+		nt_err_wrap(&s->err, "formulation '%s' (plugin '%s'): %s",
+			    f->name, f->slot.plugin->desc->name, call);
 	return rc;
 }
 
