@@ -66,15 +66,4 @@ static int choose(const nt_instance *base, double t, const int *side,
 	return NT_OK;
 }
 
-static const nt_policy_ops ops = {
-	.struct_size = sizeof ops,
-	.kind = NT_KIND_POLICY,
-	.formulation_name = formulation_name,
-	.choose = choose,
-};
-
-static const nt_plugin_desc desc =
-	TP_DESC(NT_ABI_MAJOR, NT_ABI_MINOR, sizeof(nt_plugin_desc),
-		NT_KIND_POLICY, "bad-choice", params, create, &ops);
-
-TP_ENTRY(desc)
+TP_POLICY_PLUGIN("bad-choice", params, create, formulation_name, choose)

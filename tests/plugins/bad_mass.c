@@ -49,14 +49,5 @@ static int eval(const nt_instance *base, const nt_mass_query *q,
 	return NT_OK;
 }
 
-static const nt_mass_ops ops = {
-	.struct_size = sizeof ops,
-	.kind = NT_KIND_MASS,
-	.eval = eval,
-};
-
-static const nt_plugin_desc desc =
-	TP_DESC(NT_ABI_MAJOR, NT_ABI_MINOR, sizeof(nt_plugin_desc),
-		NT_KIND_MASS, "bad-mass", params, create, &ops);
-
-TP_ENTRY(desc)
+TP_EVAL_PLUGIN(nt_mass_ops, NT_KIND_MASS,
+	       "bad-mass", params, create, eval)

@@ -126,4 +126,30 @@ static const nt_atmosphere_ops tp_atmo_ops TP_UNUSED = {
 		return index == 0 ? &(desc) : NULL;                        \
 	}
 
+
+/* A plugin of the current ABI whose ops table (of type ops_type, kind
+ * kind_) holds eval_ alone, an atmosphere's or a mass plugin's: the
+ * table, its descriptor and its entry point. */
+#define TP_EVAL_PLUGIN(ops_type, kind_, name_, params_, create_, eval_)    \
+	static const ops_type tp_ops = { .struct_size = sizeof(ops_type),  \
+					 .kind = (kind_),                  \
+					 .eval = (eval_) };                \
+	static const nt_plugin_desc tp_desc =                              \
+		TP_DESC(NT_ABI_MAJOR, NT_ABI_MINOR, sizeof(nt_plugin_desc),  \
+			(kind_), name_, params_, create_, &tp_ops);          \
+	TP_ENTRY(tp_desc)
+
+/* The same for a policy: its formulations' names and its choice. */
+#define TP_POLICY_PLUGIN(name_, params_, create_, names_, choose_)         \
+	static const nt_policy_ops tp_ops = {                              \
+		.struct_size = sizeof(nt_policy_ops),                      \
+		.kind = NT_KIND_POLICY,                                    \
+		.formulation_name = (names_),                              \
+		.choose = (choose_),                                       \
+	};                                                                 \
+	static const nt_plugin_desc tp_desc =                              \
+		TP_DESC(NT_ABI_MAJOR, NT_ABI_MINOR, sizeof(nt_plugin_desc),  \
+			NT_KIND_POLICY, name_, params_, create_, &tp_ops);   \
+	TP_ENTRY(tp_desc)
+
 #endif

@@ -20,15 +20,5 @@ static int eval(const nt_instance *base, const nt_atmo_query *q,
 	return q->altitude < FAIL_BELOW ? NT_EFAIL : rc;
 }
 
-static const nt_atmosphere_ops ops = {
-	.struct_size = sizeof ops,
-	.kind = NT_KIND_ATMOSPHERE,
-	.eval = eval,
-};
-
-static const nt_plugin_desc desc =
-	TP_DESC(NT_ABI_MAJOR, NT_ABI_MINOR, sizeof(nt_plugin_desc),
-		NT_KIND_ATMOSPHERE, "silent-atmo", tp_atmo_params,
-		tp_atmo_create, &ops);
-
-TP_ENTRY(desc)
+TP_EVAL_PLUGIN(nt_atmosphere_ops, NT_KIND_ATMOSPHERE,
+	       "silent-atmo", tp_atmo_params, tp_atmo_create, eval)
