@@ -70,6 +70,21 @@ int sim_unstable(sim *s, const char *why)
 	return NT_UNSTABLE;
 }
 
+int sim_formulation_failed(sim *s, const char *call, int rc)
+{
+	const nt_formulation_slot *f = sim_active(s);
+	const char *plugin = f->slot.plugin->desc->name;
+	if (!s->err.msg[0]) { /* "call() failed ... and no message" */
+		nt_err_no_message(&s->err, call, rc);
+		nt_err_wrap(&s->err, "formulation '%s' (plugin '%s')", f->name,
+			    plugin);
+	} else {
+		nt_err_wrap(&s->err, "formulation '%s' (plugin '%s'): %s",
+			    f->name, plugin, call);
+	}
+	return rc;
+}
+
 /* The canonical state c of the active formulation is not finite: which
  * number, off the path of a finite one. */
 static int canonical_not_finite(sim *s, const nt_canonical *c)
@@ -195,14 +210,11 @@ static int canonical_of(sim *s, double t, const double *y, nt_canonical *c,
 		rc = ops->to_canonical_body(f->slot.inst, y, body, c, &s->err);
 	else
 		rc = ops->to_canonical(f->slot.inst, y, c, &s->err);
-	if (rc) { /* who, and which of its calls */
-		nt_err_no_message(&s->err, NULL, rc);
-		nt_err_wrap(&s->err, "formulation '%s' (plugin '%s'): %s",
-			    f->name, f->slot.plugin->desc->name,
-			    keep ? "to_canonical_keep"
-			    : with_body ? "to_canonical_body" : "to_canonical");
-		return rc;
-	}
+	if (rc) /* who, and which of its calls */
+		return sim_formulation_failed(s, keep ? "to_canonical_keep"
+						 : with_body ? "to_canonical_body"
+							     : "to_canonical",
+					      rc);
 	if (!canonical_finite(c))
 		return canonical_not_finite(s, c);
 	return 0;
@@ -309,9 +321,7 @@ static int kick_kept(sim *s, const nt_formulation_slot *f)
 	int rc = f->ops->kick(f->slot.inst, s->t, s->y, &p, tau, mine,
 			      &s->err);
 	if (rc) {
-		nt_err_no_message(&s->err, "kick", rc);
-		nt_err_wrap(&s->err, "formulation '%s' (plugin '%s')", f->name,
-			    f->slot.plugin->desc->name);
+		sim_formulation_failed(s, "kick", rc);
 		return -1;
 	}
 	return same_numbers(mine, core, (int)f->dim);
@@ -459,11 +469,9 @@ __attribute__((cold, noinline)) static int
 rhs_failed(sim *s, int kept, int rc)
 {
 	const char *call = kept ? "derivative_kept" : "derivative";
-	const nt_formulation_slot *f = sim_active(s);
-	nt_err_no_message(&s->err, call, rc);
 	if (rc < 0) /* a retry's message is the plugin's, wrapped if fatal */
-		nt_err_wrap(&s->err, "formulation '%s' (plugin '%s'): %s",
-			    f->name, f->slot.plugin->desc->name, call);
+		return sim_formulation_failed(s, call, rc);
+	nt_err_no_message(&s->err, call, rc);
 	return rc;
 }
 
@@ -632,11 +640,7 @@ static int split_kick(void *ctx, double t, const double *y, const double *b,
 		y_out[f->dim] = y[f->dim] + tau * b[NT_SPLIT_RATES];
 	/* y_out is tested where it is read: by the free flow, by the rates
 	 * (canonical_of) or with the step's end, each in this step */
-	if (rc) {
-		nt_err_no_message(&s->err, NULL, rc);
-		nt_err_wrap(&s->err, "formulation '%s': kick", f->name);
-	}
-	return rc;
+	return rc ? sim_formulation_failed(s, "kick", rc) : 0;
 }
 
 /* Whether what a plain kick changes of y is finite: the runs the
@@ -672,12 +676,11 @@ static int split_flow(void *ctx, double t, double h, const double *y,
 	s->free_env.body = NULL;
 	if (s->n_aux)
 		y_out[f->dim] = y[f->dim]; /* heated in the kicks only */
-	if (rc) {
-		nt_err_no_message(&s->err, NULL, rc);
-		nt_err_wrap(&s->err, "formulation '%s': free flow", f->name);
-	} else if (s->tests_flows && !state_finite(s, y_out))
+	if (rc)
+		return sim_formulation_failed(s, "free_flow", rc);
+	if (s->tests_flows && !state_finite(s, y_out))
 		return sim_unstable(s, "non-finite state after the free flow");
-	return rc;
+	return 0;
 }
 
 static void free_gravity(const nt_free_env *env, const double P[3],

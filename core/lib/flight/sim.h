@@ -237,6 +237,11 @@ int sim_tested_canonical(sim *s, double t, const double *y, nt_canonical *c,
  * 0: the whole image is needed, and the exact tests (sim_tested_canonical
  * and diverged). */
 int sim_layout_view(const sim *s, const double *y, nt_canonical *c);
+/* A call of the active formulation failed with rc: the message names
+ * the formulation, its plugin and the call ("formulation 'frb' (plugin
+ * 'free-rigid-body'): free_flow: ..."), or says the call left none.
+ * Returns rc. */
+int sim_formulation_failed(sim *s, const char *call, int rc);
 /* The layout of formulation f (ABI 1.10) into l, its offsets checked
  * against f's state (an error naming f when one is past it). */
 int sim_layout_of(const nt_formulation_slot *f, nt_state_layout *l,

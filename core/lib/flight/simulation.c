@@ -426,11 +426,7 @@ static int check_formulation(sim *s)
 		rc = sim_to_canonical(s, s->t, s->y, &c, &b);
 		return rc ? rc : enter(s, f, &c);
 	}
-	if (rc) {
-		nt_err_no_message(&s->err, "check", rc);
-		nt_err_wrap(&s->err, "formulation '%s'", f->name);
-	}
-	return rc;
+	return rc ? sim_formulation_failed(s, "check", rc) : 0;
 }
 
 /* Growth that only a numerically unstable integration produces, in the
