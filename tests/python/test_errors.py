@@ -355,10 +355,12 @@ def test_ctrl_c_during_a_flight(steep_low, monkeypatch):
     rows = len(m.fly(every_step=True).trajectory)  # a long flight
     calls = []
     keep = _model._Rows._keep
+    sent = threading.Event()
 
     def ctrl_c():
         time.sleep(0.005)  # the flight back in C, as at a real Ctrl-C
         os.kill(os.getpid(), signal.SIGINT)
+        sent.set()
 
     sender = threading.Thread(target=ctrl_c)
 
@@ -366,6 +368,11 @@ def test_ctrl_c_during_a_flight(steep_low, monkeypatch):
         calls.append(1)
         if len(calls) == 5:
             sender.start()
+        elif len(calls) == rows // 2:
+            # a loaded machine may not have run the sender yet: the
+            # flight must not end before the signal, which would then
+            # reach pytest itself
+            assert sent.wait(60)
         keep(self, row)
 
     monkeypatch.setattr(_model._Rows, "_keep", signal_at_five)
