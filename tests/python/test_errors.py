@@ -540,6 +540,20 @@ def test_get_unknown_section(steep_low):
     assert m.get("simulation.rtol") is None  # a default
 
 
+def test_get_unknown_dispersion_key(config):
+    """[dispersion]'s own keys are declared (seed, runs, correlation): a
+    misspelt one raises with the nearest, where it read as a default."""
+    m = nutate.Model(config("mc/steep-low.ini"))
+    assert m.get("dispersion.seed") == "20240611"
+    with pytest.raises(nutate.ConfigError,
+                       match=r"\[dispersion\] unknown key 'sed'; did you "
+                             r"mean 'seed'\?"):
+        m.get("dispersion.sed")
+    with pytest.raises(nutate.ConfigError,
+                       match=r"unknown section \[dispersion.entry\]"):
+        m.get("dispersion.entry.seed")  # no such group in the file
+
+
 def test_units_handed_out_are_taken_back(steep_low):
     """Every unit the package names (Event.unit, a column's unit) is one
     value() and unit_factor() take: "1" for a plain number too."""

@@ -252,6 +252,7 @@ class Context:
                 _lib.nutate_context_free(handle)
                 raise ConfigError(_lib.text(err.msg))
         self._handle = handle
+        self._sections = None
         self.owner = _Owner(handle)
         self._log_level = None
         self.sync_log_level()
@@ -307,6 +308,18 @@ class Context:
         for i in range(_lib.nutate_declared_count(self._handle)):
             out.append(_section(_lib.nutate_declared_get(self._handle, i)[0]))
         return out
+
+    def section(self, name):
+        """The SectionInfo of the core's or an application's section name
+        (a declared family "NAME.*" covers "NAME.ANY"), or None: a plugin
+        section, or no section of theirs."""
+        if self._sections is None:
+            self._sections = self.sections()
+        for s in self._sections:
+            if s.name == name or (s.name.endswith(".*") and
+                                  name.startswith(s.name[:-1])):
+                return s
+        return None
 
     def broken(self):
         """Plugin files that could not be used: "file: reason"."""

@@ -36,7 +36,6 @@ def _EVENTS(n):
     if t is None:
         t = _EVENT_ARRAYS[n] = _lib.nutate_event * n
     return t
-_CORE = ("simulation", "planet", "vehicle", "initial", "output")
 _TRUE = ("true", "yes", "on", "1")
 
 
@@ -150,9 +149,8 @@ def _si_resolver(context, doc):
     then the library's to give)."""
     def si_of(section, key):
         try:
-            if section in _CORE:
-                owner = context.describe(section)
-            else:
+            owner = context.section(section)
+            if owner is None:
                 count = _lib.nutate_doc_count(doc, section.encode(),
                                               b"plugin")
                 plugin = _lib.text(_lib.nutate_doc_get(
@@ -461,12 +459,13 @@ class Model:
     def _check_declared(self, section, key):
         """ConfigError for a key its section does not declare, or a
         section neither declared nor in the document (a misspelt name
-        would otherwise read as a default), with the nearest names;
-        sections of the document with no parameters (an application's)
-        pass."""
+        would otherwise read as a default), with the nearest names; a
+        section of the document that declares no keys passes (an
+        application's, where libnutate-apps is not loaded)."""
         owner = self._declarer(section)
         doc = self._doc()
-        if owner is None and not _lib.nutate_doc_has_section(
+        family = owner is not None and owner.name.endswith(".*")
+        if (owner is None or family) and not _lib.nutate_doc_has_section(
                 doc, section.encode()):
             names = [_lib.text(_lib.nutate_doc_section_name(doc, i)) for i
                      in range(_lib.nutate_doc_section_count(doc))]
@@ -575,10 +574,11 @@ class Model:
         return self._info
 
     def _declarer(self, section):
-        """What declares section's keys: the core's SectionInfo, the
-        section's plugin's PluginInfo, or None."""
-        if section in _CORE:
-            return self._context.describe(section)
+        """What declares section's keys: the core's or an application's
+        SectionInfo, the section's plugin's PluginInfo, or None."""
+        owner = self._context.section(section)
+        if owner is not None:
+            return owner
         plugin = self._get(section, "plugin")
         return self._context.plugin(plugin) if plugin else None
 
