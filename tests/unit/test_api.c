@@ -708,9 +708,56 @@ static void test_doc_assign_at(void **state)
 	assert_true(has(prov, "= atmosphere.halving_altitude=20000 ft"));
 	assert_true(has(prov, "= atmosphere.plugin=exponential"));
 	assert_false(has(prov, "= initial.speed")); /* the text's own */
+	/* and the text's section it replaced is named, key by key, to be
+	 * taken out before the overrides are set */
+	assert_true(has(prov, "removed_1 = atmosphere.plugin\n"
+			      "removed_2 = atmosphere.density0\n"
+			      "removed_3 = atmosphere.halving_altitude\n"
+			      "override_1 = "));
 	free(prov);
 	nutate_model_free(m);
 	nutate_doc_free(ov);
+	nutate_doc_free(doc);
+}
+
+/* The provenance names each key of the text that the document no longer
+ * has: without it, the text and the overrides would fly another model
+ * (here one with the text's max_time of 200 s). */
+static void test_provenance_removed(void **state)
+{
+	(void)state;
+	nutate_error err = { 0 };
+	nutate_doc *doc = read_doc(config("thesis/steep-low.ini"));
+	assert_int_equal(nutate_doc_set(doc, "simulation", "max_time", "100 s",
+					&err), 0);
+	assert_int_equal(nutate_doc_remove(doc, "simulation", "max_time"), 1);
+	assert_int_equal(nutate_doc_add(doc, "output", "note", "x", &err), 0);
+	assert_int_equal(nutate_doc_remove(doc, "output", "note"), 1);
+	nutate_model *m = new_model(doc);
+	char *prov = nutate_model_provenance(m);
+	/* set over, the key is still the text's; a key added and taken
+	 * out again is none of the text's */
+	assert_true(has(prov, "removed_1 = simulation.max_time\n"));
+	assert_false(has(prov, "removed_2") || has(prov, "output.note"));
+	free(prov);
+	nutate_model_free(m);
+	nutate_doc_free(doc);
+
+	doc = read_doc(config("thesis/steep-low.ini"));
+	assert_int_equal(nutate_doc_remove(doc, "simulation", "max_time"), 1);
+	assert_int_equal(nutate_doc_remove(doc, "simulation", "max_time"), 0);
+	assert_int_equal(nutate_doc_add(doc, "simulation", "max_time", "100 s",
+					&err), 0);
+	nutate_doc *copy = NULL;
+	assert_int_equal(nutate_doc_copy(&copy, doc, &err), 0);
+	m = new_model(copy); /* the copy keeps what its original took */
+	prov = nutate_model_provenance(m);
+	assert_true(has(prov, "removed_1 = simulation.max_time\n"
+			      "override_1 = simulation.max_time=100 s\n"));
+	assert_false(has(prov, "removed_2"));
+	free(prov);
+	nutate_model_free(m);
+	nutate_doc_free(copy);
 	nutate_doc_free(doc);
 }
 
@@ -1863,6 +1910,7 @@ int main(void)
 		cmocka_unit_test(test_doc_bad_assignment),
 		cmocka_unit_test(test_doc_assign_at),
 		cmocka_unit_test(test_doc_overlay_copy),
+		cmocka_unit_test(test_provenance_removed),
 		cmocka_unit_test(test_doc_errors),
 		cmocka_unit_test(test_doc_check),
 		cmocka_unit_test(test_model_set_speed),

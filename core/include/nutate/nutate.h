@@ -481,6 +481,7 @@ NUTATE_API const char *nutate_model_formulation(const nutate_model *m,
  *   nutate = 0.1.0                       this library's version
  *   date = 2026-12-16T22:40:05Z          now, UTC
  *   config_sha256 = e221...               of the text the document was read from
+ *   removed_1 = atmosphere.density0      each key of that text taken out
  *   override_1 = initial.speed=12100 ft/s   each value set on top of it
  *   plugin.atmosphere = exponential 1.0 /path/exponential.so cb79...
  *   ...                                  each plugin: name version file SHA-256
@@ -491,7 +492,10 @@ NUTATE_API const char *nutate_model_formulation(const nutate_model *m,
  * nutate_model_set_real(s) (these as SI text) and the keys of the
  * sections nutate_doc_overlay put in, in the document's order (a key the
  * text has keeps its place there; one it lacks comes after the text's).
- * Keys nutate_doc_remove took are not listed.  The plugin files' digests
+ * The removed keys are those of the text that nutate_doc_remove (or
+ * nutate_doc_overlay, replacing their section) took, each once, also
+ * when a value had been set over them: the text without them, then the
+ * overrides, make the model's document again.  The plugin files' digests
  * are read once per context. */
 NUTATE_API char *nutate_model_provenance(nutate_model *m);
 

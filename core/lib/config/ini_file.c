@@ -270,7 +270,7 @@ static int add_entry(nt_ini *ini, const char *section, const char *key,
 	}
 	nt_ini_entry *e = &ini->entries[ini->n];
 	*e = (nt_ini_entry){ strdup(section), strdup(key), strdup(value),
-			     line, 0, NULL, 0 };
+			     line, 0, NULL, 0, line > 0 };
 	if (!e->section || !e->key || !e->value) {
 		free(e->section), free(e->key), free(e->value);
 		return NT_ENOMEM;
@@ -287,6 +287,7 @@ static int copy_entry(nt_ini *ini, const nt_ini_entry *e)
 		return rc;
 	nt_ini_entry *c = &ini->entries[ini->n - 1];
 	c->continued = e->continued;
+	c->of_text = e->of_text;
 	if (!e->file)
 		return 0;
 	return (c->file = strdup(e->file)) ? 0 : NT_ENOMEM;
@@ -583,6 +584,26 @@ static void free_entry(nt_ini_entry *e)
 	free(e->file);
 }
 
+/* Keep section.key in ini->removed, once (see ini_file.h). */
+static int note_removed(nt_ini *ini, const char *section, const char *key)
+{
+	for (size_t i = 0; i < ini->n_removed; i++)
+		if (strcmp(ini->removed[i].section, section) == 0 &&
+		    strcmp(ini->removed[i].key, key) == 0)
+			return 0;
+	nt_ini_removed *grown = realloc(ini->removed, (ini->n_removed + 1) *
+							      sizeof *grown);
+	if (grown)
+		ini->removed = grown;
+	char *s = grown ? strdup(section) : NULL, *k = s ? strdup(key) : NULL;
+	if (!k) {
+		free(s);
+		return ini->removed_lost = 1;
+	}
+	ini->removed[ini->n_removed++] = (nt_ini_removed){ s, k };
+	return 0;
+}
+
 size_t nt_ini_remove(nt_ini *ini, const char *section, const char *key)
 {
 	size_t k = 0, gone = 0;
@@ -590,6 +611,8 @@ size_t nt_ini_remove(nt_ini *ini, const char *section, const char *key)
 		nt_ini_entry *e = &ini->entries[i];
 		if (strcmp(e->section, section) == 0 &&
 		    (!key || strcmp(e->key, key) == 0)) {
+			if (e->of_text)
+				note_removed(ini, e->section, e->key);
 			free_entry(e);
 			gone++;
 			continue;
@@ -670,6 +693,11 @@ const char *nt_ini_entry_file(const nt_ini *ini, const nt_ini_entry *e)
 	return e && e->line ? nt_ini_section_file(ini, e->section) : ini->file;
 }
 
+int nt_ini_entry_from_text(const nt_ini *ini, const nt_ini_entry *e)
+{
+	return e->line != 0 && strcmp(nt_ini_entry_file(ini, e), ini->file) == 0;
+}
+
 int nt_ini_copy(nt_ini *dst, const nt_ini *src, nt_err *err)
 {
 	*dst = (nt_ini){ 0 };
@@ -683,6 +711,10 @@ int nt_ini_copy(nt_ini *dst, const nt_ini *src, nt_err *err)
 	for (size_t i = 0; rc == 0 && i < src->n_origins; i++)
 		rc = set_origin(dst, src->origins[i].section,
 				src->origins[i].file);
+	for (size_t i = 0; rc == 0 && i < src->n_removed; i++)
+		rc = note_removed(dst, src->removed[i].section,
+				  src->removed[i].key);
+	dst->removed_lost |= src->removed_lost;
 	if (rc) {
 		nt_ini_free(dst);
 		return nt_err_set(err, "out of memory");
@@ -700,11 +732,13 @@ int nt_ini_overlay(nt_ini *ini, const nt_ini *overlay, nt_err *err)
 			return nt_err_set(err, "out of memory");
 		for (size_t i = 0; i < overlay->n; i++) {
 			const nt_ini_entry *e = &overlay->entries[i];
-			int rc = strcmp(e->section, name) == 0
-					 ? copy_entry(ini, e)
-					 : 0;
+			if (strcmp(e->section, name) != 0)
+				continue;
+			int rc = copy_entry(ini, e);
 			if (rc)
 				return entry_fail(rc, err);
+			/* the overlay's text, not the document's */
+			ini->entries[ini->n - 1].of_text = 0;
 		}
 	}
 	return 0;
@@ -749,6 +783,9 @@ void nt_ini_free(nt_ini *ini)
 	for (size_t i = 0; i < ini->n_origins; i++)
 		free(ini->origins[i].section), free(ini->origins[i].file);
 	free(ini->origins);
+	for (size_t i = 0; i < ini->n_removed; i++)
+		free(ini->removed[i].section), free(ini->removed[i].key);
+	free(ini->removed);
 	free(ini->file);
 	*ini = (nt_ini){ 0 };
 }

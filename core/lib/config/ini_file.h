@@ -21,7 +21,15 @@ typedef struct nt_ini_entry {
 	 * that key's value (nutate_doc_join_continuations joins these, and
 	 * only these, into the entry before). */
 	int continued;
+	/* Read from the document's text, and still that key there when
+	 * nt_ini_set has replaced its value (see nt_ini.removed). */
+	int of_text;
 } nt_ini_entry;
+
+/* A key of the document's text that it no longer has (see nt_ini). */
+typedef struct nt_ini_removed {
+	char *section, *key;
+} nt_ini_removed;
 
 /* A section that came from another file than the document's own (an
  * overlay's), by name: its lines are that file's. */
@@ -39,6 +47,14 @@ typedef struct nt_ini {
 	size_t n_sections;
 	nt_ini_origin *origins;
 	size_t n_origins;
+	/* Each key of the text the document was read from (of_text) that
+	 * nt_ini_remove (or an overlay replacing its section) took, once
+	 * each, in the order they went: what the text gives that the
+	 * document no longer has, for the provenance.  removed_lost: a name
+	 * could not be kept (out of memory). */
+	nt_ini_removed *removed;
+	size_t n_removed;
+	int removed_lost;
 } nt_ini;
 
 /* At most this many entries in one document (every key = value, also
@@ -81,7 +97,8 @@ int nt_ini_set(nt_ini *ini, const char *section, const char *key,
 int nt_ini_add(nt_ini *ini, const char *section, const char *key,
 	       const char *value, nt_err *err);
 /* Remove every section.key (key NULL: the whole section); returns how
- * many entries went. */
+ * many entries went.  The names of those of the document's own text
+ * (of_text) are kept in ini->removed. */
 size_t nt_ini_remove(nt_ini *ini, const char *section, const char *key);
 /* Each section of overlay replaces ini's of the same name, or is added;
  * it keeps the overlay's file and lines. */
@@ -102,6 +119,10 @@ int nt_ini_section_line(const nt_ini *ini, const char *section);
  * assignment's own (nt_ini_override_at), an overlay's, or the document's. */
 const char *nt_ini_entry_file(const nt_ini *ini, const nt_ini_entry *e);
 const char *nt_ini_section_file(const nt_ini *ini, const char *section);
+/* 1 when e is a line of the text the document was read from (its
+ * SHA-256 covers it), 0 when it was set on top of it: an override, an
+ * assignment from another file, or a section an overlay put in. */
+int nt_ini_entry_from_text(const nt_ini *ini, const nt_ini_entry *e);
 
 /* What makes name unfit to be a name in nutate's files (a section's or
  * a key's, a CSV cell): a blank or a control character (inih trims or

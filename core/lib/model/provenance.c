@@ -30,6 +30,36 @@ static void plugin_line(FILE *f, nt_model *m, const char *key,
 	free(text);
 }
 
+/* key = section.name, or section.name=value when value is not NULL. */
+static void assignment_line(FILE *f, const char *key, const char *section,
+			    const char *name, const char *value)
+{
+	size_t n = strlen(section) + strlen(name) +
+		   (value ? strlen(value) + 1 : 0) + 2;
+	char *text = malloc(n);
+	if (text)
+		snprintf(text, n, "%s.%s%s%s", section, name, value ? "=" : "",
+			 value ? value : "");
+	nt_ini_line(f, key, text ? text : "(out of memory)");
+	free(text);
+}
+
+/* The keys of the text the model no longer has (removed_1, ...), which
+ * a reader takes out before it sets the overrides. */
+static void removed(FILE *f, const nt_ini *ini)
+{
+	for (size_t i = 0; i < ini->n_removed; i++) {
+		char key[32];
+		snprintf(key, sizeof key, "removed_%zu", i + 1);
+		assignment_line(f, key, ini->removed[i].section,
+				ini->removed[i].key, NULL);
+	}
+	if (ini->removed_lost)
+		nt_ini_line(f, "removed_lost",
+			    "out of memory: keys of the text were taken out "
+			    "that the lines above do not name");
+}
+
 /* One key a value (override_1, override_2, ...): a reader such as
  * Python's configparser takes no key twice. */
 static void overrides(FILE *f, const nt_ini *ini)
@@ -40,19 +70,11 @@ static void overrides(FILE *f, const nt_ini *ini)
 		/* from the config's own text (its SHA-256 covers it), not set
 		 * on top of it: an override, an assignment from another file,
 		 * or a section an overlay replaced */
-		if (e->line != 0 &&
-		    strcmp(nt_ini_entry_file(ini, e), ini->file) == 0)
+		if (nt_ini_entry_from_text(ini, e))
 			continue;
-		size_t n = strlen(e->section) + strlen(e->key) +
-			   strlen(e->value) + 3;
-		char *text = malloc(n);
-		if (!text)
-			continue;
-		snprintf(text, n, "%s.%s=%s", e->section, e->key, e->value);
 		char key[32];
 		snprintf(key, sizeof key, "override_%u", ++k);
-		nt_ini_line(f, key, text);
-		free(text);
+		assignment_line(f, key, e->section, e->key, e->value);
 	}
 }
 
@@ -77,6 +99,7 @@ char *nt_model_provenance(nt_model *m)
 		nutate_version(), date);
 	fprintf(f, "config_sha256 = %s\n",
 		m->ini.sha256[0] ? m->ini.sha256 : "(no text)");
+	removed(f, &m->ini);
 	overrides(f, &m->ini);
 	plugin_line(f, m, "plugin.atmosphere", &m->atmosphere);
 	plugin_line(f, m, "plugin.aero", &m->aero);
