@@ -5,15 +5,15 @@
 #   tests/fuzz/run-campaign.sh merge [TARGET...]   (only redo the merge of
 #                                                  the last campaign)
 #
-# Builds each target (tests/fuzz/TARGET.c) with clang -fsanitize=fuzzer,
-# address,undefined straight from the sources: the core library's
-# core/lib/**/*.c and core/apps/**/*.c (not the program's core/cli),
-# plus inih through pkg-config (fuzz-table includes the table plugin's
-# header-only reader, plugins/aero/table_csv.h).  The plugins are built the
-# same way (coverage-instrumented, sanitized) into the work directory, and
-# fuzz-params loads them from there.  Then every target is fuzzed for
+# Builds the targets with meson in a build of their own (-Dfuzz=true: each
+# target linked with libFuzzer; the library, the applications and the
+# plugins compiled by clang with -fsanitize=fuzzer-no-link,address,
+# undefined), so that it builds what the normal build builds, generated
+# sources included.  Then every target is fuzzed for
 # SECONDS (default 600) seconds, all targets in parallel and niced, starting
-# from its committed corpus tests/fuzz/TARGET/.  At the end the corpus is
+# from its committed corpus tests/fuzz/TARGET/, and the build's suite
+# fuzz-regress replays the committed inputs through the libFuzzer binaries.
+# At the end the corpus is
 # minimised (-merge=1, on edge coverage: -use_counters=0) back into
 # tests/fuzz/TARGET/: the seed-* and regress-* files are always kept, then
 # what adds edges, smallest first, up to FUZZ_CAP (200) files.  Crashing inputs are left in
@@ -22,7 +22,8 @@
 #
 # Environment: CC (a clang with libFuzzer; default clang-14 or clang),
 # FUZZ_WORK (default build-fuzz), FUZZ_CAP (200), FUZZ_MAX_LEN (4096),
-# FUZZ_MERGE=0 to leave the committed corpus alone.
+# FUZZ_MERGE=0 to leave the committed corpus alone, FUZZ_SEED (libFuzzer's
+# -seed; default a random one).
 # Prints one line per target: executions, coverage, corpus, crashes.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -49,44 +50,29 @@ if [ -z "${CC:-}" ]; then
 	exit 2
 fi
 
-san="-fsanitize=address,undefined -fno-sanitize-recover=all"
-cflags="-std=c17 -g -O1 -fno-omit-frame-pointer -D_GNU_SOURCE $san"
-inc="-Icore/include -Iplugins/aero $(find core/lib core/apps -type d -printf '-I%p ')"
-mkdir -p "$work/obj" "$work/plugins" "$work/artifacts"
-
-export NUTATE_PLUGIN_PATH="$work/plugins"
+mkdir -p "$work/artifacts"
+export NUTATE_PLUGIN_PATH="$work/build/plugins"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 status=0
 if [ "$merge_only" = 0 ]; then
-# ---- build ---------------------------------------------------------------
-# The engine and the applications: every .c of core/lib and core/apps
-# (the program's core/cli is not linked into a fuzz target).
-core_srcs=$(find core/lib core/apps -name '*.c' ! -name mc_mpi.c | sort)
-core_objs=()
-for src in $core_srcs; do
-	obj="$work/obj/$(basename "$src" .c).o"
-	"$CC" $cflags -fsanitize=fuzzer-no-link $inc $(pkg-config --cflags inih) \
-		-c "$src" -o "$obj"
-	core_objs+=("$obj")
-done
-# us1976's upper-air table is generated at build time, as meson does
-# (plugins/atmosphere/meson.build): its generator is a program of its own.
-mkdir -p "$work/gen"
-"$CC" -std=c17 -O2 -ffp-contract=off -Iplugins/atmosphere \
-	plugins/atmosphere/us1976_knots_gen.c -o "$work/gen/us1976-knots-gen" -lm
-"$work/gen/us1976-knots-gen" "$work/gen/us1976_knots.h"
-# Each plugin source is one module; headers next to it are shared.
-for src in plugins/*/*.c; do
-	case $src in *_gen.c) continue ;; esac
-	"$CC" $cflags -ffp-contract=off -fsanitize=fuzzer-no-link -fPIC -shared \
-		-Icore/include -I"$work/gen" -I"$(dirname "$src")" "$src" \
-		-o "$work/plugins/$(basename "$src" .c).so" -lm
-done
-for t in "${targets[@]}"; do
-	"$CC" $cflags -fsanitize=fuzzer $inc "tests/fuzz/$t.c" "${core_objs[@]}" \
-		$(pkg-config --libs inih) -ldl -lm -o "$work/$t"
-done
+# ---- build -------------------------------------------------------------------
+if [ ! -f "$work/build/build.ninja" ]; then
+	CC=$CC meson setup "$work/build" -Dfuzz=true -Ddebug=true \
+		-Doptimization=1 -Db_sanitize=address,undefined -Db_lundef=false \
+		-Dc_args='-fsanitize=fuzzer-no-link -fno-sanitize-recover=all -fno-omit-frame-pointer' \
+		-Dpython=disabled -Dbrowser=disabled >"$work/setup.log" 2>&1 ||
+		{ tail -n 30 "$work/setup.log" >&2; exit 2; }
+fi
+# the targets and the plugins, not the rest of the suite
+mapfile -t plugins < <(ninja -C "$work/build" -t targets all |
+	grep -o '^plugins/[^/:]*\.so:' | tr -d :)
+ninja -C "$work/build" "${targets[@]/#/tests/fuzz/}" "${plugins[@]}" \
+	>"$work/build.log" 2>&1 ||
+	{ tail -n 30 "$work/build.log" >&2; exit 2; }
+meson test -C "$work/build" --no-rebuild --num-processes 2 "${targets[@]}" \
+	>"$work/replay.log" 2>&1 ||
+	{ tail -n 30 "$work/replay.log" >&2; echo "run-campaign: the committed inputs fail (log $work/replay.log)" >&2; exit 1; }
 
 # ---- fuzz ------------------------------------------------------------------
 pids=()
@@ -96,7 +82,8 @@ for t in "${targets[@]}"; do
 	cp "tests/fuzz/$t"/* "$work/corpus/$t/" 2>/dev/null || true
 	dict=()
 	[ -f "tests/fuzz/$t.dict" ] && dict=(-dict="tests/fuzz/$t.dict")
-	nice -n 10 "$work/$t" "$work/corpus/$t" "${dict[@]}" \
+	[ -n "${FUZZ_SEED:-}" ] && dict+=(-seed="$FUZZ_SEED")
+	nice -n 10 "$work/build/tests/fuzz/$t" "$work/corpus/$t" "${dict[@]}" \
 		-max_total_time="$secs" -max_len="$max_len" -timeout=10 \
 		-rss_limit_mb=2048 -print_final_stats=1 \
 		-artifact_prefix="$work/artifacts/$t/" >"$work/$t.log" 2>&1 &
@@ -118,7 +105,7 @@ for t in "${targets[@]}"; do
 		rm -rf "$min"
 		mkdir -p "$min"
 		cp "tests/fuzz/$t"/seed-* "tests/fuzz/$t"/regress-* "$min/" 2>/dev/null || true
-		nice -n 10 "$work/$t" -merge=1 -use_counters=0 -max_len="$max_len" "$min" \
+		nice -n 10 "$work/build/tests/fuzz/$t" -merge=1 -use_counters=0 -max_len="$max_len" "$min" \
 			"$work/corpus/$t" >"$work/$t.merge.log" 2>&1
 		# Over the cap: drop the largest inputs the merge added.
 		find "$min" -type f ! -name 'seed-*' ! -name 'regress-*' -printf '%s %p\n' |
