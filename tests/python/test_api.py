@@ -6,6 +6,7 @@ import ctypes
 import logging
 import math
 import os
+import shutil
 
 import numpy as np
 import pytest
@@ -322,6 +323,28 @@ def test_plugins_and_describe():
     assert ctx.broken() == []
     assert ctx.search_path()[-1].endswith("plugins")
     assert ctx.plugin("fixed").kind == "policy"
+
+
+def test_describe_a_plugin_file(tmp_path):
+    """A path describes that file's plugins, as `nutate describe PATH`
+    and a config's `plugin = PATH`: a copy elsewhere is the copy, whatever
+    the search path holds of its name."""
+    cone = nutate.describe("thesis-cone")
+    copy = tmp_path / "my-cone.so"
+    shutil.copy(cone.file, copy)
+    mine = nutate.describe(str(copy))
+    assert mine.name == "thesis-cone" and mine.file == str(copy)
+    assert mine.params == cone.params
+    bands = nutate.describe("altitude-bands").file
+    both = nutate.plugin_file(bands)
+    assert [p.name for p in both] == ["altitude-bands", "adaptive"]
+    with pytest.raises(nutate.ConfigError,
+                       match=r"holds 2 plugins \(altitude-bands, adaptive\)"):
+        nutate.describe(bands)
+    text = tmp_path / "notes.so"
+    text.write_text("not a plugin\n")
+    with pytest.raises(nutate.ConfigError, match="notes.so"):
+        nutate.describe(str(text))
 
 
 def test_context_of_its_own(tmp_path, steep_low):

@@ -29,7 +29,7 @@ from $NUTATE_PLUGIN_PATH and then that build tree or installation.
 
 from . import _lib
 from ._context import (Context, Param, PluginInfo, SectionInfo,
-                       default_context, describe, plugins)
+                       default_context, describe, plugin_file, plugins)
 from ._errors import ConfigError, NutateError, SimulationError
 from ._flight import Cost, Event, Flight
 from ._mc import Campaign, Quantity, mc
@@ -39,7 +39,7 @@ from ._units import dimension, quantity, si_unit, unit_factor
 
 __all__ = [
     "run", "Model", "mc", "Campaign", "Quantity", "Flight", "Event", "Cost", "Column", "plugins",
-    "describe", "Context", "Param", "PluginInfo", "SectionInfo",
+    "plugin_file", "describe", "Context", "Param", "PluginInfo", "SectionInfo",
     "default_context", "NutateError", "ConfigError", "SimulationError",
     "columns", "columns_si", "unit_factor", "quantity", "dimension",
     "si_unit",

@@ -331,15 +331,41 @@ class Context:
         return [_lib.text(_lib.nutate_search_dir_get(self._handle, i))
                 for i in range(_lib.nutate_search_dir_count(self._handle))]
 
+    def plugin_file(self, path):
+        """The plugins of the file at path, which holds a '/'
+        ("./my_atmosphere.so"), opened and checked as a config's `plugin =
+        PATH` is, whatever the search path holds: a tuple of PluginInfo.
+        ConfigError with the reason when the file is refused."""
+        raw = _lib.encode(path, "a path")
+        info = _lib.nutate_plugin_info()
+        err = _lib.nt_err()
+        if _lib.nutate_plugin_file(self._handle, raw, 0, ctypes.byref(info),
+                                   ctypes.byref(err)):
+            raise ConfigError(_lib.text(err.msg))
+        out = [_plugin(info)]
+        while not _lib.nutate_plugin_file(self._handle, raw, len(out),
+                                          ctypes.byref(info), None):
+            out.append(_plugin(info))
+        return tuple(out)
+
     def describe(self, name):
         """What `nutate describe NAME` shows, as data: a core section
         ("initial") or an application's ("dispersion") as a SectionInfo
         with its params; a plugin ("thesis-cone") as a PluginInfo; a plugin
         section ("atmosphere", "formulation.fast") as a SectionInfo of kind
-        "plugin section" whose plugins are those found for it.
+        "plugin section" whose plugins are those found for it; a path
+        with a '/' ("./my_atmosphere.so") as the PluginInfo of the plugin
+        that file holds (plugin_file() for a file of several).
         ConfigError when it is none of these (saying the file and why
         it was refused when a broken plugin file declares name)."""
         name = _lib.encode(name, "a name").decode()
+        if "/" in name:
+            found = self.plugin_file(name)
+            if len(found) > 1:
+                raise ConfigError(
+                    "%s holds %d plugins (%s): plugin_file() gives each" % (
+                        name, len(found), ", ".join(p.name for p in found)))
+            return found[0]
         for s in self.sections():
             if s.name == name:
                 return s
@@ -393,6 +419,12 @@ def plugins(context=None):
     """Every plugin found on the search path, as PluginInfo (name, kind,
     version, doc, file, abi, params)."""
     return context_of(context).plugins()
+
+
+def plugin_file(path, context=None):
+    """The plugins of the plugin file at path (with a '/'), as a config's
+    `plugin = PATH` opens it: a tuple of PluginInfo."""
+    return context_of(context).plugin_file(path)
 
 
 def describe(name, context=None):
