@@ -554,6 +554,20 @@ def test_get_unknown_dispersion_key(config):
         m.get("dispersion.entry.seed")  # no such group in the file
 
 
+def test_keys_of_a_plugin_given_by_path(steep_low):
+    """A section whose plugin = PATH declares that file's keys: a number
+    in SI takes their unit, and a misspelt key is named as such, where
+    the path was called an unknown plugin."""
+    path = nutate.describe("exponential").file
+    m = nutate.Model(steep_low, {"atmosphere.plugin": path,
+                                 "atmosphere.density0": 1.29})
+    assert m.get("atmosphere.density0") == "1.29 kg/m^3"
+    with pytest.raises(nutate.ConfigError,
+                       match=r"\[atmosphere\] unknown key 'densty0'; did "
+                             r"you mean 'density0'\?"):
+        m.get("atmosphere.densty0")
+
+
 def test_units_handed_out_are_taken_back(steep_low):
     """Every unit the package names (Event.unit, a column's unit) is one
     value() and unit_factor() take: "1" for a plain number too."""

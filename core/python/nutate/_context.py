@@ -348,6 +348,21 @@ class Context:
             out.append(_plugin(info))
         return tuple(out)
 
+    def section_owner(self, section, plugin):
+        """What declares the keys of section when its `plugin` key is
+        plugin (None when it has none): the core's or an application's
+        SectionInfo, or the PluginInfo of the plugin a model loads for it
+        (by name, or the first of the section's kind in the file of a path,
+        as the library picks it); None for neither."""
+        owner = self.section(section)
+        if owner is not None or not plugin:
+            return owner
+        if "/" not in plugin:
+            return self.plugin(plugin)
+        kind = section.split(".")[0]
+        return next((p for p in self.plugin_file(plugin) if p.kind == kind),
+                    None)
+
     def describe(self, name):
         """What `nutate describe NAME` shows, as data: a core section
         ("initial") or an application's ("dispersion") as a SectionInfo

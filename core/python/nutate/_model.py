@@ -576,11 +576,8 @@ class Model:
     def _declarer(self, section):
         """What declares section's keys: the core's or an application's
         SectionInfo, the section's plugin's PluginInfo, or None."""
-        owner = self._context.section(section)
-        if owner is not None:
-            return owner
-        plugin = self._get(section, "plugin")
-        return self._context.plugin(plugin) if plugin else None
+        return self._context.section_owner(section,
+                                           self._get(section, "plugin"))
 
     def _param(self, section, key):
         """The declared parameter section.key (a Param), or None."""
