@@ -399,6 +399,38 @@ static void test_worker_killed(void **state)
 	free(csv);
 }
 
+/* A key of a plugin the config names by the path of its file is
+ * dispersed as one named on the search path: it was "no section
+ * [aero] in the config". */
+static void test_plugin_by_path(void **state)
+{
+	(void)state;
+	nutate_doc *doc;
+	nt_dispersion by_name, by_path;
+	nutate_error err = { 0 };
+	char path[1024];
+	snprintf(path, sizeof path, "%s/thesis-cone.so",
+		 getenv("NUTATE_PLUGIN_PATH"));
+	assert_int_equal(nutate_doc_read(&doc, campaign, &err), 0);
+	assert_int_equal(nutate_doc_add(doc, "dispersion",
+					"aero.turbulence_factor",
+					"normal 10 1", &err), 0);
+	assert_int_equal(nt_dispersion_read(&by_name, doc, ctx, &err), 0);
+	assert_int_equal(nutate_doc_set(doc, "aero", "plugin", path, &err), 0);
+	if (nt_dispersion_read(&by_path, doc, ctx, &err))
+		fail_msg("%s", err.msg);
+	assert_int_equal(by_path.n, by_name.n);
+	for (uint64_t run = 0; run < 5; run++) {
+		double a[64], b[64];
+		nt_dispersion_draw(&by_name, run, a);
+		nt_dispersion_draw(&by_path, run, b);
+		assert_memory_equal(a, b, by_name.n * sizeof *a);
+	}
+	nt_dispersion_free(&by_name);
+	nt_dispersion_free(&by_path);
+	nutate_doc_free(doc);
+}
+
 /* Fly m; the flight (the caller clears it). */
 static nutate_flight flight_of(nutate_model *m)
 {
@@ -685,6 +717,7 @@ int main(void)
 		cmocka_unit_test(test_same_as_text_overrides),
 		cmocka_unit_test(test_set_values_bitwise),
 		cmocka_unit_test(test_worker_killed),
+		cmocka_unit_test(test_plugin_by_path),
 		cmocka_unit_test(test_linear_speed),
 		cmocka_unit_test(test_linear_refused_first),
 		cmocka_unit_test(test_no_spread),

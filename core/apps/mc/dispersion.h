@@ -139,7 +139,7 @@ extern const char nt_dispersion_doc[];
  * units' dimensions and the distributions' parameters.  Errors name the
  * file and line. */
 int nt_dispersion_read(nt_dispersion *d, const nutate_doc *doc,
-		       const nutate_context *ctx, nutate_error *err);
+		       nutate_context *ctx, nutate_error *err);
 
 /* The same, for a hand-made list (tests): adds one parameter. */
 int nt_dispersion_add(nt_dispersion *d, const char *name, const nt_dist *dist,

@@ -95,11 +95,27 @@ static int is_plugin_section(const char *s)
 	       (strncmp(s, "formulation.", 12) == 0 && s[12]);
 }
 
+/* The plugin a model loads for section from its `plugin` value: by name,
+ * or the first of the section's kind in the file of a path (as the
+ * library picks it).  0, or -1 when there is none. */
+static int plugin_of(nutate_context *ctx, const char *section,
+		     const char *plugin, nutate_plugin_info *info)
+{
+	if (!strchr(plugin, '/'))
+		return nutate_plugin_find(ctx, plugin, info, NULL) ? -1 : 0;
+	size_t kind = strcspn(section, ".");
+	for (size_t i = 0; nutate_plugin_file(ctx, plugin, i, info, NULL) == 0;
+	     i++)
+		if (strlen(info->kind_name) == kind &&
+		    strncmp(info->kind_name, section, kind) == 0)
+			return 0;
+	return -1;
+}
+
 /* The table of section's keys: the core's, or that of the plugin the
  * section names; NULL when the config has no such section. */
 static const nt_param *section_params(const nutate_doc *doc,
-				      const nutate_context *ctx,
-				      const char *section)
+				      nutate_context *ctx, const char *section)
 {
 	for (const nutate_section_info *cs = nutate_core_sections(); cs->name;
 	     cs++)
@@ -108,7 +124,7 @@ static const nt_param *section_params(const nutate_doc *doc,
 	const char *plugin = nutate_doc_get(doc, section, "plugin", 0);
 	nutate_plugin_info info;
 	if (!is_plugin_section(section) || !plugin ||
-	    nutate_plugin_find(ctx, plugin, &info, NULL))
+	    plugin_of(ctx, section, plugin, &info))
 		return NULL;
 	return info.params;
 }
@@ -231,7 +247,7 @@ static double in_unit(const quantity *q, const char *unit, double f)
 /* One `name = DIST ...` line, while it is read. */
 typedef struct line_ctx {
 	const nutate_doc *doc;
-	const nutate_context *ctx;
+	nutate_context *ctx;
 	nutate_doc_entry e;
 	char where[400];
 	/* the dispersed value's name, parsed */
@@ -588,7 +604,7 @@ static int is_fixed_key(const char *key)
 }
 
 int nt_dispersion_read(nt_dispersion *d, const nutate_doc *doc,
-		       const nutate_context *ctx, nutate_error *err)
+		       nutate_context *ctx, nutate_error *err)
 {
 	*d = (nt_dispersion){ .seed = 1 };
 	int have_seed = 0, have_runs = 0;

@@ -252,7 +252,7 @@ int nt_mc_check(const nutate_model *m, size_t *n, nutate_error *err);
  * key (a vector's components joined), as mc.csv's values apply them;
  * NUL-separated in *text (the caller frees it), *n of them.  NT_EINVAL
  * with err for a bad or missing [dispersion]. */
-int nt_mc_run_overrides(const nutate_doc *doc, const nutate_context *ctx,
+int nt_mc_run_overrides(const nutate_doc *doc, nutate_context *ctx,
 			uint64_t run, char **text, size_t *n,
 			nutate_error *err);
 

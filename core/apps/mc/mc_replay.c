@@ -6,7 +6,7 @@
 #include "dispersion.h"
 #include "mc.h"
 
-int nt_mc_run_overrides(const nutate_doc *doc, const nutate_context *ctx,
+int nt_mc_run_overrides(const nutate_doc *doc, nutate_context *ctx,
 			uint64_t run, char **text, size_t *n,
 			nutate_error *err)
 {
