@@ -285,13 +285,13 @@ static void test_flow(void)
 		printf("flow %-20s: group %.2e rad, inverse %.2e rad, |m| and "
 		       "energy %.2e, against RK4 %.2e\n", bodies[b].name,
 		       g_worst, inv_worst, cons_worst, ref_worst);
-		CHECK(g_worst < 1e-11, "%s: group property off by %g rad",
+		CHECK(g_worst < 1e-13, "%s: group property off by %g rad",
 		      bodies[b].name, g_worst);
-		CHECK(inv_worst < 1e-11, "%s: D(-h) D(h) off by %g rad",
+		CHECK(inv_worst < 1e-13, "%s: D(-h) D(h) off by %g rad",
 		      bodies[b].name, inv_worst);
 		CHECK(cons_worst < 1e-13, "%s: invariants off by %g",
 		      bodies[b].name, cons_worst);
-		CHECK(ref_worst < 1e-10, "%s: off Euler's equations by %g",
+		CHECK(ref_worst < 2e-12, "%s: off Euler's equations by %g",
 		      bodies[b].name, ref_worst);
 	}
 }
@@ -517,7 +517,7 @@ static void test_series(void)
 			worst_q100 = fmax(worst_q100, dq);
 			worst_m100 = fmax(worst_m100, dm);
 		}
-		CHECK(rel < 64, "case %d (nu %g, k2 %g, h %g): series and "
+		CHECK(rel < 8, "case %d (nu %g, k2 %g, h %g): series and "
 		      "Carlson differ by %.3e rad, %.3e in m (%.1f eps (1 + "
 		      "%.3g rad))", i, nu, k2, h, dq, dm, rel, turned);
 	}
