@@ -326,7 +326,9 @@ static void test_corners(void)
 		       (double)rk4[c] / (double)f.res.rhs_evaluations,
 		       (double)rk4_ours[c] / (double)f.res.rhs_evaluations,
 		       rk4_ours[c], nose, att);
-		CHECK(d < 1, "%s: impact %.3f ft off", corners[c], d);
+		/* the configs' and docs/formulations.md's claim: within 0.25 ft
+		 * (0.048 to 0.217 ft), inside issue 10's bar of 1 ft */
+		CHECK(d < 0.25, "%s: impact %.3f ft off", corners[c], d);
 		CHECK(f.res.rhs_evaluations <= budget, "%s: %lu evaluations, "
 		      "budget %lu", corners[c], f.res.rhs_evaluations, budget);
 		CHECK(50 * f.res.rhs_evaluations <= rk4_ours[c], "%s: %lu "
