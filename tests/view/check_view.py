@@ -28,6 +28,7 @@ import shutil
 import struct
 import subprocess
 import sys
+import tempfile
 import zlib
 
 # Coning that shows: transverse rates of half a radian a second.
@@ -186,10 +187,12 @@ def centroid(png, color, box):
 def chromium(exe, page, t, workdir, shot=None):
     """The page at time t: its view-state, and a screenshot into shot."""
     url = "file://" + os.path.abspath(page) + f"#t={t!r}"
+    # a profile of its own each time: a helper process of an earlier
+    # chromium may still hold one (its lock would send this one there)
+    profile = tempfile.mkdtemp(prefix="chromium-profile-", dir=workdir)
     base = [exe, "--headless", "--no-sandbox", "--disable-gpu",
             "--hide-scrollbars", "--force-device-scale-factor=1",
-            "--window-size=1280,860",
-            "--user-data-dir=" + os.path.join(workdir, "chromium-profile")]
+            "--window-size=1280,860", "--user-data-dir=" + profile]
     if shot:
         run(base + ["--screenshot=" + shot, url])
     dom = run(base + ["--dump-dom", url]).stdout
@@ -437,8 +440,10 @@ def bad_cases(nutate, config, workdir, out):
 
 def main():
     mode, nutate, config, workdir = sys.argv[1:5]
+    # what an earlier run's lingering chromium still writes may survive
+    # the removal: the files checked here are each written afresh
     shutil.rmtree(workdir, ignore_errors=True)
-    os.makedirs(workdir)
+    os.makedirs(workdir, exist_ok=True)
     if mode == "page":
         page(nutate, config, workdir, sys.argv[5] if len(sys.argv) > 5
              else None)
