@@ -294,9 +294,10 @@ static double nose_deg(const double a[4], const double b[4])
 
 static void test_corners(void)
 {
-	/* RK4 on the unmodified equations to land within 1 ft: issue 10's
-	 * numbers, the bar, and docs/performance.md's own measurement (the
-	 * largest step 1/N s that lands within 1 ft), also met */
+	/* RK4 on the unmodified equations to land within 1 ft: the counts
+	 * the splitting is held against, and docs/performance.md's own
+	 * measurement (the largest step 1/N s that lands within 1 ft), also
+	 * met */
 	static const unsigned long rk4[4] = { 2620, 4272, 3472, 2864 };
 	static const unsigned long rk4_ours[4] = { 2628, 2548, 2832, 2520 };
 	for (int c = 0; c < 4; c++) {
@@ -327,7 +328,7 @@ static void test_corners(void)
 		       (double)rk4_ours[c] / (double)f.res.rhs_evaluations,
 		       rk4_ours[c], nose, att);
 		/* the configs' and docs/formulations.md's claim: within 0.25 ft
-		 * (0.048 to 0.217 ft), inside issue 10's bar of 1 ft */
+		 * (0.048 to 0.217 ft), inside the 1 ft the splitting is held to */
 		CHECK(d < 0.25, "%s: impact %.3f ft off", corners[c], d);
 		CHECK(f.res.rhs_evaluations <= budget, "%s: %lu evaluations, "
 		      "budget %lu", corners[c], f.res.rhs_evaluations, budget);
