@@ -13,6 +13,7 @@ catalogue_cases = [
   'dispersion-correlations-inconsistent',
   'dispersion-unknown-key',
   'dispersion-bare-number',
+  'dispersion-overflow',
   'event-tolerance-reaches-start',
   'altitude-beyond-reentry',
   'stop-below-centre',

@@ -193,6 +193,29 @@ void nt_dist_moments(const nt_dist *d, double *mean, double *sigma)
 	*mean = *sigma = NAN;
 }
 
+/* -1 with msg unless every draw of d is a finite number: a normal's
+ * draws are within 9 sigma of its mean, the uniform takes lo + (hi - lo)
+ * u, and the bounds of a truncated normal hold its draws.  A number of
+ * the line can also overflow when it is converted to the unit of the
+ * draws. */
+static int draws_check(const nt_dist *d, char *msg, size_t len)
+{
+	const char *why = NULL;
+	if (d->kind == NT_DIST_UNIFORM && !isfinite(d->hi - d->lo))
+		why = "hi - lo";
+	else if (d->kind == NT_DIST_NORMAL &&
+		 !(isfinite(d->a - 9 * d->b) && isfinite(d->a + 9 * d->b)))
+		why = "mean +- 9 sigma";
+	else if (d->kind == NT_DIST_TRUNCATED_NORMAL &&
+		 !(isfinite(d->a) && isfinite(d->b) && isfinite(d->hi - d->lo)))
+		why = "a number, in the unit of the draws,";
+	if (!why)
+		return 0;
+	snprintf(msg, len, "%s overflows: the draws would not be finite "
+		 "numbers", why);
+	return -1;
+}
+
 static int dist_check(const nt_dist *d, char *msg, size_t len)
 {
 	if (d->kind != NT_DIST_UNIFORM && !(d->b >= 0)) {
@@ -353,7 +376,8 @@ int nt_dispersion_add(nt_dispersion *d, const char *name, const nt_dist *dist,
 {
 	nt_dispersed *p = NULL;
 	char msg[200];
-	if (dist_check(dist, msg, sizeof msg))
+	if (dist_check(dist, msg, sizeof msg) ||
+	    draws_check(dist, msg, sizeof msg))
 		return nutate_error_set(err, "%s: %s", name, msg);
 	if (find_param(d, name) >= 0)
 		return nutate_error_set(err, "%s is dispersed twice", name);
