@@ -2,7 +2,8 @@
  * flights: the draws are a pure function of (seed, run, parameter), the
  * sample moments of 2000 draws of each distribution match the analytic
  * ones within their sampling error, correlations are imposed, and a drawn
- * value becomes the override text that mc.csv shows. */
+ * value becomes the override text that mc.csv shows; the two ends of the
+ * hash give variates inside (0, 1). */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -110,6 +111,49 @@ static void test_uniform_variates(void **state)
 	for (int k = 0; k < 10; k++)
 		chi2 += (bins[k] - N / 10.0) * (bins[k] - N / 10.0) / (N / 10.0);
 	assert_true(chi2 < 27.9);
+}
+
+/* The inverse of nt_rng_mix64 (the splitmix64 finaliser): the key whose
+ * variate has the bits wanted. */
+static uint64_t inverse_odd(uint64_t m)
+{
+	uint64_t x = m; /* Newton's iteration, 6 bits and more a step */
+	for (int i = 0; i < 6; i++)
+		x *= 2 - m * x;
+	return x;
+}
+
+/* x from y = x ^ (x >> s): each pass fixes s more high bits. */
+static uint64_t unshift(uint64_t y, int s)
+{
+	uint64_t x = y;
+	for (int k = s; k < 64; k += s)
+		x = y ^ (x >> s);
+	return x;
+}
+
+static uint64_t unmix64(uint64_t h)
+{
+	uint64_t z = unshift(h, 31) * inverse_odd(0x94D049BB133111EBu);
+	z = unshift(z, 27) * inverse_odd(0xBF58476D1CE4E5B9u);
+	return unshift(z, 30) - 0x9E3779B97F4A7C15u;
+}
+
+static void test_variate_extremes(void **state)
+{
+	(void)state;
+	/* The bits of each end: a variate strictly in (0, 1), and a normal
+	 * draw within 8.3 sigma (the largest 53-bit value plus 1/2 rounds
+	 * to 2^53: u must not become 1 and the quantile inf). */
+	static const uint64_t bits[2] = { 0, ~(uint64_t)0 };
+	for (int e = 0; e < 2; e++) {
+		uint64_t key = unmix64(bits[e]) ^ 0xA54FF53A5F1D36F1u;
+		assert_true(nt_rng_mix64(key ^ 0xA54FF53A5F1D36F1u) == bits[e]);
+		double u = nt_rng_uniform_at(key, 0);
+		assert_true(u > 0 && u < 1);
+		double z = nt_normal_quantile(u);
+		assert_true(isfinite(z) && fabs(z) < 8.3);
+	}
 }
 
 static void test_normal_quantile(void **state)
@@ -252,6 +296,7 @@ int main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_pure_function),
 		cmocka_unit_test(test_uniform_variates),
+		cmocka_unit_test(test_variate_extremes),
 		cmocka_unit_test(test_normal_quantile),
 		cmocka_unit_test(test_distributions),
 		cmocka_unit_test(test_correlation),

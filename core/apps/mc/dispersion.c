@@ -194,7 +194,7 @@ void nt_dist_moments(const nt_dist *d, double *mean, double *sigma)
 }
 
 /* -1 with msg unless every draw of d is a finite number: a normal's
- * draws are within 9 sigma of its mean, the uniform takes lo + (hi - lo)
+ * draws are within 8.3 sigma of its mean (nt_rng_uniform_at), the uniform takes lo + (hi - lo)
  * u, and the bounds of a truncated normal hold its draws.  A number of
  * the line can also overflow when it is converted to the unit of the
  * draws. */

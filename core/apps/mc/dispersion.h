@@ -63,7 +63,10 @@ uint64_t nt_rng_key(uint64_t seed, uint64_t run, uint64_t stream);
 static inline double nt_rng_uniform_at(uint64_t key, uint64_t k)
 {
 	uint64_t b = nt_rng_mix64(key ^ k ^ 0xA54FF53A5F1D36F1u) >> 11;
-	return ((double)b + 0.5) * 0x1p-53;
+	/* b + 1/2 rounds to 2^53 for the largest b: that one is kept below
+	 * 1, at 1 - 2^-53 (the normal quantile of 1 is inf) */
+	double u = ((double)b + 0.5) * 0x1p-53;
+	return u < 1 ? u : 0x1.fffffffffffffp-1;
 }
 
 /* The stream of a parameter name: FNV-1a 64 of the text. */
