@@ -9,7 +9,8 @@
  *   not fully understand: inf, nan, a NUL, a column more or less, a
  *   number not in its format, a run repeated or out of range, a bad
  *   message cell;
- * - the statistics of one impact say they are undefined, never nan;
+ * - the statistics of one impact, and of impacts all at one point, say
+ *   they are undefined, never nan;
  * - a campaign in the output directory is kept unless --resume continues
  *   or --force replaces it.
  *
@@ -353,6 +354,45 @@ static void test_one_impact_undefined(void **state)
 	free(dat);
 }
 
+/* Impacts all at one point (a dispersion of sigma 0): a spread of 0, and
+ * what it leaves undefined (the ellipse's orientation, the fits' R^2)
+ * written as undefined, never nan. */
+static void test_no_spread_undefined(void **state)
+{
+	(void)state;
+	char cfg[1024], out[1024], path[1100];
+	size_t n;
+	char *text = slurp(config, &n);
+	assert_non_null(text);
+	char *disp = strstr(text, "\n[dispersion]");
+	assert_non_null(disp);
+	snprintf(disp, (size_t)(text + (1 << 20) - disp), "\n[dispersion]\n"
+		 "seed = 1\ninitial.speed = normal 12000 ft/s 0 ft/s\n");
+	snprintf(cfg, sizeof cfg, "%s/no-spread.ini", tmp);
+	spit(cfg, text, strlen(text));
+	free(text);
+	snprintf(out, sizeof out, "%s/no-spread", tmp);
+	char *argv[] = { (char *)nutate, "mc", cfg, "-n", "6", "-j", "1",
+			 "-o", out, "--no-plot", NULL };
+	assert_int_equal(run_in(NULL, argv, NULL), 0);
+	static const char *const files[] = { "mc-summary.ini", "footprint.dat",
+					     "footprint.gp" };
+	for (int k = 0; k < 3; k++) {
+		snprintf(path, sizeof path, "%s/%s", out, files[k]);
+		char *body = slurp(path, NULL);
+		assert_non_null(body);
+		assert_false(has_nan(body));
+		if (k == 0) {
+			assert_non_null(strstr(body, "\nsemi_major = 0 ft\n"));
+			assert_non_null(strstr(body, "\norientation = ; "
+						     "undefined: the impacts "
+						     "have no spread\n"));
+			assert_non_null(strstr(body, "\nr2 = - -  ;"));
+		}
+		free(body);
+	}
+}
+
 int main(int argc, char **argv)
 {
 	const char *root = getenv("NUTATE_SOURCE_ROOT");
@@ -370,6 +410,7 @@ int main(int argc, char **argv)
 		cmocka_unit_test(test_resume_refuses),
 		cmocka_unit_test(test_no_campaign_overwritten),
 		cmocka_unit_test(test_one_impact_undefined),
+		cmocka_unit_test(test_no_spread_undefined),
 	};
 	int rc = cmocka_run_group_tests(tests, NULL, NULL);
 	if (rc == 0 && !getenv("NUTATE_KEEP_TMP"))

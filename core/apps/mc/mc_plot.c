@@ -74,12 +74,19 @@ static void cep_radii(const nt_mc_stats *s, double rad[4])
 	rad[3] = s->cep90_nominal;
 }
 
+/* Whether the ellipse can be drawn: impacts all at one point have
+ * semi-axes of 0 but no orientation (a point, not a curve of NaNs). */
+static int has_ellipse(const nt_mc_stats *s)
+{
+	return !isnan(s->semi_major) && !isnan(s->orientation);
+}
+
 /* footprint.dat; *half gets the half width of the plot. */
 static void write_dat(FILE *f, const campaign *cp, const mc_results *r,
 		      double *half_width)
 {
 	const nt_mc_stats *s = &r->st;
-	int ell = !isnan(s->semi_major), nom = r->has_nominal;
+	int ell = has_ellipse(s), nom = r->has_nominal;
 	double mx = s->mean[0], my = s->mean[1];
 	fprintf(f, "# nutate mc: downrange, crossrange (%s) of mc.csv\n"
 		"# index 0: the impacts of the ok runs\n", mc_len_unit(cp));
@@ -130,7 +137,7 @@ static void write_gp(FILE *g, const campaign *cp, const mc_results *r,
 {
 	const nt_mc_stats *s = &r->st;
 	const char *l = mc_len_unit(cp);
-	int ell = !isnan(s->semi_major), nom = r->has_nominal;
+	int ell = has_ellipse(s), nom = r->has_nominal;
 	double mx = s->mean[0], my = s->mean[1];
 	fprintf(g, "# nutate mc: the impact footprint of mc.csv; run "
 		"'gnuplot footprint.gp' in this directory (or gnuplot -e "

@@ -277,8 +277,10 @@ static void write_inputs(FILE *f, const campaign *cp, const mc_results *r)
 		fprintf(f, "  ; per %s\n", *cp->disp.p[j].unit
 						? cp->disp.p[j].unit : "1");
 	}
-	fprintf(f, "r2 = %.6f %.6f  ; of the downrange and crossrange fits\n",
-		fit.r2[0], fit.r2[1]);
+	fprintf(f, "r2 =");
+	for (int o = 0; o < 2; o++) /* none when that coordinate has no spread */
+		fprintf(f, isnan(fit.r2[o]) ? " -" : " %.6f", fit.r2[o]);
+	fprintf(f, "  ; of the downrange and crossrange fits\n");
 }
 
 int mc_write_summary(const campaign *cp, const mc_results *r,
