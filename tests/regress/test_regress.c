@@ -613,6 +613,10 @@ static void manifest_errors_name_file_and_line(void **state)
 			      "[tolerance] position = '1 s'");
 	expect_manifest_error(FORMS POLICY "[tolerance]\nheight = 1 ft\n",
 			      "unknown key 'height'");
+	/* a bare number is refused (but 0), as in a config */
+	expect_manifest_error(FORMS POLICY "[tolerance]\nposition = 1e-4\n",
+			      "[tolerance] position = '1e-4': '1e-4' has no "
+			      "unit, but the value is a length");
 	/* a count is compared in whole numbers; the example has no blank
 	 * where a count has no unit */
 	expect_manifest_error(FORMS POLICY "[tolerance]\nrhs_evaluations = "
