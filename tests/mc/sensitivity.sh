@@ -9,7 +9,8 @@
 #   runs than it has unknowns it says it has no fit;
 # - an event's time, downrange and speed derivatives are what two plain
 #   runs give;
-# - its files, tornado.dat's columns with their unit, and bad uses exit 2.
+# - its files, tornado.dat's columns with their unit, an output directory
+#   created with its parents, and bad uses exit 2.
 nutate=$1
 config=$2
 . "$(dirname "$0")/../tools/checks.sh"
@@ -110,5 +111,14 @@ grep -q '^rows = ; undefined: fewer ok runs than inputs + 2' \
 	fail "a config without [dispersion] is not refused with exit 2"
 "$nutate" sensitivity "$config" --bad 2>/dev/null
 [ $? -eq 2 ] || fail "an unknown option is not refused with exit 2"
+# the output directory is created with its parents, as mc's is; a file in
+# its place is refused, with exit 2, before anything flies
+"$nutate" sensitivity "$config" -o "$tmp/p/q/r" --no-plot >/dev/null &&
+	[ -s "$tmp/p/q/r/sensitivity.csv" ] ||
+	fail "-o DIR/SUB/SUB: the directory and its parents are not created"
+: >"$tmp/plain"
+"$nutate" sensitivity "$config" -o "$tmp/plain" --no-plot 2>"$tmp/err"
+[ $? -eq 2 ] && grep -q "'$tmp/plain': it is not a directory" "$tmp/err" ||
+	fail "-o FILE is not refused with exit 2: $(cat "$tmp/err")"
 
 finish "sensitivity"

@@ -200,8 +200,11 @@ static int setup(nt_sens *s, const nt_sens_options *o, nutate_error *err)
 		nt_dist_moments(&s->d.p[j].dist, &s->mean[j], &s->sigma[j]);
 	s->dir = xstrdup(o->output_dir ? o->output_dir : "sensitivity-out");
 	struct stat st;
-	if (mkdir(s->dir, 0777) && (stat(s->dir, &st) || !S_ISDIR(st.st_mode)))
-		return nutate_error_set(err, "cannot create '%s'", s->dir);
+	if (mkdir_p(s->dir, err))
+		return NT_EINVAL;
+	if (stat(s->dir, &st) || !S_ISDIR(st.st_mode))
+		return nutate_error_set(err, "cannot create directory '%s': "
+					"it is not a directory", s->dir);
 	return 0;
 }
 
