@@ -7,8 +7,8 @@
  * data and scripts are written when gnuplot is not on the PATH, and (when
  * it is) the PNG and SVG plots are drawn.  nt_study_check validates a
  * study without flying; nt_study_sections lists the study file's tables;
- * a set stop flag writes nothing; an interrupted study resumes from the
- * runs it kept. */
+ * a set stop flag writes nothing; -c naming no case is refused; an
+ * interrupted study resumes from the runs it kept. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -607,6 +607,27 @@ static void test_stop(void **state)
 	nftw(dir, rm_one, 8, FTW_DEPTH | FTW_PHYS);
 }
 
+/* -c with a name that is no case of the study is refused, nearest case
+ * suggested, before anything is flown or written: a misspelt case is
+ * not left out silently. */
+static void test_unknown_case(void **state)
+{
+	(void)state;
+	char dir[64] = "/tmp/nutate-test-study-XXXXXX";
+	assert_non_null(mkdtemp(dir));
+	const char *const cases[] = { "steep-low", "steep-lo" };
+	nt_study_options o = { .ctx = ctx, .workers = 1, .output_dir = dir,
+			       .cases = cases, .n_cases = 2 };
+	nt_err err = { 0 };
+	assert_int_equal(nt_study_run(small, &o, &err), 2);
+	assert_non_null(strstr(err.msg, "-c steep-lo: the study has no case "
+				       "of that name; did you mean "
+				       "'steep-low'?"));
+	assert_false(exists(dir, "small.csv"));
+	assert_false(exists(dir, "study-runs.journal"));
+	nftw(dir, rm_one, 8, FTW_DEPTH | FTW_PHYS);
+}
+
 /* One whitespace-separated table of a gnuplot data file: the rows of
  * block `index` (blocks are separated by two blank lines). */
 static size_t read_block(const char *path, int index, double rows[][12],
@@ -810,6 +831,7 @@ int main(void)
 		cmocka_unit_test(test_bad_reference),
 		cmocka_unit_test(test_sections),
 		cmocka_unit_test(test_stop),
+		cmocka_unit_test(test_unknown_case),
 		cmocka_unit_test(test_resume),
 		cmocka_unit_test(test_plot_data_without_gnuplot),
 		cmocka_unit_test(test_plots_with_gnuplot),

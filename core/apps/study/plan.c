@@ -269,6 +269,30 @@ static int case_selected(const session *x, const char *case_name)
 	return 0;
 }
 
+int study_check_case_args(const session *x, const char *path,
+			  nutate_error *err)
+{
+	strlist names = { 0 };
+	for (size_t i = 0; i < x->n_st; i++)
+		for (size_t c = 0; c < x->st[i]->n_cases; c++)
+			if (sl_find(&names, x->st[i]->cases[c].name) < 0)
+				sl_add(&names, x->st[i]->cases[c].name);
+	int rc = 0;
+	for (size_t k = 0; k < x->n_cases && rc == 0; k++) {
+		if (sl_find(&names, x->cases[k]) >= 0)
+			continue;
+		const char *near = nutate_suggest(
+			x->cases[k], (const char *const *)names.v, names.n);
+		nutate_error_set(err, "%s: -c %s: the study has no case of that "
+				 "name%s%s%s", path, x->cases[k],
+				 near ? "; did you mean '" : "",
+				 near ? near : "", near ? "'?" : "");
+		rc = 2;
+	}
+	sl_free(&names);
+	return rc;
+}
+
 /* Keep only the cases -c selected. */
 static void select_cases(const session *x, study *st)
 {

@@ -145,7 +145,8 @@ static int write_results(session *x, const nt_study_options *opt,
 /* Read the study files and plan every run: 0, or 2 with err. */
 static int plan(session *x, const char *path, nutate_error *err)
 {
-	if (study_load_all(x, path, err))
+	if (study_load_all(x, path, err) ||
+	    study_check_case_args(x, path, err))
 		return 2;
 	size_t n_cases = 0;
 	for (size_t i = 0; i < x->n_st; i++) {

@@ -221,6 +221,10 @@ extern const char *const study_list_keys[];
 int study_check_file(const nutate_doc *d, nutate_error *err);
 
 /* plan.c */
+/* 0 when each -c names a case of one of the studies at least; else 2
+ * with err naming it (a misspelt case is not left out silently). */
+int study_check_case_args(const session *x, const char *path,
+			  nutate_error *err);
 /* Keep the selected cases of st and add its runs, histories and
  * references (their levels are added by study_plan_first and fly.c). */
 void study_plan(session *x, study *st);
