@@ -538,6 +538,19 @@ static void globs_and_exclusions(void **state)
 		    strstr(r.out, "quaternion+fast"));
 	assert_int_equal(r.n.excluded, 2);
 	result_free(&r);
+	/* a -c glob that matches nothing (a typo) is noted too, beside one
+	 * that does; one that matches an excluded combination is not */
+	r = run_with(path, (args){ .list = 1,
+				   .only = { "*+fast", "step-low+*",
+					     "*+angular-momentum+slow" } });
+	assert_int_equal(r.rc, 0);
+	if (!strstr(r.log, "nutate: note: -c step-low+* matches no "
+			   "combination\n") ||
+	    strstr(r.log, "-c *+fast") ||
+	    strstr(r.log, "-c *+angular-momentum+slow"))
+		fail_msg("the notes of -c are not those expected: %s", r.log);
+	assert_non_null(strstr(r.out, "steep-low+quaternion+fast\n"));
+	result_free(&r);
 	/* --config: the assembled config, which `nutate run` can fly. */
 	r = run_with(path, (args){ .show = "steep-low+quaternion-rate+fast" });
 	assert_int_equal(r.rc, 0);

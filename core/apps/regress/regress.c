@@ -91,10 +91,28 @@ static int show_config(run *r, nutate_error *err)
 	return 2;
 }
 
-/* The notes on the log: value sections never flown, exclusions that
- * remove nothing. */
+/* Whether -c's glob g matches a combination of the manifest, excluded
+ * ones included. */
+static int only_matches(const run *r, const char *g)
+{
+	for (size_t i = 0; i < r->n_all; i++)
+		if (rg_glob_match(g, r->all[i].name))
+			return 1;
+	for (size_t i = 0; i < r->excluded.n; i++)
+		if (rg_glob_match(g, r->excluded.v[i]))
+			return 1;
+	return 0;
+}
+
+/* The notes on the log: value sections never flown, exclusions and -c
+ * globs that match nothing (typos, which would leave combinations out
+ * silently). */
 static void print_notes(const run *r)
 {
+	for (size_t i = 0; i < r->o.n_only; i++)
+		if (!only_matches(r, r->o.only[i]))
+			fprintf(r->log, "nutate: note: -c %s matches no "
+				"combination\n", r->o.only[i]);
 	for (size_t i = 0; i < r->m.notes.n; i++)
 		fprintf(r->log, "nutate: %s\n", r->m.notes.v[i]);
 	for (size_t e = 0; e < r->m.n_ex; e++)
