@@ -11,6 +11,8 @@
  *                                 be mounted: not root, or no CAP_SYS_ADMIN)
  *   test_runtime file-size-limit  RLIMIT_FSIZE below the trajectory's size:
  *                                 writes fail with EFBIG; no privilege needed
+ *                                 (also mc's footprint, mc.csv while the
+ *                                 runs fly, and study's journal)
  *   test_runtime sigint|sigterm   the signal during a long run (steep-low at
  *                                 1/4096 s, a row every step)
  *   test_runtime lock             two runs into one directory: the second
@@ -524,6 +526,55 @@ static void mc_file_size_limit(const char *scratch, const struct rlimit *lim,
 	run_free(&r);
 }
 
+/* nutate mc whose mc.csv outgrows the limit while the runs fly (200 runs
+ * in rounds of 20, about 40 KB): exit status 2, a message naming mc.csv
+ * and why, the complete rows kept; a resume without the limit gives the
+ * mc.csv of a campaign that never stopped. */
+static void mc_rows_file_size_limit(const char *scratch,
+				    const struct rlimit *lim,
+				    const struct rlimit *old)
+{
+	char out[700], whole[700], cfg[700];
+	snprintf(out, sizeof out, "%s/mc-rows", scratch);
+	snprintf(whole, sizeof whole, "%s/mc-whole", scratch);
+	source_file("configs/mc/steep-low.ini", cfg, sizeof cfg);
+	const char *args[] = { "mc", cfg, "-n", "200", "-j", "1", "--chunk",
+			       "20", "--no-plot", "-o", out, NULL };
+	run r;
+	run_limited(&r, scratch, args, lim, old, 60);
+	check(exit_status(&r) == 2, "mc rows: exit status 2 (got %d)",
+	      exit_status(&r));
+	check(strstr(r.err, "mc.csv") && strstr(r.err, "File too large"),
+	      "mc rows: the message names mc.csv and says why: %s", r.err);
+	run_free(&r);
+	char *cut = read_file(path_in(out, "mc.csv"));
+	long rows = -1; /* the lines after the header that end */
+	for (const char *p = cut; p && (p = strchr(p, '\n')); p++)
+		rows++;
+	check(cut && strncmp(cut, "run,", 4) == 0 && rows > 0 && rows < 200,
+	      "mc rows: the header and the complete rows are kept (%ld)",
+	      rows);
+	free(cut);
+	const char *resume[] = { "mc", cfg, "-n", "200", "-j", "1", "--chunk",
+				 "20", "--no-plot", "-o", out, "--resume",
+				 NULL };
+	start(&r, scratch, resume);
+	finish(&r, 60);
+	check(exit_status(&r) == 0, "mc rows: the resume exits %d: %s",
+	      exit_status(&r), r.err);
+	run_free(&r);
+	const char *fresh[] = { "mc", cfg, "-n", "200", "-j", "1", "--no-plot",
+				"-o", whole, NULL };
+	start(&r, scratch, fresh);
+	finish(&r, 60);
+	run_free(&r);
+	char *a = read_file(path_in(out, "mc.csv"));
+	char *b = read_file(path_in(whole, "mc.csv"));
+	check(a && b && strcmp(a, b) == 0, "mc rows: the resumed mc.csv is "
+	      "the uninterrupted campaign's");
+	free(a), free(b);
+}
+
 static int file_size_limit(void)
 {
 	char *scratch = make_scratch();
@@ -570,6 +621,7 @@ static int file_size_limit(void)
 	      "the summary's message says why: '%s'", o.message);
 	run_free(&r);
 	mc_file_size_limit(scratch, &lim, &old);
+	mc_rows_file_size_limit(scratch, &lim, &old);
 	study_file_size_limit(scratch, &old);
 	remove_tree(scratch);
 	return failures ? 1 : 0;
