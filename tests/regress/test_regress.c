@@ -370,6 +370,22 @@ static void missing_baseline_is_new(void **state)
 	assert_non_null(strstr(rest, "unstable"));
 	result_free(&r);
 	remove_dir(dir);
+	/* A baseline directory that is a file holds no baseline it could
+	 * read: errors that say why, not combinations to --update. */
+	char file[96];
+	temp_dir(dir, sizeof dir, NULL);
+	snprintf(file, sizeof file, "%s/plain", dir);
+	FILE *f = fopen(file, "w");
+	assert_non_null(f);
+	fclose(f);
+	r = run_with(manifest, (args){ .baselines = file });
+	assert_int_equal(r.rc, 1);
+	assert_int_equal(r.n.fresh, 0);
+	assert_row(&r, AM_1S, "error");
+	assert_non_null(strstr(r.out, "Not a directory"));
+	result_free(&r);
+	unlink(file);
+	rmdir(dir);
 }
 
 /* ---- --update ---- */

@@ -549,7 +549,10 @@ void rg_evaluate(const rg_manifest *m, const rg_combo *c,
 	int unstable = r->outcome == NT_OUTCOME_UNSTABLE;
 	if (unstable)
 		o->message = xstrdup(r->message);
-	if (access(bpath, F_OK) != 0) {
+	/* only a baseline that does not exist is new: one that cannot be
+	 * reached (a file in the directory's place, a directory without
+	 * permission) is an error, as one that cannot be read */
+	if (access(bpath, F_OK) != 0 && errno == ENOENT) {
 		o->status = NT_REGRESS_NEW;
 		snprintf(o->detail, sizeof o->detail, "no baseline%s",
 			 unstable ? " (the run is unstable)" : "");
