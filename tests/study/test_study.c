@@ -374,6 +374,10 @@ static void test_bad_study_file(void **state)
 		{ "[study]\ninclude = x.ini\nrepeat = 5\n",
 		  ":3: [study] repeat: a study file with [study] include = is "
 		  "a collection" },
+		/* a collection's study that cannot be read: the include line
+		 * that names it */
+		{ "[study]\ntitle = c\ninclude = nutate-no-such-study.ini\n",
+		  ":3: [study] include nutate-no-such-study.ini: " },
 		/* the thesis' numbers: a number (or 'unstable') a value */
 		{ "[study]\nstop_altitude = 0 ft\nreference = r\n[case.a]\n"
 		  "config = x.ini\n[method.m]\nsweep = policy.step\n"

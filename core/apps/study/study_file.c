@@ -779,9 +779,16 @@ static int study_head(study *st, const char *path, nutate_error *err)
 	st->title = dup_or(get(d, "study", "title"), st->name);
 	st->doc = dup_or(get(d, "study", "doc"), NULL);
 	size_t n_inc = nutate_doc_count(d, "study", "include");
-	for (size_t i = 0; i < n_inc; i++)
-		sl_split(&st->includes, nutate_doc_get(d, "study", "include",
-						       i));
+	for (size_t i = 0; i < n_inc; i++) {
+		/* each study named with its include line, for messages */
+		nutate_doc_entry e;
+		doc_entry_nth(d, "study", "include", i, &e);
+		strlist words = { 0 };
+		sl_split(&words, e.value);
+		for (size_t k = 0; k < words.n; k++)
+			sl_add_at(&st->includes, words.v[k], e.file, e.line);
+		sl_free(&words);
+	}
 	return n_inc ? collection_only(d, err) : 0;
 }
 
@@ -822,12 +829,19 @@ static int study_load(const char *path, study **out, nutate_error *err)
 	return choose_refs(st, err);
 }
 
+/* path, and the studies it includes; `from` is the include line that
+ * names path ("FILE:LINE: [study] include NAME"), NULL for the file of
+ * the command line: a study that cannot be read is named with it. */
 static int load_all(session *x, const char *path, int depth,
-		    nutate_error *err)
+		    const char *from, nutate_error *err)
 {
 	study *st = NULL;
-	if (study_load(path, &st, err)) {
+	if (study_load(path, &st, err) ||
+	    (st->includes.n && depth > 4 &&
+	     nutate_error_set(err, "%s: includes nested too deep", path))) {
 		study_free(st);
+		if (from)
+			nutate_error_wrap(err, "%s", from);
 		return -1;
 	}
 	if (!st->includes.n) {
@@ -835,18 +849,16 @@ static int load_all(session *x, const char *path, int depth,
 		x->st[x->n_st++] = st;
 		return 0;
 	}
-	if (depth > 4) {
-		study_free(st);
-		return nutate_error_set(err, "%s: includes nested too deep",
-					path);
-	}
 	int rc = 0;
 	for (size_t i = 0; rc == 0 && i < st->includes.n; i++) {
 		const char *inc = st->includes.v[i];
 		char *p = inc[0] == '/' ? xstrdup(inc)
 					: xprintf("%s/%s", st->dir, inc);
-		rc = load_all(x, p, depth + 1, err);
-		free(p);
+		char *at = xprintf("%s:%d: [study] include %s",
+				   sl_file(&st->includes, i),
+				   sl_line(&st->includes, i), inc);
+		rc = load_all(x, p, depth + 1, at, err);
+		free(at), free(p);
 	}
 	study_free(st);
 	return rc;
@@ -854,7 +866,7 @@ static int load_all(session *x, const char *path, int depth,
 
 int study_load_all(session *x, const char *path, nutate_error *err)
 {
-	if (load_all(x, path, 0, err))
+	if (load_all(x, path, 0, NULL, err))
 		return -1;
 	/* Names must be unique: they name the output files. */
 	for (size_t i = 0; i < x->n_st; i++)
