@@ -8,7 +8,8 @@
  * - --resume refuses, with exit 2 and FILE:LINE, a row of mc.csv it does
  *   not fully understand: inf, nan, a NUL, a column more or less, a
  *   number not in its format, a run repeated or out of range, a bad
- *   message cell;
+ *   message cell; and an mc.csv or mc-provenance.ini that is no regular
+ *   file (a FIFO, a directory, /dev/zero), without waiting on it;
  * - the statistics of one impact, and of impacts all at one point, say
  *   they are undefined, never nan;
  * - a campaign in the output directory is kept unless --resume continues
@@ -55,6 +56,7 @@ static int run_in(const char *dir, char *const *argv, const char *errfile)
 		dup2(ef, 2);
 		if (dir && chdir(dir))
 			_exit(126);
+		alarm(60); /* a program that hangs fails instead */
 		execvp(argv[0], argv);
 		_exit(127);
 	}
@@ -273,6 +275,49 @@ static void test_resume_refuses(void **state)
 	free(csv);
 }
 
+/* --resume reads mc.csv and mc-provenance.ini only as regular files: a
+ * FIFO in their place is not waited on, a directory or a device (an
+ * endless /dev/zero) not read; each is refused, with exit 2, before
+ * anything flies. */
+static void test_resume_not_regular(void **state)
+{
+	(void)state;
+	char dir[1024], errf[1100], path[1100];
+	snprintf(errf, sizeof errf, "%s/stderr", tmp);
+	char *argv[] = { (char *)nutate, "mc", config, "-n", "3", "-j", "1",
+			 "-o", dir, "--no-plot", "--resume", NULL };
+	static const struct {
+		const char *file, *kind, *want;
+	} odd[] = { { "mc.csv", "fifo", "not a regular file" },
+		    { "mc.csv", "dir", "Is a directory" },
+		    { "mc.csv", "zero", "not a regular file" },
+		    { "mc-provenance.ini", "fifo", "not a regular file" } };
+	for (size_t k = 0; k < sizeof odd / sizeof *odd; k++) {
+		snprintf(dir, sizeof dir, "%s/odd-%zu", tmp, k);
+		assert_int_equal(mkdir(dir, 0777), 0);
+		snprintf(path, sizeof path, "%s/%s", dir, odd[k].file);
+		if (strcmp(odd[k].kind, "fifo") == 0)
+			assert_int_equal(mkfifo(path, 0666), 0);
+		else if (strcmp(odd[k].kind, "dir") == 0)
+			assert_int_equal(mkdir(path, 0777), 0);
+		else
+			assert_int_equal(symlink("/dev/zero", path), 0);
+		int rc = run_in(NULL, argv, errf);
+		char *msg = slurp(errf, NULL);
+		char want[1300];
+		snprintf(want, sizeof want, "cannot read '%s': %s", path,
+			 odd[k].want);
+		if (rc != 2 || !strstr(msg, want))
+			print_error("%s as a %s: exit %d, %s", odd[k].file,
+				    odd[k].kind, rc, msg);
+		assert_int_equal(rc, 2);
+		assert_non_null(strstr(msg, want));
+		free(msg);
+		snprintf(path, sizeof path, "%s/mc-summary.ini", dir);
+		assert_false(exists(path));
+	}
+}
+
 /* A campaign in the output directory is never replaced unasked: a second
  * `nutate mc` into it exits 2, names --resume and --force, and leaves
  * mc.csv as it was; --resume continues it, --force replaces it. */
@@ -408,6 +453,7 @@ int main(int argc, char **argv)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_hostile_config_name),
 		cmocka_unit_test(test_resume_refuses),
+		cmocka_unit_test(test_resume_not_regular),
 		cmocka_unit_test(test_no_campaign_overwritten),
 		cmocka_unit_test(test_one_impact_undefined),
 		cmocka_unit_test(test_no_spread_undefined),

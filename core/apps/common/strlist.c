@@ -1,10 +1,12 @@
 /* strlist.c - see strlist.h. */
 #include <errno.h>
+#include <fcntl.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "nutate/nutate.h"
 #include "strlist.h"
@@ -186,6 +188,29 @@ int mkdir_p(const char *dir, nt_err *err)
 	}
 	free(p);
 	return 0;
+}
+
+int open_regular(const char *path, FILE **f, nt_err *err)
+{
+	*f = NULL;
+	/* O_NONBLOCK: a FIFO is not waited on; fstat then says what was
+	 * opened */
+	int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+	if (fd < 0 && errno == ENOENT)
+		return 1;
+	struct stat st;
+	const char *why = fd < 0 || fstat(fd, &st) ? strerror(errno)
+			  : S_ISDIR(st.st_mode)	   ? strerror(EISDIR)
+			  : !S_ISREG(st.st_mode)   ? "not a regular file"
+						   : NULL;
+	if (!why && !(*f = fdopen(fd, "r")))
+		why = strerror(errno);
+	if (!why)
+		return 0;
+	nutate_error_set(err, "cannot read '%s': %s", path, why);
+	if (fd >= 0)
+		close(fd);
+	return -1;
 }
 
 int in_list(const char *const *l, const char *s)

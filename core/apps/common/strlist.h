@@ -10,6 +10,7 @@
 #define NUTATE_STRLIST_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 #include "nutate/nutate.h"
 #include "nutate/plugin.h"
@@ -62,5 +63,11 @@ char *path_dir(const char *path);
 
 /* Create dir and its parents; 0, or -1 with err naming the directory. */
 int mkdir_p(const char *dir, nt_err *err);
+
+/* Open path for reading when it is a regular file (symbolic links
+ * followed): a FIFO is not waited on, a device or a directory not read.
+ * 0 with *f, 1 when there is no such file, -1 with err ("cannot read
+ * 'PATH': WHY"). */
+int open_regular(const char *path, FILE **f, nt_err *err);
 
 #endif

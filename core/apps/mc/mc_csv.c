@@ -418,15 +418,15 @@ static int check_line(const campaign *cp, const char *line, size_t lineno,
 
 int mc_csv_read(campaign *cp, nutate_error *err)
 {
-	FILE *f = fopen(cp->csv_path, "r");
-	if (!f && errno == ENOENT) {
+	FILE *f;
+	int none = open_regular(cp->csv_path, &f, err);
+	if (none == 1) {
 		fprintf(cp->log, "nutate: mc: no %s to resume: starting the "
 			"campaign\n", cp->csv_path);
 		return 0;
 	}
-	if (!f)
-		return nutate_error_set(err, "cannot read '%s': %s",
-					cp->csv_path, strerror(errno));
+	if (none)
+		return NT_EINVAL;
 	char *line = NULL;
 	size_t cap = 0, lineno = 0, kept = 0, dropped = 0;
 	ssize_t len;

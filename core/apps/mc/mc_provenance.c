@@ -69,16 +69,14 @@ static const char *first_missing(const strlist *a, const strlist *b)
 int mc_provenance_check(const campaign *cp, nutate_error *err)
 {
 	char *path = xprintf("%s/%s", cp->dir, PROVENANCE_FILE);
-	FILE *f = fopen(path, "r");
-	if (!f) {
-		if (errno == ENOENT) /* a campaign of an older nutate */
+	FILE *f;
+	int none = open_regular(path, &f, err);
+	if (none) {
+		if (none == 1) /* a campaign of an older nutate */
 			fprintf(cp->log, "nutate: mc: no %s: the rows kept are "
 				"not checked to be of this model\n", path);
-		int rc = errno == ENOENT ? 0
-			 : nutate_error_set(err, "cannot read '%s': %s", path,
-					    strerror(errno));
 		free(path);
-		return rc;
+		return none == 1 ? 0 : NT_EINVAL;
 	}
 	char *text = NULL, *line = NULL;
 	size_t len = 0, cap = 0;
