@@ -7,8 +7,9 @@
  * data and scripts are written when gnuplot is not on the PATH, and (when
  * it is) the PNG and SVG plots are drawn.  nt_study_check validates a
  * study without flying; nt_study_sections lists the study file's tables;
- * a set stop flag writes nothing; -c naming no case is refused; an
- * interrupted study resumes from the runs it kept. */
+ * a set stop flag writes nothing; -c naming no case is refused, and so
+ * is a journal that is a FIFO; an interrupted study resumes from the runs
+ * it kept. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -19,6 +20,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "apps.h"
@@ -632,6 +634,28 @@ static void test_unknown_case(void **state)
 	nftw(dir, rm_one, 8, FTW_DEPTH | FTW_PHYS);
 }
 
+/* A journal that is no regular file (a FIFO) is refused, with --resume
+ * or without, before anything flies: it is neither waited on nor
+ * written. */
+static void test_journal_not_regular(void **state)
+{
+	(void)state;
+	char dir[64] = "/tmp/nutate-test-study-XXXXXX", fifo[128];
+	assert_non_null(mkdtemp(dir));
+	snprintf(fifo, sizeof fifo, "%s/study-runs.journal", dir);
+	assert_int_equal(mkfifo(fifo, 0666), 0);
+	for (int resume = 0; resume < 2; resume++) {
+		nt_study_options o = { .ctx = ctx, .workers = 1,
+				       .output_dir = dir, .resume = resume };
+		nt_err err = { 0 };
+		assert_int_equal(nt_study_run(small, &o, &err), 2);
+		assert_non_null(strstr(err.msg, "study-runs.journal': not a "
+					       "regular file"));
+		assert_false(exists(dir, "small.csv"));
+	}
+	nftw(dir, rm_one, 8, FTW_DEPTH | FTW_PHYS);
+}
+
 /* One whitespace-separated table of a gnuplot data file: the rows of
  * block `index` (blocks are separated by two blank lines). */
 static size_t read_block(const char *path, int index, double rows[][12],
@@ -836,6 +860,7 @@ int main(void)
 		cmocka_unit_test(test_sections),
 		cmocka_unit_test(test_stop),
 		cmocka_unit_test(test_unknown_case),
+		cmocka_unit_test(test_journal_not_regular),
 		cmocka_unit_test(test_resume),
 		cmocka_unit_test(test_plot_data_without_gnuplot),
 		cmocka_unit_test(test_plots_with_gnuplot),

@@ -68,7 +68,15 @@ int study_journal_open(study_journal *j, const char *dir, int resume,
 	char want[160];
 	header(want, sizeof want);
 	j->path = xprintf("%s/%s", dir, JOURNAL_NAME);
-	FILE *old = resume ? fopen(j->path, "rb") : NULL;
+	/* a journal that is no regular file (a FIFO) is refused, resumed or
+	 * not: neither waited on nor written */
+	FILE *old;
+	if (open_regular(j->path, &old, err) < 0)
+		return NT_EINVAL;
+	if (old && !resume) {
+		fclose(old);
+		old = NULL;
+	}
 	if (old) {
 		char got[160] = "";
 		if (fgets(got, sizeof got, old) && strcmp(got, want) == 0)
