@@ -2,8 +2,8 @@
 # tests/mc/keep.sh NUTATE CONFIG: `nutate mc --keep` keeps the
 # trajectories of the listed runs, or of the N worst by a quantity (the
 # runs farthest from the campaign's mean, found here from mc.csv), each
-# landing where its mc.csv row says; a run outside the campaign is
-# refused before anything flies.
+# landing where its mc.csv row says; a run outside the campaign, or
+# listed twice, is refused before anything flies.
 nutate=$1
 config=$2
 . "$(dirname "$0")/../tools/checks.sh"
@@ -59,7 +59,7 @@ grep -q "^kept: 1 run in .*runs/: $o\$" "$tmp/out" &&
 [ $? -eq 2 ] && grep -q "run 12 is not in this campaign of 12 runs" \
 	"$tmp/err" && [ ! -e "$tmp/x/mc.csv" ] ||
 	fail "a run outside the campaign is not refused before flying"
-for bad in 'worst 0 downrange' 'worst 3 altitude' '2,,3' 'x'; do
+for bad in 'worst 0 downrange' 'worst 3 altitude' '2,,3' 'x' '3,5,3'; do
 	"$nutate" mc "$config" -n 12 -o "$tmp/y" --keep "$bad" 2>/dev/null
 	[ $? -eq 2 ] || fail "--keep '$bad' is not refused with exit 2"
 done

@@ -72,6 +72,15 @@ int nt_mc_keep_parse(const char *spec, nt_mc_keep *k, nutate_error *err)
 					"of mc.csv separated by commas (3,17,250, "
 					"at most %d) or 'worst N QUANTITY'", spec,
 					NT_MC_KEEP_MAX);
+	/* each run has one directory: a run listed twice would be flown
+	 * into it twice, and counted twice */
+	for (size_t i = 1; i < k->n; i++)
+		for (size_t j = 0; j < i; j++)
+			if (k->runs[i] == k->runs[j])
+				return nutate_error_set(
+					err, "--keep '%s': run %llu is listed "
+					"twice", spec,
+					(unsigned long long)k->runs[i]);
 	return 0;
 }
 
