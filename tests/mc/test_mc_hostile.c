@@ -8,8 +8,10 @@
  * - --resume refuses, with exit 2 and FILE:LINE, a row of mc.csv it does
  *   not fully understand: inf, nan, a NUL, a column more or less, a
  *   number not in its format, a run repeated or out of range, a bad
- *   message cell;
- * - the statistics of one impact say they are undefined, never nan;
+ *   message cell; and an mc.csv or mc-provenance.ini that is no regular
+ *   file (a FIFO, a directory, /dev/zero), without waiting on it;
+ * - the statistics of one impact, and of impacts all at one point, say
+ *   they are undefined, never nan;
  * - a campaign in the output directory is kept unless --resume continues
  *   or --force replaces it.
  *
@@ -54,6 +56,7 @@ static int run_in(const char *dir, char *const *argv, const char *errfile)
 		dup2(ef, 2);
 		if (dir && chdir(dir))
 			_exit(126);
+		alarm(60); /* a program that hangs fails instead */
 		execvp(argv[0], argv);
 		_exit(127);
 	}
@@ -272,6 +275,49 @@ static void test_resume_refuses(void **state)
 	free(csv);
 }
 
+/* --resume reads mc.csv and mc-provenance.ini only as regular files: a
+ * FIFO in their place is not waited on, a directory or a device (an
+ * endless /dev/zero) not read; each is refused, with exit 2, before
+ * anything flies. */
+static void test_resume_not_regular(void **state)
+{
+	(void)state;
+	char dir[1024], errf[1100], path[1100];
+	snprintf(errf, sizeof errf, "%s/stderr", tmp);
+	char *argv[] = { (char *)nutate, "mc", config, "-n", "3", "-j", "1",
+			 "-o", dir, "--no-plot", "--resume", NULL };
+	static const struct {
+		const char *file, *kind, *want;
+	} odd[] = { { "mc.csv", "fifo", "not a regular file" },
+		    { "mc.csv", "dir", "Is a directory" },
+		    { "mc.csv", "zero", "not a regular file" },
+		    { "mc-provenance.ini", "fifo", "not a regular file" } };
+	for (size_t k = 0; k < sizeof odd / sizeof *odd; k++) {
+		snprintf(dir, sizeof dir, "%s/odd-%zu", tmp, k);
+		assert_int_equal(mkdir(dir, 0777), 0);
+		snprintf(path, sizeof path, "%s/%s", dir, odd[k].file);
+		if (strcmp(odd[k].kind, "fifo") == 0)
+			assert_int_equal(mkfifo(path, 0666), 0);
+		else if (strcmp(odd[k].kind, "dir") == 0)
+			assert_int_equal(mkdir(path, 0777), 0);
+		else
+			assert_int_equal(symlink("/dev/zero", path), 0);
+		int rc = run_in(NULL, argv, errf);
+		char *msg = slurp(errf, NULL);
+		char want[1300];
+		snprintf(want, sizeof want, "cannot read '%s': %s", path,
+			 odd[k].want);
+		if (rc != 2 || !strstr(msg, want))
+			print_error("%s as a %s: exit %d, %s", odd[k].file,
+				    odd[k].kind, rc, msg);
+		assert_int_equal(rc, 2);
+		assert_non_null(strstr(msg, want));
+		free(msg);
+		snprintf(path, sizeof path, "%s/mc-summary.ini", dir);
+		assert_false(exists(path));
+	}
+}
+
 /* A campaign in the output directory is never replaced unasked: a second
  * `nutate mc` into it exits 2, names --resume and --force, and leaves
  * mc.csv as it was; --resume continues it, --force replaces it. */
@@ -353,6 +399,45 @@ static void test_one_impact_undefined(void **state)
 	free(dat);
 }
 
+/* Impacts all at one point (a dispersion of sigma 0): a spread of 0, and
+ * what it leaves undefined (the ellipse's orientation, the fits' R^2)
+ * written as undefined, never nan. */
+static void test_no_spread_undefined(void **state)
+{
+	(void)state;
+	char cfg[1024], out[1024], path[1100];
+	size_t n;
+	char *text = slurp(config, &n);
+	assert_non_null(text);
+	char *disp = strstr(text, "\n[dispersion]");
+	assert_non_null(disp);
+	snprintf(disp, (size_t)(text + (1 << 20) - disp), "\n[dispersion]\n"
+		 "seed = 1\ninitial.speed = normal 12000 ft/s 0 ft/s\n");
+	snprintf(cfg, sizeof cfg, "%s/no-spread.ini", tmp);
+	spit(cfg, text, strlen(text));
+	free(text);
+	snprintf(out, sizeof out, "%s/no-spread", tmp);
+	char *argv[] = { (char *)nutate, "mc", cfg, "-n", "6", "-j", "1",
+			 "-o", out, "--no-plot", NULL };
+	assert_int_equal(run_in(NULL, argv, NULL), 0);
+	static const char *const files[] = { "mc-summary.ini", "footprint.dat",
+					     "footprint.gp" };
+	for (int k = 0; k < 3; k++) {
+		snprintf(path, sizeof path, "%s/%s", out, files[k]);
+		char *body = slurp(path, NULL);
+		assert_non_null(body);
+		assert_false(has_nan(body));
+		if (k == 0) {
+			assert_non_null(strstr(body, "\nsemi_major = 0 ft\n"));
+			assert_non_null(strstr(body, "\norientation = ; "
+						     "undefined: the impacts "
+						     "have no spread\n"));
+			assert_non_null(strstr(body, "\nr2 = - -  ;"));
+		}
+		free(body);
+	}
+}
+
 int main(int argc, char **argv)
 {
 	const char *root = getenv("NUTATE_SOURCE_ROOT");
@@ -368,8 +453,10 @@ int main(int argc, char **argv)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_hostile_config_name),
 		cmocka_unit_test(test_resume_refuses),
+		cmocka_unit_test(test_resume_not_regular),
 		cmocka_unit_test(test_no_campaign_overwritten),
 		cmocka_unit_test(test_one_impact_undefined),
+		cmocka_unit_test(test_no_spread_undefined),
 	};
 	int rc = cmocka_run_group_tests(tests, NULL, NULL);
 	if (rc == 0 && !getenv("NUTATE_KEEP_TMP"))

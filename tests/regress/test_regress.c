@@ -370,6 +370,22 @@ static void missing_baseline_is_new(void **state)
 	assert_non_null(strstr(rest, "unstable"));
 	result_free(&r);
 	remove_dir(dir);
+	/* A baseline directory that is a file holds no baseline it could
+	 * read: errors that say why, not combinations to --update. */
+	char file[96];
+	temp_dir(dir, sizeof dir, NULL);
+	snprintf(file, sizeof file, "%s/plain", dir);
+	FILE *f = fopen(file, "w");
+	assert_non_null(f);
+	fclose(f);
+	r = run_with(manifest, (args){ .baselines = file });
+	assert_int_equal(r.rc, 1);
+	assert_int_equal(r.n.fresh, 0);
+	assert_row(&r, AM_1S, "error");
+	assert_non_null(strstr(r.out, "Not a directory"));
+	result_free(&r);
+	unlink(file);
+	rmdir(dir);
 }
 
 /* ---- --update ---- */
@@ -538,6 +554,19 @@ static void globs_and_exclusions(void **state)
 		    strstr(r.out, "quaternion+fast"));
 	assert_int_equal(r.n.excluded, 2);
 	result_free(&r);
+	/* a -c glob that matches nothing (a typo) is noted too, beside one
+	 * that does; one that matches an excluded combination is not */
+	r = run_with(path, (args){ .list = 1,
+				   .only = { "*+fast", "step-low+*",
+					     "*+angular-momentum+slow" } });
+	assert_int_equal(r.rc, 0);
+	if (!strstr(r.log, "nutate: note: -c step-low+* matches no "
+			   "combination\n") ||
+	    strstr(r.log, "-c *+fast") ||
+	    strstr(r.log, "-c *+angular-momentum+slow"))
+		fail_msg("the notes of -c are not those expected: %s", r.log);
+	assert_non_null(strstr(r.out, "steep-low+quaternion+fast\n"));
+	result_free(&r);
 	/* --config: the assembled config, which `nutate run` can fly. */
 	r = run_with(path, (args){ .show = "steep-low+quaternion-rate+fast" });
 	assert_int_equal(r.rc, 0);
@@ -613,6 +642,10 @@ static void manifest_errors_name_file_and_line(void **state)
 			      "[tolerance] position = '1 s'");
 	expect_manifest_error(FORMS POLICY "[tolerance]\nheight = 1 ft\n",
 			      "unknown key 'height'");
+	/* a bare number is refused (but 0), as in a config */
+	expect_manifest_error(FORMS POLICY "[tolerance]\nposition = 1e-4\n",
+			      "[tolerance] position = '1e-4': '1e-4' has no "
+			      "unit, but the value is a length");
 	/* a count is compared in whole numbers; the example has no blank
 	 * where a count has no unit */
 	expect_manifest_error(FORMS POLICY "[tolerance]\nrhs_evaluations = "
