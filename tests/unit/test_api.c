@@ -1413,6 +1413,37 @@ static void test_observer_interval(void **state)
 	nutate_model_free(m);
 }
 
+/* An interval far below the step, whose multiples a step passes by the
+ * billion (1e-13 s against 1/16 s): a row at every step, for the
+ * observer and for the files alike, found without counting them up. */
+static void test_observer_tiny_interval(void **state)
+{
+	(void)state;
+	const char *const set[] = { "output.interval=1e-13 s", NULL };
+	nutate_model *m = model_of(config("thesis/steep-low.ini"), set);
+	rows r = { 0 };
+	nutate_columns(&r.ncols);
+	nutate_observer obs = { .values = on_values, .user = &r,
+				.interval = 1e-13 };
+	char dir[512];
+	snprintf(dir, sizeof dir, "%s/tiny-interval", tmp_root);
+	nutate_fly_options opt = { .observer = &obs, .output_dir = dir };
+	nutate_flight f;
+	fly_ok(m, &opt, &f);
+	assert_int_equal(r.n, 1 + (f.steps - 1) + f.n_events + 1);
+	char path[600];
+	snprintf(path, sizeof path, "%s/trajectory.csv", dir);
+	char *csv = slurp(path);
+	size_t lines = 0;
+	for (const char *c = csv; *c; c++)
+		lines += *c == '\n';
+	assert_int_equal(lines, 1 + r.n); /* the header, then the rows */
+	free(csv);
+	free(r.v);
+	nutate_flight_clear(&f);
+	nutate_model_free(m);
+}
+
 /* skip_events: the same flight, the impact and the final state bit for
  * bit, without the located events' records; an observer taking rows
  * keeps them (its rows hold them). */
@@ -1875,6 +1906,7 @@ int main(void)
 		cmocka_unit_test(test_observer_values),
 		cmocka_unit_test(test_observer_every_step),
 		cmocka_unit_test(test_observer_interval),
+		cmocka_unit_test(test_observer_tiny_interval),
 		cmocka_unit_test(test_skip_events),
 		cmocka_unit_test(test_observer_stops),
 		cmocka_unit_test(test_stop_flag),

@@ -223,8 +223,8 @@ static int due(cadence *c, const nt_event_record *row)
 		return 1;
 	if (row->t + 1e-9 < c->next)
 		return 0;
-	while (c->dt > 0 && c->next <= row->t + 1e-9)
-		c->next += c->dt;
+	if (c->dt > 0)
+		c->next = nt_next_row_time(c->next, c->dt, row->t);
 	return 1;
 }
 

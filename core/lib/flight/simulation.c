@@ -462,23 +462,26 @@ static int takes_rows(const sim *s)
 	return s->obs && s->obs->row;
 }
 
+double nt_next_row_time(double next, double dt, double t)
+{
+	for (int k = 0; next <= t + 1e-9; k++)
+		if (k < 64) {
+			next += dt;
+		} else {
+			double jump = dt * (floor((t + 1e-9) / dt) + 1);
+			next = jump > next ? jump
+					   : nextafter(t + 1e-9, INFINITY);
+		}
+	return next;
+}
+
 static int output_due(sim *s, nt_event_record *ev)
 {
 	double dt = row_interval(s);
 	if (s->t + 1e-9 < s->next_output)
 		return 0;
-	/* A step usually passes one multiple of dt; far behind (a small dt,
-	 * a long step), jump to the next multiple instead of counting up. */
-	for (int k = 0; dt > 0 && s->next_output <= s->t + 1e-9; k++)
-		if (k < 64) {
-			s->next_output += dt;
-		} else {
-			double next = dt * (floor((s->t + 1e-9) / dt) + 1);
-			s->next_output = next > s->next_output
-						 ? next
-						 : nextafter(s->t + 1e-9,
-							     INFINITY);
-		}
+	if (dt > 0)
+		s->next_output = nt_next_row_time(s->next_output, dt, s->t);
 	if (!takes_rows(s))
 		return 0; /* a row nobody takes is not computed */
 	int rc = sim_record(s, s->y, ev, NULL);

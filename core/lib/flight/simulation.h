@@ -47,6 +47,13 @@ int nt_simulate(nt_model *m, const nt_observer *obs,
 
 void nt_result_free(nt_result *res);
 
+/* The time of the row after one at t, for rows dt apart (dt > 0) that
+ * were next due at `next` (at most t + 1e-9): the first multiple past t.
+ * A step usually passes one multiple of dt; far behind (a small dt, a
+ * long step), it jumps there instead of counting up, and always moves
+ * past t, however small dt is against t. */
+double nt_next_row_time(double next, double dt, double t);
+
 /* What a flight of m would refuse at t = 0, found before it: the first
  * policy choice and formulation entry as a flight makes them, guards on
  * Mach without a speed of sound at the start, and (fixed steps, a
