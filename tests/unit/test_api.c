@@ -1413,6 +1413,32 @@ static void test_observer_interval(void **state)
 	nutate_model_free(m);
 }
 
+/* An observer interval below 0, or NaN, is the caller's mistake: refused
+ * before anything flies, not taken for the model's interval. */
+static void test_observer_bad_interval(void **state)
+{
+	(void)state;
+	nutate_model *m = model_of(config("thesis/steep-low.ini"), NULL);
+	const double bad[] = { -1, NAN, -INFINITY };
+	for (size_t i = 0; i < sizeof bad / sizeof *bad; i++) {
+		rows r = { 0 };
+		nutate_columns(&r.ncols);
+		nutate_observer obs = { .values = on_values, .user = &r,
+					.interval = bad[i] };
+		nutate_fly_options opt = { .observer = &obs };
+		nutate_flight f;
+		nutate_error err = { 0 };
+		assert_int_equal(nutate_model_fly(m, &opt, &f, &err),
+				 NT_EINVAL);
+		assert_true(has(err.msg, "observer interval"));
+		assert_true(has(err.msg, "expected 0"));
+		assert_int_equal(r.n, 0);
+		assert_false(f.has_final);
+		nutate_flight_clear(&f);
+	}
+	nutate_model_free(m);
+}
+
 /* An interval far below the step, whose multiples a step passes by the
  * billion (1e-13 s against 1/16 s): a row at every step, for the
  * observer and for the files alike, found without counting them up. */
@@ -1907,6 +1933,7 @@ int main(void)
 		cmocka_unit_test(test_observer_every_step),
 		cmocka_unit_test(test_observer_interval),
 		cmocka_unit_test(test_observer_tiny_interval),
+		cmocka_unit_test(test_observer_bad_interval),
 		cmocka_unit_test(test_skip_events),
 		cmocka_unit_test(test_observer_stops),
 		cmocka_unit_test(test_stop_flag),

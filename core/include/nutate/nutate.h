@@ -639,10 +639,11 @@ typedef struct nutate_fly_options {
 
 /* Fly the model from its initial state into *out (which the caller
  * clears with nutate_flight_clear).  Returns 0 when the flight completed,
- * 1 when it did not (out->status and out->message say why).  With
- * output_dir, NT_EINVAL with err when the directory cannot be made or
- * written, or another flight holds it (nothing was flown), NT_EFAIL with err when a file could not
- * be finished after the flight (out holds the flight; a completed one is
+ * 1 when it did not (out->status and out->message say why).  NT_EINVAL
+ * with err, and nothing flown, for an observer interval below 0 or NaN,
+ * and with output_dir when the directory cannot be made or written, or
+ * another flight holds it; NT_EFAIL with err when a file could not be
+ * finished after the flight (out holds the flight; a completed one is
  * then marked failed).  opt may be NULL. */
 NUTATE_API int nutate_model_fly(nutate_model *m,
 				const nutate_fly_options *opt,

@@ -258,6 +258,16 @@ static int on_row(void *ctx, const nt_event_record *row, nt_err *err)
 	return 0;
 }
 
+/* An observer's interval: 0 (the model's), or a positive time. */
+static int check_observer(const nutate_observer *u, nutate_error *err)
+{
+	if (!u || u->interval >= 0)
+		return 0;
+	return nt_err_set(err, "observer interval = %g s: expected 0 (the "
+			  "model's [output] interval) or a positive number of "
+			  "seconds", u->interval);
+}
+
 NUTATE_API int nutate_model_fly(nutate_model *m,
 				const nutate_fly_options *opt,
 				nutate_flight *out, nutate_error *err)
@@ -268,6 +278,8 @@ NUTATE_API int nutate_model_fly(nutate_model *m,
 	nt_output output;
 	fly_ctx f = { .model = m, .user = o.observer };
 	*out = (nutate_flight){ .status = NUTATE_FAILED };
+	if (check_observer(o.observer, err))
+		return NT_EINVAL;
 	if (o.output_dir) {
 		if (strlen(o.output_dir) >= sizeof files.output_dir)
 			return nt_err_set(err, "output directory '%s': name "
