@@ -1670,6 +1670,21 @@ static int run_program(const char *args)
 	return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
+/* An empty output directory names none: refused, saying so. */
+static void test_fly_empty_output_dir(void **state)
+{
+	(void)state;
+	nutate_model *m = model_of(config("thesis/steep-low.ini"), NULL);
+	nutate_fly_options opt = { .output_dir = "" };
+	nutate_flight f;
+	nutate_error err = { 0 };
+	assert_int_equal(nutate_model_fly(m, &opt, &f, &err), NT_EINVAL);
+	assert_true(has(err.msg, "[output] directory is empty"));
+	assert_false(f.has_final);
+	nutate_flight_clear(&f);
+	nutate_model_free(m);
+}
+
 /* output_dir: the files `nutate run` writes, byte for byte but for the
  * times of the run. */
 static void test_fly_output_dir(void **state)
@@ -1939,6 +1954,7 @@ int main(void)
 		cmocka_unit_test(test_stop_flag),
 		cmocka_unit_test(test_threads),
 		cmocka_unit_test(test_fly_output_dir),
+		cmocka_unit_test(test_fly_empty_output_dir),
 		cmocka_unit_test(test_unit_names),
 		cmocka_unit_test(test_never_prints),
 	};

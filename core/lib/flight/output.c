@@ -161,6 +161,9 @@ static void nesc_row(row_text *row, const nt_event_record *r)
 
 static int make_dirs(const char *dir, nt_err *err)
 {
+	if (!*dir)
+		return nt_err_set(err, "[output] directory is empty: name a "
+				  "directory ('.' for the current one)");
 	char path[512];
 	snprintf(path, sizeof path, "%s", dir);
 	for (char *p = path + 1; *p; p++) {
