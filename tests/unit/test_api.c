@@ -714,6 +714,37 @@ static void test_doc_assign_at(void **state)
 	nutate_doc_free(doc);
 }
 
+/* A document overlaid onto itself is overlaid with a copy of itself. */
+static void test_doc_overlay_self(void **state)
+{
+	(void)state;
+	nutate_doc *doc = parse("a.ini", doc_text);
+	nutate_doc *twin = parse("a.ini", doc_text);
+	nutate_doc *copy = NULL;
+	nutate_error err = { 0 };
+	assert_int_equal(nutate_doc_copy(&copy, twin, &err), 0);
+	assert_int_equal(nutate_doc_overlay(twin, copy, &err), 0);
+	assert_int_equal(nutate_doc_overlay(doc, doc, &err), 0);
+	char *got = nutate_doc_text(doc), *want = nutate_doc_text(twin);
+	assert_string_equal(got, want);
+	assert_int_equal(nutate_doc_entry_count(doc),
+			 nutate_doc_entry_count(twin));
+	for (size_t i = 0; i < nutate_doc_entry_count(doc); i++) {
+		nutate_doc_entry a, b;
+		assert_int_equal(nutate_doc_entry_get(doc, i, &a), 0);
+		assert_int_equal(nutate_doc_entry_get(twin, i, &b), 0);
+		assert_string_equal(a.section, b.section);
+		assert_string_equal(a.value, b.value);
+		assert_string_equal(a.file, b.file);
+		assert_int_equal(a.line, b.line);
+	}
+	free(got);
+	free(want);
+	nutate_doc_free(copy);
+	nutate_doc_free(twin);
+	nutate_doc_free(doc);
+}
+
 /* overlay: a section of the overlay replaces the document's whole, its
  * entries keep the overlay's file and line; copy is independent. */
 static void test_doc_overlay_copy(void **state)
@@ -1935,6 +1966,7 @@ int main(void)
 		cmocka_unit_test(test_doc_bad_assignment),
 		cmocka_unit_test(test_doc_assign_at),
 		cmocka_unit_test(test_doc_overlay_copy),
+		cmocka_unit_test(test_doc_overlay_self),
 		cmocka_unit_test(test_doc_errors),
 		cmocka_unit_test(test_doc_check),
 		cmocka_unit_test(test_model_set_speed),

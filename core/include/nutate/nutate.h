@@ -339,7 +339,8 @@ NUTATE_API int nutate_doc_add_at(nutate_doc *doc, const char *section,
 NUTATE_API size_t nutate_doc_remove(nutate_doc *doc, const char *section,
 				    const char *key);
 /* Each section of overlay replaces the section of the same name in doc
- * (or is added); entries keep the overlay's file and line. */
+ * (or is added); entries keep the overlay's file and line.  overlay may
+ * be doc itself: it is then overlaid as a copy of itself would be. */
 NUTATE_API int nutate_doc_overlay(nutate_doc *doc, const nutate_doc *overlay,
 				  nutate_error *err);
 

@@ -120,7 +120,16 @@ NUTATE_API int nutate_doc_overlay(nutate_doc *doc, const nutate_doc *overlay,
 				  nutate_error *err)
 {
 	NT_ERR_OR_SCRATCH(err);
-	return nt_ini_overlay(doc->ini, overlay->ini, err);
+	if (overlay != doc)
+		return nt_ini_overlay(doc->ini, overlay->ini, err);
+	/* Each section is removed before the overlay's is read: onto
+	 * itself, a document overlays a copy of itself. */
+	nutate_doc *copy = NULL;
+	int rc = nutate_doc_copy(&copy, doc, err);
+	if (rc == 0)
+		rc = nt_ini_overlay(doc->ini, copy->ini, err);
+	nutate_doc_free(copy);
+	return rc;
 }
 
 static int listed(const char *const *list, const char *key)
