@@ -1560,6 +1560,31 @@ static void test_observer_stops(void **state)
 	nutate_model_free(m);
 }
 
+static int stop_silently(void *user, const nutate_event *row,
+			 nutate_error *err)
+{
+	(void)user, (void)err;
+	return row->t >= 2 ? 7 : 0;
+}
+
+/* A callback that says stop and writes no message: the flight says which
+ * callback stopped it, and with what. */
+static void test_observer_stops_silently(void **state)
+{
+	(void)state;
+	nutate_model *m = model_of(config("thesis/steep-low.ini"), NULL);
+	nutate_observer obs = { .event = stop_silently };
+	nutate_fly_options opt = { .observer = &obs };
+	nutate_flight f;
+	nutate_error err = { 0 };
+	assert_int_equal(nutate_model_fly(m, &opt, &f, &err), 1);
+	assert_int_equal(f.status, NUTATE_FAILED);
+	assert_true(has(f.message, "the observer's event callback returned 7 "
+			"and no message"));
+	nutate_flight_clear(&f);
+	nutate_model_free(m);
+}
+
 /* The stop flag: interrupted. */
 static void test_stop_flag(void **state)
 {
@@ -1983,6 +2008,7 @@ int main(void)
 		cmocka_unit_test(test_observer_bad_interval),
 		cmocka_unit_test(test_skip_events),
 		cmocka_unit_test(test_observer_stops),
+		cmocka_unit_test(test_observer_stops_silently),
 		cmocka_unit_test(test_stop_flag),
 		cmocka_unit_test(test_threads),
 		cmocka_unit_test(test_fly_output_dir),

@@ -235,6 +235,17 @@ typedef struct fly_ctx {
 	cadence files, rows;
 } fly_ctx;
 
+/* An observer's callback returned rc != 0: its message, or one that
+ * says it left none. */
+static int observer_stopped(nt_err *err, const char *callback, int rc)
+{
+	err->msg[sizeof err->msg - 1] = '\0'; /* whatever it wrote */
+	if (!err->msg[0])
+		nt_err_set(err, "the observer's %s callback returned %d and no "
+			   "message (it did not fill err->msg)", callback, rc);
+	return NT_EFAIL;
+}
+
 static int on_row(void *ctx, const nt_event_record *row, nt_err *err)
 {
 	fly_ctx *f = ctx;
@@ -247,13 +258,16 @@ static int on_row(void *ctx, const nt_event_record *row, nt_err *err)
 	const nutate_observer *u = f->user;
 	if (!u || !due(&f->rows, row))
 		return 0;
-	if (u->event && u->event(u->user, row, err))
-		return NT_EFAIL;
+	err->msg[0] = '\0'; /* the callback's message, or none */
+	int rc = u->event ? u->event(u->user, row, err) : 0;
+	if (rc)
+		return observer_stopped(err, "event", rc);
 	if (u->values) {
 		double v[N_COLUMNS];
 		nutate_event_values(f->model, row, v);
-		if (u->values(u->user, v, N_COLUMNS, err))
-			return NT_EFAIL;
+		rc = u->values(u->user, v, N_COLUMNS, err);
+		if (rc)
+			return observer_stopped(err, "values", rc);
 	}
 	return 0;
 }
