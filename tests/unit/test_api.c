@@ -1061,8 +1061,8 @@ static void test_model_set_plugin_section(void **state)
 	/* A section the model does not have. */
 	assert_int_equal(nutate_model_set(m, "atmosfere", "x", "1", &err),
 			 NT_EINVAL);
-	assert_true(has(err.msg, "unknown section [atmosfere]; did you mean "
-			"[atmosphere]?"));
+	assert_string_equal(err.msg, "-s atmosfere.x=1: unknown section "
+			    "[atmosfere]; did you mean [atmosphere]?");
 	/* A key taken for a section: no section of any config, as the
 	 * config reader says; not one of a plugin built on. */
 	assert_int_equal(nutate_model_set(m, "initial.speed", "x", "1", &err),
@@ -1071,8 +1071,8 @@ static void test_model_set_plugin_section(void **state)
 	/* A section a config may have, but not this model's. */
 	assert_int_equal(nutate_model_set(m, "formulation.nosuch", "step",
 					  "1 s", &err), NT_EINVAL);
-	assert_true(has(err.msg, "the model has no section "
-			"[formulation.nosuch]"));
+	assert_string_equal(err.msg, "-s formulation.nosuch.step=1 s: the "
+			    "model has no section [formulation.nosuch]");
 	assert_int_equal(nutate_model_set_real(m, "atmosfere", "x", 0, 1, &err),
 			 NT_EINVAL);
 	assert_true(has(err.msg, "did you mean [atmosphere]?"));

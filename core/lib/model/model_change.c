@@ -330,19 +330,19 @@ static void keep_text(nt_model *m, const text_change *tc)
  * model), one a config may have but the model's has not, or no section
  * of any config ([initial.speed], a key taken for a section), as the
  * config reader calls it. */
-static int no_such_section(const nt_model *m, const char *section,
-			   nt_err *err)
+static int no_such_section(const nt_model *m, const char *where,
+			   const char *section, nt_err *err)
 {
 	if (model_child_section(section))
 		return nt_err_set(err, "%s: [%s] is the section of a plugin "
 				  "another is built on, made once with the "
 				  "model: set it in the document and build a "
-				  "new model", m->ini.file, section);
+				  "new model", where, section);
 	/* the nearest of the sections the model's document has */
 	const char *near = nt_suggest(section,
 				      (const char *const *)m->ini.sections,
 				      m->ini.n_sections);
-	return nt_err_set(err, "%s: %s [%s]%s%s%s", m->ini.file,
+	return nt_err_set(err, "%s: %s [%s]%s%s%s", where,
 			  model_known_section(m, section) ?
 				  "the model has no section" :
 				  "unknown section",
@@ -357,8 +357,12 @@ int nt_model_set(nt_model *m, const char *section, const char *key,
 	nt_slot *slot = core < 0 ? nt_model_find_slot(m, section, &owner) : NULL;
 	if (core < 0 && !slot && is_app_section(m, section))
 		return nt_ini_set(&m->ini, section, key, value, err);
-	if (core < 0 && !slot)
-		return no_such_section(m, section, err);
+	if (core < 0 && !slot) {
+		char where[1024];
+		snprintf(where, sizeof where, "-s %s.%s=%s", section, key,
+			 value);
+		return no_such_section(m, where, section, err);
+	}
 	for (const nt_param *p = slot ? slot->plugin->desc->params : NULL;
 	     p && p->key; p++)
 		if (p->type == NT_P_PLUGIN && strcmp(p->key, key) == 0)
@@ -453,7 +457,7 @@ int nt_model_set_real(nt_model *m, const char *section, const char *key,
 	int owner, core = nt_core_section_index(section);
 	nt_slot *slot = core < 0 ? nt_model_find_slot(m, section, &owner) : NULL;
 	if (core < 0 && !slot)
-		return no_such_section(m, section, err);
+		return no_such_section(m, m->ini.file, section, err);
 	nt_config *cfg = core >= 0 ? m->core_cfg[core] : slot->cfg;
 	nt_real_undo undo;
 	if (nt_config_set_real(cfg, key, component, si, &undo, err))
