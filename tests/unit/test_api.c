@@ -1444,6 +1444,33 @@ static void test_observer_interval(void **state)
 	nutate_model_free(m);
 }
 
+/* A splitting integrator for a formulation without a free flow: the
+ * message names the integrator's line, or the change that set it. */
+static void test_integrator_formulation_where(void **state)
+{
+	(void)state;
+	const char *path = config("thesis/steep-low.ini");
+	char *text = slurp(path);
+	char *split = replace(text, "integrator = rk4", "integrator = strang");
+	nutate_doc *doc = parse("split.ini", split);
+	nutate_model *m = NULL;
+	nutate_error err = { 0 };
+	assert_int_equal(nutate_model_new(&m, ctx, doc, &err), NT_EINVAL);
+	char want[64];
+	snprintf(want, sizeof want, "split.ini:%d: [simulation] integrator = "
+		 "strang: ", line_of(split, "integrator = strang"));
+	assert_true(has(err.msg, want));
+	m = model_of(path, NULL);
+	assert_int_equal(nutate_model_set(m, "simulation", "integrator",
+					  "strang", &err), NT_EINVAL);
+	assert_true(has(err.msg, "-s simulation.integrator=strang: "
+			"[simulation] integrator = strang: "));
+	nutate_model_free(m);
+	nutate_doc_free(doc);
+	free(split);
+	free(text);
+}
+
 /* An observer interval below 0, or NaN, is the caller's mistake: refused
  * before anything flies, not taken for the model's interval. */
 static void test_observer_bad_interval(void **state)
@@ -2006,6 +2033,7 @@ int main(void)
 		cmocka_unit_test(test_observer_interval),
 		cmocka_unit_test(test_observer_tiny_interval),
 		cmocka_unit_test(test_observer_bad_interval),
+		cmocka_unit_test(test_integrator_formulation_where),
 		cmocka_unit_test(test_skip_events),
 		cmocka_unit_test(test_observer_stops),
 		cmocka_unit_test(test_observer_stops_silently),

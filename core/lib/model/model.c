@@ -501,8 +501,12 @@ int model_check_splitting(nt_model *m, nt_err *err)
 		const nt_formulation_slot *f = &m->forms[k];
 		if (nt_split_check(m->settings.integrator, f->name,
 				   f->slot.plugin->desc->name, f->ops, err)) {
+			char where[600];
+			nt_config_key_where(
+				m->core_cfg[nt_core_section_index("simulation")],
+				"integrator", where, sizeof where);
 			nt_err_wrap(err, "%s: [simulation] integrator = %s",
-				    m->ini.file, m->settings.integrator->name);
+				    where, m->settings.integrator->name);
 			return NT_EINVAL;
 		}
 	}
