@@ -294,6 +294,18 @@ static void test_context_own_path(void **state)
 	assert_int_equal(nutate_model_new(&m, c, doc, &err), NT_EINVAL);
 	assert_null(m);
 	assert_true(has(err.msg, "unknown"));
+	/* ... and has none at all: the message says where it looked. */
+	char want[400];
+	snprintf(want, sizeof want, "no plugin was found in the search path, "
+		 "%s (", tmp_root);
+	assert_true(has(err.msg, want));
+	nutate_context_free(c);
+	nutate_context_options empty = { .plugin_path = "",
+					 .no_default_path = 1 };
+	assert_int_equal(nutate_context_new(&c, &empty, &err), 0);
+	assert_int_equal(nutate_model_new(&m, c, doc, &err), NT_EINVAL);
+	assert_true(has(err.msg, "no plugin was found in the search path (it "
+			"has no directory)"));
 	nutate_doc_free(doc);
 	nutate_context_free(c);
 	nutate_context_free(NULL);

@@ -687,6 +687,16 @@ static const nt_plugin_file *refused_with(const nt_registry *reg,
 	return NULL;
 }
 
+/* The search path as "DIR:DIR", cut to len. */
+static void search_path_text(const nt_registry *reg, char *buf, size_t len)
+{
+	size_t n = 0;
+	buf[0] = '\0';
+	for (size_t i = 0; i < reg->n_dirs && n < len; i++)
+		n += (size_t)snprintf(buf + n, len - n, "%s%s", i ? ":" : "",
+				      reg->dirs[i]);
+}
+
 /* The message of a name the search path has no plugin of: the file
  * that declares it when one was refused (the reason it is missing), or
  * the nearest name of kind (0: of any kind) and the broken files
@@ -709,9 +719,17 @@ static int unknown_plugin(const nt_registry *reg, const char *name,
 		snprintf(skipped, sizeof skipped, "%zu broken plugin file%s "
 			 "skipped; ", reg->n_broken,
 			 reg->n_broken == 1 ? "" : "s");
-	return nt_err_set(err, "unknown plugin '%s'%s%s%s (%ssee 'nutate "
+	char none[300] = ""; /* said only when no plugin was found at all */
+	if (reg->n == 0) {
+		char path[256];
+		search_path_text(reg, path, sizeof path);
+		snprintf(none, sizeof none, ": no plugin was found in the "
+			 "search path%s%s", reg->n_dirs ? ", " : " (it has no "
+			 "directory)", path);
+	}
+	return nt_err_set(err, "unknown plugin '%s'%s%s%s%s (%ssee 'nutate "
 			  "plugins')", name, near ? "; did you mean '" : "",
-			  near ? near : "", near ? "'?" : "", skipped);
+			  near ? near : "", near ? "'?" : "", none, skipped);
 }
 
 static int find_by_name(nt_registry *reg, const char *name, nt_kind kind,
