@@ -1456,6 +1456,39 @@ static void test_observer_interval(void **state)
 	nutate_model_free(m);
 }
 
+/* A section an application declared: the model keeps its text, which
+ * nutate_model_set changes and nutate_model_set_real cannot. */
+static void test_model_set_app_section(void **state)
+{
+	(void)state;
+	static const nt_param params[] = {
+		{ .key = "gain", .type = NT_P_REAL, .doc = "a gain" },
+		{ NULL }
+	};
+	const nutate_section_info app = { "myapp", params, "an application" };
+	nutate_context *c = NULL;
+	nutate_error err = { 0 };
+	assert_int_equal(nutate_context_new(&c, NULL, &err), 0);
+	assert_int_equal(nutate_context_declare(c, &app, &err), 0);
+	nutate_doc *doc = read_doc(config("thesis/steep-low.ini"));
+	assert_int_equal(nutate_doc_set(doc, "myapp", "gain", "1", &err), 0);
+	nutate_model *m = NULL;
+	assert_int_equal(nutate_model_new(&m, c, doc, &err), 0);
+	assert_int_equal(nutate_model_set(m, "myapp", "gain", "2", &err), 0);
+	assert_string_equal(nutate_doc_get(nutate_model_doc(m), "myapp", "gain",
+					   0), "2");
+	assert_int_equal(nutate_model_set_real(m, "myapp", "gain", 0, 3, &err),
+			 NT_EINVAL);
+	assert_false(has(err.msg, "did you mean [myapp]"));
+	assert_true(has(err.msg, "[myapp] gain: the section is the "
+			"application's"));
+	assert_string_equal(nutate_doc_get(nutate_model_doc(m), "myapp", "gain",
+					   0), "2");
+	nutate_model_free(m);
+	nutate_doc_free(doc);
+	nutate_context_free(c);
+}
+
 /* A splitting integrator for a formulation without a free flow: the
  * message names the integrator's line, or the change that set it. */
 static void test_integrator_formulation_where(void **state)
@@ -2046,6 +2079,7 @@ int main(void)
 		cmocka_unit_test(test_observer_tiny_interval),
 		cmocka_unit_test(test_observer_bad_interval),
 		cmocka_unit_test(test_integrator_formulation_where),
+		cmocka_unit_test(test_model_set_app_section),
 		cmocka_unit_test(test_skip_events),
 		cmocka_unit_test(test_observer_stops),
 		cmocka_unit_test(test_observer_stops_silently),

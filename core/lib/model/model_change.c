@@ -456,6 +456,11 @@ int nt_model_set_real(nt_model *m, const char *section, const char *key,
 {
 	int owner, core = nt_core_section_index(section);
 	nt_slot *slot = core < 0 ? nt_model_find_slot(m, section, &owner) : NULL;
+	if (core < 0 && !slot && is_app_section(m, section))
+		return nt_err_set(err, "[%s] %s: the section is the "
+				  "application's (nutate_context_declare), kept "
+				  "as its text: set it with nutate_model_set",
+				  section, key);
 	if (core < 0 && !slot)
 		return no_such_section(m, m->ini.file, section, err);
 	nt_config *cfg = core >= 0 ? m->core_cfg[core] : slot->cfg;
