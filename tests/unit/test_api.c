@@ -294,6 +294,18 @@ static void test_context_own_path(void **state)
 	assert_int_equal(nutate_model_new(&m, c, doc, &err), NT_EINVAL);
 	assert_null(m);
 	assert_true(has(err.msg, "unknown"));
+	/* ... and has none at all: the message says where it looked. */
+	char want[400];
+	snprintf(want, sizeof want, "no plugin was found in the search path, "
+		 "%s (", tmp_root);
+	assert_true(has(err.msg, want));
+	nutate_context_free(c);
+	nutate_context_options empty = { .plugin_path = "",
+					 .no_default_path = 1 };
+	assert_int_equal(nutate_context_new(&c, &empty, &err), 0);
+	assert_int_equal(nutate_model_new(&m, c, doc, &err), NT_EINVAL);
+	assert_true(has(err.msg, "no plugin was found in the search path (it "
+			"has no directory)"));
 	nutate_doc_free(doc);
 	nutate_context_free(c);
 	nutate_context_free(NULL);
@@ -761,6 +773,48 @@ static void test_provenance_removed(void **state)
 	nutate_doc_free(doc);
 }
 
+/* A document overlaid onto itself is overlaid with a copy of itself. */
+static void test_doc_overlay_self(void **state)
+{
+	(void)state;
+	nutate_doc *doc = parse("a.ini", doc_text);
+	nutate_doc *twin = parse("a.ini", doc_text);
+	nutate_doc *copy = NULL;
+	nutate_error err = { 0 };
+	assert_int_equal(nutate_doc_copy(&copy, twin, &err), 0);
+	assert_int_equal(nutate_doc_overlay(twin, copy, &err), 0);
+	assert_int_equal(nutate_doc_overlay(doc, doc, &err), 0);
+	char *got = nutate_doc_text(doc), *want = nutate_doc_text(twin);
+	assert_string_equal(got, want);
+	assert_int_equal(nutate_doc_entry_count(doc),
+			 nutate_doc_entry_count(twin));
+	for (size_t i = 0; i < nutate_doc_entry_count(doc); i++) {
+		nutate_doc_entry a, b;
+		assert_int_equal(nutate_doc_entry_get(doc, i, &a), 0);
+		assert_int_equal(nutate_doc_entry_get(twin, i, &b), 0);
+		assert_string_equal(a.section, b.section);
+		assert_string_equal(a.value, b.value);
+		assert_string_equal(a.file, b.file);
+		assert_int_equal(a.line, b.line);
+	}
+	free(got);
+	free(want);
+	nutate_doc_free(copy);
+	nutate_doc_free(twin);
+	nutate_doc_free(doc);
+	/* every section was replaced: each key of the text is named as
+	 * taken out, and set again among the overrides */
+	doc = read_doc(config("thesis/steep-low.ini"));
+	assert_int_equal(nutate_doc_overlay(doc, doc, &err), 0);
+	nutate_model *m = new_model(doc);
+	char *prov = nutate_model_provenance(m);
+	assert_true(has(prov, "removed_1 = simulation.integrator\n"));
+	assert_true(has(prov, "override_1 = simulation.integrator=rk4\n"));
+	free(prov);
+	nutate_model_free(m);
+	nutate_doc_free(doc);
+}
+
 /* overlay: a section of the overlay replaces the document's whole, its
  * entries keep the overlay's file and line; copy is independent. */
 static void test_doc_overlay_copy(void **state)
@@ -1077,8 +1131,8 @@ static void test_model_set_plugin_section(void **state)
 	/* A section the model does not have. */
 	assert_int_equal(nutate_model_set(m, "atmosfere", "x", "1", &err),
 			 NT_EINVAL);
-	assert_true(has(err.msg, "unknown section [atmosfere]; did you mean "
-			"[atmosphere]?"));
+	assert_string_equal(err.msg, "-s atmosfere.x=1: unknown section "
+			    "[atmosfere]; did you mean [atmosphere]?");
 	/* A key taken for a section: no section of any config, as the
 	 * config reader says; not one of a plugin built on. */
 	assert_int_equal(nutate_model_set(m, "initial.speed", "x", "1", &err),
@@ -1087,8 +1141,8 @@ static void test_model_set_plugin_section(void **state)
 	/* A section a config may have, but not this model's. */
 	assert_int_equal(nutate_model_set(m, "formulation.nosuch", "step",
 					  "1 s", &err), NT_EINVAL);
-	assert_true(has(err.msg, "the model has no section "
-			"[formulation.nosuch]"));
+	assert_string_equal(err.msg, "-s formulation.nosuch.step=1 s: the "
+			    "model has no section [formulation.nosuch]");
 	assert_int_equal(nutate_model_set_real(m, "atmosfere", "x", 0, 1, &err),
 			 NT_EINVAL);
 	assert_true(has(err.msg, "did you mean [atmosphere]?"));
@@ -1460,6 +1514,123 @@ static void test_observer_interval(void **state)
 	nutate_model_free(m);
 }
 
+/* A section an application declared: the model keeps its text, which
+ * nutate_model_set changes and nutate_model_set_real cannot. */
+static void test_model_set_app_section(void **state)
+{
+	(void)state;
+	static const nt_param params[] = {
+		{ .key = "gain", .type = NT_P_REAL, .doc = "a gain" },
+		{ NULL }
+	};
+	const nutate_section_info app = { "myapp", params, "an application" };
+	nutate_context *c = NULL;
+	nutate_error err = { 0 };
+	assert_int_equal(nutate_context_new(&c, NULL, &err), 0);
+	assert_int_equal(nutate_context_declare(c, &app, &err), 0);
+	nutate_doc *doc = read_doc(config("thesis/steep-low.ini"));
+	assert_int_equal(nutate_doc_set(doc, "myapp", "gain", "1", &err), 0);
+	nutate_model *m = NULL;
+	assert_int_equal(nutate_model_new(&m, c, doc, &err), 0);
+	assert_int_equal(nutate_model_set(m, "myapp", "gain", "2", &err), 0);
+	assert_string_equal(nutate_doc_get(nutate_model_doc(m), "myapp", "gain",
+					   0), "2");
+	assert_int_equal(nutate_model_set_real(m, "myapp", "gain", 0, 3, &err),
+			 NT_EINVAL);
+	assert_false(has(err.msg, "did you mean [myapp]"));
+	assert_true(has(err.msg, "[myapp] gain: the section is the "
+			"application's"));
+	assert_string_equal(nutate_doc_get(nutate_model_doc(m), "myapp", "gain",
+					   0), "2");
+	nutate_model_free(m);
+	nutate_doc_free(doc);
+	nutate_context_free(c);
+}
+
+/* A splitting integrator for a formulation without a free flow: the
+ * message names the integrator's line, or the change that set it. */
+static void test_integrator_formulation_where(void **state)
+{
+	(void)state;
+	const char *path = config("thesis/steep-low.ini");
+	char *text = slurp(path);
+	char *split = replace(text, "integrator = rk4", "integrator = strang");
+	nutate_doc *doc = parse("split.ini", split);
+	nutate_model *m = NULL;
+	nutate_error err = { 0 };
+	assert_int_equal(nutate_model_new(&m, ctx, doc, &err), NT_EINVAL);
+	char want[64];
+	snprintf(want, sizeof want, "split.ini:%d: [simulation] integrator = "
+		 "strang: ", line_of(split, "integrator = strang"));
+	assert_true(has(err.msg, want));
+	m = model_of(path, NULL);
+	assert_int_equal(nutate_model_set(m, "simulation", "integrator",
+					  "strang", &err), NT_EINVAL);
+	assert_true(has(err.msg, "-s simulation.integrator=strang: "
+			"[simulation] integrator = strang: "));
+	nutate_model_free(m);
+	nutate_doc_free(doc);
+	free(split);
+	free(text);
+}
+
+/* An observer interval below 0, or NaN, is the caller's mistake: refused
+ * before anything flies, not taken for the model's interval. */
+static void test_observer_bad_interval(void **state)
+{
+	(void)state;
+	nutate_model *m = model_of(config("thesis/steep-low.ini"), NULL);
+	const double bad[] = { -1, NAN, -INFINITY };
+	for (size_t i = 0; i < sizeof bad / sizeof *bad; i++) {
+		rows r = { 0 };
+		nutate_columns(&r.ncols);
+		nutate_observer obs = { .values = on_values, .user = &r,
+					.interval = bad[i] };
+		nutate_fly_options opt = { .observer = &obs };
+		nutate_flight f;
+		nutate_error err = { 0 };
+		assert_int_equal(nutate_model_fly(m, &opt, &f, &err),
+				 NT_EINVAL);
+		assert_true(has(err.msg, "observer interval"));
+		assert_true(has(err.msg, "expected 0"));
+		assert_int_equal(r.n, 0);
+		assert_false(f.has_final);
+		nutate_flight_clear(&f);
+	}
+	nutate_model_free(m);
+}
+
+/* An interval far below the step, whose multiples a step passes by the
+ * billion (1e-13 s against 1/16 s): a row at every step, for the
+ * observer and for the files alike, found without counting them up. */
+static void test_observer_tiny_interval(void **state)
+{
+	(void)state;
+	const char *const set[] = { "output.interval=1e-13 s", NULL };
+	nutate_model *m = model_of(config("thesis/steep-low.ini"), set);
+	rows r = { 0 };
+	nutate_columns(&r.ncols);
+	nutate_observer obs = { .values = on_values, .user = &r,
+				.interval = 1e-13 };
+	char dir[512];
+	snprintf(dir, sizeof dir, "%s/tiny-interval", tmp_root);
+	nutate_fly_options opt = { .observer = &obs, .output_dir = dir };
+	nutate_flight f;
+	fly_ok(m, &opt, &f);
+	assert_int_equal(r.n, 1 + (f.steps - 1) + f.n_events + 1);
+	char path[600];
+	snprintf(path, sizeof path, "%s/trajectory.csv", dir);
+	char *csv = slurp(path);
+	size_t lines = 0;
+	for (const char *c = csv; *c; c++)
+		lines += *c == '\n';
+	assert_int_equal(lines, 1 + r.n); /* the header, then the rows */
+	free(csv);
+	free(r.v);
+	nutate_flight_clear(&f);
+	nutate_model_free(m);
+}
+
 /* skip_events: the same flight, the impact and the final state bit for
  * bit, without the located events' records; an observer taking rows
  * keeps them (its rows hold them). */
@@ -1516,6 +1687,31 @@ static void test_observer_stops(void **state)
 	free(r.v);
 	nutate_flight_clear(&f);
 	nutate_flight_clear(&g);
+	nutate_model_free(m);
+}
+
+static int stop_silently(void *user, const nutate_event *row,
+			 nutate_error *err)
+{
+	(void)user, (void)err;
+	return row->t >= 2 ? 7 : 0;
+}
+
+/* A callback that says stop and writes no message: the flight says which
+ * callback stopped it, and with what. */
+static void test_observer_stops_silently(void **state)
+{
+	(void)state;
+	nutate_model *m = model_of(config("thesis/steep-low.ini"), NULL);
+	nutate_observer obs = { .event = stop_silently };
+	nutate_fly_options opt = { .observer = &obs };
+	nutate_flight f;
+	nutate_error err = { 0 };
+	assert_int_equal(nutate_model_fly(m, &opt, &f, &err), 1);
+	assert_int_equal(f.status, NUTATE_FAILED);
+	assert_true(has(f.message, "the observer's event callback returned 7 "
+			"and no message"));
+	nutate_flight_clear(&f);
 	nutate_model_free(m);
 }
 
@@ -1658,6 +1854,21 @@ static int run_program(const char *args)
 	snprintf(cmd, sizeof cmd, "'%s' %s >/dev/null 2>&1", prog, args);
 	int st = system(cmd);
 	return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+/* An empty output directory names none: refused, saying so. */
+static void test_fly_empty_output_dir(void **state)
+{
+	(void)state;
+	nutate_model *m = model_of(config("thesis/steep-low.ini"), NULL);
+	nutate_fly_options opt = { .output_dir = "" };
+	nutate_flight f;
+	nutate_error err = { 0 };
+	assert_int_equal(nutate_model_fly(m, &opt, &f, &err), NT_EINVAL);
+	assert_true(has(err.msg, "[output] directory is empty"));
+	assert_false(f.has_final);
+	nutate_flight_clear(&f);
+	nutate_model_free(m);
 }
 
 /* output_dir: the files `nutate run` writes, byte for byte but for the
@@ -1911,6 +2122,7 @@ int main(void)
 		cmocka_unit_test(test_doc_assign_at),
 		cmocka_unit_test(test_doc_overlay_copy),
 		cmocka_unit_test(test_provenance_removed),
+		cmocka_unit_test(test_doc_overlay_self),
 		cmocka_unit_test(test_doc_errors),
 		cmocka_unit_test(test_doc_check),
 		cmocka_unit_test(test_model_set_speed),
@@ -1923,11 +2135,17 @@ int main(void)
 		cmocka_unit_test(test_observer_values),
 		cmocka_unit_test(test_observer_every_step),
 		cmocka_unit_test(test_observer_interval),
+		cmocka_unit_test(test_observer_tiny_interval),
+		cmocka_unit_test(test_observer_bad_interval),
+		cmocka_unit_test(test_integrator_formulation_where),
+		cmocka_unit_test(test_model_set_app_section),
 		cmocka_unit_test(test_skip_events),
 		cmocka_unit_test(test_observer_stops),
+		cmocka_unit_test(test_observer_stops_silently),
 		cmocka_unit_test(test_stop_flag),
 		cmocka_unit_test(test_threads),
 		cmocka_unit_test(test_fly_output_dir),
+		cmocka_unit_test(test_fly_empty_output_dir),
 		cmocka_unit_test(test_unit_names),
 		cmocka_unit_test(test_never_prints),
 	};

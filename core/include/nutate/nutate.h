@@ -339,7 +339,8 @@ NUTATE_API int nutate_doc_add_at(nutate_doc *doc, const char *section,
 NUTATE_API size_t nutate_doc_remove(nutate_doc *doc, const char *section,
 				    const char *key);
 /* Each section of overlay replaces the section of the same name in doc
- * (or is added); entries keep the overlay's file and line. */
+ * (or is added); entries keep the overlay's file and line.  overlay may
+ * be doc itself: it is then overlaid as a copy of itself would be. */
 NUTATE_API int nutate_doc_overlay(nutate_doc *doc, const nutate_doc *overlay,
 				  nutate_error *err);
 
@@ -643,10 +644,11 @@ typedef struct nutate_fly_options {
 
 /* Fly the model from its initial state into *out (which the caller
  * clears with nutate_flight_clear).  Returns 0 when the flight completed,
- * 1 when it did not (out->status and out->message say why).  With
- * output_dir, NT_EINVAL with err when the directory cannot be made or
- * written, or another flight holds it (nothing was flown), NT_EFAIL with err when a file could not
- * be finished after the flight (out holds the flight; a completed one is
+ * 1 when it did not (out->status and out->message say why).  NT_EINVAL
+ * with err, and nothing flown, for an observer interval below 0 or NaN,
+ * and with output_dir when the directory cannot be made or written, or
+ * another flight holds it; NT_EFAIL with err when a file could not be
+ * finished after the flight (out holds the flight; a completed one is
  * then marked failed).  opt may be NULL. */
 NUTATE_API int nutate_model_fly(nutate_model *m,
 				const nutate_fly_options *opt,

@@ -223,8 +223,8 @@ static int due(cadence *c, const nt_event_record *row)
 		return 1;
 	if (row->t + 1e-9 < c->next)
 		return 0;
-	while (c->dt > 0 && c->next <= row->t + 1e-9)
-		c->next += c->dt;
+	if (c->dt > 0)
+		c->next = nt_next_row_time(c->next, c->dt, row->t);
 	return 1;
 }
 
@@ -234,6 +234,17 @@ typedef struct fly_ctx {
 	nt_output *out; /* NULL: no files */
 	cadence files, rows;
 } fly_ctx;
+
+/* An observer's callback returned rc != 0: its message, or one that
+ * says it left none. */
+static int observer_stopped(nt_err *err, const char *callback, int rc)
+{
+	err->msg[sizeof err->msg - 1] = '\0'; /* whatever it wrote */
+	if (!err->msg[0])
+		nt_err_set(err, "the observer's %s callback returned %d and no "
+			   "message (it did not fill err->msg)", callback, rc);
+	return NT_EFAIL;
+}
 
 static int on_row(void *ctx, const nt_event_record *row, nt_err *err)
 {
@@ -247,15 +258,28 @@ static int on_row(void *ctx, const nt_event_record *row, nt_err *err)
 	const nutate_observer *u = f->user;
 	if (!u || !due(&f->rows, row))
 		return 0;
-	if (u->event && u->event(u->user, row, err))
-		return NT_EFAIL;
+	err->msg[0] = '\0'; /* the callback's message, or none */
+	int rc = u->event ? u->event(u->user, row, err) : 0;
+	if (rc)
+		return observer_stopped(err, "event", rc);
 	if (u->values) {
 		double v[N_COLUMNS];
 		nutate_event_values(f->model, row, v);
-		if (u->values(u->user, v, N_COLUMNS, err))
-			return NT_EFAIL;
+		rc = u->values(u->user, v, N_COLUMNS, err);
+		if (rc)
+			return observer_stopped(err, "values", rc);
 	}
 	return 0;
+}
+
+/* An observer's interval: 0 (the model's), or a positive time. */
+static int check_observer(const nutate_observer *u, nutate_error *err)
+{
+	if (!u || u->interval >= 0)
+		return 0;
+	return nt_err_set(err, "observer interval = %g s: expected 0 (the "
+			  "model's [output] interval) or a positive number of "
+			  "seconds", u->interval);
 }
 
 NUTATE_API int nutate_model_fly(nutate_model *m,
@@ -268,6 +292,8 @@ NUTATE_API int nutate_model_fly(nutate_model *m,
 	nt_output output;
 	fly_ctx f = { .model = m, .user = o.observer };
 	*out = (nutate_flight){ .status = NUTATE_FAILED };
+	if (check_observer(o.observer, err))
+		return NT_EINVAL;
 	if (o.output_dir) {
 		if (strlen(o.output_dir) >= sizeof files.output_dir)
 			return nt_err_set(err, "output directory '%s': name "

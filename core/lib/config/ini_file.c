@@ -695,7 +695,8 @@ const char *nt_ini_entry_file(const nt_ini *ini, const nt_ini_entry *e)
 
 int nt_ini_entry_from_text(const nt_ini *ini, const nt_ini_entry *e)
 {
-	return e->line != 0 && strcmp(nt_ini_entry_file(ini, e), ini->file) == 0;
+	return e->of_text && e->line != 0 &&
+	       strcmp(nt_ini_entry_file(ini, e), ini->file) == 0;
 }
 
 int nt_ini_copy(nt_ini *dst, const nt_ini *src, nt_err *err)

@@ -120,8 +120,9 @@ int nt_ini_section_line(const nt_ini *ini, const char *section);
 const char *nt_ini_entry_file(const nt_ini *ini, const nt_ini_entry *e);
 const char *nt_ini_section_file(const nt_ini *ini, const char *section);
 /* 1 when e is a line of the text the document was read from (its
- * SHA-256 covers it), 0 when it was set on top of it: an override, an
- * assignment from another file, or a section an overlay put in. */
+ * SHA-256 covers it) as that text gives it, 0 when it was set on top of
+ * it: an override, an assignment from another file, or a section an
+ * overlay put in (even one of the same file's). */
 int nt_ini_entry_from_text(const nt_ini *ini, const nt_ini_entry *e);
 
 /* What makes name unfit to be a name in nutate's files (a section's or
