@@ -472,6 +472,44 @@ static void test_ini_override_blanks(void **state)
 			 "value are kept)", n, value);
 }
 
+/* A name or value set on a document that its text could not hold (it
+ * would read back as another document) is refused, naming what. */
+static void test_ini_set_unreadable(void **state)
+{
+	(void)state;
+	static const struct {
+		const char *section, *key, *value, *words;
+	} bad[] = {
+		{ "s]", "k", "1", "']'" },
+		{ "s", ";k", "1", "comment" },
+		{ "s", "#k", "1", "comment" },
+		{ "s", "[k", "1", "[section]" },
+		{ "s", "a=b", "1", "'=' or ':'" },
+		{ "s", "a:b", "1", "'=' or ':'" },
+		{ "s", "k", "12 ft ;x", "';' after a blank" },
+		{ "s", "k", "12 ft\t;x", "';' after a blank" },
+	};
+	nt_ini ini;
+	nt_err err = { 0 };
+	assert_int_equal(nt_ini_read(&ini, "u.ini", "[s]\nk = 1\n", &err), 0);
+	for (size_t i = 0; i < sizeof bad / sizeof *bad; i++) {
+		err.msg[0] = '\0';
+		assert_int_not_equal(nt_ini_set(&ini, bad[i].section, bad[i].key,
+						bad[i].value, &err), 0);
+		check_all(err.msg, bad[i].key, bad[i].words, "read back", NULL);
+		assert_int_not_equal(nt_ini_add(&ini, bad[i].section, bad[i].key,
+						bad[i].value, &err), 0);
+	}
+	assert_int_not_equal(nt_ini_override(&ini, "s.k=2 s ; two", &err), 0);
+	/* a ';' inside a word, and the names a campaign uses, are text a
+	 * config holds */
+	assert_int_equal(nt_ini_set(&ini, "s", "k", "a;b", &err), 0);
+	assert_int_equal(nt_ini_add(&ini, "dispersion", "initial.body_rates[0]",
+				    "normal 20 rad/s 0.5 rad/s", &err), 0);
+	assert_int_equal((int)ini.n, 2);
+	nt_ini_free(&ini);
+}
+
 static void test_ini_override_duplicate(void **state)
 {
 	(void)state;
@@ -981,6 +1019,7 @@ int main(int argc, char **argv)
 		cmocka_unit_test(test_ini_override),
 		cmocka_unit_test(test_ini_override_blanks),
 		cmocka_unit_test(test_ini_override_duplicate),
+		cmocka_unit_test(test_ini_set_unreadable),
 		cmocka_unit_test(test_valid_section),
 		cmocka_unit_test(test_defaults_and_absent),
 		cmocka_unit_test(test_unknown_key),

@@ -306,7 +306,12 @@ NUTATE_API const char *nutate_doc_name(const nutate_doc *doc);
 /* "section.key=value", as `nutate run -s`: the section may contain dots
  * (the key is after the last one); a key the document has once is
  * replaced, a key it lacks is added; a key it has several times is an
- * error (edit those with nutate_doc_remove and nutate_doc_add). */
+ * error (edit those with nutate_doc_remove and nutate_doc_add).
+ * These and the calls below refuse (NT_EINVAL) what the document's text
+ * (nutate_doc_text) could not hold, so that it reads back as the same
+ * document: a control character but a tab, a ']' in a section name, a
+ * key that holds '=' or ':' or starts with ';', '#' or '[', and a value
+ * with a ';' after a blank (a comment's start). */
 NUTATE_API int nutate_doc_assign(nutate_doc *doc, const char *assignment,
 				 nutate_error *err);
 /* The same for an assignment written in another file, at file:line

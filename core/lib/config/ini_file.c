@@ -380,6 +380,30 @@ int nt_ini_read(nt_ini *ini, const char *path, const char *text, nt_err *err)
 
 /* A name or value set without a file is one line of text, as in a file:
  * no control characters (a newline would split it when it is written). */
+/* What in a section name, key or value set through the API a config
+ * file could not hold, so that the document's text would read back as
+ * another document: a ']' ends a section's header, a key ends at its
+ * first '=' or ':' and a line starting with ';', '#' or '[' is no key,
+ * and a ';' after a blank starts a comment.  NULL when there is none. */
+static const char *unreadable(const char *section, const char *key,
+			      const char *value)
+{
+	if (strchr(section, ']'))
+		return "the section name holds ']', which ends a [section] "
+		       "line";
+	if (*key && strchr(";#[", *key))
+		return "the key starts with a character that makes a config "
+		       "line a comment or a [section] line";
+	if (strpbrk(key, "=:"))
+		return "the key holds '=' or ':', where a config line's key "
+		       "ends";
+	for (const char *p = strchr(value, ';'); p; p = strchr(p + 1, ';'))
+		if (p > value && (p[-1] == ' ' || p[-1] == '\t'))
+			return "the value holds a ';' after a blank, where a "
+			       "config line's comment starts";
+	return NULL;
+}
+
 static int check_text(const char *section, const char *key, const char *value,
 		      nt_err *err)
 {
@@ -397,6 +421,11 @@ static int check_text(const char *section, const char *key, const char *value,
 						  : c == '\r' ? " (a carriage "
 							       "return)" : "");
 		}
+	const char *why = unreadable(section, key, value);
+	if (why)
+		return nt_err_set(err, "[%s] %s = %s: %s: written to a config, it "
+				  "would read back as another", section, key,
+				  value, why);
 	return 0;
 }
 
