@@ -773,6 +773,45 @@ static void test_provenance_removed(void **state)
 	nutate_doc_free(doc);
 }
 
+/* A NULL where a call needs a pointer is a status and a message naming
+ * the call and the argument, not a crash. */
+static void test_null_arguments(void **state)
+{
+	(void)state;
+	nutate_error err = { 0 };
+	nutate_doc *doc = NULL;
+	nutate_model *m = NULL;
+	nutate_flight f = { 0 };
+	assert_int_equal(nutate_doc_read(&doc, NULL, &err), NT_EINVAL);
+	assert_string_equal(err.msg, "nutate_doc_read: the argument 'path' is "
+				     "NULL");
+	assert_int_equal(nutate_doc_parse(&doc, NULL, "[s]\n", &err),
+			 NT_EINVAL);
+	assert_null(doc);
+	doc = read_doc(config("thesis/steep-low.ini"));
+	assert_int_equal(nutate_doc_set(doc, "initial", "speed", NULL, &err),
+			 NT_EINVAL);
+	assert_string_equal(err.msg, "nutate_doc_set: the argument 'value' is "
+				     "NULL");
+	assert_int_equal(nutate_doc_assign(doc, NULL, NULL), NT_EINVAL);
+	assert_int_equal(nutate_model_new(&m, ctx, NULL, &err), NT_EINVAL);
+	assert_string_equal(err.msg, "nutate_model_new: the argument 'doc' is "
+				     "NULL");
+	assert_int_equal(nutate_model_new(&m, NULL, doc, &err), NT_EINVAL);
+	m = new_model(doc);
+	assert_int_equal(nutate_model_set(m, "initial", NULL, "1 ft/s", &err),
+			 NT_EINVAL);
+	assert_string_equal(err.msg, "nutate_model_set: the argument 'key' is "
+				     "NULL");
+	assert_int_equal(nutate_model_fly(NULL, NULL, &f, &err), NT_EINVAL);
+	assert_int_equal(nutate_model_fly(m, NULL, NULL, &err), NT_EINVAL);
+	assert_int_equal(nutate_model_fly(m, NULL, &f, &err), 0);
+	assert_int_equal(f.status, NUTATE_COMPLETED);
+	nutate_flight_clear(&f);
+	nutate_model_free(m);
+	nutate_doc_free(doc);
+}
+
 /* A document overlaid onto itself is overlaid with a copy of itself. */
 static void test_doc_overlay_self(void **state)
 {
@@ -1521,7 +1560,7 @@ static void test_model_set_app_section(void **state)
 	(void)state;
 	static const nt_param params[] = {
 		{ .key = "gain", .type = NT_P_REAL, .doc = "a gain" },
-		{ NULL }
+		{ .key = NULL }
 	};
 	const nutate_section_info app = { "myapp", params, "an application" };
 	nutate_context *c = NULL;
@@ -2123,6 +2162,7 @@ int main(void)
 		cmocka_unit_test(test_doc_overlay_copy),
 		cmocka_unit_test(test_provenance_removed),
 		cmocka_unit_test(test_doc_overlay_self),
+		cmocka_unit_test(test_null_arguments),
 		cmocka_unit_test(test_doc_errors),
 		cmocka_unit_test(test_doc_check),
 		cmocka_unit_test(test_model_set_speed),

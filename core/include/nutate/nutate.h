@@ -33,6 +33,10 @@
  *    on failure, and fill the caller-owned nutate_error with a message that
  *    names the file, line, section and key where a config is at fault.
  *    err may be NULL when the caller does not want the message.
+ *  - A NULL for a pointer a call cannot do without (a document, a model,
+ *    a name, a value, where the result goes) is refused with NT_EINVAL
+ *    and "nutate_model_new: the argument 'doc' is NULL", by the calls
+ *    that create, edit, build and fly; the free functions accept NULL.
  *  - The library never prints, exits, aborts or installs signal handlers.
  *    Plugin log messages go to the context's log callback (none: dropped).
  *  - Every number is SI (m, kg, s, rad, Pa, N) unless a unit is named.

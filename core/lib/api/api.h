@@ -36,4 +36,11 @@ struct nutate_model {
 	if (!(err))                                                            \
 	(err) = &scratch_err_
 
+/* NT_EINVAL, with err naming the call and the argument, when the pointer
+ * p that the call cannot do without is NULL (after NT_ERR_OR_SCRATCH):
+ * a caller's slip is a status to read, not a crash. */
+#define NT_NEED(p, err)                                                        \
+	if (!(p))                                                              \
+	return nt_err_set(err, "%s: the argument '%s' is NULL", __func__, #p)
+
 #endif

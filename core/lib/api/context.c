@@ -51,6 +51,7 @@ NUTATE_API int nutate_context_new(nutate_context **out,
 				  nutate_error *err)
 {
 	NT_ERR_OR_SCRATCH(err);
+	NT_NEED(out, err);
 	nutate_context_options o = opt ? *opt : (nutate_context_options){ 0 };
 	*out = NULL;
 	nutate_context *c = calloc(1, sizeof *c);
@@ -124,6 +125,9 @@ NUTATE_API int nutate_plugin_find(const nutate_context *c, const char *name,
 				  nutate_plugin_info *out, nutate_error *err)
 {
 	NT_ERR_OR_SCRATCH(err);
+	NT_NEED(c, err);
+	NT_NEED(name, err);
+	NT_NEED(out, err);
 	const nt_plugin_entry *e;
 	if (nt_registry_lookup(&c->registry, name, &e, err))
 		return NT_EINVAL;
@@ -136,6 +140,9 @@ NUTATE_API int nutate_plugin_file(nutate_context *c, const char *path,
 				  nutate_error *err)
 {
 	NT_ERR_OR_SCRATCH(err);
+	NT_NEED(c, err);
+	NT_NEED(path, err);
+	NT_NEED(out, err);
 	const nt_plugin_entry *e;
 	if (nt_registry_file_plugin(&c->registry, path, i, &e, err))
 		return NT_EINVAL;

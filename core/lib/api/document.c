@@ -20,7 +20,6 @@ static int new_doc(nutate_doc **out, nutate_error *err)
 static int read_doc(nutate_doc **out, const char *path, const char *text,
 		    nutate_error *err)
 {
-	NT_ERR_OR_SCRATCH(err);
 	if (new_doc(out, err))
 		return NT_ENOMEM;
 	if (nt_ini_read(&(*out)->own, path, text, err)) {
@@ -34,12 +33,18 @@ static int read_doc(nutate_doc **out, const char *path, const char *text,
 NUTATE_API int nutate_doc_read(nutate_doc **out, const char *path,
 			       nutate_error *err)
 {
+	NT_ERR_OR_SCRATCH(err);
+	NT_NEED(out, err);
+	NT_NEED(path, err);
 	return read_doc(out, path, NULL, err);
 }
 
 NUTATE_API int nutate_doc_parse(nutate_doc **out, const char *name,
 				const char *text, nutate_error *err)
 {
+	NT_ERR_OR_SCRATCH(err);
+	NT_NEED(out, err);
+	NT_NEED(name, err);
 	return read_doc(out, name, text ? text : "", err);
 }
 
@@ -47,6 +52,8 @@ NUTATE_API int nutate_doc_copy(nutate_doc **out, const nutate_doc *doc,
 			       nutate_error *err)
 {
 	NT_ERR_OR_SCRATCH(err);
+	NT_NEED(out, err);
+	NT_NEED(doc, err);
 	if (new_doc(out, err))
 		return NT_ENOMEM;
 	if (nt_ini_copy(&(*out)->own, doc->ini, err)) {
@@ -74,6 +81,8 @@ NUTATE_API int nutate_doc_assign(nutate_doc *doc, const char *assignment,
 				 nutate_error *err)
 {
 	NT_ERR_OR_SCRATCH(err);
+	NT_NEED(doc, err);
+	NT_NEED(assignment, err);
 	return nt_ini_override(doc->ini, assignment, err);
 }
 
@@ -82,6 +91,8 @@ NUTATE_API int nutate_doc_assign_at(nutate_doc *doc, const char *assignment,
 				    nutate_error *err)
 {
 	NT_ERR_OR_SCRATCH(err);
+	NT_NEED(doc, err);
+	NT_NEED(assignment, err);
 	return nt_ini_override_at(doc->ini, assignment, file, line, err);
 }
 
@@ -90,6 +101,10 @@ NUTATE_API int nutate_doc_set(nutate_doc *doc, const char *section,
 			      nutate_error *err)
 {
 	NT_ERR_OR_SCRATCH(err);
+	NT_NEED(doc, err);
+	NT_NEED(section, err);
+	NT_NEED(key, err);
+	NT_NEED(value, err);
 	return nt_ini_set(doc->ini, section, key, value, err);
 }
 
@@ -98,6 +113,10 @@ NUTATE_API int nutate_doc_add(nutate_doc *doc, const char *section,
 			      nutate_error *err)
 {
 	NT_ERR_OR_SCRATCH(err);
+	NT_NEED(doc, err);
+	NT_NEED(section, err);
+	NT_NEED(key, err);
+	NT_NEED(value, err);
 	return nt_ini_add(doc->ini, section, key, value, err);
 }
 
@@ -107,6 +126,10 @@ NUTATE_API int nutate_doc_add_at(nutate_doc *doc, const char *section,
 				 nutate_error *err)
 {
 	NT_ERR_OR_SCRATCH(err);
+	NT_NEED(doc, err);
+	NT_NEED(section, err);
+	NT_NEED(key, err);
+	NT_NEED(value, err);
 	return nt_ini_add_at(doc->ini, section, key, value, file, line, err);
 }
 
@@ -120,6 +143,8 @@ NUTATE_API int nutate_doc_overlay(nutate_doc *doc, const nutate_doc *overlay,
 				  nutate_error *err)
 {
 	NT_ERR_OR_SCRATCH(err);
+	NT_NEED(doc, err);
+	NT_NEED(overlay, err);
 	if (overlay != doc)
 		return nt_ini_overlay(doc->ini, overlay->ini, err);
 	/* Each section is removed before the overlay's is read: onto

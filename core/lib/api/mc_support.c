@@ -127,6 +127,7 @@ NUTATE_API int nutate_model_set_reals(nutate_model *model,
 				      nutate_error *err)
 {
 	NT_ERR_OR_SCRATCH(err);
+	NT_NEED(model, err);
 	nt_model *m = &model->m;
 	/* a campaign's handful of values on the stack, more on the heap */
 	enum { FEW = 16 };

@@ -23,6 +23,9 @@ NUTATE_API int nutate_model_new(nutate_model **out, nutate_context *ctx,
 				const nutate_doc *doc, nutate_error *err)
 {
 	NT_ERR_OR_SCRATCH(err);
+	NT_NEED(out, err);
+	NT_NEED(ctx, err);
+	NT_NEED(doc, err);
 	*out = NULL;
 	nutate_model *m = calloc(1, sizeof *m);
 	if (!m)
@@ -66,6 +69,10 @@ NUTATE_API int nutate_model_set(nutate_model *m, const char *section,
 				nutate_error *err)
 {
 	NT_ERR_OR_SCRATCH(err);
+	NT_NEED(m, err);
+	NT_NEED(section, err);
+	NT_NEED(key, err);
+	NT_NEED(value, err);
 	return nt_model_set(&m->m, section, key, value, err);
 }
 
@@ -74,6 +81,9 @@ NUTATE_API int nutate_model_set_real(nutate_model *m, const char *section,
 				     double si, nutate_error *err)
 {
 	NT_ERR_OR_SCRATCH(err);
+	NT_NEED(m, err);
+	NT_NEED(section, err);
+	NT_NEED(key, err);
 	return nt_model_set_real(&m->m, section, key, component, si, err);
 }
 
@@ -287,6 +297,8 @@ NUTATE_API int nutate_model_fly(nutate_model *m,
 				nutate_flight *out, nutate_error *err)
 {
 	NT_ERR_OR_SCRATCH(err);
+	NT_NEED(m, err);
+	NT_NEED(out, err);
 	nutate_fly_options o = opt ? *opt : (nutate_fly_options){ 0 };
 	nt_settings files; /* with the flight's directory: copied only then */
 	nt_output output;
