@@ -773,6 +773,31 @@ static void test_provenance_removed(void **state)
 	nutate_doc_free(doc);
 }
 
+/* nutate_text_fit keeps a long text's start and end, cut at character
+ * boundaries, and a short one whole. */
+static void test_text_fit(void **state)
+{
+	(void)state;
+	char buf[40], text[300];
+	nutate_text_fit(buf, sizeof buf, "short");
+	assert_string_equal(buf, "short");
+	memset(text, 'a', sizeof text);
+	memcpy(text, "\xc3\xa9t\xc3\xa9 ", 6); /* "été " */
+	snprintf(text + 250, 50, "%s", "\xc3\xa9: the reason");
+	nutate_text_fit(buf, sizeof buf, text);
+	assert_true(strlen(buf) < sizeof buf);
+	assert_non_null(strstr(buf, " ... "));
+	const char *end = "the reason";
+	assert_string_equal(buf + strlen(buf) - strlen(end), end);
+	assert_memory_equal(buf, "\xc3\xa9t\xc3\xa9 ", 6);
+	for (const unsigned char *p = (const unsigned char *)buf; *p; p++)
+		if ((*p & 0xC0) == 0x80) /* a continuation follows a lead */
+			assert_true(p > (const unsigned char *)buf &&
+				    (p[-1] & 0x80));
+	nutate_text_fit(NULL, 10, "x"); /* nothing, no crash */
+	nutate_text_fit(buf, 0, "x");
+}
+
 /* A NULL where a call needs a pointer is a status and a message naming
  * the call and the argument, not a crash. */
 static void test_null_arguments(void **state)
@@ -2163,6 +2188,7 @@ int main(void)
 		cmocka_unit_test(test_provenance_removed),
 		cmocka_unit_test(test_doc_overlay_self),
 		cmocka_unit_test(test_null_arguments),
+		cmocka_unit_test(test_text_fit),
 		cmocka_unit_test(test_doc_errors),
 		cmocka_unit_test(test_doc_check),
 		cmocka_unit_test(test_model_set_speed),

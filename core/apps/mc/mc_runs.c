@@ -40,11 +40,10 @@ int mc_stop_asked(const campaign *cp)
 
 /* ---- one run ---- */
 
+/* Cut to the cell's size in its middle: the end says why. */
 static void set_message(nt_mc_row *row, const char *msg)
 {
-	size_t n = strnlen(msg, sizeof row->message - 1);
-	memcpy(row->message, msg, n);
-	row->message[n] = '\0';
+	nutate_text_fit(row->message, sizeof row->message, msg);
 }
 
 static void row_of_flight(const campaign *cp, uint64_t run,

@@ -76,6 +76,11 @@ NUTATE_API int nutate_error_set(nutate_error *err, const char *fmt, ...)
 	__attribute__((format(printf, 2, 3)));
 NUTATE_API void nutate_error_wrap(nutate_error *err, const char *fmt, ...)
 	__attribute__((format(printf, 2, 3)));
+/* text into buf (len bytes), as the library fits its own messages: whole
+ * when it fits, else its first and last bytes around " ... ", cut at
+ * UTF-8 character boundaries, so that a message cut to a field's size
+ * keeps its end (the reason).  Nothing for a NULL buf or len 0. */
+NUTATE_API void nutate_text_fit(char *buf, size_t len, const char *text);
 
 /* ---- writing text into files ------------------------------------------ */
 

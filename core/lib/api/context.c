@@ -35,6 +35,12 @@ NUTATE_API int nutate_error_set(nutate_error *err, const char *fmt, ...)
 	return NT_EINVAL;
 }
 
+NUTATE_API void nutate_text_fit(char *buf, size_t len, const char *text)
+{
+	if (buf && len)
+		nt_msg_format(buf, len, "%s", text ? text : "");
+}
+
 NUTATE_API void nutate_error_wrap(nutate_error *err, const char *fmt, ...)
 {
 	char prefix[2048];
