@@ -1591,6 +1591,19 @@ static void test_model_set_app_section(void **state)
 	nutate_context *c = NULL;
 	nutate_error err = { 0 };
 	assert_int_equal(nutate_context_new(&c, NULL, &err), 0);
+	/* the model's own sections are not an application's to declare:
+	 * such a declaration did nothing */
+	static const char *const own[] = { "initial", "atmosphere",
+					   "formulation.fast", "formulation.*",
+					   "atmosphere.*", "aero.base" };
+	for (size_t i = 0; i < sizeof own / sizeof *own; i++) {
+		const nutate_section_info mine = { own[i], params, "mine" };
+		assert_int_equal(nutate_context_declare(c, &mine, &err),
+				 NT_EINVAL);
+		assert_true(has(err.msg, own[i]) &&
+			    has(err.msg, "read by the model itself"));
+	}
+	assert_int_equal(nutate_declared_count(c), 0);
 	assert_int_equal(nutate_context_declare(c, &app, &err), 0);
 	nutate_doc *doc = read_doc(config("thesis/steep-low.ini"));
 	assert_int_equal(nutate_doc_set(doc, "myapp", "gain", "1", &err), 0);

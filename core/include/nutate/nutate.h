@@ -246,7 +246,10 @@ typedef struct nutate_section_info {
 /* Declare a section that an application built on the library reads
  * itself, e.g. [dispersion] (a name "NAME.*" declares the family
  * [NAME.x]): models then accept it, and describe lists it.  Declare before
- * the context is shared between threads; the table must outlive ctx. */
+ * the context is shared between threads; the table must outlive ctx.
+ * NT_EINVAL for a name declared already, and for one of the sections the
+ * model reads itself (a core section, [atmosphere], [formulation.NAME],
+ * a plugin's built on another, or a family of those). */
 NUTATE_API int nutate_context_declare(nutate_context *ctx,
 				      const nutate_section_info *section,
 				      nutate_error *err);

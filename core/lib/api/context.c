@@ -190,6 +190,10 @@ NUTATE_API int nutate_context_declare(nutate_context *c,
 	NT_ERR_OR_SCRATCH(err);
 	if (!section || !section->name || !*section->name)
 		return nt_err_set(err, "a declared section needs a name");
+	if (nt_model_own_section(section->name))
+		return nt_err_set(err, "section [%s] is read by the model itself "
+				  "(a core or plugin section): an application "
+				  "declares sections of its own", section->name);
 	if (nt_params_check(section->params, err)) {
 		nt_err_wrap(err, "section [%s]", section->name);
 		return NT_EINVAL;

@@ -148,19 +148,25 @@ int model_child_section(const char *name)
 	return 0;
 }
 
-int model_known_section(const nt_model *m, const char *name)
+int nt_model_own_section(const char *name)
 {
 	if (nt_core_section_index(name) >= 0)
 		return 1;
 	for (size_t i = 0; i < N_PLUGIN_SECTIONS; i++)
 		if (strcmp(plugin_sections[i], name) == 0)
 			return 1;
-	if (model_child_section(name))
+	return model_child_section(name) ||
+	       model_section_matches(FORMULATION_PREFIX "*", name);
+}
+
+int model_known_section(const nt_model *m, const char *name)
+{
+	if (nt_model_own_section(name))
 		return 1;
 	for (const char *const *a = model_app_sections(m); *a; a++)
 		if (model_section_matches(*a, name))
 			return 1;
-	return model_section_matches(FORMULATION_PREFIX "*", name);
+	return 0;
 }
 
 /* "file:line" of section i, or of the override that named it. */

@@ -110,6 +110,11 @@ nt_slot *nt_model_find_slot(nt_model *m, const char *section, int *owner);
  * "policy", "mass"), and its slot in m (the mass slot is empty without
  * [mass]). */
 const char *nt_owner_section(int owner);
+/* 1 when name is a section the model reads itself: a core section, a
+ * plugin section ([atmosphere], [formulation.NAME], ...) or one of a
+ * plugin another is built on ([atmosphere.base]), or a family "NAME.*"
+ * of such sections; 0 for any other (an application's). */
+int nt_model_own_section(const char *name);
 const nt_slot *nt_model_owner_slot(const nt_model *m, int owner);
 
 /* The [provenance] section of the model's result files, as INI text
