@@ -891,6 +891,27 @@ static void unreadable_baseline_is_an_error_row(void **state)
 	rmdir(dir);
 }
 
+/* nutate check of a manifest whose baseline is a FIFO: an error naming
+ * it, not a wait for a writer that never comes. */
+static void fifo_baseline_is_refused_by_check(void **state)
+{
+	(void)state;
+	char dir[64], path[128], bdir[160];
+	temp_dir(dir, sizeof dir, NULL);
+	manifest_copy(dir, path, sizeof path, bdir, sizeof bdir);
+	char *bp = baseline_path(bdir, AM_FAST);
+	assert_int_equal(unlink(bp), 0);
+	assert_int_equal(mkfifo(bp, 0666), 0);
+	nutate_error err = { 0 };
+	assert_int_equal(nt_regress_check(ctx, path, &err), NT_EINVAL);
+	assert_non_null(strstr(err.msg, "not a regular file"));
+	assert_non_null(strstr(err.msg, "combination " AM_FAST));
+	unlink(bp);
+	remove_dir(bdir);
+	unlink(path);
+	rmdir(dir);
+}
+
 static void baselines_are_validated(void **state)
 {
 	(void)state;
@@ -986,6 +1007,7 @@ int main(void)
 		cmocka_unit_test(config_keeps_the_section_order),
 		cmocka_unit_test(unreadable_config_is_an_error_row),
 		cmocka_unit_test(unreadable_baseline_is_an_error_row),
+		cmocka_unit_test(fifo_baseline_is_refused_by_check),
 		cmocka_unit_test(stop_flag_interrupts),
 		cmocka_unit_test(baselines_are_validated),
 		cmocka_unit_test(counts_read_as_numbers),

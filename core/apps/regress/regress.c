@@ -365,13 +365,18 @@ static int check_combination(rg_manifest *m, nutate_context *ctx,
 	nutate_model_free(model);
 	nutate_doc_free(doc);
 	char *bpath = xprintf("%s/%s.ini", m->baselines, c->name);
-	FILE *f = rc == 0 ? fopen(bpath, "r") : NULL;
-	if (f) {
+	/* none yet is no error; a FIFO or a directory is, and is not
+	 * waited on */
+	FILE *f = NULL;
+	int none = rc == 0 ? open_regular(bpath, &f, err) : 1;
+	if (f)
 		fclose(f);
+	if (none == 0)
 		rc = rg_check_baseline(bpath, err);
-		if (rc)
-			nutate_error_wrap(err, "baseline");
-	}
+	else if (none < 0)
+		rc = NT_EINVAL;
+	if (none <= 0 && rc)
+		nutate_error_wrap(err, "baseline");
 	free(bpath);
 	return rc;
 }
