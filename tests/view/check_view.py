@@ -46,7 +46,7 @@ def check(ok, what):
 
 
 def run(cmd, expect=0):
-    p = subprocess.run(cmd, capture_output=True, text=True)
+    p = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
     if p.returncode != expect:
         print(p.stdout, p.stderr)
         raise SystemExit(f"{cmd}: exit {p.returncode}, expected {expect}")
@@ -436,6 +436,21 @@ def bad_cases(nutate, config, workdir, out):
     p = run([nutate, "view", broken], 1)
     check("row 6" in p.stderr and "altitude" in p.stderr,
           f"a cell that is no number: {p.stderr.strip()}")
+    fifo_files(nutate, workdir, out)
+
+
+def fifo_files(nutate, workdir, out):
+    """A FIFO in place of a run's trajectory or summary is refused, not
+    waited on for a writer (run()'s timeout would end the test)."""
+    for name, words in (("trajectory.csv", "no trajectory to show"),
+                        ("summary.ini", "not a regular file")):
+        d = os.path.join(workdir, "fifo-" + name.split(".")[0])
+        shutil.copytree(out, d, dirs_exist_ok=True)
+        os.remove(os.path.join(d, name))
+        os.mkfifo(os.path.join(d, name))
+        p = run([nutate, "view", d], 1)
+        check(words in p.stderr and name in p.stderr,
+              f"a FIFO as {name}: {p.stderr.strip()}")
 
 
 def main():

@@ -6,19 +6,21 @@
 #include <string.h>
 
 #include "run_summary.h"
+#include "strlist.h"
 
 int nt_run_summary_read(nt_run_summary *s, const char *dir,
 			nutate_error *err)
 {
 	snprintf(s->path, sizeof s->path, "%s/summary.ini", dir);
 	s->text = NULL;
-	FILE *f = fopen(s->path, "r");
+	FILE *f = NULL;
 	size_t cap = 0;
-	if (!f)
-		return nutate_error_set(err, "cannot read %s: %s (a run's "
-					"directory has one)", s->path,
-					strerror(errno)),
-		       -1;
+	int none = open_regular(s->path, &f, err); /* a FIFO is not waited on */
+	if (none > 0)
+		nutate_error_set(err, "cannot read %s: %s (a run's directory "
+				 "has one)", s->path, strerror(ENOENT));
+	if (none)
+		return -1;
 	ssize_t got = getdelim(&s->text, &cap, '\0', f);
 	fclose(f);
 	if (!s->text || got <= 0) {

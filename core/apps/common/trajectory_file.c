@@ -1,16 +1,24 @@
 /* trajectory_file.c - see trajectory_file.h. */
 #include <string.h>
 
+#include "strlist.h"
 #include "trajectory_file.h"
+
+/* dir/name as a regular file (a FIFO there is not waited on), or NULL. */
+static FILE *open_in(const char *dir, const char *name, char *path,
+		     size_t len)
+{
+	FILE *f = NULL;
+	nutate_error ignore;
+	snprintf(path, len, "%s/%s", dir, name);
+	return open_regular(path, &f, &ignore) == 0 ? f : NULL;
+}
 
 FILE *nt_trajectory_open(const char *dir, char *path, size_t len)
 {
-	snprintf(path, len, "%s/trajectory.csv", dir);
-	FILE *f = fopen(path, "r");
-	if (!f) {
-		snprintf(path, len, "%s/trajectory.partial.csv", dir);
-		f = fopen(path, "r");
-	}
+	FILE *f = open_in(dir, "trajectory.csv", path, len);
+	if (!f)
+		f = open_in(dir, "trajectory.partial.csv", path, len);
 	if (!f)
 		snprintf(path, len, "%s/trajectory.csv", dir);
 	return f;
