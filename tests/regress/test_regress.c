@@ -865,8 +865,9 @@ static void expect_baseline_error(const char *from, const char *to,
 }
 
 /* A baseline that cannot be read (a directory in its place): an error
- * row naming it, the other combinations compared; run in the sanitizer
- * build, the leak checker sees this error path too. */
+ * row naming it, the other combinations compared, and an error of
+ * nutate check, as for a FIFO; run in the sanitizer build, the leak
+ * checker sees this error path too. */
 static void unreadable_baseline_is_an_error_row(void **state)
 {
 	(void)state;
@@ -885,24 +886,9 @@ static void unreadable_baseline_is_an_error_row(void **state)
 	nutate_error err = { 0 };
 	assert_int_equal(nt_regress_check(ctx, path, &err), NT_EINVAL);
 	assert_non_null(strstr(err.msg, "combination " AM_FAST));
-	rmdir(bp);
-	remove_dir(bdir);
-	unlink(path);
-	rmdir(dir);
-}
-
-/* nutate check of a manifest whose baseline is a FIFO: an error naming
- * it, not a wait for a writer that never comes. */
-static void fifo_baseline_is_refused_by_check(void **state)
-{
-	(void)state;
-	char dir[64], path[128], bdir[160];
-	temp_dir(dir, sizeof dir, NULL);
-	manifest_copy(dir, path, sizeof path, bdir, sizeof bdir);
-	char *bp = baseline_path(bdir, AM_FAST);
-	assert_int_equal(unlink(bp), 0);
+	/* a FIFO there: the check says so, and waits for no writer */
+	assert_int_equal(rmdir(bp), 0);
 	assert_int_equal(mkfifo(bp, 0666), 0);
-	nutate_error err = { 0 };
 	assert_int_equal(nt_regress_check(ctx, path, &err), NT_EINVAL);
 	assert_non_null(strstr(err.msg, "not a regular file"));
 	assert_non_null(strstr(err.msg, "combination " AM_FAST));
@@ -1007,7 +993,6 @@ int main(void)
 		cmocka_unit_test(config_keeps_the_section_order),
 		cmocka_unit_test(unreadable_config_is_an_error_row),
 		cmocka_unit_test(unreadable_baseline_is_an_error_row),
-		cmocka_unit_test(fifo_baseline_is_refused_by_check),
 		cmocka_unit_test(stop_flag_interrupts),
 		cmocka_unit_test(baselines_are_validated),
 		cmocka_unit_test(counts_read_as_numbers),
