@@ -312,6 +312,11 @@ static int read_baseline(const char *path, baseline *b, nutate_error *err)
 	return rc;
 }
 
+int rg_baseline_missing(const char *path)
+{
+	return access(path, F_OK) != 0 && errno == ENOENT;
+}
+
 int rg_check_baseline(const char *path, nutate_error *err)
 {
 	baseline b;
@@ -549,10 +554,7 @@ void rg_evaluate(const rg_manifest *m, const rg_combo *c,
 	int unstable = r->outcome == NT_OUTCOME_UNSTABLE;
 	if (unstable)
 		o->message = xstrdup(r->message);
-	/* only a baseline that does not exist is new: one that cannot be
-	 * reached (a file in the directory's place, a directory without
-	 * permission) is an error, as one that cannot be read */
-	if (access(bpath, F_OK) != 0 && errno == ENOENT) {
+	if (rg_baseline_missing(bpath)) {
 		o->status = NT_REGRESS_NEW;
 		snprintf(o->detail, sizeof o->detail, "no baseline%s",
 			 unstable ? " (the run is unstable)" : "");

@@ -50,4 +50,10 @@ int rg_write_baseline(const char *path, const char *name,
  * naming the file and line. */
 int rg_check_baseline(const char *path, nutate_error *err);
 
+/* 1 when no baseline stands at path (it does not exist), without opening
+ * it: one that cannot be reached (a file in the directory's place, a
+ * directory without permission) or is no regular file is there, and
+ * fails as it is read. */
+int rg_baseline_missing(const char *path);
+
 #endif

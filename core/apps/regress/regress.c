@@ -365,18 +365,13 @@ static int check_combination(rg_manifest *m, nutate_context *ctx,
 	nutate_model_free(model);
 	nutate_doc_free(doc);
 	char *bpath = xprintf("%s/%s.ini", m->baselines, c->name);
-	/* none yet is no error; a FIFO or a directory is, and is not
-	 * waited on */
-	FILE *f = NULL;
-	int none = rc == 0 ? open_regular(bpath, &f, err) : 1;
-	if (f)
-		fclose(f);
-	if (none == 0)
+	/* none yet is no error; one that is there is read as a document,
+	 * which refuses a FIFO or a directory */
+	if (rc == 0 && !rg_baseline_missing(bpath)) {
 		rc = rg_check_baseline(bpath, err);
-	else if (none < 0)
-		rc = NT_EINVAL;
-	if (none <= 0 && rc)
-		nutate_error_wrap(err, "baseline");
+		if (rc)
+			nutate_error_wrap(err, "baseline");
+	}
 	free(bpath);
 	return rc;
 }
