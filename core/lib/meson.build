@@ -14,6 +14,7 @@ lib_sources = files(
   'config/output_columns.c',
   'plugins/loader.c', 'plugins/file_cache.c',
   'model/model.c', 'model/model_change.c', 'model/provenance.c',
+  'model/section_plugin.c',
   'physics/body.c', 'physics/earth.c', 'physics/physics.c',
   'integrators/integrator.c', 'integrators/rk4.c', 'integrators/dopri5.c',
   'integrators/dop853.c', 'integrators/control.c',

@@ -428,6 +428,25 @@ static void test_plugin_by_path(void **state)
 	}
 	nt_dispersion_free(&by_name);
 	nt_dispersion_free(&by_path);
+	/* a plugin that cannot be found is named as the model names it
+	 * (it was "no section [aero] in the config" too) */
+	static const char *const wrong[][2] = {
+		{ "no-such-cone", "unknown plugin 'no-such-cone'" },
+		{ "band-policies.so", "band-policies.so holds no aero plugin" },
+	};
+	for (size_t i = 0; i < 2; i++) {
+		char bad[1100];
+		snprintf(bad, sizeof bad, "%s%s", i ? getenv("NUTATE_PLUGIN_PATH")
+						    : "", i ? "/" : "");
+		strncat(bad, wrong[i][0], sizeof bad - strlen(bad) - 1);
+		assert_int_equal(nutate_doc_set(doc, "aero", "plugin", bad,
+						&err), 0);
+		assert_int_equal(nt_dispersion_read(&by_path, doc, ctx, &err),
+				 NT_EINVAL);
+		if (!strstr(err.msg, "[dispersion] aero.turbulence_factor: ") ||
+		    !strstr(err.msg, wrong[i][1]))
+			fail_msg("%s", err.msg);
+	}
 	nutate_doc_free(doc);
 }
 

@@ -555,6 +555,19 @@ def test_get_unknown_dispersion_key(config):
         m.get("dispersion.entry.seed")  # no such group in the file
 
 
+def test_get_unknown_key_of_a_plugin_built_on(config):
+    """The section of a plugin built on another ([atmosphere.base])
+    declares the keys of the plugin its parent names: a misspelt one
+    raises with the nearest, where it read as a default."""
+    m = nutate.Model(config("mc/steep-low-perturbed.ini"))
+    assert m.get("atmosphere.base.halving_altitude") == "13000 ft"
+    with pytest.raises(nutate.ConfigError,
+                       match=r"\[atmosphere.base\] unknown key "
+                             r"'halving_altitud'; did you mean "
+                             r"'halving_altitude'\?"):
+        m.get("atmosphere.base.halving_altitud")
+
+
 def test_keys_of_a_plugin_given_by_path(steep_low):
     """A section whose plugin = PATH declares that file's keys: a number
     in SI takes their unit, and a misspelt key is named as such, where

@@ -467,6 +467,81 @@ static void assert_entry(const nutate_doc *doc, size_t i, const char *section,
 	assert_int_equal(e.line, line);
 }
 
+/* The plugin whose parameters a section of a document holds, as a model
+ * built from it would load it: by name, by path (the first of the
+ * section's kind in the file), and for the sections of plugins built on
+ * others, through their parents' parameters. */
+static void test_section_plugin(void **state)
+{
+	(void)state;
+	char text[8192];
+	snprintf(text, sizeof text,
+		 "[atmosphere]\n"                     /* 1 */
+		 "plugin = perturbed\n"               /* 2 */
+		 "base = perturbed\n"                 /* 3 */
+		 "[atmosphere.base]\n"                /* 4 */
+		 "base = exponential\n"               /* 5 */
+		 "[atmosphere.base.base]\n"           /* 6 */
+		 "[policy]\n"                         /* 7 */
+		 "plugin = %s/band-policies.so\n"     /* 8 */
+		 "[aero]\n"                           /* 9 */
+		 "plugin = %s/band-policies.so\n"     /* 10 */
+		 "[formulation.fast]\n"               /* 11 */
+		 "plugin = angular-momentum\n"        /* 12 */
+		 "[mass]\n",                          /* 13 */
+		 getenv("NUTATE_PLUGIN_PATH"), getenv("NUTATE_PLUGIN_PATH"));
+	nutate_doc *doc = parse("s.ini", text);
+	nutate_plugin_info p;
+	nutate_error err = { 0 };
+	static const struct {
+		const char *section, *plugin, *kind;
+	} found[] = {
+		{ "atmosphere", "perturbed", "atmosphere" },
+		{ "atmosphere.base", "perturbed", "atmosphere" },
+		{ "atmosphere.base.base", "exponential", "atmosphere" },
+		{ "policy", "altitude-bands", "policy" },
+		{ "formulation.fast", "angular-momentum", "formulation" },
+	};
+	for (size_t i = 0; i < sizeof found / sizeof *found; i++) {
+		assert_int_equal(nutate_section_plugin(ctx, doc,
+						       found[i].section, &p,
+						       &err), 0);
+		assert_string_equal(p.name, found[i].plugin);
+		assert_string_equal(p.kind_name, found[i].kind);
+	}
+	static const struct {
+		const char *section, *message;
+	} refused[] = {
+		{ "aero", "s.ini:10: [aero]: " },
+		{ "aero", "band-policies.so holds no aero plugin" },
+		{ "mass", "s.ini:13: [mass] has no key 'plugin'" },
+		{ "initial", "[initial] holds no plugin's parameters" },
+		{ "atmosphere.nokey", "[atmosphere.nokey]: plugin 'perturbed' "
+				      "of [atmosphere] is built on no plugin "
+				      "called 'nokey'" },
+		{ "atmosphere.base.base.base", "plugin 'exponential' of "
+					       "[atmosphere.base.base] is "
+					       "built on no plugin called "
+					       "'base'" },
+	};
+	for (size_t i = 0; i < sizeof refused / sizeof *refused; i++) {
+		err.msg[0] = '\0';
+		assert_int_equal(nutate_section_plugin(ctx, doc,
+						       refused[i].section, &p,
+						       &err), NT_EINVAL);
+		if (!has(err.msg, refused[i].message))
+			fail_msg("[%s]: %s", refused[i].section, err.msg);
+	}
+	nutate_doc_free(doc);
+	/* a parent that names no plugin for its child's section */
+	doc = parse("t.ini", "[atmosphere]\nplugin = perturbed\n");
+	assert_int_equal(nutate_section_plugin(ctx, doc, "atmosphere.base", &p,
+					       &err), NT_EINVAL);
+	assert_true(has(err.msg, "t.ini:1: [atmosphere] gives no 'base': "
+			"plugin 'perturbed' is built on no plugin there"));
+	nutate_doc_free(doc);
+}
+
 static void test_doc_read(void **state)
 {
 	(void)state;
@@ -2192,6 +2267,7 @@ int main(void)
 		cmocka_unit_test(test_context_own_path),
 		cmocka_unit_test(test_context_broken_named),
 		cmocka_unit_test(test_plugin_file),
+		cmocka_unit_test(test_section_plugin),
 		cmocka_unit_test(test_lifecycle),
 		cmocka_unit_test(test_doc_read),
 		cmocka_unit_test(test_doc_edit),

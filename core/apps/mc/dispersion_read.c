@@ -88,45 +88,26 @@ static size_t tokenize(char *s, char **tok, size_t max)
 	return n;
 }
 
-static int is_plugin_section(const char *s)
-{
-	return strcmp(s, "atmosphere") == 0 || strcmp(s, "aero") == 0 ||
-	       strcmp(s, "policy") == 0 || strcmp(s, "mass") == 0 ||
-	       (strncmp(s, "formulation.", 12) == 0 && s[12]);
-}
-
-/* The plugin a model loads for section from its `plugin` value: by name,
- * or the first of the section's kind in the file of a path (as the
- * library picks it).  0, or -1 when there is none. */
-static int plugin_of(nutate_context *ctx, const char *section,
-		     const char *plugin, nutate_plugin_info *info)
-{
-	if (!strchr(plugin, '/'))
-		return nutate_plugin_find(ctx, plugin, info, NULL) ? -1 : 0;
-	size_t kind = strcspn(section, ".");
-	for (size_t i = 0; nutate_plugin_file(ctx, plugin, i, info, NULL) == 0;
-	     i++)
-		if (strlen(info->kind_name) == kind &&
-		    strncmp(info->kind_name, section, kind) == 0)
-			return 0;
-	return -1;
-}
-
 /* The table of section's keys: the core's, or that of the plugin the
- * section names; NULL when the config has no such section. */
+ * config's section holds the parameters of (the library finds it as a
+ * model would); NULL with why's message when there is none. */
 static const nt_param *section_params(const nutate_doc *doc,
-				      nutate_context *ctx, const char *section)
+				      nutate_context *ctx, const char *section,
+				      nutate_error *why)
 {
 	for (const nutate_section_info *cs = nutate_core_sections(); cs->name;
 	     cs++)
 		if (strcmp(cs->name, section) == 0)
 			return cs->params;
-	const char *plugin = nutate_doc_get(doc, section, "plugin", 0);
 	nutate_plugin_info info;
-	if (!is_plugin_section(section) || !plugin ||
-	    plugin_of(ctx, section, plugin, &info))
+	if (!nutate_doc_has_section(doc, section)) {
+		nutate_error_set(why, "there is no section [%s] in the config",
+				 section);
 		return NULL;
-	return info.params;
+	}
+	return nutate_section_plugin(ctx, doc, section, &info, why)
+		       ? NULL
+		       : info.params;
 }
 
 /* "file:line" of an entry, or "-s section.key=value" for an override. */
@@ -310,9 +291,8 @@ static int find_param(line_ctx *lc, nutate_error *err)
 {
 	const nutate_doc_entry *e = &lc->e;
 	const char *section = lc->section, *key = lc->key;
-	const nt_param *p = section_params(lc->doc, lc->ctx, section);
 	const char *dot = strchr(section, '.');
-	if (!p && dot && strncmp(section, "formulation.", 12) != 0)
+	if (dot && strncmp(section, "formulation.", 12) != 0)
 		return nutate_error_set(err, "%s: [%s] %s: [%s] is the section "
 					"of a plugin another is built on, made "
 					"once with the model: its values cannot "
@@ -320,10 +300,11 @@ static int find_param(line_ctx *lc, nutate_error *err)
 					"own, such as a perturbed atmosphere's "
 					"seed)", lc->where, e->section, e->key,
 					section);
+	nutate_error why;
+	const nt_param *p = section_params(lc->doc, lc->ctx, section, &why);
 	if (!p)
-		return nutate_error_set(err, "%s: [%s] %s: there is no section "
-					"[%s] in the config", lc->where,
-					e->section, e->key, section);
+		return nutate_error_set(err, "%s: [%s] %s: %s", lc->where,
+					e->section, e->key, why.msg);
 	while (p->key && strcmp(p->key, key) != 0)
 		p++;
 	if (!p->key && strcmp(key, "plugin") == 0)

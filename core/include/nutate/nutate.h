@@ -415,6 +415,23 @@ NUTATE_API int nutate_doc_check(const nutate_doc *doc, const char *section,
 				const nt_param *params, const char *owner,
 				nutate_error *err);
 
+/* The plugin whose parameters [section] of doc holds, found as a model
+ * built from doc would load it, without building one: for [atmosphere],
+ * [aero], [policy], [mass] and [formulation.NAME], the plugin its
+ * `plugin` key names (by name on the search path, or in the file of a
+ * path: that file's first plugin of the section's kind); for
+ * [SECTION.KEY], the section of a plugin built on another, the plugin
+ * that [SECTION]'s plugin's parameter KEY names (its value in doc, or its
+ * default), of that parameter's kind.  NT_EINVAL with a message naming
+ * the config's place when the section is none of these, gives no plugin,
+ * or names one that is missing or of another kind.  out stays valid until
+ * the context is freed. */
+NUTATE_API int nutate_section_plugin(nutate_context *ctx,
+				     const nutate_doc *doc,
+				     const char *section,
+				     nutate_plugin_info *out,
+				     nutate_error *err);
+
 /* ---- models -------------------------------------------------------------- */
 
 typedef struct nutate_model nutate_model;

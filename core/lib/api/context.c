@@ -156,6 +156,22 @@ NUTATE_API int nutate_plugin_file(nutate_context *c, const char *path,
 	return 0;
 }
 
+NUTATE_API int nutate_section_plugin(nutate_context *c, const nutate_doc *doc,
+				     const char *section,
+				     nutate_plugin_info *out, nutate_error *err)
+{
+	NT_ERR_OR_SCRATCH(err);
+	NT_NEED(c, err);
+	NT_NEED(doc, err);
+	NT_NEED(section, err);
+	NT_NEED(out, err);
+	const nt_plugin_entry *e;
+	if (nt_section_plugin(&c->registry, doc->ini, section, &e, err))
+		return NT_EINVAL;
+	info_of(e, out);
+	return 0;
+}
+
 NUTATE_API const char *nutate_broken_find(const nutate_context *c,
 					  const char *name)
 {

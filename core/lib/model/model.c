@@ -29,6 +29,20 @@ const char *nt_owner_section(int owner)
 	return plugin_sections[owner];
 }
 
+nt_kind nt_plugin_section_kind(const char *name)
+{
+	static const nt_kind kinds[] = { NT_KIND_ATMOSPHERE, NT_KIND_AERO,
+					 NT_KIND_POLICY, NT_KIND_MASS };
+	_Static_assert(sizeof kinds / sizeof *kinds == N_PLUGIN_SECTIONS,
+		       "one kind a plugin section");
+	for (size_t i = 0; i < N_PLUGIN_SECTIONS; i++)
+		if (strcmp(plugin_sections[i], name) == 0)
+			return kinds[i];
+	return model_section_matches(FORMULATION_PREFIX "*", name)
+		       ? NT_KIND_FORMULATION
+		       : (nt_kind)0;
+}
+
 const nt_slot *nt_model_owner_slot(const nt_model *m, int owner)
 {
 	return owner == NT_OWNER_ATMOSPHERE ? &m->atmosphere

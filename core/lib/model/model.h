@@ -115,6 +115,17 @@ const char *nt_owner_section(int owner);
  * plugin another is built on ([atmosphere.base]), or a family "NAME.*"
  * of such sections; 0 for any other (an application's). */
 int nt_model_own_section(const char *name);
+
+/* The kind of plugin a plugin section's `plugin` key names: [atmosphere],
+ * [aero], [policy], [mass] and [formulation.NAME]; 0 for any other
+ * section (a child such as [atmosphere.base] included). */
+nt_kind nt_plugin_section_kind(const char *name);
+
+/* The plugin whose parameters [section] of ini holds, found as a model
+ * built from ini finds it (nutate.h, nutate_section_plugin), from reg. */
+int nt_section_plugin(nt_registry *reg, const nt_ini *ini,
+		      const char *section, const nt_plugin_entry **out,
+		      nt_err *err);
 const nt_slot *nt_model_owner_slot(const nt_model *m, int owner);
 
 /* The [provenance] section of the model's result files, as INI text

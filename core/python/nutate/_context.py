@@ -348,20 +348,22 @@ class Context:
             out.append(_plugin(info))
         return tuple(out)
 
-    def section_owner(self, section, plugin):
-        """What declares the keys of section when its `plugin` key is
-        plugin (None when it has none): the core's or an application's
-        SectionInfo, or the PluginInfo of the plugin a model loads for it
-        (by name, or the first of the section's kind in the file of a path,
-        as the library picks it); None for neither."""
+    def section_owner(self, section, doc):
+        """What declares the keys of section in the document doc (a
+        nutate_doc handle): the core's or an application's SectionInfo, or
+        the PluginInfo of the plugin a model built from doc loads for it
+        (the library's nutate_section_plugin: by name, or in the file of a
+        path, and for a plugin built on another through its parent's
+        parameter); None when doc gives the section no plugin."""
         owner = self.section(section)
-        if owner is not None or not plugin:
+        if owner is not None:
             return owner
-        if "/" not in plugin:
-            return self.plugin(plugin)
-        kind = section.split(".")[0]
-        return next((p for p in self.plugin_file(plugin) if p.kind == kind),
-                    None)
+        info = _lib.nutate_plugin_info()
+        if _lib.nutate_section_plugin(self._handle, doc,
+                                      _lib.encode(section, "a section"),
+                                      ctypes.byref(info), None):
+            return None
+        return _plugin(info)
 
     def describe(self, name):
         """What `nutate describe NAME` shows, as data: a core section

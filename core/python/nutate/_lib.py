@@ -388,6 +388,8 @@ nutate_broken_get = _proto("nutate_broken_get", _cp, _vp, _size)
 nutate_broken_find = _proto("nutate_broken_find", _cp, _vp, _cp)
 nutate_plugin_file = _proto("nutate_plugin_file", _int, _vp, _cp, _size,
                             _P(nutate_plugin_info), _err)
+nutate_section_plugin = _proto("nutate_section_plugin", _int, _vp, _vp, _cp,
+                               _P(nutate_plugin_info), _err)
 nutate_search_dir_count = _proto("nutate_search_dir_count", _size, _vp)
 nutate_search_dir_get = _proto("nutate_search_dir_get", _cp, _vp, _size)
 nutate_context_declare = _proto("nutate_context_declare", _int, _vp,

@@ -576,8 +576,7 @@ class Model:
     def _declarer(self, section):
         """What declares section's keys: the core's or an application's
         SectionInfo, the section's plugin's PluginInfo, or None."""
-        return self._context.section_owner(section,
-                                           self._get(section, "plugin"))
+        return self._context.section_owner(section, self._doc())
 
     def _param(self, section, key):
         """The declared parameter section.key (a Param), or None."""
