@@ -46,9 +46,10 @@ extern const char nt_default_config[];
  * cannot be made. */
 nutate_context *nt_cli_context(int verbose);
 
-/* An application's status (0 done, 1 some run failed or it was
- * stopped, 2 its input is wrong) as the exit status; for 2, err's
- * message on stderr when err is not NULL and holds one. */
+/* An application's status (NT_APP_*, apps.h) as the exit status: 0, 1
+ * for a run that flew and failed or whose results could not all be
+ * written, 2 for input refused; for those two, err's message on stderr
+ * when err is not NULL and holds one. */
 int nt_cli_exit_status(int app_status, const nutate_error *err);
 
 /* Set by SIGINT and SIGTERM once nt_cli_catch_signals() ran. */

@@ -54,9 +54,12 @@ nutate_context *nt_cli_context(int verbose)
 
 int nt_cli_exit_status(int app_status, const nutate_error *err)
 {
-	if (app_status == 2 && err && err->msg[0])
+	int said = app_status == NT_APP_FAILED || app_status == NT_APP_OK;
+	if (!said && err && err->msg[0])
 		fprintf(stderr, "nutate: %s\n", err->msg);
-	return app_status == 2 ? NT_EXIT_USAGE
-	       : app_status    ? NT_EXIT_FAILED
-			       : NT_EXIT_OK;
+	return app_status == NT_APP_OK	      ? NT_EXIT_OK
+	       : app_status == NT_APP_FAILED ||
+			 app_status == NT_APP_UNWRITTEN
+		       ? NT_EXIT_FAILED
+		       : NT_EXIT_USAGE;
 }

@@ -171,3 +171,35 @@ def test_a_campaign_in_output_is_kept(mc_config, tmp_path):
                        "with, or start it again with force") as e:
         nutate.mc(mc_config, runs=5, output=d, seed=4, resume=True)
     assert "--" not in str(e.value) and "-s" not in str(e.value)
+
+
+def test_files_that_cannot_be_written(mc_config, tmp_path):
+    """Runs that flew but whose files could not all be written (a full
+    disk: here a 16 KiB file size limit, which footprint.dat outgrows)
+    raise SimulationError, not the ConfigError of input refused before
+    anything flew (which it was); mc.csv keeps its complete rows."""
+    import resource
+    import subprocess
+    import sys
+    code = (
+        "import resource, signal, sys, nutate\n"
+        "signal.signal(signal.SIGXFSZ, signal.SIG_IGN)\n"
+        "hard = resource.getrlimit(resource.RLIMIT_FSIZE)[1]\n"
+        "resource.setrlimit(resource.RLIMIT_FSIZE, (16384, hard))\n"
+        "try:\n"
+        "    nutate.mc(sys.argv[1], runs=50, output=sys.argv[2])\n"
+        "except nutate.SimulationError as e:\n"
+        "    print('SimulationError', e.flight, e)\n"
+        "except nutate.NutateError as e:\n"
+        "    print(type(e).__name__, e)\n")
+    hard = resource.getrlimit(resource.RLIMIT_FSIZE)[1]
+    if hard != resource.RLIM_INFINITY and hard < 16384:
+        pytest.skip("the file size limit is already below 16 KiB")
+    out = subprocess.run([sys.executable, "-c", code, mc_config,
+                          str(tmp_path / "out")], capture_output=True,
+                         text=True, env=os.environ, timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.startswith("SimulationError None "), out.stdout
+    assert "footprint.dat" in out.stdout and "File too large" in out.stdout
+    with open(tmp_path / "out" / "mc.csv") as f:
+        assert len(f.read().splitlines()) == 51

@@ -390,6 +390,27 @@ static void missing_baseline_is_new(void **state)
 
 /* ---- --update ---- */
 
+/* Baselines that cannot be written after the combinations flew: the
+ * status of a flight that failed (the program's exit 1), not of input
+ * refused before anything flew (2, which it was), with the reason. */
+static void update_unwritable_baselines(void **state)
+{
+	(void)state;
+	char dir[64], link[128];
+	temp_dir(dir, sizeof dir, NULL);
+	snprintf(link, sizeof link, "%s/link", dir); /* a link to nowhere */
+	assert_int_equal(symlink("/nonexistent/nutate-baselines", link), 0);
+	result r = run_with(manifest, (args){ .baselines = link, .update = 1 });
+	assert_int_equal(r.rc, NT_APP_UNWRITTEN);
+	assert_int_equal(r.n.fresh, 5);
+	assert_int_equal(r.n.written, 0);
+	assert_non_null(strstr(r.err.msg, "cannot write the baselines"));
+	assert_non_null(strstr(r.log, "cannot write"));
+	result_free(&r);
+	unlink(link);
+	rmdir(dir);
+}
+
 static void update_writes_baselines_that_pass(void **state)
 {
 	(void)state;
@@ -984,6 +1005,7 @@ int main(void)
 		cmocka_unit_test(counts_are_exact),
 		cmocka_unit_test(missing_baseline_is_new),
 		cmocka_unit_test(update_writes_baselines_that_pass),
+		cmocka_unit_test(update_unwritable_baselines),
 		cmocka_unit_test(status_changes_fail),
 		cmocka_unit_test(tolerances_come_from_the_manifest),
 		cmocka_unit_test(globs_and_exclusions),

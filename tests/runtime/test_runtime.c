@@ -493,7 +493,9 @@ static void study_file_size_limit(const char *scratch,
 	struct rlimit lim = { 4096, old->rlim_max };
 	run r;
 	run_limited(&r, scratch, args, &lim, old, 120);
-	check(exit_status(&r) != 0, "study: a failed exit status (got %d)",
+	/* it flew: 1, as for a run whose files cannot be written (2 says
+	 * that nothing flew) */
+	check(exit_status(&r) == 1, "study: exit status 1 (got %d)",
 	      exit_status(&r));
 	check(strstr(r.err, "cannot write the journal") &&
 	      strstr(r.err, "File too large"),
@@ -514,7 +516,7 @@ static void mc_file_size_limit(const char *scratch, const struct rlimit *lim,
 			       "-o", out, NULL };
 	run r;
 	run_limited(&r, scratch, args, lim, old, 60);
-	check(exit_status(&r) == 2, "mc: exit status 2 (got %d)",
+	check(exit_status(&r) == 1, "mc: exit status 1 (got %d)",
 	      exit_status(&r));
 	check(strstr(r.err, "footprint.dat") &&
 	      strstr(r.err, "File too large") && !strstr(r.err, ".gp"),
@@ -527,7 +529,7 @@ static void mc_file_size_limit(const char *scratch, const struct rlimit *lim,
 }
 
 /* nutate mc whose mc.csv outgrows the limit while the runs fly (200 runs
- * in rounds of 20, about 40 KB): exit status 2, a message naming mc.csv
+ * in rounds of 20, about 40 KB): exit status 1, a message naming mc.csv
  * and why, the complete rows kept; a resume without the limit gives the
  * mc.csv of a campaign that never stopped. */
 static void mc_rows_file_size_limit(const char *scratch,
@@ -542,7 +544,7 @@ static void mc_rows_file_size_limit(const char *scratch,
 			       "20", "--no-plot", "-o", out, NULL };
 	run r;
 	run_limited(&r, scratch, args, lim, old, 60);
-	check(exit_status(&r) == 2, "mc rows: exit status 2 (got %d)",
+	check(exit_status(&r) == 1, "mc rows: exit status 1 (got %d)",
 	      exit_status(&r));
 	check(strstr(r.err, "mc.csv") && strstr(r.err, "File too large"),
 	      "mc rows: the message names mc.csv and says why: %s", r.err);

@@ -222,8 +222,9 @@ static int mc_linear(const campaign *cp, mc_results *r, nutate_error *err)
 	return 0;
 }
 
-/* Rank 0: mc.csv in run order, the summary, the plot.  0, 1 when the
- * campaign was interrupted or the nominal run failed, 2 with err. */
+/* Rank 0: mc.csv in run order, the summary, the plot.  NT_APP_OK,
+ * NT_APP_FAILED when the campaign was interrupted or the nominal run
+ * failed, NT_APP_UNWRITTEN with err. */
 static int finish_files(campaign *cp, double wall, nutate_error *err)
 {
 	mc_results res = { 0 };
@@ -239,7 +240,7 @@ static int finish_files(campaign *cp, double wall, nutate_error *err)
 		if (!err->msg[0])
 			nutate_error_set(err, "out of memory");
 		mc_results_free(&res);
-		return 2;
+		return NT_APP_UNWRITTEN;
 	}
 	mc_print_summary(cp, &res, wall);
 	int plotted = 0;
@@ -251,7 +252,7 @@ static int finish_files(campaign *cp, double wall, nutate_error *err)
 	int status = 0;
 	if (res.n_rows == cp->runs && mc_keep_runs(cp, &res, err)) {
 		mc_results_free(&res);
-		return 2;
+		return NT_APP_UNWRITTEN;
 	}
 	if (res.n_rows < cp->runs) {
 		fprintf(cp->log, "nutate: mc: interrupted: %zu of %zu runs are "
@@ -314,7 +315,7 @@ static int campaign_run(campaign *cp, nutate_error *err)
 		if (!failed)
 			nutate_error_set(err, "another MPI rank could not set "
 					 "up the campaign");
-		return 2;
+		return NT_APP_REFUSED;
 	}
 	cp->lines = calloc(cp->runs, sizeof *cp->lines);
 	uint64_t *pending = malloc(cp->runs * sizeof *pending);
@@ -324,11 +325,11 @@ static int campaign_run(campaign *cp, nutate_error *err)
 		nutate_error_set(err, "out of memory for %zu runs", cp->runs);
 		c->any(c->ctx, 1);
 		free(pending);
-		return 2;
+		return NT_APP_REFUSED;
 	}
 	if (share_pending(cp, pending, &np, err)) {
 		free(pending);
-		return 2;
+		return NT_APP_REFUSED;
 	}
 	cp->total = np;
 	cp->done_before = cp->runs - np;
@@ -343,8 +344,8 @@ static int campaign_run(campaign *cp, nutate_error *err)
 	double wall = mc_now() - cp->t0;
 	free(pending);
 	mc_show_progress(cp, 1);
-	if (rc)
-		return 2;
+	if (rc) /* rows lost or not written: the runs flew all the same */
+		return NT_APP_UNWRITTEN;
 	return cp->rank == 0 ? finish_files(cp, wall, err) : 0;
 }
 
@@ -362,7 +363,8 @@ int nt_mc_run(const char *config, const nt_mc_options *opt,
 	cp.dir = xstrdup(opt->output_dir ? opt->output_dir : DEFAULT_DIR);
 	cp.csv_path = xprintf("%s/mc.csv", cp.dir);
 	int status = campaign_run(&cp, err);
-	if (status == 2 && cp.rank > 0 && err->msg[0])
+	if ((status == NT_APP_REFUSED || status == NT_APP_UNWRITTEN) &&
+	    cp.rank > 0 && err->msg[0])
 		fprintf(cp.log, "nutate: mc: MPI rank %d: %s\n", cp.rank,
 			err->msg);
 	/* Every rank leaves with rank 0's status. */

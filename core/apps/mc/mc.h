@@ -33,6 +33,7 @@
 #include <stdio.h>
 
 #include "nutate/nutate.h"
+#include "apps.h" /* NT_APP_*: how a run ends */
 #include "dispersion.h"
 #include "outcome.h"
 
@@ -149,11 +150,14 @@ typedef struct nt_mc_options {
  * nutate/apps.h the field ("resume", "another output directory"). */
 const char *nt_mc_option(const nt_mc_options *o, const char *name);
 
-/* Run the campaign of `config`.  Returns 0 when every run has its row
- * (failed runs are rows too) and the nominal run reached the ground, 1
- * when the campaign was interrupted or the nominal run failed (the
- * files are written for the runs that were flown), 2 with err for an
- * error in the config, its [dispersion], the arguments or the files. */
+/* Run the campaign of `config`.  Returns NT_APP_OK when every run has
+ * its row (failed runs are rows too) and the nominal run reached the
+ * ground, NT_APP_FAILED when the campaign was interrupted or the nominal
+ * run failed (the files are written for the runs that were flown),
+ * NT_APP_REFUSED with err, before anything flies, for an error in the
+ * config, its [dispersion], the arguments or the directory, and
+ * NT_APP_UNWRITTEN with err when the runs flew but their files could not
+ * all be written (mc.csv keeps the complete rows). */
 int nt_mc_run(const char *config, const nt_mc_options *opt,
 	      nutate_error *err);
 

@@ -236,7 +236,7 @@ int nt_sensitivity_run(const nt_sens_options *o, nt_sens_result *result,
 		linear_covariance(s);
 		nonlinearity(s);
 		nt_sens_ellipse(s);
-		rc = nt_sens_write(s, err) ? NT_EINVAL : 0;
+		rc = nt_sens_write(s, err) ? NT_APP_UNWRITTEN : 0;
 	}
 	if (rc == 0)
 		nt_sens_print(s);

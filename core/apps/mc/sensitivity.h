@@ -11,6 +11,7 @@
 
 #include "dispersion.h"
 #include "nutate/nutate.h"
+#include "apps.h" /* NT_APP_*: how a run ends */
 
 typedef struct nt_sens_options {
 	nutate_context *ctx;    /* required: the plugins */
@@ -35,10 +36,11 @@ typedef struct nt_sens_result {
 /* Fly the inputs' means and, for each input, +-1 sigma and +-sigma/2;
  * write DIR/sensitivity.csv (the derivatives, the effect of one sigma,
  * how far from linear), DIR/linear-covariance.ini (the predicted impact
- * statistics) and the tornado plot.  0; 1 when a flight did not reach
- * the ground or was stopped; NT_EINVAL with err for a bad config or
- * [dispersion], or files that cannot be written.  result (NULL: none)
- * gets the prediction. */
+ * statistics) and the tornado plot.  0; 1 with err when a flight did not
+ * reach the ground or was stopped; NT_EINVAL with err for a bad config or
+ * [dispersion] (nothing flies); NT_APP_UNWRITTEN with err when the
+ * flights flew but the files could not all be written.  result (NULL:
+ * none) gets the prediction. */
 int nt_sensitivity_run(const nt_sens_options *o, nt_sens_result *result,
 		       nutate_error *err);
 

@@ -82,13 +82,13 @@ static int show_config(run *r, nutate_error *err)
 			nutate_error_set(err, "out of memory");
 		free(text), free(header);
 		nutate_doc_free(doc);
-		return text ? 0 : 2;
+		return text ? NT_APP_OK : NT_APP_REFUSED;
 	}
 	nutate_error_set(err, "%s: no combination '%s'%s (see --list)",
 			 r->path, r->o.show,
 			 sl_find(&r->excluded, r->o.show) >= 0
 				 ? " (it is excluded)" : "");
-	return 2;
+	return NT_APP_REFUSED;
 }
 
 /* Whether -c's glob g matches a combination of the manifest, excluded
@@ -274,7 +274,9 @@ static int verdict(const run *r)
 		fprintf(r->out, "%zu combinations have no baseline: fly them "
 			"with --update to write them, and commit them\n",
 			cnt->fresh);
-	return r->update_failed ? 2 : rc ? 1 : 0;
+	return r->update_failed ? NT_APP_UNWRITTEN
+	       : rc		? NT_APP_FAILED
+				: NT_APP_OK;
 }
 
 /* Fly the selected combinations, and report. */
@@ -283,7 +285,7 @@ static int fly_and_report(run *r, nutate_error *err)
 	if (r->n == 0) {
 		nutate_error_set(err, "%s: no combination to fly%s", r->path,
 				 r->o.n_only ? " (-c matches none)" : "");
-		return 2;
+		return NT_APP_REFUSED;
 	}
 	fly(r);
 	int width = judge_all(r);
@@ -329,7 +331,7 @@ int nt_regress_run(const char *path, const nt_regress_options *opt,
 	nutate_error scratch = { 0 };
 	err = err ? err : &scratch;
 	run r;
-	int rc = 2;
+	int rc = NT_APP_REFUSED;
 	if (start(&r, path, opt, err) == 0) {
 		if (r.o.show) {
 			rc = show_config(&r, err);
@@ -347,7 +349,7 @@ int nt_regress_run(const char *path, const nt_regress_options *opt,
 	if (counts)
 		*counts = r.cnt;
 	finish(&r);
-	if (rc == 2 && !err->msg[0])
+	if (rc == NT_APP_UNWRITTEN && !err->msg[0])
 		nutate_error_set(err, "%s: cannot write the baselines", path);
 	return rc;
 }

@@ -19,6 +19,7 @@
 #include <stdio.h>
 
 #include "nutate/nutate.h"
+#include "apps.h" /* NT_APP_*: how a run ends */
 
 /* How a combination compares with its baseline. */
 typedef enum nt_regress_status {
@@ -68,12 +69,14 @@ typedef struct nt_regress_counts {
 	double wall;              /* s, of the batch */
 } nt_regress_counts;
 
-/* Run the manifest at `path`.  Returns 0 when every combination passed
- * or is unstable as its baseline records (with --update: when every
- * combination flew), 1 when any drifted, is new, is unexpectedly unstable
- * or failed, 2 with err for an error in the manifest, a baseline
- * directory that cannot be written, an unknown --config name, no
- * combination to fly, or no context.  counts may be NULL. */
+/* Run the manifest at `path`.  Returns NT_APP_OK when every combination
+ * passed or is unstable as its baseline records (with --update: when
+ * every combination flew), NT_APP_FAILED when any drifted, is new, is
+ * unexpectedly unstable or failed, NT_APP_REFUSED with err (nothing
+ * flies) for an error in the manifest, an unknown --config name, no
+ * combination to fly, or no context, and NT_APP_UNWRITTEN with err when
+ * --update could not write a baseline (its reason on the log).  counts
+ * may be NULL. */
 int nt_regress_run(const char *path, const nt_regress_options *opt,
 		   nt_regress_counts *counts, nutate_error *err);
 

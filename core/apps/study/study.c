@@ -113,8 +113,8 @@ static int plots_wanted(const session *x, const nt_study_options *opt)
 	return plot;
 }
 
-/* The results of every study, and index.md for several: the exit
- * status so far (0 or 1), or 2 with err. */
+/* The results of every study, and index.md for several: the status so
+ * far (NT_APP_OK or NT_APP_FAILED), or NT_APP_UNWRITTEN with err. */
 static int write_results(session *x, const nt_study_options *opt,
 			 nutate_error *err)
 {
@@ -127,7 +127,7 @@ static int write_results(session *x, const nt_study_options *opt,
 		study_compute_errors(x, st);
 		status |= note_failed_runs(x, st);
 		if (write_study(x, st, plot, err))
-			return 2;
+			return NT_APP_UNWRITTEN;
 	}
 	if (x->failed)
 		status = 1;
@@ -137,17 +137,18 @@ static int write_results(session *x, const nt_study_options *opt,
 					    err);
 		free(idx);
 		if (wrc)
-			return 2;
+			return NT_APP_UNWRITTEN;
 	}
 	return status;
 }
 
-/* Read the study files and plan every run: 0, or 2 with err. */
+/* Read the study files and plan every run: 0, or NT_APP_REFUSED with
+ * err. */
 static int plan(session *x, const char *path, nutate_error *err)
 {
 	if (study_load_all(x, path, err) ||
 	    study_check_case_args(x, path, err))
-		return 2;
+		return NT_APP_REFUSED;
 	size_t n_cases = 0;
 	for (size_t i = 0; i < x->n_st; i++) {
 		study_plan(x, x->st[i]);
@@ -156,12 +157,12 @@ static int plan(session *x, const char *path, nutate_error *err)
 	if (n_cases == 0) {
 		nutate_error_set(err, "%s: no case left to fly (-c names none "
 				 "of the study's cases)", path);
-		return 2;
+		return NT_APP_REFUSED;
 	}
 	study_plan_first(x);
 	if (study_build_all(x, err))
-		return 2;
-	return mkdir_p(x->outdir, err) ? 2 : 0;
+		return NT_APP_REFUSED;
+	return mkdir_p(x->outdir, err) ? NT_APP_REFUSED : 0;
 }
 
 int nt_study_run(const char *path, const nt_study_options *opt,
@@ -169,7 +170,7 @@ int nt_study_run(const char *path, const nt_study_options *opt,
 {
 	if (!opt->ctx) {
 		nutate_error_set(err, "nutate study: no context");
-		return 2;
+		return NT_APP_REFUSED;
 	}
 	session x = { .ctx = opt->ctx, .overrides = opt->overrides,
 		      .n_overrides = opt->n_overrides, .cases = opt->cases,
@@ -193,7 +194,7 @@ int nt_study_run(const char *path, const nt_study_options *opt,
 	    study_journal_open(&x.journal, x.outdir, opt->resume, opt->log,
 			       err)) {
 		study_session_free(&x);
-		return 2;
+		return NT_APP_REFUSED;
 	}
 	if (study_fly(&x, &bo, &berr)) {
 		study_note(&x, "nutate: %s\nnutate: no results written; the "

@@ -11,6 +11,7 @@
 #include <stdio.h>
 
 #include "nutate/nutate.h"
+#include "apps.h" /* NT_APP_*: how a run ends */
 
 /* How far one state is from another (both taken at the same altitude). */
 typedef struct nt_state_error {
@@ -57,12 +58,15 @@ typedef struct nt_study_options {
 	const volatile sig_atomic_t *stop;
 } nt_study_options;
 
-/* Run the study (or collection of studies) in `path`.  Returns 0 when
- * every run completed or was found unstable and every reference
- * converged, 1 when some run failed otherwise or a reference did not
- * converge (the files are written all the same) or the runs were
- * interrupted (no files), 2 with err for an error in the study file or in
- * writing the results.  Every config and overlay file is read once. */
+/* Run the study (or collection of studies) in `path`.  Returns NT_APP_OK
+ * when every run completed or was found unstable and every reference
+ * converged, NT_APP_FAILED when some run failed otherwise or a reference
+ * did not converge (the files are written all the same) or the runs were
+ * interrupted (no files), NT_APP_REFUSED with err for an error in the
+ * study file (nothing flies), NT_APP_UNWRITTEN with err when the runs
+ * flew but the results could not all be written (the journal keeps the
+ * runs: --resume writes them without flying them again).  Every config
+ * and overlay file is read once. */
 int nt_study_run(const char *path, const nt_study_options *opt,
 		 nutate_error *err);
 

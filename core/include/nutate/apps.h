@@ -66,8 +66,11 @@ typedef struct nutate_mc_options {
  * whatever jobs.  Returns 0 when every run has its row and the nominal
  * run reached the ground; 1 when the campaign was stopped or the nominal
  * run failed (the files hold the runs flown); 2 with err (the message
- * `nutate mc` prints after "nutate: ") for an error in the config, its
- * [dispersion], the options or the files. */
+ * `nutate mc` prints after "nutate: "), before anything flies, for an
+ * error in the config, its [dispersion], the options or the directory;
+ * 3 with err when the runs flew but their files could not all be
+ * written (a full disk: mc.csv keeps its complete rows, and a resume
+ * goes on from them). */
 NUTATE_APPS_API int nutate_mc_run(nutate_context *ctx, const char *config,
 				  const nutate_mc_options *opt,
 				  nutate_error *err);

@@ -12,7 +12,7 @@ import numpy as np
 
 from . import _lib
 from ._context import context_of
-from ._errors import ConfigError, integer
+from ._errors import ConfigError, SimulationError, integer
 from ._model import _overrides, _si_resolver
 
 __all__ = ["mc", "Campaign", "Quantity"]
@@ -200,7 +200,9 @@ def mc(config, runs=None, jobs=1, overrides=None, seed=None, output=None,
 
     The files, and so the arrays, are those of the nutate program for the
     same config, runs, overrides and seed, whatever jobs.  ConfigError
-    (the program's message) for a bad config, [dispersion] or argument."""
+    (the program's message) for a bad config, [dispersion] or argument,
+    before anything flies; SimulationError (its flight None) when the runs
+    flew but their files could not all be written (a full disk)."""
     path = _lib.encode(config, "config")
     if runs is not None:
         runs = integer(runs, "mc: runs", 1, 100000000,
@@ -240,6 +242,8 @@ def mc(config, runs=None, jobs=1, overrides=None, seed=None, output=None,
                                 ctypes.byref(err))
         if rc == 2:
             raise ConfigError(_lib.text(err.msg))
+        if rc == 3:  # flown, and the files could not all be written
+            raise SimulationError(_lib.text(err.msg))
         return Campaign(directory, rc, keep)
     finally:
         if quiet is not None:
