@@ -8,6 +8,7 @@
 
 #include "control.h"
 #include "error.h"
+#include "finite.h"
 #include "nutate/rotation.h"
 #include "sim.h"
 #include "splitting.h"
@@ -151,33 +152,40 @@ int sim_add_event(nt_result *res, const nt_event_record *ev)
 }
 
 /* The numbers of a record: one list for the test and for naming what
- * failed it.  X(field, count, name) for each; the aero loads, only when
- * they were evaluated, by AERO. */
+ * failed it.  X(field, count, name, unit) for each (SI, angles in rad);
+ * the aero loads, only when they were evaluated, by AERO, last. */
 #define RECORD_NUMBERS(X)                                                     \
-	X(t, 1, "time") X(step, 1, "step") X(downrange, 1, "downrange")       \
-	X(heat_load, 1, "heat load") X(body.mass, 1, "mass")                  \
-	X(body.inertia, 9, "inertia") X(body.cm, 3, "centre of mass")         \
-	X(state.P, 3, "position") X(state.V, 3, "velocity")                   \
-	X(state.q, 4, "quaternion") X(state.omega, 3, "body rates")           \
-	X(env.altitude, 1, "altitude") X(env.latitude, 1, "latitude")         \
-	X(env.longitude, 1, "longitude") X(env.speed, 1, "speed")             \
-	X(env.flight_path_angle, 1, "flight path angle")                      \
-	X(env.inertial_speed, 1, "inertial speed")                            \
-	X(env.velocity_ned, 3, "velocity north east down")                    \
-	X(env.euler, 3, "Euler angles") X(env.gravity, 1, "gravity")          \
-	X(env.position_fixed, 3, "earth-fixed position")                      \
-	X(env.air.temperature, 1, "temperature")                              \
-	X(env.air.pressure, 1, "pressure") X(env.air.density, 1, "density")   \
-	X(env.air.speed_of_sound, 1, "speed of sound")                        \
-	X(env.air.wind_ned, 3, "wind")                                        \
-	X(env.velocity_body, 3, "air-relative velocity")                      \
-	X(env.air_speed, 1, "air speed") X(env.alpha, 1, "angle of attack")   \
-	X(env.theta_v, 1, "theta_v")                                          \
-	X(env.dynamic_pressure, 1, "dynamic pressure")                        \
-	X(env.mach, 1, "Mach number")
+	X(t, 1, "time", "s") X(step, 1, "step", "s")                          \
+	X(downrange, 1, "downrange", "m")                                     \
+	X(heat_load, 1, "heat load", "J/m^2") X(body.mass, 1, "mass", "kg")   \
+	X(body.inertia, 9, "inertia", "kg*m^2")                               \
+	X(body.cm, 3, "centre of mass", "m") X(state.P, 3, "position", "m")   \
+	X(state.V, 3, "velocity", "m/s") X(state.q, 4, "quaternion", "")      \
+	X(state.omega, 3, "body rates", "rad/s")                              \
+	X(env.altitude, 1, "altitude", "m")                                   \
+	X(env.latitude, 1, "latitude", "rad")                                 \
+	X(env.longitude, 1, "longitude", "rad")                               \
+	X(env.speed, 1, "speed", "m/s")                                       \
+	X(env.flight_path_angle, 1, "flight path angle", "rad")               \
+	X(env.inertial_speed, 1, "inertial speed", "m/s")                     \
+	X(env.velocity_ned, 3, "velocity north east down", "m/s")             \
+	X(env.euler, 3, "Euler angles", "rad")                                \
+	X(env.gravity, 1, "gravity", "m/s^2")                                 \
+	X(env.position_fixed, 3, "earth-fixed position", "m")                 \
+	X(env.air.temperature, 1, "temperature", "K")                         \
+	X(env.air.pressure, 1, "pressure", "Pa")                              \
+	X(env.air.density, 1, "density", "kg/m^3")                            \
+	X(env.air.speed_of_sound, 1, "speed of sound", "m/s")                 \
+	X(env.air.wind_ned, 3, "wind", "m/s")                                 \
+	X(env.velocity_body, 3, "air-relative velocity", "m/s")               \
+	X(env.air_speed, 1, "air speed", "m/s")                               \
+	X(env.alpha, 1, "angle of attack", "rad")                             \
+	X(env.theta_v, 1, "theta_v", "rad")                                   \
+	X(env.dynamic_pressure, 1, "dynamic pressure", "Pa")                  \
+	X(env.mach, 1, "Mach number", "")
 #define RECORD_AERO_NUMBERS(X)                                                \
-	X(env.aero.force, 3, "aerodynamic force")                             \
-	X(env.aero.moment, 3, "aerodynamic moment")
+	X(env.aero.force, 3, "aerodynamic force", "N")                        \
+	X(env.aero.moment, 3, "aerodynamic moment", "N*m")
 
 /* A field's numbers from its address: each is a double or an array of
  * doubles (an inertia is 3 x 3). */
@@ -193,27 +201,25 @@ static inline double plus_all(double sum, const double *v, size_t n)
 	return sum;
 }
 
-/* The name of the first field of r that holds a number not finite, else
- * NULL. */
-static const char *first_not_finite(const nt_event_record *r)
-{
-#define CHECK(field, n, name)                                                 \
-	if (!nt_all_finite(NUMBERS_OF(r, field), n))                          \
-		return name;
-	RECORD_NUMBERS(CHECK)
-	if (r->env.has_aero) {
-		RECORD_AERO_NUMBERS(CHECK)
-	}
-#undef CHECK
-	return NULL;
-}
+/* The same list, to name the number that failed the sum: the aero
+ * loads' last, to leave out when they were not evaluated. */
+#define FIELD(field, n, name, unit)                                           \
+	{ name, unit, offsetof(nt_event_record, field), n, NULL },
+static const nt_number_field record_numbers[] = {
+	RECORD_NUMBERS(FIELD) RECORD_AERO_NUMBERS(FIELD)
+};
+#undef FIELD
+#define COUNT(field, n, name, unit) +1
+enum { N_RECORD_AERO_NUMBERS = 0 RECORD_AERO_NUMBERS(COUNT) };
+#undef COUNT
 
 int nt_event_finite(const nt_event_record *r, char *what, size_t len)
 {
 	/* one sum first, unrolled field by field (every row is tested):
-	 * only a record that fails it is searched for the number to name */
+	 * only a record that fails it is searched for the number to name,
+	 * in the sum's order */
 	double sum = 0;
-#define ADD(field, n, name) sum = plus_all(sum, NUMBERS_OF(r, field), n);
+#define ADD(field, n, name, unit) sum = plus_all(sum, NUMBERS_OF(r, field), n);
 	RECORD_NUMBERS(ADD)
 	if (r->env.has_aero) {
 		RECORD_AERO_NUMBERS(ADD)
@@ -221,13 +227,16 @@ int nt_event_finite(const nt_event_record *r, char *what, size_t len)
 #undef ADD
 	if (sum * 0 == 0)
 		return 0;
-	const char *bad = first_not_finite(r);
-	if (bad) {
-		snprintf(what, len, "%s: not finite", bad);
-		return -1;
-	}
-	/* finite values whose sum overflows: not a state either */
-	snprintf(what, len, "its numbers sum past 1e307");
+	size_t n = sizeof record_numbers / sizeof *record_numbers;
+	nt_number_refusal bad;
+	if (!nt_number_refused(record_numbers,
+			       r->env.has_aero ? n : n - N_RECORD_AERO_NUMBERS,
+			       r, "too large: its numbers overflow when added",
+			       &bad))
+		return 0; /* not reached: its sum is this one's, in order */
+	nt_number_refusal_text(&bad, what, len);
+	size_t used = strlen(what);
+	snprintf(what + used, len - used, ", %s", bad.why);
 	return -1;
 }
 

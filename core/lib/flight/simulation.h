@@ -62,8 +62,10 @@ double nt_next_row_time(double next, double dt, double t);
 int nt_simulate_check(nt_model *m, nt_err *err);
 
 /* 0 when every number of r that a result file shows is finite; else -1
- * and what is not ("Mach number: not finite", or that the numbers sum
- * past 1e307) in what. */
+ * and the first that is not, with its value and unit, in what ("Mach
+ * number = inf, not a finite number"), or, when each is but their sum
+ * is not, the largest ("... too large: its numbers overflow when
+ * added"). */
 int nt_event_finite(const nt_event_record *r, char *what, size_t len);
 
 #endif

@@ -3,10 +3,12 @@
  * the inertia inverted once, and the rates formed by the chain rule with
  * the heating rate of the evaluation. */
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "error.h"
+#include "finite.h"
 #include "nutate/rotation.h"
 #include "physics.h"
 
@@ -17,33 +19,18 @@ static int props_finite(const nt_mass_props *p)
 	       nt_all_finite(&p->inertia[0][0], 9);
 }
 
-/* The first number of p that is not finite, named as PART.FIELD into
- * what; 0 when all are. */
-static int props_bad(const nt_mass_props *p, const char *part, char *what,
-		     size_t len)
-{
-	const double *n[3] = { &p->mass, p->cm, &p->inertia[0][0] };
-	static const char *const field[3] = { "mass", "cm", "inertia" };
-	static const int count[3] = { 1, 3, 9 };
-	for (int f = 0; f < 3; f++)
-		for (int i = 0; i < count[f]; i++) {
-			if (isfinite(n[f][i]))
-				continue;
-			if (count[f] == 1)
-				snprintf(what, len, "%s.%s = %g (not finite)", part,
-					 field[f], n[f][i]);
-			else if (count[f] == 3)
-				snprintf(what, len, "%s.%s[%d] = %g (not finite)",
-					 part,
-					 field[f], i, n[f][i]);
-			else
-				snprintf(what, len, "%s.%s[%d][%d] = %g (not finite)",
-					 part,
-					 field[f], i / 3, i % 3, n[f][i]);
-			return 1;
-		}
-	return 0;
-}
+/* The numbers of a plugin's answer, each with its unit: the value's, and
+ * its derivatives' per second and per J/m^2 of heat load. */
+#define PROPS(part, per)                                                      \
+	{ #part ".mass", "kg" per, offsetof(nt_mass_eval, part.mass), 1,      \
+	  NULL },                                                             \
+	{ #part ".cm", "m" per, offsetof(nt_mass_eval, part.cm), 3, NULL },   \
+	{ #part ".inertia", "kg*m^2" per,                                     \
+	  offsetof(nt_mass_eval, part.inertia), 9, NULL },
+static const nt_number_field mass_numbers[] = {
+	PROPS(value, "") PROPS(per_second, "/s") PROPS(per_heat, "/(J/m^2)")
+};
+#undef PROPS
 
 /* Why the plugin's output is refused, off the path of a good one: the
  * first number not finite, or a spin_kept outside 0 to 1. */
@@ -51,11 +38,17 @@ static int mass_refused(const char *name, const nt_mass_eval *out, double t,
 			double heat_load, nt_err *err)
 {
 	char what[96];
-	if (!props_bad(&out->value, "value", what, sizeof what) &&
-	    !props_bad(&out->per_second, "per_second", what, sizeof what) &&
-	    !props_bad(&out->per_heat, "per_heat", what, sizeof what))
+	nt_number_refusal bad;
+	if (nt_number_refused(mass_numbers,
+			      sizeof mass_numbers / sizeof *mass_numbers, out,
+			      NULL, &bad)) {
+		nt_number_refusal_text(&bad, what, sizeof what);
+		size_t n = strlen(what);
+		snprintf(what + n, sizeof what - n, " (%s)", bad.why);
+	} else {
 		snprintf(what, sizeof what, "spin_kept = %g (expected 0 to 1)",
 			 out->spin_kept);
+	}
 	return nt_err_set(err, "mass plugin '%s' returned %s at t = %.6f s, "
 			  "heat load %g J/m^2", name, what, t, heat_load),
 	       NT_ERANGE;

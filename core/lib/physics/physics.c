@@ -6,6 +6,7 @@
 
 #include "earth.h"
 #include "error.h"
+#include "finite.h"
 #include "nutate/rotation.h"
 #include "physics.h"
 
@@ -206,37 +207,19 @@ static double angle_of_attack(const double vb[3])
 	return atan2(hypot(vb[1], vb[2]), vb[0]);
 }
 
-/* The numbers of an atmosphere, to name the one air() refuses. */
-typedef struct air_number {
-	const char *name, *unit;
-	size_t offset;
-	/* why a value below 0 is refused; NULL: it may be (a wind) */
-	const char *below_zero;
-} air_number;
-
+/* The numbers of an atmosphere, in the order of air()'s sum, to name the
+ * one it refuses. */
 #define NONE "below 0 (0 when the model has none)"
-#define WIND_NED(i) (offsetof(nt_atmosphere, wind_ned) + (i) * sizeof(double))
-static const air_number air_numbers[] = {
-	{ "density", "kg/m^3", offsetof(nt_atmosphere, density),
+static const nt_number_field air_numbers[] = {
+	{ "density", "kg/m^3", offsetof(nt_atmosphere, density), 1,
 	  "below 0 (a vacuum is 0)" },
-	{ "temperature", "K", offsetof(nt_atmosphere, temperature), NONE },
-	{ "pressure", "Pa", offsetof(nt_atmosphere, pressure), NONE },
-	{ "speed_of_sound", "m/s", offsetof(nt_atmosphere, speed_of_sound),
+	{ "temperature", "K", offsetof(nt_atmosphere, temperature), 1, NONE },
+	{ "pressure", "Pa", offsetof(nt_atmosphere, pressure), 1, NONE },
+	{ "speed_of_sound", "m/s", offsetof(nt_atmosphere, speed_of_sound), 1,
 	  NONE },
-	{ "wind_ned[0]", "m/s", WIND_NED(0), NULL },
-	{ "wind_ned[1]", "m/s", WIND_NED(1), NULL },
-	{ "wind_ned[2]", "m/s", WIND_NED(2), NULL },
+	{ "wind_ned", "m/s", offsetof(nt_atmosphere, wind_ned), 3, NULL },
 };
 #undef NONE
-#undef WIND_NED
-#define N_AIR_NUMBERS (sizeof air_numbers / sizeof *air_numbers)
-
-static double air_value(const nt_atmosphere *a, size_t i)
-{
-	double x;
-	memcpy(&x, (const char *)a + air_numbers[i].offset, sizeof x);
-	return x;
-}
 
 /* The sign bits of the numbers of the air that are never below 0, in
  * one.  Read before air()'s sum, they are or'ed from memory: four
@@ -260,31 +243,17 @@ static inline uint64_t signs_of(const nt_atmosphere *a)
 __attribute__((cold, noinline)) static int
 air_wrong(const nt_physics *ph, const nt_environment *env, nt_err *err)
 {
-	const nt_atmosphere *a = &env->air;
-	size_t bad = 0, largest = 0;
-	const char *why = NULL;
-	double all = 0; /* air()'s sum, in its order */
-	for (size_t i = 0; i < N_AIR_NUMBERS && !why; i++) {
-		double x = air_value(a, i);
-		if (!isfinite(x))
-			why = "not a finite number";
-		else if (x < 0)
-			why = air_numbers[i].below_zero;
-		bad = i;
-		all += x;
-		if (fabs(x) > fabs(air_value(a, largest)))
-			largest = i;
-	}
-	if (!why && isfinite(all))
+	nt_number_refusal bad;
+	if (!nt_number_refused(air_numbers, sizeof air_numbers /
+				 sizeof *air_numbers, &env->air,
+				 "too large: the numbers of the air overflow "
+				 "when added", &bad))
 		return 0; /* a -0 */
-	if (!why) {
-		bad = largest;
-		why = "too large: the numbers of the air overflow when added";
-	}
-	nt_err_set(err, "atmosphere plugin '%s' returned %s = %g %s at "
-		   "altitude %.3f m: %s", ph->atmosphere->desc->name,
-		   air_numbers[bad].name, air_value(a, bad),
-		   air_numbers[bad].unit, env->altitude, why);
+	char what[96];
+	nt_number_refusal_text(&bad, what, sizeof what);
+	nt_err_set(err, "atmosphere plugin '%s' returned %s at altitude "
+		   "%.3f m: %s", ph->atmosphere->desc->name, what,
+		   env->altitude, bad.why);
 	return NT_ERANGE;
 }
 
