@@ -1948,6 +1948,61 @@ static void test_fly_empty_output_dir(void **state)
 	nutate_model_free(m);
 }
 
+/* Removes the files nutate_output_file lists from dir, then dir: 0 when
+ * that emptied it (nothing the flight left is missing from the list);
+ * *which gets the bits of the listed files that were there. */
+static int clear_output_dir(const char *dir, unsigned *which)
+{
+	char path[700];
+	const char *name;
+	*which = 0;
+	for (size_t i = 0; (name = nutate_output_file(i)); i++) {
+		snprintf(path, sizeof path, "%s/%s", dir, name);
+		if (unlink(path) == 0)
+			*which |= 1u << i;
+	}
+	return rmdir(dir);
+}
+
+/* The files a flight leaves in its output directory, completed (the
+ * results and the lock) or failed (its partial trajectory), are all
+ * those nutate_output_file lists, as `nutate mc --force` removes a
+ * replaced campaign's kept runs by it. */
+static void test_output_files(void **state)
+{
+	(void)state;
+	static const char *const files[] = { "trajectory.csv",
+		"trajectory.partial.csv", "summary.ini", "summary.ini.tmp",
+		".nutate.lock" };
+	for (size_t i = 0; i < 5; i++)
+		assert_string_equal(nutate_output_file(i), files[i]);
+	assert_null(nutate_output_file(5));
+	assert_null(nutate_output_file((size_t)-1));
+
+	char dir[512];
+	unsigned which;
+	snprintf(dir, sizeof dir, "%s/output-files-ok", tmp_root);
+	nutate_model *m = model_of(config("thesis/steep-low.ini"), NULL);
+	nutate_fly_options opt = { .output_dir = dir };
+	nutate_flight f;
+	fly_ok(m, &opt, &f);
+	nutate_flight_clear(&f);
+	nutate_model_free(m);
+	assert_int_equal(clear_output_dir(dir, &which), 0);
+	assert_int_equal(which, 1u << 0 | 1u << 2 | 1u << 4);
+
+	const char *const set[] = { "simulation.max_time=1 s", NULL };
+	m = model_of(config("thesis/steep-low.ini"), set);
+	snprintf(dir, sizeof dir, "%s/output-files-failed", tmp_root);
+	nutate_error err = { 0 };
+	assert_int_equal(nutate_model_fly(m, &opt, &f, &err), 1);
+	assert_int_equal(f.status, NUTATE_FAILED);
+	nutate_flight_clear(&f);
+	nutate_model_free(m);
+	assert_int_equal(clear_output_dir(dir, &which), 0);
+	assert_int_equal(which, 1u << 1 | 1u << 2 | 1u << 4);
+}
+
 /* output_dir: the files `nutate run` writes, byte for byte but for the
  * times of the run. */
 static void test_fly_output_dir(void **state)
@@ -2224,6 +2279,7 @@ int main(void)
 		cmocka_unit_test(test_stop_flag),
 		cmocka_unit_test(test_threads),
 		cmocka_unit_test(test_fly_output_dir),
+		cmocka_unit_test(test_output_files),
 		cmocka_unit_test(test_fly_empty_output_dir),
 		cmocka_unit_test(test_unit_names),
 		cmocka_unit_test(test_never_prints),

@@ -205,12 +205,10 @@ int mc_keep_runs(const campaign *cp, const mc_results *r, nutate_error *err)
 }
 
 /* The run-N directories of DIR/runs (a replaced campaign's), and
- * DIR/runs when nothing else is in it; only the files a run writes go. */
+ * DIR/runs when nothing else is in it; only the files a run writes go
+ * (nutate_output_file). */
 void mc_keep_clear(const campaign *cp)
 {
-	static const char *const files[] = { "trajectory.csv",
-		"trajectory.partial.csv", "summary.ini", "summary.ini.tmp",
-		".nutate.lock" };
 	char *root = xprintf("%s/runs", cp->dir);
 	DIR *d = opendir(root);
 	for (struct dirent *e; d && (e = readdir(d));) {
@@ -218,8 +216,9 @@ void mc_keep_clear(const campaign *cp)
 		if (strncmp(n, "run-", 4) || !n[4] ||
 		    n[4 + strspn(n + 4, "0123456789")])
 			continue;
-		for (size_t i = 0; i < sizeof files / sizeof *files; i++) {
-			char *p = xprintf("%s/%s/%s", root, n, files[i]);
+		const char *file;
+		for (size_t i = 0; (file = nutate_output_file(i)); i++) {
+			char *p = xprintf("%s/%s/%s", root, n, file);
 			unlink(p);
 			free(p);
 		}

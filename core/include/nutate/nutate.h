@@ -671,6 +671,16 @@ NUTATE_API int nutate_model_fly(nutate_model *m,
 				const nutate_fly_options *opt,
 				nutate_flight *out, nutate_error *err);
 
+/* The files a flight with an output_dir may leave there, by name: its
+ * results (trajectory.csv, summary.ini), the names they are written
+ * under until they are complete (trajectory.partial.csv,
+ * summary.ini.tmp) and the lock (.nutate.lock); the i-th, NULL when i is
+ * past the last.  A flight writes nothing else there: a program that
+ * clears the directory of a flight removes these, then the directory.
+ * (A flight removes those an earlier one left but the lock, which it
+ * holds.) */
+NUTATE_API const char *nutate_output_file(size_t i);
+
 #ifdef __cplusplus
 }
 #endif

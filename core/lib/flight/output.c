@@ -185,9 +185,19 @@ static void file_path(const nt_output *out, const char *name, char *buf,
 	snprintf(buf, len, "%s/%s", out->dir, name);
 }
 
-static const char *const stale[] = { "trajectory.csv",
-				     "trajectory.partial.csv", "summary.ini",
-				     "summary.ini.tmp" };
+/* Every file a run writes in its directory (nutate_output_file): the
+ * lock last, as the run holds it while it removes the others, an earlier
+ * run's. */
+static const char *const run_files[] = { "trajectory.csv",
+					 "trajectory.partial.csv",
+					 "summary.ini", "summary.ini.tmp",
+					 NT_OUTPUT_LOCK };
+#define N_RUN_FILES (sizeof run_files / sizeof *run_files)
+
+NUTATE_API const char *nutate_output_file(size_t i)
+{
+	return i < N_RUN_FILES ? run_files[i] : NULL;
+}
 
 /* The directory's lock, held from before the old results go until the
  * new ones are written, so that two runs into one directory never mix
@@ -285,8 +295,8 @@ int nt_output_open(nt_output *out, const nt_settings *s, const nt_model *m,
 	if (make_dirs(out->dir, err) || lock_dir(out, err))
 		return NT_EINVAL;
 	char path[600];
-	for (size_t i = 0; i < sizeof stale / sizeof *stale; i++) {
-		file_path(out, stale[i], path, sizeof path);
+	for (size_t i = 0; i + 1 < N_RUN_FILES; i++) { /* the lock stays */
+		file_path(out, run_files[i], path, sizeof path);
 		if (unlink(path) && errno != ENOENT) {
 			nt_err_set(err, "[output] cannot remove the old %s: %s",
 				   path, strerror(errno));
