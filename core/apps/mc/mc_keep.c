@@ -124,7 +124,6 @@ static size_t worst_runs(const mc_results *r, const nt_mc_keep *k,
 	return taken ? n : 0;
 }
 
-/* Run `run` again with its files in dir. */
 /* Run `run` flown again into dir: 1 when its files are there.  A run
  * whose model is refused (an error row of mc.csv) has none: said on the
  * log, not an error.  *rc gets -1, with err, when files could not be

@@ -10,6 +10,7 @@
 
 #include "earth.h"
 #include "error.h"
+#include "finite.h"
 #include "nutate/rotation.h"
 #include "sim.h"
 #include "splitting.h"
@@ -85,29 +86,34 @@ int sim_formulation_failed(sim *s, const char *call, int rc)
 	return rc;
 }
 
+/* The numbers of a canonical state, in the order of its finiteness
+ * sum. */
+static const nt_number_field canonical_numbers[] = {
+	{ "P", "m", offsetof(nt_canonical, P), 3, NULL },
+	{ "V", "m/s", offsetof(nt_canonical, V), 3, NULL },
+	{ "q", "", offsetof(nt_canonical, q), 4, NULL },
+	{ "omega", "rad/s", offsetof(nt_canonical, omega), 3, NULL },
+};
+
 /* The canonical state c of the active formulation is not finite: which
  * number, off the path of a finite one. */
 static int canonical_not_finite(sim *s, const nt_canonical *c)
 {
-	static const char *const part[] = { "P", "V", "q", "omega" };
-	static const int first[] = { 0, 3, 6, 10, 13 };
-	const double *n = c->P; /* P, V, q, omega: 13 numbers in a row */
-	int i = 0;
-	while (i < NT_CANONICAL_DIM && isfinite(n[i]))
-		i++;
-	int k = 0;
-	while (k < 3 && i >= first[k + 1])
-		k++;
+	nt_number_refusal bad = { .why = NULL };
+	char what[96] = "?"; /* not reached: the caller's sum failed */
+	if (nt_number_refused(canonical_numbers,
+			      sizeof canonical_numbers /
+				      sizeof *canonical_numbers,
+			      c, "too large: its numbers overflow when added",
+			      &bad))
+		nt_number_refusal_text(&bad, what, sizeof what);
+	/* each finite, their sum not: say so */
+	int overflow = bad.why && strcmp(bad.why, NT_NOT_FINITE) != 0;
 	const nt_formulation_slot *f = sim_active(s);
-	if (i == NT_CANONICAL_DIM) /* finite numbers, their sum beyond 1e307 */
-		nt_err_set(&s->err, "formulation '%s' (plugin '%s'): non-"
-			   "finite canonical state: its numbers sum past "
-			   "1e307", f->name, f->slot.plugin->desc->name);
-	else
-		nt_err_set(&s->err, "formulation '%s' (plugin '%s'): non-"
-			   "finite canonical state: %s[%d] = %g", f->name,
-			   f->slot.plugin->desc->name, part[k], i - first[k],
-			   n[i]);
+	nt_err_set(&s->err, "formulation '%s' (plugin '%s'): non-finite "
+		   "canonical state: %s%s%s", f->name,
+		   f->slot.plugin->desc->name, what, overflow ? ", " : "",
+		   overflow ? bad.why : "");
 	return NT_UNSTABLE;
 }
 
