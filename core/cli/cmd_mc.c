@@ -63,7 +63,7 @@ static int parse_args(int argc, char **argv, mc_args *m)
 		int more = i + 1 < argc, rc = 0;
 		if (strcmp(a, "-n") == 0 && more) {
 			rc = count_arg(a, argv[++i], 100000000, "a number of "
-				       "runs from 1 to 1e8", &v);
+				       "runs from 1 to 100000000", &v);
 			o->runs = (size_t)v;
 		} else if (strcmp(a, "-j") == 0 && more) {
 			rc = count_arg(a, argv[++i], 4096, "a number of "
@@ -71,7 +71,7 @@ static int parse_args(int argc, char **argv, mc_args *m)
 			o->workers = (unsigned)v;
 		} else if (strcmp(a, "--chunk") == 0 && more) {
 			rc = count_arg(a, argv[++i], 1000000, "a number of "
-				       "runs from 1 to 1e6", &v);
+				       "runs from 1 to 1000000", &v);
 			o->chunk = (size_t)v;
 		} else if (strcmp(a, "-o") == 0 && more) {
 			o->output_dir = argv[++i];

@@ -55,6 +55,11 @@ for j in 0 4097 -1 2.5; do
 	refused "-j '$j': expected a number of workers from 1 to 4096" \
 		mc no-such.ini -j "$j"
 done
+# the range in the digits it takes: "1e8" read as if 1e3 were taken
+for n in 0 1e3 100000001; do
+	refused "-n '$n': expected a number of runs from 1 to 100000000" \
+		mc no-such.ini -n "$n"
+done
 for p in 0 100 150 -1; do
 	refused "--until 'cep90 rel $p%': expected 'STAT rel P%' with P above 0 and below 100" \
 		mc no-such.ini --until "cep90 rel $p%"

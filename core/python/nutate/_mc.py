@@ -206,7 +206,7 @@ def mc(config, runs=None, jobs=1, overrides=None, seed=None, output=None,
     path = _lib.encode(config, "config")
     if runs is not None:
         runs = integer(runs, "mc: runs", 1, 100000000,
-                       "a number of runs from 1 to 1e8")
+                       "a number of runs from 1 to 100000000")
     jobs = integer(jobs, "mc: jobs", 1, 4096,
                    "a number of workers from 1 to 4096")
     context = context_of(context)
