@@ -147,11 +147,9 @@ for _n, _p in _SCALARS.items():
     setattr(Event, _n, _scalar(_n, _p))
 for _n, _p in _VECTORS.items():
     setattr(Event, _n, _vector(_n, _p))
-# Mach is undefined where the atmosphere gives no speed of sound: NaN, as
-# in the trajectory's arrays and its empty CSV cell, not the record's 0.
 Event.mach = property(
-    lambda self: (self._e.env.mach if self._e.env.air.speed_of_sound > 0
-                  else float("nan")),
+    lambda self: float(_trajectory.mach_where_defined(
+        self._e.env.mach, self._e.env.air.speed_of_sound)),
     doc="mach (1); NaN where the atmosphere gives no speed of sound")
 Event.name = property(lambda self: _lib.text(self._e.name),
                       doc="the event's name ('impact', 'turbulence', 'end')")

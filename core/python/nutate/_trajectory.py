@@ -114,6 +114,13 @@ _FIXED = {"s": "s", "deg": "deg", "one": "1", "rads": "rad/s", "text": "",
           "rad": "rad", "g": "g0", "index": "1"}
 
 
+def mach_where_defined(mach, speed_of_sound):
+    """Mach (arrays or numbers), NaN where the atmosphere gives no speed
+    of sound: undefined, as the empty cell of trajectory.csv, where the
+    record holds 0."""
+    return np.where(np.asarray(speed_of_sound) > 0, mach, np.nan)
+
+
 def _unit(kind, imperial):
     return _FIXED[kind] if kind in _FIXED else _UNITS[imperial][kind]
 
@@ -281,8 +288,8 @@ def trajectory(rec, imperial, amplitudes=False, inertia=None, names=None,
     # what the run cannot give is an empty cell, NaN here (the library's
     # nt_column_unknowns)
     env = rec["env"]
-    values["mach"] = np.where(env["air"]["speed_of_sound"] > 0,
-                              values["mach"], np.nan)
+    values["mach"] = mach_where_defined(values["mach"],
+                                        env["air"]["speed_of_sound"])
     values["angle_of_attack"] = np.where(env["air_speed"] > 0,
                                          values["angle_of_attack"], np.nan)
     values.update(reentry or {})
