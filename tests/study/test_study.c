@@ -409,8 +409,9 @@ static void test_bad_study_file(void **state)
 }
 
 /* nt_study_check: small.ini builds; a run whose settings do not build a
- * model, or whose overlay file is missing, is named, a setting by the
- * study file's line that sets it (8: the method's set = line). */
+ * model, or whose config or overlay file is missing, is named, a setting
+ * or file by the study file's line that gives it (8: the method's first
+ * line). */
 static void test_check(void **state)
 {
 	(void)state;
@@ -422,8 +423,16 @@ static void test_check(void **state)
 	} bad[] = {
 		{ "set = policy.step=-1 s\n", ":8: [policy] step = -1 s",
 		  "(t: a, m)" },
-		{ "overlay = no-such-overlay.ini\n", NULL,
-		  "overlay: " },
+		/* a file that cannot be read: the study line that names
+		 * it, its section and key */
+		{ "overlay = no-such-overlay.ini\n", ":8: [method.m] overlay: "
+		  "/tmp/no-such-overlay.ini: ", "(t: a, m)" },
+		{ "config = no-such-config.ini\n", ":8: [method.m] config: "
+		  "/tmp/no-such-config.ini: ", "(t: a, m)" },
+		{ "set = policy.step=1 s\n[case.b]\nconfig = no-such-case.ini\n",
+		  ":10: [case.b] config: /tmp/no-such-case.ini: ", "(t: b, " },
+		{ "set = policy.step=1 s\n[history.h]\noverlay = no.ini\n",
+		  ":10: [history.h] overlay: /tmp/no.ini: ", "(t: a, history h)" },
 		{ "set = policy.no_such_key=1\n", ":8: [policy] unknown key "
 		  "'no_such_key'", "(t: a, m)" },
 	};

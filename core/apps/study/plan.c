@@ -40,11 +40,22 @@ static size_t config_file_at(session *x, const char *path)
 	return x->n_files++;
 }
 
-/* The config of a run (the case's or its own) with the overlay's
- * sections, as a new document; NULL with *why when a file is missing. */
+/* "FILE:LINE: [section] key: " of the study line that names a file, and
+ * why it cannot be read. */
+static char *missing_file(const study *st, const char *section,
+			  const char *key, const char *why)
+{
+	char at[512];
+	nutate_doc_where(st->file, section, key, at, sizeof at);
+	return xprintf("%s: [%s] %s: %s", at, section, key, why);
+}
+
+/* The config of a run (the case's or sec's own) with the overlay's
+ * sections, as a new document; NULL with *why when a file is missing,
+ * naming the study line of its config or overlay key. */
 static nutate_doc *run_config(session *x, const study *st, const scase *c,
-			      const char *config, const char *overlay,
-			      char **why)
+			      const char *sec, const char *config,
+			      const char *overlay, char **why)
 {
 	char *path = study_resolve(st, config ? config : c->config, c->name);
 	size_t b = config_file_at(x, path), o = SIZE_MAX;
@@ -56,11 +67,15 @@ static nutate_doc *run_config(session *x, const study *st, const scase *c,
 	}
 	const config_file *base = &x->files[b];
 	const config_file *over = o == SIZE_MAX ? NULL : &x->files[o];
-	const char *missing = !base->doc ? base->error
-			      : over && !over->doc ? over->error : NULL;
-	if (missing) {
-		*why = over ? xprintf("overlay: %s", missing)
-			    : xstrdup(missing);
+	if (!base->doc) {
+		char *case_sec = xprintf("case.%s", c->name);
+		*why = missing_file(st, config ? sec : case_sec, "config",
+				    base->error);
+		free(case_sec);
+		return NULL;
+	}
+	if (over && !over->doc) {
+		*why = missing_file(st, sec, "overlay", over->error);
 		return NULL;
 	}
 	nutate_doc *d = NULL;
@@ -75,12 +90,13 @@ static nutate_doc *run_config(session *x, const study *st, const scase *c,
 }
 
 /* s's document: the run's config, then the settings in order, each
- * keeping the place it was written (the study's line, or -s). */
+ * keeping the place it was written (the study's line, or -s); sec is
+ * the study section that names config and overlay. */
 static void spec_build(session *x, spec *s, const study *st, const scase *c,
-		       const char *config, const char *overlay,
-		       const strlist *settings)
+		       const char *sec, const char *config,
+		       const char *overlay, const strlist *settings)
 {
-	nutate_doc *d = run_config(x, st, c, config, overlay, &s->error);
+	nutate_doc *d = run_config(x, st, c, sec, config, overlay, &s->error);
 	nutate_error err = { 0 };
 	for (size_t i = 0; d && i < settings->n; i++)
 		if (nutate_doc_assign_at(d, settings->v[i],
@@ -134,7 +150,9 @@ static size_t add_run_spec(session *x, study *st, size_t ci, size_t mi,
 			  sl_line(&m->sweep_sets, vi));
 	add_cli_sets(x, &set);
 	spec *s = &x->specs[k];
-	spec_build(x, s, st, c, m->config, m->overlay, &set);
+	char *sec = xprintf("method.%s", m->name);
+	spec_build(x, s, st, c, sec, m->config, m->overlay, &set);
+	free(sec);
 	sl_free(&set);
 	s->repeat = st->repeat;
 	s->what = xprintf("%s: %s, %s%s%s", st->name, c->name, m->name,
@@ -164,7 +182,9 @@ static size_t add_history_spec(session *x, study *st, size_t ci, size_t hi)
 	free(columns);
 	sl_add(&set, "output.units=imperial");
 	spec *s = &x->specs[k];
-	spec_build(x, s, st, c, h->config, h->overlay, &set);
+	char *sec = xprintf("history.%s", h->name);
+	spec_build(x, s, st, c, sec, h->config, h->overlay, &set);
+	free(sec);
 	sl_free(&set);
 	s->repeat = 1;
 	if (x->tmpdir)
@@ -211,7 +231,9 @@ void study_plan_level(session *x, task *t)
 	sl_add_at(&set, v, t->ref->refine_file, t->ref->refine_line);
 	free(v);
 	spec *s = &x->specs[k];
-	spec_build(x, s, st, c, t->ref->config, t->ref->overlay, &set);
+	char *sec = xprintf("reference.%s", t->ref->name);
+	spec_build(x, s, st, c, sec, t->ref->config, t->ref->overlay, &set);
+	free(sec);
 	sl_free(&set);
 	char *lt = study_level_text(t->ref, level);
 	s->what = xprintf("%s: %s, reference %s at %s", st->name, c->name,
