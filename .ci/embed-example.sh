@@ -124,7 +124,7 @@ check "its first impact is that of 'nutate run' (t = $t_run s)" \
 	test -n "$t_run" -a "$t_run" = "$t_embed"
 check "a config that is not there: exit 1 and the message" \
 	sh -c "! LD_LIBRARY_PATH='$libdir' '$embed' /no/such.ini 2>'$out' &&
-	       grep -q '^embed: /no/such.ini: cannot read config' '$out'"
+	       grep -q '^embed: /no/such.ini: cannot read file' '$out'"
 check "no argument: exit 2 and the usage" \
 	sh -c "LD_LIBRARY_PATH='$libdir' '$embed'; test \$? -eq 2"
 rm -rf "$out" "$root/build-ci-embed-out"

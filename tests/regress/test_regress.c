@@ -759,7 +759,7 @@ static void unreadable_config_is_an_error_row(void **state)
 	assert_int_equal(r.rc, 1);
 	assert_row(&r, "gone+quaternion+fast", "error");
 	assert_row(&r, "steep-low+quaternion+fast", "new");
-	assert_non_null(strstr(r.out, "cannot read config"));
+	assert_non_null(strstr(r.out, "cannot read file"));
 	result_free(&r);
 	r = run_with(path, (args){ .show = "gone+quaternion+fast" });
 	assert_int_equal(r.rc, 2);
@@ -881,16 +881,24 @@ static void unreadable_baseline_is_an_error_row(void **state)
 	assert_int_equal(r.rc, 1);
 	assert_row(&r, AM_FAST, "error");
 	assert_row(&r, QUAT_FAST, "pass");
-	assert_non_null(strstr(r.out, "Is a directory"));
+	/* named a baseline, never a config */
+	char want[2200];
+	snprintf(want, sizeof want, "baseline: %s: cannot read file: Is a "
+		 "directory", bp);
+	assert_non_null(strstr(r.out, want));
+	assert_null(strstr(r.out, "config"));
 	result_free(&r);
 	nutate_error err = { 0 };
 	assert_int_equal(nt_regress_check(ctx, path, &err), NT_EINVAL);
+	assert_non_null(strstr(err.msg, want));
 	assert_non_null(strstr(err.msg, "combination " AM_FAST));
 	/* a FIFO there: the check says so, and waits for no writer */
 	assert_int_equal(rmdir(bp), 0);
 	assert_int_equal(mkfifo(bp, 0666), 0);
 	assert_int_equal(nt_regress_check(ctx, path, &err), NT_EINVAL);
-	assert_non_null(strstr(err.msg, "not a regular file"));
+	snprintf(want, sizeof want, "baseline: %s: cannot read file: not a "
+		 "regular file (a FIFO)", bp);
+	assert_non_null(strstr(err.msg, want));
 	assert_non_null(strstr(err.msg, "combination " AM_FAST));
 	unlink(bp);
 	remove_dir(bdir);

@@ -379,7 +379,8 @@ static void test_bad_study_file(void **state)
 		/* a collection's study that cannot be read: the include line
 		 * that names it */
 		{ "[study]\ntitle = c\ninclude = nutate-no-such-study.ini\n",
-		  ":3: [study] include nutate-no-such-study.ini: " },
+		  ":3: [study] include nutate-no-such-study.ini: /tmp/nutate-"
+		  "no-such-study.ini: cannot read file: No such file" },
 		/* the thesis' numbers: a number (or 'unstable') a value */
 		{ "[study]\nstop_altitude = 0 ft\nreference = r\n[case.a]\n"
 		  "config = x.ini\n[method.m]\nsweep = policy.step\n"
@@ -406,6 +407,12 @@ static void test_bad_study_file(void **state)
 		assert_string_equal(cerr.msg, err.msg);
 		remove(path);
 	}
+	/* a study file that is not there: named, and not called a config */
+	nt_err err = { 0 };
+	const char *gone = "/tmp/nutate-no-such-study.ini";
+	assert_int_equal(run_study(gone, dir2, 1, &err), 2);
+	assert_string_equal(err.msg, "/tmp/nutate-no-such-study.ini: cannot "
+				     "read file: No such file or directory");
 }
 
 /* nt_study_check: small.ini builds; a run whose settings do not build a

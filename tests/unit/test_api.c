@@ -517,7 +517,7 @@ static void test_doc_read(void **state)
 	assert_int_equal(nutate_doc_read(&doc, "/no/such/file.ini", &err),
 			 NT_EINVAL);
 	assert_null(doc);
-	assert_true(has(err.msg, "/no/such/file.ini: cannot read config"));
+	assert_true(has(err.msg, "/no/such/file.ini: cannot read file: No such file"));
 	assert_int_equal(nutate_doc_parse(&doc, "b.ini", "[a]\nx = 1\nnot a "
 					  "line\n", &err), NT_EINVAL);
 	assert_true(has(err.msg, "b.ini:3: syntax error"));

@@ -367,7 +367,7 @@ static void test_ini_not_regular_files(void **state)
 	assert_int_equal(mkfifo(path, 0600), 0);
 	assert_int_not_equal(nt_ini_read(&ini, path, NULL, &err), 0);
 	assert_empty(&ini);
-	check_all(err.msg, path, "cannot read config", "not a regular file",
+	check_all(err.msg, path, "cannot read file", "not a regular file",
 		  "FIFO", NULL);
 	unlink(path);
 

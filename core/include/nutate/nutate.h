@@ -302,7 +302,9 @@ NUTATE_API const char *nutate_unit_dimension(const char *unit, char *buf,
 
 typedef struct nutate_doc nutate_doc;
 
-/* Read a config file; errors name the file and line. */
+/* Read a config file (or any file of the same form: a study file, a
+ * baseline); errors name the file and line ("PATH: cannot read file:
+ * why"), not what the file is for, which the caller may add. */
 NUTATE_API int nutate_doc_read(nutate_doc **out, const char *path,
 			       nutate_error *err);
 /* Parse text as if it were the file `name` (named in messages). */

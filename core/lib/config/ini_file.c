@@ -338,8 +338,8 @@ int nt_ini_read_mem(nt_ini *ini, const char *path, const char *text,
 	}
 	nt_sha256_of(text, len, ini->sha256); /* for the results' provenance */
 	if (len > NT_MAX_CONFIG_BYTES) {
-		nt_err_set(err, "%s: cannot read config: %zu bytes, more than "
-			   "the %u bytes (%u MiB) a config may have", path, len,
+		nt_err_set(err, "%s: cannot read file: %zu bytes, more than "
+			   "the %u bytes (%u MiB) a file may have", path, len,
 			   NT_MAX_CONFIG_BYTES, NT_MAX_CONFIG_BYTES >> 20);
 		return read_fail(ini);
 	}
@@ -357,12 +357,14 @@ int nt_ini_read_mem(nt_ini *ini, const char *path, const char *text,
 		nt_err_set(err, "%s:%d: syntax error (expected '[section]', "
 			   "'key = value' or a comment)", path, rc);
 	else if (rc < 0)
-		nt_err_set(err, "%s: cannot read config", path);
+		nt_err_set(err, "%s: cannot read file", path);
 	else
 		return 0;
 	return read_fail(ini);
 }
 
+/* The file may be a config, a study file, a baseline...: a message that
+ * it cannot be read says "file", the caller adds what it is for. */
 int nt_ini_read(nt_ini *ini, const char *path, const char *text, nt_err *err)
 {
 	if (text)
@@ -370,7 +372,7 @@ int nt_ini_read(nt_ini *ini, const char *path, const char *text, nt_err *err)
 	char *data;
 	size_t len;
 	*ini = (nt_ini){ 0 };
-	if (nt_read_regular(path, "config", NT_MAX_CONFIG_BYTES, &data, &len,
+	if (nt_read_regular(path, "file", NT_MAX_CONFIG_BYTES, &data, &len,
 			    err))
 		return NT_EINVAL;
 	int rc = nt_ini_read_mem(ini, path, data, len, err);

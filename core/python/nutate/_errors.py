@@ -11,7 +11,7 @@ _FILE_LINE = re.compile(r"^(?P<file>[^:\n]+):(?P<line>\d+): ")
 _OVERRIDE = re.compile(r"^-s (?P<section>[^=\s]+)\.(?P<key>[^.=\s]+)=")
 _SECTION_KEY = re.compile(r"\[(?P<section>[^\]\s]+)\](?: (?P<key>[A-Za-z0-9_]+)"
                           r"(?: =|:| '))?")
-# "file.ini: cannot read config: ...", "mine: [planet] ...", and the
+# "file.ini: cannot read file: ...", "mine: [planet] ...", and the
 # package's own "initial.body_rates: expected 3 numbers, ..." (not an
 # argument's "interval='abc': ...")
 _LEADING_NAME = re.compile(r"^(?P<name>[^\s:\[=-][^\s:=]*): ")
