@@ -855,8 +855,10 @@ static int check_guard_quantities(sim *s)
 /* With a fixed-step integrator and a policy without guards (it is asked
  * once), every step is the first choice's: one that max_steps cannot
  * carry to max_time (or end_time), or that time cannot resolve there,
- * is refused before the flight. */
-static int check_step_count(const sim *s, nt_err *err)
+ * is refused before the flight; `where` then gets the place of
+ * max_steps (its line, or [simulation]'s when it is not written). */
+static int check_step_count(const sim *s, char *where, size_t len,
+			    nt_err *err)
 {
 	const nt_settings *st = &s->m->settings;
 	if (s->st->has_error || s->n_guards[NT_OWNER_POLICY] > 0)
@@ -870,16 +872,17 @@ static int check_step_count(const sim *s, nt_err *err)
 				  "s, below the resolution of time at %g s: the "
 				  "flight could not get there", policy, h,
 				  t_end);
-	if (steps > (double)st->max_steps)
-		return nt_err_set(err, "[policy] plugin '%s' chose a step of %g "
-				  "s: %g s of flight (%s) would take %.3g steps, "
-				  "more than [simulation] max_steps = %lu; take "
-				  "a larger step, or raise max_steps",
-				  policy, h, t_end,
-				  st->end_time > 0 && st->end_time < st->max_time
-					  ? "end_time" : "max_time",
-				  steps, st->max_steps);
-	return 0;
+	if (!(steps > (double)st->max_steps))
+		return 0;
+	nt_config_key_where(s->m->core_cfg[nt_core_section_index("simulation")],
+			    "max_steps", where, len);
+	return nt_err_set(err, "[simulation] max_steps = %lu: the [policy] "
+			  "plugin '%s' chose a step of %g s, and %g s of flight "
+			  "(%s) would take %.3g steps; take a larger step, or "
+			  "raise max_steps", st->max_steps, policy, h, t_end,
+			  st->end_time > 0 && st->end_time < st->max_time
+				  ? "end_time" : "max_time",
+			  steps);
 }
 
 /* A varying body ([mass] other than constant): the heat load it reads,
@@ -946,11 +949,13 @@ int nt_simulate_check(nt_model *m, nt_err *err)
 		nt_err_wrap(&s->err, "policy '%s'", m->policy.plugin->desc->name);
 	}
 	s->st = m->settings.integrator;
+	char where[600]; /* the file, or a line of it */
+	snprintf(where, sizeof where, "%s", m->ini.file);
 	if (rc == 0 && !choice_wrong(&s->choice))
-		rc = check_step_count(s, &s->err);
+		rc = check_step_count(s, where, sizeof where, &s->err);
 	if (rc) {
 		*err = s->err;
-		nt_err_wrap(err, "%s: before the flight", m->ini.file);
+		nt_err_wrap(err, "%s: before the flight", where);
 	}
 	nt_result_free(&res);
 	return rc ? NT_EINVAL : 0;

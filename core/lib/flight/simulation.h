@@ -58,7 +58,8 @@ double nt_next_row_time(double next, double dt, double t);
  * policy choice and formulation entry as a flight makes them, guards on
  * Mach without a speed of sound at the start, and (fixed steps, a
  * policy that never switches) a step max_steps cannot carry to max_time.
- * 0, or NT_EINVAL with "FILE: before the flight: why". */
+ * 0, or NT_EINVAL with "FILE: before the flight: why" (FILE:LINE of
+ * [simulation] max_steps for a step it cannot carry). */
 int nt_simulate_check(nt_model *m, nt_err *err);
 
 /* 0 when every number of r that a result file shows is finite; else -1
