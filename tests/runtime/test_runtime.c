@@ -728,8 +728,10 @@ static int lock(void)
 	finish(&b, 30);
 	check(exit_status(&b) == 2, "a second run into the directory exits 2 "
 	      "(got %d)", exit_status(&b));
-	check(strstr(b.err, "in use by another nutate run") != NULL,
+	check(strstr(b.err, "in use by another run") != NULL,
 	      "it says the directory is in use: %s", b.err);
+	check(strstr(b.err, "(-o)") == NULL, /* the library's words */
+	      "it names no option of the program's: %s", b.err);
 	check(exists(partial) && !exists(path_in(out, "summary.ini")),
 	      "the first run's files are untouched");
 	run_free(&b);

@@ -259,11 +259,19 @@ static void test_context_plugins(void **state)
 	assert_true(has(err.msg, "unknown plugin 'quaternoin'"));
 	assert_true(has(err.msg, "did you mean 'quaternion'?"));
 	/* the broken files skipped are counted only when there are some */
-	assert_true(has(err.msg, "see 'nutate plugins')"));
 	assert_false(has(err.msg, "(0 broken"));
+	assert_false(has(err.msg, "nutate plugins")); /* a command's words */
 	/* err may be NULL */
 	assert_int_equal(nutate_plugin_find(ctx, "no-such", &p, NULL),
 			 NT_EINVAL);
+	/* a section without its plugin: named, in the library's words */
+	nutate_doc *doc = read_doc(config("thesis/steep-low.ini"));
+	assert_int_equal(nutate_doc_remove(doc, "atmosphere", "plugin"), 1);
+	nutate_model *m = NULL;
+	assert_int_equal(nutate_model_new(&m, ctx, doc, &err), NT_EINVAL);
+	assert_true(has(err.msg, "[atmosphere] missing required key 'plugin' "
+			"(the atmosphere plugin to use)"));
+	nutate_doc_free(doc);
 
 	/* The search path starts with $NUTATE_PLUGIN_PATH. */
 	assert_true(nutate_search_dir_count(ctx) >= 2);
@@ -297,8 +305,9 @@ static void test_context_own_path(void **state)
 	/* ... and has none at all: the message says where it looked. */
 	char want[400];
 	snprintf(want, sizeof want, "no plugin was found in the search path, "
-		 "%s (", tmp_root);
-	assert_true(has(err.msg, want));
+		 "%s", tmp_root);
+	const char *end = strstr(err.msg, want); /* the message's end */
+	assert_true(end && end[strlen(want)] == '\0');
 	nutate_context_free(c);
 	nutate_context_options empty = { .plugin_path = "",
 					 .no_default_path = 1 };

@@ -621,6 +621,8 @@ static void test_unknown_key(void **state)
 	check_has(m, "unknown key 'zzzzzzzzzz'");
 	if (strstr(m, "did you mean"))
 		fail_msg("far-fetched suggestion: %s", m);
+	if (strstr(m, "nutate describe")) /* the command line's to add */
+		fail_msg("a command's words in a library message: %s", m);
 	release(&f);
 	/* from the command line: the message shows the override */
 	m = build_fails(&f, "[sec]\nstep = 1 s\n", "sec.stp=1 s");

@@ -403,8 +403,8 @@ static void test_scan_remembers_broken(void **state)
 					      NT_KIND_AERO, "x.ini:1", &p,
 					      &err), 0);
 	char want[64];
-	snprintf(want, sizeof want, "%zu broken plugin files skipped",
-		 (size_t)N_BROKEN);
+	snprintf(want, sizeof want, "'no-such-plugin' (%zu broken plugin "
+		 "files skipped)", (size_t)N_BROKEN);
 	check_has(err.msg, want);
 	/* with none broken, none is said to be skipped */
 	nt_registry valid_only;
@@ -414,7 +414,10 @@ static void test_scan_remembers_broken(void **state)
 	assert_int_not_equal(nt_registry_find(&valid_only, "no-such-plugin",
 					      NT_KIND_AERO, "x.ini:1", &p,
 					      &err), 0);
-	check_has(err.msg, "'no-such-plugin' (see 'nutate plugins')");
+	/* the library's words: no command of the program's ("nutate
+	 * plugins" is the command line's to add) */
+	assert_string_equal(err.msg, "x.ini:1: unknown plugin "
+				     "'no-such-plugin'");
 	nt_registry_close(&valid_only);
 	assert_int_equal(nt_registry_find(&reg, "fatal-atmo",
 					  NT_KIND_ATMOSPHERE, "x.ini:1", &p,

@@ -292,8 +292,8 @@ static int unknown_key(nt_config *c, const nt_ini_entry *e, const char *owner,
 		return nt_err_set(err, "%s: [%s] unknown key '%s' for %s; did "
 				  "you mean '%s'?", where, c->section, e->key,
 				  owner, near);
-	return nt_err_set(err, "%s: [%s] unknown key '%s' for %s (see 'nutate "
-			  "describe')", where, c->section, e->key, owner);
+	return nt_err_set(err, "%s: [%s] unknown key '%s' for %s", where,
+			  c->section, e->key, owner);
 }
 
 /* The second entry of a key that may be given once, named by its line. */

@@ -143,7 +143,7 @@ static int unknown(const char *word, size_t len, char *msg, size_t mlen)
 		names[i] = nt_out_columns[i].name;
 	const char *near = nt_suggest(w, names, NT_OUT_COLUMNS);
 	snprintf(msg, mlen, "no column named '%s'%s%s%s (default, nesc, or "
-		 "names from `nutate describe output`)", w,
+		 "the names of output columns)", w,
 		 near ? ": did you mean '" : "", near ? near : "",
 		 near ? "'?" : "");
 	return -1;
@@ -173,7 +173,7 @@ static int choose_names(const char *text, unsigned char *pick, size_t *n,
 	}
 	if (*n == 0) {
 		snprintf(msg, len, "no column is chosen (default, nesc, or "
-			 "names from `nutate describe output`)");
+			 "the names of output columns)");
 		return -1;
 	}
 	return 0;

@@ -213,8 +213,8 @@ static int lock_dir(nt_output *out, nt_err *err)
 	close(fd);
 	if (e == EWOULDBLOCK)
 		return nt_err_set(err, "[output] directory '%s' is in use by "
-				  "another nutate run (it holds %s): wait for "
-				  "it to end, or write elsewhere (-o)",
+				  "another run (it holds %s): wait for it to "
+				  "end, or choose another directory",
 				  out->dir, path);
 	return nt_err_set(err, "[output] cannot lock %s: %s", path,
 			  strerror(e));

@@ -373,8 +373,7 @@ static int create_slot(nt_model *m, const char *section, nt_kind kind,
 	char where[300];
 	if (!e)
 		return nt_err_set(err, "%s: [%s] missing required key 'plugin' "
-				  "(the %s plugin to use; 'nutate plugins' "
-				  "lists them)",
+				  "(the %s plugin to use)",
 				  nt_config_section_where(&m->ini, section,
 							  where, sizeof where),
 				  section, nt_kind_name(kind));

@@ -716,8 +716,8 @@ static int unknown_plugin(const nt_registry *reg, const char *name,
 	const char *near = nt_suggest(name, names, n);
 	char skipped[64] = ""; /* said only when there were some */
 	if (reg->n_broken)
-		snprintf(skipped, sizeof skipped, "%zu broken plugin file%s "
-			 "skipped; ", reg->n_broken,
+		snprintf(skipped, sizeof skipped, " (%zu broken plugin file%s "
+			 "skipped)", reg->n_broken,
 			 reg->n_broken == 1 ? "" : "s");
 	char none[300] = ""; /* said only when no plugin was found at all */
 	if (reg->n == 0) {
@@ -727,9 +727,9 @@ static int unknown_plugin(const nt_registry *reg, const char *name,
 			 "search path%s%s", reg->n_dirs ? ", " : " (it has no "
 			 "directory)", path);
 	}
-	return nt_err_set(err, "unknown plugin '%s'%s%s%s%s (%ssee 'nutate "
-			  "plugins')", name, near ? "; did you mean '" : "",
-			  near ? near : "", near ? "'?" : "", none, skipped);
+	return nt_err_set(err, "unknown plugin '%s'%s%s%s%s%s", name,
+			  near ? "; did you mean '" : "", near ? near : "",
+			  near ? "'?" : "", none, skipped);
 }
 
 static int find_by_name(nt_registry *reg, const char *name, nt_kind kind,
@@ -760,8 +760,8 @@ int nt_registry_find(nt_registry *reg, const char *name, nt_kind kind,
 {
 	if (!*name)
 		return nt_err_set(err, "%s: an empty plugin name: expected the "
-				  "name of a%s %s plugin ('nutate plugins' lists "
-				  "them) or the path of a .so file", where,
+				  "name of a%s %s plugin or the path of a .so "
+				  "file", where,
 				  article_n(kind), nt_kind_name(kind));
 	if (reg->lock) /* NULL in a registry not made by init */
 		pthread_mutex_lock(reg->lock);
