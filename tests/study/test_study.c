@@ -379,7 +379,8 @@ static void test_bad_study_file(void **state)
 		/* a collection's study that cannot be read: the include line
 		 * that names it */
 		{ "[study]\ntitle = c\ninclude = nutate-no-such-study.ini\n",
-		  ":3: [study] include nutate-no-such-study.ini: " },
+		  ":3: [study] include nutate-no-such-study.ini: /tmp/nutate-"
+		  "no-such-study.ini: cannot read file: No such file" },
 		/* the thesis' numbers: a number (or 'unstable') a value */
 		{ "[study]\nstop_altitude = 0 ft\nreference = r\n[case.a]\n"
 		  "config = x.ini\n[method.m]\nsweep = policy.step\n"
@@ -406,11 +407,18 @@ static void test_bad_study_file(void **state)
 		assert_string_equal(cerr.msg, err.msg);
 		remove(path);
 	}
+	/* a study file that is not there: named, and not called a config */
+	nt_err err = { 0 };
+	const char *gone = "/tmp/nutate-no-such-study.ini";
+	assert_int_equal(run_study(gone, dir2, 1, &err), 2);
+	assert_string_equal(err.msg, "/tmp/nutate-no-such-study.ini: cannot "
+				     "read file: No such file or directory");
 }
 
 /* nt_study_check: small.ini builds; a run whose settings do not build a
- * model, or whose overlay file is missing, is named, a setting by the
- * study file's line that sets it (8: the method's set = line). */
+ * model, or whose config or overlay file is missing, is named, a setting
+ * or file by the study file's line that gives it (8: the method's first
+ * line). */
 static void test_check(void **state)
 {
 	(void)state;
@@ -422,8 +430,16 @@ static void test_check(void **state)
 	} bad[] = {
 		{ "set = policy.step=-1 s\n", ":8: [policy] step = -1 s",
 		  "(t: a, m)" },
-		{ "overlay = no-such-overlay.ini\n", NULL,
-		  "overlay: " },
+		/* a file that cannot be read: the study line that names
+		 * it, its section and key */
+		{ "overlay = no-such-overlay.ini\n", ":8: [method.m] overlay: "
+		  "/tmp/no-such-overlay.ini: ", "(t: a, m)" },
+		{ "config = no-such-config.ini\n", ":8: [method.m] config: "
+		  "/tmp/no-such-config.ini: ", "(t: a, m)" },
+		{ "set = policy.step=1 s\n[case.b]\nconfig = no-such-case.ini\n",
+		  ":10: [case.b] config: /tmp/no-such-case.ini: ", "(t: b, " },
+		{ "set = policy.step=1 s\n[history.h]\noverlay = no.ini\n",
+		  ":10: [history.h] overlay: /tmp/no.ini: ", "(t: a, history h)" },
 		{ "set = policy.no_such_key=1\n", ":8: [policy] unknown key "
 		  "'no_such_key'", "(t: a, m)" },
 	};

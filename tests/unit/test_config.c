@@ -367,7 +367,7 @@ static void test_ini_not_regular_files(void **state)
 	assert_int_equal(mkfifo(path, 0600), 0);
 	assert_int_not_equal(nt_ini_read(&ini, path, NULL, &err), 0);
 	assert_empty(&ini);
-	check_all(err.msg, path, "cannot read config", "not a regular file",
+	check_all(err.msg, path, "cannot read file", "not a regular file",
 		  "FIFO", NULL);
 	unlink(path);
 
@@ -621,6 +621,8 @@ static void test_unknown_key(void **state)
 	check_has(m, "unknown key 'zzzzzzzzzz'");
 	if (strstr(m, "did you mean"))
 		fail_msg("far-fetched suggestion: %s", m);
+	if (strstr(m, "nutate describe")) /* the command line's to add */
+		fail_msg("a command's words in a library message: %s", m);
 	release(&f);
 	/* from the command line: the message shows the override */
 	m = build_fails(&f, "[sec]\nstep = 1 s\n", "sec.stp=1 s");
