@@ -1379,10 +1379,12 @@ static void test_model_set_real_refused_doc(void **state)
 	assert_int_equal(nutate_model_set_reals(m, both, 2, &err), NT_EINVAL);
 	char *after = nutate_doc_text(nutate_model_doc(m));
 	assert_string_equal(after, before);
-	char where[256];
-	assert_false(has(nutate_doc_where(nutate_model_doc(m), "initial",
-					  "altitude", where, sizeof where),
-			 "-s"));
+	char where[256]; /* still the file's line (the file's path may hold
+			  * "-s" itself: a checkout in "/work/wt-small") */
+	assert_true(strncmp(nutate_doc_where(nutate_model_doc(m), "initial",
+					     "altitude", where, sizeof where),
+			    "-s ", 3) != 0);
+	assert_non_null(strstr(where, "steep-low.ini:"));
 	char *prov1 = nutate_model_provenance(m);
 	assert_false(has(prov1, "override_"));
 	free(after), free(prov1);
