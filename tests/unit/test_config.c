@@ -623,6 +623,9 @@ static void test_unknown_key(void **state)
 		fail_msg("far-fetched suggestion: %s", m);
 	if (strstr(m, "nutate describe")) /* the command line's to add */
 		fail_msg("a command's words in a library message: %s", m);
+	/* instead, the keys there are, in the table's order */
+	check_has(m, "(its keys: step, length, inertia, count, seed, flag, "
+		  "colour, label, item, depth");
 	release(&f);
 	/* from the command line: the message shows the override */
 	m = build_fails(&f, "[sec]\nstep = 1 s\n", "sec.stp=1 s");

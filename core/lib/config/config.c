@@ -292,8 +292,17 @@ static int unknown_key(nt_config *c, const nt_ini_entry *e, const char *owner,
 		return nt_err_set(err, "%s: [%s] unknown key '%s' for %s; did "
 				  "you mean '%s'?", where, c->section, e->key,
 				  owner, near);
-	return nt_err_set(err, "%s: [%s] unknown key '%s' for %s", where,
-			  c->section, e->key, owner);
+	/* none near: the keys there are, where a program would point to its
+	 * own listing of them */
+	char list[512] = "";
+	size_t used = 0;
+	for (size_t i = 0; i < n && used < sizeof list; i++)
+		used += (size_t)snprintf(list + used, sizeof list - used,
+					 "%s%s", i ? ", " : "", keys[i]);
+	return nt_err_set(err, "%s: [%s] unknown key '%s' for %s (%s: %s)",
+			  where, c->section, e->key, owner,
+			  n == 1 ? "its one key" : "its keys",
+			  n ? list : "none");
 }
 
 /* The second entry of a key that may be given once, named by its line. */
