@@ -403,8 +403,10 @@ static void test_scan_remembers_broken(void **state)
 					      NT_KIND_AERO, "x.ini:1", &p,
 					      &err), 0);
 	char want[64];
-	snprintf(want, sizeof want, "'no-such-plugin' (%zu broken plugin "
-		 "files skipped)", (size_t)N_BROKEN);
+	snprintf(want, sizeof want, " (%zu broken plugin files skipped)",
+		 (size_t)N_BROKEN);
+	check_has(err.msg, "unknown plugin 'no-such-plugin' (the aero "
+		  "plugins: ");
 	check_has(err.msg, want);
 	/* with none broken, none is said to be skipped */
 	nt_registry valid_only;
@@ -415,9 +417,10 @@ static void test_scan_remembers_broken(void **state)
 					      NT_KIND_AERO, "x.ini:1", &p,
 					      &err), 0);
 	/* the library's words: no command of the program's ("nutate
-	 * plugins" is the command line's to add) */
+	 * plugins"), but with none near, the plugins of the kind there are */
 	assert_string_equal(err.msg, "x.ini:1: unknown plugin "
-				     "'no-such-plugin'");
+				     "'no-such-plugin' (the aero plugins: "
+				     "aero-1-4, cxx-aero, slow-aero)");
 	nt_registry_close(&valid_only);
 	assert_int_equal(nt_registry_find(&reg, "fatal-atmo",
 					  NT_KIND_ATMOSPHERE, "x.ini:1", &p,
