@@ -2,6 +2,7 @@
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -182,13 +183,14 @@ static int parse_bool(const char *s, int *out)
 	return -1;
 }
 
-static void list_choices(const char *const *c, char *buf, size_t len)
+void nt_list_names(const char *const *names, size_t n, char *buf,
+		   size_t len)
 {
 	size_t used = 0;
 	buf[0] = '\0';
-	for (size_t i = 0; c && c[i] && used < len; i++)
+	for (size_t i = 0; names && i < n && names[i] && used < len; i++)
 		used += (size_t)snprintf(buf + used, len - used, "%s%s",
-					 i ? ", " : "", c[i]);
+					 i ? ", " : "", names[i]);
 }
 
 /* An integer written as describe writes a range's ends ("1e8", "1e+15"):
@@ -253,7 +255,7 @@ static int parse_value(const nt_param *p, const char *text, nt_value *val,
 			if (strcmp(text, p->choices[i]) == 0)
 				return 0;
 		char choices[256];
-		list_choices(p->choices, choices, sizeof choices);
+		nt_list_names(p->choices, SIZE_MAX, choices, sizeof choices);
 		snprintf(msg, len, "'%s' is not one of: %s", text, choices);
 		return -1;
 	case NT_P_STRING:
@@ -294,11 +296,8 @@ static int unknown_key(nt_config *c, const nt_ini_entry *e, const char *owner,
 				  owner, near);
 	/* none near: the keys there are, where a program would point to its
 	 * own listing of them */
-	char list[512] = "";
-	size_t used = 0;
-	for (size_t i = 0; i < n && used < sizeof list; i++)
-		used += (size_t)snprintf(list + used, sizeof list - used,
-					 "%s%s", i ? ", " : "", keys[i]);
+	char list[512];
+	nt_list_names(keys, n, list, sizeof list);
 	return nt_err_set(err, "%s: [%s] unknown key '%s' for %s (%s: %s)",
 			  where, c->section, e->key, owner,
 			  n == 1 ? "its one key" : "its keys",

@@ -721,14 +721,10 @@ static int unknown_plugin(const nt_registry *reg, const char *name,
 			 reg->n_broken == 1 ? "" : "s");
 	char none[512] = ""; /* when no name is near: those there are */
 	if (!near && kind && n) {
-		size_t used = (size_t)snprintf(none, sizeof none, " (the %s "
-					       "plugins: ", nt_kind_name(kind));
-		for (size_t i = 0; i < n && used + 1 < sizeof none; i++)
-			used += (size_t)snprintf(none + used, sizeof none - used,
-						 "%s%s", i ? ", " : "",
-						 names[i]);
-		if (used + 1 < sizeof none)
-			snprintf(none + used, sizeof none - used, ")");
+		char list[480];
+		nt_list_names(names, n, list, sizeof list);
+		snprintf(none, sizeof none, " (the %s plugins: %s)",
+			 nt_kind_name(kind), list);
 	}
 	if (reg->n == 0) { /* said only when no plugin was found at all */
 		char path[256];
