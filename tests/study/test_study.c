@@ -360,6 +360,18 @@ static void test_bad_study_file(void **state)
 		  "[reference.r]\nrefine = a.b\nstart = 1 s\n",
 		  ":3: [study] reference names 'rf' but there is no "
 		  "[reference.rf]" },
+		/* every name of the list, also those after the one used */
+		{ "[study]\nstop_altitude = 0 ft\nreference = r rf\n[case.a]\n"
+		  "config = x.ini\n[method.m]\nset = policy.step=1 s\n"
+		  "[reference.r]\nrefine = a.b\nstart = 1 s\n",
+		  ":3: [study] reference names 'rf' but there is no "
+		  "[reference.rf]" },
+		{ "[study]\nstop_altitude = 0 ft\nreference = r\n"
+		  "cross_check = r rf\n[case.a]\nconfig = x.ini\n[method.m]\n"
+		  "set = policy.step=1 s\n[reference.r]\nrefine = a.b\n"
+		  "start = 1 s\n",
+		  ":4: [study] cross_check names 'rf' but there is no "
+		  "[reference.rf]" },
 		{ "[study]\ntitle = t\n[case.a]\nconfig = x.ini\n",
 		  ":1: [study] needs stop_altitude" },
 		{ "[study]\nstop_altitude = 0 ft\nreference = r\n"

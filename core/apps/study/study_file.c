@@ -678,20 +678,23 @@ static int integrator_known(const char *name)
 	return 0;
 }
 
-/* The first reference of `list` whose integrator this build has. */
+/* The first reference of `list` whose integrator this build has; every
+ * name of the list is a [reference.NAME], also those after it. */
 static int choose_ref(study *st, const strlist *list, const char *key,
 		      const refspec **out, nutate_error *err)
 {
 	for (size_t i = 0; i < list->n; i++) {
-		const refspec *r = find_ref(st, list->v[i]);
 		char at[256];
-		if (!r)
+		if (!find_ref(st, list->v[i]))
 			return nutate_error_set(err, "%s: [study] %s names "
 						"'%s' but there is no "
 						"[reference.%s]",
 						where_nth(st->file, "study", key,
 							  0, at, sizeof at),
 						key, list->v[i], list->v[i]);
+	}
+	for (size_t i = 0; i < list->n; i++) {
+		const refspec *r = find_ref(st, list->v[i]);
 		if (!r->integrator || integrator_known(r->integrator)) {
 			*out = r;
 			return 0;
