@@ -360,6 +360,17 @@ static void test_bad_study_file(void **state)
 		  "[reference.r]\nrefine = a.b\nstart = 1 s\n",
 		  ":3: [study] reference names 'rf' but there is no "
 		  "[reference.rf]" },
+		/* a config that cannot be read: the line that names it */
+		{ "[study]\nstop_altitude = 0 ft\nreference = r\n[case.a]\n"
+		  "config = nutate-no-such-config.ini\n[method.m]\n"
+		  "set = policy.step=1 s\n[reference.r]\nrefine = a.b\n"
+		  "start = 1 s\n",
+		  ":5: [case.a] config = nutate-no-such-config.ini: " },
+		{ "[study]\nstop_altitude = 0 ft\nreference = r\n[case.a]\n"
+		  "config = x.ini\n[method.m]\nconfig = nutate-no-such-{case}"
+		  ".ini\nset = policy.step=1 s\n[reference.r]\nrefine = a.b\n"
+		  "start = 1 s\n",
+		  ":7: [method.m] config = nutate-no-such-{case}.ini: " },
 		/* every name of the list, also those after the one used */
 		{ "[study]\nstop_altitude = 0 ft\nreference = r rf\n[case.a]\n"
 		  "config = x.ini\n[method.m]\nset = policy.step=1 s\n"
@@ -421,8 +432,8 @@ static void test_bad_study_file(void **state)
 }
 
 /* nt_study_check: small.ini builds; a run whose settings do not build a
- * model, or whose overlay file is missing, is named, a setting by the
- * study file's line that sets it (8: the method's set = line). */
+ * model, or whose overlay file is missing, is named, a setting or the
+ * overlay by the study file's line that gives it (8: the method's line). */
 static void test_check(void **state)
 {
 	(void)state;
@@ -434,8 +445,9 @@ static void test_check(void **state)
 	} bad[] = {
 		{ "set = policy.step=-1 s\n", ":8: [policy] step = -1 s",
 		  "(t: a, m)" },
-		{ "overlay = no-such-overlay.ini\n", NULL,
-		  "overlay: " },
+		{ "overlay = no-such-overlay.ini\n",
+		  ":8: [method.m] overlay = no-such-overlay.ini: ",
+		  "cannot read config" },
 		{ "set = policy.no_such_key=1\n", ":8: [policy] unknown key "
 		  "'no_such_key'", "(t: a, m)" },
 	};

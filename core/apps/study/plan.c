@@ -40,11 +40,28 @@ static size_t config_file_at(session *x, const char *path)
 	return x->n_files++;
 }
 
-/* The config of a run (the case's or its own) with the overlay's
+/* Why a run has no config: the study file's line whose key names the
+ * file that could not be read ([case.NAME] config, or the run's own
+ * section's config or overlay), then the reader's message. */
+static char *unread_file(const study *st, const scase *c, const char *sec,
+			 const char *key, const char *missing)
+{
+	char *own = xprintf("case.%s", c->name);
+	nutate_doc_entry e;
+	char *why = doc_entry_nth(st->file, sec ? sec : own, key, 0, &e) &&
+				    e.line
+			    ? xprintf("%s:%d: [%s] %s = %s: %s", e.file, e.line,
+				      e.section, e.key, e.value, missing)
+			    : xstrdup(missing);
+	free(own);
+	return why;
+}
+
+/* The config of a run (the case's or its own, sec's) with the overlay's
  * sections, as a new document; NULL with *why when a file is missing. */
 static nutate_doc *run_config(session *x, const study *st, const scase *c,
-			      const char *config, const char *overlay,
-			      char **why)
+			      const char *sec, const char *config,
+			      const char *overlay, char **why)
 {
 	char *path = study_resolve(st, config ? config : c->config, c->name);
 	size_t b = config_file_at(x, path), o = SIZE_MAX;
@@ -59,8 +76,9 @@ static nutate_doc *run_config(session *x, const study *st, const scase *c,
 	const char *missing = !base->doc ? base->error
 			      : over && !over->doc ? over->error : NULL;
 	if (missing) {
-		*why = over ? xprintf("overlay: %s", missing)
-			    : xstrdup(missing);
+		*why = !base->doc ? unread_file(st, c, config ? sec : NULL,
+						"config", missing)
+				  : unread_file(st, c, sec, "overlay", missing);
 		return NULL;
 	}
 	nutate_doc *d = NULL;
@@ -77,10 +95,10 @@ static nutate_doc *run_config(session *x, const study *st, const scase *c,
 /* s's document: the run's config, then the settings in order, each
  * keeping the place it was written (the study's line, or -s). */
 static void spec_build(session *x, spec *s, const study *st, const scase *c,
-		       const char *config, const char *overlay,
-		       const strlist *settings)
+		       const char *sec, const char *config,
+		       const char *overlay, const strlist *settings)
 {
-	nutate_doc *d = run_config(x, st, c, config, overlay, &s->error);
+	nutate_doc *d = run_config(x, st, c, sec, config, overlay, &s->error);
 	nutate_error err = { 0 };
 	for (size_t i = 0; d && i < settings->n; i++)
 		if (nutate_doc_assign_at(d, settings->v[i],
@@ -134,7 +152,9 @@ static size_t add_run_spec(session *x, study *st, size_t ci, size_t mi,
 			  sl_line(&m->sweep_sets, vi));
 	add_cli_sets(x, &set);
 	spec *s = &x->specs[k];
-	spec_build(x, s, st, c, m->config, m->overlay, &set);
+	char *sec = xprintf("method.%s", m->name);
+	spec_build(x, s, st, c, sec, m->config, m->overlay, &set);
+	free(sec);
 	sl_free(&set);
 	s->repeat = st->repeat;
 	s->what = xprintf("%s: %s, %s%s%s", st->name, c->name, m->name,
@@ -164,7 +184,9 @@ static size_t add_history_spec(session *x, study *st, size_t ci, size_t hi)
 	free(columns);
 	sl_add(&set, "output.units=imperial");
 	spec *s = &x->specs[k];
-	spec_build(x, s, st, c, h->config, h->overlay, &set);
+	char *sec = xprintf("history.%s", h->name);
+	spec_build(x, s, st, c, sec, h->config, h->overlay, &set);
+	free(sec);
 	sl_free(&set);
 	s->repeat = 1;
 	if (x->tmpdir)
@@ -211,7 +233,9 @@ void study_plan_level(session *x, task *t)
 	sl_add_at(&set, v, t->ref->refine_file, t->ref->refine_line);
 	free(v);
 	spec *s = &x->specs[k];
-	spec_build(x, s, st, c, t->ref->config, t->ref->overlay, &set);
+	char *sec = xprintf("reference.%s", t->ref->name);
+	spec_build(x, s, st, c, sec, t->ref->config, t->ref->overlay, &set);
+	free(sec);
 	sl_free(&set);
 	char *lt = study_level_text(t->ref, level);
 	s->what = xprintf("%s: %s, reference %s at %s", st->name, c->name,
