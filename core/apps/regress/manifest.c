@@ -175,13 +175,19 @@ static int valid_set(const char *s)
 
 /* ---- files ---- */
 
-int rg_file_index(rg_manifest *m, const char *path)
+int rg_file_index(rg_manifest *m, const char *path, const char *section,
+		  const char *key)
 {
 	for (size_t i = 0; i < m->n_files; i++)
 		if (strcmp(m->files[i].path, path) == 0)
 			return (int)i;
 	m->files = xrealloc(m->files, (m->n_files + 1) * sizeof *m->files);
-	m->files[m->n_files] = (rg_file){ .path = xstrdup(path) };
+	rg_file *f = &m->files[m->n_files];
+	*f = (rg_file){ .path = xstrdup(path) };
+	nutate_doc_entry e;
+	if (doc_entry_nth(m->doc, section, key, 0, &e) && e.line)
+		f->where = xprintf("%s:%d: [%s] %s = %s", e.file, e.line,
+				   section, key, e.value);
 	return (int)m->n_files++;
 }
 
@@ -195,7 +201,8 @@ const nutate_doc *rg_file_doc(rg_manifest *m, int index, nutate_error *err)
 			f->error = xstrdup(e.msg);
 	}
 	if (f->error)
-		nutate_error_set(err, "%s", f->error);
+		nutate_error_set(err, "%s%s%s", f->where ? f->where : "",
+				 f->where ? ": " : "", f->error);
 	return f->doc;
 }
 
@@ -264,7 +271,7 @@ static int value_from_section(rg_manifest *m, const rg_axis *a, rg_value *v,
 			   strcmp(e.key, "overlay") == 0) {
 			char *path = join_path(m->dir, e.value);
 			*(e.key[0] == 'c' ? &v->config : &v->overlay) =
-				rg_file_index(m, path);
+				rg_file_index(m, path, sec, e.key);
 			free(path);
 		} else {
 			rc = value_key(m, a, v, e.key, e.value, e.line, err);
@@ -549,7 +556,7 @@ static int read_regress(rg_manifest *m, nutate_error *err)
 	const char *c = setting(m, "regress", "config");
 	if (c) {
 		char *path = join_path(m->dir, c);
-		m->config = rg_file_index(m, path);
+		m->config = rg_file_index(m, path, "regress", "config");
 		free(path);
 	}
 	for (size_t i = 0; i < nutate_doc_count(m->settings, "regress", "set");
@@ -766,6 +773,7 @@ void rg_manifest_free(rg_manifest *m)
 	free(m->tol);
 	for (size_t i = 0; i < m->n_files; i++) {
 		free(m->files[i].path), free(m->files[i].error);
+		free(m->files[i].where);
 		nutate_doc_free(m->files[i].doc);
 	}
 	free(m->files);

@@ -58,6 +58,8 @@ typedef struct rg_file {
 	int read;   /* tried */
 	nutate_doc *doc;
 	char *error; /* why it could not be read, or NULL */
+	char *where; /* the manifest's first line naming it, "FILE:LINE:
+			[SECTION] KEY = VALUE", or NULL */
 } rg_file;
 
 typedef struct rg_value {
@@ -138,9 +140,12 @@ int rg_parse_tolerance(const rg_manifest *m, const char *section,
 		       rg_tolset *t, nutate_error *err);
 
 int rg_glob_match(const char *glob, const char *s);
-/* The file `path` (resolved) in m's list, added when new. */
-int rg_file_index(rg_manifest *m, const char *path);
-/* Its document, read the first time; NULL with err when it cannot be. */
+/* The file `path` (resolved) in m's list, added when new, named by the
+ * manifest's line of section.key (its first). */
+int rg_file_index(rg_manifest *m, const char *path, const char *section,
+		  const char *key);
+/* Its document, read the first time; NULL with err when it cannot be,
+ * the message after the manifest's line that names the file. */
 const nutate_doc *rg_file_doc(rg_manifest *m, int index, nutate_error *err);
 
 /* ---- combinations (combinations.c) ---- */
