@@ -42,6 +42,16 @@ const char *run_args_name(const run_args *a)
 	return a->config ? a->config : "<built-in steep-low>";
 }
 
+/* [output] key = value for an option (-o, --view); not when the file
+ * gives the key several times: the model refuses that, by its lines. */
+static int set_output(nutate_doc *doc, const char *key, const char *value,
+		      nutate_error *err)
+{
+	if (nutate_doc_count(doc, "output", key) > 1)
+		return 0;
+	return nutate_doc_set(doc, "output", key, value, err);
+}
+
 nutate_doc *run_args_doc(const run_args *a)
 {
 	nutate_doc *doc;
@@ -51,12 +61,11 @@ nutate_doc *run_args_doc(const run_args *a)
 					      nt_default_config, &err);
 	/* the replay wants the attitude at every step, to show the spin */
 	if (rc == 0 && a->view)
-		rc = nutate_doc_set(doc, "output", "interval", "0 s", &err);
+		rc = set_output(doc, "interval", "0 s", &err);
 	for (size_t i = 0; rc == 0 && i < a->n_overrides; i++)
 		rc = nutate_doc_assign(doc, a->overrides[i], &err);
 	if (rc == 0 && a->output_dir)
-		rc = nutate_doc_set(doc, "output", "directory", a->output_dir,
-				    &err);
+		rc = set_output(doc, "directory", a->output_dir, &err);
 	if (rc == 0)
 		return doc;
 	fprintf(stderr, "nutate: %s\n", err.msg);

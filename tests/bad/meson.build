@@ -21,6 +21,7 @@ catalogue_cases = [
   'policy-unknown-formulation',
   'plugin-empty',
   'section-twice',
+  'output-directory-twice',
   'section-trailing-text',
   'key-before-section',
   'dispersion-seed-2p64',

@@ -24,6 +24,9 @@ CATALOGUE = os.path.join(os.environ.get("NUTATE_SOURCE_ROOT", ""), "tests",
 # [dispersion] keys, which the mc application checks (not yet a library),
 # and the files of the study and regress applications.
 NOT_PYTHON = {"unexpected-argument": "an option of the program",
+              "output-directory-twice":
+                  "the program's -o, an override here, which a key the "
+                  "file gives twice refuses",
               "dispersion-unknown-key": "checked by `nutate mc`",
               "dispersion-bare-number": "checked by `nutate mc`",
               "dispersion-seed-2p64": "checked by `nutate mc`",
