@@ -519,6 +519,8 @@ static void test_ini_override_duplicate(void **state)
 				     &err), 0);
 	assert_int_not_equal(nt_ini_override(&ini, "s.k=3", &err), 0);
 	check_all(err.msg, "s.k=3", "several times", NULL);
+	/* where they are, so that the file can be edited */
+	check_all(err.msg, "(d.ini:2 and 3)", NULL);
 	nt_ini_free(&ini);
 }
 

@@ -548,11 +548,23 @@ int nt_ini_override_at(nt_ini *ini, const char *assignment, const char *file,
 	assignment_parts a;
 	if (split_assignment(assignment, where, &a, err))
 		return NT_EINVAL;
-	if (nt_ini_count(ini, a.section, a.key) > 1)
+	if (nt_ini_count(ini, a.section, a.key) > 1) {
+		/* where the first two are, when the file has their lines */
+		const nt_ini_entry *e0 = nt_ini_get(ini, a.section, a.key, 0);
+		const nt_ini_entry *e1 = nt_ini_get(ini, a.section, a.key, 1);
+		const char *f0 = nt_ini_entry_file(ini, e0);
+		const char *f1 = nt_ini_entry_file(ini, e1);
+		int same = strcmp(f0, f1) == 0;
+		char at[600] = "";
+		if (e0->line > 0 && e1->line > 0)
+			snprintf(at, sizeof at, " (%s:%d and %s%s%d)", f0,
+				 e0->line, same ? "" : f1, same ? "" : ":",
+				 e1->line);
 		return nt_err_set(err,
 				  "%s '%s': [%s] %s appears several times in "
-				  "the file; edit the file instead",
-				  where, assignment, a.section, a.key);
+				  "the file%s; edit the file instead",
+				  where, assignment, a.section, a.key, at);
+	}
 	if (check_text(a.section, a.key, a.value, err)) {
 		nt_err_wrap(err, "%s %s.%s", where, a.section, a.key);
 		return NT_EINVAL;
