@@ -784,6 +784,12 @@ static void test_suggest(void **state)
 	assert_string_equal(nt_suggest("max-step", keys, 4), "max_step");
 	assert_null(nt_suggest("qqqqqqqq", keys, 4));
 	assert_null(nt_suggest("step", keys, 0));
+	/* two letters swapped are one edit: the key, not a shorter one */
+	static const char *const aero[] = { "cd", "cl_alpha", "clp", "cmq" };
+	assert_string_equal(nt_suggest("cpl", aero, 4), "clp");
+	assert_string_equal(nt_suggest("cqm", aero, 4), "cmq");
+	static const char *const initial[] = { "altitude", "latitude" };
+	assert_string_equal(nt_suggest("ltaitude", initial, 2), "latitude");
 }
 
 /* ---- nt_params_check: the loader's check of a plugin's table ---------- */
