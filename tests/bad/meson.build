@@ -20,6 +20,7 @@ catalogue_cases = [
   'inertia-no-body',
   'policy-unknown-formulation',
   'plugin-empty',
+  'plugin-key-misspelt',
   'section-twice',
   'output-directory-twice',
   'section-trailing-text',

@@ -365,12 +365,33 @@ static int create_children(nt_model *m, const char *section, nt_slot *slot,
 	return rc;
 }
 
+/* A key of section that is 'plugin' misspelt, or NULL. */
+static const nt_ini_entry *plugin_misspelt(const nt_ini *ini,
+					   const char *section)
+{
+	static const char *const plugin[] = { "plugin" };
+	for (size_t i = 0; i < ini->n; i++)
+		if (strcmp(ini->entries[i].section, section) == 0 &&
+		    nt_suggest(ini->entries[i].key, plugin, 1))
+			return &ini->entries[i];
+	return NULL;
+}
+
 /* Create the plugin named by `plugin` in `section`, of `kind`. */
 static int create_slot(nt_model *m, const char *section, nt_kind kind,
 		       nt_slot *slot, nt_err *err)
 {
 	nt_ini_entry *e = nt_ini_get(&m->ini, section, "plugin", 0);
 	char where[300];
+	const nt_ini_entry *near = e ? NULL
+				     : plugin_misspelt(&m->ini, section);
+	if (near)
+		return nt_err_set(err, "%s: [%s] unknown key '%s'; did you "
+				  "mean 'plugin'? (the %s plugin to use; "
+				  "'nutate plugins' lists them)",
+				  nt_config_where(&m->ini, near, where,
+						  sizeof where),
+				  section, near->key, nt_kind_name(kind));
 	if (!e)
 		return nt_err_set(err, "%s: [%s] missing required key 'plugin' "
 				  "(the %s plugin to use; 'nutate plugins' "
