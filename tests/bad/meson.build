@@ -20,6 +20,7 @@ catalogue_cases = [
   'inertia-no-body',
   'policy-unknown-formulation',
   'plugin-empty',
+  'base-unknown',
   'plugin-key-misspelt',
   'section-twice',
   'output-directory-twice',

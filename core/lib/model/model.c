@@ -348,14 +348,19 @@ static int create_children(nt_model *m, const char *section, nt_slot *slot,
 					   : NULL;
 		if (!name)
 			continue; /* an optional one not given: none */
-		char child[160], where[300];
+		char child[160], where[300], named[500];
 		snprintf(child, sizeof child, "%s.%s", section, p->key);
 		nt_config_where(&m->ini, nt_ini_get(&m->ini, section, p->key, 0),
 				where, sizeof where);
+		/* a plugin not found is named by its key, as [s] plugin is */
+		snprintf(named, sizeof named, "%s: [%s] %s", where, section,
+			 p->key);
 		size_t k = slot->n_children++;
-		rc = build_slot(m, child, (nt_kind)p->count, name, where,
+		rc = build_slot(m, child, (nt_kind)p->count, name, named,
 				depth + 1, &slot->children[k], err);
-		if (rc && !nt_ini_has_section(&m->ini, child))
+		/* found, but not made: its section may be what is missing */
+		if (rc && slot->children[k].plugin &&
+		    !nt_ini_has_section(&m->ini, child))
 			rc = no_child_section(m, section, p->key, child, where,
 					      err);
 		slot->links[k] = (nt_config_child){ p->key,
