@@ -352,7 +352,7 @@ static int read_vehicle(nt_settings *s, const nt_config *c, nt_err *err)
 		return nt_err_set(err, "%s: [vehicle] inertia: no rigid body has "
 				  "this inertia matrix: a principal moment is "
 				  "above the sum of the other two (%s%.6g kg*m^2 "
-				  "against %.6g)", nt_config_key_where(c,
+				  "against %.6g kg*m^2)", nt_config_key_where(c,
 				  "inertia", where, sizeof where),
 				  p[0] || p[1] || p[2] ? "with the products; "
 						       "the diagonal's "
