@@ -17,6 +17,7 @@ catalogue_cases = [
   'event-tolerance-reaches-start',
   'altitude-beyond-reentry',
   'stop-below-centre',
+  'radius-huge',
   'inertia-no-body',
   'policy-unknown-formulation',
   'plugin-empty',

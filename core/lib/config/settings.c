@@ -414,7 +414,7 @@ int nt_settings_check(const nt_settings *s, nt_config *const cfg[],
 	if (s->event_tolerance < grain)
 		return nt_err_set(err, "%s: [simulation] event_tolerance = %.3g "
 				  "m is below what doubles resolve at a radius "
-				  "of %.0f m (16 times their spacing, %.3g m): "
+				  "of %.7g m (16 times their spacing, %.3g m): "
 				  "no event could be located to it",
 				  nt_config_key_where(sim, "event_tolerance",
 						      where, sizeof where),
