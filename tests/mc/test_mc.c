@@ -431,6 +431,41 @@ static void test_plugin_by_path(void **state)
 	nutate_doc_free(doc);
 }
 
+/* A distribution off the config's value is noted, its numbers with
+ * their unit, and a number without one without a blank before the
+ * next word ("mean 11  is not"). */
+static void test_off_centre_note(void **state)
+{
+	(void)state;
+	nutate_doc *doc;
+	nt_dispersion d;
+	nutate_error err = { 0 };
+	assert_int_equal(nutate_doc_read(&doc, campaign, &err), 0);
+	assert_int_equal(nutate_doc_add(doc, "dispersion",
+					"aero.turbulence_factor",
+					"normal 11 1", &err), 0);
+	assert_int_equal(nutate_doc_add(doc, "dispersion", "initial.altitude",
+					"normal 500100 ft 10 ft", &err), 0);
+	if (nt_dispersion_read(&d, doc, ctx, &err))
+		fail_msg("%s", err.msg);
+	const char *want[] = { "aero.turbulence_factor: the distribution's "
+			       "mean 11 is not the config's value 10 (the ",
+			       "initial.altitude: the distribution's mean "
+			       "500100 ft is not the config's value 500000 ft "
+			       "(the " };
+	for (size_t w = 0; w < 2; w++) {
+		int found = 0;
+		for (size_t i = 0; i < d.n_notes; i++)
+			found |= strstr(d.notes[i], want[w]) != NULL;
+		if (!found)
+			fail_msg("no note says '%s' (%zu notes, the first '%s')",
+				 want[w], d.n_notes,
+				 d.n_notes ? d.notes[0] : "");
+	}
+	nt_dispersion_free(&d);
+	nutate_doc_free(doc);
+}
+
 /* Fly m; the flight (the caller clears it). */
 static nutate_flight flight_of(nutate_model *m)
 {
@@ -718,6 +753,7 @@ int main(void)
 		cmocka_unit_test(test_set_values_bitwise),
 		cmocka_unit_test(test_worker_killed),
 		cmocka_unit_test(test_plugin_by_path),
+		cmocka_unit_test(test_off_centre_note),
 		cmocka_unit_test(test_linear_speed),
 		cmocka_unit_test(test_linear_refused_first),
 		cmocka_unit_test(test_no_spread),

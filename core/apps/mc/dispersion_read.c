@@ -445,12 +445,13 @@ static void note_off_centre(nt_dispersion *d, const line_ctx *lc,
 		return;
 	nt_dist_moments(dist, &mean, &sigma);
 	double v = nom[lc->component >= 0 ? lc->component : 0] / f;
+	const char *blank = *lc->unit ? " " : ""; /* none without a unit */
 	if (fabs(mean - v) > 1e-9 * (fabs(v) + fabs(sigma)))
 		cut_printf(d->notes[d->n_notes++], sizeof d->notes[0],
 			   "%s: [dispersion] %s: the distribution's mean "
-			   "%.10g %s is not the config's value %.10g %s (the "
+			   "%.10g%s%s is not the config's value %.10g%s%s (the "
 			   "nominal run flies the config's)", lc->where, full,
-			   mean, lc->unit, v, lc->unit);
+			   mean, blank, lc->unit, v, blank, lc->unit);
 }
 
 /* The line's distribution, in the draws' unit, added to d. */
