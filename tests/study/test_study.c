@@ -658,6 +658,30 @@ static void test_unknown_case(void **state)
 	nftw(dir, rm_one, 8, FTW_DEPTH | FTW_PHYS);
 }
 
+/* A collection that includes one study twice: the second include line,
+ * then the first; it was the two paths alone, with no line of the
+ * collection. */
+static void test_included_twice(void **state)
+{
+	(void)state;
+	char path[] = "/tmp/nutate-test-twice-XXXXXX", text[2200];
+	snprintf(text, sizeof text,
+		 "[study]\ntitle = t\ninclude = %s\ninclude = %s\n", small,
+		 small);
+	write_study(path, text);
+	nt_err err = { 0 };
+	assert_int_equal(nt_study_check(ctx, path, &err), NT_EINVAL);
+	char want[3000];
+	snprintf(want, sizeof want, "%s:4: [study] include %s: ", path, small);
+	if (strncmp(err.msg, want, strlen(want)))
+		fail_msg("'%s' does not begin '%s'", err.msg, want);
+	snprintf(want, sizeof want, "(the first by %s:3: [study] include ",
+		 path);
+	if (!strstr(err.msg, want))
+		fail_msg("'%s' lacks '%s'", err.msg, want);
+	remove(path);
+}
+
 /* A journal that is no regular file (a FIFO) is refused, with --resume
  * or without, before anything flies: it is neither waited on nor
  * written. */
@@ -884,6 +908,7 @@ int main(void)
 		cmocka_unit_test(test_sections),
 		cmocka_unit_test(test_stop),
 		cmocka_unit_test(test_unknown_case),
+		cmocka_unit_test(test_included_twice),
 		cmocka_unit_test(test_journal_not_regular),
 		cmocka_unit_test(test_resume),
 		cmocka_unit_test(test_plot_data_without_gnuplot),

@@ -260,7 +260,7 @@ void study_free(study *st)
 		return;
 	free(st->path), free(st->dir), free(st->name), free(st->title);
 	free(st->doc), free(st->sweep_label), free(st->stop_text);
-	free(st->cross_check);
+	free(st->cross_check), free(st->from);
 	sl_free(&st->set), sl_free(&st->ref_order), sl_free(&st->includes);
 	sl_free(&st->stop_set);
 	free_cases_methods(st);
@@ -848,6 +848,7 @@ static int load_all(session *x, const char *path, int depth,
 		return -1;
 	}
 	if (!st->includes.n) {
+		st->from = from ? xstrdup(from) : NULL;
 		x->st = xrealloc(x->st, (x->n_st + 1) * sizeof *x->st);
 		x->st[x->n_st++] = st;
 		return 0;
@@ -871,14 +872,22 @@ int study_load_all(session *x, const char *path, nutate_error *err)
 {
 	if (load_all(x, path, 0, NULL, err))
 		return -1;
-	/* Names must be unique: they name the output files. */
+	/* Names must be unique: they name the output files.  The second
+	 * is named by its include line, the first after it. */
 	for (size_t i = 0; i < x->n_st; i++)
 		for (size_t j = 0; j < i; j++)
 			if (strcmp(x->st[i]->name, x->st[j]->name) == 0)
 				return nutate_error_set(
-					err, "%s and %s are both named '%s'",
+					err, "%s: %s and %s are both named "
+					"'%s' (the first by %s): each study "
+					"needs a name of its own, which names "
+					"its files",
+					x->st[i]->from ? x->st[i]->from
+						       : x->st[i]->path,
 					x->st[j]->path, x->st[i]->path,
-					x->st[i]->name);
+					x->st[i]->name,
+					x->st[j]->from ? x->st[j]->from
+						       : x->st[j]->path);
 	return 0;
 }
 

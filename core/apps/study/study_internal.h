@@ -108,6 +108,8 @@ typedef struct study {
 	size_t n_ratios;
 	int tref_m, tref_v; /* thesis_reference: method and value; -1: none */
 	nutate_doc *file;   /* the study file, kept for the [thesis.*] values */
+	char *from; /* the include line that names it, "FILE:LINE: [study]
+		       include NAME"; NULL for the command line's */
 } study;
 
 /* ---- one invocation: the studies and what they fly (plan.c) ---- */
