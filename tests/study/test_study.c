@@ -409,6 +409,16 @@ static void test_bad_study_file(void **state)
 		  "values = 1 2 s\n[thesis.a.m]\nvelocity = 1e-2 nan\n",
 		  ":10: [thesis.a.m] velocity = '1e-2 nan': expected 2 finite "
 		  "numbers or 'unstable'" },
+		/* decimal numbers, as a config's: no hexadecimal */
+		{ "[study]\nstop_altitude = 0 ft\nreference = r\n[case.a]\n"
+		  "config = x.ini\n[method.m]\nsweep = policy.step\n"
+		  "values = 1 2 s\n[thesis.a.m]\nvelocity = 1e-2 0x10\n",
+		  ":10: [thesis.a.m] velocity = '1e-2 0x10': expected 2 finite "
+		  "numbers or 'unstable'" },
+		{ "[study]\nstop_altitude = 0 ft\nreference = r\n[case.a]\n"
+		  "config = x.ini\n[method.m]\nset = policy.step=1 s\n"
+		  "[reference.r]\nrefine = policy.step\nstart = 0x10 s\n",
+		  ":10: [reference.r] start: '0x10' is not a number" },
 		{ "[study]\nstop_altitude = 0 ft\nreference = r\n[case.a]\n"
 		  "config = x.ini\n[method.m]\nset = policy.step=1 s\n"
 		  "[thesis.b.m]\nvelocity = 1\n",

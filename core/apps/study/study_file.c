@@ -111,10 +111,19 @@ static int check_sets(const nutate_doc *d, const char *section,
 	return 0;
 }
 
+/* Whether s is a decimal number as strtod reads it: no hexadecimal
+ * ('0x10'), which a config's numbers are not either. */
+static int decimal(const char *s)
+{
+	return !strpbrk(s, "xX");
+}
+
 /* "1/16" or "0.5" (a number or a fraction, as values are written). */
 static int parse_number(const char *s, double *out)
 {
 	char *end;
+	if (!decimal(s))
+		return -1;
 	errno = 0;
 	double a = strtod(s, &end);
 	if (end == s || errno || !isfinite(a))
@@ -540,7 +549,8 @@ static int load_thesis_values(study *st, nutate_error *err)
 				char *end;
 				double x = strtod(l.v[j], &end);
 				rc = strcmp(l.v[j], "unstable") &&
-				     (end == l.v[j] || *end || !isfinite(x));
+				     (end == l.v[j] || *end || !isfinite(x) ||
+				      !decimal(l.v[j]));
 			}
 			sl_free(&l);
 			if (rc)
