@@ -360,6 +360,29 @@ static void test_bad_study_file(void **state)
 		  "[reference.r]\nrefine = a.b\nstart = 1 s\n",
 		  ":3: [study] reference names 'rf' but there is no "
 		  "[reference.rf]" },
+		/* a config that cannot be read: the line that names it */
+		{ "[study]\nstop_altitude = 0 ft\nreference = r\n[case.a]\n"
+		  "config = nutate-no-such-config.ini\n[method.m]\n"
+		  "set = policy.step=1 s\n[reference.r]\nrefine = a.b\n"
+		  "start = 1 s\n",
+		  ":5: [case.a] config: /tmp/nutate-no-such-config.ini: " },
+		{ "[study]\nstop_altitude = 0 ft\nreference = r\n[case.a]\n"
+		  "config = x.ini\n[method.m]\nconfig = nutate-no-such-{case}"
+		  ".ini\nset = policy.step=1 s\n[reference.r]\nrefine = a.b\n"
+		  "start = 1 s\n",
+		  ":7: [method.m] config: /tmp/nutate-no-such-a.ini: " },
+		/* every name of the list, also those after the one used */
+		{ "[study]\nstop_altitude = 0 ft\nreference = r rf\n[case.a]\n"
+		  "config = x.ini\n[method.m]\nset = policy.step=1 s\n"
+		  "[reference.r]\nrefine = a.b\nstart = 1 s\n",
+		  ":3: [study] reference names 'rf' but there is no "
+		  "[reference.rf]" },
+		{ "[study]\nstop_altitude = 0 ft\nreference = r\n"
+		  "cross_check = r rf\n[case.a]\nconfig = x.ini\n[method.m]\n"
+		  "set = policy.step=1 s\n[reference.r]\nrefine = a.b\n"
+		  "start = 1 s\n",
+		  ":4: [study] cross_check names 'rf' but there is no "
+		  "[reference.rf]" },
 		{ "[study]\ntitle = t\n[case.a]\nconfig = x.ini\n",
 		  ":1: [study] needs stop_altitude" },
 		{ "[study]\nstop_altitude = 0 ft\nreference = r\n"
@@ -387,6 +410,16 @@ static void test_bad_study_file(void **state)
 		  "values = 1 2 s\n[thesis.a.m]\nvelocity = 1e-2 nan\n",
 		  ":10: [thesis.a.m] velocity = '1e-2 nan': expected 2 finite "
 		  "numbers or 'unstable'" },
+		/* decimal numbers, as a config's: no hexadecimal */
+		{ "[study]\nstop_altitude = 0 ft\nreference = r\n[case.a]\n"
+		  "config = x.ini\n[method.m]\nsweep = policy.step\n"
+		  "values = 1 2 s\n[thesis.a.m]\nvelocity = 1e-2 0x10\n",
+		  ":10: [thesis.a.m] velocity = '1e-2 0x10': expected 2 finite "
+		  "numbers or 'unstable'" },
+		{ "[study]\nstop_altitude = 0 ft\nreference = r\n[case.a]\n"
+		  "config = x.ini\n[method.m]\nset = policy.step=1 s\n"
+		  "[reference.r]\nrefine = policy.step\nstart = 0x10 s\n",
+		  ":10: [reference.r] start: '0x10' is not a number" },
 		{ "[study]\nstop_altitude = 0 ft\nreference = r\n[case.a]\n"
 		  "config = x.ini\n[method.m]\nset = policy.step=1 s\n"
 		  "[thesis.b.m]\nvelocity = 1\n",
@@ -650,6 +683,30 @@ static void test_unknown_case(void **state)
 	nftw(dir, rm_one, 8, FTW_DEPTH | FTW_PHYS);
 }
 
+/* A collection that includes one study twice: the second include line,
+ * then the first; it was the two paths alone, with no line of the
+ * collection. */
+static void test_included_twice(void **state)
+{
+	(void)state;
+	char path[] = "/tmp/nutate-test-twice-XXXXXX", text[2200];
+	snprintf(text, sizeof text,
+		 "[study]\ntitle = t\ninclude = %s\ninclude = %s\n", small,
+		 small);
+	write_study(path, text);
+	nt_err err = { 0 };
+	assert_int_equal(nt_study_check(ctx, path, &err), NT_EINVAL);
+	char want[3000];
+	snprintf(want, sizeof want, "%s:4: [study] include %s: ", path, small);
+	if (strncmp(err.msg, want, strlen(want)))
+		fail_msg("'%s' does not begin '%s'", err.msg, want);
+	snprintf(want, sizeof want, "(the first by %s:3: [study] include ",
+		 path);
+	if (!strstr(err.msg, want))
+		fail_msg("'%s' lacks '%s'", err.msg, want);
+	remove(path);
+}
+
 /* A journal that is no regular file (a FIFO) is refused, with --resume
  * or without, before anything flies: it is neither waited on nor
  * written. */
@@ -876,6 +933,7 @@ int main(void)
 		cmocka_unit_test(test_sections),
 		cmocka_unit_test(test_stop),
 		cmocka_unit_test(test_unknown_case),
+		cmocka_unit_test(test_included_twice),
 		cmocka_unit_test(test_journal_not_regular),
 		cmocka_unit_test(test_resume),
 		cmocka_unit_test(test_plot_data_without_gnuplot),

@@ -519,6 +519,8 @@ static void test_ini_override_duplicate(void **state)
 				     &err), 0);
 	assert_int_not_equal(nt_ini_override(&ini, "s.k=3", &err), 0);
 	check_all(err.msg, "s.k=3", "several times", NULL);
+	/* where they are, so that the file can be edited */
+	check_all(err.msg, "(d.ini:2 and 3)", NULL);
 	nt_ini_free(&ini);
 }
 
@@ -787,6 +789,12 @@ static void test_suggest(void **state)
 	assert_string_equal(nt_suggest("max-step", keys, 4), "max_step");
 	assert_null(nt_suggest("qqqqqqqq", keys, 4));
 	assert_null(nt_suggest("step", keys, 0));
+	/* two letters swapped are one edit: the key, not a shorter one */
+	static const char *const aero[] = { "cd", "cl_alpha", "clp", "cmq" };
+	assert_string_equal(nt_suggest("cpl", aero, 4), "clp");
+	assert_string_equal(nt_suggest("cqm", aero, 4), "cmq");
+	static const char *const initial[] = { "altitude", "latitude" };
+	assert_string_equal(nt_suggest("ltaitude", initial, 2), "latitude");
 }
 
 /* ---- nt_params_check: the loader's check of a plugin's table ---------- */

@@ -111,10 +111,19 @@ static int check_sets(const nutate_doc *d, const char *section,
 	return 0;
 }
 
+/* Whether s is a decimal number as strtod reads it: no hexadecimal
+ * ('0x10'), which a config's numbers are not either. */
+static int decimal(const char *s)
+{
+	return !strpbrk(s, "xX");
+}
+
 /* "1/16" or "0.5" (a number or a fraction, as values are written). */
 static int parse_number(const char *s, double *out)
 {
 	char *end;
+	if (!decimal(s))
+		return -1;
 	errno = 0;
 	double a = strtod(s, &end);
 	if (end == s || errno || !isfinite(a))
@@ -260,7 +269,7 @@ void study_free(study *st)
 		return;
 	free(st->path), free(st->dir), free(st->name), free(st->title);
 	free(st->doc), free(st->sweep_label), free(st->stop_text);
-	free(st->cross_check);
+	free(st->cross_check), free(st->from);
 	sl_free(&st->set), sl_free(&st->ref_order), sl_free(&st->includes);
 	sl_free(&st->stop_set);
 	free_cases_methods(st);
@@ -540,7 +549,8 @@ static int load_thesis_values(study *st, nutate_error *err)
 				char *end;
 				double x = strtod(l.v[j], &end);
 				rc = strcmp(l.v[j], "unstable") &&
-				     (end == l.v[j] || *end || !isfinite(x));
+				     (end == l.v[j] || *end || !isfinite(x) ||
+				      !decimal(l.v[j]));
 			}
 			sl_free(&l);
 			if (rc)
@@ -678,20 +688,23 @@ static int integrator_known(const char *name)
 	return 0;
 }
 
-/* The first reference of `list` whose integrator this build has. */
+/* The first reference of `list` whose integrator this build has; every
+ * name of the list is a [reference.NAME], also those after it. */
 static int choose_ref(study *st, const strlist *list, const char *key,
 		      const refspec **out, nutate_error *err)
 {
 	for (size_t i = 0; i < list->n; i++) {
-		const refspec *r = find_ref(st, list->v[i]);
 		char at[256];
-		if (!r)
+		if (!find_ref(st, list->v[i]))
 			return nutate_error_set(err, "%s: [study] %s names "
 						"'%s' but there is no "
 						"[reference.%s]",
 						where_nth(st->file, "study", key,
 							  0, at, sizeof at),
 						key, list->v[i], list->v[i]);
+	}
+	for (size_t i = 0; i < list->n; i++) {
+		const refspec *r = find_ref(st, list->v[i]);
 		if (!r->integrator || integrator_known(r->integrator)) {
 			*out = r;
 			return 0;
@@ -845,6 +858,7 @@ static int load_all(session *x, const char *path, int depth,
 		return -1;
 	}
 	if (!st->includes.n) {
+		st->from = from ? xstrdup(from) : NULL;
 		x->st = xrealloc(x->st, (x->n_st + 1) * sizeof *x->st);
 		x->st[x->n_st++] = st;
 		return 0;
@@ -868,14 +882,22 @@ int study_load_all(session *x, const char *path, nutate_error *err)
 {
 	if (load_all(x, path, 0, NULL, err))
 		return -1;
-	/* Names must be unique: they name the output files. */
+	/* Names must be unique: they name the output files.  The second
+	 * is named by its include line, the first after it. */
 	for (size_t i = 0; i < x->n_st; i++)
 		for (size_t j = 0; j < i; j++)
 			if (strcmp(x->st[i]->name, x->st[j]->name) == 0)
 				return nutate_error_set(
-					err, "%s and %s are both named '%s'",
+					err, "%s: %s and %s are both named "
+					"'%s' (the first by %s): each study "
+					"needs a name of its own, which names "
+					"its files",
+					x->st[i]->from ? x->st[i]->from
+						       : x->st[i]->path,
 					x->st[j]->path, x->st[i]->path,
-					x->st[i]->name);
+					x->st[i]->name,
+					x->st[j]->from ? x->st[j]->from
+						       : x->st[j]->path);
 	return 0;
 }
 

@@ -352,7 +352,7 @@ static int read_vehicle(nt_settings *s, const nt_config *c, nt_err *err)
 		return nt_err_set(err, "%s: [vehicle] inertia: no rigid body has "
 				  "this inertia matrix: a principal moment is "
 				  "above the sum of the other two (%s%.6g kg*m^2 "
-				  "against %.6g)", nt_config_key_where(c,
+				  "against %.6g kg*m^2)", nt_config_key_where(c,
 				  "inertia", where, sizeof where),
 				  p[0] || p[1] || p[2] ? "with the products; "
 						       "the diagonal's "
@@ -414,7 +414,7 @@ int nt_settings_check(const nt_settings *s, nt_config *const cfg[],
 	if (s->event_tolerance < grain)
 		return nt_err_set(err, "%s: [simulation] event_tolerance = %.3g "
 				  "m is below what doubles resolve at a radius "
-				  "of %.0f m (16 times their spacing, %.3g m): "
+				  "of %.7g m (16 times their spacing, %.3g m): "
 				  "no event could be located to it",
 				  nt_config_key_where(sim, "event_tolerance",
 						      where, sizeof where),

@@ -362,14 +362,19 @@ static int create_children(nt_model *m, const char *section, nt_slot *slot,
 					   : NULL;
 		if (!name)
 			continue; /* an optional one not given: none */
-		char child[160], where[300];
+		char child[160], where[300], named[500];
 		snprintf(child, sizeof child, "%s.%s", section, p->key);
 		nt_config_where(&m->ini, nt_ini_get(&m->ini, section, p->key, 0),
 				where, sizeof where);
+		/* a plugin not found is named by its key, as [s] plugin is */
+		snprintf(named, sizeof named, "%s: [%s] %s", where, section,
+			 p->key);
 		size_t k = slot->n_children++;
-		rc = build_slot(m, child, (nt_kind)p->count, name, where,
+		rc = build_slot(m, child, (nt_kind)p->count, name, named,
 				depth + 1, &slot->children[k], err);
-		if (rc && !nt_ini_has_section(&m->ini, child))
+		/* found, but not made: its section may be what is missing */
+		if (rc && slot->children[k].plugin &&
+		    !nt_ini_has_section(&m->ini, child))
 			rc = no_child_section(m, section, p->key, child, where,
 					      err);
 		slot->links[k] = (nt_config_child){ p->key,
@@ -379,12 +384,33 @@ static int create_children(nt_model *m, const char *section, nt_slot *slot,
 	return rc;
 }
 
+/* A key of section that is 'plugin' misspelt, or NULL. */
+static const nt_ini_entry *plugin_misspelt(const nt_ini *ini,
+					   const char *section)
+{
+	static const char *const plugin[] = { "plugin" };
+	for (size_t i = 0; i < ini->n; i++)
+		if (strcmp(ini->entries[i].section, section) == 0 &&
+		    nt_suggest(ini->entries[i].key, plugin, 1))
+			return &ini->entries[i];
+	return NULL;
+}
+
 /* Create the plugin named by `plugin` in `section`, of `kind`. */
 static int create_slot(nt_model *m, const char *section, nt_kind kind,
 		       nt_slot *slot, nt_err *err)
 {
 	nt_ini_entry *e = nt_ini_get(&m->ini, section, "plugin", 0);
 	char where[300];
+	const nt_ini_entry *near = e ? NULL
+				     : plugin_misspelt(&m->ini, section);
+	if (near)
+		return nt_err_set(err, "%s: [%s] unknown key '%s'; did you "
+				  "mean 'plugin'? (the %s plugin to use; "
+				  "'nutate plugins' lists them)",
+				  nt_config_where(&m->ini, near, where,
+						  sizeof where),
+				  section, near->key, nt_kind_name(kind));
 	if (!e)
 		return nt_err_set(err, "%s: [%s] missing required key 'plugin' "
 				  "(the %s plugin to use)",
