@@ -101,6 +101,14 @@ static int read_params(const nt_host *host, const nt_config *cfg,
 	const nt_vehicle *v = host->vehicle;
 	self->spin_kept = strcmp(host->get_string(cfg, "ejecta"), "despun") == 0;
 	self->loss_per_heat = area / heat;
+	if (!isfinite(self->loss_per_heat)) { /* a heat of 1e-320 BTU/lbm */
+		snprintf(err->msg, sizeof err->msg,
+			 "ablation: heated_area %g m^2 over heat_of_ablation "
+			 "%g J/kg is not finite: the mass would go at no "
+			 "finite rate (a larger heat_of_ablation)", area,
+			 heat);
+		return NT_EINVAL;
+	}
 	self->m0 = v->mass;
 	if (!(self->m_min < self->m0)) {
 		snprintf(err->msg, sizeof err->msg,

@@ -108,6 +108,7 @@ catalogue_cases = [
   'plugin-silent-mass',
   'mass-spin-kept-seven',
   'mass-nan-inertia',
+  'ablation-heat-tiny',
   'plugin-silent-derivative',
   'plugin-fifo',
   'repeatable-not-a-number',
