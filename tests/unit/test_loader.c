@@ -530,6 +530,18 @@ static void test_search_path(void **state)
 	assert_string_equal(reg.dirs[0], "/first");
 	assert_string_equal(reg.dirs[1], "/second");
 	nt_registry_close(&reg);
+	/* a directory named again (with a slash more) is listed once: the
+	 * first time */
+	setenv("NUTATE_PLUGIN_PATH", "/first:/second/:/first/:/second", 1);
+	assert_int_equal(nt_registry_init(&reg, &err), 0);
+	unsetenv("NUTATE_PLUGIN_PATH");
+	assert_string_equal(reg.dirs[0], "/first");
+	assert_string_equal(reg.dirs[1], "/second/");
+	for (size_t i = 2; i < reg.n_dirs; i++)
+		if (strstr(reg.dirs[i], "/first") == reg.dirs[i] ||
+		    strstr(reg.dirs[i], "/second") == reg.dirs[i])
+			fail_msg("listed twice: %s", reg.dirs[i]);
+	nt_registry_close(&reg);
 }
 
 static void copy_file(const char *from, const char *to)
@@ -603,15 +615,20 @@ static void test_one_name_two_files(void **state)
 			fail_msg("reported: %s", reg.broken[i]);
 	nt_registry_close(&reg);
 
-	/* one twice, as NUTATE_PLUGIN_PATH and the build tree can be: each
-	 * file is read once, and none is reported as its own twin */
+	/* one twice, as NUTATE_PLUGIN_PATH and the build tree can be: on the
+	 * path once, each file read once, and none reported as its own
+	 * twin */
 	snprintf(path, sizeof path, "%s:%s", one, one);
 	setenv("NUTATE_PLUGIN_PATH", path, 1);
 	assert_int_equal(nt_registry_init(&reg, &err), 0);
 	unsetenv("NUTATE_PLUGIN_PATH");
-	for (size_t i = 2; i < reg.n_dirs; i++)
+	assert_string_equal(reg.dirs[0], one);
+	for (size_t i = 1; i < reg.n_dirs; i++) {
+		if (strcmp(reg.dirs[i], one) == 0)
+			fail_msg("%s is on the search path twice", one);
 		free(reg.dirs[i]);
-	reg.n_dirs = 2;
+	}
+	reg.n_dirs = 1;
 	assert_int_equal(nt_registry_scan(&reg, &err), 0);
 	assert_int_equal(reg.n_broken, 7);
 	nt_registry_close(&reg);

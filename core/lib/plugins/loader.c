@@ -40,8 +40,26 @@ const char *nt_kind_name(nt_kind kind)
 	return "unknown-kind";
 }
 
+/* Whether directories a and b are written alike but for trailing
+ * slashes ("plugins/" and "plugins"). */
+static int same_dir_name(const char *a, const char *b)
+{
+	size_t na = strlen(a), nb = strlen(b);
+	while (na > 1 && a[na - 1] == '/')
+		na--;
+	while (nb > 1 && b[nb - 1] == '/')
+		nb--;
+	return na == nb && strncmp(a, b, na) == 0;
+}
+
+/* dir at the end of the search path, unless it is on it already (as when
+ * NUTATE_PLUGIN_PATH names the build tree's plugins, which come next):
+ * listed twice, it was scanned and shown twice. */
 static int add_dir(nt_registry *reg, const char *dir)
 {
+	for (size_t i = 0; i < reg->n_dirs; i++)
+		if (same_dir_name(reg->dirs[i], dir))
+			return 0;
 	char **d = realloc(reg->dirs, (reg->n_dirs + 1) * sizeof *d);
 	if (!d)
 		return -1;
