@@ -1380,7 +1380,7 @@ static void test_model_set_real_refused_doc(void **state)
 	char *after = nutate_doc_text(nutate_model_doc(m));
 	assert_string_equal(after, before);
 	char where[256]; /* still the file's line (the file's path may hold
-			  * "-s" itself: a checkout in "/work/wt-small") */
+			  * "-s" itself: a checkout in a folder "x-s") */
 	assert_true(strncmp(nutate_doc_where(nutate_model_doc(m), "initial",
 					     "altitude", where, sizeof where),
 			    "-s ", 3) != 0);
