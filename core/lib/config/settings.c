@@ -16,7 +16,11 @@
 
 static const nt_param simulation[] = {
 	{ "integrator", NT_P_ENUM, NULL, "rk4", 0, 0, 0, 0, nt_stepper_names,
-	  "one-step method (see 'nutate describe simulation')" },
+	  "one-step method: rk4 (classic fourth order, the policy's fixed "
+	  "step), dopri5 and dop853 (Dormand-Prince, steps by rtol and atol; "
+	  "see docs/policies.md), strang and yoshida (second- and fourth-order "
+	  "splittings around a formulation's exact free flow; see "
+	  "docs/formulations.md)" },
 	{ "stop_altitude", NT_P_REAL, "ft", "0 ft", 0, 0, 0, 0, NULL,
 	  "altitude of the ground event that ends the flight" },
 	{ "max_time", NT_P_REAL, "s", "1000 s", POSITIVE, 0, 0, INFINITY, NULL,
