@@ -865,7 +865,8 @@ static int check_guard_quantities(sim *s)
  * once), every step is the first choice's: one that max_steps cannot
  * carry to max_time (or end_time), or that time cannot resolve there,
  * is refused before the flight; `where` then gets the place of
- * max_steps (its line, or [simulation]'s when it is not written). */
+ * max_steps (its line, or [simulation]'s when it is not written), or
+ * that of the policy's plugin line. */
 static int check_step_count(const sim *s, char *where, size_t len,
 			    nt_err *err)
 {
@@ -876,11 +877,15 @@ static int check_step_count(const sim *s, char *where, size_t len,
 					: st->max_time;
 	double h = s->choice.step, steps = t_end / h;
 	const char *policy = s->m->policy.plugin->desc->name;
-	if (t_end + h == t_end)
+	if (t_end + h == t_end) { /* the policy's choice: its plugin's line */
+		nt_config_where(&s->m->ini,
+				nt_ini_get(&s->m->ini, "policy", "plugin", 0),
+				where, len);
 		return nt_err_set(err, "[policy] plugin '%s' chose a step of %g "
 				  "s, below the resolution of time at %g s: the "
 				  "flight could not get there", policy, h,
 				  t_end);
+	}
 	if (!(steps > (double)st->max_steps))
 		return 0;
 	nt_config_key_where(s->m->core_cfg[nt_core_section_index("simulation")],
