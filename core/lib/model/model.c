@@ -406,8 +406,7 @@ static int create_slot(nt_model *m, const char *section, nt_kind kind,
 				     : plugin_misspelt(&m->ini, section);
 	if (near)
 		return nt_err_set(err, "%s: [%s] unknown key '%s'; did you "
-				  "mean 'plugin'? (the %s plugin to use; "
-				  "'nutate plugins' lists them)",
+				  "mean 'plugin'? (the %s plugin to use)",
 				  nt_config_where(&m->ini, near, where,
 						  sizeof where),
 				  section, near->key, nt_kind_name(kind));
