@@ -51,9 +51,7 @@ int nt_cmd_sensitivity(int argc, char **argv)
 		rc = nt_sensitivity_run(&o, NULL, &err);
 		if (rc)
 			fprintf(stderr, "nutate: sensitivity: %s\n", err.msg);
-		rc = rc == 0			     ? NT_EXIT_OK
-		     : rc == 1 || rc == NT_APP_UNWRITTEN ? NT_EXIT_FAILED
-							 : NT_EXIT_USAGE;
+		rc = nt_cli_exit_status(rc, NULL); /* said just above */
 	}
 	nutate_doc_free(doc);
 	nutate_context_free(ctx);

@@ -227,12 +227,11 @@ static int check_sections(const nt_model *m, nt_err *err)
 	return 0;
 }
 
-/* "file:line: [section]" of section's plugin key, for messages. */
-static void slot_where(const nt_model *m, const char *section, char *where,
-		       size_t len)
+void model_plugin_key_where(const nt_ini *ini, const char *section,
+			    char *where, size_t len)
 {
-	nt_config_where(&m->ini, nt_ini_get(&m->ini, section, "plugin", 0),
-			where, len);
+	nt_config_where(ini, nt_ini_get(ini, section, "plugin", 0), where,
+			len);
 	size_t n = strlen(where);
 	snprintf(where + n, len - n, ": [%s]", section);
 }
@@ -251,7 +250,7 @@ int model_instantiate(nt_model *m, const char *section, const nt_slot *slot,
 			nt_err_set(err, "create() returned no instance");
 		else
 			nt_err_no_message(err, "create", rc);
-		slot_where(m, section, where, sizeof where);
+		model_plugin_key_where(&m->ini, section, where, sizeof where);
 		nt_err_wrap(err, "%s: plugin '%s' (%s) could not be created",
 			    where, d->name, slot->plugin->file);
 		*inst = NULL;
@@ -416,7 +415,7 @@ static int create_slot(nt_model *m, const char *section, nt_kind kind,
 				  nt_config_section_where(&m->ini, section,
 							  where, sizeof where),
 				  section, nt_kind_name(kind));
-	slot_where(m, section, where, sizeof where);
+	model_plugin_key_where(&m->ini, section, where, sizeof where);
 	return build_slot(m, section, kind, e->value, where, 0, slot, err);
 }
 
@@ -628,7 +627,8 @@ int model_collect_guards(nt_model *m, int owner, const nt_slot *slot,
 	if (collect_guards_into(slot, &m->guards[owner], err) == 0)
 		return 0;
 	char where[300];
-	slot_where(m, plugin_sections[owner], where, sizeof where);
+	model_plugin_key_where(&m->ini, plugin_sections[owner], where,
+			       sizeof where);
 	nt_err_wrap(err, "%s", where);
 	return NT_EINVAL;
 }

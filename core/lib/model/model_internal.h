@@ -17,6 +17,10 @@ int model_child_section(const char *name);
 int model_known_section(const nt_model *m, const char *name);
 /* The sections the applications read themselves (NULL-terminated). */
 const char *const *model_app_sections(const nt_model *m);
+/* "file:line: [section]" of section's plugin key, for messages (the file
+ * alone when it has none). */
+void model_plugin_key_where(const nt_ini *ini, const char *section,
+			    char *where, size_t len);
 /* A new instance of slot's plugin from cfg into *inst (messages name
  * section). */
 int model_instantiate(nt_model *m, const char *section, const nt_slot *slot,

@@ -27,9 +27,7 @@ static int find_named(nt_registry *reg, const nt_ini *ini,
 				  nt_config_section_where(ini, section, where,
 							  sizeof where),
 				  section, nt_kind_name(kind));
-	nt_config_where(ini, e, where, sizeof where);
-	size_t n = strlen(where);
-	snprintf(where + n, sizeof where - n, ": [%s]", section);
+	model_plugin_key_where(ini, section, where, sizeof where);
 	return nt_registry_find(reg, e->value, kind, where, out, err);
 }
 

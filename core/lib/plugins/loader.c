@@ -737,23 +737,24 @@ static int unknown_plugin(const nt_registry *reg, const char *name,
 		snprintf(skipped, sizeof skipped, " (%zu broken plugin file%s "
 			 "skipped)", reg->n_broken,
 			 reg->n_broken == 1 ? "" : "s");
-	char none[512] = ""; /* when no name is near: those there are */
+	/* when no name is near: those there are, or that there are none */
+	char more[512] = "";
 	if (!near && kind && n) {
 		char list[480];
 		nt_list_names(names, n, list, sizeof list);
-		snprintf(none, sizeof none, " (the %s plugins: %s)",
+		snprintf(more, sizeof more, " (the %s plugins: %s)",
 			 nt_kind_name(kind), list);
 	}
 	if (reg->n == 0) { /* said only when no plugin was found at all */
 		char path[256];
 		search_path_text(reg, path, sizeof path);
-		snprintf(none, sizeof none, ": no plugin was found in the "
+		snprintf(more, sizeof more, ": no plugin was found in the "
 			 "search path%s%s", reg->n_dirs ? ", " : " (it has no "
 			 "directory)", path);
 	}
 	return nt_err_set(err, "unknown plugin '%s'%s%s%s%s%s", name,
 			  near ? "; did you mean '" : "", near ? near : "",
-			  near ? "'?" : "", none, skipped);
+			  near ? "'?" : "", more, skipped);
 }
 
 static int find_by_name(nt_registry *reg, const char *name, nt_kind kind,
