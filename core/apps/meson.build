@@ -10,6 +10,7 @@ apps_sources = files(
   'common/run_summary.c',
   'common/outcome.c',
   'common/strlist.c',
+  'common/numbers.c',
   'batch/pool.c',
   'batch/batch.c',
   'mc/dispersion.c', 'mc/dispersion_read.c', 'mc/mc.c', 'mc/mc_runs.c',

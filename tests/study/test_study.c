@@ -419,7 +419,20 @@ static void test_bad_study_file(void **state)
 		{ "[study]\nstop_altitude = 0 ft\nreference = r\n[case.a]\n"
 		  "config = x.ini\n[method.m]\nset = policy.step=1 s\n"
 		  "[reference.r]\nrefine = policy.step\nstart = 0x10 s\n",
-		  ":10: [reference.r] start: '0x10' is not a number" },
+		  ":10: [reference.r] start: '0x10 s': '0x10' is a "
+		  "hexadecimal number; write it in decimal" },
+		/* read as a config's: a number too small for a double is
+		 * refused as such, not taken for a unit or for 0 */
+		{ "[study]\nstop_altitude = 0 ft\nreference = r\n[case.a]\n"
+		  "config = x.ini\n[method.m]\nsweep = policy.step\n"
+		  "values = 1 1e-400\n",
+		  ":8: [method.m] values: '1 1e-400': '1e-400' is too small: "
+		  "nearer 0 than 4.9e-324" },
+		{ "[study]\nstop_altitude = 0 ft\nreference = r\n[case.a]\n"
+		  "config = x.ini\n[method.m]\nsweep = policy.step\n"
+		  "values = 1 2 s\n[thesis.a.m]\nvelocity = 1e-2 1e-400\n",
+		  ":10: [thesis.a.m] velocity = '1e-2 1e-400': expected 2 finite "
+		  "numbers or 'unstable'" },
 		{ "[study]\nstop_altitude = 0 ft\nreference = r\n[case.a]\n"
 		  "config = x.ini\n[method.m]\nset = policy.step=1 s\n"
 		  "[thesis.b.m]\nvelocity = 1\n",

@@ -272,6 +272,29 @@ static void test_non_finite_rejected(void **state)
 	check_has(q1_fail("1e999", "m"), "too large");
 	check_has(q1_fail("1e308 mi", "m"), "too large");
 	check_has(q1_fail("1e300/1e-300", "m"), "too large");
+	check_has(q1_fail("1/1e400", "m"), "'1e400' of '1/1e400' is too large");
+}
+
+/* A number written as not 0 that no double but 0 is near is refused,
+ * as one too large is: strtod reads it as 0, the value it was not. */
+static void test_underflow_refused(void **state)
+{
+	const char *bad[] = { "1e-400", "-2e-324 m", "0.0001e-321",
+			      "1e-200/1e200" };
+	(void)state;
+	for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++)
+		check_has(q1_fail(bad[i], "m"), "is too small: nearer 0 than "
+			  "4.9e-324");
+	/* what is 0 as written, and the smallest doubles, are taken */
+	const char *good[] = { "0e-400 m", "0.000e999 m", "0/1e-300 m",
+			       "3e-324 m", "1e-310 m" };
+	for (size_t i = 0; i < sizeof good / sizeof good[0]; i++) {
+		double v = -1;
+		char msg[256];
+		assert_int_equal(nt_quantity_parse(good[i], "m", &v, 1, NULL,
+						   msg, sizeof msg), 0);
+		assert_true(v >= 0 && v < 1e-300);
+	}
 }
 
 static void test_bad_numbers(void **state)
@@ -537,6 +560,7 @@ int main(void)
 		cmocka_unit_test(test_wrong_dimension),
 		cmocka_unit_test(test_unknown_unit),
 		cmocka_unit_test(test_non_finite_rejected),
+		cmocka_unit_test(test_underflow_refused),
 		cmocka_unit_test(test_bad_numbers),
 		cmocka_unit_test(test_count_mismatch),
 		cmocka_unit_test(test_trailing_garbage),

@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "dispersion.h"
+#include "numbers.h"
 #include "strlist.h"
 
 #define SECTION "dispersion"
@@ -49,31 +50,6 @@ static void cut_printf(char *buf, size_t len, const char *fmt, ...)
 	va_start(ap, fmt);
 	vsnprintf(buf, len, fmt, ap);
 	va_end(ap);
-}
-
-/* A number as the config reader takes it: decimal, or a fraction a/b;
- * no nan, inf or hex. */
-static int parse_number(const char *s, double *out)
-{
-	if (!*s || strpbrk(s, "xXnNiI"))
-		return -1;
-	char *end;
-	double a = strtod(s, &end);
-	if (end == s)
-		return -1;
-	if (*end == '/') {
-		const char *t = end + 1;
-		double b = strtod(t, &end);
-		if (end == t || *end || b == 0)
-			return -1;
-		a /= b;
-	} else if (*end) {
-		return -1;
-	}
-	if (!isfinite(a))
-		return -1;
-	*out = a;
-	return 0;
 }
 
 static size_t tokenize(char *s, char **tok, size_t max)
@@ -184,14 +160,13 @@ static int parse_quantities(char **tok, size_t n, size_t want,
 				 "expected)", tok[i], want);
 			return -1;
 		}
-		if (parse_number(tok[i], &q[k].num)) {
-			snprintf(msg, len, "'%s' is not a number", tok[i]);
+		if (nt_app_number(tok[i], &q[k].num, &e)) {
+			cut_printf(msg, len, "%s", e.msg);
 			return -1;
 		}
 		q[k].unit = NULL;
 		i++;
-		double dummy;
-		if (i < n && parse_number(tok[i], &dummy)) {
+		if (i < n && nt_app_is_unit_word(tok[i])) {
 			if (check_unit(tok[i], expected, msg, len))
 				return -1;
 			q[k].unit = tok[i++];
@@ -400,7 +375,7 @@ static int draw_unit(line_ctx *lc, size_t *nvt, nutate_error *err)
 	double x;
 	int bad = n < p->count || n > p->count + 1;
 	for (size_t c = 0; !bad && c < p->count; c++)
-		bad = parse_number(lc->vt[c], &x) ||
+		bad = nt_app_number(lc->vt[c], &x, NULL) ||
 		      strlen(lc->vt[c]) > longest;
 	if (bad)
 		return nutate_error_set(err, "%s: [%s] %s: cannot read '%s = "
@@ -511,7 +486,7 @@ static int read_correlation(nt_dispersion *d, line_ctx *lc, corr_list *seen,
 	snprintf(text, sizeof text, "%s", lc->e.value);
 	size_t n = tokenize(text, tok, 4);
 	double rho;
-	if (n != 3 || parse_number(tok[2], &rho))
+	if (n != 3 || nt_app_number(tok[2], &rho, NULL))
 		return nutate_error_set(err, "%s: [%s] correlation: expected "
 					"NAME NAME RHO, e.g. initial.speed "
 					"initial.flight_path_angle 0.5",

@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "numbers.h"
 #include "study_internal.h"
 
 /* ---- reading values ---- */
@@ -111,36 +112,6 @@ static int check_sets(const nutate_doc *d, const char *section,
 	return 0;
 }
 
-/* Whether s is a decimal number as strtod reads it: no hexadecimal
- * ('0x10'), which a config's numbers are not either. */
-static int decimal(const char *s)
-{
-	return !strpbrk(s, "xX");
-}
-
-/* "1/16" or "0.5" (a number or a fraction, as values are written). */
-static int parse_number(const char *s, double *out)
-{
-	char *end;
-	if (!decimal(s))
-		return -1;
-	errno = 0;
-	double a = strtod(s, &end);
-	if (end == s || errno || !isfinite(a))
-		return -1;
-	if (*end == '/') {
-		const char *d = end + 1;
-		double b = strtod(d, &end);
-		if (end == d || *end || !(b != 0) || !isfinite(b))
-			return -1;
-		a /= b;
-	} else if (*end) {
-		return -1;
-	}
-	*out = a;
-	return 0;
-}
-
 char *study_number_text(double v)
 {
 	if (v > 0 && v < 1) {
@@ -163,9 +134,9 @@ static void free_values(value *v, size_t n)
 static int values_unit(strlist *tok, const char *text, const char *where,
 		       const char **unit, nutate_error *err)
 {
-	double x, f;
+	double f;
 	*unit = "";
-	if (!tok->n || parse_number(tok->v[tok->n - 1], &x) == 0)
+	if (!tok->n || !nt_app_is_unit_word(tok->v[tok->n - 1]))
 		return 0;
 	*unit = tok->v[tok->n - 1];
 	tok->n--;
@@ -192,9 +163,10 @@ static int parse_values(const char *text, const char *where, value **out,
 				      "optional unit", where, text);
 	value *v = rc ? NULL : xrealloc(NULL, n * sizeof *v);
 	for (size_t i = 0; rc == 0 && i < n; i++) {
-		if (parse_number(tok.v[i], &v[i].number)) {
-			rc = nutate_error_set(err, "%s: '%s' is not a number",
-					      where, tok.v[i]);
+		nutate_error nerr = { 0 };
+		if (nt_app_number(tok.v[i], &v[i].number, &nerr)) {
+			rc = nutate_error_set(err, "%s: '%s': %s", where, text,
+					      nerr.msg);
 			free_values(v, i);
 			break;
 		}
@@ -546,11 +518,9 @@ static int load_thesis_values(study *st, nutate_error *err)
 			sl_split(&l, e.value);
 			int rc = l.n == m->n_values ? 0 : -1;
 			for (size_t j = 0; rc == 0 && j < l.n; j++) {
-				char *end;
-				double x = strtod(l.v[j], &end);
+				double x;
 				rc = strcmp(l.v[j], "unstable") &&
-				     (end == l.v[j] || *end || !isfinite(x) ||
-				      !decimal(l.v[j]));
+				     nt_app_number(l.v[j], &x, NULL);
 			}
 			sl_free(&l);
 			if (rc)

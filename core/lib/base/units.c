@@ -670,6 +670,36 @@ static void bad_literal(sbuf *b, const char *tok, size_t n, const char *s,
 		sb_printf(b, "'%.*s' is not a number", qlen(n), tok);
 }
 
+/* Whether the digits of the literal [s, end) before its exponent are
+ * not all zero: "1e-400" is no way of writing 0, though strtod reads it
+ * so. */
+static int has_nonzero_digit(const char *s, const char *end)
+{
+	for (; s < end && *s != 'e' && *s != 'E'; s++)
+		if (*s >= '1' && *s <= '9')
+			return 1;
+	return 0;
+}
+
+/* [s, end) of the token tok reads as no double: past the largest
+ * (above 0), or not 0 but nearer 0 than the smallest (small), which is
+ * refused rather than read as the 0 it was not written as.  The part is
+ * named when it is one of a fraction's. */
+static int beyond_double(sbuf *b, const char *tok, size_t n, const char *s,
+			 const char *end, int small)
+{
+	const char *why = small ? "too small: nearer 0 than 4.9e-324, the "
+				  "smallest number above 0 (write 0 if 0 is "
+				  "meant)"
+				: "too large: past 1.8e308, the largest number";
+	if (s == tok && end == tok + n)
+		sb_printf(b, "'%.*s' is %s", qlen(n), tok, why);
+	else
+		sb_printf(b, "'%.*s' of '%.*s' is %s", qlen((size_t)(end - s)),
+			  s, qlen(n), tok, why);
+	return -1;
+}
+
 /* One decimal literal filling [s, end). */
 static int parse_literal(const char *tok, size_t n, const char *s,
 			 const char *end, double *out, sbuf *b)
@@ -688,10 +718,8 @@ static int parse_literal(const char *tok, size_t n, const char *s,
 		sb_printf(b, "'%.*s' is not a number", qlen(n), tok);
 		return -1;
 	}
-	if (!isfinite(v)) {
-		sb_printf(b, "'%.*s' is too large", qlen(n), tok);
-		return -1;
-	}
+	if (!isfinite(v) || (v == 0 && has_nonzero_digit(s, end)))
+		return beyond_double(b, tok, n, s, end, v == 0);
 	*out = v;
 	return 0;
 }
@@ -711,10 +739,8 @@ static int parse_number(const char *tok, size_t n, double *out, sbuf *b)
 		sb_printf(b, "'%.*s' divides by zero", qlen(n), tok);
 		return -1;
 	}
-	if (!isfinite(num / den)) {
-		sb_printf(b, "'%.*s' is too large", qlen(n), tok);
-		return -1;
-	}
+	if (!isfinite(num / den) || (num / den == 0 && num != 0))
+		return beyond_double(b, tok, n, tok, end, num / den == 0);
 	*out = num / den;
 	return 0;
 }
