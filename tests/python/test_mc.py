@@ -203,3 +203,44 @@ def test_files_that_cannot_be_written(mc_config, tmp_path):
     assert "footprint.dat" in out.stdout and "File too large" in out.stdout
     with open(tmp_path / "out" / "mc.csv") as f:
         assert len(f.read().splitlines()) == 51
+
+
+@pytest.mark.parametrize("jobs", [1, 2])
+def test_ctrl_c_stops_the_campaign(mc_config, tmp_path, jobs):
+    """A SIGINT in the middle of a campaign stops it then, not when every
+    run has flown: no Python runs during a campaign, so the package waits
+    for it on another thread and sets the library's stop flag.  The runs
+    flown are in mc.csv, the caller gets KeyboardInterrupt, and a resume
+    goes on from the rows kept."""
+    import signal
+    import subprocess
+    import sys
+    import time
+    runs = 1000000  # far more than fly before the signal
+    code = (
+        "import sys, nutate\n"
+        "try:\n"
+        "    nutate.mc(sys.argv[1], runs=%d, jobs=%d, output=sys.argv[2])\n"
+        "except KeyboardInterrupt:\n"
+        "    print('KeyboardInterrupt')\n" % (runs, jobs))
+    out = tmp_path / "out"
+    csv = out / "mc.csv"
+    proc = subprocess.Popen([sys.executable, "-c", code, mc_config,
+                             str(out)], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True,
+                            env=os.environ)
+    try:
+        deadline = time.monotonic() + 120
+        while not (csv.exists() and csv.read_text().count("\n") >= 3):
+            assert proc.poll() is None and time.monotonic() < deadline
+            time.sleep(0.05)
+        proc.send_signal(signal.SIGINT)
+        stdout, stderr = proc.communicate(timeout=300)
+    finally:
+        proc.kill()
+    assert proc.returncode == 0, stderr
+    assert stdout == "KeyboardInterrupt\n"
+    rows = len(csv.read_text().splitlines()) - 1
+    assert 2 <= rows < runs
+    more = nutate.mc(mc_config, runs=rows + 2, output=str(out), resume=True)
+    assert len(more) == rows + 2

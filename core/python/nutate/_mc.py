@@ -6,7 +6,9 @@ import ctypes
 import os
 import re
 import shutil
+import signal
 import tempfile
+import threading
 
 import numpy as np
 
@@ -175,6 +177,46 @@ def _overrides_of(path, overrides, context):
         _lib.nutate_doc_free(doc)
 
 
+def _interruptible(call, stop):
+    """call() (a C call that releases the GIL and polls the library's
+    stop flag, stop) with Ctrl-C taking effect at once: it runs on a
+    thread of its own while the main thread waits, where Python raises
+    KeyboardInterrupt at a SIGINT (no Python runs during a campaign, so
+    its handler would otherwise wait for the campaign's end).  The
+    interrupt sets stop; the call winds down (the runs in flight stop,
+    the rows so far are written) and returns.  Returns (call's value,
+    whether it was interrupted).  Outside the main thread, or under a
+    SIGINT handler of the program's own, call() runs as it is."""
+    if (threading.current_thread() is not threading.main_thread() or
+            signal.getsignal(signal.SIGINT) is not signal.default_int_handler):
+        return call(), False
+    box, done = {}, threading.Event()
+
+    def target():
+        try:
+            box["value"] = call()
+        except BaseException as e:  # a ctypes error: the caller's
+            box["error"] = e
+        finally:
+            done.set()
+
+    worker = threading.Thread(target=target, name="nutate-mc", daemon=True)
+    worker.start()
+    interrupted = False
+    # an Event, not join(): a join a KeyboardInterrupt cuts short can
+    # leave the thread taken for finished while it runs
+    while not done.is_set():
+        try:
+            done.wait()
+        except KeyboardInterrupt:
+            stop.value = 1
+            interrupted = True
+    worker.join()
+    if "error" in box:
+        raise box["error"]
+    return box["value"], interrupted
+
+
 def mc(config, runs=None, jobs=1, overrides=None, seed=None, output=None,
        context=None, *, resume=False, force=False):
     """Run the Monte Carlo campaign of config (a config with a
@@ -202,7 +244,9 @@ def mc(config, runs=None, jobs=1, overrides=None, seed=None, output=None,
     same config, runs, overrides and seed, whatever jobs.  ConfigError
     (the program's message) for a bad config, [dispersion] or argument,
     before anything flies; SimulationError (its flight None) when the runs
-    flew but their files could not all be written (a full disk)."""
+    flew but their files could not all be written (a full disk).
+    Ctrl-C stops the campaign at once and raises KeyboardInterrupt; the
+    rows flown are in output (resume=True goes on from them)."""
     path = _lib.encode(config, "config")
     if runs is not None:
         runs = integer(runs, "mc: runs", 1, 100000000,
@@ -233,13 +277,18 @@ def mc(config, runs=None, jobs=1, overrides=None, seed=None, output=None,
         if apps.nutate_apps_declare(handle, ctypes.byref(err)):
             raise ConfigError(_lib.text(err.msg))
         array = (ctypes.c_char_p * max(1, len(encoded)))(*encoded)
+        stop = ctypes.c_int(0)
         opt = _lib.nutate_mc_options(
             runs=runs or 0, jobs=jobs,
             output_dir=_lib.encode(directory, "output"),
             overrides=array, n_overrides=len(encoded),
+            stop=ctypes.pointer(stop),
             resume=1 if resume else 0, force=1 if force else 0)
-        rc = apps.nutate_mc_run(handle, path, ctypes.byref(opt),
-                                ctypes.byref(err))
+        rc, interrupted = _interruptible(
+            lambda: apps.nutate_mc_run(handle, path, ctypes.byref(opt),
+                                       ctypes.byref(err)), stop)
+        if interrupted and rc in (0, 1):
+            raise KeyboardInterrupt  # the rows flown are in output
         if rc == 2:
             raise ConfigError(_lib.text(err.msg))
         if rc == 3:  # flown, and the files could not all be written
