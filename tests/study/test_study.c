@@ -383,6 +383,16 @@ static void test_bad_study_file(void **state)
 		  "start = 1 s\n",
 		  ":4: [study] cross_check names 'rf' but there is no "
 		  "[reference.rf]" },
+		/* a reference's integrator, also in one that is not used
+		 * (it was skipped in silence as one this build lacked) */
+		{ "[study]\nstop_altitude = 0 ft\nreference = r rf\n[case.a]\n"
+		  "config = x.ini\n[method.m]\nset = policy.step=1 s\n"
+		  "[reference.r]\nrefine = a.b\nstart = 1 s\n[reference.rf]\n"
+		  "set = simulation.integrator=dop835\nrefine = a.b\n"
+		  "start = 1 s\n",
+		  ":12: [reference.rf] set = 'simulation.integrator=dop835': "
+		  "'dop835' is not an integrator; did you mean 'dop853'? (one "
+		  "of rk4, " },
 		{ "[study]\ntitle = t\n[case.a]\nconfig = x.ini\n",
 		  ":1: [study] needs stop_altitude" },
 		{ "[study]\nstop_altitude = 0 ft\nreference = r\n"

@@ -91,6 +91,16 @@ static void get_all(const nutate_doc *d, const char *section,
 		sl_add_at(out, e.value, e.line ? e.file : NULL, e.line);
 }
 
+/* FILE:LINE of the i-th set line (the file's name when it has no line). */
+static void set_where(const nutate_doc *d, const strlist *set, size_t i,
+		      char *at, size_t len)
+{
+	if (sl_file(set, i))
+		snprintf(at, len, "%s:%d", sl_file(set, i), sl_line(set, i));
+	else
+		snprintf(at, len, "%s", nutate_doc_name(d));
+}
+
 /* Every "section.key=value" of a set list must at least look like one. */
 static int check_sets(const nutate_doc *d, const char *section,
 		      const strlist *set, nutate_error *err)
@@ -99,17 +109,52 @@ static int check_sets(const nutate_doc *d, const char *section,
 		const char *s = set->v[i], *eq = strchr(s, '=');
 		const char *dot = strchr(s, '.');
 		char at[300];
-		if (sl_file(set, i))
-			snprintf(at, sizeof at, "%s:%d", sl_file(set, i),
-				 sl_line(set, i));
-		else
-			snprintf(at, sizeof at, "%s", nutate_doc_name(d));
+		set_where(d, set, i, at, sizeof at);
 		if (!eq || !dot || dot > eq)
 			return nutate_error_set(err, "%s: [%s] set = '%s': "
 						"expected section.key=value",
 						at, section, s);
 	}
 	return 0;
+}
+
+/* The integrators nutate has: the choices of the core's [simulation]
+ * integrator, ended by NULL. */
+static const char *const *integrator_names(void)
+{
+	for (const nutate_section_info *s = nutate_core_sections(); s->name;
+	     s++)
+		for (const nt_param *p = s->params;
+		     strcmp(s->name, "simulation") == 0 && p->key; p++)
+			if (strcmp(p->key, "integrator") == 0)
+				return p->choices;
+	return NULL;
+}
+
+/* A reference's set = simulation.integrator=NAME (set->v[k]) that names
+ * no integrator, refused at its line with the nearest name: a reference
+ * that is not used would not be built, and its misspelt integrator not
+ * found, by any other check. */
+static int check_integrator(const nutate_doc *d, const char *section,
+			    const strlist *set, size_t k, nutate_error *err)
+{
+	const char *name = set->v[k] + strlen("simulation.integrator=");
+	const char *const *known = integrator_names();
+	size_t n = 0;
+	while (known && known[n])
+		n++;
+	if (!known || in_list(known, name))
+		return 0;
+	char at[300], list[400] = "";
+	const char *near = nutate_suggest(name, known, n);
+	for (size_t i = 0; i < n; i++)
+		snprintf(list + strlen(list), sizeof list - strlen(list),
+			 "%s%s", i ? ", " : "", known[i]);
+	set_where(d, set, k, at, sizeof at);
+	return nutate_error_set(err, "%s: [%s] set = '%s': '%s' is not an "
+				"integrator%s%s%s (one of %s)", at, section,
+				set->v[k], name, near ? "; did you mean '" : "",
+				near ? near : "", near ? "'?" : "", list);
 }
 
 char *study_number_text(double v)
@@ -623,10 +668,11 @@ static int load_refs(study *st, nutate_error *err)
 		r->overlay = dup_or(get(d, sec, "overlay"), NULL);
 		get_all(d, sec, "set", &r->set);
 		rc = check_sets(d, sec, &r->set, err);
-		for (size_t k = 0; k < r->set.n; k++)
+		for (size_t k = 0; rc == 0 && k < r->set.n; k++)
 			if (starts(r->set.v[k], "simulation.integrator=")) {
 				free(r->integrator);
 				r->integrator = xstrdup(r->set.v[k] + 22);
+				rc = check_integrator(d, sec, &r->set, k, err);
 			}
 		if (rc == 0)
 			rc = load_refinement(st, r, sec, err);
@@ -643,23 +689,9 @@ static const refspec *find_ref(const study *st, const char *name)
 	return NULL;
 }
 
-/* Whether this build has the integrator: one of the choices of the
- * core's [simulation] integrator. */
-static int integrator_known(const char *name)
-{
-	for (const nutate_section_info *s = nutate_core_sections(); s->name;
-	     s++) {
-		if (strcmp(s->name, "simulation") != 0)
-			continue;
-		for (const nt_param *p = s->params; p->key; p++)
-			if (strcmp(p->key, "integrator") == 0 && p->choices)
-				return in_list(p->choices, name);
-	}
-	return 0;
-}
-
-/* The first reference of `list` whose integrator this build has; every
- * name of the list is a [reference.NAME], also those after it. */
+/* The first reference of `list`; every name of the list is a
+ * [reference.NAME], also those after it (whose integrators were checked
+ * as they were read, check_integrator). */
 static int choose_ref(study *st, const strlist *list, const char *key,
 		      const refspec **out, nutate_error *err)
 {
@@ -673,20 +705,8 @@ static int choose_ref(study *st, const strlist *list, const char *key,
 							  0, at, sizeof at),
 						key, list->v[i], list->v[i]);
 	}
-	for (size_t i = 0; i < list->n; i++) {
-		const refspec *r = find_ref(st, list->v[i]);
-		if (!r->integrator || integrator_known(r->integrator)) {
-			*out = r;
-			return 0;
-		}
-	}
-	char at[256];
-	return nutate_error_set(err, "%s: [study] %s: none of the references "
-				"can be computed by this build (their "
-				"integrators are unknown; see 'nutate "
-				"describe simulation')",
-				where_nth(st->file, "study", key, 0, at,
-					  sizeof at), key);
+	*out = find_ref(st, list->v[0]);
+	return 0;
 }
 
 /* [study] reference and cross_check. */

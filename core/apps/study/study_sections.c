@@ -31,8 +31,9 @@ const nt_param study_params[] = {
 	STR("cases", 0, NULL, "the cases in this order (default: file order)"),
 	STR("methods", 0, NULL, "the methods in this order (default: file "
 	    "order)"),
-	STR("reference", 0, NULL, "[reference.NAME] names by preference: the "
-	    "first whose integrator this build has is used"),
+	STR("reference", 0, NULL, "[reference.NAME] names: the first is used, "
+	    "and every one is checked (its section, and the integrator its "
+	    "set names)"),
 	STR("cross_check", 0, NULL, "a second reference (chosen the same way), "
 	    "computed too and compared with the first"),
 	{ .key = "repeat", .type = NT_P_INT, .default_value = "1",
