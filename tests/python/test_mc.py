@@ -240,7 +240,9 @@ def test_ctrl_c_stops_the_campaign(mc_config, tmp_path, jobs):
         proc.kill()
     assert proc.returncode == 0, stderr
     assert stdout == "KeyboardInterrupt\n"
-    rows = len(csv.read_text().splitlines()) - 1
-    assert 2 <= rows < runs
-    more = nutate.mc(mc_config, runs=rows + 2, output=str(out), resume=True)
-    assert len(more) == rows + 2
+    lines = csv.read_text().splitlines()
+    assert 3 <= len(lines) < runs + 1
+    # workers leave gaps: the resume flies them, up to the last run kept
+    last = max(int(line.split(",")[0]) for line in lines[1:])
+    more = nutate.mc(mc_config, runs=last + 2, output=str(out), resume=True)
+    assert list(more.run) == list(range(last + 2))  # run 0: nominal
