@@ -63,6 +63,7 @@ catalogue_cases = [
   'policy-chose-nan-step',
   'policy-chose-negative-step',
   'policy-chose-bounds-out-of-order',
+  'policy-chose-step-outside-bounds',
   'no-formulation',
   'missing-plugin-key',
   'unknown-plugin',

@@ -1,7 +1,8 @@
 /* bad_choice.c - a policy (the keys of fixed) whose choice is wrong in
  * the way `wrong` says: formulation (it chooses 'bogus', which it never
  * declared and the config has no section for), nan-step, negative-step
- * (-1/16 s) or bounds (min_step 1 s above max_step 0.5 s).  The run must
+ * (-1/16 s), bounds (min_step 1 s above max_step 0.5 s) or outside (the
+ * step 1/16 s below its own min_step 0.1 s).  The run must
  * fail saying what is wrong and what was expected, not only what was
  * chosen. */
 #include <string.h>
@@ -9,7 +10,8 @@
 #include "common.h"
 
 static const char *const wrongs[] = { "formulation", "nan-step",
-				      "negative-step", "bounds", NULL };
+				      "negative-step", "bounds", "outside",
+				      NULL };
 
 static const nt_param params[] = {
 	{ .key = "formulation", .type = NT_P_STRING,
@@ -47,8 +49,10 @@ static int create(const nt_host *host, const nt_config *cfg,
 		self->choice.step = NAN;
 	else if (strcmp(wrong, "negative-step") == 0)
 		self->choice.step = -1.0 / 16;
-	else
+	else if (strcmp(wrong, "bounds") == 0)
 		self->choice.min_step = 1, self->choice.max_step = 0.5;
+	else
+		self->choice.min_step = 0.1, self->choice.max_step = 1;
 	*out = &self->base;
 	return NT_OK;
 }

@@ -715,7 +715,8 @@ typedef struct nt_choice {
 	const char *formulation; /* NAME of a [formulation.NAME] section */
 	double step;             /* s; fixed step, or first trial step when the
 				    integrator controls the error */
-	double min_step, max_step; /* s; 0 = no bound (error control only) */
+	double min_step, max_step; /* s; 0 = no bound (error control only);
+				      step must lie within them */
 } nt_choice;
 
 typedef struct nt_policy_ops {

@@ -353,7 +353,8 @@ static int enter(sim *s, nt_formulation_slot *f, const nt_canonical *c)
 }
 
 /* What is wrong with the step and bounds of choice c, or NULL: a
- * positive finite step, bounds of 0 (none) or positive, and ordered. */
+ * positive finite step, bounds of 0 (none) or positive, ordered, and the
+ * step within them. */
 static const char *choice_wrong(const nt_choice *c)
 {
 	if (!(c->step > 0 && isfinite(c->step)))
@@ -364,6 +365,11 @@ static const char *choice_wrong(const nt_choice *c)
 		       "or above";
 	if (!(c->max_step == 0 || c->min_step <= c->max_step))
 		return "min_step must be at most max_step (unless that is 0)";
+	/* the step is the first trial of an error-controlled integrator and
+	 * the step of a fixed one, which has no other bound to keep */
+	if (c->step < c->min_step || (c->max_step > 0 && c->step > c->max_step))
+		return "the step must be within min_step and max_step (a bound "
+		       "of 0 is none)";
 	return NULL;
 }
 
