@@ -43,6 +43,10 @@ NOT_PYTHON = {"unexpected-argument": "an option of the program",
               "check-manifest-bad-run":
                   "a regression manifest, checked by `nutate regress`",
               "check-manifest-bad-value":
+                  "a regression manifest, checked by `nutate regress`",
+              "check-study-missing-config":
+                  "a study file, checked by `nutate study`",
+              "check-manifest-missing-config":
                   "a regression manifest, checked by `nutate regress`"}
 
 

@@ -785,14 +785,17 @@ static void unreadable_config_is_an_error_row(void **state)
 	r = run_with(path, (args){ .show = "gone+quaternion+fast" });
 	assert_int_equal(r.rc, 2);
 	assert_non_null(strstr(r.err.msg, "no-such-file.ini: cannot read"));
-	/* named by the manifest's line that names the file */
-	assert_non_null(strstr(r.err.msg, "m.ini:12: [case.gone] config = "
-					  "no-such-file.ini: "));
+	/* named by the manifest's line that names the file, its section
+	 * and key, as a study names it */
+	char want[256];
+	snprintf(want, sizeof want, "m.ini:12: [case.gone] config: "
+		 "%s/no-such-file.ini: cannot read file: No such", dir);
+	assert_non_null(strstr(r.err.msg, want));
 	result_free(&r);
 	nutate_error err = { 0 };
 	assert_int_equal(nt_regress_check(ctx, path, &err), NT_EINVAL);
 	assert_non_null(strstr(err.msg, "combination gone+quaternion+fast"));
-	assert_non_null(strstr(err.msg, "m.ini:12: [case.gone] config = "));
+	assert_non_null(strstr(err.msg, "m.ini:12: [case.gone] config: "));
 	unlink(path);
 	rmdir(dir);
 }

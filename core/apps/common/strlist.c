@@ -153,6 +153,14 @@ int doc_entry_nth(const nutate_doc *d, const char *section, const char *key,
 	return 0;
 }
 
+char *doc_file_error(const nutate_doc *d, const char *section,
+		     const char *key, const char *why)
+{
+	char at[512];
+	nutate_doc_where(d, section, key, at, sizeof at);
+	return xprintf("%s: [%s] %s: %s", at, section, key, why);
+}
+
 int starts(const char *s, const char *prefix)
 {
 	return strncmp(s, prefix, strlen(prefix)) == 0;

@@ -53,6 +53,12 @@ int starts(const char *s, const char *prefix);
  * line), into out: 1, or 0 when there is none. */
 int doc_entry_nth(const nutate_doc *d, const char *section, const char *key,
 		  size_t i, nutate_doc_entry *out);
+/* Why a file that d's section.key names (its first occurrence) cannot be
+ * read, as a study and a regression manifest both say it: "FILE:LINE:
+ * [section] key: why", where why is nutate_doc_read's "PATH: cannot read
+ * file: ..." (malloc'ed). */
+char *doc_file_error(const nutate_doc *d, const char *section,
+		     const char *key, const char *why);
 
 /* s is one of the NULL-terminated l. */
 int in_list(const char *const *l, const char *s);

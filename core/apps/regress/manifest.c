@@ -183,11 +183,8 @@ int rg_file_index(rg_manifest *m, const char *path, const char *section,
 			return (int)i;
 	m->files = xrealloc(m->files, (m->n_files + 1) * sizeof *m->files);
 	rg_file *f = &m->files[m->n_files];
-	*f = (rg_file){ .path = xstrdup(path) };
-	nutate_doc_entry e;
-	if (doc_entry_nth(m->doc, section, key, 0, &e) && e.line)
-		f->where = xprintf("%s:%d: [%s] %s = %s", e.file, e.line,
-				   section, key, e.value);
+	*f = (rg_file){ .path = xstrdup(path), .section = xstrdup(section),
+			.key = xstrdup(key) };
 	return (int)m->n_files++;
 }
 
@@ -198,11 +195,11 @@ const nutate_doc *rg_file_doc(rg_manifest *m, int index, nutate_error *err)
 		nutate_error e = { 0 };
 		f->read = 1;
 		if (nutate_doc_read(&f->doc, f->path, &e))
-			f->error = xstrdup(e.msg);
+			f->error = doc_file_error(m->doc, f->section, f->key,
+						  e.msg);
 	}
 	if (f->error)
-		nutate_error_set(err, "%s%s%s", f->where ? f->where : "",
-				 f->where ? ": " : "", f->error);
+		nutate_error_set(err, "%s", f->error);
 	return f->doc;
 }
 
@@ -773,7 +770,7 @@ void rg_manifest_free(rg_manifest *m)
 	free(m->tol);
 	for (size_t i = 0; i < m->n_files; i++) {
 		free(m->files[i].path), free(m->files[i].error);
-		free(m->files[i].where);
+		free(m->files[i].section), free(m->files[i].key);
 		nutate_doc_free(m->files[i].doc);
 	}
 	free(m->files);

@@ -57,9 +57,9 @@ typedef struct rg_file {
 	char *path; /* resolved against the manifest's directory */
 	int read;   /* tried */
 	nutate_doc *doc;
-	char *error; /* why it could not be read, or NULL */
-	char *where; /* the manifest's first line naming it, "FILE:LINE:
-			[SECTION] KEY = VALUE", or NULL */
+	char *section, *key; /* of the manifest's first line naming it */
+	char *error; /* why it could not be read, named by that line
+			(doc_file_error), or NULL */
 } rg_file;
 
 typedef struct rg_value {

@@ -40,16 +40,6 @@ static size_t config_file_at(session *x, const char *path)
 	return x->n_files++;
 }
 
-/* "FILE:LINE: [section] key: " of the study line that names a file, and
- * why it cannot be read. */
-static char *missing_file(const study *st, const char *section,
-			  const char *key, const char *why)
-{
-	char at[512];
-	nutate_doc_where(st->file, section, key, at, sizeof at);
-	return xprintf("%s: [%s] %s: %s", at, section, key, why);
-}
-
 /* The config of a run (the case's or sec's own) with the overlay's
  * sections, as a new document; NULL with *why when a file is missing,
  * naming the study line of its config or overlay key. */
@@ -69,13 +59,13 @@ static nutate_doc *run_config(session *x, const study *st, const scase *c,
 	const config_file *over = o == SIZE_MAX ? NULL : &x->files[o];
 	if (!base->doc) {
 		char *case_sec = xprintf("case.%s", c->name);
-		*why = missing_file(st, config ? sec : case_sec, "config",
-				    base->error);
+		*why = doc_file_error(st->file, config ? sec : case_sec,
+				      "config", base->error);
 		free(case_sec);
 		return NULL;
 	}
 	if (over && !over->doc) {
-		*why = missing_file(st, sec, "overlay", over->error);
+		*why = doc_file_error(st->file, sec, "overlay", over->error);
 		return NULL;
 	}
 	nutate_doc *d = NULL;
