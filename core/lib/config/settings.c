@@ -50,15 +50,21 @@ static const nt_param simulation[] = {
 
 static const char *const planet_models[] = { "sphere", "wgs84", NULL };
 
+/* The largest planet radius, 1e10 ft (3.048e9 m): more than four times
+ * the Sun's (2.28e9 ft) and over forty times Jupiter's, so no body a
+ * vehicle enters is near it; far above it (1e300 ft) no event could be
+ * located, and the message would have blamed the event tolerance. */
+#define MAX_PLANET_RADIUS 3.048e9 /* m */
+
 /* With model = wgs84 every other key defaults to WGS-84; with sphere,
  * radius and gm are required and the rest default to zero. */
 static const nt_param planet[] = {
 	{ "model", NT_P_ENUM, NULL, "sphere", 0, 0, 0, 0, planet_models,
 	  "sphere: radius, gm, optional rotation_rate; wgs84: the rotating "
 	  "WGS-84 ellipsoid with J2 gravity (each value may be overridden)" },
-	{ "radius", NT_P_REAL, "ft", NULL, POSITIVE, 0, 0, INFINITY, NULL,
-	  "sphere radius, or the ellipsoid's semi-major axis (wgs84: "
-	  "6378137 m)" },
+	{ "radius", NT_P_REAL, "ft", NULL, POSITIVE, 0, 0, MAX_PLANET_RADIUS,
+	  NULL, "sphere radius, or the ellipsoid's semi-major axis (wgs84: "
+	  "6378137 m); at most 1e10 ft, over four times the Sun's" },
 	{ "gm", NT_P_REAL, "ft^3/s^2", NULL, POSITIVE, 0, 0, INFINITY, NULL,
 	  "gravitational parameter G*M (wgs84: 3.986004418e14 m^3/s^2)" },
 	{ "flattening", NT_P_REAL, "", NULL, RANGE | NT_P_MAX_EXCLUSIVE, 0, 0,
