@@ -47,23 +47,34 @@ typedef struct us1976 {
 	double upper_scale;
 } us1976;
 
+/* The fastest a wind component may be, 10 km/s: over ten times the
+ * fastest winds known (Neptune's, some 600 m/s; the Earth's, a few
+ * hundred m/s even in the thermosphere), so no wind a flight meets is
+ * refused, while a finite absurdity (1e300 m/s) is refused where it is
+ * written instead of giving an infinite air speed in the flight. */
+#define MAX_WIND 1e4 /* m/s */
+
 static const nt_param params[] = {
 	{ .key = "wind_north", .type = NT_P_REAL, .unit = "m/s",
-	  .default_value = "0 m/s",
+	  .default_value = "0 m/s", .flags = NT_P_RANGE, .min = -MAX_WIND,
+	  .max = MAX_WIND,
 	  .doc = "constant wind towards the local north at every altitude, "
 		 "relative to the surface (on a non-rotating planet: to the "
-		 "inertial frame)" },
+		 "inertial frame); at most 10 km/s either way, over ten times "
+		 "the fastest wind known" },
 	{ .key = "wind_east", .type = NT_P_REAL, .unit = "m/s",
-	  .default_value = "0 m/s",
+	  .default_value = "0 m/s", .flags = NT_P_RANGE, .min = -MAX_WIND,
+	  .max = MAX_WIND,
 	  .doc = "constant wind towards the local east at every altitude, "
-		 "relative to the surface" },
+		 "relative to the surface; at most 10 km/s either way" },
 	{ .key = "wind_point", .type = NT_P_STRING,
 	  .flags = NT_P_REPEATABLE,
 	  .doc = "one point of a wind profile, 'ALTITUDE NORTH EAST', e.g. "
 		 "'30000 ft  0 70 ft/s' (the altitude with its unit, then the "
 		 "north and east components with one speed unit); repeat the "
 		 "key with altitudes strictly increasing; the wind is linear in "
-		 "altitude between points and constant beyond the ends; not "
+		 "altitude between points and constant beyond the ends; each "
+		 "component at most 10 km/s either way, as wind_north's; not "
 		 "with wind_north or wind_east" },
 	{ .key = "temperature_offset", .type = NT_P_REAL, .unit = "K",
 	  .default_value = "0 K", .flags = NT_P_RANGE, .min = -100, .max = 100,
@@ -143,6 +154,15 @@ static int parse_point(const nt_host *h, const char *text, double *alt,
 			snprintf(why, sizeof why, "%s component: %.400s",
 				 c ? "east" : "north", err->msg);
 			memcpy(err->msg, why, sizeof why);
+			return NT_EINVAL;
+		}
+		/* the range of wind_north and wind_east, which the host
+		 * checks for those: a string's numbers are the plugin's */
+		if (!(fabs(*v[c]) <= MAX_WIND)) {
+			snprintf(err->msg, sizeof err->msg, "%s component: "
+				 "%.6g m/s: must be in [-10000 m/s, 10000 m/s], "
+				 "as wind_north and wind_east",
+				 c ? "east" : "north", *v[c]);
 			return NT_EINVAL;
 		}
 	}

@@ -212,6 +212,39 @@ static void test_bad_profiles(void **state)
 		       "wind_point = 0 ft 0 -20 ft/s\n",
 		       (const char *const[]){ "steady wind", "wind_point",
 					      "not both", NULL });
+	/* finite, but no air speed a flight can take: the bound of
+	 * wind_north and wind_east */
+	expect_refused("wind_point = 0 ft 0 -20 ft/s\n"
+		       "wind_point = 30000 ft 0 1e300 ft/s\n",
+		       (const char *const[]){ "wind_point 2 of 2",
+					      "'30000 ft 0 1e300 ft/s'",
+					      "east component: 3.048e+299 m/s",
+					      "must be in [-10000 m/s, 10000 "
+					      "m/s]", NULL });
+	expect_refused("wind_point = 0 ft -10001 0 m/s\n",
+		       (const char *const[]){ "north component: -10001 m/s",
+					      "must be in", NULL });
+}
+
+/* A steady wind of 1e300 m/s is finite: refused by its declared range,
+ * at its line, with its value and unit, before any flight; the bound
+ * itself is flown. */
+static void test_wind_range(void **state)
+{
+	(void)state;
+	expect_refused("wind_east = 1e300 m/s\n",
+		       (const char *const[]){ "wind-test.ini:",
+					      "[atmosphere] wind_east = 1e300 "
+					      "m/s: must be in [-10000 m/s, "
+					      "10000 m/s]", NULL });
+	expect_refused("wind_north = -3.3e4 ft/s\n",
+		       (const char *const[]){ "[atmosphere] wind_north = "
+					      "-3.3e4 ft/s: must be in",
+					      NULL });
+	loaded *l = load("wind_north = -10000 m/s\nwind_east = 1e4 m/s\n");
+	assert_int_equal(l->rc, 0);
+	expect_wind(l, 1000, -10000 / FT, 10000 / FT);
+	unload(l);
 }
 
 int main(void)
@@ -223,6 +256,7 @@ int main(void)
 		cmocka_unit_test(test_profile),
 		cmocka_unit_test(test_one_point),
 		cmocka_unit_test(test_bad_profiles),
+		cmocka_unit_test(test_wind_range),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -81,6 +81,7 @@ catalogue_cases = [
   'atmosphere-nan-speed-of-sound',
   'atmosphere-inf-pressure',
   'atmosphere-nan-wind',
+  'atmosphere-wind-huge',
   'atmosphere-negative-density',
   'atmosphere-overflow',
   'atmosphere-negative-speed-of-sound',
