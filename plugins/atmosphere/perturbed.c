@@ -18,6 +18,12 @@
 enum { MAX_POINTS = 32, MAX_NODES = 400000,
        P_DENSITY = 0, P_NORTH = 1, P_EAST = 2, N_PROFILES = 3 };
 
+/* The largest standard deviation of a wind component, 10 km/s: the bound
+ * us1976 puts on a wind, over ten times the fastest known.  A finite
+ * absurdity (1e300 m/s) is so refused here, instead of an infinite air
+ * speed in the flight. */
+#define MAX_WIND_SIGMA 1e4 /* m/s */
+
 /* A standard deviation against altitude: linear between the points,
  * flat beyond the first and the last. */
 typedef struct sigma_table {
@@ -56,7 +62,8 @@ static const nt_param params[] = {
 		 "there (0.05: 5 %), altitudes increasing; none: 0" },
 	{ .key = "wind_sigma", .type = NT_P_STRING, .flags = NT_P_REPEATABLE,
 	  .doc = "ALTITUDE SPEED: each horizontal wind component's standard "
-		 "deviation there, altitudes increasing; none: 0" },
+		 "deviation there (at most 10 km/s), altitudes increasing; "
+		 "none: 0" },
 	{ .key = "top", .type = NT_P_REAL, .unit = "km",
 	  .default_value = "150 km",
 	  .flags = NT_P_RANGE | NT_P_MIN_EXCLUSIVE, .min = 0, .max = INFINITY,
@@ -146,6 +153,13 @@ static int read_table(const nt_host *h, const nt_config *cfg,
 			if (h->parse_quantity(h, rest, value_unit, &t->sigma[i],
 					      NULL, err))
 				return NT_EINVAL;
+			if (t->sigma[i] > MAX_WIND_SIGMA)
+				return snprintf(err->msg, sizeof err->msg,
+						"%s %zu: '%s': %.6g m/s: must be "
+						"at most 10000 m/s, over ten "
+						"times the fastest wind known",
+						key, i + 1, text, t->sigma[i]),
+				       NT_EINVAL;
 		} else {
 			t->sigma[i] = strtod(rest, &end);
 			if (end == rest || *end || !(t->sigma[i] >= 0 &&

@@ -257,6 +257,13 @@ static void bad_sections_are_refused(void **state)
 	nt_instance *inst = NULL;
 	assert_int_equal(desc->create(&host, &c, &inst, &err), NT_EINVAL);
 	assert_non_null(strstr(err.msg, "must increase"));
+	/* a standard deviation no wind has: refused, with its unit */
+	nt_config w = { .key = { "seed", "wind_sigma", "wind_sigma" },
+			.value = { "3", "0 km 4 m/s", "30 km 1e300 m/s" },
+			.with_base = 1 };
+	assert_int_equal(desc->create(&host, &w, &inst, &err), NT_EINVAL);
+	assert_non_null(strstr(err.msg, "wind_sigma 2: '30 km 1e300 m/s': "
+					"1e+300 m/s: must be at most 10000 m/s"));
 	assert_null(make(3, 0, &err)); /* no base to perturb */
 	assert_non_null(strstr(err.msg, "no atmosphere plugin"));
 	nt_host old = host;
