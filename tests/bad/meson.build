@@ -21,6 +21,7 @@ catalogue_cases = [
   'altitude-beyond-reentry',
   'stop-below-centre',
   'radius-huge',
+  'gm-huge',
   'inertia-no-body',
   'policy-unknown-formulation',
   'plugin-empty',

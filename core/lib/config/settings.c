@@ -56,6 +56,12 @@ static const char *const planet_models[] = { "sphere", "wgs84", NULL };
  * located, and the message would have blamed the event tolerance. */
 #define MAX_PLANET_RADIUS 3.048e9 /* m */
 
+/* The largest gravitational parameter, 1e23 ft^3/s^2 (2.83e21 m^3/s^2):
+ * over twenty times the Sun's (1.33e20 m^3/s^2), so no body a vehicle
+ * enters is near it; far above it (1e300 ft^3/s^2) gravity overflows at
+ * the first step, a message that names no key. */
+#define MAX_PLANET_GM 2.8316846592e21 /* m^3/s^2 */
+
 /* With model = wgs84 every other key defaults to WGS-84; with sphere,
  * radius and gm are required and the rest default to zero. */
 static const nt_param planet[] = {
@@ -65,8 +71,9 @@ static const nt_param planet[] = {
 	{ "radius", NT_P_REAL, "ft", NULL, POSITIVE, 0, 0, MAX_PLANET_RADIUS,
 	  NULL, "sphere radius, or the ellipsoid's semi-major axis (wgs84: "
 	  "6378137 m); at most 1e10 ft, over four times the Sun's" },
-	{ "gm", NT_P_REAL, "ft^3/s^2", NULL, POSITIVE, 0, 0, INFINITY, NULL,
-	  "gravitational parameter G*M (wgs84: 3.986004418e14 m^3/s^2)" },
+	{ "gm", NT_P_REAL, "ft^3/s^2", NULL, POSITIVE, 0, 0, MAX_PLANET_GM,
+	  NULL, "gravitational parameter G*M (wgs84: 3.986004418e14 "
+	  "m^3/s^2); at most 1e23 ft^3/s^2, over twenty times the Sun's" },
 	{ "flattening", NT_P_REAL, "", NULL, RANGE | NT_P_MAX_EXCLUSIVE, 0, 0,
 	  1, NULL, "ellipsoid flattening f (sphere: 0; wgs84: 1/298.257223563)" },
 	{ "j2", NT_P_REAL, "", NULL, RANGE, 0, -1, 1, NULL,
