@@ -268,7 +268,10 @@ NUTATE_API const char *nutate_param_type_name(nt_ptype type);
  * whose dimension is that of `unit`, into si[0..n).  A bare number is
  * taken for a plain (dimensionless) value, and for 0; for a dimensional
  * one it is an error that names the dimension and `unit` ("'500000' has
- * no unit, but the value is a length: ... '500000 ft'").
+ * no unit, but the value is a length: ... '500000 ft'").  Numbers are
+ * decimal or a fraction "a/b"; hexadecimal, nan, inf and a number no
+ * double holds (1e400, and 1e-400, which is not 0 as written) are
+ * refused by name.
  * *rest (may be NULL) is set past what was read; without rest, trailing
  * text is an error. */
 NUTATE_API int nutate_quantity_parse(const char *text, const char *unit,
