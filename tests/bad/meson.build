@@ -147,6 +147,7 @@ catalogue_cases = [
   'formulation-needs-inertia',
   'nan-derivative-k2',
   'nan-derivative-k4',
+  'derivative-overflow',
   'false-canonical',
   'bad-layout',
   'check-bad-layout',

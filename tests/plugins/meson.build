@@ -31,6 +31,7 @@ test_plugin_names = [
   'angle_promise',  # loads; promises NT_AERO_NO_ANGLES, reads alpha: NaN loads
   'huge_force',     # loads; a finite 1e306 N force: a stage state overflows
   'nan_derivative', # loads; a formulation whose derivative is NaN from 1 s
+  'huge_derivative', # loads; its derivative's finite numbers overflow when added
   'false_canonical',# loads; says its 14-number state is the canonical one
   'nan_enter',      # loads; the state its entry gives holds a NaN
   'unread_rates',   # loads; says it reads omega' alone, reads q' too

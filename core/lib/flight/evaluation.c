@@ -128,15 +128,22 @@ static int derivative_not_finite(sim *s, const nt_formulation_slot *f,
 		i++;
 	if (i == f->dim && s->n_aux && !isfinite(dydt[f->dim]))
 		return sim_unstable(s, "non-finite derivative of the heat load");
-	if (i == f->dim) { /* finite numbers, their sum beyond 1e307 */
-		nt_err_set(&s->err, "formulation '%s' (plugin '%s'): non-"
-			   "finite derivative: its numbers sum past 1e307",
-			   f->name, f->slot.plugin->desc->name);
-		return NT_UNSTABLE;
-	}
+	int overflow = i == f->dim; /* finite numbers, summed past 1e307 */
+	if (overflow) /* the largest is named (the first of equals) */
+		for (size_t j = i = 0; j < f->dim; j++)
+			if (fabs(dydt[j]) > fabs(dydt[i]))
+				i = j;
 	const char *name = f->ops->state_name
 				   ? f->ops->state_name(f->slot.inst, i)
 				   : NULL;
+	if (overflow) {
+		nt_err_set(&s->err, "formulation '%s' (plugin '%s'): non-"
+			   "finite derivative: its numbers sum past 1e307; "
+			   "the largest is number %zu (%s) = %g", f->name,
+			   f->slot.plugin->desc->name, i,
+			   name ? name : "unnamed", dydt[i]);
+		return NT_UNSTABLE;
+	}
 	char unread[64] = "";
 	unsigned left = NT_RATES_ALL & ~s->rates_read;
 	if (left)
