@@ -72,6 +72,7 @@ catalogue_cases = [
   'unknown-plugin',
   'wrong-kind',
   'create-fails',
+  'refuse-undeclared',
   'broken-plugin-file',
   'override-unknown-key',
   'override-unknown-section',

@@ -96,6 +96,7 @@ static void init_host(void)
 		.section = nt_config_section,
 		.parse_quantity = host_parse_quantity,
 		.log = host_log,
+		.refuse_key = nt_config_refuse_key,
 	};
 }
 

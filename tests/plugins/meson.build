@@ -11,6 +11,7 @@ test_plugin_names = [
   'null_create',    # create == NULL
   'small_struct',   # struct_size 8
   'create_fails',   # loads; create() fails with "deliberate failure"
+  'refuse_undeclared', # loads; create() refuses keys it has not, then fails
   'nan_aero',       # loads; NaN force below 400,000 ft
   'fatal_atmo',     # loads; NT_EFAIL below 300,000 ft
   'bad_air',        # loads; a number of its air wrong below 300,000 ft

@@ -581,6 +581,52 @@ static void test_valid_section(void **state)
 	release(&f);
 }
 
+/* What a plugin refuses (host->refuse_key, ABI 1.11) is named as the
+ * core names a value it refuses itself: file:line, the -s that wrote it,
+ * the -s of a number set through the API, the occurrence of a repeatable
+ * key; an undeclared key or occurrence is no refusal, and taking the
+ * refusal forgets it. */
+static void test_refused_key_named(void **state)
+{
+	(void)state;
+	fixture f;
+	char buf[512];
+	build(&f, "[sec]\nstep = 2 s\nitem = a\nitem = b\nlength = 3 ft\n",
+	      "sec.length=5 ft");
+	if (f.rc)
+		fail_msg("%s", f.err.msg);
+	const nt_config *c = f.cfg;
+	assert_null(nt_config_take_refusal(c, buf, sizeof buf));
+	assert_int_equal(nt_config_refuse_key(c, "nokey", 0), NT_EINVAL);
+	assert_int_equal(nt_config_refuse_key(c, "step", 1), NT_EINVAL);
+	assert_int_equal(nt_config_refuse_key(c, "item", 2), NT_EINVAL);
+	assert_null(nt_config_take_refusal(c, buf, sizeof buf));
+	assert_int_equal(nt_config_refuse_key(c, "step", 0), 0);
+	assert_string_equal(nt_config_take_refusal(c, buf, sizeof buf),
+			    "test.ini:2: [sec] step = 2 s");
+	assert_null(nt_config_take_refusal(c, buf, sizeof buf)); /* taken */
+	assert_int_equal(nt_config_refuse_key(c, "item", 1), 0);
+	assert_string_equal(nt_config_take_refusal(c, buf, sizeof buf),
+			    "test.ini:4: [sec] item = b (occurrence 2 of 2)");
+	assert_int_equal(nt_config_refuse_key(c, "length", 0), 0);
+	assert_string_equal(nt_config_take_refusal(c, buf, sizeof buf),
+			    "-s sec.length=5 ft: [sec] length = 5 ft");
+	assert_int_equal(nt_config_refuse_key(c, "count", 0), 0);
+	assert_string_equal(nt_config_take_refusal(c, buf, sizeof buf),
+			    "test.ini: [sec] count = 3 (in the declared "
+			    "default)");
+	assert_int_equal(nt_config_refuse_key(c, "label", 0), 0);
+	assert_string_equal(nt_config_take_refusal(c, buf, sizeof buf),
+			    "test.ini:1: [sec] label (not given)");
+	nt_err err;
+	assert_int_equal(nt_config_set_real(f.cfg, "step", 0, 0.5, NULL, &err),
+			 0);
+	assert_int_equal(nt_config_refuse_key(c, "step", 0), 0);
+	assert_string_equal(nt_config_take_refusal(c, buf, sizeof buf),
+			    "-s sec.step=0.5 s: [sec] step = 0.5 s");
+	release(&f);
+}
+
 static void test_defaults_and_absent(void **state)
 {
 	(void)state;
@@ -1044,6 +1090,7 @@ int main(int argc, char **argv)
 		cmocka_unit_test(test_duplicate_key),
 		cmocka_unit_test(test_enum_not_a_choice),
 		cmocka_unit_test(test_empty_string),
+		cmocka_unit_test(test_refused_key_named),
 		cmocka_unit_test(test_suggest),
 		cmocka_unit_test(test_params_check),
 		cmocka_unit_test(test_params_check_contradictions),

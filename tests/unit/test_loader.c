@@ -116,7 +116,7 @@ static const char *const loadable[] = {
 	"silent_policy.so", "silent_mass.so",   "silent_derivative.so",
 	"bad_mass.so",
 	"bad_choice.so",
-	"blank_guard.so",  "heat_guard_1_5.so",
+	"blank_guard.so",  "heat_guard_1_5.so", "refuse_undeclared.so",
 };
 #define N_LOADABLE (sizeof loadable / sizeof *loadable)
 

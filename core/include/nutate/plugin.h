@@ -36,7 +36,7 @@ extern "C" {
 #endif
 
 #define NT_ABI_MAJOR 1
-#define NT_ABI_MINOR 10 /* 1.1: the splitting operations of nt_formulation_ops,
+#define NT_ABI_MINOR 11 /* 1.1: the splitting operations of nt_formulation_ops,
 			* nt_atmosphere_ops.flags.
 			* 1.2: the `kind` tag of every ops table (the host
 			* checks it), nt_host.get_*_at for repeatable keys
@@ -59,7 +59,9 @@ extern "C" {
 			* 1.9: the formulation's rates_read: the rates its
 			* derivative reads, the others left uncomputed.
 			* 1.10: the formulation's state_layout: the
-			* canonical numbers its state holds as they are. */
+			* canonical numbers its state holds as they are.
+			* 1.11: nt_host.refuse_key: the key whose value
+			* create() refuses, named where it was written. */
 #define NT_PLUGIN_ENTRY "nt_plugin_query"
 #define NT_EXPORT __attribute__((visibility("default")))
 
@@ -276,7 +278,30 @@ struct nt_host {
 	 * NULL when key is not an NT_P_PLUGIN key of c. ---- */
 	const struct nt_instance *(*get_plugin)(const nt_config *c,
 						const char *key);
+	/* ---- ABI 1.11 (NT_HOST_HAS_REFUSE_KEY): create() refuses the value
+	 * of its key `key` of section c (occurrence i of a repeatable key, 0
+	 * for any other), which passed the host's checks of type, unit and
+	 * range.  Call it before create() returns the failure: the host then
+	 * names that value's place in the message, as it names a value it
+	 * refuses itself (file:line: [section] key = value, or the -s that
+	 * set it), instead of the section's plugin key.  The last call
+	 * before create() returns counts; the host forgets it once create()
+	 * returned.  0, or NT_EINVAL when key is not one of c's declared
+	 * keys or i is not one of its occurrences. ---- */
+	int (*refuse_key)(const nt_config *c, const char *key, size_t i);
 };
+
+/* Whether host offers refuse_key (ABI 1.11). */
+#define NT_HOST_HAS_REFUSE_KEY(host)                                           \
+	((host)->abi_minor >= 11 &&                                            \
+	 (host)->struct_size >= offsetof(nt_host, refuse_key) +                \
+					sizeof((host)->refuse_key))
+
+/* host->refuse_key(c, key, i) where host offers it; NT_EINVAL (and the
+ * section's plugin key named, as before 1.11) where it does not. */
+#define NT_REFUSE_KEY(host, c, key, i)                                         \
+	(NT_HOST_HAS_REFUSE_KEY(host) ? (host)->refuse_key((c), (key), (i))   \
+				      : NT_EINVAL)
 
 /* Whether host offers get_plugin (ABI 1.4). */
 #define NT_HOST_HAS_GET_PLUGIN(host)                                           \
@@ -780,6 +805,7 @@ typedef struct nt_plugin_desc {
 #define NT_PLUGIN_DESC_SIZE_1_8 NT_PLUGIN_DESC_SIZE_1_2
 #define NT_PLUGIN_DESC_SIZE_1_9 NT_PLUGIN_DESC_SIZE_1_2
 #define NT_PLUGIN_DESC_SIZE_1_10 NT_PLUGIN_DESC_SIZE_1_2
+#define NT_PLUGIN_DESC_SIZE_1_11 NT_PLUGIN_DESC_SIZE_1_2
 
 /* The promises of descriptor d (0 for a plugin older than 1.2). */
 #define NT_PLUGIN_FLAGS(d)                                                     \

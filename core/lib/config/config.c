@@ -34,6 +34,9 @@ struct nt_config {
 	/* the instances of its NT_P_PLUGIN keys (the model's: model.c) */
 	const nt_config_child *children;
 	size_t n_children;
+	/* the value create() refused (nt_config_refuse_key): key k + 1 of
+	 * the table (0: none) and its occurrence */
+	size_t refused, refused_i;
 };
 
 /* Whether two keys are the same: the first letters decide most (a
@@ -347,6 +350,35 @@ static int check_entries(nt_config *c, const char *owner,
 	return 0;
 }
 
+/* "-s SECTION.KEY=SI" of the numbers v of p, which nt_config_set_real
+ * set (no line of the file says them), into buf. */
+static const char *set_where(const nt_config *c, const nt_param *p,
+			     const double *v, char *text, size_t tlen,
+			     char *buf, size_t len)
+{
+	nt_si_text(p, v, text, tlen);
+	snprintf(buf, len, "-s %s.%s=%s", c->section, p->key, text);
+	return buf;
+}
+
+/* "WHERE: [section] key = text" of val, p's value (or one of its
+ * occurrences), as every refusal of a value names it: WHERE the
+ * file:line or the -s that wrote it (the file alone for a default), the
+ * -s of the SI text for a number set through the API. */
+static void value_named(const nt_config *c, const nt_param *p,
+			const nt_value *val, char *buf, size_t len)
+{
+	char where[NT_SI_TEXT_MAX + 256], text[NT_SI_TEXT_MAX];
+	const char *shown = val->text;
+	if (val->stale) {
+		set_where(c, p, val->v, text, sizeof text, where, sizeof where);
+		shown = text;
+	} else
+		nt_config_where(c->ini, val->entry, where, sizeof where);
+	snprintf(buf, len, "%s: [%s] %s%s%s", where, c->section, p->key,
+		 shown ? " = " : "", shown ? shown : "");
+}
+
 /* Every occurrence of a repeatable key, each validated against its
  * declared type, unit and range as a single key is. */
 static int fill_repeated(nt_config *c, const nt_param *p, nt_value *val,
@@ -361,14 +393,13 @@ static int fill_repeated(nt_config *c, const nt_param *p, nt_value *val,
 	val->n_occ = n;
 	for (size_t i = 0; i < n; i++) {
 		nt_value *o = &val->occ[i];
-		char where[256], msg[400];
+		char named[sizeof err->msg], msg[400];
 		o->entry = nt_ini_get(c->ini, c->section, p->key, i);
 		o->text = o->entry->value;
 		if (parse_value(p, o->text, o, msg, sizeof msg) == 0)
 			continue;
-		nt_config_where(c->ini, o->entry, where, sizeof where);
-		return nt_err_set(err, "%s: [%s] %s = %s: %s (occurrence %zu of "
-				  "%zu)", where, c->section, p->key, o->text,
+		value_named(c, p, o, named, sizeof named);
+		return nt_err_set(err, "%s: %s (occurrence %zu of %zu)", named,
 				  msg, i + 1, n);
 	}
 	return 0;
@@ -397,9 +428,9 @@ static int fill_value(nt_config *c, size_t k, const char *owner, nt_err *err)
 		return fill_repeated(c, p, val, err);
 	if (parse_value(p, val->text, val, msg, sizeof msg) == 0)
 		return 0;
-	nt_config_where(c->ini, val->entry, where, sizeof where);
-	return nt_err_set(err, "%s: [%s] %s = %s: %s%s", where, c->section,
-			  p->key, val->text, msg,
+	char named[sizeof err->msg];
+	value_named(c, p, val, named, sizeof named);
+	return nt_err_set(err, "%s: %s%s", named, msg,
 			  val->entry ? "" : " (in the declared default)");
 }
 
@@ -629,17 +660,61 @@ const char *nt_config_key_where(const nt_config *c, const char *key,
 {
 	/* a number set through the API (nt_config_set_real): no line of the
 	 * file says it, the -s of its value as SI text does */
+	char text[NT_SI_TEXT_MAX];
 	for (size_t k = 0; k < c->n_params; k++)
-		if (c->values[k].stale && same_key(c->params[k].key, key)) {
-			const nt_param *p = &c->params[k];
-			char text[NT_SI_TEXT_MAX];
-			nt_si_text(p, c->values[k].v, text, sizeof text);
-			snprintf(buf, len, "-s %s.%s=%s", c->section, key, text);
-			return buf;
-		}
+		if (c->values[k].stale && same_key(c->params[k].key, key))
+			return set_where(c, &c->params[k], c->values[k].v, text,
+					 sizeof text, buf, len);
 	const nt_ini_entry *e = nt_ini_get(c->ini, c->section, key, 0);
 	return e ? nt_config_where(c->ini, e, buf, len)
 		 : nt_config_section_where(c->ini, c->section, buf, len);
+}
+
+int nt_config_refuse_key(const nt_config *c, const char *key, size_t i)
+{
+	for (size_t k = 0; c && key && k < c->n_params; k++) {
+		if (!same_key(c->params[k].key, key))
+			continue;
+		int repeatable = (c->params[k].flags & NT_P_REPEATABLE) != 0;
+		if (i >= (repeatable ? c->values[k].n_occ : 1))
+			return NT_EINVAL;
+		/* the view is the host's (made by nt_config_build): what the
+		 * plugin refused is the one mark it leaves on it */
+		nt_config *own = (nt_config *)c;
+		own->refused = k + 1;
+		own->refused_i = i;
+		return 0;
+	}
+	return NT_EINVAL;
+}
+
+const char *nt_config_take_refusal(const nt_config *c, char *buf,
+				   size_t len)
+{
+	if (!c || !c->refused)
+		return NULL;
+	size_t k = c->refused - 1, i = c->refused_i;
+	const nt_param *p = &c->params[k];
+	const nt_value *val = &c->values[k];
+	((nt_config *)c)->refused = 0; /* as nt_config_refuse_key marks */
+	if (p->flags & NT_P_REPEATABLE) {
+		value_named(c, p, &val->occ[i], buf, len);
+		size_t n = strlen(buf);
+		snprintf(buf + n, len - n, " (occurrence %zu of %zu)", i + 1,
+			 val->n_occ);
+	} else if (!val->text) { /* absent: where it would go */
+		char where[256];
+		snprintf(buf, len, "%s: [%s] %s (not given)",
+			 nt_config_section_where(c->ini, c->section, where,
+						 sizeof where),
+			 c->section, p->key);
+	} else {
+		value_named(c, p, val, buf, len);
+		size_t n = strlen(buf);
+		snprintf(buf + n, len - n, "%s",
+			 val->entry || val->stale ? "" : " (in the declared default)");
+	}
+	return buf;
 }
 
 void nt_si_text(const nt_param *p, const double *v, char *buf, size_t len)
@@ -692,11 +767,11 @@ int nt_config_set_real(nt_config *c, const char *key, size_t component,
 		char msg[400];
 		if (check_range(p, v, n, msg, sizeof msg)) {
 			/* as a -s of the whole value would be named */
-			char text[NT_SI_TEXT_MAX];
-			nt_si_text(p, v, text, sizeof text);
-			return nt_err_set(err, "-s %s.%s=%s: [%s] %s = %s: %s",
-					  c->section, key, text, c->section,
-					  key, text, msg);
+			nt_value set = { .stale = 1 };
+			char named[sizeof err->msg];
+			memcpy(set.v, v, sizeof v);
+			value_named(c, p, &set, named, sizeof named);
+			return nt_err_set(err, "%s: %s", named, msg);
 		}
 		if (undo)
 			*undo = (nt_real_undo){ k, component,

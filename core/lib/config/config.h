@@ -117,6 +117,16 @@ void nt_config_set_children(nt_config *c, const nt_config_child *children,
 const nt_instance *nt_config_child_instance(const nt_config *c,
 					   const char *key);
 
+/* What host->refuse_key does (ABI 1.11): mark key's value (occurrence i
+ * of a repeatable key, 0 of another) as the one create() refused.  0, or
+ * NT_EINVAL when c declares no such key or occurrence. */
+int nt_config_refuse_key(const nt_config *c, const char *key, size_t i);
+/* The value marked refused, named as a value the core refuses is
+ * ("file:line: [section] key = value", or the -s that set it), into
+ * buf, and the mark cleared; NULL when none is marked. */
+const char *nt_config_take_refusal(const nt_config *c, char *buf,
+				   size_t len);
+
 /* The file and line of a key, for messages by the caller ("file:line");
  * of its section's header when the key is not given. */
 const char *nt_config_key_where(const nt_config *c, const char *key,

@@ -129,6 +129,7 @@ static void host_init(nt_model *m)
 		.get_bool_at = nt_config_get_bool_at,
 		.read_file = host_read_file,
 		.get_plugin = nt_config_child_instance,
+		.refuse_key = nt_config_refuse_key,
 	};
 }
 
@@ -244,13 +245,18 @@ int model_instantiate(nt_model *m, const char *section, const nt_slot *slot,
 	*inst = NULL;
 	err->msg[0] = '\0';
 	int rc = d->create(&m->host, cfg, inst, err);
+	char where[sizeof err->msg];
+	/* the key whose value create() refused (ABI 1.11), else the
+	 * section's plugin key */
+	int named = nt_config_take_refusal(cfg, where, sizeof where) != NULL;
 	if (rc || !*inst) {
-		char where[300];
 		if (!rc)
 			nt_err_set(err, "create() returned no instance");
 		else
 			nt_err_no_message(err, "create", rc);
-		model_plugin_key_where(&m->ini, section, where, sizeof where);
+		if (!named)
+			model_plugin_key_where(&m->ini, section, where,
+					       sizeof where);
 		nt_err_wrap(err, "%s: plugin '%s' (%s) could not be created",
 			    where, d->name, slot->plugin->file);
 		*inst = NULL;

@@ -265,7 +265,8 @@ static size_t desc_size(uint32_t minor)
 				       NT_PLUGIN_DESC_SIZE_1_7,
 				       NT_PLUGIN_DESC_SIZE_1_8,
 				       NT_PLUGIN_DESC_SIZE_1_9,
-				       NT_PLUGIN_DESC_SIZE_1_10 };
+				       NT_PLUGIN_DESC_SIZE_1_10,
+				       NT_PLUGIN_DESC_SIZE_1_11 };
 	_Static_assert(sizeof size / sizeof *size == NT_ABI_MINOR + 1,
 		       "one descriptor size per minor version");
 	return size[minor <= NT_ABI_MINOR ? minor : NT_ABI_MINOR];
