@@ -278,6 +278,7 @@ static int create(const nt_host *host, const nt_config *cfg,
 	}
 	if (strlen(file) >= sizeof self->file) {
 		free(self);
+		(void)NT_REFUSE_KEY(host, cfg, "file", 0);
 		return fail(err, "file: the path is longer than %zu characters",
 			    sizeof self->file - 1);
 	}
@@ -285,7 +286,8 @@ static int create(const nt_host *host, const nt_config *cfg,
 	self->outside = strcmp(outside, "error") == 0 ? OUTSIDE_ERROR
 						      : OUTSIDE_CLAMP;
 	int rc = load_file(host, self, err);
-	if (rc) {
+	if (rc) { /* the file named by the key (its own lines in the message) */
+		(void)NT_REFUSE_KEY(host, cfg, "file", 0);
 		destroy(&self->base);
 		return rc;
 	}

@@ -134,53 +134,61 @@ static double sigma_at(const sigma_table *t, double h)
 
 /* ---- create ---- */
 
-/* The repeatable key's "ALTITUDE VALUE" points (value_unit NULL: a bare
- * fraction from 0 to 1), altitudes increasing. */
+/* Point i of the repeatable key's "ALTITUDE VALUE" points (value_unit
+ * NULL: a bare fraction from 0 to 1), above the one before. */
+static int read_point(const nt_host *h, const nt_config *cfg,
+		      const char *key, const char *value_unit, sigma_table *t,
+		      size_t i, nt_err *err)
+{
+	const char *text = h->get_string_at(cfg, key, i), *rest;
+	if (h->parse_quantity(h, text, "km", &t->alt[i], &rest, err))
+		return NT_EINVAL;
+	char *end;
+	if (value_unit) {
+		if (h->parse_quantity(h, rest, value_unit, &t->sigma[i], NULL,
+				      err))
+			return NT_EINVAL;
+		if (t->sigma[i] > MAX_WIND_SIGMA)
+			return snprintf(err->msg, sizeof err->msg, "%s %zu: "
+					"'%s': %.6g m/s: must be at most 10000 "
+					"m/s, over ten times the fastest wind "
+					"known", key, i + 1, text, t->sigma[i]),
+			       NT_EINVAL;
+	} else {
+		t->sigma[i] = strtod(rest, &end);
+		if (end == rest || *end ||
+		    !(t->sigma[i] >= 0 && t->sigma[i] < 1))
+			return snprintf(err->msg, sizeof err->msg,
+					"%s %zu: '%s': expected an altitude "
+					"and a fraction from 0 to 1 (0.05: 5 "
+					"%%)", key, i + 1, text), NT_EINVAL;
+	}
+	if (!(t->sigma[i] >= 0))
+		return snprintf(err->msg, sizeof err->msg, "%s %zu: a negative "
+				"standard deviation", key, i + 1), NT_EINVAL;
+	if (i && !(t->alt[i] > t->alt[i - 1]))
+		return snprintf(err->msg, sizeof err->msg, "%s %zu: altitude "
+				"%g km is not above the one before, %g km: the "
+				"altitudes must increase", key, i + 1,
+				t->alt[i] / 1000, t->alt[i - 1] / 1000),
+		       NT_EINVAL;
+	return 0;
+}
+
+/* The repeatable key's points, altitudes increasing; the host names a
+ * point refused at its line (ABI 1.11). */
 static int read_table(const nt_host *h, const nt_config *cfg,
 		      const char *key, const char *value_unit, sigma_table *t,
 		      nt_err *err)
 {
 	t->n = h->count(cfg, key);
 	if (t->n > MAX_POINTS)
-		return snprintf(err->msg, sizeof err->msg, "%s: at most %d "
+		return (void)NT_REFUSE_KEY(h, cfg, key, MAX_POINTS),
+		       snprintf(err->msg, sizeof err->msg, "%s: at most %d "
 				"points", key, MAX_POINTS), NT_EINVAL;
-	for (size_t i = 0; i < t->n; i++) {
-		const char *text = h->get_string_at(cfg, key, i), *rest;
-		if (h->parse_quantity(h, text, "km", &t->alt[i], &rest, err))
-			return NT_EINVAL;
-		char *end;
-		if (value_unit) {
-			if (h->parse_quantity(h, rest, value_unit, &t->sigma[i],
-					      NULL, err))
-				return NT_EINVAL;
-			if (t->sigma[i] > MAX_WIND_SIGMA)
-				return snprintf(err->msg, sizeof err->msg,
-						"%s %zu: '%s': %.6g m/s: must be "
-						"at most 10000 m/s, over ten "
-						"times the fastest wind known",
-						key, i + 1, text, t->sigma[i]),
-				       NT_EINVAL;
-		} else {
-			t->sigma[i] = strtod(rest, &end);
-			if (end == rest || *end || !(t->sigma[i] >= 0 &&
-						     t->sigma[i] < 1))
-				return snprintf(err->msg, sizeof err->msg,
-						"%s %zu: '%s': expected an "
-						"altitude and a fraction from "
-						"0 to 1 (0.05: 5 %%)", key,
-						i + 1, text), NT_EINVAL;
-		}
-		if (!(t->sigma[i] >= 0))
-			return snprintf(err->msg, sizeof err->msg, "%s %zu: a "
-					"negative standard deviation", key, i + 1),
-			       NT_EINVAL;
-		if (i && !(t->alt[i] > t->alt[i - 1]))
-			return snprintf(err->msg, sizeof err->msg, "%s %zu: "
-					"altitude %g km is not above the one "
-					"before, %g km: the altitudes must "
-					"increase", key, i + 1, t->alt[i] / 1000,
-					t->alt[i - 1] / 1000), NT_EINVAL;
-	}
+	for (size_t i = 0; i < t->n; i++)
+		if (read_point(h, cfg, key, value_unit, t, i, err))
+			return (void)NT_REFUSE_KEY(h, cfg, key, i), NT_EINVAL;
 	return 0;
 }
 
@@ -193,7 +201,8 @@ static int setup(perturbed *self, const nt_host *h, const nt_config *cfg,
 		       NT_EINVAL;
 	self->under = h->get_plugin(cfg, "base");
 	if (!self->under || self->under->desc->kind != NT_KIND_ATMOSPHERE)
-		return snprintf(err->msg, sizeof err->msg, "base: no "
+		return (void)NT_REFUSE_KEY(h, cfg, "base", 0),
+		       snprintf(err->msg, sizeof err->msg, "base: no "
 				"atmosphere plugin to perturb"), NT_EINVAL;
 	self->under_ops = self->under->desc->ops;
 	double seed;
@@ -211,7 +220,8 @@ static int setup(perturbed *self, const nt_host *h, const nt_config *cfg,
 	self->step = fmin(self->length / 64, 500);
 	double nodes = floor(self->top / self->step) + 2;
 	if (nodes > MAX_NODES)
-		return snprintf(err->msg, sizeof err->msg, "correlation_length "
+		return (void)NT_REFUSE_KEY(h, cfg, "correlation_length", 0),
+		       snprintf(err->msg, sizeof err->msg, "correlation_length "
 				"%g m is too short for top = %g km (more than %d "
 				"profile points)", self->length, self->top / 1000,
 				MAX_NODES), NT_EINVAL;

@@ -97,13 +97,17 @@ static void profile_free(wind_profile *p)
 	*p = (wind_profile){ 0 };
 }
 
-/* Where the i-th of n wind points is, for messages. */
-static int point_fail(nt_err *err, size_t i, size_t n, const char *text,
-		      const char *why)
+/* The i-th of n wind points (text) refused for why: the host names it
+ * at its line (ABI 1.11), or the message does. */
+static int point_fail(const nt_host *h, const nt_config *cfg, nt_err *err,
+		      size_t i, size_t n, const char *text, const char *why)
 {
 	char msg[sizeof err->msg];
-	snprintf(msg, sizeof msg, "wind_point %zu of %zu ('%.100s'): %.360s",
-		 i + 1, n, text, why);
+	if (NT_REFUSE_KEY(h, cfg, "wind_point", i) == 0)
+		snprintf(msg, sizeof msg, "%s", why);
+	else
+		snprintf(msg, sizeof msg, "wind_point %zu of %zu ('%.100s'): "
+			 "%.360s", i + 1, n, text, why);
 	memcpy(err->msg, msg, sizeof msg);
 	return NT_EINVAL;
 }
@@ -178,6 +182,7 @@ static int read_profile(const nt_host *h, const nt_config *cfg,
 	if (n == 0)
 		return 0;
 	if (h->count(cfg, "wind_north") || h->count(cfg, "wind_east")) {
+		(void)NT_REFUSE_KEY(h, cfg, "wind_point", 0);
 		snprintf(err->msg, sizeof err->msg, "give either a steady wind "
 			 "(wind_north, wind_east) or a profile (wind_point), "
 			 "not both");
@@ -200,7 +205,7 @@ static int read_profile(const nt_host *h, const nt_config *cfg,
 		if (parse_point(h, text, &p->altitude[i], &p->north[i],
 				&p->east[i], &why)) {
 			profile_free(p);
-			return point_fail(err, i, n, text, why.msg);
+			return point_fail(h, cfg, err, i, n, text, why.msg);
 		}
 		if (i > 0 && !(p->altitude[i] > p->altitude[i - 1])) {
 			snprintf(why.msg, sizeof why.msg, "altitude %.6g m is not "
@@ -209,7 +214,7 @@ static int read_profile(const nt_host *h, const nt_config *cfg,
 				 p->altitude[i], p->altitude[i - 1], i,
 				 h->get_string_at(cfg, "wind_point", i - 1));
 			profile_free(p);
-			return point_fail(err, i, n, text, why.msg);
+			return point_fail(h, cfg, err, i, n, text, why.msg);
 		}
 	}
 	return 0;
@@ -265,6 +270,10 @@ static int create(const nt_host *host, const nt_config *cfg,
 		if (strcmp(above, above_choices[i]) == 0)
 			self->above = i;
 	if (self->above < 0 || !(fabs(self->temperature_offset) <= 100)) {
+		(void)NT_REFUSE_KEY(host, cfg, self->above < 0
+						       ? "above_1000km"
+						       : "temperature_offset",
+				    0);
 		snprintf(err->msg, sizeof err->msg,
 			 "above_1000km '%s' or temperature_offset %g K out of "
 			 "range", above, self->temperature_offset);

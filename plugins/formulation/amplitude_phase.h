@@ -165,8 +165,11 @@ static inline int ap_read_threshold(const nt_host *host, const nt_config *cfg,
 {
 	fr->r[0] = fr->r[1] = fr->r[2] = 0;
 	fr->r[3] = 1;
-	if (host->get_real(cfg, "amplitude_threshold", &fr->threshold) != 0 ||
-	    !(fr->threshold > 0 && fr->threshold <= 0.7)) {
+	int read = host->get_real(cfg, "amplitude_threshold",
+				  &fr->threshold) == 0;
+	if (!read || !(fr->threshold > 0 && fr->threshold <= 0.7)) {
+		if (read)
+			(void)NT_REFUSE_KEY(host, cfg, "amplitude_threshold", 0);
 		snprintf(err->msg, sizeof err->msg,
 			 "%s: cannot read 'amplitude_threshold' in (0, 0.7]",
 			 name);

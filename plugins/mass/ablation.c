@@ -102,6 +102,7 @@ static int read_params(const nt_host *host, const nt_config *cfg,
 	self->spin_kept = strcmp(host->get_string(cfg, "ejecta"), "despun") == 0;
 	self->loss_per_heat = area / heat;
 	if (!isfinite(self->loss_per_heat)) { /* a heat of 1e-320 BTU/lbm */
+		(void)NT_REFUSE_KEY(host, cfg, "heat_of_ablation", 0);
 		snprintf(err->msg, sizeof err->msg,
 			 "ablation: heated_area %g m^2 over heat_of_ablation "
 			 "%g J/kg is not finite: the mass would go at no "
@@ -111,6 +112,7 @@ static int read_params(const nt_host *host, const nt_config *cfg,
 	}
 	self->m0 = v->mass;
 	if (!(self->m_min < self->m0)) {
+		(void)NT_REFUSE_KEY(host, cfg, "minimum_mass", 0);
 		snprintf(err->msg, sizeof err->msg,
 			 "ablation: minimum_mass %g kg (%g slug) is not below "
 			 "[vehicle] mass %g kg (%g slug)", self->m_min,
@@ -121,6 +123,7 @@ static int read_params(const nt_host *host, const nt_config *cfg,
 			     { p[0], d[1], p[2] },
 			     { p[1], p[2], d[2] } }, inv[3][3];
 	if (nt_mat_invert_spd(NT_CMAT(end), inv)) {
+		(void)NT_REFUSE_KEY(host, cfg, "end_inertia", 0);
 		snprintf(err->msg, sizeof err->msg,
 			 "ablation: end_inertia and end_inertia_products are "
 			 "not positive definite");

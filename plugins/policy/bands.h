@@ -100,13 +100,21 @@ static inline int band_msg(nt_err *err, const char *fmt, ...)
 	return NT_EINVAL;
 }
 
-static inline int band_fail(nt_err *err, size_t i, size_t n,
-			    const char *text, const char *why)
+/* Band i of n (text) refused for why: the host names it at its line
+ * (ABI 1.11: "FILE:LINE: [policy] band = TEXT (occurrence I of N)"); a
+ * host without refuse_key names the section, so the message says which. */
+static inline int band_fail(const nt_host *h, const nt_config *cfg,
+			    nt_err *err, size_t i, size_t n, const char *text,
+			    const char *why)
 {
 	char keep[sizeof err->msg];
 	snprintf(keep, sizeof keep, "%s", why);
-	snprintf(err->msg, sizeof err->msg, "band %zu of %zu ('%.80s'): %.360s",
-		 i + 1, n, text, keep);
+	if (NT_REFUSE_KEY(h, cfg, "band", i) == 0)
+		snprintf(err->msg, sizeof err->msg, "%s", keep);
+	else
+		snprintf(err->msg, sizeof err->msg,
+			 "band %zu of %zu ('%.80s'): %.360s", i + 1, n, text,
+			 keep);
 	return NT_EINVAL;
 }
 
@@ -265,7 +273,7 @@ static inline int bands_check_order(const band_list *l, const nt_host *h,
 						 "value down"
 					       : "the bands from the lowest "
 						 "value up");
-			return band_fail(err, j, l->n,
+			return band_fail(h, cfg, err, j, l->n,
 					 h->get_string_at(cfg, "band", j), why);
 		}
 	return 0;
@@ -278,6 +286,8 @@ static inline int bands_read(band_list *l, const nt_host *h,
 {
 	size_t n = h->count(cfg, "band");
 	*l = (band_list){ .n = n };
+	if (n > BANDS_MAX) /* the first one too many */
+		(void)NT_REFUSE_KEY(h, cfg, "band", BANDS_MAX);
 	if (n == 0 || n > BANDS_MAX)
 		return band_msg(err, "%zu bands (1 to %d supported)", n,
 				BANDS_MAX);
@@ -285,7 +295,7 @@ static inline int bands_read(band_list *l, const nt_host *h,
 		const char *text = h->get_string_at(cfg, "band", i);
 		if (!text || band_parse(h, text, i + 1 == n, allow_bounds,
 					&l->b[i], err))
-			return band_fail(err, i, n, text ? text : "",
+			return band_fail(h, cfg, err, i, n, text ? text : "",
 					 err->msg);
 	}
 	return bands_check_order(l, h, cfg, err);

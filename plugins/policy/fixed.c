@@ -35,6 +35,8 @@ static int create(const nt_host *host, const nt_config *cfg,
 	}
 	if (!name || strlen(name) >= sizeof self->formulation ||
 	    host->get_real(cfg, "step", &self->step)) {
+		if (name && strlen(name) >= sizeof self->formulation)
+			(void)NT_REFUSE_KEY(host, cfg, "formulation", 0);
 		snprintf(err->msg, sizeof err->msg,
 			 "formulation name missing or longer than %zu characters",
 			 sizeof self->formulation - 1);

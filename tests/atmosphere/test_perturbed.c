@@ -8,7 +8,9 @@
  * interpolated between the table's points), its correlation between two
  * altitudes is exp(-distance / correlation_length), the wind's likewise;
  * a seed gives the same profile twice; a table whose altitudes do not
- * increase, and a host without get_plugin, are refused with a reason. */
+ * increase, and a host without get_plugin, are refused with a reason,
+ * the point refused named to the host (ABI 1.11: refuse_key), and to a
+ * host of 1.10, which has no refuse_key, not. */
 #include <dlfcn.h>
 #include <math.h>
 #include <setjmp.h>
@@ -129,11 +131,22 @@ static const nt_instance *get_plugin(const nt_config *c, const char *key)
 							 : NULL;
 }
 
+/* What the plugin last refused (refuse_key), "" when nothing. */
+static char refused[64];
+
+static int refuse_key(const nt_config *c, const char *key, size_t i)
+{
+	if (!text_of(c, key, i))
+		return NT_EINVAL;
+	snprintf(refused, sizeof refused, "%s %zu", key, i);
+	return 0;
+}
+
 static nt_host host = {
 	.struct_size = sizeof host, .abi_minor = NT_ABI_MINOR,
 	.get_real = get_real, .get_int = get_int, .count = count,
 	.get_string_at = get_string_at, .parse_quantity = parse_quantity,
-	.get_plugin = get_plugin,
+	.get_plugin = get_plugin, .refuse_key = refuse_key,
 };
 
 /* ---- the plugin ------------------------------------------------------------ */
@@ -255,8 +268,22 @@ static void bad_sections_are_refused(void **state)
 			.value = { "3", "30 km 0.05", "20 km 0.08" },
 			.with_base = 1 };
 	nt_instance *inst = NULL;
+	refused[0] = '\0';
 	assert_int_equal(desc->create(&host, &c, &inst, &err), NT_EINVAL);
 	assert_non_null(strstr(err.msg, "must increase"));
+	assert_string_equal(refused, "density_sigma 1"); /* the second point */
+	nt_host old = host;
+	refused[0] = '\0';
+	host.abi_minor = 10; /* a 1.10 host: no refuse_key, the same message */
+	host.refuse_key = NULL;
+	assert_int_equal(desc->create(&host, &c, &inst, &err), NT_EINVAL);
+	assert_non_null(strstr(err.msg, "density_sigma 2: altitude"));
+	assert_string_equal(refused, "");
+	host = old; /* a table too short for refuse_key: not offered either */
+	host.struct_size = offsetof(nt_host, refuse_key);
+	assert_int_equal(desc->create(&host, &c, &inst, &err), NT_EINVAL);
+	assert_string_equal(refused, "");
+	host = old;
 	/* a standard deviation no wind has: refused, with its unit */
 	nt_config w = { .key = { "seed", "wind_sigma", "wind_sigma" },
 			.value = { "3", "0 km 4 m/s", "30 km 1e300 m/s" },
@@ -264,9 +291,9 @@ static void bad_sections_are_refused(void **state)
 	assert_int_equal(desc->create(&host, &w, &inst, &err), NT_EINVAL);
 	assert_non_null(strstr(err.msg, "wind_sigma 2: '30 km 1e300 m/s': "
 					"1e+300 m/s: must be at most 10000 m/s"));
+	assert_string_equal(refused, "wind_sigma 1");
 	assert_null(make(3, 0, &err)); /* no base to perturb */
 	assert_non_null(strstr(err.msg, "no atmosphere plugin"));
-	nt_host old = host;
 	host.abi_minor = 3; /* a 1.3 host has no get_plugin */
 	assert_null(make(3, 1, &err));
 	assert_non_null(strstr(err.msg, "get_plugin"));

@@ -179,45 +179,50 @@ static void test_bad_profiles(void **state)
 	expect_refused("wind_point = 0 ft 0 -20 ft/s\n"
 		       "wind_point = 30000 ft 0 70 ft/s\n"
 		       "wind_point = 20000 ft 0 40 ft/s\n",
-		       (const char *const[]){ "wind-test.ini", "us1976",
-					      "wind_point 3 of 3",
-					      "'20000 ft 0 40 ft/s'",
+		       (const char *const[]){ "wind-test.ini:31: [atmosphere] "
+					      "wind_point = 20000 ft 0 40 ft/s "
+					      "(occurrence 3 of 3): plugin "
+					      "'us1976'",
 					      "'30000 ft 0 70 ft/s'",
 					      "increase strictly", NULL });
 	expect_refused("wind_point = 0 ft 0 -20 ft/s\n"
 		       "wind_point = 0 ft 0 70 ft/s\n",
-		       (const char *const[]){ "wind_point 2 of 2",
+		       (const char *const[]){ "wind-test.ini:30: [atmosphere] "
+					      "wind_point = 0 ft 0 70 ft/s "
+					      "(occurrence 2 of 2)",
 					      "increase strictly", NULL });
 	expect_refused("wind_point = 0 ft 0 -20 ft\n",
-		       (const char *const[]){ "wind_point 1 of 1",
-					      "'0 ft 0 -20 ft'", "north",
+		       (const char *const[]){ "wind_point = 0 ft 0 -20 ft "
+					      "(occurrence 1 of 1)", "north",
 					      "'ft' is a length", NULL });
 	expect_refused("wind_point = 0 ft/s 0 -20 ft/s\n",
-		       (const char *const[]){ "wind_point 1 of 1",
+		       (const char *const[]){ "(occurrence 1 of 1)",
 					      "'ft/s' is a speed", NULL });
 	expect_refused("wind_point = 0 ft 0 -20 furlong/s\n",
-		       (const char *const[]){ "wind_point 1 of 1",
+		       (const char *const[]){ "(occurrence 1 of 1)",
 					      "furlong", NULL });
 	expect_refused("wind_point = 0 ft 5 ft/s\n",
-		       (const char *const[]){ "wind_point 1 of 1",
+		       (const char *const[]){ "(occurrence 1 of 1)",
 					      "expected 'ALTITUDE NORTH EAST'",
 					      NULL });
 	expect_refused("wind_point = 0 ft 5 6 7 ft/s\n",
 		       (const char *const[]){ "expected 'ALTITUDE NORTH EAST'",
 					      NULL });
 	expect_refused("wind_point = 0 ft north 6 ft/s\n",
-		       (const char *const[]){ "wind_point 1 of 1", "north",
+		       (const char *const[]){ "(occurrence 1 of 1)", "north",
 					      NULL });
 	expect_refused("wind_east = 20 ft/s\n"
 		       "wind_point = 0 ft 0 -20 ft/s\n",
-		       (const char *const[]){ "steady wind", "wind_point",
-					      "not both", NULL });
+		       (const char *const[]){ "wind-test.ini:30: [atmosphere] "
+					      "wind_point = 0 ft 0 -20 ft/s",
+					      "steady wind", "not both", NULL });
 	/* finite, but no air speed a flight can take: the bound of
 	 * wind_north and wind_east */
 	expect_refused("wind_point = 0 ft 0 -20 ft/s\n"
 		       "wind_point = 30000 ft 0 1e300 ft/s\n",
-		       (const char *const[]){ "wind_point 2 of 2",
-					      "'30000 ft 0 1e300 ft/s'",
+		       (const char *const[]){ "wind-test.ini:30: [atmosphere] "
+					      "wind_point = 30000 ft 0 1e300 "
+					      "ft/s (occurrence 2 of 2)",
 					      "east component: 3.048e+299 m/s",
 					      "must be in [-10000 m/s, 10000 "
 					      "m/s]", NULL });

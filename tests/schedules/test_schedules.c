@@ -314,11 +314,19 @@ static void test_bad_bands_refused(void **state)
 	(void)state;
 	expect_refused("altitude-bands\nband = 100000 ft angmom 8 s\n"
 		       "band = 300000 ft angmom 12 s\nband = below quat 1/8 s",
-		       "band 2 of 3 ('300000 ft angmom 12 s'): can never be "
-		       "chosen");
+		       "[policy] band = 300000 ft angmom 12 s (occurrence 2 "
+		       "of 3): plugin 'altitude-bands'");
+	expect_refused("altitude-bands\nband = 100000 ft angmom 8 s\n"
+		       "band = 300000 ft angmom 12 s\nband = below quat 1/8 s",
+		       "could not be created: can never be chosen: band 1 "
+		       "('100000 ft angmom 8 s') comes first");
 	expect_refused("altitude-bands\nband = 100000 ft angmom 8 s\n"
 		       "band = 50000 ft quat 1/8 s",
-		       "band 2 of 2 ('50000 ft quat 1/8 s'): the last band");
+		       "[policy] band = 50000 ft quat 1/8 s (occurrence 2 of "
+		       "2): plugin 'altitude-bands' (");
+	expect_refused("altitude-bands\nband = 100000 ft angmom 8 s\n"
+		       "band = 50000 ft quat 1/8 s",
+		       "could not be created: the last band");
 	expect_refused("altitude-bands\nband = below quat 1/8 s\n"
 		       "band = 0 ft quat 1/8 s", "only the last band");
 	expect_refused("altitude-bands\nband = 100000 ft angmom 8 s min_step "
@@ -326,7 +334,9 @@ static void test_bad_bands_refused(void **state)
 	expect_refused("adaptive\nband = 100000 ft angmom 8 s min_step 9 s\n"
 		       "band = below quat 1/8 s", "min_step <= step");
 	expect_refused("altitude-bands\nband = 100000 s angmom 8 s\n"
-		       "band = below quat 1/8 s", "band 1 of 2");
+		       "band = below quat 1/8 s",
+		       "[policy] band = 100000 s angmom 8 s (occurrence 1 of "
+		       "2)");
 	expect_refused("altitude-bands\nband = 100000 ft angmom 8 s\n"
 		       "band = below quart 1/8 s", "quart");
 }
