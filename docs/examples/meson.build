@@ -83,6 +83,15 @@ test('all-examples', sh, args: [check, nutate_path, out / 'examples',
     'run.formulation_switches=1', 'impact.formulation=fine',
     'run.rereferences>0'],
   env: env, depends: plugins)
+# A value the plugin refuses in create() (a formulation name longer than
+# q-switch keeps) is named where it was set, here its -s (ABI 1.11).
+long_name = 'ffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffff'
+test('refused-key-named', sh, args: [check, nutate_path, out / 'refused',
+    'run', configs / 'steep-low-examples.ini', '-s', 'policy.below=' + long_name,
+    '--', 'exit=2', 'error:-s policy.below=' + long_name + ': [policy] below = ',
+    'error:plugin \'q-switch\'', 'error:could not be created',
+    'error:\'below\' is missing or longer than 63 characters'],
+  env: env, depends: plugins)
 # The example formulation in the thesis case: the same flight, with |q|
 # put back to 1 whenever it drifts.
 test('unit-quaternion', sh, args: [check, nutate_path, out / 'unit-quaternion',

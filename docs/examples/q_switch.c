@@ -38,12 +38,15 @@ static const nt_param params[] = {
 	{ 0 },
 };
 
-/* Copy formulation name `key` into buf; 0 or NT_EINVAL with err filled. */
+/* Copy formulation name `key` into buf; 0 or NT_EINVAL with err filled
+ * (and the host told which key's value is refused, so that it names its
+ * line or its -s). */
 static int read_name(const nt_host *host, const nt_config *cfg,
 		     const char *key, char *buf, size_t len, nt_err *err)
 {
 	const char *name = host->get_string(cfg, key);
 	if (!name || strlen(name) >= len) {
+		(void)NT_REFUSE_KEY(host, cfg, key, 0);
 		snprintf(err->msg, sizeof err->msg,
 			 "'%s' is missing or longer than %zu characters", key,
 			 len - 1);
