@@ -15,7 +15,7 @@ import numpy as np
 from . import _lib
 from ._context import context_of
 from ._errors import ConfigError, SimulationError, integer
-from ._model import _overrides, _si_resolver
+from ._model import _interrupt_stops, _overrides, _si_resolver
 
 __all__ = ["mc", "Campaign", "Quantity"]
 
@@ -179,14 +179,14 @@ def _overrides_of(path, overrides, context):
 
 def _interruptible(call, stop):
     """call() (a C call that releases the GIL and polls the library's
-    stop flag, stop) with Ctrl-C taking effect at once: it runs on a
-    thread of its own while the main thread waits, where Python raises
-    KeyboardInterrupt at a SIGINT (no Python runs during a campaign, so
-    its handler would otherwise wait for the campaign's end).  The
-    interrupt sets stop; the call winds down (the runs in flight stop,
-    the rows so far are written) and returns.  Returns (call's value,
-    whether it was interrupted).  Outside the main thread, or under a
-    SIGINT handler of the program's own, call() runs as it is."""
+    stop flag, stop) with Ctrl-C taking effect at once: no Python runs
+    during a campaign, so Python's SIGINT handler would wait for its end.
+    call() runs on a thread of its own while this one waits, where the
+    handler of _interrupt_stops runs at a SIGINT and sets stop; the call
+    winds down (the runs in flight stop, the rows so far are written) and
+    returns.  Returns (call's value, whether it was interrupted).  Outside
+    the main thread, or under a SIGINT handler of the program's own,
+    call() runs on this thread as it is."""
     if (threading.current_thread() is not threading.main_thread() or
             signal.getsignal(signal.SIGINT) is not signal.default_int_handler):
         return call(), False
@@ -200,21 +200,17 @@ def _interruptible(call, stop):
         finally:
             done.set()
 
-    worker = threading.Thread(target=target, name="nutate-mc", daemon=True)
-    worker.start()
-    interrupted = False
-    # an Event, not join(): a join a KeyboardInterrupt cuts short can
-    # leave the thread taken for finished while it runs
-    while not done.is_set():
-        try:
-            done.wait()
-        except KeyboardInterrupt:
-            stop.value = 1
-            interrupted = True
-    worker.join()
+    with _interrupt_stops(stop) as hit:
+        # the handler sets stop and returns, so the wait goes on (no
+        # KeyboardInterrupt can leave the campaign running behind us)
+        worker = threading.Thread(target=target, name="nutate-mc",
+                                  daemon=True)
+        worker.start()
+        done.wait()
+        worker.join()
     if "error" in box:
         raise box["error"]
-    return box["value"], interrupted
+    return box["value"], bool(hit)
 
 
 def mc(config, runs=None, jobs=1, overrides=None, seed=None, output=None,
