@@ -345,7 +345,17 @@ static void test_bad_study_file(void **state)
 		{ "[study]\nstop_altitude = 0 ft\n[case.a]\nlabel = A\n",
 		  "[case.a] missing required key 'config'" },
 		{ "[study]\nstop_altitude = 0 ft\n[cases.a]\nconfig = x\n",
-		  ":4: unknown section [cases.a]" },
+		  ":3: unknown section [cases.a]" },
+		/* named by its header, also when it has no keys */
+		{ "[study]\nstop_altitude = 0 ft\nreference = r\n[case.a]\n"
+		  "config = x.ini\n[method.m]\nset = policy.step=1 s\n"
+		  "[mehtod.n]\n\n[reference.r]\nrefine = a.b\nstart = 1 s\n",
+		  ":8: unknown section [mehtod.n]" },
+		/* a refine that is no section.key: named by its line */
+		{ "[study]\nstop_altitude = 0 ft\nreference = r\n[case.a]\n"
+		  "config = x.ini\n[method.m]\nset = policy.step=1 s\n"
+		  "[reference.r]\nrefine = nan\nstart = 1 s\n",
+		  ":9: [reference.r] refine = 'nan': expected section.key" },
 		{ "[study]\ntitle = a\nname = n\ntitle = b\n",
 		  ":4: [study] key 'title' given twice" },
 		{ "[study]\nstop_altitude = 0 ft\n[reference.r]\nrefine = a.b\n"

@@ -619,10 +619,12 @@ static int load_refinement(study *st, refspec *r, const char *sec,
 {
 	const nutate_doc *d = st->file;
 	const char *refine = get(d, sec, "refine");
+	char at[256];
 	if (!strchr(refine, '.'))
-		return nutate_error_set(err, "%s: [%s] needs refine = "
-					"section.key (e.g. policy.step) and "
-					"start = VALUE", st->path, sec);
+		return nutate_error_set(err, "%s: [%s] refine = '%s': expected "
+					"section.key (e.g. policy.step)",
+					where_nth(d, sec, "refine", 0, at,
+						  sizeof at), sec, refine);
 	r->refine = xstrdup(refine);
 	nutate_doc_entry e;
 	if (doc_entry_nth(d, sec, "refine", 0, &e) && e.line) {
@@ -631,7 +633,7 @@ static int load_refinement(study *st, refspec *r, const char *sec,
 	}
 	value *v = NULL;
 	size_t nv = 0;
-	char where[300], at[256];
+	char where[300];
 	snprintf(where, sizeof where, "%s: [%s] start",
 		 where_nth(d, sec, "start", 0, at, sizeof at), sec);
 	int rc = parse_values(get(d, sec, "start"), where, &v, &nv, &r->unit,

@@ -159,19 +159,19 @@ static int section_of(const char *name)
 	return -1;
 }
 
-/* Every entry in a known section, and every section against its table. */
+/* Every section known, named by its header's line (an unknown one with
+ * no keys too), and every section against its table. */
 int study_check_file(const nutate_doc *d, nutate_error *err)
 {
-	for (size_t i = 0; i < nutate_doc_entry_count(d); i++) {
-		nutate_doc_entry e;
-		nutate_doc_entry_get(d, i, &e);
-		if (section_of(e.section) < 0)
+	for (size_t i = 0; i < nutate_doc_section_count(d); i++) {
+		const char *name = nutate_doc_section_name(d, i);
+		if (section_of(name) < 0)
 			return nutate_error_set(
 				err, "%s:%d: unknown section [%s] (expected "
 				"[study], [case.NAME], [method.NAME], "
 				"[reference.NAME], [history.NAME] or "
-				"[thesis.CASE.METHOD])", e.file, e.line,
-				e.section);
+				"[thesis.CASE.METHOD])", nutate_doc_name(d),
+				nutate_doc_section_line(d, i), name);
 	}
 	for (size_t i = 0; i < nutate_doc_section_count(d); i++) {
 		const char *name = nutate_doc_section_name(d, i);
