@@ -9,6 +9,8 @@ catalogue_cases = [
   'check-manifest-bad-run',
   'check-manifest-bad-value',
   'check-manifest-missing-config',
+  'check-manifest-axis-no-values',
+  'check-manifest-case-without-config',
   'check-study-bad-overlay',
   'check-study-bad-set',
   'check-study-missing-config',

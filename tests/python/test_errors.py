@@ -48,6 +48,10 @@ NOT_PYTHON = {"unexpected-argument": "an option of the program",
               "check-study-missing-config":
                   "a study file, checked by `nutate study`",
               "check-manifest-missing-config":
+                  "a regression manifest, checked by `nutate regress`",
+              "check-manifest-axis-no-values":
+                  "a regression manifest, checked by `nutate regress`",
+              "check-manifest-case-without-config":
                   "a regression manifest, checked by `nutate regress`"}
 
 

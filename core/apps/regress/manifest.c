@@ -103,6 +103,17 @@ static int key_line(const nutate_doc *doc, const char *section,
 	return doc_entry_nth(doc, section, key, k, &e) ? e.line : 0;
 }
 
+/* "FILE:LINE" of the manifest for messages, or "FILE" when line is 0. */
+static const char *at_line(const rg_manifest *m, int line, char *buf,
+			   size_t len)
+{
+	if (line > 0)
+		snprintf(buf, len, "%s:%d", m->path, line);
+	else
+		snprintf(buf, len, "%s", m->path);
+	return buf;
+}
+
 static const char *setting(const rg_manifest *m, const char *section,
 			   const char *key)
 {
@@ -344,11 +355,15 @@ static int values_by_default(rg_manifest *m, rg_axis *a, const strlist *secs,
 			       err);
 		free(sec);
 	}
+	char at[1100];
 	if (rc == 0 && a->n == 0)
-		rc = nutate_error_set(err, "%s: axis '%s' has no values (no "
-				      "[%s.NAME] section and no [axis.%s] "
-				      "values = ...)", m->path, a->name,
-				      a->name, a->name);
+		rc = nutate_error_set(err, "%s: [regress] axes: axis '%s' has "
+				      "no values (no [%s.NAME] section and no "
+				      "[axis.%s] values = ...)",
+				      at_line(m, key_line(m->settings, "regress",
+							  "axes", 0),
+					      at, sizeof at),
+				      a->name, a->name, a->name);
 	return rc;
 }
 
@@ -593,18 +608,25 @@ static int check_base_configs(const rg_manifest *m, nutate_error *err)
 		}
 	if (m->config >= 0)
 		return 0;
+	char at[1100];
 	if (config_axis < 0)
-		return nutate_error_set(err, "%s: no base config: give [regress]"
-					" config = FILE, or config = FILE in the"
-					" values of one axis (the cases)",
-					m->path);
+		return nutate_error_set(
+			err, "%s: [regress]: no base config: give [regress] "
+			"config = FILE, or config = FILE in the values of one "
+			"axis (the cases)",
+			at_line(m, rg_section_line(m->doc, "regress"), at,
+				sizeof at));
 	const rg_axis *a = &m->axes[config_axis];
 	for (size_t k = 0; k < a->n; k++)
-		if (a->v[k].config < 0)
+		if (a->v[k].config < 0) {
+			char *sec = xprintf("%s.%s", a->name, a->v[k].name);
+			at_line(m, rg_section_line(m->doc, sec), at, sizeof at);
+			free(sec);
 			return nutate_error_set(err, "%s: [%s.%s] needs config "
 						"= FILE (there is no [regress] "
-						"config)", m->path, a->name,
+						"config)", at, a->name,
 						a->v[k].name);
+		}
 	return 0;
 }
 
