@@ -885,8 +885,14 @@ static void expect_baseline_error(const char *from, const char *to,
 	assert_non_null(strstr(d, baseline_path(bdir, AM_FAST)));
 	result_free(&r);
 	assert_int_equal(nt_regress_check(ctx, path, &err), NT_EINVAL);
+	if (!strstr(err.msg, words))
+		print_error("expected '%s' in:\n%s\n", words, err.msg);
 	assert_non_null(strstr(err.msg, words));
-	assert_non_null(strstr(err.msg, "combination " AM_FAST));
+	/* the baseline's path names the combination */
+	char want[2200];
+	snprintf(want, sizeof want, "%s: baseline: %s", path,
+		 baseline_path(bdir, AM_FAST));
+	assert_non_null(strstr(err.msg, want));
 	remove_dir(bdir);
 	unlink(path);
 	rmdir(dir);
@@ -919,7 +925,6 @@ static void unreadable_baseline_is_an_error_row(void **state)
 	nutate_error err = { 0 };
 	assert_int_equal(nt_regress_check(ctx, path, &err), NT_EINVAL);
 	assert_non_null(strstr(err.msg, want));
-	assert_non_null(strstr(err.msg, "combination " AM_FAST));
 	/* a FIFO there: the check says so, and waits for no writer */
 	assert_int_equal(rmdir(bp), 0);
 	assert_int_equal(mkfifo(bp, 0666), 0);
@@ -927,7 +932,6 @@ static void unreadable_baseline_is_an_error_row(void **state)
 	snprintf(want, sizeof want, "baseline: %s: cannot read file: not a "
 		 "regular file (a FIFO)", bp);
 	assert_non_null(strstr(err.msg, want));
-	assert_non_null(strstr(err.msg, "combination " AM_FAST));
 	unlink(bp);
 	remove_dir(bdir);
 	unlink(path);
@@ -956,6 +960,13 @@ static void baselines_are_validated(void **state)
 			      "[event.3] without [event.2] before it");
 	expect_baseline_error("[event.1]", "[event.01]",
 			      "unknown section [event.01]");
+	/* a long message keeps the baseline's file and line for nutate
+	 * check too (they fell in the middle it cuts: the combination's
+	 * name was written twice before them) */
+	expect_baseline_error("quaternion = ", "quaternion = "
+			      "0.091779876977422126 -0.7107355455772133 "
+			      "0.69105734533357266 0.09418696249359898 junk",
+			      ".ini:10: [impact] quaternion = ");
 }
 
 /* A count written with an exponent is the number it says: 263e1 is

@@ -359,20 +359,28 @@ int nt_regress_run(const char *path, const nt_regress_options *opt,
 /* Combination c's config builds a model, and its baseline (if any)
  * reads. */
 static int check_combination(rg_manifest *m, nutate_context *ctx,
-			     const rg_combo *c, nutate_error *err)
+			     const rg_combo *c, const char *path,
+			     nutate_error *err)
 {
 	nutate_doc *doc = rg_combination_doc(m, c, NULL, 0, NULL, err);
 	nutate_model *model = NULL;
 	int rc = doc ? nutate_model_new(&model, ctx, doc, err) : NT_EINVAL;
 	nutate_model_free(model);
 	nutate_doc_free(doc);
+	if (rc) {
+		nutate_error_wrap(err, "%s: combination %s", path, c->name);
+		return rc;
+	}
 	char *bpath = xprintf("%s/%s.ini", m->baselines, c->name);
 	/* none yet is no error; one that is there is read as a document,
-	 * which refuses a FIFO or a directory */
-	if (rc == 0 && !rg_baseline_missing(bpath)) {
+	 * which refuses a FIFO or a directory.  Its path names the
+	 * combination: the combination's name again before it would push
+	 * the baseline's line out of the message's head, and a message
+	 * too long for its buffer loses its middle. */
+	if (!rg_baseline_missing(bpath)) {
 		rc = rg_check_baseline(bpath, err);
 		if (rc)
-			nutate_error_wrap(err, "baseline");
+			nutate_error_wrap(err, "%s: baseline", path);
 	}
 	free(bpath);
 	return rc;
@@ -387,9 +395,7 @@ int nt_regress_check(nutate_context *ctx, const char *path,
 	run r;
 	int rc = start(&r, path, &o, err);
 	for (size_t i = 0; rc == 0 && i < r.n_all; i++)
-		if ((rc = check_combination(&r.m, ctx, &r.all[i], err)))
-			nutate_error_wrap(err, "%s: combination %s", path,
-					  r.all[i].name);
+		rc = check_combination(&r.m, ctx, &r.all[i], path, err);
 	finish(&r);
 	return rc ? NT_EINVAL : 0;
 }
