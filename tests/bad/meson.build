@@ -32,6 +32,7 @@ catalogue_cases = [
   'section-twice',
   'output-directory-twice',
   'section-trailing-text',
+  'section-empty-name',
   'key-before-section',
   'dispersion-seed-2p64',
   'dispersion-seed-negative',

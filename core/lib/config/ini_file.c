@@ -117,6 +117,13 @@ static void note_section(reader *rd, const char *buf)
 		a++;
 	while (b > a && (b[-1] == ' ' || b[-1] == '\t'))
 		b--;
+	if (a == b) {
+		/* else its keys were called keys before any section */
+		problem(rd, "'%.*s': no section name between the brackets "
+			"(a section line is '[name]', as in '[simulation]')",
+			(int)(end + 1 - buf), buf);
+		return;
+	}
 	size_t n = (size_t)(end - buf - 1); /* inih keeps the blanks */
 	if (n > INIH_SECTION_MAX) {
 		problem(rd, "section name '%.40s...' is %zu characters long; "
