@@ -37,6 +37,7 @@ catalogue_cases = [
   'dispersion-seed-2p64',
   'dispersion-seed-negative',
   'dispersion-correlation-twice',
+  'dispersion-correlation-nan',
   'unreadable-config',
   'syntax-error',
   'unknown-section',

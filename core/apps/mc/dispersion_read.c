@@ -486,11 +486,15 @@ static int read_correlation(nt_dispersion *d, line_ctx *lc, corr_list *seen,
 	snprintf(text, sizeof text, "%s", lc->e.value);
 	size_t n = tokenize(text, tok, 4);
 	double rho;
-	if (n != 3 || nt_app_number(tok[2], &rho, NULL))
+	if (n != 3)
 		return nutate_error_set(err, "%s: [%s] correlation: expected "
 					"NAME NAME RHO, e.g. initial.speed "
 					"initial.flight_path_angle 0.5",
 					lc->where, lc->e.section);
+	nutate_error why = { 0 };
+	if (nt_app_number(tok[2], &rho, &why))
+		return nutate_error_set(err, "%s: [%s] correlation: RHO: %s",
+					lc->where, lc->e.section, why.msg);
 	for (size_t i = 0; i < seen->n; i++) {
 		const corr_seen *c = &seen->v[i];
 		if ((strcmp(c->a, tok[0]) == 0 && strcmp(c->b, tok[1]) == 0) ||
