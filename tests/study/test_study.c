@@ -548,18 +548,26 @@ static void test_check(void **state)
  * flies, named by the study's refine = line (9), as nutate check does;
  * it was flown, every level an error whose message went nowhere, and the
  * study said the reference did not converge. */
-static void test_bad_reference(void **state)
+/* A study of steep-low with reference r of these lines after its
+ * "set = policy.plugin=fixed" (line 8), and method m. */
+static void write_ref_study(char *path, const char *ref)
 {
-	(void)state;
 	const char *root = getenv("NUTATE_SOURCE_ROOT");
-	char path[] = "/tmp/nutate-test-bad-ref-XXXXXX", text[2048];
+	char text[2048];
 	snprintf(text, sizeof text,
 		 "[study]\nname = t\nstop_altitude = 100000 ft\n"
 		 "reference = r\n[case.a]\nconfig = %s/configs/thesis/"
 		 "steep-low.ini\n[reference.r]\nset = policy.plugin=fixed\n"
-		 "refine = policy.stp\nstart = 1/16 s\n[method.m]\n"
-		 "set = policy.step=1 s\n", root ? root : ".");
+		 "%s[method.m]\nset = policy.step=1 s\n", root ? root : ".",
+		 ref);
 	write_study(path, text);
+}
+
+static void test_bad_reference(void **state)
+{
+	(void)state;
+	char path[] = "/tmp/nutate-test-bad-ref-XXXXXX";
+	write_ref_study(path, "refine = policy.stp\nstart = 1/16 s\n");
 	char out[] = "/tmp/nutate-test-bad-ref-out-XXXXXX";
 	assert_non_null(mkdtemp(out));
 	rmdir(out);
@@ -574,6 +582,27 @@ static void test_bad_reference(void **state)
 	nt_err c = { 0 };
 	assert_int_equal(nt_study_check(ctx, path, &c), NT_EINVAL);
 	assert_int_equal(strncmp(c.msg, want, strlen(want)), 0);
+	remove(path);
+}
+
+/* A reference none of whose levels builds: nutate check (which builds
+ * its first and last levels) and nutate study (its first four) name the
+ * same level, the first; they named whichever document sorted first. */
+static void test_bad_reference_level(void **state)
+{
+	(void)state;
+	char path[] = "/tmp/nutate-test-bad-level-XXXXXX";
+	write_ref_study(path, "set = vehicle.mass=-1 slug\n"
+			"refine = policy.step\nstart = 1/16 s\n");
+	char out[] = "/tmp/nutate-test-bad-level-out-XXXXXX";
+	assert_non_null(mkdtemp(out));
+	rmdir(out);
+	nt_err e = { 0 }, c = { 0 };
+	assert_int_equal(run_study(path, out, 1, &e), 2);
+	assert_int_equal(nt_study_check(ctx, path, &c), NT_EINVAL);
+	if (!strstr(c.msg, "(t: a, reference r at 1/16 s)") ||
+	    strcmp(c.msg, e.msg))
+		fail_msg("check: '%s', study: '%s'", c.msg, e.msg);
 	remove(path);
 }
 
@@ -963,6 +992,7 @@ int main(void)
 		cmocka_unit_test(test_bad_study_file),
 		cmocka_unit_test(test_check),
 		cmocka_unit_test(test_bad_reference),
+		cmocka_unit_test(test_bad_reference_level),
 		cmocka_unit_test(test_sections),
 		cmocka_unit_test(test_stop),
 		cmocka_unit_test(test_unknown_case),

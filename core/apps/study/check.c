@@ -42,17 +42,25 @@ static doc_text *spec_texts(const session *x, nutate_error *err)
 	return t;
 }
 
-/* Build the model of every distinct document (study_internal.h). */
+/* Build the model of every distinct document (study_internal.h), in
+ * the order of the plan: the first that fails is the first run planned
+ * that fails, whatever else is planned after it (nutate check plans a
+ * reference's last level, nutate study its first four), so that both
+ * name the same run. */
 int study_build_all(const session *x, nutate_error *err)
 {
 	doc_text *t = spec_texts(x, err);
 	if (!t)
 		return NT_EINVAL;
+	/* the first spec of each text (ties are in spec order) */
+	char *first = xrealloc(NULL, x->n_specs + 1);
+	for (size_t i = 0; i < x->n_specs; i++)
+		first[t[i].spec] = !i || strcmp(t[i].text, t[i - 1].text) != 0;
 	int rc = 0;
 	for (size_t i = 0; i < x->n_specs; i++) {
-		if (rc || (i && strcmp(t[i].text, t[i - 1].text) == 0))
+		if (rc || !first[i])
 			continue;
-		const spec *s = &x->specs[t[i].spec];
+		const spec *s = &x->specs[i];
 		nutate_model *m = NULL;
 		nutate_error merr = { 0 };
 		/* the message names its file and line (a config's, the
@@ -65,6 +73,7 @@ int study_build_all(const session *x, nutate_error *err)
 	for (size_t i = 0; i < x->n_specs; i++)
 		free(t[i].text);
 	free(t);
+	free(first);
 	return rc;
 }
 
