@@ -585,6 +585,17 @@ static void test_bad_reference(void **state)
 	remove(path);
 }
 
+/* Study file path refused by nutate study (status 2, e) and by nutate
+ * check (c). */
+static void refused_by_both(const char *path, nt_err *e, nt_err *c)
+{
+	char out[] = "/tmp/nutate-test-refused-out-XXXXXX";
+	assert_non_null(mkdtemp(out));
+	rmdir(out);
+	assert_int_equal(run_study(path, out, 1, e), 2);
+	assert_int_equal(nt_study_check(ctx, path, c), NT_EINVAL);
+}
+
 /* A reference none of whose levels builds: nutate check (which builds
  * its first and last levels) and nutate study (its first four) name the
  * same level, the first; they named whichever document sorted first. */
@@ -594,15 +605,36 @@ static void test_bad_reference_level(void **state)
 	char path[] = "/tmp/nutate-test-bad-level-XXXXXX";
 	write_ref_study(path, "set = vehicle.mass=-1 slug\n"
 			"refine = policy.step\nstart = 1/16 s\n");
-	char out[] = "/tmp/nutate-test-bad-level-out-XXXXXX";
-	assert_non_null(mkdtemp(out));
-	rmdir(out);
 	nt_err e = { 0 }, c = { 0 };
-	assert_int_equal(run_study(path, out, 1, &e), 2);
-	assert_int_equal(nt_study_check(ctx, path, &c), NT_EINVAL);
+	refused_by_both(path, &e, &c);
 	if (!strstr(c.msg, "(t: a, reference r at 1/16 s)") ||
 	    strcmp(c.msg, e.msg))
 		fail_msg("check: '%s', study: '%s'", c.msg, e.msg);
+	remove(path);
+}
+
+/* A collection that includes itself: refused as a cycle at its include
+ * line, by nutate study and nutate check alike (it was "includes nested
+ * too deep", as if the studies were only many). */
+static void test_include_cycle(void **state)
+{
+	(void)state;
+	char path[] = "/tmp/nutate-test-cycle-XXXXXX", text[256];
+	write_study(path, "");
+	snprintf(text, sizeof text, "[study]\ntitle = c\ninclude = %s\n",
+		 strrchr(path, '/') + 1);
+	FILE *f = fopen(path, "w");
+	assert_non_null(f);
+	fputs(text, f);
+	fclose(f);
+	nt_err e = { 0 }, c = { 0 };
+	refused_by_both(path, &e, &c);
+	char want[200];
+	snprintf(want, sizeof want, "%s:3: [study] include ", path);
+	if (strncmp(e.msg, want, strlen(want)) ||
+	    !strstr(e.msg, ": includes itself (a cycle of [study] include)") ||
+	    strcmp(c.msg, e.msg))
+		fail_msg("study: '%s', check: '%s'", e.msg, c.msg);
 	remove(path);
 }
 
@@ -993,6 +1025,7 @@ int main(void)
 		cmocka_unit_test(test_check),
 		cmocka_unit_test(test_bad_reference),
 		cmocka_unit_test(test_bad_reference_level),
+		cmocka_unit_test(test_include_cycle),
 		cmocka_unit_test(test_sections),
 		cmocka_unit_test(test_stop),
 		cmocka_unit_test(test_unknown_case),

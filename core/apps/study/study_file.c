@@ -837,22 +837,46 @@ static int study_load(const char *path, study **out, nutate_error *err)
 /* path, and the studies it includes; `from` is the include line that
  * names path ("FILE:LINE: [study] include NAME"), NULL for the file of
  * the command line: a study that cannot be read is named with it. */
-static int load_all(session *x, const char *path, int depth,
+/* The files being read, outermost first, as realpath() gives them (or
+ * NULL): an include of one of them is a cycle. */
+typedef struct {
+	char *v[8];
+	int n;
+} include_chain;
+
+static int in_chain(const include_chain *c, const char *real)
+{
+	for (int i = 0; real && i < c->n; i++)
+		if (c->v[i] && strcmp(c->v[i], real) == 0)
+			return 1;
+	return 0;
+}
+
+static int load_all(session *x, const char *path, include_chain *chain,
 		    const char *from, nutate_error *err)
 {
 	study *st = NULL;
-	if (study_load(path, &st, err) ||
+	int depth = chain->n;
+	char *real = realpath(path, NULL);
+	int cycle = in_chain(chain, real);
+	if (cycle)
+		nutate_error_set(err, "%s: includes itself (a cycle of [study] "
+				 "include)", path);
+	if (cycle || study_load(path, &st, err) ||
 	    (st->includes.n && depth > 4 &&
 	     nutate_error_set(err, "%s: includes nested too deep", path))) {
 		study_free(st);
+		free(real);
 		if (from)
 			nutate_error_wrap(err, "%s", from);
 		return -1;
 	}
+	chain->v[chain->n++] = real;
 	if (!st->includes.n) {
 		st->from = from ? xstrdup(from) : NULL;
 		x->st = xrealloc(x->st, (x->n_st + 1) * sizeof *x->st);
 		x->st[x->n_st++] = st;
+		free(chain->v[--chain->n]);
 		return 0;
 	}
 	int rc = 0;
@@ -863,16 +887,18 @@ static int load_all(session *x, const char *path, int depth,
 		char *at = xprintf("%s:%d: [study] include %s",
 				   sl_file(&st->includes, i),
 				   sl_line(&st->includes, i), inc);
-		rc = load_all(x, p, depth + 1, at, err);
+		rc = load_all(x, p, chain, at, err);
 		free(at), free(p);
 	}
 	study_free(st);
+	free(chain->v[--chain->n]);
 	return rc;
 }
 
 int study_load_all(session *x, const char *path, nutate_error *err)
 {
-	if (load_all(x, path, 0, NULL, err))
+	include_chain chain = { { NULL }, 0 };
+	if (load_all(x, path, &chain, NULL, err))
 		return -1;
 	/* Names must be unique: they name the output files.  The second
 	 * is named by its include line, the first after it. */
