@@ -220,7 +220,7 @@ static void test_correlation(void **state)
 	add(&d, "vehicle.mass", NT_DIST_UNIFORM, 0, 0, 49, 51, "slug");
 	assert_int_equal(nt_dispersion_correlate(&d, "initial.speed",
 						 "initial.flight_path_angle",
-						 -0.6, &err), 0);
+						 -0.6, 0, &err), 0);
 	assert_int_equal(nt_dispersion_prepare(&d, &err), 0);
 	static double a[N], b[N], c[N];
 	for (int i = 0; i < N; i++) {
@@ -249,9 +249,12 @@ static void test_correlation(void **state)
 	add(&f, "a.x", NT_DIST_NORMAL, 0, 1, 0, 0, "");
 	add(&f, "a.y", NT_DIST_NORMAL, 0, 1, 0, 0, "");
 	add(&f, "a.z", NT_DIST_NORMAL, 0, 1, 0, 0, "");
-	assert_int_equal(nt_dispersion_correlate(&f, "a.x", "a.y", 0.9, &err), 0);
-	assert_int_equal(nt_dispersion_correlate(&f, "a.y", "a.z", 0.9, &err), 0);
-	assert_int_equal(nt_dispersion_correlate(&f, "a.x", "a.z", -0.9, &err), 0);
+	assert_int_equal(
+		nt_dispersion_correlate(&f, "a.x", "a.y", 0.9, 0, &err), 0);
+	assert_int_equal(
+		nt_dispersion_correlate(&f, "a.y", "a.z", 0.9, 0, &err), 0);
+	assert_int_equal(
+		nt_dispersion_correlate(&f, "a.x", "a.z", -0.9, 0, &err), 0);
 	assert_int_not_equal(nt_dispersion_prepare(&f, &err), 0);
 	assert_non_null(strstr(err.msg, "not positive definite"));
 	nt_dispersion_free(&d);

@@ -403,13 +403,14 @@ static int ensure_matrix(nt_dispersion *d, nutate_error *err)
 	if (d->chol)
 		return 0;
 	d->chol = calloc(64 * 64, sizeof *d->chol);
-	if (!d->chol)
+	d->corr_line = calloc(64 * 64, sizeof *d->corr_line);
+	if (!d->chol || !d->corr_line)
 		return nutate_error_set(err, "out of memory");
 	return 0;
 }
 
 int nt_dispersion_correlate(nt_dispersion *d, const char *a, const char *b,
-			    double rho, nutate_error *err)
+			    double rho, int line, nutate_error *err)
 {
 	int i = find_param(d, a), j = find_param(d, b);
 	if (i < 0 || j < 0)
@@ -429,8 +430,34 @@ int nt_dispersion_correlate(nt_dispersion *d, const char *a, const char *b,
 		return nutate_error_set(err, "correlation of '%s' and '%s' "
 					"given twice", a, b);
 	d->chol[i * 64 + j] = d->chol[j * 64 + i] = rho;
+	d->corr_line[i * 64 + j] = d->corr_line[j * 64 + i] = line;
 	d->p[i].correlated = d->p[j].correlated = 1;
 	return 0;
+}
+
+/* The correlations fail at parameter j: named by the last correlation
+ * (in the file) of j with a parameter before it, the one that cannot
+ * hold with those before it, or, without lines, by j's own line. */
+static int inconsistent(const nt_dispersion *d, size_t j, nutate_error *err)
+{
+	size_t with = j;
+	int line = 0;
+	for (size_t k = 0; k < j; k++)
+		if (d->corr_line[j * 64 + k] > line) {
+			line = d->corr_line[j * 64 + k];
+			with = k;
+		}
+	if (with == j)
+		return nutate_error_set(err, "%d: [dispersion]: the "
+					"correlations are not consistent (the "
+					"matrix is not positive definite, at "
+					"'%s')", d->p[j].line, d->p[j].name);
+	return nutate_error_set(err, "%d: [dispersion] correlation of '%s' "
+				"and '%s': the correlations up to this one are "
+				"not consistent (the matrix is not positive "
+				"definite, at '%s'; with a correlation of "
+				"exactly -1 or 1 it never is)", line,
+				d->p[with].name, d->p[j].name, d->p[j].name);
 }
 
 int nt_dispersion_prepare(nt_dispersion *d, nutate_error *err)
@@ -457,16 +484,14 @@ int nt_dispersion_prepare(nt_dispersion *d, nutate_error *err)
 				l[j * n + j] = sqrt(s);
 			} else {
 				free(c), free(l);
-				return nutate_error_set(
-					err, "%d: [dispersion]: the "
-					"correlations are not consistent (the "
-					"matrix is not positive definite, at "
-					"'%s')", d->p[j].line, d->p[j].name);
+				return inconsistent(d, j, err);
 			}
 		}
 	}
 	free(c);
 	free(d->chol);
+	free(d->corr_line);
+	d->corr_line = NULL;
 	d->chol = l;
 	return 0;
 }
@@ -475,5 +500,6 @@ void nt_dispersion_free(nt_dispersion *d)
 {
 	free(d->p);
 	free(d->chol);
+	free(d->corr_line);
 	*d = (nt_dispersion){ 0 };
 }

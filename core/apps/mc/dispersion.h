@@ -125,6 +125,8 @@ typedef struct nt_dispersion {
 	size_t n;
 	double *chol;        /* n x n lower Cholesky factor of the
 				correlation matrix, NULL when uncorrelated */
+	int *corr_line;      /* until prepare(): each pair's correlation
+				line in the config (64 x 64), 0 unknown */
 	char notes[4][300];  /* e.g. "the mean differs from the config's" */
 	size_t n_notes;
 } nt_dispersion;
@@ -147,9 +149,10 @@ int nt_dispersion_read(nt_dispersion *d, const nutate_doc *doc,
 /* The same, for a hand-made list (tests): adds one parameter. */
 int nt_dispersion_add(nt_dispersion *d, const char *name, const nt_dist *dist,
 		      const char *unit, nutate_error *err);
-/* ... and one correlation; then nt_dispersion_prepare(). */
+/* ... and one correlation, given at `line` of the config (0: none); then
+ * nt_dispersion_prepare(). */
 int nt_dispersion_correlate(nt_dispersion *d, const char *a, const char *b,
-			    double rho, nutate_error *err);
+			    double rho, int line, nutate_error *err);
 int nt_dispersion_prepare(nt_dispersion *d, nutate_error *err);
 
 void nt_dispersion_free(nt_dispersion *d);

@@ -506,7 +506,8 @@ static int read_correlation(nt_dispersion *d, line_ctx *lc, corr_list *seen,
 						lc->e.section, tok[0], tok[1],
 						c->where);
 	}
-	if (nt_dispersion_correlate(d, tok[0], tok[1], rho, err)) {
+	if (nt_dispersion_correlate(d, tok[0], tok[1], rho, lc->e.line,
+				    err)) {
 		nutate_error_wrap(err, "%s: [%s]", lc->where, lc->e.section);
 		return NT_EINVAL;
 	}
