@@ -33,6 +33,7 @@ NOT_PYTHON = {"unexpected-argument": "an option of the program",
               "dispersion-seed-2p64": "checked by `nutate mc`",
               "dispersion-seed-negative": "checked by `nutate mc`",
               "dispersion-correlation-twice": "checked by `nutate mc`",
+              "dispersion-correlation-nan": "checked by `nutate mc`",
               "dispersion-overflow": "checked by `nutate mc`",
               "check-study-bad-key": "a study file, checked by `nutate study`",
               "dispersion-correlations-inconsistent":
@@ -48,6 +49,10 @@ NOT_PYTHON = {"unexpected-argument": "an option of the program",
               "check-study-missing-config":
                   "a study file, checked by `nutate study`",
               "check-manifest-missing-config":
+                  "a regression manifest, checked by `nutate regress`",
+              "check-manifest-axis-no-values":
+                  "a regression manifest, checked by `nutate regress`",
+              "check-manifest-case-without-config":
                   "a regression manifest, checked by `nutate regress`"}
 
 

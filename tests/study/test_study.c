@@ -345,7 +345,17 @@ static void test_bad_study_file(void **state)
 		{ "[study]\nstop_altitude = 0 ft\n[case.a]\nlabel = A\n",
 		  "[case.a] missing required key 'config'" },
 		{ "[study]\nstop_altitude = 0 ft\n[cases.a]\nconfig = x\n",
-		  ":4: unknown section [cases.a]" },
+		  ":3: unknown section [cases.a]" },
+		/* named by its header, also when it has no keys */
+		{ "[study]\nstop_altitude = 0 ft\nreference = r\n[case.a]\n"
+		  "config = x.ini\n[method.m]\nset = policy.step=1 s\n"
+		  "[mehtod.n]\n\n[reference.r]\nrefine = a.b\nstart = 1 s\n",
+		  ":8: unknown section [mehtod.n]" },
+		/* a refine that is no section.key: named by its line */
+		{ "[study]\nstop_altitude = 0 ft\nreference = r\n[case.a]\n"
+		  "config = x.ini\n[method.m]\nset = policy.step=1 s\n"
+		  "[reference.r]\nrefine = nan\nstart = 1 s\n",
+		  ":9: [reference.r] refine = 'nan': expected section.key" },
 		{ "[study]\ntitle = a\nname = n\ntitle = b\n",
 		  ":4: [study] key 'title' given twice" },
 		{ "[study]\nstop_altitude = 0 ft\n[reference.r]\nrefine = a.b\n"
@@ -538,18 +548,26 @@ static void test_check(void **state)
  * flies, named by the study's refine = line (9), as nutate check does;
  * it was flown, every level an error whose message went nowhere, and the
  * study said the reference did not converge. */
-static void test_bad_reference(void **state)
+/* A study of steep-low with reference r of these lines after its
+ * "set = policy.plugin=fixed" (line 8), and method m. */
+static void write_ref_study(char *path, const char *ref)
 {
-	(void)state;
 	const char *root = getenv("NUTATE_SOURCE_ROOT");
-	char path[] = "/tmp/nutate-test-bad-ref-XXXXXX", text[2048];
+	char text[2048];
 	snprintf(text, sizeof text,
 		 "[study]\nname = t\nstop_altitude = 100000 ft\n"
 		 "reference = r\n[case.a]\nconfig = %s/configs/thesis/"
 		 "steep-low.ini\n[reference.r]\nset = policy.plugin=fixed\n"
-		 "refine = policy.stp\nstart = 1/16 s\n[method.m]\n"
-		 "set = policy.step=1 s\n", root ? root : ".");
+		 "%s[method.m]\nset = policy.step=1 s\n", root ? root : ".",
+		 ref);
 	write_study(path, text);
+}
+
+static void test_bad_reference(void **state)
+{
+	(void)state;
+	char path[] = "/tmp/nutate-test-bad-ref-XXXXXX";
+	write_ref_study(path, "refine = policy.stp\nstart = 1/16 s\n");
 	char out[] = "/tmp/nutate-test-bad-ref-out-XXXXXX";
 	assert_non_null(mkdtemp(out));
 	rmdir(out);
@@ -564,6 +582,59 @@ static void test_bad_reference(void **state)
 	nt_err c = { 0 };
 	assert_int_equal(nt_study_check(ctx, path, &c), NT_EINVAL);
 	assert_int_equal(strncmp(c.msg, want, strlen(want)), 0);
+	remove(path);
+}
+
+/* Study file path refused by nutate study (status 2, e) and by nutate
+ * check (c). */
+static void refused_by_both(const char *path, nt_err *e, nt_err *c)
+{
+	char out[] = "/tmp/nutate-test-refused-out-XXXXXX";
+	assert_non_null(mkdtemp(out));
+	rmdir(out);
+	assert_int_equal(run_study(path, out, 1, e), 2);
+	assert_int_equal(nt_study_check(ctx, path, c), NT_EINVAL);
+}
+
+/* A reference none of whose levels builds: nutate check (which builds
+ * its first and last levels) and nutate study (its first four) name the
+ * same level, the first; they named whichever document sorted first. */
+static void test_bad_reference_level(void **state)
+{
+	(void)state;
+	char path[] = "/tmp/nutate-test-bad-level-XXXXXX";
+	write_ref_study(path, "set = vehicle.mass=-1 slug\n"
+			"refine = policy.step\nstart = 1/16 s\n");
+	nt_err e = { 0 }, c = { 0 };
+	refused_by_both(path, &e, &c);
+	if (!strstr(c.msg, "(t: a, reference r at 1/16 s)") ||
+	    strcmp(c.msg, e.msg))
+		fail_msg("check: '%s', study: '%s'", c.msg, e.msg);
+	remove(path);
+}
+
+/* A collection that includes itself: refused as a cycle at its include
+ * line, by nutate study and nutate check alike (it was "includes nested
+ * too deep", as if the studies were only many). */
+static void test_include_cycle(void **state)
+{
+	(void)state;
+	char path[] = "/tmp/nutate-test-cycle-XXXXXX", text[256];
+	write_study(path, "");
+	snprintf(text, sizeof text, "[study]\ntitle = c\ninclude = %s\n",
+		 strrchr(path, '/') + 1);
+	FILE *f = fopen(path, "w");
+	assert_non_null(f);
+	fputs(text, f);
+	fclose(f);
+	nt_err e = { 0 }, c = { 0 };
+	refused_by_both(path, &e, &c);
+	char want[200];
+	snprintf(want, sizeof want, "%s:3: [study] include ", path);
+	if (strncmp(e.msg, want, strlen(want)) ||
+	    !strstr(e.msg, ": includes itself (a cycle of [study] include)") ||
+	    strcmp(c.msg, e.msg))
+		fail_msg("study: '%s', check: '%s'", e.msg, c.msg);
 	remove(path);
 }
 
@@ -953,6 +1024,8 @@ int main(void)
 		cmocka_unit_test(test_bad_study_file),
 		cmocka_unit_test(test_check),
 		cmocka_unit_test(test_bad_reference),
+		cmocka_unit_test(test_bad_reference_level),
+		cmocka_unit_test(test_include_cycle),
 		cmocka_unit_test(test_sections),
 		cmocka_unit_test(test_stop),
 		cmocka_unit_test(test_unknown_case),
