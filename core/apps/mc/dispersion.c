@@ -8,6 +8,10 @@
 
 #include "dispersion.h"
 
+/* The stride of the pairs' correlations and their lines, stored for
+ * every parameter there may be until prepare() knows n. */
+#define STRIDE NT_DISPERSION_MAX
+
 /* ---- the generator ---- */
 
 /* Each key word is folded in by its own mixing round, with a distinct
@@ -402,8 +406,8 @@ static int ensure_matrix(nt_dispersion *d, nutate_error *err)
 {
 	if (d->chol)
 		return 0;
-	d->chol = calloc(64 * 64, sizeof *d->chol);
-	d->corr_line = calloc(64 * 64, sizeof *d->corr_line);
+	d->chol = calloc(STRIDE * STRIDE, sizeof *d->chol);
+	d->corr_line = calloc(STRIDE * STRIDE, sizeof *d->corr_line);
 	if (!d->chol || !d->corr_line)
 		return nutate_error_set(err, "out of memory");
 	return 0;
@@ -425,12 +429,12 @@ int nt_dispersion_correlate(nt_dispersion *d, const char *a, const char *b,
 					"[-1, 1]", rho);
 	if (ensure_matrix(d, err))
 		return NT_EINVAL;
-	/* Stored at 64 x 64 until prepare() knows n. */
-	if (d->chol[i * 64 + j] != 0)
+	/* Stored at STRIDE x STRIDE until prepare() knows n. */
+	if (d->chol[i * STRIDE + j] != 0)
 		return nutate_error_set(err, "correlation of '%s' and '%s' "
 					"given twice", a, b);
-	d->chol[i * 64 + j] = d->chol[j * 64 + i] = rho;
-	d->corr_line[i * 64 + j] = d->corr_line[j * 64 + i] = line;
+	d->chol[i * STRIDE + j] = d->chol[j * STRIDE + i] = rho;
+	d->corr_line[i * STRIDE + j] = d->corr_line[j * STRIDE + i] = line;
 	d->p[i].correlated = d->p[j].correlated = 1;
 	return 0;
 }
@@ -443,8 +447,8 @@ static int inconsistent(const nt_dispersion *d, size_t j, nutate_error *err)
 	size_t with = j;
 	int line = 0;
 	for (size_t k = 0; k < j; k++)
-		if (d->corr_line[j * 64 + k] > line) {
-			line = d->corr_line[j * 64 + k];
+		if (d->corr_line[j * STRIDE + k] > line) {
+			line = d->corr_line[j * STRIDE + k];
 			with = k;
 		}
 	if (with == j)
@@ -472,7 +476,7 @@ int nt_dispersion_prepare(nt_dispersion *d, nutate_error *err)
 	}
 	for (size_t i = 0; i < n; i++)
 		for (size_t j = 0; j < n; j++)
-			c[i * n + j] = i == j ? 1 : d->chol[i * 64 + j];
+			c[i * n + j] = i == j ? 1 : d->chol[i * STRIDE + j];
 	for (size_t j = 0; j < n; j++) {
 		for (size_t k = 0; k <= j; k++) {
 			double s = c[j * n + k];
