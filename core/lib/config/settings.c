@@ -148,7 +148,9 @@ static const char *const output_units[] = { "si", "imperial", NULL };
 
 static const nt_param output[] = {
 	{ "directory", NT_P_STRING, NULL, "nutate-out", 0, 0, 0, 0, NULL,
-	  "where trajectory.csv and summary.ini are written (-o overrides)" },
+	  "where `nutate run` writes trajectory.csv and summary.ini (its -o "
+	  "overrides it); a program on the library names its flights' "
+	  "directory itself (nutate_fly_options.output_dir)" },
 	{ "interval", NT_P_REAL, "s", "1 s", RANGE, 0, 0, INFINITY, NULL,
 	  "time between trajectory rows (0: every step); rows are written at "
 	  "the first step end at or after each multiple, and at every event; "
@@ -161,7 +163,8 @@ static const nt_param output[] = {
 	  "(the 37 columns of the NASA NESC check cases, with their names and "
 	  "units, whatever `units` says; see docs/verification.md), or column "
 	  "names in the order wanted, separated by commas or blanks (the "
-	  "columns `nutate describe output` lists)" },
+	  "columns nutate_columns() gives, which `nutate describe output` "
+	  "lists)" },
 	{ "amplitudes", NT_P_BOOL, NULL, "false", 0, 0, 0, 0, NULL,
 	  "also write the attitude as the thesis' amplitudes and phases: A1, "
 	  "P1, A2, P2 of the geocentric-to-body quaternion and H1, Ah, Ph of "
