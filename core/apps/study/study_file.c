@@ -294,7 +294,7 @@ void study_free(study *st)
 		refspec *r = &st->refs[i];
 		free(r->name), free(r->label);
 		free(r->config), free(r->overlay);
-		free(r->refine), free(r->unit), free(r->integrator);
+		free(r->refine), free(r->unit);
 		free(r->refine_file);
 		sl_free(&r->set);
 	}
@@ -671,11 +671,8 @@ static int load_refs(study *st, nutate_error *err)
 		get_all(d, sec, "set", &r->set);
 		rc = check_sets(d, sec, &r->set, err);
 		for (size_t k = 0; rc == 0 && k < r->set.n; k++)
-			if (starts(r->set.v[k], "simulation.integrator=")) {
-				free(r->integrator);
-				r->integrator = xstrdup(r->set.v[k] + 22);
+			if (starts(r->set.v[k], "simulation.integrator="))
 				rc = check_integrator(d, sec, &r->set, k, err);
-			}
 		if (rc == 0)
 			rc = load_refinement(st, r, sec, err);
 	}

@@ -53,7 +53,7 @@ typedef struct method {
 } method;
 
 typedef struct refspec {
-	char *name, *label, *config, *overlay, *refine, *unit, *integrator;
+	char *name, *label, *config, *overlay, *refine, *unit;
 	char *refine_file; /* where refine = was written, for messages */
 	int refine_line;
 	strlist set;
