@@ -11,6 +11,7 @@ catalogue_cases = [
   'check-manifest-missing-config',
   'check-manifest-axis-no-values',
   'check-manifest-case-without-config',
+  'check-manifest-baselines-not-directory',
   'check-study-bad-overlay',
   'check-study-bad-set',
   'check-study-missing-config',

@@ -53,6 +53,8 @@ NOT_PYTHON = {"unexpected-argument": "an option of the program",
               "check-manifest-axis-no-values":
                   "a regression manifest, checked by `nutate regress`",
               "check-manifest-case-without-config":
+                  "a regression manifest, checked by `nutate regress`",
+              "check-manifest-baselines-not-directory":
                   "a regression manifest, checked by `nutate regress`"}
 
 

@@ -371,7 +371,8 @@ static void missing_baseline_is_new(void **state)
 	result_free(&r);
 	remove_dir(dir);
 	/* A baseline directory that is a file holds no baseline it could
-	 * read: errors that say why, not combinations to --update. */
+	 * read: refused before anything flies, not combinations to
+	 * --update, nor an error row for each. */
 	char file[96];
 	temp_dir(dir, sizeof dir, NULL);
 	snprintf(file, sizeof file, "%s/plain", dir);
@@ -379,10 +380,10 @@ static void missing_baseline_is_new(void **state)
 	assert_non_null(f);
 	fclose(f);
 	r = run_with(manifest, (args){ .baselines = file });
-	assert_int_equal(r.rc, 1);
-	assert_int_equal(r.n.fresh, 0);
-	assert_row(&r, AM_1S, "error");
-	assert_non_null(strstr(r.out, "Not a directory"));
+	assert_int_equal(r.rc, NT_APP_REFUSED);
+	assert_int_equal(r.n.fresh + r.n.error, 0);
+	assert_non_null(strstr(r.err.msg, "is not a directory"));
+	assert_non_null(strstr(r.err.msg, file));
 	result_free(&r);
 	unlink(file);
 	rmdir(dir);

@@ -14,6 +14,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "manifest.h"
 
@@ -587,6 +588,26 @@ static int read_regress(rg_manifest *m, nutate_error *err)
 		free(x);
 	}
 	return 0;
+}
+
+int rg_baselines_check(const rg_manifest *m, const char *dir,
+		       nutate_error *err)
+{
+	struct stat st;
+	if (stat(dir, &st) != 0 || S_ISDIR(st.st_mode))
+		return 0; /* none yet (every combination is new), or one */
+	if (dir != m->baselines) /* given instead of the manifest's */
+		return nutate_error_set(err, "%s: the baselines' directory "
+					"'%s' is not a directory", m->path,
+					dir);
+	int line = key_line(m->settings, "regress", "baselines", 0);
+	if (line == 0)
+		return nutate_error_set(err, "%s: [regress] baselines: the "
+					"default directory '%s' is not a "
+					"directory", m->path, dir);
+	return nutate_error_set(err, "%s:%d: [regress] baselines = %s: '%s' "
+				"is not a directory", m->path, line,
+				setting(m, "regress", "baselines"), dir);
 }
 
 /* At most one axis gives base configs; without [regress] config each of

@@ -123,6 +123,12 @@ typedef struct rg_manifest {
  * the file and line.  m is freed by rg_manifest_free() either way. */
 int rg_manifest_load(rg_manifest *m, nutate_context *ctx, const char *path,
 		     nutate_error *err);
+/* dir, the baselines' directory (m->baselines, or one given instead),
+ * is one where it exists: 0, or NT_EINVAL with err naming the
+ * [regress] baselines line it came from (a file there would fail every
+ * combination, one by one). */
+int rg_baselines_check(const rg_manifest *m, const char *dir,
+		       nutate_error *err);
 void rg_manifest_free(rg_manifest *m);
 
 /* The index of axis `name`, or -1. */

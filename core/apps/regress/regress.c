@@ -314,7 +314,7 @@ static int start(run *r, const char *path, const nt_regress_options *opt,
 		return NT_EINVAL;
 	r->bdir = r->o.baselines ? r->o.baselines : r->m.baselines;
 	r->cnt.excluded = r->excluded.n;
-	return 0;
+	return rg_baselines_check(&r->m, r->bdir, err);
 }
 
 static void finish(run *r)
