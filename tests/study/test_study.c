@@ -544,6 +544,35 @@ static void test_check(void **state)
 	}
 }
 
+/* A study read from the current directory names the files beside it as
+ * they are written (no "./" before them), as a regression manifest
+ * does. */
+static void test_check_here(void **state)
+{
+	(void)state;
+	char dir[] = "/tmp/nutate-test-check-here-XXXXXX", cwd[4096];
+	assert_non_null(mkdtemp(dir));
+	assert_non_null(getcwd(cwd, sizeof cwd));
+	assert_int_equal(chdir(dir), 0);
+	FILE *f = fopen("s.ini", "w");
+	assert_non_null(f);
+	fputs("[study]\nname = t\nstop_altitude = 100000 ft\n"
+	      "reference = r\n[case.a]\nconfig = no-such-case.ini\n"
+	      "[method.m]\nset = policy.step=1 s\n[reference.r]\n"
+	      "set = policy.plugin=fixed\nrefine = policy.step\n"
+	      "start = 1/16 s\n", f);
+	fclose(f);
+	nt_err e = { 0 };
+	assert_int_equal(nt_study_check(ctx, "s.ini", &e), NT_EINVAL);
+	const char *want = "s.ini:6: [case.a] config: no-such-case.ini: "
+			   "cannot read file";
+	if (strncmp(e.msg, want, strlen(want)))
+		fail_msg("'%s' does not begin '%s'", e.msg, want);
+	remove("s.ini");
+	assert_int_equal(chdir(cwd), 0);
+	rmdir(dir);
+}
+
 /* A reference whose refined key no model has is refused before anything
  * flies, named by the study's refine = line (9), as nutate check does;
  * it was flown, every level an error whose message went nowhere, and the
@@ -1023,6 +1052,7 @@ int main(void)
 		cmocka_unit_test(test_same_output_for_any_j),
 		cmocka_unit_test(test_bad_study_file),
 		cmocka_unit_test(test_check),
+		cmocka_unit_test(test_check_here),
 		cmocka_unit_test(test_bad_reference),
 		cmocka_unit_test(test_bad_reference_level),
 		cmocka_unit_test(test_include_cycle),

@@ -176,6 +176,13 @@ char *path_dir(const char *path)
 	return xprintf("%.*s", (int)(slash - path), path);
 }
 
+char *path_beside(const char *dir, const char *path)
+{
+	if (path[0] == '/' || strcmp(dir, ".") == 0)
+		return xstrdup(path);
+	return xprintf("%s/%s", dir, path);
+}
+
 int mkdir_p(const char *dir, nt_err *err)
 {
 	char *p = xstrdup(dir);

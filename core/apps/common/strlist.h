@@ -66,6 +66,9 @@ int in_list(const char *const *l, const char *s);
 /* The directory of path ("." without a slash, "/" for the root),
  * malloc'ed. */
 char *path_dir(const char *path);
+/* path as a file in directory dir names it: path itself when it is
+ * absolute or dir is ".", else "dir/path" (malloc'ed). */
+char *path_beside(const char *dir, const char *path);
 
 /* Create dir and its parents; 0, or -1 with err naming the directory. */
 int mkdir_p(const char *dir, nt_err *err);

@@ -60,13 +60,6 @@ static char *stem_of(const char *path)
 	return s;
 }
 
-static char *join_path(const char *dir, const char *path)
-{
-	if (path[0] == '/' || strcmp(dir, ".") == 0)
-		return xstrdup(path);
-	return xprintf("%s/%s", dir, path);
-}
-
 /* {manifest_dir} in a value or a set: the manifest's directory, made
  * absolute (a plugin reads a relative file beside the combination's case
  * config, elsewhere than the manifest). */
@@ -278,7 +271,7 @@ static int value_from_section(rg_manifest *m, const rg_axis *a, rg_value *v,
 			free(x);
 		} else if (strcmp(e.key, "config") == 0 ||
 			   strcmp(e.key, "overlay") == 0) {
-			char *path = join_path(m->dir, e.value);
+			char *path = path_beside(m->dir, e.value);
 			*(e.key[0] == 'c' ? &v->config : &v->overlay) =
 				rg_file_index(m, path, sec, e.key);
 			free(path);
@@ -559,16 +552,16 @@ static int read_regress(rg_manifest *m, nutate_error *err)
 	m->title = xstrdup(t ? t : m->path);
 	const char *b = setting(m, "regress", "baselines");
 	if (b) {
-		m->baselines = join_path(m->dir, b);
+		m->baselines = path_beside(m->dir, b);
 	} else {
 		char *stem = stem_of(m->path);
 		char *rel = xprintf("baselines/%s", stem);
-		m->baselines = join_path(m->dir, rel);
+		m->baselines = path_beside(m->dir, rel);
 		free(stem), free(rel);
 	}
 	const char *c = setting(m, "regress", "config");
 	if (c) {
-		char *path = join_path(m->dir, c);
+		char *path = path_beside(m->dir, c);
 		m->config = rg_file_index(m, path, "regress", "config");
 		free(path);
 	}

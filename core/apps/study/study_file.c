@@ -256,9 +256,7 @@ char *study_resolve(const study *st, const char *tmpl, const char *case_name)
 		}
 	}
 	buf[k < sizeof buf ? k : sizeof buf - 1] = '\0';
-	if (buf[0] == '/')
-		return xstrdup(buf);
-	return xprintf("%s/%s", st->dir, buf);
+	return path_beside(st->dir, buf);
 }
 
 /* ---- the study ---- */
