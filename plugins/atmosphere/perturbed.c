@@ -14,15 +14,10 @@
 #include <string.h>
 
 #include "nutate/plugin.h"
+#include "wind.h"
 
 enum { MAX_POINTS = 32, MAX_NODES = 400000,
        P_DENSITY = 0, P_NORTH = 1, P_EAST = 2, N_PROFILES = 3 };
-
-/* The largest standard deviation of a wind component, 10 km/s: the bound
- * us1976 puts on a wind, over ten times the fastest known.  A finite
- * absurdity (1e300 m/s) is so refused here, instead of an infinite air
- * speed in the flight. */
-#define MAX_WIND_SIGMA 1e4 /* m/s */
 
 /* A standard deviation against altitude: linear between the points,
  * flat beyond the first and the last. */
@@ -148,11 +143,12 @@ static int read_point(const nt_host *h, const nt_config *cfg,
 		if (h->parse_quantity(h, rest, value_unit, &t->sigma[i], NULL,
 				      err))
 			return NT_EINVAL;
-		if (t->sigma[i] > MAX_WIND_SIGMA)
+		if (t->sigma[i] > NT_WIND_MAX)
 			return snprintf(err->msg, sizeof err->msg, "%s %zu: "
-					"'%s': %.6g m/s: must be at most 10000 "
+					"'%s': %.6g m/s: must be at most %g "
 					"m/s, over ten times the fastest wind "
-					"known", key, i + 1, text, t->sigma[i]),
+					"known", key, i + 1, text, t->sigma[i],
+					NT_WIND_MAX),
 			       NT_EINVAL;
 	} else {
 		t->sigma[i] = strtod(rest, &end);

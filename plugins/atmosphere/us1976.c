@@ -20,6 +20,7 @@
 
 #include "nutate/plugin.h"
 #include "us1976_tables.h"
+#include "wind.h"
 #include "us1976_knots.h" /* generated: us76_knots */
 
 enum { ABOVE_ERROR, ABOVE_VACUUM, ABOVE_CLAMP };
@@ -47,24 +48,17 @@ typedef struct us1976 {
 	double upper_scale;
 } us1976;
 
-/* The fastest a wind component may be, 10 km/s: over ten times the
- * fastest winds known (Neptune's, some 600 m/s; the Earth's, a few
- * hundred m/s even in the thermosphere), so no wind a flight meets is
- * refused, while a finite absurdity (1e300 m/s) is refused where it is
- * written instead of giving an infinite air speed in the flight. */
-#define MAX_WIND 1e4 /* m/s */
-
 static const nt_param params[] = {
 	{ .key = "wind_north", .type = NT_P_REAL, .unit = "m/s",
-	  .default_value = "0 m/s", .flags = NT_P_RANGE, .min = -MAX_WIND,
-	  .max = MAX_WIND,
+	  .default_value = "0 m/s", .flags = NT_P_RANGE, .min = -NT_WIND_MAX,
+	  .max = NT_WIND_MAX,
 	  .doc = "constant wind towards the local north at every altitude, "
 		 "relative to the surface (on a non-rotating planet: to the "
 		 "inertial frame); at most 10 km/s either way, over ten times "
 		 "the fastest wind known" },
 	{ .key = "wind_east", .type = NT_P_REAL, .unit = "m/s",
-	  .default_value = "0 m/s", .flags = NT_P_RANGE, .min = -MAX_WIND,
-	  .max = MAX_WIND,
+	  .default_value = "0 m/s", .flags = NT_P_RANGE, .min = -NT_WIND_MAX,
+	  .max = NT_WIND_MAX,
 	  .doc = "constant wind towards the local east at every altitude, "
 		 "relative to the surface; at most 10 km/s either way" },
 	{ .key = "wind_point", .type = NT_P_STRING,
@@ -162,11 +156,12 @@ static int parse_point(const nt_host *h, const char *text, double *alt,
 		}
 		/* the range of wind_north and wind_east, which the host
 		 * checks for those: a string's numbers are the plugin's */
-		if (!(fabs(*v[c]) <= MAX_WIND)) {
+		if (!(fabs(*v[c]) <= NT_WIND_MAX)) {
 			snprintf(err->msg, sizeof err->msg, "%s component: "
-				 "%.6g m/s: must be in [-10000 m/s, 10000 m/s], "
-				 "as wind_north and wind_east",
-				 c ? "east" : "north", *v[c]);
+				 "%.6g m/s: must be in [%g m/s, %g m/s], as "
+				 "wind_north and wind_east",
+				 c ? "east" : "north", *v[c], -NT_WIND_MAX,
+				 NT_WIND_MAX);
 			return NT_EINVAL;
 		}
 	}
