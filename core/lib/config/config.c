@@ -361,22 +361,31 @@ static const char *set_where(const nt_config *c, const nt_param *p,
 	return buf;
 }
 
-/* "WHERE: [section] key = text" of val, p's value (or one of its
- * occurrences), as every refusal of a value names it: WHERE the
- * file:line or the -s that wrote it (the file alone for a default), the
- * -s of the SI text for a number set through the API. */
+/* "WHERE: [section] key = text" of val, p's value, as every refusal of a
+ * value names it: WHERE the file:line or the -s that wrote it (the file
+ * alone for a default), the -s of the SI text for a number set through
+ * the API; then " (occurrence I of N)" for occurrence i of a repeatable
+ * key's n (n = 0: a single key), or " (in the declared default)". */
 static void value_named(const nt_config *c, const nt_param *p,
-			const nt_value *val, char *buf, size_t len)
+			const nt_value *val, size_t i, size_t n, char *buf,
+			size_t len)
 {
-	char where[NT_SI_TEXT_MAX + 256], text[NT_SI_TEXT_MAX];
+	char where[NT_SI_TEXT_MAX + 256], text[NT_SI_TEXT_MAX], suffix[64];
 	const char *shown = val->text;
 	if (val->stale) {
 		set_where(c, p, val->v, text, sizeof text, where, sizeof where);
 		shown = text;
 	} else
 		nt_config_where(c->ini, val->entry, where, sizeof where);
-	snprintf(buf, len, "%s: [%s] %s%s%s", where, c->section, p->key,
-		 shown ? " = " : "", shown ? shown : "");
+	if (n)
+		snprintf(suffix, sizeof suffix, " (occurrence %zu of %zu)",
+			 i + 1, n);
+	else
+		snprintf(suffix, sizeof suffix, "%s",
+			 val->entry || val->stale ? ""
+						  : " (in the declared default)");
+	snprintf(buf, len, "%s: [%s] %s%s%s%s", where, c->section, p->key,
+		 shown ? " = " : "", shown ? shown : "", suffix);
 }
 
 /* Every occurrence of a repeatable key, each validated against its
@@ -398,9 +407,8 @@ static int fill_repeated(nt_config *c, const nt_param *p, nt_value *val,
 		o->text = o->entry->value;
 		if (parse_value(p, o->text, o, msg, sizeof msg) == 0)
 			continue;
-		value_named(c, p, o, named, sizeof named);
-		return nt_err_set(err, "%s: %s (occurrence %zu of %zu)", named,
-				  msg, i + 1, n);
+		value_named(c, p, o, i, n, named, sizeof named);
+		return nt_err_set(err, "%s: %s", named, msg);
 	}
 	return 0;
 }
@@ -429,9 +437,8 @@ static int fill_value(nt_config *c, size_t k, const char *owner, nt_err *err)
 	if (parse_value(p, val->text, val, msg, sizeof msg) == 0)
 		return 0;
 	char named[sizeof err->msg];
-	value_named(c, p, val, named, sizeof named);
-	return nt_err_set(err, "%s: %s%s", named, msg,
-			  val->entry ? "" : " (in the declared default)");
+	value_named(c, p, val, 0, 0, named, sizeof named);
+	return nt_err_set(err, "%s: %s", named, msg);
 }
 
 int nt_config_build(nt_config **out, nt_ini *ini, const char *section,
@@ -698,10 +705,7 @@ const char *nt_config_take_refusal(const nt_config *c, char *buf,
 	const nt_value *val = &c->values[k];
 	((nt_config *)c)->refused = 0; /* as nt_config_refuse_key marks */
 	if (p->flags & NT_P_REPEATABLE) {
-		value_named(c, p, &val->occ[i], buf, len);
-		size_t n = strlen(buf);
-		snprintf(buf + n, len - n, " (occurrence %zu of %zu)", i + 1,
-			 val->n_occ);
+		value_named(c, p, &val->occ[i], i, val->n_occ, buf, len);
 	} else if (!val->text) { /* absent: where it would go */
 		char where[256];
 		snprintf(buf, len, "%s: [%s] %s (not given)",
@@ -709,10 +713,7 @@ const char *nt_config_take_refusal(const nt_config *c, char *buf,
 						 sizeof where),
 			 c->section, p->key);
 	} else {
-		value_named(c, p, val, buf, len);
-		size_t n = strlen(buf);
-		snprintf(buf + n, len - n, "%s",
-			 val->entry || val->stale ? "" : " (in the declared default)");
+		value_named(c, p, val, 0, 0, buf, len);
 	}
 	return buf;
 }
@@ -770,7 +771,7 @@ int nt_config_set_real(nt_config *c, const char *key, size_t component,
 			nt_value set = { .stale = 1 };
 			char named[sizeof err->msg];
 			memcpy(set.v, v, sizeof v);
-			value_named(c, p, &set, named, sizeof named);
+			value_named(c, p, &set, 0, 0, named, sizeof named);
 			return nt_err_set(err, "%s: %s", named, msg);
 		}
 		if (undo)
