@@ -698,6 +698,29 @@ static void manifest_errors_name_file_and_line(void **state)
 	/* An empty section is named by its header's line. */
 	expect_manifest_error(FORMS POLICY "[polcy.y]\n",
 			      ":10: unknown section [polcy.y]");
+	/* A value section whose overlay is misspelt holds keys but no
+	 * plugin: refused at its line, the misspelling named (it ended as
+	 * the base config's "[policy] missing required key 'plugin'",
+	 * without a line of the manifest). */
+	expect_manifest_error(FORMS "[policy.fast]\noverla = a.ini\n",
+			      ":6: [policy.fast] gives keys of [policy] but "
+			      "no plugin = NAME, nor an overlay or config that "
+			      "could: it replaces the base config's [policy] "
+			      "whole; line 7: 'overla', did you mean "
+			      "'overlay'?");
+	/* ... which a set = policy.plugin=NAME gives */
+	char dir[64], path[128];
+	temp_dir(dir, sizeof dir, NULL);
+	snprintf(path, sizeof path, "%s/m.ini", dir);
+	write_manifest(path, FORMS "[policy.fast]\nformulation = main\n"
+			     "step = 1/16 s\nset = policy.plugin=fixed\n");
+	result r = run_with(path, (args){ .list = 1 });
+	if (r.rc != 0)
+		print_error("refused: %s\n", r.err.msg);
+	assert_int_equal(r.rc, 0);
+	result_free(&r);
+	unlink(path);
+	rmdir(dir);
 }
 
 static void continued_lines(void **state)

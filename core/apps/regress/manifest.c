@@ -250,6 +250,50 @@ static int value_key(const rg_manifest *m, const rg_axis *a, rg_value *v,
 	return rc;
 }
 
+/* Whether one of the overrides l is section.plugin=NAME. */
+static int sets_plugin(const strlist *l, const char *section)
+{
+	size_t n = strlen(section);
+	for (size_t i = 0; i < l->n; i++)
+		if (strncmp(l->v[i], section, n) == 0 &&
+		    starts(l->v[i] + n, ".plugin="))
+			return 1;
+	return 0;
+}
+
+/* A value section of a plugin's axis replaces the base config's section
+ * whole, so keys without plugin = NAME (and no overlay or config that
+ * could give one) cannot build: refused at the section's line, with the
+ * reserved key a misspelt one was meant to be. */
+static int check_value_plugin(const rg_manifest *m, const rg_axis *a,
+			      const rg_value *v, const char *sec,
+			      nutate_error *err)
+{
+	if (!a->kind || !v->section || v->overlay >= 0 || v->config >= 0 ||
+	    nutate_doc_count(v->section, a->section, "plugin") > 0 ||
+	    sets_plugin(&v->set, a->section) || sets_plugin(&m->set, a->section))
+		return 0;
+	static const char *const reserved[] = { "plugin", "overlay",
+						"config", "set" };
+	char hint[256] = "";
+	nutate_doc_entry e;
+	for (size_t i = 0; nutate_doc_entry_get(m->doc, i, &e) == 0; i++) {
+		const char *near = strcmp(e.section, sec) ? NULL
+				   : nutate_suggest(e.key, reserved, 4);
+		if (near) {
+			snprintf(hint, sizeof hint, "; line %d: '%s', did you "
+				 "mean '%s'?", e.line, e.key, near);
+			break;
+		}
+	}
+	return nutate_error_set(err, "%s:%d: [%s] gives keys of [%s] but no "
+				"plugin = NAME, nor an overlay or config "
+				"that could: it replaces the base config's "
+				"[%s] whole%s", m->path,
+				rg_section_line(m->doc, sec), sec, a->section,
+				a->section, hint);
+}
+
 /* Value v from its section [AXIS.NAME] of the manifest. */
 static int value_from_section(rg_manifest *m, const rg_axis *a, rg_value *v,
 			      const char *sec, nutate_error *err)
@@ -279,7 +323,7 @@ static int value_from_section(rg_manifest *m, const rg_axis *a, rg_value *v,
 			rc = value_key(m, a, v, e.key, e.value, e.line, err);
 		}
 	}
-	return rc;
+	return rc ? rc : check_value_plugin(m, a, v, sec, err);
 }
 
 /* The value [AXIS.NAME] of the manifest, or an implicit {plugin = NAME}. */
