@@ -92,6 +92,18 @@ passed=$((passed + ${ok:-0}))
 failed=$((failed + ${bad:-0}))
 [ "${ok:-0}" -gt 0 ] || { echo "FAIL: no example test ran"; failed=$((failed + 1)); }
 
+# The guide's sample of `meson test` (section 3.10) lists every test the
+# examples have, and no other: a test added to docs/examples/meson.build
+# is added there too.
+guide_tests=$(sed -n 's|^ *[0-9]*/[0-9]* \([a-z0-9-]*\)  *OK .*|\1|p' \
+	docs/plugin-guide.md | sort)
+example_tests=$(meson test -C "$examples" --list 2>/dev/null |
+	grep -v '^ninja' | sort)
+check "the plugin guide lists the examples' $(echo "$example_tests" | wc -l) tests" \
+	test "$guide_tests" = "$example_tests" -a \
+	"$(grep -c "^ *[0-9]*/$(echo "$example_tests" | wc -l) " docs/plugin-guide.md)" \
+	= "$(echo "$example_tests" | wc -l)"
+
 check "the plugin guide's example outputs are the staged program's" \
 	env NUTATE_PLUGIN_PATH="$examples:$plugindir" python3 \
 	tests/docs/check-outputs.py --program "$bin" --root "$root" \
