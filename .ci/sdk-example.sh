@@ -82,6 +82,18 @@ for so in "$examples"/*.so; do
 		nt_plugin_query
 done
 
+# The guide's build without meson (section 3.7), as it is written there:
+# the same plugin, with nothing but nt_plugin_query exported.
+cc_line=$(grep '^cc -shared .* two_layer\.c' docs/plugin-guide.md)
+cc_dir=$root/build-ci-sdk-cc
+rm -rf "$cc_dir" && mkdir -p "$cc_dir" && cp docs/examples/two_layer.c "$cc_dir/"
+check "the guide's cc line builds two-layer.so ($cc_line)" \
+	sh -c "test -n '$cc_line' && cd '$cc_dir' && $cc_line &&
+	       test \"\$(nm -D --defined-only two-layer.so | awk '{print \$3}')\" = \
+	       nt_plugin_query &&
+	       '$bin' describe ./two-layer.so | grep -q '^two-layer (atmosphere'"
+rm -rf "$cc_dir"
+
 echo "=== the examples' tests (staged nutate, NUTATE_PLUGIN_PATH=$examples:$plugindir)"
 meson test -C "$examples" --print-errorlogs 2>&1 | tee "$root/ci-sdk-test.log" |
 	tail -n 16
