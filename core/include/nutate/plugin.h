@@ -650,7 +650,10 @@ typedef struct nt_aero_query {
 
 typedef struct nt_aero_loads {
 	double force[3];  /* N, body axes */
-	double moment[3]; /* N m about the centre of mass, body axes */
+	/* N m, body axes, about [vehicle]'s centre of mass (the reference
+	 * point); for a body whose centre of mass moves ([mass]), the core
+	 * moves the moment to where it is, and the plugin does not. */
+	double moment[3];
 } nt_aero_loads;
 
 typedef struct nt_aero_ops {
