@@ -423,8 +423,34 @@ static void print_plugin(const nutate_plugin_info *p)
 	print_params(p->params);
 }
 
+/* The name `nutate describe` takes nearest to name (a section, a
+ * format, a plugin section or a plugin), or NULL when none is near. */
+static const char *nearest_name(const nutate_context *ctx, const char *name)
+{
+	const char *names[512];
+	size_t n = 0;
+	for (const nutate_section_info *cs = nutate_core_sections();
+	     cs->name && n < 512; cs++)
+		names[n++] = cs->name;
+	for (const nt_app_format *f = nt_apps_formats(); f->name; f++) {
+		if (n < 512)
+			names[n++] = f->name;
+		for (const nutate_section_info *s = f->sections;
+		     s->name && n < 512; s++)
+			names[n++] = s->name;
+	}
+	for (size_t k = 0; k < sizeof kind_names / sizeof *kind_names &&
+			   n < 512; k++)
+		names[n++] = kind_names[k];
+	nutate_plugin_info p;
+	for (size_t i = 0; n < 512 && nutate_plugin_get(ctx, i, &p) == 0; i++)
+		names[n++] = p.name;
+	return nutate_suggest(name, names, n);
+}
+
 /* The plugin called name, or a plugin section's plugins; a name that is
- * neither is refused, with the reason when a broken file declares it. */
+ * neither is refused, with the reason when a broken file declares it,
+ * or the nearest name there is. */
 static int describe_plugin(const nutate_context *ctx, const char *name)
 {
 	nutate_plugin_info p;
@@ -437,9 +463,13 @@ static int describe_plugin(const nutate_context *ctx, const char *name)
 		return NT_EXIT_OK;
 	if (nutate_broken_find(ctx, name))
 		fprintf(stderr, "nutate: %s\n", err.msg);
-	else
-		fprintf(stderr, "nutate: no plugin or section named '%s' (see "
-			"'nutate plugins')\n", name);
+	else {
+		const char *near = nearest_name(ctx, name);
+		fprintf(stderr, "nutate: no plugin or section named '%s'%s%s%s "
+			"(see 'nutate plugins')\n", name,
+			near ? "; did you mean '" : "", near ? near : "",
+			near ? "'?" : "");
+	}
 	return NT_EXIT_USAGE;
 }
 

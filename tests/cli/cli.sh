@@ -1,9 +1,9 @@
 #!/bin/sh
 # tests/cli/cli.sh NUTATE VERSION: the program's conventions: --version,
 # `help`, `COMMAND --help` for every command (exit 0, every option listed
-# in its synopsis), "did you mean" for a mistyped command (exit 2), long
-# options, and the bash completion of commands, options, plugin names and
-# config keys.
+# in its synopsis), "did you mean" for a mistyped command or name to
+# describe (exit 2), long options, and the bash completion of commands,
+# options, plugin names and config keys.
 nutate=$1
 version=$2
 failed=0
@@ -30,6 +30,16 @@ err=$("$nutate" stuy 2>&1)
 case $err in *"did you mean 'study'"*) ;; *) fail "no suggestion: '$err'" ;; esac
 "$nutate" >/dev/null 2>&1
 [ $? -eq 2 ] || fail "no command does not exit 2"
+# A mistyped name to describe gets the nearest plugin or section, as the
+# same plugin name in a config does.
+for typo in thesis-con:thesis-cone outpt:output; do
+	err=$("$nutate" describe "${typo%:*}" 2>&1)
+	[ $? -eq 2 ] || fail "describe ${typo%:*} does not exit 2"
+	case $err in
+	*"no plugin or section named '${typo%:*}'; did you mean '${typo#*:}'?"*) ;;
+	*) fail "describe ${typo%:*}: no suggestion: '$err'" ;;
+	esac
+done
 
 # Long options: --set X and --output=DIR fly as -s X and -o DIR do.
 tmp=$(mktemp -d) || exit 1
