@@ -418,10 +418,14 @@ static void test_scan_remembers_broken(void **state)
 					      NT_KIND_AERO, "x.ini:1", &p,
 					      &err), 0);
 	/* the library's words: no command of the program's ("nutate
-	 * plugins"), but with none near, the plugins of the kind there are */
-	assert_string_equal(err.msg, "x.ini:1: unknown plugin "
-				     "'no-such-plugin' (the aero plugins: "
-				     "aero-1-4, cxx-aero, slow-aero)");
+	 * plugins"), but with none near, the plugins of the kind there are
+	 * and where they were looked for (a plugin built elsewhere, its
+	 * directory not on the path) */
+	char want_path[PATH_MAX + 160];
+	snprintf(want_path, sizeof want_path, "x.ini:1: unknown plugin "
+		 "'no-such-plugin' (the aero plugins: aero-1-4, cxx-aero, "
+		 "slow-aero); the search path is %s", valid_dir);
+	assert_string_equal(err.msg, want_path);
 	nt_registry_close(&valid_only);
 	assert_int_equal(nt_registry_find(&reg, "fatal-atmo",
 					  NT_KIND_ATMOSPHERE, "x.ini:1", &p,

@@ -719,7 +719,7 @@ static void search_path_text(const nt_registry *reg, char *buf, size_t len)
 /* The message of a name the search path has no plugin of: the file
  * that declares it when one was refused (the reason it is missing), or
  * the nearest name of kind (0: of any kind) and the broken files
- * skipped. */
+ * skipped; with no name near, the search path too. */
 static int unknown_plugin(const nt_registry *reg, const char *name,
 			  nt_kind kind, nt_err *err)
 {
@@ -727,7 +727,7 @@ static int unknown_plugin(const nt_registry *reg, const char *name,
 	if (f && f->refused)
 		return nt_err_set(err, "plugin '%s' is in a broken file, which "
 				  "was skipped: %s", name, f->refused);
-	const char *names[256];
+	const char *names[256] = { 0 }; /* gcc cannot tell n = 0 reads none */
 	size_t n = 0;
 	for (size_t i = 0; i < reg->n && n < 256; i++)
 		if (!kind || reg->plugins[i]->desc->kind == kind)
@@ -746,16 +746,20 @@ static int unknown_plugin(const nt_registry *reg, const char *name,
 		snprintf(more, sizeof more, " (the %s plugins: %s)",
 			 nt_kind_name(kind), list);
 	}
-	if (reg->n == 0) { /* said only when no plugin was found at all */
-		char path[256];
-		search_path_text(reg, path, sizeof path);
+	char path[256];
+	search_path_text(reg, path, sizeof path);
+	if (reg->n == 0) /* said only when no plugin was found at all */
 		snprintf(more, sizeof more, ": no plugin was found in the "
 			 "search path%s%s", reg->n_dirs ? ", " : " (it has no "
 			 "directory)", path);
-	}
-	return nt_err_set(err, "unknown plugin '%s'%s%s%s%s%s", name,
+	/* with none near, where it was looked for (last: the longest) */
+	char searched[300] = "";
+	if (!near && reg->n && reg->n_dirs)
+		snprintf(searched, sizeof searched, "; the search path is %s",
+			 path);
+	return nt_err_set(err, "unknown plugin '%s'%s%s%s%s%s%s", name,
 			  near ? "; did you mean '" : "", near ? near : "",
-			  near ? "'?" : "", more, skipped);
+			  near ? "'?" : "", more, skipped, searched);
 }
 
 static int find_by_name(nt_registry *reg, const char *name, nt_kind kind,
