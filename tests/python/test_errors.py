@@ -432,8 +432,8 @@ def test_exceptions_in_the_observer(steep_low, monkeypatch):
 def test_describe_and_units_errors():
     with pytest.raises(nutate.ConfigError) as e:
         nutate.describe("thesis-con")
-    assert str(e.value) == ("no plugin or section named 'thesis-con' (see "
-                            "'nutate plugins')")
+    assert str(e.value) == ("no plugin or section named 'thesis-con'; did "
+                            "you mean 'thesis-cone'? (see 'nutate plugins')")
     with pytest.raises(nutate.ConfigError) as e:
         nutate.default_context().plugin("thesis-con")
     assert "thesis-cone" in str(e.value)

@@ -399,8 +399,23 @@ class Context:
                     plugins=tuple(p for p in found if p.kind == kind))
         if _lib.nutate_broken_find(self._handle, _lib.encode(name, "a name")):
             self.plugin(name)  # raises the library's words: file, reason
-        raise ConfigError("no plugin or section named '%s' (see 'nutate "
-                          "plugins')" % name)
+        names = ([s.name for s in self.sections()] +
+                 [kind for kind, _ in _PLUGIN_SECTIONS] +
+                 [p.name for p in found])
+        near = _nearest(name, names)
+        raise ConfigError("no plugin or section named '%s'%s (see 'nutate "
+                          "plugins')" % (name, "; did you mean '%s'?" % near
+                                         if near else ""))
+
+
+def _nearest(word, names):
+    """The nearest of names to word (the library's "did you mean"), or
+    None."""
+    words = [n.encode() for n in names]
+    near = _lib.nutate_suggest(word.encode(),
+                               (ctypes.c_char_p * len(words))(*words),
+                               len(words))
+    return near.decode() if near else None
 
 
 _PLUGIN_SECTIONS = (("atmosphere", "[atmosphere]"), ("aero", "[aero]"),

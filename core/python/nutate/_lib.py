@@ -386,6 +386,7 @@ nutate_plugin_find = _proto("nutate_plugin_find", _int, _vp, _cp,
 nutate_broken_count = _proto("nutate_broken_count", _size, _vp)
 nutate_broken_get = _proto("nutate_broken_get", _cp, _vp, _size)
 nutate_broken_find = _proto("nutate_broken_find", _cp, _vp, _cp)
+nutate_suggest = _proto("nutate_suggest", _cp, _cp, _P(_cp), _size)
 nutate_plugin_file = _proto("nutate_plugin_file", _int, _vp, _cp, _size,
                             _P(nutate_plugin_info), _err)
 nutate_section_plugin = _proto("nutate_section_plugin", _int, _vp, _vp, _cp,
