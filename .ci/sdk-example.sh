@@ -82,6 +82,18 @@ for so in "$examples"/*.so; do
 		nt_plugin_query
 done
 
+# The guide's build without meson (section 3.7), as it is written there:
+# the same plugin, with nothing but nt_plugin_query exported.
+cc_line=$(grep '^cc -shared .* two_layer\.c' docs/plugin-guide.md)
+cc_dir=$root/build-ci-sdk-cc
+rm -rf "$cc_dir" && mkdir -p "$cc_dir" && cp docs/examples/two_layer.c "$cc_dir/"
+check "the guide's cc line builds two-layer.so ($cc_line)" \
+	sh -c "test -n '$cc_line' && cd '$cc_dir' && $cc_line &&
+	       test \"\$(nm -D --defined-only two-layer.so | awk '{print \$3}')\" = \
+	       nt_plugin_query &&
+	       '$bin' describe ./two-layer.so | grep -q '^two-layer (atmosphere'"
+rm -rf "$cc_dir"
+
 echo "=== the examples' tests (staged nutate, NUTATE_PLUGIN_PATH=$examples:$plugindir)"
 meson test -C "$examples" --print-errorlogs 2>&1 | tee "$root/ci-sdk-test.log" |
 	tail -n 16
@@ -91,6 +103,18 @@ bad=$(awk '/^(Fail|Timeout|Unexpected Pass):/ {s += $NF} END {print s + 0}' \
 passed=$((passed + ${ok:-0}))
 failed=$((failed + ${bad:-0}))
 [ "${ok:-0}" -gt 0 ] || { echo "FAIL: no example test ran"; failed=$((failed + 1)); }
+
+# The guide's sample of `meson test` (section 3.10) lists every test the
+# examples have, and no other: a test added to docs/examples/meson.build
+# is added there too.
+guide_tests=$(sed -n 's|^ *[0-9]*/[0-9]* \([a-z0-9-]*\)  *OK .*|\1|p' \
+	docs/plugin-guide.md | sort)
+example_tests=$(meson test -C "$examples" --list 2>/dev/null |
+	grep -v '^ninja' | sort)
+check "the plugin guide lists the examples' $(echo "$example_tests" | wc -l) tests" \
+	test "$guide_tests" = "$example_tests" -a \
+	"$(grep -c "^ *[0-9]*/$(echo "$example_tests" | wc -l) " docs/plugin-guide.md)" \
+	= "$(echo "$example_tests" | wc -l)"
 
 check "the plugin guide's example outputs are the staged program's" \
 	env NUTATE_PLUGIN_PATH="$examples:$plugindir" python3 \
