@@ -912,7 +912,14 @@ static void test_null_arguments(void **state)
 			 NT_EINVAL);
 	assert_string_equal(err.msg, "nutate_model_set: the argument 'key' is "
 				     "NULL");
+	/* Refused, the flight is still cleared: nutate_flight_clear after
+	 * every return is safe, even on a flight never flown into. */
+	memset(&f, 0xab, sizeof f);
 	assert_int_equal(nutate_model_fly(NULL, NULL, &f, &err), NT_EINVAL);
+	assert_null(f.events);
+	assert_int_equal(f.n_events, 0);
+	assert_int_equal(f.has_final, 0);
+	nutate_flight_clear(&f);
 	assert_int_equal(nutate_model_fly(m, NULL, NULL, &err), NT_EINVAL);
 	assert_int_equal(nutate_model_fly(m, NULL, &f, &err), 0);
 	assert_int_equal(f.status, NUTATE_COMPLETED);

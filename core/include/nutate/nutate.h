@@ -682,8 +682,10 @@ typedef struct nutate_fly_options {
 } nutate_fly_options;
 
 /* Fly the model from its initial state into *out (which the caller
- * clears with nutate_flight_clear).  Returns 0 when the flight completed,
- * 1 when it did not (out->status and out->message say why).  NT_EINVAL
+ * clears with nutate_flight_clear; out is emptied first, whatever the
+ * call returns, so that clearing it is always safe).  Returns 0 when the
+ * flight completed, 1 when it did not (out->status and out->message say
+ * why).  NT_EINVAL
  * with err, and nothing flown, for an observer interval below 0 or NaN,
  * and with output_dir when the directory cannot be made or written, or
  * another flight holds it; NT_EFAIL with err when a file could not be

@@ -297,13 +297,16 @@ NUTATE_API int nutate_model_fly(nutate_model *m,
 				nutate_flight *out, nutate_error *err)
 {
 	NT_ERR_OR_SCRATCH(err);
+	/* Cleared before any refusal, so that nutate_flight_clear is safe
+	 * after every return, as for a flight that was flown. */
+	if (out)
+		*out = (nutate_flight){ .status = NUTATE_FAILED };
 	NT_NEED(m, err);
 	NT_NEED(out, err);
 	nutate_fly_options o = opt ? *opt : (nutate_fly_options){ 0 };
 	nt_settings files; /* with the flight's directory: copied only then */
 	nt_output output;
 	fly_ctx f = { .model = m, .user = o.observer };
-	*out = (nutate_flight){ .status = NUTATE_FAILED };
 	if (check_observer(o.observer, err))
 		return NT_EINVAL;
 	if (o.output_dir) {
