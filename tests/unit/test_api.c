@@ -1346,8 +1346,22 @@ static void test_model_set_vectors(void **state)
 	assert_true(has(err.msg, "[initial] body_rates has 3 components"));
 	assert_int_equal(nutate_model_set_real(m, "simulation", "integrator",
 					       0, 1, &err), NT_EINVAL);
+	/* A key the section lacks: the nearest suggested, as
+	 * nutate_model_set does, else the keys it has; a plugin's name is
+	 * no number, and is named so, not said to be missing. */
 	assert_int_equal(nutate_model_set_real(m, "initial", "sped", 0, 1,
 					       &err), NT_EINVAL);
+	assert_string_equal(err.msg, "[initial] has no key 'sped'; did you "
+				     "mean 'speed'?");
+	assert_int_equal(nutate_model_set_real(m, "planet", "zzzzqq", 0, 1,
+					       &err), NT_EINVAL);
+	assert_true(has(err.msg, "[planet] has no key 'zzzzqq' (its keys: "));
+	assert_true(has(err.msg, "radius"));
+	assert_int_equal(nutate_model_set_real(m, "atmosphere", "plugin", 0, 1,
+					       &err), NT_EINVAL);
+	assert_string_equal(err.msg, "[atmosphere] plugin: another plugin "
+				     "makes another model: set it in the "
+				     "document and build a new model");
 	assert_like_fresh(m, both);
 	nutate_model_free(m);
 }

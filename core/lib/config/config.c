@@ -288,8 +288,11 @@ static const nt_param *find_param(const nt_param *params, const char *key)
 	return NULL;
 }
 
-static int unknown_key(nt_config *c, const nt_ini_entry *e, const char *owner,
-		       const char *extra_key, nt_err *err)
+/* What follows a key no table holds in a message: the nearest of the
+ * section's keys (and extra_key) suggested, or, when none is near, the
+ * keys there are, where a program would point to its own listing. */
+static void key_hint(const nt_config *c, const char *key,
+		     const char *extra_key, char *buf, size_t len)
 {
 	const char *keys[64];
 	size_t n = 0;
@@ -297,21 +300,25 @@ static int unknown_key(nt_config *c, const nt_ini_entry *e, const char *owner,
 		keys[n++] = c->params[i].key;
 	if (extra_key)
 		keys[n++] = extra_key;
-	const char *near = nt_suggest(e->key, keys, n);
-	char where[256];
-	nt_config_where(c->ini, e, where, sizeof where);
-	if (near)
-		return nt_err_set(err, "%s: [%s] unknown key '%s' for %s; did "
-				  "you mean '%s'?", where, c->section, e->key,
-				  owner, near);
-	/* none near: the keys there are, where a program would point to its
-	 * own listing of them */
+	const char *near = nt_suggest(key, keys, n);
+	if (near) {
+		snprintf(buf, len, "; did you mean '%s'?", near);
+		return;
+	}
 	char list[512];
 	nt_list_names(keys, n, list, sizeof list);
-	return nt_err_set(err, "%s: [%s] unknown key '%s' for %s (%s: %s)",
-			  where, c->section, e->key, owner,
-			  n == 1 ? "its one key" : "its keys",
-			  n ? list : "none");
+	snprintf(buf, len, " (%s: %s)", n == 1 ? "its one key" : "its keys",
+		 n ? list : "none");
+}
+
+static int unknown_key(nt_config *c, const nt_ini_entry *e, const char *owner,
+		       const char *extra_key, nt_err *err)
+{
+	char where[256], hint[600];
+	nt_config_where(c->ini, e, where, sizeof where);
+	key_hint(c, e->key, extra_key, hint, sizeof hint);
+	return nt_err_set(err, "%s: [%s] unknown key '%s' for %s%s", where,
+			  c->section, e->key, owner, hint);
 }
 
 /* The second entry of a key that may be given once, named by its line. */
@@ -780,7 +787,9 @@ int nt_config_set_real(nt_config *c, const char *key, size_t component,
 		val->stale = 1;
 		return 0;
 	}
-	return nt_err_set(err, "[%s] has no key '%s'", c->section, key);
+	char hint[600];
+	key_hint(c, key, NULL, hint, sizeof hint);
+	return nt_err_set(err, "[%s] has no key '%s'%s", c->section, key, hint);
 }
 
 void nt_config_undo_real(nt_config *c, const nt_real_undo *undo)

@@ -463,6 +463,10 @@ int nt_model_set_real(nt_model *m, const char *section, const char *key,
 				  section, key);
 	if (core < 0 && !slot)
 		return no_such_section(m, m->ini.file, section, err);
+	if (slot && strcmp(key, "plugin") == 0) /* no parameter of its own */
+		return nt_err_set(err, "[%s] plugin: another plugin makes "
+				  "another model: set it in the document and "
+				  "build a new model", section);
 	nt_config *cfg = core >= 0 ? m->core_cfg[core] : slot->cfg;
 	nt_real_undo undo;
 	if (nt_config_set_real(cfg, key, component, si, &undo, err))
