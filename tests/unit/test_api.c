@@ -2040,17 +2040,42 @@ static int run_program(const char *args)
 	return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
-/* An empty output directory names none: refused, saying so. */
+/* An empty output directory names none: refused, saying so.  A
+ * directory refused is named as the config's key only when it is the
+ * model's [output] directory; the caller's own output_dir is named as
+ * the output directory. */
 static void test_fly_empty_output_dir(void **state)
 {
 	(void)state;
-	nutate_model *m = model_of(config("thesis/steep-low.ini"), NULL);
+	/* Directories that cannot be made: below a regular file. */
+	char model_dir[600], own_dir[600], set_dir[700];
+	snprintf(model_dir, sizeof model_dir, "%s/out",
+		 config("thesis/steep-low.ini"));
+	snprintf(own_dir, sizeof own_dir, "%s/mine",
+		 config("thesis/steep-low.ini"));
+	snprintf(set_dir, sizeof set_dir, "output.directory=%s", model_dir);
+	const char *const set[] = { set_dir, NULL };
+	nutate_model *m = model_of(config("thesis/steep-low.ini"), set);
 	nutate_fly_options opt = { .output_dir = "" };
 	nutate_flight f;
 	nutate_error err = { 0 };
 	assert_int_equal(nutate_model_fly(m, &opt, &f, &err), NT_EINVAL);
-	assert_true(has(err.msg, "[output] directory is empty"));
+	assert_true(has(err.msg, "output directory is empty"));
+	assert_false(has(err.msg, "[output]"));
 	assert_false(f.has_final);
+	nutate_flight_clear(&f);
+	opt.output_dir = own_dir;
+	assert_int_equal(nutate_model_fly(m, &opt, &f, &err), NT_EINVAL);
+	assert_true(has(err.msg, "output directory '"));
+	assert_true(has(err.msg, "/mine': cannot create: "));
+	assert_false(has(err.msg, "[output]"));
+	nutate_flight_clear(&f);
+	nutate_model_info info;
+	nutate_model_info_get(m, &info);
+	opt.output_dir = info.output_dir;
+	assert_int_equal(nutate_model_fly(m, &opt, &f, &err), NT_EINVAL);
+	assert_true(has(err.msg, "[output] directory '"));
+	assert_true(has(err.msg, "/out': cannot create: "));
 	nutate_flight_clear(&f);
 	nutate_model_free(m);
 }

@@ -159,11 +159,11 @@ static void nesc_row(row_text *row, const nt_event_record *r)
 	row_numbers(row, flow, 2, 1);
 }
 
-static int make_dirs(const char *dir, nt_err *err)
+static int make_dirs(const char *dir, const char *what, nt_err *err)
 {
 	if (!*dir)
-		return nt_err_set(err, "[output] directory is empty: name a "
-				  "directory ('.' for the current one)");
+		return nt_err_set(err, "%s is empty: name a directory ('.' for "
+				  "the current one)", what);
 	char path[512];
 	snprintf(path, sizeof path, "%s", dir);
 	for (char *p = path + 1; *p; p++) {
@@ -174,8 +174,8 @@ static int make_dirs(const char *dir, nt_err *err)
 		*p = '/';
 	}
 	if (mkdir(path, 0777) && errno != EEXIST)
-		return nt_err_set(err, "[output] directory '%s': cannot create: "
-				  "%s", dir, strerror(errno));
+		return nt_err_set(err, "%s '%s': cannot create: %s", what, dir,
+				  strerror(errno));
 	return 0;
 }
 
@@ -209,8 +209,8 @@ static int lock_dir(nt_output *out, nt_err *err)
 	file_path(out, NT_OUTPUT_LOCK, path, sizeof path);
 	int fd = open(path, O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0666);
 	if (fd < 0)
-		return nt_err_set(err, "[output] directory '%s' is not "
-				  "writable: %s", out->dir, strerror(errno));
+		return nt_err_set(err, "%s '%s' is not writable: %s",
+				  out->what, out->dir, strerror(errno));
 	if (flock(fd, LOCK_EX | LOCK_NB) == 0) {
 		out->lock_fd = fd;
 		return 0;
@@ -222,12 +222,12 @@ static int lock_dir(nt_output *out, nt_err *err)
 	}
 	close(fd);
 	if (e == EWOULDBLOCK)
-		return nt_err_set(err, "[output] directory '%s' is in use by "
-				  "another run (it holds %s): wait for it to "
-				  "end, or choose another directory",
-				  out->dir, path);
-	return nt_err_set(err, "[output] cannot lock %s: %s", path,
-			  strerror(e));
+		return nt_err_set(err, "%s '%s' is in use by another run (it "
+				  "holds %s): wait for it to end, or choose "
+				  "another directory", out->what, out->dir,
+				  path);
+	return nt_err_set(err, "%s '%s': cannot lock %s: %s", out->what,
+			  out->dir, path, strerror(e));
 }
 
 static void unlock_dir(nt_output *out)
@@ -290,16 +290,21 @@ int nt_output_open(nt_output *out, const nt_settings *s, const nt_model *m,
 		   nt_err *err)
 {
 	*out = (nt_output){ .imperial = s->imperial, .settings = s,
-			    .model = m, .lock_fd = -1 };
+			    .model = m, .lock_fd = -1,
+			    .what = strcmp(s->output_dir,
+					   m->settings.output_dir)
+					    ? "output directory"
+					    : "[output] directory" };
 	snprintf(out->dir, sizeof out->dir, "%s", s->output_dir);
-	if (make_dirs(out->dir, err) || lock_dir(out, err))
+	if (make_dirs(out->dir, out->what, err) || lock_dir(out, err))
 		return NT_EINVAL;
 	char path[600];
 	for (size_t i = 0; i + 1 < N_RUN_FILES; i++) { /* the lock stays */
 		file_path(out, run_files[i], path, sizeof path);
 		if (unlink(path) && errno != ENOENT) {
-			nt_err_set(err, "[output] cannot remove the old %s: %s",
-				   path, strerror(errno));
+			nt_err_set(err, "%s '%s': cannot remove the old %s: "
+				   "%s", out->what, out->dir, path,
+				   strerror(errno));
 			unlock_dir(out);
 			return NT_EINVAL;
 		}
@@ -312,7 +317,7 @@ int nt_output_open(nt_output *out, const nt_settings *s, const nt_model *m,
 	if (!(out->trajectory = fopen(path, "w"))) {
 		free(out->rows);
 		out->rows = NULL;
-		nt_err_set(err, "[output] directory '%s' is not writable: %s",
+		nt_err_set(err, "%s '%s' is not writable: %s", out->what,
 			   out->dir, strerror(errno));
 		unlock_dir(out);
 		return NT_EINVAL;

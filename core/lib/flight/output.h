@@ -22,6 +22,9 @@ typedef struct nt_output {
 	int imperial;
 	const nt_settings *settings;
 	const nt_model *model; /* the one flown: its formulations' names */
+	/* The directory as messages name it: "[output] directory" when it
+	 * is the model's, else "output directory" (the caller's). */
+	const char *what;
 	/* The units of the chosen columns, as the rows convert them: the
 	 * places (in the chosen order) of the numbers divided by their unit,
 	 * with its value in SI, and of those written in degrees; the rest
