@@ -64,6 +64,10 @@ check "Libs is -L<staged libdir> -lnutate" \
 	test "$(pkg-config --libs nutate | xargs)" = "-L$libdir -lnutate"
 check "plugindir ($plugindir) holds the built-in plugins" \
 	test -f "$plugindir/quaternion.so" -a -f "$plugindir/exponential.so"
+echo "libs of nutate-apps: $(pkg-config --libs nutate-apps)"
+check "nutate-apps.pc: Libs is -L<staged libdir> -lnutate-apps -lnutate" \
+	test "$(pkg-config --libs nutate-apps | xargs)" = \
+	"-L$libdir -lnutate-apps -lnutate"
 
 echo "=== the exported symbols"
 nm -D --defined-only "$lib" | awk '{print $3}' | sort >"$root/ci-embed-exported.log"
@@ -127,7 +131,25 @@ check "a config that is not there: exit 1 and the message" \
 	       grep -q '^embed: /no/such.ini: cannot read file' '$out'"
 check "no argument: exit 2 and the usage" \
 	sh -c "LD_LIBRARY_PATH='$libdir' '$embed'; test \$? -eq 2"
-rm -rf "$out" "$root/build-ci-embed-out"
+
+echo "=== a campaign through libnutate-apps (campaign.c)"
+mc_config=$root/configs/mc/steep-low.ini
+mc_lib=$root/build-ci-embed-mc-lib
+mc_cli=$root/build-ci-embed-mc-cli
+check "campaign flies 20 runs of $mc_config and exits 0" \
+	sh -c "LD_LIBRARY_PATH='$libdir' NUTATE_PLUGIN_PATH='$plugindir' \
+	       '$example/campaign' '$mc_config' 20 '$mc_lib' >'$out' &&
+	       grep -q '20 runs.*20 ok' '$out'"
+check "its mc.csv is that of 'nutate mc -n 20 --no-plot'" \
+	sh -c "LD_LIBRARY_PATH='$libdir' NUTATE_PLUGIN_PATH='$plugindir' \
+	       '$(find "$stage" -path '*/bin/nutate' -type f | head -n 1)' \
+	       mc '$mc_config' -n 20 -o '$mc_cli' --no-plot >/dev/null &&
+	       cmp '$mc_lib/mc.csv' '$mc_cli/mc.csv'"
+check "a config without [dispersion]: exit 2 and the message" \
+	sh -c "LD_LIBRARY_PATH='$libdir' NUTATE_PLUGIN_PATH='$plugindir' \
+	       '$example/campaign' '$config' 20 '$mc_lib' 2>'$out';
+	       test \$? -eq 2 && grep -q '^campaign: .*no \[dispersion\]' '$out'"
+rm -rf "$out" "$root/build-ci-embed-out" "$mc_lib" "$mc_cli"
 
 echo "=== the guide's code is the example's code"
 check "docs/embedding.md shows the whole of docs/examples/embed" \

@@ -64,3 +64,10 @@ pkg.generate(libnutate,
   description: 'The nutate 6-DOF re-entry simulation engine',
   variables: ['plugindir=${libdir}/nutate-@0@'.format(abi_major),
               'abi_major=@0@'.format(abi_major)])
+# The applications as a library (docs/embedding.md, section 10): its
+# Requires names nutate, so that -lnutate and the -I come with it.
+pkg.generate(libnutate_apps,
+  name: 'nutate-apps',
+  filebase: 'nutate-apps',
+  description: 'The nutate applications (Monte Carlo campaigns) as a library',
+  requires: 'nutate')

@@ -10,3 +10,9 @@ project('nutate-embed', 'c',
 nutate = dependency('nutate')
 
 executable('embed', 'embed.c', dependencies: nutate)
+
+# A campaign through the applications' library: nutate-apps.pc adds
+# -lnutate-apps and requires nutate.
+nutate_apps = dependency('nutate-apps')
+
+executable('campaign', 'campaign.c', dependencies: nutate_apps)
