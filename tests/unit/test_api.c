@@ -912,7 +912,14 @@ static void test_null_arguments(void **state)
 			 NT_EINVAL);
 	assert_string_equal(err.msg, "nutate_model_set: the argument 'key' is "
 				     "NULL");
+	/* Refused, the flight is still cleared: nutate_flight_clear after
+	 * every return is safe, even on a flight never flown into. */
+	memset(&f, 0xab, sizeof f);
 	assert_int_equal(nutate_model_fly(NULL, NULL, &f, &err), NT_EINVAL);
+	assert_null(f.events);
+	assert_int_equal(f.n_events, 0);
+	assert_int_equal(f.has_final, 0);
+	nutate_flight_clear(&f);
 	assert_int_equal(nutate_model_fly(m, NULL, NULL, &err), NT_EINVAL);
 	assert_int_equal(nutate_model_fly(m, NULL, &f, &err), 0);
 	assert_int_equal(f.status, NUTATE_COMPLETED);
@@ -1339,8 +1346,22 @@ static void test_model_set_vectors(void **state)
 	assert_true(has(err.msg, "[initial] body_rates has 3 components"));
 	assert_int_equal(nutate_model_set_real(m, "simulation", "integrator",
 					       0, 1, &err), NT_EINVAL);
+	/* A key the section lacks: the nearest suggested, as
+	 * nutate_model_set does, else the keys it has; a plugin's name is
+	 * no number, and is named so, not said to be missing. */
 	assert_int_equal(nutate_model_set_real(m, "initial", "sped", 0, 1,
 					       &err), NT_EINVAL);
+	assert_string_equal(err.msg, "[initial] has no key 'sped'; did you "
+				     "mean 'speed'?");
+	assert_int_equal(nutate_model_set_real(m, "planet", "zzzzqq", 0, 1,
+					       &err), NT_EINVAL);
+	assert_true(has(err.msg, "[planet] has no key 'zzzzqq' (its keys: "));
+	assert_true(has(err.msg, "radius"));
+	assert_int_equal(nutate_model_set_real(m, "atmosphere", "plugin", 0, 1,
+					       &err), NT_EINVAL);
+	assert_string_equal(err.msg, "[atmosphere] plugin: another plugin "
+				     "makes another model: set it in the "
+				     "document and build a new model");
 	assert_like_fresh(m, both);
 	nutate_model_free(m);
 }
@@ -2019,17 +2040,42 @@ static int run_program(const char *args)
 	return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
-/* An empty output directory names none: refused, saying so. */
+/* An empty output directory names none: refused, saying so.  A
+ * directory refused is named as the config's key only when it is the
+ * model's [output] directory; the caller's own output_dir is named as
+ * the output directory. */
 static void test_fly_empty_output_dir(void **state)
 {
 	(void)state;
-	nutate_model *m = model_of(config("thesis/steep-low.ini"), NULL);
+	/* Directories that cannot be made: below a regular file. */
+	char model_dir[600], own_dir[600], set_dir[700];
+	snprintf(model_dir, sizeof model_dir, "%s/out",
+		 config("thesis/steep-low.ini"));
+	snprintf(own_dir, sizeof own_dir, "%s/mine",
+		 config("thesis/steep-low.ini"));
+	snprintf(set_dir, sizeof set_dir, "output.directory=%s", model_dir);
+	const char *const set[] = { set_dir, NULL };
+	nutate_model *m = model_of(config("thesis/steep-low.ini"), set);
 	nutate_fly_options opt = { .output_dir = "" };
 	nutate_flight f;
 	nutate_error err = { 0 };
 	assert_int_equal(nutate_model_fly(m, &opt, &f, &err), NT_EINVAL);
-	assert_true(has(err.msg, "[output] directory is empty"));
+	assert_true(has(err.msg, "output directory is empty"));
+	assert_false(has(err.msg, "[output]"));
 	assert_false(f.has_final);
+	nutate_flight_clear(&f);
+	opt.output_dir = own_dir;
+	assert_int_equal(nutate_model_fly(m, &opt, &f, &err), NT_EINVAL);
+	assert_true(has(err.msg, "output directory '"));
+	assert_true(has(err.msg, "/mine': cannot create: "));
+	assert_false(has(err.msg, "[output]"));
+	nutate_flight_clear(&f);
+	nutate_model_info info;
+	nutate_model_info_get(m, &info);
+	opt.output_dir = info.output_dir;
+	assert_int_equal(nutate_model_fly(m, &opt, &f, &err), NT_EINVAL);
+	assert_true(has(err.msg, "[output] directory '"));
+	assert_true(has(err.msg, "/out': cannot create: "));
 	nutate_flight_clear(&f);
 	nutate_model_free(m);
 }
