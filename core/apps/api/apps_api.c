@@ -28,7 +28,7 @@ NUTATE_APPS_API int nutate_apps_declare(nutate_context *ctx,
 					   s->name) == 0)
 					known = 1;
 			if (!known && nutate_context_declare(ctx, s, err))
-				return -1;
+				return NT_EINVAL;
 		}
 	}
 	return 0;

@@ -29,8 +29,8 @@ extern "C" {
 /* Declare to ctx the sections the applications read in a config
  * ([dispersion] and [dispersion.NAME]), as the nutate program does:
  * needed before nutate_mc_run, or before building a model of an mc
- * config.  A section ctx already declares is left as it is.  0, or -1
- * with err. */
+ * config.  A section ctx already declares is left as it is.  0, or
+ * NT_EINVAL with err (no context, or a section it cannot declare). */
 NUTATE_APPS_API int nutate_apps_declare(nutate_context *ctx,
 					nutate_error *err);
 
