@@ -771,9 +771,16 @@ static void test_out_of_range(void **state)
 	m = build_fails(&f, "[sec]\nstep = 0 s\n", NULL);
 	check_has(m, "greater than 0 s");
 	release(&f);
-	/* shown in the declared unit (ft), the limit being 100 m */
+	/* shown in the unit the value was written in, then in the declared
+	 * one (ft), the limit being 100 m */
 	m = build_fails(&f, "[sec]\nstep = 1 s\nlength = 101 m\n", NULL);
-	check_all(m, "test.ini:3", "length", "must be in [0 ft, 328.08", NULL);
+	check_all(m, "test.ini:3", "length = 101 m: must be in [0 m, 100 m], "
+		  "that is [0 ft, 328.0839895 ft]", NULL);
+	release(&f);
+	/* a bound of 0 needs no second unit: "-1 m" is not told of ft */
+	m = build_fails(&f, "[sec]\nstep = 1 s\ndepth = 1 km\n", NULL);
+	check_all(m, "depth = 1 km: must be less than 0 km", NULL);
+	assert_null(strstr(m, "that is"));
 	release(&f);
 	m = build_fails(&f, "[sec]\nstep = 1 s\ncount = 11\n", NULL);
 	check_all(m, "count", "[1, 10]", NULL);

@@ -142,12 +142,42 @@ const char *nt_ptype_name(nt_ptype t)
 }
 
 /* "greater than 0 s" style check of every component in SI. */
+/* p's bounds in unit: "at least A u", "in [A u, B u]", ...; without
+ * words (the same bounds again in another unit), "A u" or "[A u, B u]". */
+static void range_text(const nt_param *p, const char *unit, int words,
+		       char *buf, size_t len)
+{
+	double lo = p->min, hi = p->max;
+	nt_unit_from_si(unit, p->min, &lo);
+	nt_unit_from_si(unit, p->max, &hi);
+	char lo_s[64], hi_s[64];
+	snprintf(lo_s, sizeof lo_s, "%.10g%s%s", lo, *unit ? " " : "", unit);
+	snprintf(hi_s, sizeof hi_s, "%.10g%s%s", hi, *unit ? " " : "", unit);
+	int min_ex = (p->flags & NT_P_MIN_EXCLUSIVE) != 0,
+	    max_ex = (p->flags & NT_P_MAX_EXCLUSIVE) != 0;
+	if (isinf(p->max))
+		snprintf(buf, len, "%s%s",
+			 !words ? "" : min_ex ? "greater than " : "at least ",
+			 lo_s);
+	else if (isinf(p->min)) /* not "[-inf, 0]" */
+		snprintf(buf, len, "%s%s",
+			 !words ? "" : max_ex ? "less than " : "at most ", hi_s);
+	else
+		snprintf(buf, len, "%s%c%s, %s%c", words ? "in " : "",
+			 min_ex ? '(' : '[', lo_s, hi_s, max_ex ? ')' : ']');
+}
+
+/* v (n SI numbers) within p's range, or -1 with msg saying the range in
+ * the unit the value was written in (written; NULL or "": p's), so that
+ * "0 ft" is not told of km, and in p's own too where that differs and a
+ * bound is not 0 (the plugin's round numbers). */
 static int check_range(const nt_param *p, const double *v, size_t n,
-		       char *msg, size_t len)
+		       const char *written, char *msg, size_t len)
 {
 	if (!(p->flags & NT_P_RANGE))
 		return 0;
 	const char *unit = p->unit ? p->unit : "";
+	const char *in = written && *written ? written : unit;
 	for (size_t k = 0; k < n; k++) {
 		int lo_bad = (p->flags & NT_P_MIN_EXCLUSIVE) ? v[k] <= p->min
 							     : v[k] < p->min;
@@ -155,29 +185,39 @@ static int check_range(const nt_param *p, const double *v, size_t n,
 							     : v[k] > p->max;
 		if (!lo_bad && !hi_bad)
 			continue;
-		double lo = p->min, hi = p->max;
-		nt_unit_from_si(unit, p->min, &lo);
-		nt_unit_from_si(unit, p->max, &hi);
-		char lo_s[64], hi_s[64];
-		snprintf(lo_s, sizeof lo_s, "%.10g%s%s", lo, *unit ? " " : "", unit);
-		snprintf(hi_s, sizeof hi_s, "%.10g%s%s", hi, *unit ? " " : "", unit);
-		if (isinf(p->max))
-			snprintf(msg, len, "must be %s %s",
-				 (p->flags & NT_P_MIN_EXCLUSIVE) ? "greater than"
-								 : "at least",
-				 lo_s);
-		else if (isinf(p->min)) /* not "[-inf, 0]" */
-			snprintf(msg, len, "must be %s %s",
-				 (p->flags & NT_P_MAX_EXCLUSIVE) ? "less than"
-								 : "at most",
-				 hi_s);
-		else
-			snprintf(msg, len, "must be in %c%s, %s%c",
-				 (p->flags & NT_P_MIN_EXCLUSIVE) ? '(' : '[', lo_s,
-				 hi_s, (p->flags & NT_P_MAX_EXCLUSIVE) ? ')' : ']');
+		char mine[160], theirs[160];
+		range_text(p, in, 1, mine, sizeof mine);
+		int zero = (isinf(p->max) || p->max == 0) &&
+			   (isinf(p->min) || p->min == 0);
+		if (strcmp(in, unit) == 0 || zero) {
+			snprintf(msg, len, "must be %s", mine);
+		} else {
+			range_text(p, unit, 0, theirs, sizeof theirs);
+			snprintf(msg, len, "must be %s, that is %s", mine,
+				 theirs);
+		}
 		return -1;
 	}
 	return 0;
+}
+
+/* The unit a number's text (read whole, numbers then a unit) was written
+ * in: its last word when that is a unit, else "" (a bare number).  The
+ * blanks are the number reader's, whatever the locale. */
+static void written_unit(const char *text, char *buf, size_t len)
+{
+	const char *blank = " \t\n\r\f\v";
+	size_t n = strlen(text);
+	while (n && strchr(blank, text[n - 1]))
+		n--;
+	size_t start = n;
+	while (start && !strchr(blank, text[start - 1]))
+		start--;
+	nt_unit u;
+	char msg[8];
+	snprintf(buf, len, "%.*s", (int)(n - start), text + start);
+	if (start == 0 || nt_unit_parse(buf, &u, msg, sizeof msg))
+		buf[0] = '\0';
 }
 
 static int parse_bool(const char *s, int *out)
@@ -236,7 +276,9 @@ static int parse_value(const nt_param *p, const char *text, nt_value *val,
 		size_t n = p->type == NT_P_REAL ? 1 : p->count;
 		if (nt_quantity_parse(text, p->unit, val->v, n, NULL, msg, len))
 			return -1;
-		return check_range(p, val->v, n, msg, len);
+		char written[64];
+		written_unit(text, written, sizeof written);
+		return check_range(p, val->v, n, written, msg, len);
 	}
 	case NT_P_INT:
 		errno = 0;
@@ -253,7 +295,7 @@ static int parse_value(const nt_param *p, const char *text, nt_value *val,
 			return -1;
 		}
 		val->v[0] = (double)val->i;
-		return check_range(p, val->v, 1, msg, len);
+		return check_range(p, val->v, 1, NULL, msg, len);
 	case NT_P_BOOL:
 		if (parse_bool(text, &val->b)) {
 			snprintf(msg, len, "'%s' is not true or false", text);
@@ -773,7 +815,7 @@ int nt_config_set_real(nt_config *c, const char *key, size_t component,
 		memcpy(v, val->v, sizeof v);
 		v[component] = si;
 		char msg[400];
-		if (check_range(p, v, n, msg, sizeof msg)) {
+		if (check_range(p, v, n, NULL, msg, sizeof msg)) {
 			/* as a -s of the whole value would be named */
 			nt_value set = { .stale = 1 };
 			char named[sizeof err->msg];
