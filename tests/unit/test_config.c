@@ -816,9 +816,17 @@ static void test_enum_not_a_choice(void **state)
 	check_all(m, "test.ini:3", "[sec]", "colour", "'blue'",
 		  "red, green", NULL);
 	release(&f);
-	/* choices are exact */
+	/* choices are exact, and the nearest is suggested, as for a key */
 	m = build_fails(&f, "[sec]\nstep = 1 s\ncolour = Red\n", NULL);
-	check_has(m, "'Red'");
+	check_has(m, "'Red' is not one of: red, green; did you mean 'red'?");
+	release(&f);
+	m = build_fails(&f, "[sec]\nstep = 1 s\ncolour = gren\n", NULL);
+	check_has(m, "did you mean 'green'?");
+	release(&f);
+	/* a word that is no boolean is told the words that are */
+	m = build_fails(&f, "[sec]\nstep = 1 s\nflag = maybe\n", NULL);
+	check_has(m, "'maybe' is not true or false (true, yes, on or 1; "
+		     "false, no, off or 0)");
 	release(&f);
 }
 

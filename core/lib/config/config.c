@@ -298,18 +298,24 @@ static int parse_value(const nt_param *p, const char *text, nt_value *val,
 		return check_range(p, val->v, 1, NULL, msg, len);
 	case NT_P_BOOL:
 		if (parse_bool(text, &val->b)) {
-			snprintf(msg, len, "'%s' is not true or false", text);
+			snprintf(msg, len, "'%s' is not true or false (true, "
+				 "yes, on or 1; false, no, off or 0)", text);
 			return -1;
 		}
 		return 0;
-	case NT_P_ENUM:
-		for (size_t i = 0; p->choices && p->choices[i]; i++)
-			if (strcmp(text, p->choices[i]) == 0)
+	case NT_P_ENUM: {
+		size_t n = 0;
+		for (; p->choices && p->choices[n]; n++)
+			if (strcmp(text, p->choices[n]) == 0)
 				return 0;
 		char choices[256];
 		nt_list_names(p->choices, SIZE_MAX, choices, sizeof choices);
-		snprintf(msg, len, "'%s' is not one of: %s", text, choices);
+		const char *near = n ? nt_suggest(text, p->choices, n) : NULL;
+		snprintf(msg, len, "'%s' is not one of: %s%s%s%s", text, choices,
+			 near ? "; did you mean '" : "", near ? near : "",
+			 near ? "'?" : "");
 		return -1;
+	}
 	case NT_P_STRING:
 	case NT_P_PLUGIN: /* a name: the model finds the plugin */
 		if (!*text) {
