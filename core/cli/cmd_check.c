@@ -32,7 +32,7 @@ static int check_runs(nutate_context *ctx, const char *path, int study)
 {
 	nutate_error err = { 0 };
 	int rc = study ? nt_study_check(ctx, path, &err)
-		       : nt_regress_check(ctx, path, &err);
+		       : nt_regress_check(ctx, path, stderr, &err);
 	if (rc) {
 		fprintf(stderr, "nutate: %s\n", err.msg);
 		return NT_EXIT_USAGE;

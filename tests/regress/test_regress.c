@@ -504,13 +504,20 @@ static void write_manifest(const char *path, const char *body)
 	free(text);
 }
 
+/* A manifest of body (see write_manifest) as m.ini in a new temporary
+ * dir (64 bytes), its path in path (128 bytes). */
+static void temp_manifest(char *dir, char *path, const char *body)
+{
+	temp_dir(dir, 64, NULL);
+	snprintf(path, 128, "%s/m.ini", dir);
+	write_manifest(path, body);
+}
+
 static void tolerances_come_from_the_manifest(void **state)
 {
 	(void)state;
 	char dir[64], path[128];
-	temp_dir(dir, sizeof dir, NULL);
-	snprintf(path, sizeof path, "%s/m.ini", dir);
-	write_manifest(path,
+	temp_manifest(dir, path,
 		       "baselines = b\n"
 		       "[axis.formulation]\nsection = formulation.main\n"
 		       "replaces = formulation.*\nvalues = quaternion\n"
@@ -555,7 +562,8 @@ static void globs_and_exclusions(void **state)
 		       "[policy.fast]\nplugin = fixed\nformulation = main\n"
 		       "step = 1/16 s\n"
 		       "[policy.slow]\nplugin = fixed\nformulation = main\n"
-		       "step = 1 s\n");
+		       "step = 1 s\n"
+		       "[tolerance.typo]\nmatch = policy=fats\nsteps = 1\n");
 	result r = run_with(path, (args){ .list = 1 });
 	assert_int_equal(r.rc, 0);
 	/* the exclusion that matches nothing: a note on the log, after
@@ -564,6 +572,10 @@ static void globs_and_exclusions(void **state)
 	    !strstr(r.log, ":5: exclude = steep-high+* matches no "
 			   "combination"))
 		fail_msg("no note of the unmatched exclusion in: %s", r.log);
+	/* and so is a tolerance whose match is a typo: it applies to none */
+	if (!strstr(r.log, ":19: [tolerance.typo] match = policy=fats matches "
+			   "no combination"))
+		fail_msg("no note of the unmatched tolerance in: %s", r.log);
 	/* Every formulation plugin found, in name order, each with both
 	 * policies, less the exclusions. */
 	assert_non_null(strstr(r.out, "steep-low+angular-momentum+fast\n"));
@@ -611,6 +623,46 @@ static void globs_and_exclusions(void **state)
 	rmdir(dir);
 }
 
+/* nutate check of a manifest notes what a run would: an exclusion and a
+ * tolerance's match that match nothing (typos that a "valid" would
+ * hide), a value section never flown. */
+static void check_notes_what_a_run_notes(void **state)
+{
+	(void)state;
+	char dir[64], path[128];
+	temp_manifest(dir, path,
+		       "exclude = policy=slwo\n"
+		       "[axis.formulation]\nsection = formulation.main\n"
+		       "replaces = formulation.*\nvalues = quaternion\n"
+		       "[axis.policy]\nvalues = fast\n"
+		       "[policy.fast]\nplugin = fixed\nformulation = main\n"
+		       "step = 1/16 s\n"
+		       "[policy.slow]\nplugin = fixed\nformulation = main\n"
+		       "step = 1 s\n"
+		       "[tolerance.typo]\nmatch = policy=fats\nsteps = 1\n"
+		       "[tolerance.fine]\nmatch = policy=fast\nsteps = 0\n");
+	char *log = NULL;
+	size_t len = 0;
+	FILE *f = open_memstream(&log, &len);
+	assert_non_null(f);
+	nutate_error err = { 0 };
+	int rc = nt_regress_check(ctx, path, f, &err);
+	fclose(f);
+	if (rc)
+		fail_msg("check: %s", err.msg);
+	if (!strstr(log, "m.ini:3: exclude = policy=slwo matches no "
+			 "combination\n") ||
+	    !strstr(log, "m.ini:19: [tolerance.typo] match = policy=fats "
+			 "matches no combination") ||
+	    !strstr(log, "[policy.slow] is not in [axis.policy] values"))
+		fail_msg("the check does not note them: %s", log);
+	if (strstr(log, "[tolerance.fine]")) /* it matches: no note */
+		fail_msg("a tolerance that matches is noted: %s", log);
+	free(log);
+	unlink(path);
+	rmdir(dir);
+}
+
 static void jobs_do_not_change_the_table(void **state)
 {
 	(void)state;
@@ -644,7 +696,7 @@ static void expect_manifest_error(const char *body, const char *words)
 	result_free(&r);
 	/* nutate check finds it too. */
 	nutate_error err = { 0 };
-	assert_int_equal(nt_regress_check(ctx, path, &err), NT_EINVAL);
+	assert_int_equal(nt_regress_check(ctx, path, NULL, &err), NT_EINVAL);
 	assert_non_null(strstr(err.msg, words));
 	unlink(path);
 	rmdir(dir);
@@ -753,7 +805,7 @@ static void continued_lines(void **state)
 			    "below main 1/16 s");
 	nutate_doc_free(doc);
 	result_free(&r);
-	assert_int_equal(nt_regress_check(ctx, path, &err), 0);
+	assert_int_equal(nt_regress_check(ctx, path, NULL, &err), 0);
 	unlink(path);
 	rmdir(dir);
 }
@@ -817,7 +869,7 @@ static void unreadable_config_is_an_error_row(void **state)
 	assert_non_null(strstr(r.err.msg, want));
 	result_free(&r);
 	nutate_error err = { 0 };
-	assert_int_equal(nt_regress_check(ctx, path, &err), NT_EINVAL);
+	assert_int_equal(nt_regress_check(ctx, path, NULL, &err), NT_EINVAL);
 	assert_non_null(strstr(err.msg, "combination gone+quaternion+fast"));
 	assert_non_null(strstr(err.msg, "m.ini:12: [case.gone] config: "));
 	unlink(path);
@@ -895,7 +947,7 @@ static void expect_baseline_error(const char *from, const char *to,
 	temp_dir(dir, sizeof dir, NULL);
 	manifest_copy(dir, path, sizeof path, bdir, sizeof bdir);
 	nutate_error err = { 0 };
-	assert_int_equal(nt_regress_check(ctx, path, &err), 0);
+	assert_int_equal(nt_regress_check(ctx, path, NULL, &err), 0);
 	edit_baseline(bdir, AM_FAST, from, to);
 	result r = run_with(path, (args){ 0 });
 	assert_int_equal(r.rc, 1);
@@ -908,7 +960,7 @@ static void expect_baseline_error(const char *from, const char *to,
 	assert_non_null(strstr(d, words));
 	assert_non_null(strstr(d, baseline_path(bdir, AM_FAST)));
 	result_free(&r);
-	assert_int_equal(nt_regress_check(ctx, path, &err), NT_EINVAL);
+	assert_int_equal(nt_regress_check(ctx, path, NULL, &err), NT_EINVAL);
 	if (!strstr(err.msg, words))
 		print_error("expected '%s' in:\n%s\n", words, err.msg);
 	assert_non_null(strstr(err.msg, words));
@@ -947,12 +999,12 @@ static void unreadable_baseline_is_an_error_row(void **state)
 	assert_null(strstr(r.out, "config"));
 	result_free(&r);
 	nutate_error err = { 0 };
-	assert_int_equal(nt_regress_check(ctx, path, &err), NT_EINVAL);
+	assert_int_equal(nt_regress_check(ctx, path, NULL, &err), NT_EINVAL);
 	assert_non_null(strstr(err.msg, want));
 	/* a FIFO there: the check says so, and waits for no writer */
 	assert_int_equal(rmdir(bp), 0);
 	assert_int_equal(mkfifo(bp, 0666), 0);
-	assert_int_equal(nt_regress_check(ctx, path, &err), NT_EINVAL);
+	assert_int_equal(nt_regress_check(ctx, path, NULL, &err), NT_EINVAL);
 	snprintf(want, sizeof want, "baseline: %s: cannot read file: not a "
 		 "regular file (a FIFO)", bp);
 	assert_non_null(strstr(err.msg, want));
@@ -1059,6 +1111,7 @@ int main(void)
 		cmocka_unit_test(status_changes_fail),
 		cmocka_unit_test(tolerances_come_from_the_manifest),
 		cmocka_unit_test(globs_and_exclusions),
+		cmocka_unit_test(check_notes_what_a_run_notes),
 		cmocka_unit_test(jobs_do_not_change_the_table),
 		cmocka_unit_test(manifest_errors_name_file_and_line),
 		cmocka_unit_test(continued_lines),

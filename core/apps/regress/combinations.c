@@ -124,6 +124,9 @@ int rg_enumerate(rg_manifest *m, rg_combo **out, size_t *n_out,
 			free(x.name);
 			continue;
 		}
+		for (size_t t = 0; t < m->n_tol; t++)
+			if (m->tol[t].m.n && rg_matches(m, &m->tol[t].m, &x))
+				m->tol[t].m.hits++;
 		c[n].vi = xrealloc(NULL, m->n_axes * sizeof *vi);
 		memcpy(c[n].vi, vi, m->n_axes * sizeof *vi);
 		c[n++].name = x.name;

@@ -764,7 +764,7 @@ int rg_parse_tolerance(const rg_manifest *m, const char *section,
 static int read_tolset(rg_manifest *m, const char *sec, rg_tolset *t,
 		       nutate_error *err)
 {
-	*t = (rg_tolset){ 0 };
+	*t = (rg_tolset){ .section = xstrdup(sec) };
 	nutate_doc_entry e;
 	int rc = 0;
 	for (size_t i = 0;
@@ -846,7 +846,7 @@ void rg_manifest_free(rg_manifest *m)
 		rg_matcher_free(&m->ex[i]);
 	free(m->ex);
 	for (size_t i = 0; i < m->n_tol; i++)
-		rg_matcher_free(&m->tol[i].m);
+		rg_matcher_free(&m->tol[i].m), free(m->tol[i].section);
 	free(m->tol);
 	for (size_t i = 0; i < m->n_files; i++) {
 		free(m->files[i].path), free(m->files[i].error);

@@ -94,7 +94,8 @@ typedef struct rg_matcher {
 } rg_matcher;
 
 typedef struct rg_tolset {
-	rg_matcher m; /* n == 0: every combination */
+	char *section; /* "tolerance" or "tolerance.NAME" */
+	rg_matcher m;  /* n == 0: every combination */
 	int given[Q_N];
 	double abs[Q_N], rel[Q_N];
 } rg_tolset;
@@ -162,7 +163,9 @@ typedef struct rg_combo {
 } rg_combo;
 
 /* Every combination (the first axis varies slowest), less the excluded
- * ones, which are counted in m->ex[].hits and named in excluded. */
+ * ones, which are counted in m->ex[].hits and named in excluded.  The
+ * combinations left are counted in the hits of each [tolerance.NAME]
+ * that matches them (m->tol[].m.hits). */
 int rg_enumerate(rg_manifest *m, rg_combo **out, size_t *n_out,
 		 strlist *excluded, nutate_error *err);
 void rg_combos_free(rg_combo *c, size_t n);

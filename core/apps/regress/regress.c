@@ -104,9 +104,9 @@ static int only_matches(const run *r, const char *g)
 	return 0;
 }
 
-/* The notes on the log: value sections never flown, exclusions and -c
- * globs that match nothing (typos, which would leave combinations out
- * silently). */
+/* The notes on the log: value sections never flown, exclusions,
+ * tolerances' matches and -c globs that match nothing (typos, which
+ * would leave combinations out, or tolerances unapplied, silently). */
 static void print_notes(const run *r)
 {
 	for (size_t i = 0; i < r->o.n_only; i++)
@@ -120,6 +120,14 @@ static void print_notes(const run *r)
 			fprintf(r->log, "nutate: note: %s:%d: exclude = %s "
 				"matches no combination\n", r->path,
 				r->m.ex[e].line, r->m.ex[e].text);
+	for (size_t t = 0; t < r->m.n_tol; t++) {
+		const rg_tolset *ts = &r->m.tol[t];
+		if (ts->m.n && !ts->m.hits)
+			fprintf(r->log, "nutate: note: %s:%d: [%s] match = %s "
+				"matches no combination (excluded ones aside), "
+				"so its tolerances apply to none\n", r->path,
+				ts->m.line, ts->section, ts->m.text);
+	}
 }
 
 /* --list: the names (with -v, the excluded ones too). */
@@ -386,16 +394,21 @@ static int check_combination(rg_manifest *m, nutate_context *ctx,
 	return rc;
 }
 
-int nt_regress_check(nutate_context *ctx, const char *path,
+int nt_regress_check(nutate_context *ctx, const char *path, FILE *log,
 		     nutate_error *err)
 {
 	nutate_error scratch = { 0 };
 	err = err ? err : &scratch;
-	nt_regress_options o = { .ctx = ctx };
+	nt_regress_options o = { .ctx = ctx, .log = log };
 	run r;
 	int rc = start(&r, path, &o, err);
 	for (size_t i = 0; rc == 0 && i < r.n_all; i++)
 		rc = check_combination(&r.m, ctx, &r.all[i], path, err);
+	if (rc == 0) { /* what a run would note, a check notes */
+		print_notes(&r);
+		rg_note_stale_baselines(r.log, r.bdir, r.all, r.n_all,
+					&r.excluded);
+	}
 	finish(&r);
 	return rc ? NT_EINVAL : 0;
 }

@@ -83,8 +83,11 @@ int nt_regress_run(const char *path, const nt_regress_options *opt,
 /* Validate the manifest at path without flying: the manifest itself,
  * every combination's config (each builds a model in ctx, which is then
  * freed), and the baselines that exist of them.  0, or NT_EINVAL with
- * err naming the file and line (and the combination). */
-int nt_regress_check(nutate_context *ctx, const char *path,
+ * err naming the file and line (and the combination).  A valid manifest
+ * gets on log (NULL: stderr) the notes nt_regress_run() would print:
+ * value sections never flown, exclusions and tolerances' matches that
+ * match nothing, baselines that name no combination. */
+int nt_regress_check(nutate_context *ctx, const char *path, FILE *log,
 		     nutate_error *err);
 
 /* The sections of a manifest and of a baseline as parameter tables, for
