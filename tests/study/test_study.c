@@ -614,6 +614,39 @@ static void test_bad_reference(void **state)
 	remove(path);
 }
 
+/* A reference whose refined key the config does not use (rtol under
+ * RK4's fixed step) flies the same run at every level: it is not
+ * converged (status 1), and the message names the refine = line (9)
+ * and says so.  It "converged", its levels differing by exactly 0, and
+ * every error was measured against RK4 at 1/16 s. */
+static void test_reference_that_changes_nothing(void **state)
+{
+	(void)state;
+	char path[] = "/tmp/nutate-test-same-ref-XXXXXX";
+	write_ref_study(path, "refine = simulation.rtol\nstart = 1e-6\n"
+			"factor = 1/10\nmax_refinements = 4\n");
+	char out[] = "/tmp/nutate-test-same-ref-out-XXXXXX";
+	assert_non_null(mkdtemp(out));
+	char log[160], md[160];
+	snprintf(log, sizeof log, "%s.log", out);
+	snprintf(md, sizeof md, "%s/t.md", out);
+	nt_err e = { 0 };
+	assert_int_equal(run_study_log(path, out, 1, 0, log, &e), 1);
+	char want[200];
+	snprintf(want, sizeof want, "%s:9: [reference.r] refine = "
+		 "simulation.rtol changes nothing in this config", path);
+	const char *text = slurp(log); /* one buffer: read one at a time */
+	if (!strstr(text, want))
+		fail_msg("no '%s' in: %s", want, text);
+	text = slurp(md);
+	if (!strstr(text, "**not converged**") ||
+	    !strstr(text, "flew the same run"))
+		fail_msg("the Markdown calls it converged: %s", text);
+	nftw(out, rm_one, 8, FTW_DEPTH | FTW_PHYS);
+	remove(log);
+	remove(path);
+}
+
 /* Study file path refused by nutate study (status 2, e) and by nutate
  * check (c). */
 static void refused_by_both(const char *path, nt_err *e, nt_err *c)
@@ -1054,6 +1087,7 @@ int main(void)
 		cmocka_unit_test(test_check),
 		cmocka_unit_test(test_check_here),
 		cmocka_unit_test(test_bad_reference),
+		cmocka_unit_test(test_reference_that_changes_nothing),
 		cmocka_unit_test(test_bad_reference_level),
 		cmocka_unit_test(test_include_cycle),
 		cmocka_unit_test(test_sections),

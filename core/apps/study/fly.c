@@ -35,6 +35,17 @@ static int within(const refspec *r, const nt_state_error *d)
 	       (!(r->vel_tol > 0) || d->velocity <= r->vel_tol);
 }
 
+/* Whether levels a and b flew the same run: the same state to the last
+ * bit and the same work.  A refinement changes both; a key the config
+ * does not use (simulation.rtol under a fixed step) changes neither. */
+static int same_run(const nt_batch_record *a, const nt_batch_record *b,
+		    const nt_state_error *d)
+{
+	return d->position == 0 && d->velocity == 0 && d->attitude == 0 &&
+	       d->rates == 0 && a->rhs_evaluations == b->rhs_evaluations &&
+	       a->steps == b->steps;
+}
+
 /* Whether t converged at the levels flown so far, and the level used. */
 static void task_check(session *x, task *t)
 {
@@ -48,9 +59,15 @@ static void task_check(session *x, task *t)
 		if (!study_rec_ok(b))
 			continue;
 		if (prev >= 0) {
-			nt_state_compare(&study_rec(x, t->spec[prev])->impact,
-					 &b->impact, t->st->stop, &t->diff);
+			const nt_batch_record *a = study_rec(x, t->spec[prev]);
+			nt_state_compare(&a->impact, &b->impact, t->st->stop,
+					 &t->diff);
 			t->have_diff = 1;
+			if ((size_t)prev + 1 == k && same_run(a, b, &t->diff)) {
+				t->best = (int)k;
+				t->done = t->unchanged = 1;
+				return;
+			}
 			if ((size_t)prev + 1 == k && within(t->ref, &t->diff)) {
 				t->best = (int)k;
 				t->done = t->converged = 1;

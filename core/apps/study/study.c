@@ -26,10 +26,29 @@ static int note_unconverged(const session *x)
 		const task *t = &x->tasks[i];
 		if (t->converged)
 			continue;
-		study_note(x, "nutate: %s: %s: reference '%s' did not "
-			   "converge within %u refinements\n", t->st->name,
-			   t->st->cases[t->c].name, t->ref->name,
-			   t->ref->max_levels);
+		const refspec *r = t->ref;
+		if (t->unchanged) {
+			char *a = study_level_text(r, (size_t)t->best - 1);
+			char *b = study_level_text(r, (size_t)t->best);
+			study_note(x, "nutate: %s:%d: [reference.%s] refine = "
+				   "%s changes nothing in this config: its "
+				   "levels at %s and %s fly the same run (%s: "
+				   "%s), so the reference is not converged; "
+				   "refine a key the config uses (a step, or "
+				   "the tolerance of an error-controlled "
+				   "integrator)\n", r->refine_file,
+				   r->refine_line, r->name, r->refine, a, b,
+				   t->st->name, t->st->cases[t->c].name);
+			free(a), free(b);
+		} else {
+			study_note(x, "nutate: %s: %s: reference '%s' did not "
+				   "converge within %u refinements; allow "
+				   "more (max_refinements), start nearer the "
+				   "converged value (start, factor), or loosen "
+				   "its tolerances\n", t->st->name,
+				   t->st->cases[t->c].name, r->name,
+				   r->max_levels);
+		}
 		status = 1;
 	}
 	return status;

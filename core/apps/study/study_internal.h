@@ -139,6 +139,8 @@ typedef struct task {
 	size_t spec[MAX_LEVELS];
 	size_t n_levels;
 	int done, converged, best; /* best: the level used, -1: none */
+	int unchanged; /* levels best - 1 and best flew the same run: the
+			  refined key changes nothing, nothing converged */
 	int have_diff;
 	nt_state_error diff; /* between levels best - 1 and best */
 } task;

@@ -344,6 +344,9 @@ static void md_task(FILE *f, const session *x, const task *t,
 	fprintf(f, "; %s at %s (%lu right-hand-side evaluations)", t->converged
 		? "converged" : "**not converged**", best, b->rhs_evaluations);
 	free(best);
+	if (t->unchanged)
+		fprintf(f, ". `%s` changes nothing in this config: the last "
+			"two levels flew the same run", r->refine);
 	if (t->have_diff) {
 		fputs(". The last two refinements differ by ", f);
 		md_diff(f, &t->diff);
