@@ -710,6 +710,15 @@ static void manifest_errors_name_file_and_line(void **state)
 	(void)state;
 	expect_manifest_error(FORMS POLICY "[polcy.x]\nplugin = fixed\n",
 			      ":10: unknown section [polcy.x]");
+	/* a misspelt value, or axis, gets the nearest name: the value
+	 * sections and plugins of its axis, the axes of [regress] axes */
+	expect_manifest_error(FORMS POLICY "[axis.policy]\nvalues = fats\n",
+			      ":11: axis 'policy': no section [policy.fats] "
+			      "and no policy plugin 'fats'; did you mean "
+			      "'fast'?");
+	expect_manifest_error(FORMS POLICY "[axis.polcy]\nvalues = fast\n",
+			      ":10: [axis.polcy]: 'polcy' is not an axis (see "
+			      "[regress] axes, which has 'policy')");
 	expect_manifest_error("exclude = speed=fast\n" FORMS POLICY,
 			      ":3: [regress] exclude 'speed=fast': no such axis");
 	expect_manifest_error(FORMS POLICY "[tolerance]\nposition = 1 s\n",
@@ -811,6 +820,40 @@ static void continued_lines(void **state)
 }
 
 /* ---- --config ---- */
+
+/* The header of --config names the overlay a value's sections came
+ * from; it said only "with those of the values". */
+static void config_names_the_overlay(void **state)
+{
+	(void)state;
+	char dir[64], path[128], over[160];
+	temp_manifest(dir, path,
+		       "[axis.formulation]\nsection = formulation.main\n"
+		       "replaces = formulation.*\nvalues = quaternion\n"
+		       "[policy.bands]\noverlay = bands.ini\n");
+	snprintf(over, sizeof over, "%s/bands.ini", dir);
+	spill(over, "[policy]\nplugin = altitude-bands\n"
+		    "band = below main 1/16 s\n");
+	result r = run_with(path, (args){ .show = "steep-low+quaternion+bands" });
+	assert_int_equal(r.rc, 0);
+	char *want = NULL;
+	assert_true(asprintf(&want, "policy=bands (overlay %s)", over) > 0);
+	char *flat = strdup(r.out); /* the header is wrapped at a blank, */
+	char *w = flat;             /* which became "\n;  ": unwrap it */
+	for (const char *p = flat; *p; p++)
+		if (strncmp(p, "\n;  ", 4) == 0)
+			p += 3, *w++ = ' ';
+		else
+			*w++ = *p;
+	*w = '\0';
+	if (!strstr(flat, want))
+		fail_msg("no '%s' in: %s", want, r.out);
+	free(want), free(flat);
+	result_free(&r);
+	unlink(over);
+	unlink(path);
+	rmdir(dir);
+}
 
 static void config_keeps_the_section_order(void **state)
 {
@@ -1116,6 +1159,7 @@ int main(void)
 		cmocka_unit_test(manifest_errors_name_file_and_line),
 		cmocka_unit_test(continued_lines),
 		cmocka_unit_test(config_keeps_the_section_order),
+		cmocka_unit_test(config_names_the_overlay),
 		cmocka_unit_test(unreadable_config_is_an_error_row),
 		cmocka_unit_test(unreadable_baseline_is_an_error_row),
 		cmocka_unit_test(stop_flag_interrupts),

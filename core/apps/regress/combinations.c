@@ -292,9 +292,14 @@ static char *header_of(const rg_manifest *m, const rg_combo *c,
 			  "with those of the values:", m->title, c->name,
 			  m->path, base);
 	for (size_t a = 0; a < m->n_axes; a++) {
-		char *next = xprintf("%s%s %s=%s", h, a ? "," : "",
-				     m->axes[a].name,
-				     m->axes[a].v[c->vi[a]].name);
+		const rg_value *v = &m->axes[a].v[c->vi[a]];
+		char *next = xprintf("%s%s %s=%s%s%s%s", h, a ? "," : "",
+				     m->axes[a].name, v->name,
+				     v->overlay >= 0 ? " (overlay " : "",
+				     v->overlay >= 0
+					     ? m->files[v->overlay].path
+					     : "",
+				     v->overlay >= 0 ? ")" : "");
 		free(h);
 		h = next;
 	}

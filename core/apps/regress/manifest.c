@@ -326,6 +326,38 @@ static int value_from_section(rg_manifest *m, const rg_axis *a, rg_value *v,
 	return rc ? rc : check_value_plugin(m, a, v, sec, err);
 }
 
+/* A name of axis a's values that is neither a [AXIS.NAME] section nor a
+ * plugin of its kind: refused with the nearest of those. */
+static int no_such_value(const rg_manifest *m, const rg_axis *a,
+			 const char *name, int line, nutate_error *err)
+{
+	strlist near_of = { 0 };
+	size_t len = strlen(a->name);
+	for (size_t i = 0; i < nutate_doc_section_count(m->doc); i++) {
+		const char *s = nutate_doc_section_name(m->doc, i);
+		if (strncmp(s, a->name, len) == 0 && s[len] == '.')
+			sl_add(&near_of, s + len + 1);
+	}
+	for (size_t i = 0; a->kind && i < m->plugins[a->kind].n; i++)
+		sl_add(&near_of, m->plugins[a->kind].v[i]);
+	const char *near = nutate_suggest(
+		name, (const char *const *)near_of.v, near_of.n);
+	char *hint = near ? xprintf("; did you mean '%s'?", near)
+			  : xstrdup("");
+	int rc = a->kind
+			 ? nutate_error_set(err, "%s:%d: axis '%s': no section "
+					    "[%s.%s] and no %s plugin '%s'%s "
+					    "(see 'nutate plugins')", m->path,
+					    line, a->name, a->name, name,
+					    kind_names[a->kind], name, hint)
+			 : nutate_error_set(err, "%s:%d: axis '%s': no section "
+					    "[%s.%s]%s", m->path, line,
+					    a->name, a->name, name, hint);
+	free(hint);
+	sl_free(&near_of);
+	return rc;
+}
+
 /* The value [AXIS.NAME] of the manifest, or an implicit {plugin = NAME}. */
 static int add_value(rg_manifest *m, rg_axis *a, const char *name, int line,
 		     nutate_error *err)
@@ -349,14 +381,8 @@ static int add_value(rg_manifest *m, rg_axis *a, const char *name, int line,
 		rc = value_from_section(m, a, v, sec, err);
 	else if (a->kind && sl_find(&m->plugins[a->kind], name) >= 0)
 		rc = value_key(m, a, v, "plugin", name, 0, err);
-	else if (a->kind)
-		rc = nutate_error_set(err, "%s:%d: axis '%s': no section [%s] "
-				      "and no %s plugin '%s' (see 'nutate "
-				      "plugins')", m->path, line, a->name, sec,
-				      kind_names[a->kind], name);
 	else
-		rc = nutate_error_set(err, "%s:%d: axis '%s': no section [%s]",
-				      m->path, line, a->name, sec);
+		rc = no_such_value(m, a, name, line, err);
 	free(sec);
 	return rc;
 }
@@ -550,6 +576,23 @@ static int read_settings(rg_manifest *m, nutate_error *err)
 	return nutate_doc_join_continuations(m->settings, lists, err);
 }
 
+/* [axis.NAME] of no axis: a typo here or in [regress] axes, whose
+ * nearest name is given either way. */
+static int not_an_axis(const rg_manifest *m, const char *s, int line,
+		       nutate_error *err)
+{
+	const char **names = xrealloc(NULL, (m->n_axes + 1) * sizeof *names);
+	for (size_t k = 0; k < m->n_axes; k++)
+		names[k] = m->axes[k].name;
+	const char *near = nutate_suggest(s + 5, names, m->n_axes);
+	int rc = nutate_error_set(err, "%s:%d: [%s]: '%s' is not an axis (see "
+				  "[regress] axes%s%s%s)", m->path, line, s,
+				  s + 5, near ? ", which has '" : "",
+				  near ? near : "", near ? "'" : "");
+	free(names);
+	return rc;
+}
+
 /* Section i of the manifest: known, and its keys those of its table. */
 static int check_section(const rg_manifest *m, size_t i, nutate_error *err)
 {
@@ -564,10 +607,8 @@ static int check_section(const rg_manifest *m, size_t i, nutate_error *err)
 	else if (starts(s, "axis.") && rg_axis_index(m, s + 5) >= 0)
 		table = rg_axis_params;
 	else if (starts(s, "axis."))
-		return nutate_error_set(err, "%s:%d: [%s]: '%s' is not an axis "
-					"(see [regress] axes)", m->path,
-					nutate_doc_section_line(m->doc, i), s,
-					s + 5);
+		return not_an_axis(m, s, nutate_doc_section_line(m->doc, i),
+				   err);
 	else if (value_section_axis(m, s) >= 0)
 		return check_value_keys(m, s, err);
 	else
