@@ -409,6 +409,23 @@ static void test_bad_study_file(void **state)
 		  "cases = a b\n[case.a]\nconfig = x.ini\n[method.m]\n"
 		  "set = policy.step=1 s\n",
 		  ":4: [study] cases names 'b' but there is no [case.b]" },
+		/* with the nearest name there is */
+		{ "[study]\nstop_altitude = 0 ft\nreference = r\n"
+		  "cases = alpah\n[case.alpha]\nconfig = x.ini\n[method.m]\n"
+		  "set = policy.step=1 s\n",
+		  ":4: [study] cases names 'alpah' but there is no "
+		  "[case.alpah]; did you mean 'alpha'?" },
+		{ "[study]\nstop_altitude = 0 ft\nreference = r\n"
+		  "methods = unmodifed\n[case.a]\nconfig = x.ini\n"
+		  "[method.unmodified]\nset = policy.step=1 s\n",
+		  ":4: [study] methods names 'unmodifed' but there is no "
+		  "[method.unmodifed]; did you mean 'unmodified'?" },
+		{ "[study]\nstop_altitude = 0 ft\nreference = dop835\n"
+		  "[case.a]\nconfig = x.ini\n[method.m]\n"
+		  "set = policy.step=1 s\n[reference.dop853]\nrefine = a.b\n"
+		  "start = 1 s\n",
+		  ":3: [study] reference names 'dop835' but there is no "
+		  "[reference.dop835]; did you mean 'dop853'?" },
 		{ "[study]\nstop_altitude = 0 ft\nreference = r\n"
 		  "methods = m m\n[case.a]\nconfig = x.ini\n[method.m]\n"
 		  "set = policy.step=1 s\n",
@@ -638,6 +655,8 @@ static void test_reference_that_changes_nothing(void **state)
 	const char *text = slurp(log); /* one buffer: read one at a time */
 	if (!strstr(text, want))
 		fail_msg("no '%s' in: %s", want, text);
+	if (!strstr(text, "runs and 1 reference, on 1 worker\n"))
+		fail_msg("'1 reference', '1 worker' in: %s", text);
 	text = slurp(md);
 	if (!strstr(text, "**not converged**") ||
 	    !strstr(text, "flew the same run"))
@@ -798,6 +817,17 @@ static void test_resume(void **state)
 	fclose(lf);
 	assert_non_null(strstr(slurp(log), "is from another nutate"));
 	assert_null(strstr(slurp(log), "runs taken from"));
+	/* no journal at all (another -o): said, and everything flown */
+	assert_int_equal(unlink(path), 0);
+	lf = fopen(log, "w");
+	o.log = lf;
+	assert_int_equal(nt_study_run(small, &o, &err), 0);
+	fclose(lf);
+	char want[200];
+	snprintf(want, sizeof want, "nutate: --resume: there is no %s: every "
+		 "run is flown\n", path);
+	if (!strstr(slurp(log), want))
+		fail_msg("no '%s' in: %s", want, slurp(log));
 	free(before);
 	free(after);
 	nftw(dir, rm_one, 8, FTW_DEPTH | FTW_PHYS);

@@ -76,6 +76,9 @@ int study_journal_open(study_journal *j, const char *dir, int resume,
 	if (old && !resume) {
 		fclose(old);
 		old = NULL;
+	} else if (!old && resume && log) { /* another -o, or never flown */
+		fprintf(log, "nutate: --resume: there is no %s: every run is "
+			"flown\n", j->path);
 	}
 	if (old) {
 		char got[160] = "";

@@ -203,9 +203,10 @@ int nt_study_run(const char *path, const nt_study_options *opt,
 	}
 	unsigned workers = opt->workers ? opt->workers
 					: nt_pool_default_workers();
-	study_note(&x, "nutate: %zu stud%s, %zu runs and %zu references, on "
+	study_note(&x, "nutate: %zu stud%s, %zu run%s and %zu reference%s, on "
 		   "%u worker%s\n", x.n_st, x.n_st == 1 ? "y" : "ies",
-		   x.n_specs, x.n_tasks, workers, workers == 1 ? "" : "s");
+		   x.n_specs, x.n_specs == 1 ? "" : "s", x.n_tasks,
+		   x.n_tasks == 1 ? "" : "s", workers, workers == 1 ? "" : "s");
 	nt_batch_options bo = { .ctx = opt->ctx, .workers = opt->workers,
 				.stop = opt->stop };
 	nutate_error berr = { 0 };

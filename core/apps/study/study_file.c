@@ -346,6 +346,23 @@ static int listed_twice(const study *st, const char *key, const strlist *l,
 	return 0;
 }
 
+/* [study] key names `name`, but there is no [kind.name]: an error at
+ * key's line, with the nearest of names[0..n) (the sections there are). */
+static int no_section(const study *st, const char *key, const char *name,
+		      const char *kind, const char *const *names, size_t n,
+		      nutate_error *err)
+{
+	char at[256];
+	const char *near = nutate_suggest(name, names, n);
+	return nutate_error_set(err, "%s: [study] %s names '%s' but there is "
+				"no [%s.%s]%s%s%s",
+				where_nth(st->file, "study", key, 0, at,
+					  sizeof at),
+				key, name, kind, name,
+				near ? "; did you mean '" : "",
+				near ? near : "", near ? "'?" : "");
+}
+
 static int load_cases(study *st, nutate_error *err)
 {
 	const nutate_doc *d = st->file;
@@ -357,12 +374,9 @@ static int load_cases(study *st, nutate_error *err)
 		char sec[200];
 		snprintf(sec, sizeof sec, "case.%s", order.v[i]);
 		if (sl_find(&names, order.v[i]) < 0) {
-			char at[256];
-			rc = nutate_error_set(err, "%s: [study] cases names "
-					      "'%s' but there is no [%s]",
-					      where_nth(d, "study", "cases", 0,
-							at, sizeof at),
-					      order.v[i], sec);
+			rc = no_section(st, "cases", order.v[i], "case",
+					(const char *const *)names.v, names.n,
+					err);
 			break;
 		}
 		scase *c = &st->cases[st->n_cases++];
@@ -432,12 +446,9 @@ static int load_methods(study *st, nutate_error *err)
 		char sec[200];
 		snprintf(sec, sizeof sec, "method.%s", order.v[i]);
 		if (sl_find(&names, order.v[i]) < 0) {
-			char at[256];
-			rc = nutate_error_set(err, "%s: [study] methods names "
-					      "'%s' but there is no [%s]",
-					      where_nth(d, "study", "methods", 0,
-							at, sizeof at),
-					      order.v[i], sec);
+			rc = no_section(st, "methods", order.v[i], "method",
+					(const char *const *)names.v, names.n,
+					err);
 			break;
 		}
 		method *m = &st->methods[st->n_methods++];
@@ -693,14 +704,16 @@ static int choose_ref(study *st, const strlist *list, const char *key,
 		      const refspec **out, nutate_error *err)
 {
 	for (size_t i = 0; i < list->n; i++) {
-		char at[256];
-		if (!find_ref(st, list->v[i]))
-			return nutate_error_set(err, "%s: [study] %s names "
-						"'%s' but there is no "
-						"[reference.%s]",
-						where_nth(st->file, "study", key,
-							  0, at, sizeof at),
-						key, list->v[i], list->v[i]);
+		if (find_ref(st, list->v[i]))
+			continue;
+		const char **names = xrealloc(NULL, (st->n_refs + 1) *
+							    sizeof *names);
+		for (size_t k = 0; k < st->n_refs; k++)
+			names[k] = st->refs[k].name;
+		int rc = no_section(st, key, list->v[i], "reference", names,
+				    st->n_refs, err);
+		free(names);
+		return rc;
 	}
 	*out = find_ref(st, list->v[0]);
 	return 0;
