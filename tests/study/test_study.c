@@ -631,6 +631,29 @@ static void test_bad_reference(void **state)
 	remove(path);
 }
 
+/* Fly the study of write_ref_study with reference lines ref, on one
+ * worker, into a new directory; its log kept in log (160 bytes) and
+ * its Markdown in md (160 bytes); the exit status.  ref_study_done()
+ * removes them. */
+static int ref_study_flown(char *path, const char *ref, char *out,
+			   char *log, char *md)
+{
+	write_ref_study(path, ref);
+	assert_non_null(mkdtemp(out));
+	snprintf(log, 160, "%s.log", out);
+	snprintf(md, 160, "%s/t.md", out);
+	nt_err e = { 0 };
+	return run_study_log(path, out, 1, 0, log, &e);
+}
+
+static void ref_study_done(const char *path, const char *out,
+			   const char *log)
+{
+	nftw(out, rm_one, 8, FTW_DEPTH | FTW_PHYS);
+	remove(log);
+	remove(path);
+}
+
 /* A reference whose refined key the config does not use (rtol under
  * RK4's fixed step) flies the same run at every level: it is not
  * converged (status 1), and the message names the refine = line (9)
@@ -640,15 +663,13 @@ static void test_reference_that_changes_nothing(void **state)
 {
 	(void)state;
 	char path[] = "/tmp/nutate-test-same-ref-XXXXXX";
-	write_ref_study(path, "refine = simulation.rtol\nstart = 1e-6\n"
-			"factor = 1/10\nmax_refinements = 4\n");
 	char out[] = "/tmp/nutate-test-same-ref-out-XXXXXX";
-	assert_non_null(mkdtemp(out));
 	char log[160], md[160];
-	snprintf(log, sizeof log, "%s.log", out);
-	snprintf(md, sizeof md, "%s/t.md", out);
-	nt_err e = { 0 };
-	assert_int_equal(run_study_log(path, out, 1, 0, log, &e), 1);
+	assert_int_equal(ref_study_flown(path, "refine = simulation.rtol\n"
+					 "start = 1e-6\nfactor = 1/10\n"
+					 "max_refinements = 4\n",
+					 out, log, md),
+			 1);
 	char want[200];
 	snprintf(want, sizeof want, "%s:9: [reference.r] refine = "
 		 "simulation.rtol changes nothing in this config", path);
@@ -661,9 +682,26 @@ static void test_reference_that_changes_nothing(void **state)
 	if (!strstr(text, "**not converged**") ||
 	    !strstr(text, "flew the same run"))
 		fail_msg("the Markdown calls it converged: %s", text);
-	nftw(out, rm_one, 8, FTW_DEPTH | FTW_PHYS);
-	remove(log);
-	remove(path);
+	ref_study_done(path, out, log);
+}
+
+/* A reference that does not converge within max_refinements says what
+ * to change (status 1); it said only that it did not converge. */
+static void test_unconverged_reference_says_what_to_do(void **state)
+{
+	(void)state;
+	char path[] = "/tmp/nutate-test-unconv-ref-XXXXXX";
+	char out[] = "/tmp/nutate-test-unconv-ref-out-XXXXXX";
+	char log[160], md[160];
+	assert_int_equal(ref_study_flown(path, "refine = policy.step\n"
+					 "start = 1/8 s\nmax_refinements = 2\n",
+					 out, log, md),
+			 1);
+	const char *text = slurp(log);
+	if (!strstr(text, "reference 'r' did not converge within 2 "
+			  "refinements; allow more (max_refinements)"))
+		fail_msg("no advice in: %s", text);
+	ref_study_done(path, out, log);
 }
 
 /* Study file path refused by nutate study (status 2, e) and by nutate
@@ -1118,6 +1156,7 @@ int main(void)
 		cmocka_unit_test(test_check_here),
 		cmocka_unit_test(test_bad_reference),
 		cmocka_unit_test(test_reference_that_changes_nothing),
+		cmocka_unit_test(test_unconverged_reference_says_what_to_do),
 		cmocka_unit_test(test_bad_reference_level),
 		cmocka_unit_test(test_include_cycle),
 		cmocka_unit_test(test_sections),
