@@ -821,19 +821,32 @@ static void continued_lines(void **state)
 
 /* ---- --config ---- */
 
+/* A manifest of quaternion and one policy value [policy.NAME] that is
+ * an overlay alone, NAME.ini holding text (its path in over, 160
+ * bytes); the manifest's line 8 is the overlay = line. */
+static void overlay_manifest(char *dir, char *path, char *over,
+			     const char *name, const char *text)
+{
+	char *body = NULL;
+	assert_true(asprintf(&body, "[axis.formulation]\nsection = "
+			     "formulation.main\nreplaces = formulation.*\n"
+			     "values = quaternion\n[policy.%s]\noverlay = "
+			     "%s.ini\n", name, name) > 0);
+	temp_manifest(dir, path, body);
+	free(body);
+	snprintf(over, 160, "%s/%s.ini", dir, name);
+	spill(over, text);
+}
+
 /* The header of --config names the overlay a value's sections came
  * from; it said only "with those of the values". */
 static void config_names_the_overlay(void **state)
 {
 	(void)state;
 	char dir[64], path[128], over[160];
-	temp_manifest(dir, path,
-		       "[axis.formulation]\nsection = formulation.main\n"
-		       "replaces = formulation.*\nvalues = quaternion\n"
-		       "[policy.bands]\noverlay = bands.ini\n");
-	snprintf(over, sizeof over, "%s/bands.ini", dir);
-	spill(over, "[policy]\nplugin = altitude-bands\n"
-		    "band = below main 1/16 s\n");
+	overlay_manifest(dir, path, over, "bands",
+			 "[policy]\nplugin = altitude-bands\n"
+			 "band = below main 1/16 s\n");
 	result r = run_with(path, (args){ .show = "steep-low+quaternion+bands" });
 	assert_int_equal(r.rc, 0);
 	char *want = NULL;
@@ -850,6 +863,29 @@ static void config_names_the_overlay(void **state)
 		fail_msg("no '%s' in: %s", want, r.out);
 	free(want), free(flat);
 	result_free(&r);
+	unlink(over);
+	unlink(path);
+	rmdir(dir);
+}
+
+/* A policy value that is an overlay alone, whose overlay has no
+ * [policy]: named by the value's overlay line.  The config's [policy]
+ * had gone, and the message blamed the case config's [policy] for
+ * having no plugin. */
+static void overlay_without_the_axis_section(void **state)
+{
+	(void)state;
+	char dir[64], path[128], over[160];
+	overlay_manifest(dir, path, over, "quat",
+			 "[formulation.quat]\nplugin = quaternion\n");
+	nutate_error err = { 0 };
+	assert_int_equal(nt_regress_check(ctx, path, NULL, &err), NT_EINVAL);
+	char *want = NULL;
+	assert_true(asprintf(&want, "m.ini:8: [policy.quat] overlay: %s has no "
+			     "[policy] section", over) > 0);
+	if (!strstr(err.msg, want))
+		fail_msg("no '%s' in: %s", want, err.msg);
+	free(want);
 	unlink(over);
 	unlink(path);
 	rmdir(dir);
@@ -1160,6 +1196,7 @@ int main(void)
 		cmocka_unit_test(continued_lines),
 		cmocka_unit_test(config_keeps_the_section_order),
 		cmocka_unit_test(config_names_the_overlay),
+		cmocka_unit_test(overlay_without_the_axis_section),
 		cmocka_unit_test(unreadable_config_is_an_error_row),
 		cmocka_unit_test(unreadable_baseline_is_an_error_row),
 		cmocka_unit_test(stop_flag_interrupts),

@@ -228,6 +228,48 @@ static int overlay_in_place(nutate_doc *doc, const nutate_doc *overlay,
 
 /* ---- a combination's config ---- */
 
+/* Whether one of v's set = overrides assigns a key of section sec. */
+static int sets_section(const rg_value *v, const char *sec)
+{
+	size_t len = strlen(sec);
+	for (size_t i = 0; i < v->set.n; i++)
+		if (strncmp(v->set.v[i], sec, len) == 0 &&
+		    v->set.v[i][len] == '.')
+			return 1;
+	return 0;
+}
+
+/* A value of the atmosphere, aero or policy axis that is an overlay
+ * alone, whose overlay has no section of the axis (nor a set = to make
+ * one): the config's section went, and none took its place.  The
+ * config's model would then say its own [policy] has no plugin. */
+static int overlay_lacks_section(const rg_manifest *m, const rg_axis *ax,
+				 const rg_value *v, const nutate_doc *doc,
+				 nutate_error *err)
+{
+	if (v->section || (ax->kind != NT_KIND_ATMOSPHERE &&
+			   ax->kind != NT_KIND_AERO &&
+			   ax->kind != NT_KIND_POLICY) ||
+	    nutate_doc_has_section(doc, ax->section) ||
+	    sets_section(v, ax->section))
+		return 0;
+	char *sec = xprintf("%s.%s", ax->name, v->name);
+	int line = 0;
+	nutate_doc_entry e;
+	for (size_t i = 0; !line && nutate_doc_entry_get(m->doc, i, &e) == 0;
+	     i++)
+		if (strcmp(e.section, sec) == 0 && strcmp(e.key, "overlay") == 0)
+			line = e.line;
+	nutate_error_set(err, "%s:%d: [%s] overlay: %s has no [%s] section: "
+			 "the value replaces the config's [%s] with the "
+			 "overlay's, so the combination has none (give the "
+			 "overlay a [%s], or the value its keys)", m->path,
+			 line, sec, m->files[v->overlay].path, ax->section,
+			 ax->section, ax->section);
+	free(sec);
+	return NT_EINVAL;
+}
+
 /* Value v of axis ax: the sections matching `replaces` (and `section`)
  * go, and the value's section takes the place of the first one removed;
  * then the overlay's sections replace their namesakes. */
@@ -249,7 +291,7 @@ static int apply_value(rg_manifest *m, const rg_axis *ax, const rg_value *v,
 		nutate_error_wrap(err, "overlay of [%s.%s]", ax->name, v->name);
 		return NT_EINVAL;
 	}
-	return 0;
+	return overlay_lacks_section(m, ax, v, doc, err);
 }
 
 /* The overrides, in order: [regress] set, the values' set in axis
