@@ -504,13 +504,20 @@ static void write_manifest(const char *path, const char *body)
 	free(text);
 }
 
+/* A manifest of body (see write_manifest) as m.ini in a new temporary
+ * dir (64 bytes), its path in path (128 bytes). */
+static void temp_manifest(char *dir, char *path, const char *body)
+{
+	temp_dir(dir, 64, NULL);
+	snprintf(path, 128, "%s/m.ini", dir);
+	write_manifest(path, body);
+}
+
 static void tolerances_come_from_the_manifest(void **state)
 {
 	(void)state;
 	char dir[64], path[128];
-	temp_dir(dir, sizeof dir, NULL);
-	snprintf(path, sizeof path, "%s/m.ini", dir);
-	write_manifest(path,
+	temp_manifest(dir, path,
 		       "baselines = b\n"
 		       "[axis.formulation]\nsection = formulation.main\n"
 		       "replaces = formulation.*\nvalues = quaternion\n"
@@ -555,7 +562,8 @@ static void globs_and_exclusions(void **state)
 		       "[policy.fast]\nplugin = fixed\nformulation = main\n"
 		       "step = 1/16 s\n"
 		       "[policy.slow]\nplugin = fixed\nformulation = main\n"
-		       "step = 1 s\n");
+		       "step = 1 s\n"
+		       "[tolerance.typo]\nmatch = policy=fats\nsteps = 1\n");
 	result r = run_with(path, (args){ .list = 1 });
 	assert_int_equal(r.rc, 0);
 	/* the exclusion that matches nothing: a note on the log, after
@@ -564,6 +572,10 @@ static void globs_and_exclusions(void **state)
 	    !strstr(r.log, ":5: exclude = steep-high+* matches no "
 			   "combination"))
 		fail_msg("no note of the unmatched exclusion in: %s", r.log);
+	/* and so is a tolerance whose match is a typo: it applies to none */
+	if (!strstr(r.log, ":19: [tolerance.typo] match = policy=fats matches "
+			   "no combination"))
+		fail_msg("no note of the unmatched tolerance in: %s", r.log);
 	/* Every formulation plugin found, in name order, each with both
 	 * policies, less the exclusions. */
 	assert_non_null(strstr(r.out, "steep-low+angular-momentum+fast\n"));
@@ -611,6 +623,46 @@ static void globs_and_exclusions(void **state)
 	rmdir(dir);
 }
 
+/* nutate check of a manifest notes what a run would: an exclusion and a
+ * tolerance's match that match nothing (typos that a "valid" would
+ * hide), a value section never flown. */
+static void check_notes_what_a_run_notes(void **state)
+{
+	(void)state;
+	char dir[64], path[128];
+	temp_manifest(dir, path,
+		       "exclude = policy=slwo\n"
+		       "[axis.formulation]\nsection = formulation.main\n"
+		       "replaces = formulation.*\nvalues = quaternion\n"
+		       "[axis.policy]\nvalues = fast\n"
+		       "[policy.fast]\nplugin = fixed\nformulation = main\n"
+		       "step = 1/16 s\n"
+		       "[policy.slow]\nplugin = fixed\nformulation = main\n"
+		       "step = 1 s\n"
+		       "[tolerance.typo]\nmatch = policy=fats\nsteps = 1\n"
+		       "[tolerance.fine]\nmatch = policy=fast\nsteps = 0\n");
+	char *log = NULL;
+	size_t len = 0;
+	FILE *f = open_memstream(&log, &len);
+	assert_non_null(f);
+	nutate_error err = { 0 };
+	int rc = nt_regress_check(ctx, path, f, &err);
+	fclose(f);
+	if (rc)
+		fail_msg("check: %s", err.msg);
+	if (!strstr(log, "m.ini:3: exclude = policy=slwo matches no "
+			 "combination\n") ||
+	    !strstr(log, "m.ini:19: [tolerance.typo] match = policy=fats "
+			 "matches no combination") ||
+	    !strstr(log, "[policy.slow] is not in [axis.policy] values"))
+		fail_msg("the check does not note them: %s", log);
+	if (strstr(log, "[tolerance.fine]")) /* it matches: no note */
+		fail_msg("a tolerance that matches is noted: %s", log);
+	free(log);
+	unlink(path);
+	rmdir(dir);
+}
+
 static void jobs_do_not_change_the_table(void **state)
 {
 	(void)state;
@@ -644,7 +696,7 @@ static void expect_manifest_error(const char *body, const char *words)
 	result_free(&r);
 	/* nutate check finds it too. */
 	nutate_error err = { 0 };
-	assert_int_equal(nt_regress_check(ctx, path, &err), NT_EINVAL);
+	assert_int_equal(nt_regress_check(ctx, path, NULL, &err), NT_EINVAL);
 	assert_non_null(strstr(err.msg, words));
 	unlink(path);
 	rmdir(dir);
@@ -658,6 +710,15 @@ static void manifest_errors_name_file_and_line(void **state)
 	(void)state;
 	expect_manifest_error(FORMS POLICY "[polcy.x]\nplugin = fixed\n",
 			      ":10: unknown section [polcy.x]");
+	/* a misspelt value, or axis, gets the nearest name: the value
+	 * sections and plugins of its axis, the axes of [regress] axes */
+	expect_manifest_error(FORMS POLICY "[axis.policy]\nvalues = fats\n",
+			      ":11: axis 'policy': no section [policy.fats] "
+			      "and no policy plugin 'fats'; did you mean "
+			      "'fast'?");
+	expect_manifest_error(FORMS POLICY "[axis.polcy]\nvalues = fast\n",
+			      ":10: [axis.polcy]: 'polcy' is not an axis (see "
+			      "[regress] axes, which has 'policy')");
 	expect_manifest_error("exclude = speed=fast\n" FORMS POLICY,
 			      ":3: [regress] exclude 'speed=fast': no such axis");
 	expect_manifest_error(FORMS POLICY "[tolerance]\nposition = 1 s\n",
@@ -753,12 +814,82 @@ static void continued_lines(void **state)
 			    "below main 1/16 s");
 	nutate_doc_free(doc);
 	result_free(&r);
-	assert_int_equal(nt_regress_check(ctx, path, &err), 0);
+	assert_int_equal(nt_regress_check(ctx, path, NULL, &err), 0);
 	unlink(path);
 	rmdir(dir);
 }
 
 /* ---- --config ---- */
+
+/* A manifest of quaternion and one policy value [policy.NAME] that is
+ * an overlay alone, NAME.ini holding text (its path in over, 160
+ * bytes); the manifest's line 8 is the overlay = line. */
+static void overlay_manifest(char *dir, char *path, char *over,
+			     const char *name, const char *text)
+{
+	char *body = NULL;
+	assert_true(asprintf(&body, "[axis.formulation]\nsection = "
+			     "formulation.main\nreplaces = formulation.*\n"
+			     "values = quaternion\n[policy.%s]\noverlay = "
+			     "%s.ini\n", name, name) > 0);
+	temp_manifest(dir, path, body);
+	free(body);
+	snprintf(over, 160, "%s/%s.ini", dir, name);
+	spill(over, text);
+}
+
+/* The header of --config names the overlay a value's sections came
+ * from; it said only "with those of the values". */
+static void config_names_the_overlay(void **state)
+{
+	(void)state;
+	char dir[64], path[128], over[160];
+	overlay_manifest(dir, path, over, "bands",
+			 "[policy]\nplugin = altitude-bands\n"
+			 "band = below main 1/16 s\n");
+	result r = run_with(path, (args){ .show = "steep-low+quaternion+bands" });
+	assert_int_equal(r.rc, 0);
+	char *want = NULL;
+	assert_true(asprintf(&want, "policy=bands (overlay %s)", over) > 0);
+	char *flat = strdup(r.out); /* the header is wrapped at a blank, */
+	char *w = flat;             /* which became "\n;  ": unwrap it */
+	for (const char *p = flat; *p; p++)
+		if (strncmp(p, "\n;  ", 4) == 0)
+			p += 3, *w++ = ' ';
+		else
+			*w++ = *p;
+	*w = '\0';
+	if (!strstr(flat, want))
+		fail_msg("no '%s' in: %s", want, r.out);
+	free(want), free(flat);
+	result_free(&r);
+	unlink(over);
+	unlink(path);
+	rmdir(dir);
+}
+
+/* A policy value that is an overlay alone, whose overlay has no
+ * [policy]: named by the value's overlay line.  The config's [policy]
+ * had gone, and the message blamed the case config's [policy] for
+ * having no plugin. */
+static void overlay_without_the_axis_section(void **state)
+{
+	(void)state;
+	char dir[64], path[128], over[160];
+	overlay_manifest(dir, path, over, "quat",
+			 "[formulation.quat]\nplugin = quaternion\n");
+	nutate_error err = { 0 };
+	assert_int_equal(nt_regress_check(ctx, path, NULL, &err), NT_EINVAL);
+	char *want = NULL;
+	assert_true(asprintf(&want, "m.ini:8: [policy.quat] overlay: %s has no "
+			     "[policy] section", over) > 0);
+	if (!strstr(err.msg, want))
+		fail_msg("no '%s' in: %s", want, err.msg);
+	free(want);
+	unlink(over);
+	unlink(path);
+	rmdir(dir);
+}
 
 static void config_keeps_the_section_order(void **state)
 {
@@ -817,7 +948,7 @@ static void unreadable_config_is_an_error_row(void **state)
 	assert_non_null(strstr(r.err.msg, want));
 	result_free(&r);
 	nutate_error err = { 0 };
-	assert_int_equal(nt_regress_check(ctx, path, &err), NT_EINVAL);
+	assert_int_equal(nt_regress_check(ctx, path, NULL, &err), NT_EINVAL);
 	assert_non_null(strstr(err.msg, "combination gone+quaternion+fast"));
 	assert_non_null(strstr(err.msg, "m.ini:12: [case.gone] config: "));
 	unlink(path);
@@ -895,7 +1026,7 @@ static void expect_baseline_error(const char *from, const char *to,
 	temp_dir(dir, sizeof dir, NULL);
 	manifest_copy(dir, path, sizeof path, bdir, sizeof bdir);
 	nutate_error err = { 0 };
-	assert_int_equal(nt_regress_check(ctx, path, &err), 0);
+	assert_int_equal(nt_regress_check(ctx, path, NULL, &err), 0);
 	edit_baseline(bdir, AM_FAST, from, to);
 	result r = run_with(path, (args){ 0 });
 	assert_int_equal(r.rc, 1);
@@ -908,7 +1039,7 @@ static void expect_baseline_error(const char *from, const char *to,
 	assert_non_null(strstr(d, words));
 	assert_non_null(strstr(d, baseline_path(bdir, AM_FAST)));
 	result_free(&r);
-	assert_int_equal(nt_regress_check(ctx, path, &err), NT_EINVAL);
+	assert_int_equal(nt_regress_check(ctx, path, NULL, &err), NT_EINVAL);
 	if (!strstr(err.msg, words))
 		print_error("expected '%s' in:\n%s\n", words, err.msg);
 	assert_non_null(strstr(err.msg, words));
@@ -947,12 +1078,12 @@ static void unreadable_baseline_is_an_error_row(void **state)
 	assert_null(strstr(r.out, "config"));
 	result_free(&r);
 	nutate_error err = { 0 };
-	assert_int_equal(nt_regress_check(ctx, path, &err), NT_EINVAL);
+	assert_int_equal(nt_regress_check(ctx, path, NULL, &err), NT_EINVAL);
 	assert_non_null(strstr(err.msg, want));
 	/* a FIFO there: the check says so, and waits for no writer */
 	assert_int_equal(rmdir(bp), 0);
 	assert_int_equal(mkfifo(bp, 0666), 0);
-	assert_int_equal(nt_regress_check(ctx, path, &err), NT_EINVAL);
+	assert_int_equal(nt_regress_check(ctx, path, NULL, &err), NT_EINVAL);
 	snprintf(want, sizeof want, "baseline: %s: cannot read file: not a "
 		 "regular file (a FIFO)", bp);
 	assert_non_null(strstr(err.msg, want));
@@ -1059,10 +1190,13 @@ int main(void)
 		cmocka_unit_test(status_changes_fail),
 		cmocka_unit_test(tolerances_come_from_the_manifest),
 		cmocka_unit_test(globs_and_exclusions),
+		cmocka_unit_test(check_notes_what_a_run_notes),
 		cmocka_unit_test(jobs_do_not_change_the_table),
 		cmocka_unit_test(manifest_errors_name_file_and_line),
 		cmocka_unit_test(continued_lines),
 		cmocka_unit_test(config_keeps_the_section_order),
+		cmocka_unit_test(config_names_the_overlay),
+		cmocka_unit_test(overlay_without_the_axis_section),
 		cmocka_unit_test(unreadable_config_is_an_error_row),
 		cmocka_unit_test(unreadable_baseline_is_an_error_row),
 		cmocka_unit_test(stop_flag_interrupts),

@@ -409,6 +409,23 @@ static void test_bad_study_file(void **state)
 		  "cases = a b\n[case.a]\nconfig = x.ini\n[method.m]\n"
 		  "set = policy.step=1 s\n",
 		  ":4: [study] cases names 'b' but there is no [case.b]" },
+		/* with the nearest name there is */
+		{ "[study]\nstop_altitude = 0 ft\nreference = r\n"
+		  "cases = alpah\n[case.alpha]\nconfig = x.ini\n[method.m]\n"
+		  "set = policy.step=1 s\n",
+		  ":4: [study] cases names 'alpah' but there is no "
+		  "[case.alpah]; did you mean 'alpha'?" },
+		{ "[study]\nstop_altitude = 0 ft\nreference = r\n"
+		  "methods = unmodifed\n[case.a]\nconfig = x.ini\n"
+		  "[method.unmodified]\nset = policy.step=1 s\n",
+		  ":4: [study] methods names 'unmodifed' but there is no "
+		  "[method.unmodifed]; did you mean 'unmodified'?" },
+		{ "[study]\nstop_altitude = 0 ft\nreference = dop835\n"
+		  "[case.a]\nconfig = x.ini\n[method.m]\n"
+		  "set = policy.step=1 s\n[reference.dop853]\nrefine = a.b\n"
+		  "start = 1 s\n",
+		  ":3: [study] reference names 'dop835' but there is no "
+		  "[reference.dop835]; did you mean 'dop853'?" },
 		{ "[study]\nstop_altitude = 0 ft\nreference = r\n"
 		  "methods = m m\n[case.a]\nconfig = x.ini\n[method.m]\n"
 		  "set = policy.step=1 s\n",
@@ -614,6 +631,79 @@ static void test_bad_reference(void **state)
 	remove(path);
 }
 
+/* Fly the study of write_ref_study with reference lines ref, on one
+ * worker, into a new directory; its log kept in log (160 bytes) and
+ * its Markdown in md (160 bytes); the exit status.  ref_study_done()
+ * removes them. */
+static int ref_study_flown(char *path, const char *ref, char *out,
+			   char *log, char *md)
+{
+	write_ref_study(path, ref);
+	assert_non_null(mkdtemp(out));
+	snprintf(log, 160, "%s.log", out);
+	snprintf(md, 160, "%s/t.md", out);
+	nt_err e = { 0 };
+	return run_study_log(path, out, 1, 0, log, &e);
+}
+
+static void ref_study_done(const char *path, const char *out,
+			   const char *log)
+{
+	nftw(out, rm_one, 8, FTW_DEPTH | FTW_PHYS);
+	remove(log);
+	remove(path);
+}
+
+/* A reference whose refined key the config does not use (rtol under
+ * RK4's fixed step) flies the same run at every level: it is not
+ * converged (status 1), and the message names the refine = line (9)
+ * and says so.  It "converged", its levels differing by exactly 0, and
+ * every error was measured against RK4 at 1/16 s. */
+static void test_reference_that_changes_nothing(void **state)
+{
+	(void)state;
+	char path[] = "/tmp/nutate-test-same-ref-XXXXXX";
+	char out[] = "/tmp/nutate-test-same-ref-out-XXXXXX";
+	char log[160], md[160];
+	assert_int_equal(ref_study_flown(path, "refine = simulation.rtol\n"
+					 "start = 1e-6\nfactor = 1/10\n"
+					 "max_refinements = 4\n",
+					 out, log, md),
+			 1);
+	char want[200];
+	snprintf(want, sizeof want, "%s:9: [reference.r] refine = "
+		 "simulation.rtol changes nothing in this config", path);
+	const char *text = slurp(log); /* one buffer: read one at a time */
+	if (!strstr(text, want))
+		fail_msg("no '%s' in: %s", want, text);
+	if (!strstr(text, "runs and 1 reference, on 1 worker\n"))
+		fail_msg("'1 reference', '1 worker' in: %s", text);
+	text = slurp(md);
+	if (!strstr(text, "**not converged**") ||
+	    !strstr(text, "flew the same run"))
+		fail_msg("the Markdown calls it converged: %s", text);
+	ref_study_done(path, out, log);
+}
+
+/* A reference that does not converge within max_refinements says what
+ * to change (status 1); it said only that it did not converge. */
+static void test_unconverged_reference_says_what_to_do(void **state)
+{
+	(void)state;
+	char path[] = "/tmp/nutate-test-unconv-ref-XXXXXX";
+	char out[] = "/tmp/nutate-test-unconv-ref-out-XXXXXX";
+	char log[160], md[160];
+	assert_int_equal(ref_study_flown(path, "refine = policy.step\n"
+					 "start = 1/8 s\nmax_refinements = 2\n",
+					 out, log, md),
+			 1);
+	const char *text = slurp(log);
+	if (!strstr(text, "reference 'r' did not converge within 2 "
+			  "refinements; allow more (max_refinements)"))
+		fail_msg("no advice in: %s", text);
+	ref_study_done(path, out, log);
+}
+
 /* Study file path refused by nutate study (status 2, e) and by nutate
  * check (c). */
 static void refused_by_both(const char *path, nt_err *e, nt_err *c)
@@ -765,6 +855,17 @@ static void test_resume(void **state)
 	fclose(lf);
 	assert_non_null(strstr(slurp(log), "is from another nutate"));
 	assert_null(strstr(slurp(log), "runs taken from"));
+	/* no journal at all (another -o): said, and everything flown */
+	assert_int_equal(unlink(path), 0);
+	lf = fopen(log, "w");
+	o.log = lf;
+	assert_int_equal(nt_study_run(small, &o, &err), 0);
+	fclose(lf);
+	char want[200];
+	snprintf(want, sizeof want, "nutate: --resume: there is no %s: every "
+		 "run is flown\n", path);
+	if (!strstr(slurp(log), want))
+		fail_msg("no '%s' in: %s", want, slurp(log));
 	free(before);
 	free(after);
 	nftw(dir, rm_one, 8, FTW_DEPTH | FTW_PHYS);
@@ -1054,6 +1155,8 @@ int main(void)
 		cmocka_unit_test(test_check),
 		cmocka_unit_test(test_check_here),
 		cmocka_unit_test(test_bad_reference),
+		cmocka_unit_test(test_reference_that_changes_nothing),
+		cmocka_unit_test(test_unconverged_reference_says_what_to_do),
 		cmocka_unit_test(test_bad_reference_level),
 		cmocka_unit_test(test_include_cycle),
 		cmocka_unit_test(test_sections),

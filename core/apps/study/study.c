@@ -26,10 +26,29 @@ static int note_unconverged(const session *x)
 		const task *t = &x->tasks[i];
 		if (t->converged)
 			continue;
-		study_note(x, "nutate: %s: %s: reference '%s' did not "
-			   "converge within %u refinements\n", t->st->name,
-			   t->st->cases[t->c].name, t->ref->name,
-			   t->ref->max_levels);
+		const refspec *r = t->ref;
+		if (t->unchanged) {
+			char *a = study_level_text(r, (size_t)t->best - 1);
+			char *b = study_level_text(r, (size_t)t->best);
+			study_note(x, "nutate: %s:%d: [reference.%s] refine = "
+				   "%s changes nothing in this config: its "
+				   "levels at %s and %s fly the same run (%s: "
+				   "%s), so the reference is not converged; "
+				   "refine a key the config uses (a step, or "
+				   "the tolerance of an error-controlled "
+				   "integrator)\n", r->refine_file,
+				   r->refine_line, r->name, r->refine, a, b,
+				   t->st->name, t->st->cases[t->c].name);
+			free(a), free(b);
+		} else {
+			study_note(x, "nutate: %s: %s: reference '%s' did not "
+				   "converge within %u refinements; allow "
+				   "more (max_refinements), start nearer the "
+				   "converged value (start, factor), or loosen "
+				   "its tolerances\n", t->st->name,
+				   t->st->cases[t->c].name, r->name,
+				   r->max_levels);
+		}
 		status = 1;
 	}
 	return status;
@@ -184,9 +203,10 @@ int nt_study_run(const char *path, const nt_study_options *opt,
 	}
 	unsigned workers = opt->workers ? opt->workers
 					: nt_pool_default_workers();
-	study_note(&x, "nutate: %zu stud%s, %zu runs and %zu references, on "
+	study_note(&x, "nutate: %zu stud%s, %zu run%s and %zu reference%s, on "
 		   "%u worker%s\n", x.n_st, x.n_st == 1 ? "y" : "ies",
-		   x.n_specs, x.n_tasks, workers, workers == 1 ? "" : "s");
+		   x.n_specs, x.n_specs == 1 ? "" : "s", x.n_tasks,
+		   x.n_tasks == 1 ? "" : "s", workers, workers == 1 ? "" : "s");
 	nt_batch_options bo = { .ctx = opt->ctx, .workers = opt->workers,
 				.stop = opt->stop };
 	nutate_error berr = { 0 };
