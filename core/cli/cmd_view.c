@@ -15,9 +15,12 @@ int nt_cmd_view_dirs(const char *const *dirs, size_t n, const char *out)
 		out = path;
 	}
 	nutate_error err = { 0 };
-	if (nt_view_write(dirs, n, out, &err)) {
+	int rc = nt_view_write(dirs, n, out, &err);
+	if (rc) {
 		fprintf(stderr, "nutate: view: %s\n", err.msg);
-		return NT_EXIT_FAILED;
+		/* a run it cannot show is an input not what the command
+		 * reads (2); a page it cannot write, a failure (1) */
+		return rc == -2 ? NT_EXIT_FAILED : NT_EXIT_USAGE;
 	}
 	printf("view: %s (open it in a browser)\n", out);
 	return NT_EXIT_OK;

@@ -421,7 +421,7 @@ def bad_cases(nutate, config, workdir, out):
     cols = os.path.join(workdir, "columns")
     run([nutate, "run", config, "-o", cols, "-s",
          "output.columns=time altitude downrange"])
-    p = run([nutate, "view", cols], 1)
+    p = run([nutate, "view", cols], 2)
     check("no column" in p.stderr and "q1" in p.stderr
           and not os.path.exists(os.path.join(cols, "view.html")),
           f"a trajectory without the attitude: {p.stderr.strip()}")
@@ -433,9 +433,21 @@ def bad_cases(nutate, config, workdir, out):
     cells[1] = "nan"
     lines[5] = ",".join(cells)
     open(path, "w").writelines(lines)
-    p = run([nutate, "view", broken], 1)
+    p = run([nutate, "view", broken], 2)
     check("row 6" in p.stderr and "altitude" in p.stderr,
           f"a cell that is no number: {p.stderr.strip()}")
+    nosum = os.path.join(workdir, "no-summary")
+    os.makedirs(nosum, exist_ok=True)
+    shutil.copy(os.path.join(out, "trajectory.csv"), nosum)
+    p = run([nutate, "view", nosum], 2)
+    check("summary.ini" in p.stderr and nosum in p.stderr,
+          f"a trajectory without its summary: {p.stderr.strip()}")
+    # the runs are fine, the page cannot be written: a failure, not a
+    # refused input
+    page_path = os.path.join(workdir, "no-such-dir", "view.html")
+    p = run([nutate, "view", out, "-o", page_path], 1)
+    check("cannot write" in p.stderr and not os.path.exists(page_path),
+          f"a page that cannot be written: {p.stderr.strip()}")
     fifo_files(nutate, workdir, out)
 
 
@@ -448,7 +460,7 @@ def fifo_files(nutate, workdir, out):
         shutil.copytree(out, d, dirs_exist_ok=True)
         os.remove(os.path.join(d, name))
         os.mkfifo(os.path.join(d, name))
-        p = run([nutate, "view", d], 1)
+        p = run([nutate, "view", d], 2)
         check(words in p.stderr and name in p.stderr,
               f"a FIFO as {name}: {p.stderr.strip()}")
 

@@ -92,10 +92,10 @@ int nt_view_write(const char *const *dirs, size_t n, const char *out_path,
 	int rc = write_runs(mem, dirs, n, err);
 	if (fclose(mem) && rc == 0) {
 		nutate_error_set(err, "out of memory");
-		rc = -1;
+		rc = -2;
 	}
-	if (rc == 0)
-		rc = write_file(out_path, runs_json, err);
+	if (rc == 0 && write_file(out_path, runs_json, err))
+		rc = -2;
 	free(runs_json);
 	return rc;
 }

@@ -16,8 +16,10 @@ extern const char *const nt_view_columns[];
 
 /* Write the page for the runs in dirs[0..n) (1 or 2; each holding
  * trajectory.csv, or the partial file a failed run kept, and
- * summary.ini) to out_path.  0, or -1 with err naming the file, the row
- * or the column that is wrong; nothing is left at out_path then. */
+ * summary.ini) to out_path.  0; -1 with err naming the file, the row or
+ * the column that is wrong when a run cannot be shown (an input that is
+ * not what the viewer reads); -2 with err when the page cannot be
+ * written.  Nothing is left at out_path on either. */
 int nt_view_write(const char *const *dirs, size_t n, const char *out_path,
 		  nutate_error *err);
 
