@@ -122,11 +122,30 @@ static int read_params(const nt_host *host, const nt_config *cfg,
 	double end[3][3] = { { d[0], p[0], p[1] },
 			     { p[0], d[1], p[2] },
 			     { p[1], p[2], d[2] } }, inv[3][3];
+	/* the products are blamed when they were given: the diagonal alone
+	 * was checked positive by its range */
+	const char *key = host->count(cfg, "end_inertia_products")
+				  ? "end_inertia_products"
+				  : "end_inertia";
 	if (nt_mat_invert_spd(NT_CMAT(end), inv)) {
-		(void)NT_REFUSE_KEY(host, cfg, "end_inertia", 0);
+		(void)NT_REFUSE_KEY(host, cfg, key, 0);
 		snprintf(err->msg, sizeof err->msg,
 			 "ablation: end_inertia and end_inertia_products are "
-			 "not positive definite");
+			 "not positive definite (the products are too large "
+			 "for the moments)");
+		return NT_EINVAL;
+	}
+	if (!nt_mat_of_a_body(NT_CMAT(end))) {
+		int k = d[0] >= d[1] && d[0] >= d[2] ? 0 : d[1] >= d[2] ? 1 : 2;
+		(void)NT_REFUSE_KEY(host, cfg, "end_inertia", 0);
+		snprintf(err->msg, sizeof err->msg,
+			 "ablation: no rigid body has this end inertia: a "
+			 "principal moment is above the sum of the other two "
+			 "(%s%g kg*m^2 against %g kg*m^2)",
+			 p[0] || p[1] || p[2] ? "with the products; the "
+						"diagonal's "
+					      : "",
+			 d[k], d[(k + 1) % 3] + d[(k + 2) % 3]);
 		return NT_EINVAL;
 	}
 	memcpy(self->i0, v->inertia, sizeof self->i0);

@@ -123,6 +123,8 @@ catalogue_cases = [
   'mass-nan-inertia',
   'ablation-heat-tiny',
   'ablation-minimum-mass',
+  'ablation-end-inertia-no-body',
+  'ablation-end-products',
   'plugin-silent-derivative',
   'plugin-fifo',
   'repeatable-not-a-number',

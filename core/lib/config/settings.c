@@ -311,29 +311,6 @@ static int read_output(nt_settings *s, const nt_config *c, nt_err *err)
 	return 0;
 }
 
-/* Whether inertia J is a rigid body's: its principal moments keep the
- * triangle inequality (each at most the sum of the other two), i.e. the
- * body's second moment S = tr(J)/2 I - J (the integral of r r^T dm) is
- * positive semidefinite: every principal minor of S at least 0, to a
- * rounding of 1e-9 of J's scale (a flat plate sits on the bound). */
-static int of_a_body(const double J[3][3])
-{
-	double h = (J[0][0] + J[1][1] + J[2][2]) / 2, S[3][3], e = 1e-9 * h;
-	for (int i = 0; i < 3; i++)
-		for (int j = 0; j < 3; j++)
-			S[i][j] = (i == j ? h : 0) - J[i][j];
-	for (int i = 0; i < 3; i++) {
-		int a = (i + 1) % 3, b = (i + 2) % 3;
-		if (S[i][i] < -e ||
-		    S[a][a] * S[b][b] - S[a][b] * S[a][b] < -e * h)
-			return 0;
-	}
-	double det = S[0][0] * (S[1][1] * S[2][2] - S[1][2] * S[2][1]) -
-		     S[0][1] * (S[1][0] * S[2][2] - S[1][2] * S[2][0]) +
-		     S[0][2] * (S[1][0] * S[2][1] - S[1][1] * S[2][0]);
-	return det >= -e * h * h;
-}
-
 static int read_vehicle(nt_settings *s, const nt_config *c, nt_err *err)
 {
 	nt_vehicle *v = &s->vehicle;
@@ -366,7 +343,7 @@ static int read_vehicle(nt_settings *s, const nt_config *c, nt_err *err)
 				  "positive definite", nt_config_key_where(c, key,
 				  where, sizeof where), key);
 	}
-	if (!of_a_body(NT_CMAT(m))) {
+	if (!nt_mat_of_a_body(NT_CMAT(m))) {
 		char where[256];
 		int k = d[0] >= d[1] && d[0] >= d[2] ? 0 : d[1] >= d[2] ? 1 : 2;
 		return nt_err_set(err, "%s: [vehicle] inertia: no rigid body has "
