@@ -250,6 +250,9 @@ static void test_resume_refuses(void **state)
 			print_error("%s: exit %d, %s", c->what, rc, msg);
 		assert_int_equal(rc, 2);
 		assert_non_null(strstr(msg, want));
+		/* what is wrong, and what to do about it */
+		if (c->becomes)
+			assert_non_null(strstr(msg, "delete the line"));
 		free(msg);
 	}
 	/* A run repeated, and one the campaign does not have. */
@@ -269,7 +272,10 @@ static void test_resume_refuses(void **state)
 	spit(path, csv, len);
 	assert_int_equal(run_in(NULL, fewer, errf), 2);
 	msg = slurp(errf, NULL);
-	assert_non_null(strstr(msg, "the campaign has 3 runs"));
+	/* the remedy is the number all the file's rows need: 6, not 4 */
+	assert_non_null(strstr(msg, "the campaign has 3 runs (-n): a "
+				    "campaign grows, never shrinks; resume it "
+				    "with -n 6 or more"));
 	free(msg);
 	free(b);
 	free(csv);

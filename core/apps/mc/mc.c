@@ -111,6 +111,7 @@ const char *nt_mc_option(const nt_mc_options *o, const char *name)
 		{ "force", "--force", "force" },
 		{ "output", "-o DIR", "another output directory" },
 		{ "set", "-s", "overrides" },
+		{ "runs", "-n", "runs" },
 	};
 	for (size_t i = 0; i < sizeof names / sizeof *names; i++)
 		if (strcmp(names[i][0], name) == 0)

@@ -379,7 +379,8 @@ int mc_csv_write(campaign *cp, nutate_error *err)
 }
 
 /* Line `lineno` of the file to resume: run `run`'s row, of this
- * campaign, not yet seen. */
+ * campaign, not yet seen.  0; 1 (no message yet) for a run at or beyond
+ * the campaign's number of runs; NT_EINVAL with err. */
 static int check_line(const campaign *cp, const char *line, size_t lineno,
 		      unsigned long long *run, nutate_error *err)
 {
@@ -389,12 +390,13 @@ static int check_line(const campaign *cp, const char *line, size_t lineno,
 	double v[N_OUT];
 	*run = strtoull(line, &end, 10);
 	if (end == line || *end != ',' || mc_csv_parse(cp, line, &status, v))
-		return nutate_error_set(err, "%s:%zu: not a row of mc.csv",
-					path, lineno);
-	if (*run >= cp->runs)
-		return nutate_error_set(err, "%s:%zu: run %llu, but the "
-					"campaign has %zu runs (-n)", path,
-					lineno, *run, cp->runs);
+		return nutate_error_set(err, "%s:%zu: not a row of mc.csv as "
+					"nutate writes it (a cell changed, "
+					"missing or added, a status or number "
+					"not in its format): delete the line to "
+					"fly that run again", path, lineno);
+	if (*run >= cp->runs) /* refused by beyond_runs(), which reads on */
+		return 1;
 	if (cp->lines[*run])
 		return nutate_error_set(err, "%s:%zu: run %llu appears twice",
 					path, lineno, *run);
@@ -414,6 +416,31 @@ static int check_line(const campaign *cp, const char *line, size_t lineno,
 					nt_mc_option(cp->opt, "force"),
 					nt_mc_option(cp->opt, "resume"));
 	return 0;
+}
+
+/* Line `lineno` holds run `run`, at or beyond the campaign's number of
+ * runs: refused, with the number the file's rows need (the largest run
+ * of this line and those after it, plus one), so that the remedy the
+ * message gives is one that works. */
+static int beyond_runs(const campaign *cp, FILE *f, size_t lineno,
+		       unsigned long long run, nutate_error *err)
+{
+	unsigned long long most = run;
+	char *line = NULL;
+	size_t cap = 0;
+	while (getline(&line, &cap, f) > 0) {
+		char *end;
+		unsigned long long r = strtoull(line, &end, 10);
+		if (end != line && *end == ',' && r > most)
+			most = r;
+	}
+	free(line);
+	return nutate_error_set(err, "%s:%zu: run %llu, but the campaign has "
+				"%zu runs (%s): a campaign grows, never "
+				"shrinks; resume it with %s %llu or more",
+				cp->csv_path, lineno, run, cp->runs,
+				nt_mc_option(cp->opt, "runs"),
+				nt_mc_option(cp->opt, "runs"), most + 1);
 }
 
 int mc_csv_read(campaign *cp, nutate_error *err)
@@ -459,7 +486,8 @@ int mc_csv_read(campaign *cp, nutate_error *err)
 			 !(rc = check_line(cp, line, lineno, &run, err))) {
 			cp->lines[run] = xstrdup(line);
 			kept++;
-		}
+		} else if (rc == 1)
+			rc = beyond_runs(cp, f, lineno, run, err);
 	}
 	free(line);
 	fclose(f);
