@@ -38,6 +38,8 @@ catalogue_cases = [
   'dispersion-seed-2p64',
   'dispersion-seed-negative',
   'dispersion-correlation-twice',
+  'dispersion-sigma-negative',
+  'dispersion-correlation-out-of-range',
   'dispersion-correlation-nan',
   'unreadable-config',
   'syntax-error',

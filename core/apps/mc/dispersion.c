@@ -356,8 +356,8 @@ int nt_dispersion_overrides(const nt_dispersion *d, const double *values,
 static int add_param(nt_dispersion *d, nt_dispersed **out, nutate_error *err)
 {
 	if (d->n >= NT_DISPERSION_MAX)
-		return nutate_error_set(err, "[dispersion]: at most %d "
-					"dispersed values", NT_DISPERSION_MAX);
+		return nutate_error_set(err, "at most %d values can be "
+					"dispersed", NT_DISPERSION_MAX);
 	nt_dispersed *p = realloc(d->p, (d->n + 1) * sizeof *p);
 	if (!p)
 		return nutate_error_set(err, "out of memory");
@@ -452,7 +452,7 @@ static int inconsistent(const nt_dispersion *d, size_t j, nutate_error *err)
 			with = k;
 		}
 	if (with == j)
-		return nutate_error_set(err, "%d: [dispersion]: the "
+		return nutate_error_set(err, "%d: [dispersion] correlation: the "
 					"correlations are not consistent (the "
 					"matrix is not positive definite, at "
 					"'%s')", d->p[j].line, d->p[j].name);

@@ -410,6 +410,17 @@ static void note_off_centre(nt_dispersion *d, const line_ctx *lc,
 			   mean, blank, lc->unit, v, blank, lc->unit);
 }
 
+/* err, which names the value ("initial.speed: sigma must not be
+ * negative"), put after the line's place and section, in the form of
+ * the other messages: "FILE:LINE: [dispersion] initial.speed: ...". */
+static int in_section(const line_ctx *lc, nutate_error *err)
+{
+	char why[sizeof err->msg];
+	snprintf(why, sizeof why, "%s", err->msg);
+	return nutate_error_set(err, "%s: [%s] %s", lc->where, lc->e.section,
+				why);
+}
+
 /* The line's distribution, in the draws' unit, added to d. */
 static int add_line(nt_dispersion *d, line_ctx *lc, size_t nvt,
 		    nutate_error *err)
@@ -435,10 +446,8 @@ static int add_line(nt_dispersion *d, line_ctx *lc, size_t nvt,
 			   lc->key, lc->component);
 	else
 		cut_printf(full, sizeof full, "%s.%s", lc->section, lc->key);
-	if (nt_dispersion_add(d, full, &dist, lc->unit, err)) {
-		nutate_error_wrap(err, "%s: [%s]", lc->where, lc->e.section);
-		return NT_EINVAL;
-	}
+	if (nt_dispersion_add(d, full, &dist, lc->unit, err))
+		return in_section(lc, err);
 	nt_dispersed *dp = &d->p[d->n - 1];
 	snprintf(dp->section, sizeof dp->section, "%s", lc->section);
 	snprintf(dp->key, sizeof dp->key, "%s", lc->key);
@@ -507,10 +516,8 @@ static int read_correlation(nt_dispersion *d, line_ctx *lc, corr_list *seen,
 						c->where);
 	}
 	if (nt_dispersion_correlate(d, tok[0], tok[1], rho, lc->e.line,
-				    err)) {
-		nutate_error_wrap(err, "%s: [%s]", lc->where, lc->e.section);
-		return NT_EINVAL;
-	}
+				    err))
+		return in_section(lc, err);
 	corr_seen *v = xrealloc(seen->v, (seen->n + 1) * sizeof *v);
 	seen->v = v;
 	v = &v[seen->n++];
