@@ -45,7 +45,7 @@ done
 	fail "--replay 3 -n 2, a run outside the campaign, is not refused"
 "$nutate" mc "$(dirname "$config")/../thesis/steep-low.ini" --replay 1 \
 	-o "$tmp/y" 2>"$tmp/err"
-[ $? -eq 2 ] && grep -q "no \[dispersion\]" "$tmp/err" ||
+[ $? -eq 2 ] && grep -q "no value to disperse" "$tmp/err" ||
 	fail "--replay of a config without [dispersion] is not refused"
 
 finish "replay"

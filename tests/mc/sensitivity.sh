@@ -107,7 +107,7 @@ grep -q '^rows = ; undefined: fewer ok runs than inputs + 2' \
 
 "$nutate" sensitivity "$(dirname "$config")/../thesis/steep-low.ini" \
 	-o "$tmp/n" 2>"$tmp/err"
-[ $? -eq 2 ] && grep -q "no \[dispersion\]" "$tmp/err" ||
+[ $? -eq 2 ] && grep -q "no value to disperse" "$tmp/err" ||
 	fail "a config without [dispersion] is not refused with exit 2"
 "$nutate" sensitivity "$config" --bad 2>/dev/null
 [ $? -eq 2 ] || fail "an unknown option is not refused with exit 2"

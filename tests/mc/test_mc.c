@@ -656,18 +656,27 @@ static void test_linear_speed(void **state)
 	assert_true(fabs(stt - st) < 4 * st / sqrt(2.0 * n));
 }
 
-static void assert_config_error(const char *dispersion, const char *words)
+/* The campaign's config with `dispersion` as its [dispersion] section,
+ * written to tmp/NAME.ini (cfg); the line number of its first line. */
+static size_t with_dispersion(const char *name, const char *dispersion,
+			      char *cfg, size_t len)
 {
 	char *text = slurp(campaign);
 	char *disp = strstr(text, "\n[dispersion]");
 	disp[1] = '\0';
-	char cfg[300];
-	snprintf(cfg, sizeof cfg, "%s/bad.ini", tmp);
+	snprintf(cfg, len, "%s/%s.ini", tmp, name);
 	FILE *f = fopen(cfg, "w");
 	fprintf(f, "%s[dispersion]\n%s\n", text, dispersion);
 	fclose(f);
 	size_t line = count_lines(text) + 2;
 	free(text);
+	return line;
+}
+
+static void assert_config_error(const char *dispersion, const char *words)
+{
+	char cfg[300];
+	size_t line = with_dispersion("bad", dispersion, cfg, sizeof cfg);
 	nt_err err;
 	assert_int_equal(mc(cfg, "bad", 5, 1, 0, 0, NULL, 0, &err), 2);
 	char where[320];
@@ -762,6 +771,20 @@ static void test_config_errors(void **state)
 			    "see 'nutate describe angular-momentum'");
 }
 
+/* A [dispersion] section that disperses nothing (a seed alone) is not
+ * "no [dispersion] section": the message says what the section needs. */
+static void test_nothing_dispersed(void **state)
+{
+	(void)state;
+	char cfg[300];
+	with_dispersion("seed-only", "seed = 3", cfg, sizeof cfg);
+	nt_err err;
+	assert_int_equal(mc(cfg, "seed-only", 5, 1, 0, 0, NULL, 0, &err), 2);
+	if (!strstr(err.msg, "seed-only.ini: no value to disperse") ||
+	    !strstr(err.msg, "a line SECTION.KEY = DISTRIBUTION"))
+		fail_msg("'%s' does not say what [dispersion] needs", err.msg);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -777,6 +800,7 @@ int main(void)
 		cmocka_unit_test(test_linear_refused_first),
 		cmocka_unit_test(test_no_spread),
 		cmocka_unit_test(test_config_errors),
+		cmocka_unit_test(test_nothing_dispersed),
 	};
 	return cmocka_run_group_tests(tests, setup, teardown);
 }

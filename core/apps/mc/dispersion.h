@@ -36,6 +36,13 @@
  * each). */
 #define NT_DISPERSION_MAX 64
 
+/* The message for a config that disperses nothing: without a
+ * [dispersion] section, or with one that has no SECTION.KEY line. */
+#define NT_DISPERSION_NONE                                                     \
+	"no value to disperse: a campaign needs a [dispersion] section with "  \
+	"a line SECTION.KEY = DISTRIBUTION ..., e.g. initial.speed = normal "   \
+	"12000 ft/s 20 ft/s (see docs/monte-carlo.md)"
+
 /* ---- the generator (no state: a pure function of its arguments) ---- */
 
 /* The splitmix64 finaliser (Steele, Lea and Flood 2014).  Inline: a

@@ -81,9 +81,8 @@ static int setup(campaign *cp, nutate_error *err)
 	    mc_track_init(&cp->trk, cp->model, err))
 		return -1;
 	if (cp->disp.n == 0)
-		return nutate_error_set(err, "%s: no [dispersion] section with "
-					"a value to disperse (see "
-					"docs/monte-carlo.md)", cp->config);
+		return nutate_error_set(err, "%s: " NT_DISPERSION_NONE,
+					cp->config);
 	/* --linear's flights come after the campaign's: what would refuse
 	 * them is refused before any run */
 	if (o->linear && nt_sens_check_inputs(&cp->disp, cp->config, err)) {

@@ -17,8 +17,8 @@ int nt_mc_run_overrides(const nutate_doc *doc, nutate_context *ctx,
 		return NT_EINVAL;
 	int rc = 0;
 	if (d.n == 0) {
-		rc = nutate_error_set(err, "no [dispersion] section with a "
-				      "value to disperse: no run to replay");
+		rc = nutate_error_set(err, "no run to replay: "
+				      NT_DISPERSION_NONE);
 	} else {
 		double vals[NT_DISPERSION_MAX];
 		size_t len = 1025 * d.n;

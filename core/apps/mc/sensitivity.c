@@ -188,9 +188,8 @@ static int setup(nt_sens *s, const nt_sens_options *o, nutate_error *err)
 	    mc_track_init(&s->trk, s->m, err))
 		return NT_EINVAL;
 	if (s->d.n == 0)
-		return nutate_error_set(err, "%s: no [dispersion] section with "
-					"a value to disperse (see "
-					"docs/monte-carlo.md)", o->config);
+		return nutate_error_set(err, "%s: " NT_DISPERSION_NONE,
+					o->config);
 	nutate_model_info info;
 	nutate_model_info_get(s->m, &info);
 	s->imperial = info.imperial;
