@@ -747,7 +747,8 @@ static void test_config_errors(void **state)
 	assert_config_error("initial.speed = normal 12000 ft 1 ft",
 			    "'ft' is a length, expected a speed");
 	assert_config_error("initial.sped = normal 12000 ft/s 1 ft/s",
-			    "[initial] has no key 'sped'");
+			    "[initial] has no key 'sped'; did you mean "
+			    "'speed'?");
 	assert_config_error("initial.body_rates = normal 20 rad/s 1 rad/s",
 			    "disperse its components, e.g. "
 			    "initial.body_rates[0]");

@@ -260,6 +260,16 @@ static int parse_name(line_ctx *lc, nutate_error *err)
 	return 0;
 }
 
+/* The declared key of params nearest to key (a misspelling), or NULL. */
+static const char *nearest_key(const nt_param *params, const char *key)
+{
+	const char *keys[256];
+	size_t n = 0;
+	for (const nt_param *q = params; q->key && n < 256; q++)
+		keys[n++] = q->key;
+	return nutate_suggest(key, keys, n);
+}
+
 /* The declared parameter of the name: a number, which the config gives
  * at most once. */
 static int find_param(line_ctx *lc, nutate_error *err)
@@ -276,7 +286,8 @@ static int find_param(line_ctx *lc, nutate_error *err)
 					"seed)", lc->where, e->section, e->key,
 					section);
 	nutate_error why;
-	const nt_param *p = section_params(lc->doc, lc->ctx, section, &why);
+	const nt_param *params = section_params(lc->doc, lc->ctx, section, &why),
+		       *p = params;
 	if (!p)
 		return nutate_error_set(err, "%s: [%s] %s: %s", lc->where,
 					e->section, e->key, why.msg);
@@ -290,11 +301,15 @@ static int find_param(line_ctx *lc, nutate_error *err)
 					lc->where, e->section, e->key);
 	/* describe knows plugins by name, not a formulation's instance */
 	const char *plugin = nutate_doc_get(lc->doc, section, "plugin", 0);
-	if (!p->key)
+	if (!p->key) {
+		const char *near = nearest_key(params, key);
 		return nutate_error_set(err, "%s: [%s] %s: [%s] has no key "
-					"'%s' (see 'nutate describe %s')",
+					"'%s'%s%s%s (see 'nutate describe %s')",
 					lc->where, e->section, e->key, section,
-					key, plugin ? plugin : section);
+					key, near ? "; did you mean '" : "",
+					near ? near : "", near ? "'?" : "",
+					plugin ? plugin : section);
+	}
 	if (p->type != NT_P_REAL && p->type != NT_P_VECTOR)
 		return nutate_error_set(err, "%s: [%s] %s: its value is of type "
 					"'%s', which cannot be dispersed (only "
