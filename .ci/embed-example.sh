@@ -148,7 +148,7 @@ check "its mc.csv is that of 'nutate mc -n 20 --no-plot'" \
 check "a config without [dispersion]: exit 2 and the message" \
 	sh -c "LD_LIBRARY_PATH='$libdir' NUTATE_PLUGIN_PATH='$plugindir' \
 	       '$example/campaign' '$config' 20 '$mc_lib' 2>'$out';
-	       test \$? -eq 2 && grep -q '^campaign: .*no \[dispersion\]' '$out'"
+	       test \$? -eq 2 && grep -q '^campaign: .*no value to disperse: a campaign needs a \[dispersion\] section' '$out'"
 rm -rf "$out" "$root/build-ci-embed-out" "$mc_lib" "$mc_cli"
 
 echo "=== the guide's code is the example's code"
