@@ -18,7 +18,8 @@ command's first word (nutate, build/core/nutate) is the program under
 test.  What no two runs share is masked on both sides first: times
 ("0.007 s wall", "in 0.49 s", "; 9.2 s"), rates ("2039.3 runs/s", "0.229
 ms CPU a run"), the number of workers ("on 1 x 2 workers") and where a
-plugin file is ("file: /some/where/two-layer.so").  Exits 1, with a
+plugin file is ("file: /some/where/two-layer.so", "plugin 'table'
+(build/plugins/table.so)").  Exits 1, with a
 diff, when a block differs."""
 import argparse
 import difflib
@@ -41,6 +42,7 @@ VOLATILE = [
     (re.compile(r"\d+(\.\d+)? ms CPU"), "C ms CPU"),
     (re.compile(r"on \d+ x \d+ workers?"), "on N x N workers"),
     (re.compile(r"file: \S+/"), "file: PATH/"),
+    (re.compile(r"(plugin '[^']*' )\(\S+/"), r"\1(PATH/"),
 ]
 
 
