@@ -165,6 +165,7 @@ catalogue_cases = [
   'check-bad-layout',
   'nan-enter',
   'failing-map',
+  'atmosphere-fails-at-start',
   'unread-rates',
   # the table plugin's file (plugins/aero/table_csv.h)
   'table-fifo',

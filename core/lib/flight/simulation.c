@@ -627,18 +627,20 @@ static void fail(sim *s, int rc)
 	nt_result *res = s->res;
 	nt_canonical c;
 	nt_environment env;
-	double alt = NAN;
+	/* NaN where the state does not map; else the position's altitude,
+	 * set before the air is asked for, so known when the air failed */
+	env.altitude = NAN;
 	nt_err keep = s->err;
 	/* Before a formulation holds a state, report the initial one. */
 	if (!s->started)
 		nt_initial_state(&s->m->settings, &c);
 	nt_vehicle body;
-	int rc_env = s->started ? sim_full_environment(s, s->t, s->y, &c, &env,
-						       &body)
-				: nt_environment_eval(&s->ph, s->t, &c, &env,
-						      &s->err);
-	if (rc_env == 0)
-		alt = env.altitude;
+	/* what fails again here is the failure reported, kept in keep */
+	if (s->started)
+		(void)sim_full_environment(s, s->t, s->y, &c, &env, &body);
+	else
+		(void)nt_environment_eval(&s->ph, s->t, &c, &env, &s->err);
+	double alt = env.altitude;
 	s->err = keep;
 	res->status = rc == NT_UNSTABLE ? NT_RUN_UNSTABLE : NT_RUN_FAILED;
 	/* the altitude of a state that cannot be mapped is not known */
