@@ -438,7 +438,8 @@ def test_describe_and_units_errors():
     with pytest.raises(nutate.ConfigError) as e:
         nutate.describe("thesis-con")
     assert str(e.value) == ("no plugin or section named 'thesis-con'; did "
-                            "you mean 'thesis-cone'? (see 'nutate plugins')")
+                            "you mean 'thesis-cone'? (nutate.plugins() lists "
+                            "the plugins)")
     with pytest.raises(nutate.ConfigError) as e:
         nutate.default_context().plugin("thesis-con")
     assert "thesis-cone" in str(e.value)

@@ -403,8 +403,8 @@ class Context:
                  [kind for kind, _ in _PLUGIN_SECTIONS] +
                  [p.name for p in found])
         near = _nearest(name, names)
-        raise ConfigError("no plugin or section named '%s'%s (see 'nutate "
-                          "plugins')" % (name, "; did you mean '%s'?" % near
+        raise ConfigError("no plugin or section named '%s'%s (nutate."
+                          "plugins() lists the plugins)" % (name, "; did you mean '%s'?" % near
                                          if near else ""))
 
 
