@@ -395,9 +395,12 @@ def test_ctrl_c_during_a_flight(steep_low, monkeypatch):
         keep(self, row)
 
     monkeypatch.setattr(_model._Rows, "_keep", signal_at_five)
-    with pytest.raises(KeyboardInterrupt):
+    with pytest.raises(KeyboardInterrupt) as e:
         m.fly(every_step=True)
     sender.join()
+    assert e.value.flight.status == "interrupted"
+    assert str(e.value) == e.value.flight.message
+    assert 5 <= len(e.value.flight.trajectory) < rows
     assert 5 <= len(calls) < rows
     monkeypatch.undo()
     assert m.fly().completed
@@ -419,8 +422,11 @@ def test_exceptions_in_the_observer(steep_low, monkeypatch):
             nutate._lib.nutate_event))
 
     monkeypatch.setattr(_model._Rows, "_keep", interrupt)
-    with pytest.raises(KeyboardInterrupt):
+    with pytest.raises(KeyboardInterrupt) as e:
         m.fly()
+    # the part flown is not lost: the interrupted Flight rides on it
+    assert e.value.flight.status == "interrupted"
+    assert len(e.value.flight.trajectory) >= 4
 
     def no_memory(self, row):
         raise MemoryError

@@ -917,6 +917,12 @@ class Model:
                                                              records))
         flight = Flight((saved, events), records, info)
         if rows is not None and rows.error is not None:
+            if isinstance(rows.error, KeyboardInterrupt):
+                # the flown part is the caller's: e.flight, as for a
+                # SimulationError
+                rows.error.flight = flight
+                if not rows.error.args:
+                    rows.error.args = (flight.message,)
             raise rows.error
         if rc == _lib.NT_EFAIL:
             flight.output_error = "output: " + _lib.text(err.msg)
