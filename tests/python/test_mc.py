@@ -221,8 +221,8 @@ def test_ctrl_c_stops_the_campaign(mc_config, tmp_path, jobs):
         "import sys, nutate\n"
         "try:\n"
         "    nutate.mc(sys.argv[1], runs=%d, jobs=%d, output=sys.argv[2])\n"
-        "except KeyboardInterrupt:\n"
-        "    print('KeyboardInterrupt')\n" % (runs, jobs))
+        "except KeyboardInterrupt as e:\n"
+        "    print(e)\n" % (runs, jobs))
     out = tmp_path / "out"
     csv = out / "mc.csv"
     proc = subprocess.Popen([sys.executable, "-c", code, mc_config,
@@ -239,7 +239,9 @@ def test_ctrl_c_stops_the_campaign(mc_config, tmp_path, jobs):
     finally:
         proc.kill()
     assert proc.returncode == 0, stderr
-    assert stdout == "KeyboardInterrupt\n"
+    # it says where the rows are and how to go on
+    assert stdout == ("mc: interrupted: the rows flown are in %s; "
+                      "resume=True goes on from them\n" % csv)
     lines = csv.read_text().splitlines()
     assert 3 <= len(lines) < runs + 1
     # workers leave gaps: the resume flies them, up to the last run kept

@@ -241,8 +241,9 @@ def mc(config, runs=None, jobs=1, overrides=None, seed=None, output=None,
     (the program's message) for a bad config, [dispersion] or argument,
     before anything flies; SimulationError (its flight None) when the runs
     flew but their files could not all be written (a full disk).
-    Ctrl-C stops the campaign at once and raises KeyboardInterrupt; the
-    rows flown are in output (resume=True goes on from them)."""
+    Ctrl-C stops the campaign at once and raises KeyboardInterrupt, which
+    says where the rows flown are: in output (resume=True goes on from
+    them), or gone with the temporary directory."""
     path = _lib.encode(config, "config")
     if runs is not None:
         runs = integer(runs, "mc: runs", 1, 100000000,
@@ -284,7 +285,13 @@ def mc(config, runs=None, jobs=1, overrides=None, seed=None, output=None,
             lambda: apps.nutate_mc_run(handle, path, ctypes.byref(opt),
                                        ctypes.byref(err)), stop)
         if interrupted and rc in (0, 1):
-            raise KeyboardInterrupt  # the rows flown are in output
+            raise KeyboardInterrupt(
+                "mc: interrupted: the rows flown are in %s; resume=True "
+                "goes on from them" % os.path.join(directory, "mc.csv")
+                if keep else
+                "mc: interrupted: the rows flown were in a temporary "
+                "directory, removed; with output=DIR they are kept, and "
+                "resume=True goes on from them")
         if rc == 2:
             raise ConfigError(_lib.text(err.msg))
         if rc == 3:  # flown, and the files could not all be written
