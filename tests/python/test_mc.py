@@ -205,33 +205,26 @@ def test_files_that_cannot_be_written(mc_config, tmp_path):
         assert len(f.read().splitlines()) == 51
 
 
-@pytest.mark.parametrize("jobs", [1, 2])
-def test_ctrl_c_stops_the_campaign(mc_config, tmp_path, jobs):
-    """A SIGINT in the middle of a campaign stops it then, not when every
-    run has flown: no Python runs during a campaign, so the package waits
-    for it on another thread and sets the library's stop flag.  The runs
-    flown are in mc.csv, the caller gets KeyboardInterrupt, and a resume
-    goes on from the rows kept."""
+def _interrupted_campaign(mc_config, mc_args, csv_files, env=None):
+    """Run nutate.mc(mc_config, runs=1000000, mc_args) in a Python of its
+    own, send it SIGINT once csv_files() finds an mc.csv of three lines,
+    and return what it printed: the KeyboardInterrupt's message."""
     import signal
     import subprocess
     import sys
     import time
-    runs = 1000000  # far more than fly before the signal
-    code = (
-        "import sys, nutate\n"
-        "try:\n"
-        "    nutate.mc(sys.argv[1], runs=%d, jobs=%d, output=sys.argv[2])\n"
-        "except KeyboardInterrupt as e:\n"
-        "    print(e)\n" % (runs, jobs))
-    out = tmp_path / "out"
-    csv = out / "mc.csv"
-    proc = subprocess.Popen([sys.executable, "-c", code, mc_config,
-                             str(out)], stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True,
-                            env=os.environ)
+    code = ("import sys, nutate\n"
+            "try:\n"
+            "    nutate.mc(sys.argv[1], runs=1000000%s)\n"
+            "except KeyboardInterrupt as e:\n"
+            "    print(e)\n" % mc_args)
+    proc = subprocess.Popen([sys.executable, "-c", code, mc_config],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True, env=env or os.environ)
     try:
         deadline = time.monotonic() + 120
-        while not (csv.exists() and csv.read_text().count("\n") >= 3):
+        while not any(csv.read_text().count("\n") >= 3
+                      for csv in csv_files()):
             assert proc.poll() is None and time.monotonic() < deadline
             time.sleep(0.05)
         proc.send_signal(signal.SIGINT)
@@ -239,6 +232,22 @@ def test_ctrl_c_stops_the_campaign(mc_config, tmp_path, jobs):
     finally:
         proc.kill()
     assert proc.returncode == 0, stderr
+    return stdout
+
+
+@pytest.mark.parametrize("jobs", [1, 2])
+def test_ctrl_c_stops_the_campaign(mc_config, tmp_path, jobs):
+    """A SIGINT in the middle of a campaign stops it then, not when every
+    run has flown: no Python runs during a campaign, so the package waits
+    for it on another thread and sets the library's stop flag.  The runs
+    flown are in mc.csv, the caller gets KeyboardInterrupt, and a resume
+    goes on from the rows kept."""
+    runs = 1000000  # far more than fly before the signal
+    out = tmp_path / "out"
+    csv = out / "mc.csv"
+    stdout = _interrupted_campaign(
+        mc_config, ", jobs=%d, output=%r" % (jobs, str(out)),
+        lambda: [csv] if csv.exists() else [])
     # it says where the rows are and how to go on
     assert stdout == ("mc: interrupted: the rows flown are in %s; "
                       "resume=True goes on from them\n" % csv)
@@ -248,3 +257,18 @@ def test_ctrl_c_stops_the_campaign(mc_config, tmp_path, jobs):
     last = max(int(line.split(",")[0]) for line in lines[1:])
     more = nutate.mc(mc_config, runs=last + 2, output=str(out), resume=True)
     assert list(more.run) == list(range(last + 2))  # run 0: nominal
+
+
+def test_ctrl_c_without_output_says_the_rows_are_gone(mc_config, tmp_path):
+    """Without output= the rows of an interrupted campaign go with its
+    temporary directory: KeyboardInterrupt says so, and how to keep
+    them, and the directory is removed."""
+    tmp = tmp_path / "tmp"
+    tmp.mkdir()
+    stdout = _interrupted_campaign(
+        mc_config, "", lambda: tmp.glob("nutate-mc-*/mc.csv"),
+        env=dict(os.environ, TMPDIR=str(tmp)))
+    assert stdout == ("mc: interrupted: the rows flown were in a temporary "
+                      "directory, removed; with output=DIR they are kept, "
+                      "and resume=True goes on from them\n")
+    assert list(tmp.iterdir()) == []
