@@ -228,17 +228,6 @@ static int overlay_in_place(nutate_doc *doc, const nutate_doc *overlay,
 
 /* ---- a combination's config ---- */
 
-/* Whether one of v's set = overrides assigns a key of section sec. */
-static int sets_section(const rg_value *v, const char *sec)
-{
-	size_t len = strlen(sec);
-	for (size_t i = 0; i < v->set.n; i++)
-		if (strncmp(v->set.v[i], sec, len) == 0 &&
-		    v->set.v[i][len] == '.')
-			return 1;
-	return 0;
-}
-
 /* A value of the atmosphere, aero or policy axis that is an overlay
  * alone, whose overlay has no section of the axis (nor a set = to make
  * one): the config's section went, and none took its place.  The
@@ -251,15 +240,10 @@ static int overlay_lacks_section(const rg_manifest *m, const rg_axis *ax,
 			   ax->kind != NT_KIND_AERO &&
 			   ax->kind != NT_KIND_POLICY) ||
 	    nutate_doc_has_section(doc, ax->section) ||
-	    sets_section(v, ax->section))
+	    rg_sets_key(&v->set, ax->section, NULL))
 		return 0;
 	char *sec = xprintf("%s.%s", ax->name, v->name);
-	int line = 0;
-	nutate_doc_entry e;
-	for (size_t i = 0; !line && nutate_doc_entry_get(m->doc, i, &e) == 0;
-	     i++)
-		if (strcmp(e.section, sec) == 0 && strcmp(e.key, "overlay") == 0)
-			line = e.line;
+	int line = rg_key_line(m->doc, sec, "overlay", 0);
 	nutate_error_set(err, "%s:%d: [%s] overlay: %s has no [%s] section: "
 			 "the value replaces the config's [%s] with the "
 			 "overlay's, so the combination has none (give the "

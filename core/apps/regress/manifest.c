@@ -89,9 +89,8 @@ int rg_section_line(const nutate_doc *doc, const char *section)
 	return 0;
 }
 
-/* The line of the k-th section.key of doc (0: none). */
-static int key_line(const nutate_doc *doc, const char *section,
-		    const char *key, size_t k)
+int rg_key_line(const nutate_doc *doc, const char *section,
+		const char *key, size_t k)
 {
 	nutate_doc_entry e;
 	return doc_entry_nth(doc, section, key, k, &e) ? e.line : 0;
@@ -250,14 +249,17 @@ static int value_key(const rg_manifest *m, const rg_axis *a, rg_value *v,
 	return rc;
 }
 
-/* Whether one of the overrides l is section.plugin=NAME. */
-static int sets_plugin(const strlist *l, const char *section)
+int rg_sets_key(const strlist *l, const char *section, const char *key)
 {
 	size_t n = strlen(section);
-	for (size_t i = 0; i < l->n; i++)
-		if (strncmp(l->v[i], section, n) == 0 &&
-		    starts(l->v[i] + n, ".plugin="))
+	for (size_t i = 0; i < l->n; i++) {
+		const char *s = l->v[i];
+		if (strncmp(s, section, n) != 0 || s[n] != '.')
+			continue;
+		if (!key || (starts(s + n + 1, key) &&
+			     s[n + 1 + strlen(key)] == '='))
 			return 1;
+	}
 	return 0;
 }
 
@@ -271,7 +273,8 @@ static int check_value_plugin(const rg_manifest *m, const rg_axis *a,
 {
 	if (!a->kind || !v->section || v->overlay >= 0 || v->config >= 0 ||
 	    nutate_doc_count(v->section, a->section, "plugin") > 0 ||
-	    sets_plugin(&v->set, a->section) || sets_plugin(&m->set, a->section))
+	    rg_sets_key(&v->set, a->section, "plugin") ||
+	    rg_sets_key(&m->set, a->section, "plugin"))
 		return 0;
 	static const char *const reserved[] = { "plugin", "overlay",
 						"config", "set" };
@@ -424,7 +427,7 @@ static int values_by_default(rg_manifest *m, rg_axis *a, const strlist *secs,
 		rc = nutate_error_set(err, "%s: [regress] axes: axis '%s' has "
 				      "no values (no [%s.NAME] section and no "
 				      "[axis.%s] values = ...)",
-				      at_line(m, key_line(m->settings, "regress",
+				      at_line(m, rg_key_line(m->settings, "regress",
 							  "axes", 0),
 					      at, sizeof at),
 				      a->name, a->name, a->name);
@@ -497,7 +500,7 @@ static int load_axis(rg_manifest *m, rg_axis *a, nutate_error *err)
 	if (!values) {
 		rc = values_by_default(m, a, &secs, err);
 	} else {
-		int line = key_line(m->settings, decl, "values", 0);
+		int line = rg_key_line(m->settings, decl, "values", 0);
 		strlist items = { 0 };
 		sl_split(&items, values);
 		for (size_t i = 0; rc == 0 && i < items.n; i++)
@@ -519,7 +522,7 @@ static int read_axes(rg_manifest *m, nutate_error *err)
 {
 	strlist names = { 0 };
 	sl_split(&names, setting(m, "regress", "axes"));
-	int line = key_line(m->settings, "regress", "axes", 0);
+	int line = rg_key_line(m->settings, "regress", "axes", 0);
 	if (names.n == 0)
 		return nutate_error_set(err, "%s:%d: [regress] needs axes = "
 					"AXIS... (e.g. 'axes = case formulation"
@@ -657,12 +660,12 @@ static int read_regress(rg_manifest *m, nutate_error *err)
 			return nutate_error_set(err, "%s:%d: [regress] set = "
 						"'%s': expected section.key="
 						"value", m->path,
-						key_line(m->settings, "regress",
+						rg_key_line(m->settings, "regress",
 							 "set", i),
 						s);
 		char *x = expand(m, s);
 		sl_add_at(&m->set, x, m->path,
-			  key_line(m->settings, "regress", "set", i));
+			  rg_key_line(m->settings, "regress", "set", i));
 		free(x);
 	}
 	return 0;
@@ -678,7 +681,7 @@ int rg_baselines_check(const rg_manifest *m, const char *dir,
 		return nutate_error_set(err, "%s: the baselines' directory "
 					"'%s' is not a directory", m->path,
 					dir);
-	int line = key_line(m->settings, "regress", "baselines", 0);
+	int line = rg_key_line(m->settings, "regress", "baselines", 0);
 	if (line == 0)
 		return nutate_error_set(err, "%s: [regress] baselines: the "
 					"default directory '%s' is not a "
@@ -736,7 +739,7 @@ static int read_exclusions(rg_manifest *m, nutate_error *err)
 	for (size_t i = 0; i < n; i++)
 		if (rg_parse_matcher(m, nutate_doc_get(m->settings, "regress",
 						       "exclude", i),
-				     key_line(m->settings, "regress", "exclude",
+				     rg_key_line(m->settings, "regress", "exclude",
 					      i),
 				     "[regress] exclude", &m->ex[m->n_ex++],
 				     err))

@@ -136,6 +136,12 @@ void rg_manifest_free(rg_manifest *m);
 int rg_axis_index(const rg_manifest *m, const char *name);
 /* The line of section's header in the manifest (0: none). */
 int rg_section_line(const nutate_doc *doc, const char *section);
+/* The line of the k-th section.key of doc (0: none). */
+int rg_key_line(const nutate_doc *doc, const char *section,
+		const char *key, size_t k);
+/* Whether one of the overrides l ("section.key=value") sets key of
+ * section (key NULL: any key of it). */
+int rg_sets_key(const strlist *l, const char *section, const char *key);
 /* Parse "AXIS=GLOB ..." or a glob on the combination's name (where names
  * the key in messages); in combinations.c, with the exclusions. */
 int rg_parse_matcher(const rg_manifest *m, const char *text, int line,
