@@ -408,6 +408,8 @@ static void test_summary_has_edges(void **state)
 		}
 	}
 	fclose(fp);
+	snprintf(cmd, sizeof cmd, "rm -rf %s", dir);
+	assert_int_equal(system(cmd), 0);
 	assert_int_equal(found, 7);
 }
 

@@ -9,12 +9,13 @@
  * study without flying; nt_study_sections lists the study file's tables;
  * a set stop flag writes nothing; -c naming no case is refused, and so
  * is a journal that is a FIFO; an interrupted study resumes from the runs
- * it kept. */
+ * it kept; the history flights leave nothing in TMPDIR. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <cmocka.h>
+#include <dirent.h>
 #include <ftw.h>
 #include <math.h>
 #include <stdio.h>
@@ -30,7 +31,8 @@
 #define MAX_ROWS 64
 #define MAX_COLS 40
 
-static char small[1024], dir1[64], dir2[64], dir3[64], dir4[64];
+static char small[1024], dir1[64], dir2[64], dir3[64], dir4[64],
+	tmp[64];
 static nutate_context *ctx;
 
 typedef struct table {
@@ -163,9 +165,11 @@ static int setup(void **state)
 	snprintf(dir2, sizeof dir2, "/tmp/nutate-test-study-XXXXXX");
 	snprintf(dir3, sizeof dir3, "/tmp/nutate-test-study-XXXXXX");
 	snprintf(dir4, sizeof dir4, "/tmp/nutate-test-study-XXXXXX");
+	snprintf(tmp, sizeof tmp, "/tmp/nutate-test-study-XXXXXX");
 	if (!mkdtemp(dir1) || !mkdtemp(dir2) || !mkdtemp(dir3) ||
-	    !mkdtemp(dir4))
+	    !mkdtemp(dir4) || !mkdtemp(tmp))
 		return -1;
+	setenv("TMPDIR", tmp, 1); /* where the history flights go */
 	nt_err err = { 0 };
 	if (nutate_context_new(&ctx, NULL, &err) ||
 	    nt_apps_declare(ctx, &err)) {
@@ -185,8 +189,26 @@ static int teardown(void **state)
 	nftw(dir2, rm_one, 8, FTW_DEPTH | FTW_PHYS);
 	nftw(dir3, rm_one, 8, FTW_DEPTH | FTW_PHYS);
 	nftw(dir4, rm_one, 8, FTW_DEPTH | FTW_PHYS);
+	nftw(tmp, rm_one, 8, FTW_DEPTH | FTW_PHYS);
 	nutate_context_free(ctx);
 	return 0;
+}
+
+/* The study of setup flew its two histories in a directory of TMPDIR
+ * and took it away whole: their lock files too, which it once left. */
+static void test_histories_leave_nothing(void **state)
+{
+	(void)state;
+	char names[512] = "";
+	DIR *d = opendir(tmp);
+	assert_non_null(d);
+	for (struct dirent *e; (e = readdir(d));)
+		if (strcmp(e->d_name, ".") && strcmp(e->d_name, ".."))
+			snprintf(names + strlen(names),
+				 sizeof names - strlen(names), " %s",
+				 e->d_name);
+	closedir(d);
+	assert_string_equal(names, "");
 }
 
 static void test_csv_rows_and_columns(void **state)
@@ -1147,6 +1169,7 @@ int main(void)
 	snprintf(small, sizeof small, "%s/tests/study/small.ini",
 		 root ? root : ".");
 	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_histories_leave_nothing),
 		cmocka_unit_test(test_csv_rows_and_columns),
 		cmocka_unit_test(test_reference_converged),
 		cmocka_unit_test(test_markdown),

@@ -1,5 +1,7 @@
 /* trajectory_file.c - see trajectory_file.h. */
+#include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "strlist.h"
 #include "trajectory_file.h"
@@ -70,4 +72,15 @@ const char *nt_trajectory_missing(const char *const *names, int n,
 			used += (size_t)snprintf(buf + used, len - used, "%s%s",
 						 used ? ", " : "", names[c]);
 	return buf;
+}
+
+void nt_flight_dir_remove(const char *dir)
+{
+	const char *file;
+	for (size_t i = 0; (file = nutate_output_file(i)); i++) {
+		char *p = xprintf("%s/%s", dir, file);
+		unlink(p);
+		free(p);
+	}
+	rmdir(dir);
 }

@@ -1,6 +1,7 @@
 /* trajectory_file.h - a run's trajectory.csv as the applications read it
  * back (the quick look's plot, the viewer): the file, or the partial one
- * a failed run kept, and its columns found by name in the header. */
+ * a failed run kept, and its columns found by name in the header; and a
+ * flight's directory cleared when the application is done with it. */
 #ifndef NUTATE_TRAJECTORY_FILE_H
 #define NUTATE_TRAJECTORY_FILE_H
 
@@ -26,5 +27,10 @@ void nt_trajectory_columns(char *line, const char *const *names, int n,
  * all are there). */
 const char *nt_trajectory_missing(const char *const *names, int n,
 				  const int *at, char *buf, size_t len);
+
+/* DIR emptied of every file a flight may leave there (nutate_output_file:
+ * the results, their partial names and the lock), then removed; what
+ * else DIR holds stays, and with it DIR. */
+void nt_flight_dir_remove(const char *dir);
 
 #endif

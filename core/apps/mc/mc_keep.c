@@ -11,6 +11,7 @@
 
 #include "campaign.h"
 #include "strlist.h"
+#include "trajectory_file.h"
 
 static const char *const by_names[] = { NULL, "downrange", "crossrange",
 					"time", "speed", "miss" };
@@ -215,14 +216,8 @@ void mc_keep_clear(const campaign *cp)
 		if (strncmp(n, "run-", 4) || !n[4] ||
 		    n[4 + strspn(n + 4, "0123456789")])
 			continue;
-		const char *file;
-		for (size_t i = 0; (file = nutate_output_file(i)); i++) {
-			char *p = xprintf("%s/%s/%s", root, n, file);
-			unlink(p);
-			free(p);
-		}
 		char *dir = xprintf("%s/%s", root, n);
-		rmdir(dir);
+		nt_flight_dir_remove(dir);
 		free(dir);
 	}
 	if (d)

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "study_internal.h"
+#include "trajectory_file.h"
 
 enum { H_T, H_ALT, H_ALPHA, H_Q1, H_Q2, H_Q3, H_Q4, H_W1, H_W2, H_W3, H_A1,
        H_P1, H_A2, H_P2, H_H1, H_AH, H_PH, H_EVENT, H_N };
@@ -180,19 +181,6 @@ static void write_block(const trajectory *t, FILE *out, double align[3],
 	fputs("\n\n", out);
 }
 
-void study_remove_history_files(const char *dir)
-{
-	static const char *const names[] = { "trajectory.csv",
-					     "trajectory.partial.csv",
-					     "summary.ini" };
-	for (size_t i = 0; i < sizeof names / sizeof *names; i++) {
-		char *p = xprintf("%s/%s", dir, names[i]);
-		remove(p);
-		free(p);
-	}
-	rmdir(dir);
-}
-
 /* DIR/trajectory.csv of a history flight as a block of out (see
  * write_block); the flight's files are removed.  -1 with msg when it
  * cannot be read. */
@@ -213,7 +201,7 @@ static int read_history(const char *dir, FILE *out, double align[3],
 	if (f)
 		fclose(f);
 	free(path);
-	study_remove_history_files(dir);
+	nt_flight_dir_remove(dir);
 	return rc;
 }
 

@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "study_internal.h"
+#include "trajectory_file.h"
 
 void study_note(const session *x, const char *fmt, ...)
 {
@@ -393,7 +394,7 @@ void study_session_free(session *x)
 		nutate_doc_free(s->doc);
 		free(s->error), free(s->what);
 		if (s->output_dir)
-			study_remove_history_files(s->output_dir);
+			nt_flight_dir_remove(s->output_dir);
 		free(s->output_dir);
 	}
 	free(x->specs);

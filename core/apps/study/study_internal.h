@@ -292,8 +292,6 @@ int study_write_plot(const session *x, const study *st, const char *dir,
 
 /* histories.c */
 int study_write_histories(session *x, study *st, nutate_error *err);
-/* Remove what the history flights left in their directories. */
-void study_remove_history_files(const char *dir);
 /* The [output] columns a history flight writes, by name (histories.c). */
 extern const char study_history_columns[];
 
