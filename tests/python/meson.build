@@ -46,7 +46,7 @@ python_depends = [nutate_py_build, libnutate, libnutate_apps, plugin_targets,
   python_layout]
 
 foreach name : ['layout', 'api', 'errors', 'trajectory', 'sweep', 'threads',
-                'plot', 'docs', 'mc']
+                'plot', 'docs', 'mc', 'locale']
   test('python-' + name, py,
     args: ['-m', 'pytest', '-q', '-p', 'no:cacheprovider',
            files('test_' + name + '.py')],

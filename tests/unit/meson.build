@@ -54,6 +54,16 @@ test('api', test_api,
   suite: 'unit',
   timeout: 120)
 
+# The public API in a program whose locale writes a decimal comma: the
+# same flight and files as in the C locale.
+test('locale', executable('test_locale', 'test_locale.c',
+    dependencies: [libnutate_dep, cmocka_dep],
+    install: false),
+  env: {'NUTATE_PLUGIN_PATH': plugin_build_dir,
+        'NUTATE_SOURCE_ROOT': meson.project_source_root()},
+  depends: plugin_targets,
+  suite: 'unit')
+
 # The public headers from C++ (plugin.h and nutate.h are extern "C").
 if have_cxx_plugin
   test('cxx-api', executable('test_cxx_api', 'test_cxx_api.cpp',
@@ -66,7 +76,8 @@ endif
 # The same numbers through numtext.c's portable path, as a machine without
 # SSE2 builds it (the x86-64 build writes the digits in vector lanes).
 test('numtext-portable', executable('test_numtext_portable',
-    'test_numtext.c', '../../core/lib/base/numtext.c', pow10_table_h,
+    'test_numtext.c', '../../core/lib/base/numtext.c',
+    '../../core/lib/base/c_locale.c', pow10_table_h,
     c_args: '-U__SSE2__',
     include_directories: [nutate_inc, include_directories('../../core/lib/base')],
     dependencies: [cmocka_dep, m_dep],

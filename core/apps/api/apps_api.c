@@ -34,6 +34,20 @@ NUTATE_APPS_API int nutate_apps_declare(nutate_context *ctx,
 	return 0;
 }
 
+/* The campaign's files write numbers as nutate mc writes them, with a
+ * decimal point, whatever locale the calling program set. */
+typedef struct mc_call {
+	const char *config;
+	const nt_mc_options *opt;
+	nutate_error *err;
+} mc_call;
+
+static int mc_in_c_locale(void *arg)
+{
+	const mc_call *c = arg;
+	return nt_mc_run(c->config, c->opt, c->err);
+}
+
 NUTATE_APPS_API int nutate_mc_run(nutate_context *ctx, const char *config,
 				  const nutate_mc_options *opt,
 				  nutate_error *err)
@@ -73,7 +87,8 @@ NUTATE_APPS_API int nutate_mc_run(nutate_context *ctx, const char *config,
 		.force = opt->force,
 		.api = 1,
 	};
-	int rc = nt_mc_run(config, &o, err);
+	mc_call call = { config, &o, err };
+	int rc = nutate_in_c_locale(mc_in_c_locale, &call);
 	if (devnull)
 		fclose(devnull);
 	return rc;

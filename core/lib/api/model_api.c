@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "api.h"
+#include "c_locale.h"
 #include "error.h"
 #include "output.h"
 #include "simulation.h"
@@ -15,13 +16,17 @@ static void to_context_log(void *user, int level, const char *plugin,
 			   const char *message)
 {
 	const nutate_context *c = user;
-	if (c->log)
+	if (c->log) {
+		locale_t before = nt_callers_locale_enter();
 		c->log(c->log_user, level, plugin, message);
+		nt_callers_locale_leave(before);
+	}
 }
 
 NUTATE_API int nutate_model_new(nutate_model **out, nutate_context *ctx,
 				const nutate_doc *doc, nutate_error *err)
 {
+	NT_IN_C_LOCALE;
 	NT_ERR_OR_SCRATCH(err);
 	NT_NEED(out, err);
 	NT_NEED(ctx, err);
@@ -68,6 +73,7 @@ NUTATE_API int nutate_model_set(nutate_model *m, const char *section,
 				const char *key, const char *value,
 				nutate_error *err)
 {
+	NT_IN_C_LOCALE;
 	NT_ERR_OR_SCRATCH(err);
 	NT_NEED(m, err);
 	NT_NEED(section, err);
@@ -80,6 +86,7 @@ NUTATE_API int nutate_model_set_real(nutate_model *m, const char *section,
 				     const char *key, size_t component,
 				     double si, nutate_error *err)
 {
+	NT_IN_C_LOCALE;
 	NT_ERR_OR_SCRATCH(err);
 	NT_NEED(m, err);
 	NT_NEED(section, err);
@@ -89,6 +96,7 @@ NUTATE_API int nutate_model_set_real(nutate_model *m, const char *section,
 
 NUTATE_API char *nutate_model_provenance(nutate_model *m)
 {
+	NT_IN_C_LOCALE;
 	return nt_model_provenance(&m->m);
 }
 
@@ -269,17 +277,19 @@ static int on_row(void *ctx, const nt_event_record *row, nt_err *err)
 	if (!u || !due(&f->rows, row))
 		return 0;
 	err->msg[0] = '\0'; /* the callback's message, or none */
-	int rc = u->event ? u->event(u->user, row, err) : 0;
-	if (rc)
-		return observer_stopped(err, "event", rc);
-	if (u->values) {
-		double v[N_COLUMNS];
+	double v[N_COLUMNS];
+	if (u->values)
 		nutate_event_values(f->model, row, v);
+	/* the program's code, in the program's locale */
+	locale_t before = nt_callers_locale_enter();
+	int rc = u->event ? u->event(u->user, row, err) : 0;
+	const char *which = "event";
+	if (!rc && u->values) {
 		rc = u->values(u->user, v, N_COLUMNS, err);
-		if (rc)
-			return observer_stopped(err, "values", rc);
+		which = "values";
 	}
-	return 0;
+	nt_callers_locale_leave(before);
+	return rc ? observer_stopped(err, which, rc) : 0;
 }
 
 /* An observer's interval: 0 (the model's), or a positive time. */
@@ -296,6 +306,7 @@ NUTATE_API int nutate_model_fly(nutate_model *m,
 				const nutate_fly_options *opt,
 				nutate_flight *out, nutate_error *err)
 {
+	NT_IN_C_LOCALE;
 	NT_ERR_OR_SCRATCH(err);
 	/* Cleared before any refusal, so that nutate_flight_clear is safe
 	 * after every return, as for a flight that was flown. */
@@ -354,6 +365,7 @@ NUTATE_API int nutate_quantity_parse(const char *text, const char *unit,
 				     double *si, size_t n, const char **rest,
 				     nutate_error *err)
 {
+	NT_IN_C_LOCALE;
 	NT_ERR_OR_SCRATCH(err);
 	if (nt_quantity_parse(text, api_unit(unit), si, n, rest, err->msg,
 			      sizeof err->msg))
@@ -369,6 +381,7 @@ NUTATE_API const char *nutate_unit_name(size_t i)
 NUTATE_API int nutate_unit_factor(const char *unit, double *si_per_unit,
 				  nutate_error *err)
 {
+	NT_IN_C_LOCALE;
 	NT_ERR_OR_SCRATCH(err);
 	nt_unit u;
 	if (nt_unit_parse(api_unit(unit), &u, err->msg, sizeof err->msg))
@@ -380,6 +393,7 @@ NUTATE_API int nutate_unit_factor(const char *unit, double *si_per_unit,
 NUTATE_API int nutate_unit_si(const char *unit, char *buf, size_t cap,
 			      nutate_error *err)
 {
+	NT_IN_C_LOCALE;
 	NT_ERR_OR_SCRATCH(err);
 	nt_unit u;
 	char si[64];
@@ -392,6 +406,7 @@ NUTATE_API int nutate_unit_si(const char *unit, char *buf, size_t cap,
 NUTATE_API int nutate_unit_factor_like(const char *unit, const char *like,
 				       double *si_per_unit, nutate_error *err)
 {
+	NT_IN_C_LOCALE;
 	NT_ERR_OR_SCRATCH(err);
 	nt_unit u, w;
 	char a[64], b[64];
@@ -409,6 +424,7 @@ NUTATE_API int nutate_unit_factor_like(const char *unit, const char *like,
 NUTATE_API const char *nutate_unit_dimension(const char *unit, char *buf,
 					     size_t len)
 {
+	NT_IN_C_LOCALE;
 	nt_unit u;
 	char msg[256];
 	if (nt_unit_parse(api_unit(unit), &u, msg, sizeof msg))

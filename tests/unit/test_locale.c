@@ -1,0 +1,239 @@
+/* test_locale.c - a program that set a locale with a decimal comma
+ * (setlocale(LC_ALL, "de_DE.UTF-8"), as Python's locale.setlocale and
+ * most graphical programs do) embeds the library as one in the C locale
+ * does: the same config is read, the same flight flown and the same files
+ * written, byte for byte; the program's callbacks run in its own locale,
+ * and its locale is its own again after every call.  The locale is
+ * NUTATE_TEST_LOCALE, else the first of a few that is installed; without
+ * one the tests are skipped, unless NUTATE_TEST_LOCALE names it (then
+ * they fail: CI installs it).  Only the public API (nutate/nutate.h). */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+#include <ftw.h>
+#include <locale.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "nutate/nutate.h"
+
+static char comma_locale[64];
+static char config[1024], dir_c[64], dir_comma[64];
+
+/* "1,5" where the thread's locale writes a decimal comma. */
+static const char *one_and_a_half(char buf[16])
+{
+	snprintf(buf, 16, "%.1f", 1.5);
+	return buf;
+}
+
+static int find_comma_locale(void)
+{
+	const char *named = getenv("NUTATE_TEST_LOCALE");
+	static const char *const tries[] = { "de_DE.UTF-8", "fr_FR.UTF-8",
+					     "de_DE.utf8", "nl_NL.UTF-8" };
+	char b[16];
+	for (size_t i = 0; i < (named ? 1 : 4); i++) {
+		const char *name = named ? named : tries[i];
+		if (setlocale(LC_ALL, name) &&
+		    strcmp(one_and_a_half(b), "1,5") == 0) {
+			snprintf(comma_locale, sizeof comma_locale, "%s", name);
+			break;
+		}
+	}
+	setlocale(LC_ALL, "C");
+	if (!*comma_locale && named) {
+		fprintf(stderr, "NUTATE_TEST_LOCALE=%s: no such locale with a "
+			"decimal comma\n", named);
+		return -1;
+	}
+	return 0;
+}
+
+static int rm_one(const char *p, const struct stat *s, int flag,
+		  struct FTW *f)
+{
+	(void)s, (void)flag, (void)f;
+	return remove(p);
+}
+
+static int setup(void **state)
+{
+	(void)state;
+	const char *root = getenv("NUTATE_SOURCE_ROOT");
+	if (!root || find_comma_locale())
+		return -1;
+	/* the vertical dive of angular-momentum: its plugin logs the
+	 * re-referencing of the attitude, numbers in the text */
+	snprintf(config, sizeof config,
+		 "%s/configs/formulations/angular-momentum-steep-low.ini",
+		 root);
+	snprintf(dir_c, sizeof dir_c, "/tmp/nutate-test-locale-XXXXXX");
+	snprintf(dir_comma, sizeof dir_comma, "/tmp/nutate-test-locale-XXXXXX");
+	if (!mkdtemp(dir_c) || !mkdtemp(dir_comma))
+		return -1;
+	return 0;
+}
+
+static int teardown(void **state)
+{
+	(void)state;
+	nftw(dir_c, rm_one, 8, FTW_DEPTH | FTW_PHYS);
+	nftw(dir_comma, rm_one, 8, FTW_DEPTH | FTW_PHYS);
+	setlocale(LC_ALL, "C");
+	return 0;
+}
+
+/* What the program's callbacks saw. */
+typedef struct seen {
+	int logs, rows;
+	char log_number[16], row_number[16], message[600];
+} seen;
+
+static void on_log(void *user, int level, const char *plugin,
+		   const char *message)
+{
+	seen *s = user;
+	(void)level, (void)plugin;
+	if (!s->logs++) {
+		one_and_a_half(s->log_number);
+		snprintf(s->message, sizeof s->message, "%s", message);
+	}
+}
+
+static int on_values(void *user, const double *v, size_t n,
+		     nutate_error *err)
+{
+	seen *s = user;
+	(void)v, (void)n, (void)err;
+	if (!s->rows++)
+		one_and_a_half(s->row_number);
+	return 0;
+}
+
+/* The dive into dir, the context's log and an observer into s. */
+static void fly_dive(const char *dir, seen *s, nutate_flight *f)
+{
+	nutate_context *ctx = NULL;
+	nutate_doc *doc = NULL;
+	nutate_model *m = NULL;
+	nutate_error err;
+	nutate_context_options copt = { .log = on_log, .log_user = s };
+	nutate_observer obs = { .values = on_values, .user = s };
+	nutate_fly_options opt = { .output_dir = dir, .observer = &obs };
+	if (nutate_context_new(&ctx, &copt, &err))
+		fail_msg("%s", err.msg);
+	assert_int_equal(nutate_doc_read(&doc, config, &err), 0);
+	assert_int_equal(nutate_doc_set(doc, "initial", "flight_path_angle",
+					"-90 deg", &err), 0);
+	if (nutate_model_new(&m, ctx, doc, &err))
+		fail_msg("%s", err.msg);
+	if (nutate_model_fly(m, &opt, f, &err))
+		fail_msg("%s", err.msg);
+	nutate_model_free(m);
+	nutate_doc_free(doc);
+	nutate_context_free(ctx);
+}
+
+/* The file's bytes without the lines that differ between any two runs
+ * (the wall and cpu time, the date). */
+static char *stable_text(const char *dir, const char *name)
+{
+	char path[256], line[4096];
+	snprintf(path, sizeof path, "%s/%s", dir, name);
+	FILE *f = fopen(path, "r");
+	assert_non_null(f);
+	size_t cap = 1 << 20, n = 0;
+	char *text = calloc(cap, 1);
+	assert_non_null(text);
+	while (fgets(line, sizeof line, f))
+		if (strncmp(line, "wall_time", 9) && strncmp(line, "cpu_time", 8) &&
+		    strncmp(line, "date", 4) && n + strlen(line) < cap) {
+			memcpy(text + n, line, strlen(line));
+			n += strlen(line);
+		}
+	fclose(f);
+	return text;
+}
+
+static void test_flight_and_files_as_in_the_c_locale(void **state)
+{
+	(void)state;
+	if (!*comma_locale)
+		skip();
+	seen in_c = { 0 }, in_comma = { 0 };
+	nutate_flight a = { 0 }, b = { 0 };
+	char buf[16];
+	fly_dive(dir_c, &in_c, &a);
+	setlocale(LC_ALL, comma_locale);
+	fly_dive(dir_comma, &in_comma, &b);
+	/* the program's own locale, after the calls and inside its
+	 * callbacks */
+	assert_string_equal(one_and_a_half(buf), "1,5");
+	assert_true(in_comma.logs > 0 && in_comma.rows > 0);
+	assert_string_equal(in_comma.log_number, "1,5");
+	assert_string_equal(in_comma.row_number, "1,5");
+	setlocale(LC_ALL, "C");
+	/* the same flight, and the plugin's message as the C locale's */
+	assert_int_equal(a.status, NUTATE_COMPLETED);
+	assert_int_equal(b.status, NUTATE_COMPLETED);
+	assert_memory_equal(&a.impact.t, &b.impact.t, sizeof(double));
+	assert_int_equal(a.rhs_evaluations, b.rhs_evaluations);
+	assert_string_equal(in_c.message, in_comma.message);
+	assert_non_null(strstr(in_comma.message, "."));
+	for (int i = 0; i < 2; i++) {
+		const char *name = i ? "summary.ini" : "trajectory.csv";
+		char *x = stable_text(dir_c, name), *y = stable_text(dir_comma,
+								     name);
+		assert_true(strlen(x) > 1000);
+		assert_string_equal(x, y);
+		free(x);
+		free(y);
+	}
+	nutate_flight_clear(&a);
+	nutate_flight_clear(&b);
+}
+
+/* Numbers read and written alone: a quantity, the writers' fallback to
+ * snprintf beyond their exact range, and an application's own code. */
+static int write_one_and_a_half(void *arg)
+{
+	one_and_a_half(arg);
+	return 7;
+}
+
+static void test_numbers_alone(void **state)
+{
+	(void)state;
+	if (!*comma_locale)
+		skip();
+	setlocale(LC_ALL, comma_locale);
+	double si;
+	char buf[64];
+	nutate_error err;
+	assert_int_equal(nutate_quantity_parse("1.5 ft", "m", &si, 1, NULL,
+					       &err), 0);
+	assert_true(si == 1.5 * 0.3048);
+	nutate_format_g(buf, sizeof buf, 1.25e300, 3); /* snprintf's range */
+	assert_string_equal(buf, "1.25e+300");
+	nutate_format_f(buf, sizeof buf, 2.5e30, 1);
+	assert_string_equal(buf, "2499999999999999908974073741312.0");
+	assert_true(nutate_round_g(1.25e-300, 2) == 1.2e-300);
+	assert_int_equal(nutate_in_c_locale(write_one_and_a_half, buf), 7);
+	assert_string_equal(buf, "1.5");
+	assert_string_equal(one_and_a_half(buf), "1,5");
+	setlocale(LC_ALL, "C");
+}
+
+int main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_flight_and_files_as_in_the_c_locale),
+		cmocka_unit_test(test_numbers_alone),
+	};
+	return cmocka_run_group_tests(tests, setup, teardown);
+}
