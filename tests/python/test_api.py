@@ -286,6 +286,9 @@ def test_overrides_as_numbers(steep_low):
 
 def test_plugins_and_describe():
     found = {p.name: p for p in nutate.plugins()}
+    # search-path order: one directory here, its files by name
+    files = [os.path.basename(p.file) for p in nutate.plugins()]
+    assert files == sorted(files) and len(set(files)) > 10
     for name in ("quaternion", "angular-momentum", "exponential",
                  "thesis-cone", "fixed", "us1976"):
         assert name in found

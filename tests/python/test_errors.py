@@ -627,7 +627,7 @@ def _flight_of(path):
 
 @pytest.mark.parametrize("call, error, words", [
     (lambda m, c: m.fly(interval="abc"), nutate.ConfigError,
-     "interval='abc': expected 1 number"),
+     "interval='abc': expected 1 number.*a duration: a number of seconds"),
     (lambda m, c: m.fly(interval=[1]), TypeError,
      "interval: expected a number of seconds > 0, .*not list"),
     (lambda m, c: m.fly(interval=10 ** 400), nutate.ConfigError,

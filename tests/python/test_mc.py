@@ -71,6 +71,9 @@ def test_arrays_and_statistics(mc_config, program_mc):
     assert c.input_units["initial.speed"] == "ft/s"
     assert c.inputs["initial.speed"].shape == (RUNS,)
     assert abs(np.mean(c.inputs["initial.speed"]) - 12000) < 10
+    # the counts as `nutate mc` prints them, statuses as mc.csv spells them
+    assert repr(c) == ("<nutate.Campaign: %d runs, %d ok, 0 unstable, "
+                       "0 failed, 0 error, 0 no-impact>" % (RUNS, RUNS))
 
 
 def test_jobs_do_not_change_the_files(mc_config, tmp_path):

@@ -214,7 +214,9 @@ typedef struct nutate_plugin_info {
 	unsigned abi_major, abi_minor; /* the plugin ABI it was built for */
 } nutate_plugin_info;
 
-/* The plugins found, in search-path order (the first of a name wins). */
+/* The plugins found, in search-path order: the directories in turn, the
+ * files of each by name, a file's plugins in its own order (the first of
+ * a name wins). */
 NUTATE_API size_t nutate_plugin_count(const nutate_context *ctx);
 NUTATE_API int nutate_plugin_get(const nutate_context *ctx, size_t i,
 				 nutate_plugin_info *out);

@@ -276,8 +276,9 @@ class Context:
         return self._handle
 
     def plugins(self):
-        """Every plugin found, in search-path order (the first of a name
-        wins), as PluginInfo."""
+        """Every plugin found, as PluginInfo, in search-path order: the
+        directories in turn, the files of each by name, a file's plugins
+        in its own order (the first of a name wins)."""
         out = []
         info = _lib.nutate_plugin_info()
         for i in range(_lib.nutate_plugin_count(self._handle)):
@@ -449,7 +450,7 @@ def context_of(context):
 
 def plugins(context=None):
     """Every plugin found on the search path, as PluginInfo (name, kind,
-    version, doc, file, abi, params)."""
+    version, doc, file, abi, params), in Context.plugins' order."""
     return context_of(context).plugins()
 
 

@@ -142,9 +142,15 @@ class Campaign:
         return len(self.run)
 
     def __repr__(self):
-        counts = self.summary.get("status", {})
-        return "<nutate.Campaign: %d runs, %s>" % (len(self), ", ".join(
-            "%s %s" % (v, k) for k, v in counts.items()))
+        """The counts as `nutate mc` prints them: the statuses as mc.csv
+        spells them ("no-impact"), runs without a row as "not run"."""
+        counts = dict(self.summary.get("status", {}))
+        not_run = counts.pop("not_run", 0)
+        text = ", ".join("%s %s" % (v, k.replace("_", "-"))
+                         for k, v in counts.items())
+        if not_run:
+            text += ", %s not run" % not_run
+        return "<nutate.Campaign: %d runs, %s>" % (len(self), text)
 
 
 def _quiet_context(context):

@@ -82,7 +82,8 @@ def seconds(value, name):
         try:
             t = quantity(value, "s")
         except ConfigError as e:
-            raise ConfigError("%s=%r: %s" % (name, value, e)) from None
+            raise ConfigError("%s=%r: %s (a duration: %s)" % (
+                name, value, e, _SECONDS)) from None
     elif isinstance(value, numbers.Real) and not isinstance(value, bool):
         try:
             t = float(value)
