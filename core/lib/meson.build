@@ -8,7 +8,7 @@ pow10_table_h = custom_target('pow10_table',
   output: 'pow10_table.h',
   command: [import('python').find_installation(), '@INPUT@', '@OUTPUT@'])
 lib_sources = files(
-  'base/c_locale.c', 'base/error.c', 'base/files.c', 'base/finite.c', 'base/numtext.c', 'base/sha256.c',
+  'base/call_scope.c', 'base/error.c', 'base/files.c', 'base/finite.c', 'base/numtext.c', 'base/sha256.c',
   'base/units.c',
   'config/ini_file.c', 'config/config.c', 'config/settings.c',
   'config/output_columns.c',

@@ -54,10 +54,11 @@ test('api', test_api,
   suite: 'unit',
   timeout: 120)
 
-# The public API in a program whose locale writes a decimal comma: the
-# same flight and files as in the C locale.
-test('locale', executable('test_locale', 'test_locale.c',
-    dependencies: [libnutate_dep, cmocka_dep],
+# The public API in a program whose locale writes a decimal comma, or
+# that rounds upward: the same flight and files as in the C locale
+# rounding to nearest.
+test('call-scope', executable('test_call_scope', 'test_call_scope.c',
+    dependencies: [libnutate_dep, cmocka_dep, m_dep],
     install: false),
   env: {'NUTATE_PLUGIN_PATH': plugin_build_dir,
         'NUTATE_SOURCE_ROOT': meson.project_source_root()},
@@ -77,7 +78,7 @@ endif
 # SSE2 builds it (the x86-64 build writes the digits in vector lanes).
 test('numtext-portable', executable('test_numtext_portable',
     'test_numtext.c', '../../core/lib/base/numtext.c',
-    '../../core/lib/base/c_locale.c', pow10_table_h,
+    '../../core/lib/base/call_scope.c', pow10_table_h,
     c_args: '-U__SSE2__',
     include_directories: [nutate_inc, include_directories('../../core/lib/base')],
     dependencies: [cmocka_dep, m_dep],

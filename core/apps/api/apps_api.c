@@ -35,14 +35,15 @@ NUTATE_APPS_API int nutate_apps_declare(nutate_context *ctx,
 }
 
 /* The campaign's files write numbers as nutate mc writes them, with a
- * decimal point, whatever locale the calling program set. */
+ * decimal point, and its flights round as nutate mc's, whatever locale
+ * and rounding the calling program set. */
 typedef struct mc_call {
 	const char *config;
 	const nt_mc_options *opt;
 	nutate_error *err;
 } mc_call;
 
-static int mc_in_c_locale(void *arg)
+static int mc_in_library_scope(void *arg)
 {
 	const mc_call *c = arg;
 	return nt_mc_run(c->config, c->opt, c->err);
@@ -88,7 +89,7 @@ NUTATE_APPS_API int nutate_mc_run(nutate_context *ctx, const char *config,
 		.api = 1,
 	};
 	mc_call call = { config, &o, err };
-	int rc = nutate_in_c_locale(mc_in_c_locale, &call);
+	int rc = nutate_in_library_scope(mc_in_library_scope, &call);
 	if (devnull)
 		fclose(devnull);
 	return rc;

@@ -43,13 +43,15 @@
  *  - Threads: a context may be shared by any number of threads once it is
  *    created; a document, a model and a flight belong to one thread at a
  *    time.  One model per thread, flown in several threads at once, is safe.
- *  - The locale: configs, tables and result files write numbers with a
- *    decimal point, whatever locale the program set (setlocale).  A call
- *    that reads or writes numbers as text, or runs plugins, switches the
- *    calling thread alone to the C locale for its duration (uselocale)
- *    and back; the program's callbacks (the log, the observer) run in the
- *    program's own locale.  nutate_in_c_locale does the same for an
- *    application's own code.
+ *  - The locale and the rounding: configs, tables and result files write
+ *    numbers with a decimal point, whatever locale the program set
+ *    (setlocale), and a flight is computed rounding to nearest, whatever
+ *    rounding the program chose (fesetround).  A call that reads or
+ *    writes numbers as text, flies, or runs plugins switches the calling
+ *    thread alone to the C locale and to rounding to nearest for its
+ *    duration, and back; the program's callbacks (the log, the observer)
+ *    run in the program's own locale and rounding.  nutate_in_library_scope
+ *    does the same for an application's own code.
  *
  * Version 0 of the library (libnutate.so.0) keeps no binary
  * compatibility between releases yet: a struct a program fills in, such
@@ -156,11 +158,12 @@ NUTATE_API int nutate_format_shortest(char *buf, size_t cap, double x);
 NUTATE_API double nutate_round_g(double x, int precision);
 NUTATE_API double nutate_round_f(double x, int decimals);
 
-/* fn(arg) with the calling thread in the C locale, as the library's own
- * calls run (a decimal point for strtod and printf, whatever locale the
- * program set; the thread's own locale again after): what fn returns.  For
- * an application on the library that reads or writes numbers itself. */
-NUTATE_API int nutate_in_c_locale(int (*fn)(void *arg), void *arg);
+/* fn(arg) as the library's own calls run: the calling thread in the C
+ * locale (a decimal point for strtod and printf, whatever locale the
+ * program set) and rounding to nearest, and as before again after; what
+ * fn returns.  For an application on the library that reads or writes
+ * numbers itself. */
+NUTATE_API int nutate_in_library_scope(int (*fn)(void *arg), void *arg);
 
 /* The nearest of candidates[0..n) to word (for "did you mean"), or NULL
  * when none is close. */

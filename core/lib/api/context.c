@@ -6,7 +6,7 @@
 #include <string.h>
 
 #include "api.h"
-#include "c_locale.h"
+#include "call_scope.h"
 #include "config.h"
 #include "error.h"
 #include "settings.h"
@@ -57,7 +57,7 @@ NUTATE_API int nutate_context_new(nutate_context **out,
 				  const nutate_context_options *opt,
 				  nutate_error *err)
 {
-	NT_IN_C_LOCALE;
+	NT_CALL_SCOPE;
 	NT_ERR_OR_SCRATCH(err);
 	NT_NEED(out, err);
 	nutate_context_options o = opt ? *opt : (nutate_context_options){ 0 };
@@ -205,7 +205,7 @@ NUTATE_API int nutate_context_declare(nutate_context *c,
 				      const nutate_section_info *section,
 				      nutate_error *err)
 {
-	NT_IN_C_LOCALE;
+	NT_CALL_SCOPE;
 	NT_ERR_OR_SCRATCH(err);
 	if (!section || !section->name || !*section->name)
 		return nt_err_set(err, "a declared section needs a name");

@@ -5,7 +5,7 @@
 #include <string.h>
 
 #include "api.h"
-#include "c_locale.h"
+#include "call_scope.h"
 #include "config.h"
 #include "error.h"
 
@@ -300,7 +300,7 @@ NUTATE_API int nutate_doc_check(const nutate_doc *doc, const char *section,
 				const nt_param *params, const char *owner,
 				nutate_error *err)
 {
-	NT_IN_C_LOCALE;
+	NT_CALL_SCOPE;
 	NT_ERR_OR_SCRATCH(err);
 	nt_config *cfg;
 	if (nt_config_build(&cfg, doc->ini, section, params,

@@ -6,7 +6,7 @@
 #include <string.h>
 
 #include "api.h"
-#include "c_locale.h"
+#include "call_scope.h"
 #include "error.h"
 #include "physics.h"
 #include "simulation.h"
@@ -19,7 +19,7 @@ NUTATE_API nutate_context *nutate_model_context(const nutate_model *m)
 NUTATE_API void nutate_model_initial_state(const nutate_model *m,
 					   nt_canonical *out)
 {
-	NT_IN_C_LOCALE;
+	NT_CALL_SCOPE;
 	nt_initial_state(&m->m.settings, out);
 }
 
@@ -128,7 +128,7 @@ NUTATE_API int nutate_model_set_reals(nutate_model *model,
 				      const nutate_real *values, size_t n,
 				      nutate_error *err)
 {
-	NT_IN_C_LOCALE;
+	NT_CALL_SCOPE;
 	NT_ERR_OR_SCRATCH(err);
 	NT_NEED(model, err);
 	nt_model *m = &model->m;

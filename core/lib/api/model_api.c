@@ -5,7 +5,7 @@
 #include <string.h>
 
 #include "api.h"
-#include "c_locale.h"
+#include "call_scope.h"
 #include "error.h"
 #include "output.h"
 #include "simulation.h"
@@ -17,16 +17,16 @@ static void to_context_log(void *user, int level, const char *plugin,
 {
 	const nutate_context *c = user;
 	if (c->log) {
-		locale_t before = nt_callers_locale_enter();
+		nt_callers_scope mine = nt_callers_scope_enter();
 		c->log(c->log_user, level, plugin, message);
-		nt_callers_locale_leave(before);
+		nt_callers_scope_leave(&mine);
 	}
 }
 
 NUTATE_API int nutate_model_new(nutate_model **out, nutate_context *ctx,
 				const nutate_doc *doc, nutate_error *err)
 {
-	NT_IN_C_LOCALE;
+	NT_CALL_SCOPE;
 	NT_ERR_OR_SCRATCH(err);
 	NT_NEED(out, err);
 	NT_NEED(ctx, err);
@@ -73,7 +73,7 @@ NUTATE_API int nutate_model_set(nutate_model *m, const char *section,
 				const char *key, const char *value,
 				nutate_error *err)
 {
-	NT_IN_C_LOCALE;
+	NT_CALL_SCOPE;
 	NT_ERR_OR_SCRATCH(err);
 	NT_NEED(m, err);
 	NT_NEED(section, err);
@@ -86,7 +86,7 @@ NUTATE_API int nutate_model_set_real(nutate_model *m, const char *section,
 				     const char *key, size_t component,
 				     double si, nutate_error *err)
 {
-	NT_IN_C_LOCALE;
+	NT_CALL_SCOPE;
 	NT_ERR_OR_SCRATCH(err);
 	NT_NEED(m, err);
 	NT_NEED(section, err);
@@ -96,7 +96,7 @@ NUTATE_API int nutate_model_set_real(nutate_model *m, const char *section,
 
 NUTATE_API char *nutate_model_provenance(nutate_model *m)
 {
-	NT_IN_C_LOCALE;
+	NT_CALL_SCOPE;
 	return nt_model_provenance(&m->m);
 }
 
@@ -280,15 +280,15 @@ static int on_row(void *ctx, const nt_event_record *row, nt_err *err)
 	double v[N_COLUMNS];
 	if (u->values)
 		nutate_event_values(f->model, row, v);
-	/* the program's code, in the program's locale */
-	locale_t before = nt_callers_locale_enter();
+	/* the program's code, in the program's locale and rounding */
+	nt_callers_scope mine = nt_callers_scope_enter();
 	int rc = u->event ? u->event(u->user, row, err) : 0;
 	const char *which = "event";
 	if (!rc && u->values) {
 		rc = u->values(u->user, v, N_COLUMNS, err);
 		which = "values";
 	}
-	nt_callers_locale_leave(before);
+	nt_callers_scope_leave(&mine);
 	return rc ? observer_stopped(err, which, rc) : 0;
 }
 
@@ -306,7 +306,7 @@ NUTATE_API int nutate_model_fly(nutate_model *m,
 				const nutate_fly_options *opt,
 				nutate_flight *out, nutate_error *err)
 {
-	NT_IN_C_LOCALE;
+	NT_CALL_SCOPE;
 	NT_ERR_OR_SCRATCH(err);
 	/* Cleared before any refusal, so that nutate_flight_clear is safe
 	 * after every return, as for a flight that was flown. */
@@ -365,7 +365,7 @@ NUTATE_API int nutate_quantity_parse(const char *text, const char *unit,
 				     double *si, size_t n, const char **rest,
 				     nutate_error *err)
 {
-	NT_IN_C_LOCALE;
+	NT_CALL_SCOPE;
 	NT_ERR_OR_SCRATCH(err);
 	if (nt_quantity_parse(text, api_unit(unit), si, n, rest, err->msg,
 			      sizeof err->msg))
@@ -381,7 +381,7 @@ NUTATE_API const char *nutate_unit_name(size_t i)
 NUTATE_API int nutate_unit_factor(const char *unit, double *si_per_unit,
 				  nutate_error *err)
 {
-	NT_IN_C_LOCALE;
+	NT_CALL_SCOPE;
 	NT_ERR_OR_SCRATCH(err);
 	nt_unit u;
 	if (nt_unit_parse(api_unit(unit), &u, err->msg, sizeof err->msg))
@@ -393,7 +393,7 @@ NUTATE_API int nutate_unit_factor(const char *unit, double *si_per_unit,
 NUTATE_API int nutate_unit_si(const char *unit, char *buf, size_t cap,
 			      nutate_error *err)
 {
-	NT_IN_C_LOCALE;
+	NT_CALL_SCOPE;
 	NT_ERR_OR_SCRATCH(err);
 	nt_unit u;
 	char si[64];
@@ -406,7 +406,7 @@ NUTATE_API int nutate_unit_si(const char *unit, char *buf, size_t cap,
 NUTATE_API int nutate_unit_factor_like(const char *unit, const char *like,
 				       double *si_per_unit, nutate_error *err)
 {
-	NT_IN_C_LOCALE;
+	NT_CALL_SCOPE;
 	NT_ERR_OR_SCRATCH(err);
 	nt_unit u, w;
 	char a[64], b[64];
@@ -424,7 +424,7 @@ NUTATE_API int nutate_unit_factor_like(const char *unit, const char *like,
 NUTATE_API const char *nutate_unit_dimension(const char *unit, char *buf,
 					     size_t len)
 {
-	NT_IN_C_LOCALE;
+	NT_CALL_SCOPE;
 	nt_unit u;
 	char msg[256];
 	if (nt_unit_parse(api_unit(unit), &u, msg, sizeof msg))

@@ -16,19 +16,19 @@
 #include <emmintrin.h>
 #endif
 
-#include "c_locale.h"
+#include "call_scope.h"
 #include "nutate/nutate.h"
 #include "numtext.h"
 #include "shortest.h" /* the digits, and u128 */
 
 /* snprintf of one number, for the numbers beyond the exact range: in the
- * C locale, as the fast paths write them (a decimal point, whatever the
- * program's locale). */
+ * C locale and rounding to nearest, as the fast paths write them (a
+ * decimal point, whatever the program set). */
 __attribute__((format(printf, 3, 0))) static int
-c_locale_snprintf(char *buf, size_t cap, const char *format, int digits,
+scoped_snprintf(char *buf, size_t cap, const char *format, int digits,
 		  double x)
 {
-	NT_IN_C_LOCALE;
+	NT_CALL_SCOPE;
 	return snprintf(buf, cap, format, digits, x);
 }
 
@@ -347,7 +347,7 @@ int nutate_format_f(char *buf, size_t cap, double x, int decimals)
 	int k;
 	scaled v;
 	if (!isfinite(x) || decimals < 0 || decimals > 17)
-		return c_locale_snprintf(buf, cap, "%.*f", decimals, x);
+		return scoped_snprintf(buf, cap, "%.*f", decimals, x);
 	if (signbit(x))
 		tmp[n++] = '-';
 	double a = fabs(x);
@@ -356,7 +356,7 @@ int nutate_format_f(char *buf, size_t cap, double x, int decimals)
 	} else {
 		split(a, &m, &k);
 		if (scale(m, k, decimals, &v))
-			return c_locale_snprintf(buf, cap, "%.*f", decimals, x);
+			return scoped_snprintf(buf, cap, "%.*f", decimals, x);
 	}
 	uint64_t q = nearest(v);
 	int d = nt_digit_count(q);
@@ -500,7 +500,7 @@ int nutate_format_g(char *buf, size_t cap, double x, int precision)
 {
 	int P = precision == 0 ? 1 : precision;
 	if (!isfinite(x) || P < 1 || P > 17)
-		return c_locale_snprintf(buf, cap, "%.*g", precision, x);
+		return scoped_snprintf(buf, cap, "%.*g", precision, x);
 	char local[48], *tmp = cap >= sizeof local ? buf : local;
 	int n = 0;
 	if (signbit(x))
@@ -512,7 +512,7 @@ int nutate_format_g(char *buf, size_t cap, double x, int precision)
 	uint64_t digits;
 	int X;
 	if (significant(fabs(x), P, &digits, &X))
-		return c_locale_snprintf(buf, cap, "%.*g", precision, x);
+		return scoped_snprintf(buf, cap, "%.*g", precision, x);
 	/* digits has P digits: at most P - 1 trailing zeros */
 	int count = P - nt_drop_trailing_zeros(&digits);
 	n += g_style(tmp + n, digits, count, X, P);
@@ -545,7 +545,7 @@ double nutate_round_g(double x, int precision)
 	    !significant(fabs(x), P, &digits, &X) &&
 	    !exact_decimal(digits, X - (P - 1), &v))
 		return signbit(x) ? -v : v;
-	NT_IN_C_LOCALE;
+	NT_CALL_SCOPE;
 	char text[64];
 	snprintf(text, sizeof text, "%.*g", precision, x);
 	return strtod(text, NULL);
@@ -565,7 +565,7 @@ double nutate_round_f(double x, int decimals)
 		    !exact_decimal(nearest(s), -decimals, &v))
 			return signbit(x) ? -v : v;
 	}
-	NT_IN_C_LOCALE;
+	NT_CALL_SCOPE;
 	char text[400];
 	snprintf(text, sizeof text, "%.*f", decimals, x);
 	return strtod(text, NULL);

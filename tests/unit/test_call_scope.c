@@ -1,9 +1,10 @@
-/* test_locale.c - a program that set a locale with a decimal comma
+/* test_call_scope.c - a program that set a locale with a decimal comma
  * (setlocale(LC_ALL, "de_DE.UTF-8"), as Python's locale.setlocale and
- * most graphical programs do) embeds the library as one in the C locale
- * does: the same config is read, the same flight flown and the same files
- * written, byte for byte; the program's callbacks run in its own locale,
- * and its locale is its own again after every call.  The locale is
+ * most graphical programs do), or that rounds upward, embeds the library
+ * as one in the C locale rounding to nearest does: the same config is
+ * read, the same flight flown and the same files written, byte for byte;
+ * the program's callbacks run in its own locale and rounding, and both
+ * are its own again after every call.  The locale is
  * NUTATE_TEST_LOCALE, else the first of a few that is installed; without
  * one the tests are skipped, unless NUTATE_TEST_LOCALE names it (then
  * they fail: CI installs it).  Only the public API (nutate/nutate.h). */
@@ -12,6 +13,7 @@
 #include <stddef.h>
 #include <stdint.h>
 #include <cmocka.h>
+#include <fenv.h>
 #include <ftw.h>
 #include <locale.h>
 #include <stdio.h>
@@ -22,7 +24,7 @@
 #include "nutate/nutate.h"
 
 static char comma_locale[64];
-static char config[1024], dir_c[64], dir_comma[64];
+static char config[1024], dir_c[64], dir_comma[64], dir_up[64];
 
 /* "1,5" where the thread's locale writes a decimal comma. */
 static const char *one_and_a_half(char buf[16])
@@ -74,7 +76,8 @@ static int setup(void **state)
 		 root);
 	snprintf(dir_c, sizeof dir_c, "/tmp/nutate-test-locale-XXXXXX");
 	snprintf(dir_comma, sizeof dir_comma, "/tmp/nutate-test-locale-XXXXXX");
-	if (!mkdtemp(dir_c) || !mkdtemp(dir_comma))
+	snprintf(dir_up, sizeof dir_up, "/tmp/nutate-test-locale-XXXXXX");
+	if (!mkdtemp(dir_c) || !mkdtemp(dir_comma) || !mkdtemp(dir_up))
 		return -1;
 	return 0;
 }
@@ -84,13 +87,14 @@ static int teardown(void **state)
 	(void)state;
 	nftw(dir_c, rm_one, 8, FTW_DEPTH | FTW_PHYS);
 	nftw(dir_comma, rm_one, 8, FTW_DEPTH | FTW_PHYS);
+	nftw(dir_up, rm_one, 8, FTW_DEPTH | FTW_PHYS);
 	setlocale(LC_ALL, "C");
 	return 0;
 }
 
 /* What the program's callbacks saw. */
 typedef struct seen {
-	int logs, rows;
+	int logs, rows, log_rounding, row_rounding;
 	char log_number[16], row_number[16], message[600];
 } seen;
 
@@ -101,6 +105,7 @@ static void on_log(void *user, int level, const char *plugin,
 	(void)level, (void)plugin;
 	if (!s->logs++) {
 		one_and_a_half(s->log_number);
+		s->log_rounding = fegetround();
 		snprintf(s->message, sizeof s->message, "%s", message);
 	}
 }
@@ -110,8 +115,10 @@ static int on_values(void *user, const double *v, size_t n,
 {
 	seen *s = user;
 	(void)v, (void)n, (void)err;
-	if (!s->rows++)
+	if (!s->rows++) {
 		one_and_a_half(s->row_number);
+		s->row_rounding = fegetround();
+	}
 	return 0;
 }
 
@@ -198,6 +205,32 @@ static void test_flight_and_files_as_in_the_c_locale(void **state)
 	nutate_flight_clear(&b);
 }
 
+/* Rounding upward in the program: the flight of rounding to nearest, the
+ * callbacks and the program after the call rounding upward. */
+static void test_flight_as_rounding_to_nearest(void **state)
+{
+	(void)state;
+	seen near = { 0 }, up = { 0 };
+	nutate_flight a = { 0 }, b = { 0 };
+	fly_dive(dir_c, &near, &a);
+	assert_int_equal(fesetround(FE_UPWARD), 0);
+	fly_dive(dir_up, &up, &b);
+	int after = fegetround();
+	fesetround(FE_TONEAREST);
+	assert_int_equal(after, FE_UPWARD);
+	assert_int_equal(up.log_rounding, FE_UPWARD);
+	assert_int_equal(up.row_rounding, FE_UPWARD);
+	assert_int_equal(b.status, NUTATE_COMPLETED);
+	assert_memory_equal(&a.impact.t, &b.impact.t, sizeof(double));
+	char *x = stable_text(dir_c, "trajectory.csv");
+	char *y = stable_text(dir_up, "trajectory.csv");
+	assert_string_equal(x, y);
+	free(x);
+	free(y);
+	nutate_flight_clear(&a);
+	nutate_flight_clear(&b);
+}
+
 /* Numbers read and written alone: a quantity, the writers' fallback to
  * snprintf beyond their exact range, and an application's own code. */
 static int write_one_and_a_half(void *arg)
@@ -223,7 +256,7 @@ static void test_numbers_alone(void **state)
 	nutate_format_f(buf, sizeof buf, 2.5e30, 1);
 	assert_string_equal(buf, "2499999999999999908974073741312.0");
 	assert_true(nutate_round_g(1.25e-300, 2) == 1.2e-300);
-	assert_int_equal(nutate_in_c_locale(write_one_and_a_half, buf), 7);
+	assert_int_equal(nutate_in_library_scope(write_one_and_a_half, buf), 7);
 	assert_string_equal(buf, "1.5");
 	assert_string_equal(one_and_a_half(buf), "1,5");
 	setlocale(LC_ALL, "C");
@@ -234,6 +267,7 @@ int main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_flight_and_files_as_in_the_c_locale),
 		cmocka_unit_test(test_numbers_alone),
+		cmocka_unit_test(test_flight_as_rounding_to_nearest),
 	};
 	return cmocka_run_group_tests(tests, setup, teardown);
 }
