@@ -9,7 +9,7 @@ pow10_table_h = custom_target('pow10_table',
   command: [import('python').find_installation(), '@INPUT@', '@OUTPUT@'])
 lib_sources = files(
   'base/error.c', 'base/files.c', 'base/finite.c', 'base/numtext.c', 'base/sha256.c',
-  'base/units.c',
+  'base/suggest.c', 'base/units.c',
   'config/ini_file.c', 'config/config.c', 'config/settings.c',
   'config/output_columns.c',
   'plugins/loader.c', 'plugins/file_cache.c',

@@ -37,6 +37,7 @@
 #include "config.h"
 #include "ini_file.h"
 #include "settings.h"
+#include "suggest.h"
 #include "units.h"
 
 #include "fuzz.h"

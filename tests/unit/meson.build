@@ -6,7 +6,7 @@
 thesis_config = meson.project_source_root() / 'configs/thesis/steep-low.ini'
 
 foreach name : ['units', 'rotation', 'rk4', 'config', 'error', 'quote',
-             'numtext', 'sha256', 'finite']
+             'numtext', 'sha256', 'finite', 'suggest']
   exe = executable('test_' + name, 'test_' + name + '.c',
     dependencies: unit_deps,
     install: false)

@@ -839,25 +839,6 @@ static void test_empty_string(void **state)
 	release(&f);
 }
 
-static void test_suggest(void **state)
-{
-	(void)state;
-	static const char *const keys[] = { "step", "formulation", "min_step",
-					    "max_step" };
-	assert_string_equal(nt_suggest("stp", keys, 4), "step");
-	assert_string_equal(nt_suggest("STEP", keys, 4), "step");
-	assert_string_equal(nt_suggest("formulaton", keys, 4), "formulation");
-	assert_string_equal(nt_suggest("max-step", keys, 4), "max_step");
-	assert_null(nt_suggest("qqqqqqqq", keys, 4));
-	assert_null(nt_suggest("step", keys, 0));
-	/* two letters swapped are one edit: the key, not a shorter one */
-	static const char *const aero[] = { "cd", "cl_alpha", "clp", "cmq" };
-	assert_string_equal(nt_suggest("cpl", aero, 4), "clp");
-	assert_string_equal(nt_suggest("cqm", aero, 4), "cmq");
-	static const char *const initial[] = { "altitude", "latitude" };
-	assert_string_equal(nt_suggest("ltaitude", initial, 2), "latitude");
-}
-
 /* ---- nt_params_check: the loader's check of a plugin's table ---------- */
 
 static const char *params_fail(const nt_param *p)
@@ -1106,7 +1087,6 @@ int main(int argc, char **argv)
 		cmocka_unit_test(test_enum_not_a_choice),
 		cmocka_unit_test(test_empty_string),
 		cmocka_unit_test(test_refused_key_named),
-		cmocka_unit_test(test_suggest),
 		cmocka_unit_test(test_params_check),
 		cmocka_unit_test(test_params_check_contradictions),
 		cmocka_unit_test(test_name_problem),

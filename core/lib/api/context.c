@@ -9,6 +9,7 @@
 #include "config.h"
 #include "error.h"
 #include "settings.h"
+#include "suggest.h"
 
 #ifndef NT_VERSION
 #define NT_VERSION "0.0.0"

@@ -74,11 +74,6 @@ const char *nt_config_where(const nt_ini *ini, const nt_ini_entry *e,
 const char *nt_config_section_where(const nt_ini *ini, const char *section,
 				    char *buf, size_t len);
 
-/* The nearest of `candidates` (NULL-terminated) to `word`, or NULL when
- * none is close. */
-const char *nt_suggest(const char *word, const char *const *candidates,
-		       size_t n);
-
 /* names[0..n) (up to a NULL one: n may be SIZE_MAX) as "a, b, c" into
  * buf (len > 0 bytes; cut when it is full). */
 void nt_list_names(const char *const *names, size_t n, char *buf,

@@ -5,6 +5,7 @@
 
 #include "config.h"
 #include "output_columns.h"
+#include "suggest.h"
 
 #define FT 0.3048
 #define PSF 47.88025898033584	   /* Pa per lbf/ft^2 */

@@ -10,6 +10,7 @@
 #include "model_internal.h"
 #include "simulation.h"
 #include "splitting.h"
+#include "suggest.h"
 #include "units.h"
 
 #define MAX_GUARDS 64

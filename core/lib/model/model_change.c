@@ -10,6 +10,7 @@
 #include "model.h"
 #include "model_internal.h"
 #include "simulation.h"
+#include "suggest.h"
 #include "units.h"
 
 /* ---- changing a built model ---------------------------------------------

@@ -14,6 +14,7 @@
 #include "files.h"
 #include "loader.h"
 #include "sha256.h"
+#include "suggest.h"
 
 /* ABI 1.2 put each ops table's kind after its struct_size, where 1.0 and
  * 1.1 tables have padding, so that their other members did not move.
