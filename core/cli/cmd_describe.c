@@ -464,11 +464,11 @@ static int describe_plugin(const nutate_context *ctx, const char *name)
 	if (nutate_broken_find(ctx, name))
 		fprintf(stderr, "nutate: %s\n", err.msg);
 	else {
-		const char *near = nearest_name(ctx, name);
-		fprintf(stderr, "nutate: no plugin or section named '%s'%s%s%s "
+		char hint[256];
+		fprintf(stderr, "nutate: no plugin or section named '%s'%s "
 			"(see 'nutate plugins')\n", name,
-			near ? "; did you mean '" : "", near ? near : "",
-			near ? "'?" : "");
+			nutate_did_you_mean(hint, sizeof hint, "; ", '\'',
+					    nearest_name(ctx, name)));
 	}
 	return NT_EXIT_USAGE;
 }

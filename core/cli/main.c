@@ -36,10 +36,10 @@ static int unknown(const char *cmd)
 	for (const nt_cli_command *c = nt_cli_commands; c->name && n < 16;
 	     c++)
 		names[n++] = c->name;
-	const char *near = nutate_suggest(cmd, names, n);
-	fprintf(stderr, "nutate: unknown command '%s'%s%s%s (see 'nutate "
-		"help')\n", cmd, near ? "; did you mean '" : "",
-		near ? near : "", near ? "'?" : "");
+	char hint[64];
+	fprintf(stderr, "nutate: unknown command '%s'%s (see 'nutate help')\n",
+		cmd, nutate_did_you_mean(hint, sizeof hint, "; ", '\'',
+					 nutate_suggest(cmd, names, n)));
 	return NT_EXIT_USAGE;
 }
 

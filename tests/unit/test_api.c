@@ -882,6 +882,24 @@ static void test_text_fit(void **state)
 	nutate_text_fit(buf, 0, "x");
 }
 
+/* nutate_did_you_mean words a suggestion as the library's messages do,
+ * and is nothing without one. */
+static void test_did_you_mean(void **state)
+{
+	(void)state;
+	char buf[64];
+	assert_string_equal(nutate_did_you_mean(buf, sizeof buf, "; ", '\'',
+						"step"),
+			    "; did you mean 'step'?");
+	assert_string_equal(nutate_did_you_mean(buf, sizeof buf, "; ", '[',
+						"policy"),
+			    "; did you mean [policy]?");
+	assert_string_equal(nutate_did_you_mean(buf, sizeof buf, "; ", '\'',
+						NULL),
+			    "");
+	assert_string_equal(nutate_did_you_mean(NULL, 0, "; ", '\'', "x"), "");
+}
+
 /* A NULL where a call needs a pointer is a status and a message naming
  * the call and the argument, not a crash. */
 static void test_null_arguments(void **state)
@@ -2390,6 +2408,7 @@ int main(void)
 		cmocka_unit_test(test_doc_overlay_self),
 		cmocka_unit_test(test_null_arguments),
 		cmocka_unit_test(test_text_fit),
+		cmocka_unit_test(test_did_you_mean),
 		cmocka_unit_test(test_doc_errors),
 		cmocka_unit_test(test_doc_check),
 		cmocka_unit_test(test_model_set_speed),

@@ -255,7 +255,8 @@ static void test_unknown_unit(void **state)
 	check_has(m, "unknown unit 'fts'");
 	check_has(m, "ft");
 	check_has(q1_fail("12 ft/sec", "ft/s"), "'sec'");
-	check_has(q1_fail("12 KM", "m"), "did you mean 'km'");
+	check_has(q1_fail("12 KM", "m"),
+		  "unknown unit 'KM' (did you mean 'km'?)");
 }
 
 static void test_non_finite_rejected(void **state)

@@ -302,12 +302,14 @@ static int find_param(line_ctx *lc, nutate_error *err)
 	/* describe knows plugins by name, not a formulation's instance */
 	const char *plugin = nutate_doc_get(lc->doc, section, "plugin", 0);
 	if (!p->key) {
-		const char *near = nearest_key(params, key);
+		char hint[256];
 		return nutate_error_set(err, "%s: [%s] %s: [%s] has no key "
-					"'%s'%s%s%s (see 'nutate describe %s')",
+					"'%s'%s (see 'nutate describe %s')",
 					lc->where, e->section, e->key, section,
-					key, near ? "; did you mean '" : "",
-					near ? near : "", near ? "'?" : "",
+					key,
+					nutate_did_you_mean(
+						hint, sizeof hint, "; ", '\'',
+						nearest_key(params, key)),
 					plugin ? plugin : section);
 	}
 	if (p->type != NT_P_REAL && p->type != NT_P_VECTOR)

@@ -284,8 +284,11 @@ static int check_value_plugin(const rg_manifest *m, const rg_axis *a,
 		const char *near = strcmp(e.section, sec) ? NULL
 				   : nutate_suggest(e.key, reserved, 4);
 		if (near) {
-			snprintf(hint, sizeof hint, "; line %d: '%s', did you "
-				 "mean '%s'?", e.line, e.key, near);
+			char mean[64];
+			snprintf(hint, sizeof hint, "; line %d: '%s'%s", e.line,
+				 e.key,
+				 nutate_did_you_mean(mean, sizeof mean, ", ",
+						     '\'', near));
 			break;
 		}
 	}
@@ -345,8 +348,8 @@ static int no_such_value(const rg_manifest *m, const rg_axis *a,
 		sl_add(&near_of, m->plugins[a->kind].v[i]);
 	const char *near = nutate_suggest(
 		name, (const char *const *)near_of.v, near_of.n);
-	char *hint = near ? xprintf("; did you mean '%s'?", near)
-			  : xstrdup("");
+	char hint[256];
+	nutate_did_you_mean(hint, sizeof hint, "; ", '\'', near);
 	int rc = a->kind
 			 ? nutate_error_set(err, "%s:%d: axis '%s': no section "
 					    "[%s.%s] and no %s plugin '%s'%s "
@@ -356,7 +359,6 @@ static int no_such_value(const rg_manifest *m, const rg_axis *a,
 			 : nutate_error_set(err, "%s:%d: axis '%s': no section "
 					    "[%s.%s]%s", m->path, line,
 					    a->name, a->name, name, hint);
-	free(hint);
 	sl_free(&near_of);
 	return rc;
 }

@@ -296,10 +296,11 @@ int study_check_case_args(const session *x, const char *path,
 			continue;
 		const char *near = nutate_suggest(
 			x->cases[k], (const char *const *)names.v, names.n);
+		char hint[256];
 		nutate_error_set(err, "%s: -c %s: the study has no case of that "
-				 "name%s%s%s", path, x->cases[k],
-				 near ? "; did you mean '" : "",
-				 near ? near : "", near ? "'?" : "");
+				 "name%s", path, x->cases[k],
+				 nutate_did_you_mean(hint, sizeof hint, "; ",
+						     '\'', near));
 		rc = 2;
 	}
 	sl_free(&names);

@@ -145,16 +145,18 @@ static int check_integrator(const nutate_doc *d, const char *section,
 		n++;
 	if (!known || in_list(known, name))
 		return 0;
-	char at[300], list[400] = "";
+	char at[300], list[400] = "", hint[256];
 	const char *near = nutate_suggest(name, known, n);
 	for (size_t i = 0; i < n; i++)
 		snprintf(list + strlen(list), sizeof list - strlen(list),
 			 "%s%s", i ? ", " : "", known[i]);
 	set_where(d, set, k, at, sizeof at);
 	return nutate_error_set(err, "%s: [%s] set = '%s': '%s' is not an "
-				"integrator%s%s%s (one of %s)", at, section,
-				set->v[k], name, near ? "; did you mean '" : "",
-				near ? near : "", near ? "'?" : "", list);
+				"integrator%s (one of %s)", at, section,
+				set->v[k], name,
+				nutate_did_you_mean(hint, sizeof hint, "; ",
+						    '\'', near),
+				list);
 }
 
 char *study_number_text(double v)
@@ -352,15 +354,15 @@ static int no_section(const study *st, const char *key, const char *name,
 		      const char *kind, const char *const *names, size_t n,
 		      nutate_error *err)
 {
-	char at[256];
+	char at[256], hint[256];
 	const char *near = nutate_suggest(name, names, n);
 	return nutate_error_set(err, "%s: [study] %s names '%s' but there is "
-				"no [%s.%s]%s%s%s",
+				"no [%s.%s]%s",
 				where_nth(st->file, "study", key, 0, at,
 					  sizeof at),
 				key, name, kind, name,
-				near ? "; did you mean '" : "",
-				near ? near : "", near ? "'?" : "");
+				nutate_did_you_mean(hint, sizeof hint, "; ",
+						    '\'', near));
 }
 
 static int load_cases(study *st, nutate_error *err)

@@ -153,6 +153,16 @@ NUTATE_API double nutate_round_f(double x, int decimals);
  * when none is close. */
 NUTATE_API const char *nutate_suggest(const char *word,
 				      const char *const *candidates, size_t n);
+/* The words that suggest it, as the library's messages do, for a "%s"
+ * after the unknown name: "" when near is NULL, else sep, "did you mean
+ * ", near set off by quote ('[': [near], a section; '\'': 'near') and
+ * "?"; a sep that ends in '(' is closed after the '?'.  Into buf (len
+ * bytes, cut when full), which is returned ("" for a NULL buf or len
+ * 0):
+ *   nutate_did_you_mean(b, n, "; ", '\'', "step")  "; did you mean 'step'?" */
+NUTATE_API const char *nutate_did_you_mean(char *buf, size_t len,
+					   const char *sep, char quote,
+					   const char *near);
 
 /* ---- the context: plugins ----------------------------------------------- */
 

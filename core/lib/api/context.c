@@ -26,6 +26,13 @@ NUTATE_API const char *nutate_suggest(const char *word,
 	return nt_suggest(word, candidates, n);
 }
 
+NUTATE_API const char *nutate_did_you_mean(char *buf, size_t len,
+					   const char *sep, char quote,
+					   const char *near)
+{
+	return nt_did_you_mean(buf, len, sep, quote, near);
+}
+
 NUTATE_API int nutate_error_set(nutate_error *err, const char *fmt, ...)
 {
 	va_list ap;

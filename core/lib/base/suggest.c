@@ -1,4 +1,6 @@
-/* suggest.c - the nearest name to a mistyped one (suggest.h). */
+/* suggest.c - the nearest name to a mistyped one, and the words that
+ * suggest it (suggest.h). */
+#include <stdio.h>
 #include <string.h>
 
 #include "suggest.h"
@@ -50,4 +52,29 @@ const char *nt_suggest(const char *word, const char *const *candidates,
 		}
 	}
 	return best;
+}
+
+const char *nt_did_you_mean_at(char *buf, size_t len, const char *sep,
+			       char quote, const char *near,
+			       const char *where)
+{
+	if (!buf || !len)
+		return "";
+	buf[0] = '\0';
+	if (!near)
+		return buf;
+	if (!sep)
+		sep = "";
+	size_t n = strlen(sep);
+	int aside = n > 0 && sep[n - 1] == '(';
+	snprintf(buf, len, "%sdid you mean %c%s%c%s%s%s?%s", sep, quote, near,
+		 quote == '[' ? ']' : quote, where ? " (" : "",
+		 where ? where : "", where ? ")" : "", aside ? ")" : "");
+	return buf;
+}
+
+const char *nt_did_you_mean(char *buf, size_t len, const char *sep,
+			    char quote, const char *near)
+{
+	return nt_did_you_mean_at(buf, len, sep, quote, near, NULL);
 }

@@ -12,6 +12,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "suggest.h"
+
 /* Exact definitions, as macros so that the table below can use them in
  * constant initializers.  Derived factors (slug, psi, ...) are computed
  * from these rather than typed in, so they cannot drift. */
@@ -373,7 +375,9 @@ static void unknown_unit(sbuf *b, const char *name, size_t n)
 
 	sb_printf(b, "unknown unit '%.*s'", qlen(n), name);
 	if (near) {
-		sb_printf(b, " (did you mean '%s'?)", near->name);
+		char hint[64];
+		sb_printf(b, "%s", nt_did_you_mean(hint, sizeof hint, " (",
+						   '\'', near->name));
 		return;
 	}
 	sb_printf(b, " (known:");

@@ -263,9 +263,9 @@ static int parse_value(const nt_param *p, const char *text, nt_value *val,
 		char choices[256];
 		nt_list_names(p->choices, SIZE_MAX, choices, sizeof choices);
 		const char *near = n ? nt_suggest(text, p->choices, n) : NULL;
-		snprintf(msg, len, "'%s' is not one of: %s%s%s%s", text, choices,
-			 near ? "; did you mean '" : "", near ? near : "",
-			 near ? "'?" : "");
+		char hint[256];
+		snprintf(msg, len, "'%s' is not one of: %s%s", text, choices,
+			 nt_did_you_mean(hint, sizeof hint, "; ", '\'', near));
 		return -1;
 	}
 	case NT_P_STRING:
@@ -302,7 +302,7 @@ static void key_hint(const nt_config *c, const char *key,
 		keys[n++] = extra_key;
 	const char *near = nt_suggest(key, keys, n);
 	if (near) {
-		snprintf(buf, len, "; did you mean '%s'?", near);
+		nt_did_you_mean(buf, len, "; ", '\'', near);
 		return;
 	}
 	char list[512];

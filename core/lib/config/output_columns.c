@@ -143,10 +143,10 @@ static int unknown(const char *word, size_t len, char *msg, size_t mlen)
 	for (int i = 0; i < NT_OUT_COLUMNS; i++)
 		names[i] = nt_out_columns[i].name;
 	const char *near = nt_suggest(w, names, NT_OUT_COLUMNS);
-	snprintf(msg, mlen, "no column named '%s'%s%s%s (default, nesc, or "
-		 "the names of output columns)", w,
-		 near ? ": did you mean '" : "", near ? near : "",
-		 near ? "'?" : "");
+	char hint[256];
+	snprintf(msg, mlen, "no column named '%s'%s (default, nesc, or the "
+		 "names of output columns)", w,
+		 nt_did_you_mean(hint, sizeof hint, "; ", '\'', near));
 	return -1;
 }
 

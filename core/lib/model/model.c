@@ -220,11 +220,11 @@ static int check_sections(const nt_model *m, nt_err *err)
 		if (model_known_section(m, s))
 			continue;
 		const char *near = nt_suggest(s, names, n);
-		char where[300];
+		char where[300], hint[256];
 		section_where(ini, i, where, sizeof where);
-		return nt_err_set(err, "%s: unknown section [%s]%s%s%s", where,
-				  s, near ? "; did you mean [" : "",
-				  near ? near : "", near ? "]?" : "");
+		return nt_err_set(err, "%s: unknown section [%s]%s", where, s,
+				  nt_did_you_mean(hint, sizeof hint, "; ", '[',
+						  near));
 	}
 	return 0;
 }
@@ -318,8 +318,7 @@ static int no_child_section(const nt_model *m, const char *section,
 		if (strcmp(m->ini.sections[i], near) != 0)
 			continue;
 		section_where(&m->ini, i, where, sizeof where);
-		snprintf(hint, sizeof hint, ": did you mean [%s] (%s)?", near,
-			 where);
+		nt_did_you_mean_at(hint, sizeof hint, "; ", '[', near, where);
 	}
 	char named[400]; /* "F:26: [atmosphere] base", or the -s itself */
 	if (strncmp(key_where, "-s ", 3) == 0)
@@ -410,12 +409,16 @@ static int create_slot(nt_model *m, const char *section, nt_kind kind,
 	char where[300];
 	const nt_ini_entry *near = e ? NULL
 				     : plugin_misspelt(&m->ini, section);
+	char hint[64];
 	if (near)
-		return nt_err_set(err, "%s: [%s] unknown key '%s'; did you "
-				  "mean 'plugin'? (the %s plugin to use)",
+		return nt_err_set(err, "%s: [%s] unknown key '%s'%s (the %s "
+				  "plugin to use)",
 				  nt_config_where(&m->ini, near, where,
 						  sizeof where),
-				  section, near->key, nt_kind_name(kind));
+				  section, near->key,
+				  nt_did_you_mean(hint, sizeof hint, "; ", '\'',
+						  "plugin"),
+				  nt_kind_name(kind));
 	if (!e)
 		return nt_err_set(err, "%s: [%s] missing required key 'plugin' "
 				  "(the %s plugin to use)",
@@ -510,7 +513,7 @@ void nt_model_no_formulation(const nt_model *m, const char *name,
 	size_t at = (size_t)snprintf(buf, len, "there is no [formulation.%s] "
 				     "section", name);
 	if (near && at < len)
-		snprintf(buf + at, len - at, "; did you mean '%s'?", near);
+		nt_did_you_mean(buf + at, len - at, "; ", '\'', near);
 	for (size_t k = 0; !near && k < n && at < len; k++) {
 		const char *sep = k == 0 ? ": the config has "
 				  : k + 1 == n ? " and " : ", ";

@@ -343,12 +343,13 @@ static int no_such_section(const nt_model *m, const char *where,
 	const char *near = nt_suggest(section,
 				      (const char *const *)m->ini.sections,
 				      m->ini.n_sections);
-	return nt_err_set(err, "%s: %s [%s]%s%s%s", where,
+	char hint[256];
+	return nt_err_set(err, "%s: %s [%s]%s", where,
 			  model_known_section(m, section) ?
 				  "the model has no section" :
 				  "unknown section",
-			  section, near ? "; did you mean [" : "",
-			  near ? near : "", near ? "]?" : "");
+			  section,
+			  nt_did_you_mean(hint, sizeof hint, "; ", '[', near));
 }
 
 int nt_model_set(nt_model *m, const char *section, const char *key,

@@ -758,9 +758,10 @@ static int unknown_plugin(const nt_registry *reg, const char *name,
 	if (!near && reg->n && reg->n_dirs)
 		snprintf(searched, sizeof searched, "; the search path is %s",
 			 path);
-	return nt_err_set(err, "unknown plugin '%s'%s%s%s%s%s%s", name,
-			  near ? "; did you mean '" : "", near ? near : "",
-			  near ? "'?" : "", more, skipped, searched);
+	char hint[300];
+	return nt_err_set(err, "unknown plugin '%s'%s%s%s%s", name,
+			  nt_did_you_mean(hint, sizeof hint, "; ", '\'', near),
+			  more, skipped, searched);
 }
 
 static int find_by_name(nt_registry *reg, const char *name, nt_kind kind,

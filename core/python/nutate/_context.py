@@ -402,20 +402,10 @@ class Context:
         names = ([s.name for s in self.sections()] +
                  [kind for kind, _ in _PLUGIN_SECTIONS] +
                  [p.name for p in found])
-        near = _nearest(name, names)
         raise ConfigError("no plugin or section named '%s'%s (nutate."
-                          "plugins() lists the plugins)" % (name, "; did you mean '%s'?" % near
-                                         if near else ""))
-
-
-def _nearest(word, names):
-    """The nearest of names to word (the library's "did you mean"), or
-    None."""
-    words = [n.encode() for n in names]
-    near = _lib.nutate_suggest(word.encode(),
-                               (ctypes.c_char_p * len(words))(*words),
-                               len(words))
-    return near.decode() if near else None
+                          "plugins() lists the plugins)" % (
+                              name, _lib.did_you_mean(
+                                  _lib.nearest(name, names))))
 
 
 _PLUGIN_SECTIONS = (("atmosphere", "[atmosphere]"), ("aero", "[aero]"),

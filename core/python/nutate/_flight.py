@@ -1,6 +1,5 @@
 """The result of one flight: Flight, its events and its cost."""
 
-import difflib
 from dataclasses import dataclass
 
 import numpy as np
@@ -61,10 +60,9 @@ class Event:
         try:
             return cls.UNITS[name]
         except (KeyError, TypeError):
-            near = difflib.get_close_matches(str(name), cls.UNITS, 1)
+            near = _lib.nearest(str(name), cls.UNITS)
             raise KeyError("an event has no attribute %r%s (Event.UNITS "
-                           "lists them)" % (name, "; did you mean %r?" %
-                                            near[0] if near else "")) \
+                           "lists them)" % (name, _lib.did_you_mean(near))) \
                 from None
 
     def value(self, name, unit):

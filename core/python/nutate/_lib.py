@@ -387,6 +387,8 @@ nutate_broken_count = _proto("nutate_broken_count", _size, _vp)
 nutate_broken_get = _proto("nutate_broken_get", _cp, _vp, _size)
 nutate_broken_find = _proto("nutate_broken_find", _cp, _vp, _cp)
 nutate_suggest = _proto("nutate_suggest", _cp, _cp, _P(_cp), _size)
+nutate_did_you_mean = _proto("nutate_did_you_mean", _cp, _cp, _size, _cp,
+                             ctypes.c_char, _cp)
 nutate_plugin_file = _proto("nutate_plugin_file", _int, _vp, _cp, _size,
                             _P(nutate_plugin_info), _err)
 nutate_section_plugin = _proto("nutate_section_plugin", _int, _vp, _vp, _cp,
@@ -488,6 +490,23 @@ free.argtypes = [_vp]
 def text(b):
     """A C string (bytes or None) as str."""
     return None if b is None else b.decode("utf-8", "replace")
+
+
+def nearest(word, names):
+    """The nearest of names to word, by the library's rule, or None."""
+    words = [n.encode() for n in names]
+    near = nutate_suggest(word.encode(), (_cp * len(words))(*words),
+                          len(words))
+    return text(near)
+
+
+def did_you_mean(near, quote="'"):
+    """The library's words for the nearest name, for after the unknown
+    one: "; did you mean 'NEAR'?" (quote "[": [NEAR]), or "" for None."""
+    buf = ctypes.create_string_buffer(256)
+    return text(nutate_did_you_mean(
+        buf, len(buf), b"; ", quote.encode(),
+        None if near is None else near.encode()))
 
 
 def encode(s, what="a value"):

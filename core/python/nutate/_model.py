@@ -3,7 +3,6 @@
 
 import contextlib
 import ctypes
-import difflib
 import math
 import numbers
 import signal
@@ -469,15 +468,14 @@ class Model:
                 doc, section.encode()):
             names = [_lib.text(_lib.nutate_doc_section_name(doc, i)) for i
                      in range(_lib.nutate_doc_section_count(doc))]
-            near = difflib.get_close_matches(section, names, 1)
             raise ConfigError("unknown section [%s]%s" % (
-                section, "; did you mean [%s]?" % near[0] if near else ""))
+                section, _lib.did_you_mean(_lib.nearest(section, names),
+                                           "[")))
         keys = [p.key for p in owner.params] if owner is not None else []
         if not keys or key in keys:
             return
-        near = difflib.get_close_matches(key, keys, 1)
         raise ConfigError("[%s] unknown key '%s'%s" % (
-            section, key, "; did you mean '%s'?" % near[0] if near else ""))
+            section, key, _lib.did_you_mean(_lib.nearest(key, keys))))
 
     def text(self):
         """The model's document as INI text, with every set() change."""
