@@ -10,6 +10,7 @@
 #include "config.h"
 #include "error.h"
 #include "settings.h"
+#include "suggest.h"
 
 #ifndef NT_VERSION
 #define NT_VERSION "0.0.0"
@@ -24,6 +25,13 @@ NUTATE_API const char *nutate_suggest(const char *word,
 				      const char *const *candidates, size_t n)
 {
 	return nt_suggest(word, candidates, n);
+}
+
+NUTATE_API const char *nutate_did_you_mean(char *buf, size_t len,
+					   const char *sep, char quote,
+					   const char *near)
+{
+	return nt_did_you_mean(buf, len, sep, quote, near);
 }
 
 NUTATE_API int nutate_error_set(nutate_error *err, const char *fmt, ...)
