@@ -1,6 +1,8 @@
 /* main.c - the nutate program: dispatch to a command.  Only main()
  * decides the process' exit status. */
+#include <errno.h>
 #include <stdio.h>
+#include <stdio_ext.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -65,7 +67,24 @@ static int help(int argc, char **argv)
 	return NT_EXIT_OK;
 }
 
-int main(int argc, char **argv)
+/* The command's status, unless what it wrote on the standard output was
+ * lost (a full disk, a closed pipe): a report or a reference nobody got
+ * is a failure, said here, never an exit status of 0.  A standard output
+ * closed before the start and never written to loses nothing (as
+ * coreutils' close_stdout). */
+static int stdout_written(int rc)
+{
+	int pending = __fpending(stdout) != 0, failed = ferror(stdout) != 0;
+	if (fclose(stdout) == 0 && !failed)
+		return rc;
+	if (!failed && !pending && errno == EBADF)
+		return rc;
+	fprintf(stderr, "nutate: cannot write the standard output: %s\n",
+		failed && errno == 0 ? "a write failed" : strerror(errno));
+	return rc == NT_EXIT_OK ? NT_EXIT_FAILED : rc;
+}
+
+static int dispatch(int argc, char **argv)
 {
 	if (argc < 2) {
 		nt_cli_usage(stderr);
@@ -93,4 +112,9 @@ int main(int argc, char **argv)
 	int rc = c->run(n, args);
 	free(args);
 	return rc;
+}
+
+int main(int argc, char **argv)
+{
+	return stdout_written(dispatch(argc, argv));
 }

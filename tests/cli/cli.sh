@@ -2,8 +2,9 @@
 # tests/cli/cli.sh NUTATE VERSION: the program's conventions: --version,
 # `help`, `COMMAND --help` for every command (exit 0, every option listed
 # in its synopsis), "did you mean" for a mistyped command or name to
-# describe (exit 2), long options, and the bash completion of commands,
-# options, plugin names and config keys.
+# describe (exit 2), long options, the bash completion of commands,
+# options, plugin names and config keys, and a standard output that
+# cannot be written (exit 1, said).
 nutate=$1
 version=$2
 failed=0
@@ -107,6 +108,22 @@ initial.speed=
 atmosphere.halving_altitude="
 	[ "$got" = "$want" ] || fail "completion: got '$got'"
 fi
+
+# What a command writes on a full disk is lost: said, and not exit 0; a
+# standard output closed from the start and never written loses nothing.
+if [ -w /dev/full ]; then
+	for args in "describe thesis-cone" "plugins" "help" "run -o $tmp/full"; do
+		# shellcheck disable=SC2086 # the words are the arguments
+		err=$("$nutate" $args 2>&1 >/dev/full)
+		[ $? -eq 1 ] || fail "$args > /dev/full does not exit 1"
+		case $err in
+		*"nutate: cannot write the standard output: No space left on device"*) ;;
+		*) fail "$args > /dev/full: '$err'" ;;
+		esac
+	done
+fi
+"$nutate" mc --runs=x >&- 2>/dev/null
+[ $? -eq 2 ] || fail "a refusal with stdout closed is not exit 2"
 
 [ $failed -eq 0 ] && echo "ok: the command-line conventions"
 exit $failed
