@@ -2153,6 +2153,65 @@ static void test_output_files(void **state)
 	assert_int_equal(which, 1u << 1 | 1u << 2 | 1u << 4);
 }
 
+/* The descriptors open without close-on-exec (fd 0 to 2 aside): what a
+ * program started now would be handed.  *n gets how many, names their
+ * files. */
+static void inherited_fds(int *n, char *names, size_t len)
+{
+	*n = 0;
+	names[0] = '\0';
+	for (int fd = 3; fd < 1024; fd++) {
+		int flags = fcntl(fd, F_GETFD);
+		if (flags < 0 || (flags & FD_CLOEXEC))
+			continue;
+		char link[64], target[256] = "";
+		snprintf(link, sizeof link, "/proc/self/fd/%d", fd);
+		ssize_t k = readlink(link, target, sizeof target - 1);
+		target[k > 0 ? k : 0] = '\0';
+		(*n)++;
+		size_t used = strlen(names);
+		snprintf(names + used, len - used, " %d=%s", fd, target);
+	}
+}
+
+typedef struct fds_seen {
+	int before, during;
+	char names[1024];
+} fds_seen;
+
+static int on_row_fds(void *user, const nutate_event *row, nutate_error *err)
+{
+	(void)row, (void)err;
+	fds_seen *s = user;
+	if (s->during < 0) /* the first row: the flight's files are open */
+		inherited_fds(&s->during, s->names, sizeof s->names);
+	return 0;
+}
+
+/* A flight's files (its trajectory and lock) are not handed to a
+ * program the caller starts while it flies (from an observer, another
+ * thread): the library opens them close-on-exec. */
+static void test_flight_files_close_on_exec(void **state)
+{
+	(void)state;
+	char dir[512], names[1024];
+	fds_seen s = { .during = -1 };
+	inherited_fds(&s.before, names, sizeof names);
+	snprintf(dir, sizeof dir, "%s/close-on-exec", tmp_root);
+	nutate_model *m = model_of(config("thesis/steep-low.ini"), NULL);
+	nutate_observer obs = { .event = on_row_fds, .user = &s };
+	nutate_fly_options opt = { .observer = &obs, .output_dir = dir };
+	nutate_flight f;
+	fly_ok(m, &opt, &f);
+	nutate_flight_clear(&f);
+	nutate_model_free(m);
+	if (s.during != s.before)
+		fail_msg("a flight holds %d descriptors a child would inherit "
+			 "(%d before it):%s", s.during, s.before, s.names);
+	unsigned which;
+	assert_int_equal(clear_output_dir(dir, &which), 0);
+}
+
 /* output_dir: the files `nutate run` writes, byte for byte but for the
  * times of the run. */
 static void test_fly_output_dir(void **state)
@@ -2432,6 +2491,7 @@ int main(void)
 		cmocka_unit_test(test_threads),
 		cmocka_unit_test(test_fly_output_dir),
 		cmocka_unit_test(test_output_files),
+		cmocka_unit_test(test_flight_files_close_on_exec),
 		cmocka_unit_test(test_fly_empty_output_dir),
 		cmocka_unit_test(test_unit_names),
 		cmocka_unit_test(test_never_prints),

@@ -314,7 +314,7 @@ int nt_output_open(nt_output *out, const nt_settings *s, const nt_model *m,
 		return nt_err_set(err, "out of memory");
 	}
 	file_path(out, "trajectory.partial.csv", path, sizeof path);
-	if (!(out->trajectory = fopen(path, "w"))) {
+	if (!(out->trajectory = fopen(path, "we"))) {
 		free(out->rows);
 		out->rows = NULL;
 		nt_err_set(err, "%s '%s' is not writable: %s", out->what,
@@ -700,7 +700,7 @@ static int summary_file(nt_output *out, const nt_result *res,
 	char tmp[600], final[600];
 	file_path(out, "summary.ini.tmp", tmp, sizeof tmp);
 	file_path(out, "summary.ini", final, sizeof final);
-	FILE *f = fopen(tmp, "w");
+	FILE *f = fopen(tmp, "we");
 	if (!f)
 		return nt_err_set(err, "cannot write %s: %s", tmp,
 				  strerror(errno));

@@ -506,7 +506,7 @@ static int dlopen_failed(const char *path, nt_err *err)
 {
 	const char *why = dlerror();
 	unsigned char head[4] = { 0 };
-	FILE *f = fopen(path, "rb");
+	FILE *f = fopen(path, "rbe");
 	size_t n = f ? fread(head, 1, sizeof head, f) : 0;
 	if (f)
 		fclose(f);
