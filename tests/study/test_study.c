@@ -9,7 +9,8 @@
  * study without flying; nt_study_sections lists the study file's tables;
  * a set stop flag writes nothing; -c naming no case is refused, and so
  * is a journal that is a FIFO; an interrupted study resumes from the runs
- * it kept; the history flights leave nothing in TMPDIR. */
+ * it kept; the history flights leave nothing in TMPDIR, and gnuplot is
+ * started holding no file of the study. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -1110,6 +1111,42 @@ static void test_plots_with_gnuplot(void **state)
 	nftw(dir, rm_one, 8, FTW_DEPTH | FTW_PHYS);
 }
 
+/* gnuplot is handed no file of the study: a gnuplot of this test's own
+ * lists the files it was started with (into the log the study keeps
+ * when gnuplot fails), and the study's journal, open while the plots are
+ * drawn, is not among them. */
+static void test_gnuplot_inherits_no_file(void **state)
+{
+	(void)state;
+	char bin[64] = "/tmp/nutate-test-study-XXXXXX";
+	char out[64] = "/tmp/nutate-test-study-XXXXXX", path[256];
+	assert_non_null(mkdtemp(bin));
+	assert_non_null(mkdtemp(out));
+	snprintf(path, sizeof path, "%s/gnuplot", bin);
+	FILE *f = fopen(path, "w");
+	assert_non_null(f);
+	fputs("#!/bin/sh\nls -l /proc/self/fd >&2\nexit 1\n", f);
+	assert_int_equal(fclose(f), 0);
+	assert_int_equal(chmod(path, 0755), 0);
+	const char *saved = getenv("PATH"); /* where ls is */
+	assert_non_null(saved);
+	char *keep = strdup(saved);
+	char *with = malloc(strlen(bin) + strlen(keep) + 2);
+	sprintf(with, "%s:%s", bin, keep);
+	setenv("PATH", with, 1);
+	nt_err err = { 0 };
+	run_study_log(small, out, 2, 1, NULL, &err);
+	setenv("PATH", keep, 1);
+	free(keep), free(with);
+	snprintf(path, sizeof path, "%s/small-gnuplot.log", out);
+	const char *seen = slurp(path);
+	nftw(bin, rm_one, 8, FTW_DEPTH | FTW_PHYS);
+	nftw(out, rm_one, 8, FTW_DEPTH | FTW_PHYS);
+	assert_non_null(strstr(seen, "small-gnuplot.log")); /* its stderr */
+	if (strstr(seen, "study-runs.journal"))
+		fail_msg("gnuplot was started holding the journal: %s", seen);
+}
+
 /* Text of a study file reaches the plot script only as gnuplot strings:
  * quotes, backquotes, newlines and backslashes in a title, a case's or a
  * history's label run nothing when gnuplot reads the script. */
@@ -1190,6 +1227,7 @@ int main(void)
 		cmocka_unit_test(test_resume),
 		cmocka_unit_test(test_plot_data_without_gnuplot),
 		cmocka_unit_test(test_plots_with_gnuplot),
+		cmocka_unit_test(test_gnuplot_inherits_no_file),
 		cmocka_unit_test(test_hostile_text),
 	};
 	return cmocka_run_group_tests(tests, setup, teardown);

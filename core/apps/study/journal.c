@@ -91,7 +91,7 @@ int study_journal_open(study_journal *j, const char *dir, int resume,
 	}
 	/* rewritten with what it held that still reads: a cut-off tail
 	 * must not stay in front of the records appended next */
-	j->f = fopen(j->path, "wb");
+	j->f = fopen(j->path, "wbe");
 	if (!j->f)
 		return nutate_error_set(err, "cannot write '%s': %s", j->path,
 					strerror(errno));
