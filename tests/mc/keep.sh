@@ -3,7 +3,8 @@
 # trajectories of the listed runs, or of the N worst by a quantity (the
 # runs farthest from the campaign's mean, found here from mc.csv), each
 # landing where its mc.csv row says; a run outside the campaign, or
-# listed twice, is refused before anything flies.
+# listed twice, is refused before anything flies; a campaign that keeps
+# no run leaves no empty runs/.
 nutate=$1
 config=$2
 . "$(dirname "$0")/../tools/checks.sh"
@@ -54,6 +55,11 @@ grep -q "^kept: 1 run in .*runs/: $o\$" "$tmp/out" &&
 	grep -q "run $e has no files: its model is refused" "$tmp/err" &&
 	[ "$(ls "$tmp/f/runs")" = "run-$o" ] ||
 	fail "the error row $e was said kept, or the ok row $o was not"
+# no run with files: no runs/ left empty
+"$nutate" mc "$failures" -n 40 -j 1 --no-plot -o "$tmp/f" --force \
+	--keep "$e" >"$tmp/out" 2>/dev/null || fail "--keep $e exits $?"
+grep -q "^kept: no run\$" "$tmp/out" && [ ! -e "$tmp/f/runs" ] ||
+	fail "--keep of an error row alone left: $(ls -a "$tmp/f/runs" 2>&1)"
 
 "$nutate" mc "$config" -n 12 -o "$tmp/x" --keep 3,12 2>"$tmp/err"
 [ $? -eq 2 ] && grep -q "run 12 is not in this campaign of 12 runs" \

@@ -196,9 +196,13 @@ int mc_keep_runs(const campaign *cp, const mc_results *r, nutate_error *err)
 		}
 		free(dir);
 	}
-	if (rc == 0)
+	if (kept == 0) /* no run had files: no empty directory of them */
+		rmdir(root);
+	if (rc == 0 && kept)
 		fprintf(cp->out, "kept: %zu run%s in %s/:%s\n", kept,
 			kept == 1 ? "" : "s", root, list);
+	else if (rc == 0)
+		fprintf(cp->out, "kept: no run\n");
 	free(list);
 	free(root);
 	return rc;
