@@ -4,7 +4,8 @@
 # runs farthest from the campaign's mean, found here from mc.csv), each
 # landing where its mc.csv row says; a run outside the campaign, or
 # listed twice, is refused before anything flies; a campaign that keeps
-# no run leaves no empty runs/.
+# no run leaves no empty runs/; --force removes every file of the
+# campaign it replaces (only those).
 nutate=$1
 config=$2
 . "$(dirname "$0")/../tools/checks.sh"
@@ -43,6 +44,21 @@ done
 	>/dev/null || fail "--force --keep 1 exits $?"
 [ "$(ls "$tmp/l/runs")" = "run-1" ] ||
 	fail "--force left the replaced campaign's runs: $(ls "$tmp/l/runs")"
+# and every file it wrote that the new one does not write again: the
+# --linear files, and the plots and gnuplot's log of a failed plot (put
+# here as an earlier campaign's, a machine without gnuplot draws none)
+"$nutate" mc "$config" -n 12 -j 1 --no-plot -o "$tmp/r" --linear \
+	>/dev/null || fail "--linear exits $?"
+for f in footprint.svg histograms.png mc-gnuplot.log tornado.svg \
+	tornado-gnuplot.log notes.txt; do
+	: >"$tmp/r/$f"
+done
+"$nutate" mc "$config" -n 10 -j 1 --no-plot -o "$tmp/r" --force \
+	>/dev/null || fail "--force exits $?"
+left=$(cd "$tmp/r" && ls)
+[ "$left" = "$(printf '%s\n' footprint.dat footprint.gp histograms.dat \
+	histograms.gp mc-provenance.ini mc-summary.ini mc.csv notes.txt)" ] ||
+	fail "--force left the replaced campaign's files:" $left
 # a run whose model is refused (an error row) has no files, and the
 # line says only the runs kept
 failures=$(dirname "$0")/failures.ini

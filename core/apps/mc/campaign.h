@@ -205,7 +205,8 @@ void mc_keep_clear(const campaign *cp);
  * crossrange of the ok runs in bins (mc_hist.c). */
 int mc_write_histograms(const campaign *cp, const mc_results *r,
 			nutate_error *err);
-/* No impact to plot: no stale plot of an earlier campaign either. */
+/* No impact to plot: no stale plot of an earlier campaign either (nor
+ * the log of its failed plot). */
 void mc_remove_footprint(const campaign *cp);
 /* Run gnuplot on footprint.gp, when it is found; notes on cp->log.
  * *plotted is set when footprint.svg was made. */

@@ -144,6 +144,21 @@ static int check_dir_free(const campaign *cp, nutate_error *err)
 	return 0;
 }
 
+/* --force: every file of the campaign replaced goes, not only those the
+ * new one writes again: its summary (written again at the end only),
+ * its plots (the new one may draw none, with --no-plot or without an ok
+ * run), its --linear files and its kept runs.  mc.csv and
+ * mc-provenance.ini are written next. */
+static void clear_replaced(const campaign *cp)
+{
+	char *summary = xprintf("%s/mc-summary.ini", cp->dir);
+	remove(summary);
+	free(summary);
+	mc_remove_footprint(cp);
+	nt_sens_remove(cp->dir);
+	mc_keep_clear(cp);
+}
+
 /* Rank 0: the nominal run, the output directory, mc.csv started (or
  * resumed). */
 static int start_files(campaign *cp, nutate_error *err)
@@ -157,7 +172,7 @@ static int start_files(campaign *cp, nutate_error *err)
 	    (mc_provenance_check(cp, err) || mc_csv_read(cp, err)))
 		return -1;
 	if (cp->opt->force)
-		mc_keep_clear(cp);
+		clear_replaced(cp);
 	if (mc_provenance_write(cp, err) || mc_csv_write(cp, err))
 		return -1;
 	cp->csv = fopen(cp->csv_path, "a");

@@ -227,7 +227,7 @@ void mc_remove_footprint(const campaign *cp)
 	static const char *const names[] = {
 		"footprint.dat", "footprint.gp", "footprint.svg",
 		"footprint.png", "histograms.dat", "histograms.gp",
-		"histograms.svg", "histograms.png" };
+		"histograms.svg", "histograms.png", "mc-gnuplot.log" };
 	for (size_t i = 0; i < sizeof names / sizeof *names; i++) {
 		char *p = xprintf("%s/%s", cp->dir, names[i]);
 		remove(p);

@@ -171,6 +171,19 @@ int nt_sens_write(nt_sens *s, nutate_error *err)
 	return nt_sens_tornado(s, err);
 }
 
+void nt_sens_remove(const char *dir)
+{
+	static const char *const names[] = {
+		"sensitivity.csv", "linear-covariance.ini", "tornado.dat",
+		"tornado.gp", "tornado.svg", "tornado.png",
+		"tornado-gnuplot.log" };
+	for (size_t i = 0; i < sizeof names / sizeof *names; i++) {
+		char *p = xprintf("%s/%s", dir, names[i]);
+		remove(p);
+		free(p);
+	}
+}
+
 void nt_sens_print(const nt_sens *s)
 {
 	FILE *f = s->o->out;
