@@ -29,6 +29,21 @@ static void print_impact(const nutate_flight *res, int imperial)
 		       res->events[i].env.altitude / f, l);
 }
 
+/* What `nutate run --plot`, `--view` and `nutate plot` and `view` of
+ * an earlier run wrote beside its results in dir: of another flight once
+ * this one's results are there, drawn again below if asked for. */
+static void remove_looks(const char *dir)
+{
+	static const char *const names[] = { "trajectory.gp",
+		"trajectory.png", "trajectory.svg", "gnuplot.log",
+		"view.html" };
+	for (size_t i = 0; i < sizeof names / sizeof *names; i++) {
+		char path[1100];
+		snprintf(path, sizeof path, "%s/%s", dir, names[i]);
+		remove(path);
+	}
+}
+
 int nt_cli_fly(nutate_model *m, const char *config_name, int looks)
 {
 	nutate_model_info info;
@@ -43,6 +58,7 @@ int nt_cli_fly(nutate_model *m, const char *config_name, int looks)
 		fprintf(stderr, "nutate: %s: %s\n", config_name, err.msg);
 		return NT_EXIT_USAGE;
 	}
+	remove_looks(info.output_dir);
 	if (res.status == NUTATE_COMPLETED)
 		print_impact(&res, info.imperial);
 	else

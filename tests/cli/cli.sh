@@ -2,9 +2,10 @@
 # tests/cli/cli.sh NUTATE VERSION: the program's conventions: --version,
 # `help`, `COMMAND --help` for every command (exit 0, every option listed
 # in its synopsis), "did you mean" for a mistyped command or name to
-# describe (exit 2), long options, the bash completion of commands,
-# options, plugin names and config keys, and a standard output that
-# cannot be written (exit 1, said).
+# describe (exit 2), long options, run --plot's files, a run that leaves
+# no picture of an earlier run in its directory, the bash completion of
+# commands, options, plugin names and config keys, and a standard output
+# that cannot be written (exit 1, said).
 nutate=$1
 version=$2
 failed=0
@@ -83,6 +84,15 @@ if command -v gnuplot >/dev/null 2>&1; then
 	[ -s "$tmp/plot/trajectory.png" ] && [ -s "$tmp/plot/trajectory.svg" ] ||
 		fail "run --plot drew no trajectory.png and .svg"
 fi
+# a later run into the directory leaves no picture of the earlier one
+# beside its results (gnuplot.log: the messages of a plot that failed)
+"$nutate" run -o "$tmp/plot" --view >/dev/null || fail "run --view exits $?"
+: >"$tmp/plot/gnuplot.log"
+"$nutate" run -o "$tmp/plot" -s 'initial.speed=12100 ft/s' >/dev/null ||
+	fail "run exits $?"
+left=$(cd "$tmp/plot" && ls)
+[ "$left" = "$(printf '%s\n' summary.ini trajectory.csv)" ] ||
+	fail "a run left the earlier run's pictures beside its results:" $left
 "$nutate" run -s output.columns=nesc -o "$tmp/nesc" --plot >/dev/null 2>&1
 [ $? -eq 1 ] || fail "run --plot of NESC columns does not refuse to draw"
 
