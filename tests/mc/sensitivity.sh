@@ -9,14 +9,20 @@
 #   runs than it has unknowns it says it has no fit;
 # - an event's time, downrange and speed derivatives are what two plain
 #   runs give;
-# - its files, tornado.dat's columns with their unit, an output directory
-#   created with its parents, and bad uses exit 2.
+# - its files (and none of an earlier analysis), tornado.dat's columns
+#   with their unit, an output directory created with its parents, and
+#   bad uses exit 2.
 nutate=$1
 config=$2
 . "$(dirname "$0")/../tools/checks.sh"
 
+# (the plot and gnuplot's log of a failed one, as an earlier analysis
+# left them: not drawn again, they go)
+mkdir "$tmp/s" && : >"$tmp/s/tornado.svg" && : >"$tmp/s/tornado-gnuplot.log"
 "$nutate" sensitivity "$config" -o "$tmp/s" --no-plot >"$tmp/out" ||
 	fail "sensitivity exits $?"
+[ ! -e "$tmp/s/tornado.svg" ] && [ ! -e "$tmp/s/tornado-gnuplot.log" ] ||
+	fail "an earlier analysis's plot or gnuplot log was left"
 for f in sensitivity.csv linear-covariance.ini tornado.dat tornado.gp; do
 	[ -s "$tmp/s/$f" ] || fail "no $f"
 done

@@ -45,8 +45,9 @@ int nt_sensitivity_run(const nt_sens_options *o, nt_sens_result *result,
 		       nutate_error *err);
 
 /* The files nt_sensitivity_run writes in DIR, gnuplot's log of a failed
- * plot among them, removed (a campaign --force replaces may have them
- * from a --linear of its own). */
+ * plot among them, removed (an analysis removes an earlier one's before
+ * it writes its own, and a campaign --force replaces may have them from
+ * a --linear of its own). */
 void nt_sens_remove(const char *dir);
 
 /* Whether every dispersed input of d (read from config) can be

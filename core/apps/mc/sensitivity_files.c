@@ -155,6 +155,9 @@ int nt_sens_write(nt_sens *s, nutate_error *err)
 {
 	static const char *const names[] = { "sensitivity.csv",
 					     "linear-covariance.ini" };
+	/* an earlier analysis's files, its plot among them, go first: the
+	 * plot is drawn again only when asked for */
+	nt_sens_remove(s->dir);
 	for (int i = 0; i < 2; i++) {
 		char *path = xprintf("%s/%s", s->dir, names[i]);
 		FILE *f = fopen(path, "w");
