@@ -5,7 +5,8 @@
 # landing where its mc.csv row says; a run outside the campaign, or
 # listed twice, is refused before anything flies; a campaign that keeps
 # no run leaves no empty runs/; --force removes every file of the
-# campaign it replaces (only those).
+# campaign it replaces (only those); a campaign not drawn (--no-plot)
+# leaves no picture of an earlier stage.
 nutate=$1
 config=$2
 . "$(dirname "$0")/../tools/checks.sh"
@@ -59,6 +60,13 @@ left=$(cd "$tmp/r" && ls)
 [ "$left" = "$(printf '%s\n' footprint.dat footprint.gp histograms.dat \
 	histograms.gp mc-provenance.ini mc-summary.ini mc.csv notes.txt)" ] ||
 	fail "--force left the replaced campaign's files:" $left
+# a resumed campaign not drawn again keeps no picture of its first part
+: >"$tmp/r/footprint.svg" && : >"$tmp/r/mc-gnuplot.log"
+"$nutate" mc "$config" -n 12 -j 1 --no-plot -o "$tmp/r" --resume \
+	>/dev/null 2>&1 || fail "--resume exits $?"
+[ ! -e "$tmp/r/footprint.svg" ] && [ ! -e "$tmp/r/mc-gnuplot.log" ] &&
+	[ -s "$tmp/r/footprint.dat" ] ||
+	fail "--resume --no-plot left the pictures of the campaign's first part"
 # a run whose model is refused (an error row) has no files, and the
 # line says only the runs kept
 failures=$(dirname "$0")/failures.ini

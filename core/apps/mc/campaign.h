@@ -208,6 +208,9 @@ int mc_write_histograms(const campaign *cp, const mc_results *r,
 /* No impact to plot: no stale plot of an earlier campaign either (nor
  * the log of its failed plot). */
 void mc_remove_footprint(const campaign *cp);
+/* The pictures of the plots and the log of a failed one: before they are
+ * drawn, or not drawn, for these files. */
+void mc_remove_pictures(const campaign *cp);
 /* Run gnuplot on footprint.gp, when it is found; notes on cp->log.
  * *plotted is set when footprint.svg was made. */
 void mc_plot(const campaign *cp, int *plotted);

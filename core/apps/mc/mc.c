@@ -259,6 +259,7 @@ static int finish_files(campaign *cp, double wall, nutate_error *err)
 	}
 	mc_print_summary(cp, &res, wall);
 	int plotted = 0;
+	mc_remove_pictures(cp); /* of an earlier stage (a resumed one) */
 	if (cp->opt->plot && res.n_ok)
 		mc_plot(cp, &plotted);
 	fprintf(cp->out, "wrote %s, %s/mc-summary.ini%s%s\n", cp->csv_path,

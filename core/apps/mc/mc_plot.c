@@ -222,17 +222,31 @@ int mc_write_footprint(const campaign *cp, const mc_results *r,
 	return mc_pair_done(&p, err);
 }
 
-void mc_remove_footprint(const campaign *cp)
+static void remove_names(const campaign *cp, const char *const *names,
+			 size_t n)
 {
-	static const char *const names[] = {
-		"footprint.dat", "footprint.gp", "footprint.svg",
-		"footprint.png", "histograms.dat", "histograms.gp",
-		"histograms.svg", "histograms.png", "mc-gnuplot.log" };
-	for (size_t i = 0; i < sizeof names / sizeof *names; i++) {
+	for (size_t i = 0; i < n; i++) {
 		char *p = xprintf("%s/%s", cp->dir, names[i]);
 		remove(p);
 		free(p);
 	}
+}
+
+void mc_remove_pictures(const campaign *cp)
+{
+	static const char *const names[] = {
+		"footprint.svg", "footprint.png", "histograms.svg",
+		"histograms.png", "mc-gnuplot.log" };
+	remove_names(cp, names, sizeof names / sizeof *names);
+}
+
+void mc_remove_footprint(const campaign *cp)
+{
+	static const char *const names[] = {
+		"footprint.dat", "footprint.gp", "histograms.dat",
+		"histograms.gp" };
+	remove_names(cp, names, sizeof names / sizeof *names);
+	mc_remove_pictures(cp);
 }
 
 void mc_plot(const campaign *cp, int *plotted)
