@@ -10,8 +10,9 @@
 # - an event's time, downrange and speed derivatives are what two plain
 #   runs give;
 # - its files (and none of an earlier analysis), tornado.dat's columns
-#   with their unit, an output directory created with its parents, and
-#   bad uses exit 2.
+#   with their unit, an output directory created with its parents (and
+#   removed again by an analysis that writes nothing), and bad uses exit
+#   2.
 nutate=$1
 config=$2
 . "$(dirname "$0")/../tools/checks.sh"
@@ -122,6 +123,12 @@ grep -q '^rows = ; undefined: fewer ok runs than inputs + 2' \
 "$nutate" sensitivity "$config" -o "$tmp/p/q/r" --no-plot >/dev/null &&
 	[ -s "$tmp/p/q/r/sensitivity.csv" ] ||
 	fail "-o DIR/SUB/SUB: the directory and its parents are not created"
+# an analysis that writes nothing (its flights do not land) leaves no
+# directory it made
+"$nutate" sensitivity "$config" -o "$tmp/none/q" --no-plot \
+	-s 'simulation.max_time=1 s' >/dev/null 2>&1
+[ $? -eq 1 ] && [ ! -e "$tmp/none" ] ||
+	fail "a failed analysis left the directories it made: $(ls -R "$tmp/none" 2>&1)"
 : >"$tmp/plain"
 "$nutate" sensitivity "$config" -o "$tmp/plain" --no-plot 2>"$tmp/err"
 [ $? -eq 2 ] && grep -q "'$tmp/plain': it is not a directory" "$tmp/err" ||

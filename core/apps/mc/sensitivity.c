@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "campaign.h"
 #include "sensitivity.h"
@@ -180,6 +181,38 @@ int nt_sens_check_inputs(const nt_dispersion *d, const char *config,
 	return 0;
 }
 
+/* How much of dir is there already: the length of its longest prefix,
+ * ending before a '/', that exists (all of it when it does). */
+static size_t existing_len(const char *dir)
+{
+	char *p = xstrdup(dir);
+	size_t n = strlen(p);
+	while (n > 0 && access(p, F_OK) != 0) {
+		while (n > 0 && p[n - 1] != '/')
+			n--;
+		while (n > 1 && p[n - 1] == '/')
+			n--;
+		p[n] = '\0';
+	}
+	free(p);
+	return n;
+}
+
+/* An analysis that wrote nothing leaves no directory it made: each one
+ * of dir's components past kept_len is removed while it is empty. */
+static void remove_made_dirs(const nt_sens *s)
+{
+	char *p = xstrdup(s->dir);
+	for (size_t n = strlen(p); n > s->kept_len && rmdir(p) == 0;) {
+		while (n > s->kept_len && p[n - 1] != '/')
+			n--;
+		while (n > s->kept_len && p[n - 1] == '/')
+			n--;
+		p[n] = '\0';
+	}
+	free(p);
+}
+
 static int setup(nt_sens *s, const nt_sens_options *o, nutate_error *err)
 {
 	*s = (nt_sens){ .o = o };
@@ -199,6 +232,7 @@ static int setup(nt_sens *s, const nt_sens_options *o, nutate_error *err)
 		nt_dist_moments(&s->d.p[j].dist, &s->mean[j], &s->sigma[j]);
 	s->dir = xstrdup(o->output_dir ? o->output_dir : "sensitivity-out");
 	struct stat st;
+	s->kept_len = existing_len(s->dir);
 	if (mkdir_p(s->dir, err))
 		return NT_EINVAL;
 	if (stat(s->dir, &st) || !S_ISDIR(st.st_mode))
@@ -237,6 +271,8 @@ int nt_sensitivity_run(const nt_sens_options *o, nt_sens_result *result,
 		nt_sens_ellipse(s);
 		rc = nt_sens_write(s, err) ? NT_APP_UNWRITTEN : 0;
 	}
+	if (rc != 0 && rc != NT_APP_UNWRITTEN && s->dir)
+		remove_made_dirs(s); /* nothing was written in them */
 	if (rc == 0)
 		nt_sens_print(s);
 	if (rc == 0 && result)

@@ -22,6 +22,7 @@ typedef struct nt_sens {
 	mc_track trk;
 	int imperial;
 	char *dir;
+	size_t kept_len;        /* of dir's leading part that was there */
 	size_t flights;
 	double mean[NT_DISPERSION_MAX], sigma[NT_DISPERSION_MAX]; /* units */
 	size_t n_out;             /* NT_SENS_OUT for the impact and each event */
