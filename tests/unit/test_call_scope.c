@@ -16,6 +16,7 @@
 #include <fenv.h>
 #include <ftw.h>
 #include <locale.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -262,12 +263,71 @@ static void test_numbers_alone(void **state)
 	setlocale(LC_ALL, "C");
 }
 
+/* The writers and the rounders in a program that rounds otherwise: what
+ * they give rounding to nearest in the C locale (snprintf, then strtod
+ * of its text), for numbers of every size, each precision and rounding. */
+static uint64_t next_random(uint64_t *x)
+{
+	*x ^= *x << 13;
+	*x ^= *x >> 7;
+	*x ^= *x << 17;
+	return *x;
+}
+
+static double some_number(uint64_t *x, int i)
+{
+	uint64_t r = next_random(x);
+	double v;
+	if (i % 3 == 0) { /* any bits at all */
+		memcpy(&v, &r, sizeof v);
+		return isfinite(v) ? v : 1.5;
+	}
+	if (i % 3 == 1) /* a ratio of integers: many short decimals */
+		return (double)(r % 2000000000) /
+		       (double)(1 + next_random(x) % 100000);
+	return ldexp((double)(r >> 11), (int)(next_random(x) % 120) - 90);
+}
+
+static void test_numbers_as_rounding_to_nearest(void **state)
+{
+	(void)state;
+	static const int modes[] = { FE_UPWARD, FE_DOWNWARD, FE_TOWARDZERO };
+	uint64_t x = 88172645463325252ull;
+	int wrong = 0;
+	for (int i = 0; i < 30000; i++) {
+		double v = some_number(&x, i), want_g, want_f;
+		int p = 1 + i % 17, d = i % 18;
+		char g[512], f[512], sh[64], got[512];
+		snprintf(g, sizeof g, "%.*g", p, v);
+		snprintf(f, sizeof f, "%.*f", d, v);
+		want_g = strtod(g, NULL);
+		want_f = strtod(f, NULL);
+		nutate_format_shortest(sh, sizeof sh, v);
+		for (size_t k = 0; k < sizeof modes / sizeof *modes; k++) {
+			fesetround(modes[k]);
+			double rg = nutate_round_g(v, p), rf = nutate_round_f(v, d);
+			nutate_format_g(got, sizeof got, v, p);
+			wrong += strcmp(got, g) != 0;
+			nutate_format_f(got, sizeof got, v, d);
+			wrong += strcmp(got, f) != 0;
+			nutate_format_shortest(got, sizeof got, v);
+			wrong += strcmp(got, sh) != 0;
+			wrong += memcmp(&rg, &want_g, sizeof rg) != 0;
+			wrong += memcmp(&rf, &want_f, sizeof rf) != 0;
+			wrong += fegetround() != modes[k];
+			fesetround(FE_TONEAREST);
+		}
+	}
+	assert_int_equal(wrong, 0);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_flight_and_files_as_in_the_c_locale),
 		cmocka_unit_test(test_numbers_alone),
 		cmocka_unit_test(test_flight_as_rounding_to_nearest),
+		cmocka_unit_test(test_numbers_as_rounding_to_nearest),
 	};
 	return cmocka_run_group_tests(tests, setup, teardown);
 }

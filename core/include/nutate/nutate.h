@@ -149,8 +149,9 @@ NUTATE_API int nutate_quote_gnuplot(char *buf, size_t cap, const char *s,
  * the same either way, in every rounding case.
  *
  * nutate_round_g and nutate_round_f return the number such a text reads
- * back as (strtod of it), without the text: what a file that holds x in
- * that format says. */
+ * back as (strtod of it, rounding to nearest), without the text: what a
+ * file that holds x in that format says, whatever rounding the program
+ * set. */
 NUTATE_API int nutate_format_g(char *buf, size_t cap, double x,
 			       int precision);
 NUTATE_API int nutate_format_f(char *buf, size_t cap, double x, int decimals);

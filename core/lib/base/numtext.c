@@ -7,6 +7,7 @@
  * rounds exactly with one multiplication and one shift.  Numbers outside
  * that range go to snprintf (or strtod), which writes the same text.  The
  * shortest digits that read back come from shortest.h. */
+#include <fenv.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -520,9 +521,14 @@ int nutate_format_g(char *buf, size_t cap, double x, int precision)
 }
 
 /* digits 10^e as the nearest double, when one IEEE operation gives it
- * exactly (both operands exact: Clinger's fast path); -1 otherwise. */
+ * exactly (both operands exact: Clinger's fast path); -1 otherwise.  The
+ * operation rounds as the thread does: only rounding to nearest gives the
+ * nearest double (a program that rounds upward gets the text's number
+ * from strtod, in the call scope). */
 static int exact_decimal(uint64_t digits, int e, double *out)
 {
+	if (fegetround() != FE_TONEAREST)
+		return -1;
 	static const double p10[] = { 1e0,  1e1,  1e2,  1e3,  1e4,  1e5,
 				      1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
 				      1e12, 1e13, 1e14, 1e15, 1e16, 1e17,
