@@ -321,6 +321,74 @@ static void test_numbers_as_rounding_to_nearest(void **state)
 	assert_int_equal(wrong, 0);
 }
 
+/* The model of the config at path with `changes` (a -s each, NULL ended)
+ * and a context that logs to log (may be NULL). */
+static nutate_model *model_of(const char *path, const char *const *changes,
+			      nutate_context **ctx, nutate_log_fn log,
+			      void *user)
+{
+	nutate_doc *doc = NULL;
+	nutate_model *m = NULL;
+	nutate_error err;
+	nutate_context_options copt = { .log = log, .log_user = user };
+	if (nutate_context_new(ctx, &copt, &err))
+		fail_msg("%s", err.msg);
+	if (nutate_doc_read(&doc, path, &err))
+		fail_msg("%s", err.msg);
+	for (size_t i = 0; changes && changes[i]; i++)
+		if (nutate_doc_assign(doc, changes[i], &err))
+			fail_msg("%s", err.msg);
+	if (nutate_model_new(&m, *ctx, doc, &err))
+		fail_msg("%s", err.msg);
+	nutate_doc_free(doc);
+	return m;
+}
+
+static char steep_low[1024];
+
+static const char *steep_low_path(void)
+{
+	snprintf(steep_low, sizeof steep_low,
+		 "%s/configs/thesis/steep-low.ini", getenv("NUTATE_SOURCE_ROOT"));
+	return steep_low;
+}
+
+/* A row of trajectory.csv's numbers asked for after the flight by a
+ * program that rounds upward: the numbers of the file, as computed while
+ * it flew (the degrees, the amplitudes, the re-entry values). */
+static void test_trajectory_values_as_the_file(void **state)
+{
+	(void)state;
+	nutate_context *ctx;
+	nutate_model *m = model_of(steep_low_path(), NULL, &ctx, NULL, NULL);
+	nutate_flight f = { 0 };
+	nutate_error err;
+	assert_int_equal(nutate_model_fly(m, NULL, &f, &err), 0);
+	size_t n = 0;
+	const char *unit, *doc;
+	while (nutate_trajectory_column(n, 0, &unit, &doc))
+		n++;
+	assert_true(n >= 40);
+	double *near = calloc(n, sizeof *near), *up = calloc(n, sizeof *up);
+	assert_true(near && up);
+	for (size_t k = 0; k <= f.n_events; k++) {
+		const nutate_event *e = k < f.n_events ? &f.events[k]
+						       : &f.impact;
+		nutate_trajectory_values(m, e, near);
+		fesetround(FE_UPWARD);
+		nutate_trajectory_values(m, e, up);
+		int after = fegetround();
+		fesetround(FE_TONEAREST);
+		assert_int_equal(after, FE_UPWARD);
+		assert_memory_equal(near, up, n * sizeof *near);
+	}
+	free(near);
+	free(up);
+	nutate_flight_clear(&f);
+	nutate_model_free(m);
+	nutate_context_free(ctx);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -328,6 +396,7 @@ int main(void)
 		cmocka_unit_test(test_numbers_alone),
 		cmocka_unit_test(test_flight_as_rounding_to_nearest),
 		cmocka_unit_test(test_numbers_as_rounding_to_nearest),
+		cmocka_unit_test(test_trajectory_values_as_the_file),
 	};
 	return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -214,6 +214,9 @@ NUTATE_API void nutate_event_values(const nutate_model *m,
 NUTATE_API void nutate_trajectory_values(const nutate_model *m,
 					 const nutate_event *r, double *v)
 {
+	/* computed as the file's were, rounding to nearest: the same
+	 * numbers to the last bit */
+	NT_CALL_SCOPE;
 	const nt_settings *s = &m->m.settings;
 	nt_column_values(v, r, &m->m, 1, 1);
 	nt_column_unknowns(v, r);
