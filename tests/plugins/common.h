@@ -113,6 +113,15 @@ static const nt_atmosphere_ops tp_atmo_ops TP_UNUSED = {
 	  .doc = "deliberately broken test plugin", .params = (params_),     \
 	  .create = (create_), .destroy = tp_destroy, .ops = (ops_) }
 
+/* A good atmosphere descriptor of the current ABI, with a table and
+ * functions of its own. */
+#define TP_ATMO_DESC_OF(name_, doc_, params_, create_, destroy_)           \
+	{ .abi_major = NT_ABI_MAJOR, .abi_minor = NT_ABI_MINOR,              \
+	  .struct_size = sizeof(nt_plugin_desc),                             \
+	  .kind = NT_KIND_ATMOSPHERE, .name = (name_), .version = "0.0-test", \
+	  .doc = (doc_), .params = (params_), .create = (create_),           \
+	  .destroy = (destroy_), .ops = &tp_atmo_ops }
+
 /* A good atmosphere descriptor but for the name. */
 #define TP_ATMO_DESC(name_)                                                \
 	TP_DESC(NT_ABI_MAJOR, NT_ABI_MINOR, sizeof(nt_plugin_desc),          \

@@ -5,6 +5,7 @@ locale again after each call.  The locale is NUTATE_TEST_LOCALE, else the
 first of a few that is installed; without one the tests are skipped,
 unless NUTATE_TEST_LOCALE names it (CI installs it)."""
 import locale
+import logging
 import os
 import re
 
@@ -78,3 +79,51 @@ def test_mc_writes_what_it_writes_in_the_c_locale(config, in_comma_locale,
     for name in ("mc.csv", "mc-summary.ini", "footprint.dat"):
         assert read(os.path.join(tmp_path, "python", name)) == \
             read(os.path.join(d, name)), name
+
+
+def test_calls_read_and_write_points_in_that_locale(steep_low, tmp_path,
+                                                    in_comma_locale):
+    """The overrides as text and as numbers, the units, a plugin file
+    opened by its path, and a log handler that calls the package again:
+    what the C locale gives, and the program's locale after each."""
+    model = nutate.Model(steep_low)
+    as_text = model.fly({"policy.step": "0.0625 s"})
+    as_number = model.fly({"policy.step": 0.0625})
+    assert as_text.impact.time == as_number.impact.time
+    assert nutate.quantity("1.5 ft", "m") == 1.5 * 0.3048
+    assert nutate.unit_factor("ft", "m") == 0.3048
+    # a file no search path holds: opened and checked by this call
+    path = os.path.join(os.environ["NUTATE_TEST_PLUGINS"], "valid",
+                        "guarded_atmo.so")
+    (guarded,) = nutate.plugin_file(path)
+    assert dict((p.key, p.default) for p in guarded.params)["density0"] == \
+        "2.5033163e-6 slug/ft^3"
+    assert nutate.describe(path).name == "guarded-atmo"
+    assert nutate.describe("thesis-cone").params[0].default == "100000 ft"
+
+    seen = []
+
+    class Again(logging.Handler):
+        def emit(self, record):
+            seen.append((locale.format_string("%.1f", 1.5),
+                         nutate.quantity("1.5 ft", "m"), record.getMessage()))
+
+    handler = Again()
+    logger = logging.getLogger("nutate")
+    logger.addHandler(handler)
+    level = logger.level
+    logger.setLevel(logging.INFO)
+    try:
+        dive = nutate.Model(os.path.join(os.path.dirname(steep_low), "..",
+                                         "formulations",
+                                         "angular-momentum-steep-low.ini"))
+        dive.fly({"initial.flight_path_angle": "-90 deg"})
+    finally:
+        logger.removeHandler(handler)
+        logger.setLevel(level)
+    assert seen
+    for number, feet, message in seen:
+        assert number == "1,5"
+        assert feet == 1.5 * 0.3048
+        assert re.search(r"\d\.\d", message), message
+    assert locale.format_string("%.1f", 1.5) == "1,5"

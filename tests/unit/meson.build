@@ -61,8 +61,9 @@ test('call-scope', executable('test_call_scope', 'test_call_scope.c',
     dependencies: [libnutate_dep, cmocka_dep, m_dep],
     install: false),
   env: {'NUTATE_PLUGIN_PATH': plugin_build_dir,
-        'NUTATE_SOURCE_ROOT': meson.project_source_root()},
-  depends: plugin_targets,
+        'NUTATE_SOURCE_ROOT': meson.project_source_root(),
+        'NUTATE_TEST_PLUGINS': test_plugin_dir},
+  depends: [plugin_targets, test_plugin_targets],
   suite: 'unit')
 
 # The public headers from C++ (plugin.h and nutate.h are extern "C").

@@ -389,6 +389,90 @@ static void test_trajectory_values_as_the_file(void **state)
 	nutate_context_free(ctx);
 }
 
+/* The last message of the plugin loaded-atmo. */
+typedef struct destroy_log {
+	char message[600];
+} destroy_log;
+
+static void keep_destroyed(void *user, int level, const char *plugin,
+			  const char *message)
+{
+	destroy_log *l = user;
+	(void)level;
+	if (strcmp(plugin, "loaded-atmo") == 0)
+		snprintf(l->message, sizeof l->message, "%s", message);
+}
+
+/* A plugin's destroy() runs in the library's scope too: its number in a
+ * message is written with a point when the model is freed. */
+static void test_plugin_destroyed_in_the_c_locale(void **state)
+{
+	(void)state;
+	if (!*comma_locale)
+		skip();
+	char change[1200];
+	const char *changes[] = { change, NULL };
+	snprintf(change, sizeof change, "atmosphere.plugin=%s/valid/"
+		 "loaded_atmo.so", getenv("NUTATE_TEST_PLUGINS"));
+	destroy_log l = { "" };
+	nutate_context *ctx;
+	setlocale(LC_ALL, comma_locale);
+	nutate_model *m = model_of(steep_low_path(), changes, &ctx,
+				   keep_destroyed, &l);
+	assert_string_equal(l.message, "");
+	nutate_model_free(m);
+	nutate_context_free(ctx);
+	setlocale(LC_ALL, "C");
+	assert_string_equal(l.message, "destroyed; halving altitude 13000.0 ft");
+}
+
+/* A plugin file's own code runs when it is opened and closed (as a C++
+ * plugin's static objects do): by nutate_section_plugin and
+ * nutate_plugin_file, which open a file a config names by its path, and
+ * by nutate_context_free, which closes it.  Its numbers as text have a
+ * point there too. */
+static void test_plugin_file_loaded_in_the_c_locale(void **state)
+{
+	(void)state;
+	if (!*comma_locale)
+		skip();
+	char path[1024], unloaded[96], change[1200], text[64] = "";
+	snprintf(path, sizeof path, "%s/valid/loaded_atmo.so",
+		 getenv("NUTATE_TEST_PLUGINS"));
+	snprintf(unloaded, sizeof unloaded, "%s/unloaded.txt", dir_comma);
+	snprintf(change, sizeof change, "atmosphere.plugin=%s", path);
+	setenv("NUTATE_TEST_UNLOADED", unloaded, 1);
+	setlocale(LC_ALL, comma_locale);
+	for (int by_section = 0; by_section < 2; by_section++) {
+		nutate_context *ctx;
+		nutate_doc *doc;
+		nutate_plugin_info info;
+		nutate_error err;
+		remove(unloaded);
+		assert_int_equal(nutate_context_new(&ctx, NULL, &err), 0);
+		assert_int_equal(nutate_doc_read(&doc, steep_low_path(), &err), 0);
+		assert_int_equal(nutate_doc_assign(doc, change, &err), 0);
+		int rc = by_section ? nutate_section_plugin(ctx, doc, "atmosphere",
+							    &info, &err)
+				    : nutate_plugin_file(ctx, path, 0, &info,
+							 &err);
+		if (rc)
+			fail_msg("%s", err.msg);
+		assert_string_equal(info.params[2].key, "mark");
+		assert_string_equal(info.params[2].default_value, "13000.0 ft");
+		nutate_doc_free(doc);
+		nutate_context_free(ctx);
+		FILE *f = fopen(unloaded, "r");
+		assert_non_null(f);
+		assert_non_null(fgets(text, sizeof text, f));
+		fclose(f);
+		assert_string_equal(text, "1.5\n");
+	}
+	setlocale(LC_ALL, "C");
+	unsetenv("NUTATE_TEST_UNLOADED");
+	remove(unloaded);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -397,6 +481,8 @@ int main(void)
 		cmocka_unit_test(test_flight_as_rounding_to_nearest),
 		cmocka_unit_test(test_numbers_as_rounding_to_nearest),
 		cmocka_unit_test(test_trajectory_values_as_the_file),
+		cmocka_unit_test(test_plugin_destroyed_in_the_c_locale),
+		cmocka_unit_test(test_plugin_file_loaded_in_the_c_locale),
 	};
 	return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -47,8 +47,9 @@
  *    numbers with a decimal point, whatever locale the program set
  *    (setlocale), and a flight is computed rounding to nearest, whatever
  *    rounding the program chose (fesetround).  A call that reads or
- *    writes numbers as text, flies, or runs plugins switches the calling
- *    thread alone to the C locale and to rounding to nearest for its
+ *    writes numbers as text, flies, or runs plugins (also opens or closes
+ *    a plugin file, or frees a model: its plugins' destroy) switches the
+ *    calling thread alone to the C locale and to rounding to nearest for its
  *    duration, and back; the program's callbacks (the log, the observer)
  *    run in the program's own locale and rounding.  nutate_in_library_scope
  *    does the same for an application's own code.

@@ -93,6 +93,7 @@ NUTATE_API int nutate_context_new(nutate_context **out,
 
 NUTATE_API void nutate_context_free(nutate_context *c)
 {
+	NT_CALL_SCOPE; /* closing a plugin file runs its code */
 	if (!c)
 		return;
 	nt_registry_close(&c->registry);
@@ -155,6 +156,7 @@ NUTATE_API int nutate_plugin_file(nutate_context *c, const char *path,
 				  size_t i, nutate_plugin_info *out,
 				  nutate_error *err)
 {
+	NT_CALL_SCOPE; /* the file may be opened: its code, its checks */
 	NT_ERR_OR_SCRATCH(err);
 	NT_NEED(c, err);
 	NT_NEED(path, err);
@@ -170,6 +172,7 @@ NUTATE_API int nutate_section_plugin(nutate_context *c, const nutate_doc *doc,
 				     const char *section,
 				     nutate_plugin_info *out, nutate_error *err)
 {
+	NT_CALL_SCOPE; /* a path in the section opens its file */
 	NT_ERR_OR_SCRATCH(err);
 	NT_NEED(c, err);
 	NT_NEED(doc, err);

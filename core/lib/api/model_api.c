@@ -54,6 +54,7 @@ NUTATE_API int nutate_model_new(nutate_model **out, nutate_context *ctx,
 
 NUTATE_API void nutate_model_free(nutate_model *m)
 {
+	NT_CALL_SCOPE; /* the plugins' destroy() run */
 	if (!m)
 		return;
 	nt_model_free(&m->m);

@@ -7,6 +7,7 @@ valid_plugin_names = [
   'guarded_atmo',   # the thesis atmosphere with an event that changes nothing
   'required_atmo',  # the thesis atmosphere, density0 required (no default)
   'needs_inertia',  # unmodified 13 states, no NO_INERTIA flag, no enter_body
+  'loaded_atmo',    # the thesis atmosphere: numbers as text when loaded, destroyed, unloaded
 ]
 foreach name : valid_plugin_names
   test_plugin_targets += shared_module(name, name + '.c',
