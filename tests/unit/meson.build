@@ -58,7 +58,7 @@ test('api', test_api,
 # that rounds upward: the same flight and files as in the C locale
 # rounding to nearest.
 test('call-scope', executable('test_call_scope', 'test_call_scope.c',
-    dependencies: [libnutate_dep, cmocka_dep, m_dep],
+    dependencies: [libnutate_dep, cmocka_dep, m_dep, dependency('threads')],
     install: false),
   env: {'NUTATE_PLUGIN_PATH': plugin_build_dir,
         'NUTATE_SOURCE_ROOT': meson.project_source_root(),

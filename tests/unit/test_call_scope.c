@@ -4,10 +4,12 @@
  * as one in the C locale rounding to nearest does: the same config is
  * read, the same flight flown and the same files written, byte for byte;
  * the program's callbacks run in its own locale and rounding, and both
- * are its own again after every call.  The locale is
- * NUTATE_TEST_LOCALE, else the first of a few that is installed; without
- * one the tests are skipped, unless NUTATE_TEST_LOCALE names it (then
- * they fail: CI installs it).  Only the public API (nutate/nutate.h). */
+ * are its own again after every call, also in two threads at once with
+ * a locale and a rounding each, and when a callback calls the library
+ * itself.  The locale is NUTATE_TEST_LOCALE, else the first of a few
+ * that is installed; without one the tests are skipped, unless
+ * NUTATE_TEST_LOCALE names it (then they fail: CI installs it).  Only
+ * the public API (nutate/nutate.h). */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -17,6 +19,7 @@
 #include <ftw.h>
 #include <locale.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -473,6 +476,197 @@ static void test_plugin_file_loaded_in_the_c_locale(void **state)
 	remove(unloaded);
 }
 
+/* ---- callbacks that call the library, and two threads at once ---- */
+
+/* What one thread's callbacks saw: each must run in that thread's own
+ * locale and rounding, and a call into the library from inside one must
+ * read and write with a point all the same. */
+typedef struct inside {
+	const char *number; /* "1,5" or "1.5": the thread's own */
+	int rounding;       /* the thread's own */
+	int calls, wrong;
+	char what[200];     /* the first wrong thing seen */
+} inside;
+
+static void inside_wrong(inside *in, const char *what)
+{
+	if (!in->wrong++)
+		snprintf(in->what, sizeof in->what, "%s", what);
+}
+
+/* The checks of one callback, and its calls into the library. */
+static void inside_callback(inside *in)
+{
+	char b[64];
+	double si = 0;
+	nutate_error err;
+	in->calls++;
+	if (strcmp(one_and_a_half(b), in->number) ||
+	    fegetround() != in->rounding)
+		inside_wrong(in, "the callback runs in another locale or rounding");
+	if (nutate_quantity_parse("1.5 ft", "m", &si, 1, NULL, &err) ||
+	    si != 1.5 * 0.3048)
+		inside_wrong(in, "nutate_quantity_parse(\"1.5 ft\") from it");
+	nutate_format_g(b, sizeof b, 1.5, 3);
+	if (strcmp(b, "1.5"))
+		inside_wrong(in, "nutate_format_g(1.5) from it");
+	nutate_format_g(b, sizeof b, 1.25e300, 3); /* through snprintf */
+	if (strcmp(b, "1.25e+300"))
+		inside_wrong(in, "nutate_format_g(1.25e300) from it");
+	if (nutate_round_g(0.1 + 0.2, 3) != 0.3)
+		inside_wrong(in, "nutate_round_g from it");
+	if (strcmp(one_and_a_half(b), in->number) ||
+	    fegetround() != in->rounding)
+		inside_wrong(in, "the callback is not in its own locale or "
+			     "rounding after a call into the library");
+}
+
+static void inside_log(void *user, int level, const char *plugin,
+		       const char *message)
+{
+	(void)level, (void)plugin, (void)message;
+	inside_callback(user);
+}
+
+static int inside_values(void *user, const double *v, size_t n,
+			 nutate_error *err)
+{
+	(void)v, (void)n, (void)err;
+	inside_callback(user);
+	return 0;
+}
+
+/* The dive, whose plugin logs, with callbacks that call the library in a
+ * program whose locale writes a decimal comma. */
+static void test_callbacks_call_the_library(void **state)
+{
+	(void)state;
+	if (!*comma_locale)
+		skip();
+	inside in = { "1,5", FE_UPWARD, 0, 0, "" };
+	setlocale(LC_ALL, comma_locale);
+	fesetround(FE_UPWARD);
+	nutate_context *ctx;
+	const char *changes[] = { "initial.flight_path_angle=-90 deg", NULL };
+	nutate_model *m = model_of(config, changes, &ctx, inside_log, &in);
+	nutate_observer obs = { .values = inside_values, .user = &in };
+	nutate_fly_options opt = { .observer = &obs };
+	nutate_flight f = { 0 };
+	nutate_error err;
+	int rc = nutate_model_fly(m, &opt, &f, &err);
+	nutate_flight_clear(&f);
+	nutate_model_free(m);
+	nutate_context_free(ctx);
+	int after = fegetround();
+	char b[16];
+	one_and_a_half(b);
+	fesetround(FE_TONEAREST);
+	setlocale(LC_ALL, "C");
+	assert_int_equal(rc, 0);
+	assert_int_equal(after, FE_UPWARD);
+	assert_string_equal(b, "1,5");
+	assert_true(in.calls > 10);
+	if (in.wrong)
+		fail_msg("%d wrong: %s", in.wrong, in.what);
+}
+
+/* One thread's flights of steep-low, each into its own directory with an
+ * observer: the impact of the last, the callbacks' checks, and whether
+ * the thread's locale and rounding were its own after every call. */
+typedef struct flier {
+	int comma;             /* a thread-local comma locale, rounding up */
+	char dirs[2][96];      /* the last two flights' files */
+	double impact;
+	inside in;
+	int flights, wrong_after, failed;
+} flier;
+
+#define FLIGHTS_PER_THREAD 12
+
+static void *fly_many(void *arg)
+{
+	flier *fl = arg;
+	locale_t mine = (locale_t)0;
+	if (fl->comma) {
+		mine = newlocale(LC_ALL_MASK, comma_locale, (locale_t)0);
+		if (!mine) {
+			fl->failed = 1;
+			return NULL;
+		}
+		uselocale(mine);
+		fesetround(FE_UPWARD);
+	}
+	fl->in = (inside){ fl->comma ? "1,5" : "1.5",
+			   fl->comma ? FE_UPWARD : FE_TONEAREST, 0, 0, "" };
+	nutate_context *ctx;
+	nutate_model *m = model_of(steep_low_path(), NULL, &ctx, inside_log,
+				   &fl->in);
+	nutate_observer obs = { .values = inside_values, .user = &fl->in };
+	for (int i = 0; i < FLIGHTS_PER_THREAD; i++) {
+		nutate_fly_options opt = { .observer = &obs,
+					   .output_dir = fl->dirs[i % 2] };
+		nutate_flight f = { 0 };
+		nutate_error err;
+		char b[16];
+		fl->failed |= nutate_model_fly(m, &opt, &f, &err) != 0;
+		fl->impact = f.impact.t;
+		nutate_flight_clear(&f);
+		fl->wrong_after += strcmp(one_and_a_half(b), fl->in.number) != 0 ||
+				   fegetround() != fl->in.rounding;
+		fl->flights++;
+	}
+	nutate_model_free(m);
+	nutate_context_free(ctx);
+	if (mine) {
+		fesetround(FE_TONEAREST);
+		uselocale(LC_GLOBAL_LOCALE);
+		freelocale(mine);
+	}
+	return NULL;
+}
+
+static void test_two_threads_each_its_own(void **state)
+{
+	(void)state;
+	if (!*comma_locale)
+		skip();
+	flier fl[2] = { { .comma = 1 }, { .comma = 0 } };
+	pthread_t t[2];
+	for (int k = 0; k < 2; k++)
+		for (int j = 0; j < 2; j++) {
+			snprintf(fl[k].dirs[j], sizeof fl[k].dirs[j],
+				 "%s/%d-%d", dir_comma, k, j);
+		}
+	for (int k = 0; k < 2; k++)
+		assert_int_equal(pthread_create(&t[k], NULL, fly_many, &fl[k]), 0);
+	for (int k = 0; k < 2; k++)
+		assert_int_equal(pthread_join(t[k], NULL), 0);
+	for (int k = 0; k < 2; k++) {
+		assert_int_equal(fl[k].failed, 0);
+		assert_int_equal(fl[k].flights, FLIGHTS_PER_THREAD);
+		assert_int_equal(fl[k].wrong_after, 0);
+		assert_true(fl[k].in.calls > FLIGHTS_PER_THREAD);
+		if (fl[k].in.wrong)
+			fail_msg("thread %d: %d wrong: %s", k, fl[k].in.wrong,
+				 fl[k].in.what);
+	}
+	/* the main thread's locale untouched by either */
+	char b[16];
+	assert_string_equal(one_and_a_half(b), "1.5");
+	assert_int_equal(fegetround(), FE_TONEAREST);
+	assert_memory_equal(&fl[0].impact, &fl[1].impact, sizeof(double));
+	for (int j = 0; j < 2; j++)
+		for (int i = 0; i < 2; i++) {
+			const char *name = i ? "summary.ini" : "trajectory.csv";
+			char *x = stable_text(fl[0].dirs[j], name);
+			char *y = stable_text(fl[1].dirs[j], name);
+			assert_true(strlen(x) > 1000);
+			assert_string_equal(x, y);
+			free(x);
+			free(y);
+		}
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -483,6 +677,8 @@ int main(void)
 		cmocka_unit_test(test_trajectory_values_as_the_file),
 		cmocka_unit_test(test_plugin_destroyed_in_the_c_locale),
 		cmocka_unit_test(test_plugin_file_loaded_in_the_c_locale),
+		cmocka_unit_test(test_callbacks_call_the_library),
+		cmocka_unit_test(test_two_threads_each_its_own),
 	};
 	return cmocka_run_group_tests(tests, setup, teardown);
 }
