@@ -1131,8 +1131,11 @@ static void test_gnuplot_inherits_no_file(void **state)
 	const char *saved = getenv("PATH"); /* where ls is */
 	assert_non_null(saved);
 	char *keep = strdup(saved);
-	char *with = malloc(strlen(bin) + strlen(keep) + 2);
-	sprintf(with, "%s:%s", bin, keep);
+	assert_non_null(keep);
+	size_t len = strlen(bin) + strlen(keep) + 2;
+	char *with = malloc(len);
+	assert_non_null(with);
+	snprintf(with, len, "%s:%s", bin, keep);
 	setenv("PATH", with, 1);
 	nt_err err = { 0 };
 	run_study_log(small, out, 2, 1, NULL, &err);
