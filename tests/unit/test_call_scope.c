@@ -440,6 +440,7 @@ static void test_plugin_file_loaded_in_the_c_locale(void **state)
 	if (!*comma_locale)
 		skip();
 	char path[1024], unloaded[96], change[1200], text[64] = "";
+	int unloaded_seen = 0;
 	snprintf(path, sizeof path, "%s/valid/loaded_atmo.so",
 		 getenv("NUTATE_TEST_PLUGINS"));
 	snprintf(unloaded, sizeof unloaded, "%s/unloaded.txt", dir_comma);
@@ -465,12 +466,20 @@ static void test_plugin_file_loaded_in_the_c_locale(void **state)
 		assert_string_equal(info.params[2].default_value, "13000.0 ft");
 		nutate_doc_free(doc);
 		nutate_context_free(ctx);
+		/* dlclose need not unload the file: under the sanitizers'
+		 * runtime it stays mapped to the end of the process, and its
+		 * destructor has not run yet (nothing to check then) */
 		FILE *f = fopen(unloaded, "r");
-		assert_non_null(f);
+		if (!f)
+			continue;
 		assert_non_null(fgets(text, sizeof text, f));
 		fclose(f);
 		assert_string_equal(text, "1.5\n");
+		unloaded_seen++;
 	}
+#if !defined(__SANITIZE_ADDRESS__)
+	assert_int_equal(unloaded_seen, 2); /* glibc unloads it */
+#endif
 	setlocale(LC_ALL, "C");
 	unsetenv("NUTATE_TEST_UNLOADED");
 	remove(unloaded);
