@@ -35,6 +35,8 @@ int nt_cmd_view(int argc, char **argv);
 /* DIR/view.html of the runs in dirs (1 or 2), or the page at out; its
  * name on stdout; the exit status (cmd_view.c). */
 int nt_cmd_view_dirs(const char *const *dirs, size_t n, const char *out);
+/* DIR/view.html removed (an earlier run's page beside new results). */
+void nt_cmd_view_page_remove(const char *dir);
 int nt_cmd_regress(int argc, char **argv); /* argv after "regress" */
 
 /* The built-in default config (configs/thesis/steep-low.ini). */

@@ -6,6 +6,7 @@
 
 #include "cli.h"
 #include "run_args.h"
+#include "trajectory_plot.h"
 
 #define DEG 57.29577951308232
 
@@ -34,14 +35,8 @@ static void print_impact(const nutate_flight *res, int imperial)
  * this one's results are there, drawn again below if asked for. */
 static void remove_looks(const char *dir)
 {
-	static const char *const names[] = { "trajectory.gp",
-		"trajectory.png", "trajectory.svg", "gnuplot.log",
-		"view.html" };
-	for (size_t i = 0; i < sizeof names / sizeof *names; i++) {
-		char path[1100];
-		snprintf(path, sizeof path, "%s/%s", dir, names[i]);
-		remove(path);
-	}
+	nt_trajectory_plot_remove(dir);
+	nt_cmd_view_page_remove(dir);
 }
 
 int nt_cli_fly(nutate_model *m, const char *config_name, int looks)

@@ -7,11 +7,14 @@
 #include "commands.h"
 #include "view.h"
 
+/* The page a run's directory holds when no -o names another. */
+static const char page_name[] = "view.html";
+
 int nt_cmd_view_dirs(const char *const *dirs, size_t n, const char *out)
 {
 	char path[1100];
 	if (!out) {
-		snprintf(path, sizeof path, "%s/view.html", dirs[0]);
+		snprintf(path, sizeof path, "%s/%s", dirs[0], page_name);
 		out = path;
 	}
 	nutate_error err = { 0 };
@@ -24,6 +27,13 @@ int nt_cmd_view_dirs(const char *const *dirs, size_t n, const char *out)
 	}
 	printf("view: %s (open it in a browser)\n", out);
 	return NT_EXIT_OK;
+}
+
+void nt_cmd_view_page_remove(const char *dir)
+{
+	char path[1100];
+	snprintf(path, sizeof path, "%s/%s", dir, page_name);
+	remove(path);
 }
 
 int nt_cmd_view(int argc, char **argv)

@@ -16,4 +16,9 @@
 int nt_trajectory_plot(const char *dir, const char *title, FILE *log,
 		       nutate_error *err);
 
+/* What nt_trajectory_plot writes in DIR (the script, the pictures,
+ * gnuplot's messages), removed: another flight's once new results are
+ * there. */
+void nt_trajectory_plot_remove(const char *dir);
+
 #endif
