@@ -205,6 +205,15 @@ int mkdir_p(const char *dir, nt_err *err)
 	return 0;
 }
 
+void remove_files_in(const char *dir, const char *const *names, size_t n)
+{
+	for (size_t i = 0; i < n; i++) {
+		char *p = xprintf("%s/%s", dir, names[i]);
+		remove(p);
+		free(p);
+	}
+}
+
 int open_regular(const char *path, FILE **f, nt_err *err)
 {
 	*f = NULL;

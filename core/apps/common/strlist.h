@@ -72,6 +72,9 @@ char *path_beside(const char *dir, const char *path);
 
 /* Create dir and its parents; 0, or -1 with err naming the directory. */
 int mkdir_p(const char *dir, nt_err *err);
+/* dir/names[i] removed for i < n, those that are there: the files an
+ * application writes, before it writes them again or not at all. */
+void remove_files_in(const char *dir, const char *const *names, size_t n);
 
 /* Open path for reading when it is a regular file (symbolic links
  * followed): a FIFO is not waited on, a device or a directory not read.

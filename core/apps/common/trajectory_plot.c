@@ -270,9 +270,5 @@ void nt_trajectory_plot_remove(const char *dir)
 {
 	static const char *const files[] = { "trajectory.gp",
 		"trajectory.png", "trajectory.svg", "gnuplot.log" };
-	for (size_t i = 0; i < sizeof files / sizeof *files; i++) {
-		char *path = xprintf("%s/%s", dir, files[i]);
-		remove(path);
-		free(path);
-	}
+	remove_files_in(dir, files, sizeof files / sizeof *files);
 }

@@ -222,22 +222,12 @@ int mc_write_footprint(const campaign *cp, const mc_results *r,
 	return mc_pair_done(&p, err);
 }
 
-static void remove_names(const campaign *cp, const char *const *names,
-			 size_t n)
-{
-	for (size_t i = 0; i < n; i++) {
-		char *p = xprintf("%s/%s", cp->dir, names[i]);
-		remove(p);
-		free(p);
-	}
-}
-
 void mc_remove_pictures(const campaign *cp)
 {
 	static const char *const names[] = {
 		"footprint.svg", "footprint.png", "histograms.svg",
 		"histograms.png", "mc-gnuplot.log" };
-	remove_names(cp, names, sizeof names / sizeof *names);
+	remove_files_in(cp->dir, names, sizeof names / sizeof *names);
 }
 
 void mc_remove_footprint(const campaign *cp)
@@ -245,7 +235,7 @@ void mc_remove_footprint(const campaign *cp)
 	static const char *const names[] = {
 		"footprint.dat", "footprint.gp", "histograms.dat",
 		"histograms.gp" };
-	remove_names(cp, names, sizeof names / sizeof *names);
+	remove_files_in(cp->dir, names, sizeof names / sizeof *names);
 	mc_remove_pictures(cp);
 }
 

@@ -180,11 +180,7 @@ void nt_sens_remove(const char *dir)
 		"sensitivity.csv", "linear-covariance.ini", "tornado.dat",
 		"tornado.gp", "tornado.svg", "tornado.png",
 		"tornado-gnuplot.log" };
-	for (size_t i = 0; i < sizeof names / sizeof *names; i++) {
-		char *p = xprintf("%s/%s", dir, names[i]);
-		remove(p);
-		free(p);
-	}
+	remove_files_in(dir, names, sizeof names / sizeof *names);
 }
 
 void nt_sens_print(const nt_sens *s)
