@@ -126,27 +126,43 @@ static int on_values(void *user, const double *v, size_t n,
 	return 0;
 }
 
-/* The dive into dir, the context's log and an observer into s. */
-static void fly_dive(const char *dir, seen *s, nutate_flight *f)
+/* The model of the config at path with `changes` (a -s each, NULL ended)
+ * and a context that logs to log (may be NULL). */
+static nutate_model *model_of(const char *path, const char *const *changes,
+			      nutate_context **ctx, nutate_log_fn log,
+			      void *user)
 {
-	nutate_context *ctx = NULL;
 	nutate_doc *doc = NULL;
 	nutate_model *m = NULL;
 	nutate_error err;
-	nutate_context_options copt = { .log = on_log, .log_user = s };
+	nutate_context_options copt = { .log = log, .log_user = user };
+	if (nutate_context_new(ctx, &copt, &err))
+		fail_msg("%s", err.msg);
+	if (nutate_doc_read(&doc, path, &err))
+		fail_msg("%s", err.msg);
+	for (size_t i = 0; changes && changes[i]; i++)
+		if (nutate_doc_assign(doc, changes[i], &err))
+			fail_msg("%s", err.msg);
+	if (nutate_model_new(&m, *ctx, doc, &err))
+		fail_msg("%s", err.msg);
+	nutate_doc_free(doc);
+	return m;
+}
+
+/* The dive into dir, the context's log and an observer into s. */
+static void fly_dive(const char *dir, seen *s, nutate_flight *f)
+{
+	static const char *const dive[] = {
+		"initial.flight_path_angle=-90 deg", NULL
+	};
+	nutate_context *ctx;
+	nutate_error err;
 	nutate_observer obs = { .values = on_values, .user = s };
 	nutate_fly_options opt = { .output_dir = dir, .observer = &obs };
-	if (nutate_context_new(&ctx, &copt, &err))
-		fail_msg("%s", err.msg);
-	assert_int_equal(nutate_doc_read(&doc, config, &err), 0);
-	assert_int_equal(nutate_doc_set(doc, "initial", "flight_path_angle",
-					"-90 deg", &err), 0);
-	if (nutate_model_new(&m, ctx, doc, &err))
-		fail_msg("%s", err.msg);
+	nutate_model *m = model_of(config, dive, &ctx, on_log, s);
 	if (nutate_model_fly(m, &opt, f, &err))
 		fail_msg("%s", err.msg);
 	nutate_model_free(m);
-	nutate_doc_free(doc);
 	nutate_context_free(ctx);
 }
 
@@ -322,29 +338,6 @@ static void test_numbers_as_rounding_to_nearest(void **state)
 		}
 	}
 	assert_int_equal(wrong, 0);
-}
-
-/* The model of the config at path with `changes` (a -s each, NULL ended)
- * and a context that logs to log (may be NULL). */
-static nutate_model *model_of(const char *path, const char *const *changes,
-			      nutate_context **ctx, nutate_log_fn log,
-			      void *user)
-{
-	nutate_doc *doc = NULL;
-	nutate_model *m = NULL;
-	nutate_error err;
-	nutate_context_options copt = { .log = log, .log_user = user };
-	if (nutate_context_new(ctx, &copt, &err))
-		fail_msg("%s", err.msg);
-	if (nutate_doc_read(&doc, path, &err))
-		fail_msg("%s", err.msg);
-	for (size_t i = 0; changes && changes[i]; i++)
-		if (nutate_doc_assign(doc, changes[i], &err))
-			fail_msg("%s", err.msg);
-	if (nutate_model_new(&m, *ctx, doc, &err))
-		fail_msg("%s", err.msg);
-	nutate_doc_free(doc);
-	return m;
 }
 
 static char steep_low[1024];
