@@ -33,7 +33,8 @@
  * atan2, two R_F, two R_J (none when Ia = Ib), one Jacobi sn cn dn (a few
  * Landen steps).  The series branch (k^2 <= 1e-4 and nu <= 0.03, as the
  * thesis body in flight; see "the series branch" below): the amplitude's
- * series, one Newton step and one sine and cosine.  tf_flow takes the
+ * series, one Newton step and one sine and cosine, as straight-line code
+ * where k^2 <= 1e-6 and few terms are needed (tf_elliptic_series).  tf_flow takes the
  * series branch where it applies; tf_flow_with(..., TF_CARLSON, ...)
  * always the general path (the tests compare the two).
  *
@@ -52,6 +53,7 @@
 
 #include <float.h>
 #include <math.h>
+#include <stdint.h>
 #include <string.h>
 
 #include "nutate/rotation.h"
@@ -181,11 +183,15 @@ static inline void tf_jacobi(double u, double mk, double *sn, double *cn,
  * a_j^2 m^j and |s_j| <= 2 a_j, so F stops at nf with 4 a_(nf+1)^2 m^(nf+1)
  * <= 1e-17 (nf = 1 at m = 2.4e-9: F = phi (1 + m/4) - (m/8) sin 2 phi).  As
  * 0 <= S_n <= S_1 <= (1 + nu) J, the terms of J dropped beyond i = im or
- * j = jm are below 1.1 (nu^(im+1) + a_(jm+1) m^(jm+1)) of J for nu <= 0.03,
- * and im (per body) and jm (per flow) make each part <= 1e-17 / 4: im = 5,
- * jm = 1 for the thesis body.  The branch is taken for m <= 1e-4 and
- * nu <= 0.03 (then nf, jm <= 4, im <= 11); outside, the Carlson/Landen
- * path above is used.
+ * j = jm are below 1.1 (nu^(im+1) + a_(jm+1) m^(jm+1)) of J for nu <= 0.03.
+ * J only corrects the turn: its integrand, kappa sn^2 / (1 + nu sn^2)
+ * against 1 / I_a, is at most rho = |kappa| I_a of the turn's rate, so J
+ * needs the relative precision eps = 1e-17 / rho (1e-17 where rho >= 1)
+ * for the turn's, and im (per body) and jm (per flow) make each part
+ * <= eps / 4: rho = 3.1e-3, im = 4 and jm = 1 for the thesis body, whose
+ * turn is then exact to about 1e-17 rad.  The branch is taken for
+ * m <= 1e-4 and nu <= 0.03 (then nf, jm <= 4, im <= 11); outside, the
+ * Carlson/Landen path above is used.
  *
  * The flow then needs no u at all.  phi0 is known by its sine and cosine,
  * s0 = mb / B, c0 = ma / A (no atan2).  The end amplitude solves
@@ -229,25 +235,13 @@ static const double tf_ser_inv2ka[TF_SERIES_NK + 1] = {
 	67108864.0 / 300540195
 };
 
-/* How many powers of m the series need: nf = the number of thresholds
- * tf_ser_mf below m, jm = those of tf_ser_mj (each the m at which the
- * first term left out, 4 a_(n+1)^2 m^(n+1) resp. a_(n+1) m^(n+1), is
- * 1e-17 resp. 1e-17 / 4, rounded down). */
+/* How many powers of m F needs: nf = the number of thresholds below m,
+ * each the m at which the first term left out, 4 a_(n+1)^2 m^(n+1), is
+ * 1e-17, rounded down.  (J's, which depend on the body, are the centre's
+ * mj.) */
 static const double tf_ser_mf[TF_SERIES_JM] = { 1e-17, 4.2e-9, 2.9e-6, 7.6e-5 };
-static const double tf_ser_mj[TF_SERIES_JM] = { 4.9e-18, 2.5e-9, 1.9e-6, 5.4e-5 };
 
-/* sum_(k = 1..n) c[k] x^(k-1) at two points */
-static inline void tf_series_poly2(const double *c, int n, double x0,
-				   double x1, double *p0, double *p1)
-{
-	double r0 = 0, r1 = 0;
-	for (int k = n; k >= 1; k--) {
-		r0 = r0 * x0 + c[k];
-		r1 = r1 * x1 + c[k];
-	}
-	*p0 = r0, *p1 = r1;
-}
-
+/* sum_(k = 1..n) c[k] x^(k-1) */
 static inline double tf_series_poly(const double *c, int n, double x)
 {
 	double p = 0;
@@ -255,6 +249,10 @@ static inline double tf_series_poly(const double *c, int n, double x)
 		p = p * x + c[k];
 	return p;
 }
+
+/* Two doubles in one register (SSE2's on x86-64; elsewhere the compiler's
+ * pair of scalars): each lane computes as a double alone would. */
+typedef double tf_pair __attribute__((vector_size(16)));
 
 /* sin x and cos x, for the series branch: within about one unit in the
  * last place of libm's, at a third of its instructions.  For |x| <= 8e5
@@ -273,28 +271,34 @@ static inline void tf_sincos(double x, double *s, double *c)
 	double k = (x * 0x1.45f306dc9c883p-1 + shift) - shift; /* x 2/pi */
 	double r = (x - k * 0x1.921fb544p+0) - k * 0x1.0b4611a626331p-34;
 	double z = r * r;
-	double sr = r + r * z * (-1.0 / 6 + z * (1.0 / 120 + z * (-1.0 / 5040 +
-		    z * (1.0 / 362880 + z * (-1.0 / 39916800 +
-		    z * (1.0 / 6227020800.0 + z * (-1.0 / 1307674368000.0 +
-		    z * (1.0 / 355687428096000.0))))))));
-	double cr = 1 + z * (-0.5 + z * (1.0 / 24 + z * (-1.0 / 720 +
-		    z * (1.0 / 40320 + z * (-1.0 / 3628800 +
-		    z * (1.0 / 479001600 + z * (-1.0 / 87178291200.0 +
-		    z * (1.0 / 20922789888000.0))))))));
-	switch ((long)k & 3) { /* two's complement: k mod 4 for k < 0 too */
-	case 0:
-		*s = sr, *c = cr;
-		break;
-	case 1:
-		*s = cr, *c = -sr;
-		break;
-	case 2:
-		*s = -sr, *c = -cr;
-		break;
-	default:
-		*s = -cr, *c = sr;
-		break;
-	}
+	/* sin r = r + r z P(z), cos r = 1 + z Q(z): P and Q by Horner's rule
+	 * side by side, one in each lane of a pair */
+	static const tf_pair coef[8] = {
+		{ 1.0 / 355687428096000.0, 1.0 / 20922789888000.0 },
+		{ -1.0 / 1307674368000.0, -1.0 / 87178291200.0 },
+		{ 1.0 / 6227020800.0, 1.0 / 479001600 },
+		{ -1.0 / 39916800, -1.0 / 3628800 },
+		{ 1.0 / 362880, 1.0 / 40320 },
+		{ -1.0 / 5040, -1.0 / 720 },
+		{ 1.0 / 120, 1.0 / 24 },
+		{ -1.0 / 6, -0.5 },
+	};
+	tf_pair zz = { z, z }, pq = coef[0];
+	for (int i = 1; i < 8; i++)
+		pq = pq * zz + coef[i];
+	pq = (tf_pair){ r, 1 } + (tf_pair){ r * z, z } * pq;
+	double sr = pq[0], cr = pq[1];
+	/* the quadrant k mod 4 (two's complement: for k < 0 too): odd ones
+	 * swap sine and cosine, and the signs flip by the sign bit */
+	long quadrant = (long)k;
+	double ps = quadrant & 1 ? cr : sr, pc = quadrant & 1 ? sr : cr;
+	uint64_t bs, bc, fs = (uint64_t)(quadrant & 2) << 62,
+		 fcos = (uint64_t)((quadrant + 1) & 2) << 62;
+	memcpy(&bs, &ps, sizeof bs);
+	memcpy(&bc, &pc, sizeof bc);
+	bs ^= fs, bc ^= fcos;
+	memcpy(s, &bs, sizeof bs);
+	memcpy(c, &bc, sizeof bc);
 }
 
 /* ---- the flow ----------------------------------------------------------- */
@@ -312,6 +316,7 @@ typedef struct tf_centre {
 	double inv_ia;     /* 1 / I_a */
 	/* the series branch (nu <= TF_SERIES_NU_MAX; series = 0 outside) */
 	int series, im;    /* im: the highest power of nu kept */
+	double mj[TF_SERIES_JM]; /* jm = the number of these below m */
 	double D[TF_SERIES_JM + 1];
 	double C[TF_SERIES_JM + 1][TF_SERIES_NK + 1];
 } tf_centre;
@@ -522,29 +527,32 @@ static inline void tf_elliptic_carlson(const double I[3], const tf_polhode *p,
 	*dphi = dph;
 }
 
-/* The series branch (see above): the same mw1 and dphi for small m and
- * nu; 0, and nothing written, outside its domain. */
-static inline int tf_elliptic_series(const tf_polhode *p, const double mw0[3],
-				     double g, double h, double mw1[3],
-				     double *dphi)
+/* The series branch (see above) with at most nf_max powers of m in F,
+ * jm_max in J, nk_max coefficients of J's polynomial and it_max Newton
+ * steps.  The powers past the flow's nf and jm are zero, as are the
+ * coefficients past the centre's, so the sums and polynomials are those
+ * of the flow's own counts, number for number.  Inline twice: with small
+ * constant bounds, for a nearly symmetric body (the thesis body's flows),
+ * as straight-line code; and with the flow's own counts. */
+static inline __attribute__((always_inline)) void
+tf_series_eval(const tf_polhode *p, const double mw0[3], double g, double h,
+	       int nf, int jm, int nf_max, int jm_max, int nk_max, int it_max,
+	       double mw1[3], double *dphi)
 {
 	const tf_centre *cn = p->cn;
 	const double *a = tf_ser_a;
 	double m = p->k2;
-	if (!cn->series || !(m <= TF_SERIES_M_MAX))
-		return 0;
-	/* F: nf terms, Kc and the coefficients fc of f */
-	double mj[TF_SERIES_JM + 1], fc[TF_SERIES_JM + 1], tail = 0;
-	int nf = 0, jm = 0;
-	while (nf < TF_SERIES_JM && m > tf_ser_mf[nf])
-		nf++;
-	while (jm < TF_SERIES_JM && m > tf_ser_mj[jm])
-		jm++;
-	mj[0] = 1;
-	for (int j = 1, top = nf > jm ? nf : jm; j <= top; j++)
-		mj[j] = mj[j - 1] * m;
-	for (int k = nf; k >= 1; k--) {
-		tail += a[k] * a[k] * mj[k];
+	/* the powers of m kept in F and in J */
+	double mf[TF_SERIES_JM + 1] = { 0 }, mj[TF_SERIES_JM + 1] = { 0 }, pw = 1;
+	for (int j = 1; j <= (nf_max > jm_max ? nf_max : jm_max); j++) {
+		pw *= m;
+		mf[j] = j <= nf ? pw : 0;
+		mj[j] = j <= jm ? pw : 0;
+	}
+	/* F: Kc and the coefficients fc of f */
+	double fc[TF_SERIES_JM + 1], tail = 0;
+	for (int k = nf_max; k >= 1; k--) {
+		tail += a[k] * a[k] * mf[k];
 		fc[k] = -tail * tf_ser_inv2ka[k];
 	}
 	double kc = 1 + tail;
@@ -552,48 +560,78 @@ static inline int tf_elliptic_series(const tf_polhode *p, const double mw0[3],
 	double C = copysign(sqrt(p->C2), mw0[2]);
 	double lambda = cn->sq * C * cn->lam;
 	double s0 = mw0[1] / B, c0 = mw0[0] / A, x0 = s0 * s0;
-	double v = (lambda * h + s0 * c0 * tf_series_poly(fc, nf, x0)) / kc;
+	double v = (lambda * h + s0 * c0 * tf_series_poly(fc, nf_max, x0)) / kc;
 	double sv, cv;
 	tf_sincos(v, &sv, &cv);
 	double sa = s0 * cv + c0 * sv, ca = c0 * cv - s0 * sv; /* at phi0 + v */
 	double d = 0, sn = sa, cs = ca;
-	for (int it = 0; nf > 0 && it < 8; it++) {
+	for (int it = 0; nf > 0 && it < it_max; it++) {
 		double x = sn * sn;
-		double G = kc * d + sn * cs * tf_series_poly(fc, nf, x);
+		double G = kc * d + sn * cs * tf_series_poly(fc, nf_max, x);
 		double step = -G * sqrt(1 - m * x);
 		d += step;
 		double d2 = d * d, cd = 1 - d2 / 2, sd = d - d * d2 / 6;
 		sn = sa * cd + ca * sd;
 		cs = ca * cd - sa * sd;
-		if (m * step * step <= 4 * (1 - m) * 1e-18)
+		if (it_max > 1 && m * step * step <= 4 * (1 - m) * 1e-18)
 			break; /* the next step would be below 1e-18 rad */
 	}
 	double x1 = sn * sn;
 	mw1[0] = A * cs, mw1[1] = B * sn, mw1[2] = C * sqrt(1 - m * x1);
 	double dph = g * h * cn->inv_ia;
 	if (cn->kappa != 0) {
-		/* J's coefficients for this m: jc = sum_j a_j m^j C_j */
-		int nk = jm + 1 + cn->im;
-		double jc[TF_SERIES_NK + 1], Jc = cn->D[0], j0, j1;
-		const double *q = cn->C[0];
-		if (jm > 0) {
-			double w = a[1] * mj[1];
-			Jc += w * cn->D[1];
-			for (int k = 1; k <= nk; k++)
-				jc[k] = cn->C[0][k] + w * cn->C[1][k];
-			for (int j = 2; j <= jm; j++) {
-				w = a[j] * mj[j];
-				Jc += w * cn->D[j];
-				for (int k = 1; k <= nk; k++)
-					jc[k] += w * cn->C[j][k];
-			}
-			q = jc;
+		/* J's coefficients for this m, jc = sum_j a_j m^j C_j, and its
+		 * polynomial at x0 and x1 side by side */
+		double Jc = cn->D[0];
+		double w[TF_SERIES_JM + 1];
+		for (int j = 1; j <= jm_max; j++) {
+			w[j] = a[j] * mj[j];
+			Jc += w[j] * cn->D[j];
 		}
-		tf_series_poly2(q, nk, x0, x1, &j0, &j1);
-		double dj = Jc * (v + d) + sn * cs * j1 - s0 * c0 * j0;
+		tf_pair jx = { 0, 0 }, x = { x0, x1 };
+		for (int k = nk_max; k >= 1; k--) {
+			double c = cn->C[0][k];
+			if (jm_max >= 1)
+				c += w[1] * cn->C[1][k];
+			for (int j = 2; j <= jm_max; j++)
+				c += w[j] * cn->C[j][k];
+			jx = jx * x + (tf_pair){ c, c };
+		}
+		double dj = Jc * (v + d) + sn * cs * jx[1] - s0 * c0 * jx[0];
 		dph += g * cn->kappa * dj / lambda;
 	}
 	*dphi = dph;
+}
+
+/* The bounds of the straight-line series: F to m^2, J to m and nu^4,
+ * one Newton step (m <= 1e-6: the step is at most m/8 and the next below
+ * (m/4) step^2 < 4e-21 rad). */
+enum { TF_FAST_NF = 2, TF_FAST_JM = 1, TF_FAST_IM = 4,
+       TF_FAST_NK = TF_FAST_JM + 1 + TF_FAST_IM };
+#define TF_FAST_M_MAX 1e-6
+
+/* The series branch: mw1 and dphi for small m and nu; 0, and nothing
+ * written, outside its domain. */
+static inline int tf_elliptic_series(const tf_polhode *p, const double mw0[3],
+				     double g, double h, double mw1[3],
+				     double *dphi)
+{
+	const tf_centre *cn = p->cn;
+	double m = p->k2;
+	if (!cn->series || !(m <= TF_SERIES_M_MAX))
+		return 0;
+	/* the thresholds rise: counting those below m is the loop that
+	 * stops at the first above it */
+	int nf = (m > tf_ser_mf[0]) + (m > tf_ser_mf[1]) +
+		 (m > tf_ser_mf[2]) + (m > tf_ser_mf[3]);
+	int jm = (m > cn->mj[0]) + (m > cn->mj[1]) + (m > cn->mj[2]) +
+		 (m > cn->mj[3]);
+	if (m <= TF_FAST_M_MAX && jm <= TF_FAST_JM && cn->im <= TF_FAST_IM)
+		tf_series_eval(p, mw0, g, h, nf, jm, TF_FAST_NF, TF_FAST_JM,
+			       TF_FAST_NK, 1, mw1, dphi);
+	else
+		tf_series_eval(p, mw0, g, h, nf, jm, nf, jm, jm + 1 + cn->im,
+			       8, mw1, dphi);
 	return 1;
 }
 
@@ -727,12 +765,21 @@ static inline void tf_centre_init(const double I[3], int a, int b, int c,
 	cn->inv_ia = 1 / I[a];
 	if (!(nu <= TF_SERIES_NU_MAX))
 		return;
+	/* J enters the turn weighted by kappa against 1 / I_a: its share of
+	 * the turn's rate is at most rho = |kappa| I_a, so J needs a relative
+	 * precision of eps / rho (eps where rho >= 1) */
+	double rho = fabs(cn->kappa) * I[a];
+	double eps = TF_SERIES_EPS / (rho < 1 ? fmax(rho, 1e-300) : 1);
 	/* im: nu^(im+1) <= eps/4 (im <= 11 for nu <= 0.03) */
 	double pw = nu;
-	while (pw > TF_SERIES_EPS / 4 && cn->im < TF_SERIES_IM)
+	while (pw > eps / 4 && cn->im < TF_SERIES_IM)
 		cn->im++, pw *= nu;
-	if (pw > TF_SERIES_EPS / 4)
+	if (pw > eps / 4)
 		return;
+	/* jm: the m at which a_(j+1) m^(j+1), the first term left out, is
+	 * eps / 4, a little below */
+	for (int j = 0; j < TF_SERIES_JM; j++)
+		cn->mj[j] = (1 - 1e-9) * pow(eps / 4 / as[j + 1], 1.0 / (j + 1));
 	cn->series = 1;
 	/* D_j = sum_(i <= im) (-nu)^i a_(j+i+1);
 	 * C_jk = -(sum over n = max(k, j+1) .. j+1+im of (-nu)^(n-1-j) a_n)

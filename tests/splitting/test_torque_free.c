@@ -439,21 +439,28 @@ static void test_series(void)
 		else
 			nu = fmin(pow(10, -9 + 7.5 * urand(&s)),
 				  TF_SERIES_NU_MAX * (1 - 1e-12));
-		/* k^2: log-uniform to the edge 1e-4, with the thresholds where
-		 * the number of terms changes and the edge itself */
-		static const double edges[] = { 1e-4, 7.6e-5, 5.4e-5, 2.9e-6,
-						1.9e-6, 4.2e-9, 2.5e-9, 2.4e-9,
-						1e-17, 4.9e-18, 0 };
-		if (i % 7 == 0) /* 0 only where it can be: nu = 0 */
-			k2 = edges[(i / 7) % 10] * (1 + 1e-9 * (urand(&s) - 0.5));
-		else
-			k2 = pow(10, -18 + 14 * urand(&s));
-		k2 = fmin(k2, TF_SERIES_M_MAX * (1 - 1e-9));
 		int about_hi = i % 2, ax[3];
 		double J[3][3];
 		series_body(&s, nu, about_hi, i % 3 == 0, J, ax);
 		tf_body bd;
 		tf_body_init(NT_CMAT(J), &bd);
+		/* k^2: log-uniform to the edge 1e-4, with the edge itself and
+		 * the thresholds where the number of terms (F's; J's, which are
+		 * the body's) or the evaluation (straight-line below
+		 * TF_FAST_M_MAX) changes */
+		const double *mj = bd.cen[about_hi].mj;
+		const double edges[] = { 1e-4, 7.6e-5, 2.9e-6, TF_FAST_M_MAX,
+					 4.2e-9, 2.4e-9, 1e-17, mj[0], mj[1],
+					 mj[2], mj[3] };
+		k2 = i % 7 == 0 ? edges[(i / 7) % 11] : 1;
+		if (k2 <= TF_SERIES_M_MAX) /* J's thresholds may lie beyond */
+			k2 *= 1 + 1e-9 * (urand(&s) - 0.5);
+		else
+			k2 = pow(10, -18 + 14 * urand(&s));
+		/* below the edge by more than the momentum below makes of k^2:
+		 * B = sqrt(1 + nu) A keeps nu to about 1e-16 / nu (2e-7 at the
+		 * smallest nu) */
+		k2 = fmin(k2, TF_SERIES_M_MAX * (1 - 1e-6));
 		/* the momentum on the polhode: (A cos phi, B sin phi, C dn) in
 		 * (a, b, c), |m| such that the spin is 0.1 to 30 rad/s */
 		double Ia = J[ax[0]][ax[0]], Ic = J[ax[2]][ax[2]];
