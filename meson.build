@@ -12,6 +12,12 @@ inih_dep = dependency('inih')
 cmocka_dep = dependency('cmocka', required: get_option('tests'))
 
 add_project_arguments('-D_GNU_SOURCE', language: 'c')
+# No code here reads errno after a math function: without this every sqrt
+# is the instruction plus a test and a branch to the libm call that would
+# set errno for a negative argument (a dozen square roots a free flow).
+# The numbers are the same.
+add_project_arguments(cc.get_supported_arguments('-fno-math-errno'),
+                      language: 'c')
 
 abi_major = 1
 assert(cc.get_define('NT_ABI_MAJOR', prefix: '#include "nutate/plugin.h"',
