@@ -287,18 +287,24 @@ static inline void tf_sincos(double x, double *s, double *c)
 	for (int i = 1; i < 8; i++)
 		pq = pq * zz + coef[i];
 	pq = (tf_pair){ r, 1 } + (tf_pair){ r * z, z } * pq;
-	double sr = pq[0], cr = pq[1];
 	/* the quadrant k mod 4 (two's complement: for k < 0 too): odd ones
-	 * swap sine and cosine, and the signs flip by the sign bit */
+	 * swap sine and cosine, and the signs flip by the sign bits of a
+	 * table (sin, cos of r + k pi/2 = sin, cos; cos, -sin; -sin, -cos;
+	 * -cos, sin) */
+	typedef uint64_t tf_bits __attribute__((vector_size(16)));
+	static const tf_bits flip[4] = {
+		{ 0, 0 },
+		{ 0, UINT64_C(1) << 63 },
+		{ UINT64_C(1) << 63, UINT64_C(1) << 63 },
+		{ UINT64_C(1) << 63, 0 },
+	};
 	long quadrant = (long)k;
-	double ps = quadrant & 1 ? cr : sr, pc = quadrant & 1 ? sr : cr;
-	uint64_t bs, bc, fs = (uint64_t)(quadrant & 2) << 62,
-		 fcos = (uint64_t)((quadrant + 1) & 2) << 62;
-	memcpy(&bs, &ps, sizeof bs);
-	memcpy(&bc, &pc, sizeof bc);
-	bs ^= fs, bc ^= fcos;
-	memcpy(s, &bs, sizeof bs);
-	memcpy(c, &bc, sizeof bc);
+	tf_pair sc = quadrant & 1 ? (tf_pair){ pq[1], pq[0] } : pq;
+	tf_bits bits;
+	memcpy(&bits, &sc, sizeof bits);
+	bits ^= flip[quadrant & 3];
+	memcpy(&sc, &bits, sizeof sc);
+	*s = sc[0], *c = sc[1];
 }
 
 /* ---- the flow ----------------------------------------------------------- */
@@ -317,6 +323,7 @@ typedef struct tf_centre {
 	/* the series branch (nu <= TF_SERIES_NU_MAX; series = 0 outside) */
 	int series, im;    /* im: the highest power of nu kept */
 	double mj[TF_SERIES_JM]; /* jm = the number of these below m */
+	double fast_max;   /* the straight-line series up to this m */
 	double D[TF_SERIES_JM + 1];
 	double C[TF_SERIES_JM + 1][TF_SERIES_NK + 1];
 } tf_centre;
@@ -621,17 +628,20 @@ static inline int tf_elliptic_series(const tf_polhode *p, const double mw0[3],
 	if (!cn->series || !(m <= TF_SERIES_M_MAX))
 		return 0;
 	/* the thresholds rise: counting those below m is the loop that
-	 * stops at the first above it */
+	 * stops at the first above it (below fast_max, only the first two
+	 * of F's and the first of J's can be) */
+	if (m <= cn->fast_max) {
+		int nf = (m > tf_ser_mf[0]) + (m > tf_ser_mf[1]);
+		tf_series_eval(p, mw0, g, h, nf, m > cn->mj[0], TF_FAST_NF,
+			       TF_FAST_JM, TF_FAST_NK, 1, mw1, dphi);
+		return 1;
+	}
 	int nf = (m > tf_ser_mf[0]) + (m > tf_ser_mf[1]) +
 		 (m > tf_ser_mf[2]) + (m > tf_ser_mf[3]);
 	int jm = (m > cn->mj[0]) + (m > cn->mj[1]) + (m > cn->mj[2]) +
 		 (m > cn->mj[3]);
-	if (m <= TF_FAST_M_MAX && jm <= TF_FAST_JM && cn->im <= TF_FAST_IM)
-		tf_series_eval(p, mw0, g, h, nf, jm, TF_FAST_NF, TF_FAST_JM,
-			       TF_FAST_NK, 1, mw1, dphi);
-	else
-		tf_series_eval(p, mw0, g, h, nf, jm, nf, jm, jm + 1 + cn->im,
-			       8, mw1, dphi);
+	tf_series_eval(p, mw0, g, h, nf, jm, nf, jm, jm + 1 + cn->im, 8, mw1,
+		       dphi);
 	return 1;
 }
 
@@ -780,6 +790,10 @@ static inline void tf_centre_init(const double I[3], int a, int b, int c,
 	 * eps / 4, a little below */
 	for (int j = 0; j < TF_SERIES_JM; j++)
 		cn->mj[j] = (1 - 1e-9) * pow(eps / 4 / as[j + 1], 1.0 / (j + 1));
+	/* the straight-line series: m <= TF_FAST_M_MAX, jm <= TF_FAST_JM
+	 * and im <= TF_FAST_IM (-1: never) */
+	cn->fast_max = cn->im > TF_FAST_IM ? -1
+		       : fmin(TF_FAST_M_MAX, cn->mj[TF_FAST_JM]);
 	cn->series = 1;
 	/* D_j = sum_(i <= im) (-nu)^i a_(j+i+1);
 	 * C_jk = -(sum over n = max(k, j+1) .. j+1+im of (-nu)^(n-1-j) a_n)
