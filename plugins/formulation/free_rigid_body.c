@@ -215,22 +215,19 @@ static int free_flow(const nt_instance *base, double t, double h,
 	drift(env, h, n < 1 ? 1 : n, y_out + P, y_out + V);
 	/* the rotation: H (inertial) is constant, the attitude turns; a
 	 * varying body turns with the inertia the core holds over the flow */
-	double T[3][3], mb[3], q1[4];
+	double mb[3], q1[4];
 	tf_step st;
 	tf_body held;
 	const nt_vehicle *body = NT_FREE_ENV_BODY(env);
 	if (body)
 		tf_body_init(NT_CMAT(body->inertia), &held);
-	nt_quat_to_matrix(y + Q, T);
-	nt_mat_vec(NT_CMAT(T), y + H, mb);
+	nt_quat_turn(y + Q, y + H, mb);
 	tf_flow(body ? &held : &self->body, mb, h, &st);
 	tf_quat_mul(st.q, y + Q, q1);
-	/* the sign that keeps q continuous across small steps */
-	double dot = 0;
+	/* the sign that keeps q continuous across small steps, q1 . q >= 0:
+	 * q1 . q is the increment's scalar part times |q|^2 */
 	for (int i = 0; i < 4; i++)
-		dot += q1[i] * y[Q + i];
-	for (int i = 0; i < 4; i++)
-		y_out[Q + i] = dot < 0 ? -q1[i] : q1[i];
+		y_out[Q + i] = st.q[3] < 0 ? -q1[i] : q1[i];
 	return NT_OK;
 }
 

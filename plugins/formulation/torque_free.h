@@ -323,7 +323,7 @@ typedef struct tf_centre {
 	/* the series branch (nu <= TF_SERIES_NU_MAX; series = 0 outside) */
 	int series, im;    /* im: the highest power of nu kept */
 	double mj[TF_SERIES_JM]; /* jm = the number of these below m */
-	double fast_max;   /* the straight-line series up to this m */
+	double fast_max;   /* the straight-line series up to this m (or < 0) */
 	double D[TF_SERIES_JM + 1];
 	double C[TF_SERIES_JM + 1][TF_SERIES_NK + 1];
 } tf_centre;
@@ -577,9 +577,15 @@ tf_series_eval(const tf_polhode *p, const double mw0[3], double g, double h,
 		double G = kc * d + sn * cs * tf_series_poly(fc, nf_max, x);
 		double step = -G * sqrt(1 - m * x);
 		d += step;
-		double d2 = d * d, cd = 1 - d2 / 2, sd = d - d * d2 / 6;
-		sn = sa * cd + ca * sd;
-		cs = ca * cd - sa * sd;
+		double d2 = d * d;
+		if (d2 <= 0x1p-53) { /* cos d = 1 and sin d = d, both rounded */
+			sn = sa + ca * d;
+			cs = ca - sa * d;
+		} else {
+			double cd = 1 - d2 / 2, sd = d - d * d2 / 6;
+			sn = sa * cd + ca * sd;
+			cs = ca * cd - sa * sd;
+		}
 		if (it_max > 1 && m * step * step <= 4 * (1 - m) * 1e-18)
 			break; /* the next step would be below 1e-18 rad */
 	}
@@ -625,17 +631,18 @@ static inline int tf_elliptic_series(const tf_polhode *p, const double mw0[3],
 {
 	const tf_centre *cn = p->cn;
 	double m = p->k2;
-	if (!cn->series || !(m <= TF_SERIES_M_MAX))
-		return 0;
 	/* the thresholds rise: counting those below m is the loop that
 	 * stops at the first above it (below fast_max, only the first two
-	 * of F's and the first of J's can be) */
+	 * of F's and the first of J's can be; fast_max < 0 off the
+	 * branch) */
 	if (m <= cn->fast_max) {
 		int nf = (m > tf_ser_mf[0]) + (m > tf_ser_mf[1]);
 		tf_series_eval(p, mw0, g, h, nf, m > cn->mj[0], TF_FAST_NF,
 			       TF_FAST_JM, TF_FAST_NK, 1, mw1, dphi);
 		return 1;
 	}
+	if (!cn->series || !(m <= TF_SERIES_M_MAX))
+		return 0;
 	int nf = (m > tf_ser_mf[0]) + (m > tf_ser_mf[1]) +
 		 (m > tf_ser_mf[2]) + (m > tf_ser_mf[3]);
 	int jm = (m > cn->mj[0]) + (m > cn->mj[1]) + (m > cn->mj[2]) +
@@ -759,6 +766,7 @@ static inline void tf_centre_init(const double I[3], int a, int b, int c,
 {
 	const double *as = tf_ser_a;
 	memset(cn, 0, sizeof *cn);
+	cn->fast_max = -1;
 	cn->a = a, cn->b = b, cn->c = c;
 	cn->sign_b = (b == (a + 1) % 3) && (c == (b + 1) % 3) ? 1 : -1;
 	if (!(fabs(I[c] - I[b]) > 0))

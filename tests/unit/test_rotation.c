@@ -5,6 +5,7 @@
  *    a quarter of them within 1e-3 rad of a half turn (q4 ~ 0, where a
  *    naive trace formula loses everything), plus exact half turns;
  *  - T(q) is orthonormal with determinant +1 and T(k q) = T(q);
+ *  - T(q) v without the matrix (nt_quat_turn) is T(q) v;
  *  - Q(q)^T Q(q) = |q|^2 I and q . Q(q) w = 0;
  *  - the steep case's initial quaternion is (0, -0.991445, 0, 0.130526).
  */
@@ -181,6 +182,33 @@ static void test_scale_invariance(void **state)
 	}
 }
 
+/* nt_quat_turn(q, v) = T(q/|q|) v, for unit and scaled quaternions and
+ * for the half turns, to rounding of |v|. */
+static void test_turn(void **state)
+{
+	(void)state;
+	double worst = 0;
+	for (int i = 0; i < N_RANDOM; i++) {
+		double q[4], t[3][3], v[3], by_matrix[3], turned[3];
+		rotation(i, q);
+		double k = i % 2 ? 1 : 0.25 + 4 * uniform();
+		for (int j = 0; j < 4; j++)
+			q[j] *= k;
+		random_axis(v);
+		for (int j = 0; j < 3; j++)
+			v[j] *= 160 * (0.5 + uniform());
+		nt_quat_to_matrix(q, t);
+		nt_mat_vec(NT_CMAT(t), v, by_matrix);
+		nt_quat_turn(q, v, turned);
+		for (int j = 0; j < 3; j++)
+			worst = fmax(worst, fabs(turned[j] - by_matrix[j]) /
+						    nt_norm3(v));
+	}
+	if (worst > 8 * 2.220446049250313e-16)
+		fail_msg("nt_quat_turn differs from T(q) v by %.3g of |v|",
+			 worst);
+}
+
 /* The frame-to-body convention: a rotation of the body by +theta about
  * the frame's z axis maps the frame x axis to (cos, -sin, 0) in body
  * axes (spec: T_gc2m). */
@@ -286,6 +314,7 @@ int main(void)
 		cmocka_unit_test(test_round_trip),
 		cmocka_unit_test(test_half_turns),
 		cmocka_unit_test(test_scale_invariance),
+		cmocka_unit_test(test_turn),
 		cmocka_unit_test(test_convention),
 		cmocka_unit_test(test_Q_matrix),
 		cmocka_unit_test(test_initial_quaternion),

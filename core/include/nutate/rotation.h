@@ -165,6 +165,21 @@ static inline void nt_quat_to_matrix(const double qin[4], double t[3][3])
 	t[2][2] = -q1 * q1 - q2 * q2 + q3 * q3 + q4 * q4;
 }
 
+/* T(q/|q|) v without the matrix, for one vector: with w = (q1, q2, q3)
+ * and s = q4, ((s^2 - w.w) v + 2 (w.v) w - 2 s (w x v)) / |q|^2, two
+ * thirds of the arithmetic of the matrix and its product. */
+static inline void nt_quat_turn(const double q[4], const double v[3],
+				double out[3])
+{
+	double s = q[3], ww = q[0] * q[0] + q[1] * q[1] + q[2] * q[2];
+	double wv = q[0] * v[0] + q[1] * v[1] + q[2] * v[2];
+	double in2 = 1 / (ww + s * s), c[3];
+	nt_cross3(q, v, c);
+	double f = (s * s - ww) * in2, e = 2 * wv * in2, k = 2 * s * in2;
+	for (int i = 0; i < 3; i++)
+		out[i] = f * v[i] + e * q[i] - k * c[i];
+}
+
 /* The body rates of a body whose angular momentum is H in the frame's
  * axes, at attitude q, of inverse inertia inertia_inv (body axes):
  * omega = I^-1 T(q/|q|) H, and T(q/|q|) into T.  A formulation whose
