@@ -90,22 +90,6 @@ void nt_ned_axes(double lat, double lon, double north[3], double east[3],
 	down[0] = -cp * cl, down[1] = -cp * sl, down[2] = -sp;
 }
 
-void nt_gravity(const nt_planet *p, const double r[3], double g[3])
-{
-	double rr = nt_dot3(r, r), rn = sqrt(rr);
-	double k = -p->gm / (rr * rn);
-	if (p->j2 == 0) {
-		for (int i = 0; i < 3; i++)
-			g[i] = k * r[i];
-		return;
-	}
-	double j = 1.5 * p->j2 * p->radius * p->radius / rr;
-	double z2 = r[2] * r[2] / rr;
-	g[0] = k * r[0] * (1 - j * (5 * z2 - 1));
-	g[1] = k * r[1] * (1 - j * (5 * z2 - 1));
-	g[2] = k * r[2] * (1 - j * (5 * z2 - 3));
-}
-
 void nt_planet_velocity(const nt_planet *p, const double r[3], double out[3])
 {
 	double w = p->rotation_rate;
