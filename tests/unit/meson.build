@@ -75,13 +75,21 @@ if have_cxx_plugin
     suite: 'unit')
 endif
 
-# The same numbers through numtext.c's portable path, as a machine without
-# SSE2 builds it (the x86-64 build writes the digits in vector lanes).
-test('numtext-portable', executable('test_numtext_portable',
-    'test_numtext.c', '../../core/lib/base/numtext.c',
-    '../../core/lib/base/call_scope.c', pow10_table_h,
-    c_args: '-U__SSE2__',
-    include_directories: [nutate_inc, include_directories('../../core/lib/base')],
-    dependencies: [cmocka_dep, m_dep],
-    install: false),
-  suite: 'unit')
+# The same numbers through numtext.c built apart: its portable path, as
+# a machine without SSE2 builds it (the x86-64 build writes the digits in
+# vector lanes); and with the near path's margins (shortest.h) 2^50 times
+# wider, so that about one number in a thousand goes back to the regular
+# path, which must write the same text (with the build's margins, almost
+# none does).
+foreach variant : [['portable', '-U__SSE2__'],
+                   ['margins', '-DNEAR_MARGIN=(UINT64_C(1)<<52)']]
+  test('numtext-' + variant[0], executable('test_numtext_' + variant[0],
+      'test_numtext.c', '../../core/lib/base/numtext.c',
+      '../../core/lib/base/call_scope.c', pow10_table_h,
+      c_args: variant[1],
+      include_directories: [nutate_inc,
+                            include_directories('../../core/lib/base')],
+      dependencies: [cmocka_dep, m_dep],
+      install: false),
+    suite: 'unit')
+endforeach

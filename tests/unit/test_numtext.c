@@ -19,6 +19,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "numtext.h" /* nt_write_cells */
 #include "nutate/nutate.h"
 
 static uint64_t rng_state = 0x9e3779b97f4a7c15ull;
@@ -289,6 +290,108 @@ static void shortest_small_and_short(void **state)
 	}
 }
 
+/* The shortest text of x (finite, not zero, no power of two) found by
+ * search, apart from the library's digits: the fewest significant digits
+ * P whose nearest decimal (printf's %.*e, ties to even) reads back as x
+ * (with its interval even, the nearest of P digits reads back when any
+ * does), laid out as printf's %f of those digits from 1e-4 to below 1e16
+ * and as its %e beyond. */
+static void shortest_by_search(double x, char *out, size_t cap)
+{
+	char e[64];
+	int P = 1;
+	for (; P < 17; P++) {
+		snprintf(e, sizeof e, "%.*e", P - 1, x);
+		if (strtod(e, NULL) == x)
+			break;
+	}
+	snprintf(e, sizeof e, "%.*e", P - 1, x);
+	char dg[32];
+	int count = digits_of(e, dg); /* P less the zeros that end them */
+	int X = atoi(strchr(e, 'e') + 1);
+	if (X >= -4 && X < 16)
+		snprintf(out, cap, "%.*f", count - 1 - X > 0 ? count - 1 - X : 0,
+			 x);
+	else if (count < P) /* %e's zeros dropped */
+		snprintf(out, cap, "%.*e", count - 1, x);
+	else
+		snprintf(out, cap, "%s", e);
+}
+
+static void check_by_search(double x)
+{
+	char want[400], got[64];
+	uint64_t b;
+	memcpy(&b, &x, sizeof b);
+	if (!isfinite(x) || x == 0 || (b & ((1ull << 52) - 1)) == 0)
+		return;
+	shortest_by_search(x, want, sizeof want);
+	nutate_format_shortest(got, sizeof got, x);
+	if (strcmp(want, got) != 0)
+		fail_msg("shortest of %a is '%s', by search '%s'", x, got, want);
+}
+
+/* The writer's paths (the digits of the near path or the regular one; 15
+ * to 17 digits, fewer, an integer's; fixed notation, 0.000ddd and the
+ * exponent's) against the search: a trajectory's numbers, mostly of 15 to
+ * 17 digits, short decimals and integers of every size, the neighbours
+ * of the powers of ten where the notation changes, and every magnitude. */
+static void shortest_matches_search(void **state)
+{
+	(void)state;
+	for (int i = 0; i < 60000; i++) {
+		uint64_t r = next_u64();
+		double m = (double)(r >> 11) / 9007199254740992.0;
+		check_by_search(ldexp(m, (int)(next_u64() % 80) - 40));
+		check_by_search(-from_bits(next_u64()));
+		double v = (double)(r % 100000000000ull) *
+			   pow(10, (int)(next_u64() % 40) - 30);
+		check_by_search(v);
+		check_by_search((double)(next_u64() >> (next_u64() % 64)));
+	}
+	for (int e = -10; e <= 20; e++) {
+		double x = pow(10, e), up = x, down = x;
+		for (int k = 0; k < 200; k++) {
+			check_by_search(up);
+			check_by_search(down);
+			up = nextafter(up, INFINITY);
+			down = nextafter(down, 0);
+		}
+	}
+}
+
+/* A row's cells: each number as nutate_format_shortest writes it, -0 as
+ * 0 and a NaN as nothing, between commas. */
+static void cells_are_shortest(void **state)
+{
+	(void)state;
+	static const double specials[] = { 0.0, -0.0, NAN, -NAN, HUGE_VAL,
+					   -HUGE_VAL, 5e-324, -0x1p-1030,
+					   0.0625, -75, 12000 };
+	for (int row = 0; row < 20000; row++) {
+		double v[40];
+		char got[40 * 48], want[40 * 48];
+		size_t n = 1 + next_u64() % 40, used = 0;
+		for (size_t k = 0; k < n; k++) {
+			uint64_t r = next_u64();
+			v[k] = r % 4 ? sample((int)r)
+				     : specials[r / 4 % (sizeof specials /
+							   sizeof *specials)];
+			if (k)
+				want[used++] = ',';
+			if (isnan(v[k]))
+				continue;
+			used += (size_t)nutate_format_shortest(
+				want + used, sizeof want - used,
+				v[k] == 0 ? 0.0 : v[k]);
+		}
+		size_t len = (size_t)(nt_write_cells(got, v, n) - got);
+		if (len != used || memcmp(got, want, used) != 0)
+			fail_msg("cells '%.*s', each alone '%.*s'", (int)len, got,
+				 (int)used, want);
+	}
+}
+
 /* A short buffer: a NUL-terminated prefix and the whole length, as
  * snprintf. */
 static void short_buffers(void **state)
@@ -312,6 +415,8 @@ int main(void)
 		cmocka_unit_test(shortest_reads_back),
 		cmocka_unit_test(shortest_at_powers_of_two),
 		cmocka_unit_test(shortest_small_and_short),
+		cmocka_unit_test(shortest_matches_search),
+		cmocka_unit_test(cells_are_shortest),
 		cmocka_unit_test(short_buffers),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);

@@ -410,15 +410,35 @@ static int significant(double x, int P, uint64_t *digits, int *X)
 	return -1;
 }
 
-/* The 16 digits of v < 10^16 at s, leading zeros included.  With SSE2
- * (every x86-64) both runs of eight go through the lanes of one 128-bit
- * register at once, as put8 takes one run through a 64-bit word: each
- * 64-bit lane divided by 10^4 into two 32-bit lanes, each of those by
- * 100 into 16-bit lanes, each of those by 10 into bytes (the reciprocals
- * 3518437209 / 2^45, 5243 / 2^19 and 6554 / 2^16 are exact below 10^8,
- * 10^4 and 100; every run of eight was checked in both lanes against
- * printf when this was written).  Half the instructions of two put8. */
-static inline void put16(char *s, uint64_t v)
+/* A vector constant the compiler cannot see into: it would make a
+ * multiplication by 2559 four shifts and additions. */
+#ifdef __SSE2__
+static inline __m128i opaque(__m128i v)
+{
+	__asm__("" : "+x"(v));
+	return v;
+}
+#endif
+
+/* The 16 digits of v < 10^16 at s, leading zeros included; the length
+ * without the zeros that end them (v > 0), which the compiler drops where
+ * it goes unused.  With SSE2 (every x86-64) both runs of eight go through
+ * the lanes of one 128-bit register at once, as put8 takes one run
+ * through a 64-bit word: each 64-bit lane divided by 10^4 into two 32-bit
+ * lanes, each of those by 100 into 16-bit lanes, each of those by 10
+ * into bytes (the reciprocals 3518437209 / 2^45, 5243 / 2^19 and 6554 /
+ * 2^16 are exact below 10^8, 10^4 and 100; every run of eight was checked
+ * in both lanes against printf when this was written).  Each step puts
+ * the high part and the low part in their lanes by few operations: the
+ * quotients by 10^4 go to the high half of each 64-bit lane by one
+ * multiplication and an addition (then the halves swap), and the tens by
+ * a shift, a multiplication and a subtraction (256 z - (10 256 - 1) t is
+ * t in the low byte and z - 10 t in the high); the digits that are not
+ * zero come from one comparison of the lanes.  Half the instructions of
+ * two put8, and a fifth fewer than the steps before (a quotient and its
+ * remainder put together by a shift and an or at each step). */
+static inline __attribute__((always_inline)) int put16_length(char *s,
+							       uint64_t v)
 {
 	uint64_t high = v / 100000000;
 	uint64_t low = v - high * 100000000;
@@ -426,23 +446,29 @@ static inline void put16(char *s, uint64_t v)
 	__m128i x = _mm_set_epi64x((long long)low, (long long)high);
 	__m128i q = _mm_srli_epi64(
 		_mm_mul_epu32(x, _mm_set1_epi64x(3518437209)), 45);
-	__m128i r = _mm_sub_epi32(x, _mm_mul_epu32(q, _mm_set1_epi64x(10000)));
-	__m128i y = _mm_or_si128(q, _mm_slli_epi64(r, 32)); /* < 10^4 */
+	__m128i y = _mm_add_epi64(
+		x, _mm_mul_epu32(q, _mm_set1_epi64x(4294967296 - 10000)));
+	y = _mm_shuffle_epi32(y, _MM_SHUFFLE(2, 3, 0, 1)); /* q, then r */
 	__m128i h = _mm_srli_epi16(_mm_mulhi_epu16(y, _mm_set1_epi32(5243)), 3);
 	__m128i z = _mm_or_si128(
 		h, _mm_slli_epi32(
 			   _mm_sub_epi16(y, _mm_mullo_epi16(h, _mm_set1_epi32(100))),
 			   16)); /* < 100 */
 	__m128i t = _mm_mulhi_epu16(z, _mm_set1_epi16(6554));
-	__m128i d = _mm_or_si128(
-		t, _mm_slli_epi16(
-			   _mm_sub_epi16(z, _mm_mullo_epi16(t, _mm_set1_epi16(10))),
-			   8));
-	_mm_storeu_si128((__m128i *)(void *)s,
-			 _mm_add_epi8(d, _mm_set1_epi8('0')));
+	__m128i d = _mm_sub_epi16(_mm_slli_epi16(z, 8),
+				  _mm_mullo_epi16(t, opaque(_mm_set1_epi16(2559))));
+	__m128i text = _mm_or_si128(d, _mm_set1_epi8('0'));
+	_mm_storeu_si128((__m128i *)(void *)s, text);
+	unsigned nonzero = (unsigned)_mm_movemask_epi8(
+		_mm_cmpgt_epi8(text, _mm_set1_epi8('0')));
+	return (__builtin_clz(nonzero) ^ 31) + 1;
 #else
 	put8(s, (uint32_t)high);
 	put8(s + 8, (uint32_t)low);
+	int n = 16;
+	while (s[n - 1] == '0')
+		n--;
+	return n;
 #endif
 }
 
@@ -452,7 +478,32 @@ static inline void put17(char *s, uint64_t f)
 {
 	uint64_t first = f / 10000000000000000ull;
 	s[0] = (char)('0' + first);
-	put16(s + 1, f - first * 10000000000000000ull);
+	put16_length(s + 1, f - first * 10000000000000000ull);
+}
+
+/* e+XX (or e-XX, e+XXX) for the exponent X at s + n: the length. */
+static inline int put_exponent(char *s, int n, int X)
+{
+	s[n++] = 'e';
+	s[n++] = X < 0 ? '-' : '+';
+	unsigned a = (unsigned)abs(X);
+	if (a >= 100) {
+		s[n++] = (char)('0' + a / 100);
+		a %= 100;
+	}
+	put2(s + n, a);
+	return n + 2;
+}
+
+/* A decimal point at s, the digits there and after it one byte up: a
+ * move of a fixed 16 bytes (every writer here has 48 bytes of room, see
+ * deliver). */
+static inline void put_point(char *s)
+{
+	char rest[16];
+	memcpy(rest, s, sizeof rest);
+	s[0] = '.';
+	memcpy(s + 1, rest, sizeof rest);
 }
 
 /* Writes c (count <= 17 digits, no trailing zero; the first of decimal
@@ -467,21 +518,12 @@ static inline __attribute__((always_inline)) int
 g_style(char *s, uint64_t c, int count, int X, int limit)
 {
 	uint64_t padded = c * nt_pow10_u64[17 - count];
-	char rest[16];
 	if (X < -4 || X >= limit) {
 		put17(s + 1, padded); /* then the first digit before the point */
 		s[0] = s[1];
 		s[1] = '.';
 		int n = count > 1 ? count + 1 : 1;
-		s[n++] = 'e';
-		s[n++] = X < 0 ? '-' : '+';
-		unsigned a = (unsigned)abs(X);
-		if (a >= 100) {
-			s[n++] = (char)('0' + a / 100);
-			a %= 100;
-		}
-		put2(s + n, a);
-		return n + 2;
+		return put_exponent(s, n, X);
 	}
 	if (X < 0) { /* 0.000ddd: 1 - X bytes before the digits */
 		memcpy(s, "0.000", 5);
@@ -491,9 +533,7 @@ g_style(char *s, uint64_t c, int count, int X, int limit)
 	put17(s, padded);
 	if (count <= X + 1)
 		return X + 1;
-	memcpy(rest, s + X + 1, sizeof rest);
-	s[X + 1] = '.';
-	memcpy(s + X + 2, rest, sizeof rest);
+	put_point(s + X + 1);
 	return count + 1;
 }
 
@@ -582,6 +622,79 @@ double nutate_round_f(double x, int decimals)
 enum { SIGN_BIT = 63 };
 #define INFINITY_BITS UINT64_C(0x7ff0000000000000)
 
+/* The decimal 10 head + last (16 or 17 digits, last < 10), whose first
+ * digit's exponent would be first if it had 16, as
+ * nutate_format_shortest writes it (the fewest digits given, trailing
+ * zeros dropped), in %g's style with 16 digits: fixed when the first
+ * digit's exponent X is -4 <= X < 16, else d.ddde+XX.  Padded to 17
+ * digits, written where they stand (a fixed notation's first digit at
+ * s, a small number's after 0.000, an exponent's one byte up): the
+ * leading 16 by put16_length, whose zeros give the text's length without
+ * dividing, and the last apart; the point comes by a move of a fixed 16
+ * bytes one byte up.  These moves may write past the text (every writer
+ * here has 48 bytes of room, see deliver).  The length. */
+static inline __attribute__((always_inline)) int
+decimal_text(char *s, uint64_t head, uint32_t last, int first)
+{
+	int has17 = head >= nt_pow10_u64[15];
+	uint64_t lead = has17 ? head : head * 10 + last; /* 16 digits */
+	uint32_t tail = has17 ? last : 0;		  /* the 17th */
+	int X = first + has17;
+	if ((unsigned)X < 16) { /* fixed: X + 1 digits before the point */
+		int n = put16_length(s, lead);
+		s[16] = (char)('0' + tail);
+		n = tail ? 17 : n;
+		if (n <= X + 1)
+			return X + 1;
+		put_point(s + X + 1);
+		return n + 1;
+	}
+	if (X < 0 && X >= -4) { /* 0.000ddd: 1 - X bytes before the digits */
+		memcpy(s, "0.000000", 8);
+		int n = put16_length(s + 1 - X, lead);
+		s[17 - X] = (char)('0' + tail);
+		return 1 - X + (tail ? 17 : n);
+	}
+	int n = put16_length(s + 1, lead);
+	s[17] = (char)('0' + tail);
+	n = tail ? 17 : n;
+	s[0] = s[1]; /* the first digit before the point */
+	s[1] = '.';
+	n = n > 1 ? n + 1 : 1;
+	return put_exponent(s, n, X);
+}
+
+/* magnitude_text of the numbers the near path leaves (the subnormals,
+ * the powers of two it cannot tell, the few within its margins): their
+ * digits by the regular path, padded to 17.  Out of line, where its
+ * values in registers made the common path move others to the stack. */
+static __attribute__((noinline)) int regular_text(char *s, uint64_t a)
+{
+	uint64_t c;
+	int e, count;
+	nt_shortest_digits(a, &c, &e, &count);
+	/* to 17 digits, as 10 head + last */
+	uint64_t padded = c * nt_pow10_u64[17 - count];
+	return decimal_text(s, padded / 10, (uint32_t)(padded % 10),
+			    e - (17 - count) + 15);
+}
+
+/* magnitude_text of a normal x, given by its bits (the sign aside) and
+ * its biased exponent: the near path (shortest.h) gives its digits
+ * nearly always, the regular path the rest. */
+static inline __attribute__((always_inline)) int
+normal_text(char *s, unsigned biased, uint64_t bits)
+{
+	uint64_t fraction = bits & ((UINT64_C(1) << 52) - 1), head;
+	uint32_t last;
+	int e;
+	int near = fraction ? shortest_near(biased, fraction, 0, &head, &last, &e)
+			    : shortest_near(biased, 0, 1, &head, &last, &e);
+	if (!near)
+		return regular_text(s, bits & ~(UINT64_C(1) << SIGN_BIT));
+	return decimal_text(s, head, last, e);
+}
+
 /* x finite and not zero, |x| given by its bits, at s as
  * nutate_format_shortest writes it but for the sign, without a NUL: the
  * length.  Inline in both writers below: a row's cells run it once a
@@ -589,10 +702,8 @@ enum { SIGN_BIT = 63 };
 static inline __attribute__((always_inline)) int magnitude_text(char *s,
 								uint64_t a)
 {
-	uint64_t c;
-	int e, count;
-	nt_shortest_digits(a, &c, &e, &count);
-	return g_style(s, c, count, count - 1 + e, 16);
+	return a < UINT64_C(1) << 52 ? regular_text(s, a)
+				     : normal_text(s, (unsigned)(a >> 52), a);
 }
 
 /* The cells read the bits of each number: its sign, zero, finite or not
@@ -603,15 +714,23 @@ char *nt_write_cells(char *p, const double *v, size_t n)
 	for (size_t i = 0; i < n; i++) {
 		uint64_t bits, a;
 		memcpy(&bits, v + i, sizeof bits);
-		a = bits & ~(UINT64_C(1) << SIGN_BIT);
 		if (i)
 			*p++ = ',';
-		if (a == 0) { /* -0 as 0 */
-			*p++ = '0';
-		} else if (a < INFINITY_BITS) {
+		/* a normal double first, by one comparison: the most of them */
+		unsigned biased = (unsigned)(bits >> 52) & 0x7ff;
+		if (biased - 1 < 2046) {
 			*p = '-';
 			p += bits >> SIGN_BIT;
-			p += magnitude_text(p, a);
+			p += normal_text(p, biased, bits);
+			continue;
+		}
+		a = bits & ~(UINT64_C(1) << SIGN_BIT);
+		if (a == 0) { /* -0 as 0 */
+			*p++ = '0';
+		} else if (a < INFINITY_BITS) { /* a subnormal */
+			*p = '-';
+			p += bits >> SIGN_BIT;
+			p += regular_text(p, a);
 		} else if (a == INFINITY_BITS) { /* as nutate_format_shortest */
 			int minus = (int)(bits >> SIGN_BIT);
 			memcpy(p, minus ? "-inf" : "inf", 4);

@@ -14,6 +14,13 @@ The formulas shortest.h uses for floor(log10(2^q)), floor(log10(3/4 2^q))
 and floor(log2(10^e)) are checked here against exact comparisons over the
 whole range they are used on: a wrong constant fails the build.  So are
 the shifts the method makes: every scaled significand fits 64 bits.
+
+The near path (shortest.h, shortest_near) scales a normal double's
+significand by the power of ten that makes its spacing 1 to 10 units
+(two rows of the table below the regular path's) after a shift of 0 to
+4 bits; its half spacing is phi's high part shifted.  Both, and the
+bounds of the errors its margins allow for, are checked here for every
+binary exponent with exact fractions.
 """
 import sys
 from fractions import Fraction
@@ -21,6 +28,7 @@ from math import ceil, floor
 
 Q_MIN, Q_MAX = -1074, 971  # the binary exponents of c 2^q, c < 2^53
 KAPPA = 2  # the scaled interval is 10^KAPPA to 10^(KAPPA + 1) units wide
+NEAR_MARGIN = 4  # shortest.h's NEAR_MARGIN, in units of 2^-60
 
 
 def log10_pow2(q):
@@ -119,6 +127,35 @@ def check_powers_of_two():
         assert y == nearest, q
 
 
+def near_shift(biased):
+    """The near path's shift of the significand for a normal biased
+    exponent: s = q + 1 + floor(log2 10^k), k = -floor(log10 2^q), so that
+    (c 2^s) phi_k 2^-64 is x 10^k 2^64, x's spacing 10^k 2^q between 1 and
+    10 units.  Checked exactly: the spacing's range, the product's scale
+    and error (below 2^-7 units of 2^-64, phi being rounded up by less than
+    one), and the half spacing phi's high part shifted right by 5 - s
+    gives in units of 2^-60: at most 1.5 units below it, never above, and
+    far enough below 5 units that the margins of the sure case do not
+    wrap."""
+    q = biased - 1075
+    k = -log10_pow2(q)
+    s = q + 1 + log2_pow10(k)
+    assert 0 <= s <= 4, biased
+    spacing = Fraction(2)**q * Fraction(10)**k
+    assert 1 <= spacing < 10, biased
+    phi = phi_of(k)
+    exact = Fraction(10)**k * Fraction(2)**(127 - log2_pow10(k))
+    assert 0 <= phi - exact < 1, biased
+    # (c 2^s) phi 2^-64 against x 10^k 2^64, for every c < 2^53
+    assert exact * 2**s / 2**64 == spacing * 2**64, biased
+    assert (phi - exact) * 2**(53 + s) / 2**64 < Fraction(1, 128), biased
+    half = (phi >> 64) >> (5 - s)
+    half_exact = spacing / 2 * 2**60
+    assert half_exact - Fraction(3, 2) < half <= half_exact, biased
+    assert 2 * half + 2 * NEAR_MARGIN < 10 * 2**60, biased
+    return s, k
+
+
 def main(out):
     k_min, k_max = check_formulas()
     check_powers_of_two()
@@ -135,6 +172,7 @@ def main(out):
                 % (k_max - k_min + 1))
         f.write(",\n".join(rows) + "\n};\n")
         f.write(regular_steps(k_min))
+        f.write(near_steps(k_min))
 
 
 def regular_steps(k_min):
@@ -153,6 +191,27 @@ def regular_steps(k_min):
             "\tuint16_t row; /* of pow10_phi: k - POW10_K_MIN */\n"
             "\tuint8_t beta;\n"
             "} pow10_steps[2047] = {\n\t" + ",\n\t".join(lines)
+            + "\n};\n")
+
+
+def near_steps(k_min):
+    """The near path's row of pow10_phi (as its offset in bytes, 16 a
+    row), 2^s, 5 - s and 15 - k (the decimal exponent of the first of 16
+    digits of units of 10^-k) for each biased exponent of a normal
+    double, 1 to 2046 (0, the subnormals', is not used)."""
+    rows = ["{ 0, 0, 0, 0 }"]
+    for biased in range(1, 2047):
+        s, k = near_shift(biased)
+        assert 0 <= 16 * (k - k_min) < 2**16, biased
+        rows.append("{ %d, %d, %d, %d }"
+                    % (16 * (k - k_min), 1 << s, 5 - s, 15 - k))
+    lines = [", ".join(rows[i:i + 4]) for i in range(0, len(rows), 4)]
+    return ("static const struct pow10_near {\n"
+            "\tuint16_t offset; /* of its row in pow10_phi, in bytes */\n"
+            "\tuint8_t scale;   /* 2^s */\n"
+            "\tuint8_t half;    /* 5 - s */\n"
+            "\tint32_t first;   /* 15 - k */\n"
+            "} pow10_near[2047] = {\n\t" + ",\n\t".join(lines)
             + "\n};\n")
 
 

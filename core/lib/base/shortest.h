@@ -1,6 +1,7 @@
-/* shortest.h - the shortest digits of a double by Jeon's method
- * ("Dragonbox: A New Floating-Point Binary-to-Decimal Conversion
- * Algorithm", 2020).  x = c 2^q reads back from every decimal inside its
+/* shortest.h - the shortest digits of a double: nearly always by the
+ * near path (shortest_near, below), and for the rest by the regular path,
+ * Jeon's method ("Dragonbox: A New Floating-Point Binary-to-Decimal
+ * Conversion Algorithm", 2020).  x = c 2^q reads back from every decimal inside its
  * rounding interval, the halfway points to its neighbours (themselves
  * inside when c is even: strtod rounds ties to even).  Scaled by 10^k, for
  * the k that makes the interval 100 to 1000 units wide, its upper end
@@ -13,8 +14,8 @@
  * does a second product settle it, on about one number in a hundred,
  * where Giulietti's method (Schubfach), used here before, made three
  * products every time.  Internal to the library, and inline: numtext.c's
- * writer (the only caller) runs it for every number of a trajectory
- * row. */
+ * writer (the only caller) runs the near path for every number of a
+ * trajectory row, the regular path out of line. */
 #ifndef NUTATE_SHORTEST_H
 #define NUTATE_SHORTEST_H
 
@@ -162,6 +163,77 @@ static inline void shortest_power_of_two(int q, uint64_t *digits,
 		y++;
 	*digits = y;
 	*exponent = -k;
+}
+
+/* The near path, for a normal double x = c 2^q, its biased exponent and
+ * the 52 bits of its significand given: x scaled by the 10^k that makes
+ * its spacing 2^q 10^k 1 to 10 units, by one 64 x 128-bit product, is
+ * the units' integer part and 64 bits of their fraction (their error
+ * below 2^-64 units, pow10_table.py).  A spacing
+ * under 10 units holds at most one multiple of 10, and when the interval
+ * that reads back as x (x less and plus half the spacing) holds one, its
+ * digits are the fewest; otherwise every decimal of as few digits is an
+ * integer there, and the nearest x is the shortest and nearest text.
+ * The ideas are those of Guo's yy_double and Zverovich's zmij (2025):
+ * the candidates decided from x's remainder mod 10 in fixed point,
+ * against the half spacing.  Where the fixed-point values are within
+ * NEAR_MARGIN units of 2^-60 (or the fraction within as many units of
+ * 2^-64 of a half) of deciding the other way, their errors could decide
+ * wrong: 0 goes back, and the regular path settles it exactly (about one
+ * number in 2^59).  Else the decimal is 10 head + last units of 10^-k
+ * (16 or 17 digits; last is 0 unless it is the nearest integer), and *e
+ * is 15 - k, the exponent of its first digit if it has 16.  At a power of
+ * two (power_of_two, a constant where it is inlined) the gap below is
+ * half the gap above: the multiple of 10 below must be within a quarter
+ * of the spacing, and the nearest integer, which may lie outside, goes
+ * back. */
+#ifndef NEAR_MARGIN /* a test builds it wider: more numbers go back */
+#define NEAR_MARGIN 4 /* pow10_table.py checks the errors within it */
+#endif
+
+static inline __attribute__((always_inline)) int
+shortest_near(unsigned biased, uint64_t fraction52, int power_of_two,
+	      uint64_t *head, uint32_t *last, int *e)
+{
+	struct pow10_near step = pow10_near[biased];
+	const uint64_t *phi =
+		(const uint64_t *)(const void *)((const char *)pow10_phi +
+						 step.offset);
+	/* c 2^s < 2^57, the significand by its scale */
+	uint64_t cs = (fraction52 | UINT64_C(1) << 52) * step.scale;
+	uint64_t high = phi[0];
+	uint64_t carry = (uint64_t)(((u128)cs * phi[1]) >> 64);
+	__asm__("" : "+r"(carry)); /* one product at a time in registers */
+	u128 p = (u128)cs * high;
+	uint64_t fraction = (uint64_t)p + carry;
+	uint64_t integral = (uint64_t)(p >> 64) + (fraction < carry);
+	uint64_t tens = integral / 10;
+	uint64_t digit = integral - tens * 10;
+	/* x mod 10 and half the spacing, in units of 2^-60 */
+	uint64_t rem = digit << 60 | fraction >> 4;
+	uint64_t half = high >> step.half;
+	const uint64_t ten = UINT64_C(10) << 60, m = NEAR_MARGIN;
+	*e = step.first;
+	if (!power_of_two && rem - half - m <= ten - 2 * half - 2 * m) {
+		/* no multiple of 10 inside, surely: the nearest integer,
+		 * unless x is within the margin of halfway */
+		if (fraction - ((UINT64_C(1) << 63) - m) <= 2 * m)
+			return 0;
+		*head = tens;
+		*last = (uint32_t)digit + (uint32_t)(fraction >> 63);
+		return 1;
+	}
+	if (rem + m <= half >> power_of_two) { /* 10 tens inside */
+		*head = tens;
+		*last = 0;
+		return 1;
+	}
+	if (rem + half >= ten + m) { /* 10 tens + 10 */
+		*head = tens + 1;
+		*last = 0;
+		return 1;
+	}
+	return 0;
 }
 
 /* 10^0 .. 10^19 (here and in numtext.c). */
