@@ -272,18 +272,53 @@ static void number_runs(nt_output *out);
 static void column_units(nt_output *out)
 {
 	const nt_settings *s = out->settings;
+	int any_text = 0;
 	out->in_table_order = 1;
 	for (size_t k = 0; k < s->n_columns; k++) {
 		nt_column_kind kind = nt_out_columns[s->columns[k]].kind;
 		double scale = nt_out_column_scale(kind, out->imperial);
 		out->in_table_order &= s->columns[k] == k;
+		out->unit_divisor[k / 2][k % 2] = 1;
+		out->unit_factor[k / 2][k % 2] = 1;
+		any_text |= kind == NT_COL_TEXT;
 		if (kind == NT_COL_DEG) {
 			out->in_degrees[out->n_in_degrees++] = (unsigned char)k;
+			out->unit_factor[k / 2][k % 2] =
+				nt_out_column_in_file(kind, 1, 1);
 		} else if (kind != NT_COL_TEXT && scale != 1) {
 			out->divisor[out->n_divided] = scale;
 			out->divided[out->n_divided++] = (unsigned char)k;
+			out->unit_divisor[k / 2][k % 2] = scale;
 		}
 	}
+	/* a text column's place holds no number to convert */
+	out->all_convert = !any_text &&
+			   2 * (out->n_divided + out->n_in_degrees) > s->n_columns;
+}
+
+/* The n numbers x of a row to the file's units, each divided by its
+ * divisor and multiplied by its factor, two at a time in the lanes of a
+ * vector, four a turn of the loop. */
+static void all_to_file_units(double *x, const nt_output *out, size_t n)
+{
+	const nt_pair *d = out->unit_divisor, *f = out->unit_factor;
+	size_t j = 0;
+	for (; 2 * j + 4 <= n; j += 2) {
+		nt_pair a[2];
+		memcpy(a, x + 2 * j, sizeof a);
+		a[0] = a[0] / d[j] * f[j];
+		a[1] = a[1] / d[j + 1] * f[j + 1];
+		memcpy(x + 2 * j, a, sizeof a);
+	}
+	if (2 * j + 2 <= n) {
+		nt_pair a;
+		memcpy(&a, x + 2 * j, sizeof a);
+		a = a / d[j] * f[j];
+		memcpy(x + 2 * j, &a, sizeof a);
+		j++;
+	}
+	if (2 * j < n)
+		x[2 * j] = x[2 * j] / d[j][0] * f[j][0];
 }
 
 int nt_output_open(nt_output *out, const nt_settings *s, const nt_model *m,
@@ -472,11 +507,15 @@ static void chosen_row(row_text *row, const nt_event_record *r,
 		file = chosen;
 	}
 	/* to the file's units (as nt_out_column_in_file converts them) */
-	for (size_t j = 0; j < out->n_divided; j++)
-		file[out->divided[j]] /= out->divisor[j];
-	for (size_t j = 0; j < out->n_in_degrees; j++) {
-		double *x = &file[out->in_degrees[j]];
-		*x = nt_out_column_in_file(NT_COL_DEG, *x, 1);
+	if (out->all_convert) {
+		all_to_file_units(file, out, n);
+	} else {
+		for (size_t j = 0; j < out->n_divided; j++)
+			file[out->divided[j]] /= out->divisor[j];
+		for (size_t j = 0; j < out->n_in_degrees; j++) {
+			double *x = &file[out->in_degrees[j]];
+			*x = nt_out_column_in_file(NT_COL_DEG, *x, 1);
+		}
 	}
 	char *p = row->s + row->n;
 	for (size_t k = 0; k < n;) {

@@ -10,6 +10,10 @@
 
 #include "simulation.h"
 
+/* Two doubles in the lanes of a vector (the compiler's: SSE2 on
+ * x86-64). */
+typedef double nt_pair __attribute__((vector_size(2 * sizeof(double))));
+
 /* The lock file a run holds in its output directory (flock). */
 #define NT_OUTPUT_LOCK ".nutate.lock"
 
@@ -35,6 +39,14 @@ typedef struct nt_output {
 	unsigned char divided[NT_OUT_COLUMNS], in_degrees[NT_OUT_COLUMNS];
 	double divisor[NT_OUT_COLUMNS];
 	size_t n_divided, n_in_degrees;
+	/* The same as each chosen column's divisor and factor (1 where it
+	 * has none: x / 1 * 1 is x, to the bit), for rows of which more
+	 * than half the columns convert (all_convert): then every column
+	 * is divided and multiplied, two columns by one vector operation,
+	 * where a loop over the places of each kind cost four times as
+	 * many instructions a column. */
+	nt_pair unit_divisor[NT_OUT_COLUMNS / 2], unit_factor[NT_OUT_COLUMNS / 2];
+	int all_convert;
 	int in_table_order;
 	int any_amplitude;            /* an amplitude column is chosen */
 	int any_reentry;              /* a re-entry column is chosen */
