@@ -420,29 +420,28 @@ static inline __m128i opaque(__m128i v)
 }
 #endif
 
-/* The 16 digits of v < 10^16 at s, leading zeros included; the length
- * without the zeros that end them (v > 0), which the compiler drops where
- * it goes unused.  With SSE2 (every x86-64) both runs of eight go through
- * the lanes of one 128-bit register at once, as put8 takes one run
- * through a 64-bit word: each 64-bit lane divided by 10^4 into two 32-bit
- * lanes, each of those by 100 into 16-bit lanes, each of those by 10
- * into bytes (the reciprocals 3518437209 / 2^45, 5243 / 2^19 and 6554 /
- * 2^16 are exact below 10^8, 10^4 and 100; every run of eight was checked
- * in both lanes against printf when this was written).  Each step puts
- * the high part and the low part in their lanes by few operations: the
- * quotients by 10^4 go to the high half of each 64-bit lane by one
- * multiplication and an addition (then the halves swap), and the tens by
- * a shift, a multiplication and a subtraction (256 z - (10 256 - 1) t is
- * t in the low byte and z - 10 t in the high); the digits that are not
- * zero come from one comparison of the lanes.  Half the instructions of
- * two put8, and a fifth fewer than the steps before (a quotient and its
- * remainder put together by a shift and an or at each step). */
-static inline __attribute__((always_inline)) int put16_length(char *s,
-							       uint64_t v)
+/* The 16 digits of v < 10^16 at s, leading zeros included.  With SSE2
+ * (every x86-64) both runs of eight go through the lanes of one 128-bit
+ * register at once, as put8 takes one run through a 64-bit word: each
+ * 64-bit lane divided by 10^4 into two 32-bit lanes, each of those by 100
+ * into 16-bit lanes, each of those by 10 into bytes (the reciprocals
+ * 3518437209 / 2^45, 5243 / 2^19 and 6554 / 2^16 are exact below 10^8,
+ * 10^4 and 100; every run of eight was checked in both lanes against
+ * printf when this was written).  Each step puts the high part and the
+ * low part in their lanes by few operations: the quotients by 10^4 go to
+ * the high half of each 64-bit lane by one multiplication and an
+ * addition (then the halves swap), and the tens by a shift, a
+ * multiplication and a subtraction (256 z - (10 256 - 1) t is t in the
+ * low byte and z - 10 t in the high).  Half the instructions of two put8,
+ * and a fifth fewer than the steps before (a quotient and its remainder
+ * put together by a shift and an or at each step).  The text is also
+ * returned in its register, for put16_length. */
+#ifdef __SSE2__
+static inline __attribute__((always_inline)) __m128i put16(char *s,
+							    uint64_t v)
 {
 	uint64_t high = v / 100000000;
 	uint64_t low = v - high * 100000000;
-#ifdef __SSE2__
 	__m128i x = _mm_set_epi64x((long long)low, (long long)high);
 	__m128i q = _mm_srli_epi64(
 		_mm_mul_epu32(x, _mm_set1_epi64x(3518437209)), 45);
@@ -459,18 +458,37 @@ static inline __attribute__((always_inline)) int put16_length(char *s,
 				  _mm_mullo_epi16(t, opaque(_mm_set1_epi16(2559))));
 	__m128i text = _mm_or_si128(d, _mm_set1_epi8('0'));
 	_mm_storeu_si128((__m128i *)(void *)s, text);
+	return text;
+}
+
+/* put16 for 0 < v < 10^16, and the length without the zeros that end
+ * the digits: from one comparison of the lanes (v > 0: one is not
+ * zero). */
+static inline __attribute__((always_inline)) int put16_length(char *s,
+							       uint64_t v)
+{
+	__m128i text = put16(s, v);
 	unsigned nonzero = (unsigned)_mm_movemask_epi8(
 		_mm_cmpgt_epi8(text, _mm_set1_epi8('0')));
 	return (__builtin_clz(nonzero) ^ 31) + 1;
+}
 #else
+static inline void put16(char *s, uint64_t v)
+{
+	uint64_t high = v / 100000000;
 	put8(s, (uint32_t)high);
-	put8(s + 8, (uint32_t)low);
+	put8(s + 8, (uint32_t)(v - high * 100000000));
+}
+
+static inline int put16_length(char *s, uint64_t v)
+{
+	put16(s, v);
 	int n = 16;
 	while (s[n - 1] == '0')
 		n--;
 	return n;
-#endif
 }
+#endif
 
 /* The 17 digits of f < 10^17 at s, leading zeros included: the first
  * alone, then sixteen. */
@@ -478,7 +496,7 @@ static inline void put17(char *s, uint64_t f)
 {
 	uint64_t first = f / 10000000000000000ull;
 	s[0] = (char)('0' + first);
-	put16_length(s + 1, f - first * 10000000000000000ull);
+	put16(s + 1, f - first * 10000000000000000ull);
 }
 
 /* e+XX (or e-XX, e+XXX) for the exponent X at s + n: the length. */
