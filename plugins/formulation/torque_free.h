@@ -34,9 +34,10 @@
  * Landen steps).  The series branch (k^2 <= 1e-4 and nu <= 0.03, as the
  * thesis body in flight; see "the series branch" below): the amplitude's
  * series, one Newton step and one sine and cosine, as straight-line code
- * where k^2 <= 1e-6 and few terms are needed (tf_elliptic_series).  tf_flow takes the
- * series branch where it applies; tf_flow_with(..., TF_CARLSON, ...)
- * always the general path (the tests compare the two).
+ * where k^2 <= 1e-6 and few terms are needed (tf_elliptic_series).
+ * tf_flow takes the series branch where it applies;
+ * tf_flow_with(..., TF_CARLSON, ...) always the general path (the tests
+ * compare the two).
  *
  * The constants that depend on the body only (the principal axes, nu,
  * lambda / C, the series' coefficients in nu) are computed once, by
@@ -604,9 +605,7 @@ tf_series_eval(const tf_polhode *p, const double mw0[3], double g, double h,
 		tf_pair jx = { 0, 0 }, x = { x0, x1 };
 		for (int k = nk_max; k >= 1; k--) {
 			double c = cn->C[0][k];
-			if (jm_max >= 1)
-				c += w[1] * cn->C[1][k];
-			for (int j = 2; j <= jm_max; j++)
+			for (int j = 1; j <= jm_max; j++)
 				c += w[j] * cn->C[j][k];
 			jx = jx * x + (tf_pair){ c, c };
 		}
