@@ -11,7 +11,6 @@
 #include <stddef.h>
 #include <stdint.h>
 #include <cmocka.h>
-#include <ftw.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -23,17 +22,11 @@
 #include "batch.h"
 #include "dispersion.h"
 #include "mc.h"
+#include "../remove_tree.h"
 
 static char campaign[1024], tmp[64] = "/tmp/nutate-mc-XXXXXX";
 static nutate_context *ctx; /* the plugins, as the program's */
 static int text_path;       /* mc(): the runs built from text overrides */
-
-static int rm_entry(const char *p, const struct stat *sb, int flag,
-		    struct FTW *ftw)
-{
-	(void)sb, (void)flag, (void)ftw;
-	return remove(p);
-}
 
 static int setup(void **state)
 {
@@ -54,7 +47,7 @@ static int teardown(void **state)
 {
 	(void)state;
 	nutate_context_free(ctx);
-	return nftw(tmp, rm_entry, 16, FTW_DEPTH | FTW_PHYS);
+	return remove_tree(tmp);
 }
 
 static char *slurp(const char *path)

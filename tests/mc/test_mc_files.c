@@ -17,26 +17,19 @@
 #include <stdint.h>
 #include <cmocka.h>
 #include <fcntl.h>
-#include <ftw.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include "../remove_tree.h"
 
 static const char *nutate, *campaign;
 static char strang[1024], table[1024], tmp[64] = "/tmp/nutate-mc-files-XXXXXX";
 
 static const char *const watched[] = { "openat", "open", "getdents64",
 				       "readlink", "readlinkat", NULL };
-
-static int rm_entry(const char *p, const struct stat *sb, int flag,
-		    struct FTW *ftw)
-{
-	(void)sb, (void)flag, (void)ftw;
-	return remove(p);
-}
 
 /* Run argv, its output into /dev/null; the exit status. */
 static int run(char *const *argv)
@@ -173,6 +166,6 @@ int main(int argc, char **argv)
 		cmocka_unit_test(test_table_read_once),
 	};
 	int rc = cmocka_run_group_tests(tests, NULL, NULL);
-	nftw(tmp, rm_entry, 16, FTW_DEPTH | FTW_PHYS);
+	remove_tree(tmp);
 	return rc;
 }

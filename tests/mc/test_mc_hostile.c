@@ -23,23 +23,16 @@
 #include <cmocka.h>
 #include <ctype.h>
 #include <fcntl.h>
-#include <ftw.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include "../remove_tree.h"
 
 static const char *nutate;
 static char config[1024], tmp[64] = "/tmp/nutate-mc-hostile-XXXXXX";
-
-static int rm_entry(const char *p, const struct stat *sb, int flag,
-		    struct FTW *ftw)
-{
-	(void)sb, (void)flag, (void)ftw;
-	return remove(p);
-}
 
 /* Run argv in directory dir (NULL: here), stderr into errfile (NULL:
  * /dev/null), stdout into /dev/null; the exit status. */
@@ -466,6 +459,6 @@ int main(int argc, char **argv)
 	};
 	int rc = cmocka_run_group_tests(tests, NULL, NULL);
 	if (rc == 0 && !getenv("NUTATE_KEEP_TMP"))
-		nftw(tmp, rm_entry, 16, FTW_DEPTH | FTW_PHYS);
+		remove_tree(tmp);
 	return rc;
 }

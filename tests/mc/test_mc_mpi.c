@@ -20,23 +20,16 @@ int main(void)
 #include <stdint.h>
 #include <cmocka.h>
 #include <fcntl.h>
-#include <ftw.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include "../remove_tree.h"
 
 static const char *nutate;
 static char campaign[1024], tmp[64] = "/tmp/nutate-mc-mpi-XXXXXX";
-
-static int rm_entry(const char *p, const struct stat *sb, int flag,
-		    struct FTW *ftw)
-{
-	(void)sb, (void)flag, (void)ftw;
-	return remove(p);
-}
 
 static int on_path(const char *name)
 {
@@ -250,7 +243,7 @@ int main(int argc, char **argv)
 		cmocka_unit_test(test_mpi_until),
 	};
 	int rc = cmocka_run_group_tests(tests, NULL, NULL);
-	nftw(tmp, rm_entry, 16, FTW_DEPTH | FTW_PHYS);
+	remove_tree(tmp);
 	return rc;
 }
 #endif

@@ -17,7 +17,6 @@
 #include <stdint.h>
 #include <cmocka.h>
 #include <dirent.h>
-#include <ftw.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -28,6 +27,7 @@
 #include "apps.h"
 #include "batch.h"
 #include "study.h"
+#include "../remove_tree.h"
 
 #define MAX_ROWS 64
 #define MAX_COLS 40
@@ -126,13 +126,6 @@ static char *slurp(const char *path)
 	return buf;
 }
 
-static int rm_one(const char *p, const struct stat *s, int flag,
-		  struct FTW *ftw)
-{
-	(void)s, (void)flag, (void)ftw;
-	return remove(p);
-}
-
 static int run_study_log(const char *path, const char *out,
 			 unsigned workers, int plot, const char *log_path,
 			 nt_err *err)
@@ -186,11 +179,11 @@ static int setup(void **state)
 static int teardown(void **state)
 {
 	(void)state;
-	nftw(dir1, rm_one, 8, FTW_DEPTH | FTW_PHYS);
-	nftw(dir2, rm_one, 8, FTW_DEPTH | FTW_PHYS);
-	nftw(dir3, rm_one, 8, FTW_DEPTH | FTW_PHYS);
-	nftw(dir4, rm_one, 8, FTW_DEPTH | FTW_PHYS);
-	nftw(tmp, rm_one, 8, FTW_DEPTH | FTW_PHYS);
+	remove_tree(dir1);
+	remove_tree(dir2);
+	remove_tree(dir3);
+	remove_tree(dir4);
+	remove_tree(tmp);
 	nutate_context_free(ctx);
 	return 0;
 }
@@ -672,7 +665,7 @@ static int ref_study_flown(char *path, const char *ref, char *out,
 static void ref_study_done(const char *path, const char *out,
 			   const char *log)
 {
-	nftw(out, rm_one, 8, FTW_DEPTH | FTW_PHYS);
+	remove_tree(out);
 	remove(log);
 	remove(path);
 }
@@ -891,7 +884,7 @@ static void test_resume(void **state)
 		fail_msg("no '%s' in: %s", want, slurp(log));
 	free(before);
 	free(after);
-	nftw(dir, rm_one, 8, FTW_DEPTH | FTW_PHYS);
+	remove_tree(dir);
 }
 
 static void test_stop(void **state)
@@ -906,7 +899,7 @@ static void test_stop(void **state)
 	assert_int_equal(nt_study_run(small, &o, &err), 1);
 	assert_false(exists(dir, "small.csv"));
 	assert_false(exists(dir, "small.md"));
-	nftw(dir, rm_one, 8, FTW_DEPTH | FTW_PHYS);
+	remove_tree(dir);
 }
 
 /* -c with a name that is no case of the study is refused, nearest case
@@ -927,7 +920,7 @@ static void test_unknown_case(void **state)
 				       "'steep-low'?"));
 	assert_false(exists(dir, "small.csv"));
 	assert_false(exists(dir, "study-runs.journal"));
-	nftw(dir, rm_one, 8, FTW_DEPTH | FTW_PHYS);
+	remove_tree(dir);
 }
 
 /* A collection that includes one study twice: the second include line,
@@ -973,7 +966,7 @@ static void test_journal_not_regular(void **state)
 					       "regular file"));
 		assert_false(exists(dir, "small.csv"));
 	}
-	nftw(dir, rm_one, 8, FTW_DEPTH | FTW_PHYS);
+	remove_tree(dir);
 }
 
 /* One whitespace-separated table of a gnuplot data file: the rows of
@@ -1108,7 +1101,7 @@ static void test_plots_with_gnuplot(void **state)
 	const char *md = slurp(path);
 	assert_non_null(strstr(md, "(small-step-steep-low.png)"));
 	assert_non_null(strstr(md, "(small-histories-steep-low.svg)"));
-	nftw(dir, rm_one, 8, FTW_DEPTH | FTW_PHYS);
+	remove_tree(dir);
 }
 
 /* gnuplot is handed no file of the study: a gnuplot of this test's own
@@ -1143,8 +1136,8 @@ static void test_gnuplot_inherits_no_file(void **state)
 	free(keep), free(with);
 	snprintf(path, sizeof path, "%s/small-gnuplot.log", out);
 	const char *seen = slurp(path);
-	nftw(bin, rm_one, 8, FTW_DEPTH | FTW_PHYS);
-	nftw(out, rm_one, 8, FTW_DEPTH | FTW_PHYS);
+	remove_tree(bin);
+	remove_tree(out);
 	assert_non_null(strstr(seen, "small-gnuplot.log")); /* its stderr */
 	if (strstr(seen, "study-runs.journal"))
 		fail_msg("gnuplot was started holding the journal: %s", seen);
@@ -1200,7 +1193,7 @@ static void test_hostile_text(void **state)
 	assert_int_equal(access(f1, F_OK), -1);
 	assert_int_equal(access(f2, F_OK), -1);
 	assert_int_equal(access(f3, F_OK), -1);
-	nftw(dir, rm_one, 8, FTW_DEPTH | FTW_PHYS);
+	remove_tree(dir);
 }
 
 int main(void)

@@ -16,7 +16,6 @@
 #include <stdint.h>
 #include <cmocka.h>
 #include <fenv.h>
-#include <ftw.h>
 #include <locale.h>
 #include <math.h>
 #include <pthread.h>
@@ -26,6 +25,7 @@
 #include <unistd.h>
 
 #include "nutate/nutate.h"
+#include "../remove_tree.h"
 
 static char comma_locale[64];
 static char config[1024], dir_c[64], dir_comma[64], dir_up[64];
@@ -60,13 +60,6 @@ static int find_comma_locale(void)
 	return 0;
 }
 
-static int rm_one(const char *p, const struct stat *s, int flag,
-		  struct FTW *f)
-{
-	(void)s, (void)flag, (void)f;
-	return remove(p);
-}
-
 static int setup(void **state)
 {
 	(void)state;
@@ -89,9 +82,9 @@ static int setup(void **state)
 static int teardown(void **state)
 {
 	(void)state;
-	nftw(dir_c, rm_one, 8, FTW_DEPTH | FTW_PHYS);
-	nftw(dir_comma, rm_one, 8, FTW_DEPTH | FTW_PHYS);
-	nftw(dir_up, rm_one, 8, FTW_DEPTH | FTW_PHYS);
+	remove_tree(dir_c);
+	remove_tree(dir_comma);
+	remove_tree(dir_up);
 	setlocale(LC_ALL, "C");
 	return 0;
 }
